@@ -1,0 +1,87 @@
+#include "app/cli_common.h"
+
+#include <QCoreApplication>
+#include <QFileInfo>
+#include <filesystem>
+#include <iostream>
+
+namespace scaffold::app {
+
+std::string str(const QString& s) { return s.toStdString(); }
+
+bool parseOrHelp(QCommandLineParser& p, const QStringList& args, const QString& description) {
+  p.setApplicationDescription(description);
+  p.addHelpOption();
+  if (!p.parse(args)) throw UsageError(str(p.errorText()));
+  if (p.isSet("help")) {
+    std::cout << str(p.helpText());
+    return false;
+  }
+  return true;
+}
+
+std::string required(const QCommandLineParser& p, const QString& name) {
+  if (!p.isSet(name)) throw UsageError("missing --" + str(name));
+  return str(p.value(name));
+}
+
+long long integerOption(const QCommandLineParser& p, const QString& name, long long def, long long lo, long long hi) {
+  if (!p.isSet(name)) return def;
+  bool ok = false;
+  const long long v = p.value(name).toLongLong(&ok);
+  if (!ok || v < lo || v > hi)
+    throw UsageError("--" + str(name) + " must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                     "], got \"" + str(p.value(name)) + "\"");
+  return v;
+}
+
+std::uint64_t seedOption(const QCommandLineParser& p, const QString& name, std::uint64_t def) {
+  if (!p.isSet(name)) return def;
+  bool ok = false;
+  const qulonglong v = p.value(name).toULongLong(&ok);
+  if (!ok) throw UsageError("--" + str(name) + " must be a non-negative integer, got \"" + str(p.value(name)) + "\"");
+  return v;
+}
+
+std::string defaultTrackPath() {
+  namespace fs = std::filesystem;
+  const std::string rel = "resources/tracks/paper.json";
+  const QString exeDir = QCoreApplication::instance() ? QCoreApplication::applicationDirPath() : QString(".");
+  for (const fs::path& base : {fs::path(str(exeDir)) / "..", fs::path(str(exeDir)), fs::path(SCAFFOLD_SOURCE_DIR)})
+    if (fs::exists(base / rel)) return (base / rel).lexically_normal().string();
+  return rel;
+}
+
+core::Session loadSessionOrThrow(const std::string& path) {
+  try {
+    return core::loadSession(path);
+  } catch (const std::exception& e) {
+    throw UsageError(e.what());
+  }
+}
+
+sim::Track trackOf(const core::Session& s) {
+  try {
+    return sim::Track::fromJson(s.track, "session track");
+  } catch (const std::exception& e) {
+    throw UsageError(e.what());
+  }
+}
+
+sim::Track loadTrackOrThrow(const std::string& path) {
+  try {
+    return sim::Track::load(path);
+  } catch (const std::exception& e) {
+    throw UsageError(e.what());
+  }
+}
+
+int datasetIndexOrThrow(const core::Learner& l, const std::string& name) {
+  const int j = l.indexOf(name);
+  if (j >= 0) return j;
+  std::string names;
+  for (int k = 0; k < l.datasetCount(); ++k) names += (k ? ", " : "") + l.dataset(k).name;
+  throw UsageError("unknown dataset \"" + name + "\" (known: " + names + ")");
+}
+
+}  // namespace scaffold::app

@@ -1,0 +1,43 @@
+// Shared pieces of the headless subcommands: argument parsing with QCommandLineParser,
+// loading with clear one-line errors, and the exit-code convention (0 ok, 2 bad input).
+#pragma once
+#include <QCommandLineParser>
+#include <QStringList>
+#include <stdexcept>
+#include <string>
+
+#include "core/session.h"
+#include "sim/track.h"
+
+namespace scaffold::app {
+
+// Bad input or usage: printed as "scaffold CMD: message", exit code 2.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+constexpr int kExitOk = 0;
+constexpr int kExitBadInput = 2;
+
+// Parses args (args[0] is "scaffold CMD"); handles --help (prints, returns false).
+bool parseOrHelp(QCommandLineParser& p, const QStringList& args, const QString& description);
+std::string str(const QString& s);
+std::string required(const QCommandLineParser& p, const QString& name);
+long long integerOption(const QCommandLineParser& p, const QString& name, long long def, long long lo, long long hi);
+std::uint64_t seedOption(const QCommandLineParser& p, const QString& name, std::uint64_t def);
+
+std::string defaultTrackPath();  // resources/tracks/paper.json of the source tree or next to the binary
+core::Session loadSessionOrThrow(const std::string& path);
+sim::Track trackOf(const core::Session& s);  // from the embedded JSON
+sim::Track loadTrackOrThrow(const std::string& path);
+// Dataset index by name in a learner; UsageError listing the names if unknown.
+int datasetIndexOrThrow(const core::Learner& l, const std::string& name);
+
+int cmdImport(const QStringList& args);
+int cmdInspect(const QStringList& args);
+int cmdPredict(const QStringList& args);
+int cmdExport(const QStringList& args);
+int cmdEvaluate(const QStringList& args);
+
+}  // namespace scaffold::app

@@ -1,0 +1,96 @@
+// scaffold evaluate: N executions of a policy with the paper's metrics.
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+
+#include "app/cli_common.h"
+#include "sim/evaluation.h"
+
+namespace scaffold::app {
+
+nlohmann::json summaryJson(const sim::Summary& s) {
+  auto opt = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
+  return {{"runs", s.runs},
+          {"complete", s.complete},
+          {"completion_mean", s.completion_mean},
+          {"completion_std", s.completion_std},
+          {"speed_mean", s.speed_mean},
+          {"speed_mean_std", s.speed_mean_std},
+          {"speed_max", s.speed_max},
+          {"speed_max_std", s.speed_max_std},
+          {"rot_max", s.rot_max},
+          {"rot_max_std", s.rot_max_std},
+          {"efficiency_mean", opt(s.efficiency_mean)},
+          {"efficiency_std", opt(s.efficiency_std)}};
+}
+
+int cmdEvaluate(const QStringList& args) {
+  QCommandLineParser p;
+  p.addPositionalArgument("session", "Session file.");
+  p.addOption({"policy", "Dataset name, or \"scaffold\" (default).", "NAME"});
+  p.addOption({"track", "Evaluate on this track file instead of the session's.", "FILE"});
+  p.addOption({"region", "Region to drive (default: the primitive's own region for a dataset policy when the track "
+                         "has it, else the full track; \"full\" for the full track).", "R"});
+  p.addOption({"runs", "Number of executions (default 50).", "N"});
+  p.addOption({"seed", "Seed (default 1).", "S"});
+  p.addOption({"jobs", "Threads (default 1); results are the same for any value.", "J"});
+  p.addOption({"json", "Print JSON."});
+  if (!parseOrHelp(p, args, "Run N executions of a policy from seeded random starts and print completion, speeds and "
+                            "efficiency (mean and standard deviation)."))
+    return kExitOk;
+  if (p.positionalArguments().size() != 1) throw UsageError("give one SESSION file");
+  const core::Session s = loadSessionOrThrow(str(p.positionalArguments()[0]));
+  const sim::Track track = p.isSet("track") ? loadTrackOrThrow(str(p.value("track"))) : trackOf(s);
+  const core::Learner l = core::makeLearner(s);
+  const std::string policy = p.isSet("policy") ? str(p.value("policy")) : "scaffold";
+  const int j = policy == "scaffold" ? -1 : datasetIndexOrThrow(l, policy);
+  if (j >= 0 && l.dataset(j).empty()) throw UsageError("dataset \"" + policy + "\" is empty");
+  if (j < 0) {
+    bool any = false;
+    for (int k = 0; k < l.datasetCount(); ++k) any = any || !l.dataset(k).empty();
+    if (!any) throw UsageError("every dataset of the session is empty");
+  }
+  std::string region;
+  if (p.isSet("region")) {
+    region = str(p.value("region"));
+    if (region == "full") region.clear();
+  } else if (j >= 0) {
+    const std::string prim = l.primitives()[static_cast<std::size_t>(j % l.primitiveCount())];
+    if (track.region(prim)) region = prim;
+  }
+  sim::Course course;
+  try {
+    course = sim::courseFor(track, region);
+  } catch (const std::exception& e) {
+    throw UsageError(e.what());
+  }
+  const int runs = static_cast<int>(integerOption(p, "runs", 50, 1, 1'000'000));
+  const int jobs = static_cast<int>(integerOption(p, "jobs", 1, 1, 256));
+  const std::uint64_t seed = seedOption(p, "seed", 1);
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto results = sim::evaluatePolicy(track, l, j, course, runs, seed, jobs);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const sim::Summary sum = sim::summarize(results);
+  if (p.isSet("json")) {
+    nlohmann::json out = summaryJson(sum);
+    out["policy"] = policy, out["track"] = track.name(), out["region"] = region.empty() ? "full" : region;
+    out["seed"] = seed, out["steps"] = sum.steps, out["sim_seconds"] = sum.sim_seconds, out["wall_seconds"] = wall;
+    std::cout << out.dump(2) << "\n";
+    return kExitOk;
+  }
+  std::printf("policy %s on %s (%s), %d runs, seed %llu\n", policy.c_str(), track.name().c_str(),
+              region.empty() ? "full track" : region.c_str(), runs, static_cast<unsigned long long>(seed));
+  std::printf("  completion      %6.1f +/- %5.1f %%   (%d of %d complete)\n", sum.completion_mean, sum.completion_std,
+              sum.complete, sum.runs);
+  std::printf("  speed mean      %6.2f +/- %5.2f m/s\n", sum.speed_mean, sum.speed_mean_std);
+  std::printf("  speed max       %6.2f +/- %5.2f m/s\n", sum.speed_max, sum.speed_max_std);
+  std::printf("  rot. speed max  %6.2f +/- %5.2f rad/s\n", sum.rot_max, sum.rot_max_std);
+  if (sum.efficiency_mean)
+    std::printf("  efficiency      %6.2f +/- %5.2f s\n", *sum.efficiency_mean, *sum.efficiency_std);
+  else
+    std::printf("  efficiency      n/a (no complete run)\n");
+  std::printf("  %lld steps, %.1f s simulated in %.2f s\n", sum.steps, sum.sim_seconds, wall);
+  return kExitOk;
+}
+
+}  // namespace scaffold::app

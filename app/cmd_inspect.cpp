@@ -1,0 +1,65 @@
+// scaffold inspect: datasets, bandwidths and support thresholds of a session.
+#include <cstdio>
+#include <iostream>
+
+#include "app/cli_common.h"
+
+namespace scaffold::app {
+
+namespace {
+nlohmann::json vecJson(const core::InvBandwidth& s) {
+  nlohmann::json a = nlohmann::json::array();
+  for (int k = 0; k < core::kObsDim; ++k) a.push_back(s[k]);
+  return a;
+}
+}  // namespace
+
+int cmdInspect(const QStringList& args) {
+  QCommandLineParser p;
+  p.addPositionalArgument("session", "Session file.");
+  p.addOption({"json", "Print JSON."});
+  if (!parseOrHelp(p, args, "Show each dataset's size, origins, inverse bandwidth and data-support thresholds."))
+    return kExitOk;
+  if (p.positionalArguments().size() != 1) throw UsageError("give one SESSION file");
+  const std::string path = str(p.positionalArguments()[0]);
+  const core::Session s = loadSessionOrThrow(path);
+  const core::Learner l = core::makeLearner(s);
+  nlohmann::json out = {{"session", path}, {"track", trackOf(s).name()}, {"phase", s.phase},
+                        {"runs", s.history.size()}, {"selection_inv_bandwidth", vecJson(l.selectionBandwidth().s)}};
+  nlohmann::json ds = nlohmann::json::array();
+  for (int j = 0; j < l.datasetCount(); ++j) {
+    const auto& sup = l.support(j);
+    const auto b = core::breakdown(l.dataset(j));
+    nlohmann::json th = nlohmann::json::object();
+    for (double k : sup.kappas) {
+      char key[32];
+      std::snprintf(key, sizeof key, "%g", k);
+      th[key] = sup.threshold(k);
+    }
+    ds.push_back({{"name", l.dataset(j).name},
+                  {"size", l.dataset(j).size()},
+                  {"origins", {{"demo", b.demo}, {"credit", b.credit}, {"operators", b.op}}},
+                  {"inv_bandwidth", vecJson(l.bandwidth(j).s)},
+                  {"bandwidth_fixed", l.bandwidth(j).fixed},
+                  {"support", {{"lambda", sup.lambda}, {"bin_width", sup.bin_width}, {"mu", sup.mu}, {"sigma", sup.sigma},
+                               {"strong_kappa", sup.strong_kappa}, {"thresholds", th}}}});
+  }
+  out["datasets"] = ds;
+  if (p.isSet("json")) {
+    std::cout << out.dump(2) << "\n";
+    return kExitOk;
+  }
+  std::printf("%s: track %s, phase %d, %zu runs in history\n", path.c_str(), trackOf(s).name().c_str(), s.phase,
+              s.history.size());
+  std::printf("%-20s %7s %9s %9s %9s  inverse bandwidth\n", "dataset", "points", "mu", "sigma", "tau(5)");
+  for (int j = 0; j < l.datasetCount(); ++j) {
+    const auto& sup = l.support(j);
+    const auto& bw = l.bandwidth(j).s;
+    std::printf("%-20s %7zu %9.4f %9.4f %9.4f  %.3g %.3g %.3g %.3g %.3g %.3g\n", l.dataset(j).name.c_str(),
+                l.dataset(j).size(), sup.mu, sup.sigma, sup.threshold(sup.strong_kappa), bw[0], bw[1], bw[2], bw[3],
+                bw[4], bw[5]);
+  }
+  return kExitOk;
+}
+
+}  // namespace scaffold::app

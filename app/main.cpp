@@ -1,0 +1,56 @@
+// scaffold: the one binary. Headless subcommands need no display and no GUI code.
+#include <QCoreApplication>
+#include <cstring>
+#include <iostream>
+#include <map>
+
+#include "app/cli_common.h"
+
+using namespace scaffold::app;
+
+namespace {
+const std::map<std::string, std::pair<int (*)(const QStringList&), const char*>>& commands() {
+  static const std::map<std::string, std::pair<int (*)(const QStringList&), const char*>> c = {
+      {"import", {cmdImport, "build a session from CSV datasets"}},
+      {"inspect", {cmdInspect, "show a session's datasets, bandwidths and support thresholds"}},
+      {"predict", {cmdPredict, "predict actions for CSV observations read on stdin"}},
+      {"export", {cmdExport, "write one dataset as CSV"}},
+      {"evaluate", {cmdEvaluate, "run N executions of a policy and print the paper's metrics"}},
+  };
+  return c;
+}
+
+void usage(std::ostream& os) {
+  os << "Usage: scaffold COMMAND [options]   (scaffold COMMAND --help for each)\n\nCommands:\n";
+  for (const auto& [name, c] : commands()) os << "  " << name << std::string(12 - name.size(), ' ') << c.second << "\n";
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  QCoreApplication app(argc, argv);
+  QCoreApplication::setApplicationName("scaffold");
+  QCoreApplication::setOrganizationName("Scaffold");
+  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
+    usage(argc < 2 ? std::cerr : std::cout);
+    return argc < 2 ? kExitBadInput : kExitOk;
+  }
+  const std::string cmd = argv[1];
+  const auto it = commands().find(cmd);
+  if (it == commands().end()) {
+    std::cerr << "scaffold: unknown command \"" << cmd << "\"\n";
+    usage(std::cerr);
+    return kExitBadInput;
+  }
+  QStringList args;
+  args << QString("scaffold %1").arg(argv[1]);
+  for (int i = 2; i < argc; ++i) args << QString::fromLocal8Bit(argv[i]);
+  try {
+    return it->second.first(args);
+  } catch (const UsageError& e) {
+    std::cerr << "scaffold " << cmd << ": " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "scaffold " << cmd << ": error: " << e.what() << "\n";
+    return 1;
+  }
+}

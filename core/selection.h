@@ -1,0 +1,25 @@
+// Primitive selection (paper section 3.3.1) and feedback routing (section 3.3.2).
+#pragma once
+#include <vector>
+
+#include "core/lwl.h"
+
+namespace scaffold::core {
+
+// log of the sum of the k largest unnormalised kernel values exp(-d_i) of a dataset at z,
+// metric diag(s). -infinity for an empty dataset. The kernel is not normalised over the
+// dataset: normalised weights would favour sparse datasets far from the query.
+double selectionLogWeight(const ObsMatrix& Z, const Obs& z, const InvBandwidth& s, int k, Eigen::ArrayXd& scratch);
+
+// Index of the dataset with the largest weight; empty datasets are never chosen; -1 if all empty.
+// Ties go to the lower index.
+int selectDataset(const std::vector<const ObsMatrix*>& datasets, const Obs& z, const InvBandwidth& s, int k,
+                  std::vector<double>* log_weights = nullptr);
+
+// Routing of one feedback-corrected point, for N primitives (datasets 0..N-1 primitive,
+// N..2N-1 feedback). Phase 1 always returns `selected`. In phase 2 a point predicted by
+// primitive j goes to j if strongly supported, else to j+N; a point predicted by a feedback
+// policy stays with it.
+int routeTarget(int selected, bool strong, int n_primitives, int phase);
+
+}  // namespace scaffold::core

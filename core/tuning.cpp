@@ -1,0 +1,212 @@
+#include "core/tuning.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <thread>
+
+namespace scaffold::core {
+
+namespace {
+
+// Contiguous fold of row i in a set of n rows.
+inline int foldOf(Eigen::Index i, Eigen::Index n, int folds) {
+  return static_cast<int>((i * folds) / std::max<Eigen::Index>(n, 1));
+}
+
+int resolveThreads(int t) {
+  if (t > 0) return t;
+  const unsigned h = std::thread::hardware_concurrency();
+  return h == 0 ? 1 : static_cast<int>(h);
+}
+
+// Runs body(begin, end) over [0, n) split into `threads` contiguous chunks.
+void parallelFor(Eigen::Index n, int threads, const std::function<void(Eigen::Index, Eigen::Index)>& body) {
+  threads = std::max(1, std::min<int>(threads, static_cast<int>(std::max<Eigen::Index>(n, 1))));
+  if (threads == 1) {
+    body(0, n);
+    return;
+  }
+  std::vector<std::thread> pool;
+  for (int t = 0; t < threads; ++t) {
+    const Eigen::Index b = n * t / threads, e = n * (t + 1) / threads;
+    pool.emplace_back([&, b, e] { body(b, e); });
+  }
+  for (auto& th : pool) th.join();
+}
+
+template <class M>
+M stridedRows(const M& X, std::size_t max_points) {
+  const auto n = static_cast<std::size_t>(X.rows());
+  if (n <= max_points || max_points == 0) return X;
+  const std::size_t stride = (n + max_points - 1) / max_points;
+  M out((n + stride - 1) / stride, X.cols());
+  for (std::size_t i = 0, j = 0; i < n; i += stride, ++j)
+    out.row(static_cast<Eigen::Index>(j)) = X.row(static_cast<Eigen::Index>(i));
+  return out;
+}
+
+// Common search: global factor, then per-dimension coordinate descent.
+InvBandwidth search(const InvBandwidth& base, const TuningConfig& cfg,
+                    const std::function<double(const InvBandwidth&)>& error) {
+  InvBandwidth best = base;
+  double best_err = std::numeric_limits<double>::infinity();
+  for (double g : cfg.global_grid) {
+    const InvBandwidth s = base * g;
+    const double e = error(s);
+    if (e < best_err) best_err = e, best = s;
+  }
+  for (int sweep = 0; sweep < cfg.sweeps; ++sweep) {
+    bool improved = false;
+    for (int k = 0; k < kObsDim; ++k) {
+      for (double f : cfg.dim_factors) {
+        InvBandwidth s = best;
+        s[k] *= f;
+        const double e = error(s);
+        if (e < best_err - 1e-12 * std::abs(best_err)) best_err = e, best = s, improved = true;
+      }
+    }
+    if (!improved) break;
+  }
+  return best;
+}
+
+}  // namespace
+
+ObsMatrix subsampleRows(const ObsMatrix& Z, std::size_t max_points) { return stridedRows(Z, max_points); }
+ActMatrix subsampleRows(const ActMatrix& A, std::size_t max_points) { return stridedRows(A, max_points); }
+
+InvBandwidth baseInvBandwidth(const ObsMatrix& Z) {
+  InvBandwidth s = InvBandwidth::Ones();
+  if (Z.rows() < 2) return s;
+  for (int k = 0; k < kObsDim; ++k) {
+    const double mean = Z.col(k).mean();
+    const double var = (Z.col(k).array() - mean).square().mean();
+    if (var > 1e-12) s[k] = 1.0 / var;
+  }
+  return s;
+}
+
+double cvRegressionError(const ObsMatrix& Z, const ActMatrix& A, const InvBandwidth& s, int folds, int threads) {
+  const Eigen::Index n = Z.rows();
+  if (n < 2) return 0.0;
+  folds = std::min<int>(folds, static_cast<int>(n));
+  Eigen::Array<double, 1, kActDim> inv_var;
+  for (int k = 0; k < kActDim; ++k) {
+    const double mean = A.col(k).mean();
+    const double var = (A.col(k).array() - mean).square().mean();
+    inv_var[k] = var > 1e-12 ? 1.0 / var : 1.0;
+  }
+  std::vector<double> partial(static_cast<std::size_t>(resolveThreads(threads)), 0.0);
+  const int nthreads = static_cast<int>(partial.size());
+  parallelFor(nthreads, nthreads, [&](Eigen::Index tb, Eigen::Index te) {
+    for (Eigen::Index t = tb; t < te; ++t) {
+      Eigen::ArrayXd d;
+      double err = 0;
+      for (Eigen::Index i = n * t / nthreads; i < n * (t + 1) / nthreads; ++i) {
+        const int f = foldOf(i, n, folds);
+        const Eigen::Index fb = (static_cast<Eigen::Index>(f) * n + folds - 1) / folds;
+        Eigen::Index fe = (static_cast<Eigen::Index>(f + 1) * n + folds - 1) / folds;
+        fe = std::min(fe, n);
+        scaledSquaredDistances(Z, Z.row(i).transpose(), s, d);
+        d.segment(fb, fe - fb) = std::numeric_limits<double>::infinity();
+        const double dmin = d.minCoeff();
+        if (!std::isfinite(dmin)) continue;
+        d = (dmin - d).exp();
+        const Act a = (A.transpose() * d.matrix()) / d.sum();
+        err += ((a.transpose().array() - A.row(i).array()).square() * inv_var).sum();
+      }
+      partial[static_cast<std::size_t>(t)] = err;
+    }
+  });
+  double total = 0;
+  for (double p : partial) total += p;
+  return total / static_cast<double>(n);
+}
+
+InvBandwidth tuneRegression(const Dataset& d, const TuningConfig& cfg) {
+  const ObsMatrix Z = subsampleRows(observationMatrix(d), cfg.max_points);
+  const ActMatrix A = subsampleRows(actionMatrix(d), cfg.max_points);
+  const InvBandwidth base = baseInvBandwidth(Z);
+  if (Z.rows() < 4) return base;
+  const int threads = resolveThreads(cfg.threads);
+  return search(base, cfg, [&](const InvBandwidth& s) { return cvRegressionError(Z, A, s, cfg.folds, threads); });
+}
+
+double cvClassificationError(const std::vector<ObsMatrix>& classes, const InvBandwidth& s, int k, int folds,
+                             int threads) {
+  std::size_t total = 0;
+  for (const auto& c : classes) total += static_cast<std::size_t>(c.rows());
+  if (total == 0 || classes.size() < 2) return 0.0;
+  // Flatten (class, row) pairs so threads share the work evenly.
+  std::vector<std::pair<int, Eigen::Index>> queries;
+  queries.reserve(total);
+  for (std::size_t c = 0; c < classes.size(); ++c)
+    for (Eigen::Index i = 0; i < classes[c].rows(); ++i) queries.emplace_back(static_cast<int>(c), i);
+  const int nthreads = resolveThreads(threads);
+  std::vector<std::size_t> wrong(static_cast<std::size_t>(nthreads), 0);
+  parallelFor(nthreads, nthreads, [&](Eigen::Index tb, Eigen::Index te) {
+    for (Eigen::Index t = tb; t < te; ++t) {
+      Eigen::ArrayXd d;
+      std::vector<double> top;
+      const auto qn = static_cast<Eigen::Index>(queries.size());
+      for (Eigen::Index q = qn * t / nthreads; q < qn * (t + 1) / nthreads; ++q) {
+        const auto [ci, i] = queries[static_cast<std::size_t>(q)];
+        const Obs z = classes[static_cast<std::size_t>(ci)].row(i).transpose();
+        int best_c = -1;
+        double best_w = -std::numeric_limits<double>::infinity();
+        for (std::size_t c = 0; c < classes.size(); ++c) {
+          const ObsMatrix& X = classes[c];
+          if (X.rows() == 0) continue;
+          scaledSquaredDistances(X, z, s, d);
+          if (static_cast<int>(c) == ci) {
+            const int cf = std::min<int>(folds, static_cast<int>(X.rows()));
+            const int f = foldOf(i, X.rows(), cf);
+            for (Eigen::Index j = 0; j < X.rows(); ++j)
+              if (foldOf(j, X.rows(), cf) == f) d[j] = std::numeric_limits<double>::infinity();
+          }
+          top.assign(d.data(), d.data() + d.size());
+          const auto kk = std::min<std::size_t>(static_cast<std::size_t>(k), top.size());
+          std::partial_sort(top.begin(), top.begin() + static_cast<std::ptrdiff_t>(kk), top.end());
+          if (!std::isfinite(top[0])) continue;
+          double w = 0;  // log sum_{j<kk} exp(-top_j), stably
+          for (std::size_t j = 0; j < kk; ++j) w += std::exp(top[0] - top[j]);
+          w = -top[0] + std::log(w);
+          if (w > best_w) best_w = w, best_c = static_cast<int>(c);
+        }
+        if (best_c != ci) ++wrong[static_cast<std::size_t>(t)];
+      }
+    }
+  });
+  std::size_t w = 0;
+  for (auto x : wrong) w += x;
+  return static_cast<double>(w) / static_cast<double>(total);
+}
+
+InvBandwidth tuneClassification(const std::vector<const Dataset*>& datasets, int k, const TuningConfig& cfg) {
+  std::vector<ObsMatrix> classes;
+  std::size_t total = 0;
+  for (const Dataset* d : datasets)
+    if (d && !d->empty()) total += d->size();
+  if (total == 0) return InvBandwidth::Ones();
+  for (const Dataset* d : datasets) {
+    if (!d || d->empty()) continue;
+    // Each class keeps its share of the point budget.
+    const std::size_t budget = std::max<std::size_t>(
+        1, cfg.max_points * d->size() / std::max<std::size_t>(total, cfg.max_points));
+    classes.push_back(subsampleRows(observationMatrix(*d), budget));
+  }
+  ObsMatrix all(0, kObsDim);
+  for (const auto& c : classes) {
+    ObsMatrix tmp(all.rows() + c.rows(), kObsDim);
+    tmp << all, c;
+    all = std::move(tmp);
+  }
+  const InvBandwidth base = baseInvBandwidth(all);
+  if (classes.size() < 2) return base;
+  const int threads = resolveThreads(cfg.threads);
+  return search(base, cfg, [&](const InvBandwidth& s) { return cvClassificationError(classes, s, k, cfg.folds, threads); });
+}
+
+}  // namespace scaffold::core

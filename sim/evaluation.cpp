@@ -1,0 +1,67 @@
+#include "sim/evaluation.h"
+
+#include <atomic>
+#include <thread>
+
+#include "core/stats.h"
+#include "sim/policy.h"
+
+namespace scaffold::sim {
+
+Summary summarize(const std::vector<RunResult>& runs) {
+  Summary s;
+  s.runs = static_cast<int>(runs.size());
+  std::vector<double> comp, sp, spmax, rot, eff;
+  for (const auto& r : runs) {
+    comp.push_back(r.metrics.completion);
+    sp.push_back(r.metrics.speed_mean);
+    spmax.push_back(r.metrics.speed_max);
+    rot.push_back(r.metrics.rot_max);
+    if (r.metrics.complete) eff.push_back(r.metrics.time), ++s.complete;
+    s.steps += r.metrics.steps;
+    s.sim_seconds += r.metrics.time;
+  }
+  const auto c = core::meanStd(comp), v = core::meanStd(sp), vm = core::meanStd(spmax), w = core::meanStd(rot);
+  s.completion_mean = c.mean, s.completion_std = c.std;
+  s.speed_mean = v.mean, s.speed_mean_std = v.std;
+  s.speed_max = vm.mean, s.speed_max_std = vm.std;
+  s.rot_max = w.mean, s.rot_max_std = w.std;
+  if (!eff.empty()) {
+    const auto e = core::meanStd(eff);
+    s.efficiency_mean = e.mean, s.efficiency_std = e.std;
+  }
+  return s;
+}
+
+std::vector<RunResult> evaluatePolicy(const Track& track, const core::Learner& learner, int policy, const Course& course,
+                                      int runs, std::uint64_t seed, int jobs, const EpisodeConfig& cfg,
+                                      std::vector<std::vector<core::TraceStep>>* traces) {
+  const Camera camera(track, cfg.camera);
+  std::vector<RunResult> out(static_cast<std::size_t>(std::max(0, runs)));
+  if (traces) traces->assign(out.size(), {});
+  std::atomic<int> next{0};
+  auto worker = [&] {
+    for (int i = next++; i < runs; i = next++) {
+      DatasetPolicy dp(learner, policy);
+      ScaffoldPolicy sp(learner);
+      Controller& c = policy < 0 ? static_cast<Controller&>(sp) : static_cast<Controller&>(dp);
+      const std::uint64_t s = streamSeed(seed, 1000 + static_cast<std::uint64_t>(i));
+      Episode e(track, camera, course, s, cfg);
+      e.runToEnd(c);
+      auto& r = out[static_cast<std::size_t>(i)];
+      r.index = i, r.seed = s, r.outcome = e.outcome(), r.metrics = e.metrics();
+      if (traces) (*traces)[static_cast<std::size_t>(i)] = e.trace();
+    }
+  };
+  jobs = std::max(1, std::min(jobs, runs));
+  if (jobs == 1) {
+    worker();
+  } else {
+    std::vector<std::thread> pool;
+    for (int t = 0; t < jobs; ++t) pool.emplace_back(worker);
+    for (auto& th : pool) th.join();
+  }
+  return out;
+}
+
+}  // namespace scaffold::sim

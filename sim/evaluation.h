@@ -1,0 +1,37 @@
+// N executions of a policy on a course, optionally spread over threads; results do not
+// depend on the number of threads (run i always uses seed streamSeed(seed, 1000 + i)).
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/learner.h"
+#include "sim/episode.h"
+
+namespace scaffold::sim {
+
+struct RunResult {
+  int index = 0;
+  std::uint64_t seed = 0;
+  core::Outcome outcome = core::Outcome::Aborted;
+  Metrics metrics;
+};
+
+struct Summary {
+  int runs = 0, complete = 0;
+  double completion_mean = 0, completion_std = 0;
+  double speed_mean = 0, speed_mean_std = 0;   // per-run mean translational speed
+  double speed_max = 0, speed_max_std = 0;     // per-run max translational speed
+  double rot_max = 0, rot_max_std = 0;         // per-run max |omega|
+  std::optional<double> efficiency_mean, efficiency_std;  // time of complete runs
+  long long steps = 0;
+  double sim_seconds = 0;
+};
+Summary summarize(const std::vector<RunResult>& runs);
+
+// policy: a dataset index, or -1 for the scaffolded policy.
+std::vector<RunResult> evaluatePolicy(const Track& track, const core::Learner& learner, int policy, const Course& course,
+                                      int runs, std::uint64_t seed, int jobs, const EpisodeConfig& cfg = {},
+                                      std::vector<std::vector<core::TraceStep>>* traces = nullptr);
+
+}  // namespace scaffold::sim

@@ -1,0 +1,20 @@
+include(GoogleTest)
+set(SCAFFOLD_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
+
+function(scaffold_test name label)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE scaffold_sim GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE SCAFFOLD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                             SCAFFOLD_BINARY="$<TARGET_FILE:scaffold>")
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+scaffold_test(core_tests unit
+  core/lwl_test.cpp core/support_test.cpp core/tuning_test.cpp core/operators_test.cpp
+  core/selection_test.cpp core/learner_test.cpp core/session_test.cpp core/csv_test.cpp
+  core/atomic_file_test.cpp core/json_util_test.cpp core/stats_test.cpp core/dataset_test.cpp)
+scaffold_test(sim_tests unit
+  sim/track_test.cpp sim/world_test.cpp sim/camera_test.cpp sim/features_test.cpp
+  sim/teleop_test.cpp sim/episode_test.cpp sim/policy_test.cpp sim/evaluation_test.cpp)
+scaffold_test(cli_tests integration app/cli_test.cpp)
+add_dependencies(cli_tests scaffold)

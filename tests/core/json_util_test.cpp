@@ -1,0 +1,31 @@
+#include "core/json_util.h"
+
+#include <gtest/gtest.h>
+
+using namespace scaffold::core;
+
+TEST(JsonUtil, PointersAndProblems) {
+  const json j = json::parse(R"({"a": {"b/c": [1, "x", 1e5]}})");
+  const Node n(j, "");
+  EXPECT_EQ(n.at("a").at("b/c").pointer(), "/a/b~1c");
+  EXPECT_EQ(n.at("a").at("b/c").at(0).number(), 1);
+  try {
+    n.at("a").at("b/c").at(1).number();
+    FAIL();
+  } catch (const LoadError& e) {
+    EXPECT_STREQ(e.what(), "/a/b~1c/1: expected a number, found string");
+  }
+  EXPECT_THROW(n.at("a").at("b/c").at(2).number(0, 10), LoadError);
+  EXPECT_THROW(n.at("a").at("b/c").at(0).integer(2, 3), LoadError);
+  EXPECT_THROW(n.at("missing"), LoadError);
+  EXPECT_EQ(n.numberOr("nope", 3.5), 3.5);
+}
+
+TEST(JsonUtil, SyntaxErrorsGiveLineAndColumn) {
+  try {
+    parseJsonText("{\n\"a\": 1,\n\"b\" 2}");
+    FAIL();
+  } catch (const LoadError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("/: line 3, column 5: invalid JSON", 0), 0u) << e.what();
+  }
+}

@@ -1,0 +1,96 @@
+#include "sim/episode.h"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "sim/demonstrator.h"
+#include "test_util.h"
+
+using namespace scaffold;
+
+namespace {
+std::uint64_t fnv(std::uint64_t h, double v) {
+  unsigned char b[8];
+  std::memcpy(b, &v, 8);
+  for (unsigned char c : b) h = (h ^ c) * 0x100000001B3ull;
+  return h;
+}
+std::uint64_t traceHash(const std::vector<core::TraceStep>& tr) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (const auto& s : tr) {
+    for (int k = 0; k < core::kObsDim; ++k) h = fnv(h, s.z[k]);
+    h = fnv(fnv(fnv(fnv(fnv(h, s.a[0]), s.a[1]), s.x), s.y), s.theta);
+  }
+  return h;
+}
+struct Constant : sim::Controller {
+  core::Act a;
+  explicit Constant(core::Act x) : a(x) {}
+  sim::Decision decide(const core::Obs&, int, const sim::Pose&) override { return {a}; }
+};
+}  // namespace
+
+TEST(Episode, GoldenHashOfASeeded300StepEpisode) {
+  const sim::Track& t = test::paperTrack();
+  const sim::Camera cam(t);
+  const sim::Course c = sim::courseFor(t, "");
+  sim::Demonstrator d(t, c, 5);
+  sim::Episode e(t, cam, c, 42);
+  d.begin();
+  for (int k = 0; k < 300 && !e.done(); ++k) e.step(d.decide(e.observation(), e.stepIndex(), e.pose()));
+  ASSERT_EQ(e.trace().size(), 300u);
+  // Pinned from this implementation; any change to the world, camera, features, noise
+  // streams or the demonstrator changes it.
+  EXPECT_EQ(traceHash(e.trace()), 6347647847693189854ull) << std::hex << traceHash(e.trace());
+}
+
+TEST(Episode, SameSeedSameRunOtherSeedOtherRun) {
+  const sim::Track& t = test::paperTrack();
+  const sim::Camera cam(t);
+  const sim::Course c = sim::courseFor(t, "left");
+  sim::Demonstrator d1(t, c, 1), d2(t, c, 1), d3(t, c, 1);
+  const auto a = sim::runEpisode(t, cam, c, d1, 7), b = sim::runEpisode(t, cam, c, d2, 7), x = sim::runEpisode(t, cam, c, d3, 8);
+  EXPECT_EQ(traceHash(a.trace), traceHash(b.trace));
+  EXPECT_NE(traceHash(a.trace), traceHash(x.trace));
+}
+
+TEST(Episode, StartPoseIsOnTheStartLineFacingForward) {
+  const sim::Track& t = test::paperTrack();
+  const sim::Camera cam(t);
+  for (std::uint64_t seed = 0; seed < 20; ++seed) {
+    sim::Episode e(t, cam, sim::courseFor(t, "right"), seed);
+    const auto pr = t.project(e.pose().x, e.pose().y);
+    EXPECT_NEAR(pr.s, t.region("right")->from, 1e-6);
+    EXPECT_LE(std::abs(pr.lateral), 0.5 * t.freeHalfWidth() + 1e-9);
+    const double dh = std::remainder(e.pose().theta - t.poseAt(pr.s).theta, 2 * M_PI);
+    EXPECT_LE(std::abs(dh), 10 * M_PI / 180 + 1e-9);
+  }
+}
+
+TEST(Episode, OutcomesAndMetrics) {
+  const sim::Track& t = test::paperTrack();
+  const sim::Camera cam(t);
+  const sim::Course c = sim::courseFor(t, "straight");
+  // Standing still: stopped once the start grace (2 s) is over.
+  Constant still(core::Act(0, 0));
+  auto r = sim::runEpisode(t, cam, c, still, 1);
+  EXPECT_EQ(r.outcome, core::Outcome::Stopped);
+  EXPECT_EQ(r.metrics.steps, 60);
+  EXPECT_LT(r.metrics.completion, 2);  // only actuation noise moved it
+  // Turning hard: off the track, partly completed.
+  Constant spin(core::Act(1.5, 3.0));
+  r = sim::runEpisode(t, cam, c, spin, 1);
+  EXPECT_EQ(r.outcome, core::Outcome::OffTrack);
+  EXPECT_GT(r.metrics.completion, 0);
+  EXPECT_LT(r.metrics.completion, 30);
+  EXPECT_DOUBLE_EQ(r.metrics.speed_mean, 1.5);
+  EXPECT_DOUBLE_EQ(r.metrics.rot_max, 3.0);
+  // The demonstrator drives the region to the finish.
+  sim::Demonstrator d(t, c, 3);
+  r = sim::runEpisode(t, cam, c, d, 2);
+  EXPECT_EQ(r.outcome, core::Outcome::Success);
+  EXPECT_EQ(r.metrics.completion, 100);
+  EXPECT_NEAR(r.metrics.time, r.metrics.steps / 30.0, 1e-9);
+  EXPECT_GT(r.metrics.speed_max, r.metrics.speed_mean);
+}

@@ -1,0 +1,46 @@
+#include "sim/evaluation.h"
+
+#include <gtest/gtest.h>
+
+#include "sim/demonstrator.h"
+#include "test_util.h"
+
+using namespace scaffold;
+
+TEST(Evaluation, ResultsDoNotDependOnThreads) {
+  const sim::Track& t = test::paperTrack();
+  const sim::Camera cam(t);
+  core::Learner l({"left", "straight", "right"}, {});
+  core::Dataset d;
+  const sim::Course c = sim::courseFor(t, "left");
+  for (int k = 0; k < 2; ++k) {
+    sim::Demonstrator dm(t, c, k);
+    for (const auto& s : sim::runEpisode(t, cam, c, dm, k).trace) d.points.push_back({s.z, s.a, {}});
+  }
+  l.setDataset(0, d);
+  l.rederiveAll();
+  const auto a = sim::evaluatePolicy(t, l, 0, c, 6, 5, 1), b = sim::evaluatePolicy(t, l, 0, c, 6, 5, 2);
+  ASSERT_EQ(a.size(), 6u);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].seed, b[i].seed);
+    EXPECT_EQ(a[i].metrics.completion, b[i].metrics.completion);
+    EXPECT_EQ(a[i].metrics.speed_mean, b[i].metrics.speed_mean);
+  }
+}
+
+TEST(Evaluation, SummaryStatistics) {
+  std::vector<sim::RunResult> runs(3);
+  runs[0].metrics.completion = 100, runs[0].metrics.complete = true, runs[0].metrics.time = 10, runs[0].metrics.speed_mean = 1;
+  runs[1].metrics.completion = 50, runs[1].metrics.time = 4, runs[1].metrics.speed_mean = 2;
+  runs[2].metrics.completion = 100, runs[2].metrics.complete = true, runs[2].metrics.time = 12, runs[2].metrics.speed_mean = 3;
+  const sim::Summary s = sim::summarize(runs);
+  EXPECT_NEAR(s.completion_mean, 250.0 / 3, 1e-12);
+  EXPECT_NEAR(s.speed_mean, 2.0, 1e-12);
+  EXPECT_NEAR(s.speed_mean_std, 1.0, 1e-12);
+  ASSERT_TRUE(s.efficiency_mean.has_value());
+  EXPECT_NEAR(*s.efficiency_mean, 11.0, 1e-12);
+  EXPECT_EQ(s.complete, 2);
+  runs.erase(runs.begin());
+  runs.erase(runs.begin() + 1);
+  EXPECT_FALSE(sim::summarize(runs).efficiency_mean.has_value());
+}
