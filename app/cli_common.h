@@ -39,5 +39,6 @@ int cmdInspect(const QStringList& args);
 int cmdPredict(const QStringList& args);
 int cmdExport(const QStringList& args);
 int cmdEvaluate(const QStringList& args);
+int cmdReproduce(const QStringList& args);
 
 }  // namespace scaffold::app

@@ -16,6 +16,7 @@ const std::map<std::string, std::pair<int (*)(const QStringList&), const char*>>
       {"predict", {cmdPredict, "predict actions for CSV observations read on stdin"}},
       {"export", {cmdExport, "write one dataset as CSV"}},
       {"evaluate", {cmdEvaluate, "run N executions of a policy and print the paper's metrics"}},
+      {"reproduce", {cmdReproduce, "run the paper's whole protocol with the scripted teacher"}},
   };
   return c;
 }

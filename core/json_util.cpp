@@ -102,6 +102,12 @@ long long Node::integer(long long lo, long long hi) const {
   return v;
 }
 
+unsigned long long Node::unsignedInteger() const {
+  if (!j_->is_number_integer()) fail(std::string("expected an integer, found ") + typeName(*j_));
+  if (!j_->is_number_unsigned()) fail("expected a non-negative integer");
+  return j_->get<unsigned long long>();
+}
+
 std::string Node::string() const {
   if (!j_->is_string()) fail(std::string("expected a string, found ") + typeName(*j_));
   return j_->get<std::string>();

@@ -44,6 +44,7 @@ class Node {
   void requireObject() const;
   double number(double lo = -1e300, double hi = 1e300) const;  // finite, in [lo, hi]
   long long integer(long long lo, long long hi) const;
+  unsigned long long unsignedInteger() const;  // any value of 0..2^64-1
   std::string string() const;
   bool boolean() const;
 

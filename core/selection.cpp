@@ -6,15 +6,28 @@
 
 namespace scaffold::core {
 
+double logSumExpSmallest(const double* d, Eigen::Index n, int k) {
+  constexpr int kMax = 64;
+  k = std::clamp(k, 1, kMax);
+  double best[kMax];
+  int m = 0;  // entries held in best[], ascending
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double x = d[i];
+    if (m == k && !(x < best[m - 1])) continue;
+    int j = m < k ? m++ : m - 1;
+    while (j > 0 && best[j - 1] > x) best[j] = best[j - 1], --j;
+    best[j] = x;
+  }
+  if (m == 0 || !std::isfinite(best[0])) return -std::numeric_limits<double>::infinity();
+  double sum = 0;
+  for (int j = 0; j < m; ++j) sum += std::exp(best[0] - best[j]);
+  return -best[0] + std::log(sum);
+}
+
 double selectionLogWeight(const ObsMatrix& Z, const Obs& z, const InvBandwidth& s, int k, Eigen::ArrayXd& d) {
   if (Z.rows() == 0) return -std::numeric_limits<double>::infinity();
   scaledSquaredDistances(Z, z, s, d);
-  const auto kk = static_cast<std::ptrdiff_t>(std::min<Eigen::Index>(k, d.size()));
-  double* b = d.data();
-  std::partial_sort(b, b + kk, b + d.size());
-  double sum = 0;
-  for (std::ptrdiff_t j = 0; j < kk; ++j) sum += std::exp(b[0] - b[j]);
-  return -b[0] + std::log(sum);
+  return logSumExpSmallest(d.data(), d.size(), k);
 }
 
 int selectDataset(const std::vector<const ObsMatrix*>& datasets, const Obs& z, const InvBandwidth& s, int k,

@@ -22,4 +22,8 @@ int selectDataset(const std::vector<const ObsMatrix*>& datasets, const Obs& z, c
 // policy stays with it.
 int routeTarget(int selected, bool strong, int n_primitives, int phase);
 
+// log sum_{j<k} exp(-d_j) over the k smallest entries of d (all of d if it is shorter),
+// found in one pass. -infinity for an empty or all-infinite d.
+double logSumExpSmallest(const double* d, Eigen::Index n, int k);
+
 }  // namespace scaffold::core

@@ -207,7 +207,7 @@ LearnerConfig readConfig(const Node& n, int& keep_full) {
   c.support.bins = static_cast<int>(n.integerOr("support_bins", c.support.bins, 1, 100000));
   c.k_select = static_cast<int>(n.integerOr("k_select", c.k_select, 1, 1000));
   c.tuning.folds = static_cast<int>(n.integerOr("cv_folds", c.tuning.folds, 2, 1000));
-  c.tuning.max_points = static_cast<std::size_t>(n.integerOr("tune_max_points", 3000, 10, 10'000'000));
+  c.tuning.max_points = static_cast<std::size_t>(n.integerOr("tune_max_points", static_cast<long long>(c.tuning.max_points), 10, 10'000'000));
   if (n.has("tune_global_grid")) c.tuning.global_grid = readNumbers(n.at("tune_global_grid"), 100, 1e-12, 1e12);
   if (n.has("tune_dim_factors")) c.tuning.dim_factors = readNumbers(n.at("tune_dim_factors"), 100, 1e-12, 1e12);
   if (c.tuning.global_grid.empty()) n.at("tune_global_grid").fail("needs at least one value");
@@ -344,7 +344,7 @@ Session sessionFromJson(const json& root, const SessionLimits& lim) {
     r.phase = static_cast<int>(h.at("phase").integer(1, 2));
     r.policy = h.at("policy").string();
     r.region = h.stringOr("region", "");
-    r.seed = static_cast<std::uint64_t>(h.at("seed").integer(0, std::numeric_limits<long long>::max()));
+    r.seed = h.at("seed").unsignedInteger();
     if (!parseOutcome(h.at("outcome").string(), r.outcome)) h.at("outcome").fail("unknown outcome");
     r.completion = h.at("completion").number(0, 100);
     r.duration = h.at("duration").number(0);

@@ -1,5 +1,7 @@
 #include "core/tuning.h"
 
+#include "core/selection.h"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -149,7 +151,6 @@ double cvClassificationError(const std::vector<ObsMatrix>& classes, const InvBan
   parallelFor(nthreads, nthreads, [&](Eigen::Index tb, Eigen::Index te) {
     for (Eigen::Index t = tb; t < te; ++t) {
       Eigen::ArrayXd d;
-      std::vector<double> top;
       const auto qn = static_cast<Eigen::Index>(queries.size());
       for (Eigen::Index q = qn * t / nthreads; q < qn * (t + 1) / nthreads; ++q) {
         const auto [ci, i] = queries[static_cast<std::size_t>(q)];
@@ -166,13 +167,8 @@ double cvClassificationError(const std::vector<ObsMatrix>& classes, const InvBan
             for (Eigen::Index j = 0; j < X.rows(); ++j)
               if (foldOf(j, X.rows(), cf) == f) d[j] = std::numeric_limits<double>::infinity();
           }
-          top.assign(d.data(), d.data() + d.size());
-          const auto kk = std::min<std::size_t>(static_cast<std::size_t>(k), top.size());
-          std::partial_sort(top.begin(), top.begin() + static_cast<std::ptrdiff_t>(kk), top.end());
-          if (!std::isfinite(top[0])) continue;
-          double w = 0;  // log sum_{j<kk} exp(-top_j), stably
-          for (std::size_t j = 0; j < kk; ++j) w += std::exp(top[0] - top[j]);
-          w = -top[0] + std::log(w);
+          const double w = logSumExpSmallest(d.data(), d.size(), k);
+          if (!std::isfinite(w)) continue;
           if (w > best_w) best_w = w, best_c = static_cast<int>(c);
         }
         if (best_c != ci) ++wrong[static_cast<std::size_t>(t)];

@@ -23,10 +23,10 @@ namespace scaffold::core {
 
 struct TuningConfig {
   int folds = 10;
-  std::size_t max_points = 3000;  // larger datasets are tuned on an evenly strided subset
+  std::size_t max_points = 1000;  // larger datasets are tuned on an evenly strided subset
   std::vector<double> global_grid = {0.0625, 0.125, 0.25, 0.5, 1, 2, 4, 8, 16, 32, 64};
   std::vector<double> dim_factors = {0.25, 0.5, 2.0, 4.0};
-  int sweeps = 2;
+  int sweeps = 1;
   int threads = 0;  // 0: all hardware threads
 };
 

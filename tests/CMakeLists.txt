@@ -1,12 +1,17 @@
 include(GoogleTest)
 set(SCAFFOLD_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
+set(SCAFFOLD_REPRODUCE_DIR ${CMAKE_CURRENT_BINARY_DIR}/reproduce_quick)
+add_test(NAME reproduce_quick_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${SCAFFOLD_REPRODUCE_DIR})
+set_tests_properties(reproduce_quick_clean PROPERTIES FIXTURES_SETUP reproduce_quick LABELS integration)
+
 function(scaffold_test name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE scaffold_sim GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE SCAFFOLD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                             SCAFFOLD_BINARY="$<TARGET_FILE:scaffold>")
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+                             SCAFFOLD_BINARY="$<TARGET_FILE:scaffold>" SCAFFOLD_REPRODUCE_DIR="${SCAFFOLD_REPRODUCE_DIR}")
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} TIMEOUT 900 FIXTURES_REQUIRED reproduce_quick
+                       DISCOVERY_TIMEOUT 60)
 endfunction()
 
 scaffold_test(core_tests unit
@@ -17,4 +22,6 @@ scaffold_test(sim_tests unit
   sim/track_test.cpp sim/world_test.cpp sim/camera_test.cpp sim/features_test.cpp
   sim/teleop_test.cpp sim/episode_test.cpp sim/policy_test.cpp sim/evaluation_test.cpp)
 scaffold_test(cli_tests integration app/cli_test.cpp)
+scaffold_test(reproduce_tests integration app/reproduce_test.cpp)
+add_dependencies(reproduce_tests scaffold)
 add_dependencies(cli_tests scaffold)

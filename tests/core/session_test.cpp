@@ -28,7 +28,7 @@ Session sample() {
   l.rederiveAll();
   storeLearner(l, s);
   RunRecord r;
-  r.id = 4, r.phase = 2, r.policy = "scaffold", r.seed = 123456789012345ull, r.outcome = Outcome::OffTrack;
+  r.id = 4, r.phase = 2, r.policy = "scaffold", r.seed = 17808913328784842955ull, r.outcome = Outcome::OffTrack;
   r.completion = 42.5, r.duration = 3.2, r.speed_mean = 1.1;
   for (int i = 0; i < 5; ++i) {
     TraceStep st;

@@ -1,0 +1,47 @@
+// scaffold reproduce: the paper's whole protocol with the scripted teacher.
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+
+#include "app/cli_common.h"
+#include "app/report.h"
+#include "sim/protocol.h"
+
+namespace scaffold::app {
+
+int cmdReproduce(const QStringList& args) {
+  QCommandLineParser p;
+  p.addOption({"quick", "Fewer practice runs and 10 evaluation executions (for tests)."});
+  p.addOption({"seed", "Seed (default 1).", "N"});
+  p.addOption({"track", "Track file (default: the paper track).", "FILE"});
+  p.addOption({"out", "Output folder (default: out/reproduce).", "DIR"});
+  p.addOption({"jobs", "Threads for evaluations (default 1); results are the same for any value.", "J"});
+  if (!parseOrHelp(p, args,
+                   "Run the paper's protocol (PD_I, PF_F, PD_F, SF_I, SF_F, Feedback*, SD_I, SD_F) with the scripted "
+                   "teacher, evaluate every policy and write results.json, report.md, plots, CSVs and session.json."))
+    return kExitOk;
+  const std::uint64_t seed = seedOption(p, "seed", 1);
+  const std::string track_path = p.isSet("track") ? str(p.value("track")) : defaultTrackPath();
+  const sim::Track track = loadTrackOrThrow(track_path);
+  for (const char* r : {"left", "straight", "right"})
+    if (!track.region(r)) throw UsageError(track_path + ": the protocol needs a region named \"" + r + "\"");
+  const std::string out = p.isSet("out") ? str(p.value("out")) : "out/reproduce";
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  if (ec) throw UsageError(out + ": cannot create folder: " + ec.message());
+  sim::ProtocolConfig cfg = p.isSet("quick") ? sim::ProtocolConfig::quickConfig(seed) : sim::ProtocolConfig{};
+  cfg.seed = seed;
+  cfg.jobs = static_cast<int>(integerOption(p, "jobs", 1, 1, 256));
+  const auto t0 = std::chrono::steady_clock::now();
+  const sim::ProtocolResult res = sim::runProtocol(track, cfg, [&](const std::string& m) {
+    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::fprintf(stderr, "[%6.1f s] %s\n", t, m.c_str());
+  });
+  ReportInput in{track, track_path, cfg, res};
+  writeOutputs(in, out);
+  const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::fprintf(stderr, "[%6.1f s] wrote %s/results.json, report.md, plots, CSVs and session.json\n", t, out.c_str());
+  return kExitOk;
+}
+
+}  // namespace scaffold::app

@@ -1,0 +1,290 @@
+#include "app/report.h"
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include <opencv2/imgproc.hpp>
+
+#include "app/plots.h"
+#include "core/atomic_file.h"
+
+namespace scaffold::app {
+
+namespace {
+
+const sim::PolicyEvaluation* find(const sim::ProtocolResult& r, const std::string& name) {
+  for (const auto& e : r.evaluations)
+    if (e.name == name) return &e;
+  return nullptr;
+}
+
+nlohmann::json opt(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
+
+// The paper's figures (Tables 3-6).
+struct PaperPrim {
+  const char* name;
+  double comp, comp_sd, speed, speed_sd, eff, eff_sd;  // eff < 0: none
+};
+const std::map<std::string, PaperPrim> kPaperPrim = {
+    {"PD_I.left", {"Baseline, left", 99.2, 1.3, 1.0, 0.0, 2.8, 0.0}},
+    {"PF_F.left", {"Feedback, left", 91.3, 19.3, 1.5, 0.4, 1.8, 0.4}},
+    {"PD_F.left", {"More Demo, left", 43.8, 8.2, 0.6, 0.0, -1, 0}},
+    {"PD_I.straight", {"Baseline, straight", 100.0, 0.0, 0.6, 0.0, 5.7, 0.1}},
+    {"PF_F.straight", {"Feedback, straight", 100.0, 0.0, 2.7, 0.1, 1.3, 0.0}},
+    {"PD_F.straight", {"More Demo, straight", 100.0, 0.0, 1.7, 0.3, 3.1, 0.6}},
+    {"PD_I.right", {"Baseline, right", 48.0, 1.4, 0.6, 0.0, -1, 0}},
+    {"PF_F.right", {"Feedback, right", 97.6, 12.0, 1.7, 0.0, 1.9, 0.1}},
+    {"PD_F.right", {"More Demo, right", 51.8, 8.5, 0.7, 0.0, -1, 0}},
+};
+struct PaperFull {
+  const char* name;
+  double comp, comp_sd, speed, speed_sd, vmax, vmax_sd, rot, rot_sd;
+};
+const std::map<std::string, PaperFull> kPaperFull = {
+    {"SF_I", {"Feedback Initial", 6.3, 1.7, 0.4, 0.2, 1.5, 0.4, 0.9, 0.3}},
+    {"SF_STAR", {"Feedback*", 63.3, 28.5, 2.2, 0.2, 3.0, 0.2, 2.1, 0.2}},
+    {"SF_F", {"Feedback Final", 97.5, 7.9, 2.3, 0.0, 3.1, 0.0, 2.6, 0.1}},
+    {"SD_I", {"Demo Initial", 5.9, 0.2, 0.6, 0.0, 0.7, 0.1, 0.1, 0.1}},
+    {"SD_F", {"Demo Final", 13.7, 2.4, 1.0, 0.1, 1.5, 0.6, 1.0, 0.2}},
+};
+const std::map<std::string, std::pair<int, int>> kPaperDev = {
+    {"PF_F.left", {8, 252}},   {"PF_F.straight", {27, 426}}, {"PF_F.right", {23, 561}}, {"PD_F.left", {12, 965}},
+    {"PD_F.straight", {36, 1630}}, {"PD_F.right", {36, 2846}}, {"SF_F", {159, 4503}}, {"SF_STAR", {74, 2448}},
+    {"SD_F", {74, 8520}}};
+
+std::string pm(double m, double s, int prec = 1) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f ± %.*f", prec, m, prec, s);
+  return buf;
+}
+
+const char* kPrims[] = {"left", "straight", "right"};
+
+}  // namespace
+
+nlohmann::json resultsJson(const ReportInput& in) {
+  nlohmann::json pol = nlohmann::json::object();
+  for (const auto& e : in.res.evaluations) {
+    const auto& s = e.summary;
+    pol[e.name] = {{"completion_mean", s.completion_mean}, {"completion_std", s.completion_std},
+                   {"speed_mean", s.speed_mean},           {"speed_mean_std", s.speed_mean_std},
+                   {"speed_max", s.speed_max},             {"speed_max_std", s.speed_max_std},
+                   {"rot_max", s.rot_max},                 {"rot_max_std", s.rot_max_std},
+                   {"efficiency_mean", opt(s.efficiency_mean)}, {"efficiency_std", opt(s.efficiency_std)},
+                   {"runs", s.runs},                       {"complete", s.complete},
+                   {"course", e.course}};
+  }
+  nlohmann::json dev = nlohmann::json::object();
+  for (const auto& [name, d] : in.res.development)
+    dev[name] = {{"practice_runs", d.practice_runs}, {"datapoints", d.datapoints}, {"stop_reason", d.stop_reason}};
+  nlohmann::json curve = nlohmann::json::array();
+  for (const auto& c : in.res.learning_curve)
+    curve.push_back({{"practice_runs", c.practice_runs}, {"completion_mean", c.summary.completion_mean},
+                     {"completion_std", c.summary.completion_std}, {"speed_mean", c.summary.speed_mean}});
+  return {{"seed", in.cfg.seed}, {"track", in.track.name()}, {"quick", in.cfg.quick}, {"policies", pol},
+          {"development", dev}, {"learning_curve", curve}};
+}
+
+std::string reportMarkdown(const ReportInput& in) {
+  const auto& r = in.res;
+  std::ostringstream o;
+  o << "# Reproduction of Argall, Browning & Veloso (2011)\n\n";
+  std::error_code ec;
+  std::string shown = std::filesystem::relative(in.track_path, std::filesystem::current_path(), ec).string();
+  if (ec || shown.empty() || shown.rfind("..", 0) == 0) shown = in.track_path;
+  o << "Track `" << in.track.name() << "` (" << shown << "), seed " << in.cfg.seed
+    << (in.cfg.quick ? ", **quick mode** (few practice runs, " : ", full protocol (")
+    << in.cfg.eval_runs << " evaluation executions per policy). Teacher: the scripted teacher (docs/teacher.md); "
+    << "the paper's teacher was its first author. Figures are as they came out.\n\n";
+  o << "## Table 3: primitive policies on their regions\n\n";
+  o << "| policy | completion % (ours) | paper | speed mean m/s (ours) | paper | efficiency s (ours) | paper |\n";
+  o << "|---|---|---|---|---|---|---|\n";
+  for (const char* p : kPrims)
+    for (const char* set : {"PD_I", "PF_F", "PD_F"}) {
+      const std::string key = std::string(set) + "." + p;
+      const auto* e = find(r, key);
+      if (!e) continue;
+      const auto& pp = kPaperPrim.at(key);
+      const auto& s = e->summary;
+      o << "| " << pp.name << " (" << key << ") | " << pm(s.completion_mean, s.completion_std) << " | "
+        << pm(pp.comp, pp.comp_sd) << " | " << pm(s.speed_mean, s.speed_mean_std) << " | " << pm(pp.speed, pp.speed_sd)
+        << " | " << (s.efficiency_mean ? pm(*s.efficiency_mean, *s.efficiency_std) : "–") << " | "
+        << (pp.eff >= 0 ? pm(pp.eff, pp.eff_sd) : "–") << " |\n";
+    }
+  o << "\n## Table 4: practice runs and new datapoints, primitives\n\n";
+  o << "| | Feedback right | straight | left | total | More Demo right | straight | left | total |\n|---|---|---|---|---|---|---|---|---|\n";
+  for (int row = 0; row < 2; ++row) {
+    o << (row == 0 ? "| practice runs (ours)" : "| new datapoints (ours)");
+    for (const char* set : {"PF_F", "PD_F"}) {
+      long total = 0;
+      for (const char* p : {"right", "straight", "left"}) {
+        const auto& d = r.development.at(std::string(set) + "." + p);
+        const long v = row == 0 ? d.practice_runs : static_cast<long>(d.datapoints);
+        total += v;
+        o << " | " << v;
+      }
+      o << " | " << total;
+    }
+    o << " |\n" << (row == 0 ? "| practice runs (paper) | 23 | 27 | 8 | 58 | 36 | 36 | 12 | 84 |\n"
+                             : "| new datapoints (paper) | 561 | 426 | 252 | 1239 | 2846 | 1630 | 965 | 5441 |\n");
+  }
+  o << "\n## Table 5: scaffolded policies on the full track\n\n";
+  o << "| policy | completion % (ours) | paper | speed mean (ours) | paper | speed max (ours) | paper | rot. max rad/s (ours) | paper |\n";
+  o << "|---|---|---|---|---|---|---|---|---|\n";
+  for (const char* k : {"SF_I", "SF_STAR", "SF_F", "SD_I", "SD_F"}) {
+    const auto* e = find(r, k);
+    const auto& pp = kPaperFull.at(k);
+    const auto& s = e->summary;
+    o << "| " << pp.name << " (" << k << ") | " << pm(s.completion_mean, s.completion_std) << " | " << pm(pp.comp, pp.comp_sd)
+      << " | " << pm(s.speed_mean, s.speed_mean_std) << " | " << pm(pp.speed, pp.speed_sd) << " | "
+      << pm(s.speed_max, s.speed_max_std) << " | " << pm(pp.vmax, pp.vmax_sd) << " | " << pm(s.rot_max, s.rot_max_std)
+      << " | " << pm(pp.rot, pp.rot_sd) << " |\n";
+  }
+  o << "\n## Table 6: practice runs and datapoints, scaffolded policies\n\n| | Feedback Final | Feedback* | Demo Final |\n|---|---|---|---|\n";
+  o << "| practice runs (ours) | " << r.development.at("SF_F").practice_runs << " | " << r.development.at("SF_STAR").practice_runs
+    << " | " << r.development.at("SD_F").practice_runs << " |\n| practice runs (paper) | 159 | 74 | 74 |\n";
+  o << "| datapoints (ours) | " << r.development.at("SF_F").datapoints << " | " << r.development.at("SF_STAR").datapoints << " | "
+    << r.development.at("SD_F").datapoints << " |\n| datapoints (paper) | 4503 | 2448 | 8520 |\n\n";
+  o << "Stop reasons: ";
+  bool first = true;
+  for (const auto& [name, d] : r.development)
+    if (!d.stop_reason.empty()) o << (first ? "" : ", ") << name << " " << d.stop_reason, first = false;
+  o << ".\n\n## Figures\n\n";
+  o << "![Fig. 4](fig4_completion_primitives.png)\n![Fig. 5](fig5_speed_primitives.png)\n"
+       "![Fig. 6](fig6_learning_curve.png)\n![Fig. 7](fig7_completion_scaffolded.png)\n"
+       "![Fig. 8](fig8_speed_scaffolded.png)\n![Fig. 3](fig3_selection.png)\n\n";
+  // A reading generated from the figures: every statement is a comparison of numbers above.
+  o << "## Reading\n\n";
+  const auto& sff = find(r, "SF_F")->summary;
+  const auto& star = find(r, "SF_STAR")->summary;
+  const auto& sdf = find(r, "SD_F")->summary;
+  const auto& sfi = find(r, "SF_I")->summary;
+  const auto& dF = r.development.at("SF_F");
+  char buf[400];
+  std::snprintf(buf, sizeof buf,
+                "- Goal (SF_F completion >= 97.5%%, mean speed >= 2.3 m/s, <= 159 practice runs, <= 4503 datapoints): "
+                "completion %.1f%% (%s), speed %.2f m/s (%s), %d runs (%s), %zu points (%s).\n",
+                sff.completion_mean, sff.completion_mean >= 97.5 ? "met" : "not met", sff.speed_mean,
+                sff.speed_mean >= 2.3 ? "met" : "not met", dF.practice_runs, dF.practice_runs <= 159 ? "met" : "not met",
+                dF.datapoints, dF.datapoints <= 4503 ? "met" : "not met");
+  o << buf;
+  const bool order = sdf.completion_mean < star.completion_mean && star.completion_mean < sff.completion_mean;
+  std::snprintf(buf, sizeof buf, "- Ordering Demo Final < Feedback* < Feedback Final in completion: %.1f, %.1f, %.1f — %s.\n",
+                sdf.completion_mean, star.completion_mean, sff.completion_mean, order ? "holds" : "does not hold");
+  o << buf;
+  std::snprintf(buf, sizeof buf, "- Feedback on the full track %s completion over the initial scaffolded policy (SF_I %.1f%% -> SF_F %.1f%%); the paper went from 6.3%% to 97.5%%.\n",
+                sff.completion_mean > sfi.completion_mean ? "raised" : "did not raise", sfi.completion_mean, sff.completion_mean);
+  o << buf;
+  for (const char* p : kPrims) {
+    const auto& b = find(r, std::string("PD_I.") + p)->summary;
+    const auto& f = find(r, std::string("PF_F.") + p)->summary;
+    const auto& m = find(r, std::string("PD_F.") + p)->summary;
+    std::snprintf(buf, sizeof buf,
+                  "- %s: feedback changed speed %.2f -> %.2f m/s and completion %.1f -> %.1f%%; more demonstrations gave %.2f m/s and %.1f%%.\n",
+                  p, b.speed_mean, f.speed_mean, b.completion_mean, f.completion_mean, m.speed_mean, m.completion_mean);
+    o << buf;
+  }
+  o << "- Differences from the paper have known sources: the teacher is a script with fixed rules, not the author; "
+       "our track, camera and features are our own reconstruction of the paper's; the paper's teacher decided "
+       "segment lengths and operators by eye.\n";
+  return o.str();
+}
+
+void writeOutputs(const ReportInput& in, const std::string& dir) {
+  namespace fs = std::filesystem;
+  const auto& r = in.res;
+  const auto path = [&](const std::string& f) { return (fs::path(dir) / f).string(); };
+  core::writeFileAtomic(path("results.json"), resultsJson(in).dump(2) + "\n");
+  core::writeFileAtomic(path("report.md"), reportMarkdown(in));
+  // Every evaluation run.
+  std::ostringstream csv;
+  csv << "policy,course,run,seed,outcome,completion,speed_mean,speed_max,rot_max,time,steps\n";
+  csv.precision(10);
+  for (const auto& e : r.evaluations)
+    for (const auto& run : e.runs)
+      csv << e.name << "," << e.course << "," << run.index << "," << run.seed << "," << core::outcomeName(run.outcome) << ","
+          << run.metrics.completion << "," << run.metrics.speed_mean << "," << run.metrics.speed_max << ","
+          << run.metrics.rot_max << "," << run.metrics.time << "," << run.metrics.steps << "\n";
+  core::writeFileAtomic(path("evaluations.csv"), csv.str());
+  std::ostringstream lc;
+  lc << "practice_runs,completion_mean,completion_std,speed_mean\n";
+  for (const auto& c : r.learning_curve)
+    lc << c.practice_runs << "," << c.summary.completion_mean << "," << c.summary.completion_std << "," << c.summary.speed_mean << "\n";
+  core::writeFileAtomic(path("learning_curve.csv"), lc.str());
+  core::Session fps = r.session, md = r.demo_session;
+  fps.track_file = md.track_file = in.track_path;
+  core::saveSession(path("session.json"), fps);
+  core::saveSession(path("session_demo.json"), md);
+
+  // Figures 4, 5: primitives.
+  auto prim = [&](bool speed) {
+    BarChart c;
+    c.title = speed ? "Fig. 5: mean translational speed, primitive policies" : "Fig. 4: completion, primitive policies";
+    c.ylabel = speed ? "speed (m/s)" : "completion (%)";
+    c.groups = {"left", "straight", "right"};
+    c.series = {"Baseline (PD_I)", "Feedback (PF_F)", "More Demo (PD_F)"};
+    if (!speed) c.ymax = 100;
+    for (const char* set : {"PD_I", "PF_F", "PD_F"}) {
+      std::vector<double> v, e;
+      for (const char* p : kPrims) {
+        const auto& s = find(r, std::string(set) + "." + p)->summary;
+        v.push_back(speed ? s.speed_mean : s.completion_mean);
+        e.push_back(speed ? s.speed_mean_std : s.completion_std);
+      }
+      c.value.push_back(v), c.error.push_back(e);
+    }
+    return drawBarChart(c);
+  };
+  writePng(path("fig4_completion_primitives.png"), prim(false));
+  writePng(path("fig5_speed_primitives.png"), prim(true));
+  // Figure 6: learning curve.
+  LineChart lcc;
+  lcc.title = "Fig. 6: full-track completion during practice (FPS)";
+  lcc.xlabel = "practice runs";
+  lcc.ylabel = "completion (%)";
+  for (const auto& c : r.learning_curve)
+    lcc.x.push_back(c.practice_runs), lcc.y.push_back(c.summary.completion_mean), lcc.err.push_back(c.summary.completion_std);
+  writePng(path("fig6_learning_curve.png"), drawLineChart(lcc));
+  // Figures 7, 8: scaffolded policies.
+  const std::vector<std::string> full = {"SF_I", "SF_STAR", "SF_F", "SD_I", "SD_F"};
+  BarChart c7;
+  c7.title = "Fig. 7: completion, full-track policies";
+  c7.ylabel = "completion (%)";
+  c7.ymax = 100;
+  c7.groups = {"Feedback Initial", "Feedback*", "Feedback Final", "Demo Initial", "Demo Final"};
+  c7.series = {"completion"};
+  c7.value.resize(1), c7.error.resize(1);
+  BarChart c8;
+  c8.title = "Fig. 8: speeds, full-track policies";
+  c8.ylabel = "m/s, rad/s";
+  c8.groups = c7.groups;
+  c8.series = {"mean transl. (m/s)", "max transl. (m/s)", "max rot. (rad/s)"};
+  c8.value.resize(3), c8.error.resize(3);
+  for (const auto& k : full) {
+    const auto& s = find(r, k)->summary;
+    c7.value[0].push_back(s.completion_mean), c7.error[0].push_back(s.completion_std);
+    c8.value[0].push_back(s.speed_mean), c8.error[0].push_back(s.speed_mean_std);
+    c8.value[1].push_back(s.speed_max), c8.error[1].push_back(s.speed_max_std);
+    c8.value[2].push_back(s.rot_max), c8.error[2].push_back(s.rot_max_std);
+  }
+  writePng(path("fig7_completion_scaffolded.png"), drawBarChart(c7));
+  writePng(path("fig8_speed_scaffolded.png"), drawBarChart(c8));
+  // Figure 3: primitive selection in five SF_F runs.
+  const int panel = 300, rows = static_cast<int>(r.selection_runs.size());
+  if (rows > 0) {
+    const int head = 30;
+    cv::Mat grid(head + panel * rows, panel * 3, CV_8UC3, cv::Scalar(255, 255, 255));
+    cv::putText(grid, "Fig. 3: SF_F runs A-E; blue: primitive selected, red: its feedback policy, cyan: path",
+                {10, 20}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(40, 40, 40), 1, cv::LINE_AA);
+    for (int i = 0; i < rows; ++i)
+      for (int j = 0; j < 3; ++j) {
+        const std::string title = std::string(1, static_cast<char>('A' + i)) + ": " + kPrims[j];
+        drawSelectionPanel(in.track, r.selection_runs[static_cast<std::size_t>(i)], j, 3, title, panel)
+            .copyTo(grid(cv::Rect(j * panel, head + i * panel, panel, panel)));
+      }
+    writePng(path("fig3_selection.png"), grid);
+  }
+}
+
+}  // namespace scaffold::app

@@ -1,0 +1,22 @@
+// Files written by `scaffold reproduce`: results.json (deterministic for a seed), report.md
+// (the paper's Tables 3-6 beside ours), PNG figures, CSVs of every evaluation run, and the
+// final sessions.
+#pragma once
+#include <string>
+
+#include "sim/protocol.h"
+
+namespace scaffold::app {
+
+struct ReportInput {
+  const sim::Track& track;
+  std::string track_path;
+  sim::ProtocolConfig cfg;
+  const sim::ProtocolResult& res;
+};
+
+nlohmann::json resultsJson(const ReportInput& in);
+std::string reportMarkdown(const ReportInput& in);
+void writeOutputs(const ReportInput& in, const std::string& dir);
+
+}  // namespace scaffold::app

@@ -1,0 +1,69 @@
+// The paper's whole protocol (SPEC section 4), run headlessly with the scripted teacher:
+// PD_I (3 demonstrations per primitive), PF_F (feedback on the regions), PD_F (more
+// demonstrations instead), SF_I / SF_F (feedback on the full track), SD_I / SD_F (more
+// demonstrations on the full track), Feedback* (SF after as many practice runs as SD_F had),
+// the learning curve, and the evaluation of every policy. FPS and the baseline get the same
+// teacher, rules, budgets and seeds.
+#pragma once
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/session.h"
+#include "sim/demonstrator.h"
+#include "sim/evaluation.h"
+#include "sim/teacher.h"
+
+namespace scaffold::sim {
+
+struct ProtocolConfig {
+  std::uint64_t seed = 1;
+  bool quick = false;
+  int jobs = 1;
+  int demos = 3;              // per primitive (PD_I)
+  int phase1_budget = 40;     // practice runs per primitive
+  int phase2_budget = 160;    // full-track practice runs
+  int eval_runs = 50;
+  int curve_every = 10;       // full-track practice runs between learning-curve samples
+  int curve_runs = 10;        // executions per learning-curve sample
+  TeacherConfig teacher;
+  DemonstratorConfig demonstrator;
+  EpisodeConfig episode;
+  core::LearnerConfig learner;
+  // The --quick settings: fewer practice runs and 10 evaluation executions.
+  static ProtocolConfig quickConfig(std::uint64_t seed);
+};
+
+struct Development {
+  int practice_runs = 0;
+  std::size_t datapoints = 0;  // new points added by feedback or demonstration
+  std::string stop_reason;
+};
+
+struct CurvePoint {
+  int practice_runs = 0;
+  Summary summary;
+};
+
+struct PolicyEvaluation {
+  std::string name;     // e.g. "PF_F.left", "SF_F"
+  std::string course;   // region name or "full"
+  Summary summary;
+  std::vector<RunResult> runs;
+};
+
+struct ProtocolResult {
+  std::vector<PolicyEvaluation> evaluations;  // in report order
+  std::map<std::string, Development> development;  // "PF_F.left", "PD_F.left", ..., "SF_F", "SF_STAR", "SD_F"
+  std::vector<CurvePoint> learning_curve;
+  core::Session session;       // FPS: the final SF_F session, with the history of every run
+  core::Session demo_session;  // the more-demonstration baseline's final session
+  std::vector<std::vector<core::TraceStep>> selection_runs;  // five SF_F full-track runs (Fig. 3)
+};
+
+using Progress = std::function<void(const std::string&)>;
+
+ProtocolResult runProtocol(const Track& track, const ProtocolConfig& cfg, const Progress& progress = {});
+
+}  // namespace scaffold::sim

@@ -1,0 +1,84 @@
+// The scripted teacher's eyes: feedback chosen from what the F3MRP view shows a person
+// (docs/teacher.md). It sees the driven path drawn over the track (positions, headings),
+// the speeds, the support colours and where and how the run ended; it never sees datasets,
+// bandwidths or predictions. It returns feedback items, each a segment of timesteps with
+// credit or an advice-operator, and decides when practice on a course should stop.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "core/trace.h"
+#include "sim/episode.h"
+#include "sim/track.h"
+
+namespace scaffold::sim {
+
+// What the F3MRP view shows for one step.
+struct ViewStep {
+  double x, y, theta;  // the path point and heading tick
+  double v, omega;     // commanded speeds (the speed plot)
+  int support_level;   // the support colour (0: within kappa 1 ... kappas.size(): weak)
+};
+struct View {
+  std::vector<ViewStep> steps;
+  core::Outcome outcome;
+  Course course;
+};
+View viewOf(const std::vector<core::TraceStep>& trace, core::Outcome outcome, const Course& course);
+
+struct TeacherConfig {
+  // The teacher's idea of a good speed at each place: fast on straights, limited by a
+  // lateral acceleration it accepts in turns, judged on the track `preview` m ahead.
+  double top_speed = 3.0;        // m/s
+  double lateral_accel = 2.0;    // m/s^2
+  double preview = 1.5;          // m
+  double slow_fraction = 0.85;   // a stretch below this fraction of the good speed is "too slow"
+  double border_fraction = 0.6;  // |lateral offset| above this fraction of the free half width is "too close"
+  int window = 30;               // steps (1 s): the length of a feedback segment
+  int failure_lookback = 30;     // steps before an off-track exit that get the correction
+  int max_items = 2;             // feedback items per practice run
+  int weak_level = 2;            // support colours at or beyond this are "thin data" worth credit
+  // Stopping: satisfied after `satisfied_runs` complete runs in a row at >= `good_fraction`
+  // of the good speed; or when the mean rank of the last `trend_window` runs has not improved
+  // by `trend_margin` for `patience` runs (a person judges the trend, not single runs); or
+  // the budget.
+  int satisfied_runs = 5;
+  double good_fraction = 0.8;
+  int trend_window = 10;
+  double trend_margin = 1.0;
+  int patience = 30;
+};
+
+class Teacher {
+ public:
+  Teacher(const Track& track, TeacherConfig cfg = {});
+  std::vector<core::FeedbackItem> critique(const View& v) const;
+  // Mean good speed over the course (m/s), and the good speed at arc length s.
+  double goodSpeed(double s) const;
+  double courseGoodSpeed(const Course& c) const;
+  const TeacherConfig& config() const { return cfg_; }
+
+ private:
+  const Track& track_;
+  TeacherConfig cfg_;
+};
+
+// The teacher's record of practice on one course, and its decision to stop.
+class PracticeJudge {
+ public:
+  PracticeJudge(const Teacher& t, const Course& c, int budget);
+  // Records a practice run's view; returns true when the teacher stops practising.
+  bool record(const View& v, double completion, double speed_mean);
+  int runs() const { return runs_; }
+  std::string reason() const { return reason_; }
+
+ private:
+  const Teacher& teacher_;
+  double good_speed_;
+  int budget_, runs_ = 0, streak_ = 0, since_best_ = 0;
+  double best_ = -1;
+  std::vector<double> scores_;
+  std::string reason_;
+};
+
+}  // namespace scaffold::sim
