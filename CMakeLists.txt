@@ -30,12 +30,12 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(nanoflann REQUIRED)
 find_package(box2d REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d imgcodecs)
-find_package(Qt6 REQUIRED COMPONENTS Core)
+find_package(Qt6 REQUIRED COMPONENTS Core Widgets OpenGLWidgets Concurrent Test)
 find_package(Threads REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(sim)
-# ui/ (Qt6 Widgets workstation) is added by the workstation issue.
+add_subdirectory(ui)
 add_subdirectory(app)
 
 if(SCAFFOLD_BUILD_TESTS)

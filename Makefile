@@ -7,9 +7,9 @@ OUT      ?= out
 APT_PACKAGES := cmake g++ make pkg-config \
   qt6-base-dev qt6-charts-dev qt6-svg-dev libqt6opengl6-dev libgl-dev \
   libeigen3-dev libbox2d-dev libopencv-dev libosmesa6-dev nlohmann-json3-dev libnanoflann-dev \
-  libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth
+  libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth xdotool
 
-.PHONY: deps build test run reproduce bench clean
+.PHONY: deps build test run run-headless reproduce bench clean
 
 deps:
 	@missing=""; for p in $(APT_PACKAGES); do \
@@ -28,8 +28,12 @@ build: deps
 test: build
 	cd $(BUILD) && ctest -j$(JOBS) --output-on-failure
 
-# Until the workstation (GUI) exists: the quick reproduction of the paper's protocol.
+# The teaching workstation on the default track (needs a display; `make run-headless` runs
+# the quick reproduction instead).
 run: build
+	$(BUILD)/app/scaffold
+
+run-headless: build
 	$(BUILD)/app/scaffold reproduce --quick --seed $(SEED) --out $(OUT)/quick
 
 reproduce: build

@@ -22,18 +22,24 @@ const std::map<std::string, std::pair<int (*)(const QStringList&), const char*>>
 }
 
 void usage(std::ostream& os) {
-  os << "Usage: scaffold COMMAND [options]   (scaffold COMMAND --help for each)\n\nCommands:\n";
+  os << "Usage: scaffold [SESSION.json]       the teaching workstation (needs a display)\n"
+        "       scaffold COMMAND [options]     headless (scaffold COMMAND --help for each)\n\nCommands:\n";
   for (const auto& [name, c] : commands()) os << "  " << name << std::string(12 - name.size(), ' ') << c.second << "\n";
 }
 }  // namespace
 
 int main(int argc, char** argv) {
+  // No subcommand, or a session file: the workstation (needs a display). Everything else is
+  // headless, on QCoreApplication, and never touches GUI code.
+  if (argc < 2 || (commands().find(argv[1]) == commands().end() && std::strlen(argv[1]) > 5 &&
+                   !std::strcmp(argv[1] + std::strlen(argv[1]) - 5, ".json")))
+    return runWorkstation(argc, argv);
   QCoreApplication app(argc, argv);
   QCoreApplication::setApplicationName("scaffold");
   QCoreApplication::setOrganizationName("Scaffold");
-  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
-    usage(argc < 2 ? std::cerr : std::cout);
-    return argc < 2 ? kExitBadInput : kExitOk;
+  if (!std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
+    usage(std::cout);
+    return kExitOk;
   }
   const std::string cmd = argv[1];
   const auto it = commands().find(cmd);

@@ -1,0 +1,8 @@
+# The GL scene renderer has no Qt: the headless renderer (OSMesa) shares it.
+add_library(scaffold_render STATIC scene_renderer.cpp)
+target_link_libraries(scaffold_render PUBLIC scaffold_sim)
+
+# The Qt6 Widgets workstation.
+set(CMAKE_AUTOMOC ON)
+add_library(scaffold_ui STATIC teaching.cpp world_view.cpp speed_plot.cpp main_window.cpp)
+target_link_libraries(scaffold_ui PUBLIC scaffold_render scaffold_sim Qt6::Widgets Qt6::OpenGLWidgets Qt6::Concurrent)

@@ -1,0 +1,100 @@
+// The teaching workstation's main window: the F3MRP world view in the centre, docks for the
+// feedback palette, playback, datasets and run history. Long work (re-deriving policies)
+// runs on a worker thread; the window stays responsive.
+#pragma once
+#include <QFutureWatcher>
+#include <QMainWindow>
+#include <QUndoStack>
+#include <memory>
+
+#include "ui/teaching.h"
+
+class QComboBox;
+class QLabel;
+class QListWidget;
+class QProgressBar;
+class QPushButton;
+class QSlider;
+class QTableWidget;
+class QTimer;
+
+namespace scaffold::ui {
+
+class SpeedPlot;
+class WorldView;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+ public:
+  MainWindow(std::unique_ptr<Teaching> t, const QString& session_path, QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  Teaching& teaching() { return *t_; }
+  QUndoStack& undoStack() { return undo_; }
+  WorldView* worldView() { return view_; }
+  bool busy() const { return busy_; }
+  static QString recoveryPath();
+
+  // Teaching operations (also used by tests).
+  void practice();
+  void applyFeedback(const core::FeedbackItem& item);
+  bool openSession(const QString& path);  // false: error shown, current session kept
+  bool saveSessionTo(const QString& path);
+  void waitIdle();                         // for tests: until the worker thread is done
+
+ protected:
+  void closeEvent(QCloseEvent* e) override;
+
+ private:
+  void buildActions();
+  void buildDocks();
+  void setTeaching(std::unique_ptr<Teaching> t, const QString& path);
+  void refreshAll();
+  void refreshDatasets();
+  void refreshHistory();
+  void showRun(const core::RunRecord* r);
+  void updatePath();
+  void updatePreview();
+  void updateTitle();
+  bool confirmDiscard();
+  void runInBackground(const QString& what, std::function<void()> work, std::function<void()> done);
+  void pushSnapshot(const QString& text, const Snapshot& before);
+  void startDemo();
+  void teleopTick();
+  void teleopKey(int key);
+  void finishDemo();
+  void playTick();
+  void autosave();
+  void showShortcuts();
+  void addRecent(const QString& path);
+  void rebuildRecentMenu();
+  std::string courseName() const;
+  core::FeedbackItem paletteItem() const;
+
+  std::unique_ptr<Teaching> t_;
+  QString path_;
+  QUndoStack undo_;
+  WorldView* view_ = nullptr;
+  SpeedPlot* plot_ = nullptr;
+  QComboBox *course_ = nullptr, *op_ = nullptr, *param_ = nullptr, *rate_ = nullptr, *colouring_ = nullptr;
+  QLabel *selection_label_ = nullptr, *preview_label_ = nullptr, *hud_ = nullptr, *counter_ = nullptr, *legend_ = nullptr;
+  QPushButton* apply_ = nullptr;
+  QSlider* timeline_ = nullptr;
+  QTableWidget* datasets_ = nullptr;
+  QListWidget* history_ = nullptr;
+  QProgressBar* progress_ = nullptr;
+  QTimer *teleop_timer_ = nullptr, *play_timer_ = nullptr, *autosave_timer_ = nullptr;
+  QMenu* recent_menu_ = nullptr;
+  QList<QAction*> teach_actions_;
+  QAction* play_action_ = nullptr;
+  int shown_run_ = -1;  // history id displayed
+  int cursor_ = -1;
+  double play_acc_ = 0;
+  int sel_first_ = -1, sel_last_ = -1;
+  bool busy_ = false;
+  std::uint64_t next_seed_ = 1;
+  QFutureWatcher<void> watcher_;
+  std::function<void()> on_done_;
+};
+
+}  // namespace scaffold::ui

@@ -1,0 +1,218 @@
+#include "ui/scene_renderer.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace scaffold::ui {
+
+namespace {
+// GL constants (compatibility profile), so that no GL header is needed.
+constexpr unsigned kLines = 0x0001, kLineStrip = 0x0003, kTriangleFan = 0x0006, kPoints = 0x0000, kTriangles = 0x0004;
+constexpr unsigned kColorBufferBit = 0x00004000, kProjection = 0x1701, kModelview = 0x1700;
+constexpr unsigned kVertexArray = 0x8074, kColorArray = 0x8076, kFloat = 0x1406, kBlend = 0x0BE2;
+constexpr unsigned kSrcAlpha = 0x0302, kOneMinusSrcAlpha = 0x0303, kLineSmooth = 0x0B20, kPointSmooth = 0x0B10;
+}  // namespace
+
+struct SceneRenderer::Fns {
+  void (*Viewport)(int, int, int, int);
+  void (*ClearColor)(float, float, float, float);
+  void (*Clear)(unsigned);
+  void (*MatrixMode)(unsigned);
+  void (*LoadIdentity)();
+  void (*Ortho)(double, double, double, double, double, double);
+  void (*EnableClientState)(unsigned);
+  void (*DisableClientState)(unsigned);
+  void (*VertexPointer)(int, unsigned, int, const void*);
+  void (*ColorPointer)(int, unsigned, int, const void*);
+  void (*DrawArrays)(unsigned, int, int);
+  void (*LineWidth)(float);
+  void (*PointSize)(float);
+  void (*Color4f)(float, float, float, float);
+  void (*Enable)(unsigned);
+  void (*Disable)(unsigned);
+  void (*BlendFunc)(unsigned, unsigned);
+  void (*ColorMask)(unsigned char, unsigned char, unsigned char, unsigned char);
+};
+
+Rgba supportColour(int level, int n_levels) {
+  // Green (well supported) through yellow and orange to red (weak).
+  static const Rgba c[] = {{0.10f, 0.65f, 0.25f, 1}, {0.75f, 0.80f, 0.10f, 1}, {0.95f, 0.55f, 0.10f, 1}, {0.85f, 0.10f, 0.10f, 1}};
+  if (level >= n_levels) return c[3];
+  return c[std::min(level, 2)];
+}
+
+Rgba selectionColour(int dataset, int n) {
+  static const Rgba prim[] = {{0.15f, 0.35f, 0.85f, 1}, {0.10f, 0.60f, 0.20f, 1}, {0.80f, 0.45f, 0.05f, 1}, {0.55f, 0.2f, 0.7f, 1}};
+  static const Rgba fb[] = {{0.50f, 0.75f, 1.00f, 1}, {0.55f, 0.90f, 0.45f, 1}, {1.00f, 0.75f, 0.35f, 1}, {0.85f, 0.6f, 1.0f, 1}};
+  if (dataset < 0) return {0.4f, 0.4f, 0.4f, 1};
+  const bool feedback = dataset >= n;
+  const int j = (feedback ? dataset - n : dataset) % 4;
+  return feedback ? fb[j] : prim[j];
+}
+
+ViewTransform ViewTransform::fit(const sim::Track& t, int width, int height) {
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  for (const auto* b : {&t.leftBorder(), &t.rightBorder()})
+    for (const auto& p : *b) x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+  ViewTransform v;
+  v.width = width, v.height = height;
+  v.cx = (x0 + x1) / 2, v.cy = (y0 + y1) / 2;
+  v.scale = 0.92 * std::min(width / std::max(1e-6, x1 - x0), height / std::max(1e-6, y1 - y0));
+  return v;
+}
+
+sim::Vec2 ViewTransform::toWorld(double px, double py) const {
+  return {cx + (px - width / 2.0) / scale, cy - (py - height / 2.0) / scale};
+}
+
+bool SceneRenderer::init(const GetProc& get) {
+  auto f = std::make_shared<Fns>();
+  bool ok = true;
+  auto load = [&](auto& fn, const char* name) {
+    fn = reinterpret_cast<std::remove_reference_t<decltype(fn)>>(get(name));
+    if (!fn) ok = false, error_ += std::string(error_.empty() ? "missing GL functions: " : ", ") + name;
+  };
+  load(f->Viewport, "glViewport");
+  load(f->ClearColor, "glClearColor");
+  load(f->Clear, "glClear");
+  load(f->MatrixMode, "glMatrixMode");
+  load(f->LoadIdentity, "glLoadIdentity");
+  load(f->Ortho, "glOrtho");
+  load(f->EnableClientState, "glEnableClientState");
+  load(f->DisableClientState, "glDisableClientState");
+  load(f->VertexPointer, "glVertexPointer");
+  load(f->ColorPointer, "glColorPointer");
+  load(f->DrawArrays, "glDrawArrays");
+  load(f->LineWidth, "glLineWidth");
+  load(f->PointSize, "glPointSize");
+  load(f->Color4f, "glColor4f");
+  load(f->Enable, "glEnable");
+  load(f->Disable, "glDisable");
+  load(f->BlendFunc, "glBlendFunc");
+  load(f->ColorMask, "glColorMask");
+  if (ok) gl_ = f;
+  return ok;
+}
+
+void SceneRenderer::strip(const std::vector<sim::Vec2>& pts, Rgba c, float width, unsigned mode) {
+  if (pts.empty()) return;
+  verts_.clear();
+  for (const auto& p : pts) verts_.push_back(static_cast<float>(p.x)), verts_.push_back(static_cast<float>(p.y));
+  gl_->Color4f(c.r, c.g, c.b, c.a);
+  gl_->LineWidth(width);
+  gl_->VertexPointer(2, kFloat, 0, verts_.data());
+  gl_->DrawArrays(mode, 0, static_cast<int>(pts.size()));
+}
+
+void SceneRenderer::draw(const Scene& s, const ViewTransform& v) {
+  if (!gl_) return;
+  auto& g = *gl_;
+  g.Viewport(0, 0, v.width, v.height);
+  g.ClearColor(0.97f, 0.97f, 0.95f, 1);
+  g.ColorMask(1, 1, 1, 1);
+  g.Clear(kColorBufferBit);
+  // Keep the destination opaque: translucent shapes must not make the frame transparent
+  // when the host composites it (QOpenGLWidget) or reads it back (OSMesa).
+  g.ColorMask(1, 1, 1, 0);
+  g.MatrixMode(kProjection);
+  g.LoadIdentity();
+  const double hw = v.width / (2 * v.scale), hh = v.height / (2 * v.scale);
+  g.Ortho(v.cx - hw, v.cx + hw, v.cy - hh, v.cy + hh, -1, 1);
+  g.MatrixMode(kModelview);
+  g.LoadIdentity();
+  g.Enable(kBlend);
+  g.BlendFunc(kSrcAlpha, kOneMinusSrcAlpha);
+  g.Enable(kLineSmooth);
+  g.EnableClientState(kVertexArray);
+  if (s.track) {
+    const sim::Track& t = *s.track;
+    // Asphalt: a triangle strip between the borders, drawn as triangles.
+    std::vector<sim::Vec2> tri;
+    const auto &L = t.leftBorder(), &R = t.rightBorder();
+    for (std::size_t i = 0; i + 1 < L.size(); ++i) {
+      tri.insert(tri.end(), {L[i], R[i], L[i + 1]});
+      tri.insert(tri.end(), {R[i], R[i + 1], L[i + 1]});
+    }
+    strip(tri, {0.86f, 0.86f, 0.84f, 1}, 1, kTriangles);
+    // Regions: a tinted band along their stretch.
+    for (const auto& [name, r] : t.regions()) {
+      std::vector<sim::Vec2> band;
+      for (std::size_t i = 0; i + 1 < L.size(); ++i) {
+        const double s0 = t.samples()[i].s;
+        if (s0 < r.from || s0 >= r.to) continue;
+        band.insert(band.end(), {L[i], R[i], L[i + 1], R[i], R[i + 1], L[i + 1]});
+      }
+      const bool hl = name == s.highlight_region;
+      const Rgba c = name == "left" ? Rgba{0.3f, 0.5f, 1.0f, hl ? 0.35f : 0.15f}
+                     : name == "right" ? Rgba{1.0f, 0.6f, 0.2f, hl ? 0.35f : 0.15f}
+                                       : Rgba{0.3f, 0.8f, 0.3f, hl ? 0.35f : 0.15f};
+      strip(band, c, 1, kTriangles);
+    }
+    strip(L, {0.25f, 0.25f, 0.25f, 1}, 2, kLineStrip);
+    strip(R, {0.25f, 0.25f, 0.25f, 1}, 2, kLineStrip);
+    strip(t.leftCollision(), {0.6f, 0.3f, 0.3f, 0.5f}, 1, kLineStrip);
+    strip(t.rightCollision(), {0.6f, 0.3f, 0.3f, 0.5f}, 1, kLineStrip);
+    const auto st = t.lineAt(t.startS()), fi = t.lineAt(t.finishS());
+    strip({st.first, st.second}, {0.0f, 0.65f, 0.0f, 1}, 4, kLines);
+    strip({fi.first, fi.second}, {0.8f, 0.0f, 0.8f, 1}, 4, kLines);
+  }
+  // Selected segment: a wide translucent band under the path.
+  if (s.sel_first >= 0 && s.sel_last >= s.sel_first && s.sel_last < static_cast<int>(s.path.size())) {
+    std::vector<sim::Vec2> seg;
+    for (int i = s.sel_first; i <= s.sel_last; ++i) seg.push_back({s.path[static_cast<std::size_t>(i)].x, s.path[static_cast<std::size_t>(i)].y});
+    strip(seg, {0.1f, 0.4f, 1.0f, 0.35f}, 10, kLineStrip);
+  }
+  // The path: a point per step, coloured, with heading ticks.
+  if (!s.path.empty()) {
+    verts_.clear(), cols_.clear();
+    for (const auto& p : s.path) {
+      verts_.push_back(p.x), verts_.push_back(p.y);
+      cols_.insert(cols_.end(), {p.colour.r, p.colour.g, p.colour.b, p.colour.a});
+    }
+    g.EnableClientState(kColorArray);
+    g.ColorPointer(4, kFloat, 0, cols_.data());
+    g.VertexPointer(2, kFloat, 0, verts_.data());
+    g.LineWidth(1.5f);
+    g.DrawArrays(kLineStrip, 0, static_cast<int>(s.path.size()));
+    g.Enable(kPointSmooth);
+    g.PointSize(4.0f);
+    g.DrawArrays(kPoints, 0, static_cast<int>(s.path.size()));
+    if (s.heading_ticks) {
+      std::vector<float> tv, tc;
+      const float len = 0.12f;
+      for (std::size_t i = 0; i < s.path.size(); i += 3) {
+        const auto& p = s.path[i];
+        tv.insert(tv.end(), {p.x, p.y, p.x + len * std::cos(p.theta), p.y + len * std::sin(p.theta)});
+        for (int k = 0; k < 2; ++k) tc.insert(tc.end(), {p.colour.r, p.colour.g, p.colour.b, 0.8f});
+      }
+      g.ColorPointer(4, kFloat, 0, tc.data());
+      g.VertexPointer(2, kFloat, 0, tv.data());
+      g.LineWidth(1.0f);
+      g.DrawArrays(kLines, 0, static_cast<int>(tv.size() / 2));
+    }
+    g.DisableClientState(kColorArray);
+  }
+  if (!s.ghost.empty()) strip(s.ghost, {0.1f, 0.1f, 0.9f, 0.7f}, 2, kLineStrip);
+  // The robot: a disc of its radius, its heading, and the camera's field of view.
+  if (s.robot) {
+    const sim::Pose& r = *s.robot;
+    std::vector<sim::Vec2> fov{{r.x, r.y}};
+    const double half = s.fov_deg / 2 * std::numbers::pi / 180;
+    for (int k = 0; k <= 24; ++k) {
+      const double a = r.theta - half + 2 * half * k / 24;
+      fov.push_back({r.x + s.range * std::cos(a), r.y + s.range * std::sin(a)});
+    }
+    strip(fov, {1.0f, 0.9f, 0.2f, 0.18f}, 1, kTriangleFan);
+    std::vector<sim::Vec2> disc{{r.x, r.y}};
+    for (int k = 0; k <= 24; ++k) {
+      const double a = 2 * std::numbers::pi * k / 24;
+      disc.push_back({r.x + s.robot_radius * std::cos(a), r.y + s.robot_radius * std::sin(a)});
+    }
+    strip(disc, {0.15f, 0.15f, 0.2f, 0.9f}, 1, kTriangleFan);
+    strip({{r.x, r.y}, {r.x + 0.6 * std::cos(r.theta), r.y + 0.6 * std::sin(r.theta)}}, {1, 1, 1, 1}, 3, kLines);
+  }
+  g.DisableClientState(kVertexArray);
+  g.ColorMask(1, 1, 1, 1);
+}
+
+}  // namespace scaffold::ui

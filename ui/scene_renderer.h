@@ -1,0 +1,68 @@
+// The world view's OpenGL renderer, shared by the workstation (QOpenGLWidget) and headless
+// rendering (OSMesa). It has no Qt: every GL entry point is resolved through the host
+// context's get-proc-address, because in a binary that links both Qt's libGL and OSMesa,
+// plain gl* calls would bind to libGL and draw nothing into an OSMesa buffer.
+// Uses the compatibility profile (client-side vertex arrays); world units are metres.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/track.h"
+
+namespace scaffold::ui {
+
+struct Rgba {
+  float r = 0, g = 0, b = 0, a = 1;
+};
+
+// Colours of the F3MRP path: by support level (one per kappa threshold, then "weak"), or by
+// the selected dataset (primitive j, feedback j + N).
+Rgba supportColour(int level, int n_levels);
+Rgba selectionColour(int dataset, int n_primitives);
+
+struct PathPoint {
+  float x, y, theta;
+  Rgba colour;
+};
+
+struct Scene {
+  const sim::Track* track = nullptr;
+  std::vector<PathPoint> path;
+  bool heading_ticks = true;
+  int sel_first = -1, sel_last = -1;       // highlighted step range, -1: none
+  std::vector<sim::Vec2> ghost;            // preview path of corrected actions
+  std::optional<sim::Pose> robot;
+  double robot_radius = 0.3, fov_deg = 130, range = 5.0;
+  std::string highlight_region;            // region drawn emphasised (practice course)
+};
+
+struct ViewTransform {
+  double cx = 0, cy = 0;  // world point at the viewport centre
+  double scale = 20;      // pixels per metre
+  int width = 800, height = 600;
+  // Fits the track into the viewport.
+  static ViewTransform fit(const sim::Track& t, int width, int height);
+  sim::Vec2 toWorld(double px, double py) const;  // py downwards
+};
+
+class SceneRenderer {
+ public:
+  using GetProc = std::function<void*(const char*)>;
+  // Resolves the GL functions; false (with error()) if one is missing.
+  bool init(const GetProc& get);
+  const std::string& error() const { return error_; }
+  void draw(const Scene& s, const ViewTransform& v);
+
+ private:
+  struct Fns;
+  std::shared_ptr<Fns> gl_;
+  std::string error_;
+  std::vector<float> verts_, cols_;
+  void strip(const std::vector<sim::Vec2>& pts, Rgba c, float width, unsigned mode);
+};
+
+}  // namespace scaffold::ui

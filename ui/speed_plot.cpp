@@ -1,0 +1,64 @@
+#include "ui/speed_plot.h"
+
+#include <QPainter>
+#include <QPainterPath>
+
+namespace scaffold::ui {
+
+SpeedPlot::SpeedPlot(QWidget* parent) : QWidget(parent) { setMinimumHeight(110); }
+
+void SpeedPlot::setSeries(std::vector<double> v, std::vector<double> w) {
+  v_ = std::move(v), w_ = std::move(w);
+  pv_.clear(), pw_.clear(), pfirst_ = -1;
+  update();
+}
+void SpeedPlot::setPreview(int first, std::vector<double> v, std::vector<double> w) {
+  pfirst_ = first, pv_ = std::move(v), pw_ = std::move(w);
+  update();
+}
+void SpeedPlot::setCursor(int step) { cursor_ = step, update(); }
+void SpeedPlot::setSelection(int a, int b) { sel0_ = a, sel1_ = b, update(); }
+
+void SpeedPlot::paintEvent(QPaintEvent*) {
+  QPainter p(this);
+  p.fillRect(rect(), QColor(252, 252, 250));
+  const QRectF r = rect().adjusted(30, 8, -8, -16);
+  const int n = static_cast<int>(v_.size());
+  p.setPen(QColor(120, 120, 120));
+  p.drawText(2, 14, "v");
+  p.drawText(2, static_cast<int>(r.bottom()), "ω");
+  if (n < 2) {
+    p.drawText(r, Qt::AlignCenter, tr("no execution"));
+    return;
+  }
+  auto X = [&](double i) { return r.left() + r.width() * i / (n - 1); };
+  auto Yv = [&](double v) { return r.bottom() - r.height() * std::clamp(v / 3.5, 0.0, 1.0); };
+  auto Yw = [&](double w) { return r.center().y() - r.height() / 2 * std::clamp(w / 5.0, -1.0, 1.0); };
+  if (sel0_ >= 0 && sel1_ >= sel0_) p.fillRect(QRectF(X(sel0_), r.top(), std::max(2.0, X(sel1_) - X(sel0_)), r.height()), QColor(40, 100, 255, 40));
+  p.setPen(QColor(220, 220, 220));
+  p.drawLine(QPointF(r.left(), Yw(0)), QPointF(r.right(), Yw(0)));
+  auto curve = [&](const std::vector<double>& s, int off, auto Y, QColor c, Qt::PenStyle st) {
+    if (s.empty()) return;
+    QPainterPath path;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      const QPointF q(X(static_cast<double>(off) + static_cast<double>(i)), Y(s[i]));
+      i ? path.lineTo(q) : path.moveTo(q);
+    }
+    p.setPen(QPen(c, 1.5, st));
+    p.drawPath(path);
+  };
+  curve(v_, 0, Yv, QColor(30, 90, 200), Qt::SolidLine);
+  curve(w_, 0, Yw, QColor(200, 90, 30), Qt::SolidLine);
+  if (pfirst_ >= 0) {
+    curve(pv_, pfirst_, Yv, QColor(30, 90, 200), Qt::DashLine);
+    curve(pw_, pfirst_, Yw, QColor(200, 90, 30), Qt::DashLine);
+  }
+  if (cursor_ >= 0) {
+    p.setPen(QPen(QColor(0, 0, 0), 1));
+    p.drawLine(QPointF(X(cursor_), r.top()), QPointF(X(cursor_), r.bottom()));
+  }
+  p.setPen(QColor(90, 90, 90));
+  p.drawText(QPointF(r.left(), r.bottom() + 13), tr("blue: v (0-3.5 m/s)   orange: ω (±5 rad/s)   dashed: corrected"));
+}
+
+}  // namespace scaffold::ui

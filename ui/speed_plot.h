@@ -1,0 +1,27 @@
+// A small plot of commanded v (m/s) and omega (rad/s) over an execution, with the playback
+// position, the selected segment, and the corrected actions of a feedback preview.
+#pragma once
+#include <QWidget>
+#include <vector>
+
+namespace scaffold::ui {
+
+class SpeedPlot : public QWidget {
+  Q_OBJECT
+ public:
+  explicit SpeedPlot(QWidget* parent = nullptr);
+  void setSeries(std::vector<double> v, std::vector<double> w);
+  void setPreview(int first, std::vector<double> v, std::vector<double> w);
+  void setCursor(int step);
+  void setSelection(int first, int last);
+  QSize sizeHint() const override { return {360, 140}; }
+
+ protected:
+  void paintEvent(QPaintEvent*) override;
+
+ private:
+  std::vector<double> v_, w_, pv_, pw_;
+  int pfirst_ = -1, cursor_ = -1, sel0_ = -1, sel1_ = -1;
+};
+
+}  // namespace scaffold::ui

@@ -1,0 +1,49 @@
+// The F3MRP world view: the track, the robot with its camera's field of view, and the
+// path of the current execution, drawn by SceneRenderer in a QOpenGLWidget. Right or
+// middle drag pans, the wheel zooms; on the path, left drag selects a segment, a click
+// selects a step, shift-click extends the selection, a double-click selects the stretch of
+// the same colour.
+#pragma once
+#include <QOpenGLWidget>
+
+#include "ui/scene_renderer.h"
+
+namespace scaffold::ui {
+
+class WorldView : public QOpenGLWidget {
+  Q_OBJECT
+ public:
+  explicit WorldView(QWidget* parent = nullptr);
+  void setTrack(const sim::Track* t);
+  Scene& scene() { return scene_; }
+  void setSelection(int first, int last);
+  void fitView();
+  const ViewTransform& transform() const { return view_; }
+  // Step of the path nearest to a widget position, within `max_px` pixels; -1 if none.
+  int stepAt(QPointF pos, double max_px = 14) const;
+
+ signals:
+  void selectionChanged(int first, int last);
+  void teleopKey(int key);  // Qt::Key_* while the view has focus
+
+ protected:
+  void initializeGL() override;
+  void paintGL() override;
+  void resizeGL(int w, int h) override;
+  void mousePressEvent(QMouseEvent* e) override;
+  void mouseMoveEvent(QMouseEvent* e) override;
+  void mouseReleaseEvent(QMouseEvent* e) override;
+  void mouseDoubleClickEvent(QMouseEvent* e) override;
+  void wheelEvent(QWheelEvent* e) override;
+  void keyPressEvent(QKeyEvent* e) override;
+
+ private:
+  SceneRenderer renderer_;
+  Scene scene_;
+  ViewTransform view_;
+  bool fitted_ = false, panning_ = false, selecting_ = false, user_moved_ = false;
+  QPointF last_;
+  int anchor_ = -1;
+};
+
+}  // namespace scaffold::ui
