@@ -7,9 +7,9 @@ OUT      ?= out
 APT_PACKAGES := cmake g++ make pkg-config \
   qt6-base-dev qt6-charts-dev qt6-svg-dev libqt6opengl6-dev libgl-dev \
   libeigen3-dev libbox2d-dev libopencv-dev libosmesa6-dev nlohmann-json3-dev libnanoflann-dev \
-  libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth xdotool
+  libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth xdotool clang libclang-rt-14-dev
 
-.PHONY: deps build test run run-headless reproduce bench clean
+.PHONY: deps build test sanitize fuzz fuzz-build fuzz-smoke soak run run-headless reproduce bench clean
 
 deps:
 	@missing=""; for p in $(APT_PACKAGES); do \
@@ -25,8 +25,41 @@ build: deps
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
 	cmake --build $(BUILD) -j$(JOBS)
 
+FUZZ_SECONDS ?= 300
+SOAK_RUNS    ?= 500
+
+# Every test: the Release build's ctest (unit, integration, gui), then the AddressSanitizer +
+# UBSan build of the core, sim and CLI tests, then each fuzz target briefly.
 test: build
 	cd $(BUILD) && ctest -j$(JOBS) --output-on-failure
+	$(MAKE) --no-print-directory sanitize
+	$(MAKE) --no-print-directory fuzz-smoke
+
+sanitize: deps
+	cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release -DSCAFFOLD_SANITIZE=ON -DSCAFFOLD_BUILD_UI=OFF -DSCAFFOLD_BUILD_BENCH=OFF
+	cmake --build build-asan -j$(JOBS)
+	cd build-asan && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  ctest -j$(JOBS) --output-on-failure -E 'Reproduce|reproduce_quick_clean'
+
+fuzz-build: deps
+	cmake -S tests/fuzz -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=None
+	cmake --build build-fuzz -j$(JOBS)
+
+# Each fuzz target for FUZZ_SECONDS (default 300), starting from the seed corpus in tests/fuzz.
+fuzz: fuzz-build
+	@for t in session track csv; do \
+	  mkdir -p build-fuzz/corpus-$$t && cp -n tests/fuzz/corpus/$$t/* build-fuzz/corpus-$$t/; \
+	  echo "fuzzing $$t for $(FUZZ_SECONDS) s"; \
+	  build-fuzz/$${t}_fuzz -max_total_time=$(FUZZ_SECONDS) -max_len=20000 -rss_limit_mb=2048 -timeout=10 \
+	    -artifact_prefix=build-fuzz/crash-$$t- build-fuzz/corpus-$$t || exit 1; \
+	done
+
+fuzz-smoke:
+	$(MAKE) --no-print-directory fuzz FUZZ_SECONDS=10
+
+# Soak: SOAK_RUNS full-track practice runs with the scripted teacher (docs/reliability.md).
+soak: build
+	$(BUILD)/app/scaffold soak --runs $(SOAK_RUNS) --out $(OUT)/soak.csv
 
 # The teaching workstation on the default track (needs a display; `make run-headless` runs
 # the quick reproduction instead).
@@ -39,8 +72,11 @@ run-headless: build
 reproduce: build
 	$(BUILD)/app/scaffold reproduce --seed $(SEED) --jobs $(JOBS) --out $(OUT)/reproduce
 
+# BM_PolicyStep and BM_Evaluate50 use the session of a full reproduction (made first if missing).
 bench: build
-	$(BUILD)/tests/bench/scaffold_bench --benchmark_out=$(BUILD)/bench.json --benchmark_out_format=json
+	@[ -f $(OUT)/reproduce/session.json ] || $(BUILD)/app/scaffold reproduce --seed $(SEED) --jobs $(JOBS) --out $(OUT)/reproduce
+	SCAFFOLD_BENCH_SESSION=$(OUT)/reproduce/session.json $(BUILD)/tests/bench/scaffold_bench \
+	  --benchmark_out=$(BUILD)/bench.json --benchmark_out_format=json
 
 clean:
 	rm -rf $(BUILD)

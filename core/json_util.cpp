@@ -35,6 +35,12 @@ json parseJsonText(const std::string& text, int max_depth) {
     if (pos != std::string::npos) what = what.substr(pos);
     throw LoadError("", "line " + std::to_string(line) + ", column " + std::to_string(col) + ": invalid JSON (" +
                             what + ")");
+  } catch (const json::exception& e) {
+    // e.g. out_of_range 406: a number too large for a double (found by fuzzing).
+    std::string what = e.what();
+    const auto pos = what.find("] ");
+    if (pos != std::string::npos) what = what.substr(pos + 2);
+    throw LoadError("", "invalid JSON (" + what + ")");
   }
 }
 

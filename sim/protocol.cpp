@@ -1,5 +1,6 @@
 #include "sim/protocol.h"
 
+#include <chrono>
 #include <cstdio>
 
 #include "core/selection.h"
@@ -221,6 +222,48 @@ class Runner {
     return dev;
   }
 
+  core::Session soak(int runs, const SoakCallback& after_run) {
+    const auto N = static_cast<int>(kPrimitives.size());
+    core::Session fps;
+    fps.track = track_.json();
+    fps.config = cfg_.learner;
+    fps.primitives = kPrimitives;
+    core::Learner l(kPrimitives, cfg_.learner);
+    for (int j = 0; j < N; ++j) {
+      const Course c = courseFor(track_, kPrimitives[static_cast<std::size_t>(j)]);
+      for (int k = 0; k < cfg_.demos; ++k) {
+        const auto tr = demonstrate(c, demoSeed(cfg_.seed, j, k));
+        l.addPoints(j, demoPoints(tr, fps.next_id++));
+      }
+      l.rederive(j);
+    }
+    for (int j = 0; j < N; ++j) phase1Feedback(l, j, fps);
+    l.rederiveSelection();
+    fps.phase = 2;
+    const Course c = courseFor(track_, "");
+    for (int i = 0; i < runs; ++i) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const std::uint64_t seed = streamSeed(cfg_.seed, 50000 + static_cast<std::uint64_t>(i));
+      const EpisodeResult r = practice(l, -1, c, seed);
+      core::RunRecord rec = record(fps, "practice", 2, "scaffold", c, seed, r);
+      std::vector<bool> touched(static_cast<std::size_t>(l.datasetCount()), false);
+      for (const auto& item : teacher_.critique(viewOf(r.trace, r.outcome, c))) {
+        const core::RouteCounts added = l.applyFeedback(r.trace, item, 2, rec.id);
+        for (std::size_t j = 0; j < added.size(); ++j) touched[j] = touched[j] || added[j] > 0;
+        rec.feedback.push_back({item, added});
+      }
+      fps.addRun(std::move(rec));
+      rederiveTouched(l, touched);
+      std::size_t total = 0;
+      for (int j = 0; j < l.datasetCount(); ++j) total += l.dataset(j).size();
+      std::size_t steps = 0;
+      for (const auto& h : fps.history) steps += h.trace.size();
+      if (after_run) after_run(i, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), total, steps);
+    }
+    core::storeLearner(l, fps);
+    return fps;
+  }
+
   ProtocolResult run() {
     ProtocolResult res;
     const auto N = static_cast<int>(kPrimitives.size());
@@ -314,6 +357,12 @@ class Runner {
 ProtocolResult runProtocol(const Track& track, const ProtocolConfig& cfg, const Progress& progress) {
   Runner r(track, cfg, progress);
   return r.run();
+}
+
+core::Session runSoak(const Track& track, const ProtocolConfig& cfg, int runs, const SoakCallback& after_run,
+                      const Progress& progress) {
+  Runner r(track, cfg, progress);
+  return r.soak(runs, after_run);
 }
 
 }  // namespace scaffold::sim

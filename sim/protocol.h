@@ -66,4 +66,12 @@ using Progress = std::function<void(const std::string&)>;
 
 ProtocolResult runProtocol(const Track& track, const ProtocolConfig& cfg, const Progress& progress = {});
 
+// Soak: PD_I and phase 1 with feedback as in the protocol, then `runs` full-track practice
+// runs with the scripted teacher's feedback, never stopping early. After each run,
+// `after_run(run, seconds of that run incl. feedback and re-derivation, total datapoints,
+// total trace steps kept in the history)`.
+using SoakCallback = std::function<void(int, double, std::size_t, std::size_t)>;
+core::Session runSoak(const Track& track, const ProtocolConfig& cfg, int runs, const SoakCallback& after_run,
+                      const Progress& progress = {});
+
 }  // namespace scaffold::sim

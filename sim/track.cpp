@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <unordered_map>
 
 #include "core/json_util.h"
 
@@ -105,7 +106,7 @@ Track Track::fromJson(const nlohmann::json& root, const std::string& source, con
       total += seg.arcLength();
       t.segments_.push_back(seg);
     }
-    if (total > 100000) segs.fail("track is longer than 100 km");
+    if (total > 10000) segs.fail("track is longer than 10 km");
     t.spacing_ = cfg.sample_spacing;
     buildSamples(t.segments_, start, cfg, t.samples_, t.length_);
     t.start_s_ = n.numberOr("start_line", 0.0, 0.0, t.length_);
@@ -132,21 +133,35 @@ Track Track::fromJson(const nlohmann::json& root, const std::string& source, con
       t.right_c_.push_back({sm.p.x - hc * nx, sm.p.y - hc * ny});
     }
     // The course must not run into itself: centreline points far apart along the track
-    // must be more than a track width apart in the plane (checked on a 0.25 m grid).
+    // must be more than a track width apart in the plane (checked on a 0.25 m sampling, with
+    // a grid of cells one separation wide so the check is linear in the track length).
     const std::size_t stride = std::max<std::size_t>(1, static_cast<std::size_t>(0.25 / cfg.sample_spacing));
     const double min_sep = t.width_ + 0.05;
-    for (std::size_t i = 0; i < t.samples_.size(); i += stride)
-      for (std::size_t j = i + stride; j < t.samples_.size(); j += stride) {
-        const auto &a = t.samples_[i], &b = t.samples_[j];
-        if (b.s - a.s < 2.5 * t.width_) continue;
-        const double d = std::hypot(a.p.x - b.p.x, a.p.y - b.p.y);
-        if (d < min_sep) {
-          char buf[200];
-          std::snprintf(buf, sizeof buf, "the course overlaps itself: s = %.2f m and s = %.2f m are %.2f m apart", a.s,
-                        b.s, d);
-          segs.fail(buf);
+    std::unordered_map<long long, std::vector<std::size_t>> grid;
+    auto key = [&](double x, double y) {
+      return (static_cast<long long>(std::floor(x / min_sep)) << 32) ^ (static_cast<long long>(std::floor(y / min_sep)) & 0xffffffffLL);
+    };
+    for (std::size_t i = 0; i < t.samples_.size(); i += stride) grid[key(t.samples_[i].p.x, t.samples_[i].p.y)].push_back(i);
+    for (std::size_t i = 0; i < t.samples_.size(); i += stride) {
+      const auto& a = t.samples_[i];
+      const long long cx = static_cast<long long>(std::floor(a.p.x / min_sep)), cy = static_cast<long long>(std::floor(a.p.y / min_sep));
+      for (long long dx = -1; dx <= 1; ++dx)
+        for (long long dy = -1; dy <= 1; ++dy) {
+          auto it = grid.find(((cx + dx) << 32) ^ ((cy + dy) & 0xffffffffLL));
+          if (it == grid.end()) continue;
+          for (std::size_t j : it->second) {
+            const auto& b = t.samples_[j];
+            if (j <= i || b.s - a.s < 2.5 * t.width_) continue;
+            const double d = std::hypot(a.p.x - b.p.x, a.p.y - b.p.y);
+            if (d < min_sep) {
+              char buf[200];
+              std::snprintf(buf, sizeof buf, "the course overlaps itself: s = %.2f m and s = %.2f m are %.2f m apart",
+                            a.s, b.s, d);
+              segs.fail(buf);
+            }
+          }
         }
-      }
+    }
   } catch (const core::LoadError& e) {
     throw std::runtime_error(source + ": " + e.what());
   }

@@ -26,6 +26,7 @@ scaffold_test(reproduce_tests integration app/reproduce_test.cpp)
 add_dependencies(reproduce_tests scaffold)
 add_dependencies(cli_tests scaffold)
 
+if(SCAFFOLD_BUILD_UI)
 # Workstation tests need an X display: run under xvfb-run.
 set(CMAKE_AUTOMOC ON)
 add_executable(ui_tests ui/main_window_test.cpp)
@@ -37,3 +38,4 @@ set_tests_properties(ui_main_window PROPERTIES LABELS gui TIMEOUT 300)
 find_program(XDOTOOL xdotool REQUIRED)
 add_test(NAME ui_quit_real_binary COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" ${CMAKE_CURRENT_SOURCE_DIR}/ui/quit_test.sh $<TARGET_FILE:scaffold>)
 set_tests_properties(ui_quit_real_binary PROPERTIES LABELS gui TIMEOUT 120)
+endif()

@@ -1,9 +1,15 @@
 // Google Benchmark targets (make bench). Names are fixed so results compare over time.
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
+#include <filesystem>
+
 #include "core/learner.h"
 #include "core/selection.h"
-#include "sim/episode.h"
+#include "core/session.h"
+#include "core/tuning.h"
+#include "sim/evaluation.h"
+#include "sim/policy.h"
 #include "sim/rng.h"
 
 using namespace scaffold;
@@ -62,5 +68,106 @@ static void BM_LwlPredictScalar(benchmark::State& st) {
   }
 }
 BENCHMARK(BM_LwlPredictScalar)->Arg(1000)->Arg(5000)->Arg(20000);
+
+// One 10-fold CV evaluation of one bandwidth candidate over 5000 points (both cores).
+static void BM_CrossValidate(benchmark::State& st) {
+  const auto d = randomDataset(static_cast<std::size_t>(st.range(0)), 11);
+  const core::ObsMatrix Z = core::observationMatrix(d);
+  const core::ActMatrix A = core::actionMatrix(d);
+  const core::InvBandwidth s = core::baseInvBandwidth(Z);
+  for (auto _ : st) benchmark::DoNotOptimize(core::cvRegressionError(Z, A, s, 10, 2));
+}
+BENCHMARK(BM_CrossValidate)->Arg(5000)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The whole regression tuning of a 5000-point dataset (as the learner runs it).
+static void BM_TuneBandwidth(benchmark::State& st) {
+  const auto d = randomDataset(static_cast<std::size_t>(st.range(0)), 12);
+  core::TuningConfig cfg;
+  for (auto _ : st) benchmark::DoNotOptimize(core::tuneRegression(d, cfg));
+}
+BENCHMARK(BM_TuneBandwidth)->Arg(5000)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Selection among 6 datasets of 1000 points (k = 5), with the support check of the winner.
+static void BM_Select6(benchmark::State& st) {
+  core::Learner l({"a", "b", "c"}, {});
+  for (int j = 0; j < 6; ++j) l.setDataset(j, randomDataset(1000, 20 + static_cast<std::uint64_t>(j)));
+  for (int j = 0; j < 6; ++j) l.setBandwidth(j, {core::InvBandwidth::Constant(2.0), 1000, true});
+  l.setSelectionBandwidth({core::InvBandwidth::Constant(2.0), 6000, true});
+  l.rederiveAll();
+  core::Obs z = core::Obs::Constant(0.1);
+  for (auto _ : st) {
+    const int j = l.select(z);
+    benchmark::DoNotOptimize(l.support(j).strong(l.model(j).predict(z).nn_distance));
+    z[0] += 1e-9;
+  }
+}
+BENCHMARK(BM_Select6);
+
+namespace {
+const sim::Track& benchTrack() {
+  static const sim::Track t = sim::Track::load(std::string(SCAFFOLD_SOURCE_DIR) + "/resources/tracks/paper.json");
+  return t;
+}
+// The session of a `scaffold reproduce` run: $SCAFFOLD_BENCH_SESSION, else out/reproduce/session.json.
+const core::Session* benchSession() {
+  static const std::unique_ptr<core::Session> s = []() -> std::unique_ptr<core::Session> {
+    const char* env = std::getenv("SCAFFOLD_BENCH_SESSION");
+    const std::string path = env ? env : std::string(SCAFFOLD_SOURCE_DIR) + "/out/reproduce/session.json";
+    if (!std::filesystem::exists(path)) return nullptr;
+    return std::make_unique<core::Session>(core::loadSession(path));
+  }();
+  return s.get();
+}
+}  // namespace
+
+// One step of world, camera and features.
+static void BM_SimStep(benchmark::State& st) {
+  const sim::Track& t = benchTrack();
+  const sim::Camera cam(t);
+  const sim::Course c = sim::courseFor(t, "");
+  auto e = std::make_unique<sim::Episode>(t, cam, c, 1);
+  sim::Decision d;
+  d.a = core::Act(0.8, 0.0);
+  for (auto _ : st) {
+    if (e->done() || e->stepIndex() > 100) {
+      st.PauseTiming();
+      e = std::make_unique<sim::Episode>(t, cam, c, 1);
+      st.ResumeTiming();
+    }
+    e->step(d);
+  }
+}
+BENCHMARK(BM_SimStep);
+
+// One full step of the final scaffolded policy: features, selection, support, prediction, world.
+static void BM_PolicyStep(benchmark::State& st) {
+  const core::Session* s = benchSession();
+  if (!s) return st.SkipWithError("no session: run `make reproduce` or set SCAFFOLD_BENCH_SESSION");
+  const core::Learner l = core::makeLearner(*s);
+  const sim::Track t = sim::Track::fromJson(s->track, "session");
+  const sim::Camera cam(t);
+  const sim::Course c = sim::courseFor(t, "");
+  sim::ScaffoldPolicy p(l);
+  auto e = std::make_unique<sim::Episode>(t, cam, c, 1);
+  for (auto _ : st) {
+    if (e->done()) {
+      st.PauseTiming();
+      e = std::make_unique<sim::Episode>(t, cam, c, 1);
+      st.ResumeTiming();
+    }
+    e->step(p.decide(e->observation(), e->stepIndex(), e->pose()));
+  }
+}
+BENCHMARK(BM_PolicyStep);
+
+// 50 full-track executions of the final scaffolded policy (one thread).
+static void BM_Evaluate50(benchmark::State& st) {
+  const core::Session* s = benchSession();
+  if (!s) return st.SkipWithError("no session: run `make reproduce` or set SCAFFOLD_BENCH_SESSION");
+  const core::Learner l = core::makeLearner(*s);
+  const sim::Track t = sim::Track::fromJson(s->track, "session");
+  for (auto _ : st) benchmark::DoNotOptimize(sim::evaluatePolicy(t, l, -1, sim::courseFor(t, ""), 50, 1, 1));
+}
+BENCHMARK(BM_Evaluate50)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 BENCHMARK_MAIN();

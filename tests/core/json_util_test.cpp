@@ -29,3 +29,13 @@ TEST(JsonUtil, SyntaxErrorsGiveLineAndColumn) {
     EXPECT_EQ(std::string(e.what()).rfind("/: line 3, column 5: invalid JSON", 0), 0u) << e.what();
   }
 }
+
+TEST(JsonUtil, NumberOverflowIsAReportedError) {
+  // Found by the session fuzzer: nlohmann throws out_of_range, not parse_error, for this.
+  try {
+    parseJsonText("{\"seed\": 184467E4073709551615}");
+    FAIL();
+  } catch (const LoadError& e) {
+    EXPECT_NE(std::string(e.what()).find("number overflow"), std::string::npos) << e.what();
+  }
+}

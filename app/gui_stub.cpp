@@ -1,0 +1,11 @@
+// Built with SCAFFOLD_BUILD_UI=OFF (e.g. the sanitizer build): headless commands only.
+#include <iostream>
+
+#include "app/cli_common.h"
+
+namespace scaffold::app {
+int runWorkstation(int, char**) {
+  std::cerr << "scaffold: this build has no workstation (configured with SCAFFOLD_BUILD_UI=OFF); see scaffold --help\n";
+  return kExitBadInput;
+}
+}  // namespace scaffold::app
