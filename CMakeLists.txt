@@ -40,9 +40,7 @@ find_package(Threads REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(sim)
-if(SCAFFOLD_BUILD_UI)
-  add_subdirectory(ui)
-endif()
+add_subdirectory(ui)  # the renderer and OSMesa host always; the Qt workstation if SCAFFOLD_BUILD_UI
 add_subdirectory(app)
 
 if(SCAFFOLD_BUILD_TESTS)

@@ -41,6 +41,7 @@ int cmdExport(const QStringList& args);
 int cmdEvaluate(const QStringList& args);
 int cmdReproduce(const QStringList& args);
 int cmdSoak(const QStringList& args);
+int cmdRender(const QStringList& args);
 int runWorkstation(int argc, char** argv);  // app/gui_main.cpp
 
 }  // namespace scaffold::app

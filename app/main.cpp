@@ -17,6 +17,7 @@ const std::map<std::string, std::pair<int (*)(const QStringList&), const char*>>
       {"export", {cmdExport, "write one dataset as CSV"}},
       {"evaluate", {cmdEvaluate, "run N executions of a policy and print the paper's metrics"}},
       {"reproduce", {cmdReproduce, "run the paper's whole protocol with the scripted teacher"}},
+      {"render", {cmdRender, "draw a run over the track to PNG, headless (OSMesa)"}},
       {"soak", {cmdSoak, "many full-track practice runs, recording memory and time per run"}},
   };
   return c;

@@ -23,6 +23,8 @@ scaffold_test(sim_tests unit
   sim/teleop_test.cpp sim/episode_test.cpp sim/policy_test.cpp sim/evaluation_test.cpp)
 scaffold_test(cli_tests integration app/cli_test.cpp)
 scaffold_test(reproduce_tests integration app/reproduce_test.cpp)
+scaffold_test(render_tests integration app/render_test.cpp)
+add_dependencies(render_tests scaffold)
 add_dependencies(reproduce_tests scaffold)
 add_dependencies(cli_tests scaffold)
 

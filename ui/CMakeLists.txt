@@ -2,6 +2,16 @@
 add_library(scaffold_render STATIC scene_renderer.cpp)
 target_link_libraries(scaffold_render PUBLIC scaffold_sim)
 
+# Headless rendering through OSMesa (no Qt, no display).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+add_library(scaffold_headless STATIC osmesa_render.cpp)
+target_link_libraries(scaffold_headless PUBLIC scaffold_render PkgConfig::OSMESA)
+
+if(NOT SCAFFOLD_BUILD_UI)
+  return()
+endif()
+
 # The Qt6 Widgets workstation.
 set(CMAKE_AUTOMOC ON)
 add_library(scaffold_ui STATIC teaching.cpp world_view.cpp speed_plot.cpp main_window.cpp)

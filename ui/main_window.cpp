@@ -660,17 +660,7 @@ void MainWindow::updatePath() {
   const bool by_sel = colouring_->currentIndex() == 1;
   const int n_levels = static_cast<int>(t_->session().config.support.kappas.size());
   const int shown = cursor_ < 0 ? static_cast<int>(r->trace.size()) : std::min<int>(cursor_ + 1, static_cast<int>(r->trace.size()));
-  for (int i = 0; i < shown; ++i) {
-    const auto& s = r->trace[static_cast<std::size_t>(i)];
-    const Rgba c = r->kind == "demo" ? Rgba{0.3f, 0.3f, 0.35f, 1}
-                   : by_sel         ? selectionColour(s.selected, t_->learner().primitiveCount())
-                                    : supportColour(s.support_level, n_levels);
-    sc.path.push_back({static_cast<float>(s.x), static_cast<float>(s.y), static_cast<float>(s.theta), c});
-  }
-  if (shown > 0) {
-    const auto& s = r->trace[static_cast<std::size_t>(shown - 1)];
-    sc.robot = sim::Pose{s.x, s.y, s.theta};
-  }
+  setRunPath(sc, *r, by_sel, t_->learner().primitiveCount(), n_levels, shown - 1);
   sc.sel_first = sel_first_, sc.sel_last = std::min(sel_last_, shown - 1);
   legend_->setText(by_sel ? tr("Path colour = selected policy: dark = primitive (blue left, green straight, orange right), light = its feedback policy.")
                           : tr("Path colour = data support: green within τ(κ=1), yellow within τ(3), orange within τ(5), red weak (beyond τ(5))."));

@@ -50,6 +50,26 @@ Rgba selectionColour(int dataset, int n) {
   return feedback ? fb[j] : prim[j];
 }
 
+void setRunPath(Scene& sc, const core::RunRecord& r, bool by_sel, int n_primitives, int n_levels, int upto) {
+  sc.path.clear();
+  const int n = static_cast<int>(r.trace.size());
+  const int shown = upto < 0 ? n : std::min(upto + 1, n);
+  for (int i = 0; i < shown; ++i) {
+    const auto& s = r.trace[static_cast<std::size_t>(i)];
+    const Rgba c = r.kind == "demo" ? Rgba{0.3f, 0.3f, 0.35f, 1}
+                   : by_sel         ? selectionColour(s.selected, n_primitives)
+                                    : supportColour(s.support_level, n_levels);
+    sc.path.push_back({static_cast<float>(s.x), static_cast<float>(s.y), static_cast<float>(s.theta), c});
+  }
+  if (shown > 0) {
+    const auto& s = r.trace[static_cast<std::size_t>(shown - 1)];
+    sc.robot = sim::Pose{s.x, s.y, s.theta};
+  } else {
+    sc.robot.reset();
+  }
+  sc.highlight_region = r.region;
+}
+
 ViewTransform ViewTransform::fit(const sim::Track& t, int width, int height) {
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
   for (const auto* b : {&t.leftBorder(), &t.rightBorder()})

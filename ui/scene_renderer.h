@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "core/session.h"
 #include "sim/track.h"
 
 namespace scaffold::ui {
@@ -48,6 +49,10 @@ struct ViewTransform {
   static ViewTransform fit(const sim::Track& t, int width, int height);
   sim::Vec2 toWorld(double px, double py) const;  // py downwards
 };
+
+// The F3MRP path of a run (steps 0..upto, all if upto < 0) coloured by support or by the
+// selected policy, with the robot at its last shown step; teleoperated runs in grey.
+void setRunPath(Scene& s, const core::RunRecord& r, bool by_selection, int n_primitives, int n_levels, int upto = -1);
 
 class SceneRenderer {
  public:

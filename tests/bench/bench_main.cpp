@@ -11,6 +11,7 @@
 #include "sim/evaluation.h"
 #include "sim/policy.h"
 #include "sim/rng.h"
+#include "ui/osmesa_render.h"
 
 using namespace scaffold;
 
@@ -169,5 +170,22 @@ static void BM_Evaluate50(benchmark::State& st) {
   for (auto _ : st) benchmark::DoNotOptimize(sim::evaluatePolicy(t, l, -1, sim::courseFor(t, ""), 50, 1, 1));
 }
 BENCHMARK(BM_Evaluate50)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// One frame of the world view with a 20,000-point path, headless (OSMesa, llvmpipe).
+static void BM_RenderPath(benchmark::State& st) {
+  const sim::Track& t = benchTrack();
+  ui::Scene sc;
+  sc.track = &t;
+  const auto n = static_cast<std::size_t>(st.range(0));
+  for (std::size_t i = 0; i < n; ++i) {
+    const sim::Pose p = t.poseAt(t.length() * static_cast<double>(i) / static_cast<double>(n));
+    sc.path.push_back({static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.theta), ui::supportColour(static_cast<int>(i % 4), 3)});
+  }
+  sc.robot = t.poseAt(t.length() / 2);
+  ui::OffscreenRenderer r(1200, 900);
+  const auto v = ui::ViewTransform::fit(t, 1200, 900);
+  for (auto _ : st) r.draw(sc, v);
+}
+BENCHMARK(BM_RenderPath)->Arg(20000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 BENCHMARK_MAIN();

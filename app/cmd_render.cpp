@@ -1,0 +1,59 @@
+// scaffold render: the world view of a session's run, drawn headless through OSMesa.
+#include <iostream>
+
+#include "app/cli_common.h"
+#include "app/plots.h"
+#include "ui/osmesa_render.h"
+
+namespace scaffold::app {
+
+int cmdRender(const QStringList& args) {
+  QCommandLineParser p;
+  p.addPositionalArgument("session", "Session file.");
+  p.addOption({"out", "PNG file to write.", "FILE.png"});
+  p.addOption({"size", "Image size (default 1200x900).", "WxH"});
+  p.addOption({"run", "History id of the run to draw (default: the latest run with a path).", "K"});
+  p.addOption({"colour", "Path colouring: support (default) or selection.", "MODE"});
+  if (!parseOrHelp(p, args, "Draw the world view (track, run K's path, robot) with the workstation's renderer in an "
+                            "OSMesa context: no display needed."))
+    return kExitOk;
+  if (p.positionalArguments().size() != 1) throw UsageError("give one SESSION file");
+  const std::string out = required(p, "out");
+  const core::Session s = loadSessionOrThrow(str(p.positionalArguments()[0]));
+  const sim::Track track = trackOf(s);
+  int w = 1200, h = 900;
+  if (p.isSet("size")) {
+    const QStringList wh = p.value("size").split('x');
+    bool ok1 = false, ok2 = false;
+    if (wh.size() == 2) w = wh[0].toInt(&ok1), h = wh[1].toInt(&ok2);
+    if (!ok1 || !ok2 || w < 16 || h < 16 || w > 8192 || h > 8192)
+      throw UsageError("--size must be WxH with 16..8192 pixels each, got \"" + str(p.value("size")) + "\"");
+  }
+  const std::string colour = p.isSet("colour") ? str(p.value("colour")) : "support";
+  if (colour != "support" && colour != "selection") throw UsageError("--colour must be support or selection");
+  const core::RunRecord* run = nullptr;
+  if (p.isSet("run")) {
+    const int id = static_cast<int>(integerOption(p, "run", 0, 0, 1'000'000'000));
+    for (const auto& r : s.history)
+      if (r.id == id) run = &r;
+    if (!run) throw UsageError("the session has no run with id " + std::to_string(id));
+  } else {
+    for (const auto& r : s.history)
+      if (!r.trace.empty()) run = &r;
+  }
+  ui::Scene scene;
+  scene.track = &track;
+  if (run) ui::setRunPath(scene, *run, colour == "selection", static_cast<int>(s.primitives.size()),
+                          static_cast<int>(s.config.support.kappas.size()));
+  try {
+    ui::OffscreenRenderer r(w, h);
+    writePng(out, r.render(scene, ui::ViewTransform::fit(track, w, h)));
+  } catch (const std::exception& e) {
+    std::cerr << "scaffold render: " << e.what() << "\n";
+    return 1;
+  }
+  std::cerr << "wrote " << out << (run ? " (run " + std::to_string(run->id) + ")" : " (track only)") << "\n";
+  return kExitOk;
+}
+
+}  // namespace scaffold::app
