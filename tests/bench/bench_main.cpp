@@ -78,7 +78,7 @@ static void BM_CrossValidate(benchmark::State& st) {
   const core::InvBandwidth s = core::baseInvBandwidth(Z);
   for (auto _ : st) benchmark::DoNotOptimize(core::cvRegressionError(Z, A, s, 10, 2));
 }
-BENCHMARK(BM_CrossValidate)->Arg(5000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_CrossValidate)->Arg(5000)->Unit(benchmark::kMillisecond);
 
 // The whole regression tuning of a 5000-point dataset (as the learner runs it).
 static void BM_TuneBandwidth(benchmark::State& st) {
@@ -86,7 +86,7 @@ static void BM_TuneBandwidth(benchmark::State& st) {
   core::TuningConfig cfg;
   for (auto _ : st) benchmark::DoNotOptimize(core::tuneRegression(d, cfg));
 }
-BENCHMARK(BM_TuneBandwidth)->Arg(5000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_TuneBandwidth)->Arg(5000)->Unit(benchmark::kMillisecond);
 
 // Selection among 6 datasets of 1000 points (k = 5), with the support check of the winner.
 static void BM_Select6(benchmark::State& st) {
@@ -169,7 +169,7 @@ static void BM_Evaluate50(benchmark::State& st) {
   const sim::Track t = sim::Track::fromJson(s->track, "session");
   for (auto _ : st) benchmark::DoNotOptimize(sim::evaluatePolicy(t, l, -1, sim::courseFor(t, ""), 50, 1, 1));
 }
-BENCHMARK(BM_Evaluate50)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_Evaluate50)->Unit(benchmark::kMillisecond);
 
 // One frame of the world view with a 20,000-point path, headless (OSMesa, llvmpipe).
 static void BM_RenderPath(benchmark::State& st) {
@@ -186,6 +186,6 @@ static void BM_RenderPath(benchmark::State& st) {
   const auto v = ui::ViewTransform::fit(t, 1200, 900);
   for (auto _ : st) r.draw(sc, v);
 }
-BENCHMARK(BM_RenderPath)->Arg(20000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_RenderPath)->Arg(20000)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();
