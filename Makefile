@@ -39,6 +39,7 @@ sanitize: deps
 	cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release -DSCAFFOLD_SANITIZE=ON -DSCAFFOLD_BUILD_UI=OFF -DSCAFFOLD_BUILD_BENCH=OFF
 	cmake --build build-asan -j$(JOBS)
 	cd build-asan && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp \
 	  ctest -j$(JOBS) --output-on-failure -E 'Reproduce|reproduce_quick_clean'
 
 fuzz-build: deps

@@ -57,6 +57,8 @@ class Learner {
   const SupportModel& support(int j) const { return support_.at(static_cast<std::size_t>(j)); }
   const LwlModel& model(int j) const { return lwl_.at(static_cast<std::size_t>(j)); }
   const LearnerConfig& config() const { return cfg_; }
+  // Re-tuning then throws core::Cancelled as soon as *flag is set (nullptr: never).
+  void setCancelFlag(const std::atomic<bool>* flag) { cfg_.tuning.cancel = flag; }
 
   // Replaces state wholesale (session load); call rederiveAll() after.
   void setDataset(int j, Dataset d);

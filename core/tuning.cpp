@@ -54,9 +54,13 @@ InvBandwidth search(const InvBandwidth& base, const TuningConfig& cfg,
                     const std::function<double(const InvBandwidth&)>& error) {
   InvBandwidth best = base;
   double best_err = std::numeric_limits<double>::infinity();
+  const auto checked = [&](const InvBandwidth& s) {
+    if (cfg.cancel && cfg.cancel->load()) throw Cancelled();
+    return error(s);
+  };
   for (double g : cfg.global_grid) {
     const InvBandwidth s = base * g;
-    const double e = error(s);
+    const double e = checked(s);
     if (e < best_err) best_err = e, best = s;
   }
   for (int sweep = 0; sweep < cfg.sweeps; ++sweep) {
@@ -65,7 +69,7 @@ InvBandwidth search(const InvBandwidth& base, const TuningConfig& cfg,
       for (double f : cfg.dim_factors) {
         InvBandwidth s = best;
         s[k] *= f;
-        const double e = error(s);
+        const double e = checked(s);
         if (e < best_err - 1e-12 * std::abs(best_err)) best_err = e, best = s, improved = true;
       }
     }

@@ -14,6 +14,8 @@
 // First a common factor m over `global_grid`, then coordinate descent over each dimension's
 // factor in `dim_factors`, `sweeps` times, keeping strict improvements only. Deterministic.
 #pragma once
+#include <atomic>
+#include <stdexcept>
 #include <vector>
 
 #include "core/dataset.h"
@@ -28,6 +30,12 @@ struct TuningConfig {
   std::vector<double> dim_factors = {0.25, 0.5, 2.0, 4.0};
   int sweeps = 1;
   int threads = 0;  // 0: all hardware threads
+  // Checked between candidates: when set, tuning throws Cancelled (a GUI's cancel button).
+  const std::atomic<bool>* cancel = nullptr;
+};
+
+struct Cancelled : std::runtime_error {
+  Cancelled() : std::runtime_error("cancelled") {}
 };
 
 InvBandwidth baseInvBandwidth(const ObsMatrix& Z);

@@ -76,6 +76,10 @@ MainWindow::MainWindow(std::unique_ptr<Teaching> t, const QString& path, QWidget
   progress_->setMaximumWidth(160);
   progress_->hide();
   statusBar()->addPermanentWidget(progress_);
+  cancel_button_ = new QPushButton(tr("Cancel"), this);
+  cancel_button_->hide();
+  statusBar()->addPermanentWidget(cancel_button_);
+  connect(cancel_button_, &QPushButton::clicked, this, [this] { cancel_ = true; });
   hud_ = new QLabel(this);
   statusBar()->addPermanentWidget(hud_);
   teleop_timer_ = new QTimer(this);
@@ -93,6 +97,12 @@ MainWindow::MainWindow(std::unique_ptr<Teaching> t, const QString& path, QWidget
     plot_->setSelection(a, b);
     updatePreview();
   });
+  connect(plot_, &SpeedPlot::rangeSelected, this, [this](int a, int b) {
+    sel_first_ = a, sel_last_ = b;
+    view_->setSelection(a, b);
+    plot_->setSelection(a, b);
+    updatePreview();
+  });
   connect(view_, &WorldView::teleopKey, this, &MainWindow::teleopKey);
   connect(&undo_, &QUndoStack::cleanChanged, this, [this] { updateTitle(); });
   connect(&undo_, &QUndoStack::indexChanged, this, [this] {
@@ -102,14 +112,14 @@ MainWindow::MainWindow(std::unique_ptr<Teaching> t, const QString& path, QWidget
   connect(&watcher_, &QFutureWatcher<void>::finished, this, [this] {
     busy_ = false;
     progress_->hide();
+    cancel_button_->hide();
     for (QAction* a : teach_actions_) a->setEnabled(true);
     apply_->setEnabled(true);
     if (on_done_) std::exchange(on_done_, nullptr)();
   });
   QSettings s;
-  restoreGeometry(s.value("window/geometry").toByteArray());
-  restoreState(s.value("window/state").toByteArray());
   if (!restoreGeometry(s.value("window/geometry").toByteArray())) resize(1280, 820);
+  restoreState(s.value("window/state").toByteArray());
   setTeaching(std::move(t_), path_);
   statusBar()->showMessage(tr("Pick a course, then Demonstrate (Ctrl+D) or Practice (Ctrl+P). F1 lists the shortcuts."));
 }
@@ -318,7 +328,7 @@ void MainWindow::buildDocks() {
     for (int j = 0; j < t_->learner().datasetCount(); ++j) n += t_->learner().removeDemo(j, id);
     auto& h = t_->session().history;
     std::erase_if(h, [id](const core::RunRecord& x) { return x.id == id; });
-    runInBackground(tr("Re-deriving policies"), [this] { t_->rederiveAll(); },
+    runInBackground(tr("Re-deriving policies"), before, [this] { t_->rederiveAll(); },
                     [this, before, n, id] {
                       pushSnapshot(tr("Delete demonstration #%1").arg(id), before);
                       statusBar()->showMessage(tr("Deleted demonstration #%1 (%2 points)").arg(id).arg(n), 5000);
@@ -438,14 +448,33 @@ void MainWindow::rebuildRecentMenu() {
 
 std::string MainWindow::courseName() const { return course_->currentData().toString().toStdString(); }
 
-void MainWindow::runInBackground(const QString& what, std::function<void()> work, std::function<void()> done) {
+void MainWindow::runInBackground(const QString& what, const Snapshot& before, std::function<void()> work,
+                                 std::function<void()> done) {
   busy_ = true;
   for (QAction* a : teach_actions_) a->setEnabled(false);
   apply_->setEnabled(false);
   progress_->show();
+  cancel_button_->show();
   statusBar()->showMessage(what + "...");
-  on_done_ = std::move(done);
-  watcher_.setFuture(QtConcurrent::run(std::move(work)));
+  // Cancel abandons the step: the state before it comes back (its bandwidths need no re-tuning).
+  cancel_ = false;
+  cancelled_ = false;
+  t_->learner().setCancelFlag(&cancel_);
+  on_done_ = [this, before, done = std::move(done)] {
+    t_->learner().setCancelFlag(nullptr);
+    if (!cancelled_) return done();
+    t_->restore(before);
+    t_->rederiveAll();
+    refreshAll();
+    statusBar()->showMessage(tr("Cancelled: the session is as it was before."), 5000);
+  };
+  watcher_.setFuture(QtConcurrent::run([this, work = std::move(work)] {
+    try {
+      work();
+    } catch (const core::Cancelled&) {
+      cancelled_ = true;
+    }
+  }));
 }
 
 void MainWindow::pushSnapshot(const QString& text, const Snapshot& before) {
@@ -512,7 +541,7 @@ void MainWindow::finishDemo() {
   }
   const Snapshot before = t_->snapshot();
   auto added = std::make_shared<std::size_t>(0);
-  runInBackground(tr("Adding the demonstration and re-deriving"), [this, added] { *added = t_->keepDemo(); },
+  runInBackground(tr("Adding the demonstration and re-deriving"), before, [this, added] { *added = t_->keepDemo(); },
                   [this, before, added] {
                     pushSnapshot(tr("Demonstration"), before);
                     statusBar()->showMessage(tr("Kept the demonstration: %1 points.").arg(*added), 5000);
@@ -572,7 +601,7 @@ void MainWindow::applyFeedback(const core::FeedbackItem& item) {
     if (added[j]) parts << QString("%1 → %2").arg(added[j]).arg(QString::fromStdString(t_->learner().dataset(static_cast<int>(j)).name));
   }
   const QString what = item.credit ? tr("Credit") : tr("Operator %1 %2").arg(item.op).arg(param_->currentText());
-  runInBackground(tr("Re-deriving policies"), [this, touched] { t_->rederive(touched); },
+  runInBackground(tr("Re-deriving policies"), before, [this, touched] { t_->rederive(touched); },
                   [this, before, what, parts] {
                     pushSnapshot(what, before);
                     statusBar()->showMessage(tr("%1 applied: %2").arg(what, parts.join(", ")), 6000);

@@ -5,6 +5,7 @@
 #include <QFutureWatcher>
 #include <QMainWindow>
 #include <QUndoStack>
+#include <atomic>
 #include <memory>
 
 #include "ui/teaching.h"
@@ -57,7 +58,8 @@ class MainWindow : public QMainWindow {
   void updatePreview();
   void updateTitle();
   bool confirmDiscard();
-  void runInBackground(const QString& what, std::function<void()> work, std::function<void()> done);
+  // Runs work on the worker thread; Cancel restores `before` (the state before the step).
+  void runInBackground(const QString& what, const Snapshot& before, std::function<void()> work, std::function<void()> done);
   void pushSnapshot(const QString& text, const Snapshot& before);
   void startDemo();
   void teleopTick();
@@ -94,6 +96,9 @@ class MainWindow : public QMainWindow {
   bool busy_ = false;
   std::uint64_t next_seed_ = 1;
   QFutureWatcher<void> watcher_;
+  std::atomic<bool> cancel_{false};
+  bool cancelled_ = false;
+  QPushButton* cancel_button_ = nullptr;
   std::function<void()> on_done_;
 };
 

@@ -31,7 +31,10 @@ OffscreenRenderer::OffscreenRenderer(int width, int height) : impl_(std::make_un
 }
 
 OffscreenRenderer::~OffscreenRenderer() {
-  if (impl_ && impl_->ctx) OSMesaDestroyContext(impl_->ctx);
+  if (impl_ && impl_->ctx) {
+    OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);  // unbind first, so Mesa frees the framebuffer
+    OSMesaDestroyContext(impl_->ctx);
+  }
 }
 
 void OffscreenRenderer::draw(const Scene& s, const ViewTransform& v) {

@@ -1,5 +1,6 @@
 #include "ui/speed_plot.h"
 
+#include <QMouseEvent>
 #include <QPainter>
 #include <QPainterPath>
 
@@ -18,6 +19,23 @@ void SpeedPlot::setPreview(int first, std::vector<double> v, std::vector<double>
 }
 void SpeedPlot::setCursor(int step) { cursor_ = step, update(); }
 void SpeedPlot::setSelection(int a, int b) { sel0_ = a, sel1_ = b, update(); }
+
+int SpeedPlot::stepAt(double x) const {
+  const QRectF r = rect().adjusted(30, 8, -8, -16);
+  const int n = static_cast<int>(v_.size());
+  if (n < 2) return -1;
+  return std::clamp(static_cast<int>(std::lround((x - r.left()) / r.width() * (n - 1))), 0, n - 1);
+}
+
+void SpeedPlot::mousePressEvent(QMouseEvent* e) {
+  anchor_ = stepAt(e->position().x());
+  if (anchor_ >= 0) emit rangeSelected(anchor_, anchor_);
+}
+
+void SpeedPlot::mouseMoveEvent(QMouseEvent* e) {
+  const int k = stepAt(e->position().x());
+  if (anchor_ >= 0 && k >= 0 && (e->buttons() & Qt::LeftButton)) emit rangeSelected(std::min(anchor_, k), std::max(anchor_, k));
+}
 
 void SpeedPlot::paintEvent(QPaintEvent*) {
   QPainter p(this);

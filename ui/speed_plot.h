@@ -16,12 +16,19 @@ class SpeedPlot : public QWidget {
   void setSelection(int first, int last);
   QSize sizeHint() const override { return {360, 140}; }
 
+ signals:
+  // A drag along the plot (the timeline) selects the steps it covers.
+  void rangeSelected(int first, int last);
+
  protected:
   void paintEvent(QPaintEvent*) override;
+  void mousePressEvent(QMouseEvent* e) override;
+  void mouseMoveEvent(QMouseEvent* e) override;
 
  private:
   std::vector<double> v_, w_, pv_, pw_;
-  int pfirst_ = -1, cursor_ = -1, sel0_ = -1, sel1_ = -1;
+  int pfirst_ = -1, cursor_ = -1, sel0_ = -1, sel1_ = -1, anchor_ = -1;
+  int stepAt(double x) const;
 };
 
 }  // namespace scaffold::ui

@@ -117,7 +117,9 @@ TEST(Cli, PredictWritesOneRowPerQuery) {
     ASSERT_EQ(cells.size(), 5u) << line;
     EXPECT_TRUE(std::isfinite(std::stod(cells[0])) && std::isfinite(std::stod(cells[1])));
     EXPECT_TRUE(cells[4] == "left" || cells[4] == "straight" || cells[4] == "right") << cells[4];
-    if (rows == 3) EXPECT_EQ(cells[3], "0");  // far from all data: weakly supported
+    if (rows == 3) {
+      EXPECT_EQ(cells[3], "0");  // far from all data: weakly supported
+    }
   }
   EXPECT_EQ(rows, 3);
   const Result one = run("predict " + session().string() + " --policy right", "1,0,0,-0.2,0,-0.75\n");

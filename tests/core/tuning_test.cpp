@@ -59,6 +59,7 @@ TEST(Tuning, ClassificationTuningSeparatesClustersOnRelevantDimension) {
   Dataset a, b;
   for (int i = 0; i < 200; ++i) {
     DataPoint p;
+    p.a = Act::Zero();
     for (int k = 0; k < kObsDim; ++k) p.z[k] = wide(g);
     p.z[3] = n(g);
     a.points.push_back(p);
@@ -82,4 +83,14 @@ TEST(Tuning, SubsampleKeepsEveryStrideRow) {
   ASSERT_EQ(s.rows(), 4);
   EXPECT_EQ(s(1, 0), 3);
   EXPECT_EQ(s(3, 0), 9);
+}
+
+TEST(Tuning, CancelStopsTuning) {
+  const Dataset d = synthetic(300, 4);
+  std::atomic<bool> flag{true};
+  TuningConfig cfg;
+  cfg.cancel = &flag;
+  EXPECT_THROW(tuneRegression(d, cfg), Cancelled);
+  flag = false;
+  EXPECT_NO_THROW(tuneRegression(d, cfg));
 }
