@@ -44,7 +44,7 @@ TEST(Policy, FeaturesSeparateThePrimitives) {
   const double acc = static_cast<double>(right) / total;
   RecordProperty("accuracy", std::to_string(acc));
   std::printf("held-out primitive classification accuracy: %.3f (%d points)\n", acc, total);
-  // Measured 0.816 (chance: 0.33). Part of each turn region is straight lead-in and lead-out,
+  // Measured 0.802 (chance: 0.33). Part of each turn region is straight lead-in and lead-out,
   // so a perfect curvature classifier could not reach 1.
   EXPECT_GT(acc, 0.75);
 }
