@@ -4,6 +4,7 @@
 #include <thread>
 
 #include "core/stats.h"
+#include "core/tuning.h"
 #include "sim/policy.h"
 
 namespace scaffold::sim {
@@ -35,13 +36,14 @@ Summary summarize(const std::vector<RunResult>& runs) {
 
 std::vector<RunResult> evaluatePolicy(const Track& track, const core::Learner& learner, int policy, const Course& course,
                                       int runs, std::uint64_t seed, int jobs, const EpisodeConfig& cfg,
-                                      std::vector<std::vector<core::TraceStep>>* traces) {
+                                      std::vector<std::vector<core::TraceStep>>* traces, const EvalControl& control) {
   const Camera camera(track, cfg.camera);
   std::vector<RunResult> out(static_cast<std::size_t>(std::max(0, runs)));
   if (traces) traces->assign(out.size(), {});
   std::atomic<int> next{0};
   auto worker = [&] {
     for (int i = next++; i < runs; i = next++) {
+      if (control.cancel && control.cancel->load()) return;
       DatasetPolicy dp(learner, policy);
       ScaffoldPolicy sp(learner);
       Controller& c = policy < 0 ? static_cast<Controller&>(sp) : static_cast<Controller&>(dp);
@@ -51,6 +53,7 @@ std::vector<RunResult> evaluatePolicy(const Track& track, const core::Learner& l
       auto& r = out[static_cast<std::size_t>(i)];
       r.index = i, r.seed = s, r.outcome = e.outcome(), r.metrics = e.metrics();
       if (traces) (*traces)[static_cast<std::size_t>(i)] = e.trace();
+      if (control.done) ++*control.done;
     }
   };
   jobs = std::max(1, std::min(jobs, runs));
@@ -61,6 +64,7 @@ std::vector<RunResult> evaluatePolicy(const Track& track, const core::Learner& l
     for (int t = 0; t < jobs; ++t) pool.emplace_back(worker);
     for (auto& th : pool) th.join();
   }
+  if (control.cancel && control.cancel->load()) throw core::Cancelled();
   return out;
 }
 

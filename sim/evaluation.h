@@ -1,6 +1,7 @@
 // N executions of a policy on a course, optionally spread over threads; results do not
 // depend on the number of threads (run i always uses seed streamSeed(seed, 1000 + i)).
 #pragma once
+#include <atomic>
 #include <optional>
 #include <string>
 #include <vector>
@@ -29,9 +30,17 @@ struct Summary {
 };
 Summary summarize(const std::vector<RunResult>& runs);
 
+// For a caller that shows progress and can cancel (the workstation): `done` counts finished
+// executions; once `cancel` is set no new execution starts and core::Cancelled is thrown.
+struct EvalControl {
+  std::atomic<int>* done = nullptr;
+  const std::atomic<bool>* cancel = nullptr;
+};
+
 // policy: a dataset index, or -1 for the scaffolded policy.
 std::vector<RunResult> evaluatePolicy(const Track& track, const core::Learner& learner, int policy, const Course& course,
                                       int runs, std::uint64_t seed, int jobs, const EpisodeConfig& cfg = {},
-                                      std::vector<std::vector<core::TraceStep>>* traces = nullptr);
+                                      std::vector<std::vector<core::TraceStep>>* traces = nullptr,
+                                      const EvalControl& control = {});
 
 }  // namespace scaffold::sim

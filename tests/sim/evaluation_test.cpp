@@ -44,3 +44,22 @@ TEST(Evaluation, SummaryStatistics) {
   runs.erase(runs.begin() + 1);
   EXPECT_FALSE(sim::summarize(runs).efficiency_mean.has_value());
 }
+
+TEST(Evaluation, ProgressCountsRunsAndCancelStops) {
+  const sim::Track& t = test::paperTrack();
+  core::Learner l({"left", "straight", "right"}, {});
+  core::Dataset d;
+  d.points.push_back({core::Obs::Zero(), core::Act(0.5, 0.0), {}});
+  l.setDataset(1, d);
+  l.rederiveAll();
+  const sim::Course c = sim::courseFor(t, "straight");
+  std::atomic<int> done{0};
+  std::atomic<bool> cancel{false};
+  const auto runs = sim::evaluatePolicy(t, l, 1, c, 3, 2, 2, {}, nullptr, {&done, &cancel});
+  EXPECT_EQ(runs.size(), 3u);
+  EXPECT_EQ(done.load(), 3);
+  cancel = true;
+  done = 0;
+  EXPECT_THROW(sim::evaluatePolicy(t, l, 1, c, 3, 2, 1, {}, nullptr, {&done, &cancel}), core::Cancelled);
+  EXPECT_EQ(done.load(), 0);  // set before the start: no execution ran
+}
