@@ -84,4 +84,27 @@ int datasetIndexOrThrow(const core::Learner& l, const std::string& name) {
   throw UsageError("unknown dataset \"" + name + "\" (known: " + names + ")");
 }
 
+const core::RunRecord* runOption(const QCommandLineParser& p, const core::Session& s) {
+  if (p.isSet("run")) {
+    const int id = static_cast<int>(integerOption(p, "run", 0, 0, 1'000'000'000));
+    for (const auto& r : s.history)
+      if (r.id == id) return &r;
+    throw UsageError("the session has no run with id " + std::to_string(id));
+  }
+  const core::RunRecord* run = nullptr;
+  for (const auto& r : s.history)
+    if (!r.trace.empty()) run = &r;
+  return run;
+}
+
+std::pair<int, int> sizeOption(const QCommandLineParser& p, int w, int h) {
+  if (!p.isSet("size")) return {w, h};
+  const QStringList wh = p.value("size").split('x');
+  bool ok1 = false, ok2 = false;
+  if (wh.size() == 2) w = wh[0].toInt(&ok1), h = wh[1].toInt(&ok2);
+  if (!ok1 || !ok2 || w < 16 || h < 16 || w > 8192 || h > 8192)
+    throw UsageError("--size must be WxH with 16..8192 pixels each, got \"" + str(p.value("size")) + "\"");
+  return {w, h};
+}
+
 }  // namespace scaffold::app

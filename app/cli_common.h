@@ -34,6 +34,12 @@ sim::Track loadTrackOrThrow(const std::string& path);
 // Dataset index by name in a learner; UsageError listing the names if unknown.
 int datasetIndexOrThrow(const core::Learner& l, const std::string& name);
 
+// --run K: the history run with id K (UsageError if none); without it the latest run with a
+// path, or nullptr when the session has none.
+const core::RunRecord* runOption(const QCommandLineParser& p, const core::Session& s);
+// --size WxH (16..8192 each), or the default.
+std::pair<int, int> sizeOption(const QCommandLineParser& p, int w, int h);
+
 int cmdImport(const QStringList& args);
 int cmdInspect(const QStringList& args);
 int cmdPredict(const QStringList& args);
@@ -42,6 +48,8 @@ int cmdEvaluate(const QStringList& args);
 int cmdReproduce(const QStringList& args);
 int cmdSoak(const QStringList& args);
 int cmdRender(const QStringList& args);
+int cmdVideo(const QStringList& args);
+int runScreenshot(int argc, char** argv);  // app/gui_main.cpp (offscreen Qt + OSMesa)
 int runWorkstation(int argc, char** argv);  // app/gui_main.cpp
 
 }  // namespace scaffold::app

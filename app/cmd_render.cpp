@@ -21,26 +21,10 @@ int cmdRender(const QStringList& args) {
   const std::string out = required(p, "out");
   const core::Session s = loadSessionOrThrow(str(p.positionalArguments()[0]));
   const sim::Track track = trackOf(s);
-  int w = 1200, h = 900;
-  if (p.isSet("size")) {
-    const QStringList wh = p.value("size").split('x');
-    bool ok1 = false, ok2 = false;
-    if (wh.size() == 2) w = wh[0].toInt(&ok1), h = wh[1].toInt(&ok2);
-    if (!ok1 || !ok2 || w < 16 || h < 16 || w > 8192 || h > 8192)
-      throw UsageError("--size must be WxH with 16..8192 pixels each, got \"" + str(p.value("size")) + "\"");
-  }
+  const auto [w, h] = sizeOption(p, 1200, 900);
   const std::string colour = p.isSet("colour") ? str(p.value("colour")) : "support";
   if (colour != "support" && colour != "selection") throw UsageError("--colour must be support or selection");
-  const core::RunRecord* run = nullptr;
-  if (p.isSet("run")) {
-    const int id = static_cast<int>(integerOption(p, "run", 0, 0, 1'000'000'000));
-    for (const auto& r : s.history)
-      if (r.id == id) run = &r;
-    if (!run) throw UsageError("the session has no run with id " + std::to_string(id));
-  } else {
-    for (const auto& r : s.history)
-      if (!r.trace.empty()) run = &r;
-  }
+  const core::RunRecord* run = runOption(p, s);
   ui::Scene scene;
   scene.track = &track;
   if (run) ui::setRunPath(scene, *run, colour == "selection", static_cast<int>(s.primitives.size()),

@@ -46,3 +46,108 @@ int runWorkstation(int argc, char** argv) {
 }
 
 }  // namespace scaffold::app
+
+// ---- scaffold screenshot ---------------------------------------------------------------
+
+#include <QCommandLineParser>
+#include <QDockWidget>
+
+#include "ui/camera_panel.h"
+#include "ui/evaluate_view.h"
+#include "ui/learning_curve_view.h"
+#include "ui/selection_view.h"
+
+namespace scaffold::app {
+
+namespace {
+int screenshot(const QStringList& args) {
+  QCommandLineParser p;
+  p.addPositionalArgument("session", "Session file.");
+  p.addOption({"out", "PNG file to write.", "FILE.png"});
+  p.addOption({"view", "main (the whole window, default), evaluate, camera, selection or learning.", "VIEW"});
+  p.addOption({"size", "Image size (default: 1600x1000 for main, a size per view otherwise).", "WxH"});
+  p.addOption({"run", "History id of the run to show (default: the latest run with a path).", "K"});
+  p.addOption({"step", "Playback step (default: the last for main, the middle for camera).", "S"});
+  p.addOption({"runs", "evaluate: executions per policy (default 10).", "N"});
+  p.addOption({"support-map", "main: show the support map at this speed (m/s).", "SPEED"});
+  if (!parseOrHelp(p, args, "Take a screenshot of the workstation window or one of its views with no display: Qt's "
+                            "offscreen platform, the world view drawn through OSMesa."))
+    return kExitOk;
+  if (p.positionalArguments().size() != 1) throw UsageError("give one SESSION file");
+  const std::string out = required(p, "out");
+  const QString view = p.isSet("view") ? p.value("view") : "main";
+  static const std::map<QString, std::pair<int, int>> sizes = {
+      {"main", {1600, 1000}}, {"evaluate", {1400, 820}}, {"camera", {700, 460}}, {"selection", {1400, 440}}, {"learning", {1200, 680}}};
+  if (!sizes.count(view)) throw UsageError("--view must be main, evaluate, camera, selection or learning");
+  const auto [w, h] = sizeOption(p, sizes.at(view).first, sizes.at(view).second);
+  const std::string path = str(p.positionalArguments()[0]);
+  const core::Session s = loadSessionOrThrow(path);  // clear one-line error before any window
+  const core::RunRecord* run = runOption(p, s);
+  const int steps = run ? static_cast<int>(run->trace.size()) : 0;
+  const int step = static_cast<int>(integerOption(p, "step", view == "camera" ? steps / 2 : steps - 1, -1, 100'000'000));
+  if (run && step >= steps) throw UsageError("--step must be below the run's " + std::to_string(steps) + " steps");
+  const int runs = static_cast<int>(integerOption(p, "runs", 10, 1, 100'000));
+  double speed = 0;
+  if (p.isSet("support-map")) {
+    bool ok = false;
+    speed = p.value("support-map").toDouble(&ok);
+    if (!ok || !(speed >= 0.1 && speed <= 3.0)) throw UsageError("--support-map must be a speed in 0.1..3 m/s");
+  }
+
+  ui::MainWindow win(ui::Teaching::fromSession(path), QString::fromStdString(path));
+  win.resize(w, h);
+  if (run) win.showRunId(run->id, step);
+  if (speed > 0) win.setSupportMap(true, speed);
+  win.show();
+  QApplication::processEvents();
+  QWidget* target = &win;
+  if (view != "main") {
+    QDockWidget* d = win.dock(view);
+    d->setFloating(true);
+    d->show();
+    d->raise();
+    d->resize(w, h);
+    target = view == "evaluate" ? static_cast<QWidget*>(win.evaluateView())
+             : view == "learning" ? static_cast<QWidget*>(win.learningCurveView())
+             : view == "selection" ? static_cast<QWidget*>(win.selectionView())
+                                   : static_cast<QWidget*>(win.cameraPanel());
+  }
+  if (view == "evaluate") {
+    ui::EvaluateView* ev = win.evaluateView();
+    for (int i = 0; i < static_cast<int>(ev->targets().size()); ++i) {
+      if (!ev->start(i, runs, 1)) continue;
+      ev->waitIdle();
+    }
+  }
+  if (view == "camera" && run) win.cameraPanel()->setStep(step);
+  for (int i = 0; i < 5; ++i) QApplication::processEvents();
+  const QImage img = target->grab().toImage();
+  if (img.isNull() || !img.save(QString::fromStdString(out), "PNG")) {
+    std::cerr << "scaffold screenshot: cannot write " << out << "\n";
+    return 1;
+  }
+  std::cerr << "wrote " << out << " (" << img.width() << "x" << img.height() << ", view " << str(view) << ")\n";
+  return kExitOk;
+}
+}  // namespace
+
+int runScreenshot(int argc, char** argv) {
+  // No display needed: Qt's offscreen platform unless the caller chose one.
+  if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+  QApplication app(argc, argv);
+  QApplication::setApplicationName("scaffold-screenshot");  // its own settings: not the user's layout
+  QApplication::setOrganizationName("Scaffold");
+  QStringList args{"scaffold screenshot"};
+  for (int i = 2; i < argc; ++i) args << QString::fromLocal8Bit(argv[i]);
+  try {
+    return screenshot(args);
+  } catch (const UsageError& e) {
+    std::cerr << "scaffold screenshot: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "scaffold screenshot: error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace scaffold::app

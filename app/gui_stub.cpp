@@ -9,3 +9,9 @@ int runWorkstation(int, char**) {
   return kExitBadInput;
 }
 }  // namespace scaffold::app
+namespace scaffold::app {
+int runScreenshot(int, char**) {
+  std::cerr << "scaffold screenshot: this build has no workstation (configured with SCAFFOLD_BUILD_UI=OFF)\n";
+  return kExitBadInput;
+}
+}  // namespace scaffold::app

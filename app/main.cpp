@@ -18,6 +18,8 @@ const std::map<std::string, std::pair<int (*)(const QStringList&), const char*>>
       {"evaluate", {cmdEvaluate, "run N executions of a policy and print the paper's metrics"}},
       {"reproduce", {cmdReproduce, "run the paper's whole protocol with the scripted teacher"}},
       {"render", {cmdRender, "draw a run over the track to PNG, headless (OSMesa)"}},
+      {"video", {cmdVideo, "play a run back at real time into an .mp4 or .avi, headless (OSMesa)"}},
+      {"screenshot", {nullptr, "the workstation window or one view to PNG, headless (offscreen Qt + OSMesa)"}},
       {"soak", {cmdSoak, "many full-track practice runs, recording memory and time per run"}},
   };
   return c;
@@ -33,6 +35,7 @@ void usage(std::ostream& os) {
 int main(int argc, char** argv) {
   // No subcommand, or a session file: the workstation (needs a display). Everything else is
   // headless, on QCoreApplication, and never touches GUI code.
+  if (argc >= 2 && !std::strcmp(argv[1], "screenshot")) return runScreenshot(argc, argv);
   if (argc < 2 || (commands().find(argv[1]) == commands().end() && std::strlen(argv[1]) > 5 &&
                    !std::strcmp(argv[1] + std::strlen(argv[1]) - 5, ".json")))
     return runWorkstation(argc, argv);

@@ -40,10 +40,12 @@ class Runner {
     if (progress_) progress_(m);
   }
 
-  std::vector<core::TraceStep> demonstrate(const Course& c, std::uint64_t seed, core::Outcome* out = nullptr) {
+  std::vector<core::TraceStep> demonstrate(const Course& c, std::uint64_t seed, core::Outcome* out = nullptr,
+                                          Metrics* metrics = nullptr) {
     Demonstrator d(track_, c, seed, cfg_.demonstrator);
     auto r = runEpisode(track_, camera_, c, d, seed, cfg_.episode);
     if (out) *out = r.outcome;
+    if (metrics) *metrics = r.metrics;
     return std::move(r.trace);
   }
 
@@ -129,11 +131,12 @@ class Runner {
       if (!stop) {
         const std::uint64_t ds = demoSeed(cfg_.seed, j, cfg_.demos + i);
         core::Outcome out;
-        const auto tr = demonstrate(c, ds, &out);
+        Metrics dm;
+        const auto tr = demonstrate(c, ds, &out, &dm);
         const int id = s.next_id;
         l.addPoints(j, demoPoints(tr, id));
         dev.datapoints += tr.size();
-        EpisodeResult dr{out, tr, {}};
+        EpisodeResult dr{out, tr, dm};
         s.addRun(record(s, "demo", 1, kPrimitives[static_cast<std::size_t>(j)], c, ds, dr));
         l.rederive(j);
       }
@@ -189,7 +192,8 @@ class Runner {
       if (!stop && !feedback) {
         const std::uint64_t ds = fullDemoSeed(cfg_.seed, i);
         core::Outcome out;
-        const auto tr = demonstrate(c, ds, &out);
+        Metrics dm;
+        const auto tr = demonstrate(c, ds, &out, &dm);
         const int id = s.next_id;
         // Route each demonstrated point as FPS routes feedback: by the policy the learner
         // would have selected there and that policy's support.
@@ -202,7 +206,7 @@ class Runner {
         }
         for (std::size_t j = 0; j < add.size(); ++j)
           if (!add[j].empty()) l.addPoints(static_cast<int>(j), add[j]), touched[j] = true, dev.datapoints += add[j].size();
-        EpisodeResult dr{out, tr, {}};
+        EpisodeResult dr{out, tr, dm};
         s.addRun(record(s, "demo", 2, "scaffold", c, ds, dr));
       }
       rederiveTouched(l, touched);
@@ -279,10 +283,11 @@ class Runner {
       for (int k = 0; k < cfg_.demos; ++k) {
         const std::uint64_t ds = demoSeed(cfg_.seed, j, k);
         core::Outcome out;
-        const auto tr = demonstrate(c, ds, &out);
+        Metrics dm;
+        const auto tr = demonstrate(c, ds, &out, &dm);
         const int id = fps.next_id;
         pdi.addPoints(j, demoPoints(tr, id));
-        EpisodeResult dr{out, tr, {}};
+        EpisodeResult dr{out, tr, dm};
         const core::RunRecord rec = record(fps, "demo", 1, kPrimitives[static_cast<std::size_t>(j)], c, ds, dr);
         fps.addRun(rec);
         md.addRun(rec);

@@ -10,6 +10,9 @@ function(scaffold_test name label)
   target_link_libraries(${name} PRIVATE scaffold_sim GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE SCAFFOLD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              SCAFFOLD_BINARY="$<TARGET_FILE:scaffold>" SCAFFOLD_REPRODUCE_DIR="${SCAFFOLD_REPRODUCE_DIR}")
+  if(SCAFFOLD_BUILD_UI)
+    target_compile_definitions(${name} PRIVATE SCAFFOLD_HAS_UI=1)
+  endif()
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} TIMEOUT 900 FIXTURES_REQUIRED reproduce_quick
                        DISCOVERY_TIMEOUT 60)
 endfunction()

@@ -5,7 +5,7 @@ target_link_libraries(scaffold_render PUBLIC scaffold_sim)
 # Headless rendering through OSMesa (no Qt, no display).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-add_library(scaffold_headless STATIC osmesa_render.cpp)
+add_library(scaffold_headless STATIC osmesa_render.cpp video.cpp)
 target_link_libraries(scaffold_headless PUBLIC scaffold_render PkgConfig::OSMESA)
 
 if(NOT SCAFFOLD_BUILD_UI)
@@ -14,5 +14,6 @@ endif()
 
 # The Qt6 Widgets workstation.
 set(CMAKE_AUTOMOC ON)
-add_library(scaffold_ui STATIC teaching.cpp world_view.cpp speed_plot.cpp main_window.cpp)
-target_link_libraries(scaffold_ui PUBLIC scaffold_render scaffold_sim Qt6::Widgets Qt6::OpenGLWidgets Qt6::Concurrent)
+add_library(scaffold_ui STATIC teaching.cpp world_view.cpp speed_plot.cpp main_window.cpp
+  evaluate_view.cpp learning_curve_view.cpp selection_view.cpp camera_panel.cpp)
+target_link_libraries(scaffold_ui PUBLIC scaffold_render scaffold_headless scaffold_sim Qt6::Widgets Qt6::OpenGLWidgets Qt6::Concurrent Qt6::Charts)

@@ -4,6 +4,9 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QProgressDialog>
+#include <QScrollArea>
 #include <QDir>
 #include <QDockWidget>
 #include <QFileDialog>
@@ -30,7 +33,13 @@
 #include "core/atomic_file.h"
 #include "core/csv.h"
 #include "core/operators.h"
+#include "sim/support_map.h"
+#include "ui/camera_panel.h"
+#include "ui/evaluate_view.h"
+#include "ui/learning_curve_view.h"
+#include "ui/selection_view.h"
 #include "ui/speed_plot.h"
+#include "ui/video.h"
 #include "ui/world_view.h"
 
 namespace scaffold::ui {
@@ -119,7 +128,13 @@ MainWindow::MainWindow(std::unique_ptr<Teaching> t, const QString& path, QWidget
   });
   QSettings s;
   if (!restoreGeometry(s.value("window/geometry").toByteArray())) resize(1280, 820);
-  restoreState(s.value("window/state").toByteArray());
+  if (!restoreState(s.value("window/state").toByteArray())) {
+    // First start: most of the window for the world view (once the window is laid out).
+    QTimer::singleShot(0, this, [this] {
+      resizeDocks({findChild<QDockWidget*>("PlaybackDock")}, {230}, Qt::Vertical);
+      resizeDocks({findChild<QDockWidget*>("FeedbackDock"), findChild<QDockWidget*>("HistoryDock")}, {380, 260}, Qt::Horizontal);
+    });
+  }
   setTeaching(std::move(t_), path_);
   statusBar()->showMessage(tr("Pick a course, then Demonstrate (Ctrl+D) or Practice (Ctrl+P). F1 lists the shortcuts."));
 }
@@ -164,6 +179,13 @@ void MainWindow::buildActions() {
   add(file, tr("Save &As..."), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S), [this] {
     const QString p = QFileDialog::getSaveFileName(this, tr("Save session as"), path_, tr("Sessions (*.json)"));
     if (!p.isEmpty()) saveSessionTo(p);
+  });
+  file->addSeparator();
+  add(file, tr("Export run as &video..."), QKeySequence(Qt::CTRL | Qt::Key_E), [this] {
+    if (!t_->session().findRun(shown_run_)) return statusBar()->showMessage(tr("Pick a run in the history first."), 4000);
+    const QString p = QFileDialog::getSaveFileName(this, tr("Export video"), QString("run%1.mp4").arg(shown_run_),
+                                                   tr("Videos (*.mp4 *.avi)"));
+    if (!p.isEmpty()) exportVideo(p);
   });
   file->addSeparator();
   add(file, tr("&Quit"), QKeySequence(Qt::CTRL | Qt::Key_Q), [this] { close(); });
@@ -212,6 +234,17 @@ void MainWindow::buildActions() {
   add(teach, tr("Toggle &colouring"), QKeySequence(Qt::CTRL | Qt::Key_L),
       [this] { colouring_->setCurrentIndex(1 - colouring_->currentIndex()); });
   add(teach, tr("&Fit view"), QKeySequence(Qt::Key_F), [this] { view_->fitView(); });
+  support_action_ = add(teach, tr("Support &map"), QKeySequence(Qt::CTRL | Qt::Key_M), [this] { updateSupportMap(); });
+  support_action_->setCheckable(true);
+  support_action_->setToolTip(tr("Colour the centreline by the scaffolded policy's data support at the given speed"));
+  tb->addAction(support_action_);
+  support_speed_ = new QDoubleSpinBox(this);
+  support_speed_->setRange(0.1, 3.0);
+  support_speed_->setSingleStep(0.1);
+  support_speed_->setValue(1.0);
+  support_speed_->setSuffix(tr(" m/s"));
+  tb->addWidget(support_speed_);
+  connect(support_speed_, &QDoubleSpinBox::valueChanged, this, [this] { updateSupportMap(); });
   counter_ = new QLabel(this);
   tb->addWidget(counter_);
 
@@ -270,6 +303,7 @@ void MainWindow::buildDocks() {
     cursor_ = v;
     plot_->setCursor(v);
     updatePath();
+    if (camera_dock_->isVisible()) camera_->setStep(v);
   });
   auto* d2 = new QDockWidget(tr("Playback"), this);
   d2->setObjectName("PlaybackDock");
@@ -339,6 +373,136 @@ void MainWindow::buildDocks() {
   d4->setWidget(hw);
   addDockWidget(Qt::LeftDockWidgetArea, d4);
   op_->setCurrentIndex(8);  // 7 Adjust turn: a common first choice
+
+  // Analysis: evaluate, learning curve and selection are tabs beside playback at the bottom,
+  // so the world view keeps most of the window; the camera panel is a tab beside the datasets.
+  // Each in a scroll area, so that a small dock scrolls instead of squeezing the world view.
+  auto dockFor = [this](QWidget* w, const QString& title, const QString& name) {
+    auto* d = new QDockWidget(title, this);
+    d->setObjectName(name);
+    auto* sc = new QScrollArea(d);
+    sc->setWidgetResizable(true);
+    sc->setFrameShape(QFrame::NoFrame);
+    sc->setWidget(w);
+    d->setWidget(sc);
+    return d;
+  };
+  eval_ = new EvaluateView(this);
+  curve_ = new LearningCurveView(this);
+  selview_ = new SelectionView(this);
+  camera_ = new CameraPanel(this);
+  eval_dock_ = dockFor(eval_, tr("Evaluate"), "EvaluateDock");
+  curve_dock_ = dockFor(curve_, tr("Learning curve"), "LearningCurveDock");
+  sel_dock_ = dockFor(selview_, tr("Selection"), "SelectionDock");
+  camera_dock_ = dockFor(camera_, tr("Camera"), "CameraDock");
+  addDockWidget(Qt::BottomDockWidgetArea, eval_dock_);
+  tabifyDockWidget(d2, eval_dock_);
+  tabifyDockWidget(d2, curve_dock_);
+  tabifyDockWidget(d2, sel_dock_);
+  d2->raise();
+  addDockWidget(Qt::RightDockWidgetArea, camera_dock_);
+  tabifyDockWidget(d3, camera_dock_);
+  camera_dock_->raise();
+  connect(camera_dock_, &QDockWidget::visibilityChanged, this, [this](bool on) {
+    if (on) camera_->setStep(cursor_);
+  });
+  QMenu* views = menuBar()->addMenu(tr("&View"));
+  for (QDockWidget* d : findChildren<QDockWidget*>()) views->addAction(d->toggleViewAction());
+}
+
+QDockWidget* MainWindow::dock(const QString& v) const {
+  if (v == "evaluate") return eval_dock_;
+  if (v == "learning") return curve_dock_;
+  if (v == "selection") return sel_dock_;
+  if (v == "camera") return camera_dock_;
+  return nullptr;
+}
+
+bool MainWindow::showRunId(int id, int step) {
+  const core::RunRecord* r = t_->session().findRun(id);
+  if (!r) return false;
+  cursor_ = step;
+  showRun(r);
+  return true;
+}
+
+void MainWindow::setSupportMap(bool on, double speed) {
+  support_speed_->setValue(speed);
+  support_action_->setChecked(on);
+  updateSupportMap();
+}
+
+void MainWindow::updateSupportMap() {
+  Scene& sc = view_->scene();
+  sc.support_map.clear();
+  if (support_action_->isChecked() && !busy_) {
+    sim::SupportMapConfig cfg;
+    cfg.speed = support_speed_->value();
+    const int levels = static_cast<int>(t_->session().config.support.kappas.size());
+    const auto m = sim::supportMap(t_->track(), t_->camera(), t_->learner(), sim::courseFor(t_->track(), ""), cfg);
+    int weak = 0;
+    for (const auto& x : m) {
+      sc.support_map.push_back({static_cast<float>(x.pose.x), static_cast<float>(x.pose.y), static_cast<float>(x.pose.theta),
+                                supportColour(x.support_level, levels)});
+      weak += x.support_level >= levels;
+    }
+    statusBar()->showMessage(m.empty() ? tr("Support map: no data yet.")
+                                       : tr("Support map at %1 m/s: %2% of the centreline beyond τ(κ=%3) (red).")
+                                             .arg(cfg.speed, 0, 'f', 1)
+                                             .arg(100.0 * weak / static_cast<double>(m.size()), 0, 'f', 0)
+                                             .arg(t_->session().config.support.kappas.back()),
+                             6000);
+  }
+  view_->redraw();
+}
+
+bool MainWindow::exportVideo(const QString& path) {
+  const core::RunRecord* r = t_->session().findRun(shown_run_);
+  if (!r) return false;
+  // The export runs on a worker thread with its own OSMesa context, on copies of what it draws.
+  auto session = std::make_shared<core::Session>();
+  session->primitives = t_->session().primitives;
+  session->config = t_->session().config;
+  auto run = std::make_shared<core::RunRecord>(*r);
+  auto track = std::make_shared<sim::Track>(t_->track());
+  auto done = std::make_shared<std::atomic<int>>(0);
+  auto stop = std::make_shared<std::atomic<bool>>(false);
+  QProgressDialog dlg(tr("Writing %1...").arg(QFileInfo(path).fileName()), tr("Cancel"), 0, static_cast<int>(run->trace.size()), this);
+  dlg.setWindowModality(Qt::WindowModal);
+  dlg.setMinimumDuration(300);
+  ui::VideoOptions opt;
+  opt.by_selection = colouring_->currentIndex() == 1;
+  opt.progress = [done, stop](int k, int) {
+    *done = k;
+    return !stop->load();
+  };
+  auto error = std::make_shared<QString>();
+  QFutureWatcher<void> w;
+  QEventLoop loop;
+  connect(&w, &QFutureWatcher<void>::finished, &loop, &QEventLoop::quit);
+  QTimer poll;
+  connect(&poll, &QTimer::timeout, this, [&] {
+    dlg.setValue(done->load());
+    if (dlg.wasCanceled()) *stop = true;
+  });
+  poll.start(100);
+  w.setFuture(QtConcurrent::run([=] {
+    try {
+      writeRunVideo(path.toStdString(), *session, *track, *run, opt);
+    } catch (const std::exception& e) {
+      *error = QString::fromStdString(e.what());
+    }
+  }));
+  loop.exec();
+  poll.stop();
+  dlg.reset();
+  if (!error->isEmpty()) {
+    if (!stop->load()) QMessageBox::warning(this, tr("Export video"), *error);
+    statusBar()->showMessage(stop->load() ? tr("Video export cancelled.") : tr("Video export failed."), 5000);
+    return false;
+  }
+  statusBar()->showMessage(tr("Wrote %1 (%2 frames at 30 fps)").arg(path).arg(run->trace.size()), 5000);
+  return true;
 }
 
 void MainWindow::setTeaching(std::unique_ptr<Teaching> t, const QString& path) {
@@ -348,6 +512,7 @@ void MainWindow::setTeaching(std::unique_ptr<Teaching> t, const QString& path) {
   path_ = path;
   undo_.clear();
   view_->setTrack(&t_->track());
+  eval_->setTeaching(t_.get());
   view_->scene().path.clear();
   view_->scene().robot.reset();
   shown_run_ = -1;
@@ -523,7 +688,7 @@ void MainWindow::teleopTick() {
                     .arg(t_->teleop().target()[0], 0, 'f', 2)
                     .arg(t_->teleop().target()[1], 0, 'f', 2)
                     .arg(e->time(), 0, 'f', 1));
-  view_->update();
+  view_->redraw();
   if (e->done()) finishDemo();
 }
 
@@ -616,8 +781,10 @@ void MainWindow::refreshAll() {
   int practice = 0;
   for (const auto& r : t_->session().history) practice += r.kind == "practice";
   counter_->setText(tr("  phase %1 · %2 practice runs  ").arg(t_->session().phase).arg(practice));
+  curve_->setHistory(t_->session().history);
+  if (support_action_->isChecked()) updateSupportMap();
   if (const core::RunRecord* r = t_->session().findRun(shown_run_)) showRun(r);
-  else view_->update();
+  else view_->redraw();
 }
 
 void MainWindow::refreshDatasets() {
@@ -676,6 +843,9 @@ void MainWindow::showRun(const core::RunRecord* r) {
     timeline_->setValue(cursor_);
   }
   view_->scene().highlight_region = r->region;
+  selview_->setRun(&t_->track(), r, t_->learner().primitives());
+  camera_->setRun(&t_->track(), &t_->camera(), r);
+  if (camera_dock_->isVisible()) camera_->setStep(cursor_);
   if (sel_last_ >= static_cast<int>(r->trace.size())) sel_first_ = sel_last_ = -1;
   updatePath();
   updatePreview();
@@ -685,7 +855,7 @@ void MainWindow::updatePath() {
   const core::RunRecord* r = t_->session().findRun(shown_run_);
   Scene& sc = view_->scene();
   sc.path.clear();
-  if (!r) return view_->update();
+  if (!r) return view_->redraw();
   const bool by_sel = colouring_->currentIndex() == 1;
   const int n_levels = static_cast<int>(t_->session().config.support.kappas.size());
   const int shown = cursor_ < 0 ? static_cast<int>(r->trace.size()) : std::min<int>(cursor_ + 1, static_cast<int>(r->trace.size()));
@@ -693,7 +863,7 @@ void MainWindow::updatePath() {
   sc.sel_first = sel_first_, sc.sel_last = std::min(sel_last_, shown - 1);
   legend_->setText(by_sel ? tr("Path colour = selected policy: dark = primitive (blue left, green straight, orange right), light = its feedback policy.")
                           : tr("Path colour = data support: green within τ(κ=1), yellow within τ(3), orange within τ(5), red weak (beyond τ(5))."));
-  view_->update();
+  view_->redraw();
 }
 
 void MainWindow::updatePreview() {
@@ -703,7 +873,7 @@ void MainWindow::updatePreview() {
     selection_label_->setText(tr("No segment selected: drag along the path, click a step, shift-click to extend, double-click a colour stretch."));
     preview_label_->clear();
     plot_->setPreview(-1, {}, {});
-    return view_->update();
+    return view_->redraw();
   }
   QStringList policies;
   for (int i = sel_first_; i <= sel_last_; ++i) {
@@ -743,7 +913,7 @@ void MainWindow::updatePreview() {
   preview_label_->setText(tr("Executed mean v %1 m/s, ω %2 rad/s\nCorrected mean v %3 m/s, ω %4 rad/s\n(blue line on the track: the path the corrected actions would drive)")
                               .arg(ev / n, 0, 'f', 2).arg(ew / n, 0, 'f', 2).arg(cv / n, 0, 'f', 2).arg(cw / n, 0, 'f', 2));
   plot_->setPreview(sel_first_, v, w);
-  view_->update();
+  view_->redraw();
 }
 
 void MainWindow::playTick() {

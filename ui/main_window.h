@@ -11,6 +11,8 @@
 #include "ui/teaching.h"
 
 class QComboBox;
+class QDockWidget;
+class QDoubleSpinBox;
 class QLabel;
 class QListWidget;
 class QProgressBar;
@@ -21,6 +23,10 @@ class QTimer;
 
 namespace scaffold::ui {
 
+class CameraPanel;
+class EvaluateView;
+class LearningCurveView;
+class SelectionView;
 class SpeedPlot;
 class WorldView;
 
@@ -33,6 +39,18 @@ class MainWindow : public QMainWindow {
   Teaching& teaching() { return *t_; }
   QUndoStack& undoStack() { return undo_; }
   WorldView* worldView() { return view_; }
+  EvaluateView* evaluateView() { return eval_; }
+  LearningCurveView* learningCurveView() { return curve_; }
+  SelectionView* selectionView() { return selview_; }
+  CameraPanel* cameraPanel() { return camera_; }
+  // The dock holding a view ("evaluate", "learning", "selection", "camera"), or nullptr.
+  QDockWidget* dock(const QString& view) const;
+  // Shows history run `id` with the playback at step k (-1: the last step); false if no such run.
+  bool showRunId(int id, int step = -1);
+  // The support map of the scaffolded policy along the centreline at `speed` m/s.
+  void setSupportMap(bool on, double speed);
+  // Writes the shown run as a video (the File menu's action, without the dialogs).
+  bool exportVideo(const QString& path);
   bool busy() const { return busy_; }
   static QString recoveryPath();
 
@@ -57,6 +75,7 @@ class MainWindow : public QMainWindow {
   void updatePath();
   void updatePreview();
   void updateTitle();
+  void updateSupportMap();
   bool confirmDiscard();
   // Runs work on the worker thread; Cancel restores `before` (the state before the step).
   void runInBackground(const QString& what, const Snapshot& before, std::function<void()> work, std::function<void()> done);
@@ -78,6 +97,13 @@ class MainWindow : public QMainWindow {
   QUndoStack undo_;
   WorldView* view_ = nullptr;
   SpeedPlot* plot_ = nullptr;
+  EvaluateView* eval_ = nullptr;
+  LearningCurveView* curve_ = nullptr;
+  SelectionView* selview_ = nullptr;
+  CameraPanel* camera_ = nullptr;
+  QDockWidget *eval_dock_ = nullptr, *curve_dock_ = nullptr, *sel_dock_ = nullptr, *camera_dock_ = nullptr;
+  QAction* support_action_ = nullptr;
+  QDoubleSpinBox* support_speed_ = nullptr;
   QComboBox *course_ = nullptr, *op_ = nullptr, *param_ = nullptr, *rate_ = nullptr, *colouring_ = nullptr;
   QLabel *selection_label_ = nullptr, *preview_label_ = nullptr, *hud_ = nullptr, *counter_ = nullptr, *legend_ = nullptr;
   QPushButton* apply_ = nullptr;

@@ -1,5 +1,6 @@
 #include "ui/scene_renderer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -175,6 +176,22 @@ void SceneRenderer::draw(const Scene& s, const ViewTransform& v) {
     const auto st = t.lineAt(t.startS()), fi = t.lineAt(t.finishS());
     strip({st.first, st.second}, {0.0f, 0.65f, 0.0f, 1}, 4, kLines);
     strip({fi.first, fi.second}, {0.8f, 0.0f, 0.8f, 1}, 4, kLines);
+  }
+  // Support map: a wide translucent band along the centreline, coloured per sample.
+  if (!s.support_map.empty()) {
+    verts_.clear(), cols_.clear();
+    for (const auto& p : s.support_map) {
+      verts_.push_back(p.x), verts_.push_back(p.y);
+      cols_.insert(cols_.end(), {p.colour.r, p.colour.g, p.colour.b, 0.5f});
+    }
+    g.EnableClientState(kColorArray);
+    g.ColorPointer(4, kFloat, 0, cols_.data());
+    g.VertexPointer(2, kFloat, 0, verts_.data());
+    // Most of the lane's width on screen, so the path drawn over it stays readable.
+    const double lane_px = s.track ? 0.7 * s.track->width() * v.scale : 9.0;
+    g.LineWidth(static_cast<float>(std::clamp(lane_px, 3.0, 60.0)));
+    g.DrawArrays(kLineStrip, 0, static_cast<int>(s.support_map.size()));
+    g.DisableClientState(kColorArray);
   }
   // Selected segment: a wide translucent band under the path.
   if (s.sel_first >= 0 && s.sel_last >= s.sel_first && s.sel_last < static_cast<int>(s.path.size())) {

@@ -36,6 +36,7 @@ struct Scene {
   bool heading_ticks = true;
   int sel_first = -1, sel_last = -1;       // highlighted step range, -1: none
   std::vector<sim::Vec2> ghost;            // preview path of corrected actions
+  std::vector<PathPoint> support_map;      // centreline coloured by support (a wide band)
   std::optional<sim::Pose> robot;
   double robot_radius = 0.3, fov_deg = 130, range = 5.0;
   std::string highlight_region;            // region drawn emphasised (practice course)

@@ -1,16 +1,77 @@
 #include "ui/world_view.h"
 
+#include <QGuiApplication>
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QOpenGLContext>
+#include <QOpenGLWidget>
+#include <QPainter>
 #include <QWheelEvent>
 #include <cmath>
 
+#include "ui/osmesa_render.h"
+
 namespace scaffold::ui {
 
-WorldView::WorldView(QWidget* parent) : QOpenGLWidget(parent) {
+// The GL surface: fills the view, draws its scene, leaves input to the view.
+class WorldView::GlCanvas : public QOpenGLWidget {
+ public:
+  explicit GlCanvas(WorldView* v) : QOpenGLWidget(v), v_(v) {
+    setAttribute(Qt::WA_TransparentForMouseEvents);
+    setFocusPolicy(Qt::NoFocus);
+  }
+
+ protected:
+  void initializeGL() override {
+    QOpenGLContext* ctx = context();
+    if (!renderer_.init([ctx](const char* name) { return reinterpret_cast<void*>(ctx->getProcAddress(name)); }))
+      qWarning("world view: %s", renderer_.error().c_str());
+  }
+  void paintGL() override {
+    ViewTransform t = v_->view_;
+    t.width = static_cast<int>(width() * devicePixelRatio()), t.height = static_cast<int>(height() * devicePixelRatio());
+    renderer_.draw(v_->scene_, t);
+  }
+
+ private:
+  WorldView* v_;
+  SceneRenderer renderer_;
+};
+
+WorldView::WorldView(QWidget* parent) : QWidget(parent) {
   setFocusPolicy(Qt::StrongFocus);
   setMinimumSize(400, 300);
+  const bool software = QGuiApplication::platformName() == "offscreen" || qEnvironmentVariableIntValue("SCAFFOLD_SOFTWARE_GL") == 1;
+  if (!software) canvas_ = new GlCanvas(this);
+}
+
+WorldView::~WorldView() = default;
+
+void WorldView::redraw() {
+  if (canvas_) canvas_->update();
+  else update();
+}
+
+void WorldView::resizeEvent(QResizeEvent*) {
+  if (canvas_) canvas_->setGeometry(rect());
+  view_.width = static_cast<int>(width() * devicePixelRatio()), view_.height = static_cast<int>(height() * devicePixelRatio());
+  if (!fitted_ || !user_moved_) fitView();  // follow the window until the user pans or zooms
+}
+
+void WorldView::paintEvent(QPaintEvent*) {
+  if (canvas_) return;
+  const int w = std::max(1, width()), h = std::max(1, height());
+  QPainter painter(this);
+  try {
+    if (!soft_ || soft_->width() != w || soft_->height() != h) soft_ = std::make_unique<OffscreenRenderer>(w, h);
+    ViewTransform t = view_;
+    t.width = w, t.height = h;
+    const cv::Mat bgr = soft_->render(scene_, t);
+    painter.drawImage(0, 0, QImage(bgr.data, bgr.cols, bgr.rows, static_cast<int>(bgr.step), QImage::Format_BGR888));
+  } catch (const std::exception& e) {
+    painter.fillRect(rect(), Qt::lightGray);
+    painter.drawText(rect(), Qt::AlignCenter, QString("No renderer: %1").arg(e.what()));
+  }
 }
 
 void WorldView::setTrack(const sim::Track* t) {
@@ -22,32 +83,15 @@ void WorldView::setTrack(const sim::Track* t) {
 void WorldView::fitView() {
   user_moved_ = false;
   if (scene_.track && width() > 0) {
-    view_ = ViewTransform::fit(*scene_.track, width() * devicePixelRatio(), height() * devicePixelRatio());
+    view_ = ViewTransform::fit(*scene_.track, static_cast<int>(width() * devicePixelRatio()), static_cast<int>(height() * devicePixelRatio()));
     fitted_ = true;
   }
-  update();
+  redraw();
 }
 
 void WorldView::setSelection(int first, int last) {
   scene_.sel_first = first, scene_.sel_last = last;
-  update();
-}
-
-void WorldView::initializeGL() {
-  QOpenGLContext* ctx = context();
-  if (!renderer_.init([ctx](const char* name) { return reinterpret_cast<void*>(ctx->getProcAddress(name)); }))
-    qWarning("world view: %s", renderer_.error().c_str());
-}
-
-void WorldView::resizeGL(int w, int h) {
-  view_.width = w, view_.height = h;
-  if (!fitted_ || !user_moved_) fitView();  // follow the window until the user pans or zooms
-}
-
-void WorldView::paintGL() {
-  view_.width = width() * devicePixelRatio();
-  view_.height = height() * devicePixelRatio();
-  renderer_.draw(scene_, view_);
+  redraw();
 }
 
 int WorldView::stepAt(QPointF pos, double max_px) const {
@@ -88,7 +132,7 @@ void WorldView::mouseMoveEvent(QMouseEvent* e) {
     view_.cy += d.y() / view_.scale;
     user_moved_ = true;
     last_ = e->position();
-    update();
+    redraw();
     return;
   }
   if (selecting_) {
@@ -126,7 +170,7 @@ void WorldView::wheelEvent(QWheelEvent* e) {
   view_.cx += before.x - after.x;
   view_.cy += before.y - after.y;
   user_moved_ = true;
-  update();
+  redraw();
 }
 
 void WorldView::keyPressEvent(QKeyEvent* e) {
@@ -140,7 +184,7 @@ void WorldView::keyPressEvent(QKeyEvent* e) {
       emit teleopKey(e->key());
       return;
     default:
-      QOpenGLWidget::keyPressEvent(e);
+      QWidget::keyPressEvent(e);
   }
 }
 

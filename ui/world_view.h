@@ -3,17 +3,28 @@
 // middle drag pans, the wheel zooms; on the path, left drag selects a segment, a click
 // selects a step, shift-click extends the selection, a double-click selects the stretch of
 // the same colour.
+//
+// Drawn by OpenGL in a child QOpenGLWidget, or, where Qt has no OpenGL (the offscreen
+// platform of `scaffold screenshot`, or SCAFFOLD_SOFTWARE_GL=1), by the same renderer in an
+// OSMesa context whose frame is painted as an image: the picture is the same either way.
 #pragma once
-#include <QOpenGLWidget>
+#include <QWidget>
+#include <memory>
 
 #include "ui/scene_renderer.h"
 
 namespace scaffold::ui {
 
-class WorldView : public QOpenGLWidget {
+class OffscreenRenderer;
+
+class WorldView : public QWidget {
   Q_OBJECT
  public:
   explicit WorldView(QWidget* parent = nullptr);
+  ~WorldView() override;
+  bool softwareRendering() const { return canvas_ == nullptr; }
+  // Schedules a repaint of the scene (use instead of update(): the GL canvas is a child).
+  void redraw();
   void setTrack(const sim::Track* t);
   Scene& scene() { return scene_; }
   void setSelection(int first, int last);
@@ -27,9 +38,8 @@ class WorldView : public QOpenGLWidget {
   void teleopKey(int key);  // Qt::Key_* while the view has focus
 
  protected:
-  void initializeGL() override;
-  void paintGL() override;
-  void resizeGL(int w, int h) override;
+  void paintEvent(QPaintEvent* e) override;
+  void resizeEvent(QResizeEvent* e) override;
   void mousePressEvent(QMouseEvent* e) override;
   void mouseMoveEvent(QMouseEvent* e) override;
   void mouseReleaseEvent(QMouseEvent* e) override;
@@ -38,7 +48,10 @@ class WorldView : public QOpenGLWidget {
   void keyPressEvent(QKeyEvent* e) override;
 
  private:
-  SceneRenderer renderer_;
+  class GlCanvas;
+  friend class GlCanvas;
+  GlCanvas* canvas_ = nullptr;                 // GL mode
+  std::unique_ptr<OffscreenRenderer> soft_;     // software mode
   Scene scene_;
   ViewTransform view_;
   bool fitted_ = false, panning_ = false, selecting_ = false, user_moved_ = false;

@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
 
 #include "core/session.h"
 #include "sim/demonstrator.h"
@@ -84,4 +85,80 @@ TEST(Render, BadArguments) {
   EXPECT_EQ(run("render " + fixedSession().string() + " --out " + (dir() / "x.png").string() + " --size 10"), 2);
   EXPECT_EQ(run("render " + fixedSession().string() + " --out " + (dir() / "x.png").string() + " --run 99"), 2);
   EXPECT_EQ(run("render " + fixedSession().string() + " --out " + (dir() / "x.png").string() + " --colour rainbow"), 2);
+}
+
+namespace {
+// Pixels of the path's support colours (the world view's OSMesa drawing): red and green.
+std::pair<int, int> pathColours(const cv::Mat& img) {
+  std::vector<cv::Mat> ch;
+  cv::split(img, ch);  // B, G, R
+  return {cv::countNonZero((ch[2] > 180) & (ch[1] < 80) & (ch[0] < 80)),
+          cv::countNonZero((ch[1] > 130) & (ch[2] < 90) & (ch[0] < 110))};
+}
+}  // namespace
+
+TEST(Screenshot, WholeWindowWithNoDisplay) {
+#ifndef SCAFFOLD_HAS_UI
+  GTEST_SKIP() << "built without the workstation (SCAFFOLD_BUILD_UI=OFF)";
+#endif
+  const fs::path out = dir() / "main.png";
+  // No DISPLAY, no platform chosen: the command itself picks Qt's offscreen platform.
+  ASSERT_EQ(run("screenshot " + fixedSession().string() + " --out " + out.string() + " --size 1400x900"), 0);
+  const cv::Mat got = cv::imread(out.string());
+  ASSERT_EQ(got.cols, 1400);
+  ASSERT_EQ(got.rows, 900);
+  // The world view inside the window was drawn: the run's path in its support colours.
+  const auto [red, green] = pathColours(got);
+  EXPECT_GT(red, 50);
+  EXPECT_GT(green, 50);
+}
+
+TEST(Screenshot, CameraAndSelectionViews) {
+#ifndef SCAFFOLD_HAS_UI
+  GTEST_SKIP() << "built without the workstation (SCAFFOLD_BUILD_UI=OFF)";
+#endif
+  const fs::path cam = dir() / "camera.png", sel = dir() / "selection.png";
+  ASSERT_EQ(run("screenshot " + fixedSession().string() + " --out " + cam.string() + " --view camera --step 200"), 0);
+  const cv::Mat c = cv::imread(cam.string());
+  ASSERT_FALSE(c.empty());
+  // The fitted right edge (cyan) over the robot's-eye image.
+  std::vector<cv::Mat> ch;
+  cv::split(c, ch);
+  EXPECT_GT(cv::countNonZero((ch[0] > 240) & (ch[1] > 240) & (ch[2] < 30)), 40);
+  ASSERT_EQ(run("screenshot " + fixedSession().string() + " --out " + sel.string() + " --view selection --size 900x300"), 0);
+  const cv::Mat s = cv::imread(sel.string());
+  EXPECT_EQ(s.cols, 900);
+  EXPECT_EQ(s.rows, 300);
+}
+
+TEST(Screenshot, BadArguments) {
+  const std::string out = " --out " + (dir() / "x.png").string();
+  EXPECT_EQ(run("screenshot " + fixedSession().string() + out + " --view nowhere"), 2);
+  EXPECT_EQ(run("screenshot " + fixedSession().string() + out + " --run 42"), 2);
+  EXPECT_EQ(run("screenshot " + (dir() / "missing.json").string() + out), 2);
+}
+
+TEST(Video, RunAtRealTimeReadsBack) {
+  const fs::path out = dir() / "run.avi";
+  ASSERT_EQ(run("video " + fixedSession().string() + " --run 1 --out " + out.string() + " --size 320x240"), 0);
+  const core::Session s = core::loadSession(fixedSession().string());
+  cv::VideoCapture cap(out.string());
+  ASSERT_TRUE(cap.isOpened());
+  EXPECT_EQ(static_cast<int>(cap.get(cv::CAP_PROP_FRAME_WIDTH)), 320);
+  EXPECT_EQ(static_cast<int>(cap.get(cv::CAP_PROP_FRAME_HEIGHT)), 240);
+  EXPECT_NEAR(cap.get(cv::CAP_PROP_FPS), 30.0, 1e-6);
+  // One frame per recorded step: the run plays at real time.
+  int frames = 0;
+  cv::Mat f, first, last;
+  while (cap.read(f)) {
+    if (frames == 0) first = f.clone();
+    last = f;
+    ++frames;
+  }
+  EXPECT_EQ(frames, static_cast<int>(s.history.front().trace.size()));
+  // The path grows: the last frame has far more path pixels than the first.
+  const auto a = pathColours(first), b = pathColours(last);
+  EXPECT_GT(b.first + b.second, a.first + a.second + 200);
+  EXPECT_FALSE(fs::exists(out.string() + ".part.avi"));
+  EXPECT_EQ(run("video " + fixedSession().string() + " --out " + (dir() / "x.mkv").string()), 2);
 }

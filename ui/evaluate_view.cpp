@@ -1,0 +1,259 @@
+#include "ui/evaluate_view.h"
+
+#include <QBarCategoryAxis>
+#include <QBarSeries>
+#include <QBarSet>
+#include <QChart>
+#include <QChartView>
+#include <QComboBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QMessageBox>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QTableWidget>
+#include <QThread>
+#include <QTimer>
+#include <QValueAxis>
+#include <QVBoxLayout>
+#include <QtConcurrent/QtConcurrent>
+
+#include "core/tuning.h"
+#include "ui/teaching.h"
+
+namespace scaffold::ui {
+
+namespace {
+QChartView* makeChart(const QString& title, QWidget* parent) {
+  auto* chart = new QChart();
+  chart->setTitle(title);
+  chart->legend()->setAlignment(Qt::AlignBottom);
+  auto* v = new QChartView(chart, parent);
+  v->setRenderHint(QPainter::Antialiasing);
+  v->setMinimumHeight(120);
+  return v;
+}
+
+QString pm(double m, double s, int prec) { return QString("%1 ± %2").arg(m, 0, 'f', prec).arg(s, 0, 'f', prec); }
+}  // namespace
+
+EvaluateView::EvaluateView(QWidget* parent) : QWidget(parent) {
+  auto* top = new QHBoxLayout;
+  target_ = new QComboBox(this);
+  runs_ = new QSpinBox(this);
+  runs_->setRange(1, 10000);
+  runs_->setValue(20);
+  runs_->setPrefix(tr("N = "));
+  seed_ = new QSpinBox(this);
+  seed_->setRange(0, 1'000'000);
+  seed_->setValue(1);
+  seed_->setPrefix(tr("seed "));
+  run_ = new QPushButton(tr("Evaluate"), this);
+  stop_ = new QPushButton(tr("Cancel"), this);
+  stop_->setEnabled(false);
+  auto* other = new QPushButton(tr("Other track..."), this);
+  auto* clear = new QPushButton(tr("Clear"), this);
+  top->addWidget(target_, 1);
+  top->addWidget(other);
+  top->addWidget(runs_);
+  top->addWidget(seed_);
+  top->addWidget(run_);
+  top->addWidget(stop_);
+  top->addWidget(clear);
+  progress_ = new QProgressBar(this);
+  status_ = new QLabel(this);
+  table_ = new QTableWidget(this);
+  table_->setColumnCount(8);
+  table_->setHorizontalHeaderLabels({tr("policy / course"), tr("runs"), tr("success"), tr("completion %"),
+                                     tr("mean speed m/s"), tr("max speed m/s"), tr("max |ω| rad/s"), tr("time s (complete)")});
+  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  table_->horizontalHeader()->setStretchLastSection(true);
+  table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  table_->setMinimumHeight(60);
+  completion_ = makeChart(tr("Completion (mean % of the course)"), this);
+  speed_ = makeChart(tr("Translational speed (m/s)"), this);
+  auto* charts = new QHBoxLayout;
+  charts->addWidget(completion_);
+  charts->addWidget(speed_);
+  auto* l = new QVBoxLayout(this);
+  l->addLayout(top);
+  l->addWidget(progress_);
+  l->addWidget(status_);
+  l->addWidget(table_);
+  l->addLayout(charts, 1);
+  poll_ = new QTimer(this);
+  poll_->setInterval(100);
+  connect(poll_, &QTimer::timeout, this, [this] { progress_->setValue(done_.load()); });
+  connect(run_, &QPushButton::clicked, this,
+          [this] { start(target_->currentIndex(), runs_->value(), static_cast<std::uint64_t>(seed_->value())); });
+  connect(stop_, &QPushButton::clicked, this, [this] { cancel(); });
+  connect(other, &QPushButton::clicked, this, [this] { addTrackTarget(); });
+  connect(clear, &QPushButton::clicked, this, [this] { clearResults(); });
+  connect(&watcher_, &QFutureWatcher<void>::finished, this, [this] {
+    running_ = false;
+    poll_->stop();
+    run_->setEnabled(true);
+    stop_->setEnabled(false);
+    if (!error_->empty()) {
+      status_->setText(QString::fromStdString(*error_));
+    } else {
+      rows_.push_back({pending_label_, sim::summarize(*result_)});
+      status_->setText(tr("%1: %2 executions done.").arg(pending_label_).arg(result_->size()));
+      refreshResults();
+    }
+    progress_->setValue(done_.load());
+    emit evaluationFinished();
+  });
+  refreshResults();
+}
+
+EvaluateView::~EvaluateView() {
+  cancel_ = true;
+  watcher_.waitForFinished();
+}
+
+void EvaluateView::setTeaching(Teaching* t) {
+  t_ = t;
+  std::vector<Target> keep;
+  for (const auto& x : targets_)
+    if (!x.track_file.isEmpty()) keep.push_back(x);
+  targets_.clear();
+  const auto& prims = t->learner().primitives();
+  for (int j = 0; j < static_cast<int>(prims.size()); ++j) {
+    const QString name = QString::fromStdString(prims[static_cast<std::size_t>(j)]);
+    targets_.push_back({tr("%1 primitive on its region").arg(name), j, prims[static_cast<std::size_t>(j)], {}});
+  }
+  targets_.push_back({tr("scaffolded policy on the full track"), -1, "", {}});
+  for (const auto& x : keep) targets_.push_back(x);
+  const QSignalBlocker b(target_);
+  target_->clear();
+  for (const auto& x : targets_) target_->addItem(x.label);
+  target_->setCurrentIndex(static_cast<int>(prims.size()));
+}
+
+void EvaluateView::addTrackTarget() {
+  const QString p = QFileDialog::getOpenFileName(this, tr("Track to evaluate on"), {}, tr("Tracks (*.json)"));
+  if (p.isEmpty()) return;
+  try {
+    sim::Track::load(p.toStdString());
+  } catch (const std::exception& e) {
+    QMessageBox::warning(this, tr("Track"), QString::fromStdString(e.what()));
+    return;
+  }
+  targets_.push_back({tr("scaffolded policy on %1").arg(QFileInfo(p).fileName()), -1, "", p});
+  target_->addItem(targets_.back().label);
+  target_->setCurrentIndex(target_->count() - 1);
+}
+
+bool EvaluateView::start(int i, int runs, std::uint64_t seed) {
+  if (running_ || !t_ || i < 0 || i >= static_cast<int>(targets_.size())) return false;
+  const Target tg = targets_[static_cast<std::size_t>(i)];
+  const core::Learner& l = t_->learner();
+  const bool empty = tg.policy >= 0 ? l.dataset(tg.policy).empty() : [&] {
+    for (int j = 0; j < l.datasetCount(); ++j)
+      if (!l.dataset(j).empty()) return false;
+    return true;
+  }();
+  if (empty) {
+    status_->setText(tr("%1: no data yet, nothing to evaluate.").arg(tg.label));
+    return false;
+  }
+  auto learner = std::make_shared<core::Learner>(l);
+  std::shared_ptr<sim::Track> track;
+  try {
+    track = std::make_shared<sim::Track>(tg.track_file.isEmpty() ? t_->track() : sim::Track::load(tg.track_file.toStdString()));
+  } catch (const std::exception& e) {
+    status_->setText(QString::fromStdString(e.what()));
+    return false;
+  }
+  running_ = true;
+  cancel_ = false;
+  done_ = 0;
+  total_ = runs;
+  pending_label_ = QString("%1 (N=%2, seed %3)").arg(tg.label).arg(runs).arg(seed);
+  result_ = std::make_shared<std::vector<sim::RunResult>>();
+  error_ = std::make_shared<std::string>();
+  progress_->setRange(0, runs);
+  progress_->setValue(0);
+  run_->setEnabled(false);
+  stop_->setEnabled(true);
+  status_->setText(tr("Evaluating %1...").arg(pending_label_));
+  poll_->start();
+  const int jobs = std::max(1, QThread::idealThreadCount());
+  watcher_.setFuture(QtConcurrent::run([this, learner, track, tg, runs, seed, jobs, out = result_, err = error_] {
+    try {
+      const sim::Course c = sim::courseFor(*track, tg.region);
+      *out = sim::evaluatePolicy(*track, *learner, tg.policy, c, runs, seed, jobs, {}, nullptr, {&done_, &cancel_});
+    } catch (const core::Cancelled&) {
+      *err = "Cancelled: no results recorded.";
+    } catch (const std::exception& e) {
+      *err = e.what();
+    }
+  }));
+  return true;
+}
+
+void EvaluateView::waitIdle() {
+  watcher_.waitForFinished();
+  QCoreApplication::processEvents();
+}
+
+void EvaluateView::clearResults() {
+  rows_.clear();
+  refreshResults();
+}
+
+void EvaluateView::refreshResults() {
+  table_->setRowCount(static_cast<int>(rows_.size()));
+  for (int r = 0; r < static_cast<int>(rows_.size()); ++r) {
+    const auto& s = rows_[static_cast<std::size_t>(r)].summary;
+    const QStringList cells = {rows_[static_cast<std::size_t>(r)].label,
+                               QString::number(s.runs),
+                               QString("%1%").arg(s.runs ? 100.0 * s.complete / s.runs : 0.0, 0, 'f', 1),
+                               pm(s.completion_mean, s.completion_std, 1),
+                               pm(s.speed_mean, s.speed_mean_std, 2),
+                               pm(s.speed_max, s.speed_max_std, 2),
+                               pm(s.rot_max, s.rot_max_std, 2),
+                               s.efficiency_mean ? pm(*s.efficiency_mean, *s.efficiency_std, 1) : QString("—")};
+    for (int c = 0; c < cells.size(); ++c) table_->setItem(r, c, new QTableWidgetItem(cells[c]));
+  }
+  // Bar charts across the evaluations, one category per row (numbered as in the table).
+  QStringList cats;
+  for (int r = 0; r < static_cast<int>(rows_.size()); ++r) cats << QString::number(r + 1);
+  auto rebuild = [&](QChartView* view, const std::vector<std::pair<QString, std::function<double(const sim::Summary&)>>>& sets,
+                     double ymax) {
+    QChart* ch = view->chart();
+    ch->removeAllSeries();
+    for (QAbstractAxis* a : ch->axes()) ch->removeAxis(a), delete a;
+    auto* series = new QBarSeries;
+    double top = ymax;
+    for (const auto& [name, value] : sets) {
+      auto* set = new QBarSet(name);
+      for (const auto& row : rows_) {
+        *set << value(row.summary);
+        top = std::max(top, value(row.summary));
+      }
+      series->append(set);
+    }
+    ch->addSeries(series);
+    auto* x = new QBarCategoryAxis;
+    x->append(cats.isEmpty() ? QStringList{" "} : cats);
+    x->setTitleText(tr("evaluation (table row)"));
+    auto* y = new QValueAxis;
+    y->setRange(0, ymax > 0 ? ymax : std::max(1.0, top * 1.1));
+    ch->addAxis(x, Qt::AlignBottom);
+    ch->addAxis(y, Qt::AlignLeft);
+    series->attachAxis(x);
+    series->attachAxis(y);
+  };
+  rebuild(completion_, {{tr("completion %"), [](const sim::Summary& s) { return s.completion_mean; }}}, 100);
+  rebuild(speed_, {{tr("mean speed"), [](const sim::Summary& s) { return s.speed_mean; }},
+                   {tr("max speed"), [](const sim::Summary& s) { return s.speed_max; }}},
+          0);
+}
+
+}  // namespace scaffold::ui

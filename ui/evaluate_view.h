@@ -1,0 +1,83 @@
+// The Evaluate view (issue 5): N executions of a policy — a primitive on its region, the
+// scaffolded policy on the full track, or on another track file — on worker threads with a
+// cancelable progress bar; a table of the paper's metrics per evaluation, and bar charts of
+// completion and speeds across the evaluations (like the paper's Figs. 4, 5, 7 and 8).
+// Evaluations run on a copy of the learner, so teaching can go on meanwhile.
+#pragma once
+#include <QFutureWatcher>
+#include <QWidget>
+#include <atomic>
+#include <memory>
+#include <vector>
+
+#include "sim/evaluation.h"
+
+class QChartView;
+class QComboBox;
+class QLabel;
+class QProgressBar;
+class QPushButton;
+class QSpinBox;
+class QTableWidget;
+class QTimer;
+
+namespace scaffold::ui {
+
+class Teaching;
+
+class EvaluateView : public QWidget {
+  Q_OBJECT
+ public:
+  explicit EvaluateView(QWidget* parent = nullptr);
+  ~EvaluateView() override;
+  void setTeaching(Teaching* t);  // refreshes the policy list; keeps the results table
+
+  struct Target {
+    QString label;
+    int policy = -1;       // dataset index; -1: scaffolded
+    std::string region;    // "" : full track
+    QString track_file;    // non-empty: evaluate on this track instead of the session's
+  };
+  const std::vector<Target>& targets() const { return targets_; }
+  // Starts `runs` executions of targets()[i] (seeded by `seed`); false if one is running or
+  // the target cannot be evaluated (the message is shown).
+  bool start(int target, int runs, std::uint64_t seed);
+  bool running() const { return running_; }
+  void cancel() { cancel_ = true; }
+  void waitIdle();
+
+  struct Row {
+    QString label;
+    sim::Summary summary;
+  };
+  const std::vector<Row>& rows() const { return rows_; }
+  void clearResults();
+
+ signals:
+  void evaluationFinished();
+
+ private:
+  void addTrackTarget();
+  void refreshResults();
+  Teaching* t_ = nullptr;
+  std::vector<Target> targets_;
+  std::vector<Row> rows_;
+  QComboBox* target_ = nullptr;
+  QSpinBox *runs_ = nullptr, *seed_ = nullptr;
+  QPushButton *run_ = nullptr, *stop_ = nullptr;
+  QProgressBar* progress_ = nullptr;
+  QLabel* status_ = nullptr;
+  QTableWidget* table_ = nullptr;
+  QChartView *completion_ = nullptr, *speed_ = nullptr;
+  QTimer* poll_ = nullptr;
+  QFutureWatcher<void> watcher_;
+  std::atomic<int> done_{0};
+  std::atomic<bool> cancel_{false};
+  bool running_ = false;
+  int total_ = 0;
+  QString pending_label_;
+  std::shared_ptr<std::vector<sim::RunResult>> result_;
+  std::shared_ptr<std::string> error_;
+};
+
+}  // namespace scaffold::ui

@@ -1,0 +1,80 @@
+#include "ui/learning_curve_view.h"
+
+#include <QChart>
+#include <QChartView>
+#include <QLegendMarker>
+#include <QLineSeries>
+#include <QScatterSeries>
+#include <QValueAxis>
+#include <QVBoxLayout>
+#include <map>
+
+#include "ui/scene_renderer.h"
+
+namespace scaffold::ui {
+
+namespace {
+QColor courseColour(const std::string& region) {
+  const Rgba c = region == "left" ? selectionColour(0, 3) : region == "straight" ? selectionColour(1, 3)
+                 : region == "right" ? selectionColour(2, 3) : Rgba{0.2f, 0.2f, 0.2f, 1};
+  return QColor::fromRgbF(c.r, c.g, c.b);
+}
+}  // namespace
+
+LearningCurveView::LearningCurveView(QWidget* parent) : QWidget(parent) {
+  auto* l = new QVBoxLayout(this);
+  for (QChartView** v : {&completion_, &speed_}) {
+    *v = new QChartView(new QChart(), this);
+    (*v)->setRenderHint(QPainter::Antialiasing);
+    (*v)->setMinimumHeight(100);
+    (*v)->chart()->legend()->setAlignment(Qt::AlignRight);
+    l->addWidget(*v);
+  }
+  completion_->chart()->setTitle(tr("Completion per practice run (% of its course)"));
+  speed_->chart()->setTitle(tr("Mean translational speed per practice run (m/s)"));
+}
+
+void LearningCurveView::setHistory(const std::vector<core::RunRecord>& history) {
+  // Series per course, x = the practice run's number in the session (1, 2, ...).
+  std::map<std::string, std::vector<QPointF>> comp, speed;
+  points_ = 0;
+  for (const auto& r : history) {
+    if (r.kind != "practice") continue;
+    ++points_;
+    comp[r.region].push_back({static_cast<double>(points_), r.completion});
+    speed[r.region].push_back({static_cast<double>(points_), r.speed_mean});
+  }
+  auto fill = [&](QChartView* view, const std::map<std::string, std::vector<QPointF>>& data, double ymax) {
+    QChart* ch = view->chart();
+    ch->removeAllSeries();
+    for (QAbstractAxis* a : ch->axes()) ch->removeAxis(a), delete a;
+    auto* x = new QValueAxis;
+    x->setRange(0, std::max(1, points_) + 1);
+    x->setLabelFormat("%d");
+    x->setTitleText(tr("practice run"));
+    auto* y = new QValueAxis;
+    double top = 0;
+    for (const auto& [region, pts] : data)
+      for (const auto& p : pts) top = std::max(top, p.y() * 1.1);
+    y->setRange(0, ymax > 0 ? ymax * 1.04 : top > 0 ? top : 1);
+    ch->addAxis(x, Qt::AlignBottom);
+    ch->addAxis(y, Qt::AlignLeft);
+    for (const auto& [region, pts] : data) {
+      auto* line = new QLineSeries;
+      auto* dots = new QScatterSeries;
+      line->setName(QString::fromStdString(region.empty() ? "full track" : region));
+      line->setColor(courseColour(region));
+      dots->setColor(courseColour(region));
+      dots->setMarkerSize(6);
+      for (const auto& p : pts) line->append(p), dots->append(p);
+      ch->addSeries(line);
+      ch->addSeries(dots);
+      for (auto* s : {static_cast<QXYSeries*>(line), static_cast<QXYSeries*>(dots)}) s->attachAxis(x), s->attachAxis(y);
+      ch->legend()->markers(dots).front()->setVisible(false);
+    }
+  };
+  fill(completion_, comp, 100);
+  fill(speed_, speed, 0);
+}
+
+}  // namespace scaffold::ui

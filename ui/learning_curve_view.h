@@ -1,0 +1,25 @@
+// The learning curve (paper Fig. 6) from the session's history: for every practice run, in
+// the order they were driven, the completion (% of its course) and the mean translational
+// speed, one series per course (each primitive's region and the full track).
+#pragma once
+#include <QWidget>
+
+#include "core/session.h"
+
+class QChartView;
+
+namespace scaffold::ui {
+
+class LearningCurveView : public QWidget {
+  Q_OBJECT
+ public:
+  explicit LearningCurveView(QWidget* parent = nullptr);
+  void setHistory(const std::vector<core::RunRecord>& history);
+  int pointCount() const { return points_; }  // practice runs plotted
+
+ private:
+  QChartView *completion_ = nullptr, *speed_ = nullptr;
+  int points_ = 0;
+};
+
+}  // namespace scaffold::ui

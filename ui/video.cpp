@@ -1,0 +1,55 @@
+#include "ui/video.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+#include <stdexcept>
+
+#include "ui/osmesa_render.h"
+
+namespace scaffold::ui {
+
+int writeRunVideo(const std::string& path, const core::Session& session, const sim::Track& track,
+                  const core::RunRecord& run, const VideoOptions& opt) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  int fourcc = 0;
+  if (ext == ".mp4") fourcc = cv::VideoWriter::fourcc('m', 'p', '4', 'v');
+  else if (ext == ".avi") fourcc = cv::VideoWriter::fourcc('M', 'J', 'P', 'G');
+  else throw std::runtime_error(path + ": the video file must end in .mp4 or .avi");
+  if (run.trace.empty()) throw std::runtime_error("run " + std::to_string(run.id) + " has no path to play");
+  // Even sizes: MPEG-4 encoders reject odd frame dimensions.
+  const int w = opt.width & ~1, h = opt.height & ~1;
+  OffscreenRenderer renderer(w, h);
+  const ViewTransform view = ViewTransform::fit(track, w, h);
+  // Write next to the target and rename at the end: a cancelled or failed export leaves no
+  // truncated file under the requested name.
+  const std::string tmp = path + ".part" + ext;
+  cv::VideoWriter writer(tmp, cv::CAP_FFMPEG, fourcc, opt.fps, cv::Size(w, h));
+  if (!writer.isOpened()) throw std::runtime_error(path + ": cannot open a video writer for this file");
+  Scene scene;
+  scene.track = &track;
+  const int n = static_cast<int>(run.trace.size());
+  const int prims = static_cast<int>(session.primitives.size());
+  const int levels = static_cast<int>(session.config.support.kappas.size());
+  for (int k = 0; k < n; ++k) {
+    setRunPath(scene, run, opt.by_selection, prims, levels, k);
+    cv::Mat frame = renderer.render(scene, view);
+    const auto& s = run.trace[static_cast<std::size_t>(k)];
+    char hud[160];
+    std::snprintf(hud, sizeof hud, "run #%d  t %5.2f s   v %4.2f m/s   w %+5.2f rad/s", run.id, s.t, s.a[0], s.a[1]);
+    cv::putText(frame, hud, cv::Point(12, 28), cv::FONT_HERSHEY_SIMPLEX, 0.7, cv::Scalar(40, 40, 40), 2, cv::LINE_AA);
+    writer.write(frame);
+    if (opt.progress && !opt.progress(k + 1, n)) {
+      writer.release();
+      std::filesystem::remove(tmp);
+      throw std::runtime_error("cancelled");
+    }
+  }
+  writer.release();
+  std::filesystem::rename(tmp, path);
+  return n;
+}
+
+}  // namespace scaffold::ui

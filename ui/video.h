@@ -1,0 +1,26 @@
+// A run played back as a video at real time: one frame per 30 Hz step, the path growing
+// behind the robot, drawn by the world view's renderer through OSMesa (no display, no Qt).
+// Written with OpenCV's VideoWriter: .mp4 as MPEG-4 Part 2 ("mp4v"), .avi as Motion JPEG.
+#pragma once
+#include <functional>
+#include <string>
+
+#include "core/session.h"
+#include "sim/track.h"
+
+namespace scaffold::ui {
+
+struct VideoOptions {
+  int width = 960, height = 720;  // pixels
+  bool by_selection = false;      // path colour: selected policy instead of data support
+  double fps = 30;                // frames per second: 1 / the world's step, i.e. real time
+  // Called after each frame with (frames written, total); returning false cancels.
+  std::function<bool(int, int)> progress;
+};
+
+// Returns the number of frames written. Throws std::runtime_error (unknown extension, a
+// writer that cannot open the file, a run without a path) or std::runtime_error("cancelled").
+int writeRunVideo(const std::string& path, const core::Session& session, const sim::Track& track,
+                  const core::RunRecord& run, const VideoOptions& opt = {});
+
+}  // namespace scaffold::ui
