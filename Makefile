@@ -9,7 +9,7 @@ APT_PACKAGES := cmake g++ make pkg-config \
   libeigen3-dev libbox2d-dev libopencv-dev libosmesa6-dev nlohmann-json3-dev libnanoflann-dev \
   libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth xdotool clang libclang-rt-14-dev
 
-.PHONY: deps build test sanitize fuzz fuzz-build fuzz-smoke soak run run-headless reproduce bench clean
+.PHONY: deps build test sanitize fuzz fuzz-build fuzz-smoke soak run run-headless reproduce screenshots bench clean
 
 deps:
 	@missing=""; for p in $(APT_PACKAGES); do \
@@ -72,6 +72,24 @@ run-headless: build
 
 reproduce: build
 	$(BUILD)/app/scaffold reproduce --seed $(SEED) --jobs $(JOBS) --out $(OUT)/reproduce
+
+# The images in docs/, headless (no display: offscreen Qt, OSMesa): the reproduction report's
+# figures from a fresh full reproduction, and the user guide's screenshots of its session.
+SHOTS := docs/user-guide
+screenshots: build
+	$(BUILD)/app/scaffold reproduce --seed $(SEED) --jobs $(JOBS) --out $(OUT)/reproduce
+	cp $(OUT)/reproduce/report.md $(OUT)/reproduce/results.json $(OUT)/reproduce/learning_curve.csv \
+	  $(OUT)/reproduce/fig*.png docs/reproduction/
+	mkdir -p $(SHOTS)
+	@set -e; S=$(OUT)/reproduce/session.json; B="env -u DISPLAY -u WAYLAND_DISPLAY $(BUILD)/app/scaffold"; \
+	$$B screenshot $$S --out $(SHOTS)/main.png; \
+	$$B screenshot $$S --out $(SHOTS)/support-map.png --run 1 --support-map 1.5; \
+	$$B screenshot $$S --out $(SHOTS)/evaluate.png --view evaluate --runs 20; \
+	$$B screenshot $$S --out $(SHOTS)/learning-curve.png --view learning; \
+	$$B screenshot $$S --out $(SHOTS)/selection.png --view selection; \
+	$$B screenshot $$S --out $(SHOTS)/camera.png --view camera; \
+	$$B render $$S --out $(SHOTS)/render-selection.png --colour selection; \
+	cp $(SHOTS)/main.png docs/workstation.png
 
 # BM_PolicyStep and BM_Evaluate50 use the session of a full reproduction (made first if missing).
 bench: build

@@ -45,6 +45,9 @@
 namespace scaffold::ui {
 
 namespace {
+// Saved dock layouts of another version are ignored (2: the analysis docks were added).
+constexpr int kLayoutVersion = 2;
+
 // An undoable step: the teaching state before and after it.
 class SnapshotCommand : public QUndoCommand {
  public:
@@ -128,7 +131,7 @@ MainWindow::MainWindow(std::unique_ptr<Teaching> t, const QString& path, QWidget
   });
   QSettings s;
   if (!restoreGeometry(s.value("window/geometry").toByteArray())) resize(1280, 820);
-  if (!restoreState(s.value("window/state").toByteArray())) {
+  if (!restoreState(s.value("window/state").toByteArray(), kLayoutVersion)) {
     // First start: most of the window for the world view (once the window is laid out).
     QTimer::singleShot(0, this, [this] {
       resizeDocks({findChild<QDockWidget*>("PlaybackDock")}, {230}, Qt::Vertical);
@@ -577,7 +580,7 @@ void MainWindow::closeEvent(QCloseEvent* e) {
   if (!confirmDiscard()) return e->ignore();
   QSettings s;
   s.setValue("window/geometry", saveGeometry());
-  s.setValue("window/state", saveState());
+  s.setValue("window/state", saveState(kLayoutVersion));
   QFile::remove(recoveryPath());
   e->accept();
 }

@@ -13,8 +13,15 @@
 
 #include "core/session.h"
 #include "sim/demonstrator.h"
+#include "sim/evaluation.h"
+#include "sim/support_map.h"
+#include "ui/camera_panel.h"
+#include "ui/evaluate_view.h"
+#include "ui/learning_curve_view.h"
 #include "ui/main_window.h"
+#include "ui/selection_view.h"
 #include "ui/world_view.h"
+#include <opencv2/videoio.hpp>
 
 using namespace scaffold;
 
@@ -119,6 +126,60 @@ class MainWindowTest : public QObject {
     QTest::qWait(2500);  // playback
     const QString shot = QString::fromStdString(std::string(SCAFFOLD_BINARY_DIR) + "/workstation.png");
     QVERIFY(w.grab().save(shot));
+  }
+
+  void analysisViews() {
+    ui::MainWindow w(taught(), {});
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QComboBox* course = w.findChild<QComboBox*>();
+    course->setCurrentIndex(0);
+    w.practice();
+    const core::RunRecord run = *w.teaching().currentRun();
+    const sim::Track& track = w.teaching().track();
+    // Evaluate: the table row is the summary of the same executions run directly.
+    ui::EvaluateView* ev = w.evaluateView();
+    QCOMPARE(ev->targets()[0].policy, 0);
+    QVERIFY(ev->start(0, 3, 5));
+    ev->waitIdle();
+    QTRY_VERIFY(!ev->running());
+    QCOMPARE(ev->rows().size(), std::size_t{1});
+    const sim::Summary direct =
+        sim::summarize(sim::evaluatePolicy(track, w.teaching().learner(), 0, sim::courseFor(track, "left"), 3, 5, 1));
+    QCOMPARE(ev->rows()[0].summary.completion_mean, direct.completion_mean);
+    QCOMPARE(ev->rows()[0].summary.speed_mean, direct.speed_mean);
+    QCOMPARE(ev->rows()[0].summary.runs, 3);
+    // Cancel: no row is added.
+    QVERIFY(ev->start(3, 400, 1));
+    ev->cancel();
+    ev->waitIdle();
+    QTRY_VERIFY(!ev->running());
+    QCOMPARE(ev->rows().size(), std::size_t{1});
+    // Learning curve: one point per practice run.
+    QCOMPARE(w.learningCurveView()->pointCount(), 1);
+    // Selection view: the counts per dataset are those of the trace.
+    int left = 0;
+    for (const auto& s : run.trace) left += s.selected == 0;
+    QCOMPARE(w.selectionView()->count(0), left);
+    // Camera panel: the replayed frame at step 30 gives the recorded observation exactly.
+    QVERIFY(w.showRunId(run.id, 30));
+    w.cameraPanel()->setStep(30);
+    QVERIFY(w.cameraPanel()->shownObservation().has_value());
+    QVERIFY(*w.cameraPanel()->shownObservation() == run.trace[30].z);
+    // Support map: the scaffolded policy's support along the centreline, drawn in the view.
+    w.setSupportMap(true, 1.0);
+    const auto m = sim::supportMap(track, w.teaching().camera(), w.teaching().learner(), sim::courseFor(track, ""), {});
+    QVERIFY(!m.empty());
+    QCOMPARE(w.worldView()->scene().support_map.size(), m.size());
+    w.setSupportMap(false, 1.0);
+    QVERIFY(w.worldView()->scene().support_map.empty());
+    // Video export from the window (OSMesa on a worker thread beside the window's GL).
+    const QString video = QDir::temp().filePath("scaffold_ui_test_run.avi");
+    QFile::remove(video);
+    QVERIFY(w.exportVideo(video));
+    cv::VideoCapture cap(video.toStdString());
+    QVERIFY(cap.isOpened());
+    QCOMPARE(static_cast<int>(cap.get(cv::CAP_PROP_FRAME_COUNT)), static_cast<int>(run.trace.size()));
   }
 };
 
