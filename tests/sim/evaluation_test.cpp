@@ -5,6 +5,10 @@
 #include "sim/demonstrator.h"
 #include "test_util.h"
 
+#define PINNED_EVAL \
+  {{11.4222543699599, 1.0635094325662888}, {6.8778175149278242, 0.92991092040649592}, {6.2354295761280047, 1.0118693593531571}}
+#define PINNED_STEPS {216, 141, 120}
+
 using namespace scaffold;
 
 TEST(Evaluation, ResultsDoNotDependOnThreads) {
@@ -62,4 +66,33 @@ TEST(Evaluation, ProgressCountsRunsAndCancelStops) {
   done = 0;
   EXPECT_THROW(sim::evaluatePolicy(t, l, 1, c, 3, 2, 1, {}, nullptr, {&done, &cancel}), core::Cancelled);
   EXPECT_EQ(done.load(), 0);  // set before the start: no execution ran
+}
+
+// Pinned (issue 6): a scaffolded policy learned from scripted demonstrations (tuned
+// bandwidths), evaluated on the full track, computed before the speed work. The speed work
+// may change sums in their last bits; these closed-loop results must not move beyond 1e-9.
+TEST(EvaluationPinned, ScaffoldedResultsUnchangedBySpeedWork) {
+  const sim::Track& t = test::paperTrack();
+  const sim::Camera cam(t);
+  core::Learner l({"left", "straight", "right"}, {});
+  const char* regions[] = {"left", "straight", "right"};
+  for (int j = 0; j < 3; ++j) {
+    core::Dataset d;
+    const sim::Course c = sim::courseFor(t, regions[j]);
+    for (int k = 0; k < 2; ++k) {
+      sim::Demonstrator dm(t, c, static_cast<std::uint64_t>(k + 10 * j));
+      for (const auto& s : sim::runEpisode(t, cam, c, dm, static_cast<std::uint64_t>(k + 10 * j)).trace)
+        d.points.push_back({s.z, s.a, {}});
+    }
+    l.setDataset(j, d);
+  }
+  l.rederiveAll();
+  const auto runs = sim::evaluatePolicy(t, l, -1, sim::courseFor(t, ""), 3, 7, 2);
+  const double want[3][2] = PINNED_EVAL;
+  const int want_steps[3] = PINNED_STEPS;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    EXPECT_NEAR(runs[i].metrics.completion, want[i][0], 1e-9 * want[i][0]) << i;
+    EXPECT_NEAR(runs[i].metrics.speed_mean, want[i][1], 1e-9 * want[i][1]) << i;
+    EXPECT_EQ(runs[i].metrics.steps, want_steps[i]) << i;
+  }
 }
