@@ -1,6 +1,9 @@
 #include "core/lwl.h"
 
 #include <cmath>
+#include <vector>
+
+#include "core/lwl_kernel.h"
 
 namespace scaffold::core {
 
@@ -30,19 +33,27 @@ void LwlModel::build(ObsMatrix Z, ActMatrix A, const InvBandwidth& s) {
   s_ = s;
 }
 
+kernel::Columns columnsOf(const ObsMatrix& Z, const ActMatrix* A) {
+  kernel::Columns c;
+  c.n = static_cast<std::size_t>(Z.rows());
+  for (int k = 0; k < kObsDim; ++k) c.z[k] = Z.col(k).data();
+  for (int k = 0; k < kActDim; ++k) c.a[k] = A ? A->col(k).data() : nullptr;
+  return c;
+}
+
 LwlPrediction LwlModel::predict(const Obs& z) const {
   LwlPrediction p;
   if (Z_.rows() == 0) return p;
-  thread_local Eigen::ArrayXd scratch_;
-  scaledSquaredDistances(Z_, z, s_, scratch_);
-  Eigen::Index imin = 0;
-  const double dmin = scratch_.minCoeff(&imin);
-  // Shift by the minimum: the nearest point has weight exactly 1, so the normaliser >= 1.
-  scratch_ = (dmin - scratch_).exp();
-  const double wsum = scratch_.sum();
-  p.a = (A_.transpose() * scratch_.matrix()) / wsum;
-  p.nn_distance = std::sqrt(std::max(0.0, dmin));
-  p.nn_index = imin;
+  thread_local std::vector<double> scratch;
+  scratch.resize(static_cast<std::size_t>(Z_.rows()));
+  const kernel::Columns c = columnsOf(Z_, &A_);
+  const kernel::Nearest nn = kernel::distances(c, z.data(), s_.data(), scratch.data());
+  // Weights exp(dmin - d_i): the nearest point has weight exactly 1, so the normaliser >= 1.
+  double sums[3];
+  kernel::weightedSums(c, scratch.data(), nn.d, sums);
+  p.a = Act(sums[1] / sums[0], sums[2] / sums[0]);
+  p.nn_distance = std::sqrt(std::max(0.0, nn.d));
+  p.nn_index = nn.i;
   return p;
 }
 

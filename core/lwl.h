@@ -43,6 +43,9 @@ class LwlModel {
 };
 
 ObsMatrix observationMatrix(const Dataset& d);
+// The column pointers the vectorised kernels (core/lwl_kernel.h) read; A may be null.
+namespace kernel { struct Columns; }
+kernel::Columns columnsOf(const ObsMatrix& Z, const ActMatrix* A);
 ActMatrix actionMatrix(const Dataset& d);
 
 }  // namespace scaffold::core

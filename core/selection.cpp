@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "core/lwl_kernel.h"
+
 namespace scaffold::core {
 
 double logSumExpSmallest(const double* d, Eigen::Index n, int k) {
@@ -26,7 +28,8 @@ double logSumExpSmallest(const double* d, Eigen::Index n, int k) {
 
 double selectionLogWeight(const ObsMatrix& Z, const Obs& z, const InvBandwidth& s, int k, Eigen::ArrayXd& d) {
   if (Z.rows() == 0) return -std::numeric_limits<double>::infinity();
-  scaledSquaredDistances(Z, z, s, d);
+  d.resize(Z.rows());
+  kernel::distances(columnsOf(Z, nullptr), z.data(), s.data(), d.data());
   return logSumExpSmallest(d.data(), d.size(), k);
 }
 

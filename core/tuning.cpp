@@ -1,5 +1,6 @@
 #include "core/tuning.h"
 
+#include "core/lwl_kernel.h"
 #include "core/selection.h"
 
 #include <algorithm>
@@ -104,30 +105,27 @@ double cvRegressionError(const ObsMatrix& Z, const ActMatrix& A, const InvBandwi
     const double var = (A.col(k).array() - mean).square().mean();
     inv_var[k] = var > 1e-12 ? 1.0 / var : 1.0;
   }
-  std::vector<double> partial(static_cast<std::size_t>(resolveThreads(threads)), 0.0);
-  const int nthreads = static_cast<int>(partial.size());
-  parallelFor(nthreads, nthreads, [&](Eigen::Index tb, Eigen::Index te) {
-    for (Eigen::Index t = tb; t < te; ++t) {
-      Eigen::ArrayXd d;
-      double err = 0;
-      for (Eigen::Index i = n * t / nthreads; i < n * (t + 1) / nthreads; ++i) {
-        const int f = foldOf(i, n, folds);
-        const Eigen::Index fb = (static_cast<Eigen::Index>(f) * n + folds - 1) / folds;
-        Eigen::Index fe = (static_cast<Eigen::Index>(f + 1) * n + folds - 1) / folds;
-        fe = std::min(fe, n);
-        scaledSquaredDistances(Z, Z.row(i).transpose(), s, d);
-        d.segment(fb, fe - fb) = std::numeric_limits<double>::infinity();
-        const double dmin = d.minCoeff();
-        if (!std::isfinite(dmin)) continue;
-        d = (dmin - d).exp();
-        const Act a = (A.transpose() * d.matrix()) / d.sum();
-        err += ((a.transpose().array() - A.row(i).array()).square() * inv_var).sum();
-      }
-      partial[static_cast<std::size_t>(t)] = err;
+  // Per-row errors summed in row order afterwards: the result does not depend on threads.
+  std::vector<double> row_err(static_cast<std::size_t>(n), 0.0);
+  const kernel::Columns c = columnsOf(Z, &A);
+  parallelFor(n, resolveThreads(threads), [&](Eigen::Index b, Eigen::Index e) {
+    std::vector<double> d(static_cast<std::size_t>(n));
+    for (Eigen::Index i = b; i < e; ++i) {
+      const int f = foldOf(i, n, folds);
+      const Eigen::Index fb = (static_cast<Eigen::Index>(f) * n + folds - 1) / folds;
+      const Eigen::Index fe = std::min<Eigen::Index>((static_cast<Eigen::Index>(f + 1) * n + folds - 1) / folds, n);
+      const Obs q = Z.row(i).transpose();
+      const kernel::Nearest nn =
+          kernel::distances(c, q.data(), s.data(), d.data(), static_cast<std::size_t>(fb), static_cast<std::size_t>(fe));
+      if (!std::isfinite(nn.d)) continue;
+      double sums[3];
+      kernel::weightedSums(c, d.data(), nn.d, sums);
+      const Act a(sums[1] / sums[0], sums[2] / sums[0]);
+      row_err[static_cast<std::size_t>(i)] = ((a.transpose().array() - A.row(i).array()).square() * inv_var).sum();
     }
   });
   double total = 0;
-  for (double p : partial) total += p;
+  for (double x : row_err) total += x;
   return total / static_cast<double>(n);
 }
 
@@ -164,13 +162,17 @@ double cvClassificationError(const std::vector<ObsMatrix>& classes, const InvBan
         for (std::size_t c = 0; c < classes.size(); ++c) {
           const ObsMatrix& X = classes[c];
           if (X.rows() == 0) continue;
-          scaledSquaredDistances(X, z, s, d);
+          // The query's own fold of its class is held out: rows [fb, fe), as foldOf assigns them.
+          std::size_t fb = 0, fe = 0;
           if (static_cast<int>(c) == ci) {
-            const int cf = std::min<int>(folds, static_cast<int>(X.rows()));
-            const int f = foldOf(i, X.rows(), cf);
-            for (Eigen::Index j = 0; j < X.rows(); ++j)
-              if (foldOf(j, X.rows(), cf) == f) d[j] = std::numeric_limits<double>::infinity();
+            const Eigen::Index m = X.rows();
+            const int cf = std::min<int>(folds, static_cast<int>(m));
+            const int f = foldOf(i, m, cf);
+            fb = static_cast<std::size_t>((static_cast<Eigen::Index>(f) * m + cf - 1) / cf);
+            fe = static_cast<std::size_t>(std::min<Eigen::Index>((static_cast<Eigen::Index>(f + 1) * m + cf - 1) / cf, m));
           }
+          d.resize(X.rows());
+          kernel::distances(columnsOf(X, nullptr), z.data(), s.data(), d.data(), fb, fe);
           const double w = logSumExpSmallest(d.data(), d.size(), k);
           if (!std::isfinite(w)) continue;
           if (w > best_w) best_w = w, best_c = static_cast<int>(c);

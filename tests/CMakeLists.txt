@@ -18,7 +18,7 @@ function(scaffold_test name label)
 endfunction()
 
 scaffold_test(core_tests unit
-  core/lwl_test.cpp core/support_test.cpp core/tuning_test.cpp core/operators_test.cpp
+  core/lwl_test.cpp core/lwl_kernel_test.cpp core/support_test.cpp core/tuning_test.cpp core/operators_test.cpp
   core/selection_test.cpp core/learner_test.cpp core/session_test.cpp core/csv_test.cpp
   core/atomic_file_test.cpp core/json_util_test.cpp core/stats_test.cpp core/dataset_test.cpp)
 scaffold_test(sim_tests unit

@@ -1,0 +1,51 @@
+// The inner loops of LWL prediction, cross-validation and selection, written once with GCC
+// vector extensions over blocks of 8 rows and compiled three times: for AVX-512 (+FMA), for
+// AVX2+FMA and for baseline x86-64. The best the CPU supports is picked at the first call, so
+// the portable binary (no -march) runs vector code where the machine has it. Each copy does
+// the same operations per lane in the same order and reduces lanes in a fixed order; the
+// AVX-512 and AVX2 copies give bit-identical results (tested), the baseline copy (no FMA) can
+// differ from them in the last bits.
+//
+// Exactness: the kernel weight exp(dmin - d_i) uses its own exp (Cody-Waite reduction and a
+// degree-12 polynomial, < 2e-16 relative error). A block of 8 rows is skipped only when every
+// one of its rows has d_i - dmin > ln(n) + ln(1e12): the nearest row has weight 1, so all the
+// skipped rows together hold less than 1e-12 of the kernel mass.
+#pragma once
+#include <cstddef>
+
+#include "core/types.h"
+
+namespace scaffold::core::kernel {
+
+enum class Isa { Base = 0, Avx2 = 1, Avx512 = 2 };
+Isa bestIsa();                  // what this CPU supports
+Isa activeIsa();                // what the kernels use (bestIsa() unless changed)
+bool setIsa(Isa isa);           // for tests and benchmarks; false if the CPU lacks it
+const char* isaName(Isa isa);
+
+struct Columns {
+  const double* z[kObsDim];  // observation columns, n doubles each
+  const double* a[kActDim];  // action columns (may be null for distances only)
+  std::size_t n = 0;
+};
+
+struct Nearest {
+  double d = 0;          // smallest distance (+inf when every row was skipped)
+  std::ptrdiff_t i = -1;  // its first row
+};
+
+// d[i] = sum_k s_k (z_k[i] - q_k)^2 for every row; rows in [skip_begin, skip_end) get +inf
+// (a held-out fold). Returns the nearest row.
+Nearest distances(const Columns& c, const double* q, const double* s, double* d, std::size_t skip_begin = 0,
+                  std::size_t skip_end = 0);
+
+// out = {sum w_i, sum w_i a0_i, sum w_i a1_i} with w_i = exp(dmin - d_i), pruned as above.
+void weightedSums(const Columns& c, const double* d, double dmin, double out[3]);
+
+// The pruning margin for n rows: ln(n) + ln(1e12).
+double pruneMargin(std::size_t n);
+
+// exp(x) for x <= 0 by the kernel's own exp (exposed for tests); 0 below -708.
+double kernelExp(double x);
+
+}  // namespace scaffold::core::kernel

@@ -1,0 +1,132 @@
+// The kernel bodies (core/lwl_kernel.cpp includes this once per instruction set, each time
+// in its own namespace under its own `#pragma GCC target`). Generic vector code only.
+constexpr int kLanes = 8;
+typedef double v8d __attribute__((vector_size(64)));
+typedef long long v8l __attribute__((vector_size(64)));
+typedef double v8du __attribute__((vector_size(64), aligned(8)));  // unaligned loads and stores
+
+[[gnu::always_inline]] inline v8d load(const double* p) { return *reinterpret_cast<const v8du*>(p); }
+[[gnu::always_inline]] inline void store(double* p, v8d v) { *reinterpret_cast<v8du*>(p) = v; }
+[[gnu::always_inline]] inline v8d splat(double x) { return v8d{} + x; }
+
+// exp(x) for x in [-708, 0]: x = n ln2 + r with |r| <= ln2 / 2 (ln2 split in a high part with
+// zero low bits and a low part, so n * hi is exact), e^r by its Taylor series to r^12 in
+// Horner form (truncation < 0.35^13 / 13! = 1.7e-16), times 2^n built in the exponent bits.
+[[gnu::always_inline]] inline v8d expNonPositive(v8d x) {
+  const v8d lo = splat(-708.0);
+  x = x < lo ? lo : x;
+  const v8d magic = splat(0x1.8p52);  // adding it rounds to an integer in the low mantissa bits
+  const v8d t = x * splat(1.4426950408889634) + magic;
+  const v8d n = t - magic;
+  const v8d r = (x - n * splat(0.693145751953125)) - n * splat(1.4286068203094172321e-6);
+  v8d p = splat(1.0 / 479001600.0);  // 1/12!
+  p = p * r + splat(1.0 / 39916800.0);
+  p = p * r + splat(1.0 / 3628800.0);
+  p = p * r + splat(1.0 / 362880.0);
+  p = p * r + splat(1.0 / 40320.0);
+  p = p * r + splat(1.0 / 5040.0);
+  p = p * r + splat(1.0 / 720.0);
+  p = p * r + splat(1.0 / 120.0);
+  p = p * r + splat(1.0 / 24.0);
+  p = p * r + splat(1.0 / 6.0);
+  p = p * r + splat(0.5);
+  p = p * r + splat(1.0);
+  p = p * r + splat(1.0);
+  // 2^n: n + 1023 in the exponent field (n >= -1022 here, so always a normal number).
+  const v8l bits = ((v8l)t - (v8l)magic + 1023) << 52;  // vector casts reinterpret the bits
+  return p * (v8d)bits;
+}
+
+[[gnu::always_inline]] inline double sumLanes(v8d v) { return ((v[0] + v[1]) + (v[2] + v[3])) + ((v[4] + v[5]) + (v[6] + v[7])); }
+
+// d for one block of 8 rows from 8 contiguous values per column.
+[[gnu::always_inline]] inline v8d blockDistances(const double* const* z, std::size_t b, const v8d* q, const v8d* s) {
+  // Same operations as the reference: s_k * (z - q)^2, accumulated over k in order.
+  v8d t = load(z[0] + b) - q[0];
+  v8d acc = s[0] * (t * t);
+  for (int k = 1; k < kObsDim; ++k) {
+    t = load(z[k] + b) - q[k];
+    acc = acc + s[k] * (t * t);
+  }
+  return acc;
+}
+
+Nearest distances(const Columns& c, const double* qp, const double* sp, double* d, std::size_t skip_begin,
+                  std::size_t skip_end) {
+  const std::size_t n = c.n, full = n / kLanes * kLanes;
+  // Hoisted: d may alias nothing we read, but the compiler cannot know that.
+  v8d q[kObsDim], s[kObsDim];
+  for (int k = 0; k < kObsDim; ++k) q[k] = splat(qp[k]), s[k] = splat(sp[k]);
+  const v8d inf = splat(HUGE_VAL), step = splat(kLanes);
+  v8d best = inf, best_i = splat(-1.0), idx = v8d{0, 1, 2, 3, 4, 5, 6, 7};
+  for (std::size_t b = 0; b < full; b += kLanes, idx += step) {
+    const v8d acc = blockDistances(c.z, b, q, s);
+    const auto better = acc < best;
+    best = better ? acc : best;
+    best_i = better ? idx : best_i;
+    store(d + b, acc);
+  }
+  if (full < n) {  // the last rows, through zero-padded copies; padding lanes get +inf
+    const std::size_t rem = n - full;
+    alignas(64) double tail[kObsDim][kLanes] = {};
+    const double* z[kObsDim];
+    for (int k = 0; k < kObsDim; ++k) std::memcpy(tail[k], c.z[k] + full, rem * sizeof(double)), z[k] = tail[k];
+    v8d acc = blockDistances(z, 0, q, s);
+    const v8d lane = v8d{0, 1, 2, 3, 4, 5, 6, 7};
+    acc = lane < splat(static_cast<double>(rem)) ? acc : inf;
+    const auto better = acc < best;
+    best = better ? acc : best;
+    best_i = better ? idx : best_i;
+    for (std::size_t i = 0; i < rem; ++i) d[full + i] = acc[i];
+  }
+  Nearest r{HUGE_VAL, -1};
+  // Lowest distance, ties to the lowest row: the first nearest row, as a scan would find.
+  for (int l = 0; l < kLanes; ++l)
+    if (best_i[l] >= 0 && (best[l] < r.d || (best[l] == r.d && best_i[l] < static_cast<double>(r.i))))
+      r.d = best[l], r.i = static_cast<std::ptrdiff_t>(best_i[l]);
+  if (skip_end > skip_begin) {
+    // A held-out range: its rows become +inf and the nearest is found among the others.
+    for (std::size_t i = skip_begin; i < skip_end && i < n; ++i) d[i] = HUGE_VAL;
+    if (r.i >= static_cast<std::ptrdiff_t>(skip_begin) && r.i < static_cast<std::ptrdiff_t>(skip_end)) {
+      r = {HUGE_VAL, -1};
+      for (std::size_t i = 0; i < n; ++i)
+        if (d[i] < r.d) r.d = d[i], r.i = static_cast<std::ptrdiff_t>(i);
+    }
+  }
+  return r;
+}
+
+// Any lane set, by OR-folding halves (stays in vector registers on every ISA).
+[[gnu::always_inline]] inline bool anyLane(v8l m) {
+  m |= SCAFFOLD_SHUFFLE(m, 4, 5, 6, 7, 0, 1, 2, 3);
+  m |= SCAFFOLD_SHUFFLE(m, 2, 3, 0, 1, 6, 7, 4, 5);
+  m |= SCAFFOLD_SHUFFLE(m, 1, 0, 3, 2, 5, 4, 7, 6);
+  return m[0] != 0;
+}
+
+void weightedSums(const Columns& c, const double* d, double dmin, double out[3]) {
+  const std::size_t n = c.n;
+  const v8d lim = splat(-pruneMargin(n)), under = splat(-708.0), dm = splat(dmin), zero = splat(0.0);
+  v8d w_acc = zero, a0_acc = zero, a1_acc = zero;
+  const std::size_t full = n / kLanes * kLanes;
+  auto block = [&](v8d db, const double* a0p, const double* a1p) __attribute__((always_inline)) {
+    const v8d x = dm - db;
+    if (!anyLane(x >= lim)) return;  // all 8 rows below e^-margin of the nearest: provably negligible
+    v8d w = expNonPositive(x);
+    w = x >= under ? w : zero;
+    w_acc += w;
+    a0_acc += w * load(a0p);
+    a1_acc += w * load(a1p);
+  };
+  for (std::size_t b = 0; b < full; b += kLanes) block(load(d + b), c.a[0] + b, c.a[1] + b);
+  if (full < n) {  // padding lanes: +inf distance and zero action add exactly nothing
+    const std::size_t rem = n - full;
+    alignas(64) double dt[kLanes], a0[kLanes] = {}, a1[kLanes] = {};
+    for (std::size_t i = 0; i < kLanes; ++i) dt[i] = i < rem ? d[full + i] : HUGE_VAL;
+    std::memcpy(a0, c.a[0] + full, rem * sizeof(double));
+    std::memcpy(a1, c.a[1] + full, rem * sizeof(double));
+    block(load(dt), a0, a1);
+  }
+  out[0] = sumLanes(w_acc), out[1] = sumLanes(a0_acc), out[2] = sumLanes(a1_acc);
+}
+

@@ -1,0 +1,121 @@
+#include "core/lwl_kernel.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "core/lwl.h"
+#include "sim/rng.h"
+
+using namespace scaffold::core;
+
+namespace {
+struct Data {
+  ObsMatrix Z;
+  ActMatrix A;
+};
+Data randomData(std::size_t n, std::uint64_t seed) {
+  scaffold::sim::Rng rng(seed);
+  Data d{ObsMatrix(static_cast<Eigen::Index>(n), kObsDim), ActMatrix(static_cast<Eigen::Index>(n), kActDim)};
+  for (Eigen::Index i = 0; i < d.Z.rows(); ++i) {
+    for (int k = 0; k < kObsDim; ++k) d.Z(i, k) = rng.normal(1.0);
+    d.A(i, 0) = rng.normal(1.0), d.A(i, 1) = rng.normal(1.0);
+  }
+  return d;
+}
+// Plain long-double reference of the kernel sums (no pruning, libm exp).
+void reference(const Data& d, const Obs& q, const InvBandwidth& s, long double out[3], double& dmin, Eigen::Index& imin) {
+  std::vector<double> dist(static_cast<std::size_t>(d.Z.rows()));
+  dmin = HUGE_VAL, imin = -1;
+  for (Eigen::Index i = 0; i < d.Z.rows(); ++i) {
+    double acc = 0;
+    for (int k = 0; k < kObsDim; ++k) acc += s[k] * (d.Z(i, k) - q[k]) * (d.Z(i, k) - q[k]);
+    dist[static_cast<std::size_t>(i)] = acc;
+    if (acc < dmin) dmin = acc, imin = i;
+  }
+  out[0] = out[1] = out[2] = 0;
+  for (Eigen::Index i = 0; i < d.Z.rows(); ++i) {
+    const long double w = std::exp(static_cast<long double>(dmin) - dist[static_cast<std::size_t>(i)]);
+    out[0] += w, out[1] += w * d.A(i, 0), out[2] += w * d.A(i, 1);
+  }
+}
+struct IsaGuard {
+  kernel::Isa saved = kernel::activeIsa();
+  ~IsaGuard() { kernel::setIsa(saved); }
+};
+}  // namespace
+
+TEST(LwlKernel, ExpMatchesLibmToTwoUlps) {
+  for (double x = -708; x <= 0; x += 0.0137) {
+    const double got = kernel::kernelExp(x), want = std::exp(x);
+    EXPECT_NEAR(got, want, 4.5e-16 * want) << x;
+  }
+  EXPECT_EQ(kernel::kernelExp(0.0), 1.0);
+  EXPECT_EQ(kernel::kernelExp(-800.0), 0.0);
+  EXPECT_EQ(kernel::kernelExp(-HUGE_VAL), 0.0);
+}
+
+TEST(LwlKernel, SumsMatchALongDoubleReferenceOnEveryIsa) {
+  IsaGuard guard;
+  for (const std::size_t n : {1u, 7u, 8u, 9u, 1000u, 5003u}) {
+    const Data d = randomData(n, 3 + n);
+    const kernel::Columns c = columnsOf(d.Z, &d.A);
+    const Obs q = Obs::Constant(0.2);
+    const InvBandwidth s = InvBandwidth::Constant(1.7);
+    long double want[3];
+    double dmin;
+    Eigen::Index imin;
+    reference(d, q, s, want, dmin, imin);
+    for (const auto isa : {kernel::Isa::Base, kernel::Isa::Avx2, kernel::Isa::Avx512}) {
+      if (!kernel::setIsa(isa)) continue;
+      std::vector<double> buf(n);
+      const kernel::Nearest nn = kernel::distances(c, q.data(), s.data(), buf.data());
+      EXPECT_EQ(nn.i, imin) << kernel::isaName(isa) << " n=" << n;
+      EXPECT_NEAR(nn.d, dmin, 1e-14 * std::max(1.0, dmin));
+      double got[3];
+      kernel::weightedSums(c, buf.data(), nn.d, got);
+      for (int k = 0; k < 3; ++k)
+        EXPECT_NEAR(got[k], static_cast<double>(want[k]), 1e-13 * static_cast<double>(std::abs(want[0])))
+            << kernel::isaName(isa) << " n=" << n << " k=" << k;
+    }
+  }
+}
+
+TEST(LwlKernel, Avx2AndAvx512AreBitIdentical) {
+  IsaGuard guard;
+  if (!kernel::setIsa(kernel::Isa::Avx512)) GTEST_SKIP() << "this CPU has no AVX-512";
+  const Data d = randomData(4099, 8);
+  LwlModel m;
+  m.build(d.Z, d.A, InvBandwidth::Constant(2.5));
+  std::vector<LwlPrediction> a;
+  for (int j = 0; j < 20; ++j) a.push_back(m.predict(Obs::Constant(0.05 * j - 0.5)));
+  ASSERT_TRUE(kernel::setIsa(kernel::Isa::Avx2));
+  for (int j = 0; j < 20; ++j) {
+    const LwlPrediction p = m.predict(Obs::Constant(0.05 * j - 0.5));
+    EXPECT_EQ(p.a[0], a[static_cast<std::size_t>(j)].a[0]);
+    EXPECT_EQ(p.a[1], a[static_cast<std::size_t>(j)].a[1]);
+    EXPECT_EQ(p.nn_index, a[static_cast<std::size_t>(j)].nn_index);
+  }
+}
+
+TEST(LwlKernel, HeldOutRangeAndPruning) {
+  const Data d = randomData(100, 2);
+  const kernel::Columns c = columnsOf(d.Z, &d.A);
+  std::vector<double> buf(100);
+  const Obs q = d.Z.row(40).transpose();  // row 40 is at distance 0
+  const InvBandwidth s = InvBandwidth::Ones();
+  EXPECT_EQ(kernel::distances(c, q.data(), s.data(), buf.data()).i, 40);
+  const kernel::Nearest held = kernel::distances(c, q.data(), s.data(), buf.data(), 30, 50);
+  EXPECT_TRUE(held.i < 30 || held.i >= 50);
+  for (int i = 30; i < 50; ++i) EXPECT_EQ(buf[static_cast<std::size_t>(i)], HUGE_VAL);
+  // A far cluster beyond the margin contributes nothing; a near one does.
+  std::vector<double> far(16, 0.0);
+  for (int i = 8; i < 16; ++i) far[static_cast<std::size_t>(i)] = kernel::pruneMargin(16) + 1.0;
+  ObsMatrix Z = ObsMatrix::Zero(16, kObsDim);
+  ActMatrix A = ActMatrix::Ones(16, kActDim);
+  const kernel::Columns c16 = columnsOf(Z, &A);
+  double out[3];
+  kernel::weightedSums(c16, far.data(), 0.0, out);
+  EXPECT_EQ(out[0], 8.0);  // the 8 rows at the minimum, each weight exactly 1
+}
