@@ -69,6 +69,16 @@ Nearest distances(const Columns& c, const double* q, const double* s, double* d,
   }
 }
 
+int smallestK(const Columns& c, const double* q, const double* s, int k, double* best, std::size_t skip_begin,
+              std::size_t skip_end) {
+  k = k < 1 ? 1 : k > 64 ? 64 : k;
+  switch (activeIsa()) {
+    case Isa::Avx512: return isa_avx512::smallestK(c, q, s, k, best, skip_begin, skip_end);
+    case Isa::Avx2: return isa_avx2::smallestK(c, q, s, k, best, skip_begin, skip_end);
+    default: return isa_base::smallestK(c, q, s, k, best, skip_begin, skip_end);
+  }
+}
+
 void weightedSums(const Columns& c, const double* d, double dmin, double out[3]) {
   switch (activeIsa()) {
     case Isa::Avx512: return isa_avx512::weightedSums(c, d, dmin, out);

@@ -42,6 +42,12 @@ Nearest distances(const Columns& c, const double* q, const double* s, double* d,
 // out = {sum w_i, sum w_i a0_i, sum w_i a1_i} with w_i = exp(dmin - d_i), pruned as above.
 void weightedSums(const Columns& c, const double* d, double dmin, double out[3]);
 
+// The k smallest distances (1 <= k <= 64, clamped), ascending, into best[0..k); returns how
+// many rows there were to hold (min(k, rows outside the skipped range)). Exact: the same values
+// distances() computes, offered in row order.
+int smallestK(const Columns& c, const double* q, const double* s, int k, double* best, std::size_t skip_begin = 0,
+              std::size_t skip_end = 0);
+
 // The pruning margin for n rows: ln(n) + ln(1e12).
 double pruneMargin(std::size_t n);
 

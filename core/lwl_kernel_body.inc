@@ -130,3 +130,54 @@ void weightedSums(const Columns& c, const double* d, double dmin, double out[3])
   out[0] = sumLanes(w_acc), out[1] = sumLanes(a0_acc), out[2] = sumLanes(a1_acc);
 }
 
+
+// The k smallest distances, ascending, into best[0..k) (k <= 64); returns how many were found.
+// Rows in [skip_begin, skip_end) are left out. A block is looked at row by row only when one
+// of its rows beats the current k-th smallest, so most of the work stays in vector registers.
+// Rows are offered in row order, so the result is that of a sequential scan.
+int smallestK(const Columns& c, const double* qp, const double* sp, int k, double* best, std::size_t skip_begin,
+              std::size_t skip_end) {
+  const std::size_t n = c.n, full = n / kLanes * kLanes;
+  v8d q[kObsDim], s[kObsDim];
+  for (int j = 0; j < kObsDim; ++j) q[j] = splat(qp[j]), s[j] = splat(sp[j]);
+  const v8d inf = splat(HUGE_VAL), lane = v8d{0, 1, 2, 3, 4, 5, 6, 7};
+  const v8d lo = splat(static_cast<double>(skip_begin)), hi = splat(static_cast<double>(skip_end));
+  const bool skipping = skip_end > skip_begin;
+  int m = 0;
+  double thr = HUGE_VAL;  // the k-th smallest so far (+inf until k are held)
+  auto offer = [&](v8d acc, std::size_t b) __attribute__((always_inline)) {
+    if (skipping) {
+      const v8d idx = lane + static_cast<double>(b);
+      acc = ((idx >= lo) & (idx < hi)) ? inf : acc;
+    }
+    if (!anyLane(acc < splat(thr))) return;
+    for (int l = 0; l < kLanes; ++l) {
+      const double x = acc[l];
+      if (!(x < thr)) continue;
+      int j = m < k ? m++ : m - 1;
+      while (j > 0 && best[j - 1] > x) best[j] = best[j - 1], --j;
+      best[j] = x;
+      if (m == k) thr = best[k - 1];
+    }
+  };
+  // Four blocks at a time: one test of their lane-wise minimum against the threshold, so the
+  // horizontal test (a serial chain) is paid once per 32 rows.
+  const std::size_t full4 = skipping ? 0 : n / (4 * kLanes) * (4 * kLanes);
+  for (std::size_t b = 0; b < full4; b += 4 * kLanes) {
+    const v8d d0 = blockDistances(c.z, b, q, s), d1 = blockDistances(c.z, b + kLanes, q, s);
+    const v8d d2 = blockDistances(c.z, b + 2 * kLanes, q, s), d3 = blockDistances(c.z, b + 3 * kLanes, q, s);
+    const v8d m01 = d0 < d1 ? d0 : d1, m23 = d2 < d3 ? d2 : d3;
+    if (!anyLane((m01 < m23 ? m01 : m23) < splat(thr))) continue;
+    offer(d0, b), offer(d1, b + kLanes), offer(d2, b + 2 * kLanes), offer(d3, b + 3 * kLanes);
+  }
+  for (std::size_t b = full4; b < full; b += kLanes) offer(blockDistances(c.z, b, q, s), b);
+  if (full < n) {
+    const std::size_t rem = n - full;
+    alignas(64) double tail[kObsDim][kLanes] = {};
+    const double* z[kObsDim];
+    for (int j = 0; j < kObsDim; ++j) std::memcpy(tail[j], c.z[j] + full, rem * sizeof(double)), z[j] = tail[j];
+    const v8d acc = blockDistances(z, 0, q, s);
+    offer(lane < splat(static_cast<double>(rem)) ? acc : inf, full);
+  }
+  return m;
+}

@@ -8,6 +8,16 @@
 
 namespace scaffold::core {
 
+namespace {
+// log sum_j exp(-best_j) over the ascending best[0..m), shifted by the smallest.
+double logSumExpSorted(const double* best, int m) {
+  if (m == 0 || !std::isfinite(best[0])) return -std::numeric_limits<double>::infinity();
+  double sum = 0;
+  for (int j = 0; j < m; ++j) sum += std::exp(best[0] - best[j]);
+  return -best[0] + std::log(sum);
+}
+}  // namespace
+
 double logSumExpSmallest(const double* d, Eigen::Index n, int k) {
   constexpr int kMax = 64;
   k = std::clamp(k, 1, kMax);
@@ -20,17 +30,20 @@ double logSumExpSmallest(const double* d, Eigen::Index n, int k) {
     while (j > 0 && best[j - 1] > x) best[j] = best[j - 1], --j;
     best[j] = x;
   }
-  if (m == 0 || !std::isfinite(best[0])) return -std::numeric_limits<double>::infinity();
-  double sum = 0;
-  for (int j = 0; j < m; ++j) sum += std::exp(best[0] - best[j]);
-  return -best[0] + std::log(sum);
+  return logSumExpSorted(best, m);
+}
+
+double logSumExpSmallest(const ObsMatrix& Z, const Obs& z, const InvBandwidth& s, int k, std::size_t skip_begin,
+                         std::size_t skip_end) {
+  double best[64];
+  const int m = kernel::smallestK(columnsOf(Z, nullptr), z.data(), s.data(), k, best, skip_begin, skip_end);
+  return logSumExpSorted(best, m);
 }
 
 double selectionLogWeight(const ObsMatrix& Z, const Obs& z, const InvBandwidth& s, int k, Eigen::ArrayXd& d) {
   if (Z.rows() == 0) return -std::numeric_limits<double>::infinity();
-  d.resize(Z.rows());
-  kernel::distances(columnsOf(Z, nullptr), z.data(), s.data(), d.data());
-  return logSumExpSmallest(d.data(), d.size(), k);
+  (void)d;
+  return logSumExpSmallest(Z, z, s, k);
 }
 
 int selectDataset(const std::vector<const ObsMatrix*>& datasets, const Obs& z, const InvBandwidth& s, int k,

@@ -25,5 +25,9 @@ int routeTarget(int selected, bool strong, int n_primitives, int phase);
 // log sum_{j<k} exp(-d_j) over the k smallest entries of d (all of d if it is shorter),
 // found in one pass. -infinity for an empty or all-infinite d.
 double logSumExpSmallest(const double* d, Eigen::Index n, int k);
+// The same over the distances from z to the rows of Z (rows [skip_begin, skip_end) left out),
+// by the vectorised kernel without storing the distances.
+double logSumExpSmallest(const ObsMatrix& Z, const Obs& z, const InvBandwidth& s, int k, std::size_t skip_begin = 0,
+                         std::size_t skip_end = 0);
 
 }  // namespace scaffold::core

@@ -152,7 +152,6 @@ double cvClassificationError(const std::vector<ObsMatrix>& classes, const InvBan
   std::vector<std::size_t> wrong(static_cast<std::size_t>(nthreads), 0);
   parallelFor(nthreads, nthreads, [&](Eigen::Index tb, Eigen::Index te) {
     for (Eigen::Index t = tb; t < te; ++t) {
-      Eigen::ArrayXd d;
       const auto qn = static_cast<Eigen::Index>(queries.size());
       for (Eigen::Index q = qn * t / nthreads; q < qn * (t + 1) / nthreads; ++q) {
         const auto [ci, i] = queries[static_cast<std::size_t>(q)];
@@ -171,9 +170,7 @@ double cvClassificationError(const std::vector<ObsMatrix>& classes, const InvBan
             fb = static_cast<std::size_t>((static_cast<Eigen::Index>(f) * m + cf - 1) / cf);
             fe = static_cast<std::size_t>(std::min<Eigen::Index>((static_cast<Eigen::Index>(f + 1) * m + cf - 1) / cf, m));
           }
-          d.resize(X.rows());
-          kernel::distances(columnsOf(X, nullptr), z.data(), s.data(), d.data(), fb, fe);
-          const double w = logSumExpSmallest(d.data(), d.size(), k);
+          const double w = logSumExpSmallest(X, z, s, k, fb, fe);
           if (!std::isfinite(w)) continue;
           if (w > best_w) best_w = w, best_c = static_cast<int>(c);
         }

@@ -4,7 +4,8 @@
 
 #include <cmath>
 #include <numbers>
-#include <unordered_set>
+#include <algorithm>
+#include <cstdint>
 
 namespace scaffold::sim {
 
@@ -61,17 +62,34 @@ Camera::Camera(const Track& track, CameraConfig cfg) : cfg_(cfg) {
 
 CameraFrame Camera::capture(const Pose& p, Rng& rng) const {
   CameraFrame f;
+  capture(p, rng, f);
+  return f;
+}
+
+void Camera::capture(const Pose& p, Rng& rng, CameraFrame& f) const {
+  f.pixels.clear(), f.pixel_side.clear(), f.ground.clear(), f.side.clear();
   const double ct = std::cos(p.theta), st = std::sin(p.theta);
   const double reach = cfg_.range + 0.5;  // pixels near the range limit may back-project just inside it
   const int cx0 = std::max(0, static_cast<int>((p.x - reach - gx0_) / cell_));
   const int cx1 = std::min(gw_ - 1, static_cast<int>((p.x + reach - gx0_) / cell_));
   const int cy0 = std::max(0, static_cast<int>((p.y - reach - gy0_) / cell_));
   const int cy1 = std::min(gh_ - 1, static_cast<int>((p.y + reach - gy0_) / cell_));
-  // 1. Draw: project border points in front of the camera into the image, one per pixel.
-  std::unordered_set<std::uint64_t> seen;
+  // 1. Draw: project border points in front of the camera into the image, one per pixel and
+  // border. Which (pixel, side) keys are taken is kept in a per-thread array stamped with the
+  // frame's number, so nothing is cleared or allocated per frame (cameras are shared by threads).
+  thread_local std::vector<std::uint32_t> stamp;
+  thread_local std::uint32_t frame_no = 0;
+  const std::size_t keys = static_cast<std::size_t>(cfg_.width) * static_cast<std::size_t>(cfg_.height) * 2;
+  if (stamp.size() < keys) stamp.assign(keys, 0), frame_no = 0;
+  if (++frame_no == 0) std::fill(stamp.begin(), stamp.end(), 0), frame_no = 1;
   const double zmin = 0.05;  // m: points must lie in front of the camera
+  // A cell whose centre lies more than its half-diagonal (plus a margin) behind the robot holds
+  // only points with rx < 0, which the test below rejects anyway: skip it whole.
+  const double behind = -0.75 * cell_ * std::sqrt(2.0);
   for (int cy = cy0; cy <= cy1; ++cy)
-    for (int cx = cx0; cx <= cx1; ++cx)
+    for (int cx = cx0; cx <= cx1; ++cx) {
+      const double ccx = gx0_ + (cx + 0.5) * cell_ - p.x, ccy = gy0_ + (cy + 0.5) * cell_ - p.y;
+      if (ct * ccx + st * ccy < behind) continue;
       for (int idx : grid_[static_cast<std::size_t>(cy) * static_cast<std::size_t>(gw_) + static_cast<std::size_t>(cx)]) {
         const cv::Point2d& w = pts_[static_cast<std::size_t>(idx)];
         const double dx = w.x - p.x, dy = w.y - p.y;
@@ -85,21 +103,25 @@ CameraFrame Camera::capture(const Pose& p, Rng& rng) const {
         const BorderSide side = pts_side_[static_cast<std::size_t>(idx)];
         const std::uint64_t key = (static_cast<std::uint64_t>(iv) * static_cast<std::uint64_t>(cfg_.width) +
                                    static_cast<std::uint64_t>(iu)) * 2u + static_cast<std::uint64_t>(side);
-        if (!seen.insert(key).second) continue;
+        if (stamp[key] == frame_no) continue;
+        stamp[key] = frame_no;
         f.pixels.emplace_back(static_cast<float>(iu + 0.5), static_cast<float>(iv + 0.5));
         f.pixel_side.push_back(side);
       }
+    }
   // 2. Back-project every border pixel to the ground plane, add noise, keep those in range.
-  const double half_fov = cfg_.fov_deg / 2 * kDeg;
+  // Bearing test |atan2(gy, gx)| <= half FOV without the atan2, for a FOV below 180 degrees.
+  const double half_fov = cfg_.fov_deg / 2 * kDeg, tan_half = std::tan(half_fov);
+  const bool narrow = half_fov < std::numbers::pi / 2;
   for (std::size_t i = 0; i < f.pixels.size(); ++i) {
     const cv::Vec3d g = Hinv_ * cv::Vec3d(f.pixels[i].x, f.pixels[i].y, 1.0);
     const double gx = g[0] / g[2] + rng.normal(cfg_.noise_sd);
     const double gy = g[1] / g[2] + rng.normal(cfg_.noise_sd);
-    if (gx * gx + gy * gy > cfg_.range * cfg_.range || std::abs(std::atan2(gy, gx)) > half_fov) continue;
+    if (gx * gx + gy * gy > cfg_.range * cfg_.range) continue;
+    if (narrow ? !(gx > 0 && std::abs(gy) <= gx * tan_half) : std::abs(std::atan2(gy, gx)) > half_fov) continue;
     f.ground.emplace_back(gx, gy);
     f.side.push_back(f.pixel_side[i]);
   }
-  return f;
 }
 
 cv::Mat Camera::render(const CameraFrame& f) const {

@@ -39,6 +39,8 @@ class Camera {
   Camera(const Track& track, CameraConfig cfg = {});
   // Observes the borders from robot pose p; noise from rng.
   CameraFrame capture(const Pose& p, Rng& rng) const;
+  // The same into `out`, reusing its storage (the per-step path of an episode).
+  void capture(const Pose& p, Rng& rng, CameraFrame& out) const;
   // The robot's-eye image: ground in grey, the frame's border pixels in white (left) and
   // yellow (right). 8-bit BGR, width x height.
   cv::Mat render(const CameraFrame& f) const;

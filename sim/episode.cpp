@@ -34,7 +34,7 @@ Episode::Episode(const Track& track, const Camera& camera, Course course, std::u
 }
 
 void Episode::observe() {
-  frame_ = camera_.capture(pose_, cam_rng_);
+  camera_.capture(pose_, cam_rng_, frame_);
   z_ = features_.update(frame_, pose_, world_.measuredVelocity());
 }
 

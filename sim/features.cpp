@@ -1,6 +1,7 @@
 #include "sim/features.h"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 
 namespace scaffold::sim {
@@ -8,14 +9,21 @@ namespace scaffold::sim {
 EdgeFit fitCubic(const std::vector<cv::Point2d>& pts, double ridge) {
   EdgeFit f;
   f.points = static_cast<int>(pts.size());
-  Eigen::Matrix4d AtA = Eigen::Matrix4d::Zero();
-  Eigen::Vector4d Aty = Eigen::Vector4d::Zero();
+  // Normal equations with r = (x^3, x^2, x, 1): the 10 distinct entries of sum r r^T and the
+  // 4 of sum r y, each accumulated product by product in point order, exactly as the outer
+  // product would accumulate that entry (so the values are the same), in independent sums.
+  double m00 = 0, m01 = 0, m02 = 0, m03 = 0, m11 = 0, m12 = 0, m13 = 0, m22 = 0, m23 = 0, m33 = 0;
+  double v0 = 0, v1 = 0, v2 = 0, v3 = 0;
   for (const auto& p : pts) {
-    const double x = p.x;
-    const Eigen::Vector4d r(x * x * x, x * x, x, 1.0);
-    AtA.noalias() += r * r.transpose();
-    Aty.noalias() += r * p.y;
+    const double r2 = p.x, r1 = r2 * r2, r0 = r1 * r2, r3 = 1.0, y = p.y;
+    m00 += r0 * r0, m01 += r0 * r1, m02 += r0 * r2, m03 += r0 * r3;
+    m11 += r1 * r1, m12 += r1 * r2, m13 += r1 * r3;
+    m22 += r2 * r2, m23 += r2 * r3, m33 += r3 * r3;
+    v0 += r0 * y, v1 += r1 * y, v2 += r2 * y, v3 += r3 * y;
   }
+  Eigen::Matrix4d AtA;
+  AtA << m00, m01, m02, m03, m01, m11, m12, m13, m02, m12, m22, m23, m03, m13, m23, m33;
+  Eigen::Vector4d Aty(v0, v1, v2, v3);
   const double lam = ridge * static_cast<double>(pts.size());
   AtA(0, 0) += lam;
   AtA(1, 1) += lam;
@@ -37,16 +45,21 @@ void FeatureExtractor::reset() {
 
 core::Obs FeatureExtractor::update(const CameraFrame& frame, const Pose& p, const core::Act& vel) {
   const double ct = std::cos(p.theta), st = std::sin(p.theta);
+  // The frame leaving the history lends its storage to the new one.
   Past now;
-  now.world.reserve(frame.ground.size());
+  while (static_cast<int>(history_.size()) >= std::max(1, cfg_.history_frames)) {
+    now = std::move(history_.back());
+    history_.pop_back();
+  }
+  now.world.clear();
   for (const auto& g : frame.ground) now.world.emplace_back(p.x + ct * g.x - st * g.y, p.y + st * g.x + ct * g.y);
-  now.side = frame.side;
+  now.side.assign(frame.side.begin(), frame.side.end());
   history_.push_front(std::move(now));
-  while (static_cast<int>(history_.size()) > cfg_.history_frames) history_.pop_back();
 
   fit_pts_.clear();
   fit_sides_.clear();
-  std::vector<cv::Point2d> shifted;
+  std::vector<cv::Point2d>& shifted = shifted_;
+  shifted.clear();
   for (const Past& h : history_)
     for (std::size_t i = 0; i < h.world.size(); ++i) {
       const double dx = h.world[i].x - p.x, dy = h.world[i].y - p.y;

@@ -51,6 +51,7 @@ class FeatureExtractor {
   EdgeFit fit_;
   std::vector<cv::Point2d> fit_pts_;
   std::vector<BorderSide> fit_sides_;
+  std::vector<cv::Point2d> shifted_;  // fit input, kept to reuse its storage
 };
 
 // Least-squares cubic with ridge on a and b (exposed for tests).
