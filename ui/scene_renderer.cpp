@@ -115,6 +115,23 @@ bool SceneRenderer::init(const GetProc& get) {
   return ok;
 }
 
+namespace {
+// Level of detail: a polyline's vertices closer than `min_d` (world units: about a pixel) to the
+// last kept one are dropped; the first and last are kept. The picture is the same to the pixel,
+// and llvmpipe's cost per antialiased primitive no longer scales with sub-pixel detail.
+std::vector<sim::Vec2> decimated(const std::vector<sim::Vec2>& pts, double min_d) {
+  if (pts.size() < 3) return pts;
+  std::vector<sim::Vec2> out{pts.front()};
+  const double m2 = min_d * min_d;
+  for (std::size_t i = 1; i + 1 < pts.size(); ++i) {
+    const double dx = pts[i].x - out.back().x, dy = pts[i].y - out.back().y;
+    if (dx * dx + dy * dy >= m2) out.push_back(pts[i]);
+  }
+  out.push_back(pts.back());
+  return out;
+}
+}  // namespace
+
 void SceneRenderer::strip(const std::vector<sim::Vec2>& pts, Rgba c, float width, unsigned mode) {
   if (pts.empty()) return;
   verts_.clear();
@@ -145,23 +162,37 @@ void SceneRenderer::draw(const Scene& s, const ViewTransform& v) {
   g.BlendFunc(kSrcAlpha, kOneMinusSrcAlpha);
   g.Enable(kLineSmooth);
   g.EnableClientState(kVertexArray);
+  const double px = 1.0 / v.scale;  // one pixel in metres
   if (s.track) {
     const sim::Track& t = *s.track;
+    // Samples to draw: about every 3 pixels (the chord error of a turn of radius R at spacing h
+    // is h^2 / 8R: a fraction of a pixel), plus the last one and those at region edges.
+    const auto &L = t.leftBorder(), &R = t.rightBorder();
+    const auto& S = t.samples();
+    const double h = S.size() > 1 ? std::max(1e-9, S[1].s - S[0].s) : 1.0;
+    const std::size_t stride = std::max<std::size_t>(1, static_cast<std::size_t>(3 * px / h));
+    std::vector<std::size_t> keep;
+    for (std::size_t i = 0; i < L.size(); ++i) {
+      bool edge = i + 1 == L.size() || i % stride == 0;
+      for (const auto& [name, r] : t.regions())
+        for (const double b : {r.from, r.to})
+          edge = edge || (S[i].s < b && i + 1 < S.size() && S[i + 1].s >= b) || (i > 0 && S[i - 1].s < b && S[i].s >= b);
+      if (edge) keep.push_back(i);
+    }
     // Asphalt: a triangle strip between the borders, drawn as triangles.
     std::vector<sim::Vec2> tri;
-    const auto &L = t.leftBorder(), &R = t.rightBorder();
-    for (std::size_t i = 0; i + 1 < L.size(); ++i) {
-      tri.insert(tri.end(), {L[i], R[i], L[i + 1]});
-      tri.insert(tri.end(), {R[i], R[i + 1], L[i + 1]});
+    for (std::size_t k = 0; k + 1 < keep.size(); ++k) {
+      const std::size_t i = keep[k], j = keep[k + 1];
+      tri.insert(tri.end(), {L[i], R[i], L[j], R[i], R[j], L[j]});
     }
     strip(tri, {0.86f, 0.86f, 0.84f, 1}, 1, kTriangles);
     // Regions: a tinted band along their stretch.
     for (const auto& [name, r] : t.regions()) {
       std::vector<sim::Vec2> band;
-      for (std::size_t i = 0; i + 1 < L.size(); ++i) {
-        const double s0 = t.samples()[i].s;
-        if (s0 < r.from || s0 >= r.to) continue;
-        band.insert(band.end(), {L[i], R[i], L[i + 1], R[i], R[i + 1], L[i + 1]});
+      for (std::size_t k = 0; k + 1 < keep.size(); ++k) {
+        const std::size_t i = keep[k], j = keep[k + 1];
+        if (S[i].s < r.from || S[i].s >= r.to) continue;
+        band.insert(band.end(), {L[i], R[i], L[j], R[i], R[j], L[j]});
       }
       const bool hl = name == s.highlight_region;
       const Rgba c = name == "left" ? Rgba{0.3f, 0.5f, 1.0f, hl ? 0.35f : 0.15f}
@@ -169,10 +200,10 @@ void SceneRenderer::draw(const Scene& s, const ViewTransform& v) {
                                        : Rgba{0.3f, 0.8f, 0.3f, hl ? 0.35f : 0.15f};
       strip(band, c, 1, kTriangles);
     }
-    strip(L, {0.25f, 0.25f, 0.25f, 1}, 2, kLineStrip);
-    strip(R, {0.25f, 0.25f, 0.25f, 1}, 2, kLineStrip);
-    strip(t.leftCollision(), {0.6f, 0.3f, 0.3f, 0.5f}, 1, kLineStrip);
-    strip(t.rightCollision(), {0.6f, 0.3f, 0.3f, 0.5f}, 1, kLineStrip);
+    strip(decimated(L, 3 * px), {0.25f, 0.25f, 0.25f, 1}, 2, kLineStrip);
+    strip(decimated(R, 3 * px), {0.25f, 0.25f, 0.25f, 1}, 2, kLineStrip);
+    strip(decimated(t.leftCollision(), 3 * px), {0.6f, 0.3f, 0.3f, 0.5f}, 1, kLineStrip);
+    strip(decimated(t.rightCollision(), 3 * px), {0.6f, 0.3f, 0.3f, 0.5f}, 1, kLineStrip);
     const auto st = t.lineAt(t.startS()), fi = t.lineAt(t.finishS());
     strip({st.first, st.second}, {0.0f, 0.65f, 0.0f, 1}, 4, kLines);
     strip({fi.first, fi.second}, {0.8f, 0.0f, 0.8f, 1}, 4, kLines);
@@ -199,29 +230,50 @@ void SceneRenderer::draw(const Scene& s, const ViewTransform& v) {
     for (int i = s.sel_first; i <= s.sel_last; ++i) seg.push_back({s.path[static_cast<std::size_t>(i)].x, s.path[static_cast<std::size_t>(i)].y});
     strip(seg, {0.1f, 0.4f, 1.0f, 0.35f}, 10, kLineStrip);
   }
-  // The path: a point per step, coloured, with heading ticks.
+  // The path: a point per step, coloured, with heading ticks. At 30 Hz a run has many steps
+  // per pixel when the whole track is in view, and each step's 4-pixel dot is painted over by
+  // the following ones; so of the steps within 1.5 pixels only the last is drawn (chosen from
+  // the end backwards): the picture is the same, the primitive count bounded by the screen.
   if (!s.path.empty()) {
     verts_.clear(), cols_.clear();
-    for (const auto& p : s.path) {
+    const double m2 = (1.5 * px) * (1.5 * px), tick2 = (6.0 * px) * (6.0 * px);
+    std::vector<std::size_t> drawn;
+    for (std::size_t i = s.path.size(); i-- > 0;) {
+      if (!drawn.empty()) {
+        const auto &p = s.path[i], &q = s.path[drawn.back()];
+        const double dx = p.x - q.x, dy = p.y - q.y;
+        if (i > 0 && dx * dx + dy * dy < m2) continue;
+      }
+      drawn.push_back(i);
+    }
+    std::vector<float> tv, tc;
+    const float len = 0.12f;
+    std::size_t last_tick = 0;
+    bool any_tick = false;
+    for (auto it = drawn.rbegin(); it != drawn.rend(); ++it) {
+      const std::size_t i = *it;
+      const auto& p = s.path[i];
       verts_.push_back(p.x), verts_.push_back(p.y);
       cols_.insert(cols_.end(), {p.colour.r, p.colour.g, p.colour.b, p.colour.a});
+      // A heading tick on drawn steps, at least 6 pixels apart (every third step when zoomed in).
+      const auto& t = s.path[last_tick];
+      const double tx = p.x - t.x, ty = p.y - t.y;
+      if (s.heading_ticks && (i % 3 == 0 || drawn.size() < s.path.size()) && (!any_tick || tx * tx + ty * ty >= tick2)) {
+        any_tick = true, last_tick = i;
+        tv.insert(tv.end(), {p.x, p.y, p.x + len * std::cos(p.theta), p.y + len * std::sin(p.theta)});
+        for (int k = 0; k < 2; ++k) tc.insert(tc.end(), {p.colour.r, p.colour.g, p.colour.b, 0.8f});
+      }
     }
+    const int n = static_cast<int>(verts_.size() / 2);
     g.EnableClientState(kColorArray);
     g.ColorPointer(4, kFloat, 0, cols_.data());
     g.VertexPointer(2, kFloat, 0, verts_.data());
     g.LineWidth(1.5f);
-    g.DrawArrays(kLineStrip, 0, static_cast<int>(s.path.size()));
+    g.DrawArrays(kLineStrip, 0, n);
     g.Enable(kPointSmooth);
     g.PointSize(4.0f);
-    g.DrawArrays(kPoints, 0, static_cast<int>(s.path.size()));
-    if (s.heading_ticks) {
-      std::vector<float> tv, tc;
-      const float len = 0.12f;
-      for (std::size_t i = 0; i < s.path.size(); i += 3) {
-        const auto& p = s.path[i];
-        tv.insert(tv.end(), {p.x, p.y, p.x + len * std::cos(p.theta), p.y + len * std::sin(p.theta)});
-        for (int k = 0; k < 2; ++k) tc.insert(tc.end(), {p.colour.r, p.colour.g, p.colour.b, 0.8f});
-      }
+    g.DrawArrays(kPoints, 0, n);
+    if (!tv.empty()) {
       g.ColorPointer(4, kFloat, 0, tc.data());
       g.VertexPointer(2, kFloat, 0, tv.data());
       g.LineWidth(1.0f);
