@@ -77,7 +77,7 @@ int screenshot(const QStringList& args) {
   const std::string out = required(p, "out");
   const QString view = p.isSet("view") ? p.value("view") : "main";
   static const std::map<QString, std::pair<int, int>> sizes = {
-      {"main", {1600, 1000}}, {"evaluate", {1400, 820}}, {"camera", {700, 460}}, {"selection", {1400, 440}}, {"learning", {1200, 680}}};
+      {"main", {1600, 1000}}, {"evaluate", {1400, 820}}, {"camera", {700, 380}}, {"selection", {1400, 440}}, {"learning", {1200, 680}}};
   if (!sizes.count(view)) throw UsageError("--view must be main, evaluate, camera, selection or learning");
   const auto [w, h] = sizeOption(p, sizes.at(view).first, sizes.at(view).second);
   const std::string path = str(p.positionalArguments()[0]);

@@ -10,11 +10,12 @@ find_package(nanoflann REQUIRED)
 get_filename_component(ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
 set(FLAGS -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 add_library(fuzz_core STATIC
-  ${ROOT}/core/dataset.cpp ${ROOT}/core/lwl.cpp ${ROOT}/core/support.cpp ${ROOT}/core/tuning.cpp
+  ${ROOT}/core/dataset.cpp ${ROOT}/core/lwl.cpp ${ROOT}/core/lwl_kernel.cpp ${ROOT}/core/support.cpp ${ROOT}/core/tuning.cpp
   ${ROOT}/core/operators.cpp ${ROOT}/core/selection.cpp ${ROOT}/core/learner.cpp ${ROOT}/core/session.cpp
   ${ROOT}/core/csv.cpp ${ROOT}/core/stats.cpp ${ROOT}/core/atomic_file.cpp ${ROOT}/core/json_util.cpp
   ${ROOT}/sim/track.cpp)
 target_include_directories(fuzz_core PUBLIC ${ROOT})
+set_source_files_properties(${ROOT}/core/lwl_kernel.cpp PROPERTIES COMPILE_OPTIONS "-Wno-psabi")
 target_compile_options(fuzz_core PUBLIC -O1 -g -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 target_link_libraries(fuzz_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json nanoflann::nanoflann)
 foreach(t session track csv)
