@@ -40,21 +40,19 @@ double logSumExpSmallest(const ObsMatrix& Z, const Obs& z, const InvBandwidth& s
   return logSumExpSorted(best, m);
 }
 
-double selectionLogWeight(const ObsMatrix& Z, const Obs& z, const InvBandwidth& s, int k, Eigen::ArrayXd& d) {
+double selectionLogWeight(const ObsMatrix& Z, const Obs& z, const InvBandwidth& s, int k) {
   if (Z.rows() == 0) return -std::numeric_limits<double>::infinity();
-  (void)d;
   return logSumExpSmallest(Z, z, s, k);
 }
 
 int selectDataset(const std::vector<const ObsMatrix*>& datasets, const Obs& z, const InvBandwidth& s, int k,
                   std::vector<double>* log_weights) {
-  Eigen::ArrayXd scratch;
   int best = -1;
   double best_w = -std::numeric_limits<double>::infinity();
   if (log_weights) log_weights->assign(datasets.size(), -std::numeric_limits<double>::infinity());
   for (std::size_t j = 0; j < datasets.size(); ++j) {
     if (!datasets[j] || datasets[j]->rows() == 0) continue;
-    const double w = selectionLogWeight(*datasets[j], z, s, k, scratch);
+    const double w = selectionLogWeight(*datasets[j], z, s, k);
     if (log_weights) (*log_weights)[j] = w;
     if (best < 0 || w > best_w) best_w = w, best = static_cast<int>(j);
   }

@@ -9,7 +9,7 @@ namespace scaffold::core {
 // log of the sum of the k largest unnormalised kernel values exp(-d_i) of a dataset at z,
 // metric diag(s). -infinity for an empty dataset. The kernel is not normalised over the
 // dataset: normalised weights would favour sparse datasets far from the query.
-double selectionLogWeight(const ObsMatrix& Z, const Obs& z, const InvBandwidth& s, int k, Eigen::ArrayXd& scratch);
+double selectionLogWeight(const ObsMatrix& Z, const Obs& z, const InvBandwidth& s, int k);
 
 // Index of the dataset with the largest weight; empty datasets are never chosen; -1 if all empty.
 // Ties go to the lower index.

@@ -91,7 +91,7 @@ EvaluateView::EvaluateView(QWidget* parent) : QWidget(parent) {
   connect(run_, &QPushButton::clicked, this,
           [this] { start(target_->currentIndex(), runs_->value(), static_cast<std::uint64_t>(seed_->value())); });
   connect(stop_, &QPushButton::clicked, this, [this] { cancel(); });
-  connect(other, &QPushButton::clicked, this, [this] { addTrackTarget(); });
+  connect(other, &QPushButton::clicked, this, [this] { chooseTrackTarget(); });
   connect(clear, &QPushButton::clicked, this, [this] { clearResults(); });
   connect(&watcher_, &QFutureWatcher<void>::finished, this, [this] {
     running_ = false;
@@ -135,18 +135,22 @@ void EvaluateView::setTeaching(Teaching* t) {
   target_->setCurrentIndex(static_cast<int>(prims.size()));
 }
 
-void EvaluateView::addTrackTarget() {
+void EvaluateView::chooseTrackTarget() {
   const QString p = QFileDialog::getOpenFileName(this, tr("Track to evaluate on"), {}, tr("Tracks (*.json)"));
-  if (p.isEmpty()) return;
+  if (!p.isEmpty() && addTrackTarget(p) < 0) QMessageBox::warning(this, tr("Track"), status_->text());
+}
+
+int EvaluateView::addTrackTarget(const QString& p) {
   try {
     sim::Track::load(p.toStdString());
   } catch (const std::exception& e) {
-    QMessageBox::warning(this, tr("Track"), QString::fromStdString(e.what()));
-    return;
+    status_->setText(QString::fromStdString(e.what()));
+    return -1;
   }
   targets_.push_back({tr("scaffolded policy on %1").arg(QFileInfo(p).fileName()), -1, "", p});
   target_->addItem(targets_.back().label);
   target_->setCurrentIndex(target_->count() - 1);
+  return static_cast<int>(targets_.size()) - 1;
 }
 
 bool EvaluateView::start(int i, int runs, std::uint64_t seed) {

@@ -39,6 +39,9 @@ class EvaluateView : public QWidget {
     QString track_file;    // non-empty: evaluate on this track instead of the session's
   };
   const std::vector<Target>& targets() const { return targets_; }
+  // Adds "scaffolded policy on TRACK" (false, with the loader's message shown, if it cannot
+  // be read); returns its index in targets(), or -1.
+  int addTrackTarget(const QString& track_file);
   // Starts `runs` executions of targets()[i] (seeded by `seed`); false if one is running or
   // the target cannot be evaluated (the message is shown).
   bool start(int target, int runs, std::uint64_t seed);
@@ -57,7 +60,7 @@ class EvaluateView : public QWidget {
   void evaluationFinished();
 
  private:
-  void addTrackTarget();
+  void chooseTrackTarget();
   void refreshResults();
   Teaching* t_ = nullptr;
   std::vector<Target> targets_;

@@ -28,6 +28,7 @@
 #include <QToolBar>
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrent>
+#include <algorithm>
 #include <cmath>
 
 #include "core/atomic_file.h"
@@ -237,7 +238,15 @@ void MainWindow::buildActions() {
   add(teach, tr("Toggle &colouring"), QKeySequence(Qt::CTRL | Qt::Key_L),
       [this] { colouring_->setCurrentIndex(1 - colouring_->currentIndex()); });
   add(teach, tr("&Fit view"), QKeySequence(Qt::Key_F), [this] { view_->fitView(); });
-  support_action_ = add(teach, tr("Support &map"), QKeySequence(Qt::CTRL | Qt::Key_M), [this] { updateSupportMap(); });
+  support_action_ = add(teach, tr("Support &map"), QKeySequence(Qt::CTRL | Qt::Key_M), [this] {
+    // Switched on: at the current speed, i.e. the shown run's commanded speed at the playback step.
+    const core::RunRecord* r = t_->session().findRun(shown_run_);
+    if (support_action_->isChecked() && r && r->full_trace && cursor_ >= 0 && cursor_ < static_cast<int>(r->trace.size())) {
+      const QSignalBlocker b(support_speed_);
+      support_speed_->setValue(std::clamp(r->trace[static_cast<std::size_t>(cursor_)].a[0], 0.1, 3.0));
+    }
+    updateSupportMap();
+  });
   support_action_->setCheckable(true);
   support_action_->setToolTip(tr("Colour the centreline by the scaffolded policy's data support at the given speed"));
   tb->addAction(support_action_);

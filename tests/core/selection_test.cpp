@@ -41,14 +41,13 @@ TEST(Selection, SeparatedClustersAreSelected) {
 TEST(Selection, TopKSumMatchesHandComputation) {
   ObsMatrix Z = ObsMatrix::Zero(3, kObsDim);
   Z(0, 0) = 1, Z(1, 0) = 2, Z(2, 0) = 3;
-  Eigen::ArrayXd scratch;
   // k = 2 largest kernels at z = 0: e^-1 + e^-4.
-  EXPECT_NEAR(selectionLogWeight(Z, Obs::Zero(), InvBandwidth::Ones(), 2, scratch), std::log(std::exp(-1) + std::exp(-4)),
+  EXPECT_NEAR(selectionLogWeight(Z, Obs::Zero(), InvBandwidth::Ones(), 2), std::log(std::exp(-1) + std::exp(-4)),
               1e-12);
   // Far away the log weight is still finite and ordered.
   Obs far = Obs::Zero();
   far[0] = 1e4;
-  EXPECT_TRUE(std::isfinite(selectionLogWeight(Z, far, InvBandwidth::Ones(), 5, scratch)));
+  EXPECT_TRUE(std::isfinite(selectionLogWeight(Z, far, InvBandwidth::Ones(), 5)));
 }
 
 TEST(Selection, AllEmptyGivesMinusOne) {

@@ -155,6 +155,18 @@ class MainWindowTest : public QObject {
     ev->waitIdle();
     QTRY_VERIFY(!ev->running());
     QCOMPARE(ev->rows().size(), std::size_t{1});
+    // Another track file: the scaffolded policy evaluated on it; a bad file is refused.
+    const int other = ev->addTrackTarget(QString::fromStdString(std::string(SCAFFOLD_SOURCE_DIR) + "/resources/tracks/tight.json"));
+    QVERIFY(other >= 0);
+    QCOMPARE(ev->addTrackTarget(QDir::temp().filePath("scaffold_no_such_track.json")), -1);
+    QVERIFY(ev->start(other, 2, 3));
+    ev->waitIdle();
+    QTRY_VERIFY(!ev->running());
+    QCOMPARE(ev->rows().size(), std::size_t{2});
+    const sim::Track tight = sim::Track::load(std::string(SCAFFOLD_SOURCE_DIR) + "/resources/tracks/tight.json");
+    const sim::Summary on_tight =
+        sim::summarize(sim::evaluatePolicy(tight, w.teaching().learner(), -1, sim::courseFor(tight, ""), 2, 3, 1));
+    QCOMPARE(ev->rows()[1].summary.completion_mean, on_tight.completion_mean);
     // Learning curve: one point per practice run.
     QCOMPARE(w.learningCurveView()->pointCount(), 1);
     // Selection view: the counts per dataset are those of the trace.
