@@ -41,7 +41,7 @@ typedef double v8du __attribute__((vector_size(64), aligned(8)));  // unaligned 
 
 // d for one block of 8 rows from 8 contiguous values per column.
 [[gnu::always_inline]] inline v8d blockDistances(const double* const* z, std::size_t b, const v8d* q, const v8d* s) {
-  // Same operations as the reference: s_k * (z - q)^2, accumulated over k in order.
+  // s_k (z_k - q_k)^2 summed over k in order (as multiply-adds where the copy has FMA).
   v8d t = load(z[0] + b) - q[0];
   v8d acc = s[0] * (t * t);
   for (int k = 1; k < kObsDim; ++k) {
@@ -54,45 +54,36 @@ typedef double v8du __attribute__((vector_size(64), aligned(8)));  // unaligned 
 Nearest distances(const Columns& c, const double* qp, const double* sp, double* d, std::size_t skip_begin,
                   std::size_t skip_end) {
   const std::size_t n = c.n, full = n / kLanes * kLanes;
-  // Hoisted: d may alias nothing we read, but the compiler cannot know that.
+  // Broadcast once: d does not alias q or s, but the compiler cannot know that.
   v8d q[kObsDim], s[kObsDim];
   for (int k = 0; k < kObsDim; ++k) q[k] = splat(qp[k]), s[k] = splat(sp[k]);
   const v8d inf = splat(HUGE_VAL), step = splat(kLanes);
+  const v8d lo = splat(static_cast<double>(skip_begin)), hi = splat(static_cast<double>(skip_end));
+  const bool skipping = skip_end > skip_begin;
   v8d best = inf, best_i = splat(-1.0), idx = v8d{0, 1, 2, 3, 4, 5, 6, 7};
-  for (std::size_t b = 0; b < full; b += kLanes, idx += step) {
-    const v8d acc = blockDistances(c.z, b, q, s);
+  // A held-out range (cross-validation) is +inf in d and left out of the minimum.
+  auto take = [&](v8d acc) __attribute__((always_inline)) {
+    if (skipping) acc = ((idx >= lo) & (idx < hi)) ? inf : acc;
     const auto better = acc < best;
     best = better ? acc : best;
     best_i = better ? idx : best_i;
-    store(d + b, acc);
-  }
+    return acc;
+  };
+  for (std::size_t b = 0; b < full; b += kLanes, idx += step) store(d + b, take(blockDistances(c.z, b, q, s)));
   if (full < n) {  // the last rows, through zero-padded copies; padding lanes get +inf
     const std::size_t rem = n - full;
     alignas(64) double tail[kObsDim][kLanes] = {};
     const double* z[kObsDim];
     for (int k = 0; k < kObsDim; ++k) std::memcpy(tail[k], c.z[k] + full, rem * sizeof(double)), z[k] = tail[k];
-    v8d acc = blockDistances(z, 0, q, s);
     const v8d lane = v8d{0, 1, 2, 3, 4, 5, 6, 7};
-    acc = lane < splat(static_cast<double>(rem)) ? acc : inf;
-    const auto better = acc < best;
-    best = better ? acc : best;
-    best_i = better ? idx : best_i;
+    const v8d acc = take(lane < splat(static_cast<double>(rem)) ? blockDistances(z, 0, q, s) : inf);
     for (std::size_t i = 0; i < rem; ++i) d[full + i] = acc[i];
   }
   Nearest r{HUGE_VAL, -1};
   // Lowest distance, ties to the lowest row: the first nearest row, as a scan would find.
   for (int l = 0; l < kLanes; ++l)
-    if (best_i[l] >= 0 && (best[l] < r.d || (best[l] == r.d && best_i[l] < static_cast<double>(r.i))))
+    if (best_i[l] >= 0 && best[l] < HUGE_VAL && (best[l] < r.d || (best[l] == r.d && best_i[l] < static_cast<double>(r.i))))
       r.d = best[l], r.i = static_cast<std::ptrdiff_t>(best_i[l]);
-  if (skip_end > skip_begin) {
-    // A held-out range: its rows become +inf and the nearest is found among the others.
-    for (std::size_t i = skip_begin; i < skip_end && i < n; ++i) d[i] = HUGE_VAL;
-    if (r.i >= static_cast<std::ptrdiff_t>(skip_begin) && r.i < static_cast<std::ptrdiff_t>(skip_end)) {
-      r = {HUGE_VAL, -1};
-      for (std::size_t i = 0; i < n; ++i)
-        if (d[i] < r.d) r.d = d[i], r.i = static_cast<std::ptrdiff_t>(i);
-    }
-  }
   return r;
 }
 
@@ -129,7 +120,6 @@ void weightedSums(const Columns& c, const double* d, double dmin, double out[3])
   }
   out[0] = sumLanes(w_acc), out[1] = sumLanes(a0_acc), out[2] = sumLanes(a1_acc);
 }
-
 
 // The k smallest distances, ascending, into best[0..k) (k <= 64); returns how many were found.
 // Rows in [skip_begin, skip_end) are left out. A block is looked at row by row only when one
