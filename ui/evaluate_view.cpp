@@ -23,6 +23,7 @@
 #include <QtConcurrent/QtConcurrent>
 
 #include "core/tuning.h"
+#include "ui/chart_axis.h"
 #include "ui/teaching.h"
 
 namespace scaffold::ui {
@@ -248,7 +249,7 @@ void EvaluateView::refreshResults() {
     x->append(cats.isEmpty() ? QStringList{" "} : cats);
     x->setTitleText(tr("evaluation (table row)"));
     auto* y = new QValueAxis;
-    y->setRange(0, ymax > 0 ? ymax : std::max(1.0, top * 1.1));
+    roundAxis(y, std::max(1.0, top * 1.1), 5, ymax > 0);
     ch->addAxis(x, Qt::AlignBottom);
     ch->addAxis(y, Qt::AlignLeft);
     series->attachAxis(x);

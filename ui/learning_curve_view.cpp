@@ -9,6 +9,7 @@
 #include <QVBoxLayout>
 #include <map>
 
+#include "ui/chart_axis.h"
 #include "ui/scene_renderer.h"
 
 namespace scaffold::ui {
@@ -56,7 +57,10 @@ void LearningCurveView::setHistory(const std::vector<core::RunRecord>& history) 
     double top = 0;
     for (const auto& [region, pts] : data)
       for (const auto& p : pts) top = std::max(top, p.y() * 1.1);
-    y->setRange(0, ymax > 0 ? ymax * 1.04 : top > 0 ? top : 1);
+    roundAxis(y, top > 0 ? top : 1, 5, ymax > 0);
+    x->setTickType(QValueAxis::TicksDynamic);
+    x->setTickAnchor(0);
+    x->setTickInterval(niceStep(points_ + 1, 8));  // the range stays [0, runs + 1]
     ch->addAxis(x, Qt::AlignBottom);
     ch->addAxis(y, Qt::AlignLeft);
     for (const auto& [region, pts] : data) {
