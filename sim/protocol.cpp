@@ -2,6 +2,8 @@
 
 #include <chrono>
 #include <cstdio>
+#include <functional>
+#include <optional>
 
 #include "core/selection.h"
 #include "sim/policy.h"
@@ -87,29 +89,32 @@ class Runner {
     return e;
   }
 
-  // Phase 1, FPS: practice runs with feedback on primitive j's region.
-  Development phase1Feedback(core::Learner& l, int j, core::Session& s) {
-    const Course c = courseFor(track_, kPrimitives[static_cast<std::size_t>(j)]);
+  // Phase 1 on primitive j's region: practice runs judged by the teacher until it stops; after
+  // each run that does not stop it, `answer` teaches (and may return a run to record after it).
+  // Both the FPS arm and the more-demonstration baseline share these runs' seeds.
+  using Answer = std::function<std::optional<core::RunRecord>(int run, const EpisodeResult&, const View&,
+                                                              core::RunRecord&, Development&)>;
+  Development phase1(core::Learner& l, int j, core::Session& s, const char* label, const Answer& answer) {
+    const std::string& name = kPrimitives[static_cast<std::size_t>(j)];
+    const Course c = courseFor(track_, name);
     PracticeJudge judge(teacher_, c, cfg_.phase1_budget);
     Development dev;
     for (int i = 0;; ++i) {
       const std::uint64_t seed = practiceSeed(cfg_.seed, j, i);
       const EpisodeResult r = practice(l, j, c, seed);
-      core::RunRecord rec = record(s, "practice", 1, kPrimitives[static_cast<std::size_t>(j)], c, seed, r);
+      core::RunRecord rec = record(s, "practice", 1, name, c, seed, r);
       const View view = viewOf(r.trace, r.outcome, c);
       const bool stop = judge.record(view, r.metrics.completion, r.metrics.speed_mean);
+      std::optional<core::RunRecord> extra;
       if (!stop) {
-        for (const auto& item : teacher_.critique(view)) {
-          const core::RouteCounts added = l.applyFeedback(r.trace, item, 1, rec.id);
-          for (auto n : added) dev.datapoints += n;
-          rec.feedback.push_back({item, added});
-        }
+        extra = answer(i, r, view, rec, dev);
         l.rederive(j);
       }
       s.addRun(std::move(rec));
+      if (extra) s.addRun(std::move(*extra));
       char buf[160];
-      std::snprintf(buf, sizeof buf, "phase 1 feedback %-8s run %2d: %-9s %5.1f%% %.2f m/s", kPrimitives[static_cast<std::size_t>(j)].c_str(),
-                    i + 1, core::outcomeName(r.outcome).c_str(), r.metrics.completion, r.metrics.speed_mean);
+      std::snprintf(buf, sizeof buf, "phase 1 %s %-8s run %2d: %-9s %5.1f%% %.2f m/s", label, name.c_str(), i + 1,
+                    core::outcomeName(r.outcome).c_str(), r.metrics.completion, r.metrics.speed_mean);
       say(buf);
       if (stop) break;
     }
@@ -118,37 +123,31 @@ class Runner {
     return dev;
   }
 
-  // Phase 1, baseline: the same practice runs, answered by another demonstration.
-  Development phase1Demos(core::Learner& l, int j, core::Session& s) {
-    const Course c = courseFor(track_, kPrimitives[static_cast<std::size_t>(j)]);
-    PracticeJudge judge(teacher_, c, cfg_.phase1_budget);
-    Development dev;
-    for (int i = 0;; ++i) {
-      const std::uint64_t seed = practiceSeed(cfg_.seed, j, i);
-      const EpisodeResult r = practice(l, j, c, seed);
-      s.addRun(record(s, "practice", 1, kPrimitives[static_cast<std::size_t>(j)], c, seed, r));
-      const bool stop = judge.record(viewOf(r.trace, r.outcome, c), r.metrics.completion, r.metrics.speed_mean);
-      if (!stop) {
-        const std::uint64_t ds = demoSeed(cfg_.seed, j, cfg_.demos + i);
-        core::Outcome out;
-        Metrics dm;
-        const auto tr = demonstrate(c, ds, &out, &dm);
-        const int id = s.next_id;
-        l.addPoints(j, demoPoints(tr, id));
-        dev.datapoints += tr.size();
-        EpisodeResult dr{out, tr, dm};
-        s.addRun(record(s, "demo", 1, kPrimitives[static_cast<std::size_t>(j)], c, ds, dr));
-        l.rederive(j);
+  // Phase 1, FPS: the teacher's feedback on each run.
+  Development phase1Feedback(core::Learner& l, int j, core::Session& s) {
+    return phase1(l, j, s, "feedback", [&](int, const EpisodeResult& r, const View& view, core::RunRecord& rec, Development& dev) {
+      for (const auto& item : teacher_.critique(view)) {
+        const core::RouteCounts added = l.applyFeedback(r.trace, item, 1, rec.id);
+        for (auto n : added) dev.datapoints += n;
+        rec.feedback.push_back({item, added});
       }
-      char buf[160];
-      std::snprintf(buf, sizeof buf, "phase 1 more-demo %-8s run %2d: %-9s %5.1f%% %.2f m/s", kPrimitives[static_cast<std::size_t>(j)].c_str(),
-                    i + 1, core::outcomeName(r.outcome).c_str(), r.metrics.completion, r.metrics.speed_mean);
-      say(buf);
-      if (stop) break;
-    }
-    dev.practice_runs = judge.runs();
-    dev.stop_reason = judge.reason();
-    return dev;
+      return std::optional<core::RunRecord>{};
+    });
+  }
+
+  // Phase 1, baseline: each run answered by another demonstration of the region.
+  Development phase1Demos(core::Learner& l, int j, core::Session& s) {
+    return phase1(l, j, s, "more-demo", [&](int i, const EpisodeResult&, const View&, core::RunRecord&, Development& dev) {
+      const Course c = courseFor(track_, kPrimitives[static_cast<std::size_t>(j)]);
+      const std::uint64_t ds = demoSeed(cfg_.seed, j, cfg_.demos + i);
+      core::Outcome out;
+      Metrics dm;
+      const auto tr = demonstrate(c, ds, &out, &dm);
+      const int id = s.next_id;
+      l.addPoints(j, demoPoints(tr, id));
+      dev.datapoints += tr.size();
+      return std::optional<core::RunRecord>{record(s, "demo", 1, kPrimitives[static_cast<std::size_t>(j)], c, ds, {out, tr, dm})};
+    });
   }
 
   void rederiveTouched(core::Learner& l, const std::vector<bool>& touched) {
