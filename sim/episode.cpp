@@ -6,6 +6,12 @@
 
 namespace scaffold::sim {
 
+bool finishedBeforeLeaving(double s_before, double s_after, double s_end, double crossing_fraction) {
+  if (!(s_before < s_end && s_after >= s_end)) return false;
+  // Progress along the centreline is close to linear over one 30 Hz step.
+  return (s_end - s_before) / (s_after - s_before) <= crossing_fraction;
+}
+
 Course courseFor(const Track& t, const std::string& region) {
   if (region.empty() || region == "full") return {t.startS(), t.finishS(), ""};
   const Region* r = t.region(region);
@@ -53,12 +59,15 @@ void Episode::step(const Decision& d) {
   trace_.push_back(st);
 
   const bool on_track = world_.step(st.a, act_rng_);
+  const double s_before = proj_.s;
   pose_ = world_.pose();
   proj_ = track_.project(pose_.x, pose_.y, &proj_);
   best_progress_ = std::max(best_progress_, std::min(proj_.s, course_.s_end) - course_.s_start);
   const double t = time();
   slow_time_ = st.a[0] < cfg_.stop_speed ? slow_time_ + cfg_.world.dt : 0.0;
-  if (!on_track) outcome_ = core::Outcome::OffTrack;
+  if (!on_track)
+    outcome_ = finishedBeforeLeaving(s_before, proj_.s, course_.s_end, world_.crossingFraction()) ? core::Outcome::Success
+                                                                                                 : core::Outcome::OffTrack;
   else if (proj_.s >= course_.s_end) outcome_ = core::Outcome::Success;
   else if (t >= cfg_.start_grace && slow_time_ >= cfg_.stop_time - 1e-9) outcome_ = core::Outcome::Stopped;
   else if (t >= cfg_.max_time - 1e-9) outcome_ = core::Outcome::Timeout;

@@ -21,6 +21,10 @@ struct Course {
   std::string region;             // empty: the full track
   double length() const { return s_end - s_start; }
 };
+// A step that both crosses the finish line (arc length s_before -> s_after passes s_end) and
+// leaves the track (at `crossing_fraction` of its motion) is a success if the finish came first.
+bool finishedBeforeLeaving(double s_before, double s_after, double s_end, double crossing_fraction);
+
 // The full track, or the named region; throws std::invalid_argument for an unknown region.
 Course courseFor(const Track& t, const std::string& region);
 

@@ -2,6 +2,7 @@
 
 #include <box2d/box2d.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace scaffold::sim {
@@ -9,12 +10,15 @@ namespace scaffold::sim {
 namespace {
 constexpr uint16 kBorderCategory = 0x0002;
 
+// The first border crossing along a step's motion.
 struct CrossingCallback : b2RayCastCallback {
   bool hit = false;
-  float ReportFixture(b2Fixture* f, const b2Vec2&, const b2Vec2&, float fraction) override {
+  float fraction = 1.0f;  // of the motion, at the nearest crossing
+  float ReportFixture(b2Fixture* f, const b2Vec2&, const b2Vec2&, float frac) override {
     if (f->GetFilterData().categoryBits != kBorderCategory) return -1.0f;  // ignore the robot
     hit = true;
-    return 0.0f;  // one hit is enough
+    fraction = std::min(fraction, frac);
+    return frac;  // clip the ray here: later reports can only be nearer
   }
 };
 
@@ -76,6 +80,7 @@ void World::reset(const Pose& p) {
   robot_->SetAngularVelocity(0);
   measured_.setZero();
   off_track_ = false;
+  crossing_ = 1.0;
 }
 
 bool World::step(const core::Act& action, Rng& rng) {
@@ -92,7 +97,7 @@ bool World::step(const core::Act& action, Rng& rng) {
   if ((after - before).LengthSquared() > 1e-12f) {
     CrossingCallback cb;
     world_->RayCast(&cb, before, after);
-    if (cb.hit) off_track_ = true;
+    if (cb.hit) off_track_ = true, crossing_ = cb.fraction;
   }
   return !off_track_;
 }

@@ -38,6 +38,9 @@ class World {
   core::Act measuredVelocity() const { return measured_; }
   const WorldConfig& config() const { return cfg_; }
   bool offTrack() const { return off_track_; }
+  // Once off track: the fraction (0..1) of the leaving step's motion at which the border was
+  // crossed.
+  double crossingFraction() const { return crossing_; }
   const Track& track() const { return track_; }
 
  private:
@@ -47,6 +50,7 @@ class World {
   b2Body* robot_ = nullptr;
   core::Act measured_ = core::Act::Zero();
   bool off_track_ = false;
+  double crossing_ = 1.0;
 };
 
 }  // namespace scaffold::sim

@@ -94,3 +94,12 @@ TEST(Episode, OutcomesAndMetrics) {
   EXPECT_NEAR(r.metrics.time, r.metrics.steps / 30.0, 1e-9);
   EXPECT_GT(r.metrics.speed_max, r.metrics.speed_mean);
 }
+
+TEST(Episode, FinishCrossedBeforeLeavingInTheSameStepIsASuccess) {
+  // A step from s = 9.9 to 10.1 crosses the finish at s = 10 halfway through its motion.
+  EXPECT_TRUE(sim::finishedBeforeLeaving(9.9, 10.1, 10.0, 0.6));   // border later: finished first
+  EXPECT_TRUE(sim::finishedBeforeLeaving(9.9, 10.1, 10.0, 0.5));   // the same instant counts as finished
+  EXPECT_FALSE(sim::finishedBeforeLeaving(9.9, 10.1, 10.0, 0.4));  // border first: off track
+  EXPECT_FALSE(sim::finishedBeforeLeaving(9.5, 9.9, 10.0, 1.0));   // the finish not reached
+  EXPECT_FALSE(sim::finishedBeforeLeaving(10.1, 10.3, 10.0, 1.0)); // already past it before the step
+}

@@ -75,4 +75,6 @@ TEST(World, LeavingTheTrackIsDetectedWhenTheBorderIsCrossed) {
   EXPECT_EQ(k + 1, 14);
   EXPECT_TRUE(w.offTrack());
   EXPECT_GT(w.pose().y, 0.45);
+  // The border was met halfway through that step: 13.5 steps of 1/30 m.
+  EXPECT_NEAR(w.crossingFraction(), 0.5, 1e-3);
 }
