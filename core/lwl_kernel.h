@@ -7,7 +7,7 @@
 // differ from them in the last bits.
 //
 // Exactness: the kernel weight exp(dmin - d_i) uses its own exp (Cody-Waite reduction and a
-// degree-12 polynomial, < 2e-16 relative error). A block of 8 rows is skipped only when every
+// degree-12 polynomial; within 4.5e-16 of libm over [-708, 0], tested). A block of 8 rows is skipped only when every
 // one of its rows has d_i - dmin > ln(n) + ln(1e12): the nearest row has weight 1, so all the
 // skipped rows together hold less than 1e-12 of the kernel mass.
 #pragma once
