@@ -84,6 +84,21 @@ int datasetIndexOrThrow(const core::Learner& l, const std::string& name) {
   throw UsageError("unknown dataset \"" + name + "\" (known: " + names + ")");
 }
 
+core::PolicyId policyOption(const QCommandLineParser& p, const core::Learner& l) {
+  const std::string name = p.isSet("policy") ? str(p.value("policy")) : core::kScaffoldPolicyName;
+  core::PolicyId policy = core::PolicyId::scaffold();
+  if (!l.policyNamed(name, policy)) datasetIndexOrThrow(l, name);  // throws, listing the names
+  if (!l.hasData(policy))
+    throw UsageError(policy.isScaffold() ? "every dataset of the session is empty" : "dataset \"" + name + "\" is empty");
+  return policy;
+}
+
+core::Learner derivedLearner(const core::Session& s) {
+  core::Learner l = core::learnerOf(s);
+  l.update();
+  return l;
+}
+
 const core::RunRecord* runOption(const QCommandLineParser& p, const core::Session& s) {
   if (p.isSet("run")) {
     const int id = static_cast<int>(integerOption(p, "run", 0, 0, 1'000'000'000));

@@ -33,6 +33,11 @@ sim::Track trackOf(const core::Session& s);  // from the embedded JSON
 sim::Track loadTrackOrThrow(const std::string& path);
 // Dataset index by name in a learner; UsageError listing the names if unknown.
 int datasetIndexOrThrow(const core::Learner& l, const std::string& name);
+// --policy NAME (a dataset's name, or "scaffold", the default) of a learner; UsageError when
+// unknown or when the policy has no data.
+core::PolicyId policyOption(const QCommandLineParser& p, const core::Learner& l);
+// The session's learner with its policies derived.
+core::Learner derivedLearner(const core::Session& s);
 
 // --run K: the history run with id K (UsageError if none); without it the latest run with a
 // path, or nullptr when the session has none.

@@ -41,26 +41,18 @@ int cmdEvaluate(const QStringList& args) {
   if (p.positionalArguments().size() != 1) throw UsageError("give one SESSION file");
   const core::Session s = loadSessionOrThrow(str(p.positionalArguments()[0]));
   const sim::Track track = p.isSet("track") ? loadTrackOrThrow(str(p.value("track"))) : trackOf(s);
-  const core::Learner l = core::makeLearner(s);
-  const std::string policy = p.isSet("policy") ? str(p.value("policy")) : "scaffold";
-  const int j = policy == "scaffold" ? -1 : datasetIndexOrThrow(l, policy);
-  if (j >= 0 && l.dataset(j).empty()) throw UsageError("dataset \"" + policy + "\" is empty");
-  if (j < 0) {
-    bool any = false;
-    for (int k = 0; k < l.datasetCount(); ++k) any = any || !l.dataset(k).empty();
-    if (!any) throw UsageError("every dataset of the session is empty");
-  }
-  std::string region;
+  const core::Learner l = derivedLearner(s);
+  const core::PolicyId policy = policyOption(p, l);
+  core::CourseId where = core::CourseId::full();
   if (p.isSet("region")) {
-    region = str(p.value("region"));
-    if (region == "full") region.clear();
-  } else if (j >= 0) {
-    const std::string prim = l.primitives()[static_cast<std::size_t>(j % l.primitiveCount())];
-    if (track.region(prim)) region = prim;
+    where = core::CourseId::parse(str(p.value("region")));
+  } else if (!policy.isScaffold()) {
+    const std::string prim = l.primitives()[static_cast<std::size_t>(policy.dataset() % l.primitiveCount())];
+    if (track.region(prim)) where = core::CourseId::region(prim);
   }
   sim::Course course;
   try {
-    course = sim::courseFor(track, region);
+    course = sim::courseFor(track, where);
   } catch (const std::exception& e) {
     throw UsageError(e.what());
   }
@@ -68,18 +60,18 @@ int cmdEvaluate(const QStringList& args) {
   const int jobs = static_cast<int>(integerOption(p, "jobs", 1, 1, 256));
   const std::uint64_t seed = seedOption(p, "seed", 1);
   const auto t0 = std::chrono::steady_clock::now();
-  const auto results = sim::evaluatePolicy(track, l, j, course, runs, seed, jobs);
+  const auto results = sim::evaluatePolicy(track, l, policy, course, runs, seed, jobs);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const sim::Summary sum = sim::summarize(results);
   if (p.isSet("json")) {
     nlohmann::json out = summaryJson(sum);
-    out["policy"] = policy, out["track"] = track.name(), out["region"] = region.empty() ? "full" : region;
+    out["policy"] = l.policyName(policy), out["track"] = track.name(), out["region"] = where.name();
     out["seed"] = seed, out["steps"] = sum.steps, out["sim_seconds"] = sum.sim_seconds, out["wall_seconds"] = wall;
     std::cout << out.dump(2) << "\n";
     return kExitOk;
   }
-  std::printf("policy %s on %s (%s), %d runs, seed %llu\n", policy.c_str(), track.name().c_str(),
-              region.empty() ? "full track" : region.c_str(), runs, static_cast<unsigned long long>(seed));
+  std::printf("policy %s on %s (%s), %d runs, seed %llu\n", l.policyName(policy).c_str(), track.name().c_str(),
+              where.isFull() ? "full track" : where.region().c_str(), runs, static_cast<unsigned long long>(seed));
   std::printf("  completion      %6.1f +/- %5.1f %%   (%d of %d complete)\n", sum.completion_mean, sum.completion_std,
               sum.complete, sum.runs);
   std::printf("  speed mean      %6.2f +/- %5.2f m/s\n", sum.speed_mean, sum.speed_mean_std);

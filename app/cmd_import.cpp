@@ -23,10 +23,8 @@ int cmdImport(const QStringList& args) {
   const sim::Track track = loadTrackOrThrow(track_path);
   if (!p.isSet("dataset")) throw UsageError("give at least one --dataset NAME=FILE.csv");
 
-  core::Session s;
-  s.track = track.json();
-  s.track_file = track_path;
-  core::Learner l(s.primitives, s.config);
+  const core::Session defaults;  // the default primitives and settings
+  core::Learner l(defaults.primitives, defaults.config);
   int demo_id = 0;
   for (const QString& spec : p.values("dataset")) {
     const int eq = spec.indexOf('=');
@@ -59,11 +57,12 @@ int cmdImport(const QStringList& args) {
     for (int j = 0; j < l.datasetCount(); ++j) l.setBandwidth(j, b);
     l.setSelectionBandwidth(b);
   }
-  l.rederiveAll();
-  core::storeLearner(l, s);
+  l.update();
+  core::History h;
   for (int j = l.primitiveCount(); j < l.datasetCount(); ++j)
-    if (!l.dataset(j).empty()) s.phase = 2;
-  s.next_id = demo_id + 1;
+    if (!l.dataset(j).empty()) h.phase = 2;
+  h.next_id = demo_id + 1;
+  const core::Session s = core::sessionImage(l, h, track.json(), track_path);
   core::saveSession(out, s);
   std::size_t total = 0;
   for (const auto& d : s.datasets) total += d.size();

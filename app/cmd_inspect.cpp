@@ -23,7 +23,7 @@ int cmdInspect(const QStringList& args) {
   if (p.positionalArguments().size() != 1) throw UsageError("give one SESSION file");
   const std::string path = str(p.positionalArguments()[0]);
   const core::Session s = loadSessionOrThrow(path);
-  const core::Learner l = core::makeLearner(s);
+  const core::Learner l = derivedLearner(s);
   nlohmann::json out = {{"session", path}, {"track", trackOf(s).name()}, {"phase", s.phase},
                         {"runs", s.history.size()}, {"selection_inv_bandwidth", vecJson(l.selectionBandwidth().s)}};
   nlohmann::json ds = nlohmann::json::array();

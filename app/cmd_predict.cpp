@@ -17,15 +17,8 @@ int cmdPredict(const QStringList& args) {
     return kExitOk;
   if (p.positionalArguments().size() != 1) throw UsageError("give one SESSION file");
   const core::Session s = loadSessionOrThrow(str(p.positionalArguments()[0]));
-  const core::Learner l = core::makeLearner(s);
-  const std::string policy = p.isSet("policy") ? str(p.value("policy")) : "scaffold";
-  const int j = policy == "scaffold" ? -1 : datasetIndexOrThrow(l, policy);
-  if (j >= 0 && l.dataset(j).empty()) throw UsageError("dataset \"" + policy + "\" is empty");
-  if (j < 0) {
-    bool any = false;
-    for (int k = 0; k < l.datasetCount(); ++k) any = any || !l.dataset(k).empty();
-    if (!any) throw UsageError("every dataset of the session is empty");
-  }
+  const core::Learner l = derivedLearner(s);
+  const core::PolicyId policy = policyOption(p, l);
   core::CsvTable t;
   try {
     t = core::readCsv(std::cin, "stdin", 6, {"v", "omega", "a", "b", "c", "d"});
@@ -36,9 +29,9 @@ int cmdPredict(const QStringList& args) {
   for (const auto& r : t.rows) {
     core::Obs z;
     for (int k = 0; k < core::kObsDim; ++k) z[k] = r[static_cast<std::size_t>(k)];
-    const core::PolicyOutput o = j < 0 ? l.scaffold(z) : l.predict(j, z);
+    const core::PolicyOutput o = l.predict(policy, z);
     std::printf("%.10g,%.10g,%.10g,%d,%s\n", o.a[0], o.a[1], o.nn_distance, o.strong ? 1 : 0,
-                l.dataset(o.dataset).name.c_str());
+                l.dataset(o.selected).name.c_str());
   }
   return kExitOk;
 }

@@ -1,19 +1,17 @@
 #include "core/learner.h"
 
-#include <stdexcept>
-
 #include "core/selection.h"
 
 namespace scaffold::core {
 
-bool LearnerConfig::operator==(const LearnerConfig& o) const {
-  return support.bins == o.support.bins && support.kappas == o.support.kappas &&
-         support.strong_kappa == o.support.strong_kappa && tuning.folds == o.tuning.folds &&
-         tuning.max_points == o.tuning.max_points && tuning.global_grid == o.tuning.global_grid &&
-         tuning.dim_factors == o.tuning.dim_factors && tuning.sweeps == o.tuning.sweeps && k_select == o.k_select &&
-         retune_growth == o.retune_growth && limits.v_min == o.limits.v_min && limits.v_max == o.limits.v_max &&
-         limits.omega_min == o.limits.omega_min && limits.omega_max == o.limits.omega_max &&
-         operators == o.operators;
+PolicyId PolicyId::dataset(int j) {
+  if (j < 0) throw std::invalid_argument("dataset index " + std::to_string(j) + " is negative");
+  return PolicyId(j);
+}
+
+int PolicyId::dataset() const {
+  if (j_ < 0) throw std::logic_error("the scaffolded policy has no single dataset");
+  return j_;
 }
 
 Learner::Learner(std::vector<std::string> primitives, LearnerConfig cfg)
@@ -28,6 +26,8 @@ Learner::Learner(std::vector<std::string> primitives, LearnerConfig cfg)
   lwl_.resize(2 * n);
   support_.resize(2 * n);
   select_Z_.resize(2 * n);
+  // Empty models are what empty datasets derive: nothing is stale yet.
+  stale_.assign(2 * n, 0);
   for (auto& s : support_) s = fitSupport({}, cfg_.support);
 }
 
@@ -37,68 +37,201 @@ int Learner::indexOf(const std::string& name) const {
   return -1;
 }
 
+std::string Learner::policyName(PolicyId p) const { return p.isScaffold() ? kScaffoldPolicyName : dataset(p.dataset()).name; }
+
+bool Learner::policyNamed(const std::string& name, PolicyId& p) const {
+  if (name == kScaffoldPolicyName) return p = PolicyId::scaffold(), true;
+  const int j = indexOf(name);
+  if (j < 0) return false;
+  p = PolicyId::dataset(j);
+  return true;
+}
+
+std::size_t Learner::totalPoints() const {
+  std::size_t n = 0;
+  for (const auto& d : datasets_) n += d.size();
+  return n;
+}
+
+bool Learner::hasData(PolicyId p) const { return p.isScaffold() ? totalPoints() > 0 : !dataset(p.dataset()).empty(); }
+
+void Learner::changed(std::size_t j) {
+  stale_.at(j) = 1;
+  selection_stale_ = true;
+}
+
 void Learner::setDataset(int j, Dataset d) {
   auto& slot = datasets_.at(static_cast<std::size_t>(j));
   d.name = slot.name;
   slot = std::move(d);
+  changed(static_cast<std::size_t>(j));
+}
+
+void Learner::setBandwidth(int j, BandwidthState b) {
+  bw_.at(static_cast<std::size_t>(j)) = b;
+  stale_[static_cast<std::size_t>(j)] = 1;
+}
+
+void Learner::setSelectionBandwidth(BandwidthState b) {
+  select_bw_ = b;
+  selection_stale_ = true;
 }
 
 void Learner::addPoints(int j, const std::vector<DataPoint>& pts) {
+  if (pts.empty()) return;
   auto& d = datasets_.at(static_cast<std::size_t>(j)).points;
   d.insert(d.end(), pts.begin(), pts.end());
+  changed(static_cast<std::size_t>(j));
 }
 
-std::size_t Learner::removeDemo(int j, int demo_id) {
-  return datasets_.at(static_cast<std::size_t>(j)).removeRun(OriginKind::Demo, demo_id);
+RouteCounts Learner::addDemonstration(const std::vector<TraceStep>& trace, PolicyId into, int demo_id) {
+  // Every target is found before any point is added: routing sees the policies as they were.
+  std::vector<std::vector<DataPoint>> add(datasets_.size());
+  for (const auto& st : trace) {
+    int target;
+    if (into.isScaffold()) {
+      const PolicyOutput o = scaffold(st.z);
+      if (o.selected < 0) continue;
+      target = routeTarget(o.selected, o.strong, primitiveCount(), 2);
+    } else {
+      target = into.dataset();
+    }
+    add.at(static_cast<std::size_t>(target)).push_back({st.z, st.a, {OriginKind::Demo, -1, -1, demo_id}});
+  }
+  RouteCounts counts(datasets_.size(), 0);
+  for (std::size_t j = 0; j < add.size(); ++j) {
+    counts[j] = add[j].size();
+    addPoints(static_cast<int>(j), add[j]);
+  }
+  return counts;
 }
 
-void Learner::rederive(int j, bool force_retune) {
-  const auto u = static_cast<std::size_t>(j);
-  const Dataset& d = datasets_.at(u);
+std::vector<Act> Learner::correctedActions(const std::vector<TraceStep>& trace, const FeedbackItem& item) const {
+  if (trace.empty()) throw std::invalid_argument("feedback on an empty execution");
+  if (item.first < 0 || item.last < item.first || item.last >= static_cast<int>(trace.size()))
+    throw std::invalid_argument("feedback segment [" + std::to_string(item.first) + ", " + std::to_string(item.last) +
+                                "] is outside the execution's 0.." + std::to_string(trace.size() - 1));
+  if (!item.credit && !validOperator(item.op, item.param))
+    throw std::invalid_argument("invalid advice-operator " + std::to_string(item.op) + "/" + std::to_string(item.param));
+  std::vector<Act> out;
+  out.reserve(static_cast<std::size_t>(item.last - item.first + 1));
+  const int span = item.last - item.first;
+  for (int i = item.first; i <= item.last; ++i) {
+    const Act& a = trace[static_cast<std::size_t>(i)].a;
+    if (item.credit) {
+      out.push_back(a);
+    } else {
+      // The incremental operators ramp from the segment's first step (0) to its last (1).
+      const double progress = span > 0 ? static_cast<double>(i - item.first) / span : 1.0;
+      out.push_back(applyOperator(item.op, item.param, a, progress, cfg_.operators, cfg_.limits));
+    }
+  }
+  return out;
+}
+
+RouteCounts Learner::applyFeedback(const std::vector<TraceStep>& trace, const FeedbackItem& item, int phase,
+                                   int run_id) {
+  const std::vector<Act> corrected = correctedActions(trace, item);
+  const Origin origin = item.credit ? Origin{OriginKind::Credit, -1, -1, run_id}
+                                    : Origin{OriginKind::Operator, item.op, item.param, run_id};
+  RouteCounts counts(datasets_.size(), 0);
+  std::vector<std::vector<DataPoint>> add(datasets_.size());
+  for (int i = item.first; i <= item.last; ++i) {
+    const TraceStep& st = trace[static_cast<std::size_t>(i)];
+    if (st.selected < 0 || st.selected >= datasetCount()) continue;
+    const int target = routeTarget(st.selected, st.strong, primitiveCount(), phase);
+    add[static_cast<std::size_t>(target)].push_back({st.z, corrected[static_cast<std::size_t>(i - item.first)], origin});
+    ++counts[static_cast<std::size_t>(target)];
+  }
+  for (std::size_t j = 0; j < add.size(); ++j) addPoints(static_cast<int>(j), add[j]);
+  return counts;
+}
+
+std::size_t Learner::removeDemonstration(int demo_id) {
+  std::size_t n = 0;
+  for (std::size_t j = 0; j < datasets_.size(); ++j) {
+    const std::size_t k = datasets_[j].removeRun(OriginKind::Demo, demo_id);
+    if (k > 0) changed(j);
+    n += k;
+  }
+  return n;
+}
+
+bool Learner::stale(PolicyId p) const {
+  if (!p.isScaffold()) return stale_.at(static_cast<std::size_t>(p.dataset())) != 0;
+  if (selection_stale_) return true;
+  for (char s : stale_)
+    if (s) return true;
+  return false;
+}
+
+void Learner::requireFresh(PolicyId p) const {
+  if (stale(p)) throw StalePolicy("the " + policyName(p) + " policy is out of date with its data: update() the learner first");
+}
+
+void Learner::update(const TaskControl& control) {
+  for (std::size_t j = 0; j < datasets_.size(); ++j)
+    if (stale_[j]) rederive(j, control);
+  if (selection_stale_) rederiveSelection(control);
+}
+
+void Learner::update(PolicyId p, const TaskControl& control) {
+  if (p.isScaffold()) return update(control);
+  const auto j = static_cast<std::size_t>(p.dataset());
+  if (stale_.at(j)) rederive(j, control);
+}
+
+namespace {
+// Whether a bandwidth tuned at `tuned_at` points is due for re-tuning at n points.
+bool retuneDue(std::size_t n, std::size_t tuned_at, double growth) {
+  return tuned_at == 0 || static_cast<double>(n) >= (1.0 + growth) * static_cast<double>(tuned_at) ||
+         static_cast<double>(n) <= static_cast<double>(tuned_at) / (1.0 + growth);
+}
+}  // namespace
+
+void Learner::rederive(std::size_t u, const TaskControl& control) {
+  const Dataset& d = datasets_[u];
   BandwidthState& b = bw_[u];
   const std::size_t n = d.size();
-  const bool due = b.tuned_at == 0 || static_cast<double>(n) >= (1.0 + cfg_.retune_growth) * static_cast<double>(b.tuned_at) ||
-                   static_cast<double>(n) <= static_cast<double>(b.tuned_at) / (1.0 + cfg_.retune_growth);
-  if (!b.fixed && n > 0 && (force_retune || due)) {
-    b.s = tuneRegression(d, cfg_.tuning);
+  if (!b.fixed && n > 0 && retuneDue(n, b.tuned_at, cfg_.retune_growth)) {
+    b.s = tuneRegression(d, cfg_.tuning, control);
     b.tuned_at = n;
   }
   lwl_[u].build(d, b.s);
   support_[u] = fitSupport(nearestNeighbourDistances(lwl_[u].observations(), b.s), cfg_.support);
   select_Z_[u] = lwl_[u].observations();
+  stale_[u] = 0;
 }
 
-void Learner::rederiveSelection(bool force_retune) {
-  std::size_t total = 0;
+void Learner::rederiveSelection(const TaskControl& control) {
   std::vector<const Dataset*> ds;
-  for (const auto& d : datasets_) total += d.size(), ds.push_back(&d);
+  for (const auto& d : datasets_) ds.push_back(&d);
+  const std::size_t total = totalPoints();
   BandwidthState& b = select_bw_;
-  const bool due = b.tuned_at == 0 || static_cast<double>(total) >= (1.0 + cfg_.retune_growth) * static_cast<double>(b.tuned_at) ||
-                   static_cast<double>(total) <= static_cast<double>(b.tuned_at) / (1.0 + cfg_.retune_growth);
-  if (!b.fixed && total > 0 && (force_retune || due)) {
-    b.s = tuneClassification(ds, cfg_.k_select, cfg_.tuning);
+  if (!b.fixed && total > 0 && retuneDue(total, b.tuned_at, cfg_.retune_growth)) {
+    b.s = tuneClassification(ds, cfg_.k_select, cfg_.tuning, control);
     b.tuned_at = total;
   }
-}
-
-void Learner::rederiveAll(bool force_retune) {
-  for (int j = 0; j < datasetCount(); ++j) rederive(j, force_retune);
-  rederiveSelection(force_retune);
+  selection_stale_ = false;
 }
 
 PolicyOutput Learner::predict(int j, const Obs& z) const {
-  PolicyOutput out;
   const auto u = static_cast<std::size_t>(j);
-  const LwlPrediction p = lwl_.at(u).predict(z);
+  if (stale_.at(u)) requireFresh(PolicyId::dataset(j));
+  PolicyOutput out;
+  const LwlPrediction p = lwl_[u].predict(z);
   out.a = cfg_.limits.clamp(p.a);
-  out.dataset = j;
+  out.selected = j;
   out.nn_distance = p.nn_distance;
   out.strong = support_[u].strong(p.nn_distance);
   out.support_level = support_[u].level(p.nn_distance);
   return out;
 }
 
+PolicyOutput Learner::predict(PolicyId p, const Obs& z) const { return p.isScaffold() ? scaffold(z) : predict(p.dataset(), z); }
+
 int Learner::select(const Obs& z, std::vector<double>* log_weights) const {
+  requireFresh(PolicyId::scaffold());
   std::vector<const ObsMatrix*> ptrs;
   ptrs.reserve(select_Z_.size());
   for (const auto& m : select_Z_) ptrs.push_back(&m);
@@ -109,39 +242,6 @@ PolicyOutput Learner::scaffold(const Obs& z) const {
   const int j = select(z);
   if (j < 0) return {};
   return predict(j, z);
-}
-
-RouteCounts Learner::applyFeedback(const std::vector<TraceStep>& trace, const FeedbackItem& item, int phase,
-                                   int run_id) {
-  if (trace.empty()) throw std::invalid_argument("feedback on an empty execution");
-  if (item.first < 0 || item.last < item.first || item.last >= static_cast<int>(trace.size()))
-    throw std::invalid_argument("feedback segment [" + std::to_string(item.first) + ", " + std::to_string(item.last) +
-                                "] is outside the execution's 0.." + std::to_string(trace.size() - 1));
-  if (!item.credit && !validOperator(item.op, item.param))
-    throw std::invalid_argument("invalid advice-operator " + std::to_string(item.op) + "/" + std::to_string(item.param));
-  RouteCounts counts(datasets_.size(), 0);
-  std::vector<std::vector<DataPoint>> add(datasets_.size());
-  const int span = item.last - item.first;
-  for (int i = item.first; i <= item.last; ++i) {
-    const TraceStep& st = trace[static_cast<std::size_t>(i)];
-    if (st.selected < 0 || st.selected >= datasetCount()) continue;
-    const int target = routeTarget(st.selected, st.strong, primitiveCount(), phase);
-    DataPoint p;
-    p.z = st.z;
-    if (item.credit) {
-      p.a = st.a;
-      p.origin = {OriginKind::Credit, -1, -1, run_id};
-    } else {
-      const double progress = span > 0 ? static_cast<double>(i - item.first) / span : 1.0;
-      p.a = applyOperator(item.op, item.param, st.a, progress, cfg_.operators, cfg_.limits);
-      p.origin = {OriginKind::Operator, item.op, item.param, run_id};
-    }
-    add[static_cast<std::size_t>(target)].push_back(p);
-    ++counts[static_cast<std::size_t>(target)];
-  }
-  for (std::size_t j = 0; j < add.size(); ++j)
-    if (!add[j].empty()) addPoints(static_cast<int>(j), add[j]);
-  return counts;
 }
 
 }  // namespace scaffold::core

@@ -1,6 +1,13 @@
 // The FPS learner: 2N datasets (N primitives, then their N feedback datasets), the policies
 // derived from them, primitive selection and the routing of feedback (paper section 3).
+//
+// The learner owns its data and the policies derived from it, and knows which derived
+// policies are stale: a change to dataset j makes policy j and the selection stale; a set
+// bandwidth makes its policy stale. update() re-derives what is stale, explicitly (it may
+// take seconds: re-tuning); nothing is re-derived on the side. Predicting from a stale policy
+// throws StalePolicy, so a prediction always reflects the data.
 #pragma once
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -20,7 +27,7 @@ struct LearnerConfig {
   double retune_growth = 0.25;  // re-tune a bandwidth when its dataset grew by this fraction
   Limits limits;
   OperatorAmounts operators;
-  bool operator==(const LearnerConfig& o) const;
+  bool operator==(const LearnerConfig&) const = default;
 };
 
 // Inverse bandwidth of one dataset (or of selection) and when it was tuned.
@@ -31,16 +38,34 @@ struct BandwidthState {
   bool operator==(const BandwidthState&) const = default;
 };
 
+// Which policy acts: one dataset's, or the scaffolded policy (selection among every
+// non-empty dataset, then the selected dataset's prediction).
+class PolicyId {
+ public:
+  static PolicyId scaffold() { return PolicyId(-1); }
+  static PolicyId dataset(int j);  // j >= 0, else std::invalid_argument
+  bool isScaffold() const { return j_ < 0; }
+  int dataset() const;  // the dataset index; std::logic_error for the scaffolded policy
+  bool operator==(const PolicyId&) const = default;
+
+ private:
+  explicit PolicyId(int j) : j_(j) {}
+  int j_;
+};
+inline constexpr const char* kScaffoldPolicyName = "scaffold";
+
 struct PolicyOutput {
   Act a = Act::Zero();  // clamped to the limits
-  int dataset = -1;
+  int selected = -1;    // the dataset that predicted a; -1 when no dataset has data
   double nn_distance = 0;
   bool strong = false;
   int support_level = 0;
 };
 
-// Where the points of one feedback item went: count per dataset index.
-using RouteCounts = std::vector<std::size_t>;
+// Thrown by a prediction from a policy whose data changed since its last update().
+struct StalePolicy : std::logic_error {
+  using std::logic_error::logic_error;
+};
 
 class Learner {
  public:
@@ -51,41 +76,66 @@ class Learner {
   const std::vector<std::string>& primitives() const { return primitives_; }
   // "left", ..., then "left.feedback", ...; -1 if unknown.
   int indexOf(const std::string& name) const;
+  // A dataset's name, or "scaffold"; and back (false for an unknown name).
+  std::string policyName(PolicyId p) const;
+  bool policyNamed(const std::string& name, PolicyId& p) const;
   const Dataset& dataset(int j) const { return datasets_.at(static_cast<std::size_t>(j)); }
   const BandwidthState& bandwidth(int j) const { return bw_.at(static_cast<std::size_t>(j)); }
   const BandwidthState& selectionBandwidth() const { return select_bw_; }
   const SupportModel& support(int j) const { return support_.at(static_cast<std::size_t>(j)); }
   const LwlModel& model(int j) const { return lwl_.at(static_cast<std::size_t>(j)); }
   const LearnerConfig& config() const { return cfg_; }
-  // Re-tuning then throws core::Cancelled as soon as *flag is set (nullptr: never).
-  void setCancelFlag(const std::atomic<bool>* flag) { cfg_.tuning.cancel = flag; }
+  std::size_t totalPoints() const;
+  // A dataset policy has data when its dataset has points; the scaffolded policy when any has.
+  bool hasData(PolicyId p) const;
 
-  // Replaces state wholesale (session load); call rederiveAll() after.
-  void setDataset(int j, Dataset d);
-  void setBandwidth(int j, BandwidthState b) { bw_.at(static_cast<std::size_t>(j)) = b; }
-  void setSelectionBandwidth(BandwidthState b) { select_bw_ = b; }
+  // ---- data (each change makes the policies that depend on it stale) ----
+  void setDataset(int j, Dataset d);  // keeps the slot's name
+  void setBandwidth(int j, BandwidthState b);
+  void setSelectionBandwidth(BandwidthState b);
   void addPoints(int j, const std::vector<DataPoint>& pts);
-  std::size_t removeDemo(int j, int demo_id);
 
-  // Re-derives policy j: re-tunes its bandwidth if due (see retune_growth), rebuilds the
-  // regression model and the support model. rederiveSelection re-tunes the shared
-  // classification bandwidth when the datasets grew enough.
-  void rederive(int j, bool force_retune = false);
-  void rederiveSelection(bool force_retune = false);
-  void rederiveAll(bool force_retune = false);
+  // A demonstration's steps as points with origin (Demo, run = demo_id): all into dataset j
+  // for `into` = dataset(j), or, for the scaffolded policy, each routed as FPS routes
+  // feedback (section 3.3.2): by the dataset the scaffolded policy selects at the step and
+  // that prediction's support (so the policies must be up to date). Steps where no dataset
+  // can be selected (all empty) are skipped. Returns the counts per dataset.
+  RouteCounts addDemonstration(const std::vector<TraceStep>& trace, PolicyId into, int demo_id);
+  // Makes the points of one feedback item from an execution trace and adds each to the
+  // dataset the routing rule picks (phase 1: the dataset that predicted it). Steps without a
+  // predicting dataset (teleoperation) are skipped. Returns the counts per dataset.
+  RouteCounts applyFeedback(const std::vector<TraceStep>& trace, const FeedbackItem& item, int phase, int run_id);
+  // The actions of the item's segment [first, last] after the correction: as executed for
+  // credit, else the advice-operator applied with the ramp's progress along the segment.
+  // Throws std::invalid_argument for a segment outside the trace or an invalid operator.
+  std::vector<Act> correctedActions(const std::vector<TraceStep>& trace, const FeedbackItem& item) const;
+  // Removes the points of demonstration `demo_id` from every dataset; returns how many.
+  std::size_t removeDemonstration(int demo_id);
+
+  // ---- derived policies ----
+  bool stale(PolicyId p) const;  // whether predicting from p needs update() first
+  // Re-derives every stale dataset policy, then the selection if it is stale. A dataset
+  // policy is re-derived by re-tuning its bandwidth if due (see retune_growth), rebuilding the
+  // regression model and the support model; the selection by re-tuning the shared
+  // classification bandwidth when the datasets grew enough. Throws Cancelled when
+  // control.cancel is set (what was re-derived before stays so; the rest stays stale).
+  void update(const TaskControl& control = {});
+  // Only what policy p needs: a dataset policy alone (phase 1 practice on one primitive), or
+  // everything for the scaffolded policy.
+  void update(PolicyId p, const TaskControl& control = {});
 
   PolicyOutput predict(int j, const Obs& z) const;
+  PolicyOutput predict(PolicyId p, const Obs& z) const;
   // Selection among every non-empty dataset (phase 2, or phase 1 with several primitives).
   int select(const Obs& z, std::vector<double>* log_weights = nullptr) const;
   PolicyOutput scaffold(const Obs& z) const;
 
-  // Makes the points of one feedback item from an execution trace and adds each to the
-  // dataset the routing rule picks (phase 1: the dataset that predicted it). Steps without a
-  // predicting dataset (teleoperation) are skipped. Returns the counts per dataset; the
-  // affected policies must be re-derived afterwards (rederive).
-  RouteCounts applyFeedback(const std::vector<TraceStep>& trace, const FeedbackItem& item, int phase, int run_id);
-
  private:
+  void rederive(std::size_t j, const TaskControl& control);
+  void rederiveSelection(const TaskControl& control);
+  void changed(std::size_t j);  // dataset j's data changed
+  void requireFresh(PolicyId p) const;
+
   std::vector<std::string> primitives_;
   LearnerConfig cfg_;
   std::vector<Dataset> datasets_;
@@ -94,6 +144,8 @@ class Learner {
   std::vector<LwlModel> lwl_;
   std::vector<SupportModel> support_;
   std::vector<ObsMatrix> select_Z_;  // observations per dataset, for selection
+  std::vector<char> stale_;          // per dataset policy
+  bool selection_stale_ = false;
 };
 
 }  // namespace scaffold::core

@@ -4,23 +4,6 @@
 
 namespace scaffold::core {
 
-bool RunRecord::operator==(const RunRecord& o) const {
-  if (!(id == o.id && kind == o.kind && phase == o.phase && policy == o.policy && region == o.region &&
-        seed == o.seed && outcome == o.outcome && completion == o.completion && duration == o.duration &&
-        speed_mean == o.speed_mean && feedback == o.feedback && full_trace == o.full_trace &&
-        trace.size() == o.trace.size()))
-    return false;
-  for (std::size_t i = 0; i < trace.size(); ++i) {
-    const auto &a = trace[i], &b = o.trace[i];
-    if (a.x != b.x || a.y != b.y || a.theta != b.theta || a.t != b.t || a.selected != b.selected ||
-        a.nn_distance != b.nn_distance || a.strong != b.strong || a.support_level != b.support_level ||
-        a.progress != b.progress)
-      return false;
-    if (full_trace && (a.z != b.z || a.a != b.a)) return false;
-  }
-  return true;
-}
-
 bool Session::operator==(const Session& o) const {
   return track == o.track && track_file == o.track_file && config == o.config &&
          keep_full_traces == o.keep_full_traces && primitives == o.primitives && datasets == o.datasets &&
@@ -28,44 +11,41 @@ bool Session::operator==(const Session& o) const {
          next_id == o.next_id;
 }
 
-void Session::addRun(RunRecord r) {
-  history.push_back(std::move(r));
-  int kept = 0;
-  for (auto it = history.rbegin(); it != history.rend(); ++it) {
-    if (!it->full_trace) continue;
-    if (++kept <= keep_full_traces) continue;
-    it->full_trace = false;
-    for (auto& st : it->trace) st.z.setZero(), st.a.setZero();
-  }
-}
-
-RunRecord* Session::findRun(int id) {
-  for (auto& r : history)
-    if (r.id == id) return &r;
-  return nullptr;
-}
-
-void storeLearner(const Learner& l, Session& s) {
-  s.primitives = l.primitives();
+Session sessionImage(const Learner& l, const History& h, const nlohmann::json& track, const std::string& track_file) {
+  Session s;
+  s.track = track;
+  s.track_file = track_file;
   s.config = l.config();
-  s.datasets.clear();
-  s.bandwidths.clear();
+  s.keep_full_traces = h.keep_full_traces;
+  s.primitives = l.primitives();
   for (int j = 0; j < l.datasetCount(); ++j) {
     s.datasets.push_back(l.dataset(j));
     s.bandwidths.push_back(l.bandwidth(j));
   }
   s.selection = l.selectionBandwidth();
+  s.history = h.runs;
+  s.phase = h.phase;
+  s.next_id = h.next_id;
+  return s;
 }
 
-Learner makeLearner(const Session& s) {
+Learner learnerOf(const Session& s) {
   Learner l(s.primitives, s.config);
   for (int j = 0; j < l.datasetCount(); ++j) {
     if (static_cast<std::size_t>(j) < s.datasets.size()) l.setDataset(j, s.datasets[static_cast<std::size_t>(j)]);
     if (static_cast<std::size_t>(j) < s.bandwidths.size()) l.setBandwidth(j, s.bandwidths[static_cast<std::size_t>(j)]);
   }
   l.setSelectionBandwidth(s.selection);
-  l.rederiveAll();
   return l;
+}
+
+History historyOf(const Session& s) {
+  History h;
+  h.runs = s.history;
+  h.next_id = s.next_id;
+  h.phase = s.phase;
+  h.keep_full_traces = s.keep_full_traces;
+  return h;
 }
 
 // ---- writing --------------------------------------------------------------------------
@@ -143,7 +123,8 @@ json sessionToJson(const Session& s) {
     for (const auto& f : r.feedback)
       fb.push_back({{"first", f.item.first}, {"last", f.item.last}, {"credit", f.item.credit}, {"op", f.item.op},
                     {"param", f.item.param}, {"added", f.added}});
-    hist.push_back({{"id", r.id}, {"kind", r.kind}, {"phase", r.phase}, {"policy", r.policy}, {"region", r.region},
+    hist.push_back({{"id", r.id}, {"kind", runKindName(r.kind)}, {"phase", r.phase}, {"policy", r.policy},
+                    {"region", r.course.region()},
                     {"seed", r.seed}, {"outcome", outcomeName(r.outcome)}, {"completion", r.completion},
                     {"duration", r.duration}, {"speed_mean", r.speed_mean}, {"full_trace", r.full_trace},
                     {"feedback", fb}, {"trace", traceJson(r)}});
@@ -339,11 +320,10 @@ Session sessionFromJson(const json& root, const SessionLimits& lim) {
     h.requireObject();
     RunRecord r;
     r.id = static_cast<int>(h.at("id").integer(0, 1'000'000'000));
-    r.kind = h.at("kind").string();
-    if (r.kind != "practice" && r.kind != "demo") h.at("kind").fail("expected \"practice\" or \"demo\"");
+    if (!parseRunKind(h.at("kind").string(), r.kind)) h.at("kind").fail("expected \"practice\" or \"demo\"");
     r.phase = static_cast<int>(h.at("phase").integer(1, 2));
     r.policy = h.at("policy").string();
-    r.region = h.stringOr("region", "");
+    r.course = CourseId::parse(h.stringOr("region", ""));
     r.seed = h.at("seed").unsignedInteger();
     if (!parseOutcome(h.at("outcome").string(), r.outcome)) h.at("outcome").fail("unknown outcome");
     r.completion = h.at("completion").number(0, 100);
@@ -384,23 +364,6 @@ Session loadSession(const std::string& path, const SessionLimits& lim) {
   } catch (const LoadError& e) {
     throw std::runtime_error(path + ": " + e.what());
   }
-}
-
-std::string outcomeName(Outcome o) {
-  switch (o) {
-    case Outcome::Success: return "success";
-    case Outcome::OffTrack: return "off_track";
-    case Outcome::Stopped: return "stopped";
-    case Outcome::Timeout: return "timeout";
-    case Outcome::Aborted: return "aborted";
-  }
-  return "aborted";
-}
-
-bool parseOutcome(const std::string& s, Outcome& o) {
-  for (Outcome c : {Outcome::Success, Outcome::OffTrack, Outcome::Stopped, Outcome::Timeout, Outcome::Aborted})
-    if (outcomeName(c) == s) return o = c, true;
-  return false;
 }
 
 }  // namespace scaffold::core

@@ -1,41 +1,20 @@
-// A teaching session: the track, the learner's settings, all 2N datasets with their tuned
-// bandwidths, and the history of demonstrations and practice runs with their feedback.
-// Stored as versioned JSON (docs/session-format.md); saved atomically.
+// The file image of a teaching session: the track, the learner's settings, all 2N datasets
+// with their tuned bandwidths, and the history of demonstrations and practice runs with their
+// feedback. Stored as versioned JSON (docs/session-format.md); saved atomically. The image is
+// made from a learner and its history when saving, and read back into them when loading:
+// nothing is kept in step with a live learner.
 #pragma once
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "core/history.h"
 #include "core/json_util.h"
 #include "core/learner.h"
-#include "core/trace.h"
 
 namespace scaffold::core {
 
 constexpr int kSessionVersion = 1;
-
-struct FeedbackRecord {
-  FeedbackItem item;
-  RouteCounts added;  // points added per dataset index
-  bool operator==(const FeedbackRecord&) const = default;
-};
-
-struct RunRecord {
-  int id = 0;
-  std::string kind = "practice";  // "practice" (policy execution) or "demo" (teleoperation)
-  int phase = 1;
-  std::string policy;             // dataset name, or "scaffold"
-  std::string region;             // region name; empty for the full track
-  std::uint64_t seed = 0;
-  Outcome outcome = Outcome::Aborted;
-  double completion = 0;          // percent of the course driven
-  double duration = 0;            // seconds
-  double speed_mean = 0;          // m/s
-  std::vector<FeedbackRecord> feedback;
-  std::vector<TraceStep> trace;
-  bool full_trace = true;         // false: z and a were dropped to save space (older runs)
-  bool operator==(const RunRecord& o) const;
-};
 
 struct SessionLimits {
   std::size_t max_points = 2'000'000;   // per dataset
@@ -56,17 +35,15 @@ struct Session {
   std::vector<RunRecord> history;
   int phase = 1;
   int next_id = 1;
-
-  // Appends a run and drops z/a from runs beyond keep_full_traces.
-  void addRun(RunRecord r);
-  RunRecord* findRun(int id);
   bool operator==(const Session& o) const;
 };
 
-// Copies the learner's datasets and bandwidths into the session / builds a learner from it
-// (re-deriving the policies without re-tuning bandwidths that are already tuned).
-void storeLearner(const Learner& l, Session& s);
-Learner makeLearner(const Session& s);
+// The image of a learner (its primitives, settings, datasets and bandwidths) and its history.
+Session sessionImage(const Learner& l, const History& h, const nlohmann::json& track, const std::string& track_file);
+// A learner holding the image's datasets and bandwidths. Its policies are stale: update() it
+// (which re-tunes only bandwidths that are not tuned yet) before predicting.
+Learner learnerOf(const Session& s);
+History historyOf(const Session& s);
 
 json sessionToJson(const Session& s);
 Session sessionFromJson(const json& j, const SessionLimits& lim = {});  // throws LoadError

@@ -15,6 +15,7 @@ struct SupportConfig {
   int bins = 50;
   std::vector<double> kappas = {1.0, 3.0, 5.0};  // display colours, increasing
   double strong_kappa = 5.0;                      // decides strong support for routing
+  bool operator==(const SupportConfig&) const = default;
 };
 
 struct SupportModel {

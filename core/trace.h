@@ -33,4 +33,7 @@ struct FeedbackItem {
   bool operator==(const FeedbackItem&) const = default;
 };
 
+// Where the points of one feedback item (or demonstration) went: count per dataset index.
+using RouteCounts = std::vector<std::size_t>;
+
 }  // namespace scaffold::core

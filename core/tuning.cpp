@@ -51,12 +51,12 @@ M stridedRows(const M& X, std::size_t max_points) {
 }
 
 // Common search: global factor, then per-dimension coordinate descent.
-InvBandwidth search(const InvBandwidth& base, const TuningConfig& cfg,
+InvBandwidth search(const InvBandwidth& base, const TuningConfig& cfg, const TaskControl& control,
                     const std::function<double(const InvBandwidth&)>& error) {
   InvBandwidth best = base;
   double best_err = std::numeric_limits<double>::infinity();
   const auto checked = [&](const InvBandwidth& s) {
-    if (cfg.cancel && cfg.cancel->load()) throw Cancelled();
+    control.check();
     return error(s);
   };
   for (double g : cfg.global_grid) {
@@ -129,13 +129,13 @@ double cvRegressionError(const ObsMatrix& Z, const ActMatrix& A, const InvBandwi
   return total / static_cast<double>(n);
 }
 
-InvBandwidth tuneRegression(const Dataset& d, const TuningConfig& cfg) {
+InvBandwidth tuneRegression(const Dataset& d, const TuningConfig& cfg, const TaskControl& control) {
   const ObsMatrix Z = subsampleRows(observationMatrix(d), cfg.max_points);
   const ActMatrix A = subsampleRows(actionMatrix(d), cfg.max_points);
   const InvBandwidth base = baseInvBandwidth(Z);
   if (Z.rows() < 4) return base;
-  const int threads = resolveThreads(cfg.threads);
-  return search(base, cfg, [&](const InvBandwidth& s) { return cvRegressionError(Z, A, s, cfg.folds, threads); });
+  const int threads = resolveThreads(control.threads);
+  return search(base, cfg, control, [&](const InvBandwidth& s) { return cvRegressionError(Z, A, s, cfg.folds, threads); });
 }
 
 double cvClassificationError(const std::vector<ObsMatrix>& classes, const InvBandwidth& s, int k, int folds,
@@ -183,7 +183,8 @@ double cvClassificationError(const std::vector<ObsMatrix>& classes, const InvBan
   return static_cast<double>(w) / static_cast<double>(total);
 }
 
-InvBandwidth tuneClassification(const std::vector<const Dataset*>& datasets, int k, const TuningConfig& cfg) {
+InvBandwidth tuneClassification(const std::vector<const Dataset*>& datasets, int k, const TuningConfig& cfg,
+                                const TaskControl& control) {
   std::vector<ObsMatrix> classes;
   std::size_t total = 0;
   for (const Dataset* d : datasets)
@@ -204,8 +205,9 @@ InvBandwidth tuneClassification(const std::vector<const Dataset*>& datasets, int
   }
   const InvBandwidth base = baseInvBandwidth(all);
   if (classes.size() < 2) return base;
-  const int threads = resolveThreads(cfg.threads);
-  return search(base, cfg, [&](const InvBandwidth& s) { return cvClassificationError(classes, s, k, cfg.folds, threads); });
+  const int threads = resolveThreads(control.threads);
+  return search(base, cfg, control,
+                [&](const InvBandwidth& s) { return cvClassificationError(classes, s, k, cfg.folds, threads); });
 }
 
 }  // namespace scaffold::core

@@ -29,25 +29,34 @@ struct TuningConfig {
   std::vector<double> global_grid = {0.0625, 0.125, 0.25, 0.5, 1, 2, 4, 8, 16, 32, 64};
   std::vector<double> dim_factors = {0.25, 0.5, 2.0, 4.0};
   int sweeps = 1;
-  int threads = 0;  // 0: all hardware threads
-  // Checked between candidates: when set, tuning throws Cancelled (a GUI's cancel button).
-  const std::atomic<bool>* cancel = nullptr;
+  bool operator==(const TuningConfig&) const = default;
 };
 
 struct Cancelled : std::runtime_error {
   Cancelled() : std::runtime_error("cancelled") {}
 };
 
+// Runtime knobs of a long computation (tuning, re-derivation): how many threads it may use
+// and a flag that cancels it. Not settings: never saved with a session, never compared.
+struct TaskControl {
+  int threads = 0;                           // 0: all hardware threads
+  const std::atomic<bool>* cancel = nullptr;  // checked between candidates; set: throw Cancelled
+  void check() const {
+    if (cancel && cancel->load()) throw Cancelled();
+  }
+};
+
 InvBandwidth baseInvBandwidth(const ObsMatrix& Z);
 
 // Mean over held-out points of sum_k (a_pred_k - a_k)^2 / var_k.
 double cvRegressionError(const ObsMatrix& Z, const ActMatrix& A, const InvBandwidth& s, int folds, int threads = 1);
-InvBandwidth tuneRegression(const Dataset& d, const TuningConfig& cfg);
+InvBandwidth tuneRegression(const Dataset& d, const TuningConfig& cfg, const TaskControl& control = {});
 
 // Fraction of held-out points whose top-k kernel sum is largest for another dataset.
 double cvClassificationError(const std::vector<ObsMatrix>& classes, const InvBandwidth& s, int k, int folds,
                              int threads = 1);
-InvBandwidth tuneClassification(const std::vector<const Dataset*>& datasets, int k, const TuningConfig& cfg);
+InvBandwidth tuneClassification(const std::vector<const Dataset*>& datasets, int k, const TuningConfig& cfg,
+                                const TaskControl& control = {});
 
 // Every `stride`-th row so that at most max_points remain (all rows if fewer).
 ObsMatrix subsampleRows(const ObsMatrix& Z, std::size_t max_points);

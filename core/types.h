@@ -22,6 +22,7 @@ struct Limits {
   double v_min = 0.0, v_max = 3.5;        // m/s
   double omega_min = -5.0, omega_max = 5.0;  // rad/s
   Act clamp(const Act& a) const;
+  bool operator==(const Limits&) const = default;
 };
 
 }  // namespace scaffold::core

@@ -12,11 +12,11 @@ bool finishedBeforeLeaving(double s_before, double s_after, double s_end, double
   return (s_end - s_before) / (s_after - s_before) <= crossing_fraction;
 }
 
-Course courseFor(const Track& t, const std::string& region) {
-  if (region.empty() || region == "full") return {t.startS(), t.finishS(), ""};
-  const Region* r = t.region(region);
-  if (!r) throw std::invalid_argument("track \"" + t.name() + "\" has no region \"" + region + "\"");
-  return {r->from, r->to, region};
+Course courseFor(const Track& t, const core::CourseId& id) {
+  if (id.isFull()) return {t.startS(), t.finishS(), id};
+  const Region* r = t.region(id.region());
+  if (!r) throw std::invalid_argument("track \"" + t.name() + "\" has no region \"" + id.region() + "\"");
+  return {r->from, r->to, id};
 }
 
 Episode::Episode(const Track& track, const Camera& camera, Course course, std::uint64_t seed, const EpisodeConfig& cfg)

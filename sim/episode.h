@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "core/learner.h"
+#include "core/history.h"
 #include "core/trace.h"
 #include "sim/camera.h"
 #include "sim/features.h"
@@ -18,7 +18,7 @@ namespace scaffold::sim {
 
 struct Course {
   double s_start = 0, s_end = 0;  // arc lengths of the start and finish lines
-  std::string region;             // empty: the full track
+  core::CourseId id = core::CourseId::full();
   double length() const { return s_end - s_start; }
 };
 // A step that both crosses the finish line (arc length s_before -> s_after passes s_end) and
@@ -26,7 +26,7 @@ struct Course {
 bool finishedBeforeLeaving(double s_before, double s_after, double s_end, double crossing_fraction);
 
 // The full track, or the named region; throws std::invalid_argument for an unknown region.
-Course courseFor(const Track& t, const std::string& region);
+Course courseFor(const Track& t, const core::CourseId& id);
 
 struct EpisodeConfig {
   WorldConfig world;

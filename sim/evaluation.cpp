@@ -34,7 +34,8 @@ Summary summarize(const std::vector<RunResult>& runs) {
   return s;
 }
 
-std::vector<RunResult> evaluatePolicy(const Track& track, const core::Learner& learner, int policy, const Course& course,
+std::vector<RunResult> evaluatePolicy(const Track& track, const core::Learner& learner, core::PolicyId policy,
+                                      const Course& course,
                                       int runs, std::uint64_t seed, int jobs, const EpisodeConfig& cfg,
                                       std::vector<std::vector<core::TraceStep>>* traces, const EvalControl& control) {
   const Camera camera(track, cfg.camera);
@@ -44,9 +45,7 @@ std::vector<RunResult> evaluatePolicy(const Track& track, const core::Learner& l
   auto worker = [&] {
     for (int i = next++; i < runs; i = next++) {
       if (control.cancel && control.cancel->load()) return;
-      DatasetPolicy dp(learner, policy);
-      ScaffoldPolicy sp(learner);
-      Controller& c = policy < 0 ? static_cast<Controller&>(sp) : static_cast<Controller&>(dp);
+      LearnedPolicy c(learner, policy);
       const std::uint64_t s = streamSeed(seed, 1000 + static_cast<std::uint64_t>(i));
       Episode e(track, camera, course, s, cfg);
       e.runToEnd(c);

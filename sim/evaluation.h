@@ -37,8 +37,8 @@ struct EvalControl {
   const std::atomic<bool>* cancel = nullptr;
 };
 
-// policy: a dataset index, or -1 for the scaffolded policy.
-std::vector<RunResult> evaluatePolicy(const Track& track, const core::Learner& learner, int policy, const Course& course,
+std::vector<RunResult> evaluatePolicy(const Track& track, const core::Learner& learner, core::PolicyId policy,
+                                      const Course& course,
                                       int runs, std::uint64_t seed, int jobs, const EpisodeConfig& cfg = {},
                                       std::vector<std::vector<core::TraceStep>>* traces = nullptr,
                                       const EvalControl& control = {});

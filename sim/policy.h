@@ -5,25 +5,16 @@
 
 namespace scaffold::sim {
 
-// One dataset's policy alone (phase 1 on a region, or `--policy NAME`).
-class DatasetPolicy : public Controller {
+// A learned policy driving: one dataset's policy alone (phase 1 on a region, or `--policy
+// NAME`), or the scaffolded policy (selection among every non-empty dataset).
+class LearnedPolicy : public Controller {
  public:
-  DatasetPolicy(const core::Learner& l, int dataset) : l_(l), j_(dataset) {}
+  LearnedPolicy(const core::Learner& l, core::PolicyId policy) : l_(l), policy_(policy) {}
   Decision decide(const core::Obs& z, int, const Pose&) override;
 
  private:
   const core::Learner& l_;
-  int j_;
-};
-
-// The scaffolded policy: selection among every non-empty dataset, then its prediction.
-class ScaffoldPolicy : public Controller {
- public:
-  explicit ScaffoldPolicy(const core::Learner& l) : l_(l) {}
-  Decision decide(const core::Obs& z, int, const Pose&) override;
-
- private:
-  const core::Learner& l_;
+  core::PolicyId policy_;
 };
 
 Decision toDecision(const core::PolicyOutput& o);

@@ -5,8 +5,7 @@
 #include <functional>
 #include <optional>
 
-#include "core/selection.h"
-#include "sim/policy.h"
+#include "sim/teaching.h"
 
 namespace scaffold::sim {
 
@@ -25,62 +24,31 @@ namespace {
 
 const std::vector<std::string> kPrimitives = {"left", "straight", "right"};
 
-// Seeds of the protocol's random streams (same for FPS and the baseline).
-std::uint64_t demoSeed(std::uint64_t s, int prim, int k) { return streamSeed(s, 10000 + 100 * static_cast<std::uint64_t>(prim) + static_cast<std::uint64_t>(k)); }
-std::uint64_t practiceSeed(std::uint64_t s, int prim, int i) {
-  return streamSeed(s, 20000 + 1000 * static_cast<std::uint64_t>(prim + 1) + static_cast<std::uint64_t>(i));
-}
-std::uint64_t fullDemoSeed(std::uint64_t s, int i) { return streamSeed(s, 60000 + static_cast<std::uint64_t>(i)); }
-std::uint64_t evalSeed(std::uint64_t s) { return streamSeed(s, 90000); }  // common to every policy
+core::CourseId regionOf(int j) { return core::CourseId::region(kPrimitives[static_cast<std::size_t>(j)]); }
 
 class Runner {
  public:
   Runner(const Track& t, const ProtocolConfig& c, const Progress& p)
-      : track_(t), cfg_(c), progress_(p), camera_(t, c.episode.camera), teacher_(t, c.teacher) {}
+      : cfg_(c), progress_(p), arena_(t, c.episode), teacher_(arena_.track(), c.teacher) {}
 
   void say(const std::string& m) const {
     if (progress_) progress_(m);
   }
 
-  std::vector<core::TraceStep> demonstrate(const Course& c, std::uint64_t seed, core::Outcome* out = nullptr,
-                                          Metrics* metrics = nullptr) {
-    Demonstrator d(track_, c, seed, cfg_.demonstrator);
-    auto r = runEpisode(track_, camera_, c, d, seed, cfg_.episode);
-    if (out) *out = r.outcome;
-    if (metrics) *metrics = r.metrics;
-    return std::move(r.trace);
+  // A scripted demonstration of course c, kept in `t`.
+  const core::RunRecord& demonstrate(Teaching& t, const core::CourseId& c, std::uint64_t seed,
+                                     core::RouteCounts* added = nullptr) {
+    Demonstrator hands(arena_.track(), arena_.course(c), seed, cfg_.demonstrator);
+    return t.demonstrate(c, seed, hands, added);
   }
 
-  static std::vector<core::DataPoint> demoPoints(const std::vector<core::TraceStep>& tr, int demo_id) {
-    std::vector<core::DataPoint> pts;
-    pts.reserve(tr.size());
-    for (const auto& s : tr) pts.push_back({s.z, s.a, {core::OriginKind::Demo, -1, -1, demo_id}});
-    return pts;
-  }
-
-  EpisodeResult practice(const core::Learner& l, int policy, const Course& c, std::uint64_t seed) {
-    DatasetPolicy dp(l, policy);
-    ScaffoldPolicy sp(l);
-    Controller& ctl = policy < 0 ? static_cast<Controller&>(sp) : static_cast<Controller&>(dp);
-    return runEpisode(track_, camera_, c, ctl, seed, cfg_.episode);
-  }
-
-  core::RunRecord record(core::Session& s, const char* kind, int phase, const std::string& policy, const Course& c,
-                         std::uint64_t seed, const EpisodeResult& r) {
-    core::RunRecord rec;
-    rec.id = s.next_id++;
-    rec.kind = kind, rec.phase = phase, rec.policy = policy, rec.region = c.region, rec.seed = seed;
-    rec.outcome = r.outcome, rec.completion = r.metrics.completion, rec.duration = r.metrics.time;
-    rec.speed_mean = r.metrics.speed_mean, rec.trace = r.trace;
-    return rec;
-  }
-
-  PolicyEvaluation evaluate(const std::string& name, const core::Learner& l, int policy, const Course& c, int runs,
-                            std::uint64_t seed, std::vector<std::vector<core::TraceStep>>* traces = nullptr) {
+  PolicyEvaluation evaluate(const std::string& name, const core::Learner& l, core::PolicyId policy,
+                            const core::CourseId& c, int runs, std::uint64_t seed,
+                            std::vector<std::vector<core::TraceStep>>* traces = nullptr) {
     PolicyEvaluation e;
     e.name = name;
-    e.course = c.region.empty() ? "full" : c.region;
-    e.runs = evaluatePolicy(track_, l, policy, c, runs, seed, cfg_.jobs, cfg_.episode, traces);
+    e.course = c.name();
+    e.runs = evaluatePolicy(arena_.track(), l, policy, arena_.course(c), runs, seed, cfg_.jobs, arena_.episode(), traces);
     e.summary = summarize(e.runs);
     char buf[160];
     std::snprintf(buf, sizeof buf, "evaluate %-16s %3d runs: completion %5.1f%%, speed %.2f m/s", name.c_str(), runs,
@@ -89,32 +57,32 @@ class Runner {
     return e;
   }
 
-  // Phase 1 on primitive j's region: practice runs judged by the teacher until it stops; after
-  // each run that does not stop it, `answer` teaches (and may return a run to record after it).
-  // Both the FPS arm and the more-demonstration baseline share these runs' seeds.
-  using Answer = std::function<std::optional<core::RunRecord>(int run, const EpisodeResult&, const View&,
-                                                              core::RunRecord&, Development&)>;
-  Development phase1(core::Learner& l, int j, core::Session& s, const char* label, const Answer& answer) {
-    const std::string& name = kPrimitives[static_cast<std::size_t>(j)];
-    const Course c = courseFor(track_, name);
-    PracticeJudge judge(teacher_, c, cfg_.phase1_budget);
+  // Phase 1 on primitive j's region: practice runs judged by the teacher until it stops; each
+  // run that does not stop it is answered (FPS: the teacher's feedback; the baseline:
+  // another demonstration of the region), then policy j is re-derived. Both methods share
+  // these runs' seeds.
+  Development phase1(Teaching& t, int j, bool feedback) {
+    const core::CourseId c = regionOf(j);
+    const core::PolicyId policy = core::PolicyId::dataset(j);
+    PracticeJudge judge(teacher_, arena_.course(c), cfg_.phase1_budget);
     Development dev;
     for (int i = 0;; ++i) {
-      const std::uint64_t seed = practiceSeed(cfg_.seed, j, i);
-      const EpisodeResult r = practice(l, j, c, seed);
-      core::RunRecord rec = record(s, "practice", 1, name, c, seed, r);
-      const View view = viewOf(r.trace, r.outcome, c);
-      const bool stop = judge.record(view, r.metrics.completion, r.metrics.speed_mean);
-      std::optional<core::RunRecord> extra;
-      if (!stop) {
-        extra = answer(i, r, view, rec, dev);
-        l.rederive(j);
-      }
-      s.addRun(std::move(rec));
-      if (extra) s.addRun(std::move(*extra));
+      const core::RunRecord& run = t.practise(policy, c, seeds::practice(cfg_.seed, j, i));
+      const View view = t.view(run);
+      const bool stop = judge.record(view, run.completion, run.speed_mean);
       char buf[160];
-      std::snprintf(buf, sizeof buf, "phase 1 %s %-8s run %2d: %-9s %5.1f%% %.2f m/s", label, name.c_str(), i + 1,
-                    core::outcomeName(r.outcome).c_str(), r.metrics.completion, r.metrics.speed_mean);
+      std::snprintf(buf, sizeof buf, "phase 1 %s %-8s run %2d: %-9s %5.1f%% %.2f m/s", feedback ? "feedback" : "more-demo",
+                    kPrimitives[static_cast<std::size_t>(j)].c_str(), i + 1, core::outcomeName(run.outcome).c_str(),
+                    run.completion, run.speed_mean);
+      if (!stop) {
+        if (feedback) {
+          for (const auto& item : teacher_.critique(view))
+            for (auto n : t.giveFeedback(item)) dev.datapoints += n;
+        } else {
+          dev.datapoints += demonstrate(t, c, seeds::demo(cfg_.seed, j, cfg_.demos + i)).trace.size();
+        }
+        t.update(policy);
+      }
       say(buf);
       if (stop) break;
     }
@@ -123,236 +91,149 @@ class Runner {
     return dev;
   }
 
-  // Phase 1, FPS: the teacher's feedback on each run.
-  Development phase1Feedback(core::Learner& l, int j, core::Session& s) {
-    return phase1(l, j, s, "feedback", [&](int, const EpisodeResult& r, const View& view, core::RunRecord& rec, Development& dev) {
-      for (const auto& item : teacher_.critique(view)) {
-        const core::RouteCounts added = l.applyFeedback(r.trace, item, 1, rec.id);
-        for (auto n : added) dev.datapoints += n;
-        rec.feedback.push_back({item, added});
-      }
-      return std::optional<core::RunRecord>{};
-    });
-  }
-
-  // Phase 1, baseline: each run answered by another demonstration of the region.
-  Development phase1Demos(core::Learner& l, int j, core::Session& s) {
-    return phase1(l, j, s, "more-demo", [&](int i, const EpisodeResult&, const View&, core::RunRecord&, Development& dev) {
-      const Course c = courseFor(track_, kPrimitives[static_cast<std::size_t>(j)]);
-      const std::uint64_t ds = demoSeed(cfg_.seed, j, cfg_.demos + i);
-      core::Outcome out;
-      Metrics dm;
-      const auto tr = demonstrate(c, ds, &out, &dm);
-      const int id = s.next_id;
-      l.addPoints(j, demoPoints(tr, id));
-      dev.datapoints += tr.size();
-      return std::optional<core::RunRecord>{record(s, "demo", 1, kPrimitives[static_cast<std::size_t>(j)], c, ds, {out, tr, dm})};
-    });
-  }
-
-  void rederiveTouched(core::Learner& l, const std::vector<bool>& touched) {
-    bool any = false;
-    for (int j = 0; j < l.datasetCount(); ++j)
-      if (touched[static_cast<std::size_t>(j)]) l.rederive(j), any = true;
-    if (any) l.rederiveSelection();
-  }
-
   // Phase 2 for both methods. feedback=false: the baseline (a full-track demonstration after
-  // each practice run, its points routed by the FPS rule).
-  Development phase2(core::Learner& l, core::Session& s, bool feedback, int star_at, core::Learner* star,
-                     std::vector<CurvePoint>* curve) {
-    const Course c = courseFor(track_, "");
-    PracticeJudge judge(teacher_, c, cfg_.phase2_budget);
+  // each practice run, its points routed by the FPS rule). Feedback*: a copy of the learner
+  // after star_at practice runs.
+  Development phase2(Teaching& t, bool feedback, int star_at, core::Learner* star, std::vector<CurvePoint>* curve) {
+    const core::CourseId c = core::CourseId::full();
+    const core::PolicyId policy = core::PolicyId::scaffold();
+    PracticeJudge judge(teacher_, arena_.course(c), cfg_.phase2_budget);
     Development dev;
     const char* label = feedback ? "feedback" : "more-demo";
     for (int i = 0;; ++i) {
-      if (star && i == star_at) *star = l;
+      if (star && i == star_at) *star = t.learner();
       if (curve && i % cfg_.curve_every == 0) {
-        const auto runs = evaluatePolicy(track_, l, -1, c, cfg_.curve_runs, streamSeed(cfg_.seed, 80000), cfg_.jobs, cfg_.episode);
-        curve->push_back({i, summarize(runs)});
+        curve->push_back({i, curvePoint(t.learner())});
         char buf[120];
         std::snprintf(buf, sizeof buf, "learning curve at %d practice runs: completion %.1f%%", i, curve->back().summary.completion_mean);
         say(buf);
       }
-      const std::uint64_t seed = streamSeed(cfg_.seed, 50000 + static_cast<std::uint64_t>(i));
-      const EpisodeResult r = practice(l, -1, c, seed);
-      core::RunRecord rec = record(s, "practice", 2, "scaffold", c, seed, r);
-      const View view = viewOf(r.trace, r.outcome, c);
-      const bool stop = judge.record(view, r.metrics.completion, r.metrics.speed_mean);
-      std::vector<bool> touched(static_cast<std::size_t>(l.datasetCount()), false);
-      if (!stop && feedback) {
-        for (const auto& item : teacher_.critique(view)) {
-          const core::RouteCounts added = l.applyFeedback(r.trace, item, 2, rec.id);
-          for (std::size_t j = 0; j < added.size(); ++j) dev.datapoints += added[j], touched[j] = touched[j] || added[j] > 0;
-          rec.feedback.push_back({item, added});
-        }
-      }
-      s.addRun(std::move(rec));
-      if (!stop && !feedback) {
-        const std::uint64_t ds = fullDemoSeed(cfg_.seed, i);
-        core::Outcome out;
-        Metrics dm;
-        const auto tr = demonstrate(c, ds, &out, &dm);
-        const int id = s.next_id;
-        // Route each demonstrated point as FPS routes feedback: by the policy the learner
-        // would have selected there and that policy's support.
-        std::vector<std::vector<core::DataPoint>> add(static_cast<std::size_t>(l.datasetCount()));
-        for (const auto& st : tr) {
-          const core::PolicyOutput o = l.scaffold(st.z);
-          if (o.dataset < 0) continue;
-          const int target = core::routeTarget(o.dataset, o.strong, l.primitiveCount(), 2);
-          add[static_cast<std::size_t>(target)].push_back({st.z, st.a, {core::OriginKind::Demo, -1, -1, id}});
-        }
-        for (std::size_t j = 0; j < add.size(); ++j)
-          if (!add[j].empty()) l.addPoints(static_cast<int>(j), add[j]), touched[j] = true, dev.datapoints += add[j].size();
-        EpisodeResult dr{out, tr, dm};
-        s.addRun(record(s, "demo", 2, "scaffold", c, ds, dr));
-      }
-      rederiveTouched(l, touched);
+      const core::RunRecord& run = t.practise(policy, c, seeds::fullPractice(cfg_.seed, i));
+      const View view = t.view(run);
+      const bool stop = judge.record(view, run.completion, run.speed_mean);
       char buf[160];
       std::snprintf(buf, sizeof buf, "phase 2 %-9s run %3d: %-9s %5.1f%% %.2f m/s", label, i + 1,
-                    core::outcomeName(r.outcome).c_str(), r.metrics.completion, r.metrics.speed_mean);
+                    core::outcomeName(run.outcome).c_str(), run.completion, run.speed_mean);
+      if (!stop) {
+        if (feedback) {
+          for (const auto& item : teacher_.critique(view))
+            for (auto n : t.giveFeedback(item)) dev.datapoints += n;
+        } else {
+          core::RouteCounts added;
+          demonstrate(t, c, seeds::fullDemo(cfg_.seed, i), &added);
+          for (auto n : added) dev.datapoints += n;
+        }
+        t.update();
+      }
       say(buf);
       if (stop) break;
     }
     dev.practice_runs = judge.runs();
     dev.stop_reason = judge.reason();
-    if (curve && (curve->empty() || curve->back().practice_runs != dev.practice_runs)) {
-      const auto runs = evaluatePolicy(track_, l, -1, c, cfg_.curve_runs, streamSeed(cfg_.seed, 80000), cfg_.jobs, cfg_.episode);
-      curve->push_back({dev.practice_runs, summarize(runs)});
-    }
-    if (star && star_at >= dev.practice_runs) *star = l;  // FPS stopped before the baseline's count
+    if (curve && (curve->empty() || curve->back().practice_runs != dev.practice_runs))
+      curve->push_back({dev.practice_runs, curvePoint(t.learner())});
+    if (star && star_at >= dev.practice_runs) *star = t.learner();  // FPS stopped before the baseline's count
     return dev;
   }
 
-  core::Session soak(int runs, const SoakCallback& after_run) {
-    const auto N = static_cast<int>(kPrimitives.size());
-    core::Session fps;
-    fps.track = track_.json();
-    fps.config = cfg_.learner;
-    fps.primitives = kPrimitives;
-    core::Learner l(kPrimitives, cfg_.learner);
-    for (int j = 0; j < N; ++j) {
-      const Course c = courseFor(track_, kPrimitives[static_cast<std::size_t>(j)]);
+  Summary curvePoint(const core::Learner& l) {
+    return summarize(evaluatePolicy(arena_.track(), l, core::PolicyId::scaffold(), arena_.course(core::CourseId::full()),
+                                    cfg_.curve_runs, seeds::curve(cfg_.seed), cfg_.jobs, arena_.episode()));
+  }
+
+  // PD_I: cfg.demos demonstrations of each primitive on its region, into a new learner whose
+  // primitive policies are then derived (the selection is left to the caller).
+  TeachingState initialDemonstrations(bool report) {
+    Teaching t(arena_, {core::Learner(kPrimitives, cfg_.learner), {}});
+    for (int j = 0; j < static_cast<int>(kPrimitives.size()); ++j) {
       for (int k = 0; k < cfg_.demos; ++k) {
-        const auto tr = demonstrate(c, demoSeed(cfg_.seed, j, k));
-        l.addPoints(j, demoPoints(tr, fps.next_id++));
+        const core::RunRecord& run = demonstrate(t, regionOf(j), seeds::demo(cfg_.seed, j, k));
+        if (!report) continue;
+        char buf[120];
+        std::snprintf(buf, sizeof buf, "demonstration %-8s %d: %s, %zu points", kPrimitives[static_cast<std::size_t>(j)].c_str(),
+                      k + 1, core::outcomeName(run.outcome).c_str(), run.trace.size());
+        say(buf);
       }
-      l.rederive(j);
+      t.update(core::PolicyId::dataset(j));
     }
-    for (int j = 0; j < N; ++j) phase1Feedback(l, j, fps);
-    l.rederiveSelection();
-    fps.phase = 2;
-    const Course c = courseFor(track_, "");
+    return t.state();
+  }
+
+  core::Session soak(int runs, const SoakCallback& after_run) {
+    Teaching fps(arena_, initialDemonstrations(false));
+    for (int j = 0; j < static_cast<int>(kPrimitives.size()); ++j) phase1(fps, j, true);
+    fps.update();
+    fps.setPhase(2);
+    const core::CourseId c = core::CourseId::full();
     for (int i = 0; i < runs; ++i) {
       const auto t0 = std::chrono::steady_clock::now();
-      const std::uint64_t seed = streamSeed(cfg_.seed, 50000 + static_cast<std::uint64_t>(i));
-      const EpisodeResult r = practice(l, -1, c, seed);
-      core::RunRecord rec = record(fps, "practice", 2, "scaffold", c, seed, r);
-      std::vector<bool> touched(static_cast<std::size_t>(l.datasetCount()), false);
-      for (const auto& item : teacher_.critique(viewOf(r.trace, r.outcome, c))) {
-        const core::RouteCounts added = l.applyFeedback(r.trace, item, 2, rec.id);
-        for (std::size_t j = 0; j < added.size(); ++j) touched[j] = touched[j] || added[j] > 0;
-        rec.feedback.push_back({item, added});
-      }
-      fps.addRun(std::move(rec));
-      rederiveTouched(l, touched);
-      std::size_t total = 0;
-      for (int j = 0; j < l.datasetCount(); ++j) total += l.dataset(j).size();
+      const core::RunRecord& run = fps.practise(core::PolicyId::scaffold(), c, seeds::fullPractice(cfg_.seed, i));
+      for (const auto& item : teacher_.critique(fps.view(run))) fps.giveFeedback(item);
+      fps.update();
       std::size_t steps = 0;
-      for (const auto& h : fps.history) steps += h.trace.size();
-      if (after_run) after_run(i, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), total, steps);
+      for (const auto& h : fps.history().runs) steps += h.trace.size();
+      if (after_run)
+        after_run(i, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+                  fps.learner().totalPoints(), steps);
     }
-    core::storeLearner(l, fps);
-    return fps;
+    return fps.image();
   }
 
   ProtocolResult run() {
     ProtocolResult res;
     const auto N = static_cast<int>(kPrimitives.size());
-    core::Session fps, md;
-    fps.track = md.track = track_.json();
-    fps.config = md.config = cfg_.learner;
-    fps.primitives = md.primitives = kPrimitives;
+    // PD_I, then the two arms from the same demonstrations (and the same history of them).
+    Teaching fps(arena_, initialDemonstrations(true));
+    fps.update();
+    Teaching md(arena_, fps.state());
+    const core::Learner pdi = fps.learner();
 
-    // PD_I: three demonstrations of each primitive on its region.
-    core::Learner pdi(kPrimitives, cfg_.learner);
+    // Phase 1, both methods; then the selection over the primitives' datasets.
     for (int j = 0; j < N; ++j) {
-      const Course c = courseFor(track_, kPrimitives[static_cast<std::size_t>(j)]);
-      for (int k = 0; k < cfg_.demos; ++k) {
-        const std::uint64_t ds = demoSeed(cfg_.seed, j, k);
-        core::Outcome out;
-        Metrics dm;
-        const auto tr = demonstrate(c, ds, &out, &dm);
-        const int id = fps.next_id;
-        pdi.addPoints(j, demoPoints(tr, id));
-        EpisodeResult dr{out, tr, dm};
-        const core::RunRecord rec = record(fps, "demo", 1, kPrimitives[static_cast<std::size_t>(j)], c, ds, dr);
-        fps.addRun(rec);
-        md.addRun(rec);
-        char buf[120];
-        std::snprintf(buf, sizeof buf, "demonstration %-8s %d: %s, %zu points", kPrimitives[static_cast<std::size_t>(j)].c_str(), k + 1,
-                      core::outcomeName(out).c_str(), tr.size());
-        say(buf);
-      }
-      pdi.rederive(j);
+      res.development["PF_F." + kPrimitives[static_cast<std::size_t>(j)]] = phase1(fps, j, true);
+      res.development["PD_F." + kPrimitives[static_cast<std::size_t>(j)]] = phase1(md, j, false);
     }
-    md.next_id = fps.next_id;
-    pdi.rederiveSelection();
-
-    // Phase 1, both methods.
-    core::Learner pff = pdi, pdf = pdi;
-    for (int j = 0; j < N; ++j) {
-      res.development["PF_F." + kPrimitives[static_cast<std::size_t>(j)]] = phase1Feedback(pff, j, fps);
-      res.development["PD_F." + kPrimitives[static_cast<std::size_t>(j)]] = phase1Demos(pdf, j, md);
-    }
-    pff.rederiveSelection();
-    pdf.rederiveSelection();
+    fps.update();
+    md.update();
 
     // Phase 2: baseline first, so that Feedback* can be taken at its practice-run count.
-    fps.phase = md.phase = 2;
-    const core::Learner sdi = pdf, sfi = pff;
-    core::Learner sdf = sdi;
-    res.development["SD_F"] = phase2(sdf, md, false, -1, nullptr, nullptr);
-    core::Learner sff = sfi, star = sfi;
-    res.development["SF_F"] = phase2(sff, fps, true, res.development["SD_F"].practice_runs, &star, &res.learning_curve);
+    fps.setPhase(2);
+    md.setPhase(2);
+    const core::Learner sdi = md.learner(), sfi = fps.learner();  // also PD_F and PF_F
+    res.development["SD_F"] = phase2(md, false, -1, nullptr, nullptr);
+    core::Learner star = sfi;
+    res.development["SF_F"] = phase2(fps, true, res.development["SD_F"].practice_runs, &star, &res.learning_curve);
     res.development["SF_STAR"] = {std::min(res.development["SD_F"].practice_runs, res.development["SF_F"].practice_runs), 0, ""};
-    {
-      // Datapoints of Feedback*: the feedback points SF had gathered by then.
-      std::size_t a = 0, b = 0;
-      for (int j = 0; j < star.datasetCount(); ++j) a += star.dataset(j).size(), b += sfi.dataset(j).size();
-      res.development["SF_STAR"].datapoints = a - b;
-    }
+    // Datapoints of Feedback*: the feedback points SF had gathered by then.
+    res.development["SF_STAR"].datapoints = star.totalPoints() - sfi.totalPoints();
 
     // Evaluation: primitives on their regions, scaffolded policies on the full track, all on
     // the same seeded starts.
-    const std::uint64_t es = evalSeed(cfg_.seed);
+    const std::uint64_t es = seeds::evaluation(cfg_.seed);
     for (const char* set : {"PD_I", "PF_F", "PD_F"}) {
-      const core::Learner& l = std::string(set) == "PD_I" ? pdi : std::string(set) == "PF_F" ? pff : pdf;
+      const core::Learner& l = std::string(set) == "PD_I" ? pdi : std::string(set) == "PF_F" ? sfi : sdi;
       for (int j = 0; j < N; ++j)
-        res.evaluations.push_back(evaluate(std::string(set) + "." + kPrimitives[static_cast<std::size_t>(j)], l, j,
-                                           courseFor(track_, kPrimitives[static_cast<std::size_t>(j)]), cfg_.eval_runs, es));
+        res.evaluations.push_back(evaluate(std::string(set) + "." + kPrimitives[static_cast<std::size_t>(j)], l,
+                                           core::PolicyId::dataset(j), regionOf(j), cfg_.eval_runs, es));
     }
-    const Course full = courseFor(track_, "");
-    res.evaluations.push_back(evaluate("SF_I", sfi, -1, full, cfg_.eval_runs, es));
-    res.evaluations.push_back(evaluate("SF_STAR", star, -1, full, cfg_.eval_runs, es));
-    res.evaluations.push_back(evaluate("SF_F", sff, -1, full, cfg_.eval_runs, es, &res.selection_runs));
-    res.evaluations.push_back(evaluate("SD_I", sdi, -1, full, cfg_.eval_runs, es));
-    res.evaluations.push_back(evaluate("SD_F", sdf, -1, full, cfg_.eval_runs, es));
+    const core::CourseId full = core::CourseId::full();
+    const core::PolicyId scaffold = core::PolicyId::scaffold();
+    res.evaluations.push_back(evaluate("SF_I", sfi, scaffold, full, cfg_.eval_runs, es));
+    res.evaluations.push_back(evaluate("SF_STAR", star, scaffold, full, cfg_.eval_runs, es));
+    res.evaluations.push_back(evaluate("SF_F", fps.learner(), scaffold, full, cfg_.eval_runs, es, &res.selection_runs));
+    res.evaluations.push_back(evaluate("SD_I", sdi, scaffold, full, cfg_.eval_runs, es));
+    res.evaluations.push_back(evaluate("SD_F", md.learner(), scaffold, full, cfg_.eval_runs, es));
     if (res.selection_runs.size() > 5) res.selection_runs.resize(5);
 
-    core::storeLearner(sff, fps);
-    core::storeLearner(sdf, md);
-    res.session = std::move(fps);
-    res.demo_session = std::move(md);
+    res.session = fps.image();
+    res.demo_session = md.image();
     return res;
   }
 
  private:
-  const Track& track_;
   ProtocolConfig cfg_;
   Progress progress_;
-  Camera camera_;
+  Arena arena_;
   Teacher teacher_;
 };
 

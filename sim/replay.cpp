@@ -6,7 +6,7 @@
 namespace scaffold::sim {
 
 RunReplay::RunReplay(const Track& track, const Camera& camera, const core::RunRecord& run, const EpisodeConfig& cfg)
-    : track_(track), camera_(camera), run_(run), cfg_(cfg), course_(courseFor(track, run.region)) {
+    : track_(track), camera_(camera), run_(run), cfg_(cfg), course_(courseFor(track, run.course)) {
   if (!run.full_trace || run.trace.empty())
     throw std::invalid_argument("run " + std::to_string(run.id) + " keeps only its path: it cannot be replayed");
   episode_ = std::make_unique<Episode>(track_, camera_, course_, run_.seed, cfg_);

@@ -7,7 +7,7 @@
 #include <memory>
 #include <opencv2/core.hpp>
 
-#include "core/session.h"
+#include "core/history.h"
 #include "sim/episode.h"
 
 namespace scaffold::sim {

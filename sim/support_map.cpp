@@ -8,10 +8,8 @@ namespace scaffold::sim {
 std::vector<SupportSample> supportMap(const Track& track, const Camera& camera, const core::Learner& learner,
                                       const Course& course, const SupportMapConfig& cfg) {
   if (!(cfg.speed > 0) || !std::isfinite(cfg.speed)) throw std::invalid_argument("support map speed must be > 0 m/s");
-  bool any = false;
-  for (int j = 0; j < learner.datasetCount(); ++j) any = any || !learner.dataset(j).empty();
   std::vector<SupportSample> out;
-  if (!any) return out;
+  if (!learner.hasData(core::PolicyId::scaffold())) return out;
   Rng rng(streamSeed(cfg.seed, 3));
   FeatureExtractor fx(track.width(), cfg.features);
   const double ds = cfg.speed * cfg.dt;
@@ -26,7 +24,7 @@ std::vector<SupportSample> supportMap(const Track& track, const Camera& camera, 
     const core::Act measured(i == 0 ? 0.0 : cfg.speed, i == 0 ? 0.0 : dth / cfg.dt);
     const core::Obs z = fx.update(camera.capture(p, rng), p, measured);
     const core::PolicyOutput o = learner.scaffold(z);
-    out.push_back({s, p, o.dataset, o.nn_distance, o.support_level, o.strong});
+    out.push_back({s, p, o.selected, o.nn_distance, o.support_level, o.strong});
     prev = p;
   }
   return out;

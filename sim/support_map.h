@@ -1,4 +1,4 @@
-// The support map (issue 5): the data support of the scaffolded policy for a robot driving
+// The support map: the data support of the scaffolded policy for a robot driving
 // exactly along the centreline at a constant speed, so a teacher sees where data is thin
 // before practising. The robot is moved kinematically (no actuation noise) through the
 // course at `speed`; at every 30 Hz step the camera observes the borders (its noise from a

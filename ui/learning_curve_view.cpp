@@ -40,10 +40,10 @@ void LearningCurveView::setHistory(const std::vector<core::RunRecord>& history) 
   std::map<std::string, std::vector<QPointF>> comp, speed;
   points_ = 0;
   for (const auto& r : history) {
-    if (r.kind != "practice") continue;
+    if (r.kind != core::RunKind::Practice) continue;
     ++points_;
-    comp[r.region].push_back({static_cast<double>(points_), r.completion});
-    speed[r.region].push_back({static_cast<double>(points_), r.speed_mean});
+    comp[r.course.region()].push_back({static_cast<double>(points_), r.completion});
+    speed[r.course.region()].push_back({static_cast<double>(points_), r.speed_mean});
   }
   auto fill = [&](QChartView* view, const std::map<std::string, std::vector<QPointF>>& data, double ymax) {
     QChart* ch = view->chart();

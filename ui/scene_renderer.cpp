@@ -57,7 +57,7 @@ void setRunPath(Scene& sc, const core::RunRecord& r, bool by_sel, int n_primitiv
   const int shown = upto < 0 ? n : std::min(upto + 1, n);
   for (int i = 0; i < shown; ++i) {
     const auto& s = r.trace[static_cast<std::size_t>(i)];
-    const Rgba c = r.kind == "demo" ? Rgba{0.3f, 0.3f, 0.35f, 1}
+    const Rgba c = r.kind == core::RunKind::Demo ? Rgba{0.3f, 0.3f, 0.35f, 1}
                    : by_sel         ? selectionColour(s.selected, n_primitives)
                                     : supportColour(s.support_level, n_levels);
     sc.path.push_back({static_cast<float>(s.x), static_cast<float>(s.y), static_cast<float>(s.theta), c});
@@ -68,7 +68,7 @@ void setRunPath(Scene& sc, const core::RunRecord& r, bool by_sel, int n_primitiv
   } else {
     sc.robot.reset();
   }
-  sc.highlight_region = r.region;
+  sc.highlight_region = r.course.region();
 }
 
 ViewTransform ViewTransform::fit(const sim::Track& t, int width, int height) {

@@ -59,7 +59,7 @@ const fs::path& session() {
     std::string args = "import --track " + trackFile();
     for (const std::string r : {"left", "straight", "right"}) {
       core::Dataset d;
-      const sim::Course c = sim::courseFor(t, r);
+      const sim::Course c = sim::courseFor(t, core::CourseId::region(r));
       for (int k = 0; k < 2; ++k) {
         sim::Demonstrator dm(t, c, static_cast<std::uint64_t>(k));
         for (const auto& st : sim::runEpisode(t, cam, c, dm, 10 + static_cast<std::uint64_t>(k)).trace)

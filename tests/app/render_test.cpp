@@ -29,18 +29,18 @@ fs::path dir() {
 fs::path fixedSession() {
   const sim::Track t = sim::Track::load(std::string(SCAFFOLD_SOURCE_DIR) + "/resources/tracks/paper.json");
   const sim::Camera cam(t);
-  const sim::Course c = sim::courseFor(t, "");
+  const sim::Course c = sim::courseFor(t, core::CourseId::full());
   sim::Demonstrator d(t, c, 3);
   const auto r = sim::runEpisode(t, cam, c, d, 11);
-  core::Session s;
-  s.track = t.json();
-  core::Learner l(s.primitives, s.config);
-  core::storeLearner(l, s);
+  const core::Session defaults;
+  const core::Learner l(defaults.primitives, defaults.config);
+  core::History h;
   core::RunRecord rec;
-  rec.id = 1, rec.kind = "practice", rec.phase = 2, rec.policy = "scaffold", rec.seed = 11, rec.outcome = r.outcome;
+  rec.id = h.takeId(), rec.kind = core::RunKind::Practice, rec.phase = 2, rec.policy = "scaffold", rec.seed = 11, rec.outcome = r.outcome;
   rec.completion = r.metrics.completion, rec.duration = r.metrics.time, rec.trace = r.trace;
   for (std::size_t i = 0; i < rec.trace.size(); ++i) rec.trace[i].support_level = static_cast<int>(i / 300 % 4);
-  s.addRun(rec);
+  h.add(rec);
+  const core::Session s = core::sessionImage(l, h, t.json(), "");
   const fs::path p = dir() / "render_session.json";
   core::saveSession(p.string(), s);
   return p;

@@ -94,7 +94,7 @@ static void BM_Select6(benchmark::State& st) {
   for (int j = 0; j < 6; ++j) l.setDataset(j, randomDataset(1000, 20 + static_cast<std::uint64_t>(j)));
   for (int j = 0; j < 6; ++j) l.setBandwidth(j, {core::InvBandwidth::Constant(2.0), 1000, true});
   l.setSelectionBandwidth({core::InvBandwidth::Constant(2.0), 6000, true});
-  l.rederiveAll();
+  l.update();
   core::Obs z = core::Obs::Constant(0.1);
   for (auto _ : st) {
     const int j = l.select(z);
@@ -125,7 +125,7 @@ const core::Session* benchSession() {
 static void BM_SimStep(benchmark::State& st) {
   const sim::Track& t = benchTrack();
   const sim::Camera cam(t);
-  const sim::Course c = sim::courseFor(t, "");
+  const sim::Course c = sim::courseFor(t, core::CourseId::full());
   auto e = std::make_unique<sim::Episode>(t, cam, c, 1);
   sim::Decision d;
   d.a = core::Act(0.8, 0.0);
@@ -144,11 +144,12 @@ BENCHMARK(BM_SimStep);
 static void BM_PolicyStep(benchmark::State& st) {
   const core::Session* s = benchSession();
   if (!s) return st.SkipWithError("no session: run `make reproduce` or set SCAFFOLD_BENCH_SESSION");
-  const core::Learner l = core::makeLearner(*s);
+  core::Learner l = core::learnerOf(*s);
+  l.update();
   const sim::Track t = sim::Track::fromJson(s->track, "session");
   const sim::Camera cam(t);
-  const sim::Course c = sim::courseFor(t, "");
-  sim::ScaffoldPolicy p(l);
+  const sim::Course c = sim::courseFor(t, core::CourseId::full());
+  sim::LearnedPolicy p(l, core::PolicyId::scaffold());
   auto e = std::make_unique<sim::Episode>(t, cam, c, 1);
   for (auto _ : st) {
     if (e->done()) {
@@ -165,9 +166,11 @@ BENCHMARK(BM_PolicyStep);
 static void BM_Evaluate50(benchmark::State& st) {
   const core::Session* s = benchSession();
   if (!s) return st.SkipWithError("no session: run `make reproduce` or set SCAFFOLD_BENCH_SESSION");
-  const core::Learner l = core::makeLearner(*s);
+  core::Learner l = core::learnerOf(*s);
+  l.update();
   const sim::Track t = sim::Track::fromJson(s->track, "session");
-  for (auto _ : st) benchmark::DoNotOptimize(sim::evaluatePolicy(t, l, -1, sim::courseFor(t, ""), 50, 1, 1));
+  for (auto _ : st) benchmark::DoNotOptimize(
+      sim::evaluatePolicy(t, l, core::PolicyId::scaffold(), sim::courseFor(t, core::CourseId::full()), 50, 1, 1));
 }
 BENCHMARK(BM_Evaluate50)->Unit(benchmark::kMillisecond);
 

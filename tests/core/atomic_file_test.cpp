@@ -48,9 +48,8 @@ TEST(AtomicFile, FailureNamesThePathAndKeepsTheTarget) {
 
 namespace {
 Session bigSession(double value) {
-  Session s;
-  s.track = {{"format", "scaffold-track"}};
-  Learner l(s.primitives, s.config);
+  const Session defaults;
+  Learner l(defaults.primitives, defaults.config);
   Dataset d;
   for (int i = 0; i < 8000; ++i) {
     DataPoint p;
@@ -59,8 +58,7 @@ Session bigSession(double value) {
     d.points.push_back(p);
   }
   l.setDataset(0, d);
-  storeLearner(l, s);  // no derivation needed to save
-  return s;
+  return sessionImage(l, {}, {{"format", "scaffold-track"}}, "");  // no derivation needed to save
 }
 }  // namespace
 

@@ -23,7 +23,7 @@ Learner clusteredLearner() {
     }
     l.setDataset(c, d);
   }
-  l.rederiveAll();
+  l.update();
   return l;
 }
 
@@ -32,7 +32,7 @@ std::vector<TraceStep> traceAt(const Learner& l, const std::vector<Obs>& zs, boo
   for (const auto& z : zs) {
     const PolicyOutput o = scaffold ? l.scaffold(z) : l.predict(dataset, z);
     TraceStep s;
-    s.z = z, s.a = o.a, s.selected = o.dataset, s.strong = o.strong, s.nn_distance = o.nn_distance;
+    s.z = z, s.a = o.a, s.selected = o.selected, s.strong = o.strong, s.nn_distance = o.nn_distance;
     t.push_back(s);
   }
   return t;
@@ -53,7 +53,7 @@ TEST(Learner, ScaffoldSelectsTheClusterAndPredictsItsAction) {
     Obs z = Obs::Zero();
     z[3] = c - 1.0;
     const PolicyOutput o = l.scaffold(z);
-    EXPECT_EQ(o.dataset, c);
+    EXPECT_EQ(o.selected, c);
     EXPECT_NEAR(o.a[0], 1.0 + c, 1e-6);
     EXPECT_TRUE(o.strong);
   }
@@ -83,7 +83,7 @@ TEST(Learner, PhaseTwoFeedbackIsRoutedBySupport) {
   EXPECT_EQ(added.origin.run, 7);
   EXPECT_NEAR(added.a[0], trace[1].a[0] + 0.2, 1e-12);
   // Re-derived, the feedback dataset now takes part in selection near its point.
-  l.rederive(sel_far + 3);
+  l.update();
   EXPECT_EQ(l.select(far), sel_far + 3);
   // And points predicted by the feedback policy stay with it, even when weak.
   auto t2 = traceAt(l, {far}, true);
@@ -124,10 +124,10 @@ TEST(Learner, RetunesOnlyWhenTheDatasetGrewEnough) {
   Dataset d = l.dataset(0);
   d.points.push_back(d.points.front());
   l.setDataset(0, d);
-  l.rederive(0);
+  l.update(PolicyId::dataset(0));
   EXPECT_EQ(l.bandwidth(0).tuned_at, 60u);  // 61 < 1.25 * 60
   for (int i = 0; i < 20; ++i) d.points.push_back(d.points[static_cast<std::size_t>(i)]);
   l.setDataset(0, d);
-  l.rederive(0);
+  l.update(PolicyId::dataset(0));
   EXPECT_EQ(l.bandwidth(0).tuned_at, 81u);
 }

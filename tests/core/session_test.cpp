@@ -10,10 +10,8 @@ namespace fs = std::filesystem;
 
 namespace {
 Session sample() {
-  Session s;
-  s.track = {{"format", "scaffold-track"}, {"name", "t"}};
-  s.track_file = "t.json";
-  Learner l(s.primitives, s.config);
+  const Session defaults;
+  Learner l(defaults.primitives, defaults.config);
   for (int j = 0; j < 4; ++j) {
     Dataset d;
     for (int i = 0; i < 10; ++i) {
@@ -25,8 +23,10 @@ Session sample() {
     }
     l.setDataset(j, d);
   }
-  l.rederiveAll();
-  storeLearner(l, s);
+  l.update();
+  History h;
+  h.phase = 2;
+  h.next_id = 5;
   RunRecord r;
   r.id = 4, r.phase = 2, r.policy = "scaffold", r.seed = 17808913328784842955ull, r.outcome = Outcome::OffTrack;
   r.completion = 42.5, r.duration = 3.2, r.speed_mean = 1.1;
@@ -37,10 +37,8 @@ Session sample() {
     r.trace.push_back(st);
   }
   r.feedback.push_back({{1, 3, false, 7, 1}, {0, 2, 0, 1, 0, 0}});
-  s.addRun(r);
-  s.phase = 2;
-  s.next_id = 5;
-  return s;
+  h.add(r);
+  return sessionImage(l, h, {{"format", "scaffold-track"}, {"name", "t"}}, "t.json");
 }
 
 std::string tempPath(const std::string& name) { return (fs::temp_directory_path() / ("scaffold_test_" + name)).string(); }
@@ -67,9 +65,11 @@ TEST(Session, SaveLoadRoundTripIsEqual) {
 
 TEST(Session, LearnerRebuiltFromSessionPredictsTheSame) {
   const Session s = sample();
-  Learner a = makeLearner(s);
+  Learner a = learnerOf(s);
+  a.update();
   const Session back = sessionFromJson(parseJsonText(sessionToText(s)));
-  Learner b = makeLearner(back);
+  Learner b = learnerOf(back);
+  b.update();
   const Obs z = Obs::Constant(1.5);
   EXPECT_EQ(a.scaffold(z).a, b.scaffold(z).a);
   EXPECT_EQ(a.bandwidth(0).s, b.bandwidth(0).s);
@@ -80,7 +80,8 @@ TEST(Session, OldTracesDropObservations) {
   s.keep_full_traces = 1;
   RunRecord r = s.history[0];
   r.id = 9;
-  s.addRun(r);
+  s.history.push_back(r);
+  keepFullTraces(s.history, s.keep_full_traces);
   EXPECT_FALSE(s.history[0].full_trace);
   EXPECT_TRUE(s.history[1].full_trace);
   EXPECT_EQ(s.history[0].trace[2].x, r.trace[2].x);

@@ -35,9 +35,9 @@ double heldOutError(const Dataset& train, const Dataset& test, const InvBandwidt
 TEST(Tuning, CrossValidationLowersHeldOutError) {
   const Dataset train = synthetic(600, 1), test = synthetic(300, 2);
   const InvBandwidth base = baseInvBandwidth(observationMatrix(train));
-  TuningConfig cfg;
-  cfg.threads = 2;
-  const InvBandwidth tuned = tuneRegression(train, cfg);
+  TaskControl two_threads;
+  two_threads.threads = 2;
+  const InvBandwidth tuned = tuneRegression(train, TuningConfig{}, two_threads);
   const double e_base = heldOutError(train, test, base), e_tuned = heldOutError(train, test, tuned);
   EXPECT_LT(e_tuned, 0.5 * e_base) << "base " << e_base << " tuned " << e_tuned;
   // The relevant dimension gets relatively more weight than the noise dimensions.
@@ -88,9 +88,10 @@ TEST(Tuning, SubsampleKeepsEveryStrideRow) {
 TEST(Tuning, CancelStopsTuning) {
   const Dataset d = synthetic(300, 4);
   std::atomic<bool> flag{true};
-  TuningConfig cfg;
-  cfg.cancel = &flag;
-  EXPECT_THROW(tuneRegression(d, cfg), Cancelled);
+  TaskControl control;
+  control.cancel = &flag;
+  EXPECT_THROW(tuneRegression(d, TuningConfig{}, control), Cancelled);
+  EXPECT_THROW(tuneClassification({&d, &d}, 5, TuningConfig{}, control), Cancelled);
   flag = false;
-  EXPECT_NO_THROW(tuneRegression(d, cfg));
+  EXPECT_NO_THROW(tuneRegression(d, TuningConfig{}, control));
 }

@@ -34,7 +34,7 @@ struct Constant : sim::Controller {
 TEST(Episode, GoldenHashOfASeeded300StepEpisode) {
   const sim::Track& t = test::paperTrack();
   const sim::Camera cam(t);
-  const sim::Course c = sim::courseFor(t, "");
+  const sim::Course c = sim::courseFor(t, core::CourseId::full());
   sim::Demonstrator d(t, c, 5);
   sim::Episode e(t, cam, c, 42);
   d.begin();
@@ -48,7 +48,7 @@ TEST(Episode, GoldenHashOfASeeded300StepEpisode) {
 TEST(Episode, SameSeedSameRunOtherSeedOtherRun) {
   const sim::Track& t = test::paperTrack();
   const sim::Camera cam(t);
-  const sim::Course c = sim::courseFor(t, "left");
+  const sim::Course c = sim::courseFor(t, core::CourseId::region("left"));
   sim::Demonstrator d1(t, c, 1), d2(t, c, 1), d3(t, c, 1);
   const auto a = sim::runEpisode(t, cam, c, d1, 7), b = sim::runEpisode(t, cam, c, d2, 7), x = sim::runEpisode(t, cam, c, d3, 8);
   EXPECT_EQ(traceHash(a.trace), traceHash(b.trace));
@@ -59,7 +59,7 @@ TEST(Episode, StartPoseIsOnTheStartLineFacingForward) {
   const sim::Track& t = test::paperTrack();
   const sim::Camera cam(t);
   for (std::uint64_t seed = 0; seed < 20; ++seed) {
-    sim::Episode e(t, cam, sim::courseFor(t, "right"), seed);
+    sim::Episode e(t, cam, sim::courseFor(t, core::CourseId::region("right")), seed);
     const auto pr = t.project(e.pose().x, e.pose().y);
     EXPECT_NEAR(pr.s, t.region("right")->from, 1e-6);
     EXPECT_LE(std::abs(pr.lateral), 0.5 * t.freeHalfWidth() + 1e-9);
@@ -71,7 +71,7 @@ TEST(Episode, StartPoseIsOnTheStartLineFacingForward) {
 TEST(Episode, OutcomesAndMetrics) {
   const sim::Track& t = test::paperTrack();
   const sim::Camera cam(t);
-  const sim::Course c = sim::courseFor(t, "straight");
+  const sim::Course c = sim::courseFor(t, core::CourseId::region("straight"));
   // Standing still: stopped once the start grace (2 s) is over.
   Constant still(core::Act(0, 0));
   auto r = sim::runEpisode(t, cam, c, still, 1);

@@ -16,14 +16,14 @@ TEST(Evaluation, ResultsDoNotDependOnThreads) {
   const sim::Camera cam(t);
   core::Learner l({"left", "straight", "right"}, {});
   core::Dataset d;
-  const sim::Course c = sim::courseFor(t, "left");
+  const sim::Course c = sim::courseFor(t, core::CourseId::region("left"));
   for (int k = 0; k < 2; ++k) {
     sim::Demonstrator dm(t, c, k);
     for (const auto& s : sim::runEpisode(t, cam, c, dm, k).trace) d.points.push_back({s.z, s.a, {}});
   }
   l.setDataset(0, d);
-  l.rederiveAll();
-  const auto a = sim::evaluatePolicy(t, l, 0, c, 6, 5, 1), b = sim::evaluatePolicy(t, l, 0, c, 6, 5, 2);
+  l.update();
+  const auto a = sim::evaluatePolicy(t, l, core::PolicyId::dataset(0), c, 6, 5, 1), b = sim::evaluatePolicy(t, l, core::PolicyId::dataset(0), c, 6, 5, 2);
   ASSERT_EQ(a.size(), 6u);
   for (std::size_t i = 0; i < a.size(); ++i) {
     EXPECT_EQ(a[i].seed, b[i].seed);
@@ -55,16 +55,16 @@ TEST(Evaluation, ProgressCountsRunsAndCancelStops) {
   core::Dataset d;
   d.points.push_back({core::Obs::Zero(), core::Act(0.5, 0.0), {}});
   l.setDataset(1, d);
-  l.rederiveAll();
-  const sim::Course c = sim::courseFor(t, "straight");
+  l.update();
+  const sim::Course c = sim::courseFor(t, core::CourseId::region("straight"));
   std::atomic<int> done{0};
   std::atomic<bool> cancel{false};
-  const auto runs = sim::evaluatePolicy(t, l, 1, c, 3, 2, 2, {}, nullptr, {&done, &cancel});
+  const auto runs = sim::evaluatePolicy(t, l, core::PolicyId::dataset(1), c, 3, 2, 2, {}, nullptr, {&done, &cancel});
   EXPECT_EQ(runs.size(), 3u);
   EXPECT_EQ(done.load(), 3);
   cancel = true;
   done = 0;
-  EXPECT_THROW(sim::evaluatePolicy(t, l, 1, c, 3, 2, 1, {}, nullptr, {&done, &cancel}), core::Cancelled);
+  EXPECT_THROW(sim::evaluatePolicy(t, l, core::PolicyId::dataset(1), c, 3, 2, 1, {}, nullptr, {&done, &cancel}), core::Cancelled);
   EXPECT_EQ(done.load(), 0);  // set before the start: no execution ran
 }
 
@@ -78,7 +78,7 @@ TEST(EvaluationPinned, ScaffoldedResultsUnchangedBySpeedWork) {
   const char* regions[] = {"left", "straight", "right"};
   for (int j = 0; j < 3; ++j) {
     core::Dataset d;
-    const sim::Course c = sim::courseFor(t, regions[j]);
+    const sim::Course c = sim::courseFor(t, core::CourseId::region(regions[j]));
     for (int k = 0; k < 2; ++k) {
       sim::Demonstrator dm(t, c, static_cast<std::uint64_t>(k + 10 * j));
       for (const auto& s : sim::runEpisode(t, cam, c, dm, static_cast<std::uint64_t>(k + 10 * j)).trace)
@@ -86,8 +86,8 @@ TEST(EvaluationPinned, ScaffoldedResultsUnchangedBySpeedWork) {
     }
     l.setDataset(j, d);
   }
-  l.rederiveAll();
-  const auto runs = sim::evaluatePolicy(t, l, -1, sim::courseFor(t, ""), 3, 7, 2);
+  l.update();
+  const auto runs = sim::evaluatePolicy(t, l, core::PolicyId::scaffold(), sim::courseFor(t, core::CourseId::full()), 3, 7, 2);
   const double want[3][2] = PINNED_EVAL;
   const int want_steps[3] = PINNED_STEPS;
   for (std::size_t i = 0; i < runs.size(); ++i) {

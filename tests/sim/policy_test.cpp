@@ -14,7 +14,7 @@ using namespace scaffold;
 namespace {
 core::Dataset demos(const sim::Track& t, const sim::Camera& cam, const std::string& region, std::uint64_t first, int n) {
   core::Dataset d;
-  const sim::Course c = sim::courseFor(t, region);
+  const sim::Course c = sim::courseFor(t, core::CourseId::region(region));
   for (int k = 0; k < n; ++k) {
     sim::Demonstrator dm(t, c, first + static_cast<std::uint64_t>(k));
     const auto r = sim::runEpisode(t, cam, c, dm, 1000 + first + static_cast<std::uint64_t>(k));
@@ -54,9 +54,9 @@ TEST(Policy, DatasetPolicyDrivesLikeItsDemonstrations) {
   const sim::Camera cam(t);
   core::Learner l({"left", "straight", "right"}, {});
   l.setDataset(1, demos(t, cam, "straight", 0, 3));
-  l.rederiveAll();
-  sim::DatasetPolicy p(l, 1);
-  const auto r = sim::runEpisode(t, cam, sim::courseFor(t, "straight"), p, 99);
+  l.update();
+  sim::LearnedPolicy p(l, core::PolicyId::dataset(1));
+  const auto r = sim::runEpisode(t, cam, sim::courseFor(t, core::CourseId::region("straight")), p, 99);
   EXPECT_GT(r.metrics.completion, 50);
   for (const auto& s : r.trace) EXPECT_EQ(s.selected, 1);
 }

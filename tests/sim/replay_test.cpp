@@ -10,7 +10,7 @@ using namespace scaffold;
 namespace {
 core::RunRecord demoRun(const sim::Track& t, const sim::Camera& cam, const std::string& region, std::uint64_t seed,
                         std::vector<core::Obs>* obs_seen = nullptr, std::vector<sim::EdgeFit>* fits = nullptr) {
-  const sim::Course c = sim::courseFor(t, region);
+  const sim::Course c = sim::courseFor(t, core::CourseId::region(region));
   sim::Demonstrator dm(t, c, 3);
   sim::Episode e(t, cam, c, seed);
   dm.begin();
@@ -20,7 +20,7 @@ core::RunRecord demoRun(const sim::Track& t, const sim::Camera& cam, const std::
     e.step(dm.decide(e.observation(), e.stepIndex(), e.pose()));
   }
   core::RunRecord r;
-  r.id = 4, r.region = region, r.seed = seed, r.trace = e.trace();
+  r.id = 4, r.course = core::CourseId::region(region), r.seed = seed, r.trace = e.trace();
   return r;
 }
 }  // namespace

@@ -11,12 +11,12 @@ namespace {
 // A learner whose "straight" primitive has one demonstration of its region.
 core::Learner straightLearner(const sim::Track& t, const sim::Camera& cam) {
   core::Learner l({"left", "straight", "right"}, {});
-  const sim::Course c = sim::courseFor(t, "straight");
+  const sim::Course c = sim::courseFor(t, core::CourseId::region("straight"));
   sim::Demonstrator dm(t, c, 1);
   core::Dataset d;
   for (const auto& s : sim::runEpisode(t, cam, c, dm, 1).trace) d.points.push_back({s.z, s.a, {}});
   l.setDataset(1, d);
-  l.rederiveAll();
+  l.update();
   return l;
 }
 }  // namespace
@@ -25,7 +25,7 @@ TEST(SupportMap, CoversTheCourseAtTheSpeedAndIsDeterministic) {
   const sim::Track& t = test::paperTrack();
   const sim::Camera cam(t);
   const core::Learner l = straightLearner(t, cam);
-  const sim::Course full = sim::courseFor(t, "");
+  const sim::Course full = sim::courseFor(t, core::CourseId::full());
   sim::SupportMapConfig cfg;
   cfg.speed = 1.5;
   const auto m = sim::supportMap(t, cam, l, full, cfg);
@@ -50,7 +50,7 @@ TEST(SupportMap, SupportIsStrongerOnTheDemonstratedRegion) {
   const core::Learner l = straightLearner(t, cam);
   sim::SupportMapConfig cfg;
   cfg.speed = 0.8;  // about the demonstrator's speed on the straight
-  const auto m = sim::supportMap(t, cam, l, sim::courseFor(t, ""), cfg);
+  const auto m = sim::supportMap(t, cam, l, sim::courseFor(t, core::CourseId::full()), cfg);
   const sim::Region* st = t.region("straight");
   const sim::Region* lt = t.region("left");
   ASSERT_TRUE(st && lt);
@@ -69,8 +69,8 @@ TEST(SupportMap, EmptyLearnerAndBadSpeed) {
   const sim::Track& t = test::paperTrack();
   const sim::Camera cam(t);
   const core::Learner empty({"left", "straight", "right"}, {});
-  EXPECT_TRUE(sim::supportMap(t, cam, empty, sim::courseFor(t, "")).empty());
+  EXPECT_TRUE(sim::supportMap(t, cam, empty, sim::courseFor(t, core::CourseId::full())).empty());
   sim::SupportMapConfig bad;
   bad.speed = 0;
-  EXPECT_THROW(sim::supportMap(t, cam, empty, sim::courseFor(t, ""), bad), std::invalid_argument);
+  EXPECT_THROW(sim::supportMap(t, cam, empty, sim::courseFor(t, core::CourseId::full()), bad), std::invalid_argument);
 }

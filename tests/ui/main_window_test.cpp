@@ -145,7 +145,7 @@ class MainWindowTest : public QObject {
     QTRY_VERIFY(!ev->running());
     QCOMPARE(ev->rows().size(), std::size_t{1});
     const sim::Summary direct =
-        sim::summarize(sim::evaluatePolicy(track, w.teaching().learner(), 0, sim::courseFor(track, "left"), 3, 5, 1));
+        sim::summarize(sim::evaluatePolicy(track, w.teaching().learner(), core::PolicyId::dataset(0), sim::courseFor(track, core::CourseId::region("left")), 3, 5, 1));
     QCOMPARE(ev->rows()[0].summary.completion_mean, direct.completion_mean);
     QCOMPARE(ev->rows()[0].summary.speed_mean, direct.speed_mean);
     QCOMPARE(ev->rows()[0].summary.runs, 3);
@@ -165,7 +165,7 @@ class MainWindowTest : public QObject {
     QCOMPARE(ev->rows().size(), std::size_t{2});
     const sim::Track tight = sim::Track::load(std::string(SCAFFOLD_SOURCE_DIR) + "/resources/tracks/tight.json");
     const sim::Summary on_tight =
-        sim::summarize(sim::evaluatePolicy(tight, w.teaching().learner(), -1, sim::courseFor(tight, ""), 2, 3, 1));
+        sim::summarize(sim::evaluatePolicy(tight, w.teaching().learner(), core::PolicyId::scaffold(), sim::courseFor(tight, core::CourseId::full()), 2, 3, 1));
     QCOMPARE(ev->rows()[1].summary.completion_mean, on_tight.completion_mean);
     // Learning curve: one point per practice run.
     QCOMPARE(w.learningCurveView()->pointCount(), 1);
@@ -180,7 +180,7 @@ class MainWindowTest : public QObject {
     QVERIFY(*w.cameraPanel()->shownObservation() == run.trace[30].z);
     // Support map: the scaffolded policy's support along the centreline, drawn in the view.
     w.setSupportMap(true, 1.0);
-    const auto m = sim::supportMap(track, w.teaching().camera(), w.teaching().learner(), sim::courseFor(track, ""), {});
+    const auto m = sim::supportMap(track, w.teaching().camera(), w.teaching().learner(), sim::courseFor(track, core::CourseId::full()), {});
     QVERIFY(!m.empty());
     QCOMPARE(w.worldView()->scene().support_map.size(), m.size());
     w.setSupportMap(false, 1.0);

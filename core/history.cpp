@@ -1,0 +1,73 @@
+#include "core/history.h"
+
+#include <stdexcept>
+
+namespace scaffold::core {
+
+std::string runKindName(RunKind k) { return k == RunKind::Demo ? "demo" : "practice"; }
+
+bool parseRunKind(const std::string& s, RunKind& k) {
+  if (s == "practice") return k = RunKind::Practice, true;
+  if (s == "demo") return k = RunKind::Demo, true;
+  return false;
+}
+
+CourseId CourseId::region(std::string name) {
+  if (name.empty() || name == "full") throw std::invalid_argument("\"" + name + "\" names the full track, not a region");
+  CourseId c;
+  c.region_ = std::move(name);
+  return c;
+}
+
+CourseId CourseId::parse(const std::string& s) { return s.empty() || s == "full" ? full() : region(s); }
+
+bool RunRecord::operator==(const RunRecord& o) const {
+  if (!(id == o.id && kind == o.kind && phase == o.phase && policy == o.policy && course == o.course &&
+        seed == o.seed && outcome == o.outcome && completion == o.completion && duration == o.duration &&
+        speed_mean == o.speed_mean && feedback == o.feedback && full_trace == o.full_trace &&
+        trace.size() == o.trace.size()))
+    return false;
+  for (std::size_t i = 0; i < trace.size(); ++i) {
+    const auto &a = trace[i], &b = o.trace[i];
+    if (a.x != b.x || a.y != b.y || a.theta != b.theta || a.t != b.t || a.selected != b.selected ||
+        a.nn_distance != b.nn_distance || a.strong != b.strong || a.support_level != b.support_level ||
+        a.progress != b.progress)
+      return false;
+    if (full_trace && (a.z != b.z || a.a != b.a)) return false;
+  }
+  return true;
+}
+
+void keepFullTraces(std::vector<RunRecord>& runs, int keep) {
+  int kept = 0;
+  for (auto it = runs.rbegin(); it != runs.rend(); ++it) {
+    if (!it->full_trace) continue;
+    if (++kept <= keep) continue;
+    it->full_trace = false;
+    for (auto& st : it->trace) st.z.setZero(), st.a.setZero();
+  }
+}
+
+RunRecord& History::add(RunRecord r) {
+  runs.push_back(std::move(r));
+  keepFullTraces(runs, keep_full_traces);
+  return runs.back();
+}
+
+RunRecord* History::find(int id) {
+  for (auto& r : runs)
+    if (r.id == id) return &r;
+  return nullptr;
+}
+
+const RunRecord* History::find(int id) const { return const_cast<History*>(this)->find(id); }
+
+RunRecord* History::latestPractice() {
+  for (auto it = runs.rbegin(); it != runs.rend(); ++it)
+    if (it->kind == RunKind::Practice && it->full_trace) return &*it;
+  return nullptr;
+}
+
+bool History::remove(int id) { return std::erase_if(runs, [id](const RunRecord& r) { return r.id == id; }) > 0; }
+
+}  // namespace scaffold::core

@@ -1,0 +1,81 @@
+// The record of a teaching session apart from the learner: every demonstration and practice
+// run in the order it happened, with its feedback, and the ids that tie dataset points to
+// the run they came from (Origin::run). Stored in the session file (docs/session-format.md);
+// the names the file uses for run kinds and courses are read and written here only.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/trace.h"
+
+namespace scaffold::core {
+
+// A run is the learner's policy driving (practice) or a person's teleoperation (demo).
+enum class RunKind { Practice, Demo };
+std::string runKindName(RunKind k);                  // "practice", "demo"
+bool parseRunKind(const std::string& s, RunKind& k);  // false for anything else
+
+// Where a run drives: the full track, or one named region of it (a primitive's region).
+class CourseId {
+ public:
+  static CourseId full() { return CourseId(); }
+  // Throws std::invalid_argument for "" and "full", which name the full track.
+  static CourseId region(std::string name);
+  // "" or "full": the full track; anything else a region. Session files write "" for the full
+  // track, results and the command line "full".
+  static CourseId parse(const std::string& s);
+  bool isFull() const { return region_.empty(); }
+  const std::string& region() const { return region_; }  // empty for the full track
+  std::string name() const { return isFull() ? "full" : region_; }
+  bool operator==(const CourseId&) const = default;
+
+ private:
+  CourseId() = default;
+  std::string region_;
+};
+
+struct FeedbackRecord {
+  FeedbackItem item;
+  RouteCounts added;  // points added per dataset index
+  bool operator==(const FeedbackRecord&) const = default;
+};
+
+struct RunRecord {
+  int id = 0;
+  RunKind kind = RunKind::Practice;
+  int phase = 1;
+  std::string policy;  // the acting policy's name: a dataset's, or "scaffold"
+  CourseId course = CourseId::full();
+  std::uint64_t seed = 0;
+  Outcome outcome = Outcome::Aborted;
+  double completion = 0;  // percent of the course driven
+  double duration = 0;    // seconds
+  double speed_mean = 0;  // m/s
+  std::vector<FeedbackRecord> feedback;
+  std::vector<TraceStep> trace;
+  bool full_trace = true;  // false: z and a were dropped to save space (older runs)
+  bool operator==(const RunRecord& o) const;
+};
+
+// Drops z and a from every run but the newest `keep` that still have them (their paths stay).
+void keepFullTraces(std::vector<RunRecord>& runs, int keep);
+
+struct History {
+  std::vector<RunRecord> runs;
+  int next_id = 1;           // id of the next run (and of a demonstration's points)
+  int phase = 1;             // 2 once the full track has been practised
+  int keep_full_traces = 5;  // runs whose full trace (z, a) is kept; older keep the path
+
+  // Appends a run (its id already taken with takeId) and trims older traces.
+  RunRecord& add(RunRecord r);
+  int takeId() { return next_id++; }
+  RunRecord* find(int id);
+  const RunRecord* find(int id) const;
+  // The latest practice run that keeps its full trace: the one feedback goes on.
+  RunRecord* latestPractice();
+  bool remove(int id);
+  bool operator==(const History&) const = default;
+};
+
+}  // namespace scaffold::core

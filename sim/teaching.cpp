@@ -1,0 +1,157 @@
+#include "sim/teaching.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "sim/policy.h"
+
+namespace scaffold::sim {
+
+Arena::Arena(Track track, EpisodeConfig cfg, std::string track_file)
+    : track_(std::move(track)), cfg_(std::move(cfg)), camera_(track_, cfg_.camera), track_file_(std::move(track_file)) {}
+
+std::unique_ptr<Episode> Arena::begin(const core::CourseId& c, std::uint64_t seed) const {
+  return std::make_unique<Episode>(track_, camera_, course(c), seed, cfg_);
+}
+
+EpisodeResult Arena::run(const core::CourseId& c, Controller& controller, std::uint64_t seed) const {
+  return runEpisode(track_, camera_, course(c), controller, seed, cfg_);
+}
+
+namespace seeds {
+std::uint64_t demo(std::uint64_t s, int prim, int k) {
+  return streamSeed(s, 10000 + 100 * static_cast<std::uint64_t>(prim) + static_cast<std::uint64_t>(k));
+}
+std::uint64_t practice(std::uint64_t s, int prim, int i) {
+  return streamSeed(s, 20000 + 1000 * static_cast<std::uint64_t>(prim + 1) + static_cast<std::uint64_t>(i));
+}
+std::uint64_t fullPractice(std::uint64_t s, int i) { return streamSeed(s, 50000 + static_cast<std::uint64_t>(i)); }
+std::uint64_t fullDemo(std::uint64_t s, int i) { return streamSeed(s, 60000 + static_cast<std::uint64_t>(i)); }
+std::uint64_t curve(std::uint64_t s) { return streamSeed(s, 80000); }
+std::uint64_t evaluation(std::uint64_t s) { return streamSeed(s, 90000); }
+std::uint64_t workstation(core::RunKind kind, std::uint64_t n, int next_id) {
+  // Distinct multipliers keep a demonstration's start apart from a practice run's.
+  return n * (kind == core::RunKind::Demo ? 7919 : 104729) + static_cast<std::uint64_t>(next_id);
+}
+}  // namespace seeds
+
+std::vector<Vec2> drivenPath(const Pose& start, const std::vector<core::Act>& actions, double dt) {
+  std::vector<Vec2> path;
+  path.reserve(actions.size() + 1);
+  double x = start.x, y = start.y, th = start.theta;
+  path.push_back({x, y});
+  for (const core::Act& a : actions) {
+    x += a[0] * std::cos(th) * dt, y += a[0] * std::sin(th) * dt, th += a[1] * dt;
+    path.push_back({x, y});
+  }
+  return path;
+}
+
+Teaching::Teaching(const Arena& arena, TeachingState state) : arena_(&arena), s_(std::move(state)) {}
+
+std::unique_ptr<Teaching> Teaching::onTrack(const std::string& track_path) {
+  auto arena = std::make_unique<Arena>(Track::load(track_path), EpisodeConfig{}, track_path);
+  const core::Session defaults;  // the default primitives and settings
+  auto t = std::make_unique<Teaching>(*arena, TeachingState{core::Learner(defaults.primitives, defaults.config), {}});
+  t->own_arena_ = std::move(arena);
+  return t;
+}
+
+std::unique_ptr<Teaching> Teaching::open(const std::string& path) {
+  const core::Session s = core::loadSession(path);
+  auto arena = std::make_unique<Arena>(Track::fromJson(s.track, path + " (track)"), EpisodeConfig{}, s.track_file);
+  core::Learner l = core::learnerOf(s);
+  l.update();
+  auto t = std::make_unique<Teaching>(*arena, TeachingState{std::move(l), core::historyOf(s)});
+  t->own_arena_ = std::move(arena);
+  return t;
+}
+
+core::Session Teaching::image() const {
+  return core::sessionImage(s_.learner, s_.history, arena_->track().json(), arena_->trackFile());
+}
+
+core::PolicyId Teaching::policyFor(const core::CourseId& c) const {
+  if (c.isFull()) return core::PolicyId::scaffold();
+  const int j = s_.learner.indexOf(c.region());
+  if (j < 0 || j >= s_.learner.primitiveCount())
+    throw std::invalid_argument("the learner has no primitive \"" + c.region() + "\" to teach on that region");
+  return core::PolicyId::dataset(j);
+}
+
+core::RunRecord& Teaching::record(int id, core::RunKind kind, core::PolicyId policy, const core::CourseId& c,
+                                  std::uint64_t seed, const EpisodeResult& r) {
+  core::RunRecord rec;
+  rec.id = id, rec.kind = kind, rec.phase = policy.isScaffold() ? 2 : 1, rec.policy = s_.learner.policyName(policy);
+  rec.course = c, rec.seed = seed, rec.outcome = r.outcome, rec.completion = r.metrics.completion;
+  rec.duration = r.metrics.time, rec.speed_mean = r.metrics.speed_mean, rec.trace = r.trace;
+  return s_.history.add(std::move(rec));
+}
+
+const core::RunRecord& Teaching::keepDemonstration(const core::CourseId& c, std::uint64_t seed,
+                                                   const EpisodeResult& episode, core::RouteCounts* added) {
+  const core::PolicyId into = policyFor(c);
+  const int id = s_.history.takeId();
+  const core::RouteCounts n = s_.learner.addDemonstration(episode.trace, into, id);
+  if (added) *added = n;
+  return record(id, core::RunKind::Demo, into, c, seed, episode);
+}
+
+const core::RunRecord& Teaching::demonstrate(const core::CourseId& c, std::uint64_t seed, Controller& hands,
+                                             core::RouteCounts* added) {
+  return keepDemonstration(c, seed, arena_->run(c, hands, seed), added);
+}
+
+const core::RunRecord& Teaching::practise(const core::CourseId& c, std::uint64_t seed) {
+  return practise(policyFor(c), c, seed);
+}
+
+const core::RunRecord& Teaching::practise(core::PolicyId policy, const core::CourseId& c, std::uint64_t seed) {
+  if (!s_.learner.hasData(policy))
+    throw std::runtime_error(policy.isScaffold() ? "no dataset has data yet: demonstrate the primitives first"
+                                                 : "the " + s_.learner.policyName(policy) +
+                                                       " primitive has no data yet: demonstrate it first");
+  LearnedPolicy driver(s_.learner, policy);
+  const EpisodeResult r = arena_->run(c, driver, seed);
+  if (policy.isScaffold()) s_.history.phase = 2;
+  return record(s_.history.takeId(), core::RunKind::Practice, policy, c, seed, r);
+}
+
+View Teaching::view(const core::RunRecord& run) const { return viewOf(run.trace, run.outcome, arena_->course(run.course)); }
+
+core::RouteCounts Teaching::giveFeedback(const core::FeedbackItem& item) {
+  core::RunRecord* r = s_.history.latestPractice();
+  if (!r) throw std::runtime_error("no practice run to give feedback on");
+  const core::RouteCounts added = s_.learner.applyFeedback(r->trace, item, r->phase, r->id);
+  r->feedback.push_back({item, added});
+  return added;
+}
+
+CorrectionPreview Teaching::preview(const core::RunRecord& run, const core::FeedbackItem& item) const {
+  if (!run.full_trace) throw std::invalid_argument("run " + std::to_string(run.id) + " keeps only its path");
+  CorrectionPreview p;
+  p.corrected = s_.learner.correctedActions(run.trace, item);
+  for (int i = item.first; i <= item.last; ++i) {
+    const core::TraceStep& st = run.trace[static_cast<std::size_t>(i)];
+    p.executed.push_back(st.a);
+    p.executed_mean += st.a;
+    if (std::find(p.policies.begin(), p.policies.end(), st.selected) == p.policies.end()) p.policies.push_back(st.selected);
+  }
+  for (const auto& a : p.corrected) p.corrected_mean += a;
+  const double n = static_cast<double>(p.corrected.size());
+  p.executed_mean /= n, p.corrected_mean /= n;
+  const core::TraceStep& s0 = run.trace[static_cast<std::size_t>(item.first)];
+  p.ghost = drivenPath({s0.x, s0.y, s0.theta}, p.corrected, arena_->episode().world.dt);
+  return p;
+}
+
+std::size_t Teaching::deleteDemonstration(int id) {
+  const core::RunRecord* r = s_.history.find(id);
+  if (!r || r->kind != core::RunKind::Demo) throw std::invalid_argument("run " + std::to_string(id) + " is not a demonstration");
+  const std::size_t n = s_.learner.removeDemonstration(id);
+  s_.history.remove(id);
+  return n;
+}
+
+}  // namespace scaffold::sim

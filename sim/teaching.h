@@ -1,0 +1,149 @@
+// The teaching operations, in one place for the scripted protocol (sim/protocol) and the
+// workstation (ui/): demonstrate, practise, give feedback, delete a demonstration, preview a
+// correction, record runs, derive seeds; all runs on one arena with one episode
+// configuration. No Qt. The data flow of every operation is the same:
+//   the arena drives an episode (sim) -> the learner predicts its actions (core) -> the run
+//   is recorded -> the teacher (a person or the scripted teacher) answers with a
+//   demonstration or feedback -> the learner routes the new points (core) -> update()
+//   re-derives the stale policies, explicitly, once per answered run.
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/history.h"
+#include "core/learner.h"
+#include "core/session.h"
+#include "sim/episode.h"
+#include "sim/teacher.h"
+
+namespace scaffold::sim {
+
+// Where every run of a teaching session happens: the track, its camera and the one episode
+// configuration that demonstrations, practice runs, evaluations and replays all use.
+class Arena {
+ public:
+  explicit Arena(Track track, EpisodeConfig cfg = {}, std::string track_file = {});
+  Arena(const Arena&) = delete;
+  Arena& operator=(const Arena&) = delete;
+
+  const Track& track() const { return track_; }
+  const Camera& camera() const { return camera_; }
+  const EpisodeConfig& episode() const { return cfg_; }
+  const std::string& trackFile() const { return track_file_; }  // where the track was read (informational)
+  // Throws std::invalid_argument for a region the track does not have.
+  Course course(const core::CourseId& c) const { return courseFor(track_, c); }
+  // A live episode (teleoperation), stepped by its caller.
+  std::unique_ptr<Episode> begin(const core::CourseId& c, std::uint64_t seed) const;
+  EpisodeResult run(const core::CourseId& c, Controller& controller, std::uint64_t seed) const;
+
+ private:
+  Track track_;
+  EpisodeConfig cfg_;
+  Camera camera_;
+  std::string track_file_;
+};
+
+// Seeds of the runs. The protocol's streams are the same for FPS and the baseline.
+namespace seeds {
+std::uint64_t demo(std::uint64_t seed, int primitive, int k);      // k-th demonstration of a primitive
+std::uint64_t practice(std::uint64_t seed, int primitive, int i);  // i-th phase-1 practice run on it
+std::uint64_t fullPractice(std::uint64_t seed, int i);             // i-th full-track practice run
+std::uint64_t fullDemo(std::uint64_t seed, int i);                 // the baseline's answer to it
+std::uint64_t curve(std::uint64_t seed);                           // learning-curve evaluations
+std::uint64_t evaluation(std::uint64_t seed);                      // final evaluations, every policy
+// The workstation: the n-th run started in the window (n = 1, 2, ...) of a session whose
+// next run id is next_id.
+std::uint64_t workstation(core::RunKind kind, std::uint64_t n, int next_id);
+}  // namespace seeds
+
+// What undo restores: the learner with its derived policies, and the history.
+struct TeachingState {
+  core::Learner learner;
+  core::History history;
+};
+
+// A correction before it is applied, as the teacher sees it.
+struct CorrectionPreview {
+  std::vector<core::Act> executed, corrected;  // the segment's actions before and after
+  core::Act executed_mean = core::Act::Zero(), corrected_mean = core::Act::Zero();
+  // The path the corrected actions drive, noise-free (Eq. 3) from the pose at the segment's
+  // first step: that pose, then one point per step. World frame, metres.
+  std::vector<Vec2> ghost;
+  std::vector<int> policies;  // datasets that predicted the segment, first seen first (-1: teleoperation)
+};
+
+// The noise-free motion model (paper Eq. 3) driven from `start` with one action per step of
+// dt seconds: start, then the position after each step.
+std::vector<Vec2> drivenPath(const Pose& start, const std::vector<core::Act>& actions, double dt);
+
+class Teaching {
+ public:
+  // On an arena that outlives the teaching (the protocol).
+  Teaching(const Arena& arena, TeachingState state);
+  // The workstation's: a new session on a track file, or one read from a session file; both
+  // own their arena (default episode configuration). Throw std::runtime_error with the file
+  // and the problem.
+  static std::unique_ptr<Teaching> onTrack(const std::string& track_path);
+  static std::unique_ptr<Teaching> open(const std::string& session_path);
+  Teaching(const Teaching&) = delete;
+  Teaching& operator=(const Teaching&) = delete;
+
+  const Arena& arena() const { return *arena_; }
+  const core::Learner& learner() const { return s_.learner; }
+  const core::History& history() const { return s_.history; }
+  const TeachingState& state() const { return s_; }
+  void restore(TeachingState s) { s_ = std::move(s); }
+  void setPhase(int phase) { s_.history.phase = phase; }
+  // The session file image, made now from the learner and the history.
+  core::Session image() const;
+
+  // The course's own policy: its region's primitive (std::invalid_argument when the learner
+  // has no primitive of that name), the scaffolded policy on the full track.
+  core::PolicyId policyFor(const core::CourseId& c) const;
+
+  // A finished demonstration on course c (started from `seed`) is kept: its steps are added
+  // to the course's primitive dataset or, on the full track, each routed by the FPS rule
+  // (Learner::addDemonstration); the run is recorded. `added`: points per dataset.
+  const core::RunRecord& keepDemonstration(const core::CourseId& c, std::uint64_t seed, const EpisodeResult& episode,
+                                           core::RouteCounts* added = nullptr);
+  // A whole demonstration by scripted hands (a Demonstrator), kept.
+  const core::RunRecord& demonstrate(const core::CourseId& c, std::uint64_t seed, Controller& hands,
+                                     core::RouteCounts* added = nullptr);
+
+  // A practice run of `policy` (by default the course's own) from `seed`, recorded. Phase 1
+  // for a dataset policy; the scaffolded policy's runs are phase 2 and move the session to
+  // phase 2. Throws std::runtime_error when the policy has no data yet.
+  const core::RunRecord& practise(const core::CourseId& c, std::uint64_t seed);
+  const core::RunRecord& practise(core::PolicyId policy, const core::CourseId& c, std::uint64_t seed);
+
+  // What the F3MRP view shows of a run: what the scripted teacher judges.
+  View view(const core::RunRecord& run) const;
+  // One feedback item on the latest practice run (the one with a full trace): its points are
+  // routed into the learner (phase of the run) and the item recorded with the run. Throws
+  // std::runtime_error without such a run, std::invalid_argument for a bad item.
+  core::RouteCounts giveFeedback(const core::FeedbackItem& item);
+  // The corrected actions and ghost path of an item on `run` (which needs its full trace).
+  CorrectionPreview preview(const core::RunRecord& run, const core::FeedbackItem& item) const;
+  // Deletes demonstration `id`: its points from every dataset and its run from the history.
+  // Returns the points removed; std::invalid_argument when `id` is not a demonstration.
+  std::size_t deleteDemonstration(int id);
+
+  // Re-derives what the changes made stale (Learner::update); all of it, or what `policy` needs.
+  void update(const core::TaskControl& control = {}) { s_.learner.update(control); }
+  void update(core::PolicyId policy, const core::TaskControl& control = {}) { s_.learner.update(policy, control); }
+
+  // The seed of the workstation's next run of this kind.
+  std::uint64_t nextSeed(core::RunKind kind) { return seeds::workstation(kind, ++draws_, s_.history.next_id); }
+
+ private:
+  core::RunRecord& record(int id, core::RunKind kind, core::PolicyId policy, const core::CourseId& c,
+                          std::uint64_t seed, const EpisodeResult& r);
+  std::unique_ptr<Arena> own_arena_;
+  const Arena* arena_;
+  TeachingState s_;
+  std::uint64_t draws_ = 0;  // runs started in the window, not undone with the state
+};
+
+}  // namespace scaffold::sim
