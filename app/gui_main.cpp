@@ -15,14 +15,14 @@ int runWorkstation(int argc, char** argv) {
   QApplication::setOrganizationName("Scaffold");
   QString session;
   if (argc >= 2) session = QString::fromLocal8Bit(argv[1]);
-  std::unique_ptr<ui::Teaching> t;
+  std::unique_ptr<sim::Teaching> t;
   QString path;
   try {
     if (!session.isEmpty()) {
-      t = ui::Teaching::fromSession(session.toStdString());
+      t = sim::Teaching::open(session.toStdString());
       path = session;
     } else {
-      t = ui::Teaching::fromTrack(defaultTrackPath());
+      t = sim::Teaching::onTrack(defaultTrackPath());
     }
   } catch (const std::exception& e) {
     std::cerr << "scaffold: " << e.what() << "\n";
@@ -34,7 +34,7 @@ int runWorkstation(int argc, char** argv) {
       QMessageBox::question(nullptr, "Scaffold", "Scaffold did not close cleanly last time. Recover the unsaved session?") ==
           QMessageBox::Yes) {
     try {
-      t = ui::Teaching::fromSession(rec.toStdString());
+      t = sim::Teaching::open(rec.toStdString());
       path.clear();
     } catch (const std::exception& e) {
       QMessageBox::warning(nullptr, "Scaffold", QString("The recovery file cannot be read: %1").arg(e.what()));
@@ -94,7 +94,7 @@ int screenshot(const QStringList& args) {
     if (!ok || !(speed >= 0.1 && speed <= 3.0)) throw UsageError("--support-map must be a speed in 0.1..3 m/s");
   }
 
-  ui::MainWindow win(ui::Teaching::fromSession(path), QString::fromStdString(path));
+  ui::MainWindow win(sim::Teaching::open(path), QString::fromStdString(path));
   win.resize(w, h);
   if (run) win.showRunId(run->id, step);
   if (speed > 0) win.setSupportMap(true, speed);

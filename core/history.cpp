@@ -68,6 +68,8 @@ RunRecord* History::latestPractice() {
   return nullptr;
 }
 
+const RunRecord* History::latestPractice() const { return const_cast<History*>(this)->latestPractice(); }
+
 bool History::remove(int id) { return std::erase_if(runs, [id](const RunRecord& r) { return r.id == id; }) > 0; }
 
 }  // namespace scaffold::core

@@ -74,6 +74,7 @@ struct History {
   const RunRecord* find(int id) const;
   // The latest practice run that keeps its full trace: the one feedback goes on.
   RunRecord* latestPractice();
+  const RunRecord* latestPractice() const;
   bool remove(int id);
   bool operator==(const History&) const = default;
 };

@@ -36,6 +36,15 @@ std::uint64_t workstation(core::RunKind kind, std::uint64_t n, int next_id) {
 }
 }  // namespace seeds
 
+std::vector<int> segmentPolicies(const core::RunRecord& run, int first, int last) {
+  std::vector<int> out;
+  for (int i = std::max(first, 0); i <= last && i < static_cast<int>(run.trace.size()); ++i) {
+    const int j = run.trace[static_cast<std::size_t>(i)].selected;
+    if (std::find(out.begin(), out.end(), j) == out.end()) out.push_back(j);
+  }
+  return out;
+}
+
 std::vector<Vec2> drivenPath(const Pose& start, const std::vector<core::Act>& actions, double dt) {
   std::vector<Vec2> path;
   path.reserve(actions.size() + 1);
@@ -133,11 +142,10 @@ CorrectionPreview Teaching::preview(const core::RunRecord& run, const core::Feed
   CorrectionPreview p;
   p.corrected = s_.learner.correctedActions(run.trace, item);
   for (int i = item.first; i <= item.last; ++i) {
-    const core::TraceStep& st = run.trace[static_cast<std::size_t>(i)];
-    p.executed.push_back(st.a);
-    p.executed_mean += st.a;
-    if (std::find(p.policies.begin(), p.policies.end(), st.selected) == p.policies.end()) p.policies.push_back(st.selected);
+    p.executed.push_back(run.trace[static_cast<std::size_t>(i)].a);
+    p.executed_mean += p.executed.back();
   }
+  p.policies = segmentPolicies(run, item.first, item.last);
   for (const auto& a : p.corrected) p.corrected_mean += a;
   const double n = static_cast<double>(p.corrected.size());
   p.executed_mean /= n, p.corrected_mean /= n;

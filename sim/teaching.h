@@ -71,8 +71,11 @@ struct CorrectionPreview {
   // The path the corrected actions drive, noise-free (Eq. 3) from the pose at the segment's
   // first step: that pose, then one point per step. World frame, metres.
   std::vector<Vec2> ghost;
-  std::vector<int> policies;  // datasets that predicted the segment, first seen first (-1: teleoperation)
+  std::vector<int> policies;  // segmentPolicies of the segment
 };
+
+// The datasets that predicted steps first..last of a run, first seen first (-1: teleoperation).
+std::vector<int> segmentPolicies(const core::RunRecord& run, int first, int last);
 
 // The noise-free motion model (paper Eq. 3) driven from `start` with one action per step of
 // dt seconds: start, then the position after each step.

@@ -1,4 +1,4 @@
-// The camera panel (issue 5): what the robot saw at the playback step — the robot's-eye
+// The camera panel: what the robot saw at the playback step — the robot's-eye
 // image with the border pixels (white: left border, yellow: right), the fitted right-edge
 // cubic (cyan) and the left edge it implies (magenta), and the 6 observation values. The
 // frame is recovered by re-simulating the run (sim::RunReplay), so it is the exact frame of
@@ -7,7 +7,7 @@
 #include <QWidget>
 #include <memory>
 
-#include "core/session.h"
+#include "core/history.h"
 #include "sim/replay.h"
 
 class QLabel;

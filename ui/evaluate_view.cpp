@@ -17,14 +17,11 @@
 #include <QSpinBox>
 #include <QTableWidget>
 #include <QThread>
-#include <QTimer>
 #include <QValueAxis>
 #include <QVBoxLayout>
-#include <QtConcurrent/QtConcurrent>
 
-#include "core/tuning.h"
+#include "ui/background_task.h"
 #include "ui/chart_axis.h"
-#include "ui/teaching.h"
 
 namespace scaffold::ui {
 
@@ -86,38 +83,27 @@ EvaluateView::EvaluateView(QWidget* parent) : QWidget(parent) {
   l->addWidget(status_);
   l->addWidget(table_);
   l->addLayout(charts, 1);
-  poll_ = new QTimer(this);
-  poll_->setInterval(100);
-  connect(poll_, &QTimer::timeout, this, [this] { progress_->setValue(done_.load()); });
+  task_ = new BackgroundTask(this);
+  connect(task_, &BackgroundTask::progress, progress_, &QProgressBar::setValue);
+  connect(task_, &BackgroundTask::runningChanged, this, [this](bool on) {
+    run_->setEnabled(!on);
+    stop_->setEnabled(on);
+  });
   connect(run_, &QPushButton::clicked, this,
           [this] { start(target_->currentIndex(), runs_->value(), static_cast<std::uint64_t>(seed_->value())); });
   connect(stop_, &QPushButton::clicked, this, [this] { cancel(); });
   connect(other, &QPushButton::clicked, this, [this] { chooseTrackTarget(); });
   connect(clear, &QPushButton::clicked, this, [this] { clearResults(); });
-  connect(&watcher_, &QFutureWatcher<void>::finished, this, [this] {
-    running_ = false;
-    poll_->stop();
-    run_->setEnabled(true);
-    stop_->setEnabled(false);
-    if (!error_->empty()) {
-      status_->setText(QString::fromStdString(*error_));
-    } else {
-      rows_.push_back({pending_label_, sim::summarize(*result_)});
-      status_->setText(tr("%1: %2 executions done.").arg(pending_label_).arg(result_->size()));
-      refreshResults();
-    }
-    progress_->setValue(done_.load());
-    emit evaluationFinished();
-  });
   refreshResults();
 }
 
-EvaluateView::~EvaluateView() {
-  cancel_ = true;
-  watcher_.waitForFinished();
-}
+EvaluateView::~EvaluateView() = default;  // the task cancels and waits for its job
 
-void EvaluateView::setTeaching(Teaching* t) {
+bool EvaluateView::running() const { return task_->running(); }
+
+void EvaluateView::cancel() { task_->cancel(); }
+
+void EvaluateView::setTeaching(const sim::Teaching* t) {
   t_ = t;
   std::vector<Target> keep;
   for (const auto& x : targets_)
@@ -126,9 +112,10 @@ void EvaluateView::setTeaching(Teaching* t) {
   const auto& prims = t->learner().primitives();
   for (int j = 0; j < static_cast<int>(prims.size()); ++j) {
     const QString name = QString::fromStdString(prims[static_cast<std::size_t>(j)]);
-    targets_.push_back({tr("%1 primitive on its region").arg(name), j, prims[static_cast<std::size_t>(j)], {}});
+    targets_.push_back({tr("%1 primitive on its region").arg(name), core::PolicyId::dataset(j),
+                        core::CourseId::region(prims[static_cast<std::size_t>(j)]), {}});
   }
-  targets_.push_back({tr("scaffolded policy on the full track"), -1, "", {}});
+  targets_.push_back({tr("scaffolded policy on the full track"), core::PolicyId::scaffold(), core::CourseId::full(), {}});
   for (const auto& x : keep) targets_.push_back(x);
   const QSignalBlocker b(target_);
   target_->clear();
@@ -148,64 +135,59 @@ int EvaluateView::addTrackTarget(const QString& p) {
     status_->setText(QString::fromStdString(e.what()));
     return -1;
   }
-  targets_.push_back({tr("scaffolded policy on %1").arg(QFileInfo(p).fileName()), -1, "", p});
+  targets_.push_back({tr("scaffolded policy on %1").arg(QFileInfo(p).fileName()), core::PolicyId::scaffold(),
+                      core::CourseId::full(), p});
   target_->addItem(targets_.back().label);
   target_->setCurrentIndex(target_->count() - 1);
   return static_cast<int>(targets_.size()) - 1;
 }
 
 bool EvaluateView::start(int i, int runs, std::uint64_t seed) {
-  if (running_ || !t_ || i < 0 || i >= static_cast<int>(targets_.size())) return false;
+  if (running() || !t_ || i < 0 || i >= static_cast<int>(targets_.size())) return false;
   const Target tg = targets_[static_cast<std::size_t>(i)];
-  const core::Learner& l = t_->learner();
-  const bool empty = tg.policy >= 0 ? l.dataset(tg.policy).empty() : [&] {
-    for (int j = 0; j < l.datasetCount(); ++j)
-      if (!l.dataset(j).empty()) return false;
-    return true;
-  }();
-  if (empty) {
+  if (learner_busy_) {
+    status_->setText(tr("The policies are being re-derived: evaluate when that is done."));
+    return false;
+  }
+  if (!t_->learner().hasData(tg.policy)) {
     status_->setText(tr("%1: no data yet, nothing to evaluate.").arg(tg.label));
     return false;
   }
-  auto learner = std::make_shared<core::Learner>(l);
+  // Copies: teaching goes on while the executions run.
+  auto learner = std::make_shared<core::Learner>(t_->learner());
   std::shared_ptr<sim::Track> track;
   try {
-    track = std::make_shared<sim::Track>(tg.track_file.isEmpty() ? t_->track() : sim::Track::load(tg.track_file.toStdString()));
+    track = std::make_shared<sim::Track>(tg.track_file.isEmpty() ? t_->arena().track() : sim::Track::load(tg.track_file.toStdString()));
   } catch (const std::exception& e) {
     status_->setText(QString::fromStdString(e.what()));
     return false;
   }
-  running_ = true;
-  cancel_ = false;
-  done_ = 0;
-  total_ = runs;
-  pending_label_ = QString("%1 (N=%2, seed %3)").arg(tg.label).arg(runs).arg(seed);
-  result_ = std::make_shared<std::vector<sim::RunResult>>();
-  error_ = std::make_shared<std::string>();
+  const QString label = QString("%1 (N=%2, seed %3)").arg(tg.label).arg(runs).arg(seed);
+  auto out = std::make_shared<std::vector<sim::RunResult>>();
   progress_->setRange(0, runs);
   progress_->setValue(0);
-  run_->setEnabled(false);
-  stop_->setEnabled(true);
-  status_->setText(tr("Evaluating %1...").arg(pending_label_));
-  poll_->start();
+  status_->setText(tr("Evaluating %1...").arg(label));
   const int jobs = std::max(1, QThread::idealThreadCount());
-  watcher_.setFuture(QtConcurrent::run([this, learner, track, tg, runs, seed, jobs, out = result_, err = error_] {
-    try {
-      const sim::Course c = sim::courseFor(*track, tg.region);
-      *out = sim::evaluatePolicy(*track, *learner, tg.policy, c, runs, seed, jobs, {}, nullptr, {&done_, &cancel_});
-    } catch (const core::Cancelled&) {
-      *err = "Cancelled: no results recorded.";
-    } catch (const std::exception& e) {
-      *err = e.what();
-    }
-  }));
+  const sim::EpisodeConfig episode = t_->arena().episode();
+  task_->start(
+      [=](const BackgroundTask::Control& c) {
+        *out = sim::evaluatePolicy(*track, *learner, tg.policy, sim::courseFor(*track, tg.course), runs, seed, jobs, episode,
+                                   nullptr, {c.done, c.cancel});
+      },
+      [this, label, out](BackgroundTask::Result r, const QString& error) {
+        if (r == BackgroundTask::Result::Done) {
+          rows_.push_back({label, sim::summarize(*out)});
+          status_->setText(tr("%1: %2 executions done.").arg(label).arg(out->size()));
+          refreshResults();
+        } else {
+          status_->setText(r == BackgroundTask::Result::Cancelled ? tr("Cancelled: no results recorded.") : error);
+        }
+        emit evaluationFinished();
+      });
   return true;
 }
 
-void EvaluateView::waitIdle() {
-  watcher_.waitForFinished();
-  QCoreApplication::processEvents();
-}
+void EvaluateView::waitIdle() { task_->wait(); }
 
 void EvaluateView::clearResults() {
   rows_.clear();

@@ -1,16 +1,15 @@
-// The Evaluate view (issue 5): N executions of a policy — a primitive on its region, the
+// The Evaluate view: N executions of a policy — a primitive on its region, the
 // scaffolded policy on the full track, or on another track file — on worker threads with a
 // cancelable progress bar; a table of the paper's metrics per evaluation, and bar charts of
 // completion and speeds across the evaluations (like the paper's Figs. 4, 5, 7 and 8).
 // Evaluations run on a copy of the learner, so teaching can go on meanwhile.
 #pragma once
-#include <QFutureWatcher>
 #include <QWidget>
-#include <atomic>
 #include <memory>
 #include <vector>
 
 #include "sim/evaluation.h"
+#include "sim/teaching.h"
 
 class QChartView;
 class QComboBox;
@@ -19,24 +18,26 @@ class QProgressBar;
 class QPushButton;
 class QSpinBox;
 class QTableWidget;
-class QTimer;
 
 namespace scaffold::ui {
 
-class Teaching;
+class BackgroundTask;
 
 class EvaluateView : public QWidget {
   Q_OBJECT
  public:
   explicit EvaluateView(QWidget* parent = nullptr);
   ~EvaluateView() override;
-  void setTeaching(Teaching* t);  // refreshes the policy list; keeps the results table
+  void setTeaching(const sim::Teaching* t);  // refreshes the policy list; keeps the results table
+  // While the window re-derives the learner no evaluation starts (it would copy a learner
+  // that is being changed).
+  void setLearnerBusy(bool busy) { learner_busy_ = busy; }
 
   struct Target {
     QString label;
-    int policy = -1;       // dataset index; -1: scaffolded
-    std::string region;    // "" : full track
-    QString track_file;    // non-empty: evaluate on this track instead of the session's
+    core::PolicyId policy;
+    core::CourseId course;
+    QString track_file;  // non-empty: evaluate on this track instead of the session's
   };
   const std::vector<Target>& targets() const { return targets_; }
   // Adds "scaffolded policy on TRACK" (false, with the loader's message shown, if it cannot
@@ -45,8 +46,8 @@ class EvaluateView : public QWidget {
   // Starts `runs` executions of targets()[i] (seeded by `seed`); false if one is running or
   // the target cannot be evaluated (the message is shown).
   bool start(int target, int runs, std::uint64_t seed);
-  bool running() const { return running_; }
-  void cancel() { cancel_ = true; }
+  bool running() const;
+  void cancel();
   void waitIdle();
 
   struct Row {
@@ -62,7 +63,8 @@ class EvaluateView : public QWidget {
  private:
   void chooseTrackTarget();
   void refreshResults();
-  Teaching* t_ = nullptr;
+  const sim::Teaching* t_ = nullptr;
+  bool learner_busy_ = false;
   std::vector<Target> targets_;
   std::vector<Row> rows_;
   QComboBox* target_ = nullptr;
@@ -72,15 +74,7 @@ class EvaluateView : public QWidget {
   QLabel* status_ = nullptr;
   QTableWidget* table_ = nullptr;
   QChartView *completion_ = nullptr, *speed_ = nullptr;
-  QTimer* poll_ = nullptr;
-  QFutureWatcher<void> watcher_;
-  std::atomic<int> done_{0};
-  std::atomic<bool> cancel_{false};
-  bool running_ = false;
-  int total_ = 0;
-  QString pending_label_;
-  std::shared_ptr<std::vector<sim::RunResult>> result_;
-  std::shared_ptr<std::string> error_;
+  BackgroundTask* task_ = nullptr;
 };
 
 }  // namespace scaffold::ui

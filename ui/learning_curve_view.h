@@ -4,7 +4,7 @@
 #pragma once
 #include <QWidget>
 
-#include "core/session.h"
+#include "core/history.h"
 
 class QChartView;
 

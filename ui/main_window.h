@@ -1,42 +1,45 @@
-// The teaching workstation's main window: the F3MRP world view in the centre, docks for the
-// feedback palette, playback, datasets and run history. Long work (re-deriving policies)
-// runs on a worker thread; the window stays responsive.
+// The teaching workstation's main window. It arranges: the F3MRP world view in the centre,
+// the docks (feedback palette, playback, datasets, run history, the analysis views), the
+// menus made from the shortcut table, and the session file's lifecycle. What a teaching step
+// does is sim::Teaching's; the window calls it, re-derives on a background task (the window
+// stays responsive and the step can be cancelled) and makes each step undoable.
 #pragma once
-#include <QFutureWatcher>
 #include <QMainWindow>
 #include <QUndoStack>
-#include <atomic>
+#include <map>
 #include <memory>
 
-#include "ui/teaching.h"
+#include "sim/teaching.h"
+#include "ui/shortcuts.h"
 
-class QComboBox;
 class QDockWidget;
-class QDoubleSpinBox;
 class QLabel;
-class QListWidget;
-class QProgressBar;
-class QPushButton;
-class QSlider;
-class QTableWidget;
-class QTimer;
 
 namespace scaffold::ui {
 
+class BackgroundTask;
 class CameraPanel;
+class DatasetsDock;
 class EvaluateView;
+class FeedbackDock;
+class HistoryDock;
 class LearningCurveView;
+class PlaybackDock;
+class RecentFiles;
+class RunPresenter;
 class SelectionView;
-class SpeedPlot;
+class TeachingCommands;
+class TeachingToolbar;
+class TeleopLoop;
 class WorldView;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
  public:
-  MainWindow(std::unique_ptr<Teaching> t, const QString& session_path, QWidget* parent = nullptr);
+  MainWindow(std::unique_ptr<sim::Teaching> t, const QString& session_path, QWidget* parent = nullptr);
   ~MainWindow() override;
 
-  Teaching& teaching() { return *t_; }
+  sim::Teaching& teaching() { return *t_; }
   QUndoStack& undoStack() { return undo_; }
   WorldView* worldView() { return view_; }
   EvaluateView* evaluateView() { return eval_; }
@@ -45,21 +48,23 @@ class MainWindow : public QMainWindow {
   CameraPanel* cameraPanel() { return camera_; }
   // The dock holding a view ("evaluate", "learning", "selection", "camera"), or nullptr.
   QDockWidget* dock(const QString& view) const;
+  QAction* action(Command c) const { return actions_.at(c); }
   // Shows history run `id` with the playback at step k (-1: the last step); false if no such run.
   bool showRunId(int id, int step = -1);
   // The support map of the scaffolded policy along the centreline at `speed` m/s.
   void setSupportMap(bool on, double speed);
   // Writes the shown run as a video (the File menu's action, without the dialogs).
   bool exportVideo(const QString& path);
-  bool busy() const { return busy_; }
+  bool busy() const;
   static QString recoveryPath();
 
-  // Teaching operations (also used by tests).
+  // Teaching commands (also used by tests).
+  void setCourse(const core::CourseId& c);
   void practice();
   void applyFeedback(const core::FeedbackItem& item);
   bool openSession(const QString& path);  // false: error shown, current session kept
   bool saveSessionTo(const QString& path);
-  void waitIdle();                         // for tests: until the worker thread is done
+  void waitIdle();  // for tests: until the background task is done
 
  protected:
   void closeEvent(QCloseEvent* e) override;
@@ -67,65 +72,37 @@ class MainWindow : public QMainWindow {
  private:
   void buildActions();
   void buildDocks();
-  void setTeaching(std::unique_ptr<Teaching> t, const QString& path);
+  void connectCommands();
+  void setTeaching(std::unique_ptr<sim::Teaching> t, const QString& path);
   void refreshAll();
-  void refreshDatasets();
-  void refreshHistory();
-  void showRun(const core::RunRecord* r);
-  void updatePath();
-  void updatePreview();
   void updateTitle();
   void updateSupportMap();
   bool confirmDiscard();
-  // Runs work on the worker thread; Cancel restores `before` (the state before the step).
-  void runInBackground(const QString& what, const Snapshot& before, std::function<void()> work, std::function<void()> done);
-  void pushSnapshot(const QString& text, const Snapshot& before);
-  void startDemo();
-  void teleopTick();
-  void teleopKey(int key);
-  void finishDemo();
-  void playTick();
+  bool save();
+  void setBusy(bool busy);
   void autosave();
-  void showShortcuts();
-  void addRecent(const QString& path);
-  void rebuildRecentMenu();
-  std::string courseName() const;
-  core::FeedbackItem paletteItem() const;
 
-  std::unique_ptr<Teaching> t_;
+  std::unique_ptr<sim::Teaching> t_;
   QString path_;
   QUndoStack undo_;
+  std::map<Command, QAction*> actions_;
   WorldView* view_ = nullptr;
-  SpeedPlot* plot_ = nullptr;
+  FeedbackDock* feedback_ = nullptr;
+  PlaybackDock* playback_ = nullptr;
+  DatasetsDock* datasets_ = nullptr;
+  HistoryDock* history_ = nullptr;
   EvaluateView* eval_ = nullptr;
   LearningCurveView* curve_ = nullptr;
   SelectionView* selview_ = nullptr;
   CameraPanel* camera_ = nullptr;
   QDockWidget *eval_dock_ = nullptr, *curve_dock_ = nullptr, *sel_dock_ = nullptr, *camera_dock_ = nullptr;
-  QAction* support_action_ = nullptr;
-  QDoubleSpinBox* support_speed_ = nullptr;
-  QComboBox *course_ = nullptr, *op_ = nullptr, *param_ = nullptr, *rate_ = nullptr, *colouring_ = nullptr;
-  QLabel *selection_label_ = nullptr, *preview_label_ = nullptr, *hud_ = nullptr, *counter_ = nullptr, *legend_ = nullptr;
-  QPushButton* apply_ = nullptr;
-  QSlider* timeline_ = nullptr;
-  QTableWidget* datasets_ = nullptr;
-  QListWidget* history_ = nullptr;
-  QProgressBar* progress_ = nullptr;
-  QTimer *teleop_timer_ = nullptr, *play_timer_ = nullptr, *autosave_timer_ = nullptr;
-  QMenu* recent_menu_ = nullptr;
-  QList<QAction*> teach_actions_;
-  QAction* play_action_ = nullptr;
-  int shown_run_ = -1;  // history id displayed
-  int cursor_ = -1;
-  double play_acc_ = 0;
-  int sel_first_ = -1, sel_last_ = -1;
-  bool busy_ = false;
-  std::uint64_t next_seed_ = 1;
-  QFutureWatcher<void> watcher_;
-  std::atomic<bool> cancel_{false};
-  bool cancelled_ = false;
-  QPushButton* cancel_button_ = nullptr;
-  std::function<void()> on_done_;
+  TeachingToolbar* toolbar_ = nullptr;
+  QLabel* hud_ = nullptr;
+  BackgroundTask* task_ = nullptr;
+  TeachingCommands* commands_ = nullptr;
+  TeleopLoop* teleop_ = nullptr;
+  RecentFiles* recent_ = nullptr;
+  RunPresenter* shown_ = nullptr;
 };
 
 }  // namespace scaffold::ui

@@ -71,6 +71,17 @@ void setRunPath(Scene& sc, const core::RunRecord& r, bool by_sel, int n_primitiv
   sc.highlight_region = r.course.region();
 }
 
+int setSupportMap(Scene& sc, const std::vector<sim::SupportSample>& map, int levels) {
+  sc.support_map.clear();
+  int weak = 0;
+  for (const auto& x : map) {
+    sc.support_map.push_back({static_cast<float>(x.pose.x), static_cast<float>(x.pose.y), static_cast<float>(x.pose.theta),
+                              supportColour(x.support_level, levels)});
+    weak += x.support_level >= levels;
+  }
+  return weak;
+}
+
 ViewTransform ViewTransform::fit(const sim::Track& t, int width, int height) {
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
   for (const auto* b : {&t.leftBorder(), &t.rightBorder()})

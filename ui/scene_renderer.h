@@ -11,7 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "core/session.h"
+#include "core/history.h"
+#include "sim/support_map.h"
 #include "sim/track.h"
 
 namespace scaffold::ui {
@@ -54,6 +55,9 @@ struct ViewTransform {
 // The F3MRP path of a run (steps 0..upto, all if upto < 0) coloured by support or by the
 // selected policy, with the robot at its last shown step; teleoperated runs in grey.
 void setRunPath(Scene& s, const core::RunRecord& r, bool by_selection, int n_primitives, int n_levels, int upto = -1);
+// The support map drawn as the centreline coloured by support level; returns how many
+// samples are weakly supported (beyond the largest kappa).
+int setSupportMap(Scene& s, const std::vector<sim::SupportSample>& map, int n_levels);
 
 class SceneRenderer {
  public:

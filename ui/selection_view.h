@@ -5,7 +5,7 @@
 #include <QWidget>
 #include <vector>
 
-#include "core/session.h"
+#include "core/history.h"
 #include "sim/track.h"
 
 namespace scaffold::ui {

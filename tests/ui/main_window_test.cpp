@@ -29,19 +29,19 @@ namespace {
 std::string trackPath() { return std::string(SCAFFOLD_SOURCE_DIR) + "/resources/tracks/paper.json"; }
 
 // A teaching state with two scripted demonstrations of each primitive.
-std::unique_ptr<ui::Teaching> taught() {
-  auto t = ui::Teaching::fromTrack(trackPath());
+std::unique_ptr<sim::Teaching> taught() {
+  auto t = sim::Teaching::onTrack(trackPath());
   for (const std::string r : {"left", "straight", "right"})
     for (int k = 0; k < 2; ++k) {
-      t->beginDemo(r, 100 + static_cast<std::uint64_t>(k));
-      sim::Demonstrator d(t->track(), t->course(r), static_cast<std::uint64_t>(k));
-      d.begin();
-      sim::Episode* e = t->demo();
-      while (!e->done()) e->step(d.decide(e->observation(), e->stepIndex(), e->pose()));
-      t->keepDemo();
+      const core::CourseId c = core::CourseId::region(r);
+      sim::Demonstrator d(t->arena().track(), t->arena().course(c), static_cast<std::uint64_t>(k));
+      t->demonstrate(c, 100 + static_cast<std::uint64_t>(k), d);
     }
+  t->update();
   return t;
 }
+
+core::RunRecord latestPractice(ui::MainWindow& w) { return *w.teaching().history().latestPractice(); }
 }  // namespace
 
 class MainWindowTest : public QObject {
@@ -53,7 +53,7 @@ class MainWindowTest : public QObject {
   }
 
   void startsShowsTrackAndQuits() {
-    ui::MainWindow w(ui::Teaching::fromTrack(trackPath()), {});
+    ui::MainWindow w(sim::Teaching::onTrack(trackPath()), {});
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     QVERIFY(w.worldView()->scene().track != nullptr);
@@ -81,11 +81,9 @@ class MainWindowTest : public QObject {
     const core::Obs probe = core::Obs::Constant(0.3);
     const core::Act predicted = w.teaching().learner().predict(0, probe).a;
     // Practice the left primitive, then correct the first 20 steps with "tighten".
-    QComboBox* course = w.findChild<QComboBox*>();
-    QVERIFY(course);
-    course->setCurrentIndex(0);
+    w.setCourse(core::CourseId::region("left"));
     w.practice();
-    const core::RunRecord* run = w.teaching().currentRun();
+    const core::RunRecord* run = w.teaching().history().latestPractice();
     QVERIFY(run);
     QCOMPARE(run->policy, std::string("left"));
     core::FeedbackItem item{0, 19, false, 7, 1};
@@ -119,7 +117,7 @@ class MainWindowTest : public QObject {
     QVERIFY(!w.openSession(QDir::temp().filePath("scaffold_ui_bad.json")));
     QCOMPARE(w.teaching().learner().dataset(0).size(), before[0].size() + 20);
     // Screenshot for the user guide / for a person to look at.
-    course->setCurrentIndex(3);
+    w.setCourse(core::CourseId::full());
     w.practice();
     QTRY_VERIFY(!w.busy());
     w.resize(1400, 900);
@@ -132,14 +130,13 @@ class MainWindowTest : public QObject {
     ui::MainWindow w(taught(), {});
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
-    QComboBox* course = w.findChild<QComboBox*>();
-    course->setCurrentIndex(0);
+    w.setCourse(core::CourseId::region("left"));
     w.practice();
-    const core::RunRecord run = *w.teaching().currentRun();
-    const sim::Track& track = w.teaching().track();
+    const core::RunRecord run = latestPractice(w);
+    const sim::Track& track = w.teaching().arena().track();
     // Evaluate: the table row is the summary of the same executions run directly.
     ui::EvaluateView* ev = w.evaluateView();
-    QCOMPARE(ev->targets()[0].policy, 0);
+    QVERIFY(ev->targets()[0].policy == core::PolicyId::dataset(0));
     QVERIFY(ev->start(0, 3, 5));
     ev->waitIdle();
     QTRY_VERIFY(!ev->running());
@@ -180,7 +177,7 @@ class MainWindowTest : public QObject {
     QVERIFY(*w.cameraPanel()->shownObservation() == run.trace[30].z);
     // Support map: the scaffolded policy's support along the centreline, drawn in the view.
     w.setSupportMap(true, 1.0);
-    const auto m = sim::supportMap(track, w.teaching().camera(), w.teaching().learner(), sim::courseFor(track, core::CourseId::full()), {});
+    const auto m = sim::supportMap(track, w.teaching().arena().camera(), w.teaching().learner(), sim::courseFor(track, core::CourseId::full()), {});
     QVERIFY(!m.empty());
     QCOMPARE(w.worldView()->scene().support_map.size(), m.size());
     w.setSupportMap(false, 1.0);

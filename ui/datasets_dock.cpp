@@ -1,0 +1,66 @@
+#include "ui/datasets_dock.h"
+
+#include <QFileDialog>
+#include <QHeaderView>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+#include "core/atomic_file.h"
+#include "core/csv.h"
+
+namespace scaffold::ui {
+
+DatasetsDock::DatasetsDock(QWidget* parent) : QDockWidget(tr("Datasets"), parent) {
+  setObjectName("DatasetsDock");
+  auto* w = new QWidget(this);
+  auto* l = new QVBoxLayout(w);
+  table_ = new QTableWidget(w);
+  table_->setColumnCount(7);
+  table_->setHorizontalHeaderLabels({tr("dataset"), tr("points"), tr("demo"), tr("credit"), tr("operators"), tr("τ(1)"), tr("τ(5)")});
+  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  auto* exp = new QPushButton(tr("Export selected dataset as CSV..."), w);
+  l->addWidget(table_);
+  l->addWidget(exp);
+  setWidget(w);
+  connect(exp, &QPushButton::clicked, this, &DatasetsDock::exportSelected);
+}
+
+void DatasetsDock::refresh(const core::Learner& l) {
+  learner_ = &l;
+  table_->setRowCount(l.datasetCount());
+  for (int j = 0; j < l.datasetCount(); ++j) {
+    const auto b = core::breakdown(l.dataset(j));
+    std::size_t ops = 0;
+    for (auto n : b.op) ops += n;
+    const auto& sup = l.support(j);
+    const QStringList cells = {QString::fromStdString(l.dataset(j).name), QString::number(l.dataset(j).size()),
+                               QString::number(b.demo), QString::number(b.credit), QString::number(ops),
+                               QString::number(sup.threshold(sup.kappas.front()), 'g', 3),
+                               QString::number(sup.threshold(sup.strong_kappa), 'g', 3)};
+    for (int c = 0; c < cells.size(); ++c) table_->setItem(j, c, new QTableWidgetItem(cells[c]));
+    QStringList tip;
+    for (std::size_t k = 0; k < b.op.size(); ++k)
+      if (b.op[k]) tip << tr("operator %1: %2").arg(k).arg(b.op[k]);
+    table_->item(j, 4)->setToolTip(tip.join("\n"));
+  }
+}
+
+void DatasetsDock::exportSelected() {
+  const int row = table_->currentRow();
+  if (row < 0 || !learner_) return;
+  const core::Dataset& d = learner_->dataset(row);
+  const QString p = QFileDialog::getSaveFileName(this, tr("Export dataset"), QString::fromStdString(d.name) + ".csv");
+  if (p.isEmpty()) return;
+  try {
+    core::writeFileAtomic(p.toStdString(), core::datasetToCsv(d));
+    emit message(tr("Exported %1").arg(p));
+  } catch (const std::exception& e) {
+    QMessageBox::warning(this, tr("Export"), QString::fromStdString(e.what()));
+  }
+}
+
+}  // namespace scaffold::ui

@@ -1,0 +1,28 @@
+// The run history: every demonstration and practice run in order with its outcome and
+// feedback; choosing one shows it, and a demonstration can be deleted.
+#pragma once
+#include <QDockWidget>
+
+#include "core/history.h"
+
+class QListWidget;
+
+namespace scaffold::ui {
+
+class HistoryDock : public QDockWidget {
+  Q_OBJECT
+ public:
+  explicit HistoryDock(QWidget* parent = nullptr);
+  void refresh(const core::History& h, int shown_id);
+  void select(int id);  // without emitting runChosen
+
+ signals:
+  void runChosen(int id);
+  void deleteRequested(int id);
+
+ private:
+  int currentId() const;  // -1: none
+  QListWidget* list_ = nullptr;
+};
+
+}  // namespace scaffold::ui

@@ -1,0 +1,99 @@
+#include "ui/playback_dock.h"
+
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QSlider>
+#include <QVBoxLayout>
+#include <algorithm>
+
+#include "ui/speed_plot.h"
+
+namespace scaffold::ui {
+
+namespace {
+struct Rate {
+  const char* name;
+  double steps_per_tick;  // recorded steps per 30 Hz tick
+};
+constexpr Rate kRates[] = {{"0.25x", 0.25}, {"0.5x", 0.5}, {"1x", 1}, {"2x", 2}, {"4x", 4}};
+}  // namespace
+
+PlaybackDock::PlaybackDock(QWidget* parent) : QDockWidget(tr("Playback"), parent) {
+  setObjectName("PlaybackDock");
+  auto* w = new QWidget(this);
+  auto* l = new QVBoxLayout(w);
+  auto* row = new QHBoxLayout;
+  timeline_ = new QSlider(Qt::Horizontal, w);
+  rate_ = new QComboBox(w);
+  rate_->setObjectName("RateBox");
+  for (const Rate& r : kRates) rate_->addItem(r.name, r.steps_per_tick);
+  rate_->setCurrentIndex(rate_->findData(1.0));
+  row->addWidget(timeline_, 1);
+  row->addWidget(rate_);
+  plot_ = new SpeedPlot(w);
+  legend_ = new QLabel(w);
+  l->addLayout(row);
+  l->addWidget(plot_);
+  l->addWidget(legend_);
+  setWidget(w);
+  timer_.setInterval(33);  // 30 Hz: real time at 1x
+  connect(&timer_, &QTimer::timeout, this, &PlaybackDock::tick);
+  connect(timeline_, &QSlider::valueChanged, this, [this](int v) {
+    step_ = v;
+    plot_->setCursor(v);
+    emit stepChanged(v);
+  });
+  connect(plot_, &SpeedPlot::rangeSelected, this, &PlaybackDock::rangeSelected);
+  setLegend(false);
+}
+
+void PlaybackDock::setRun(const core::RunRecord& r, std::optional<int> step) {
+  if (step) step_ = *step;
+  std::vector<double> v, w;
+  for (const auto& s : r.trace) v.push_back(s.a[0]), w.push_back(s.a[1]);
+  plot_->setSeries(v, w);
+  const QSignalBlocker b(timeline_);
+  timeline_->setRange(0, std::max<int>(0, static_cast<int>(r.trace.size()) - 1));
+  if (step_ < 0 || step_ > timeline_->maximum()) step_ = timeline_->maximum();
+  timeline_->setValue(step_);
+  plot_->setCursor(step_);
+}
+
+void PlaybackDock::setStep(int k) {
+  step_ = k < 0 ? timeline_->maximum() : std::min(k, timeline_->maximum());
+  const QSignalBlocker b(timeline_);
+  timeline_->setValue(step_);
+  plot_->setCursor(step_);
+}
+
+int PlaybackDock::lastStep() const { return timeline_->maximum(); }
+
+void PlaybackDock::togglePlay() {
+  if (timer_.isActive()) return timer_.stop();
+  if (step_ >= timeline_->maximum()) timeline_->setValue(0);
+  timer_.start();
+}
+
+void PlaybackDock::playFromStart() {
+  timeline_->setValue(0);
+  timer_.start();
+}
+
+void PlaybackDock::setLegend(bool by_selection) {
+  legend_->setText(by_selection ? tr("Path colour = selected policy: dark = primitive (blue left, green straight, orange "
+                                     "right), light = its feedback policy.")
+                                : tr("Path colour = data support: green within τ(κ=1), yellow within τ(3), orange within "
+                                     "τ(5), red weak (beyond τ(5))."));
+}
+
+void PlaybackDock::tick() {
+  carry_ += rate_->currentData().toDouble();
+  const int adv = static_cast<int>(carry_);
+  carry_ -= adv;
+  const int next = std::min(timeline_->maximum(), step_ + adv);
+  timeline_->setValue(next);
+  if (next >= timeline_->maximum()) timer_.stop();
+}
+
+}  // namespace scaffold::ui

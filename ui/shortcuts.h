@@ -1,0 +1,33 @@
+// Every keyboard shortcut of the workstation in one table. The window makes its menu actions
+// from it and the F1 list is printed from it, so the two cannot disagree.
+#pragma once
+#include <QKeySequence>
+#include <QString>
+#include <optional>
+#include <vector>
+
+namespace scaffold::ui {
+
+enum class Command {
+  New, Open, Save, SaveAs, ExportVideo, Quit,      // File
+  Undo, Redo,                                      // Edit
+  Demonstrate, Practice, PlayPause, ToggleColouring, FitView, SupportMap,  // Teach
+  ApplyFeedback,                                   // the feedback palette's button
+  Shortcuts                                        // Help
+};
+
+struct Shortcut {
+  std::optional<Command> command;  // none: keys handled by a view (teleoperation, mouse)
+  const char* menu;                // "File", "Edit", "Teach", "Help"; nullptr: not in a menu
+  const char* text;                // the action's text, with its & mnemonic
+  QKeySequence key;                // empty for keys listed by `keys` only
+  const char* keys;                // how the F1 list names keys without a QKeySequence
+  const char* help;                // what it does (the F1 list)
+};
+
+const std::vector<Shortcut>& shortcutTable();
+const Shortcut& shortcutOf(Command c);
+// The F1 list: one row per entry of the table, as rich text.
+QString shortcutListHtml();
+
+}  // namespace scaffold::ui
