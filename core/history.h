@@ -3,6 +3,7 @@
 // the run they came from (Origin::run). Stored in the session file (docs/session-format.md);
 // the names the file uses for run kinds and courses are read and written here only.
 #pragma once
+#include <compare>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -28,7 +29,7 @@ class CourseId {
   bool isFull() const { return region_.empty(); }
   const std::string& region() const { return region_; }  // empty for the full track
   std::string name() const { return isFull() ? "full" : region_; }
-  bool operator==(const CourseId&) const = default;
+  auto operator<=>(const CourseId&) const = default;  // the full track first, then regions by name
 
  private:
   CourseId() = default;

@@ -19,12 +19,13 @@ endfunction()
 
 scaffold_test(core_tests unit
   core/lwl_test.cpp core/lwl_kernel_test.cpp core/support_test.cpp core/tuning_test.cpp core/operators_test.cpp
-  core/selection_test.cpp core/learner_test.cpp core/session_test.cpp core/csv_test.cpp
+  core/selection_test.cpp core/learner_test.cpp core/history_test.cpp core/trace_test.cpp core/session_test.cpp core/csv_test.cpp
   core/atomic_file_test.cpp core/json_util_test.cpp core/stats_test.cpp core/dataset_test.cpp)
 scaffold_test(sim_tests unit
   sim/track_test.cpp sim/world_test.cpp sim/camera_test.cpp sim/features_test.cpp
   sim/teleop_test.cpp sim/episode_test.cpp sim/policy_test.cpp sim/evaluation_test.cpp
-  sim/replay_test.cpp sim/support_map_test.cpp)
+  sim/replay_test.cpp sim/support_map_test.cpp sim/teaching_test.cpp sim/teacher_test.cpp sim/demonstrator_test.cpp
+  sim/protocol_test.cpp)
 scaffold_test(cli_tests integration app/cli_test.cpp)
 scaffold_test(reproduce_tests integration app/reproduce_test.cpp)
 scaffold_test(render_tests integration app/render_test.cpp)

@@ -15,10 +15,12 @@
 namespace scaffold::ui {
 
 namespace {
-QColor courseColour(const std::string& region) {
-  const Rgba c = region == "left" ? selectionColour(0, 3) : region == "straight" ? selectionColour(1, 3)
-                 : region == "right" ? selectionColour(2, 3) : Rgba{0.2f, 0.2f, 0.2f, 1};
-  return QColor::fromRgbF(c.r, c.g, c.b);
+// The primitives' colours of the selection view for their regions, dark grey for the full track.
+QColor courseColour(const core::CourseId& c) {
+  const std::string& r = c.region();
+  const Rgba col = r == "left" ? selectionColour(0, 3) : r == "straight" ? selectionColour(1, 3)
+                   : r == "right" ? selectionColour(2, 3) : Rgba{0.2f, 0.2f, 0.2f, 1};
+  return QColor::fromRgbF(col.r, col.g, col.b);
 }
 }  // namespace
 
@@ -37,15 +39,15 @@ LearningCurveView::LearningCurveView(QWidget* parent) : QWidget(parent) {
 
 void LearningCurveView::setHistory(const std::vector<core::RunRecord>& history) {
   // Series per course, x = the practice run's number in the session (1, 2, ...).
-  std::map<std::string, std::vector<QPointF>> comp, speed;
+  std::map<core::CourseId, std::vector<QPointF>> comp, speed;
   points_ = 0;
   for (const auto& r : history) {
     if (r.kind != core::RunKind::Practice) continue;
     ++points_;
-    comp[r.course.region()].push_back({static_cast<double>(points_), r.completion});
-    speed[r.course.region()].push_back({static_cast<double>(points_), r.speed_mean});
+    comp[r.course].push_back({static_cast<double>(points_), r.completion});
+    speed[r.course].push_back({static_cast<double>(points_), r.speed_mean});
   }
-  auto fill = [&](QChartView* view, const std::map<std::string, std::vector<QPointF>>& data, double ymax) {
+  auto fill = [&](QChartView* view, const std::map<core::CourseId, std::vector<QPointF>>& data, double ymax) {
     QChart* ch = view->chart();
     ch->removeAllSeries();
     for (QAbstractAxis* a : ch->axes()) ch->removeAxis(a), delete a;
@@ -55,7 +57,7 @@ void LearningCurveView::setHistory(const std::vector<core::RunRecord>& history) 
     x->setTitleText(tr("practice run"));
     auto* y = new QValueAxis;
     double top = 0;
-    for (const auto& [region, pts] : data)
+    for (const auto& [course, pts] : data)
       for (const auto& p : pts) top = std::max(top, p.y() * 1.1);
     roundAxis(y, top > 0 ? top : 1, 5, ymax > 0);
     x->setTickType(QValueAxis::TicksDynamic);
@@ -63,12 +65,12 @@ void LearningCurveView::setHistory(const std::vector<core::RunRecord>& history) 
     x->setTickInterval(niceStep(points_ + 1, 8));  // the range stays [0, runs + 1]
     ch->addAxis(x, Qt::AlignBottom);
     ch->addAxis(y, Qt::AlignLeft);
-    for (const auto& [region, pts] : data) {
+    for (const auto& [course, pts] : data) {
       auto* line = new QLineSeries;
       auto* dots = new QScatterSeries;
-      line->setName(QString::fromStdString(region.empty() ? "full track" : region));
-      line->setColor(courseColour(region));
-      dots->setColor(courseColour(region));
+      line->setName(course.isFull() ? tr("full track") : QString::fromStdString(course.region()));
+      line->setColor(courseColour(course));
+      dots->setColor(courseColour(course));
       dots->setMarkerSize(6);
       for (const auto& p : pts) line->append(p), dots->append(p);
       ch->addSeries(line);

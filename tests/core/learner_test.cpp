@@ -131,3 +131,139 @@ TEST(Learner, RetunesOnlyWhenTheDatasetGrewEnough) {
   l.update(PolicyId::dataset(0));
   EXPECT_EQ(l.bandwidth(0).tuned_at, 81u);
 }
+
+TEST(Learner, PredictingFromAStalePolicyIsRefused) {
+  Learner l = clusteredLearner();
+  const Obs z = Obs::Zero();
+  EXPECT_FALSE(l.stale(PolicyId::scaffold()));
+  l.addPoints(0, {{z, Act(0.5, 0.5), {}}});
+  EXPECT_TRUE(l.stale(PolicyId::dataset(0)));
+  EXPECT_FALSE(l.stale(PolicyId::dataset(1)));
+  EXPECT_TRUE(l.stale(PolicyId::scaffold()));
+  EXPECT_THROW(l.predict(0, z), StalePolicy);
+  EXPECT_THROW(l.scaffold(z), StalePolicy);
+  EXPECT_THROW(l.select(z), StalePolicy);
+  EXPECT_NO_THROW(l.predict(1, z));  // untouched
+  // Only what the dataset policy needs: it predicts again, the selection is still stale.
+  l.update(PolicyId::dataset(0));
+  EXPECT_NO_THROW(l.predict(0, z));
+  EXPECT_THROW(l.scaffold(z), StalePolicy);
+  l.update();
+  EXPECT_FALSE(l.stale(PolicyId::scaffold()));
+  EXPECT_NO_THROW(l.scaffold(z));
+  // A set bandwidth makes its policy stale; nothing else.
+  l.setBandwidth(2, {InvBandwidth::Constant(3.0), 60, true});
+  EXPECT_TRUE(l.stale(PolicyId::dataset(2)));
+  EXPECT_FALSE(l.stale(PolicyId::dataset(0)));
+  l.update();
+  EXPECT_EQ(l.model(2).invBandwidth(), InvBandwidth::Constant(3.0));
+}
+
+TEST(Learner, UpdateRederivesOnlyTheStaleAndIsRepeatable) {
+  Learner l = clusteredLearner();
+  const Learner before = l;
+  l.update();  // nothing stale: nothing changes
+  for (int j = 0; j < 3; ++j) EXPECT_EQ(l.bandwidth(j), before.bandwidth(j));
+  EXPECT_EQ(l.scaffold(Obs::Constant(0.1)).a, before.scaffold(Obs::Constant(0.1)).a);
+  // Re-deriving the same data again gives the same policy (the re-tune rule looks at sizes only).
+  Dataset d = l.dataset(1);
+  l.setDataset(1, d);
+  l.update();
+  EXPECT_EQ(l.bandwidth(1), before.bandwidth(1));
+  EXPECT_EQ(l.predict(1, Obs::Constant(0.2)).a, before.predict(1, Obs::Constant(0.2)).a);
+}
+
+TEST(Learner, CancelledUpdateLeavesThePolicyStale) {
+  Learner l({"left", "straight", "right"}, {});
+  Dataset d;
+  for (int i = 0; i < 40; ++i) d.points.push_back({Obs::Constant(0.01 * i), Act(1, 0), {}});
+  l.setDataset(0, d);
+  std::atomic<bool> cancel{true};
+  EXPECT_THROW(l.update({1, &cancel}), Cancelled);
+  EXPECT_TRUE(l.stale(PolicyId::dataset(0)));
+  EXPECT_EQ(l.bandwidth(0).tuned_at, 0u);
+  cancel = false;
+  l.update({1, &cancel});
+  EXPECT_EQ(l.bandwidth(0).tuned_at, 40u);
+  EXPECT_FALSE(l.stale(PolicyId::scaffold()));
+}
+
+TEST(Learner, DemonstrationsGoToTheirDatasetOrAreRoutedByTheFpsRule) {
+  Learner l = clusteredLearner();
+  Obs near = Obs::Zero();  // inside "straight"
+  Obs far = Obs::Zero();
+  far[0] = 5.0;  // weakly supported
+  std::vector<TraceStep> demo(2);
+  demo[0].z = near, demo[0].a = Act(0.3, 0.1);
+  demo[1].z = far, demo[1].a = Act(0.4, 0.2);
+  // Into a primitive: every step, as demonstrated, with the demonstration's id.
+  const RouteCounts into = l.addDemonstration(demo, PolicyId::dataset(2), 12);
+  EXPECT_EQ(into, (RouteCounts{0, 0, 2, 0, 0, 0}));
+  EXPECT_EQ(l.dataset(2).points.back().origin, (Origin{OriginKind::Demo, -1, -1, 12}));
+  EXPECT_EQ(l.dataset(2).points.back().a, demo[1].a);
+  // Full track: each step where the scaffolded policy would select and with its support.
+  l = clusteredLearner();
+  const int sel_far = l.scaffold(far).selected;
+  ASSERT_FALSE(l.scaffold(far).strong);
+  ASSERT_TRUE(l.scaffold(near).strong);
+  const RouteCounts routed = l.addDemonstration(demo, PolicyId::scaffold(), 13);
+  RouteCounts want(6, 0);
+  ++want[static_cast<std::size_t>(l.indexOf("straight"))];
+  ++want[static_cast<std::size_t>(sel_far + 3)];  // weak: to the selected primitive's feedback set
+  EXPECT_EQ(routed, want);
+  // Nothing to select from: nothing routed.
+  Learner empty({"left", "straight", "right"}, {});
+  EXPECT_EQ(empty.addDemonstration(demo, PolicyId::scaffold(), 1), RouteCounts(6, 0));
+}
+
+TEST(Learner, CorrectedActionsRampAlongTheSegment) {
+  const Learner l = clusteredLearner();
+  std::vector<TraceStep> trace(6);
+  for (auto& s : trace) s.a = Act(1.0, 0.4);
+  // Operator 5 (incremental fractional, translational), "inc": v * (1 + 0.25 * progress),
+  // progress 0 at the segment's first step and 1 at its last.
+  const std::vector<Act> c = l.correctedActions(trace, {1, 5, false, 5, parameterIndex(5, "inc")});
+  ASSERT_EQ(c.size(), 5u);
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_NEAR(c[static_cast<std::size_t>(i)][0], 1.0 + 0.25 * i / 4.0, 1e-15) << i;
+    EXPECT_EQ(c[static_cast<std::size_t>(i)][1], 0.4);
+  }
+  // A one-step segment takes the whole ramp; credit leaves the actions as executed.
+  EXPECT_NEAR(l.correctedActions(trace, {2, 2, false, 5, 1})[0][0], 1.25, 1e-15);
+  EXPECT_EQ(l.correctedActions(trace, {0, 1, true, -1, -1})[1], trace[1].a);
+  EXPECT_THROW(l.correctedActions(trace, {3, 6, true, -1, -1}), std::invalid_argument);
+}
+
+TEST(Learner, RemovingADemonstrationTouchesOnlyItsPoints) {
+  Learner l = clusteredLearner();
+  std::vector<TraceStep> demo(3);
+  for (auto& s : demo) s.z = Obs::Constant(0.05);
+  l.addDemonstration(demo, PolicyId::dataset(1), 7);
+  l.addDemonstration(demo, PolicyId::dataset(2), 7);
+  l.update();
+  EXPECT_EQ(l.removeDemonstration(7), 6u);
+  EXPECT_EQ(l.dataset(1).size(), 60u);
+  EXPECT_EQ(l.dataset(2).size(), 60u);
+  EXPECT_TRUE(l.stale(PolicyId::dataset(1)));
+  EXPECT_FALSE(l.stale(PolicyId::dataset(0)));
+  EXPECT_EQ(l.removeDemonstration(7), 0u);
+}
+
+TEST(Learner, PoliciesHaveNamesAndDataOrNot) {
+  Learner l({"left", "straight", "right"}, {});
+  EXPECT_FALSE(l.hasData(PolicyId::scaffold()));
+  l.addPoints(4, {{Obs::Zero(), Act::Zero(), {}}});
+  EXPECT_TRUE(l.hasData(PolicyId::scaffold()));
+  EXPECT_TRUE(l.hasData(PolicyId::dataset(4)));
+  EXPECT_FALSE(l.hasData(PolicyId::dataset(1)));
+  EXPECT_EQ(l.policyName(PolicyId::scaffold()), "scaffold");
+  EXPECT_EQ(l.policyName(PolicyId::dataset(4)), "straight.feedback");
+  PolicyId p = PolicyId::scaffold();
+  EXPECT_TRUE(l.policyNamed("right", p));
+  EXPECT_EQ(p, PolicyId::dataset(2));
+  EXPECT_TRUE(l.policyNamed("scaffold", p));
+  EXPECT_TRUE(p.isScaffold());
+  EXPECT_FALSE(l.policyNamed("up", p));
+  EXPECT_THROW(PolicyId::dataset(-1), std::invalid_argument);
+  EXPECT_THROW(PolicyId::scaffold().dataset(), std::logic_error);
+}

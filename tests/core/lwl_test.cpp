@@ -68,7 +68,7 @@ TEST(Lwl, ScaledDistancesUseDiagonalMetric) {
   EXPECT_DOUBLE_EQ(d[0], 1 + 8 + 27 + 64 + 125 + 216);
 }
 
-// ---- pinned results (issue 6): computed with the plain Eigen implementation before the
+// ---- pinned results: computed with the plain Eigen implementation before the
 // speed work, printed with 17 significant digits. The fast kernel must reproduce them to
 // 1e-12 (relative): it may reorder sums and use its own exp, and it may drop kernel mass below
 // 1e-12 of the total, but nothing more.

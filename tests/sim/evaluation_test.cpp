@@ -68,7 +68,7 @@ TEST(Evaluation, ProgressCountsRunsAndCancelStops) {
   EXPECT_EQ(done.load(), 0);  // set before the start: no execution ran
 }
 
-// Pinned (issue 6): a scaffolded policy learned from scripted demonstrations (tuned
+// Pinned: a scaffolded policy learned from scripted demonstrations (tuned
 // bandwidths), evaluated on the full track, computed before the speed work. The speed work
 // may change sums in their last bits; these closed-loop results must not move beyond 1e-9.
 TEST(EvaluationPinned, ScaffoldedResultsUnchangedBySpeedWork) {

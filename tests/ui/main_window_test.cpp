@@ -17,9 +17,11 @@
 #include "sim/support_map.h"
 #include "ui/camera_panel.h"
 #include "ui/evaluate_view.h"
+#include "ui/feedback_dock.h"
 #include "ui/learning_curve_view.h"
 #include "ui/main_window.h"
 #include "ui/selection_view.h"
+#include "ui/shortcuts.h"
 #include "ui/world_view.h"
 #include <opencv2/videoio.hpp>
 
@@ -67,6 +69,36 @@ class MainWindowTest : public QObject {
     QCOMPARE(quit->text(), QString("&Quit"));
     quit->trigger();
     QVERIFY(!w.isVisible());
+  }
+
+  void oneShortcutTableMakesTheActionsAndTheList() {
+    ui::MainWindow w(sim::Teaching::onTrack(trackPath()), {});
+    const QString list = ui::shortcutListHtml();
+    int keyed = 0;
+    for (QAction* a : w.findChildren<QAction*>()) {
+      if (a->shortcut().isEmpty()) continue;
+      ++keyed;
+      const QString key = a->shortcut().toString(QKeySequence::NativeText);
+      QVERIFY2(list.contains(key.toHtmlEscaped()), qPrintable(key + " (" + a->text() + ") is not in the F1 list"));
+    }
+    QVERIFY(keyed >= 15);
+    for (const auto& s : ui::shortcutTable())
+      if (s.command && s.menu) QCOMPARE(w.action(*s.command)->shortcut(), s.key);
+    for (const char* k : {"Ctrl+M", "Ctrl+E", "Ctrl+D", "Return", "Esc"}) QVERIFY2(list.contains(k), k);
+  }
+
+  void operatorsArePickedByIdAndName() {
+    ui::MainWindow w(sim::Teaching::onTrack(trackPath()), {});
+    auto* palette = w.findChild<ui::FeedbackDock*>();
+    QVERIFY(palette);
+    QCOMPARE(palette->operatorId(), 7);  // adjust turn: the first choice offered
+    QVERIFY(palette->setOperator(8, "tighten"));
+    QVERIFY(palette->item(3, 9) == (core::FeedbackItem{3, 9, false, 8, core::parameterIndex(8, "tighten")}));
+    QVERIFY(palette->setOperator(-1));
+    QVERIFY(palette->item(0, 1).credit);
+    QVERIFY(!palette->setOperator(9));
+    QVERIFY(!palette->setOperator(3, "sideways"));
+    QCOMPARE(ui::FeedbackDock::describe({0, 1, false, 7, 1}), QString("Operator 7 tighten"));
   }
 
   void feedbackIsRoutedAndUndoRestoresExactly() {

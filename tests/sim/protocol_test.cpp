@@ -1,0 +1,129 @@
+// The paper's protocol on a tiny budget: its bookkeeping (runs, ids, seeds, datapoints) checked
+// against the sessions it returns; the figures themselves are the reproduction's business.
+#include "sim/protocol.h"
+
+#include <gtest/gtest.h>
+
+#include <numeric>
+
+#include "sim/teaching.h"
+#include "test_util.h"
+
+using namespace scaffold;
+
+namespace {
+sim::ProtocolConfig tiny(int jobs) {
+  sim::ProtocolConfig c = sim::ProtocolConfig::quickConfig(5);
+  c.demos = 1;
+  c.phase1_budget = 2;
+  c.phase2_budget = 3;
+  c.eval_runs = 2;
+  c.curve_every = 2;
+  c.curve_runs = 1;
+  c.jobs = jobs;
+  return c;
+}
+
+const sim::ProtocolResult& result() {
+  static const sim::ProtocolResult r = sim::runProtocol(test::paperTrack(), tiny(2));
+  return r;
+}
+
+std::size_t points(const core::Session& s) {
+  std::size_t n = 0;
+  for (const auto& d : s.datasets) n += d.size();
+  return n;
+}
+
+std::vector<const core::RunRecord*> runs(const core::Session& s, core::RunKind kind, int phase, const std::string& course) {
+  std::vector<const core::RunRecord*> out;
+  for (const auto& r : s.history)
+    if (r.kind == kind && r.phase == phase && r.course.name() == course) out.push_back(&r);
+  return out;
+}
+}  // namespace
+
+TEST(Protocol, BothArmsStartFromTheSameDemonstrations) {
+  const auto& r = result();
+  const char* prims[] = {"left", "straight", "right"};
+  for (const core::Session* s : {&r.session, &r.demo_session}) {
+    ASSERT_GE(s->history.size(), 3u);
+    for (int j = 0; j < 3; ++j) {
+      const core::RunRecord& d = s->history[static_cast<std::size_t>(j)];
+      EXPECT_EQ(d.id, j + 1);
+      EXPECT_EQ(d.kind, core::RunKind::Demo);
+      EXPECT_EQ(d.course.name(), prims[j]);
+      EXPECT_EQ(d.seed, sim::seeds::demo(5, j, 0));
+    }
+  }
+  for (int j = 0; j < 3; ++j)
+    EXPECT_TRUE(r.session.history[static_cast<std::size_t>(j)] == r.demo_session.history[static_cast<std::size_t>(j)]);
+  // Ids are unique and increasing in each history; next_id is past the last.
+  for (const core::Session* s : {&r.session, &r.demo_session}) {
+    for (std::size_t i = 1; i < s->history.size(); ++i) EXPECT_LT(s->history[i - 1].id, s->history[i].id);
+    EXPECT_EQ(s->next_id, s->history.back().id + 1);
+    EXPECT_EQ(s->phase, 2);
+  }
+}
+
+TEST(Protocol, PracticeRunsAndDatapointsAreAccountedFor) {
+  const auto& r = result();
+  const char* prims[] = {"left", "straight", "right"};
+  std::size_t demo_points = 0;
+  for (int j = 0; j < 3; ++j) demo_points += r.session.history[static_cast<std::size_t>(j)].trace.size();
+  std::size_t fps_added = 0;
+  for (int j = 0; j < 3; ++j) {
+    const auto& fb = r.development.at(std::string("PF_F.") + prims[j]);
+    const auto practice = runs(r.session, core::RunKind::Practice, 1, prims[j]);
+    EXPECT_EQ(static_cast<int>(practice.size()), fb.practice_runs);
+    EXPECT_LE(fb.practice_runs, 2);
+    std::size_t added = 0;
+    for (const auto* p : practice) {
+      EXPECT_EQ(p->policy, prims[j]);
+      for (const auto& f : p->feedback) added += std::accumulate(f.added.begin(), f.added.end(), std::size_t{0});
+    }
+    EXPECT_EQ(added, fb.datapoints) << prims[j];
+    fps_added += added;
+    // The baseline practises from the same seeds and answers with demonstrations of the region.
+    const auto md = runs(r.demo_session, core::RunKind::Practice, 1, prims[j]);
+    const auto& dv = r.development.at(std::string("PD_F.") + prims[j]);
+    ASSERT_EQ(static_cast<int>(md.size()), dv.practice_runs);
+    for (std::size_t i = 0; i < std::min(md.size(), practice.size()); ++i) EXPECT_EQ(md[i]->seed, practice[i]->seed);
+    std::size_t demo_added = 0;
+    for (const auto* d : runs(r.demo_session, core::RunKind::Demo, 1, prims[j])) demo_added += d->trace.size();
+    EXPECT_EQ(demo_added - r.demo_session.history[static_cast<std::size_t>(j)].trace.size(), dv.datapoints);
+  }
+  // Phase 2 on the full track, FPS: every point of the final session came from a
+  // demonstration of PD_I or from the feedback counted in the development.
+  const auto full = runs(r.session, core::RunKind::Practice, 2, "full");
+  EXPECT_EQ(static_cast<int>(full.size()), r.development.at("SF_F").practice_runs);
+  for (const auto* p : full) EXPECT_EQ(p->policy, "scaffold");
+  EXPECT_EQ(points(r.session), demo_points + fps_added + r.development.at("SF_F").datapoints);
+  EXPECT_LE(r.development.at("SF_STAR").practice_runs, r.development.at("SF_F").practice_runs);
+}
+
+TEST(Protocol, EvaluatesEveryPolicyOnItsCourse) {
+  const auto& r = result();
+  const std::vector<std::pair<std::string, std::string>> want = {
+      {"PD_I.left", "left"}, {"PD_I.straight", "straight"}, {"PD_I.right", "right"}, {"PF_F.left", "left"},
+      {"PF_F.straight", "straight"}, {"PF_F.right", "right"}, {"PD_F.left", "left"}, {"PD_F.straight", "straight"},
+      {"PD_F.right", "right"}, {"SF_I", "full"}, {"SF_STAR", "full"}, {"SF_F", "full"}, {"SD_I", "full"}, {"SD_F", "full"}};
+  ASSERT_EQ(r.evaluations.size(), want.size());
+  for (std::size_t i = 0; i < want.size(); ++i) {
+    EXPECT_EQ(r.evaluations[i].name, want[i].first);
+    EXPECT_EQ(r.evaluations[i].course, want[i].second);
+    ASSERT_EQ(r.evaluations[i].runs.size(), 2u);
+    // The same seeded starts for every policy.
+    EXPECT_EQ(r.evaluations[i].runs[1].seed, r.evaluations[0].runs[1].seed);
+  }
+  ASSERT_FALSE(r.learning_curve.empty());
+  EXPECT_EQ(r.learning_curve.front().practice_runs, 0);
+  EXPECT_EQ(r.learning_curve.back().practice_runs, r.development.at("SF_F").practice_runs);
+  EXPECT_EQ(r.selection_runs.size(), 2u);
+}
+
+TEST(Protocol, SessionsDoNotDependOnTheNumberOfThreads) {
+  const sim::ProtocolResult one = sim::runProtocol(test::paperTrack(), tiny(1));
+  EXPECT_EQ(core::sessionToText(one.session), core::sessionToText(result().session));
+  EXPECT_EQ(core::sessionToText(one.demo_session), core::sessionToText(result().demo_session));
+}

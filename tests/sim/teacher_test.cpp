@@ -1,0 +1,133 @@
+// The scripted teacher's eyes and judgement, on a track whose geometry is known exactly.
+#include "sim/teacher.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/operators.h"
+
+using namespace scaffold;
+
+namespace {
+// 20 m straight along +x, a left arc of radius 3 m (curvature 1/3 1/m), 20 m straight.
+const sim::Track& lTrack() {
+  static const sim::Track t = sim::Track::fromJson(
+      {{"format", "scaffold-track"},
+       {"version", 1},
+       {"name", "L"},
+       {"width", 1.5},
+       {"robot_radius", 0.3},
+       {"start", {{"x", 0.0}, {"y", 0.0}, {"heading_deg", 0.0}}},
+       {"segments",
+        {{{"type", "straight"}, {"length", 20.0}}, {{"type", "arc"}, {"radius", 3.0}, {"angle_deg", 90}},
+         {{"type", "straight"}, {"length", 20.0}}}}},
+      "L.json");
+  return t;
+}
+const sim::Course kFirstStraight{0.0, 10.0, core::CourseId::full()};
+
+// A view of a run along the first straight: step i at x = spacing * i, y = lateral(i).
+sim::View straightRun(int n, double spacing, double v, core::Outcome outcome, double (*lateral)(int) = nullptr) {
+  sim::View view{{}, outcome, kFirstStraight};
+  for (int i = 0; i < n; ++i) view.steps.push_back({spacing * i, lateral ? lateral(i) : 0.0, 0.0, v, 0.0, 0});
+  return view;
+}
+core::FeedbackItem op(int first, int last, int id, const char* param) {
+  return {first, last, false, id, core::parameterIndex(id, param)};
+}
+}  // namespace
+
+TEST(Teacher, ViewShowsWhatTheF3mrpViewShows) {
+  std::vector<core::TraceStep> trace(2);
+  trace[1].x = 1, trace[1].y = 2, trace[1].theta = 0.5, trace[1].a = core::Act(1.5, -0.2), trace[1].support_level = 3;
+  trace[1].z = core::Obs::Constant(9);  // not shown
+  const sim::View v = sim::viewOf(trace, core::Outcome::Stopped, kFirstStraight);
+  ASSERT_EQ(v.steps.size(), 2u);
+  EXPECT_EQ(v.steps[1].x, 1);
+  EXPECT_EQ(v.steps[1].y, 2);
+  EXPECT_EQ(v.steps[1].theta, 0.5);
+  EXPECT_EQ(v.steps[1].v, 1.5);
+  EXPECT_EQ(v.steps[1].omega, -0.2);
+  EXPECT_EQ(v.steps[1].support_level, 3);
+  EXPECT_EQ(v.outcome, core::Outcome::Stopped);
+}
+
+TEST(Teacher, GoodSpeedIsTopSpeedOnStraightsAndTheLateralAccelerationLimitInTurns) {
+  const sim::Teacher t(lTrack());  // top 3 m/s, 2 m/s^2, preview 1.5 m
+  EXPECT_DOUBLE_EQ(t.goodSpeed(5.0), 3.0);
+  // In the arc, and just before it (within the preview): sqrt(a / k) = sqrt(2 * 3).
+  EXPECT_NEAR(t.goodSpeed(22.0), std::sqrt(6.0), 1e-6);
+  EXPECT_NEAR(t.goodSpeed(19.0), std::sqrt(6.0), 1e-6);
+  EXPECT_DOUBLE_EQ(t.courseGoodSpeed(kFirstStraight), 3.0);
+}
+
+TEST(Teacher, AStoppedRunGetsFasterAtItsEnd) {
+  const sim::Teacher t(lTrack());
+  const auto items = t.critique(straightRun(100, 0.05, 0.0, core::Outcome::Stopped));
+  // The last window (30 steps before the end) gets "faster"; nothing else is wrong to see.
+  ASSERT_EQ(items.size(), 1u);
+  EXPECT_EQ(items[0], op(69, 99, 1, "inc"));
+}
+
+TEST(Teacher, DriftingOffAStraightIsRotatedBackTowardTheCentre) {
+  const sim::Teacher t(lTrack());
+  // Drifts left (+y) until it crosses the collision border (0.45 m from the centre).
+  const auto left = [](int i) { return 0.01 * i; };
+  auto items = t.critique(straightRun(60, 0.05, 1.0, core::Outcome::OffTrack, left));
+  ASSERT_EQ(items.size(), 1u);  // the stretch before it belongs to the same mistake
+  EXPECT_EQ(items[0], op(29, 59, 0, "cw"));
+  const auto right = [](int i) { return -0.01 * i; };
+  items = t.critique(straightRun(60, 0.05, 1.0, core::Outcome::OffTrack, right));
+  ASSERT_EQ(items.size(), 1u);
+  EXPECT_EQ(items[0], op(29, 59, 0, "ccw"));
+}
+
+TEST(Teacher, ASlowCompleteRunIsMadeFasterWhereItIsSlowest) {
+  const sim::Teacher t(lTrack());
+  EXPECT_TRUE(t.critique(straightRun(0, 0.05, 1.0, core::Outcome::Success)).empty());
+  // 1 m/s where 3 m/s is good: every window is too slow; at most max_items (2) are given, the
+  // first windows first among equals.
+  const auto items = t.critique(straightRun(120, 0.05, 1.0, core::Outcome::Success));
+  ASSERT_EQ(items.size(), 2u);
+  EXPECT_EQ(items[0], op(0, 29, 3, "inc"));
+  EXPECT_EQ(items[1], op(30, 59, 3, "inc"));
+  // At the good speed there is nothing to say.
+  EXPECT_TRUE(t.critique(straightRun(120, 0.05, 3.0, core::Outcome::Success)).empty());
+}
+
+TEST(PracticeJudge, StopsAtTheBudget) {
+  const sim::Teacher t(lTrack());
+  sim::PracticeJudge judge(t, kFirstStraight, 3);
+  const sim::View failed = straightRun(10, 0.05, 1.0, core::Outcome::OffTrack);
+  EXPECT_FALSE(judge.record(failed, 10, 1.0));
+  EXPECT_FALSE(judge.record(failed, 20, 1.0));
+  EXPECT_TRUE(judge.record(failed, 30, 1.0));
+  EXPECT_EQ(judge.runs(), 3);
+  EXPECT_EQ(judge.reason(), "budget");
+}
+
+TEST(PracticeJudge, IsSatisfiedAfterFiveGoodRunsInARow) {
+  const sim::Teacher t(lTrack());
+  sim::PracticeJudge judge(t, kFirstStraight, 100);
+  const sim::View complete = straightRun(10, 0.05, 2.5, core::Outcome::Success);
+  // 2.5 m/s >= 0.8 * 3 m/s; a slower run in between restarts the count.
+  for (int i = 0; i < 4; ++i) EXPECT_FALSE(judge.record(complete, 100, 2.5));
+  EXPECT_FALSE(judge.record(complete, 100, 2.0));
+  for (int i = 0; i < 4; ++i) EXPECT_FALSE(judge.record(complete, 100, 2.5));
+  EXPECT_TRUE(judge.record(complete, 100, 2.5));
+  EXPECT_EQ(judge.runs(), 10);
+  EXPECT_EQ(judge.reason(), "satisfied");
+}
+
+TEST(PracticeJudge, GivesUpWhenTheTrendStopsImproving) {
+  const sim::Teacher t(lTrack());
+  sim::PracticeJudge judge(t, kFirstStraight, 1000);
+  const sim::View failed = straightRun(10, 0.05, 1.0, core::Outcome::OffTrack);
+  // The same rank every run: the first sets the best trend, then `patience` (30) runs without
+  // an improvement of the trend by its margin.
+  int runs = 0;
+  while (!judge.record(failed, 40, 1.0)) ++runs;
+  EXPECT_EQ(judge.runs(), 31);
+  EXPECT_EQ(judge.reason(), "no further improvement");
+}
