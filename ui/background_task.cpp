@@ -69,6 +69,7 @@ TaskIndicator::TaskIndicator(BackgroundTask* task, QWidget* parent) : QWidget(pa
   l->addWidget(cancel);
   connect(cancel, &QPushButton::clicked, task, &BackgroundTask::cancel);
   connect(task, &BackgroundTask::runningChanged, this, &QWidget::setVisible);
+  setSizePolicy(QSizePolicy::Fixed, QSizePolicy::Fixed);
   hide();
 }
 

@@ -218,6 +218,7 @@ void MainWindow::setCourse(const core::CourseId& c) { toolbar_->setCourse(c); }
 // ---- files ----------------------------------------------------------------------------
 
 void MainWindow::setTeaching(std::unique_ptr<sim::Teaching> t, const QString& path) {
+  if (busy()) waitIdle();  // the worker may be re-deriving the teaching about to be replaced
   playback_->stop();
   teleop_->discard();
   t_ = std::move(t);
@@ -250,6 +251,7 @@ bool MainWindow::save() {
 }
 
 bool MainWindow::saveSessionTo(const QString& p) {
+  if (busy()) waitIdle();  // the image is made from the learner the worker may be re-deriving
   try {
     core::saveSession(p.toStdString(), t_->image());
     path_ = p;

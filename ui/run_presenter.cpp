@@ -59,8 +59,16 @@ void RunPresenter::show(const core::RunRecord* r, std::optional<int> step) {
 
 void RunPresenter::refresh() {
   if (support_on_) updateSupportMap();
-  if (const core::RunRecord* r = shownRun()) show(r);
-  else w_.view->redraw();
+  if (const core::RunRecord* r = shownRun()) return show(r);
+  // The shown run is gone (a deleted demonstration, an undone practice run): show none.
+  shown_ = -1;
+  first_ = last_ = -1;
+  w_.playback->setRun(core::RunRecord{});
+  w_.view->setSelection(-1, -1);
+  w_.playback->plot()->setSelection(-1, -1);
+  w_.view->scene().path.clear();
+  w_.view->scene().robot.reset();
+  updatePreview();
 }
 
 void RunPresenter::play() { w_.playback->playFromStart(); }

@@ -45,10 +45,10 @@ const Shortcut& shortcutOf(Command c) {
 }
 
 QString shortcutListHtml() {
-  QString html = "<table>";
+  QString html = "<table cellspacing=\"0\" cellpadding=\"2\">";
   for (const auto& s : shortcutTable()) {
     const QString keys = s.keys ? QString::fromUtf8(s.keys) : s.key.toString(QKeySequence::NativeText);
-    html += QString("<tr><td>%1</td><td>&nbsp;&nbsp;%2</td></tr>")
+    html += QString("<tr><td>%1</td><td width=\"12\"></td><td>%2</td></tr>")
                 .arg(keys.toHtmlEscaped(), QCoreApplication::translate("Shortcuts", s.help).toHtmlEscaped());
   }
   return html + "</table>";

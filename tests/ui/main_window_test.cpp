@@ -15,6 +15,7 @@
 #include "sim/demonstrator.h"
 #include "sim/evaluation.h"
 #include "sim/support_map.h"
+#include "ui/background_task.h"
 #include "ui/camera_panel.h"
 #include "ui/evaluate_view.h"
 #include "ui/feedback_dock.h"
@@ -69,6 +70,35 @@ class MainWindowTest : public QObject {
     QCOMPARE(quit->text(), QString("&Quit"));
     quit->trigger();
     QVERIFY(!w.isVisible());
+  }
+
+  void backgroundTaskReportsHowTheJobEnded() {
+    ui::BackgroundTask task;
+    using R = ui::BackgroundTask::Result;
+    R result = R::Failed;
+    QString error = "unset";
+    const auto finish = [&](R r, const QString& e) { result = r, error = e; };
+    // Done, with its progress counted.
+    QVERIFY(task.start([](const ui::BackgroundTask::Control& c) { *c.done = 7; }, finish));
+    task.wait();
+    QVERIFY(result == R::Done);
+    QVERIFY(error.isEmpty());
+    QCOMPARE(task.done(), 7);
+    QVERIFY(!task.running());
+    // Cancelled: a job polling the flag (as core::TaskControl does) stops; one job at a time.
+    QVERIFY(task.start([](const ui::BackgroundTask::Control& c) {
+      while (true) c.task().check();
+    }, finish));
+    QVERIFY(task.running());
+    QVERIFY(!task.start([](const ui::BackgroundTask::Control&) {}, finish));
+    task.cancel();
+    task.wait();
+    QVERIFY(result == R::Cancelled);
+    // Failed: the exception's message.
+    QVERIFY(task.start([](const ui::BackgroundTask::Control&) { throw std::runtime_error("disk full"); }, finish));
+    task.wait();
+    QVERIFY(result == R::Failed);
+    QCOMPARE(error, QString("disk full"));
   }
 
   void oneShortcutTableMakesTheActionsAndTheList() {
