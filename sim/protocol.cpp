@@ -2,8 +2,6 @@
 
 #include <chrono>
 #include <cstdio>
-#include <functional>
-#include <optional>
 
 #include "sim/teaching.h"
 

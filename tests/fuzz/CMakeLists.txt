@@ -11,7 +11,8 @@ get_filename_component(ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
 set(FLAGS -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 add_library(fuzz_core STATIC
   ${ROOT}/core/dataset.cpp ${ROOT}/core/lwl.cpp ${ROOT}/core/lwl_kernel.cpp ${ROOT}/core/support.cpp ${ROOT}/core/tuning.cpp
-  ${ROOT}/core/operators.cpp ${ROOT}/core/selection.cpp ${ROOT}/core/learner.cpp ${ROOT}/core/session.cpp
+  ${ROOT}/core/operators.cpp ${ROOT}/core/selection.cpp ${ROOT}/core/learner.cpp ${ROOT}/core/history.cpp
+  ${ROOT}/core/trace.cpp ${ROOT}/core/session.cpp
   ${ROOT}/core/csv.cpp ${ROOT}/core/stats.cpp ${ROOT}/core/atomic_file.cpp ${ROOT}/core/json_util.cpp
   ${ROOT}/sim/track.cpp)
 target_include_directories(fuzz_core PUBLIC ${ROOT})
