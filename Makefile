@@ -7,9 +7,9 @@ OUT      ?= out
 APT_PACKAGES := cmake g++ make pkg-config \
   qt6-base-dev qt6-charts-dev qt6-svg-dev libqt6opengl6-dev libgl-dev \
   libeigen3-dev libbox2d-dev libopencv-dev libosmesa6-dev nlohmann-json3-dev libnanoflann-dev \
-  libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth xdotool clang libclang-rt-14-dev
+  libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth xdotool clang libclang-rt-14-dev parallel
 
-.PHONY: deps build test sanitize fuzz fuzz-build fuzz-smoke soak run run-headless reproduce screenshots bench clean
+.PHONY: sweep deps build test sanitize fuzz fuzz-build fuzz-smoke soak run run-headless reproduce screenshots bench clean
 
 deps:
 	@missing=""; for p in $(APT_PACKAGES); do \
@@ -40,7 +40,7 @@ sanitize: deps
 	cmake --build build-asan -j$(JOBS)
 	cd build-asan && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp \
-	  ctest -j$(JOBS) --output-on-failure -E 'Reproduce|reproduce_quick_clean'
+	  ctest -j$(JOBS) --output-on-failure -E 'Reproduce|reproduce_quick_clean|Cloning|Sweep'
 
 fuzz-build: deps
 	cmake -S tests/fuzz -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=None
@@ -72,6 +72,11 @@ run-headless: build
 
 reproduce: build
 	$(BUILD)/app/scaffold reproduce --seed $(SEED) --jobs $(JOBS) --out $(OUT)/reproduce
+
+# The protocol over seeds 1-10 (docs/sweeps.md).
+SEEDS ?= 1-10
+sweep: build
+	$(BUILD)/app/scaffold sweep --seeds $(SEEDS) --jobs $(JOBS) --out $(OUT)/sweep
 
 # The images in docs/, headless (no display: offscreen Qt, OSMesa): the reproduction report's
 # figures from a fresh full reproduction, and the user guide's screenshots of its session.

@@ -54,6 +54,9 @@ int cmdReproduce(const QStringList& args);
 int cmdSoak(const QStringList& args);
 int cmdRender(const QStringList& args);
 int cmdVideo(const QStringList& args);
+int cmdReference(const QStringList& args);
+int cmdSweep(const QStringList& args);
+int cmdClone(const QStringList& args);
 int runScreenshot(int argc, char** argv);  // app/gui_main.cpp (offscreen Qt + OSMesa)
 int runWorkstation(int argc, char** argv);  // app/gui_main.cpp
 

@@ -20,6 +20,9 @@ const std::map<std::string, std::pair<int (*)(const QStringList&), const char*>>
       {"render", {cmdRender, "draw a run over the track to PNG, headless (OSMesa)"}},
       {"video", {cmdVideo, "play a run back at real time into an .mp4 or .avi, headless (OSMesa)"}},
       {"screenshot", {nullptr, "the workstation window or one view to PNG, headless (offscreen Qt + OSMesa)"}},
+      {"reference", {cmdReference, "drive a track with the reference pursuit controller and write its runs as CSV"}},
+      {"sweep", {cmdSweep, "run the protocol for many seeds and summarise over them (or --collect seed folders)"}},
+      {"clone", {cmdClone, "clone the reference controller with the learner: completion over the number of runs"}},
       {"soak", {cmdSoak, "many full-track practice runs, recording memory and time per run"}},
   };
   return c;

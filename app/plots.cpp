@@ -1,5 +1,6 @@
 #include "app/plots.h"
 
+#include <algorithm>
 #include <cmath>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -118,6 +119,33 @@ cv::Mat drawLineChart(const LineChart& c, int width, int height) {
     if (i > 0) cv::line(img, px(c.x[i - 1], c.y[i - 1]), px(c.x[i], c.y[i]), kPalette[1], 2, cv::LINE_AA);
     if (i < c.err.size()) cv::line(img, px(c.x[i], c.y[i] - c.err[i]), px(c.x[i], c.y[i] + c.err[i]), kInk, 1, cv::LINE_AA);
     cv::circle(img, px(c.x[i], c.y[i]), 4, kPalette[1], cv::FILLED, cv::LINE_AA);
+  }
+  return img;
+}
+
+cv::Mat drawStripChart(const StripChart& c, int width, int height) {
+  cv::Mat img(height, width, CV_8UC3, kWhite);
+  const Frame f = axes(img, c.title, c.ylabel, c.ymax);
+  const int ng = static_cast<int>(c.groups.size());
+  const double gw = static_cast<double>(f.plot.width) / std::max(1, ng);
+  auto ypix = [&](double v) { return f.plot.y + f.plot.height - static_cast<int>(std::lround(f.plot.height * std::clamp(v / c.ymax, 0.0, 1.0))); };
+  for (int g = 0; g < ng; ++g) {
+    const int xm = static_cast<int>(f.plot.x + gw * (g + 0.5));
+    // Group names alternate between two rows so that long names do not overlap.
+    text(img, c.groups[static_cast<std::size_t>(g)], {xm, f.plot.y + f.plot.height + 20 + 18 * (g % 2)}, 0.42, kInk, true);
+    const auto& v = c.values[static_cast<std::size_t>(g)];
+    if (v.empty()) continue;
+    std::vector<double> sorted = v;
+    std::sort(sorted.begin(), sorted.end());
+    const std::size_t m = sorted.size() / 2;
+    const double med = sorted.size() % 2 ? sorted[m] : 0.5 * (sorted[m - 1] + sorted[m]);
+    cv::line(img, {xm - static_cast<int>(gw * 0.3), ypix(med)}, {xm + static_cast<int>(gw * 0.3), ypix(med)}, kInk, 2);
+    // Dots spread sideways by their index, so that equal values stay visible.
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const double off = v.size() > 1 ? (static_cast<double>(i) / static_cast<double>(v.size() - 1) - 0.5) * gw * 0.5 : 0.0;
+      cv::circle(img, {xm + static_cast<int>(off), ypix(v[i])}, 4, kPalette[static_cast<std::size_t>(g) % kPalette.size()],
+                 cv::FILLED, cv::LINE_AA);
+    }
   }
   return img;
 }

@@ -26,6 +26,15 @@ struct LineChart {
 };
 cv::Mat drawLineChart(const LineChart& c, int width = 900, int height = 520);
 
+// Values of several groups, one dot per value (e.g. per seed), with the group's median as a bar.
+struct StripChart {
+  std::string title, ylabel;
+  std::vector<std::string> groups;
+  std::vector<std::vector<double>> values;  // [group]
+  double ymax = 100;
+};
+cv::Mat drawStripChart(const StripChart& c, int width = 1100, int height = 520);
+
 // One panel of Fig. 3: the track, the path (cyan), steps where dataset `primitive` was
 // selected (blue) and where its feedback dataset `primitive + n` was (red).
 cv::Mat drawSelectionPanel(const sim::Track& t, const std::vector<core::TraceStep>& run, int primitive, int n,

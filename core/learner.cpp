@@ -194,7 +194,8 @@ void Learner::rederive(std::size_t u, const TaskControl& control) {
   BandwidthState& b = bw_[u];
   const std::size_t n = d.size();
   if (!b.fixed && n > 0 && retuneDue(n, b.tuned_at, cfg_.retune_growth)) {
-    b.s = tuneRegression(d, cfg_.tuning, control);
+    // A re-tune refines the bandwidth tuned before (a warm start); the first tune searches afresh.
+    b.s = tuneRegression(d, cfg_.tuning, control, b.tuned_at > 0 ? &b.s : nullptr);
     b.tuned_at = n;
   }
   lwl_[u].build(d, b.s);
@@ -209,7 +210,19 @@ void Learner::rederiveSelection(const TaskControl& control) {
   const std::size_t total = totalPoints();
   BandwidthState& b = select_bw_;
   if (!b.fixed && total > 0 && retuneDue(total, b.tuned_at, cfg_.retune_growth)) {
-    b.s = tuneClassification(ds, cfg_.k_select, cfg_.tuning, control);
+    // Classes: each dataset, or each primitive behaviour (a primitive with its feedback data).
+    std::vector<Dataset> merged;
+    if (cfg_.select_tune_by_primitive) {
+      const std::size_t n = primitives_.size();
+      merged.resize(n);
+      ds.clear();
+      for (std::size_t j = 0; j < n; ++j) {
+        merged[j].points = datasets_[j].points;
+        merged[j].points.insert(merged[j].points.end(), datasets_[j + n].points.begin(), datasets_[j + n].points.end());
+        ds.push_back(&merged[j]);
+      }
+    }
+    b.s = tuneClassification(ds, cfg_.k_select, cfg_.tuning, control, b.tuned_at > 0 ? &b.s : nullptr);
     b.tuned_at = total;
   }
   selection_stale_ = false;

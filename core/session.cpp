@@ -72,6 +72,9 @@ json configJson(const LearnerConfig& c, int keep_full) {
           {"tune_global_grid", c.tuning.global_grid},
           {"tune_dim_factors", c.tuning.dim_factors},
           {"tune_sweeps", c.tuning.sweeps},
+          {"tune_max_train_points", c.tuning.max_train_points},
+          {"tune_min_factor", c.tuning.min_factor},
+          {"tune_max_factor", c.tuning.max_factor},
           {"retune_growth", c.retune_growth},
           {"keep_full_traces", keep_full},
           {"limits",
@@ -193,6 +196,11 @@ LearnerConfig readConfig(const Node& n, int& keep_full) {
   if (n.has("tune_dim_factors")) c.tuning.dim_factors = readNumbers(n.at("tune_dim_factors"), 100, 1e-12, 1e12);
   if (c.tuning.global_grid.empty()) n.at("tune_global_grid").fail("needs at least one value");
   c.tuning.sweeps = static_cast<int>(n.integerOr("tune_sweeps", c.tuning.sweeps, 0, 100));
+  c.tuning.max_train_points = static_cast<std::size_t>(
+      n.integerOr("tune_max_train_points", static_cast<long long>(c.tuning.max_train_points), 10, 10'000'000));
+  c.tuning.min_factor = n.numberOr("tune_min_factor", c.tuning.min_factor, 1e-12, 1e12);
+  c.tuning.max_factor = n.numberOr("tune_max_factor", c.tuning.max_factor, 1e-12, 1e12);
+  if (!(c.tuning.max_factor >= c.tuning.min_factor)) n.at("tune_max_factor").fail("must not be below tune_min_factor");
   c.retune_growth = n.numberOr("retune_growth", c.retune_growth, 0, 1e6);
   keep_full = static_cast<int>(n.integerOr("keep_full_traces", keep_full, 0, 1'000'000));
   if (n.has("limits")) {

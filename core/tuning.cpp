@@ -4,6 +4,10 @@
 #include "core/selection.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <array>
+#include <map>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -50,33 +54,73 @@ M stridedRows(const M& X, std::size_t max_points) {
   return out;
 }
 
-// Common search: global factor, then per-dimension coordinate descent.
+// The search of the header comment, on factors m (s = base * m) held as log2 values.
 InvBandwidth search(const InvBandwidth& base, const TuningConfig& cfg, const TaskControl& control,
-                    const std::function<double(const InvBandwidth&)>& error) {
-  InvBandwidth best = base;
-  double best_err = std::numeric_limits<double>::infinity();
-  const auto checked = [&](const InvBandwidth& s) {
+                    const std::function<double(const InvBandwidth&)>& error, const InvBandwidth* start) {
+  using Point = std::array<double, kObsDim>;
+  const double lo = std::log2(cfg.min_factor), hi = std::log2(cfg.max_factor);
+  std::map<std::array<long long, kObsDim>, double> seen;  // each point's error is computed once
+  const auto eval = [&](const Point& x) {
+    std::array<long long, kObsDim> key;
+    for (int k = 0; k < kObsDim; ++k) key[static_cast<std::size_t>(k)] = std::llround(x[static_cast<std::size_t>(k)] * 4096);
+    if (const auto it = seen.find(key); it != seen.end()) return it->second;
     control.check();
-    return error(s);
+    InvBandwidth s;
+    for (int k = 0; k < kObsDim; ++k) s[k] = base[k] * std::exp2(x[static_cast<std::size_t>(k)]);
+    const double e = error(s);
+    seen.emplace(key, e);
+    return e;
   };
-  for (double g : cfg.global_grid) {
-    const InvBandwidth s = base * g;
-    const double e = checked(s);
-    if (e < best_err) best_err = e, best = s;
-  }
-  for (int sweep = 0; sweep < cfg.sweeps; ++sweep) {
-    bool improved = false;
+  const auto inside = [&](const Point& x) {
+    for (double v : x)
+      if (v < lo - 1e-9 || v > hi + 1e-9) return false;
+    return true;
+  };
+  Point best{};
+  double best_err = std::numeric_limits<double>::infinity();
+  if (start) {
+    // Warm start from the previous bandwidth, on the new data's scale.
     for (int k = 0; k < kObsDim; ++k) {
-      for (double f : cfg.dim_factors) {
-        InvBandwidth s = best;
-        s[k] *= f;
-        const double e = checked(s);
-        if (e < best_err - 1e-12 * std::abs(best_err)) best_err = e, best = s, improved = true;
-      }
+      const double r = (*start)[k] / base[k];
+      best[static_cast<std::size_t>(k)] = std::clamp(r > 0 && std::isfinite(r) ? std::log2(r) : 0.0, lo, hi);
     }
-    if (!improved) break;
+    best_err = eval(best);
+  } else {
+    for (double g : cfg.global_grid) {
+      Point x;
+      x.fill(std::clamp(std::log2(g), lo, hi));
+      const double e = eval(x);
+      if (e < best_err) best_err = e, best = x;
+    }
   }
-  return best;
+  // Steps coarse to fine; f and 1/f are one step.
+  std::vector<double> steps;
+  for (double f : cfg.dim_factors) {
+    const double st = std::abs(std::log2(f));
+    if (start && st > 1 + 1e-9) continue;  // a warm start refines: steps of at most x2
+    if (st > 1e-9 && std::none_of(steps.begin(), steps.end(), [&](double x) { return std::abs(x - st) < 1e-9; }))
+      steps.push_back(st);
+  }
+  std::sort(steps.rbegin(), steps.rend());
+  for (double step : steps) {
+    for (int sweep = 0; sweep < cfg.sweeps; ++sweep) {
+      bool improved = false;
+      for (int k = 0; k <= (cfg.common_direction ? kObsDim : kObsDim - 1); ++k) {  // k == kObsDim: all together
+        for (double sign : {1.0, -1.0}) {
+          Point x = best;
+          if (k < kObsDim) x[static_cast<std::size_t>(k)] += sign * step;
+          else for (double& v : x) v += sign * step;
+          if (!inside(x)) continue;
+          const double e = eval(x);
+          if (e < best_err - 1e-12 * std::abs(best_err)) best_err = e, best = x, improved = true;
+        }
+      }
+      if (!improved) break;
+    }
+  }
+  InvBandwidth s;
+  for (int k = 0; k < kObsDim; ++k) s[k] = base[k] * std::exp2(best[static_cast<std::size_t>(k)]);
+  return s;
 }
 
 }  // namespace
@@ -95,9 +139,13 @@ InvBandwidth baseInvBandwidth(const ObsMatrix& Z) {
   return s;
 }
 
-double cvRegressionError(const ObsMatrix& Z, const ActMatrix& A, const InvBandwidth& s, int folds, int threads) {
+double cvRegressionError(const ObsMatrix& Z, const ActMatrix& A, const InvBandwidth& s, int folds, int threads,
+                         std::size_t max_queries) {
   const Eigen::Index n = Z.rows();
   if (n < 2) return 0.0;
+  const Eigen::Index stride =
+      max_queries == 0 ? 1 : std::max<Eigen::Index>(1, (n + static_cast<Eigen::Index>(max_queries) - 1) / static_cast<Eigen::Index>(max_queries));
+  const Eigen::Index nq = (n + stride - 1) / stride;
   folds = std::min<int>(folds, static_cast<int>(n));
   Eigen::Array<double, 1, kActDim> inv_var;
   for (int k = 0; k < kActDim; ++k) {
@@ -105,12 +153,13 @@ double cvRegressionError(const ObsMatrix& Z, const ActMatrix& A, const InvBandwi
     const double var = (A.col(k).array() - mean).square().mean();
     inv_var[k] = var > 1e-12 ? 1.0 / var : 1.0;
   }
-  // Per-row errors summed in row order afterwards: the result does not depend on threads.
-  std::vector<double> row_err(static_cast<std::size_t>(n), 0.0);
+  // Per-query errors summed in query order afterwards: the result does not depend on threads.
+  std::vector<double> row_err(static_cast<std::size_t>(nq), 0.0);
   const kernel::Columns c = columnsOf(Z, &A);
-  parallelFor(n, resolveThreads(threads), [&](Eigen::Index b, Eigen::Index e) {
+  parallelFor(nq, resolveThreads(threads), [&](Eigen::Index b, Eigen::Index e) {
     std::vector<double> d(static_cast<std::size_t>(n));
-    for (Eigen::Index i = b; i < e; ++i) {
+    for (Eigen::Index qi = b; qi < e; ++qi) {
+      const Eigen::Index i = qi * stride;
       const int f = foldOf(i, n, folds);
       const Eigen::Index fb = (static_cast<Eigen::Index>(f) * n + folds - 1) / folds;
       const Eigen::Index fe = std::min<Eigen::Index>((static_cast<Eigen::Index>(f + 1) * n + folds - 1) / folds, n);
@@ -121,21 +170,38 @@ double cvRegressionError(const ObsMatrix& Z, const ActMatrix& A, const InvBandwi
       double sums[3];
       kernel::weightedSums(c, d.data(), nn.d, sums);
       const Act a(sums[1] / sums[0], sums[2] / sums[0]);
-      row_err[static_cast<std::size_t>(i)] = ((a.transpose().array() - A.row(i).array()).square() * inv_var).sum();
+      row_err[static_cast<std::size_t>(qi)] = ((a.transpose().array() - A.row(i).array()).square() * inv_var).sum();
     }
   });
   double total = 0;
   for (double x : row_err) total += x;
-  return total / static_cast<double>(n);
+  return total / static_cast<double>(nq);
 }
 
-InvBandwidth tuneRegression(const Dataset& d, const TuningConfig& cfg, const TaskControl& control) {
-  const ObsMatrix Z = subsampleRows(observationMatrix(d), cfg.max_points);
-  const ActMatrix A = subsampleRows(actionMatrix(d), cfg.max_points);
+InvBandwidth tuneRegression(const Dataset& d, const TuningConfig& cfg, const TaskControl& control,
+                            const InvBandwidth* start) {
+  if (std::getenv("SCAFFOLD_REG_OLD")) {
+    const ObsMatrix Z = subsampleRows(observationMatrix(d), cfg.max_points);
+    const ActMatrix A = subsampleRows(actionMatrix(d), cfg.max_points);
+    const InvBandwidth base = baseInvBandwidth(Z);
+    if (Z.rows() < 4) return base;
+    TuningConfig o = cfg;
+    o.global_grid = {0.0625, 0.125, 0.25, 0.5, 1, 2, 4, 8, 16, 32, 64};
+    o.dim_factors = {0.25, 0.5, 2.0, 4.0};
+    o.sweeps = 1;
+    o.min_factor = 1e-12, o.max_factor = 1e12;
+    o.common_direction = false;
+    const int threads = resolveThreads(control.threads);
+    return search(base, o, control, [&](const InvBandwidth& s) { return cvRegressionError(Z, A, s, o.folds, threads); },
+                  nullptr);
+  }
+  const ObsMatrix Z = subsampleRows(observationMatrix(d), cfg.max_train_points);
+  const ActMatrix A = subsampleRows(actionMatrix(d), cfg.max_train_points);
   const InvBandwidth base = baseInvBandwidth(Z);
   if (Z.rows() < 4) return base;
   const int threads = resolveThreads(control.threads);
-  return search(base, cfg, control, [&](const InvBandwidth& s) { return cvRegressionError(Z, A, s, cfg.folds, threads); });
+  return search(base, cfg, control,
+                [&](const InvBandwidth& s) { return cvRegressionError(Z, A, s, cfg.folds, threads, cfg.max_points); }, start);
 }
 
 double cvClassificationError(const std::vector<ObsMatrix>& classes, const InvBandwidth& s, int k, int folds,
@@ -184,7 +250,7 @@ double cvClassificationError(const std::vector<ObsMatrix>& classes, const InvBan
 }
 
 InvBandwidth tuneClassification(const std::vector<const Dataset*>& datasets, int k, const TuningConfig& cfg,
-                                const TaskControl& control) {
+                                const TaskControl& control, const InvBandwidth* start) {
   std::vector<ObsMatrix> classes;
   std::size_t total = 0;
   for (const Dataset* d : datasets)
@@ -206,8 +272,18 @@ InvBandwidth tuneClassification(const std::vector<const Dataset*>& datasets, int
   const InvBandwidth base = baseInvBandwidth(all);
   if (classes.size() < 2) return base;
   const int threads = resolveThreads(control.threads);
+  if (std::getenv("SCAFFOLD_SEL_OLD")) {
+    TuningConfig o = cfg;
+    o.global_grid = {0.0625, 0.125, 0.25, 0.5, 1, 2, 4, 8, 16, 32, 64};
+    o.dim_factors = {0.25, 0.5, 2.0, 4.0};
+    o.sweeps = 1;
+    o.min_factor = 1e-12, o.max_factor = 1e12;
+    o.common_direction = false;
+    return search(base, o, control,
+                  [&](const InvBandwidth& s) { return cvClassificationError(classes, s, k, o.folds, threads); }, nullptr);
+  }
   return search(base, cfg, control,
-                [&](const InvBandwidth& s) { return cvClassificationError(classes, s, k, cfg.folds, threads); });
+                [&](const InvBandwidth& s) { return cvClassificationError(classes, s, k, cfg.folds, threads); }, start);
 }
 
 }  // namespace scaffold::core

@@ -8,11 +8,19 @@
 //
 // Folds are contiguous blocks of each dataset in recording order, so that a held-out point's
 // immediate time neighbours are held out with it (random folds would reward bandwidths that
-// only interpolate between consecutive timesteps).
+// only interpolate between consecutive timesteps). A large dataset is cross-validated on at
+// most `max_points` evenly strided held-out points, each predicted from every point outside its
+// fold: the bandwidth is chosen for the density of the data the policy will predict from.
 //
-// Search: s = base * m, base_k = 1 / variance of dimension k (1 where the variance is 0).
-// First a common factor m over `global_grid`, then coordinate descent over each dimension's
-// factor in `dim_factors`, `sweeps` times, keeping strict improvements only. Deterministic.
+// Search, in log space: s = base * m, base_k = 1 / variance of dimension k (1 where the
+// variance is 0), every m_k within [min_factor, max_factor]. First a common factor m over
+// `global_grid`; then a pattern search: for each step f of `dim_factors` (coarse to fine;
+// f and 1/f are the same step) it tries multiplying one dimension, or all dimensions together,
+// by f and by 1/f, keeps strict improvements, and sweeps until none is found (at most `sweeps`
+// times). The common direction lets correlated dimensions move together, which coordinate
+// steps alone cannot. A re-tune (the data grew) starts from the previous bandwidth instead of
+// the grid and refines it with the steps of at most x2: a working policy moves only as far as
+// the new evidence takes it. Deterministic.
 #pragma once
 #include <atomic>
 #include <stdexcept>
@@ -25,10 +33,15 @@ namespace scaffold::core {
 
 struct TuningConfig {
   int folds = 10;
-  std::size_t max_points = 1000;  // larger datasets are tuned on an evenly strided subset
-  std::vector<double> global_grid = {0.0625, 0.125, 0.25, 0.5, 1, 2, 4, 8, 16, 32, 64};
-  std::vector<double> dim_factors = {0.25, 0.5, 2.0, 4.0};
-  int sweeps = 1;
+  std::size_t max_points = 1000;        // held-out points per cross-validation (evenly strided)
+  std::size_t max_train_points = 20000;  // larger datasets are cross-validated on a strided subset
+  std::vector<double> global_grid = {0.0625, 0.125, 0.25, 0.5, 1, 2, 4, 8, 16, 32, 64, 128, 256, 512, 1024, 2048, 4096};
+  std::vector<double> dim_factors = {4.0, 2.0, 1.4142135623730951};
+  int sweeps = 10;
+  // Bounds of each dimension's factor: a kernel never wider than 4 standard deviations of its
+  // feature (1/16), so no feature of z is switched off; and never narrower than 1/256 of one.
+  double min_factor = 0.0625, max_factor = 65536;
+  bool common_direction = true;  // the pattern search also scales all dimensions together
   bool operator==(const TuningConfig&) const = default;
 };
 
@@ -48,15 +61,20 @@ struct TaskControl {
 
 InvBandwidth baseInvBandwidth(const ObsMatrix& Z);
 
-// Mean over held-out points of sum_k (a_pred_k - a_k)^2 / var_k.
-double cvRegressionError(const ObsMatrix& Z, const ActMatrix& A, const InvBandwidth& s, int folds, int threads = 1);
-InvBandwidth tuneRegression(const Dataset& d, const TuningConfig& cfg, const TaskControl& control = {});
+// Mean over held-out points of sum_k (a_pred_k - a_k)^2 / var_k. With max_queries > 0 only every
+// stride-th row is held out (at most max_queries of them); each is predicted from all rows
+// outside its fold.
+double cvRegressionError(const ObsMatrix& Z, const ActMatrix& A, const InvBandwidth& s, int folds, int threads = 1,
+                         std::size_t max_queries = 0);
+// start: the bandwidth to refine (a re-tune after the data grew), or null for a fresh search.
+InvBandwidth tuneRegression(const Dataset& d, const TuningConfig& cfg, const TaskControl& control = {},
+                            const InvBandwidth* start = nullptr);
 
 // Fraction of held-out points whose top-k kernel sum is largest for another dataset.
 double cvClassificationError(const std::vector<ObsMatrix>& classes, const InvBandwidth& s, int k, int folds,
                              int threads = 1);
 InvBandwidth tuneClassification(const std::vector<const Dataset*>& datasets, int k, const TuningConfig& cfg,
-                                const TaskControl& control = {});
+                                const TaskControl& control = {}, const InvBandwidth* start = nullptr);
 
 // Every `stride`-th row so that at most max_points remain (all rows if fewer).
 ObsMatrix subsampleRows(const ObsMatrix& Z, std::size_t max_points);

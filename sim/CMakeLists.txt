@@ -1,6 +1,6 @@
 # The racetrack world: no Qt here.
 add_library(scaffold_sim STATIC
   track.cpp world.cpp camera.cpp features.cpp teleop.cpp episode.cpp policy.cpp evaluation.cpp demonstrator.cpp
-  teacher.cpp teaching.cpp protocol.cpp replay.cpp support_map.cpp)
+  teacher.cpp teaching.cpp protocol.cpp replay.cpp support_map.cpp reference.cpp cloning.cpp)
 target_link_libraries(scaffold_sim PUBLIC scaffold_core box2d::box2d ${OpenCV_LIBS})
 target_include_directories(scaffold_sim PUBLIC ${PROJECT_SOURCE_DIR} ${OpenCV_INCLUDE_DIRS})

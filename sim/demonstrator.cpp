@@ -21,7 +21,7 @@ Demonstrator::Demonstrator(const Track& track, const Course& course, std::uint64
 }
 
 void Demonstrator::begin() {
-  teleop_.reset();
+  teleop_.reset(start_target_);
   seen_.clear();
   have_proj_ = false;
   keys_ = 0;

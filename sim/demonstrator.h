@@ -32,6 +32,9 @@ class Demonstrator : public Controller {
   // seed: varies cruise and line between demonstrations.
   Demonstrator(const Track& track, const Course& course, std::uint64_t seed, DemonstratorConfig cfg = {});
   void begin() override;
+  // The teleop target at the start: zero from the start line, the robot's velocity when a
+  // demonstration takes over a moving robot.
+  void setStartTarget(const core::Act& target) { start_target_ = target; }
   Decision decide(const core::Obs& z, int step, const Pose& pose) override;
   const Teleop& teleop() const { return teleop_; }
   int keysPressed() const { return keys_; }
@@ -47,6 +50,7 @@ class Demonstrator : public Controller {
   Track::Projection proj_;
   bool have_proj_ = false;
   int keys_ = 0;
+  core::Act start_target_ = core::Act::Zero();
 };
 
 }  // namespace scaffold::sim

@@ -19,7 +19,8 @@ Course courseFor(const Track& t, const core::CourseId& id) {
   return {r->from, r->to, id};
 }
 
-Episode::Episode(const Track& track, const Camera& camera, Course course, std::uint64_t seed, const EpisodeConfig& cfg)
+Episode::Episode(const Track& track, const Camera& camera, Course course, std::uint64_t seed, const EpisodeConfig& cfg,
+                 const std::optional<StartState>& start)
     : track_(track),
       camera_(camera),
       course_(course),
@@ -33,9 +34,18 @@ Episode::Episode(const Track& track, const Camera& camera, Course course, std::u
   const double lat = start_rng_.uniform(-1, 1) * cfg.start_lateral * track.freeHalfWidth();
   const double dh = start_rng_.uniform(-1, 1) * cfg.start_heading_deg * std::numbers::pi / 180.0;
   pose_ = {on.x - lat * std::sin(on.theta), on.y + lat * std::cos(on.theta), on.theta + dh};
-  world_.reset(pose_);
-  proj_ = track.project(pose_.x, pose_.y);
-  // The robot starts at rest: the first observation has zero measured velocity.
+  if (start) pose_ = start->pose;
+  // From the start line the robot starts at rest: the first observation has zero measured velocity.
+  world_.reset(pose_, start ? start->velocity : core::Act::Zero());
+  if (start) {
+    // Projected near the course's start (a course passing near itself must not start elsewhere).
+    Track::Projection hint;
+    hint.s = course.s_start;
+    hint.index = track.project(on.x, on.y).index;
+    proj_ = track.project(pose_.x, pose_.y, &hint);
+  } else {
+    proj_ = track.project(pose_.x, pose_.y);
+  }
   observe();
 }
 
@@ -100,8 +110,8 @@ Metrics Episode::metrics() const {
 }
 
 EpisodeResult runEpisode(const Track& track, const Camera& camera, const Course& course, Controller& c,
-                         std::uint64_t seed, const EpisodeConfig& cfg) {
-  Episode e(track, camera, course, seed, cfg);
+                         std::uint64_t seed, const EpisodeConfig& cfg, const std::optional<StartState>& start) {
+  Episode e(track, camera, course, seed, cfg, start);
   e.runToEnd(c);
   return {e.outcome(), e.trace(), e.metrics()};
 }

@@ -68,9 +68,17 @@ class Controller {
   virtual Decision decide(const core::Obs& z, int step, const Pose& pose) = 0;
 };
 
+// Where an execution begins when not at a random point of the course's start line: e.g. a
+// demonstration of one stretch of a practice run, from the pose and velocity the robot had there.
+struct StartState {
+  Pose pose;
+  core::Act velocity = core::Act::Zero();  // m/s, rad/s: the measured velocity of the first observation
+};
+
 class Episode {
  public:
-  Episode(const Track& track, const Camera& camera, Course course, std::uint64_t seed, const EpisodeConfig& cfg = {});
+  Episode(const Track& track, const Camera& camera, Course course, std::uint64_t seed, const EpisodeConfig& cfg = {},
+          const std::optional<StartState>& start = std::nullopt);
 
   bool done() const { return outcome_.has_value(); }
   core::Outcome outcome() const { return outcome_.value_or(core::Outcome::Aborted); }
@@ -117,6 +125,7 @@ struct EpisodeResult {
   Metrics metrics;
 };
 EpisodeResult runEpisode(const Track& track, const Camera& camera, const Course& course, Controller& c,
-                         std::uint64_t seed, const EpisodeConfig& cfg = {});
+                         std::uint64_t seed, const EpisodeConfig& cfg = {},
+                         const std::optional<StartState>& start = std::nullopt);
 
 }  // namespace scaffold::sim

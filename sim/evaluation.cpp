@@ -34,10 +34,9 @@ Summary summarize(const std::vector<RunResult>& runs) {
   return s;
 }
 
-std::vector<RunResult> evaluatePolicy(const Track& track, const core::Learner& learner, core::PolicyId policy,
-                                      const Course& course,
-                                      int runs, std::uint64_t seed, int jobs, const EpisodeConfig& cfg,
-                                      std::vector<std::vector<core::TraceStep>>* traces, const EvalControl& control) {
+std::vector<RunResult> evaluateController(const Track& track, const ControllerFactory& make, const Course& course, int runs,
+                                          std::uint64_t seed, int jobs, const EpisodeConfig& cfg,
+                                          std::vector<std::vector<core::TraceStep>>* traces, const EvalControl& control) {
   const Camera camera(track, cfg.camera);
   std::vector<RunResult> out(static_cast<std::size_t>(std::max(0, runs)));
   if (traces) traces->assign(out.size(), {});
@@ -45,10 +44,10 @@ std::vector<RunResult> evaluatePolicy(const Track& track, const core::Learner& l
   auto worker = [&] {
     for (int i = next++; i < runs; i = next++) {
       if (control.cancel && control.cancel->load()) return;
-      LearnedPolicy c(learner, policy);
+      const std::unique_ptr<Controller> c = make();
       const std::uint64_t s = streamSeed(seed, 1000 + static_cast<std::uint64_t>(i));
       Episode e(track, camera, course, s, cfg);
-      e.runToEnd(c);
+      e.runToEnd(*c);
       auto& r = out[static_cast<std::size_t>(i)];
       r.index = i, r.seed = s, r.outcome = e.outcome(), r.metrics = e.metrics();
       if (traces) (*traces)[static_cast<std::size_t>(i)] = e.trace();
@@ -65,6 +64,13 @@ std::vector<RunResult> evaluatePolicy(const Track& track, const core::Learner& l
   }
   if (control.cancel && control.cancel->load()) throw core::Cancelled();
   return out;
+}
+
+std::vector<RunResult> evaluatePolicy(const Track& track, const core::Learner& learner, core::PolicyId policy,
+                                      const Course& course, int runs, std::uint64_t seed, int jobs, const EpisodeConfig& cfg,
+                                      std::vector<std::vector<core::TraceStep>>* traces, const EvalControl& control) {
+  const ControllerFactory make = [&] { return std::make_unique<LearnedPolicy>(learner, policy); };
+  return evaluateController(track, make, course, runs, seed, jobs, cfg, traces, control);
 }
 
 }  // namespace scaffold::sim

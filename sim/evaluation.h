@@ -2,6 +2,8 @@
 // depend on the number of threads (run i always uses seed streamSeed(seed, 1000 + i)).
 #pragma once
 #include <atomic>
+#include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -36,6 +38,13 @@ struct EvalControl {
   std::atomic<int>* done = nullptr;
   const std::atomic<bool>* cancel = nullptr;
 };
+
+// Any controller: `make` builds one per execution (called from worker threads).
+using ControllerFactory = std::function<std::unique_ptr<Controller>()>;
+std::vector<RunResult> evaluateController(const Track& track, const ControllerFactory& make, const Course& course, int runs,
+                                          std::uint64_t seed, int jobs, const EpisodeConfig& cfg = {},
+                                          std::vector<std::vector<core::TraceStep>>* traces = nullptr,
+                                          const EvalControl& control = {});
 
 std::vector<RunResult> evaluatePolicy(const Track& track, const core::Learner& learner, core::PolicyId policy,
                                       const Course& course,

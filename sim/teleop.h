@@ -17,7 +17,7 @@ class Teleop {
  public:
   explicit Teleop(TeleopConfig cfg = {}) : cfg_(cfg) {}
   void press(Key k);
-  void reset() { target_.setZero(); }
+  void reset(const core::Act& target = core::Act::Zero()) { target_ = cfg_.limits.clamp(target); }
   // The commanded action: target v and target omega, within the limits.
   const core::Act& target() const { return target_; }
   const TeleopConfig& config() const { return cfg_; }

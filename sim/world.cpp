@@ -74,11 +74,11 @@ World::World(const Track& track, WorldConfig cfg) : track_(track), cfg_(cfg) {
 
 World::~World() = default;
 
-void World::reset(const Pose& p) {
+void World::reset(const Pose& p, const core::Act& measured) {
   robot_->SetTransform(b2Vec2(static_cast<float>(p.x), static_cast<float>(p.y)), static_cast<float>(p.theta));
   robot_->SetLinearVelocity(b2Vec2(0, 0));
   robot_->SetAngularVelocity(0);
-  measured_.setZero();
+  measured_ = measured;
   off_track_ = false;
   crossing_ = 1.0;
 }

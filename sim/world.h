@@ -28,7 +28,8 @@ class World {
   World(const World&) = delete;
   World& operator=(const World&) = delete;
 
-  void reset(const Pose& p);
+  // measured: the velocity the encoders report before the first step (a robot already moving).
+  void reset(const Pose& p, const core::Act& measured = core::Act::Zero());
   // Clamps `action` to the limits, adds actuation noise from rng, advances dt. Returns
   // false if the motion of this step crossed a border (the robot has left the track).
   bool step(const core::Act& action, Rng& rng);

@@ -25,10 +25,14 @@ scaffold_test(sim_tests unit
   sim/track_test.cpp sim/world_test.cpp sim/camera_test.cpp sim/features_test.cpp
   sim/teleop_test.cpp sim/episode_test.cpp sim/policy_test.cpp sim/evaluation_test.cpp
   sim/replay_test.cpp sim/support_map_test.cpp sim/teaching_test.cpp sim/teacher_test.cpp sim/demonstrator_test.cpp
-  sim/protocol_test.cpp)
+  sim/protocol_test.cpp sim/reference_test.cpp)
+# Closed-loop learning checks, minutes in a sanitizer build: Release only (make test excludes them there).
+scaffold_test(learning_tests integration sim/cloning_test.cpp)
 scaffold_test(cli_tests integration app/cli_test.cpp)
 scaffold_test(reproduce_tests integration app/reproduce_test.cpp)
 scaffold_test(render_tests integration app/render_test.cpp)
+scaffold_test(sweep_tests integration app/sweep_test.cpp)
+add_dependencies(sweep_tests scaffold)
 add_dependencies(render_tests scaffold)
 add_dependencies(reproduce_tests scaffold)
 add_dependencies(cli_tests scaffold)

@@ -103,3 +103,35 @@ TEST(Episode, FinishCrossedBeforeLeavingInTheSameStepIsASuccess) {
   EXPECT_FALSE(sim::finishedBeforeLeaving(9.5, 9.9, 10.0, 1.0));   // the finish not reached
   EXPECT_FALSE(sim::finishedBeforeLeaving(10.1, 10.3, 10.0, 1.0)); // already past it before the step
 }
+
+TEST(Episode, StartsFromAGivenPoseAndVelocity) {
+  const sim::Track& t = test::paperTrack();
+  const sim::Camera cam(t);
+  const sim::Course full = sim::courseFor(t, core::CourseId::full());
+  const sim::Pose p = t.poseAt(17.0);
+  const sim::Course stretch{17.0, 20.0, core::CourseId::full()};
+  const sim::StartState st{{p.x, p.y, p.theta + 0.05}, core::Act(1.7, -0.4)};
+  sim::Episode e(t, cam, stretch, 9, {}, st);
+  EXPECT_DOUBLE_EQ(e.pose().theta, p.theta + 0.05);
+  EXPECT_DOUBLE_EQ(e.observation()[0], 1.7);  // the encoders report the robot's velocity
+  EXPECT_DOUBLE_EQ(e.observation()[1], -0.4);
+  EXPECT_NEAR(e.progress(), 0.0, 1e-9);
+  // Driven straight ahead at 2 m/s for 0.5 s it makes about 1 m of progress along the stretch.
+  Constant c(core::Act(2.0, 0.0));
+  for (int i = 0; i < 15 && !e.done(); ++i) e.step(c.decide(e.observation(), i, e.pose()));
+  EXPECT_NEAR(e.progress(), 1.0, 0.15);
+  // A start-line episode is unchanged by the option: same first observation as before.
+  sim::Episode a(t, cam, full, 9), b(t, cam, full, 9, {}, std::nullopt);
+  EXPECT_EQ(a.observation(), b.observation());
+  EXPECT_EQ(a.observation()[0], 0.0);
+}
+
+TEST(Episode, DemonstratorTakesOverAtTheRobotsVelocity) {
+  const sim::Track& t = test::paperTrack();
+  const sim::Course c = sim::courseFor(t, core::CourseId::full());
+  sim::Demonstrator d(t, c, 3);
+  d.setStartTarget(core::Act(1.5, 0.25));
+  d.begin();
+  EXPECT_DOUBLE_EQ(d.teleop().target()[0], 1.5);
+  EXPECT_DOUBLE_EQ(d.teleop().target()[1], 0.25);
+}

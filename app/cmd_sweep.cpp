@@ -1,0 +1,109 @@
+// scaffold sweep: the reproduction for many seeds, and the summary over them.
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <mutex>
+#include <thread>
+
+#include "app/cli_common.h"
+#include "app/report.h"
+#include "app/sweep.h"
+#include "sim/protocol.h"
+
+namespace scaffold::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Writes one seed's reproduction into dir/seed-<N>: into a hidden folder beside it first, then
+// renamed, so that a seed folder is complete or absent.
+void runSeed(const sim::Track& track, const std::string& track_path, sim::ProtocolConfig cfg, const fs::path& dir,
+             const std::function<void(const std::string&)>& say) {
+  const sim::ProtocolResult res = sim::runProtocol(track, cfg, say);
+  const std::string name = "seed-" + std::to_string(cfg.seed);
+  const fs::path tmp = dir / ("." + name + ".partial-" + std::to_string(::getpid()));
+  const fs::path old = dir / ("." + name + ".old-" + std::to_string(::getpid()));
+  fs::remove_all(tmp);
+  fs::create_directories(tmp);
+  writeOutputs(ReportInput{track, track_path, cfg, res}, tmp.string());
+  std::error_code ec;
+  if (fs::exists(dir / name)) fs::rename(dir / name, old);
+  fs::rename(tmp, dir / name);
+  fs::remove_all(old, ec);
+}
+
+}  // namespace
+
+int cmdSweep(const QStringList& args) {
+  QCommandLineParser p;
+  p.addOption({"seeds", "Seeds: a range A-B, a list A,B,C, or both (1-3,7).", "SEEDS"});
+  p.addOption({"quick", "The quick protocol for every seed."});
+  p.addOption({"track", "Track file (default: the paper track).", "FILE"});
+  p.addOption({"jobs", "Seeds run side by side (default 1); results are the same for any value.", "J"});
+  p.addOption({"out", "Output folder: seed-<N>/ per seed (as scaffold reproduce writes it), sweep.json, sweep.md.", "DIR"});
+  p.addOption({"collect", "Only build sweep.json and sweep.md from the seed-<N>/ folders already in DIR.", "DIR"});
+  if (!parseOrHelp(p, args,
+                   "Run the paper's protocol for each seed and summarise the results over seeds (median, spread, "
+                   "Wilson intervals); or collect seed folders made elsewhere (GNU parallel, a Slurm array)."))
+    return kExitOk;
+  if (p.isSet("collect")) {
+    if (p.isSet("seeds") || p.isSet("out")) throw UsageError("--collect takes only the folder");
+    const std::string dir = str(p.value("collect"));
+    writeSweepSummary(dir);
+    std::cerr << "wrote " << dir << "/sweep.json, sweep.md and sweep_spread.png\n";
+    return kExitOk;
+  }
+  const std::vector<std::uint64_t> seeds = parseSeeds(required(p, "seeds"));
+  const std::string out = required(p, "out");
+  const std::string track_path = p.isSet("track") ? str(p.value("track")) : defaultTrackPath();
+  const sim::Track track = loadTrackOrThrow(track_path);
+  for (const char* r : {"left", "straight", "right"})
+    if (!track.region(r)) throw UsageError(track_path + ": the protocol needs a region named \"" + r + "\"");
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec) throw UsageError(out + ": cannot create folder: " + ec.message());
+  const int jobs = static_cast<int>(integerOption(p, "jobs", 1, 1, 256));
+  const int workers = std::min<int>(jobs, static_cast<int>(seeds.size()));
+  const int per_seed_jobs = std::max(1, jobs / workers);
+  const auto t0 = std::chrono::steady_clock::now();
+  std::mutex io;
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr failure;
+  auto worker = [&] {
+    for (std::size_t i = next++; i < seeds.size(); i = next++) {
+      const std::uint64_t seed = seeds[i];
+      sim::ProtocolConfig cfg = p.isSet("quick") ? sim::ProtocolConfig::quickConfig(seed) : sim::ProtocolConfig{};
+      cfg.seed = seed;
+      cfg.jobs = per_seed_jobs;
+      const auto say = [&](const std::string& m) {
+        const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const std::lock_guard<std::mutex> lock(io);
+        std::fprintf(stderr, "[%7.1f s] seed %llu: %s\n", t, static_cast<unsigned long long>(seed), m.c_str());
+      };
+      try {
+        runSeed(track, track_path, cfg, out, say);
+        say("wrote " + out + "/seed-" + std::to_string(seed));
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(io);
+        if (!failure) failure = std::current_exception();
+        next = seeds.size();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int w = 1; w < workers; ++w) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+  writeSweepSummary(out);
+  const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::fprintf(stderr, "[%7.1f s] wrote %s/sweep.json, sweep.md and sweep_spread.png (%zu seeds)\n", t, out.c_str(),
+               seeds.size());
+  return kExitOk;
+}
+
+}  // namespace scaffold::app

@@ -1,0 +1,219 @@
+#include "app/sweep.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
+
+#include "app/cli_common.h"
+#include "app/plots.h"
+#include "core/atomic_file.h"
+#include "core/stats.h"
+
+namespace scaffold::app {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::vector<std::uint64_t> parseSeeds(const std::string& spec) {
+  std::vector<std::uint64_t> out;
+  std::stringstream ss(spec);
+  std::string part;
+  const std::regex one("\\s*(\\d{1,9})\\s*"), range("\\s*(\\d{1,9})\\s*-\\s*(\\d{1,9})\\s*");
+  while (std::getline(ss, part, ',')) {
+    std::smatch m;
+    if (std::regex_match(part, m, one)) {
+      out.push_back(std::stoull(m[1]));
+    } else if (std::regex_match(part, m, range)) {
+      const std::uint64_t a = std::stoull(m[1]), b = std::stoull(m[2]);
+      if (b < a || b - a >= 10000) throw UsageError("--seeds: bad range \"" + part + "\" (A-B with A <= B, at most 10000 seeds)");
+      for (std::uint64_t s = a; s <= b; ++s) out.push_back(s);
+    } else {
+      throw UsageError("--seeds: \"" + part + "\" is not a seed or a range A-B (e.g. 1-10 or 1,3,5)");
+    }
+  }
+  if (out.empty()) throw UsageError("--seeds: no seed given");
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+std::vector<std::pair<std::uint64_t, json>> readSeedResults(const std::string& dir) {
+  std::vector<std::pair<std::uint64_t, json>> out;
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw UsageError(dir + ": not a folder");
+  const std::regex name("seed-(\\d{1,9})");
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    std::smatch m;
+    const std::string n = e.path().filename().string();
+    if (!e.is_directory() || !std::regex_match(n, m, name)) continue;
+    const fs::path f = e.path() / "results.json";
+    std::ifstream in(f);
+    if (!in) throw UsageError(f.string() + ": cannot open file (an unfinished seed?)");
+    json j;
+    try {
+      j = json::parse(in);
+    } catch (const std::exception& ex) {
+      throw UsageError(f.string() + ": not valid JSON: " + ex.what());
+    }
+    if (!j.contains("policies") || !j["policies"].is_object() || !j.contains("development"))
+      throw UsageError(f.string() + ": not a results.json of scaffold reproduce");
+    out.emplace_back(std::stoull(m[1]), std::move(j));
+  }
+  if (ec) throw UsageError(dir + ": cannot list the folder: " + ec.message());
+  if (out.empty()) throw UsageError(dir + ": no seed-<N> folder with a results.json");
+  std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  return out;
+}
+
+namespace {
+
+json spread(const std::vector<double>& v) {
+  const auto ms = core::meanStd(v);
+  return {{"median", core::median(v)},
+          {"min", *std::min_element(v.begin(), v.end())},
+          {"max", *std::max_element(v.begin(), v.end())},
+          {"mean", ms.mean},
+          {"sd", ms.std}};
+}
+
+double num(const json& j, const char* key) {
+  const auto it = j.find(key);
+  return it != j.end() && it->is_number() ? it->get<double>() : 0.0;
+}
+
+}  // namespace
+
+json sweepSummary(const std::vector<std::pair<std::uint64_t, json>>& seeds) {
+  json seed_list = json::array();
+  for (const auto& [s, j] : seeds) seed_list.push_back(s);
+  // Policies and development entries in the order of the first seed, then any others.
+  std::vector<std::string> pols, devs;
+  for (const auto& [s, j] : seeds) {
+    for (const auto& [k, v] : j["policies"].items())
+      if (std::find(pols.begin(), pols.end(), k) == pols.end()) pols.push_back(k);
+    for (const auto& [k, v] : j["development"].items())
+      if (std::find(devs.begin(), devs.end(), k) == devs.end()) devs.push_back(k);
+  }
+  json policies = json::object();
+  for (const auto& name : pols) {
+    std::vector<double> comp, speed;
+    json per_seed = json::array();
+    std::size_t complete = 0, runs = 0;
+    std::string course;
+    for (const auto& [s, j] : seeds) {
+      if (!j["policies"].contains(name)) continue;
+      const json& p = j["policies"][name];
+      comp.push_back(num(p, "completion_mean"));
+      speed.push_back(num(p, "speed_mean"));
+      complete += static_cast<std::size_t>(num(p, "complete"));
+      runs += static_cast<std::size_t>(num(p, "runs"));
+      if (p.contains("course") && p["course"].is_string()) course = p["course"];
+      per_seed.push_back({{"seed", s}, {"completion", comp.back()}, {"speed", speed.back()}});
+    }
+    const core::Interval w = core::wilson(complete, runs);
+    policies[name] = {{"course", course},
+                      {"seeds", per_seed},
+                      {"completion", spread(comp)},
+                      {"speed", spread(speed)},
+                      {"success", {{"complete", complete}, {"runs", runs},
+                                   {"rate", runs ? static_cast<double>(complete) / static_cast<double>(runs) : 0.0},
+                                   {"wilson95", {w.lo, w.hi}}}}};
+  }
+  json development = json::object();
+  for (const auto& name : devs) {
+    std::vector<double> runs, points;
+    json per_seed = json::array();
+    for (const auto& [s, j] : seeds) {
+      if (!j["development"].contains(name)) continue;
+      const json& d = j["development"][name];
+      runs.push_back(num(d, "practice_runs"));
+      points.push_back(num(d, "datapoints"));
+      per_seed.push_back({{"seed", s}, {"practice_runs", runs.back()}, {"datapoints", points.back()},
+                          {"stop_reason", d.value("stop_reason", "")}});
+    }
+    development[name] = {{"seeds", per_seed}, {"practice_runs", spread(runs)}, {"datapoints", spread(points)}};
+  }
+  const json& first = seeds.front().second;
+  return {{"format", "scaffold-sweep"}, {"version", 1}, {"track", first.value("track", "")},
+          {"quick", first.value("quick", false)}, {"seeds", seed_list}, {"policies", policies},
+          {"development", development}};
+}
+
+std::string sweepMarkdown(const json& sm) {
+  std::ostringstream o;
+  std::string seeds;
+  for (const auto& s : sm["seeds"]) seeds += (seeds.empty() ? "" : ", ") + std::to_string(s.get<std::uint64_t>());
+  o << "# Sweep over seeds\n\nTrack `" << sm["track"].get<std::string>() << "`, "
+    << (sm["quick"].get<bool>() ? "quick mode" : "full protocol") << ", " << sm["seeds"].size() << " seeds ("
+    << seeds << "). Each seed is one whole reproduction (`seed-<N>/report.md`).\n\n";
+  o << "## Policies\n\nCompletion and mean speed: the median over seeds [min, max], and mean ± sd. Success: "
+       "complete runs over every evaluation run of every seed, with the Wilson 95 % interval.\n\n";
+  o << "| policy | course | completion % median [min, max] | mean ± sd | speed m/s median [min, max] | success | Wilson 95 % |\n";
+  o << "|---|---|---|---|---|---|---|\n";
+  char buf[512];
+  for (const auto& [name, p] : sm["policies"].items()) {
+    const json &c = p["completion"], &v = p["speed"], &s = p["success"];
+    std::snprintf(buf, sizeof buf, "| %s | %s | %.1f [%.1f, %.1f] | %.1f ± %.1f | %.2f [%.2f, %.2f] | %d/%d | %.1f–%.1f %% |\n",
+                  name.c_str(), p["course"].get<std::string>().c_str(), c["median"].get<double>(), c["min"].get<double>(),
+                  c["max"].get<double>(), c["mean"].get<double>(), c["sd"].get<double>(), v["median"].get<double>(),
+                  v["min"].get<double>(), v["max"].get<double>(), s["complete"].get<int>(), s["runs"].get<int>(),
+                  100 * s["wilson95"][0].get<double>(), 100 * s["wilson95"][1].get<double>());
+    o << buf;
+  }
+  o << "\n## Development\n\nPractice runs and new datapoints: median [min, max] over seeds.\n\n";
+  o << "| | practice runs | datapoints | stop reasons |\n|---|---|---|---|\n";
+  for (const auto& [name, d] : sm["development"].items()) {
+    std::map<std::string, int> reasons;
+    for (const auto& s : d["seeds"])
+      if (!s["stop_reason"].get<std::string>().empty()) ++reasons[s["stop_reason"].get<std::string>()];
+    std::string rs;
+    for (const auto& [r, n] : reasons) rs += (rs.empty() ? "" : ", ") + r + " " + std::to_string(n);
+    const json &r = d["practice_runs"], &p = d["datapoints"];
+    std::snprintf(buf, sizeof buf, "| %s | %.0f [%.0f, %.0f] | %.0f [%.0f, %.0f] | %s |\n", name.c_str(),
+                  r["median"].get<double>(), r["min"].get<double>(), r["max"].get<double>(), p["median"].get<double>(),
+                  p["min"].get<double>(), p["max"].get<double>(), rs.c_str());
+    o << buf;
+  }
+  o << "\n## Per seed\n\n| policy |";
+  for (const auto& s : sm["seeds"]) o << " " << s.get<std::uint64_t>() << " |";
+  o << "\n|---|";
+  for (std::size_t i = 0; i < sm["seeds"].size(); ++i) o << "---|";
+  o << "\n";
+  for (const auto& [name, p] : sm["policies"].items()) {
+    o << "| " << name << " |";
+    std::map<std::uint64_t, std::pair<double, double>> by;
+    for (const auto& s : p["seeds"]) by[s["seed"].get<std::uint64_t>()] = {s["completion"].get<double>(), s["speed"].get<double>()};
+    for (const auto& s : sm["seeds"]) {
+      const auto it = by.find(s.get<std::uint64_t>());
+      if (it == by.end()) o << " – |";
+      else std::snprintf(buf, sizeof buf, " %.1f %% %.2f |", it->second.first, it->second.second), o << buf;
+    }
+    o << "\n";
+  }
+  o << "\n![per-seed spread](sweep_spread.png)\n";
+  return o.str();
+}
+
+void writeSweepSummary(const std::string& dir) {
+  const auto seeds = readSeedResults(dir);
+  const json sm = sweepSummary(seeds);
+  const auto path = [&](const char* f) { return (fs::path(dir) / f).string(); };
+  core::writeFileAtomic(path("sweep.json"), sm.dump(2) + "\n");
+  core::writeFileAtomic(path("sweep.md"), sweepMarkdown(sm));
+  StripChart c;
+  c.title = "Completion per seed (one point per seed)";
+  c.ylabel = "completion (%)";
+  for (const auto& [name, p] : sm["policies"].items()) {
+    c.groups.push_back(name);
+    std::vector<double> v;
+    for (const auto& s : p["seeds"]) v.push_back(s["completion"].get<double>());
+    c.values.push_back(v);
+  }
+  writePng(path("sweep_spread.png"), drawStripChart(c));
+}
+
+}  // namespace scaffold::app

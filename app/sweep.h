@@ -1,0 +1,29 @@
+// A sweep: the reproduction over many seeds, and its summary (sweep.json, sweep.md and a
+// figure of the per-seed spread), built only from the seeds' results.json files so that a
+// sweep run here and one collected from folders made elsewhere (GNU parallel, a Slurm array)
+// give the same bytes.
+#pragma once
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace scaffold::app {
+
+// "1-10", "1,3,5", "1-3,7": ascending, without repeats. Throws UsageError.
+std::vector<std::uint64_t> parseSeeds(const std::string& spec);
+
+// The seed folders "seed-<N>" of dir with their results.json, by ascending seed. Throws
+// UsageError when there is none or one cannot be read.
+std::vector<std::pair<std::uint64_t, nlohmann::json>> readSeedResults(const std::string& dir);
+
+// Per policy: per-seed completion and speed, their median/min/max/mean/sd, the success rate
+// over every evaluation run with its Wilson 95 % interval; per development entry: practice runs
+// and datapoints per seed with median/min/max.
+nlohmann::json sweepSummary(const std::vector<std::pair<std::uint64_t, nlohmann::json>>& seeds);
+std::string sweepMarkdown(const nlohmann::json& summary);
+
+// Writes sweep.json, sweep.md and sweep_spread.png into dir (each atomically).
+void writeSweepSummary(const std::string& dir);
+
+}  // namespace scaffold::app

@@ -1,0 +1,73 @@
+// Integration test of `scaffold sweep`: the in-process sweep, the same seeds run by GNU parallel
+// and collected, and the Slurm array script's body run locally give the same bytes.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace {
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+int sh(const std::string& cmd) {
+  const int st = std::system(cmd.c_str());
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+const std::string kBin = SCAFFOLD_BINARY;
+fs::path base() {
+  static const fs::path d = [] {
+    const fs::path p = fs::temp_directory_path() / ("scaffold_sweep_test_" + std::to_string(::getpid()));
+    fs::remove_all(p);
+    fs::create_directories(p);
+    return p;
+  }();
+  return d;
+}
+}  // namespace
+
+TEST(Sweep, ParallelAndSlurmRunsCollectToTheSameBytes) {
+  const fs::path a = base() / "inprocess", b = base() / "parallel", c = base() / "slurm";
+  ASSERT_EQ(sh(kBin + " sweep --seeds 1-2 --quick --jobs 2 --out " + a.string() + " 2>" + (base() / "a.err").string()), 0)
+      << slurp(base() / "a.err");
+  for (const char* f : {"sweep.json", "sweep.md", "sweep_spread.png", "seed-1/results.json", "seed-2/report.md"})
+    EXPECT_TRUE(fs::exists(a / f)) << f;
+  // GNU parallel, one process per seed, then --collect.
+  ASSERT_EQ(sh("parallel --will-cite -j2 " + kBin + " reproduce --quick --seed {} --out " + b.string() + "/seed-{} ::: 1 2 2>" +
+               (base() / "b.err").string()),
+            0)
+      << slurp(base() / "b.err");
+  ASSERT_EQ(sh(kBin + " sweep --collect " + b.string() + " 2>/dev/null"), 0);
+  EXPECT_EQ(slurp(a / "sweep.json"), slurp(b / "sweep.json"));
+  EXPECT_EQ(slurp(a / "sweep.md"), slurp(b / "sweep.md"));
+  for (const char* s : {"seed-1", "seed-2"}) EXPECT_EQ(slurp(a / s / "results.json"), slurp(b / s / "results.json")) << s;
+  // The sbatch script's body with the variables Slurm would set.
+  ASSERT_EQ(sh("cd " SCAFFOLD_SOURCE_DIR " && SLURM_ARRAY_TASK_ID=2 SLURM_CPUS_PER_TASK=2 SCAFFOLD=" + kBin +
+               " bash tools/sweep.sbatch " + c.string() + " --quick 2>" + (base() / "c.err").string()),
+            0)
+      << slurp(base() / "c.err");
+  EXPECT_EQ(slurp(a / "seed-2" / "results.json"), slurp(c / "seed-2" / "results.json"));
+  // The summary's numbers agree with the seeds' own results.
+  const auto sm = nlohmann::json::parse(slurp(a / "sweep.json"));
+  const auto r1 = nlohmann::json::parse(slurp(a / "seed-1/results.json"));
+  const auto r2 = nlohmann::json::parse(slurp(a / "seed-2/results.json"));
+  const double c1 = r1["policies"]["SF_F"]["completion_mean"], c2 = r2["policies"]["SF_F"]["completion_mean"];
+  EXPECT_DOUBLE_EQ(sm["policies"]["SF_F"]["completion"]["median"].get<double>(), (c1 + c2) / 2);
+  EXPECT_EQ(sm["policies"]["SF_F"]["success"]["complete"].get<int>(),
+            r1["policies"]["SF_F"]["complete"].get<int>() + r2["policies"]["SF_F"]["complete"].get<int>());
+  fs::remove_all(base());
+}
+
+TEST(Sweep, BadSeedListsAreRefused) {
+  EXPECT_EQ(sh(kBin + " sweep --seeds 3-1 --out " + (base() / "x").string() + " 2>/dev/null"), 2);
+  EXPECT_EQ(sh(kBin + " sweep --seeds a --out " + (base() / "x").string() + " 2>/dev/null"), 2);
+  EXPECT_EQ(sh(kBin + " sweep --collect " + (base() / "nothing").string() + " 2>/dev/null"), 2);
+}
