@@ -43,13 +43,44 @@ std::uint64_t seedOption(const QCommandLineParser& p, const QString& name, std::
   return v;
 }
 
-std::string defaultTrackPath() {
+std::string defaultTrackPath() { return resourcePath("resources/tracks/paper.json"); }
+
+std::string resourcePath(const std::string& rel) {
   namespace fs = std::filesystem;
-  const std::string rel = "resources/tracks/paper.json";
   const QString exeDir = QCoreApplication::instance() ? QCoreApplication::applicationDirPath() : QString(".");
   for (const fs::path& base : {fs::path(str(exeDir)) / "..", fs::path(str(exeDir)), fs::path(SCAFFOLD_SOURCE_DIR)})
     if (fs::exists(base / rel)) return (base / rel).lexically_normal().string();
   return rel;
+}
+
+void addProtocolOptions(QCommandLineParser& p) {
+  p.addOption({"quick", "Fewer practice runs and 10 evaluation executions (for tests)."});
+  p.addOption({"track", "Track file (default: the paper track).", "FILE"});
+  p.addOption({"generalise", "Also evaluate the final SF_F on this track (repeatable; default: resources/tracks/tight.json "
+                             "and shuffle.json; \"none\" for none).", "FILE"});
+}
+
+ProtocolSetup protocolSetup(const QCommandLineParser& p) {
+  ProtocolSetup s{p.isSet("track") ? str(p.value("track")) : defaultTrackPath(), {}, {}};
+  s.track = std::make_unique<sim::Track>(loadTrackOrThrow(s.track_path));
+  for (const char* r : {"left", "straight", "right"})
+    if (!s.track->region(r)) throw UsageError(s.track_path + ": the protocol needs a region named \"" + r + "\"");
+  s.quick = p.isSet("quick");
+  QStringList gen = p.values("generalise");
+  if (gen.isEmpty())
+    gen = {QString::fromStdString(resourcePath("resources/tracks/tight.json")),
+           QString::fromStdString(resourcePath("resources/tracks/shuffle.json"))};
+  for (const QString& g : gen)
+    if (g != "none") s.generalisation.push_back(loadTrackOrThrow(str(g)));
+  return s;
+}
+
+sim::ProtocolConfig ProtocolSetup::config(std::uint64_t seed, int jobs) const {
+  sim::ProtocolConfig cfg = quick ? sim::ProtocolConfig::quickConfig(seed) : sim::ProtocolConfig{};
+  cfg.seed = seed;
+  cfg.jobs = jobs;
+  cfg.generalisation = generalisation;
+  return cfg;
 }
 
 core::Session loadSessionOrThrow(const std::string& path) {

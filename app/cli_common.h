@@ -6,7 +6,10 @@
 #include <stdexcept>
 #include <string>
 
+#include <memory>
+
 #include "core/session.h"
+#include "sim/protocol.h"
 #include "sim/track.h"
 
 namespace scaffold::app {
@@ -28,6 +31,18 @@ long long integerOption(const QCommandLineParser& p, const QString& name, long l
 std::uint64_t seedOption(const QCommandLineParser& p, const QString& name, std::uint64_t def);
 
 std::string defaultTrackPath();  // resources/tracks/paper.json of the source tree or next to the binary
+std::string resourcePath(const std::string& rel);  // a file under resources/, found the same way
+
+// The options `reproduce` and `sweep` share (--quick, --track, --generalise) and what they give.
+void addProtocolOptions(QCommandLineParser& p);
+struct ProtocolSetup {
+  std::string track_path;
+  std::unique_ptr<sim::Track> track;
+  std::vector<sim::Track> generalisation;
+  bool quick = false;
+  sim::ProtocolConfig config(std::uint64_t seed, int jobs) const;
+};
+ProtocolSetup protocolSetup(const QCommandLineParser& p);  // UsageError for a bad track
 core::Session loadSessionOrThrow(const std::string& path);
 sim::Track trackOf(const core::Session& s);  // from the embedded JSON
 sim::Track loadTrackOrThrow(const std::string& path);

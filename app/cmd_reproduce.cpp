@@ -11,9 +11,8 @@ namespace scaffold::app {
 
 int cmdReproduce(const QStringList& args) {
   QCommandLineParser p;
-  p.addOption({"quick", "Fewer practice runs and 10 evaluation executions (for tests)."});
+  addProtocolOptions(p);
   p.addOption({"seed", "Seed (default 1).", "N"});
-  p.addOption({"track", "Track file (default: the paper track).", "FILE"});
   p.addOption({"out", "Output folder (default: out/reproduce).", "DIR"});
   p.addOption({"jobs", "Threads for evaluations (default 1); results are the same for any value.", "J"});
   if (!parseOrHelp(p, args,
@@ -21,17 +20,14 @@ int cmdReproduce(const QStringList& args) {
                    "teacher, evaluate every policy and write results.json, report.md, plots, CSVs and session.json."))
     return kExitOk;
   const std::uint64_t seed = seedOption(p, "seed", 1);
-  const std::string track_path = p.isSet("track") ? str(p.value("track")) : defaultTrackPath();
-  const sim::Track track = loadTrackOrThrow(track_path);
-  for (const char* r : {"left", "straight", "right"})
-    if (!track.region(r)) throw UsageError(track_path + ": the protocol needs a region named \"" + r + "\"");
+  const ProtocolSetup setup = protocolSetup(p);
+  const sim::Track& track = *setup.track;
+  const std::string& track_path = setup.track_path;
   const std::string out = p.isSet("out") ? str(p.value("out")) : "out/reproduce";
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
   if (ec) throw UsageError(out + ": cannot create folder: " + ec.message());
-  sim::ProtocolConfig cfg = p.isSet("quick") ? sim::ProtocolConfig::quickConfig(seed) : sim::ProtocolConfig{};
-  cfg.seed = seed;
-  cfg.jobs = static_cast<int>(integerOption(p, "jobs", 1, 1, 256));
+  const sim::ProtocolConfig cfg = setup.config(seed, static_cast<int>(integerOption(p, "jobs", 1, 1, 256)));
   const auto t0 = std::chrono::steady_clock::now();
   const sim::ProtocolResult res = sim::runProtocol(track, cfg, [&](const std::string& m) {
     const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -41,8 +41,7 @@ void runSeed(const sim::Track& track, const std::string& track_path, sim::Protoc
 int cmdSweep(const QStringList& args) {
   QCommandLineParser p;
   p.addOption({"seeds", "Seeds: a range A-B, a list A,B,C, or both (1-3,7).", "SEEDS"});
-  p.addOption({"quick", "The quick protocol for every seed."});
-  p.addOption({"track", "Track file (default: the paper track).", "FILE"});
+  addProtocolOptions(p);
   p.addOption({"jobs", "Seeds run side by side (default 1); results are the same for any value.", "J"});
   p.addOption({"out", "Output folder: seed-<N>/ per seed (as scaffold reproduce writes it), sweep.json, sweep.md.", "DIR"});
   p.addOption({"collect", "Only build sweep.json and sweep.md from the seed-<N>/ folders already in DIR.", "DIR"});
@@ -59,10 +58,9 @@ int cmdSweep(const QStringList& args) {
   }
   const std::vector<std::uint64_t> seeds = parseSeeds(required(p, "seeds"));
   const std::string out = required(p, "out");
-  const std::string track_path = p.isSet("track") ? str(p.value("track")) : defaultTrackPath();
-  const sim::Track track = loadTrackOrThrow(track_path);
-  for (const char* r : {"left", "straight", "right"})
-    if (!track.region(r)) throw UsageError(track_path + ": the protocol needs a region named \"" + r + "\"");
+  const ProtocolSetup setup = protocolSetup(p);
+  const sim::Track& track = *setup.track;
+  const std::string& track_path = setup.track_path;
   std::error_code ec;
   fs::create_directories(out, ec);
   if (ec) throw UsageError(out + ": cannot create folder: " + ec.message());
@@ -76,9 +74,7 @@ int cmdSweep(const QStringList& args) {
   auto worker = [&] {
     for (std::size_t i = next++; i < seeds.size(); i = next++) {
       const std::uint64_t seed = seeds[i];
-      sim::ProtocolConfig cfg = p.isSet("quick") ? sim::ProtocolConfig::quickConfig(seed) : sim::ProtocolConfig{};
-      cfg.seed = seed;
-      cfg.jobs = per_seed_jobs;
+      const sim::ProtocolConfig cfg = setup.config(seed, per_seed_jobs);
       const auto say = [&](const std::string& m) {
         const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         const std::lock_guard<std::mutex> lock(io);

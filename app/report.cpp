@@ -73,7 +73,8 @@ nlohmann::json resultsJson(const ReportInput& in) {
                    {"rot_max", s.rot_max},                 {"rot_max_std", s.rot_max_std},
                    {"efficiency_mean", opt(s.efficiency_mean)}, {"efficiency_std", opt(s.efficiency_std)},
                    {"runs", s.runs},                       {"complete", s.complete},
-                   {"course", e.course}};
+                   {"course", e.course},
+                   {"track", e.track}};
   }
   nlohmann::json dev = nlohmann::json::object();
   for (const auto& [name, d] : in.res.development)
@@ -132,20 +133,39 @@ std::string reportMarkdown(const ReportInput& in) {
   o << "\n## Table 5: scaffolded policies on the full track\n\n";
   o << "| policy | completion % (ours) | paper | speed mean (ours) | paper | speed max (ours) | paper | rot. max rad/s (ours) | paper |\n";
   o << "|---|---|---|---|---|---|---|---|---|\n";
-  for (const char* k : {"SF_I", "SF_STAR", "SF_F", "SD_I", "SD_F"}) {
+  for (const char* k : {"SF_I", "SF_STAR", "SF_F", "SD_I", "SD_STAR", "SD_F"}) {
     const auto* e = find(r, k);
-    const auto& pp = kPaperFull.at(k);
     const auto& s = e->summary;
-    o << "| " << pp.name << " (" << k << ") | " << pm(s.completion_mean, s.completion_std) << " | " << pm(pp.comp, pp.comp_sd)
-      << " | " << pm(s.speed_mean, s.speed_mean_std) << " | " << pm(pp.speed, pp.speed_sd) << " | "
-      << pm(s.speed_max, s.speed_max_std) << " | " << pm(pp.vmax, pp.vmax_sd) << " | " << pm(s.rot_max, s.rot_max_std)
-      << " | " << pm(pp.rot, pp.rot_sd) << " |\n";
+    const auto it = kPaperFull.find(k);
+    const std::string name = it != kPaperFull.end() ? it->second.name : std::string("Demo* (equal practice)");
+    const auto paper = [&](double PaperFull::*m, double PaperFull::*sd) {
+      return it != kPaperFull.end() ? pm(it->second.*m, it->second.*sd) : std::string("–");
+    };
+    o << "| " << name << " (" << k << ") | " << pm(s.completion_mean, s.completion_std) << " | "
+      << paper(&PaperFull::comp, &PaperFull::comp_sd) << " | " << pm(s.speed_mean, s.speed_mean_std) << " | "
+      << paper(&PaperFull::speed, &PaperFull::speed_sd) << " | " << pm(s.speed_max, s.speed_max_std) << " | "
+      << paper(&PaperFull::vmax, &PaperFull::vmax_sd) << " | " << pm(s.rot_max, s.rot_max_std) << " | "
+      << paper(&PaperFull::rot, &PaperFull::rot_sd) << " |\n";
   }
-  o << "\n## Table 6: practice runs and datapoints, scaffolded policies\n\n| | Feedback Final | Feedback* | Demo Final |\n|---|---|---|---|\n";
+  o << "\nSF_STAR and SD_STAR are both arms after the same number of practice runs n* (the smaller of the two "
+       "arms' counts), rebuilt from each arm's datasets and bandwidths as they were after n* runs.\n";
+  o << "\n## Table 6: practice runs and datapoints, scaffolded policies\n\n"
+       "| | Feedback Final | Feedback* | Demo* | Demo Final |\n|---|---|---|---|---|\n";
   o << "| practice runs (ours) | " << r.development.at("SF_F").practice_runs << " | " << r.development.at("SF_STAR").practice_runs
-    << " | " << r.development.at("SD_F").practice_runs << " |\n| practice runs (paper) | 159 | 74 | 74 |\n";
+    << " | " << r.development.at("SD_STAR").practice_runs << " | " << r.development.at("SD_F").practice_runs
+    << " |\n| practice runs (paper) | 159 | 74 | – | 74 |\n";
   o << "| datapoints (ours) | " << r.development.at("SF_F").datapoints << " | " << r.development.at("SF_STAR").datapoints << " | "
-    << r.development.at("SD_F").datapoints << " |\n| datapoints (paper) | 4503 | 2448 | 8520 |\n\n";
+    << r.development.at("SD_STAR").datapoints << " | " << r.development.at("SD_F").datapoints
+    << " |\n| datapoints (paper) | 4503 | 2448 | – | 8520 |\n\n";
+  bool any_gen = false;
+  for (const auto& e : r.evaluations)
+    if (e.name.rfind("SF_F@", 0) == 0) {
+      if (!any_gen) o << "## Generalisation: SF_F on other tracks, no further teaching\n\n| track | completion % | speed mean m/s | complete |\n|---|---|---|---|\n";
+      any_gen = true;
+      o << "| " << e.track << " | " << pm(e.summary.completion_mean, e.summary.completion_std) << " | "
+        << pm(e.summary.speed_mean, e.summary.speed_mean_std, 2) << " | " << e.summary.complete << "/" << e.summary.runs << " |\n";
+    }
+  if (any_gen) o << "\n";
   o << "Stop reasons: ";
   bool first = true;
   for (const auto& [name, d] : r.development)
@@ -168,6 +188,14 @@ std::string reportMarkdown(const ReportInput& in) {
                 sff.completion_mean, sff.completion_mean >= 97.5 ? "met" : "not met", sff.speed_mean,
                 sff.speed_mean >= 2.3 ? "met" : "not met", dF.practice_runs, dF.practice_runs <= 159 ? "met" : "not met",
                 dF.datapoints, dF.datapoints <= 4503 ? "met" : "not met");
+  o << buf;
+  const auto& sdstar = find(r, "SD_STAR")->summary;
+  std::snprintf(buf, sizeof buf, "- At equal practice (%d runs): Demo* %.1f%% vs Feedback* %.1f%% — %s; datapoints %zu vs %zu (ratio %.2f; paper 8520 / 4503 = 1.89 at their final counts).\n",
+                r.development.at("SF_STAR").practice_runs, sdstar.completion_mean, star.completion_mean,
+                sdstar.completion_mean < star.completion_mean ? "feedback ahead" : "feedback not ahead",
+                r.development.at("SD_STAR").datapoints, r.development.at("SF_STAR").datapoints,
+                static_cast<double>(r.development.at("SD_STAR").datapoints) /
+                    static_cast<double>(std::max<std::size_t>(1, r.development.at("SF_STAR").datapoints)));
   o << buf;
   const bool order = sdf.completion_mean < star.completion_mean && star.completion_mean < sff.completion_mean;
   std::snprintf(buf, sizeof buf, "- Ordering Demo Final < Feedback* < Feedback Final in completion: %.1f, %.1f, %.1f — %s.\n",

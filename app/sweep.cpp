@@ -143,6 +143,53 @@ json sweepSummary(const std::vector<std::pair<std::uint64_t, json>>& seeds) {
           {"development", development}};
 }
 
+namespace {
+// The paper's figures as goals over seeds (docs/sweeps.md), each line met or not met, as measured.
+std::string goalsMarkdown(const json& sm) {
+  const json& P = sm["policies"];
+  const json& D = sm["development"];
+  if (!P.contains("SF_F") || !D.contains("SF_F")) return "";
+  std::ostringstream o;
+  char buf[320];
+  const auto line = [&](bool met, const char* text) { o << "- " << (met ? "met" : "**not met**") << ": " << text << "\n"; };
+  const json &c = P["SF_F"]["completion"], &v = P["SF_F"]["speed"], &d = D["SF_F"];
+  std::snprintf(buf, sizeof buf, "SF_F completion median %.1f %% (goal >= 97.5 %%)", c["median"].get<double>());
+  line(c["median"].get<double>() >= 97.5, buf);
+  std::snprintf(buf, sizeof buf, "SF_F completion on every seed >= 90 %% (lowest %.1f %%)", c["min"].get<double>());
+  line(c["min"].get<double>() >= 90, buf);
+  std::snprintf(buf, sizeof buf, "SF_F mean speed median %.2f m/s (goal >= 2.3)", v["median"].get<double>());
+  line(v["median"].get<double>() >= 2.3, buf);
+  std::snprintf(buf, sizeof buf, "phase-2 practice runs <= 159 on every seed (most %.0f; median %.0f, beyond the paper <= 100)",
+                d["practice_runs"]["max"].get<double>(), d["practice_runs"]["median"].get<double>());
+  line(d["practice_runs"]["max"].get<double>() <= 159, buf);
+  std::snprintf(buf, sizeof buf, "phase-2 datapoints <= 4,503 on every seed (most %.0f; median %.0f, beyond the paper <= 3,000)",
+                d["datapoints"]["max"].get<double>(), d["datapoints"]["median"].get<double>());
+  line(d["datapoints"]["max"].get<double>() <= 4503, buf);
+  // Per seed: the baseline below FPS, finally and at equal practice.
+  for (const auto& [fb, md] : {std::pair<const char*, const char*>{"SF_F", "SD_F"}, {"SF_STAR", "SD_STAR"}}) {
+    if (!P.contains(fb) || !P.contains(md)) continue;
+    std::map<std::uint64_t, double> f;
+    for (const auto& x : P[fb]["seeds"]) f[x["seed"].get<std::uint64_t>()] = x["completion"].get<double>();
+    int below = 0, n = 0;
+    for (const auto& x : P[md]["seeds"]) {
+      const auto it = f.find(x["seed"].get<std::uint64_t>());
+      if (it == f.end()) continue;
+      ++n;
+      below += x["completion"].get<double>() < it->second ? 1 : 0;
+    }
+    std::snprintf(buf, sizeof buf, "%s < %s in completion on every seed (%d of %d seeds)", md, fb, below, n);
+    line(n > 0 && below == n, buf);
+  }
+  for (const auto& [name, p] : P.items())
+    if (name.rfind("SF_F@", 0) == 0) {
+      std::snprintf(buf, sizeof buf, "%s completion median %.1f %% (goal >= 90 %% on a track within paper.json's curvature range)",
+                    name.c_str(), p["completion"]["median"].get<double>());
+      line(p["completion"]["median"].get<double>() >= 90, buf);
+    }
+  return "## Goals\n\n" + o.str() + "\n";
+}
+}  // namespace
+
 std::string sweepMarkdown(const json& sm) {
   std::ostringstream o;
   std::string seeds;
@@ -150,6 +197,7 @@ std::string sweepMarkdown(const json& sm) {
   o << "# Sweep over seeds\n\nTrack `" << sm["track"].get<std::string>() << "`, "
     << (sm["quick"].get<bool>() ? "quick mode" : "full protocol") << ", " << sm["seeds"].size() << " seeds ("
     << seeds << "). Each seed is one whole reproduction (`seed-<N>/report.md`).\n\n";
+  o << goalsMarkdown(sm);
   o << "## Policies\n\nCompletion and mean speed: the median over seeds [min, max], and mean ± sd. Success: "
        "complete runs over every evaluation run of every seed, with the Wilson 95 % interval.\n\n";
   o << "| policy | course | completion % median [min, max] | mean ± sd | speed m/s median [min, max] | success | Wilson 95 % |\n";

@@ -210,18 +210,6 @@ void Learner::rederiveSelection(const TaskControl& control) {
   const std::size_t total = totalPoints();
   BandwidthState& b = select_bw_;
   if (!b.fixed && total > 0 && retuneDue(total, b.tuned_at, cfg_.retune_growth)) {
-    // Classes: each dataset, or each primitive behaviour (a primitive with its feedback data).
-    std::vector<Dataset> merged;
-    if (cfg_.select_tune_by_primitive) {
-      const std::size_t n = primitives_.size();
-      merged.resize(n);
-      ds.clear();
-      for (std::size_t j = 0; j < n; ++j) {
-        merged[j].points = datasets_[j].points;
-        merged[j].points.insert(merged[j].points.end(), datasets_[j + n].points.begin(), datasets_[j + n].points.end());
-        ds.push_back(&merged[j]);
-      }
-    }
     b.s = tuneClassification(ds, cfg_.k_select, cfg_.tuning, control, b.tuned_at > 0 ? &b.s : nullptr);
     b.tuned_at = total;
   }

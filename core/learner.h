@@ -7,7 +7,6 @@
 // take seconds: re-tuning); nothing is re-derived on the side. Predicting from a stale policy
 // throws StalePolicy, so a prediction always reflects the data.
 #pragma once
-#include <cstdlib>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -26,9 +25,6 @@ struct LearnerConfig {
   TuningConfig tuning;
   int k_select = 5;             // k largest kernel values summed for selection
   double retune_growth = 0.25;  // re-tune a bandwidth when its dataset grew by this fraction
-  // Selection's bandwidth is tuned to tell the N primitive behaviours apart (a primitive's
-  // feedback data counted with it), not the 2N datasets.
-  bool select_tune_by_primitive = std::getenv("SCAFFOLD_SEL_PRIM") != nullptr;
   Limits limits;
   OperatorAmounts operators;
   bool operator==(const LearnerConfig&) const = default;

@@ -180,21 +180,6 @@ double cvRegressionError(const ObsMatrix& Z, const ActMatrix& A, const InvBandwi
 
 InvBandwidth tuneRegression(const Dataset& d, const TuningConfig& cfg, const TaskControl& control,
                             const InvBandwidth* start) {
-  if (std::getenv("SCAFFOLD_REG_OLD")) {
-    const ObsMatrix Z = subsampleRows(observationMatrix(d), cfg.max_points);
-    const ActMatrix A = subsampleRows(actionMatrix(d), cfg.max_points);
-    const InvBandwidth base = baseInvBandwidth(Z);
-    if (Z.rows() < 4) return base;
-    TuningConfig o = cfg;
-    o.global_grid = {0.0625, 0.125, 0.25, 0.5, 1, 2, 4, 8, 16, 32, 64};
-    o.dim_factors = {0.25, 0.5, 2.0, 4.0};
-    o.sweeps = 1;
-    o.min_factor = 1e-12, o.max_factor = 1e12;
-    o.common_direction = false;
-    const int threads = resolveThreads(control.threads);
-    return search(base, o, control, [&](const InvBandwidth& s) { return cvRegressionError(Z, A, s, o.folds, threads); },
-                  nullptr);
-  }
   const ObsMatrix Z = subsampleRows(observationMatrix(d), cfg.max_train_points);
   const ActMatrix A = subsampleRows(actionMatrix(d), cfg.max_train_points);
   const InvBandwidth base = baseInvBandwidth(Z);
@@ -272,16 +257,6 @@ InvBandwidth tuneClassification(const std::vector<const Dataset*>& datasets, int
   const InvBandwidth base = baseInvBandwidth(all);
   if (classes.size() < 2) return base;
   const int threads = resolveThreads(control.threads);
-  if (std::getenv("SCAFFOLD_SEL_OLD")) {
-    TuningConfig o = cfg;
-    o.global_grid = {0.0625, 0.125, 0.25, 0.5, 1, 2, 4, 8, 16, 32, 64};
-    o.dim_factors = {0.25, 0.5, 2.0, 4.0};
-    o.sweeps = 1;
-    o.min_factor = 1e-12, o.max_factor = 1e12;
-    o.common_direction = false;
-    return search(base, o, control,
-                  [&](const InvBandwidth& s) { return cvClassificationError(classes, s, k, o.folds, threads); }, nullptr);
-  }
   return search(base, cfg, control,
                 [&](const InvBandwidth& s) { return cvClassificationError(classes, s, k, cfg.folds, threads); }, start);
 }

@@ -24,6 +24,34 @@ const std::vector<std::string> kPrimitives = {"left", "straight", "right"};
 
 core::CourseId regionOf(int j) { return core::CourseId::region(kPrimitives[static_cast<std::size_t>(j)]); }
 
+// The learner after a given number of phase-2 practice runs, recoverable from the final one:
+// phase 2 only appends points, so the learner back then is every dataset's prefix with the
+// bandwidths it had (set as they were, so that nothing is re-tuned when it is rebuilt).
+struct Checkpoint {
+  std::vector<std::size_t> sizes;
+  std::vector<core::BandwidthState> bandwidths;
+  core::BandwidthState selection;
+};
+Checkpoint checkpointOf(const core::Learner& l) {
+  Checkpoint c;
+  for (int j = 0; j < l.datasetCount(); ++j) c.sizes.push_back(l.dataset(j).size()), c.bandwidths.push_back(l.bandwidth(j));
+  c.selection = l.selectionBandwidth();
+  return c;
+}
+core::Learner rebuild(const core::Learner& final_learner, const Checkpoint& c) {
+  core::Learner l = final_learner;
+  for (int j = 0; j < l.datasetCount(); ++j) {
+    const auto u = static_cast<std::size_t>(j);
+    core::Dataset d = l.dataset(j);
+    d.points.resize(c.sizes[u]);
+    l.setDataset(j, std::move(d));
+    l.setBandwidth(j, c.bandwidths[u]);
+  }
+  l.setSelectionBandwidth(c.selection);
+  l.update();
+  return l;
+}
+
 class Runner {
  public:
   Runner(const Track& t, const ProtocolConfig& c, const Progress& p)
@@ -42,11 +70,13 @@ class Runner {
 
   PolicyEvaluation evaluate(const std::string& name, const core::Learner& l, core::PolicyId policy,
                             const core::CourseId& c, int runs, std::uint64_t seed,
-                            std::vector<std::vector<core::TraceStep>>* traces = nullptr) {
+                            std::vector<std::vector<core::TraceStep>>* traces = nullptr, const Track* on = nullptr) {
     PolicyEvaluation e;
     e.name = name;
     e.course = c.name();
-    e.runs = evaluatePolicy(arena_.track(), l, policy, arena_.course(c), runs, seed, cfg_.jobs, arena_.episode(), traces);
+    const Track& track = on ? *on : arena_.track();
+    e.track = track.name();
+    e.runs = evaluatePolicy(track, l, policy, courseFor(track, c), runs, seed, cfg_.jobs, arena_.episode(), traces);
     e.summary = summarize(e.runs);
     char buf[160];
     std::snprintf(buf, sizeof buf, "evaluate %-16s %3d runs: completion %5.1f%%, speed %.2f m/s", name.c_str(), runs,
@@ -55,10 +85,35 @@ class Runner {
     return e;
   }
 
+  // The answer to a practice run that did not end practice. FPS: the teacher's feedback items.
+  // The baseline: for each item, a demonstration of its stretch from where the robot was.
+  // Returns the points added.
+  std::size_t answer(Teaching& t, const core::RunRecord& run, const View& view, bool feedback, int j, int i) {
+    std::size_t added = 0;
+    const std::vector<core::FeedbackItem> items = teacher_.critique(view);
+    if (feedback) {
+      for (const auto& item : items)
+        for (auto n : t.giveFeedback(item)) added += n;
+      return added;
+    }
+    std::vector<Stretch> stretches;  // made first: keeping a demonstration adds to the history
+    for (const auto& item : items) stretches.push_back(t.stretchOf(run, item.first, item.last));
+    for (std::size_t k = 0; k < stretches.size(); ++k) {
+      const std::uint64_t seed = seeds::stretchDemo(cfg_.seed, j < 0 ? 2 : 1, j, i, static_cast<int>(k));
+      Demonstrator hands(arena_.track(), stretches[k].along, seed, cfg_.demonstrator);
+      hands.setStartTarget(stretches[k].target);
+      core::RouteCounts n;
+      // Full-track demonstrations are routed by the scaffolded policy: it must be up to date
+      // for the next one (as in the workstation, which re-derives after each).
+      if (t.demonstrateStretch(stretches[k], seed, hands, &n) && j < 0 && k + 1 < stretches.size()) t.update();
+      for (auto x : n) added += x;
+    }
+    return added;
+  }
+
   // Phase 1 on primitive j's region: practice runs judged by the teacher until it stops; each
-  // run that does not stop it is answered (FPS: the teacher's feedback; the baseline:
-  // another demonstration of the region), then policy j is re-derived. Both methods share
-  // these runs' seeds.
+  // run that does not stop it is answered (see answer), then policy j is re-derived. Both
+  // methods share these runs' seeds.
   Development phase1(Teaching& t, int j, bool feedback) {
     const core::CourseId c = regionOf(j);
     const core::PolicyId policy = core::PolicyId::dataset(j);
@@ -73,12 +128,7 @@ class Runner {
                     kPrimitives[static_cast<std::size_t>(j)].c_str(), i + 1, core::outcomeName(run.outcome).c_str(),
                     run.completion, run.speed_mean);
       if (!stop) {
-        if (feedback) {
-          for (const auto& item : teacher_.critique(view))
-            for (auto n : t.giveFeedback(item)) dev.datapoints += n;
-        } else {
-          dev.datapoints += demonstrate(t, c, seeds::demo(cfg_.seed, j, cfg_.demos + i)).trace.size();
-        }
+        dev.datapoints += answer(t, run, view, feedback, j, i);
         t.update(policy);
       }
       say(buf);
@@ -89,17 +139,16 @@ class Runner {
     return dev;
   }
 
-  // Phase 2 for both methods. feedback=false: the baseline (a full-track demonstration after
-  // each practice run, its points routed by the FPS rule). Feedback*: a copy of the learner
-  // after star_at practice runs.
-  Development phase2(Teaching& t, bool feedback, int star_at, core::Learner* star, std::vector<CurvePoint>* curve) {
+  // Phase 2 for both methods (the baseline's demonstrated points routed by the FPS rule).
+  // tape[k]: the learner after k practice runs.
+  Development phase2(Teaching& t, bool feedback, std::vector<Checkpoint>& tape, std::vector<CurvePoint>* curve) {
     const core::CourseId c = core::CourseId::full();
     const core::PolicyId policy = core::PolicyId::scaffold();
     PracticeJudge judge(teacher_, arena_.course(c), cfg_.phase2_budget);
     Development dev;
     const char* label = feedback ? "feedback" : "more-demo";
+    tape.assign(1, checkpointOf(t.learner()));
     for (int i = 0;; ++i) {
-      if (star && i == star_at) *star = t.learner();
       if (curve && i % cfg_.curve_every == 0) {
         curve->push_back({i, curvePoint(t.learner())});
         char buf[120];
@@ -113,16 +162,10 @@ class Runner {
       std::snprintf(buf, sizeof buf, "phase 2 %-9s run %3d: %-9s %5.1f%% %.2f m/s", label, i + 1,
                     core::outcomeName(run.outcome).c_str(), run.completion, run.speed_mean);
       if (!stop) {
-        if (feedback) {
-          for (const auto& item : teacher_.critique(view))
-            for (auto n : t.giveFeedback(item)) dev.datapoints += n;
-        } else {
-          core::RouteCounts added;
-          demonstrate(t, c, seeds::fullDemo(cfg_.seed, i), &added);
-          for (auto n : added) dev.datapoints += n;
-        }
+        dev.datapoints += answer(t, run, view, feedback, -1, i);
         t.update();
       }
+      tape.push_back(checkpointOf(t.learner()));
       say(buf);
       if (stop) break;
     }
@@ -130,7 +173,6 @@ class Runner {
     dev.stop_reason = judge.reason();
     if (curve && (curve->empty() || curve->back().practice_runs != dev.practice_runs))
       curve->push_back({dev.practice_runs, curvePoint(t.learner())});
-    if (star && star_at >= dev.practice_runs) *star = t.learner();  // FPS stopped before the baseline's count
     return dev;
   }
 
@@ -194,16 +236,18 @@ class Runner {
     fps.update();
     md.update();
 
-    // Phase 2: baseline first, so that Feedback* can be taken at its practice-run count.
+    // Phase 2, both methods; then both after the same number of practice runs n*.
     fps.setPhase(2);
     md.setPhase(2);
     const core::Learner sdi = md.learner(), sfi = fps.learner();  // also PD_F and PF_F
-    res.development["SD_F"] = phase2(md, false, -1, nullptr, nullptr);
-    core::Learner star = sfi;
-    res.development["SF_F"] = phase2(fps, true, res.development["SD_F"].practice_runs, &star, &res.learning_curve);
-    res.development["SF_STAR"] = {std::min(res.development["SD_F"].practice_runs, res.development["SF_F"].practice_runs), 0, ""};
-    // Datapoints of Feedback*: the feedback points SF had gathered by then.
-    res.development["SF_STAR"].datapoints = star.totalPoints() - sfi.totalPoints();
+    std::vector<Checkpoint> md_tape, fps_tape;
+    res.development["SD_F"] = phase2(md, false, md_tape, nullptr);
+    res.development["SF_F"] = phase2(fps, true, fps_tape, &res.learning_curve);
+    const int n_star = std::min(res.development["SD_F"].practice_runs, res.development["SF_F"].practice_runs);
+    const core::Learner star = rebuild(fps.learner(), fps_tape[static_cast<std::size_t>(n_star)]);
+    const core::Learner sd_star = rebuild(md.learner(), md_tape[static_cast<std::size_t>(n_star)]);
+    res.development["SF_STAR"] = {n_star, star.totalPoints() - sfi.totalPoints(), ""};
+    res.development["SD_STAR"] = {n_star, sd_star.totalPoints() - sdi.totalPoints(), ""};
 
     // Evaluation: primitives on their regions, scaffolded policies on the full track, all on
     // the same seeded starts.
@@ -220,8 +264,11 @@ class Runner {
     res.evaluations.push_back(evaluate("SF_STAR", star, scaffold, full, cfg_.eval_runs, es));
     res.evaluations.push_back(evaluate("SF_F", fps.learner(), scaffold, full, cfg_.eval_runs, es, &res.selection_runs));
     res.evaluations.push_back(evaluate("SD_I", sdi, scaffold, full, cfg_.eval_runs, es));
+    res.evaluations.push_back(evaluate("SD_STAR", sd_star, scaffold, full, cfg_.eval_runs, es));
     res.evaluations.push_back(evaluate("SD_F", md.learner(), scaffold, full, cfg_.eval_runs, es));
     if (res.selection_runs.size() > 5) res.selection_runs.resize(5);
+    for (const Track& g : cfg_.generalisation)
+      res.evaluations.push_back(evaluate("SF_F@" + g.name(), fps.learner(), scaffold, full, cfg_.eval_runs, es, nullptr, &g));
 
     res.session = fps.image();
     res.demo_session = md.image();

@@ -1,9 +1,11 @@
 // The paper's whole protocol (SPEC section 4), run headlessly with the scripted teacher:
 // PD_I (3 demonstrations per primitive), PF_F (feedback on the regions), PD_F (more
 // demonstrations instead), SF_I / SF_F (feedback on the full track), SD_I / SD_F (more
-// demonstrations on the full track), Feedback* (SF after as many practice runs as SD_F had),
-// the learning curve, and the evaluation of every policy. FPS and the baseline get the same
-// teacher, rules, budgets and seeds.
+// demonstrations on the full track), SF_STAR / SD_STAR (both arms after the same number of
+// practice runs, the smaller of the two), the learning curve, the evaluation of every policy
+// and of SF_F on other tracks. FPS and the baseline get the same teacher, rules, budgets and
+// seeds; the baseline's answer to a practice run is a demonstration of each stretch the
+// teacher would have corrected (docs/teacher.md).
 #pragma once
 #include <functional>
 #include <map>
@@ -31,6 +33,8 @@ struct ProtocolConfig {
   DemonstratorConfig demonstrator;
   EpisodeConfig episode;
   core::LearnerConfig learner;
+  // Tracks the final SF_F is also evaluated on, with no further teaching (generalisation).
+  std::vector<Track> generalisation;
   // The --quick settings: fewer practice runs and 10 evaluation executions.
   static ProtocolConfig quickConfig(std::uint64_t seed);
 };
@@ -47,15 +51,17 @@ struct CurvePoint {
 };
 
 struct PolicyEvaluation {
-  std::string name;     // e.g. "PF_F.left", "SF_F"
+  std::string name;     // e.g. "PF_F.left", "SF_F", "SF_F@tight" (on another track)
   std::string course;   // region name or "full"
+  std::string track;    // the track's name
   Summary summary;
   std::vector<RunResult> runs;
 };
 
 struct ProtocolResult {
   std::vector<PolicyEvaluation> evaluations;  // in report order
-  std::map<std::string, Development> development;  // "PF_F.left", "PD_F.left", ..., "SF_F", "SF_STAR", "SD_F"
+  // "PF_F.left", "PD_F.left", ..., "SF_F", "SF_STAR", "SD_F", "SD_STAR"
+  std::map<std::string, Development> development;
   std::vector<CurvePoint> learning_curve;
   core::Session session;       // FPS: the final SF_F session, with the history of every run
   core::Session demo_session;  // the more-demonstration baseline's final session

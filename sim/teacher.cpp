@@ -60,31 +60,11 @@ std::vector<core::FeedbackItem> Teacher::critique(const View& v) const {
     for (int i = a; i <= b; ++i) k += curv[static_cast<std::size_t>(i)];
     return k / (b - a + 1);
   };
-  // Speeds over a stretch: commanded, and the teacher's good speed there.
-  auto speeds = [&](int a, int b) {
-    double vm = 0, vg = 0;
-    for (int i = a; i <= b; ++i) vm += v.steps[static_cast<std::size_t>(i)].v, vg += goodSpeed(s[static_cast<std::size_t>(i)]);
-    return std::pair<double, double>(vm / (b - a + 1), vg / (b - a + 1));
-  };
-  // The correction for drifting to the outside (true) or inside of a turn over [a, b].
-  auto turnFix = [&](int a, int b, bool outside) {
-    const auto [vm, vg] = speeds(a, b);
-    if (outside) return cfg_.speed_aware_turns && vm <= vg ? op(a, b, 2, "inc") : op(a, b, 7, "tighten");
-    return cfg_.speed_aware_turns && vm >= vg ? op(a, b, 2, "dec") : op(a, b, 7, "loosen");
-  };
   int good_until = n - 1;  // steps after this were part of the failure
   // 1. How the run ended.
   if (v.outcome == core::Outcome::OffTrack) {
-    const int last = n - 1;
+    const int last = n - 1, first = std::max(0, last - cfg_.failure_lookback);
     const double exit_side = lat[static_cast<std::size_t>(last)] > 0 ? 1.0 : -1.0;  // + left
-    int first = std::max(0, last - cfg_.failure_lookback);
-    if (cfg_.cause_lookback_max > 0) {
-      // Back to where the path last ran near the centre on the exit side.
-      const double floor = cfg_.drift_floor * track_.freeHalfWidth();
-      int i = last;
-      while (i > 0 && last - i < cfg_.cause_lookback_max && exit_side * lat[static_cast<std::size_t>(i - 1)] > floor) --i;
-      first = std::max(0, std::min(first, i));
-    }
     const double k = meanCurv(first, last);
     if (std::abs(k) < 0.05) {
       // Drifted off a straight: rotate back toward the centre.
@@ -93,9 +73,9 @@ std::vector<core::FeedbackItem> Teacher::critique(const View& v) const {
       const bool outside = (k > 0) != (exit_side > 0);
       double turning = 0;  // did the robot turn the track's way?
       for (int i = first; i <= last; ++i) turning += v.steps[static_cast<std::size_t>(i)].omega;
-      if (outside && turning * k > 0) items.push_back(turnFix(first, last, true));
+      if (outside && turning * k > 0) items.push_back(op(first, last, 7, "tighten"));
       else if (outside) items.push_back(op(first, last, 0, k > 0 ? "ccw" : "cw"));
-      else items.push_back(turnFix(first, last, false));
+      else items.push_back(op(first, last, 7, "loosen"));
     }
     // The stretch just before it belongs to the same mistake: one coherent correction, not
     // a second, possibly contrary one next to it.
@@ -130,7 +110,9 @@ std::vector<core::FeedbackItem> Teacher::critique(const View& v) const {
       // Heading for a border: steer back toward the centre.
       const double k = meanCurv(a, b);
       const bool outside = std::abs(k) >= 0.05 && ((k > 0) != (lat_end > 0));
-      FeedbackItem it = std::abs(k) < 0.05 ? op(a, b, 0, lat_end > 0 ? "cw" : "ccw") : turnFix(a, b, outside);
+      FeedbackItem it = std::abs(k) < 0.05 ? op(a, b, 0, lat_end > 0 ? "cw" : "ccw")
+                        : outside          ? op(a, b, 7, "tighten")
+                                           : op(a, b, 7, "loosen");
       cands.push_back({2.0 + maxlat / free_half, it});
     } else if (v.outcome == core::Outcome::Success && vmean < cfg_.slow_fraction * vgood) {
       // Too slow for this stretch: faster; in turns keep the radius (adjust both). Only once
@@ -143,16 +125,6 @@ std::vector<core::FeedbackItem> Teacher::critique(const View& v) const {
     }
   }
   std::stable_sort(cands.begin(), cands.end(), [](const Cand& x, const Cand& y) { return x.score > y.score; });
-  if (cfg_.quiet_when_clean && v.outcome == core::Outcome::Success) {
-    // Nothing to correct (credit only): a clean run gets no feedback.
-    bool corrections = false;
-    for (const auto& c : cands)
-      corrections = corrections || (!c.item.credit && (cfg_.quiet_when_clean == 1 || c.score >= 2.0));
-    double vm = 0;
-    for (const auto& st : v.steps) vm += st.v;
-    vm /= n;
-    if (!corrections && vm >= cfg_.good_fraction * courseGoodSpeed(v.course)) return {};
-  }
   for (const auto& c : cands) {
     if (static_cast<int>(items.size()) >= cfg_.max_items) break;
     items.push_back(c.item);
@@ -166,8 +138,7 @@ PracticeJudge::PracticeJudge(const Teacher& t, const Course& c, int budget)
 bool PracticeJudge::record(const View& v, double completion, double speed_mean) {
   ++runs_;
   const auto& cfg = teacher_.config();
-  bool good = v.outcome == core::Outcome::Success && speed_mean >= cfg.good_fraction * good_speed_;
-  if (good && cfg.quiet_when_clean) good = teacher_.critique(v).empty();
+  const bool good = v.outcome == core::Outcome::Success && speed_mean >= cfg.good_fraction * good_speed_;
   streak_ = good ? streak_ + 1 : 0;
   // Rank a run as a person would: how far it got, then how fast; follow the trend of the
   // mean rank over the last trend_window runs.
@@ -176,13 +147,8 @@ bool PracticeJudge::record(const View& v, double completion, double speed_mean) 
   double trend = 0;
   for (std::size_t i = scores_.size() - w; i < scores_.size(); ++i) trend += scores_[i];
   trend /= static_cast<double>(w);
-  if (cfg.trend_full_window && w < static_cast<std::size_t>(cfg.trend_window)) {
-    // Too few runs for a trend yet.
-  } else if (trend > best_ + cfg.trend_margin) {
-    best_ = trend, since_best_ = 0;
-  } else {
-    ++since_best_;
-  }
+  if (trend > best_ + cfg.trend_margin) best_ = trend, since_best_ = 0;
+  else ++since_best_;
   if (streak_ >= cfg.satisfied_runs) return reason_ = "satisfied", true;
   if (since_best_ >= cfg.patience) return reason_ = "no further improvement", true;
   if (runs_ >= budget_) return reason_ = "budget", true;

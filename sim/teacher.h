@@ -4,7 +4,6 @@
 // bandwidths or predictions. It returns feedback items, each a segment of timesteps with
 // credit or an advice-operator, and decides when practice on a course should stop.
 #pragma once
-#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -43,23 +42,7 @@ struct TeacherConfig {
   // of the good speed; or when the mean rank of the last `trend_window` runs has not improved
   // by `trend_margin` for `patience` runs (a person judges the trend, not single runs); or
   // the budget.
-  int satisfied_runs = std::getenv("SCAFFOLD_T_SAT") ? std::atoi(std::getenv("SCAFFOLD_T_SAT")) : 5;
-  // A run that reached the finish at a good speed and shows nothing to correct gets no
-  // feedback (nothing is broken, so nothing is touched), and only such runs count towards
-  // satisfaction: the runs of a streak were driven by one policy.
-  // 0: off; 1: nothing at all to correct; 2: no border near-miss (slow stretches are let pass).
-  int quiet_when_clean = std::getenv("SCAFFOLD_T_CLEAN") ? std::atoi(std::getenv("SCAFFOLD_T_CLEAN")) : 0;
-  // The trend of the stopping rule counts only once trend_window runs have been seen.
-  bool trend_full_window = std::getenv("SCAFFOLD_T_TREND") != nullptr;
-  // An exit's correction starts where the drift towards the exit border began (the path last
-  // within `drift_floor` of the free half width from the centre on that side), at least
-  // failure_lookback and at most cause_lookback_max steps before the exit (0: off).
-  int cause_lookback_max = std::getenv("SCAFFOLD_T_CAUSE") ? std::atoi(std::getenv("SCAFFOLD_T_CAUSE")) : 0;
-  double drift_floor = 0.25;
-  // In a turn, a robot no faster than the good speed that drifts outwards is told to turn more
-  // at the same speed (operator 2 inc) rather than to tighten (operator 7, which also slows it);
-  // drifting inwards at or above the good speed: turn less (operator 2 dec) rather than loosen.
-  bool speed_aware_turns = std::getenv("SCAFFOLD_T_TURN") != nullptr;
+  int satisfied_runs = 5;
   double good_fraction = 0.8;
   int trend_window = 10;
   double trend_margin = 1.0;

@@ -19,6 +19,15 @@ EpisodeResult Arena::run(const core::CourseId& c, Controller& controller, std::u
   return runEpisode(track_, camera_, course(c), controller, seed, cfg_);
 }
 
+std::unique_ptr<Episode> Arena::begin(const Course& c, std::uint64_t seed, const std::optional<StartState>& start) const {
+  return std::make_unique<Episode>(track_, camera_, c, seed, cfg_, start);
+}
+
+EpisodeResult Arena::run(const Course& c, Controller& controller, std::uint64_t seed,
+                         const std::optional<StartState>& start) const {
+  return runEpisode(track_, camera_, c, controller, seed, cfg_, start);
+}
+
 namespace seeds {
 std::uint64_t demo(std::uint64_t s, int prim, int k) {
   return streamSeed(s, 10000 + 100 * static_cast<std::uint64_t>(prim) + static_cast<std::uint64_t>(k));
@@ -29,6 +38,10 @@ std::uint64_t practice(std::uint64_t s, int prim, int i) {
 std::uint64_t fullPractice(std::uint64_t s, int i) { return streamSeed(s, 50000 + static_cast<std::uint64_t>(i)); }
 std::uint64_t fullDemo(std::uint64_t s, int i) { return streamSeed(s, 60000 + static_cast<std::uint64_t>(i)); }
 std::uint64_t curve(std::uint64_t s) { return streamSeed(s, 80000); }
+std::uint64_t stretchDemo(std::uint64_t s, int phase, int j, int i, int k) {
+  return streamSeed(s, 100000 + 100000 * static_cast<std::uint64_t>(phase) + 10000 * static_cast<std::uint64_t>(j + 1) +
+                           10 * static_cast<std::uint64_t>(i) + static_cast<std::uint64_t>(k));
+}
 std::uint64_t evaluation(std::uint64_t s) { return streamSeed(s, 90000); }
 std::uint64_t workstation(core::RunKind kind, std::uint64_t n, int next_id) {
   // Distinct multipliers keep a demonstration's start apart from a practice run's.
@@ -110,6 +123,44 @@ const core::RunRecord& Teaching::keepDemonstration(const core::CourseId& c, std:
 const core::RunRecord& Teaching::demonstrate(const core::CourseId& c, std::uint64_t seed, Controller& hands,
                                              core::RouteCounts* added) {
   return keepDemonstration(c, seed, arena_->run(c, hands, seed), added);
+}
+
+Stretch Teaching::stretchOf(const core::RunRecord& run, int first, int last) const {
+  const int n = static_cast<int>(run.trace.size());
+  if (!run.full_trace || first < 0 || last < first || last >= n)
+    throw std::invalid_argument("stretch [" + std::to_string(first) + ", " + std::to_string(last) + "] is not within run " +
+                                std::to_string(run.id) + "'s " + std::to_string(n) + " steps");
+  const Track& t = arena_->track();
+  const Course c = arena_->course(run.course);
+  // Arc lengths by projection near the progress the run had made (a course may pass near itself).
+  const auto arcAt = [&](const core::TraceStep& st) {
+    Track::Projection hint;
+    const auto& sm = t.samples();
+    const double guess = c.s_start + st.progress;
+    hint.index = static_cast<std::size_t>(
+        std::lower_bound(sm.begin(), sm.end(), guess, [](const TrackSample& a, double x) { return a.s < x; }) - sm.begin());
+    hint.index = std::min(hint.index, sm.size() - 1);
+    return t.project(st.x, st.y, &hint).s;
+  };
+  const core::TraceStep& a = run.trace[static_cast<std::size_t>(first)];
+  const core::TraceStep& b = run.trace[static_cast<std::size_t>(last)];
+  Stretch s;
+  s.course = run.course;
+  s.along.id = run.course;
+  s.along.s_start = std::clamp(arcAt(a), c.s_start, c.s_end);
+  s.along.s_end = std::min(c.s_end, std::max(arcAt(b), s.along.s_start + 0.5));
+  s.start.pose = {a.x, a.y, a.theta};
+  s.start.velocity = core::Act(a.z[0], a.z[1]);
+  s.target = a.a;
+  return s;
+}
+
+const core::RunRecord* Teaching::demonstrateStretch(const Stretch& s, std::uint64_t seed, Controller& hands,
+                                                    core::RouteCounts* added) {
+  const EpisodeResult r = arena_->run(s.along, hands, seed, s.start);
+  if (added) *added = core::RouteCounts(static_cast<std::size_t>(s_.learner.datasetCount()), 0);
+  if (r.outcome == core::Outcome::OffTrack) return nullptr;
+  return &keepDemonstration(s.course, seed, r, added);
 }
 
 const core::RunRecord& Teaching::practise(const core::CourseId& c, std::uint64_t seed) {

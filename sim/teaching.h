@@ -37,6 +37,10 @@ class Arena {
   // A live episode (teleoperation), stepped by its caller.
   std::unique_ptr<Episode> begin(const core::CourseId& c, std::uint64_t seed) const;
   EpisodeResult run(const core::CourseId& c, Controller& controller, std::uint64_t seed) const;
+  // On an explicit course (e.g. one stretch of the track), optionally from a given start.
+  std::unique_ptr<Episode> begin(const Course& c, std::uint64_t seed, const std::optional<StartState>& start) const;
+  EpisodeResult run(const Course& c, Controller& controller, std::uint64_t seed,
+                    const std::optional<StartState>& start) const;
 
  private:
   Track track_;
@@ -51,6 +55,9 @@ std::uint64_t demo(std::uint64_t seed, int primitive, int k);      // k-th demon
 std::uint64_t practice(std::uint64_t seed, int primitive, int i);  // i-th phase-1 practice run on it
 std::uint64_t fullPractice(std::uint64_t seed, int i);             // i-th full-track practice run
 std::uint64_t fullDemo(std::uint64_t seed, int i);                 // the baseline's answer to it
+// The k-th stretch demonstration answering phase-`phase` practice run i (primitive j, or -1
+// for the full track).
+std::uint64_t stretchDemo(std::uint64_t seed, int phase, int j, int i, int k);
 std::uint64_t curve(std::uint64_t seed);                           // learning-curve evaluations
 std::uint64_t evaluation(std::uint64_t seed);                      // final evaluations, every policy
 // The workstation: the n-th run started in the window (n = 1, 2, ...) of a session whose
@@ -72,6 +79,17 @@ struct CorrectionPreview {
   // first step: that pose, then one point per step. World frame, metres.
   std::vector<Vec2> ghost;
   std::vector<int> policies;  // segmentPolicies of the segment
+};
+
+// One stretch [first, last] of a run, to be demonstrated again: the course from the arc length
+// of the robot at step `first` to that at step `last` (at least 0.5 m), the robot's pose and
+// measured velocity at `first`, and the velocity it was commanded there (where the teleop
+// target starts, so that the robot does not stop when the teacher takes over).
+struct Stretch {
+  core::CourseId course = core::CourseId::full();  // the run's course: where the points go
+  Course along;           // the stretch itself
+  StartState start;
+  core::Act target = core::Act::Zero();
 };
 
 // The datasets that predicted steps first..last of a run, first seen first (-1: teleoperation).
@@ -114,6 +132,14 @@ class Teaching {
   // A whole demonstration by scripted hands (a Demonstrator), kept.
   const core::RunRecord& demonstrate(const core::CourseId& c, std::uint64_t seed, Controller& hands,
                                      core::RouteCounts* added = nullptr);
+  // The stretch [first, last] of `run` (which needs its full trace); std::invalid_argument for
+  // a segment outside it.
+  Stretch stretchOf(const core::RunRecord& run, int first, int last) const;
+  // A demonstration of that stretch from its start (Demonstrator hands: its teleop target is
+  // set to the stretch's), kept like any demonstration unless it left the track: a careful
+  // teacher discards a demonstration that failed. Returns the kept run, or null.
+  const core::RunRecord* demonstrateStretch(const Stretch& s, std::uint64_t seed, Controller& hands,
+                                            core::RouteCounts* added = nullptr);
 
   // A practice run of `policy` (by default the course's own) from `seed`, recorded. Phase 1
   // for a dataset policy; the scaffolded policy's runs are phase 2 and move the session to

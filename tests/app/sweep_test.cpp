@@ -9,6 +9,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "app/sweep.h"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -70,4 +72,35 @@ TEST(Sweep, BadSeedListsAreRefused) {
   EXPECT_EQ(sh(kBin + " sweep --seeds 3-1 --out " + (base() / "x").string() + " 2>/dev/null"), 2);
   EXPECT_EQ(sh(kBin + " sweep --seeds a --out " + (base() / "x").string() + " 2>/dev/null"), 2);
   EXPECT_EQ(sh(kBin + " sweep --collect " + (base() / "nothing").string() + " 2>/dev/null"), 2);
+}
+
+namespace {
+// One seed's results.json with the policies' completions and FPS's phase-2 development.
+nlohmann::json seedResult(double sf, double sd, double sf_star, double sd_star, int runs, int points) {
+  nlohmann::json r;
+  r["track"] = "paper";
+  r["quick"] = false;
+  const auto pol = [](double c) {
+    return nlohmann::json{{"completion_mean", c}, {"speed_mean", 2.0}, {"complete", c == 100 ? 10 : 0}, {"runs", 10},
+                          {"course", "full"}};
+  };
+  r["policies"] = {{"SF_F", pol(sf)}, {"SD_F", pol(sd)}, {"SF_STAR", pol(sf_star)}, {"SD_STAR", pol(sd_star)}};
+  r["development"] = {{"SF_F", {{"practice_runs", runs}, {"datapoints", points}, {"stop_reason", "satisfied"}}}};
+  return r;
+}
+}  // namespace
+
+TEST(Sweep, GoalsAreJudgedOverEverySeed) {
+  const nlohmann::json sm = scaffold::app::sweepSummary(
+      {{1, seedResult(100, 40, 90, 95, 50, 2000)}, {2, seedResult(96, 60, 80, 70, 170, 3000)}, {3, seedResult(98, 50, 85, 60, 60, 1000)}});
+  EXPECT_EQ(sm["policies"]["SF_F"]["completion"]["median"].get<double>(), 98.0);
+  EXPECT_EQ(sm["policies"]["SF_F"]["success"]["complete"].get<int>(), 10);
+  const std::string md = scaffold::app::sweepMarkdown(sm);
+  EXPECT_NE(md.find("- met: SF_F completion median 98.0 % (goal >= 97.5 %)"), std::string::npos) << md;
+  EXPECT_NE(md.find("- met: SF_F completion on every seed >= 90 % (lowest 96.0 %)"), std::string::npos);
+  EXPECT_NE(md.find("- **not met**: SF_F mean speed median 2.00 m/s"), std::string::npos);
+  EXPECT_NE(md.find("- **not met**: phase-2 practice runs <= 159 on every seed (most 170; median 60"), std::string::npos);
+  EXPECT_NE(md.find("- met: phase-2 datapoints <= 4,503 on every seed (most 3000"), std::string::npos);
+  EXPECT_NE(md.find("- met: SD_F < SF_F in completion on every seed (3 of 3 seeds)"), std::string::npos);
+  EXPECT_NE(md.find("- **not met**: SD_STAR < SF_STAR in completion on every seed (2 of 3 seeds)"), std::string::npos);
 }

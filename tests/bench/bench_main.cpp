@@ -80,13 +80,15 @@ static void BM_CrossValidate(benchmark::State& st) {
 }
 BENCHMARK(BM_CrossValidate)->Arg(5000)->Unit(benchmark::kMillisecond);
 
-// The whole regression tuning of a 5000-point dataset (as the learner runs it).
+// The whole regression tuning of an n-point dataset (as the learner runs it, fresh: no warm
+// start). Held-out queries stay at most 1000 and training points at most 20,000, so the cost
+// grows linearly in n up to 20,000 and is flat beyond.
 static void BM_TuneBandwidth(benchmark::State& st) {
   const auto d = randomDataset(static_cast<std::size_t>(st.range(0)), 12);
   core::TuningConfig cfg;
   for (auto _ : st) benchmark::DoNotOptimize(core::tuneRegression(d, cfg));
 }
-BENCHMARK(BM_TuneBandwidth)->Arg(5000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TuneBandwidth)->Arg(1000)->Arg(5000)->Arg(20000)->Arg(40000)->Unit(benchmark::kMillisecond);
 
 // Selection among 6 datasets of 1000 points (k = 5), with the support check of the winner.
 static void BM_Select6(benchmark::State& st) {

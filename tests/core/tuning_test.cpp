@@ -95,3 +95,89 @@ TEST(Tuning, CancelStopsTuning) {
   flag = false;
   EXPECT_NO_THROW(tuneRegression(d, TuningConfig{}, control));
 }
+
+namespace {
+// The CV error at s as tuneRegression measures it (all rows train, at most max_points queries).
+double cvAt(const Dataset& d, const InvBandwidth& s, const TuningConfig& cfg) {
+  return cvRegressionError(observationMatrix(d), actionMatrix(d), s, cfg.folds, 1, cfg.max_points);
+}
+}  // namespace
+
+TEST(Tuning, TheSearchEndsAtALocalMinimumWithinItsBounds) {
+  const Dataset d = synthetic(400, 5);
+  TuningConfig cfg;
+  const InvBandwidth base = baseInvBandwidth(observationMatrix(d));
+  const InvBandwidth s = tuneRegression(d, cfg);
+  const double e = cvAt(d, s, cfg);
+  // No grid point is better, and no final step (x sqrt2 on one dimension or all) improves it.
+  for (double g : cfg.global_grid) EXPECT_LE(e, cvAt(d, base * g, cfg) + 1e-12) << g;
+  for (int k = 0; k <= kObsDim; ++k)
+    for (double f : {std::sqrt(2.0), 1 / std::sqrt(2.0)}) {
+      InvBandwidth x = s;
+      if (k < kObsDim) {
+        x[k] *= f;
+      } else {
+        x *= f;
+      }
+      bool inside = true;
+      for (int i = 0; i < kObsDim; ++i) inside = inside && x[i] / base[i] >= cfg.min_factor * 0.999 && x[i] / base[i] <= cfg.max_factor * 1.001;
+      if (inside) {
+        EXPECT_LE(e, cvAt(d, x, cfg) + 1e-12) << "dimension " << k << " factor " << f;
+      }
+    }
+  for (int k = 0; k < kObsDim; ++k) {
+    EXPECT_GE(s[k] / base[k], cfg.min_factor * 0.999);
+    EXPECT_LE(s[k] / base[k], cfg.max_factor * 1.001);
+  }
+  // Tighter bounds are respected: the noise dimensions want wide kernels, the relevant one narrow.
+  TuningConfig tight = cfg;
+  tight.min_factor = 0.5;
+  tight.max_factor = 2;
+  const InvBandwidth t = tuneRegression(d, tight);
+  for (int k = 0; k < kObsDim; ++k) {
+    EXPECT_GE(t[k] / base[k], 0.5 * 0.999) << k;
+    EXPECT_LE(t[k] / base[k], 2 * 1.001) << k;
+  }
+}
+
+TEST(Tuning, AWarmStartRefinesThePreviousBandwidth) {
+  const Dataset d = synthetic(400, 6);
+  const TuningConfig cfg;
+  const InvBandwidth base = baseInvBandwidth(observationMatrix(d));
+  // From a poor start the refinement never ends worse than where it started ...
+  const InvBandwidth start = base * 0.25;
+  const InvBandwidth s = tuneRegression(d, cfg, {}, &start);
+  EXPECT_LT(cvAt(d, s, cfg), cvAt(d, start, cfg));
+  // ... and it moves by steps of at most x2: every factor is start's times a power of sqrt2.
+  for (int k = 0; k < kObsDim; ++k) {
+    const double steps = std::log2(s[k] / start[k]) * 2;
+    EXPECT_NEAR(steps, std::round(steps), 1e-9) << k;
+  }
+  // Started at the fresh search's answer, it stays within one x2 step of it per dimension.
+  const InvBandwidth fresh = tuneRegression(d, cfg);
+  const InvBandwidth again = tuneRegression(d, cfg, {}, &fresh);
+  EXPECT_LE(cvAt(d, again, cfg), cvAt(d, fresh, cfg) + 1e-12);
+}
+
+TEST(Tuning, HeldOutQueriesAreAStrideOfTheRowsPredictedFromAllOthers) {
+  const Dataset d = synthetic(200, 7);
+  const ObsMatrix Z = observationMatrix(d);
+  const ActMatrix A = actionMatrix(d);
+  const InvBandwidth s = baseInvBandwidth(Z) * 4.0;
+  // max_queries >= rows: every row is held out, as without a limit.
+  EXPECT_DOUBLE_EQ(cvRegressionError(Z, A, s, 10, 1, 200), cvRegressionError(Z, A, s, 10, 1, 0));
+  // 100 queries: rows 0, 2, 4, ..., each predicted by an LWL model of the rows outside its fold.
+  double want = 0;
+  const Eigen::RowVector2d inv_var = (A.rowwise() - A.colwise().mean()).array().square().colwise().mean().inverse();
+  for (int i = 0; i < 200; i += 2) {
+    const int f = i * 10 / 200;
+    Dataset train;
+    for (int r = 0; r < 200; ++r)
+      if (r * 10 / 200 != f) train.points.push_back(d.points[static_cast<std::size_t>(r)]);
+    LwlModel m;
+    m.build(train, s);
+    const Act a = m.predict(d.points[static_cast<std::size_t>(i)].z).a;
+    want += ((a - d.points[static_cast<std::size_t>(i)].a).transpose().array().square() * inv_var.array()).sum();
+  }
+  EXPECT_NEAR(cvRegressionError(Z, A, s, 10, 2, 100), want / 100, 1e-9);
+}

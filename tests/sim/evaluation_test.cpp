@@ -6,8 +6,8 @@
 #include "test_util.h"
 
 #define PINNED_EVAL \
-  {{11.4222543699599, 1.0635094325662888}, {6.8778175149278242, 0.92991092040649592}, {6.2354295761280047, 1.0118693593531571}}
-#define PINNED_STEPS {216, 141, 120}
+  {{7.7764243775552586, 1.0347336250313333}, {13.711108646854399, 1.012501772244969}, {5.287958525012618, 1.0045372374124286}}
+#define PINNED_STEPS {150, 259, 102}
 
 using namespace scaffold;
 
@@ -68,9 +68,11 @@ TEST(Evaluation, ProgressCountsRunsAndCancelStops) {
   EXPECT_EQ(done.load(), 0);  // set before the start: no execution ran
 }
 
-// Pinned: a scaffolded policy learned from scripted demonstrations (tuned
-// bandwidths), evaluated on the full track, computed before the speed work. The speed work
-// may change sums in their last bits; these closed-loop results must not move beyond 1e-9.
+// Pinned: a scaffolded policy learned from scripted demonstrations (tuned bandwidths, the
+// search of docs/learner.md), evaluated on the full track. The values were taken from the
+// kernels as they are and re-taken when the bandwidth search changed; an optimisation that
+// reorders sums may change their last bits, but must not move these closed-loop results beyond
+// 1e-9.
 TEST(EvaluationPinned, ScaffoldedResultsUnchangedBySpeedWork) {
   const sim::Track& t = test::paperTrack();
   const sim::Camera cam(t);

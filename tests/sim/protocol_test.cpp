@@ -99,7 +99,20 @@ TEST(Protocol, PracticeRunsAndDatapointsAreAccountedFor) {
   EXPECT_EQ(static_cast<int>(full.size()), r.development.at("SF_F").practice_runs);
   for (const auto* p : full) EXPECT_EQ(p->policy, "scaffold");
   EXPECT_EQ(points(r.session), demo_points + fps_added + r.development.at("SF_F").datapoints);
-  EXPECT_LE(r.development.at("SF_STAR").practice_runs, r.development.at("SF_F").practice_runs);
+  // Both arms after the same number n* of full-track practice runs, the smaller of the two.
+  const int n_star = std::min(r.development.at("SF_F").practice_runs, r.development.at("SD_F").practice_runs);
+  EXPECT_EQ(r.development.at("SF_STAR").practice_runs, n_star);
+  EXPECT_EQ(r.development.at("SD_STAR").practice_runs, n_star);
+  EXPECT_LE(r.development.at("SF_STAR").datapoints, r.development.at("SF_F").datapoints);
+  EXPECT_LE(r.development.at("SD_STAR").datapoints, r.development.at("SD_F").datapoints);
+  // The baseline answers a full-track run with demonstrations of the stretches the teacher
+  // criticised (seconds, not the whole track), every point of them routed.
+  std::size_t sd_points = 0;
+  for (const auto* d : runs(r.demo_session, core::RunKind::Demo, 2, "full")) {
+    EXPECT_LT(d->trace.size(), 300u);
+    sd_points += d->trace.size();
+  }
+  EXPECT_EQ(sd_points, r.development.at("SD_F").datapoints);
 }
 
 TEST(Protocol, EvaluatesEveryPolicyOnItsCourse) {
@@ -107,7 +120,8 @@ TEST(Protocol, EvaluatesEveryPolicyOnItsCourse) {
   const std::vector<std::pair<std::string, std::string>> want = {
       {"PD_I.left", "left"}, {"PD_I.straight", "straight"}, {"PD_I.right", "right"}, {"PF_F.left", "left"},
       {"PF_F.straight", "straight"}, {"PF_F.right", "right"}, {"PD_F.left", "left"}, {"PD_F.straight", "straight"},
-      {"PD_F.right", "right"}, {"SF_I", "full"}, {"SF_STAR", "full"}, {"SF_F", "full"}, {"SD_I", "full"}, {"SD_F", "full"}};
+      {"PD_F.right", "right"}, {"SF_I", "full"}, {"SF_STAR", "full"}, {"SF_F", "full"}, {"SD_I", "full"}, {"SD_STAR", "full"},
+      {"SD_F", "full"}};
   ASSERT_EQ(r.evaluations.size(), want.size());
   for (std::size_t i = 0; i < want.size(); ++i) {
     EXPECT_EQ(r.evaluations[i].name, want[i].first);

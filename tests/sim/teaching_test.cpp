@@ -246,3 +246,50 @@ TEST(Teaching, TheSessionImageRoundTrips) {
   EXPECT_EQ(back->arena().track().json(), arena().track().json());
   EXPECT_THROW(sim::Teaching::open(path), std::runtime_error);  // gone
 }
+
+TEST(Teaching, AStretchStartsWhereTheRobotWas) {
+  sim::Teaching t(arena(), taughtState());
+  const core::RunRecord& r = t.practise(CourseId::full(), 5);
+  ASSERT_GT(r.trace.size(), 60u);
+  const sim::Stretch s = t.stretchOf(r, 20, 49);
+  const core::TraceStep& a = r.trace[20];
+  EXPECT_TRUE(s.course == CourseId::full());
+  EXPECT_EQ(s.start.pose.x, a.x);
+  EXPECT_EQ(s.start.pose.theta, a.theta);
+  EXPECT_EQ(s.start.velocity, core::Act(a.z[0], a.z[1]));  // the measured velocity there
+  EXPECT_EQ(s.target, a.a);                                  // the command the teleop target starts at
+  // The stretch runs from the robot's arc length at step 20 to that at step 49, within the course.
+  const sim::Course full = arena().course(CourseId::full());
+  EXPECT_NEAR(s.along.s_start, full.s_start + a.progress, 0.3);
+  EXPECT_NEAR(s.along.s_end, full.s_start + r.trace[49].progress, 0.3);
+  EXPECT_GE(s.along.s_end, s.along.s_start + 0.5);
+  EXPECT_LE(s.along.s_end, full.s_end);
+  const int n = static_cast<int>(r.trace.size());
+  EXPECT_THROW(t.stretchOf(r, -1, 3), std::invalid_argument);
+  EXPECT_THROW(t.stretchOf(r, 5, 4), std::invalid_argument);
+  EXPECT_THROW(t.stretchOf(r, 0, n), std::invalid_argument);
+}
+
+TEST(Teaching, AStretchDemonstrationIsKeptAndRoutedFromItsStart) {
+  sim::Teaching t(arena(), taughtState());
+  const core::RunRecord& r = t.practise(CourseId::full(), 5);
+  const int id = r.id;
+  const sim::Stretch s = t.stretchOf(r, 20, 79);
+  const core::Learner before = t.learner();
+  sim::Demonstrator hands(arena().track(), s.along, 6);
+  hands.setStartTarget(s.target);
+  core::RouteCounts added;
+  const core::RunRecord* d = t.demonstrateStretch(s, 6, hands, &added);
+  ASSERT_NE(d, nullptr);
+  EXPECT_EQ(d->kind, core::RunKind::Demo);
+  EXPECT_TRUE(d->course == CourseId::full());
+  EXPECT_EQ(d->trace.front().x, s.start.pose.x);  // it starts from the robot's pose ...
+  EXPECT_EQ(d->trace.front().z[0], s.start.velocity[0]);  // ... moving as the robot was
+  // Every demonstrated point is routed, as a full-track demonstration's are.
+  std::size_t n = 0;
+  for (auto x : added) n += x;
+  EXPECT_EQ(n, d->trace.size());
+  EXPECT_EQ(t.learner().totalPoints(), before.totalPoints() + n);
+  // A demonstration is not a practice run: feedback still goes on the practice run.
+  EXPECT_EQ(t.history().latestPractice()->id, id);
+}
