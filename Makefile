@@ -9,7 +9,7 @@ APT_PACKAGES := cmake g++ make pkg-config \
   libeigen3-dev libbox2d-dev libopencv-dev libosmesa6-dev nlohmann-json3-dev libnanoflann-dev \
   libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth xdotool clang libclang-rt-14-dev parallel
 
-.PHONY: sweep deps build test sanitize fuzz fuzz-build fuzz-smoke soak run run-headless reproduce screenshots bench clean
+.PHONY: sweep docs-reproduction deps build test sanitize fuzz fuzz-build fuzz-smoke soak run run-headless reproduce screenshots bench clean
 
 deps:
 	@missing=""; for p in $(APT_PACKAGES); do \
@@ -77,6 +77,12 @@ reproduce: build
 SEEDS ?= 1-10
 sweep: build
 	$(BUILD)/app/scaffold sweep --seeds $(SEEDS) --jobs $(JOBS) --out $(OUT)/sweep
+
+# docs/reproduction/: the sweep's summary and its seed-1 reproduction (docs/reproduction.md).
+docs-reproduction: sweep
+	cp $(OUT)/sweep/sweep.json $(OUT)/sweep/sweep.md $(OUT)/sweep/sweep_spread.png docs/reproduction/
+	cp $(OUT)/sweep/seed-1/report.md $(OUT)/sweep/seed-1/results.json $(OUT)/sweep/seed-1/learning_curve.csv \
+	  $(OUT)/sweep/seed-1/fig*.png docs/reproduction/
 
 # The images in docs/, headless (no display: offscreen Qt, OSMesa): the reproduction report's
 # figures from a fresh full reproduction, and the user guide's screenshots of its session.

@@ -182,7 +182,7 @@ std::string goalsMarkdown(const json& sm) {
   }
   for (const auto& [name, p] : P.items())
     if (name.rfind("SF_F@", 0) == 0) {
-      std::snprintf(buf, sizeof buf, "%s completion median %.1f %% (goal >= 90 %% on a track within paper.json's curvature range)",
+      std::snprintf(buf, sizeof buf, "%s completion median %.1f %% (goal >= 90 %% where the track stays within the training track's curvatures)",
                     name.c_str(), p["completion"]["median"].get<double>());
       line(p["completion"]["median"].get<double>() >= 90, buf);
     }
