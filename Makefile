@@ -65,6 +65,7 @@ soak: build
 # The teaching workstation on the default track (needs a display; `make run-headless` runs
 # the quick reproduction instead).
 run: build
+	@echo "Where to start: File > Open example (a taught robot to correct), or pick a course and Demonstrate (Ctrl+D). F1 lists the keys."
 	$(BUILD)/app/scaffold
 
 run-headless: build
@@ -92,9 +93,11 @@ screenshots: build
 	cp $(OUT)/reproduce/report.md $(OUT)/reproduce/results.json $(OUT)/reproduce/learning_curve.csv \
 	  $(OUT)/reproduce/fig*.png docs/reproduction/
 	mkdir -p $(SHOTS)
-	@set -e; S=$(OUT)/reproduce/session.json; B="env -u DISPLAY -u WAYLAND_DISPLAY $(BUILD)/app/scaffold"; \
-	$$B screenshot $$S --out $(SHOTS)/main.png; \
-	$$B screenshot $$S --out $(SHOTS)/support-map.png --run 1 --support-map 1.5; \
+	@set -e; S=$(OUT)/reproduce/session.json; E=$(BUILD)/resources/sessions/example.json; \
+	B="env -u DISPLAY -u WAYLAND_DISPLAY $(BUILD)/app/scaffold"; \
+	$$B screenshot $$E --out $(SHOTS)/main.png --size 1600x1000; \
+	$$B screenshot $$E --out $(SHOTS)/main-900x600.png --size 900x600; \
+	$$B screenshot $$E --out $(SHOTS)/support-map.png --support-map 1.5; \
 	$$B screenshot $$S --out $(SHOTS)/evaluate.png --view evaluate --runs 20; \
 	$$B screenshot $$S --out $(SHOTS)/learning-curve.png --view learning; \
 	$$B screenshot $$S --out $(SHOTS)/selection.png --view selection; \

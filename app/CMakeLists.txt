@@ -1,4 +1,5 @@
 add_library(scaffold_cli STATIC cli_common.cpp cmd_import.cpp cmd_inspect.cpp cmd_predict.cpp cmd_export.cpp cmd_evaluate.cpp cmd_reproduce.cpp cmd_soak.cpp cmd_render.cpp cmd_video.cpp cmd_reference.cpp cmd_sweep.cpp sweep.cpp cmd_clone.cpp report.cpp plots.cpp)
+target_sources(scaffold_cli PRIVATE cmd_example.cpp)
 target_link_libraries(scaffold_cli PUBLIC scaffold_sim scaffold_headless Qt6::Core)
 target_compile_definitions(scaffold_cli PUBLIC SCAFFOLD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(SCAFFOLD_BUILD_UI)
@@ -8,3 +9,14 @@ else()
   add_executable(scaffold main.cpp gui_stub.cpp)
   target_link_libraries(scaffold PRIVATE scaffold_cli)
 endif()
+
+# The example session (File > Open example): made by the scripted teacher at build time, in
+# about a second, rather than kept in the repository (2.7 MB); deterministic in its seed.
+set(SCAFFOLD_EXAMPLE_SESSION ${PROJECT_BINARY_DIR}/resources/sessions/example.json)
+add_custom_command(OUTPUT ${SCAFFOLD_EXAMPLE_SESSION}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/resources/sessions
+  COMMAND env -u DISPLAY -u WAYLAND_DISPLAY $<TARGET_FILE:scaffold> example --seed 1 --out ${SCAFFOLD_EXAMPLE_SESSION}
+  DEPENDS scaffold ${PROJECT_SOURCE_DIR}/resources/tracks/paper.json
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  COMMENT "Making the example session (scaffold example)")
+add_custom_target(example_session ALL DEPENDS ${SCAFFOLD_EXAMPLE_SESSION})

@@ -67,6 +67,7 @@ int cmdExport(const QStringList& args);
 int cmdEvaluate(const QStringList& args);
 int cmdReproduce(const QStringList& args);
 int cmdSoak(const QStringList& args);
+int cmdExample(const QStringList& args);
 int cmdRender(const QStringList& args);
 int cmdVideo(const QStringList& args);
 int cmdReference(const QStringList& args);

@@ -1,5 +1,6 @@
 #include "core/operators.h"
 
+#include <cstdio>
 #include <stdexcept>
 
 namespace scaffold::core {
@@ -71,6 +72,33 @@ Act applyOperator(int op, int param, const Act& a, double progress, const Operat
     }
   }
   return limits.clamp(out);
+}
+
+namespace {
+std::string number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
+}
+}  // namespace
+
+std::string effectText(int op, int param, const OperatorAmounts& amounts) {
+  std::string out;
+  for (const BaseStep& st : composition(op, param)) {
+    const bool tr = st.dim == kTr;
+    std::string part = tr ? "v " : "ω ";
+    const std::string sign = st.sign > 0 ? "+" : "\u2212";  // U+2212 minus sign
+    switch (st.kind) {
+      case BaseKind::Static:
+        part += sign + number(tr ? amounts.static_tr : amounts.static_rot) + (tr ? " m/s" : " rad/s");
+        break;
+      case BaseKind::Fractional: part += "× " + number(1.0 + st.sign * amounts.fraction); break;
+      case BaseKind::Zero: part += "= 0"; break;
+      case BaseKind::Ramp: part += "× 1 → " + number(1.0 + st.sign * amounts.ramp_fraction) + " along the segment"; break;
+    }
+    out += (out.empty() ? "" : ", ") + part;
+  }
+  return out;
 }
 
 }  // namespace scaffold::core

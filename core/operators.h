@@ -44,4 +44,9 @@ std::vector<BaseStep> composition(int op, int param);
 Act applyOperator(int op, int param, const Act& a, double progress, const OperatorAmounts& amounts,
                   const Limits& limits);
 
+// What operator `op` with parameter `param` does to each point of a segment, written out from
+// its composition with the amounts (UTF-8): "ω × 1.25, v × 0.75" for 7 tighten, "ω −0.25 rad/s"
+// for 0 cw, "v × 1 → 1.25 along the segment" for 5 inc. Throws like composition().
+std::string effectText(int op, int param, const OperatorAmounts& amounts);
+
 }  // namespace scaffold::core

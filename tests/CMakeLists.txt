@@ -25,7 +25,8 @@ scaffold_test(sim_tests unit
   sim/track_test.cpp sim/world_test.cpp sim/camera_test.cpp sim/features_test.cpp
   sim/teleop_test.cpp sim/episode_test.cpp sim/policy_test.cpp sim/evaluation_test.cpp
   sim/replay_test.cpp sim/support_map_test.cpp sim/teaching_test.cpp sim/teacher_test.cpp sim/demonstrator_test.cpp
-  sim/protocol_test.cpp sim/reference_test.cpp)
+  sim/protocol_test.cpp sim/reference_test.cpp
+  sim/suggestions_test.cpp sim/example_test.cpp)
 # Closed-loop learning checks, minutes in a sanitizer build: Release only (make test excludes them there).
 scaffold_test(learning_tests integration sim/cloning_test.cpp)
 scaffold_test(cli_tests integration app/cli_test.cpp)
@@ -41,12 +42,28 @@ add_dependencies(cli_tests scaffold)
 if(SCAFFOLD_BUILD_UI)
 # Workstation tests need an X display: run under xvfb-run.
 set(CMAKE_AUTOMOC ON)
-add_executable(ui_tests ui/main_window_test.cpp)
+# One binary holds every test class; ctest runs each class as its own test (ui_tests NAME).
+set(SCAFFOLD_UI_TESTS main_window feedback_dock run_presenter teaching_commands teleop_loop world_view shortcuts
+  background_task demo_bar
+  history_dock wording)
+set(SCAFFOLD_UI_TEST_SOURCES ui/ui_test_main.cpp)
+foreach(t ${SCAFFOLD_UI_TESTS})
+  list(APPEND SCAFFOLD_UI_TEST_SOURCES ui/${t}_test.cpp)
+endforeach()
+add_executable(ui_tests ${SCAFFOLD_UI_TEST_SOURCES})
 target_link_libraries(ui_tests PRIVATE scaffold_ui Qt6::Test)
+add_dependencies(ui_tests example_session)  # File > Open example
 target_compile_definitions(ui_tests PRIVATE SCAFFOLD_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SCAFFOLD_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 find_program(XVFB_RUN xvfb-run REQUIRED)
-add_test(NAME ui_main_window COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:ui_tests>)
-set_tests_properties(ui_main_window PROPERTIES LABELS gui TIMEOUT 300)
+foreach(t ${SCAFFOLD_UI_TESTS})
+  add_test(NAME ui_${t} COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:ui_tests> ${t})
+  set_tests_properties(ui_${t} PROPERTIES LABELS gui TIMEOUT 300)
+endforeach()
+# The scene renderer's colours and drawing, headless (OSMesa): no display needed.
+add_executable(render_unit_tests ui/scene_renderer_test.cpp)
+target_link_libraries(render_unit_tests PRIVATE scaffold_headless GTest::gtest GTest::gtest_main)
+target_compile_definitions(render_unit_tests PRIVATE SCAFFOLD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(render_unit_tests PROPERTIES LABELS unit TIMEOUT 120 DISCOVERY_TIMEOUT 60)
 find_program(XDOTOOL xdotool REQUIRED)
 add_test(NAME ui_quit_real_binary COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" ${CMAKE_CURRENT_SOURCE_DIR}/ui/quit_test.sh $<TARGET_FILE:scaffold>)
 set_tests_properties(ui_quit_real_binary PROPERTIES LABELS gui TIMEOUT 120)

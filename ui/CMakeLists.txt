@@ -17,5 +17,7 @@ set(CMAKE_AUTOMOC ON)
 add_library(scaffold_ui STATIC main_window.cpp teaching_commands.cpp run_presenter.cpp teaching_toolbar.cpp
   feedback_dock.cpp playback_dock.cpp datasets_dock.cpp history_dock.cpp analysis_dock.cpp
   background_task.cpp shortcuts.cpp teleop_loop.cpp recent_files.cpp video_export.cpp
-  world_view.cpp speed_plot.cpp evaluate_view.cpp learning_curve_view.cpp selection_view.cpp camera_panel.cpp)
+  world_view.cpp speed_plot.cpp evaluate_view.cpp learning_curve_view.cpp selection_view.cpp camera_panel.cpp
+  demo_bar.cpp wording.cpp)
+target_compile_definitions(scaffold_ui PRIVATE SCAFFOLD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(scaffold_ui PUBLIC scaffold_render scaffold_headless scaffold_sim Qt6::Widgets Qt6::OpenGLWidgets Qt6::Concurrent Qt6::Charts)

@@ -30,9 +30,12 @@ QChartView* makeChart(const QString& title, QWidget* parent) {
   auto* chart = new QChart();
   chart->setTitle(title);
   chart->legend()->setAlignment(Qt::AlignBottom);
+  chart->setMargins(QMargins(4, 4, 4, 4));
   auto* v = new QChartView(chart, parent);
   v->setRenderHint(QPainter::Antialiasing);
-  v->setMinimumHeight(120);
+  // Below this the title, legend and axes leave no plot; the dock scrolls instead (the value
+  // axis thins its ticks to the plot's height, chart_axis.h).
+  v->setMinimumSize(260, 150);
   return v;
 }
 
@@ -42,6 +45,8 @@ QString pm(double m, double s, int prec) { return QString("%1 ± %2").arg(m, 0, 
 EvaluateView::EvaluateView(QWidget* parent) : QWidget(parent) {
   auto* top = new QHBoxLayout;
   target_ = new QComboBox(this);
+  target_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  target_->setMinimumContentsLength(16);
   runs_ = new QSpinBox(this);
   runs_->setRange(1, 10000);
   runs_->setValue(20);
@@ -71,23 +76,33 @@ EvaluateView::EvaluateView(QWidget* parent) : QWidget(parent) {
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   table_->horizontalHeader()->setStretchLastSection(true);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-  table_->setMinimumHeight(60);
-  completion_ = makeChart(tr("Completion (mean % of the course)"), this);
-  speed_ = makeChart(tr("Translational speed (m/s)"), this);
-  auto* charts = new QHBoxLayout;
-  charts->addWidget(completion_);
-  charts->addWidget(speed_);
+  table_->setMinimumSize(240, 100);
+  // The x axis is the table's row number, said in the titles (an axis title would take the
+  // height a docked chart needs for its plot).
+  completion_ = makeChart(tr("Completion % by table row"), this);
+  completion_->chart()->legend()->hide();  // one series: the title says it
+  speed_ = makeChart(tr("Speed m/s by table row"), this);
+  status_->setWordWrap(true);
+  progress_->setMaximumWidth(200);
+  progress_->hide();  // shown while an evaluation runs
+  auto* state = new QHBoxLayout;
+  state->addWidget(progress_);
+  state->addWidget(status_, 1);
+  // The table and the two charts side by side: a low dock gives each its full height.
+  auto* results = new QHBoxLayout;
+  results->addWidget(table_, 3);
+  results->addWidget(completion_, 2);
+  results->addWidget(speed_, 2);
   auto* l = new QVBoxLayout(this);
   l->addLayout(top);
-  l->addWidget(progress_);
-  l->addWidget(status_);
-  l->addWidget(table_);
-  l->addLayout(charts, 1);
+  l->addLayout(state);
+  l->addLayout(results, 1);
   task_ = new BackgroundTask(this);
   connect(task_, &BackgroundTask::progress, progress_, &QProgressBar::setValue);
   connect(task_, &BackgroundTask::runningChanged, this, [this](bool on) {
     run_->setEnabled(!on);
     stop_->setEnabled(on);
+    progress_->setVisible(on);
   });
   connect(run_, &QPushButton::clicked, this,
           [this] { start(target_->currentIndex(), runs_->value(), static_cast<std::uint64_t>(seed_->value())); });
@@ -229,9 +244,8 @@ void EvaluateView::refreshResults() {
     ch->addSeries(series);
     auto* x = new QBarCategoryAxis;
     x->append(cats.isEmpty() ? QStringList{" "} : cats);
-    x->setTitleText(tr("evaluation (table row)"));
     auto* y = new QValueAxis;
-    roundAxis(y, std::max(1.0, top * 1.1), 5, ymax > 0);
+    roundAxisFitted(ch, y, std::max(1.0, top * 1.1), 5, ymax > 0);
     ch->addAxis(x, Qt::AlignBottom);
     ch->addAxis(y, Qt::AlignLeft);
     series->attachAxis(x);

@@ -28,7 +28,7 @@ class EvaluateView : public QWidget {
  public:
   explicit EvaluateView(QWidget* parent = nullptr);
   ~EvaluateView() override;
-  void setTeaching(const sim::Teaching* t);  // refreshes the policy list; keeps the results table
+  void setTeaching(const sim::Teaching* t);  // refreshes the policy list (results stay until clearResults)
   // While the window re-derives the learner no evaluation starts (it would copy a learner
   // that is being changed).
   void setLearnerBusy(bool busy) { learner_busy_ = busy; }

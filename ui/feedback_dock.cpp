@@ -1,103 +1,274 @@
 #include "ui/feedback_dock.h"
 
+#include <QAction>
 #include <QComboBox>
+#include <QFormLayout>
+#include <QFrame>
 #include <QLabel>
+#include <QListWidget>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QTimer>
 #include <QVBoxLayout>
 
-#include "core/operators.h"
 #include "ui/shortcuts.h"
+#include "ui/wording.h"
 
 namespace scaffold::ui {
 
-FeedbackDock::FeedbackDock(QWidget* parent) : QDockWidget(tr("Feedback"), parent) {
+namespace {
+QLabel* wrapped(QWidget* parent) {
+  auto* l = new QLabel(parent);
+  l->setWordWrap(true);
+  l->setTextFormat(Qt::PlainText);
+  l->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Minimum);
+  return l;
+}
+QString keyOf(Command c) { return shortcutOf(c).keys.value(0).toString(QKeySequence::NativeText); }
+}  // namespace
+
+FeedbackDock::FeedbackDock(QAction* suggest, QWidget* parent) : QDockWidget(tr("Feedback"), parent) {
   setObjectName("FeedbackDock");
   auto* w = new QWidget(this);
   auto* l = new QVBoxLayout(w);
-  selection_ = new QLabel(w);
-  selection_->setWordWrap(true);
+  selection_ = wrapped(w);
+  selection_->setObjectName("SegmentText");
   op_ = new QComboBox(w);
   op_->setObjectName("OperatorBox");
-  op_->addItem(tr("Credit (add as executed)"), -1);
-  for (const auto& o : core::operatorTable()) op_->addItem(QString("%1  %2").arg(o.id).arg(QString::fromStdString(o.name)), o.id);
+  // Shrinks with the dock (the popup shows the whole names).
+  op_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  op_->setMinimumContentsLength(12);
   param_ = new QComboBox(w);
   param_->setObjectName("ParameterBox");
-  preview_ = new QLabel(w);
-  preview_->setWordWrap(true);
+  param_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  param_->setMinimumContentsLength(8);
+  auto* form = new QFormLayout;
+  form->setRowWrapPolicy(QFormLayout::WrapLongRows);
+  form->addRow(tr("Correction:"), op_);
+  form->addRow(tr("Parameter:"), param_);
+  effect_ = wrapped(w);
+  effect_->setObjectName("EffectText");
+  preview_ = wrapped(w);
   const Shortcut& apply = shortcutOf(Command::ApplyFeedback);
-  apply_ = new QPushButton(tr("%1 (%2)").arg(tr(apply.text), apply.key.toString(QKeySequence::NativeText)), w);
-  apply_->setShortcut(apply.key);
-  for (QWidget* x : std::initializer_list<QWidget*>{selection_, op_, param_, preview_, apply_}) l->addWidget(x);
-  l->addStretch();
-  setWidget(w);
-  connect(op_, &QComboBox::currentIndexChanged, this, [this] {
-    param_->clear();
-    const int op = operatorId();
-    if (op >= 0)
-      for (std::size_t k = 0; k < core::operatorTable()[static_cast<std::size_t>(op)].params.size(); ++k)
-        param_->addItem(QString::fromStdString(core::operatorTable()[static_cast<std::size_t>(op)].params[k]), static_cast<int>(k));
-    param_->setEnabled(op >= 0);
+  apply_ = new QPushButton(tr("%1 (%2)").arg(tr(apply.text), keyOf(Command::ApplyFeedback)), w);
+  apply_->setObjectName("ApplyButton");
+  apply_->setShortcut(apply.keys.value(0));
+  segment_actions_ = new QHBoxLayout;
+  segment_actions_->addWidget(apply_);
+  segment_actions_->addStretch();
+  apply_hint_ = wrapped(w);
+  apply_hint_->setObjectName("ApplyHint");
+  auto* line = new QFrame(w);
+  line->setFrameShape(QFrame::HLine);
+  auto* ask = new QPushButton(tr("Suggest feedback (%1)").arg(keyOf(Command::SuggestFeedback)), w);
+  ask->setObjectName("SuggestButton");
+  ask->setToolTip(tr("The scripted teacher's second opinion on the latest practice run: what it would correct, and why"));
+  connect(ask, &QPushButton::clicked, suggest, &QAction::trigger);
+  auto* ask_row = new QHBoxLayout;
+  ask_row->addWidget(ask);
+  ask_row->addStretch();
+  suggest_status_ = wrapped(w);
+  suggestions_ = new QListWidget(w);
+  suggestions_->setObjectName("SuggestionList");
+  suggestions_->setWordWrap(true);
+  suggestions_->setTextElideMode(Qt::ElideNone);
+  suggestions_->setSpacing(3);
+  suggestions_->setAlternatingRowColors(true);
+  suggest_hint_ = wrapped(w);
+  suggest_hint_->setText(tr("Click a suggestion to load its segment and correction into the palette above; look at "
+                            "the preview, then Apply, change it, or ignore it."));
+  l->addWidget(selection_);
+  l->addLayout(form);
+  l->addWidget(effect_);
+  l->addWidget(preview_);
+  l->addLayout(segment_actions_);
+  l->addWidget(apply_hint_);
+  l->addWidget(line);
+  l->addLayout(ask_row);
+  l->addWidget(suggest_status_);
+  l->addWidget(suggestions_);
+  l->addWidget(suggest_hint_);
+  l->addStretch(1);
+  // A short dock scrolls instead of clipping the text.
+  auto* scroll = new QScrollArea(this);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  scroll->setWidget(w);
+  setWidget(scroll);
+  connect(op_, &QComboBox::currentIndexChanged, this, &FeedbackDock::operatorChanged);
+  connect(param_, &QComboBox::currentIndexChanged, this, [this] {
+    updateEffect();
     emit choiceChanged();
   });
-  connect(param_, &QComboBox::currentIndexChanged, this, [this] { emit choiceChanged(); });
   connect(apply_, &QPushButton::clicked, this, [this] { emit applyRequested(); });
-  setOperator(7);  // adjust turn: a common first choice
-  showNoSelection();
+  connect(suggestions_, &QListWidget::itemClicked, this, [this](QListWidgetItem* it) { emit suggestionChosen(suggestions_->row(it)); });
+  connect(suggestions_, &QListWidget::itemActivated, this, [this](QListWidgetItem* it) { emit suggestionChosen(suggestions_->row(it)); });
+  setAmounts({});
+  setApply(false, {});
+  showNoSelection({});
+  clearSuggestions();
+}
+
+void FeedbackDock::setAmounts(const core::OperatorAmounts& a) {
+  amounts_ = a;
+  const int keep = operatorId();
+  const int keep_param = param_->currentIndex();  // -1: none
+  QSignalBlocker b(op_);
+  op_->clear();
+  op_->addItem(tr("— choose —"), kNoChoice);
+  op_->addItem(tr("Credit: add the steps as driven"), -1);
+  op_->setItemData(1, tr("Positive credit: the segment's observations and actions are added unchanged"), Qt::ToolTipRole);
+  for (const auto& o : core::operatorTable()) {
+    op_->addItem(QString("%1  %2").arg(o.id).arg(operatorName(o.id)), o.id);
+    op_->setItemData(op_->count() - 1, operatorToolTip(o.id, amounts_), Qt::ToolTipRole);
+  }
+  op_->setCurrentIndex(std::max(0, op_->findData(keep)));
+  b.unblock();
+  operatorChanged();  // the parameters and their tooltips again
+  if (keep_param >= 0 && keep_param < param_->count()) param_->setCurrentIndex(keep_param);
+}
+
+void FeedbackDock::operatorChanged() {
+  const QSignalBlocker b(param_);
+  param_->clear();
+  const int op = operatorId();
+  if (op >= 0) {
+    const auto& params = core::operatorTable()[static_cast<std::size_t>(op)].params;
+    for (int k = 0; k < static_cast<int>(params.size()); ++k) {
+      param_->addItem(QString::fromStdString(params[static_cast<std::size_t>(k)]), k);
+      param_->setItemData(k, parameterText(op, k, amounts_), Qt::ToolTipRole);
+    }
+  }
+  param_->setEnabled(op >= 0);
+  updateEffect();
+  emit choiceChanged();
 }
 
 bool FeedbackDock::setOperator(int op, const std::string& param) {
   const int row = op_->findData(op);
   if (row < 0) return false;
+  int p = 0;
+  if (!param.empty()) {
+    p = op >= 0 ? core::parameterIndex(op, param) : -1;
+    if (p < 0) return false;
+  }
   op_->setCurrentIndex(row);
-  if (param.empty()) return true;
-  const int p = op >= 0 ? core::parameterIndex(op, param) : -1;
-  if (p < 0) return false;
-  param_->setCurrentIndex(param_->findData(p));
+  if (op >= 0) param_->setCurrentIndex(param_->findData(p));
   return true;
 }
 
-int FeedbackDock::operatorId() const { return op_->currentData().toInt(); }
+int FeedbackDock::operatorId() const { return op_->currentIndex() < 0 ? kNoChoice : op_->currentData().toInt(); }
 
-core::FeedbackItem FeedbackDock::item(int first, int last) const {
+std::optional<core::FeedbackItem> FeedbackDock::item(int first, int last) const {
   const int op = operatorId();
-  if (op < 0) return {first, last, true, -1, -1};
-  return {first, last, false, op, param_->currentData().toInt()};
+  if (op == kNoChoice) return std::nullopt;
+  if (op < 0) return core::FeedbackItem{first, last, true, -1, -1};
+  return core::FeedbackItem{first, last, false, op, param_->currentData().toInt()};
 }
 
-QString FeedbackDock::describe(const core::FeedbackItem& it) {
-  if (it.credit) return tr("Credit");
-  const auto& params = core::operatorTable().at(static_cast<std::size_t>(it.op)).params;
-  return tr("Operator %1 %2").arg(it.op).arg(QString::fromStdString(params.at(static_cast<std::size_t>(it.param))));
+void FeedbackDock::updateEffect() {
+  const int op = operatorId();
+  if (op == kNoChoice) return effect_->setText(tr("Choose what to tell the robot about the segment: credit (it was good) "
+                                                  "or an advice-operator (hover an entry for what it does)."));
+  if (op < 0) return effect_->setText(tr("Credit: the segment's steps are added to the data as they were driven."));
+  effect_->setText(parameterText(op, std::max(0, param_->currentData().toInt()), amounts_));
 }
 
-void FeedbackDock::setApplyEnabled(bool on) { apply_->setEnabled(on); }
+void FeedbackDock::setApply(bool enabled, const QString& hint) {
+  apply_->setEnabled(enabled);
+  apply_hint_->setText(hint);
+  apply_hint_->setVisible(!hint.isEmpty());
+}
 
-void FeedbackDock::showNoSelection() {
-  selection_->setText(tr("No segment selected: drag along the path, click a step, shift-click to extend, double-click a colour stretch."));
+bool FeedbackDock::applyEnabled() const { return apply_->isEnabled(); }
+
+QString FeedbackDock::applyHint() const { return apply_hint_->text(); }
+
+void FeedbackDock::addSegmentAction(QAbstractButton* b) { segment_actions_->insertWidget(segment_actions_->count() - 1, b); }
+
+void FeedbackDock::showNoSelection(const QString& hint) {
+  selection_->setText(hint.isEmpty() ? tr("No segment selected: drag along the path, click a step, shift-click to "
+                                          "extend, double-click a colour stretch.")
+                                     : hint);
   preview_->clear();
+  preview_->hide();
 }
+
+QString FeedbackDock::segmentText() const { return selection_->text(); }
 
 void FeedbackDock::showSegment(const core::RunRecord& r, int first, int last, const sim::CorrectionPreview* p,
                                const std::vector<QString>& names) {
   QStringList policies;
   for (const QString& n : names) policies << n;
-  selection_->setText(tr("Steps %1–%2 (%3 steps, t = %4–%5 s), predicted by: %6")
+  selection_->setText(tr("Steps %1–%2 (%3, t = %4–%5 s), predicted by: %6")
                           .arg(first)
                           .arg(last)
-                          .arg(last - first + 1)
+                          .arg(stepsText(last - first + 1))
                           .arg(r.trace[static_cast<std::size_t>(first)].t, 0, 'f', 2)
                           .arg(r.trace[static_cast<std::size_t>(last)].t, 0, 'f', 2)
                           .arg(policies.join(", ")));
-  if (!p) {
-    preview_->setText(tr("This older run keeps only its path: feedback needs a recent run."));
-    return;
-  }
-  preview_->setText(tr("Executed mean v %1 m/s, ω %2 rad/s\nCorrected mean v %3 m/s, ω %4 rad/s\n(blue line on the track: "
-                       "the path the corrected actions would drive)")
+  preview_->show();
+  if (!r.full_trace) return preview_->setText(tr("This older run keeps only its path: feedback needs a recent run."));
+  if (!p) return preview_->setText(tr("Choose a correction to see its preview."));
+  preview_->setText(tr("Executed mean v %1 m/s, ω %2 rad/s\nCorrected mean v %3 m/s, ω %4 rad/s\n(cyan line on the "
+                       "track: where the corrected actions would drive)")
                         .arg(p->executed_mean[0], 0, 'f', 2)
                         .arg(p->executed_mean[1], 0, 'f', 2)
                         .arg(p->corrected_mean[0], 0, 'f', 2)
                         .arg(p->corrected_mean[1], 0, 'f', 2));
 }
+
+void FeedbackDock::showSuggestions(const std::vector<SuggestionRow>& rows, const QString& status) {
+  suggestions_->clear();
+  for (const auto& r : rows) {
+    QString reason = r.reason;
+    if (!reason.isEmpty()) reason[0] = reason[0].toUpper();
+    const QString text = QString("%1%2\n→ %3, steps %4–%5")
+                             .arg(r.applied ? tr("✓ applied: ") : QString(), reason, itemText(r.item))
+                             .arg(r.item.first)
+                             .arg(r.item.last);
+    auto* it = new QListWidgetItem(text, suggestions_);
+    if (!r.item.credit) it->setToolTip(parameterText(r.item.op, r.item.param, amounts_));
+  }
+  suggest_status_->setText(status);
+  suggest_status_->setVisible(!status.isEmpty());
+  suggestions_->setVisible(!rows.empty());
+  suggest_hint_->setVisible(!rows.empty());
+  // In a short dock, scroll down to them.
+  QWidget* last = rows.empty() ? static_cast<QWidget*>(suggest_status_) : suggest_hint_;
+  QTimer::singleShot(0, this, [this, last] {  // once the layout has placed them
+    fitSuggestionList();
+    if (auto* scroll = qobject_cast<QScrollArea*>(widget())) scroll->ensureWidgetVisible(last);
+  });
+}
+
+// As tall as its rows (up to 260 px), so the hint stays close under them; the rows wrap at
+// the list's width, so this is measured once the list is shown and laid out.
+void FeedbackDock::fitSuggestionList() {
+  // The item's text wrapped at the viewport's width (less the item's margins, ~8 px): the
+  // view's own sizeHintForRow does not wrap.
+  const QFontMetrics fm = suggestions_->fontMetrics();
+  const int wrap = std::max(60, suggestions_->viewport()->width() - 2 * suggestions_->spacing() - 8);
+  int h = 2 * suggestions_->frameWidth();
+  for (int i = 0; i < suggestions_->count(); ++i)
+    h += fm.boundingRect(QRect(0, 0, wrap, 10000), Qt::TextWordWrap, suggestions_->item(i)->text()).height() + 4 +
+         2 * suggestions_->spacing();
+  suggestions_->setFixedHeight(std::clamp(h, 60, 260));
+}
+
+void FeedbackDock::resizeEvent(QResizeEvent* e) {
+  QDockWidget::resizeEvent(e);
+  if (suggestions_->isVisible()) QTimer::singleShot(0, this, [this] { fitSuggestionList(); });
+}
+
+void FeedbackDock::clearSuggestions() {
+  suggestions_->clear();
+  suggestions_->hide();
+  suggest_hint_->hide();
+  suggest_status_->hide();
+}
+
+int FeedbackDock::suggestionCount() const { return suggestions_->count(); }
 
 }  // namespace scaffold::ui

@@ -1,16 +1,24 @@
 // The feedback palette: the selected segment (its steps, times and the policies that drove
-// it), credit or an advice-operator with its parameter, the preview of the correction, and
-// Apply. Operators are chosen by id and parameters by name (core::operatorTable()).
+// it), the correction — credit or an advice-operator with its parameter, each with its paper
+// name and what it does to v and ω — the preview of the correction, and the buttons that act
+// on the segment (Apply; a row with room for more). Below, the scripted teacher's second
+// opinion: its suggested items for the latest practice run, each with its reason, to load
+// into the palette (then apply, edit or ignore). The palette starts with no correction chosen.
 #pragma once
 #include <QDockWidget>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/history.h"
+#include "core/operators.h"
 #include "sim/teaching.h"
 
+class QAbstractButton;
 class QComboBox;
+class QHBoxLayout;
 class QLabel;
+class QListWidget;
 class QPushButton;
 
 namespace scaffold::ui {
@@ -18,27 +26,60 @@ namespace scaffold::ui {
 class FeedbackDock : public QDockWidget {
   Q_OBJECT
  public:
-  explicit FeedbackDock(QWidget* parent = nullptr);
-  // The chosen operator (-1: credit) and parameter; false for an unknown id or name.
+  static constexpr int kNoChoice = -2;  // operatorId() before a choice; -1 is credit
+  // `suggest`: the action that asks the teacher (its button is in the dock).
+  FeedbackDock(QAction* suggest, QWidget* parent = nullptr);
+  // The session's operator amounts: the tooltips and the effect line say them.
+  void setAmounts(const core::OperatorAmounts& amounts);
+  // Chooses credit (-1), an operator by id (with a parameter by name; empty: the first) or no
+  // choice (kNoChoice); false for an unknown id or name.
   bool setOperator(int op, const std::string& param = {});
   int operatorId() const;
-  core::FeedbackItem item(int first, int last) const;  // with the chosen credit or operator
-  static QString describe(const core::FeedbackItem& item);  // "Credit", "Operator 7 tighten"
-  void setApplyEnabled(bool on);
-  // What the palette shows: no selection, a selection on a run that keeps only its path,
-  // or a selection with its preview. `names`: the policy names of preview.policies.
-  void showNoSelection();
+  // The chosen correction on steps first..last; none before a choice is made.
+  std::optional<core::FeedbackItem> item(int first, int last) const;
+  // Apply's state, and the line under it saying what Return does or why it does nothing.
+  void setApply(bool enabled, const QString& hint);
+  bool applyEnabled() const;
+  QString applyHint() const;
+  // Buttons acting on the selected segment go in the row beside Apply.
+  void addSegmentAction(QAbstractButton* b);
+
+  // What the palette shows: no selection (with a hint), or a segment with its preview
+  // (nullptr: no correction chosen yet, or a run that keeps only its path).
+  void showNoSelection(const QString& hint);
   void showSegment(const core::RunRecord& run, int first, int last, const sim::CorrectionPreview* preview,
                    const std::vector<QString>& names);
+  QString segmentText() const;
+
+  struct SuggestionRow {
+    core::FeedbackItem item;
+    QString reason;
+    bool applied = false;
+  };
+  // The teacher's suggestions (none: `status` says why), or nothing (hidden).
+  void showSuggestions(const std::vector<SuggestionRow>& rows, const QString& status);
+  void clearSuggestions();
+  int suggestionCount() const;
 
  signals:
   void applyRequested();
   void choiceChanged();  // operator or parameter: the preview needs redoing
+  void suggestionChosen(int index);
+
+ protected:
+  void resizeEvent(QResizeEvent* e) override;
 
  private:
-  QLabel *selection_ = nullptr, *preview_ = nullptr;
+  void operatorChanged();
+  void fitSuggestionList();
+  void updateEffect();
+  core::OperatorAmounts amounts_;
+  QLabel *selection_ = nullptr, *effect_ = nullptr, *preview_ = nullptr, *apply_hint_ = nullptr;
+  QLabel *suggest_status_ = nullptr, *suggest_hint_ = nullptr;
   QComboBox *op_ = nullptr, *param_ = nullptr;
   QPushButton* apply_ = nullptr;
+  QHBoxLayout* segment_actions_ = nullptr;
+  QListWidget* suggestions_ = nullptr;
 };
 
 }  // namespace scaffold::ui

@@ -4,6 +4,8 @@
 #include <QPushButton>
 #include <QVBoxLayout>
 
+#include "ui/wording.h"
+
 namespace scaffold::ui {
 
 HistoryDock::HistoryDock(QWidget* parent) : QDockWidget(tr("Run history"), parent) {
@@ -11,40 +13,57 @@ HistoryDock::HistoryDock(QWidget* parent) : QDockWidget(tr("Run history"), paren
   auto* w = new QWidget(this);
   auto* l = new QVBoxLayout(w);
   list_ = new QListWidget(w);
-  auto* del = new QPushButton(tr("Delete selected demonstration"), w);
+  list_->setObjectName("HistoryList");
+  list_->setWordWrap(true);  // a narrow dock wraps the lines instead of hiding their ends
+  list_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  list_->setMinimumWidth(120);
+  del_ = new QPushButton(tr("Delete demonstration"), w);
+  del_->setObjectName("DeleteDemo");
+  del_->setToolTip(tr("Removes the chosen demonstration's points from every dataset (undoable)"));
+  del_->setEnabled(false);
   l->addWidget(list_);
-  l->addWidget(del);
+  l->addWidget(del_);
   setWidget(w);
   connect(list_, &QListWidget::currentRowChanged, this, [this](int row) {
+    updateDelete();
     if (row >= 0) emit runChosen(currentId());
   });
-  connect(del, &QPushButton::clicked, this, [this] {
+  connect(del_, &QPushButton::clicked, this, [this] {
     if (currentId() >= 0) emit deleteRequested(currentId());
   });
+}
+
+QString HistoryDock::describe(const core::RunRecord& r) {
+  const bool demo = r.kind == core::RunKind::Demo;
+  QString text = QString("#%1 %2 · %3: %4").arg(r.id).arg(demo ? tr("demo") : tr("practice"), courseText(r.course), outcomeText(r.outcome));
+  if (r.outcome != core::Outcome::Success) text += tr(" at %1%").arg(r.completion, 0, 'f', 0);
+  text += tr(" · %1 m/s").arg(r.speed_mean, 0, 'f', 2);
+  if (!r.feedback.empty()) text += r.feedback.size() == 1 ? tr(" · 1 feedback item") : tr(" · %1 feedback items").arg(r.feedback.size());
+  return text;
 }
 
 void HistoryDock::refresh(const core::History& h, int shown_id) {
   const QSignalBlocker block(list_);
   list_->clear();
   for (const auto& r : h.runs) {
-    const QString text = QString("#%1 %2 %3: %4, %5% %6 m/s%7")
-                             .arg(r.id)
-                             .arg(QString::fromStdString(core::runKindName(r.kind)))
-                             .arg(r.course.isFull() ? tr("full track") : QString::fromStdString(r.course.region()))
-                             .arg(QString::fromStdString(core::outcomeName(r.outcome)))
-                             .arg(r.completion, 0, 'f', 0)
-                             .arg(r.speed_mean, 0, 'f', 2)
-                             .arg(r.feedback.empty() ? QString() : tr(" · %1 feedback").arg(r.feedback.size()));
-    auto* item = new QListWidgetItem(text, list_);
+    auto* item = new QListWidgetItem(describe(r), list_);
     item->setData(Qt::UserRole, r.id);
+    item->setData(Qt::UserRole + 1, r.kind == core::RunKind::Demo);
     if (r.id == shown_id) list_->setCurrentItem(item);
   }
+  updateDelete();
 }
 
 void HistoryDock::select(int id) {
   const QSignalBlocker block(list_);
   for (int i = 0; i < list_->count(); ++i)
     if (list_->item(i)->data(Qt::UserRole).toInt() == id) list_->setCurrentRow(i);
+  updateDelete();
+}
+
+void HistoryDock::updateDelete() {
+  const QListWidgetItem* it = list_->currentItem();
+  del_->setEnabled(it && it->data(Qt::UserRole + 1).toBool());
 }
 
 int HistoryDock::currentId() const {

@@ -6,6 +6,7 @@
 #include "core/history.h"
 
 class QListWidget;
+class QPushButton;
 
 namespace scaffold::ui {
 
@@ -15,6 +16,8 @@ class HistoryDock : public QDockWidget {
   explicit HistoryDock(QWidget* parent = nullptr);
   void refresh(const core::History& h, int shown_id);
   void select(int id);  // without emitting runChosen
+  // "#12 practice · full track: left the track at 66% · 1.20 m/s · 2 feedback items"
+  static QString describe(const core::RunRecord& r);
 
  signals:
   void runChosen(int id);
@@ -22,7 +25,9 @@ class HistoryDock : public QDockWidget {
 
  private:
   int currentId() const;  // -1: none
+  void updateDelete();     // only a demonstration can be deleted
   QListWidget* list_ = nullptr;
+  QPushButton* del_ = nullptr;
 };
 
 }  // namespace scaffold::ui

@@ -6,7 +6,7 @@
 #include <QLineSeries>
 #include <QScatterSeries>
 #include <QValueAxis>
-#include <QVBoxLayout>
+#include <QHBoxLayout>
 #include <map>
 
 #include "ui/chart_axis.h"
@@ -25,16 +25,21 @@ QColor courseColour(const core::CourseId& c) {
 }  // namespace
 
 LearningCurveView::LearningCurveView(QWidget* parent) : QWidget(parent) {
-  auto* l = new QVBoxLayout(this);
+  // Side by side, so that a low dock gives each chart its full height; one legend for both.
+  auto* l = new QHBoxLayout(this);
   for (QChartView** v : {&completion_, &speed_}) {
     *v = new QChartView(new QChart(), this);
     (*v)->setRenderHint(QPainter::Antialiasing);
-    (*v)->setMinimumHeight(100);
-    (*v)->chart()->legend()->setAlignment(Qt::AlignRight);
+    // Below this the title, legend and axes leave no plot; the dock scrolls instead (the value
+    // axis thins its ticks to the plot's height, chart_axis.h).
+    (*v)->setMinimumSize(280, 150);
+    (*v)->chart()->setMargins(QMargins(4, 4, 4, 4));
     l->addWidget(*v);
   }
-  completion_->chart()->setTitle(tr("Completion per practice run (% of its course)"));
-  speed_->chart()->setTitle(tr("Mean translational speed per practice run (m/s)"));
+  completion_->chart()->legend()->hide();
+  speed_->chart()->legend()->setAlignment(Qt::AlignRight);
+  completion_->chart()->setTitle(tr("Completion % per practice run"));
+  speed_->chart()->setTitle(tr("Mean speed m/s per practice run"));
 }
 
 void LearningCurveView::setHistory(const std::vector<core::RunRecord>& history) {
@@ -54,12 +59,12 @@ void LearningCurveView::setHistory(const std::vector<core::RunRecord>& history) 
     auto* x = new QValueAxis;
     x->setRange(0, std::max(1, points_) + 1);
     x->setLabelFormat("%d");
-    x->setTitleText(tr("practice run"));
+    // (the x axis is the practice run's number: the titles say so)
     auto* y = new QValueAxis;
     double top = 0;
     for (const auto& [course, pts] : data)
       for (const auto& p : pts) top = std::max(top, p.y() * 1.1);
-    roundAxis(y, top > 0 ? top : 1, 5, ymax > 0);
+    roundAxisFitted(ch, y, top > 0 ? top : 1, 5, ymax > 0);
     x->setTickType(QValueAxis::TicksDynamic);
     x->setTickAnchor(0);
     x->setTickInterval(niceStep(points_ + 1, 8));  // the range stays [0, runs + 1]
@@ -76,7 +81,7 @@ void LearningCurveView::setHistory(const std::vector<core::RunRecord>& history) 
       ch->addSeries(line);
       ch->addSeries(dots);
       for (auto* s : {static_cast<QXYSeries*>(line), static_cast<QXYSeries*>(dots)}) s->attachAxis(x), s->attachAxis(y);
-      ch->legend()->markers(dots).front()->setVisible(false);
+      if (!ch->legend()->markers(dots).isEmpty()) ch->legend()->markers(dots).front()->setVisible(false);
     }
   };
   fill(completion_, comp, 100);

@@ -1,6 +1,6 @@
 // The learning curve (paper Fig. 6) from the session's history: for every practice run, in
 // the order they were driven, the completion (% of its course) and the mean translational
-// speed, one series per course (each primitive's region and the full track).
+// speed, one series per course (each primitive's region and the full track), side by side.
 #pragma once
 #include <QWidget>
 

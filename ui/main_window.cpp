@@ -2,19 +2,25 @@
 
 #include <QAction>
 #include <QCloseEvent>
+#include <QDialog>
+#include <QDialogButtonBox>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QScreen>
 #include <QSettings>
 #include <QStatusBar>
+#include <QTextBrowser>
 #include <QTimer>
+#include <QVBoxLayout>
 
 #include "ui/analysis_dock.h"
 #include "ui/background_task.h"
 #include "ui/camera_panel.h"
 #include "ui/datasets_dock.h"
+#include "ui/demo_bar.h"
 #include "ui/evaluate_view.h"
 #include "ui/feedback_dock.h"
 #include "ui/history_dock.h"
@@ -31,24 +37,31 @@
 
 namespace scaffold::ui {
 
-// Saved dock layouts of another version are ignored (3: the playback rate moved into its dock).
-constexpr int kLayoutVersion = 3;
+// Saved dock layouts of another version are ignored (4: the view toolbar; datasets and
+// camera beside playback).
+constexpr int kLayoutVersion = 4;
 
 QString MainWindow::recoveryPath() { return RecentFiles::recoveryPath(); }
 
 MainWindow::MainWindow(std::unique_ptr<sim::Teaching> t, const QString& path, QWidget* parent)
     : QMainWindow(parent), t_(std::move(t)), path_(path) {
   setObjectName("MainWindow");
-  view_ = new WorldView(this);
-  setCentralWidget(view_);
   task_ = new BackgroundTask(this);
   teleop_ = new TeleopLoop(this);
   buildActions();
+  // The centre: the demonstration bar above the world view (it never covers the track).
+  auto* centre = new QWidget(this);
+  auto* cl = new QVBoxLayout(centre);
+  cl->setContentsMargins(0, 0, 0, 0);
+  cl->setSpacing(0);
+  demo_bar_ = new DemoBar(action(Command::KeepDemo), action(Command::DiscardDemo), centre);
+  view_ = new WorldView(centre);
+  cl->addWidget(demo_bar_);
+  cl->addWidget(view_, 1);
+  setCentralWidget(centre);
   buildDocks();
   connectCommands();
   statusBar()->addPermanentWidget(new TaskIndicator(task_, this));
-  hud_ = new QLabel(this);
-  statusBar()->addPermanentWidget(hud_);
   auto* autosave_timer = new QTimer(this);
   autosave_timer->setInterval(60'000);
   connect(autosave_timer, &QTimer::timeout, this, &MainWindow::autosave);
@@ -60,16 +73,27 @@ MainWindow::MainWindow(std::unique_ptr<sim::Teaching> t, const QString& path, QW
     refreshAll();
   });
   QSettings s;
-  if (!restoreGeometry(s.value("window/geometry").toByteArray())) resize(1280, 820);
+  if (!restoreGeometry(s.value("window/geometry").toByteArray())) {
+    // 1280x820, or the screen's available area if smaller (a 900x600 screen gets all of it).
+    const QRect avail = screen() ? screen()->availableGeometry() : QRect(0, 0, 1280, 820);
+    resize(std::min(1280, avail.width()), std::min(820, avail.height()));
+  }
   if (!restoreState(s.value("window/state").toByteArray(), kLayoutVersion)) {
-    // First start: most of the window for the world view (once the window is laid out).
+    // First start: most of the window for the world view (once the window is laid out),
+    // docks in proportion to the window so that a small one keeps a usable view.
     QTimer::singleShot(0, this, [this] {
-      resizeDocks({playback_}, {230}, Qt::Vertical);
-      resizeDocks({feedback_, history_}, {380, 260}, Qt::Horizontal);
+      resizeDocks({playback_}, {std::clamp(height() * 31 / 100, 150, 260)}, Qt::Vertical);
+      resizeDocks({feedback_, history_}, {std::clamp(width() * 27 / 100, 240, 380), std::clamp(width() * 17 / 100, 150, 260)},
+                  Qt::Horizontal);
     });
   }
   setTeaching(std::move(t_), path_);
-  statusBar()->showMessage(tr("Pick a course, then Demonstrate (Ctrl+D) or Practice (Ctrl+P). F1 lists the shortcuts."));
+  // The first words for a newcomer: where to start (a session with runs speaks for itself).
+  if (t_->history().runs.empty())
+    statusBar()->showMessage(RecentFiles::examplePath().isEmpty()
+                               ? tr("Pick a course, then Demonstrate (Ctrl+D) or Practice run (Ctrl+P). F1 lists the keys.")
+                               : tr("New here? File > Open example shows a taught robot. Or pick a course and Demonstrate "
+                                    "(Ctrl+D). F1 lists the keys."));
 }
 
 MainWindow::~MainWindow() { waitIdle(); }
@@ -88,30 +112,38 @@ void MainWindow::buildActions() {
     QAction* a = *s.command == Command::Undo   ? undo_.createUndoAction(this, tr(s.text))
                  : *s.command == Command::Redo ? undo_.createRedoAction(this, tr(s.text))
                                                : new QAction(tr(s.text), this);
-    a->setShortcut(s.key);
-    if (*s.command == Command::Quit || *s.command == Command::ExportVideo) menus[s.menu]->addSeparator();
+    a->setShortcuts(s.keys);
+    a->setToolTip(QString("%1 (%2)").arg(tr(s.help), s.keys.value(0).toString(QKeySequence::NativeText)));
+    a->setObjectName(QString("Action%1").arg(static_cast<int>(*s.command)));
+    const Command c = *s.command;
+    if (c == Command::Quit || c == Command::ExportVideo || c == Command::KeepDemo || c == Command::Practice ||
+        c == Command::SuggestFeedback)
+      menus[s.menu]->addSeparator();
     menus[s.menu]->addAction(a);
-    actions_[*s.command] = a;
+    actions_[c] = a;
   }
+  menus["View"]->addSeparator();
   auto* recent = new QMenu(tr("Open &Recent"), this);
   menus["File"]->insertMenu(action(Command::Save), recent);
   recent_ = new RecentFiles(recent, this);
-  toolbar_ = new TeachingToolbar({action(Command::Demonstrate), action(Command::Practice), action(Command::PlayPause)},
-                                 action(Command::SupportMap), this);
+  action(Command::OpenExample)->setEnabled(!RecentFiles::examplePath().isEmpty());
+  toolbar_ = new TeachingToolbar({action(Command::Demonstrate), action(Command::Practice), action(Command::PlayPause)}, this);
+  view_bar_ = new ViewToolbar(action(Command::FollowRobot), action(Command::SupportMap), this);
   addToolBar(toolbar_);
+  addToolBar(view_bar_);
 }
 
 void MainWindow::buildDocks() {
-  feedback_ = new FeedbackDock(this);
+  feedback_ = new FeedbackDock(action(Command::SuggestFeedback), this);
   playback_ = new PlaybackDock(this);
   datasets_ = new DatasetsDock(this);
   history_ = new HistoryDock(this);
   addDockWidget(Qt::RightDockWidgetArea, feedback_);
   addDockWidget(Qt::BottomDockWidgetArea, playback_);
-  addDockWidget(Qt::RightDockWidgetArea, datasets_);
   addDockWidget(Qt::LeftDockWidgetArea, history_);
-  // Analysis: evaluate, learning curve and selection are tabs beside playback at the bottom,
-  // so the world view keeps most of the window; the camera panel is a tab beside the datasets.
+  // The right column is the feedback palette's alone (its suggestions need the height); the
+  // datasets, the camera and the analysis views are tabs beside playback at the bottom, so
+  // the world view keeps most of the window.
   eval_ = new EvaluateView(this);
   curve_ = new LearningCurveView(this);
   selview_ = new SelectionView(this);
@@ -121,15 +153,13 @@ void MainWindow::buildDocks() {
   sel_dock_ = new AnalysisDock(selview_, tr("Selection"), "SelectionDock", this);
   camera_dock_ = new AnalysisDock(camera_, tr("Camera"), "CameraDock", this);
   addDockWidget(Qt::BottomDockWidgetArea, eval_dock_);
-  for (QDockWidget* d : {eval_dock_, curve_dock_, sel_dock_}) tabifyDockWidget(playback_, d);
+  for (QDockWidget* d : {eval_dock_, curve_dock_, sel_dock_, static_cast<QDockWidget*>(datasets_), camera_dock_})
+    tabifyDockWidget(playback_, d);
   playback_->raise();
-  addDockWidget(Qt::RightDockWidgetArea, camera_dock_);
-  tabifyDockWidget(datasets_, camera_dock_);
-  camera_dock_->raise();
   QMenu* views = menuBar()->findChild<QMenu*>("ViewMenu");
   for (QDockWidget* d : findChildren<QDockWidget*>()) views->addAction(d->toggleViewAction());
   shown_ = new RunPresenter({view_, playback_, feedback_, history_, selview_, camera_, camera_dock_}, this);
-  commands_ = new TeachingCommands({this, &undo_, task_, shown_, teleop_, toolbar_}, this);
+  commands_ = new TeachingCommands({this, &undo_, task_, shown_, teleop_, toolbar_, demo_bar_}, this);
 }
 
 void MainWindow::connectCommands() {
@@ -148,6 +178,9 @@ void MainWindow::connectCommands() {
     const QString p = QFileDialog::getOpenFileName(this, tr("Open session"), {}, tr("Sessions (*.json)"));
     if (!p.isEmpty()) openSession(p);
   });
+  on(Command::OpenExample, [this] {
+    if (confirmDiscard()) openExample();
+  });
   on(Command::Save, [this] { save(); });
   on(Command::SaveAs, [this] {
     const QString p = QFileDialog::getSaveFileName(this, tr("Save session as"), path_, tr("Sessions (*.json)"));
@@ -162,38 +195,48 @@ void MainWindow::connectCommands() {
   });
   on(Command::Quit, [this] { close(); });
   on(Command::Demonstrate, [this] {
+    if (commands_->demonstrating()) return statusBar()->showMessage(tr("Finish the demonstration first (keep or discard it)."), 4000);
     playback_->stop();
     commands_->demonstrate();
   });
+  on(Command::KeepDemo, [this] { commands_->keepDemo(); });
+  on(Command::DiscardDemo, [this] { commands_->discardDemo(); });
   on(Command::Practice, [this] { commands_->practice(); });
   on(Command::PlayPause, [this] { playback_->togglePlay(); });
-  on(Command::ToggleColouring, [this] { toolbar_->setColouring(!shown_->bySelection()); });
+  on(Command::SuggestFeedback, [this] { shown_->suggest(); });
+  on(Command::ToggleColouring, [this] { view_bar_->setColouring(!shown_->bySelection()); });
+  on(Command::FollowRobot, [this] { view_->setFollowEnabled(action(Command::FollowRobot)->isChecked()); });
   on(Command::FitView, [this] { view_->fitView(); });
   on(Command::SupportMap, [this] {
     // Switched on: at the current speed, i.e. the shown run's commanded speed at the playback step.
     const core::RunRecord* r = shown_->shownRun();
     const int k = playback_->step();
     if (action(Command::SupportMap)->isChecked() && r && r->full_trace && k >= 0 && k < static_cast<int>(r->trace.size())) {
-      toolbar_->setSupportSpeed(std::clamp(r->trace[static_cast<std::size_t>(k)].a[0], 0.1, 3.0));
+      view_bar_->setSupportSpeed(std::clamp(r->trace[static_cast<std::size_t>(k)].a[0], 0.1, 3.0));
     }
     updateSupportMap();
   });
-  on(Command::Shortcuts, [this] { QMessageBox::information(this, tr("Keyboard shortcuts"), shortcutListHtml()); });
+  on(Command::Shortcuts, [this] { showShortcuts(); });
+  // Undo and redo say what they did (the stack has already moved when these run).
+  on(Command::Undo, [this] {
+    const QUndoCommand* c = undo_.command(undo_.index());
+    if (c) statusBar()->showMessage(tr("Undone: %1. Redo: %2.").arg(c->text(), action(Command::Redo)->shortcut().toString(QKeySequence::NativeText)), 5000);
+  });
+  on(Command::Redo, [this] {
+    const QUndoCommand* c = undo_.command(undo_.index() - 1);
+    if (c) statusBar()->showMessage(tr("Redone: %1.").arg(c->text()), 5000);
+  });
   connect(recent_, &RecentFiles::openRequested, this, [this](const QString& p) {
     if (confirmDiscard()) openSession(p);
   });
-  connect(toolbar_, &TeachingToolbar::colouringChanged, shown_, &RunPresenter::setColouring);
-  connect(toolbar_, &TeachingToolbar::supportSpeedChanged, this, [this] { updateSupportMap(); });
+  connect(view_bar_, &ViewToolbar::colouringChanged, shown_, &RunPresenter::setColouring);
+  connect(view_bar_, &ViewToolbar::supportSpeedChanged, this, [this] { updateSupportMap(); });
   connect(view_, &WorldView::teleopKey, teleop_, &TeleopLoop::key);
-  connect(teleop_, &TeleopLoop::stepped, this, [this] {
-    const sim::Episode& e = *teleop_->episode();
-    shown_->demoStepped(e);
-    const core::Act& a = teleop_->teleop().target();
-    hud_->setText(tr("target v %1 m/s   ω %2 rad/s   t %3 s").arg(a[0], 0, 'f', 2).arg(a[1], 0, 'f', 2).arg(e.time(), 0, 'f', 1));
-  });
+  connect(commands_, &TeachingCommands::demoChanged, this, &MainWindow::updateActions);
   connect(feedback_, &FeedbackDock::applyRequested, this, [this] {
-    const auto item = shown_->selectedItem();
-    if (!item) return statusBar()->showMessage(tr("Select a segment of the path first."), 4000);
+    QString why;
+    const auto item = shown_->applicableItem(&why);
+    if (!item) return statusBar()->showMessage(why, 5000);
     commands_->applyFeedback(*item);
   });
   auto show = [this](const QString& m, int ms) { statusBar()->showMessage(m, ms); };
@@ -220,17 +263,23 @@ void MainWindow::setCourse(const core::CourseId& c) { toolbar_->setCourse(c); }
 void MainWindow::setTeaching(std::unique_ptr<sim::Teaching> t, const QString& path) {
   if (busy()) waitIdle();  // the worker may be re-deriving the teaching about to be replaced
   playback_->stop();
-  teleop_->discard();
+  // The old teaching lives until every view has let go of it: clearing the undo stack
+  // refreshes the views, so that comes after they have the new one.
+  const std::unique_ptr<sim::Teaching> old = std::move(t_);
   t_ = std::move(t);
   path_ = path;
-  undo_.clear();
+  example_ = false;
   shown_->setTeaching(t_.get());
   commands_->setTeaching(t_.get());
   eval_->setTeaching(t_.get());
+  undo_.clear();
+  eval_->clearResults();  // the previous session's evaluations are not this one's
   if (!path.isEmpty()) recent_->add(path);
   refreshAll();
-  shown_->show(t_->history().latestPractice());
+  shown_->show(t_->history().latestPractice(), -1);  // the whole run
+  if (const core::RunRecord* r = t_->history().latestPractice()) toolbar_->setCourse(r->course);  // where teaching was
   updateTitle();
+  updateActions();
 }
 
 bool MainWindow::openSession(const QString& p) {
@@ -240,6 +289,24 @@ bool MainWindow::openSession(const QString& p) {
     return true;
   } catch (const std::exception& e) {
     QMessageBox::warning(this, tr("Cannot open session"), QString::fromStdString(e.what()) + tr("\n\nThe current session is kept."));
+    return false;
+  }
+}
+
+bool MainWindow::openExample() {
+  const QString p = RecentFiles::examplePath();
+  if (p.isEmpty()) return false;
+  try {
+    // An untitled copy: Save asks where, so the example itself stays as it is.
+    setTeaching(sim::Teaching::open(p.toStdString()), {});
+    example_ = true;
+    updateTitle();
+    statusBar()->showMessage(tr("The example session. Its last run is yours to correct: drag along the path, or "
+                                "Suggest feedback (Ctrl+T)."),
+                             0);
+    return true;
+  } catch (const std::exception& e) {
+    QMessageBox::warning(this, tr("Cannot open the example"), QString::fromStdString(e.what()));
     return false;
   }
 }
@@ -268,13 +335,13 @@ bool MainWindow::saveSessionTo(const QString& p) {
 }
 
 void MainWindow::updateTitle() {
-  const QString name = path_.isEmpty() ? tr("untitled") : QFileInfo(path_).fileName();
+  const QString name = !path_.isEmpty() ? QFileInfo(path_).fileName() : example_ ? tr("example (a copy)") : tr("untitled");
   setWindowTitle(tr("Scaffold — %1 [*]").arg(name));
   setWindowModified(!undo_.isClean());
 }
 
 bool MainWindow::confirmDiscard() {
-  if (undo_.isClean()) return true;
+  if (undo_.isClean() && !commands_->demoPending()) return true;
   const auto b = QMessageBox::question(this, tr("Unsaved work"), tr("The session has unsaved changes. Save them first?"),
                                        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
   if (b == QMessageBox::Cancel) return false;
@@ -312,9 +379,55 @@ bool MainWindow::exportVideo(const QString& path) {
 // ---- teaching commands ----------------------------------------------------------------
 
 void MainWindow::setBusy(bool on) {
-  for (Command c : {Command::Undo, Command::Redo, Command::Demonstrate, Command::Practice}) action(c)->setEnabled(!on);
-  feedback_->setApplyEnabled(!on);
+  shown_->setBusy(on);
   eval_->setLearnerBusy(on);
+  updateActions();
+}
+
+void MainWindow::updateActions() {
+  const bool busy = task_->running(), demo = commands_->demonstrating(), pending = commands_->demoPending();
+  action(Command::Demonstrate)->setEnabled(!busy && !demo);
+  action(Command::Practice)->setEnabled(!busy && !demo);
+  action(Command::KeepDemo)->setEnabled(pending && !busy);
+  action(Command::DiscardDemo)->setEnabled(pending);
+  if (busy || demo) {
+    action(Command::Undo)->setEnabled(false);
+    action(Command::Redo)->setEnabled(false);
+  } else {
+    action(Command::Undo)->setEnabled(undo_.canUndo());
+    action(Command::Redo)->setEnabled(undo_.canRedo());
+  }
+}
+
+void MainWindow::showShortcuts() {
+  // A scrolling list that fits the screen (a message box would not, on a small one).
+  QDialog d(this);
+  d.setWindowTitle(tr("Keyboard shortcuts"));
+  auto* l = new QVBoxLayout(&d);
+  auto* text = new QTextBrowser(&d);
+  text->setHtml(shortcutListHtml());
+  auto* ok = new QDialogButtonBox(QDialogButtonBox::Ok, &d);
+  connect(ok, &QDialogButtonBox::accepted, &d, &QDialog::accept);
+  l->addWidget(text);
+  l->addWidget(ok);
+  const QRect screen = this->screen() ? this->screen()->availableGeometry() : QRect(0, 0, 900, 600);
+  d.resize(std::min(640, screen.width() - 40), std::min(620, screen.height() - 60));
+  d.exec();
+}
+
+void MainWindow::resizeEvent(QResizeEvent* e) {
+  QMainWindow::resizeEvent(e);
+  updateToolbarRows();
+}
+
+// One row of toolbars when both fit in the window's width, two when not (nothing hidden
+// behind an extension button).
+void MainWindow::updateToolbarRows() {
+  if (!toolbar_ || !view_bar_) return;
+  const bool fits = toolbar_->sizeHint().width() + view_bar_->sizeHint().width() + 8 <= width();
+  const bool split = toolBarBreak(view_bar_);
+  if (fits && split) removeToolBarBreak(view_bar_);
+  if (!fits && !split) insertToolBarBreak(view_bar_);
 }
 
 void MainWindow::practice() { commands_->practice(); }
@@ -340,13 +453,13 @@ bool MainWindow::showRunId(int id, int step) {
 }
 
 void MainWindow::setSupportMap(bool on, double speed) {
-  toolbar_->setSupportSpeed(speed);
+  view_bar_->setSupportSpeed(speed);
   action(Command::SupportMap)->setChecked(on);
   updateSupportMap();
 }
 
 void MainWindow::updateSupportMap() {
-  shown_->setSupportMap(action(Command::SupportMap)->isChecked() && !busy(), toolbar_->supportSpeed());
+  shown_->setSupportMap(action(Command::SupportMap)->isChecked() && !busy(), view_bar_->supportSpeed());
 }
 
 }  // namespace scaffold::ui

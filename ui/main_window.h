@@ -20,6 +20,7 @@ namespace scaffold::ui {
 class BackgroundTask;
 class CameraPanel;
 class DatasetsDock;
+class DemoBar;
 class EvaluateView;
 class FeedbackDock;
 class HistoryDock;
@@ -31,6 +32,7 @@ class SelectionView;
 class TeachingCommands;
 class TeachingToolbar;
 class TeleopLoop;
+class ViewToolbar;
 class WorldView;
 
 class MainWindow : public QMainWindow {
@@ -42,6 +44,11 @@ class MainWindow : public QMainWindow {
   sim::Teaching& teaching() { return *t_; }
   QUndoStack& undoStack() { return undo_; }
   WorldView* worldView() { return view_; }
+  FeedbackDock* feedbackDock() { return feedback_; }
+  RunPresenter* presenter() { return shown_; }
+  TeachingCommands* commands() { return commands_; }
+  TeleopLoop* teleop() { return teleop_; }
+  DemoBar* demoBar() { return demo_bar_; }
   EvaluateView* evaluateView() { return eval_; }
   LearningCurveView* learningCurveView() { return curve_; }
   SelectionView* selectionView() { return selview_; }
@@ -63,11 +70,14 @@ class MainWindow : public QMainWindow {
   void practice();
   void applyFeedback(const core::FeedbackItem& item);
   bool openSession(const QString& path);  // false: error shown, current session kept
+  // The example session, as an untitled copy (Save asks where); false if there is none.
+  bool openExample();
   bool saveSessionTo(const QString& path);
   void waitIdle();  // for tests: until the background task is done
 
  protected:
   void closeEvent(QCloseEvent* e) override;
+  void resizeEvent(QResizeEvent* e) override;
 
  private:
   void buildActions();
@@ -80,10 +90,14 @@ class MainWindow : public QMainWindow {
   bool confirmDiscard();
   bool save();
   void setBusy(bool busy);
+  void updateActions();  // what can be done now: busy, demonstrating, a demonstration to keep
+  void updateToolbarRows();
+  void showShortcuts();
   void autosave();
 
   std::unique_ptr<sim::Teaching> t_;
   QString path_;
+  bool example_ = false;  // an untitled copy of the example session
   QUndoStack undo_;
   std::map<Command, QAction*> actions_;
   WorldView* view_ = nullptr;
@@ -97,7 +111,8 @@ class MainWindow : public QMainWindow {
   CameraPanel* camera_ = nullptr;
   QDockWidget *eval_dock_ = nullptr, *curve_dock_ = nullptr, *sel_dock_ = nullptr, *camera_dock_ = nullptr;
   TeachingToolbar* toolbar_ = nullptr;
-  QLabel* hud_ = nullptr;
+  ViewToolbar* view_bar_ = nullptr;
+  DemoBar* demo_bar_ = nullptr;
   BackgroundTask* task_ = nullptr;
   TeachingCommands* commands_ = nullptr;
   TeleopLoop* teleop_ = nullptr;

@@ -33,6 +33,7 @@ PlaybackDock::PlaybackDock(QWidget* parent) : QDockWidget(tr("Playback"), parent
   row->addWidget(rate_);
   plot_ = new SpeedPlot(w);
   legend_ = new QLabel(w);
+  legend_->setWordWrap(true);
   l->addLayout(row);
   l->addWidget(plot_);
   l->addWidget(legend_);
@@ -69,15 +70,22 @@ void PlaybackDock::setStep(int k) {
 
 int PlaybackDock::lastStep() const { return timeline_->maximum(); }
 
+void PlaybackDock::setPlaying(bool on) {
+  if (on == timer_.isActive()) return;
+  if (on) timer_.start();
+  else timer_.stop();
+  emit playingChanged(on);
+}
+
 void PlaybackDock::togglePlay() {
-  if (timer_.isActive()) return timer_.stop();
+  if (timer_.isActive()) return setPlaying(false);
   if (step_ >= timeline_->maximum()) timeline_->setValue(0);
-  timer_.start();
+  setPlaying(true);
 }
 
 void PlaybackDock::playFromStart() {
   timeline_->setValue(0);
-  timer_.start();
+  setPlaying(true);
 }
 
 void PlaybackDock::setLegend(bool by_selection) {
@@ -93,7 +101,7 @@ void PlaybackDock::tick() {
   carry_ -= adv;
   const int next = std::min(timeline_->maximum(), step_ + adv);
   timeline_->setValue(next);
-  if (next >= timeline_->maximum()) timer_.stop();
+  if (next >= timeline_->maximum()) setPlaying(false);
 }
 
 }  // namespace scaffold::ui

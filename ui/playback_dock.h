@@ -28,15 +28,18 @@ class PlaybackDock : public QDockWidget {
   int lastStep() const;
   void togglePlay();
   void playFromStart();
-  void stop() { timer_.stop(); }
+  void stop() { setPlaying(false); }
+  bool playing() const { return timer_.isActive(); }
   void setLegend(bool by_selection);
 
  signals:
   void stepChanged(int step);
   void rangeSelected(int first, int last);  // a drag along the plot
+  void playingChanged(bool playing);
 
  private:
   void tick();
+  void setPlaying(bool on);
   QSlider* timeline_ = nullptr;
   SpeedPlot* plot_ = nullptr;
   QLabel* legend_ = nullptr;

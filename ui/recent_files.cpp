@@ -1,5 +1,6 @@
 #include "ui/recent_files.h"
 
+#include <QCoreApplication>
 #include <QDir>
 #include <QFileInfo>
 #include <QMenu>
@@ -14,6 +15,14 @@ QString RecentFiles::recoveryPath() {
   const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
   QDir().mkpath(dir);
   return dir + "/recovery.json";
+}
+
+QString RecentFiles::examplePath() {
+  const QString rel = "resources/sessions/example.json";
+  const QString exe = QCoreApplication::applicationDirPath();
+  for (const QString& base : {exe + "/..", exe, QString(SCAFFOLD_SOURCE_DIR)})
+    if (QFileInfo(base + "/" + rel).isFile()) return QDir::cleanPath(base + "/" + rel);
+  return {};
 }
 
 void RecentFiles::add(const QString& p) {

@@ -1,5 +1,5 @@
-// The session files the window remembers: the Open Recent menu (kept in QSettings) and the
-// recovery file that autosave writes and a clean exit removes.
+// The session files the window knows: the Open Recent menu (kept in QSettings), the
+// recovery file that autosave writes and a clean exit removes, and the example session.
 #pragma once
 #include <QObject>
 #include <QString>
@@ -14,6 +14,9 @@ class RecentFiles : public QObject {
   RecentFiles(QMenu* menu, QObject* parent);
   void add(const QString& path);  // first in the list, at most 8 kept
   static QString recoveryPath();
+  // resources/sessions/example.json next to the binary or one level up (the build makes it in
+  // build/resources/sessions/), or in the source tree; empty if there is none.
+  static QString examplePath();
 
  signals:
   void openRequested(const QString& path);

@@ -3,6 +3,7 @@
 #include <QDockWidget>
 #include <algorithm>
 
+#include "core/operators.h"
 #include "sim/support_map.h"
 #include "ui/camera_panel.h"
 #include "ui/feedback_dock.h"
@@ -21,30 +22,80 @@ RunPresenter::RunPresenter(Widgets w, QObject* parent) : QObject(parent), w_(w) 
     updatePath();
     if (w_.camera_dock->isVisible()) w_.camera->setStep(k);
   });
+  connect(w_.playback, &PlaybackDock::playingChanged, w_.view, &WorldView::setFollowing);
   connect(w_.camera_dock, &QDockWidget::visibilityChanged, this, [this](bool on) {
     if (on) w_.camera->setStep(w_.playback->step());
   });
   connect(w_.feedback, &FeedbackDock::choiceChanged, this, &RunPresenter::updatePreview);
+  connect(w_.feedback, &FeedbackDock::suggestionChosen, this, &RunPresenter::useSuggestion);
 }
 
 void RunPresenter::setTeaching(const sim::Teaching* t) {
   t_ = t;
-  shown_ = -1;
-  first_ = last_ = -1;
+  shown_ = before_demo_ = -1;
+  demo_ = false;
+  w_.feedback->setAmounts(t_->learner().config().operators);
   w_.view->setTrack(&t_->arena().track());
   w_.view->scene().path.clear();
   w_.view->scene().robot.reset();
+  clearSelection();
 }
 
 const core::RunRecord* RunPresenter::shownRun() const { return t_ ? t_->history().find(shown_) : nullptr; }
 
-std::optional<core::FeedbackItem> RunPresenter::selectedItem() const {
-  if (first_ < 0) return std::nullopt;
-  return w_.feedback->item(first_, last_);
+void RunPresenter::clearSelection() {
+  first_ = last_ = -1;
+  w_.view->setSelection(-1, -1);
+  w_.playback->plot()->setSelection(-1, -1);
+  suggestions_.clear();
+  suggestions_run_ = -1;
+  w_.feedback->clearSuggestions();
+  updatePreview();
+}
+
+std::optional<core::FeedbackItem> RunPresenter::applicableItem(QString* why) const {
+  auto no = [why](const QString& w) {
+    if (why) *why = w;
+    return std::nullopt;
+  };
+  if (!t_) return no({});
+  if (demo_) return no(tr("Finish the demonstration first."));
+  const core::RunRecord* r = shownRun();
+  const core::RunRecord* latest = t_->history().latestPractice();
+  if (!r) return no(latest ? tr("Feedback goes on the latest practice run (#%1): choose it in the history.").arg(latest->id)
+                           : tr("Feedback goes on a practice run: press Practice run (Ctrl+P) first."));
+  if (r != latest)
+    return no(latest ? tr("Feedback goes on the latest practice run (#%1): choose it in the history.").arg(latest->id)
+                     : tr("Feedback goes on a practice run: press Practice run (Ctrl+P) first."));
+  if (first_ < 0) return no(tr("Select a segment of the path first (drag along it)."));
+  const auto item = w_.feedback->item(first_, last_);
+  if (!item) return no(tr("Choose credit or an operator for the segment."));
+  for (const auto& f : r->feedback)
+    if (f.item == *item)
+      return no(tr("Applied to this segment. Select another segment, or choose another correction, to give more."));
+  if (busy_) return no(tr("Re-deriving the policies..."));
+  if (why) *why = tr("Return applies it to steps %1–%2.").arg(first_).arg(last_);
+  return item;
+}
+
+void RunPresenter::updateApply() {
+  QString why;
+  const bool ok = applicableItem(&why).has_value();
+  w_.feedback->setApply(ok, why);
+}
+
+void RunPresenter::setBusy(bool busy) {
+  busy_ = busy;
+  updateApply();
 }
 
 void RunPresenter::show(const core::RunRecord* r, std::optional<int> step) {
   if (!r) return;
+  const bool other = r->id != shown_;
+  if (other) {
+    clearSelection();
+    if (!step) step = -1;  // another run: its whole path
+  }
   shown_ = r->id;
   w_.history->select(r->id);
   w_.playback->setRun(*r, step);
@@ -52,23 +103,22 @@ void RunPresenter::show(const core::RunRecord* r, std::optional<int> step) {
   w_.selection->setRun(&t_->arena().track(), r, t_->learner().primitives());
   w_.camera->setRun(&t_->arena().track(), &t_->arena().camera(), r);
   if (w_.camera_dock->isVisible()) w_.camera->setStep(w_.playback->step());
-  if (last_ >= static_cast<int>(r->trace.size())) first_ = last_ = -1;
+  if (last_ >= static_cast<int>(r->trace.size())) clearSelection();
   updatePath();
   updatePreview();
+  updateSuggestions();
 }
 
 void RunPresenter::refresh() {
   if (support_on_) updateSupportMap();
+  if (demo_) return updateApply();
   if (const core::RunRecord* r = shownRun()) return show(r);
   // The shown run is gone (a deleted demonstration, an undone practice run): show none.
   shown_ = -1;
-  first_ = last_ = -1;
   w_.playback->setRun(core::RunRecord{});
-  w_.view->setSelection(-1, -1);
-  w_.playback->plot()->setSelection(-1, -1);
   w_.view->scene().path.clear();
   w_.view->scene().robot.reset();
-  updatePreview();
+  clearSelection();
 }
 
 void RunPresenter::play() { w_.playback->playFromStart(); }
@@ -80,6 +130,7 @@ void RunPresenter::setColouring(bool by_selection) {
 }
 
 void RunPresenter::select(int first, int last) {
+  if (!shownRun() || demo_) first = last = -1;
   first_ = first, last_ = last;
   w_.view->setSelection(first, last);
   w_.playback->plot()->setSelection(first, last);
@@ -89,6 +140,7 @@ void RunPresenter::select(int first, int last) {
 void RunPresenter::updatePath() {
   const core::RunRecord* r = shownRun();
   Scene& sc = w_.view->scene();
+  if (demo_) return w_.view->redraw();  // the demonstration's own path
   sc.path.clear();
   if (!r) return w_.view->redraw();
   const int n_levels = static_cast<int>(t_->learner().config().support.kappas.size());
@@ -103,14 +155,16 @@ void RunPresenter::updatePreview() {
   w_.view->scene().ghost.clear();
   w_.playback->plot()->setPreview(-1, {}, {});
   if (!r || first_ < 0 || last_ >= static_cast<int>(r->trace.size())) {
-    w_.feedback->showNoSelection();
+    w_.feedback->showNoSelection(demo_ ? tr("Demonstrating: the palette is for practice runs.") : QString());
+    updateApply();
     return w_.view->redraw();
   }
   std::vector<QString> names;
   for (int j : sim::segmentPolicies(*r, first_, last_))
     names.push_back(j < 0 ? tr("teleoperation") : QString::fromStdString(t_->learner().dataset(j).name));
   std::optional<sim::CorrectionPreview> p;
-  if (r->full_trace) p = t_->preview(*r, w_.feedback->item(first_, last_));
+  const auto item = w_.feedback->item(first_, last_);
+  if (r->full_trace && item) p = t_->preview(*r, *item);
   w_.feedback->showSegment(*r, first_, last_, p ? &*p : nullptr, names);
   if (p) {
     w_.view->scene().ghost = p->ghost;
@@ -118,7 +172,50 @@ void RunPresenter::updatePreview() {
     for (const auto& a : p->corrected) v.push_back(a[0]), w.push_back(a[1]);
     w_.playback->plot()->setPreview(first_, v, w);
   }
+  updateApply();
   w_.view->redraw();
+}
+
+void RunPresenter::suggest() {
+  const core::RunRecord* r = shownRun();
+  const core::RunRecord* latest = t_ ? t_->history().latestPractice() : nullptr;
+  suggestions_.clear();
+  suggestions_run_ = -1;
+  if (demo_) return w_.feedback->showSuggestions({}, tr("Finish the demonstration first."));
+  if (!latest) return w_.feedback->showSuggestions({}, tr("The teacher comments on practice runs: press Practice run (Ctrl+P) first."));
+  if (r != latest)
+    return w_.feedback->showSuggestions(
+        {}, tr("The teacher comments on the latest practice run (#%1), where feedback goes: choose it in the history.").arg(latest->id));
+  const sim::Teacher teacher(t_->arena().track());
+  suggestions_ = sim::suggestFeedback(teacher, t_->arena().track(), t_->view(*r));
+  suggestions_run_ = r->id;
+  updateSuggestions();
+}
+
+void RunPresenter::updateSuggestions() {
+  const core::RunRecord* r = shownRun();
+  if (!r || r->id != suggestions_run_) return;
+  std::vector<FeedbackDock::SuggestionRow> rows;
+  for (const auto& s : suggestions_) {
+    const bool applied = std::any_of(r->feedback.begin(), r->feedback.end(), [&](const auto& f) { return f.item == s.item; });
+    rows.push_back({s.item, QString::fromStdString(s.reason), applied});
+  }
+  w_.feedback->showSuggestions(
+      rows, rows.empty() ? tr("The scripted teacher would give no feedback on this run.")
+                         : tr("The scripted teacher's second opinion on run #%1 (%2 of them):").arg(r->id).arg(rows.size()));
+}
+
+bool RunPresenter::useSuggestion(int i) {
+  if (i < 0 || i >= static_cast<int>(suggestions_.size()) || suggestions_run_ != shown_) return false;
+  const core::FeedbackItem it = suggestions_[static_cast<std::size_t>(i)].item;
+  w_.playback->stop();
+  w_.playback->setStep(-1);  // the whole path, so the segment shows
+  const QSignalBlocker b(w_.feedback);  // one preview, after both are set
+  if (it.credit) w_.feedback->setOperator(-1);
+  else w_.feedback->setOperator(it.op, core::operatorTable()[static_cast<std::size_t>(it.op)].params[static_cast<std::size_t>(it.param)]);
+  select(it.first, it.last);
+  updatePath();
+  return true;
 }
 
 void RunPresenter::setSupportMap(bool on, double speed) {
@@ -147,11 +244,19 @@ void RunPresenter::updateSupportMap() {
 }
 
 void RunPresenter::beginDemo(const core::CourseId& c) {
+  before_demo_ = shown_;
+  clearSelection();
+  shown_ = -1;
+  demo_ = true;
+  w_.playback->stop();
+  w_.playback->setRun(core::RunRecord{});
   Scene& sc = w_.view->scene();
   sc.path.clear();
+  sc.robot.reset();
   sc.highlight_region = c.region();
-  w_.view->setSelection(-1, -1);
+  w_.view->setFollowing(true);
   w_.view->setFocus();
+  updatePreview();
 }
 
 void RunPresenter::demoStepped(const sim::Episode& e) {
@@ -162,6 +267,17 @@ void RunPresenter::demoStepped(const sim::Episode& e) {
   }
   sc.robot = e.pose();
   w_.view->redraw();
+}
+
+void RunPresenter::demoEnded() { w_.view->setFollowing(false); }
+
+void RunPresenter::endDemo(const core::RunRecord* kept) {
+  demo_ = false;
+  w_.view->setFollowing(false);
+  const core::RunRecord* r = kept ? kept : t_->history().find(before_demo_);
+  before_demo_ = -1;
+  if (r) return show(r);
+  refresh();
 }
 
 }  // namespace scaffold::ui

@@ -1,12 +1,15 @@
 // What the window shows of the teaching: the run on display (its path in the world view,
 // coloured by support or by the selected policy and grown to the playback step; its speeds;
 // the selection and camera views), the segment the teacher selected with the preview of the
-// chosen correction, the support map, and a live demonstration while it is driven. It holds
-// which run is shown and which segment is selected; the widgets belong to the window.
+// chosen correction, whether Apply may act on it, the scripted teacher's suggestions for it,
+// the support map, and a live demonstration while it is driven. It holds which run is shown
+// and which segment is selected; the widgets belong to the window. A selection belongs to
+// one run: showing another run, another session or a demonstration clears it.
 #pragma once
 #include <QObject>
 #include <optional>
 
+#include "sim/suggestions.h"
 #include "sim/teaching.h"
 
 class QDockWidget;
@@ -37,35 +40,56 @@ class RunPresenter : public QObject {
   // A new teaching to show (it must outlive the presenter or the next call): no run shown.
   void setTeaching(const sim::Teaching* t);
   const core::RunRecord* shownRun() const;
-  // Shows run r at playback step `step` (negative: the last; by default where the playback is).
+  // Shows run r at playback step `step` (negative: the last); by default another run from its
+  // last step (the whole path), the shown run where the playback is.
   void show(const core::RunRecord* r, std::optional<int> step = std::nullopt);
   // After the teaching changed: the shown run again (if it still exists), the support map.
   void refresh();
   void play();  // the shown run from its start
   void setColouring(bool by_selection);
   bool bySelection() const { return by_selection_; }
-  // The feedback palette's item on the selected segment; none without a selection.
-  std::optional<core::FeedbackItem> selectedItem() const;
+  // Selects steps first..last of the shown run (as a drag would).
+  void select(int first, int last);
+  std::pair<int, int> selection() const { return {first_, last_}; }
+  // The palette's item on the selected segment if Apply may act on it now: a selection on the
+  // latest practice run, a chosen correction not yet given on that segment, the window idle.
+  // Otherwise none, and `why` says what is missing.
+  std::optional<core::FeedbackItem> applicableItem(QString* why = nullptr) const;
+  void setBusy(bool busy);
+  // The scripted teacher's critique of the shown run, listed in the palette; choosing one
+  // loads its segment and correction (useSuggestion).
+  void suggest();
+  const std::vector<sim::Suggestion>& suggestions() const { return suggestions_; }
+  bool useSuggestion(int index);
   // The support map of the scaffolded policy at `speed` m/s (off: none); its summary is emitted.
   void setSupportMap(bool on, double speed);
-  // A live demonstration on course c: the view cleared, then its path and robot after each step.
+  // A live demonstration on course c: the shown run and its selection cleared, the view
+  // following the robot; its path and robot after each step; when it has ended the whole path;
+  // afterwards the kept demonstration, or (discarded) the run shown before.
   void beginDemo(const core::CourseId& c);
   void demoStepped(const sim::Episode& e);
+  void demoEnded();
+  void endDemo(const core::RunRecord* kept);
 
  signals:
   void message(const QString& text, int timeout_ms);
 
  private:
-  void select(int first, int last);
+  void clearSelection();
   void updatePath();
   void updatePreview();
+  void updateApply();
+  void updateSuggestions();
   void updateSupportMap();
   Widgets w_;
   const sim::Teaching* t_ = nullptr;
-  int shown_ = -1;  // history id on display
+  int shown_ = -1;       // history id on display
+  int before_demo_ = -1;  // shown before the demonstration began
   int first_ = -1, last_ = -1;
-  bool by_selection_ = false, support_on_ = false;
+  bool by_selection_ = false, support_on_ = false, busy_ = false, demo_ = false;
   double support_speed_ = 1.0;
+  std::vector<sim::Suggestion> suggestions_;
+  int suggestions_run_ = -1;  // the run they are for
 };
 
 }  // namespace scaffold::ui

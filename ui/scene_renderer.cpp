@@ -51,6 +51,31 @@ Rgba selectionColour(int dataset, int n) {
   return feedback ? fb[j] : prim[j];
 }
 
+Rgba asphaltColour() { return {0.86f, 0.86f, 0.84f, 1}; }
+
+Rgba regionTint(const std::string& name, bool hl) {
+  const float a = hl ? 0.35f : 0.15f;
+  return name == "left" ? Rgba{0.3f, 0.5f, 1.0f, a} : name == "right" ? Rgba{1.0f, 0.6f, 0.2f, a} : Rgba{0.3f, 0.8f, 0.3f, a};
+}
+
+// An opaque near-black edge: the darkest path colour (blue, luminance 0.13) keeps 3:1 on it.
+Outlined selectionBand() { return {{0.03f, 0.03f, 0.08f, 1.0f}, {1.0f, 1.0f, 1.0f, 0.95f}, 16, 8}; }
+
+Outlined ghostLine() { return {{0.05f, 0.05f, 0.10f, 0.95f}, {0.0f, 0.90f, 1.0f, 1}, 6, 3}; }
+
+Rgba composite(Rgba o, Rgba u) {
+  return {o.r * o.a + u.r * (1 - o.a), o.g * o.a + u.g * (1 - o.a), o.b * o.a + u.b * (1 - o.a), 1};
+}
+
+double contrastRatio(Rgba a, Rgba b) {
+  const auto lum = [](Rgba c) {
+    const auto lin = [](double x) { return x <= 0.03928 ? x / 12.92 : std::pow((x + 0.055) / 1.055, 2.4); };
+    return 0.2126 * lin(c.r) + 0.7152 * lin(c.g) + 0.0722 * lin(c.b);
+  };
+  const double la = lum(a), lb = lum(b);
+  return (std::max(la, lb) + 0.05) / (std::min(la, lb) + 0.05);
+}
+
 void setRunPath(Scene& sc, const core::RunRecord& r, bool by_sel, int n_primitives, int n_levels, int upto) {
   sc.path.clear();
   const int n = static_cast<int>(r.trace.size());
@@ -89,7 +114,10 @@ ViewTransform ViewTransform::fit(const sim::Track& t, int width, int height) {
   ViewTransform v;
   v.width = width, v.height = height;
   v.cx = (x0 + x1) / 2, v.cy = (y0 + y1) / 2;
-  v.scale = 0.92 * std::min(width / std::max(1e-6, x1 - x0), height / std::max(1e-6, y1 - y0));
+  // A margin of kFitMarginPx on every side (so the track never touches the docks), or 4 % of
+  // a large view.
+  const double mx = std::max(kFitMarginPx, 0.04 * width), my = std::max(kFitMarginPx, 0.04 * height);
+  v.scale = std::max(1e-3, std::min((width - 2 * mx) / std::max(1e-6, x1 - x0), (height - 2 * my) / std::max(1e-6, y1 - y0)));
   return v;
 }
 
@@ -196,7 +224,7 @@ void SceneRenderer::draw(const Scene& s, const ViewTransform& v) {
       const std::size_t i = keep[k], j = keep[k + 1];
       tri.insert(tri.end(), {L[i], R[i], L[j], R[i], R[j], L[j]});
     }
-    strip(tri, {0.86f, 0.86f, 0.84f, 1}, 1, kTriangles);
+    strip(tri, asphaltColour(), 1, kTriangles);
     // Regions: a tinted band along their stretch.
     for (const auto& [name, r] : t.regions()) {
       std::vector<sim::Vec2> band;
@@ -205,11 +233,7 @@ void SceneRenderer::draw(const Scene& s, const ViewTransform& v) {
         if (S[i].s < r.from || S[i].s >= r.to) continue;
         band.insert(band.end(), {L[i], R[i], L[j], R[i], R[j], L[j]});
       }
-      const bool hl = name == s.highlight_region;
-      const Rgba c = name == "left" ? Rgba{0.3f, 0.5f, 1.0f, hl ? 0.35f : 0.15f}
-                     : name == "right" ? Rgba{1.0f, 0.6f, 0.2f, hl ? 0.35f : 0.15f}
-                                       : Rgba{0.3f, 0.8f, 0.3f, hl ? 0.35f : 0.15f};
-      strip(band, c, 1, kTriangles);
+      strip(band, regionTint(name, name == s.highlight_region), 1, kTriangles);
     }
     strip(decimated(L, 3 * px), {0.25f, 0.25f, 0.25f, 1}, 2, kLineStrip);
     strip(decimated(R, 3 * px), {0.25f, 0.25f, 0.25f, 1}, 2, kLineStrip);
@@ -235,11 +259,41 @@ void SceneRenderer::draw(const Scene& s, const ViewTransform& v) {
     g.DrawArrays(kLineStrip, 0, static_cast<int>(s.support_map.size()));
     g.DisableClientState(kColorArray);
   }
-  // Selected segment: a wide translucent band under the path.
+  // The robot: its camera's field of view and a disc of its radius, under the selection and
+  // the path (which must show where it stands at the end of a run); its heading on top.
+  std::vector<sim::Vec2> nose;
+  if (s.robot) {
+    const sim::Pose& r = *s.robot;
+    std::vector<sim::Vec2> fov{{r.x, r.y}};
+    const double half = s.fov_deg / 2 * std::numbers::pi / 180;
+    for (int k = 0; k <= 24; ++k) {
+      const double a = r.theta - half + 2 * half * k / 24;
+      fov.push_back({r.x + s.range * std::cos(a), r.y + s.range * std::sin(a)});
+    }
+    strip(fov, {1.0f, 0.9f, 0.2f, 0.18f}, 1, kTriangleFan);
+    // At least kMinRobotPx in radius, so the robot shows when the whole track is in view.
+    const double radius = std::max(s.robot_radius, kMinRobotPx * px);
+    std::vector<sim::Vec2> disc{{r.x, r.y}};
+    for (int k = 0; k <= 24; ++k) {
+      const double a = 2 * std::numbers::pi * k / 24;
+      disc.push_back({r.x + radius * std::cos(a), r.y + radius * std::sin(a)});
+    }
+    strip(disc, {0.15f, 0.15f, 0.2f, 0.9f}, 1, kTriangleFan);
+    nose = {{r.x, r.y}, {r.x + 2 * radius * std::cos(r.theta), r.y + 2 * radius * std::sin(r.theta)}};
+  }
+  // Selected segment: a wide dark band with a light core under the path (a single step: a
+  // short stretch around it, so that it shows too).
   if (s.sel_first >= 0 && s.sel_last >= s.sel_first && s.sel_last < static_cast<int>(s.path.size())) {
     std::vector<sim::Vec2> seg;
     for (int i = s.sel_first; i <= s.sel_last; ++i) seg.push_back({s.path[static_cast<std::size_t>(i)].x, s.path[static_cast<std::size_t>(i)].y});
-    strip(seg, {0.1f, 0.4f, 1.0f, 0.35f}, 10, kLineStrip);
+    if (seg.size() == 1) {
+      const auto& p = s.path[static_cast<std::size_t>(s.sel_first)];
+      const double h = 3 * px;
+      seg = {{p.x - h * std::cos(p.theta), p.y - h * std::sin(p.theta)}, {p.x + h * std::cos(p.theta), p.y + h * std::sin(p.theta)}};
+    }
+    const Outlined band = selectionBand();
+    strip(seg, band.edge, band.edge_px, kLineStrip);
+    strip(seg, band.core, band.core_px, kLineStrip);
   }
   // The path: a point per step, coloured, with heading ticks. At 30 Hz a run has many steps
   // per pixel when the whole track is in view, and each step's 4-pixel dot is painted over by
@@ -292,25 +346,12 @@ void SceneRenderer::draw(const Scene& s, const ViewTransform& v) {
     }
     g.DisableClientState(kColorArray);
   }
-  if (!s.ghost.empty()) strip(s.ghost, {0.1f, 0.1f, 0.9f, 0.7f}, 2, kLineStrip);
-  // The robot: a disc of its radius, its heading, and the camera's field of view.
-  if (s.robot) {
-    const sim::Pose& r = *s.robot;
-    std::vector<sim::Vec2> fov{{r.x, r.y}};
-    const double half = s.fov_deg / 2 * std::numbers::pi / 180;
-    for (int k = 0; k <= 24; ++k) {
-      const double a = r.theta - half + 2 * half * k / 24;
-      fov.push_back({r.x + s.range * std::cos(a), r.y + s.range * std::sin(a)});
-    }
-    strip(fov, {1.0f, 0.9f, 0.2f, 0.18f}, 1, kTriangleFan);
-    std::vector<sim::Vec2> disc{{r.x, r.y}};
-    for (int k = 0; k <= 24; ++k) {
-      const double a = 2 * std::numbers::pi * k / 24;
-      disc.push_back({r.x + s.robot_radius * std::cos(a), r.y + s.robot_radius * std::sin(a)});
-    }
-    strip(disc, {0.15f, 0.15f, 0.2f, 0.9f}, 1, kTriangleFan);
-    strip({{r.x, r.y}, {r.x + 0.6 * std::cos(r.theta), r.y + 0.6 * std::sin(r.theta)}}, {1, 1, 1, 1}, 3, kLines);
+  if (!s.ghost.empty()) {
+    const Outlined g = ghostLine();
+    strip(s.ghost, g.edge, g.edge_px, kLineStrip);
+    strip(s.ghost, g.core, g.core_px, kLineStrip);
   }
+  if (!nose.empty()) strip(nose, {1, 1, 1, 1}, 3, kLines);
   g.DisableClientState(kVertexArray);
   g.ColorMask(1, 1, 1, 1);
 }

@@ -26,6 +26,27 @@ struct Rgba {
 Rgba supportColour(int level, int n_levels);
 Rgba selectionColour(int dataset, int n_primitives);
 
+// The ground the path is drawn on: the asphalt, and each region's translucent tint over it
+// (the practised region's stronger).
+Rgba asphaltColour();
+Rgba regionTint(const std::string& region, bool highlighted);
+// What must stand out on every tint and beside every path colour: the selected segment is a
+// wide dark band with a light core under the path; the ghost path of a correction a cyan
+// line with a dark edge over everything.
+struct Outlined {
+  Rgba edge, core;
+  float edge_px, core_px;  // line widths
+};
+Outlined selectionBand();
+Outlined ghostLine();
+// Colour `over` (with its alpha) composited over opaque `under`; the WCAG 2 contrast ratio of
+// two opaque colours (1 to 21).
+Rgba composite(Rgba over, Rgba under);
+double contrastRatio(Rgba a, Rgba b);
+// The robot's disc is drawn at least this many pixels in radius, so it can be seen when the
+// whole track is in view.
+constexpr double kMinRobotPx = 7.0;
+
 struct PathPoint {
   float x, y, theta;
   Rgba colour;
@@ -43,11 +64,13 @@ struct Scene {
   std::string highlight_region;            // region drawn emphasised (practice course)
 };
 
+constexpr double kFitMarginPx = 24.0;
+
 struct ViewTransform {
   double cx = 0, cy = 0;  // world point at the viewport centre
   double scale = 20;      // pixels per metre
   int width = 800, height = 600;
-  // Fits the track into the viewport.
+  // Fits the track into the viewport with a margin of at least kFitMarginPx pixels.
   static ViewTransform fit(const sim::Track& t, int width, int height);
   sim::Vec2 toWorld(double px, double py) const;  // py downwards
 };

@@ -2,6 +2,7 @@
 // from it and the F1 list is printed from it, so the two cannot disagree.
 #pragma once
 #include <QKeySequence>
+#include <QList>
 #include <QString>
 #include <optional>
 #include <vector>
@@ -9,19 +10,20 @@
 namespace scaffold::ui {
 
 enum class Command {
-  New, Open, Save, SaveAs, ExportVideo, Quit,      // File
-  Undo, Redo,                                      // Edit
-  Demonstrate, Practice, PlayPause, ToggleColouring, FitView, SupportMap,  // Teach
-  ApplyFeedback,                                   // the feedback palette's button
-  Shortcuts                                        // Help
+  New, Open, OpenExample, Save, SaveAs, ExportVideo, Quit,  // File
+  Undo, Redo,                                               // Edit
+  Demonstrate, KeepDemo, DiscardDemo, Practice, PlayPause,  // Teach
+  SuggestFeedback, ToggleColouring, FollowRobot, FitView, SupportMap,
+  ApplyFeedback,                                            // the feedback palette's button
+  Shortcuts                                                 // Help
 };
 
 struct Shortcut {
   std::optional<Command> command;  // none: keys handled by a view (teleoperation, mouse)
   const char* menu;                // "File", "Edit", "Teach", "Help"; nullptr: not in a menu
   const char* text;                // the action's text, with its & mnemonic
-  QKeySequence key;                // empty for keys listed by `keys` only
-  const char* keys;                // how the F1 list names keys without a QKeySequence
+  QList<QKeySequence> keys;        // the first is the one menus show; empty for keys listed by `names`
+  const char* names;               // how the F1 list names keys without a QKeySequence
   const char* help;                // what it does (the F1 list)
 };
 

@@ -1,13 +1,15 @@
 #include "ui/teaching_commands.h"
 
 #include <QMessageBox>
+#include <QPushButton>
 #include <numeric>
 
 #include "ui/background_task.h"
-#include "ui/feedback_dock.h"
+#include "ui/demo_bar.h"
 #include "ui/run_presenter.h"
 #include "ui/teaching_toolbar.h"
 #include "ui/teleop_loop.h"
+#include "ui/wording.h"
 
 namespace scaffold::ui {
 
@@ -31,44 +33,129 @@ class StepCommand : public QUndoCommand {
 
 TeachingCommands::TeachingCommands(Parts p, QObject* parent) : QObject(parent), p_(p) {
   connect(p_.teleop, &TeleopLoop::finished, this, &TeachingCommands::finishDemo);
+  connect(p_.teleop, &TeleopLoop::stepped, this, [this] {
+    p_.shown->demoStepped(*p_.teleop->episode());
+    demoProgress();
+  });
+  connect(p_.teleop, &TeleopLoop::stateChanged, this, &TeachingCommands::demoProgress);
+}
+
+void TeachingCommands::setTeaching(sim::Teaching* t) {
+  // A demonstration of the previous session is dropped with it.
+  p_.teleop->discard();
+  p_.demo_bar->dismiss();
+  pending_ = false;
+  t_ = t;
+  emit demoChanged();
 }
 
 bool TeachingCommands::busy() const { return p_.task->running(); }
 
+bool TeachingCommands::demonstrating() const { return pending_ || p_.teleop->active(); }
+
 void TeachingCommands::demonstrate() {
-  if (busy() || p_.teleop->active()) return;
+  if (busy() || demonstrating()) return;
   const core::CourseId c = p_.toolbar->course();
   p_.teleop->start(t_->arena(), c, t_->nextSeed(core::RunKind::Demo));
   p_.shown->beginDemo(c);
-  emit message(tr("Demonstrating: arrow keys change target speeds, Space stops, Esc ends."), 0);
+  p_.shown->demoStepped(*p_.teleop->episode());  // the robot at its start, before the first step
+  demoProgress();
+  emit demoChanged();
+}
+
+// The bar's readout: the keys, the state, the commanded speeds.
+void TeachingCommands::demoProgress() {
+  if (!p_.teleop->active()) return;
+  const sim::Episode& e = *p_.teleop->episode();
+  const core::Act& a = p_.teleop->teleop().target();
+  const QString where = courseText(p_.teleop->course());
+  const QString speeds = tr("target v %1 m/s, ω %2 rad/s · t %3 s").arg(a[0], 0, 'f', 2).arg(a[1], 0, 'f', 2).arg(e.time(), 0, 'f', 1);
+  switch (p_.teleop->state()) {
+    case TeleopLoop::State::Waiting:
+      return p_.demo_bar->showDriving(tr("Ready to demonstrate on the %1: press ↑ to start (each press +0.1 m/s), ←/→ "
+                                         "turn (±0.25 rad/s per press), Space pauses, Esc ends.")
+                                          .arg(where));
+    case TeleopLoop::State::Paused:
+      return p_.demo_bar->showDriving(tr("Paused at v = 0 (nothing is recorded): an arrow key drives on, Esc ends.   %1").arg(speeds));
+    default:
+      return p_.demo_bar->showDriving(tr("Demonstrating on the %1: ↑/↓ speed, ←/→ turn, Space pause, Esc end.   %2").arg(where, speeds));
+  }
 }
 
 void TeachingCommands::finishDemo() {
   const sim::Episode& e = *p_.teleop->episode();
-  const auto b = QMessageBox::question(p_.window, tr("Demonstration ended"),
-                                       tr("The demonstration ended (%1, %2 steps). Keep it in the dataset?")
-                                           .arg(QString::fromStdString(core::outcomeName(e.outcome())))
-                                           .arg(e.trace().size()),
-                                       QMessageBox::Yes | QMessageBox::No);
-  if (b != QMessageBox::Yes) {
+  p_.shown->demoEnded();
+  if (e.trace().empty()) {
+    // Ended before the first step: nothing to keep.
     p_.teleop->discard();
-    return emit message(tr("Demonstration discarded."), 4000);
+    p_.demo_bar->dismiss();
+    p_.shown->endDemo(nullptr);
+    emit demoChanged();
+    return emit message(tr("Demonstration cancelled before it started."), 4000);
   }
-  p_.task->wait();  // (nothing else starts while demonstrating; this is a guard)
+  pending_ = true;
+  const sim::Metrics m = e.metrics();
+  p_.demo_bar->showEnded(tr("The demonstration %1 after %2 (%3 s, %4% of the course). Keep it in the data?")
+                             .arg(outcomeText(e.outcome()), stepsText(m.steps))
+                             .arg(m.time, 0, 'f', 1)
+                             .arg(m.completion, 0, 'f', 0));
+  emit demoChanged();
+}
+
+void TeachingCommands::keepDemo() {
+  if (!pending_ || busy()) return;
+  pending_ = false;
+  p_.demo_bar->dismiss();
   sim::TeachingState before = t_->state();
   core::RouteCounts added;
   const core::CourseId c = p_.teleop->course();
   const std::uint64_t seed = p_.teleop->seed();
-  t_->keepDemonstration(c, seed, p_.teleop->take(), &added);
+  const core::RunRecord& kept = t_->keepDemonstration(c, seed, p_.teleop->take(), &added);
   const std::size_t n = std::accumulate(added.begin(), added.end(), std::size_t{0});
+  p_.shown->endDemo(&kept);
+  emit demoChanged();
   rederive(tr("Demonstration"), std::move(before), [n] { return tr("Kept the demonstration: %1 points.").arg(n); });
 }
 
+void TeachingCommands::discardDemo() {
+  if (!pending_) return;
+  pending_ = false;
+  p_.teleop->discard();
+  p_.demo_bar->dismiss();
+  p_.shown->endDemo(nullptr);
+  emit demoChanged();
+  emit message(tr("Demonstration discarded."), 4000);
+}
+
 void TeachingCommands::practice() {
-  if (busy() || p_.teleop->active()) return;
+  if (busy()) return;
+  if (demonstrating()) return emit message(tr("Finish the demonstration first (keep or discard it)."), 4000);
+  const core::CourseId c = p_.toolbar->course();
+  if (c.isFull()) {
+    // The scaffolded policy selects among the primitives; an empty one can never be selected.
+    const core::Learner& l = t_->learner();
+    QStringList empty;
+    for (int j = 0; j < l.primitiveCount(); ++j)
+      if (!l.hasData(core::PolicyId::dataset(j))) empty << QString::fromStdString(l.dataset(j).name);
+    if (!empty.isEmpty() && empty.size() < l.primitiveCount()) {
+      QMessageBox box(QMessageBox::Question, tr("Practice on the full track"),
+                      tr("The full track is driven by the scaffolded policy, which chooses among the primitives at every "
+                         "step. %1 has no demonstrations yet, so it can never be chosen, and the run will likely fail "
+                         "there.\n\nDemonstrate it on its region first (pick it as the course, then Demonstrate), or "
+                         "practise anyway?")
+                          .arg(empty.join(", ")),
+                      QMessageBox::Cancel, p_.window);
+      box.setObjectName("FullTrackQuestion");
+      QPushButton* anyway = box.addButton(tr("Practise anyway"), QMessageBox::AcceptRole);
+      box.setDefaultButton(QMessageBox::Cancel);
+      box.exec();
+      if (box.clickedButton() != anyway) return emit message(tr("No practice run: demonstrate the empty primitives first."), 5000);
+    }
+  }
+  const int phase_before = t_->history().phase;
   sim::TeachingState before = t_->state();
   try {
-    t_->practise(p_.toolbar->course(), t_->nextSeed(core::RunKind::Practice));
+    t_->practise(c, t_->nextSeed(core::RunKind::Practice));
   } catch (const std::exception& e) {
     QMessageBox::information(p_.window, tr("Practice run"), QString::fromStdString(e.what()));
     return;
@@ -77,16 +164,19 @@ void TeachingCommands::practice() {
   const core::RunRecord& r = t_->history().runs.back();
   p_.shown->show(&r, 0);
   p_.shown->play();
-  emit message(tr("Practice run #%1: %2, %3% of the course at %4 m/s. Select a segment to give feedback.")
-                   .arg(r.id)
-                   .arg(QString::fromStdString(core::outcomeName(r.outcome)))
-                   .arg(r.completion, 0, 'f', 1)
-                   .arg(r.speed_mean, 0, 'f', 2),
-               0);
+  QString text = tr("Practice run #%1 %2 (%3% of the course at %4 m/s). Select a segment to give feedback, or ask "
+                    "for suggestions (Ctrl+T).")
+                     .arg(r.id)
+                     .arg(outcomeText(r.outcome))
+                     .arg(r.completion, 0, 'f', 0)
+                     .arg(r.speed_mean, 0, 'f', 2);
+  if (phase_before == 1 && t_->history().phase == 2)
+    text = tr("Phase 2 from now on: feedback on full-track runs is routed to each primitive or its feedback dataset. ") + text;
+  emit message(text, 0);
 }
 
 void TeachingCommands::applyFeedback(const core::FeedbackItem& item) {
-  if (busy() || p_.teleop->active()) return;
+  if (busy() || demonstrating()) return;
   const core::RunRecord* r = t_->history().latestPractice();
   if (!r || r != p_.shown->shownRun())
     return emit message(tr("Feedback goes on the latest practice run: select it in the history."), 5000);
@@ -101,12 +191,12 @@ void TeachingCommands::applyFeedback(const core::FeedbackItem& item) {
   QStringList parts;
   for (std::size_t j = 0; j < added.size(); ++j)
     if (added[j]) parts << QString("%1 → %2").arg(added[j]).arg(QString::fromStdString(t_->learner().dataset(static_cast<int>(j)).name));
-  const QString what = FeedbackDock::describe(item);
-  rederive(what, std::move(before), [what, parts] { return tr("%1 applied: %2").arg(what, parts.join(", ")); });
+  const QString what = itemText(item);
+  rederive(what, std::move(before), [what, parts] { return tr("%1 applied: %2 points").arg(what, parts.join(", ")); });
 }
 
 void TeachingCommands::deleteDemonstration(int id) {
-  if (busy() || p_.teleop->active()) return;
+  if (busy() || demonstrating()) return;
   sim::TeachingState before = t_->state();
   std::size_t n = 0;
   try {

@@ -1,9 +1,9 @@
-// The workstation's teaching commands: demonstrate, practise, apply feedback, delete a
-// demonstration. Each does its quick part with sim::Teaching on the GUI thread; re-deriving
-// the stale policies runs on the background task, so the window stays responsive. A completed
-// step goes onto the undo stack with the states before and after it (derived policies
-// included: undo and redo re-derive nothing); a cancelled or failed step brings the state
-// before it back.
+// The workstation's teaching commands: demonstrate (and keep or discard what was driven),
+// practise, apply feedback, delete a demonstration. Each does its quick part with
+// sim::Teaching on the GUI thread; re-deriving the stale policies runs on the background
+// task, so the window stays responsive. A completed step goes onto the undo stack with the
+// states before and after it (derived policies included: undo and redo re-derive nothing); a
+// cancelled or failed step brings the state before it back.
 #pragma once
 #include <QObject>
 #include <QUndoStack>
@@ -16,6 +16,7 @@ class QWidget;
 namespace scaffold::ui {
 
 class BackgroundTask;
+class DemoBar;
 class RunPresenter;
 class TeachingToolbar;
 class TeleopLoop;
@@ -30,27 +31,38 @@ class TeachingCommands : public QObject {
     RunPresenter* shown;
     TeleopLoop* teleop;
     TeachingToolbar* toolbar;  // the chosen course
+    DemoBar* demo_bar;         // the live readout and Keep / Discard
   };
   TeachingCommands(Parts p, QObject* parent);
-  void setTeaching(sim::Teaching* t) { t_ = t; }
+  void setTeaching(sim::Teaching* t);
   bool busy() const;
+  // A demonstration is being driven, or has ended and waits for Keep or Discard.
+  bool demonstrating() const;
+  bool demoPending() const { return pending_; }
 
-  void demonstrate();  // starts teleoperation on the chosen course; finished: asks to keep it
-  void practice();     // a practice run of the chosen course's policy
+  void demonstrate();  // starts teleoperation on the chosen course (it waits for the first arrow key)
+  void keepDemo();     // the ended demonstration goes into the datasets
+  void discardDemo();
+  // A practice run of the chosen course's policy. On the full track with some primitives
+  // still empty it asks first (the scaffolded policy cannot choose them).
+  void practice();
   void applyFeedback(const core::FeedbackItem& item);  // on the latest practice run, which must be shown
   void deleteDemonstration(int id);
 
  signals:
   void message(const QString& text, int timeout_ms);
   void restored();  // a step was abandoned: the state before it is back
+  void demoChanged();  // started, ended, kept or discarded
 
  private:
+  void demoProgress();
   void finishDemo();
   void done(const QString& text, sim::TeachingState before);
   // The step's policies are re-derived on the background task; message() when done.
   void rederive(const QString& text, sim::TeachingState before, std::function<QString()> message);
   Parts p_;
   sim::Teaching* t_ = nullptr;
+  bool pending_ = false;
 };
 
 }  // namespace scaffold::ui

@@ -1,6 +1,7 @@
-// The teaching toolbar: the course to teach on (a primitive's region or the full track), the
-// demonstrate / practise / play actions, the path colouring, the support map with its speed,
-// and the session's phase and practice count.
+// The toolbars: teaching (the course to teach on — a primitive's region or the full track —,
+// the demonstrate / practise / play actions, the session's phase and practice count) and
+// view (the path colouring, following the robot, the support map with its speed). The
+// window puts the view toolbar on a second row when one row cannot hold both.
 #pragma once
 #include <QToolBar>
 
@@ -15,23 +16,36 @@ namespace scaffold::ui {
 class TeachingToolbar : public QToolBar {
   Q_OBJECT
  public:
-  // `actions`: demonstrate, practise, play; `support`: the (checkable) support map action.
-  TeachingToolbar(const QList<QAction*>& actions, QAction* support, QWidget* parent);
+  // `actions`: demonstrate, practise, play.
+  TeachingToolbar(const QList<QAction*>& actions, QWidget* parent);
   core::CourseId course() const;
   void setCourse(const core::CourseId& c);
+  void showCounts(int phase, int practice_runs);
+
+ signals:
+  void courseChanged();
+
+ private:
+  QComboBox* course_ = nullptr;
+  QLabel* counter_ = nullptr;
+};
+
+class ViewToolbar : public QToolBar {
+  Q_OBJECT
+ public:
+  // `follow`, `support`: the checkable follow-the-robot and support map actions.
+  ViewToolbar(QAction* follow, QAction* support, QWidget* parent);
   void setColouring(bool by_selection);
   double supportSpeed() const;
   void setSupportSpeed(double v);  // without supportSpeedChanged
-  void showCounts(int phase, int practice_runs);
 
  signals:
   void colouringChanged(bool by_selection);
   void supportSpeedChanged(double speed);
 
  private:
-  QComboBox *course_ = nullptr, *colouring_ = nullptr;
+  QComboBox* colouring_ = nullptr;
   QDoubleSpinBox* support_speed_ = nullptr;
-  QLabel* counter_ = nullptr;
 };
 
 }  // namespace scaffold::ui

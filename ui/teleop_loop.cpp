@@ -7,36 +7,62 @@ TeleopLoop::TeleopLoop(QObject* parent) : QObject(parent) {
   connect(&timer_, &QTimer::timeout, this, &TeleopLoop::tick);
 }
 
+void TeleopLoop::setState(State s) {
+  if (s == state_) return;
+  state_ = s;
+  if (s == State::Driving) timer_.start();
+  else timer_.stop();
+  emit stateChanged();
+}
+
 void TeleopLoop::start(const sim::Arena& arena, const core::CourseId& course, std::uint64_t seed) {
   teleop_.reset();
   course_ = course;
   seed_ = seed;
   episode_ = arena.begin(course, seed);
-  timer_.start();
+  pause_after_step_ = false;
+  state_ = State::Idle;
+  setState(State::Waiting);
 }
 
 bool TeleopLoop::key(int k) {
-  if (!episode_) return false;
+  if (!active()) return false;
   switch (k) {
-    case Qt::Key_Up: teleop_.press(sim::Key::Up); return true;
-    case Qt::Key_Down: teleop_.press(sim::Key::Down); return true;
-    case Qt::Key_Left: teleop_.press(sim::Key::Left); return true;
-    case Qt::Key_Right: teleop_.press(sim::Key::Right); return true;
-    case Qt::Key_Space: teleop_.press(sim::Key::Space); return true;
-    case Qt::Key_Escape: episode_->abort(); return true;
+    case Qt::Key_Up: teleop_.press(sim::Key::Up); break;
+    case Qt::Key_Down: teleop_.press(sim::Key::Down); break;
+    case Qt::Key_Left: teleop_.press(sim::Key::Left); break;
+    case Qt::Key_Right: teleop_.press(sim::Key::Right); break;
+    case Qt::Key_Space:
+      teleop_.press(sim::Key::Space);
+      // One step at the zero target (the stop the person asked for), then the pause.
+      if (state_ == State::Driving) pause_after_step_ = true;
+      emit stateChanged();
+      return true;
+    case Qt::Key_Escape:
+      episode_->abort();
+      setState(State::Ended);
+      emit finished();
+      return true;
+    default: return false;
   }
-  return false;
+  pause_after_step_ = false;
+  setState(State::Driving);  // the first arrow key starts the episode; any arrow key resumes it
+  emit stateChanged();
+  return true;
 }
 
 void TeleopLoop::tick() {
-  if (!episode_) return timer_.stop();
+  if (!episode_ || state_ != State::Driving) return timer_.stop();
   sim::Decision d;
   d.a = teleop_.target();
   episode_->step(d);
   emit stepped();
   if (episode_->done()) {
-    timer_.stop();
+    setState(State::Ended);
     emit finished();
+  } else if (pause_after_step_) {
+    pause_after_step_ = false;
+    setState(State::Paused);
   }
 }
 
@@ -49,6 +75,9 @@ sim::EpisodeResult TeleopLoop::take() {
 void TeleopLoop::discard() {
   timer_.stop();
   episode_.reset();
+  pause_after_step_ = false;
+  state_ = State::Idle;
+  emit stateChanged();
 }
 
 }  // namespace scaffold::ui

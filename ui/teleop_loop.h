@@ -1,7 +1,11 @@
 // The 30 Hz teleoperation loop of a demonstration: a live episode on the arena, stepped by a
-// timer with the Teleop controller's target; the arrow keys change the target, Space stops,
-// Esc ends the demonstration. What is kept of it is the teaching's business
-// (sim::Teaching::keepDemonstration).
+// timer with the Teleop controller's target. One static step of the target per key press,
+// as in the paper (the window passes no auto-repeated presses): Up/Down ±0.1 m/s, Left/Right
+// ±0.25 rad/s. The episode waits for the first arrow key before it starts stepping (so its
+// stopped rule does not end a demonstration nobody has begun); Space brings the target to
+// zero, takes that one step and pauses — paused time is not stepped, not recorded and does
+// not count toward the stopped rule — until the next arrow key; Esc ends it. What is kept
+// of it is the teaching's business (sim::Teaching::keepDemonstration).
 #pragma once
 #include <QObject>
 #include <QTimer>
@@ -16,11 +20,13 @@ namespace scaffold::ui {
 class TeleopLoop : public QObject {
   Q_OBJECT
  public:
+  enum class State { Idle, Waiting, Driving, Paused, Ended };
   explicit TeleopLoop(QObject* parent = nullptr);
   // Starts a demonstration on `course` of the arena (which must outlive it) from `seed`.
   void start(const sim::Arena& arena, const core::CourseId& course, std::uint64_t seed);
-  bool active() const { return episode_ != nullptr; }
-  // A Qt key while demonstrating: true if it was one of the teleoperation keys.
+  State state() const { return state_; }
+  bool active() const { return state_ != State::Idle && state_ != State::Ended; }
+  // A Qt key while demonstrating (one press, not auto-repeat): true if it was a teleoperation key.
   bool key(int qt_key);
   const sim::Episode* episode() const { return episode_.get(); }
   const sim::Teleop& teleop() const { return teleop_; }
@@ -31,16 +37,20 @@ class TeleopLoop : public QObject {
   void discard();
 
  signals:
-  void stepped();   // after each 30 Hz step
-  void finished();  // the episode ended: success, off track, stopped, or Esc
+  void stepped();       // after each 30 Hz step
+  void stateChanged();  // waiting -> driving <-> paused
+  void finished();      // the episode ended: success, off track, stopped, or Esc
 
  private:
   void tick();
+  void setState(State s);
   QTimer timer_;
   std::unique_ptr<sim::Episode> episode_;
   sim::Teleop teleop_;
   std::optional<core::CourseId> course_;
   std::uint64_t seed_ = 0;
+  State state_ = State::Idle;
+  bool pause_after_step_ = false;
 };
 
 }  // namespace scaffold::ui

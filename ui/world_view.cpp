@@ -40,7 +40,7 @@ class WorldView::GlCanvas : public QOpenGLWidget {
 
 WorldView::WorldView(QWidget* parent) : QWidget(parent) {
   setFocusPolicy(Qt::StrongFocus);
-  setMinimumSize(400, 300);
+  setMinimumSize(160, 120);
   const bool software = QGuiApplication::platformName() == "offscreen" || qEnvironmentVariableIntValue("SCAFFOLD_SOFTWARE_GL") == 1;
   if (!software) canvas_ = new GlCanvas(this);
 }
@@ -48,13 +48,40 @@ WorldView::WorldView(QWidget* parent) : QWidget(parent) {
 WorldView::~WorldView() = default;
 
 void WorldView::redraw() {
+  if (following()) follow();
   if (canvas_) canvas_->update();
   else update();
+}
+
+void WorldView::setFollowEnabled(bool on) {
+  const bool was = following();
+  follow_on_ = on;
+  if (was && !following()) view_ = before_follow_;
+  if (!was && following()) before_follow_ = view_, follow_scale_ = 0;
+  redraw();
+}
+
+void WorldView::setFollowing(bool active) {
+  const bool was = following();
+  following_ = active;
+  if (!was && following()) before_follow_ = view_, follow_scale_ = 0;
+  if (was && !following()) view_ = before_follow_;
+  redraw();
+}
+
+void WorldView::follow() {
+  if (!scene_.robot) return;
+  // About 12 m across the smaller side of the view, or closer if the fitted view already is.
+  const double span = 12.0;
+  if (follow_scale_ <= 0) follow_scale_ = std::max(before_follow_.scale, std::min(view_.width, view_.height) / span);
+  view_.scale = follow_scale_;
+  view_.cx = scene_.robot->x, view_.cy = scene_.robot->y;
 }
 
 void WorldView::resizeEvent(QResizeEvent*) {
   if (canvas_) canvas_->setGeometry(rect());
   view_.width = static_cast<int>(width() * devicePixelRatio()), view_.height = static_cast<int>(height() * devicePixelRatio());
+  if (following()) before_follow_.width = view_.width, before_follow_.height = view_.height, follow_scale_ = 0;
   if (!fitted_ || !user_moved_) fitView();  // follow the window until the user pans or zooms
 }
 
@@ -83,7 +110,10 @@ void WorldView::setTrack(const sim::Track* t) {
 void WorldView::fitView() {
   user_moved_ = false;
   if (scene_.track && width() > 0) {
-    view_ = ViewTransform::fit(*scene_.track, static_cast<int>(width() * devicePixelRatio()), static_cast<int>(height() * devicePixelRatio()));
+    const ViewTransform fit =
+        ViewTransform::fit(*scene_.track, static_cast<int>(width() * devicePixelRatio()), static_cast<int>(height() * devicePixelRatio()));
+    // While following, the fit is where the view goes back to.
+    (following() ? before_follow_ : view_) = fit;
     fitted_ = true;
   }
   redraw();
@@ -91,6 +121,7 @@ void WorldView::fitView() {
 
 void WorldView::setSelection(int first, int last) {
   scene_.sel_first = first, scene_.sel_last = last;
+  if (first < 0) anchor_ = -1;
   redraw();
 }
 
@@ -169,6 +200,7 @@ void WorldView::wheelEvent(QWheelEvent* e) {
   const sim::Vec2 after = view_.toWorld(e->position().x() * dpr, e->position().y() * dpr);
   view_.cx += before.x - after.x;
   view_.cy += before.y - after.y;
+  if (following()) follow_scale_ = view_.scale;  // the zoom of the following view
   user_moved_ = true;
   redraw();
 }
@@ -181,7 +213,9 @@ void WorldView::keyPressEvent(QKeyEvent* e) {
     case Qt::Key_Right:
     case Qt::Key_Space:
     case Qt::Key_Escape:
-      emit teleopKey(e->key());
+      // One static step per press, as in the paper: a held key's repeats are not presses.
+      if (!e->isAutoRepeat()) emit teleopKey(e->key());
+      e->accept();
       return;
     default:
       QWidget::keyPressEvent(e);

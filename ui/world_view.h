@@ -2,7 +2,8 @@
 // path of the current execution, drawn by SceneRenderer in a QOpenGLWidget. Right or
 // middle drag pans, the wheel zooms; on the path, left drag selects a segment, a click
 // selects a step, shift-click extends the selection, a double-click selects the stretch of
-// the same colour.
+// the same colour. While following (a live demonstration, a playback), the view centres on
+// the robot, zoomed in enough to see it; when that ends it goes back to where it was.
 //
 // Drawn by OpenGL in a child QOpenGLWidget, or, where Qt has no OpenGL (the offscreen
 // platform of `scaffold screenshot`, or SCAFFOLD_SOFTWARE_GL=1), by the same renderer in an
@@ -27,15 +28,21 @@ class WorldView : public QWidget {
   void redraw();
   void setTrack(const sim::Track* t);
   Scene& scene() { return scene_; }
+  // Shows steps first..last as selected (-1: none; that also forgets the shift-click anchor).
   void setSelection(int first, int last);
   void fitView();
+  // Follow the robot while `active` (a demonstration or playback runs) if following is on.
+  void setFollowEnabled(bool on);
+  bool followEnabled() const { return follow_on_; }
+  void setFollowing(bool active);
+  bool following() const { return follow_on_ && following_; }
   const ViewTransform& transform() const { return view_; }
   // Step of the path nearest to a widget position, within `max_px` pixels; -1 if none.
   int stepAt(QPointF pos, double max_px = 14) const;
 
  signals:
   void selectionChanged(int first, int last);
-  void teleopKey(int key);  // Qt::Key_* while the view has focus
+  void teleopKey(int key);  // Qt::Key_* pressed (not auto-repeated) while the view has focus
 
  protected:
   void paintEvent(QPaintEvent* e) override;
@@ -54,7 +61,11 @@ class WorldView : public QWidget {
   std::unique_ptr<OffscreenRenderer> soft_;     // software mode
   Scene scene_;
   ViewTransform view_;
+  void follow();  // the transform centred on the robot
   bool fitted_ = false, panning_ = false, selecting_ = false, user_moved_ = false;
+  bool follow_on_ = true, following_ = false;
+  ViewTransform before_follow_;
+  double follow_scale_ = 0;  // pixels per metre while following (the wheel changes it)
   QPointF last_;
   int anchor_ = -1;
 };

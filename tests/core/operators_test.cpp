@@ -86,3 +86,23 @@ TEST(Operators, InvalidOperatorsAreRejected) {
   EXPECT_EQ(parameterIndex(7, "tighten"), 1);
   EXPECT_EQ(parameterIndex(7, "faster"), -1);
 }
+
+TEST(Operators, EffectTextIsTheCompositionWithTheAmounts) {
+  const auto text = [](int op, const std::string& param, const OperatorAmounts& a = {}) {
+    return effectText(op, parameterIndex(op, param), a);
+  };
+  EXPECT_EQ(text(0, "cw"), "ω \u22120.25 rad/s");
+  EXPECT_EQ(text(0, "ccw"), "ω +0.25 rad/s");
+  EXPECT_EQ(text(1, "inc"), "v +0.2 m/s");
+  EXPECT_EQ(text(2, "zero"), "ω = 0");
+  EXPECT_EQ(text(3, "dec"), "v × 0.75");
+  EXPECT_EQ(text(5, "inc"), "v × 1 → 1.25 along the segment");
+  EXPECT_EQ(text(6, "inc"), "v × 1.25, ω × 1.25");
+  EXPECT_EQ(text(7, "tighten"), "ω × 1.25, v × 0.75");  // tighten mostly lowers the speed
+  EXPECT_EQ(text(8, "loosen"), "ω × 1 → 0.75 along the segment, v × 1 → 1.25 along the segment");
+  OperatorAmounts big;
+  big.fraction = 0.5, big.static_rot = 0.1;
+  EXPECT_EQ(text(7, "loosen", big), "ω × 0.5, v × 1.5");  // a session's own amounts
+  EXPECT_EQ(text(0, "cw", big), "ω \u22120.1 rad/s");
+  EXPECT_THROW(effectText(9, 0, {}), std::invalid_argument);
+}

@@ -1,59 +1,110 @@
-// Workstation tests on a real X display (ctest runs them under xvfb-run): practice runs,
-// feedback with routing, exact undo/redo, sessions, and a screenshot of the window.
-#include <QApplication>
+// The main window on a real X display: teaching steps with routing and exact undo, sessions,
+// the example session, the layout at small and usual sizes (widget geometry: nothing
+// overlaps, nothing is elided or hidden behind an extension button), the analysis views.
+#include <QAbstractButton>
 #include <QAction>
 #include <QComboBox>
-#include <QMessageBox>
-#include <QTimer>
 #include <QDir>
-#include <QStandardPaths>
-#include <QTest>
-#include <filesystem>
+#include <QDockWidget>
+#include <QGraphicsScene>
+#include <QGraphicsTextItem>
+#include <QLabel>
+#include <QScrollArea>
+#include <QStatusBar>
+#include <QTabBar>
+#include <QToolBar>
+#include <QtCharts/QChartView>
 #include <fstream>
+#include <opencv2/videoio.hpp>
 
 #include "core/session.h"
-#include "sim/demonstrator.h"
 #include "sim/evaluation.h"
 #include "sim/support_map.h"
-#include "ui/background_task.h"
 #include "ui/camera_panel.h"
 #include "ui/evaluate_view.h"
 #include "ui/feedback_dock.h"
 #include "ui/learning_curve_view.h"
-#include "ui/main_window.h"
+#include "ui/playback_dock.h"
+#include "ui/recent_files.h"
+#include "ui/run_presenter.h"
 #include "ui/selection_view.h"
-#include "ui/shortcuts.h"
 #include "ui/world_view.h"
-#include <opencv2/videoio.hpp>
+#include "ui_test.h"
 
 using namespace scaffold;
+using uitest::taught;
+using uitest::trackPath;
 
 namespace {
-std::string trackPath() { return std::string(SCAFFOLD_SOURCE_DIR) + "/resources/tracks/paper.json"; }
+QRect inWindow(const QWidget* w, const QWidget* win) { return QRect(w->mapTo(win, QPoint(0, 0)), w->size()); }
 
-// A teaching state with two scripted demonstrations of each primitive.
-std::unique_ptr<sim::Teaching> taught() {
-  auto t = sim::Teaching::onTrack(trackPath());
-  for (const std::string r : {"left", "straight", "right"})
-    for (int k = 0; k < 2; ++k) {
-      const core::CourseId c = core::CourseId::region(r);
-      sim::Demonstrator d(t->arena().track(), t->arena().course(c), static_cast<std::uint64_t>(k));
-      t->demonstrate(c, 100 + static_cast<std::uint64_t>(k), d);
+// Problems of the window's layout as it is now: overlapping docks, toolbars and centre;
+// labels, buttons and combo boxes smaller than their text; dock titles or tabs cut off;
+// toolbar items behind the extension button.
+// A widget the person can see: shown, and not a tab behind another (Qt moves those out of the
+// window rather than hiding them).
+bool onScreen(const QWidget* w) { return w->isVisible() && !w->visibleRegion().isEmpty(); }
+
+QStringList layoutProblems(QMainWindow& win) {
+  QStringList bad;
+  std::vector<std::pair<QString, QRect>> areas{{"centre", inWindow(win.centralWidget(), &win)}};
+  for (QDockWidget* d : win.findChildren<QDockWidget*>())
+    if (onScreen(d) && !d->isFloating()) areas.push_back({d->objectName(), inWindow(d, &win)});
+  for (QToolBar* t : win.findChildren<QToolBar*>())
+    if (t->isVisible()) areas.push_back({t->objectName(), inWindow(t, &win)});
+  for (std::size_t i = 0; i < areas.size(); ++i) {
+    if (!win.rect().contains(areas[i].second)) bad << areas[i].first + " outside the window";
+    for (std::size_t j = i + 1; j < areas.size(); ++j)
+      if (areas[i].second.intersects(areas[j].second)) bad << areas[i].first + " overlaps " + areas[j].first;
+  }
+  for (QToolBar* t : win.findChildren<QToolBar*>())
+    for (QWidget* ext : t->findChildren<QWidget*>("qt_toolbar_ext_button"))
+      if (ext->isVisible()) bad << t->objectName() + " hides items behind its extension button";
+  for (QDockWidget* d : win.findChildren<QDockWidget*>()) {
+    if (!onScreen(d) || d->isFloating()) continue;
+    const int title = d->fontMetrics().horizontalAdvance(d->windowTitle());
+    if (d->width() < title + 40) bad << d->objectName() + " is too narrow for its title";
+  }
+  for (QTabBar* tabs : win.findChildren<QTabBar*>()) {
+    if (!tabs->isVisible()) continue;
+    int sum = 0;
+    for (int i = 0; i < tabs->count(); ++i) {
+      sum += tabs->tabRect(i).width();
+      if (tabs->tabRect(i).width() < tabs->fontMetrics().horizontalAdvance(tabs->tabText(i)))
+        bad << "tab " + tabs->tabText(i) + " is cut";
     }
-  t->update();
-  return t;
+    if (sum > tabs->width()) bad << "the tabs " + tabs->tabText(0) + "... do not all fit";
+  }
+  const auto visibleInWindow = [&](QWidget* w) { return onScreen(w) && w->window() == &win; };
+  for (QLabel* l : win.findChildren<QLabel*>()) {
+    if (!visibleInWindow(l) || l->text().isEmpty() || l->pixmap().cacheKey() != 0) continue;
+    const bool cut = l->wordWrap() ? l->height() < l->heightForWidth(l->width()) : l->width() < l->minimumSizeHint().width();
+    if (cut) bad << "label \"" + l->text().left(40) + "\" is cut (" + QString("%1x%2").arg(l->width()).arg(l->height()) + ")";
+  }
+  for (QAbstractButton* b : win.findChildren<QAbstractButton*>()) {
+    if (!visibleInWindow(b) || b->text().isEmpty()) continue;
+    if (b->width() < b->sizeHint().width()) bad << "button \"" + b->text() + "\" is cut";
+  }
+  for (QComboBox* c : win.findChildren<QComboBox*>())
+    if (visibleInWindow(c) && c->width() < c->minimumSizeHint().width()) bad << "combo box " + c->objectName() + " is cut";
+  return bad;
 }
 
-core::RunRecord latestPractice(ui::MainWindow& w) { return *w.teaching().history().latestPractice(); }
+// The chart texts QtCharts shortened with "..." (or "…") because they did not fit.
+QStringList elidedChartTexts(QWidget* view) {
+  QStringList out;
+  for (QChartView* cv : view->findChildren<QChartView*>())
+    for (QGraphicsItem* it : cv->scene()->items())
+      if (auto* t = dynamic_cast<QGraphicsTextItem*>(it); t && t->isVisible() && (t->toPlainText().contains("...") || t->toPlainText().contains(QChar(0x2026))))
+        out << t->toPlainText();
+  return out;
+}
 }  // namespace
 
 class MainWindowTest : public QObject {
   Q_OBJECT
  private slots:
-  void initTestCase() {
-    QStandardPaths::setTestModeEnabled(true);
-    QFile::remove(ui::MainWindow::recoveryPath());
-  }
+  void init() { uitest::freshSettings(); }
 
   void startsShowsTrackAndQuits() {
     ui::MainWindow w(sim::Teaching::onTrack(trackPath()), {});
@@ -62,130 +113,135 @@ class MainWindowTest : public QObject {
     QVERIFY(w.worldView()->scene().track != nullptr);
     QCOMPARE(w.teaching().learner().datasetCount(), 6);
     QVERIFY(w.windowTitle().startsWith("Scaffold"));
-    // File > Quit (Ctrl+Q) closes a clean session without asking.
-    QAction* quit = nullptr;
-    for (QAction* a : w.findChildren<QAction*>())
-      if (a->shortcut() == QKeySequence(Qt::CTRL | Qt::Key_Q)) quit = a;
-    QVERIFY(quit);
-    QCOMPARE(quit->text(), QString("&Quit"));
-    quit->trigger();
+    // The first words point a newcomer to the example.
+    QVERIFY2(w.statusBar()->currentMessage().contains("Open example"), qPrintable(w.statusBar()->currentMessage()));
+    w.action(ui::Command::Quit)->trigger();
     QVERIFY(!w.isVisible());
-  }
-
-  void backgroundTaskReportsHowTheJobEnded() {
-    ui::BackgroundTask task;
-    using R = ui::BackgroundTask::Result;
-    R result = R::Failed;
-    QString error = "unset";
-    const auto finish = [&](R r, const QString& e) { result = r, error = e; };
-    // Done, with its progress counted.
-    QVERIFY(task.start([](const ui::BackgroundTask::Control& c) { *c.done = 7; }, finish));
-    task.wait();
-    QVERIFY(result == R::Done);
-    QVERIFY(error.isEmpty());
-    QCOMPARE(task.done(), 7);
-    QVERIFY(!task.running());
-    // Cancelled: a job polling the flag (as core::TaskControl does) stops; one job at a time.
-    QVERIFY(task.start([](const ui::BackgroundTask::Control& c) {
-      while (true) c.task().check();
-    }, finish));
-    QVERIFY(task.running());
-    QVERIFY(!task.start([](const ui::BackgroundTask::Control&) {}, finish));
-    task.cancel();
-    task.wait();
-    QVERIFY(result == R::Cancelled);
-    // Failed: the exception's message.
-    QVERIFY(task.start([](const ui::BackgroundTask::Control&) { throw std::runtime_error("disk full"); }, finish));
-    task.wait();
-    QVERIFY(result == R::Failed);
-    QCOMPARE(error, QString("disk full"));
-  }
-
-  void oneShortcutTableMakesTheActionsAndTheList() {
-    ui::MainWindow w(sim::Teaching::onTrack(trackPath()), {});
-    const QString list = ui::shortcutListHtml();
-    int keyed = 0;
-    for (QAction* a : w.findChildren<QAction*>()) {
-      if (a->shortcut().isEmpty()) continue;
-      ++keyed;
-      const QString key = a->shortcut().toString(QKeySequence::NativeText);
-      QVERIFY2(list.contains(key.toHtmlEscaped()), qPrintable(key + " (" + a->text() + ") is not in the F1 list"));
-    }
-    QVERIFY(keyed >= 15);
-    for (const auto& s : ui::shortcutTable())
-      if (s.command && s.menu) QCOMPARE(w.action(*s.command)->shortcut(), s.key);
-    for (const char* k : {"Ctrl+M", "Ctrl+E", "Ctrl+D", "Return", "Esc"}) QVERIFY2(list.contains(k), k);
-  }
-
-  void operatorsArePickedByIdAndName() {
-    ui::MainWindow w(sim::Teaching::onTrack(trackPath()), {});
-    auto* palette = w.findChild<ui::FeedbackDock*>();
-    QVERIFY(palette);
-    QCOMPARE(palette->operatorId(), 7);  // adjust turn: the first choice offered
-    QVERIFY(palette->setOperator(8, "tighten"));
-    QVERIFY(palette->item(3, 9) == (core::FeedbackItem{3, 9, false, 8, core::parameterIndex(8, "tighten")}));
-    QVERIFY(palette->setOperator(-1));
-    QVERIFY(palette->item(0, 1).credit);
-    QVERIFY(!palette->setOperator(9));
-    QVERIFY(!palette->setOperator(3, "sideways"));
-    QCOMPARE(ui::FeedbackDock::describe({0, 1, false, 7, 1}), QString("Operator 7 tighten"));
   }
 
   void feedbackIsRoutedAndUndoRestoresExactly() {
     ui::MainWindow w(taught(), {});
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
-    const std::vector<core::Dataset> before = [&] {
-      std::vector<core::Dataset> v;
-      for (int j = 0; j < 6; ++j) v.push_back(w.teaching().learner().dataset(j));
-      return v;
-    }();
+    std::vector<core::Dataset> before;
+    for (int j = 0; j < 6; ++j) before.push_back(w.teaching().learner().dataset(j));
     const core::Obs probe = core::Obs::Constant(0.3);
     const core::Act predicted = w.teaching().learner().predict(0, probe).a;
-    // Practice the left primitive, then correct the first 20 steps with "tighten".
     w.setCourse(core::CourseId::region("left"));
     w.practice();
     const core::RunRecord* run = w.teaching().history().latestPractice();
     QVERIFY(run);
     QCOMPARE(run->policy, std::string("left"));
-    core::FeedbackItem item{0, 19, false, 7, 1};
-    w.applyFeedback(item);
+    w.applyFeedback({0, 19, false, 7, 1});
     w.waitIdle();
     QTRY_VERIFY(!w.busy());
     QCOMPARE(w.teaching().learner().dataset(0).size(), before[0].size() + 20);
     QCOMPARE(w.teaching().learner().dataset(0).points.back().origin.op, 7);
     QVERIFY(w.isWindowModified());
-    // Undo twice (feedback, practice run): datasets and predictions as before.
-    w.undoStack().undo();
-    w.undoStack().undo();
+    // Undo twice (feedback, practice run) from the menu: datasets and predictions as before,
+    // and the status bar says what was undone.
+    w.action(ui::Command::Undo)->trigger();
+    QVERIFY2(w.statusBar()->currentMessage().contains("Undone: 7 Adjust turn"), qPrintable(w.statusBar()->currentMessage()));
+    w.action(ui::Command::Undo)->trigger();
+    QVERIFY(w.statusBar()->currentMessage().contains("Undone: Practice run"));
     for (int j = 0; j < 6; ++j) QVERIFY(w.teaching().learner().dataset(j) == before[static_cast<std::size_t>(j)]);
     QVERIFY(w.teaching().learner().predict(0, probe).a == predicted);
-    w.undoStack().redo();
+    w.action(ui::Command::Redo)->trigger();
+    QVERIFY(w.statusBar()->currentMessage().contains("Redone: Practice run"));
     w.undoStack().redo();
     QCOMPARE(w.teaching().learner().dataset(0).size(), before[0].size() + 20);
     // Save, and a bad file keeps the current session.
     const QString path = QDir::temp().filePath("scaffold_ui_test_session.json");
     QVERIFY(w.saveSessionTo(path));
     QVERIFY(!w.isWindowModified());
-    const core::Session saved = core::loadSession(path.toStdString());
-    QCOMPARE(saved.datasets[0].size(), before[0].size() + 20);
-    {
-      std::ofstream(QDir::temp().filePath("scaffold_ui_bad.json").toStdString()) << "{\"format\": 1}";
-    }
-    QTimer::singleShot(300, [] {
-      for (QWidget* top : QApplication::topLevelWidgets())
-        if (auto* box = qobject_cast<QMessageBox*>(top)) box->accept();
+    QCOMPARE(core::loadSession(path.toStdString()).datasets[0].size(), before[0].size() + 20);
+    std::ofstream(QDir::temp().filePath("scaffold_ui_bad.json").toStdString()) << "{\"format\": 1}";
+    uitest::answerDialog([](QWidget* top) {
+      auto* box = qobject_cast<QMessageBox*>(top);
+      if (box) box->accept();
+      return box != nullptr;
     });
     QVERIFY(!w.openSession(QDir::temp().filePath("scaffold_ui_bad.json")));
     QCOMPARE(w.teaching().learner().dataset(0).size(), before[0].size() + 20);
-    // Screenshot for the user guide / for a person to look at.
-    w.setCourse(core::CourseId::full());
+  }
+
+  // Another session: its own latest run from its start to its end, no rows of the previous
+  // session's evaluations, the course it was taught on.
+  void openingASessionStartsAfresh() {
+    ui::MainWindow w(taught(), {});
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.setCourse(core::CourseId::region("straight"));
     w.practice();
-    QTRY_VERIFY(!w.busy());
-    w.resize(1400, 900);
-    QTest::qWait(2500);  // playback
-    const QString shot = QString::fromStdString(std::string(SCAFFOLD_BINARY_DIR) + "/workstation.png");
-    QVERIFY(w.grab().save(shot));
+    QVERIFY(w.evaluateView()->start(0, 2, 1));
+    w.evaluateView()->waitIdle();
+    QTRY_COMPARE(w.evaluateView()->rows().size(), std::size_t{1});
+    QVERIFY(w.showRunId(w.teaching().history().latestPractice()->id, 5));
+    auto other = taught();
+    other->practise(core::CourseId::region("right"), 77);
+    const QString path = QDir::temp().filePath("scaffold_ui_other.json");
+    core::saveSession(path.toStdString(), other->image());
+    QVERIFY(w.openSession(path));
+    const core::RunRecord* shown = w.presenter()->shownRun();
+    QVERIFY(shown);
+    QCOMPARE(shown->course, core::CourseId::region("right"));
+    auto* playback = w.findChild<ui::PlaybackDock*>();
+    QCOMPARE(playback->step(), static_cast<int>(shown->trace.size()) - 1);
+    QCOMPARE(w.evaluateView()->rows().size(), std::size_t{0});
+    QCOMPARE(w.findChild<QComboBox*>("CourseBox")->currentData().toString(), QString("right"));
+  }
+
+  // File > Open example: a taught session as an untitled copy; saving asks for a new name,
+  // and the saved session reopens as it was.
+  void theExampleOpensAsACopy() {
+    QVERIFY2(!ui::RecentFiles::examplePath().isEmpty(), "resources/sessions/example.json is missing: make example");
+    ui::MainWindow w(sim::Teaching::onTrack(trackPath()), {});
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.action(ui::Command::OpenExample)->isEnabled());
+    w.action(ui::Command::OpenExample)->trigger();
+    const core::History& h = w.teaching().history();
+    QVERIFY(std::count_if(h.runs.begin(), h.runs.end(), [](auto& r) { return r.kind == core::RunKind::Demo; }) >= 3);
+    QVERIFY(std::any_of(h.runs.begin(), h.runs.end(), [](auto& r) { return !r.feedback.empty(); }));
+    QVERIFY(h.latestPractice() && h.latestPractice()->feedback.empty());  // the newcomer's to correct
+    QVERIFY2(w.windowTitle().contains("example (a copy)"), qPrintable(w.windowTitle()));
+    QCOMPARE(w.presenter()->shownRun(), h.latestPractice());
+    const QString path = QDir::temp().filePath("scaffold_ui_example_copy.json");
+    QVERIFY(w.saveSessionTo(path));
+    QVERIFY(w.windowTitle().contains("scaffold_ui_example_copy.json"));
+    const auto runs = h.runs.size();
+    QVERIFY(w.openSession(path));
+    QCOMPARE(w.teaching().history().runs.size(), runs);
+  }
+
+  void layoutFitsAt900x600() { checkLayout(900, 600); }
+  void layoutFitsAt1280x800() { checkLayout(1280, 800); }
+
+  // The charts of Evaluate and Learning curve, docked at their default size, show whole
+  // axis labels and titles.
+  void chartsAreReadableDocked() {
+    for (const QSize size : {QSize(1280, 820), QSize(900, 600)}) {
+      uitest::freshSettings();
+      ui::MainWindow w(taught(), {});
+      uitest::showAt(w, size.width(), size.height());
+      for (const char* r : {"left", "straight"}) {
+        w.setCourse(core::CourseId::region(r));
+        w.practice();
+      }
+      for (int i : {0, 1}) {
+        QVERIFY(w.evaluateView()->start(i, 2, 1));
+        w.evaluateView()->waitIdle();
+      }
+      QTRY_COMPARE(w.evaluateView()->rows().size(), std::size_t{2});
+      for (const char* v : {"evaluate", "learning"}) {
+        w.dock(v)->raise();
+        QTest::qWait(200);
+        QApplication::processEvents();
+        QWidget* view = QString(v) == "evaluate" ? static_cast<QWidget*>(w.evaluateView()) : w.learningCurveView();
+        const QStringList cut = elidedChartTexts(view);
+        QVERIFY2(cut.isEmpty(), qPrintable(QString("%1 at %2x%3: %4").arg(v).arg(size.width()).arg(size.height()).arg(cut.join(" | "))));
+      }
+    }
   }
 
   void analysisViews() {
@@ -194,57 +250,40 @@ class MainWindowTest : public QObject {
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     w.setCourse(core::CourseId::region("left"));
     w.practice();
-    const core::RunRecord run = latestPractice(w);
+    const core::RunRecord run = *w.teaching().history().latestPractice();
     const sim::Track& track = w.teaching().arena().track();
-    // Evaluate: the table row is the summary of the same executions run directly.
     ui::EvaluateView* ev = w.evaluateView();
     QVERIFY(ev->targets()[0].policy == core::PolicyId::dataset(0));
     QVERIFY(ev->start(0, 3, 5));
     ev->waitIdle();
     QTRY_VERIFY(!ev->running());
     QCOMPARE(ev->rows().size(), std::size_t{1});
-    const sim::Summary direct =
-        sim::summarize(sim::evaluatePolicy(track, w.teaching().learner(), core::PolicyId::dataset(0), sim::courseFor(track, core::CourseId::region("left")), 3, 5, 1));
+    const sim::Summary direct = sim::summarize(sim::evaluatePolicy(track, w.teaching().learner(), core::PolicyId::dataset(0),
+                                                                   sim::courseFor(track, core::CourseId::region("left")), 3, 5, 1));
     QCOMPARE(ev->rows()[0].summary.completion_mean, direct.completion_mean);
     QCOMPARE(ev->rows()[0].summary.speed_mean, direct.speed_mean);
-    QCOMPARE(ev->rows()[0].summary.runs, 3);
-    // Cancel: no row is added.
     QVERIFY(ev->start(3, 400, 1));
     ev->cancel();
     ev->waitIdle();
     QTRY_VERIFY(!ev->running());
     QCOMPARE(ev->rows().size(), std::size_t{1});
-    // Another track file: the scaffolded policy evaluated on it; a bad file is refused.
     const int other = ev->addTrackTarget(QString::fromStdString(std::string(SCAFFOLD_SOURCE_DIR) + "/resources/tracks/tight.json"));
     QVERIFY(other >= 0);
     QCOMPARE(ev->addTrackTarget(QDir::temp().filePath("scaffold_no_such_track.json")), -1);
-    QVERIFY(ev->start(other, 2, 3));
-    ev->waitIdle();
-    QTRY_VERIFY(!ev->running());
-    QCOMPARE(ev->rows().size(), std::size_t{2});
-    const sim::Track tight = sim::Track::load(std::string(SCAFFOLD_SOURCE_DIR) + "/resources/tracks/tight.json");
-    const sim::Summary on_tight =
-        sim::summarize(sim::evaluatePolicy(tight, w.teaching().learner(), core::PolicyId::scaffold(), sim::courseFor(tight, core::CourseId::full()), 2, 3, 1));
-    QCOMPARE(ev->rows()[1].summary.completion_mean, on_tight.completion_mean);
-    // Learning curve: one point per practice run.
     QCOMPARE(w.learningCurveView()->pointCount(), 1);
-    // Selection view: the counts per dataset are those of the trace.
     int left = 0;
     for (const auto& s : run.trace) left += s.selected == 0;
     QCOMPARE(w.selectionView()->count(0), left);
-    // Camera panel: the replayed frame at step 30 gives the recorded observation exactly.
     QVERIFY(w.showRunId(run.id, 30));
     w.cameraPanel()->setStep(30);
     QVERIFY(w.cameraPanel()->shownObservation().has_value());
     QVERIFY(*w.cameraPanel()->shownObservation() == run.trace[30].z);
-    // Support map: the scaffolded policy's support along the centreline, drawn in the view.
     w.setSupportMap(true, 1.0);
     const auto m = sim::supportMap(track, w.teaching().arena().camera(), w.teaching().learner(), sim::courseFor(track, core::CourseId::full()), {});
     QVERIFY(!m.empty());
     QCOMPARE(w.worldView()->scene().support_map.size(), m.size());
     w.setSupportMap(false, 1.0);
     QVERIFY(w.worldView()->scene().support_map.empty());
-    // Video export from the window (OSMesa on a worker thread beside the window's GL).
     const QString video = QDir::temp().filePath("scaffold_ui_test_run.avi");
     QFile::remove(video);
     QVERIFY(w.exportVideo(video));
@@ -252,7 +291,43 @@ class MainWindowTest : public QObject {
     QVERIFY(cap.isOpened());
     QCOMPARE(static_cast<int>(cap.get(cv::CAP_PROP_FRAME_COUNT)), static_cast<int>(run.trace.size()));
   }
+
+ private:
+  void checkLayout(int width, int height) {
+    ui::MainWindow w(taught(), {});
+    uitest::showAt(w, width, height);
+    QCOMPARE(w.size(), QSize(width, height));
+    // With a run, a selection, its preview and the teacher's suggestions: the dock at its fullest.
+    w.setCourse(core::CourseId::full());
+    w.practice();
+    const core::RunRecord* r = w.teaching().history().latestPractice();
+    w.presenter()->select(10, 40);
+    w.feedbackDock()->setOperator(7, "tighten");
+    w.presenter()->suggest();
+    QTest::qWait(100);
+    QApplication::processEvents();
+    QVERIFY(r);
+    // Each tab of the bottom group in front in turn (a tab behind another is not checked).
+    QStringList bad;
+    QDockWidget* playback = w.findChild<QDockWidget*>("PlaybackDock");
+    QVERIFY(playback);
+    std::vector<QDockWidget*> tabs{playback};
+    for (QDockWidget* d : w.tabifiedDockWidgets(playback)) tabs.push_back(d);
+    QVERIFY(tabs.size() >= 6);
+    for (QDockWidget* d : tabs) {
+      d->raise();
+      QTest::qWait(50);
+      QApplication::processEvents();
+      for (const QString& p : layoutProblems(w))
+        if (!bad.contains(p)) bad << p + " (" + d->objectName() + " in front)";
+    }
+    playback->raise();
+    QVERIFY2(bad.isEmpty(), qPrintable(QString("%1x%2: %3").arg(width).arg(height).arg(bad.join("; "))));
+    // The world view keeps a usable share of the window.
+    QVERIFY2(w.worldView()->width() >= width * 0.35 && w.worldView()->height() >= height * 0.35,
+             qPrintable(QString("world view %1x%2").arg(w.worldView()->width()).arg(w.worldView()->height())));
+  }
 };
 
-QTEST_MAIN(MainWindowTest)
+static uitest::Register<MainWindowTest> reg("main_window");
 #include "main_window_test.moc"

@@ -1,0 +1,26 @@
+// The scripted teacher's second opinion on a run a person is teaching: the teacher's own
+// critique of the run's view (Teacher::critique) with, for each item, the reason a person can
+// check on the screen — how the run ended on that stretch, which border it came close to in
+// what kind of bend, how fast it went against the teacher's idea of a good speed, how much of
+// it showed thin data. The reasons describe the stretch as the view shows it (path over the
+// track, speeds, support colours); choosing the items stays the teacher's (sim/teacher).
+#pragma once
+#include <string>
+#include <vector>
+
+#include "sim/teacher.h"
+
+namespace scaffold::sim {
+
+struct Suggestion {
+  core::FeedbackItem item;
+  std::string reason;  // e.g. "left the track on the outside of a right turn"
+};
+
+// `teacher` judges `view` on `track` (the teacher's own track).
+std::vector<Suggestion> suggestFeedback(const Teacher& teacher, const Track& track, const View& view);
+
+// The reason for one item on `view`, as suggestFeedback gives it.
+std::string reasonFor(const Teacher& teacher, const Track& track, const View& view, const core::FeedbackItem& item);
+
+}  // namespace scaffold::sim

@@ -1,0 +1,76 @@
+// The example session: what the scripted teacher's short session holds, deterministically,
+// at a small size and at the default one that the build ships.
+#include "sim/example.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "core/session.h"
+#include "sim/teaching.h"
+
+using namespace scaffold;
+
+namespace {
+const sim::Track& paper() {
+  static const sim::Track t = sim::Track::load(std::string(SCAFFOLD_SOURCE_DIR) + "/resources/tracks/paper.json");
+  return t;
+}
+
+// Runs of a kind on a course ("full" or a region), and how many of them got feedback.
+std::pair<int, int> count(const std::vector<core::RunRecord>& runs, core::RunKind kind, const std::string& course) {
+  int n = 0, answered = 0;
+  for (const auto& r : runs)
+    if (r.kind == kind && r.course.name() == course) ++n, answered += !r.feedback.empty();
+  return {n, answered};
+}
+
+void expectShape(const core::Session& s, const sim::ExampleConfig& c) {
+  for (const std::string region : {"left", "straight", "right"}) {
+    EXPECT_EQ(count(s.history, core::RunKind::Demo, region).first, c.demos) << region;
+    EXPECT_EQ(count(s.history, core::RunKind::Practice, region).first, c.region_runs) << region;
+  }
+  EXPECT_EQ(count(s.history, core::RunKind::Practice, "full").first, c.full_runs + 1);
+  // Demonstrations first, then the regions' practice, then the full track; the last run
+  // is a full-track practice run with no feedback yet, with its full trace (feedback needs it).
+  ASSERT_FALSE(s.history.empty());
+  const core::RunRecord& last = s.history.back();
+  EXPECT_EQ(last.kind, core::RunKind::Practice);
+  EXPECT_TRUE(last.course.isFull());
+  EXPECT_TRUE(last.feedback.empty());
+  EXPECT_TRUE(last.full_trace);
+  EXPECT_EQ(s.phase, 2);
+  for (std::size_t i = 1; i < s.history.size(); ++i) EXPECT_LT(s.history[i - 1].id, s.history[i].id);
+}
+}  // namespace
+
+TEST(Example, TheTeacherDemonstratesPractisesAndLeavesTheLastRun) {
+  sim::ExampleConfig c;
+  c.demos = 1, c.region_runs = 1, c.full_runs = 1;
+  const core::Session s = sim::teachExample(paper(), "resources/tracks/paper.json", c);
+  expectShape(s, c);
+  EXPECT_EQ(s.track_file, "resources/tracks/paper.json");  // no machine's path in the file
+  // The answered runs got exactly the teacher's critique of what they showed.
+  auto t = std::make_unique<sim::Arena>(paper());
+  const sim::Teacher teacher(paper());
+  for (const auto& r : s.history) {
+    // (older runs keep only their path: the speeds the teacher saw are gone)
+    if (r.kind != core::RunKind::Practice || &r == &s.history.back() || !r.full_trace) continue;
+    const auto items = teacher.critique(sim::viewOf(r.trace, r.outcome, t->course(r.course)));
+    ASSERT_EQ(r.feedback.size(), items.size()) << "run " << r.id;
+    for (std::size_t i = 0; i < items.size(); ++i) EXPECT_EQ(r.feedback[i].item, items[i]);
+  }
+  // Same seed, same bytes.
+  EXPECT_EQ(core::sessionToText(sim::teachExample(paper(), "resources/tracks/paper.json", c)), core::sessionToText(s));
+  c.seed = 2;
+  EXPECT_NE(core::sessionToText(sim::teachExample(paper(), "resources/tracks/paper.json", c)), core::sessionToText(s));
+}
+
+TEST(Example, TheDefaultExampleHasItsShapeAndOpens) {
+  const core::Session s = sim::teachExample(paper(), "resources/tracks/paper.json");
+  expectShape(s, sim::ExampleConfig{});
+  // It opens as a teaching session, its policies derivable.
+  const std::string path = ::testing::TempDir() + "scaffold_example_test.json";
+  core::saveSession(path, s);
+  EXPECT_NO_THROW(sim::Teaching::open(path));
+}

@@ -1,0 +1,106 @@
+// The teacher's second opinion: its items are exactly the critique's, each with the reason a
+// person reads off the view, on a track whose geometry is known exactly.
+#include "sim/suggestions.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace scaffold;
+
+namespace {
+// 20 m straight along +x, a left arc of radius 3 m, 20 m straight (as in teacher_test).
+const sim::Track& lTrack() {
+  static const sim::Track t = sim::Track::fromJson(
+      {{"format", "scaffold-track"},
+       {"version", 1},
+       {"name", "L"},
+       {"width", 1.5},
+       {"robot_radius", 0.3},
+       {"start", {{"x", 0.0}, {"y", 0.0}, {"heading_deg", 0.0}}},
+       {"segments",
+        {{{"type", "straight"}, {"length", 20.0}}, {{"type", "arc"}, {"radius", 3.0}, {"angle_deg", 90}},
+         {{"type", "straight"}, {"length", 20.0}}}}},
+      "L.json");
+  return t;
+}
+const sim::Course kCourse{0.0, 40.0, core::CourseId::full()};
+
+// A run along the centreline from arc length s0 at `ds` m per step, `lateral(s)` m to the left
+// of it, at speed v, turning at omega.
+sim::View run(double s0, double ds, int n, double v, double omega, core::Outcome o, double (*lateral)(double), int support = 0) {
+  sim::View view{{}, o, kCourse};
+  for (int i = 0; i < n; ++i) {
+    const double s = s0 + ds * i;
+    const sim::Pose p = lTrack().poseAt(s);
+    const double l = lateral ? lateral(s) : 0.0;
+    view.steps.push_back({p.x - l * std::sin(p.theta), p.y + l * std::cos(p.theta), p.theta, v, omega, support});
+  }
+  return view;
+}
+
+std::vector<sim::Suggestion> suggest(const sim::View& v) {
+  const sim::Teacher teacher(lTrack());
+  const auto out = sim::suggestFeedback(teacher, lTrack(), v);
+  // The items are the critique's own, in its order.
+  const auto items = teacher.critique(v);
+  EXPECT_EQ(out.size(), items.size());
+  for (std::size_t i = 0; i < std::min(out.size(), items.size()); ++i) EXPECT_EQ(out[i].item, items[i]);
+  return out;
+}
+}  // namespace
+
+TEST(Suggestions, LeavingOnTheOutsideOfATurn) {
+  // Into the left arc (from s = 20), drifting outwards (to the right) until beyond the
+  // collision border (0.45 m) at s = 22.
+  const auto out = suggest(run(10, 0.03, 401, 0.9, 1.0, core::Outcome::OffTrack,
+                               [](double s) { return s < 20 ? 0.0 : -0.25 * (s - 20); }));
+  ASSERT_FALSE(out.empty());
+  EXPECT_EQ(out[0].item.last, 400);
+  EXPECT_EQ(out[0].reason, "left the track on the outside of a left turn");
+}
+
+TEST(Suggestions, LeavingOnTheInsideOfATurn) {
+  const auto out = suggest(run(10, 0.03, 401, 0.9, 0.1, core::Outcome::OffTrack,
+                               [](double s) { return s < 20 ? 0.0 : 0.25 * (s - 20); }));
+  ASSERT_FALSE(out.empty());
+  EXPECT_EQ(out[0].reason, "left the track on the inside of a left turn");
+}
+
+TEST(Suggestions, LeavingAStraight) {
+  const auto out = suggest(run(2, 0.03, 200, 0.9, 0.0, core::Outcome::OffTrack, [](double s) { return 0.1 * (s - 2); }));
+  ASSERT_FALSE(out.empty());
+  EXPECT_EQ(out[0].reason, "left the track on the left side of a straight");
+}
+
+TEST(Suggestions, StoppedAndSlow) {
+  auto out = suggest(run(2, 0.0, 100, 0.0, 0.0, core::Outcome::Stopped, nullptr));
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].reason, "the robot stopped here");
+  // 1 m/s on a straight where the teacher's good speed is 3 m/s.
+  out = suggest(run(2, 0.033, 120, 1.0, 0.0, core::Outcome::Success, nullptr));
+  ASSERT_FALSE(out.empty());
+  EXPECT_EQ(out[0].reason, "slower than a good speed here: 1.0 m/s where 3.0 m/s would do on a straight");
+}
+
+TEST(Suggestions, ANearMissAndThinData) {
+  // A complete run at the good speed that swerves toward the right border (0.4 m off from
+  // s = 4 m) and back, on the first straight. The teacher flags the 1 s window heading for the
+  // border, steps 0-29 (s = 1.0-3.9 m): closest at s = 3.9, 0.4 * 2.9 / 3 = 0.387 m right of the
+  // centreline, 0.45 - 0.387 = 0.063 m from the collision border.
+  auto out = suggest(run(1, 0.1, 90, 3.0, 0.0, core::Outcome::Success,
+                         [](double s) { return s < 4 ? -0.4 * (s - 1) / 3 : s < 7 ? -0.4 : 0.0; }));
+  ASSERT_FALSE(out.empty());
+  EXPECT_EQ(out[0].item.first, 0);
+  EXPECT_EQ(out[0].item.last, 29);
+  EXPECT_EQ(out[0].reason, "drifted toward the right border of a straight (0.06 m from it)");
+  // Well driven where every step shows thin data (support level 3 of 3): credit.
+  out = suggest(run(1, 0.1, 60, 3.0, 0.0, core::Outcome::Success, nullptr, 3));
+  ASSERT_FALSE(out.empty());
+  EXPECT_TRUE(out[0].item.credit);
+  EXPECT_EQ(out[0].reason, "well driven, but 30 of 30 steps show thin data (orange or red): credit adds them as driven");
+}
+
+TEST(Suggestions, NothingToSayOnAGoodRun) {
+  EXPECT_TRUE(suggest(run(1, 0.1, 90, 3.0, 0.0, core::Outcome::Success, nullptr)).empty());
+}

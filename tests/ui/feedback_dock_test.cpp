@@ -1,0 +1,105 @@
+// The feedback palette: a neutral start, operators picked by id and name, every operator with
+// its paper name and a tooltip of its effect with the session's amounts, the segment's words,
+// Apply's hint, and the row beside Apply for more segment buttons.
+#include "ui/feedback_dock.h"
+
+#include <QAction>
+#include <QComboBox>
+#include <QLabel>
+#include <QPushButton>
+
+#include "ui/wording.h"
+#include "ui_test.h"
+
+using namespace scaffold;
+
+namespace {
+QString toolTipOf(QComboBox* box, int data) { return box->itemData(box->findData(data), Qt::ToolTipRole).toString(); }
+}  // namespace
+
+class FeedbackDockTest : public QObject {
+  Q_OBJECT
+ private slots:
+  void startsWithNoCorrectionChosen() {
+    QAction suggest("Suggest", nullptr);
+    ui::FeedbackDock dock(&suggest);
+    QCOMPARE(dock.operatorId(), ui::FeedbackDock::kNoChoice);
+    QVERIFY(!dock.item(3, 9).has_value());
+    QVERIFY(!dock.applyEnabled());
+    QVERIFY(dock.findChild<QComboBox*>("OperatorBox")->currentText().contains("choose"));
+  }
+
+  void operatorsArePickedByIdAndName() {
+    QAction suggest("Suggest", nullptr);
+    ui::FeedbackDock dock(&suggest);
+    QVERIFY(dock.setOperator(8, "tighten"));
+    QVERIFY(*dock.item(3, 9) == (core::FeedbackItem{3, 9, false, 8, core::parameterIndex(8, "tighten")}));
+    QVERIFY(dock.setOperator(3));  // the first parameter
+    QVERIFY(*dock.item(0, 1) == (core::FeedbackItem{0, 1, false, 3, 0}));
+    QVERIFY(dock.setOperator(-1));
+    QVERIFY(dock.item(0, 1)->credit);
+    QVERIFY(!dock.setOperator(9));
+    QVERIFY(!dock.setOperator(3, "sideways"));
+    QVERIFY(dock.item(0, 1)->credit);  // a refused choice changes nothing
+    QVERIFY(dock.setOperator(ui::FeedbackDock::kNoChoice));
+    QVERIFY(!dock.item(0, 1).has_value());
+  }
+
+  void everyOperatorSaysWhatItDoes() {
+    QAction suggest("Suggest", nullptr);
+    ui::FeedbackDock dock(&suggest);
+    auto* ops = dock.findChild<QComboBox*>("OperatorBox");
+    auto* params = dock.findChild<QComboBox*>("ParameterBox");
+    for (const auto& o : core::operatorTable()) {
+      const int row = ops->findData(o.id);
+      QVERIFY(row >= 0);
+      QVERIFY(ops->itemText(row).contains(QString::fromStdString(o.name)));  // the paper's name
+      QCOMPARE(toolTipOf(ops, o.id), ui::operatorToolTip(o.id, {}));
+    }
+    QVERIFY(toolTipOf(ops, 7).contains("tighten: ω × 1.25, v × 0.75 — a tighter turn, and slower"));
+    QVERIFY(dock.setOperator(7, "tighten"));
+    QCOMPARE(dock.findChild<QLabel*>("EffectText")->text(), QString("tighten: ω × 1.25, v × 0.75 — a tighter turn, and slower"));
+    QCOMPARE(params->itemData(params->findData(core::parameterIndex(7, "loosen")), Qt::ToolTipRole).toString(),
+             QString("loosen: ω × 0.75, v × 1.25 — a wider turn, and faster"));
+    // A session with other amounts: the texts follow, the choice stays.
+    core::OperatorAmounts big;
+    big.fraction = 0.5;
+    dock.setAmounts(big);
+    QCOMPARE(dock.operatorId(), 7);
+    QCOMPARE(dock.findChild<QLabel*>("EffectText")->text(), QString("tighten: ω × 1.5, v × 0.5 — a tighter turn, and slower"));
+    QVERIFY(toolTipOf(ops, 7).contains("ω × 1.5, v × 0.5"));
+  }
+
+  void theSegmentInWords() {
+    QAction suggest("Suggest", nullptr);
+    ui::FeedbackDock dock(&suggest);
+    core::RunRecord r;
+    r.trace.resize(10);
+    for (int i = 0; i < 10; ++i) r.trace[static_cast<std::size_t>(i)].t = i / 30.0;
+    dock.showSegment(r, 4, 4, nullptr, {"left"});
+    QVERIFY2(dock.segmentText().contains("(1 step,"), qPrintable(dock.segmentText()));
+    dock.showSegment(r, 2, 4, nullptr, {"left", "left.feedback"});
+    QVERIFY(dock.segmentText().contains("(3 steps,"));
+    QVERIFY(dock.segmentText().endsWith("predicted by: left, left.feedback"));
+    dock.setApply(false, "Select a segment of the path first (drag along it).");
+    QCOMPARE(dock.applyHint(), QString("Select a segment of the path first (drag along it)."));
+  }
+
+  // Buttons that act on the selected segment sit in Apply's row, after it.
+  void roomBesideApply() {
+    QAction suggest("Suggest", nullptr);
+    ui::FeedbackDock dock(&suggest);
+    auto* more = new QPushButton("Demonstrate from here");
+    dock.addSegmentAction(more);
+    dock.resize(420, 700);
+    dock.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&dock));
+    auto* apply = dock.findChild<QPushButton*>("ApplyButton");
+    QCOMPARE(more->parentWidget(), apply->parentWidget());
+    QCOMPARE(more->geometry().center().y(), apply->geometry().center().y());
+    QVERIFY(more->geometry().left() > apply->geometry().right());
+  }
+};
+
+static uitest::Register<FeedbackDockTest> reg("feedback_dock");
+#include "feedback_dock_test.moc"

@@ -1,0 +1,179 @@
+// What is shown of a run, and what Apply may act on: a selection belongs to one run (a new
+// practice run, another session or a demonstration clears it); a second Return does nothing
+// until the selection or the correction changes; the teacher's suggestions load into the
+// palette and go through the same Apply and undo.
+#include "ui/run_presenter.h"
+
+#include <QDir>
+
+#include "core/session.h"
+#include "ui/feedback_dock.h"
+#include "ui/recent_files.h"
+#include "ui/teaching_commands.h"
+#include "ui/teleop_loop.h"
+#include "ui/world_view.h"
+#include "ui_test.h"
+
+using namespace scaffold;
+
+namespace {
+void activate(ui::MainWindow& w) {
+  w.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&w));
+  w.activateWindow();
+  QVERIFY(QTest::qWaitForWindowActive(&w));
+}
+// Return as the X server delivers it: to the window, through the shortcut map; the button's
+// shortcut clicks it from the event loop, so the loop runs a little after it.
+void pressReturn(ui::MainWindow& w) {
+  QTest::keyClick(w.windowHandle(), Qt::Key_Return);
+  QTest::qWait(200);
+}
+std::size_t feedbackOnLatest(ui::MainWindow& w) { return w.teaching().history().latestPractice()->feedback.size(); }
+}  // namespace
+
+class RunPresenterTest : public QObject {
+  Q_OBJECT
+ private slots:
+  void init() { uitest::freshSettings(); }
+
+  void aNewPracticeRunClearsTheSelection() {
+    ui::MainWindow w(uitest::taught(), {});
+    activate(w);
+    w.setCourse(core::CourseId::region("left"));
+    w.practice();
+    w.feedbackDock()->setOperator(7, "tighten");
+    w.presenter()->select(3, 41);
+    QVERIFY(w.presenter()->applicableItem().has_value());
+    w.practice();
+    QCOMPARE(w.presenter()->selection(), std::make_pair(-1, -1));
+    QCOMPARE(w.worldView()->scene().sel_first, -1);
+    QVERIFY(!w.presenter()->applicableItem().has_value());
+    QVERIFY(!w.feedbackDock()->applyEnabled());
+    pressReturn(w);
+    w.waitIdle();
+    QCOMPARE(feedbackOnLatest(w), std::size_t{0});
+  }
+
+  void anotherSessionClearsTheSelection() {
+    ui::MainWindow w(uitest::taught(), {});
+    activate(w);
+    w.practice();
+    w.feedbackDock()->setOperator(-1);
+    w.presenter()->select(3, 41);
+    auto other = uitest::taught();
+    other->practise(core::CourseId::region("left"), 5);
+    const QString path = QDir::temp().filePath("scaffold_ui_presenter_other.json");
+    core::saveSession(path.toStdString(), other->image());
+    QVERIFY(w.openSession(path));
+    QCOMPARE(w.presenter()->selection(), std::make_pair(-1, -1));
+    QCOMPARE(w.worldView()->scene().sel_first, -1);
+    pressReturn(w);
+    w.waitIdle();
+    QCOMPARE(feedbackOnLatest(w), std::size_t{0});
+  }
+
+  void aDemonstrationClearsTheSelection() {
+    ui::MainWindow w(uitest::taught(), {});
+    activate(w);
+    w.practice();
+    w.feedbackDock()->setOperator(-1);
+    w.presenter()->select(3, 41);
+    w.action(ui::Command::Demonstrate)->trigger();
+    QCOMPARE(w.presenter()->selection(), std::make_pair(-1, -1));
+    uitest::key(w.worldView(), Qt::Key_Up);
+    QTRY_VERIFY(w.teleop()->episode() && !w.teleop()->episode()->trace().empty());
+    uitest::key(w.worldView(), Qt::Key_Escape);
+    QTRY_VERIFY(w.commands()->demoPending());
+    w.action(ui::Command::DiscardDemo)->trigger();
+    // Back on the run shown before, with nothing selected: Return does nothing.
+    QCOMPARE(w.presenter()->shownRun(), w.teaching().history().latestPractice());
+    QCOMPARE(w.presenter()->selection(), std::make_pair(-1, -1));
+    pressReturn(w);
+    w.waitIdle();
+    QCOMPARE(feedbackOnLatest(w), std::size_t{0});
+  }
+
+  void aSecondReturnDoesNothingUntilTheSelectionChanges() {
+    ui::MainWindow w(uitest::taught(), {});
+    activate(w);
+    w.setCourse(core::CourseId::region("straight"));
+    w.practice();
+    w.feedbackDock()->setOperator(3, "inc");
+    w.presenter()->select(10, 29);
+    QVERIFY(w.feedbackDock()->applyEnabled());
+    pressReturn(w);
+    w.waitIdle();
+    QTRY_VERIFY(!w.busy());
+    QCOMPARE(feedbackOnLatest(w), std::size_t{1});
+    QVERIFY(!w.feedbackDock()->applyEnabled());
+    QVERIFY(w.feedbackDock()->applyHint().contains("Applied to this segment"));
+    pressReturn(w);
+    w.waitIdle();
+    QCOMPARE(feedbackOnLatest(w), std::size_t{1});
+    // Another segment: Return applies again.
+    w.presenter()->select(30, 49);
+    QVERIFY(w.feedbackDock()->applyEnabled());
+    pressReturn(w);
+    w.waitIdle();
+    QTRY_VERIFY(!w.busy());
+    QCOMPARE(feedbackOnLatest(w), std::size_t{2});
+    // Undone, the item may be given again.
+    w.undoStack().undo();
+    QCOMPARE(feedbackOnLatest(w), std::size_t{1});
+    QVERIFY(w.feedbackDock()->applyEnabled());
+  }
+
+  // The scripted teacher's suggestions on the example's last run: each with its reason,
+  // loaded into the palette (segment, correction, preview) and applied by the same Return.
+  void suggestionsAreAppliedLikeAnyFeedback() {
+    ui::MainWindow w(sim::Teaching::open(ui::RecentFiles::examplePath().toStdString()), {});
+    activate(w);
+    const core::RunRecord* run = w.teaching().history().latestPractice();
+    QCOMPARE(w.presenter()->shownRun(), run);
+    w.action(ui::Command::SuggestFeedback)->trigger();
+    const auto suggestions = w.presenter()->suggestions();
+    QVERIFY(!suggestions.empty());
+    QCOMPARE(w.feedbackDock()->suggestionCount(), static_cast<int>(suggestions.size()));
+    const sim::Teacher teacher(w.teaching().arena().track());
+    const auto items = teacher.critique(w.teaching().view(*run));
+    QCOMPARE(suggestions.size(), items.size());
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      QVERIFY(suggestions[i].item == items[i]);
+      QVERIFY(!suggestions[i].reason.empty());
+    }
+    // Ignored, nothing happens; loaded, it is the palette's item with its preview.
+    QCOMPARE(feedbackOnLatest(w), std::size_t{0});
+    QVERIFY(w.presenter()->useSuggestion(0));
+    QCOMPARE(w.presenter()->selection(), std::make_pair(items[0].first, items[0].last));
+    QVERIFY(*w.presenter()->applicableItem() == items[0]);
+    QVERIFY(!w.worldView()->scene().ghost.empty());
+    pressReturn(w);
+    w.waitIdle();
+    QTRY_VERIFY(!w.busy());
+    QCOMPARE(feedbackOnLatest(w), std::size_t{1});
+    QVERIFY(w.teaching().history().latestPractice()->feedback[0].item == items[0]);
+    QVERIFY(!w.feedbackDock()->applyEnabled());  // not twice
+    // Edited: the same segment with another correction is a new item.
+    w.feedbackDock()->setOperator(-1);
+    QVERIFY(w.feedbackDock()->applyEnabled());
+    w.undoStack().undo();
+    QCOMPARE(feedbackOnLatest(w), std::size_t{0});
+  }
+
+  void suggestionsAreForTheLatestPracticeRun() {
+    ui::MainWindow w(uitest::taught(), {});
+    activate(w);
+    w.practice();
+    const int first = w.teaching().history().latestPractice()->id;
+    w.practice();
+    QVERIFY(w.showRunId(first));
+    w.presenter()->suggest();
+    QVERIFY(w.presenter()->suggestions().empty());
+    QCOMPARE(w.feedbackDock()->suggestionCount(), 0);
+    QVERIFY(!w.presenter()->useSuggestion(0));
+  }
+};
+
+static uitest::Register<RunPresenterTest> reg("run_presenter");
+#include "run_presenter_test.moc"

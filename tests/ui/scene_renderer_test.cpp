@@ -1,0 +1,154 @@
+// The world view's colours and drawing, checked with no display: contrast ratios of what must
+// stand out (the selected segment, the ghost path) on every region tint and beside every path
+// colour, and pictures drawn through OSMesa by the same renderer — the selected segment on
+// the left region's tint, the robot's size when the whole track is in view, the fit's margin.
+#include "ui/scene_renderer.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ui/osmesa_render.h"
+
+using namespace scaffold;
+using ui::Rgba;
+
+namespace {
+const sim::Track& paper() {
+  static const sim::Track t = sim::Track::load(std::string(SCAFFOLD_SOURCE_DIR) + "/resources/tracks/paper.json");
+  return t;
+}
+
+// Every colour a path step can have: the support levels (3 kappas) and the selected datasets.
+std::vector<Rgba> pathColours() {
+  std::vector<Rgba> c;
+  for (int level = 0; level <= 3; ++level) c.push_back(ui::supportColour(level, 3));
+  for (int j = -1; j < 6; ++j) c.push_back(ui::selectionColour(j, 3));
+  return c;
+}
+
+// The ground under the path: asphalt, and each region's tint over it.
+std::vector<Rgba> grounds() {
+  std::vector<Rgba> g{ui::asphaltColour()};
+  for (const char* r : {"left", "straight", "right"})
+    for (bool hl : {false, true}) g.push_back(ui::composite(ui::regionTint(r, hl), ui::asphaltColour()));
+  return g;
+}
+
+Rgba pixel(const cv::Mat& bgr, int x, int y) {
+  const cv::Vec3b p = bgr.at<cv::Vec3b>(y, x);
+  return {p[2] / 255.0f, p[1] / 255.0f, p[0] / 255.0f, 1};
+}
+
+// Device pixel of a world point in a view.
+std::pair<int, int> toPixel(const ui::ViewTransform& v, double x, double y) {
+  return {static_cast<int>(std::lround((x - v.cx) * v.scale + v.width / 2.0)),
+          static_cast<int>(std::lround(v.height / 2.0 - (y - v.cy) * v.scale))};
+}
+}  // namespace
+
+TEST(SceneColours, ContrastRatioIsWcag) {
+  EXPECT_NEAR(ui::contrastRatio({0, 0, 0, 1}, {1, 1, 1, 1}), 21.0, 1e-9);
+  EXPECT_NEAR(ui::contrastRatio({0.5f, 0.5f, 0.5f, 1}, {0.5f, 0.5f, 0.5f, 1}), 1.0, 1e-9);
+  // sRGB 0.5 grey: relative luminance 0.2140 -> (1.05) / (0.2640) against white.
+  EXPECT_NEAR(ui::contrastRatio({0.5f, 0.5f, 0.5f, 1}, {1, 1, 1, 1}), 1.05 / (0.21404 + 0.05), 1e-3);
+  const Rgba half = ui::composite({1, 0, 0, 0.5f}, {0, 0, 1, 1});
+  EXPECT_FLOAT_EQ(half.r, 0.5f);
+  EXPECT_FLOAT_EQ(half.b, 0.5f);
+}
+
+TEST(SceneColours, SelectionBandStandsOutOnEveryTintAndBesideEveryPathColour) {
+  const ui::Outlined band = ui::selectionBand();
+  for (const Rgba& g : grounds()) {
+    const Rgba edge = ui::composite(band.edge, g);
+    EXPECT_GE(ui::contrastRatio(edge, g), 4.5) << g.r << " " << g.g << " " << g.b;
+    EXPECT_GE(ui::contrastRatio(ui::composite(band.core, edge), edge), 4.5);
+    // The path's dots drawn over the band: each stands out from its dark edge.
+    for (const Rgba& c : pathColours()) EXPECT_GE(ui::contrastRatio(c, edge), 3.0) << c.r << " " << c.g << " " << c.b;
+  }
+  EXPECT_GT(band.edge_px, band.core_px + 4);  // the edge shows on both sides of the core
+}
+
+TEST(SceneColours, GhostPathStandsOutOnEveryTintAndOnEveryPathColour) {
+  const ui::Outlined ghost = ui::ghostLine();
+  for (const Rgba& g : grounds()) {
+    const Rgba edge = ui::composite(ghost.edge, g);
+    EXPECT_GE(ui::contrastRatio(edge, g), 4.5);
+    EXPECT_GE(ui::contrastRatio(ui::composite(ghost.core, edge), edge), 4.5);
+  }
+  // Crossing the path: its edge or its core stands out from each colour.
+  for (const Rgba& c : pathColours())
+    EXPECT_GE(std::max(ui::contrastRatio(ui::composite(ghost.edge, c), c), ui::contrastRatio(ghost.core, c)), 3.0);
+}
+
+TEST(SceneDrawing, FitLeavesAMarginOnEverySide) {
+  for (const auto& [w, h] : {std::pair{400, 280}, std::pair{900, 600}, std::pair{1200, 500}}) {
+    const ui::ViewTransform v = ui::ViewTransform::fit(paper(), w, h);
+    double x0 = 1e9, y0 = 1e9, x1 = -1e9, y1 = -1e9;
+    for (const auto* b : {&paper().leftBorder(), &paper().rightBorder()})
+      for (const auto& p : *b) {
+        const auto [px, py] = toPixel(v, p.x, p.y);
+        x0 = std::min<double>(x0, px), x1 = std::max<double>(x1, px), y0 = std::min<double>(y0, py), y1 = std::max<double>(y1, py);
+      }
+    EXPECT_GE(x0, ui::kFitMarginPx - 1) << w << "x" << h;
+    EXPECT_GE(y0, ui::kFitMarginPx - 1) << w << "x" << h;
+    EXPECT_LE(x1, w - ui::kFitMarginPx + 1) << w << "x" << h;
+    EXPECT_LE(y1, h - ui::kFitMarginPx + 1) << w << "x" << h;
+    // ...and the track fills the view along one side (it is a fit, not a shrink).
+    EXPECT_TRUE(x1 - x0 > w - 2 * ui::kFitMarginPx - 4 || y1 - y0 > h - 2 * ui::kFitMarginPx - 4);
+  }
+}
+
+TEST(SceneDrawing, TheRobotShowsWhenTheWholeTrackIsInView) {
+  const int w = 420, h = 300;  // the world view of a 900x600 window
+  ui::OffscreenRenderer r(w, h);
+  ui::Scene s;
+  const ui::ViewTransform v = ui::ViewTransform::fit(paper(), w, h);
+  ASSERT_LT(0.3 * v.scale, ui::kMinRobotPx);  // at this zoom the true radius is a few pixels
+  // On an empty background, so that only the robot is dark.
+  s.robot = sim::Pose{v.cx, v.cy, 0.0};
+  s.fov_deg = 1;  // a sliver of a camera fan
+  const cv::Mat img = r.render(s, v);
+  int dark = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) dark += ui::contrastRatio(pixel(img, x, y), ui::Rgba{0.97f, 0.97f, 0.95f, 1}) > 4;
+  // The disc less the white heading line (3 px wide) across its radius.
+  const double area = M_PI * ui::kMinRobotPx * ui::kMinRobotPx - 3 * ui::kMinRobotPx;
+  EXPECT_GT(dark, 0.8 * area) << "the robot's disc covers " << dark << " pixels";
+}
+
+TEST(SceneDrawing, TheSelectedSegmentStandsOutOnTheLeftRegionsTint) {
+  // A path along the centreline of the left region (tinted, highlighted as the practised one),
+  // its middle third selected.
+  const sim::Track& t = paper();
+  const sim::Region& left = *t.region("left");
+  ui::Scene s;
+  s.track = &t;
+  s.highlight_region = "left";
+  for (const auto& smp : t.samples())
+    if (smp.s >= left.from && smp.s <= left.to)
+      s.path.push_back({static_cast<float>(smp.p.x), static_cast<float>(smp.p.y), static_cast<float>(smp.heading), ui::supportColour(0, 3)});
+  ASSERT_GT(s.path.size(), 60u);
+  const int n = static_cast<int>(s.path.size());
+  s.sel_first = n / 3, s.sel_last = 2 * n / 3;
+  const int w = 900, h = 600;
+  ui::ViewTransform v;
+  v.width = w, v.height = h, v.scale = 60;  // the region fills the view
+  const auto& mid = s.path[static_cast<std::size_t>(n / 2)];
+  v.cx = mid.x, v.cy = mid.y;
+  ui::OffscreenRenderer r(w, h);
+  const cv::Mat img = r.render(s, v);
+  // Beside the path, 6 px to its side: the band's edge inside the selection, the tint outside.
+  const auto beside = [&](int i) {
+    const auto& p = s.path[static_cast<std::size_t>(i)];
+    const double off = 6.0 / v.scale, nx = -std::sin(p.theta), ny = std::cos(p.theta);
+    const auto [x, y] = toPixel(v, p.x + off * nx, p.y + off * ny);
+    return pixel(img, x, y);
+  };
+  const auto inside = beside(n / 2);
+  for (int i : {n / 6, 5 * n / 6}) {
+    const Rgba outside = beside(i);
+    EXPECT_GE(ui::contrastRatio(inside, outside), 4.5) << "band " << inside.r << "," << inside.g << "," << inside.b << " tint "
+                                                       << outside.r << "," << outside.g << "," << outside.b;
+  }
+}

@@ -1,0 +1,119 @@
+// The teaching commands through the window: a demonstration waits for its first key, ends
+// by Esc into the bar's Keep / Discard (a second Esc does not answer it), is kept into the
+// data or discarded; the status bar keeps no stale readout; the full track with an empty
+// primitive asks before practising.
+#include "ui/teaching_commands.h"
+
+#include <QMessageBox>
+#include <QPushButton>
+#include <QStatusBar>
+
+#include "ui/demo_bar.h"
+#include "ui/teleop_loop.h"
+#include "ui/world_view.h"
+#include "ui_test.h"
+
+using namespace scaffold;
+
+namespace {
+void activate(ui::MainWindow& w) {
+  w.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&w));
+  w.activateWindow();
+  QVERIFY(QTest::qWaitForWindowActive(&w));
+}
+// Drives a demonstration of `steps` 30 Hz steps at 0.3 m/s, then Esc.
+void drive(ui::MainWindow& w, std::size_t steps) {
+  for (int i = 0; i < 3; ++i) uitest::key(w.worldView(), Qt::Key_Up);
+  QTRY_VERIFY(w.teleop()->episode() && w.teleop()->episode()->trace().size() >= steps);
+  uitest::key(w.worldView(), Qt::Key_Escape);
+}
+}  // namespace
+
+class TeachingCommandsTest : public QObject {
+  Q_OBJECT
+ private slots:
+  void init() { uitest::freshSettings(); }
+
+  void aDemonstrationIsKeptFromTheBar() {
+    ui::MainWindow w(uitest::taught(), {});
+    activate(w);
+    w.setCourse(core::CourseId::region("straight"));
+    const std::size_t before = w.teaching().learner().dataset(1).size();
+    w.action(ui::Command::Demonstrate)->trigger();
+    QVERIFY(w.commands()->demonstrating());
+    QVERIFY(w.demoBar()->isVisible());
+    QVERIFY2(w.demoBar()->text().contains("press ↑ to start"), qPrintable(w.demoBar()->text()));
+    QVERIFY(w.worldView()->hasFocus());  // the arrow keys go to the demonstration
+    QVERIFY(!w.action(ui::Command::Practice)->isEnabled());
+    drive(w, 18);
+    QTRY_VERIFY(w.commands()->demoPending());
+    QVERIFY(w.demoBar()->askingToKeep());
+    QVERIFY2(w.demoBar()->text().contains("ended by you"), qPrintable(w.demoBar()->text()));
+    // Another Esc, meant for the demonstration, does not discard it.
+    uitest::key(w.worldView(), Qt::Key_Escape);
+    QVERIFY(w.commands()->demoPending());
+    // Nothing covers the track: the bar sits above the world view.
+    QVERIFY(w.demoBar()->geometry().bottom() < w.worldView()->geometry().top());
+    QPushButton* keep = nullptr;
+    for (QPushButton* b : w.demoBar()->findChildren<QPushButton*>())
+      if (b->text().startsWith("Keep")) keep = b;
+    QVERIFY(keep);
+    QTest::mouseClick(keep, Qt::LeftButton);
+    w.waitIdle();
+    QTRY_VERIFY(!w.busy());
+    QVERIFY(!w.commands()->demonstrating());
+    QVERIFY(!w.demoBar()->isVisible());
+    QVERIFY(w.teaching().learner().dataset(1).size() > before);
+    QVERIFY(w.teaching().history().runs.back().kind == core::RunKind::Demo);
+    QVERIFY2(!w.statusBar()->currentMessage().contains("target v"), qPrintable(w.statusBar()->currentMessage()));
+    // Undone like any step.
+    w.undoStack().undo();
+    QCOMPARE(w.teaching().learner().dataset(1).size(), before);
+  }
+
+  void aDiscardedDemonstrationLeavesNoTrace() {
+    ui::MainWindow w(uitest::taught(), {});
+    activate(w);
+    const std::size_t runs = w.teaching().history().runs.size();
+    w.action(ui::Command::Demonstrate)->trigger();
+    drive(w, 9);
+    QTRY_VERIFY(w.commands()->demoPending());
+    w.action(ui::Command::DiscardDemo)->trigger();
+    QVERIFY(!w.commands()->demonstrating());
+    QCOMPARE(w.teaching().history().runs.size(), runs);
+    QVERIFY(w.undoStack().count() == 0);
+    QVERIFY(w.action(ui::Command::Practice)->isEnabled());
+  }
+
+  void escBeforeTheFirstKeyCancels() {
+    ui::MainWindow w(uitest::taught(), {});
+    activate(w);
+    w.action(ui::Command::Demonstrate)->trigger();
+    uitest::key(w.worldView(), Qt::Key_Escape);
+    QTRY_VERIFY(!w.commands()->demonstrating());
+    QVERIFY(!w.demoBar()->isVisible());
+  }
+
+  void theFullTrackWithAnEmptyPrimitiveAsksFirst() {
+    ui::MainWindow w(uitest::taught({"left", "straight"}), {});
+    activate(w);
+    w.setCourse(core::CourseId::full());
+    const std::size_t runs = w.teaching().history().runs.size();
+    QString asked;
+    uitest::answerDialog([&](QWidget* top) {
+      auto* box = qobject_cast<QMessageBox*>(top);
+      if (!box || box->objectName() != "FullTrackQuestion") return false;
+      asked = box->text();
+      box->button(QMessageBox::Cancel)->click();
+      return true;
+    });
+    w.practice();
+    QVERIFY2(asked.contains("right has no demonstrations yet"), qPrintable(asked));
+    QCOMPARE(w.teaching().history().runs.size(), runs);
+    QCOMPARE(w.teaching().history().phase, 1);
+  }
+};
+
+static uitest::Register<TeachingCommandsTest> reg("teaching_commands");
+#include "teaching_commands_test.moc"

@@ -1,0 +1,53 @@
+// The words the window shows for codes: outcomes, step counts, courses, operators.
+#include "ui/wording.h"
+
+#include "ui_test.h"
+
+using namespace scaffold;
+
+class WordingTest : public QObject {
+  Q_OBJECT
+ private slots:
+  void outcomesInHumanWords() {
+    QCOMPARE(ui::outcomeText(core::Outcome::Success), QString("reached the finish"));
+    QCOMPARE(ui::outcomeText(core::Outcome::OffTrack), QString("left the track"));
+    QCOMPARE(ui::outcomeText(core::Outcome::Stopped), QString("stopped"));
+    QCOMPARE(ui::outcomeText(core::Outcome::Timeout), QString("ran out of time"));
+    QCOMPARE(ui::outcomeText(core::Outcome::Aborted), QString("ended by you"));
+    for (auto o : {core::Outcome::Success, core::Outcome::OffTrack, core::Outcome::Stopped, core::Outcome::Timeout, core::Outcome::Aborted})
+      QVERIFY(!ui::outcomeText(o).contains('_'));
+  }
+
+  void countsAndCourses() {
+    QCOMPARE(ui::stepsText(1), QString("1 step"));
+    QCOMPARE(ui::stepsText(0), QString("0 steps"));
+    QCOMPARE(ui::stepsText(31), QString("31 steps"));
+    QCOMPARE(ui::courseText(core::CourseId::full()), QString("full track"));
+    QCOMPARE(ui::courseText(core::CourseId::region("left")), QString("left turn region"));
+    QCOMPARE(ui::courseText(core::CourseId::region("bend")), QString("bend region"));
+  }
+
+  // Every operator: the paper's name, and what each parameter does to v and ω with the amounts.
+  void operatorsWithPaperNamesAndEffects() {
+    const core::OperatorAmounts a;
+    QCOMPARE(ui::operatorName(7), QString("Adjust turn, fractional"));
+    QCOMPARE(ui::parameterText(7, core::parameterIndex(7, "tighten"), a),
+             QString("tighten: ω × 1.25, v × 0.75 — a tighter turn, and slower"));
+    QCOMPARE(ui::parameterText(0, core::parameterIndex(0, "cw"), a),
+             QString("cw: ω \u22120.25 rad/s — turn more to the right (clockwise)"));
+    for (const auto& o : core::operatorTable()) {
+      const QString tip = ui::operatorToolTip(o.id, a);
+      QVERIFY(tip.contains(QString::fromStdString(o.name)));
+      QVERIFY2(tip.contains("(rot) = rotational speed ω, (tr) = translational speed v"), qPrintable(tip));
+      for (int p = 0; p < static_cast<int>(o.params.size()); ++p) {
+        QVERIFY(tip.contains(ui::parameterText(o.id, p, a)));
+        QVERIFY2(!ui::parameterText(o.id, p, a).endsWith("— "), qPrintable(ui::parameterText(o.id, p, a)));  // a plain word for each
+      }
+    }
+    QCOMPARE(ui::itemText({3, 9, true, -1, -1}), QString("Credit"));
+    QCOMPARE(ui::itemText({3, 9, false, 7, 1}), QString("7 Adjust turn, fractional: tighten"));
+  }
+};
+
+static uitest::Register<WordingTest> reg("wording");
+#include "wording_test.moc"

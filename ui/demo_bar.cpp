@@ -1,0 +1,72 @@
+#include "ui/demo_bar.h"
+
+#include <QAction>
+#include <QBoxLayout>
+#include <QLabel>
+#include <QPushButton>
+
+namespace scaffold::ui {
+
+namespace {
+QPushButton* button(QAction* a, QWidget* parent) {
+  auto* b = new QPushButton(QString("%1 (%2)").arg(a->text().remove('&'), a->shortcut().toString(QKeySequence::NativeText)), parent);
+  b->setFocusPolicy(Qt::NoFocus);  // Space or Return must not press it
+  QObject::connect(b, &QPushButton::clicked, a, &QAction::trigger);
+  return b;
+}
+}  // namespace
+
+DemoBar::DemoBar(QAction* keep, QAction* discard, QWidget* parent) : QFrame(parent) {
+  setObjectName("DemoBar");
+  setFrameShape(QFrame::StyledPanel);
+  setAutoFillBackground(true);
+  QPalette p = palette();
+  p.setColor(QPalette::Window, QColor(255, 247, 214));  // a pale yellow, apart from the docks
+  setPalette(p);
+  setFocusPolicy(Qt::NoFocus);
+  layout_ = new QBoxLayout(QBoxLayout::LeftToRight, this);
+  layout_->setContentsMargins(8, 4, 8, 4);
+  text_ = new QLabel(this);
+  text_->setWordWrap(true);
+  text_->setTextFormat(Qt::PlainText);
+  keep_ = button(keep, this);
+  discard_ = button(discard, this);
+  auto* buttons = new QHBoxLayout;
+  buttons->addStretch();
+  buttons->addWidget(keep_);
+  buttons->addWidget(discard_);
+  layout_->addWidget(text_, 1);
+  layout_->addLayout(buttons);
+  hide();
+}
+
+// Beside the text when there is room for both (the text keeps at least 60 % of the width),
+// under it when not: a narrow bar would wrap the text into a tall column over the view.
+void DemoBar::resizeEvent(QResizeEvent* e) {
+  QFrame::resizeEvent(e);
+  const int buttons = keep_->sizeHint().width() + discard_->sizeHint().width() + 24;
+  const auto dir = buttons < width() * 4 / 10 ? QBoxLayout::LeftToRight : QBoxLayout::TopToBottom;
+  if (layout_->direction() != dir) layout_->setDirection(dir);
+}
+
+void DemoBar::showDriving(const QString& t) {
+  text_->setText(t);
+  keep_->hide();
+  discard_->hide();
+  show();
+}
+
+void DemoBar::showEnded(const QString& t) {
+  text_->setText(t);
+  keep_->show();
+  discard_->show();
+  show();
+}
+
+void DemoBar::dismiss() { hide(); }
+
+bool DemoBar::askingToKeep() const { return isVisible() && keep_->isVisible(); }
+
+QString DemoBar::text() const { return text_->text(); }
+
+}  // namespace scaffold::ui

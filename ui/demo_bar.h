@@ -1,0 +1,33 @@
+// A bar above the world view for a live demonstration: while driving, the keys and the
+// commanded speeds; when it has ended, how it ended with Keep and Discard. It never covers
+// the track and never takes the keyboard focus, so no key meant for the demonstration (the
+// arrows, Space, Esc) can answer it: only a click or the menu's Keep / Discard shortcuts do.
+#pragma once
+#include <QFrame>
+
+class QBoxLayout;
+class QLabel;
+class QPushButton;
+
+namespace scaffold::ui {
+
+class DemoBar : public QFrame {
+  Q_OBJECT
+ public:
+  DemoBar(QAction* keep, QAction* discard, QWidget* parent);
+  void showDriving(const QString& text);  // the live readout; no buttons
+  void showEnded(const QString& text);    // with Keep and Discard
+  void dismiss();                         // hidden
+  bool askingToKeep() const;
+  QString text() const;
+
+ protected:
+  void resizeEvent(QResizeEvent* e) override;
+
+ private:
+  QBoxLayout* layout_ = nullptr;
+  QLabel* text_ = nullptr;
+  QPushButton *keep_ = nullptr, *discard_ = nullptr;
+};
+
+}  // namespace scaffold::ui

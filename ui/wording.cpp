@@ -1,0 +1,87 @@
+#include "ui/wording.h"
+
+#include <QCoreApplication>
+#include <QStringList>
+#include <map>
+#include <utility>
+
+namespace scaffold::ui {
+
+namespace {
+QString tr(const char* s) { return QCoreApplication::translate("Wording", s); }
+
+// What each operator's parameter is for, in plain words; the amounts come from effectText.
+QString purpose(int op, const std::string& param) {
+  static const std::map<std::pair<int, std::string>, const char*> words = {
+      {{0, "cw"}, "turn more to the right (clockwise)"},
+      {{0, "ccw"}, "turn more to the left (counter-clockwise)"},
+      {{1, "dec"}, "slower"},
+      {{1, "inc"}, "faster"},
+      {{2, "dec"}, "turn less"},
+      {{2, "inc"}, "turn more"},
+      {{2, "zero"}, "do not turn"},
+      {{3, "dec"}, "slower"},
+      {{3, "inc"}, "faster"},
+      {{3, "zero"}, "stop"},
+      {{4, "dec"}, "turn less and less along the segment"},
+      {{4, "inc"}, "turn more and more along the segment"},
+      {{5, "dec"}, "slow down along the segment"},
+      {{5, "inc"}, "speed up along the segment"},
+      {{6, "dec"}, "slower on the same curve"},
+      {{6, "inc"}, "faster on the same curve"},
+      {{7, "loosen"}, "a wider turn, and faster"},
+      {{7, "tighten"}, "a tighter turn, and slower"},
+      {{8, "loosen"}, "widen the turn along the segment, speeding up"},
+      {{8, "tighten"}, "tighten the turn along the segment, slowing down"},
+  };
+  const auto it = words.find({op, param});
+  return it == words.end() ? QString() : tr(it->second);
+}
+}  // namespace
+
+QString outcomeText(core::Outcome o) {
+  switch (o) {
+    case core::Outcome::Success: return tr("reached the finish");
+    case core::Outcome::OffTrack: return tr("left the track");
+    case core::Outcome::Stopped: return tr("stopped");
+    case core::Outcome::Timeout: return tr("ran out of time");
+    case core::Outcome::Aborted: return tr("ended by you");
+  }
+  return {};
+}
+
+QString stepsText(int n) { return n == 1 ? tr("1 step") : tr("%1 steps").arg(n); }
+
+QString courseText(const core::CourseId& c) {
+  if (c.isFull()) return tr("full track");
+  const std::string& r = c.region();
+  if (r == "left") return tr("left turn region");
+  if (r == "right") return tr("right turn region");
+  if (r == "straight") return tr("straight region");
+  return tr("%1 region").arg(QString::fromStdString(r));
+}
+
+QString operatorName(int op) { return QString::fromStdString(core::operatorTable().at(static_cast<std::size_t>(op)).name); }
+
+QString parameterText(int op, int param, const core::OperatorAmounts& amounts) {
+  const std::string& name = core::operatorTable().at(static_cast<std::size_t>(op)).params.at(static_cast<std::size_t>(param));
+  return QString("%1: %2 — %3")
+      .arg(QString::fromStdString(name), QString::fromStdString(core::effectText(op, param, amounts)), purpose(op, name));
+}
+
+QString operatorToolTip(int op, const core::OperatorAmounts& amounts) {
+  const auto& info = core::operatorTable().at(static_cast<std::size_t>(op));
+  QStringList lines{QString("%1  %2").arg(op).arg(operatorName(op))};
+  for (int p = 0; p < static_cast<int>(info.params.size()); ++p) lines << "  " + parameterText(op, p, amounts);
+  lines << tr("(rot) = rotational speed ω, (tr) = translational speed v; applied to every step of the segment, "
+              "within the robot's limits.");
+  return lines.join("\n");
+}
+
+QString itemText(const core::FeedbackItem& it) {
+  if (it.credit) return tr("Credit");
+  const auto& params = core::operatorTable().at(static_cast<std::size_t>(it.op)).params;
+  return QString("%1 %2: %3").arg(it.op).arg(operatorName(it.op), QString::fromStdString(params.at(static_cast<std::size_t>(it.param))));
+}
+
+}  // namespace scaffold::ui

@@ -1,0 +1,26 @@
+// The words the workstation shows a person for the program's codes: outcomes, counts of
+// steps, courses, and the advice-operators with their paper names (Table 1), what each
+// parameter does to v and ω with the session's amounts, and in plain words.
+#pragma once
+#include <QString>
+
+#include "core/history.h"
+#include "core/operators.h"
+
+namespace scaffold::ui {
+
+QString outcomeText(core::Outcome o);  // "reached the finish", "left the track", ...
+QString stepsText(int n);              // "1 step", "31 steps"
+QString courseText(const core::CourseId& c);  // "left turn region", "full track"
+
+// "Adjust turn, fractional" (the paper's name) and its key: "(rot)" rotational speed ω,
+// "(tr)" translational speed v.
+QString operatorName(int op);
+// "tighten: ω × 1.25, v × 0.75 — a tighter turn, and slower"
+QString parameterText(int op, int param, const core::OperatorAmounts& amounts);
+// The tooltip of an operator: its name, the key of (rot)/(tr), and every parameter's text.
+QString operatorToolTip(int op, const core::OperatorAmounts& amounts);
+// "Credit" or "7 Adjust turn, fractional: tighten"
+QString itemText(const core::FeedbackItem& item);
+
+}  // namespace scaffold::ui
