@@ -2,12 +2,57 @@
 
 #include <QCoreApplication>
 #include <QFileInfo>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 
 namespace scaffold::app {
 
-std::string str(const QString& s) { return s.toStdString(); }
+QString argument(const char* bytes) {
+  QString out;
+  const auto* b = reinterpret_cast<const unsigned char*>(bytes);
+  const std::size_t n = std::strlen(bytes);
+  for (std::size_t i = 0; i < n;) {
+    const unsigned c = b[i];
+    std::size_t len = c < 0x80 ? 1 : (c >> 5) == 6 ? 2 : (c >> 4) == 14 ? 3 : (c >> 3) == 30 ? 4 : 0;
+    char32_t cp = len == 1 ? c : len == 2 ? (c & 0x1F) : len == 3 ? (c & 0x0F) : (c & 0x07);
+    if (len > 1 && i + len <= n) {
+      for (std::size_t k = 1; k < len; ++k) {
+        if ((b[i + k] >> 6) != 2) len = 0;
+        else cp = (cp << 6) | (b[i + k] & 0x3F);
+      }
+      // Overlong forms, surrogates and values beyond U+10FFFF are not valid UTF-8.
+      const char32_t min = len == 2 ? 0x80 : len == 3 ? 0x800 : 0x10000;
+      if (len && (cp < min || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF))) len = 0;
+    } else if (len > 1) {
+      len = 0;
+    }
+    if (len == 0) {
+      out += QChar(static_cast<char16_t>(0xDC00 + c));
+      ++i;
+    } else {
+      out += QString::fromUcs4(&cp, 1);
+      i += len;
+    }
+  }
+  return out;
+}
+
+std::string str(const QString& s) {
+  std::string out;
+  for (qsizetype i = 0; i < s.size(); ++i) {
+    const char16_t u = s[i].unicode();
+    if (u >= 0xDC80 && u <= 0xDCFF) {  // an escaped byte (see argument())
+      out += static_cast<char>(u - 0xDC00);
+    } else if (QChar::isHighSurrogate(u) && i + 1 < s.size() && s[i + 1].isLowSurrogate()) {
+      out += QString(s.mid(i, 2)).toStdString();
+      ++i;
+    } else {
+      out += QString(QChar(u)).toStdString();
+    }
+  }
+  return out;
+}
 
 bool parseOrHelp(QCommandLineParser& p, const QStringList& args, const QString& description) {
   p.setApplicationDescription(description);
@@ -60,9 +105,9 @@ core::Session loadSessionOrThrow(const std::string& path) {
   }
 }
 
-sim::Track trackOf(const core::Session& s) {
+sim::Track trackOf(const core::Session& s, const std::string& session_path) {
   try {
-    return sim::Track::fromJson(s.track, "session track");
+    return sim::Track::fromJson(s.track, session_path, {}, "/track");
   } catch (const std::exception& e) {
     throw UsageError(e.what());
   }

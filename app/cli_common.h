@@ -1,5 +1,6 @@
 // Shared pieces of the headless subcommands: argument parsing with QCommandLineParser,
-// loading with clear one-line errors, and the exit-code convention (0 ok, 2 bad input).
+// loading with clear one-line errors, and the exit-code convention (0 ok, 2 bad input or an
+// output that cannot be written, 1 an internal error).
 #pragma once
 #include <QCommandLineParser>
 #include <QStringList>
@@ -22,6 +23,10 @@ constexpr int kExitBadInput = 2;
 
 // Parses args (args[0] is "scaffold CMD"); handles --help (prints, returns false).
 bool parseOrHelp(QCommandLineParser& p, const QStringList& args, const QString& description);
+// Command-line bytes <-> QString without loss: UTF-8, and each byte that is not part of valid
+// UTF-8 kept as the lone surrogate U+DC00+byte (as Python's "surrogateescape"), so a file
+// name in another encoding still names its file.
+QString argument(const char* bytes);
 std::string str(const QString& s);
 std::string required(const QCommandLineParser& p, const QString& name);
 long long integerOption(const QCommandLineParser& p, const QString& name, long long def, long long lo, long long hi);
@@ -29,7 +34,8 @@ std::uint64_t seedOption(const QCommandLineParser& p, const QString& name, std::
 
 std::string defaultTrackPath();  // resources/tracks/paper.json of the source tree or next to the binary
 core::Session loadSessionOrThrow(const std::string& path);
-sim::Track trackOf(const core::Session& s);  // from the embedded JSON
+// The track the session embeds; errors read "SESSION: /track/...: problem".
+sim::Track trackOf(const core::Session& s, const std::string& session_path);
 sim::Track loadTrackOrThrow(const std::string& path);
 // Dataset index by name in a learner; UsageError listing the names if unknown.
 int datasetIndexOrThrow(const core::Learner& l, const std::string& name);

@@ -1,5 +1,6 @@
 // scaffold evaluate: N executions of a policy with the paper's metrics.
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 
@@ -40,7 +41,8 @@ int cmdEvaluate(const QStringList& args) {
     return kExitOk;
   if (p.positionalArguments().size() != 1) throw UsageError("give one SESSION file");
   const core::Session s = loadSessionOrThrow(str(p.positionalArguments()[0]));
-  const sim::Track track = p.isSet("track") ? loadTrackOrThrow(str(p.value("track"))) : trackOf(s);
+  const sim::Track track =
+      p.isSet("track") ? loadTrackOrThrow(str(p.value("track"))) : trackOf(s, str(p.positionalArguments()[0]));
   const core::Learner l = derivedLearner(s);
   const core::PolicyId policy = policyOption(p, l);
   core::CourseId where = core::CourseId::full();
@@ -63,6 +65,9 @@ int cmdEvaluate(const QStringList& args) {
   const auto results = sim::evaluatePolicy(track, l, policy, course, runs, seed, jobs);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const sim::Summary sum = sim::summarize(results);
+  for (double v : {sum.completion_mean, sum.completion_std, sum.speed_mean, sum.speed_mean_std, sum.speed_max,
+                   sum.speed_max_std, sum.rot_max, sum.rot_max_std})
+    if (!std::isfinite(v)) throw std::runtime_error("an evaluation metric is not finite");  // never printed
   if (p.isSet("json")) {
     nlohmann::json out = summaryJson(sum);
     out["policy"] = l.policyName(policy), out["track"] = track.name(), out["region"] = where.name();

@@ -1,12 +1,18 @@
 // scaffold import: a session from CSV datasets.
-#include <fstream>
+#include <cmath>
 #include <iostream>
-#include <sstream>
 
 #include "app/cli_common.h"
+#include "core/atomic_file.h"
 #include "core/csv.h"
+#include "core/input_file.h"
+#include "core/input_limits.h"
 
 namespace scaffold::app {
+
+namespace {
+constexpr std::size_t kMaxCsvFileBytes = std::size_t(1) << 30;
+}  // namespace
 
 int cmdImport(const QStringList& args) {
   QCommandLineParser p;
@@ -19,6 +25,8 @@ int cmdImport(const QStringList& args) {
   if (!parseOrHelp(p, args, "Build a session from CSV datasets (columns v,omega,a,b,c,d,target_v,target_omega)."))
     return kExitOk;
   const std::string out = required(p, "out");
+  core::resolveSaveTarget(out);  // a FIFO, device or folder is refused before any work
+  const core::SessionLimits limits;
   const std::string track_path = p.isSet("track") ? str(p.value("track")) : defaultTrackPath();
   const sim::Track track = loadTrackOrThrow(track_path);
   if (!p.isSet("dataset")) throw UsageError("give at least one --dataset NAME=FILE.csv");
@@ -31,15 +39,21 @@ int cmdImport(const QStringList& args) {
     if (eq <= 0) throw UsageError("--dataset needs NAME=FILE.csv, got \"" + str(spec) + "\"");
     const std::string name = str(spec.left(eq)), file = str(spec.mid(eq + 1));
     const int j = datasetIndexOrThrow(l, name);
-    std::ifstream in(file);
-    if (!in) throw UsageError(file + ": cannot open file");
+    // A regular file only (a FIFO would block, /dev/zero never end), rows and lines bounded
+    // while read; the values range and row limit are the session loader's.
+    core::InputFile f(file, kMaxCsvFileBytes);
+    core::Dataset merged = l.dataset(j);
     core::Dataset d;
     try {
-      d = core::readDatasetCsv(in, file, name, demo_id++);
+      d = core::readDatasetCsv(f.stream(), file, name, demo_id++, limits.max_points);
     } catch (const core::CsvError& e) {
+      f.checkRead();
       throw UsageError(e.what());
     }
-    core::Dataset merged = l.dataset(j);
+    f.checkRead();
+    if (merged.size() + d.size() > limits.max_points)
+      throw UsageError(file + ": dataset \"" + name + "\" would hold " + std::to_string(merged.size() + d.size()) +
+                       " points, more than the limit of " + std::to_string(limits.max_points) + " per dataset");
     merged.points.insert(merged.points.end(), d.points.begin(), d.points.end());
     l.setDataset(j, std::move(merged));
   }
@@ -50,8 +64,8 @@ int cmdImport(const QStringList& args) {
     for (int k = 0; k < core::kObsDim; ++k) {
       bool ok = false;
       b.s[k] = parts[k].toDouble(&ok);
-      if (!ok || !(b.s[k] > 0) || !std::isfinite(b.s[k]))
-        throw UsageError("--inv-bandwidth: \"" + str(parts[k]) + "\" is not a positive number");
+      if (!ok || !(b.s[k] >= core::kMinInvBandwidth && b.s[k] <= core::kMaxInvBandwidth))
+        throw UsageError("--inv-bandwidth: \"" + str(parts[k]) + "\" is not a number in [1e-100, 1e100]");
     }
     b.fixed = true;
     for (int j = 0; j < l.datasetCount(); ++j) l.setBandwidth(j, b);
@@ -63,7 +77,14 @@ int cmdImport(const QStringList& args) {
     if (!l.dataset(j).empty()) h.phase = 2;
   h.next_id = demo_id + 1;
   const core::Session s = core::sessionImage(l, h, track.json(), track_path);
-  core::saveSession(out, s);
+  // What is written is what the loader accepts: checked by the loader itself.
+  const std::string text = core::sessionToText(s);
+  try {
+    (void)core::sessionFromText(text, limits);
+  } catch (const core::LoadError& e) {
+    throw std::runtime_error(std::string("the imported session fails the session checks: ") + e.what());
+  }
+  core::writeFileAtomic(out, text);
   std::size_t total = 0;
   for (const auto& d : s.datasets) total += d.size();
   std::cerr << "wrote " << out << ": " << total << " points in " << s.datasets.size() << " datasets\n";

@@ -1,4 +1,5 @@
 // scaffold inspect: datasets, bandwidths and support thresholds of a session.
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 
@@ -24,11 +25,13 @@ int cmdInspect(const QStringList& args) {
   const std::string path = str(p.positionalArguments()[0]);
   const core::Session s = loadSessionOrThrow(path);
   const core::Learner l = derivedLearner(s);
-  nlohmann::json out = {{"session", path}, {"track", trackOf(s).name()}, {"phase", s.phase},
+  nlohmann::json out = {{"session", path}, {"track", trackOf(s, path).name()}, {"phase", s.phase},
                         {"runs", s.history.size()}, {"selection_inv_bandwidth", vecJson(l.selectionBandwidth().s)}};
   nlohmann::json ds = nlohmann::json::array();
   for (int j = 0; j < l.datasetCount(); ++j) {
     const auto& sup = l.support(j);
+    for (double v : {sup.lambda, sup.bin_width, sup.mu, sup.sigma})
+      if (!std::isfinite(v)) throw std::runtime_error("a support value of " + l.dataset(j).name + " is not finite");
     const auto b = core::breakdown(l.dataset(j));
     nlohmann::json th = nlohmann::json::object();
     for (double k : sup.kappas) {
@@ -49,7 +52,7 @@ int cmdInspect(const QStringList& args) {
     std::cout << out.dump(2) << "\n";
     return kExitOk;
   }
-  std::printf("%s: track %s, phase %d, %zu runs in history\n", path.c_str(), trackOf(s).name().c_str(), s.phase,
+  std::printf("%s: track %s, phase %d, %zu runs in history\n", path.c_str(), trackOf(s, path).name().c_str(), s.phase,
               s.history.size());
   std::printf("%-20s %7s %9s %9s %9s  inverse bandwidth\n", "dataset", "points", "mu", "sigma", "tau(5)");
   for (int j = 0; j < l.datasetCount(); ++j) {

@@ -1,4 +1,5 @@
 // scaffold predict: actions for observations read as CSV on stdin.
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 
@@ -19,20 +20,31 @@ int cmdPredict(const QStringList& args) {
   const core::Session s = loadSessionOrThrow(str(p.positionalArguments()[0]));
   const core::Learner l = derivedLearner(s);
   const core::PolicyId policy = policyOption(p, l);
-  core::CsvTable t;
+  // Queries are checked like dataset values (core/input_limits.h), so every prediction is
+  // finite; all are read before any is printed, so a bad line prints nothing.
+  std::vector<double> queries;
+  std::vector<std::size_t> lines;
   try {
-    t = core::readCsv(std::cin, "stdin", 6, {"v", "omega", "a", "b", "c", "d"});
+    core::readCsvRows(std::cin, "stdin", 6, {"v", "omega", "a", "b", "c", "d"}, 10'000'000,
+                      [&](const double* r, std::size_t line) {
+                        queries.insert(queries.end(), r, r + core::kObsDim);
+                        lines.push_back(line);
+                      });
   } catch (const core::CsvError& e) {
     throw UsageError(e.what());
   }
-  std::printf("target_v,target_omega,nn_distance,strongly_supported,selected\n");
-  for (const auto& r : t.rows) {
-    core::Obs z;
-    for (int k = 0; k < core::kObsDim; ++k) z[k] = r[static_cast<std::size_t>(k)];
+  std::string out = "target_v,target_omega,nn_distance,strongly_supported,selected\n";
+  char buf[256];
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const core::Obs z = Eigen::Map<const core::Obs>(queries.data() + i * core::kObsDim);
     const core::PolicyOutput o = l.predict(policy, z);
-    std::printf("%.10g,%.10g,%.10g,%d,%s\n", o.a[0], o.a[1], o.nn_distance, o.strong ? 1 : 0,
-                l.dataset(o.selected).name.c_str());
+    if (!std::isfinite(o.a[0]) || !std::isfinite(o.a[1]) || !std::isfinite(o.nn_distance))
+      throw std::runtime_error("stdin:" + std::to_string(lines[i]) + ": the prediction is not finite");
+    std::snprintf(buf, sizeof buf, "%.10g,%.10g,%.10g,%d,%s\n", o.a[0], o.a[1], o.nn_distance, o.strong ? 1 : 0,
+                  l.dataset(o.selected).name.c_str());
+    out += buf;
   }
+  std::fwrite(out.data(), 1, out.size(), stdout);
   return kExitOk;
 }
 

@@ -3,6 +3,7 @@
 
 #include "app/cli_common.h"
 #include "app/plots.h"
+#include "core/atomic_file.h"
 #include "ui/osmesa_render.h"
 
 namespace scaffold::app {
@@ -20,7 +21,7 @@ int cmdRender(const QStringList& args) {
   if (p.positionalArguments().size() != 1) throw UsageError("give one SESSION file");
   const std::string out = required(p, "out");
   const core::Session s = loadSessionOrThrow(str(p.positionalArguments()[0]));
-  const sim::Track track = trackOf(s);
+  const sim::Track track = trackOf(s, str(p.positionalArguments()[0]));
   const auto [w, h] = sizeOption(p, 1200, 900);
   const std::string colour = p.isSet("colour") ? str(p.value("colour")) : "support";
   if (colour != "support" && colour != "selection") throw UsageError("--colour must be support or selection");
@@ -29,13 +30,16 @@ int cmdRender(const QStringList& args) {
   scene.track = &track;
   if (run) ui::setRunPath(scene, *run, colour == "selection", static_cast<int>(s.primitives.size()),
                           static_cast<int>(s.config.support.kappas.size()));
+  core::resolveSaveTarget(out);  // refuses a FIFO, device or folder before rendering
+  cv::Mat img;
   try {
     ui::OffscreenRenderer r(w, h);
-    writePng(out, r.render(scene, ui::ViewTransform::fit(track, w, h)));
+    img = r.render(scene, ui::ViewTransform::fit(track, w, h));
   } catch (const std::exception& e) {
-    std::cerr << "scaffold render: " << e.what() << "\n";
+    std::cerr << "scaffold render: internal error: " << e.what() << "\n";
     return 1;
   }
+  writePng(out, img);  // atomic; a full disk is a WriteError (exit 2)
   std::cerr << "wrote " << out << (run ? " (run " + std::to_string(run->id) + ")" : " (track only)") << "\n";
   return kExitOk;
 }

@@ -1,10 +1,10 @@
 // scaffold reproduce: the paper's whole protocol with the scripted teacher.
 #include <chrono>
-#include <filesystem>
 #include <iostream>
 
 #include "app/cli_common.h"
 #include "app/report.h"
+#include "core/atomic_folder.h"
 #include "sim/protocol.h"
 
 namespace scaffold::app {
@@ -26,9 +26,10 @@ int cmdReproduce(const QStringList& args) {
   for (const char* r : {"left", "straight", "right"})
     if (!track.region(r)) throw UsageError(track_path + ": the protocol needs a region named \"" + r + "\"");
   const std::string out = p.isSet("out") ? str(p.value("out")) : "out/reproduce";
-  std::error_code ec;
-  std::filesystem::create_directories(out, ec);
-  if (ec) throw UsageError(out + ": cannot create folder: " + ec.message());
+  // Written beside the target and put in its place at the end (core/atomic_folder.h): the
+  // folder is complete or absent; checked now, so a folder holding other files is refused
+  // before the hour of work.
+  core::StagedFolder folder(out, outputNames());
   sim::ProtocolConfig cfg = p.isSet("quick") ? sim::ProtocolConfig::quickConfig(seed) : sim::ProtocolConfig{};
   cfg.seed = seed;
   cfg.jobs = static_cast<int>(integerOption(p, "jobs", 1, 1, 256));
@@ -38,7 +39,8 @@ int cmdReproduce(const QStringList& args) {
     std::fprintf(stderr, "[%6.1f s] %s\n", t, m.c_str());
   });
   ReportInput in{track, track_path, cfg, res};
-  writeOutputs(in, out);
+  writeOutputs(in, folder.path());
+  folder.commit();
   const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::fprintf(stderr, "[%6.1f s] wrote %s/results.json, report.md, plots, CSVs and session.json\n", t, out.c_str());
   return kExitOk;

@@ -21,7 +21,7 @@ int cmdVideo(const QStringList& args) {
   const QString ext = QString::fromStdString(out).section('.', -1).toLower();
   if (ext != "mp4" && ext != "avi") throw UsageError("--out must end in .mp4 or .avi, got \"" + out + "\"");
   const core::Session s = loadSessionOrThrow(str(p.positionalArguments()[0]));
-  const sim::Track track = trackOf(s);
+  const sim::Track track = trackOf(s, str(p.positionalArguments()[0]));
   ui::VideoOptions opt;
   std::tie(opt.width, opt.height) = sizeOption(p, 960, 720);
   const std::string colour = p.isSet("colour") ? str(p.value("colour")) : "support";

@@ -1,25 +1,51 @@
 // The workstation: `scaffold` with no subcommand, or with a session file.
 #include <QApplication>
+#include <QBuffer>
 #include <QFileInfo>
 #include <QMessageBox>
+#include <cstdlib>
 #include <iostream>
 
 #include "app/cli_common.h"
+#include "core/atomic_file.h"
 #include "ui/main_window.h"
 
 namespace scaffold::app {
 
+namespace {
+QtMessageHandler previous_handler = nullptr;
+
+// Qt ends the process with abort() (exit 134) when no platform plugin can start, e.g. when
+// the X display cannot be opened: say what happened and exit 2 instead.
+void fatalExitsTwo(QtMsgType type, const QMessageLogContext& ctx, const QString& msg) {
+  if (type == QtFatalMsg) {
+    std::cerr << "scaffold: the workstation cannot start: " << msg.toStdString()
+              << "\n(headless commands need no display: see scaffold --help)\n";
+    std::_Exit(kExitBadInput);
+  }
+  if (previous_handler) previous_handler(type, ctx, msg);
+}
+}  // namespace
+
 int runWorkstation(int argc, char** argv) {
+  if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") && qEnvironmentVariableIsEmpty("DISPLAY") &&
+      qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY")) {
+    std::cerr << "scaffold: the workstation needs a display, and neither DISPLAY nor WAYLAND_DISPLAY is set\n"
+                 "(headless commands need none: see scaffold --help)\n";
+    return kExitBadInput;
+  }
+  previous_handler = qInstallMessageHandler(fatalExitsTwo);
   QApplication app(argc, argv);
+  qInstallMessageHandler(previous_handler);
   QApplication::setApplicationName("scaffold");
   QApplication::setOrganizationName("Scaffold");
   QString session;
-  if (argc >= 2) session = QString::fromLocal8Bit(argv[1]);
+  if (argc >= 2) session = argument(argv[1]);
   std::unique_ptr<sim::Teaching> t;
   QString path;
   try {
     if (!session.isEmpty()) {
-      t = sim::Teaching::open(session.toStdString());
+      t = sim::Teaching::open(str(session));
       path = session;
     } else {
       t = sim::Teaching::onTrack(defaultTrackPath());
@@ -94,6 +120,8 @@ int screenshot(const QStringList& args) {
     if (!ok || !(speed >= 0.1 && speed <= 3.0)) throw UsageError("--support-map must be a speed in 0.1..3 m/s");
   }
 
+  // The output is checked before the window is built (a FIFO or device is refused now).
+  core::resolveSaveTarget(out);
   ui::MainWindow win(sim::Teaching::open(path), QString::fromStdString(path));
   win.resize(w, h);
   if (run) win.showRunId(run->id, step);
@@ -122,10 +150,14 @@ int screenshot(const QStringList& args) {
   if (view == "camera" && run) win.cameraPanel()->setStep(step);
   for (int i = 0; i < 5; ++i) QApplication::processEvents();
   const QImage img = target->grab().toImage();
-  if (img.isNull() || !img.save(QString::fromStdString(out), "PNG")) {
-    std::cerr << "scaffold screenshot: cannot write " << out << "\n";
+  QByteArray png;
+  QBuffer buf(&png);
+  buf.open(QIODevice::WriteOnly);
+  if (img.isNull() || !img.save(&buf, "PNG")) {
+    std::cerr << "scaffold screenshot: the window could not be captured as a PNG image\n";
     return 1;
   }
+  core::writeFileAtomic(out, std::string_view(png.constData(), static_cast<std::size_t>(png.size())));
   std::cerr << "wrote " << out << " (" << img.width() << "x" << img.height() << ", view " << str(view) << ")\n";
   return kExitOk;
 }
@@ -138,14 +170,17 @@ int runScreenshot(int argc, char** argv) {
   QApplication::setApplicationName("scaffold-screenshot");  // its own settings: not the user's layout
   QApplication::setOrganizationName("Scaffold");
   QStringList args{"scaffold screenshot"};
-  for (int i = 2; i < argc; ++i) args << QString::fromLocal8Bit(argv[i]);
+  for (int i = 2; i < argc; ++i) args << argument(argv[i]);
   try {
     return screenshot(args);
   } catch (const UsageError& e) {
     std::cerr << "scaffold screenshot: " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const core::WriteError& e) {
+    std::cerr << "scaffold screenshot: " << e.what() << "\n";
+    return kExitBadInput;
   } catch (const std::exception& e) {
-    std::cerr << "scaffold screenshot: error: " << e.what() << "\n";
+    std::cerr << "scaffold screenshot: internal error: " << e.what() << "\n";
     return 1;
   }
 }

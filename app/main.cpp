@@ -5,6 +5,9 @@
 #include <map>
 
 #include "app/cli_common.h"
+#include "core/atomic_file.h"
+#include "core/csv.h"
+#include "core/input_file.h"
 
 using namespace scaffold::app;
 
@@ -55,14 +58,23 @@ int main(int argc, char** argv) {
   }
   QStringList args;
   args << QString("scaffold %1").arg(argv[1]);
-  for (int i = 2; i < argc; ++i) args << QString::fromLocal8Bit(argv[i]);
+  for (int i = 2; i < argc; ++i) args << argument(argv[i]);
   try {
     return it->second.first(args);
   } catch (const UsageError& e) {
     std::cerr << "scaffold " << cmd << ": " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const scaffold::core::WriteError& e) {  // an output that cannot be written
+    std::cerr << "scaffold " << cmd << ": " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const scaffold::core::InputError& e) {
+    std::cerr << "scaffold " << cmd << ": " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const scaffold::core::CsvError& e) {
+    std::cerr << "scaffold " << cmd << ": " << e.what() << "\n";
+    return kExitBadInput;
   } catch (const std::exception& e) {
-    std::cerr << "scaffold " << cmd << ": error: " << e.what() << "\n";
+    std::cerr << "scaffold " << cmd << ": internal error: " << e.what() << "\n";
     return 1;
   }
 }

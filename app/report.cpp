@@ -191,6 +191,14 @@ std::string reportMarkdown(const ReportInput& in) {
   return o.str();
 }
 
+const std::vector<std::string>& outputNames() {
+  static const std::vector<std::string> names = {
+      "results.json", "report.md", "evaluations.csv", "learning_curve.csv", "session.json", "session_demo.json",
+      "fig3_selection.png", "fig4_completion_primitives.png", "fig5_speed_primitives.png", "fig6_learning_curve.png",
+      "fig7_completion_scaffolded.png", "fig8_speed_scaffolded.png"};
+  return names;
+}
+
 void writeOutputs(const ReportInput& in, const std::string& dir) {
   namespace fs = std::filesystem;
   const auto& r = in.res;

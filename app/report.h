@@ -3,6 +3,7 @@
 // final sessions.
 #pragma once
 #include <string>
+#include <vector>
 
 #include "sim/protocol.h"
 
@@ -18,5 +19,8 @@ struct ReportInput {
 nlohmann::json resultsJson(const ReportInput& in);
 std::string reportMarkdown(const ReportInput& in);
 void writeOutputs(const ReportInput& in, const std::string& dir);
+// Every file writeOutputs may write (fig3_selection.png only when there are selection runs):
+// an earlier reproduction's folder holds nothing else and may be replaced whole.
+const std::vector<std::string>& outputNames();
 
 }  // namespace scaffold::app

@@ -1,55 +1,177 @@
 #include "core/atomic_file.h"
 
+#include <dirent.h>
 #include <fcntl.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <stdexcept>
+#include <vector>
+
+#include "core/input_file.h"
 
 namespace scaffold::core {
 
-void writeFileAtomic(const std::string& path, const std::string& content) {
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  std::string tmpl = (dir / ("." + target.filename().string() + ".tmp-XXXXXX")).string();
-  const int fd = ::mkstemp(tmpl.data());
-  if (fd < 0) throw std::runtime_error(path + ": cannot create a temporary file: " + std::strerror(errno));
-  auto failWith = [&](const std::string& what) {
-    const int err = errno;
+namespace fs = std::filesystem;
+
+namespace {
+std::string dirOf(const std::string& p) {
+  const fs::path f(p);
+  return f.has_parent_path() ? f.parent_path().string() : std::string(".");
+}
+std::string baseOf(const std::string& p) { return fs::path(p).filename().string(); }
+
+}  // namespace
+
+unsigned processUmask() {
+  if (FILE* f = std::fopen("/proc/self/status", "r")) {
+    char line[256];
+    unsigned m = 0;
+    bool found = false;
+    while (!found && std::fgets(line, sizeof line, f)) found = std::sscanf(line, "Umask: %o", &m) == 1;
+    std::fclose(f);
+    if (found) return m;
+  }
+  return 022;
+}
+
+namespace {
+
+bool isTempChar(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9'); }
+}  // namespace
+
+std::string resolveSaveTarget(const std::string& path) {
+  std::string p = path, chain;
+  for (int hops = 0;; ++hops) {
+    struct stat st {};
+    if (::lstat(p.c_str(), &st) != 0) {
+      if (errno == ENOENT) return p;  // a new file (or the missing target of a link)
+      throw WriteError(path + ": cannot check the file: " + std::strerror(errno));
+    }
+    if (S_ISREG(st.st_mode)) return p;
+    if (!S_ISLNK(st.st_mode)) {
+      const std::string what = describeFileType(st.st_mode);
+      throw WriteError(path + ": " + (chain.empty() ? "is " : "is a symbolic link to " + p + ", which is ") + what +
+                       ", not a regular file; refusing to replace it");
+    }
+    if (hops == 40) throw WriteError(path + ": too many levels of symbolic links");
+    std::vector<char> buf(static_cast<std::size_t>(st.st_size > 0 ? st.st_size : 255) + 2);
+    const ssize_t n = ::readlink(p.c_str(), buf.data(), buf.size() - 1);
+    if (n < 0) throw WriteError(path + ": cannot read the symbolic link: " + std::strerror(errno));
+    const std::string link(buf.data(), static_cast<std::size_t>(n));
+    p = link.front() == '/' ? link : (fs::path(dirOf(p)) / link).string();
+    chain = p;
+  }
+}
+
+std::string temporaryTemplate(const std::string& target, const std::string& tag, const std::string& suffix) {
+  std::string base = baseOf(target);
+  // "." + base + tag + "XXXXXX" + suffix must fit in NAME_MAX (255) bytes.
+  const std::size_t room = 255 - 1 - tag.size() - 6 - suffix.size();
+  if (base.size() > room) {
+    std::size_t cut = room;
+    while (cut > 0 && (static_cast<unsigned char>(base[cut]) & 0xC0) == 0x80) --cut;  // not inside a UTF-8 character
+    base.resize(cut);
+  }
+  return (fs::path(dirOf(target)) / ("." + base + tag + "XXXXXX" + suffix)).string();
+}
+
+void removeStaleTemporaries(const std::string& target, const std::string& tag, bool folders) {
+  const std::string tmpl = baseOf(temporaryTemplate(target, tag, ""));
+  const std::string prefix = tmpl.substr(0, tmpl.size() - 6);
+  const std::string dir = dirOf(target);
+  DIR* d = ::opendir(dir.c_str());
+  if (!d) return;
+  std::vector<std::string> stale;
+  while (const dirent* e = ::readdir(d)) {
+    const std::string name = e->d_name;
+    if (name.size() < prefix.size() + 6 || name.compare(0, prefix.size(), prefix) != 0) continue;
+    bool random = true;
+    for (std::size_t i = prefix.size(); i < prefix.size() + 6; ++i) random = random && isTempChar(name[i]);
+    if (random) stale.push_back(name);
+  }
+  ::closedir(d);
+  for (const std::string& name : stale) {
+    const std::string p = (fs::path(dir) / name).string();
+    const int fd = ::open(p.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC | (folders ? O_DIRECTORY : 0));
+    if (fd < 0) continue;
+    struct stat st {};
+    const bool kind_ok = ::fstat(fd, &st) == 0 && (folders ? S_ISDIR(st.st_mode) : S_ISREG(st.st_mode));
+    // A live save holds its temporary locked; a killed one's lock went with its process.
+    if (kind_ok && ::flock(fd, LOCK_EX | LOCK_NB) == 0) {
+      std::error_code ec;
+      if (folders) fs::remove_all(p, ec);
+      else ::unlink(p.c_str());
+    }
     ::close(fd);
-    ::unlink(tmpl.c_str());
-    throw std::runtime_error(path + ": " + what + ": " + std::strerror(err));
-  };
+  }
+}
+
+AtomicFile::AtomicFile(const std::string& path, const std::string& suffix) : path_(path) {
+  target_ = resolveSaveTarget(path);
+  removeStaleTemporaries(target_, ".tmp-", false);
+  tmp_ = temporaryTemplate(target_, ".tmp-", suffix);
+  fd_ = ::mkstemps(tmp_.data(), static_cast<int>(suffix.size()));
+  if (fd_ < 0) {
+    const int err = errno;
+    throw WriteError(path + ": cannot create a temporary file in " + dirOf(target_) + ": " + std::strerror(err));
+  }
+  ::fcntl(fd_, F_SETFD, FD_CLOEXEC);
+  ::flock(fd_, LOCK_EX);  // this save is alive (see removeStaleTemporaries)
+}
+
+AtomicFile::~AtomicFile() {
+  if (fd_ >= 0) ::close(fd_);
+  if (!committed_ && !tmp_.empty()) ::unlink(tmp_.c_str());
+}
+
+void AtomicFile::fail(const std::string& what, int err) {
+  throw WriteError(path_ + ": " + what + ": " + std::strerror(err) + " (nothing was replaced)");
+}
+
+void AtomicFile::write(std::string_view data) {
   std::size_t done = 0;
-  while (done < content.size()) {
-    const ssize_t w = ::write(fd, content.data() + done, content.size() - done);
+  while (done < data.size()) {
+    const ssize_t w = ::write(fd_, data.data() + done, data.size() - done);
     if (w < 0) {
       if (errno == EINTR) continue;
-      failWith("write failed");
+      fail("cannot write", errno);
     }
     done += static_cast<std::size_t>(w);
   }
-  if (::fchmod(fd, 0644) != 0) failWith("chmod failed");
-  if (::fsync(fd) != 0) failWith("fsync failed");
-  if (::close(fd) != 0) {
-    ::unlink(tmpl.c_str());
-    throw std::runtime_error(path + ": close failed: " + std::strerror(errno));
-  }
-  if (::rename(tmpl.c_str(), path.c_str()) != 0) {
-    const int err = errno;
-    ::unlink(tmpl.c_str());
-    throw std::runtime_error(path + ": rename failed: " + std::strerror(err));
-  }
+}
+
+void AtomicFile::commit() {
+  // The replaced file's mode and owner, or what creating the file would give.
+  struct stat old {};
+  const bool replacing = ::stat(target_.c_str(), &old) == 0 && S_ISREG(old.st_mode);
+  const mode_t mode = replacing ? (old.st_mode & 07777) : (0666 & ~static_cast<mode_t>(processUmask()));
+  if (::fsync(fd_) != 0) fail("cannot write (fsync)", errno);
+  if (::fchmod(fd_, mode) != 0) fail("cannot set the permissions", errno);
+  if (replacing && (old.st_uid != ::geteuid() || old.st_gid != ::getegid()))
+    (void)!::fchown(fd_, old.st_uid, old.st_gid);  // allowed for root; otherwise the saver owns it
+  // Checked again just before the rename: the target may have become a FIFO or link meanwhile.
+  if (resolveSaveTarget(target_) != target_) throw WriteError(path_ + ": the file became a symbolic link during the save");
+  if (::rename(tmp_.c_str(), target_.c_str()) != 0) fail("cannot replace the file", errno);
+  committed_ = true;
+  ::close(fd_);
+  fd_ = -1;
   // Make the rename itself durable.
-  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY);
+  const int dfd = ::open(dirOf(target_).c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (dfd >= 0) {
     ::fsync(dfd);
     ::close(dfd);
   }
+}
+
+void writeFileAtomic(const std::string& path, std::string_view content) {
+  AtomicFile f(path);
+  f.write(content);
+  f.commit();
 }
 
 }  // namespace scaffold::core

@@ -1,8 +1,12 @@
 #include "core/json_util.h"
 
 #include <cmath>
-#include <fstream>
+#include <cstdio>
+#include <limits>
 #include <sstream>
+
+#include "core/input_file.h"
+#include "core/json_stream.h"
 
 namespace scaffold::core {
 
@@ -16,47 +20,66 @@ std::string escapePointerToken(const std::string& key) {
   return out;
 }
 
-json parseJsonText(const std::string& text, int max_depth) {
-  try {
-    return json::parse(text, [max_depth](int depth, json::parse_event_t, json&) {
-      if (depth > max_depth) throw LoadError("", "nesting deeper than " + std::to_string(max_depth) + " levels");
-      return true;
-    });
-  } catch (const json::parse_error& e) {
-    // Byte offset to line and column (1-based).
-    std::size_t line = 1, col = 1;
-    const std::size_t end = std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
-    for (std::size_t i = 0; i < end; ++i) {
-      if (text[i] == '\n') ++line, col = 1;
-      else ++col;
-    }
-    std::string what = e.what();
-    const auto pos = what.find("syntax error");
-    if (pos != std::string::npos) what = what.substr(pos);
-    throw LoadError("", "line " + std::to_string(line) + ", column " + std::to_string(col) + ": invalid JSON (" +
-                            what + ")");
-  } catch (const json::exception& e) {
-    // e.g. out_of_range 406: a number too large for a double (found by fuzzing).
-    std::string what = e.what();
-    const auto pos = what.find("] ");
-    if (pos != std::string::npos) what = what.substr(pos + 2);
-    throw LoadError("", "invalid JSON (" + what + ")");
-  }
+json parseJsonText(std::string_view text, int max_depth, std::size_t max_elements) {
+  json out;
+  JsonDomHandler dom(max_elements, std::numeric_limits<std::size_t>::max());
+  JsonLimits lim;
+  lim.max_depth = max_depth;
+  lim.max_members = max_elements;
+  readJson(text, dom.into(out), lim);
+  return out;
 }
 
-std::string readFileText(const std::string& path, std::size_t max_bytes) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open file");
-  in.seekg(0, std::ios::end);
-  const auto size = in.tellg();
-  if (size < 0) throw std::runtime_error(path + ": cannot read file");
-  if (static_cast<std::size_t>(size) > max_bytes)
-    throw std::runtime_error(path + ": file is larger than the limit of " + std::to_string(max_bytes) + " bytes");
-  in.seekg(0);
-  std::string text(static_cast<std::size_t>(size), '\0');
-  in.read(text.data(), size);
-  if (!in) throw std::runtime_error(path + ": cannot read file");
-  return text;
+json parseJsonFile(const std::string& path, std::size_t max_bytes, std::size_t max_elements, std::size_t max_values) {
+  InputFile f(path, max_bytes);
+  json out;
+  JsonDomHandler dom(max_elements, max_values);
+  JsonLimits lim;
+  lim.max_members = max_elements;
+  try {
+    readJson(f.stream(), dom.into(out), lim);
+  } catch (const LoadError& e) {
+    f.checkRead();  // an end of input at the size limit is reported as such
+    throw std::runtime_error(path + ": " + e.what());
+  }
+  f.checkRead();
+  return out;
+}
+
+std::string quoteForMessage(std::string_view t, std::size_t max_chars) {
+  std::string out = "\"";
+  std::size_t chars = 0, i = 0;
+  while (i < t.size()) {
+    if (chars == max_chars) {
+      out += "...";
+      break;
+    }
+    const auto c = static_cast<unsigned char>(t[i]);
+    // Length of a valid UTF-8 sequence starting here (0: not valid).
+    std::size_t len = c < 0x80 ? 1 : (c >> 5) == 6 ? 2 : (c >> 4) == 14 ? 3 : (c >> 3) == 30 ? 4 : 0;
+    if (len > 1) {
+      if (i + len > t.size()) len = 0;
+      for (std::size_t k = 1; k < len; ++k)
+        if ((static_cast<unsigned char>(t[i + k]) >> 6) != 2) len = 0;
+    }
+    char buf[8];
+    if (len == 3 && t.substr(i, 3) == "\xEF\xBB\xBF") {  // a byte-order mark: invisible otherwise
+      out += "\\uFEFF";
+      i += 3;
+    } else if (len == 0 || c < 0x20 || c == 0x7f) {
+      if (c == '\n') out += "\\n";
+      else if (c == '\t') out += "\\t";
+      else if (c == '\r') out += "\\r";
+      else std::snprintf(buf, sizeof buf, "\\x%02X", c), out += buf;
+      ++i;
+    } else {
+      if (c == '"' || c == '\\') out += '\\';
+      out.append(t.substr(i, len));
+      i += len;
+    }
+    ++chars;
+  }
+  return out + "\"";
 }
 
 static const char* typeName(const json& j) { return j.type_name(); }

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace scaffold::core {
 
@@ -23,11 +24,23 @@ class LoadError : public std::runtime_error {
   std::string pointer_, problem_;
 };
 
-// Parses text, refusing nesting deeper than max_depth. Syntax errors become
-// LoadError("", "line L, column C: ...").
-json parseJsonText(const std::string& text, int max_depth = 64);
-// Reads a whole file of at most max_bytes; errors (missing, too large) as std::runtime_error.
-std::string readFileText(const std::string& path, std::size_t max_bytes = std::size_t(1) << 30);
+// A text that is not JSON at all, as opposed to JSON of the wrong shape.
+class JsonSyntaxError : public LoadError {
+ public:
+  using LoadError::LoadError;
+};
+
+// Parses text in linear time (core/json_stream.h), refusing nesting deeper than max_depth,
+// duplicate keys and containers of more than max_elements entries. Syntax errors become
+// JsonSyntaxError("", "line L, column C: invalid JSON (...)").
+json parseJsonText(std::string_view text, int max_depth = 64, std::size_t max_elements = 10'000'000);
+// Parses a regular file of at most max_bytes the same way (core/input_file.h refuses FIFOs,
+// devices and folders). File errors are InputError, JSON errors "PATH: /pointer: problem".
+json parseJsonFile(const std::string& path, std::size_t max_bytes, std::size_t max_elements, std::size_t max_values);
+
+// User text quoted for a message: control characters and bytes that are not UTF-8 escaped
+// (a NUL would cut the message), at most max_chars characters kept ("..." marks the cut).
+std::string quoteForMessage(std::string_view text, std::size_t max_chars = 60);
 
 // A JSON value with the pointer it was found at.
 class Node {
@@ -43,6 +56,27 @@ class Node {
   std::size_t arraySize(std::size_t max = 10'000'000) const;
   void requireObject() const;
   double number(double lo = -1e300, double hi = 1e300) const;  // finite, in [lo, hi]
+  // The same checks without a Node: the value, or a LoadError at `pointer` (built only then).
+  template <class PointerFn>
+  static double number(const json& j, double lo, double hi, PointerFn&& pointer) {
+    if (j.is_number()) {
+      const double v = j.get<double>();
+      if (v >= lo && v <= hi) return v;  // NaN fails both comparisons
+    }
+    return Node(j, pointer()).number(lo, hi);  // throws with the message
+  }
+  template <class PointerFn>
+  static long long integer(const json& j, long long lo, long long hi, PointerFn&& pointer) {
+    if (j.is_number_unsigned()) {  // nlohmann reads every non-negative integer as unsigned
+      const auto u = j.get<unsigned long long>();
+      if (hi >= 0 && u <= static_cast<unsigned long long>(hi) && static_cast<long long>(u) >= lo)
+        return static_cast<long long>(u);
+    } else if (j.is_number_integer()) {
+      const long long v = j.get<long long>();
+      if (v >= lo && v <= hi) return v;
+    }
+    return Node(j, pointer()).integer(lo, hi);  // checks again, and throws when it fails
+  }
   long long integer(long long lo, long long hi) const;
   unsigned long long unsignedInteger() const;  // any value of 0..2^64-1
   std::string string() const;

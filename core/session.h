@@ -20,7 +20,9 @@ struct SessionLimits {
   std::size_t max_points = 2'000'000;   // per dataset
   std::size_t max_steps = 1'000'000;    // per trace
   std::size_t max_runs = 100'000;
+  std::size_t max_feedback = 100'000;   // feedback items per run
   std::size_t max_primitives = 16;
+  std::size_t max_bytes = std::size_t(1) << 30;  // file size
 };
 
 struct Session {
@@ -46,10 +48,14 @@ Learner learnerOf(const Session& s);
 History historyOf(const Session& s);
 
 json sessionToJson(const Session& s);
-Session sessionFromJson(const json& j, const SessionLimits& lim = {});  // throws LoadError
 std::string sessionToText(const Session& s);
 
-// Throws std::runtime_error "FILE: /pointer: problem".
+// Reading (core/session_read.cpp) streams the text once, in linear time and memory bounded
+// by the file's size; every problem is a LoadError "/pointer: problem".
+Session sessionFromText(std::string_view text, const SessionLimits& lim = {});
+Session sessionFromJson(const json& j, const SessionLimits& lim = {});  // the same, via j.dump()
+// Also refuses what is not a regular file (core/input_file.h). Throws std::runtime_error
+// "FILE: /pointer: problem" (InputError for the file itself).
 Session loadSession(const std::string& path, const SessionLimits& lim = {});
 void saveSession(const std::string& path, const Session& s);
 

@@ -69,7 +69,7 @@ std::unique_ptr<Teaching> Teaching::onTrack(const std::string& track_path) {
 
 std::unique_ptr<Teaching> Teaching::open(const std::string& path) {
   const core::Session s = core::loadSession(path);
-  auto arena = std::make_unique<Arena>(Track::fromJson(s.track, path + " (track)"), EpisodeConfig{}, s.track_file);
+  auto arena = std::make_unique<Arena>(Track::fromJson(s.track, path, {}, "/track"), EpisodeConfig{}, s.track_file);
   core::Learner l = core::learnerOf(s);
   l.update();
   auto t = std::make_unique<Teaching>(*arena, TeachingState{std::move(l), core::historyOf(s)});

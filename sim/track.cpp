@@ -66,14 +66,20 @@ void buildSamples(const std::vector<Segment>& segs, Pose start, const TrackConfi
 
 }  // namespace
 
-Track Track::fromJson(const nlohmann::json& root, const std::string& source, const TrackConfig& cfg) {
+Track Track::fromJson(const nlohmann::json& root, const std::string& source, const TrackConfig& cfg,
+                      const std::string& pointer_prefix) {
   Track t;
   try {
     const Node n(root, "");
     n.requireObject();
     if (n.at("format").string() != "scaffold-track") n.at("format").fail("not a Scaffold track (expected \"scaffold-track\")");
-    const long long version = n.at("version").integer(0, 1'000'000);
-    if (version != 1) n.at("version").fail("unsupported track format version " + std::to_string(version) + " (this program reads 1)");
+    const Node v = n.at("version");
+    if (!v.raw().is_number_integer()) v.fail(std::string("expected an integer, found ") + v.raw().type_name());
+    const bool positive = v.raw().is_number_unsigned() ? v.raw().get<unsigned long long>() >= 1 : v.raw().get<long long>() >= 1;
+    if (positive && v.raw() != 1)
+      v.fail("written by a newer Scaffold (track format version " + v.raw().dump() +
+             "; this program reads version 1): update Scaffold to open it");
+    if (!positive) v.fail("unknown track format version " + v.raw().dump());
     t.json_ = root;
     t.name_ = n.stringOr("name", "track");
     t.width_ = n.at("width").number(0.1, 100);
@@ -101,7 +107,7 @@ Track Track::fromJson(const nlohmann::json& root, const std::string& source, con
         if (!(seg.radius > t.width_ / 2))
           g.at("radius").fail("arc radius must exceed half the track width (" + std::to_string(t.width_ / 2) + " m)");
       } else {
-        g.at("type").fail("unknown segment type \"" + type + "\" (expected \"straight\" or \"arc\")");
+        g.at("type").fail("unknown segment type " + core::quoteForMessage(type) + " (expected \"straight\" or \"arc\")");
       }
       total += seg.arcLength();
       t.segments_.push_back(seg);
@@ -163,18 +169,14 @@ Track Track::fromJson(const nlohmann::json& root, const std::string& source, con
         }
     }
   } catch (const core::LoadError& e) {
-    throw std::runtime_error(source + ": " + e.what());
+    const std::string ptr = pointer_prefix + e.pointer();
+    throw std::runtime_error(source + ": " + (ptr.empty() ? "/" : ptr) + ": " + e.problem());
   }
   return t;
 }
 
 Track Track::load(const std::string& path, const TrackConfig& cfg) {
-  const std::string text = core::readFileText(path, 64u << 20);
-  try {
-    return fromJson(core::parseJsonText(text), path, cfg);
-  } catch (const core::LoadError& e) {
-    throw std::runtime_error(path + ": " + e.what());
-  }
+  return fromJson(core::parseJsonFile(path, kMaxFileBytes, kMaxElements, kMaxValues), path, cfg);
 }
 
 Pose Track::poseAt(double s) const {

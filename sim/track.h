@@ -48,9 +48,14 @@ struct TrackConfig {
 
 class Track {
  public:
-  // Throws std::runtime_error "SOURCE: /pointer: problem" on invalid input.
-  static Track fromJson(const nlohmann::json& j, const std::string& source, const TrackConfig& cfg = {});
+  // Throws std::runtime_error "SOURCE: /pointer: problem" on invalid input; `pointer_prefix`
+  // is where the track sits in SOURCE ("/track" for the track a session embeds).
+  static Track fromJson(const nlohmann::json& j, const std::string& source, const TrackConfig& cfg = {},
+                        const std::string& pointer_prefix = "");
+  // At most 64 MiB, 10,000 entries in any array or object, 200,000 values: checked while the
+  // file streams in (core/json_stream.h), so an oversized file is refused early.
   static Track load(const std::string& path, const TrackConfig& cfg = {});
+  static constexpr std::size_t kMaxFileBytes = 64u << 20, kMaxElements = 10'000, kMaxValues = 200'000;
 
   const std::string& name() const { return name_; }
   const nlohmann::json& json() const { return json_; }

@@ -6,6 +6,7 @@
 #include <opencv2/videoio.hpp>
 #include <stdexcept>
 
+#include "core/atomic_file.h"
 #include "ui/osmesa_render.h"
 
 namespace scaffold::ui {
@@ -23,11 +24,12 @@ int writeRunVideo(const std::string& path, const core::Session& session, const s
   const int w = opt.width & ~1, h = opt.height & ~1;
   OffscreenRenderer renderer(w, h);
   const ViewTransform view = ViewTransform::fit(track, w, h);
-  // Write next to the target and rename at the end: a cancelled or failed export leaves no
-  // truncated file under the requested name.
-  const std::string tmp = path + ".part" + ext;
-  cv::VideoWriter writer(tmp, cv::CAP_FFMPEG, fourcc, opt.fps, cv::Size(w, h));
-  if (!writer.isOpened()) throw std::runtime_error(path + ": cannot open a video writer for this file");
+  // Written to a hidden temporary beside the target (core/atomic_file.h), which keeps the
+  // extension the encoder picks the container by; a failed or cancelled export leaves the
+  // old file as it was.
+  core::AtomicFile file(path, ext);
+  cv::VideoWriter writer(file.tempPath(), cv::CAP_FFMPEG, fourcc, opt.fps, cv::Size(w, h));
+  if (!writer.isOpened()) throw core::WriteError(path + ": cannot open a video writer for this file");
   Scene scene;
   scene.track = &track;
   const int n = static_cast<int>(run.trace.size());
@@ -41,14 +43,19 @@ int writeRunVideo(const std::string& path, const core::Session& session, const s
     std::snprintf(hud, sizeof hud, "run #%d  t %5.2f s   v %4.2f m/s   w %+5.2f rad/s", run.id, s.t, s.a[0], s.a[1]);
     cv::putText(frame, hud, cv::Point(12, 28), cv::FONT_HERSHEY_SIMPLEX, 0.7, cv::Scalar(40, 40, 40), 2, cv::LINE_AA);
     writer.write(frame);
-    if (opt.progress && !opt.progress(k + 1, n)) {
-      writer.release();
-      std::filesystem::remove(tmp);
-      throw std::runtime_error("cancelled");
-    }
+    if (opt.progress && !opt.progress(k + 1, n)) throw std::runtime_error("cancelled");
   }
   writer.release();
-  std::filesystem::rename(tmp, path);
+  // VideoWriter reports no write errors: on a full disk it leaves a file without its index
+  // (unplayable). So the file is read back: it must open, hold n frames, and give the last.
+  cv::VideoCapture check(file.tempPath(), cv::CAP_FFMPEG);
+  bool ok = check.isOpened() && static_cast<int>(check.get(cv::CAP_PROP_FRAME_COUNT)) == n;
+  if (ok && n > 1) ok = check.set(cv::CAP_PROP_POS_FRAMES, n - 1);
+  ok = ok && check.grab();
+  check.release();
+  if (!ok)
+    throw core::WriteError(path + ": the video could not be written completely (is the disk full?); nothing was replaced");
+  file.commit();
   return n;
 }
 

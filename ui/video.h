@@ -18,8 +18,10 @@ struct VideoOptions {
   std::function<bool(int, int)> progress;
 };
 
-// Returns the number of frames written. Throws std::runtime_error (unknown extension, a
-// writer that cannot open the file, a run without a path) or std::runtime_error("cancelled").
+// Returns the number of frames written. The file is replaced atomically and read back before
+// (core/atomic_file.h): a full disk or an unwritable target is a core::WriteError and the old
+// file stays. Throws std::runtime_error for an unknown extension or a run without a path, and
+// std::runtime_error("cancelled").
 int writeRunVideo(const std::string& path, const core::Session& session, const sim::Track& track,
                   const core::RunRecord& run, const VideoOptions& opt = {});
 

@@ -78,7 +78,7 @@ const fs::path& session() {
 
 std::size_t csvRows(const fs::path& p) {
   std::ifstream in(p);
-  return core::readCsv(in, p.string(), 8, core::datasetCsvHeader()).rows.size();
+  return core::readCsv(in, p.string(), 8, core::datasetCsvHeader()).rows();
 }
 }  // namespace
 

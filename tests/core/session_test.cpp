@@ -18,7 +18,9 @@ Session sample() {
       DataPoint p;
       for (int k = 0; k < kObsDim; ++k) p.z[k] = 0.1 * i + k + j + 1.0 / 3.0;
       p.a = Act(0.7 * i, -0.3 * j);
-      p.origin = {i % 3 == 2 ? OriginKind::Operator : OriginKind::Demo, i % 3 == 2 ? 7 : -1, i % 3 == 2 ? 1 : -1, j};
+      // Operator points name the practice run they came from (run 4 below); demos their demo id.
+      p.origin = {i % 3 == 2 ? OriginKind::Operator : OriginKind::Demo, i % 3 == 2 ? 7 : -1, i % 3 == 2 ? 1 : -1,
+                  i % 3 == 2 ? 4 : j};
       d.points.push_back(p);
     }
     l.setDataset(j, d);
@@ -82,6 +84,7 @@ TEST(Session, OldTracesDropObservations) {
   r.id = 9;
   s.history.push_back(r);
   keepFullTraces(s.history, s.keep_full_traces);
+  s.next_id = 10;
   EXPECT_FALSE(s.history[0].full_trace);
   EXPECT_TRUE(s.history[1].full_trace);
   EXPECT_EQ(s.history[0].trace[2].x, r.trace[2].x);
@@ -102,7 +105,7 @@ TEST(Session, MalformedFilesNameThePlaceAndProblem) {
   EXPECT_EQ(loadError(j), "/: missing required field \"history\"");
   j = good;
   j["version"] = 99;
-  EXPECT_NE(loadError(j).find("/version: session format version 99 is newer"), std::string::npos);
+  EXPECT_NE(loadError(j).find("/version: written by a newer Scaffold (session format version 99"), std::string::npos);
   j = good;
   j["datasets"].erase(5);
   EXPECT_NE(loadError(j).find("/datasets: expected 6 datasets"), std::string::npos);

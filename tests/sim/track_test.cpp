@@ -93,6 +93,6 @@ TEST(Track, BadFilesAreRejectedWithFileAndPlace) {
   EXPECT_NE(test::trackError(j).find("/segments: the course overlaps itself"), std::string::npos) << test::trackError(j);
   j = good;
   j["version"] = 2;
-  EXPECT_NE(test::trackError(j).find("/version: unsupported track format version 2"), std::string::npos);
+  EXPECT_NE(test::trackError(j).find("/version: written by a newer Scaffold (track format version 2"), std::string::npos);
   EXPECT_THROW(sim::Track::load("/nonexistent/track.json"), std::runtime_error);
 }

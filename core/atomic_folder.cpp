@@ -1,0 +1,149 @@
+#include "core/atomic_folder.h"
+
+#include <fcntl.h>
+#include <stdio.h>  // renameat2
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+
+#include "core/atomic_file.h"
+#include "core/input_file.h"
+#include "core/json_util.h"
+
+namespace scaffold::core {
+
+namespace fs = std::filesystem;
+
+namespace {
+std::string dirOf(const std::string& p) {
+  const fs::path f(p);
+  return f.has_parent_path() ? f.parent_path().string() : std::string(".");
+}
+
+// The folder a link chain ends at; the path itself when it is a folder or absent.
+std::string resolveFolder(const std::string& path) {
+  std::string p = path;
+  for (int hops = 0; hops <= 40; ++hops) {
+    struct stat st {};
+    if (::lstat(p.c_str(), &st) != 0) {
+      if (errno == ENOENT) return p;
+      throw WriteError(path + ": cannot check the folder: " + std::strerror(errno));
+    }
+    if (S_ISDIR(st.st_mode)) return p;
+    if (!S_ISLNK(st.st_mode))
+      throw WriteError(path + ": is " + (S_ISREG(st.st_mode) ? std::string("a file") : describeFileType(st.st_mode)) +
+                       ", not a folder; refusing to replace it");
+    char buf[4096];
+    const ssize_t n = ::readlink(p.c_str(), buf, sizeof buf - 1);
+    if (n < 0) throw WriteError(path + ": cannot read the symbolic link: " + std::strerror(errno));
+    const std::string link(buf, static_cast<std::size_t>(n));
+    p = link.front() == '/' ? link : (fs::path(dirOf(p)) / link).string();
+  }
+  throw WriteError(path + ": too many levels of symbolic links");
+}
+
+std::vector<std::string> entries(const std::string& dir) {
+  std::vector<std::string> out;
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) out.push_back(it->path().filename().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+void syncDir(const std::string& dir) {
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd >= 0) {
+    ::fsync(fd);
+    ::close(fd);
+  }
+}
+}  // namespace
+
+StagedFolder::StagedFolder(const std::string& target, std::vector<std::string> replaceable)
+    : path_(target), replaceable_(std::move(replaceable)) {
+  target_ = resolveFolder(target);
+  std::error_code ec;
+  fs::create_directories(dirOf(target_), ec);
+  if (ec) throw WriteError(target + ": cannot create the folder " + dirOf(target_) + ": " + ec.message());
+  if (!replaceable_.empty()) checkReplaceable({});
+  removeStaleTemporaries(target_, ".tmp-", true);
+  removeStaleTemporaries(target_, ".old-", true);
+  staging_ = temporaryTemplate(target_, ".tmp-", "");
+  if (!::mkdtemp(staging_.data())) {
+    const int err = errno;
+    staging_.clear();
+    throw WriteError(target + ": cannot create a staging folder in " + dirOf(target_) + ": " + std::strerror(err));
+  }
+  fd_ = ::open(staging_.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd_ >= 0) ::flock(fd_, LOCK_EX);  // alive (see removeStaleTemporaries)
+}
+
+StagedFolder::~StagedFolder() {
+  if (fd_ >= 0) ::close(fd_);
+  if (!committed_ && !staging_.empty()) {
+    std::error_code ec;
+    fs::remove_all(staging_, ec);
+  }
+}
+
+std::string StagedFolder::file(const std::string& name) const { return (fs::path(staging_) / name).string(); }
+
+void StagedFolder::checkReplaceable(const std::vector<std::string>& also) const {
+  struct stat st {};
+  if (::stat(target_.c_str(), &st) != 0) return;  // absent: nothing to replace
+  for (const std::string& e : entries(target_)) {
+    if (std::find(replaceable_.begin(), replaceable_.end(), e) != replaceable_.end()) continue;
+    if (std::binary_search(also.begin(), also.end(), e)) continue;
+    throw WriteError(path_ + ": the folder holds " + quoteForMessage(e) +
+                     ", which this output does not write; move it away or choose another folder" +
+                     (staging_.empty() || also.empty() ? std::string() : " (this output is in " + staging_ + ")"));
+  }
+}
+
+void StagedFolder::commit() {
+  const std::vector<std::string> staged = entries(staging_);
+  checkReplaceable(staged);
+  struct stat old {};
+  const bool replacing = ::stat(target_.c_str(), &old) == 0;
+  mode_t mode = 0777;
+  if (replacing) {
+    mode = old.st_mode & 07777;
+  } else {
+    mode &= ~static_cast<mode_t>(processUmask());
+  }
+  ::chmod(staging_.c_str(), mode);
+  if (fd_ >= 0 && ::fsync(fd_) != 0) throw WriteError(path_ + ": cannot write (fsync): " + std::strerror(errno));
+  auto fail = [&](const char* what) {
+    throw WriteError(path_ + ": " + what + ": " + std::strerror(errno) + " (this output is in " + staging_ + ")");
+  };
+  if (!replacing) {
+    if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, target_.c_str(), RENAME_NOREPLACE) != 0) {
+      if (errno != EINVAL || ::rename(staging_.c_str(), target_.c_str()) != 0) fail("cannot put the folder in place");
+    }
+  } else if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE) == 0) {
+    // The old folder now sits at the staging name.
+    std::error_code ec;
+    fs::remove_all(staging_, ec);
+  } else {
+    if (errno != EINVAL) fail("cannot put the folder in place");
+    // No atomic exchange on this file system: move the old folder aside, then the new in.
+    std::string aside = temporaryTemplate(target_, ".old-", "");
+    if (!::mkdtemp(aside.data())) fail("cannot make room for the new folder");
+    if (::rename(target_.c_str(), aside.c_str()) != 0) fail("cannot move the old folder aside");
+    if (::rename(staging_.c_str(), target_.c_str()) != 0) {
+      ::rename(aside.c_str(), target_.c_str());
+      fail("cannot put the folder in place");
+    }
+    std::error_code ec;
+    fs::remove_all(aside, ec);
+  }
+  committed_ = true;
+  syncDir(dirOf(target_));
+}
+
+}  // namespace scaffold::core
