@@ -7,7 +7,7 @@ OUT      ?= out
 APT_PACKAGES := cmake g++ make pkg-config \
   qt6-base-dev qt6-charts-dev qt6-svg-dev libqt6opengl6-dev libgl-dev \
   libeigen3-dev libbox2d-dev libopencv-dev libosmesa6-dev nlohmann-json3-dev libnanoflann-dev \
-  libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth xdotool clang libclang-rt-14-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libsimdjson-dev xvfb xauth xdotool clang libclang-rt-14-dev python3
 
 .PHONY: deps build test sanitize fuzz fuzz-build fuzz-smoke soak run run-headless reproduce screenshots bench clean
 
@@ -51,8 +51,8 @@ fuzz: fuzz-build
 	@for t in session track csv; do \
 	  mkdir -p build-fuzz/corpus-$$t && cp -n tests/fuzz/corpus/$$t/* build-fuzz/corpus-$$t/; \
 	  echo "fuzzing $$t for $(FUZZ_SECONDS) s"; \
-	  build-fuzz/$${t}_fuzz -max_total_time=$(FUZZ_SECONDS) -max_len=20000 -rss_limit_mb=2048 -timeout=10 \
-	    -artifact_prefix=build-fuzz/crash-$$t- build-fuzz/corpus-$$t || exit 1; \
+	  build-fuzz/$${t}_fuzz -max_total_time=$(FUZZ_SECONDS) -max_len=20000 -rss_limit_mb=2048 -timeout=2 \
+	    -dict=tests/fuzz/$$t.dict -artifact_prefix=build-fuzz/crash-$$t- build-fuzz/corpus-$$t || exit 1; \
 	done
 
 fuzz-smoke:

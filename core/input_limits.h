@@ -9,13 +9,16 @@
 // distances, support thresholds and selection weights stay finite. Tuning keeps inside the
 // bandwidth range: its base 1/variance lies in [1e-12, 1e12] (or is 1), one global factor is
 // within [1e-6, 1e6], and each sweep multiplies a dimension by at most every per-dimension
-// factor once, each within [1e-2, 1e2]: at most 1e12 * 1e6 * (1e2)^(8 * 2) = 1e50.
+// factor once, each within [1e-2, 1e2]; the candidate limit below allows at most 10 such
+// factors per dimension (6 * sweeps * factors <= 63): at most 1e12 * 1e6 * (1e2)^10 = 1e38.
 //
 // Tuning cost: a session whose bandwidths are absent (or stale) is re-tuned when it is opened.
-// One tuning evaluates |global grid| + sweeps * 6 * |dim factors| candidate bandwidths, each a
+// One tuning tries |global grid| + sweeps * 6 * |dim factors| candidate bandwidths, each a
 // cross-validation over at most tune_max_points points (cost ~ points^2), for each of the 2N
-// datasets and for selection. The limits below bound that work; docs/reliability.md gives the
-// measured worst case (every setting at its limit, 16 primitives).
+// datasets and for selection (whose cost grows with k_select). The limits below bound that
+// work: every setting at its limit with 16 primitives loads in 5.6 s on the project's 2-core
+// machine under a load of 6 (docs/reliability.md); beyond them a session is refused naming
+// the setting. To be revisited when the tuning search changes.
 #pragma once
 #include <cstddef>
 
@@ -27,13 +30,14 @@ constexpr double kMaxInvBandwidth = 1e100;
 
 struct TuningSettingLimits {
   static constexpr int kMinFolds = 2, kMaxFolds = 100;
-  static constexpr std::size_t kMinPoints = 10, kMaxPoints = 2000;
-  static constexpr std::size_t kMaxGridValues = 16;
+  static constexpr std::size_t kMinPoints = 10, kMaxPoints = 1000;
+  static constexpr std::size_t kMaxCandidates = 64;  // |global grid| + sweeps * 6 * |dim factors|
+  static constexpr std::size_t kMaxGridValues = 64;
   static constexpr double kMinGridValue = 1e-6, kMaxGridValue = 1e6;
-  static constexpr std::size_t kMaxDimFactors = 8;
+  static constexpr std::size_t kMaxDimFactors = 10;
   static constexpr double kMinDimFactor = 1e-2, kMaxDimFactor = 1e2;
-  static constexpr int kMaxSweeps = 2;
-  static constexpr int kMaxKSelect = 64;  // the selection kernel sums at most 64 values
+  static constexpr int kMaxSweeps = 10;
+  static constexpr int kMaxKSelect = 16;
 };
 
 }  // namespace scaffold::core

@@ -82,6 +82,14 @@ LearnerConfig readConfig(const Node& n, int& keep_full) {
     c.tuning.dim_factors = readNumbers(n.at("tune_dim_factors"), L::kMaxDimFactors, L::kMinDimFactor, L::kMaxDimFactor);
   if (c.tuning.global_grid.empty()) n.at("tune_global_grid").fail("needs at least one value");
   c.tuning.sweeps = static_cast<int>(n.integerOr("tune_sweeps", c.tuning.sweeps, 0, L::kMaxSweeps));
+  const std::size_t candidates = c.tuning.global_grid.size() + static_cast<std::size_t>(c.tuning.sweeps) * kObsDim *
+                                                                    c.tuning.dim_factors.size();
+  if (candidates > L::kMaxCandidates)
+    n.fail("tune_global_grid, tune_sweeps and tune_dim_factors ask the tuning search to try " +
+           std::to_string(c.tuning.global_grid.size()) + " + " + std::to_string(c.tuning.sweeps) + " x 6 x " +
+           std::to_string(c.tuning.dim_factors.size()) + " = " + std::to_string(candidates) +
+           " candidate bandwidths, more than the limit of " + std::to_string(L::kMaxCandidates) +
+           " (which keeps re-tuning at load within seconds)");
   c.retune_growth = n.numberOr("retune_growth", c.retune_growth, 0, 1e6);
   keep_full = static_cast<int>(n.integerOr("keep_full_traces", keep_full, 0, 1'000'000));
   if (n.has("limits")) {

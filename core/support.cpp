@@ -11,6 +11,7 @@ namespace {
 // Row-major copy of the scaled points for nanoflann.
 struct ScaledCloud {
   std::vector<double> pts;  // n * kObsDim
+  std::vector<std::size_t> owner;  // the row of Z each cloud point stands for
   std::size_t n = 0;
   std::size_t kdtree_get_point_count() const { return n; }
   double kdtree_get_pt(std::size_t i, std::size_t k) const { return pts[i * kObsDim + k]; }
@@ -31,25 +32,43 @@ std::vector<double> nearestNeighbourDistances(const ObsMatrix& Z, const InvBandw
   const auto n = static_cast<std::size_t>(Z.rows());
   std::vector<double> out;
   if (n < 2) return out;
-  ScaledCloud cloud;
-  cloud.n = n;
-  cloud.pts.resize(n * kObsDim);
+  std::vector<double> scaled(n * kObsDim);
   for (std::size_t i = 0; i < n; ++i)
     for (int k = 0; k < kObsDim; ++k)
-      cloud.pts[i * kObsDim + static_cast<std::size_t>(k)] = Z(static_cast<Eigen::Index>(i), k) * std::sqrt(s[k]);
+      scaled[i * kObsDim + static_cast<std::size_t>(k)] = Z(static_cast<Eigen::Index>(i), k) * std::sqrt(s[k]);
+  // Exact duplicates first: a point with a twin is at distance 0, and a kd-tree search among
+  // many equal points visits every one of them (no box is farther than the distance 0 found),
+  // which made a robot standing still cost O(n^2). Sorting the rows finds the twins in
+  // O(n log n); the tree then holds one point per distinct row.
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  const auto row = [&](std::size_t i) { return &scaled[i * kObsDim]; };
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return std::lexicographical_compare(row(a), row(a) + kObsDim, row(b), row(b) + kObsDim);
+  });
+  out.assign(n, std::numeric_limits<double>::infinity());
+  ScaledCloud cloud;
+  for (std::size_t g = 0; g < n;) {
+    std::size_t e = g + 1;
+    while (e < n && std::equal(row(order[g]), row(order[g]) + kObsDim, row(order[e]))) ++e;
+    for (std::size_t q = g; e - g > 1 && q < e; ++q) out[order[q]] = 0.0;
+    cloud.pts.insert(cloud.pts.end(), row(order[g]), row(order[g]) + kObsDim);
+    cloud.owner.push_back(e - g == 1 ? order[g] : n);  // n: a group, its distance is known
+    ++cloud.n;
+    g = e;
+  }
+  if (cloud.n < 2) return out;  // all points coincide
   Tree tree(kObsDim, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
   tree.buildIndex();
-  out.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t c = 0; c < cloud.n; ++c) {
+    if (cloud.owner[c] == n) continue;
     std::size_t idx[2];
     double d2[2];
-    const std::size_t found = tree.knnSearch(&cloud.pts[i * kObsDim], 2, idx, d2);
-    // The query itself is normally among the two results; with duplicate points it may not
-    // be, and then both results are at distance 0 anyway.
+    const std::size_t found = tree.knnSearch(&cloud.pts[c * kObsDim], 2, idx, d2);
     double best = std::numeric_limits<double>::infinity();
     for (std::size_t j = 0; j < found; ++j)
-      if (idx[j] != i) best = std::min(best, d2[j]);
-    out[i] = std::sqrt(std::max(0.0, best));
+      if (idx[j] != c) best = std::min(best, d2[j]);
+    out[cloud.owner[c]] = std::sqrt(std::max(0.0, best));
   }
   return out;
 }

@@ -1,3 +1,5 @@
-add_executable(scaffold_bench bench_main.cpp)
-target_link_libraries(scaffold_bench PRIVATE scaffold_sim scaffold_headless benchmark::benchmark)
+# simdjson only for BM_ParseSimdjsonOnDemand, the comparison behind the choice of parser.
+find_package(simdjson REQUIRED)
+add_executable(scaffold_bench bench_main.cpp io_bench.cpp)
+target_link_libraries(scaffold_bench PRIVATE scaffold_sim scaffold_headless benchmark::benchmark simdjson::simdjson)
 target_compile_definitions(scaffold_bench PRIVATE SCAFFOLD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

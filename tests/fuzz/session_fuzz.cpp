@@ -13,9 +13,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   lim.max_steps = 20000;
   lim.max_runs = 1000;
   try {
-    const auto s = scaffold::core::sessionFromJson(scaffold::core::parseJsonText(text), lim);
+    const auto s = scaffold::core::sessionFromText(text, lim);
     // A session that loads must save and load again to the same thing.
-    const auto back = scaffold::core::sessionFromJson(scaffold::core::parseJsonText(scaffold::core::sessionToText(s)), lim);
+    const auto back = scaffold::core::sessionFromText(scaffold::core::sessionToText(s), lim);
     if (!(back == s)) __builtin_trap();
   } catch (const scaffold::core::LoadError&) {
   }
