@@ -92,7 +92,8 @@ void removeStaleTemporaries(const std::string& target, const std::string& tag, b
     if (name.size() < prefix.size() + 6 || name.compare(0, prefix.size(), prefix) != 0) continue;
     bool random = true;
     for (std::size_t i = prefix.size(); i < prefix.size() + 6; ++i) random = random && isTempChar(name[i]);
-    if (random) stale.push_back(name);
+    const std::size_t rest = prefix.size() + 6;  // nothing more, or an extension (".mp4")
+    if (random && (name.size() == rest || name[rest] == '.')) stale.push_back(name);
   }
   ::closedir(d);
   for (const std::string& name : stale) {

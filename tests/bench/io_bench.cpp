@@ -102,13 +102,13 @@ static void BM_ImportIdentical(benchmark::State& st) {
   for (int i = 0; i < st.range(0); ++i) csv += "0.5,0.1,0.01,0.2,-0.3,-0.75,0.5,0.1\n";
   for (auto _ : st) {
     std::istringstream in(csv);
-    core::Session s;
-    s.track = {{"format", "scaffold-track"}};
-    core::Learner l(s.primitives, s.config);
+    const core::Session defaults;
+    core::Learner l(defaults.primitives, defaults.config);
     l.setDataset(0, core::readDatasetCsv(in, "identical.csv", "left", 0));
-    l.rederiveAll();
-    core::storeLearner(l, s);
-    s.next_id = 1;
+    l.update();
+    core::History h;
+    h.next_id = 1;
+    const core::Session s = core::sessionImage(l, h, {{"format", "scaffold-track"}}, "");
     benchmark::DoNotOptimize(core::sessionFromText(core::sessionToText(s)));
   }
 }

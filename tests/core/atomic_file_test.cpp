@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/mount.h>
+#include <sys/stat.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -30,9 +33,141 @@ TEST(AtomicFile, FailureNamesThePathAndKeepsTheTarget) {
   try {
     writeFileAtomic("/nonexistent-dir-xyz/s.json", "x");
     FAIL();
-  } catch (const std::runtime_error& e) {
+  } catch (const WriteError& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent-dir-xyz/s.json"), std::string::npos);
   }
+}
+
+
+namespace {
+fs::path testDir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("scaffold_atomic_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+std::string writeError(const std::string& path, const std::string& content = "x") {
+  try {
+    writeFileAtomic(path, content);
+  } catch (const WriteError& e) {
+    return e.what();
+  }
+  return "";
+}
+std::size_t entries(const fs::path& d) {
+  std::size_t n = 0;
+  for (const auto& e : fs::directory_iterator(d)) ++n, (void)e;
+  return n;
+}
+}  // namespace
+
+// As root, rename(2) puts a regular file in place of a device node or FIFO: never.
+TEST(AtomicFile, NeverReplacesDevicesFifosOrFolders) {
+  EXPECT_EQ(writeError("/dev/null"), "/dev/null: is a character device, not a regular file; refusing to replace it");
+  EXPECT_EQ(writeError("/dev/full"), "/dev/full: is a character device, not a regular file; refusing to replace it");
+  struct stat st {};
+  ASSERT_EQ(::stat("/dev/null", &st), 0);
+  EXPECT_TRUE(S_ISCHR(st.st_mode));
+  const fs::path d = testDir("special");
+  const fs::path fifo = d / "out.fifo";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_EQ(writeError(fifo.string()), fifo.string() + ": is a FIFO (named pipe), not a regular file; refusing to replace it");
+  EXPECT_EQ(fs::status(fifo).type(), fs::file_type::fifo);
+  EXPECT_EQ(writeError(d.string()), d.string() + ": is a folder, not a regular file; refusing to replace it");
+  fs::create_symlink(fifo, d / "link");
+  EXPECT_EQ(writeError((d / "link").string()), (d / "link").string() + ": is a symbolic link to " + fifo.string() +
+                                                   ", which is a FIFO (named pipe), not a regular file; refusing to replace it");
+  EXPECT_EQ(entries(d), 2u);  // nothing left behind
+  fs::remove_all(d);
+}
+
+TEST(AtomicFile, WritesThroughASymlinkAndKeepsIt) {
+  const fs::path d = testDir("link");
+  fs::create_directories(d / "real");
+  writeFileAtomic((d / "real" / "s.json").string(), "old");
+  fs::create_symlink("real/s.json", d / "s.json");
+  writeFileAtomic((d / "s.json").string(), "new");
+  EXPECT_TRUE(fs::is_symlink(d / "s.json"));
+  EXPECT_EQ(slurp(d / "real" / "s.json"), "new");
+  // A dangling link: its target is created.
+  fs::create_symlink("real/new.json", d / "dangling.json");
+  writeFileAtomic((d / "dangling.json").string(), "made");
+  EXPECT_TRUE(fs::is_symlink(d / "dangling.json"));
+  EXPECT_EQ(slurp(d / "real" / "new.json"), "made");
+  EXPECT_EQ(entries(d / "real"), 2u);
+  fs::remove_all(d);
+}
+
+TEST(AtomicFile, KeepsTheReplacedFilesMode) {
+  const fs::path d = testDir("mode");
+  const std::string p = (d / "secret.json").string();
+  writeFileAtomic(p, "a");
+  ASSERT_EQ(::chmod(p.c_str(), 0600), 0);
+  writeFileAtomic(p, "b");
+  struct stat st {};
+  ASSERT_EQ(::stat(p.c_str(), &st), 0);
+  EXPECT_EQ(st.st_mode & 07777, 0600u);
+  // A new file gets what creating it would give: 0666 less the umask.
+  const mode_t old = ::umask(027);
+  writeFileAtomic((d / "new.json").string(), "c");
+  ::umask(old);
+  ASSERT_EQ(::stat((d / "new.json").c_str(), &st), 0);
+  EXPECT_EQ(st.st_mode & 07777, 0640u);
+  fs::remove_all(d);
+}
+
+TEST(AtomicFile, LongNamesFitTheirTemporary) {
+  const fs::path d = testDir("long");
+  const std::string name = std::string(250, 'n') + ".json";  // 255 bytes, the longest a name can be
+  writeFileAtomic((d / name).string(), "ok");
+  EXPECT_EQ(slurp(d / name), "ok");
+  EXPECT_EQ(entries(d), 1u);
+  const std::string t = temporaryTemplate((d / name).string(), ".tmp-", ".mp4");
+  EXPECT_LE(fs::path(t).filename().string().size(), 255u);
+  EXPECT_EQ(fs::path(t).filename().string().front(), '.');  // hidden
+  fs::remove_all(d);
+}
+
+TEST(AtomicFile, TheNextSaveRemovesStaleTemporariesButNotLiveOnes) {
+  const fs::path d = testDir("stale");
+  const std::string p = (d / "s.json").string();
+  std::ofstream(d / ".s.json.tmp-AbC123") << "left by a killed save";
+  std::ofstream(d / ".s.json.tmp-Xyz789.mp4") << "left by a killed video export";
+  std::ofstream(d / ".other.json.tmp-AbC123") << "another target's";
+  std::ofstream(d / ".s.json.tmp-notmine") << "not a temporary's name";
+  AtomicFile live(p);  // a save in progress holds its temporary locked
+  live.write("live");
+  writeFileAtomic(p, "saved");
+  EXPECT_FALSE(fs::exists(d / ".s.json.tmp-AbC123"));
+  EXPECT_FALSE(fs::exists(d / ".s.json.tmp-Xyz789.mp4"));
+  EXPECT_TRUE(fs::exists(d / ".other.json.tmp-AbC123"));
+  EXPECT_TRUE(fs::exists(d / ".s.json.tmp-notmine"));
+  EXPECT_TRUE(fs::exists(live.tempPath()));
+  live.commit();
+  EXPECT_EQ(slurp(p), "live");
+  fs::remove_all(d);
+}
+
+// A full disk: a small tmpfs (needs root to mount; skipped otherwise). The save fails with
+// the reason, the old file keeps its content and no temporary stays.
+TEST(AtomicFile, AFullDiskIsAnErrorAndTheOldFileStays) {
+  const fs::path d = testDir("full");
+  if (::geteuid() != 0 || ::mount("tmpfs", d.c_str(), "tmpfs", 0, "size=64k") != 0) GTEST_SKIP() << "cannot mount a tmpfs";
+  const std::string p = (d / "s.json").string();
+  writeFileAtomic(p, "the old session");
+  const std::string e = writeError(p, std::string(200'000, 'x'));
+  EXPECT_NE(e.find("No space left on device"), std::string::npos) << e;
+  EXPECT_NE(e.find("nothing was replaced"), std::string::npos) << e;
+  EXPECT_EQ(slurp(p), "the old session");
+  EXPECT_EQ(entries(d), 1u);
+  ::umount(d.c_str());
+  fs::remove_all(d);
 }
 
 // A save killed at any moment leaves the previous file loadable: a child process saves two
@@ -88,5 +223,10 @@ TEST(AtomicFile, KilledSavesLeaveALoadableSession) {
     saw_b += is_b;
   }
   EXPECT_GT(saw_b, 0);  // the child did complete saves: the test exercised replacement
+  // Killed saves may have left temporaries; the next save removes them all.
+  saveSession(path, a);
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(dir)) ++files, (void)e;
+  EXPECT_EQ(files, 1);
   fs::remove_all(dir);
 }

@@ -49,3 +49,56 @@ TEST(Csv, ExportReadsBackExactly) {
   EXPECT_EQ(back.points[0].z, p.z);
   EXPECT_EQ(back.points[0].a, p.a);
 }
+
+TEST(Csv, AcceptsAByteOrderMarkAndQuotesCellsSafely) {
+  std::istringstream in("\xEF\xBB\xBFv,omega,a,b,c,d,target_v,target_omega\n1,2,3,4,5,6,7,8\n");
+  EXPECT_EQ(readDatasetCsv(in, "bom.csv", "left", 0).size(), 1u);
+  // A NUL byte and control characters are shown escaped (a NUL would cut the message).
+  const std::string nul = std::string("1,2,3,4,5,6,7,8") + '\0' + "9\n";
+  EXPECT_EQ(error(nul), "data.csv:1: column 8: \"8\\x009\" is not a number");
+  EXPECT_EQ(error("1,2,3,4,5,6,7,\xEF\xBB\xBF" "8\n"), "data.csv:1: column 8: \"\\uFEFF8\" is not a number");
+  const std::string longCell(500, '7');
+  EXPECT_EQ(error("1,2,3,4,5,6,7,x" + longCell + "\n"),
+            "data.csv:1: column 8: \"x" + std::string(59, '7') + "...\" is not a number");
+}
+
+TEST(Csv, ValuesBeyondTheSharedRangeAreRefused) {
+  // The range every way in accepts (core/input_limits.h): 1e160 once imported fine and made a
+  // session that could not be opened.
+  EXPECT_EQ(error("1,2,1e160,4,5,6,7,8\n"), "data.csv:1: column 3: value 1e160 is outside the accepted range [-1e6, 1e6]");
+  EXPECT_EQ(error("1,2,3,4,5,6,7,1e400\n"), "data.csv:1: column 8: value 1e400 is outside the accepted range [-1e6, 1e6]");
+  EXPECT_EQ(error("1,2,3,4,5,6,7,-1000000\n"), "");
+  EXPECT_EQ(error("1,2,3,4,5,6,7,1e-320\n"), "");  // subnormal: tiny, not out of range
+}
+
+TEST(Csv, TheLineLimitHoldsWhileReading) {
+  // A file without newlines is refused after 1 MB read, not after reading all of it.
+  struct Endless : std::streambuf {
+    std::size_t served = 0;
+    char c = '1';
+    int_type underflow() override {
+      if (served > 100'000'000) return traits_type::eof();
+      ++served;
+      setg(&c, &c, &c + 1);
+      return c;
+    }
+  } endless;
+  std::istream in(&endless);
+  try {
+    readCsv(in, "zero.csv", 8, datasetCsvHeader());
+    FAIL();
+  } catch (const CsvError& e) {
+    EXPECT_STREQ(e.what(), "zero.csv:1: line is longer than the limit of 1000000 bytes");
+  }
+  EXPECT_LE(endless.served, 1'000'002u);
+}
+
+TEST(Csv, RowLimit) {
+  std::istringstream in("1,2,3,4,5,6,7,8\n1,2,3,4,5,6,7,8\n1,2,3,4,5,6,7,8\n");
+  try {
+    readDatasetCsv(in, "rows.csv", "left", 0, 2);
+    FAIL();
+  } catch (const CsvError& e) {
+    EXPECT_STREQ(e.what(), "rows.csv:3: more than the limit of 2 rows");
+  }
+}

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace scaffold::core;
@@ -56,4 +57,46 @@ TEST(Support, DuplicatePointsHaveZeroDistance) {
   EXPECT_DOUBLE_EQ(d[0], 0);
   EXPECT_DOUBLE_EQ(d[1], 0);
   EXPECT_DOUBLE_EQ(d[2], 5);
+}
+
+// Duplicates (a robot standing still): the distances equal a brute-force computation, on a
+// set where some rows appear once, twice and many times.
+TEST(Support, NearestNeighbourDistancesWithDuplicatesMatchBruteForce) {
+  const int n = 300;
+  ObsMatrix Z(n, kObsDim);
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < kObsDim; ++k) Z(i, k) = std::sin(0.7 * (i % 97) + 1.3 * k) * (k + 1);  // rows repeat every 97
+  for (int i = 250; i < n; ++i) Z.row(i) = Z.row(0);  // one row many times
+  Z.row(96) << 9, 9, 9, 9, 9, 9;                        // and one alone, far away
+  Z.row(193) = Z.row(96) + ObsMatrix::Constant(1, kObsDim, 1e-3);
+  InvBandwidth s;
+  s << 1, 2, 0.5, 3, 1, 0.25;
+  const auto d = nearestNeighbourDistances(Z, s);
+  ASSERT_EQ(d.size(), static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    double best = 1e300;
+    for (int j = 0; j < n; ++j) {
+      if (j == i) continue;
+      double acc = 0;
+      for (int k = 0; k < kObsDim; ++k) {
+        const double diff = (Z(i, k) - Z(j, k)) * std::sqrt(s[k]);
+        acc += diff * diff;
+      }
+      best = std::min(best, acc);
+    }
+    EXPECT_NEAR(d[static_cast<std::size_t>(i)], std::sqrt(best), 1e-12) << "row " << i;
+  }
+  EXPECT_EQ(d[0], 0.0);
+  EXPECT_NEAR(d[96], std::sqrt(1e-6 * s.sum()), 1e-12);
+}
+
+// 150,000 identical points: O(n^2) before (20,000 took 2 s), now a sort. Guarded by the ctest
+// TIMEOUT; the speed is in BM_ImportIdentical.
+TEST(Support, LinearTimeForIdenticalPoints) {
+  ObsMatrix Z(150'000, kObsDim);
+  for (Eigen::Index i = 0; i < Z.rows(); ++i) Z.row(i) << 0.5, 0.1, 0.01, 0.2, -0.3, -0.75;
+  const auto d = nearestNeighbourDistances(Z, InvBandwidth::Ones());
+  EXPECT_EQ(*std::max_element(d.begin(), d.end()), 0.0);
+  const SupportModel m = fitSupport(d, SupportConfig{});
+  EXPECT_TRUE(std::isfinite(m.mu) && std::isfinite(m.sigma));
 }

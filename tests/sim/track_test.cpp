@@ -4,6 +4,11 @@
 
 #include <cmath>
 #include <numbers>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 
 #include "test_util.h"
 
@@ -95,4 +100,66 @@ TEST(Track, BadFilesAreRejectedWithFileAndPlace) {
   j["version"] = 2;
   EXPECT_NE(test::trackError(j).find("/version: written by a newer Scaffold (track format version 2"), std::string::npos);
   EXPECT_THROW(sim::Track::load("/nonexistent/track.json"), std::runtime_error);
+}
+
+TEST(Track, AnEmbeddedTrackNamesTheFileAndTheFullPointer) {
+  nlohmann::json j = paperTrack().json();
+  j["width"] = "wide";
+  try {
+    sim::Track::fromJson(j, "s.json", {}, "/track");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "s.json: /track/width: expected a number, found string");
+  }
+  j = nlohmann::json::array();
+  try {
+    sim::Track::fromJson(j, "s.json", {}, "/track");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "s.json: /track: expected an object, found array");
+  }
+}
+
+namespace {
+std::filesystem::path trackDir() {
+  static const auto d = [] {
+    auto p = std::filesystem::temp_directory_path() / ("scaffold_track_test_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(p);
+    std::filesystem::create_directories(p);
+    return p;
+  }();
+  return d;
+}
+std::string loadError(const std::string& path) {
+  try {
+    sim::Track::load(path);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(Track, SpecialFilesAreRefusedWithoutBlocking) {
+  const auto fifo = trackDir() / "fifo.json";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_EQ(loadError(fifo.string()), fifo.string() + ": is a FIFO (named pipe), not a regular file");
+  EXPECT_EQ(loadError("/dev/zero"), "/dev/zero: is a character device, not a regular file");
+  EXPECT_EQ(loadError(trackDir().string()), trackDir().string() + ": is a folder, not a file");
+}
+
+// A 34 MB track of a million real segments (and a 3 MB one of a million "{}") never finished
+// loading (the callback parse was quadratic): now it is refused at segment 10,001. Guarded by
+// the ctest TIMEOUT; the speed is in BM_LoadTrack/1000000.
+TEST(Track, LinearTimeForAMillionSegments) {
+  for (const std::string seg : {R"({"type":"straight","length":1.0})", "{}"}) {
+    const auto p = trackDir() / "million.json";
+    {
+      std::ofstream o(p);
+      o << R"({"format":"scaffold-track","version":1,"width":1.5,"robot_radius":0.3,"start":{"x":0,"y":0,"heading_deg":0},"segments":[)";
+      for (int i = 0; i < 1'000'000; ++i) o << (i ? "," : "") << seg;
+      o << "]}";
+    }
+    EXPECT_EQ(loadError(p.string()), p.string() + ": /segments: array has more than the limit of 10000 elements");
+  }
 }

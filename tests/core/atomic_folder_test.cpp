@@ -1,0 +1,130 @@
+#include "core/atomic_folder.h"
+
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "core/atomic_file.h"
+
+using namespace scaffold::core;
+namespace fs = std::filesystem;
+
+namespace {
+fs::path testDir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("scaffold_folder_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+std::vector<std::string> names(const fs::path& d) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::directory_iterator(d)) out.push_back(e.path().filename().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+// One "run" writing a.txt and b.txt with the given tag.
+void writeRun(const std::string& target, const std::string& tag) {
+  StagedFolder f(target, {"a.txt", "b.txt"});
+  writeFileAtomic(f.file("a.txt"), tag + " a");
+  writeFileAtomic(f.file("b.txt"), tag + " b");
+  f.commit();
+}
+}  // namespace
+
+TEST(StagedFolder, NothingAppearsBeforeTheCommit) {
+  const fs::path d = testDir("new");
+  const std::string out = (d / "sub" / "out").string();  // parents are created
+  {
+    StagedFolder f(out);
+    writeFileAtomic(f.file("a.txt"), "1");
+    EXPECT_FALSE(fs::exists(out));
+    EXPECT_EQ(fs::path(f.path()).filename().string().front(), '.');  // hidden staging folder
+    f.commit();
+  }
+  EXPECT_EQ(names(out), (std::vector<std::string>{"a.txt"}));
+  EXPECT_EQ(names(d / "sub"), (std::vector<std::string>{"out"}));
+  {
+    StagedFolder abandoned(out);  // never committed (an error in the run): out stays as it was
+    writeFileAtomic(abandoned.file("a.txt"), "2");
+  }
+  EXPECT_EQ(slurp(fs::path(out) / "a.txt"), "1");
+  EXPECT_EQ(names(d / "sub"), (std::vector<std::string>{"out"}));
+  fs::remove_all(d);
+}
+
+TEST(StagedFolder, ReplacesAnEarlierOutputWhole) {
+  const fs::path d = testDir("replace");
+  const std::string out = (d / "out").string();
+  writeRun(out, "first");
+  writeRun(out, "second");
+  EXPECT_EQ(slurp(d / "out" / "a.txt"), "second a");
+  EXPECT_EQ(slurp(d / "out" / "b.txt"), "second b");
+  EXPECT_EQ(names(d), (std::vector<std::string>{"out"}));
+  fs::remove_all(d);
+}
+
+TEST(StagedFolder, NeverDeletesWhatAPersonPutThere) {
+  const fs::path d = testDir("foreign");
+  fs::create_directories(d / "out");
+  std::ofstream(d / "out" / "notes.txt") << "mine";
+  try {
+    StagedFolder f((d / "out").string(), {"a.txt", "b.txt"});
+    FAIL() << "replaced a folder holding another file";
+  } catch (const WriteError& e) {
+    EXPECT_NE(std::string(e.what()).find("holds \"notes.txt\", which this output does not write"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(slurp(d / "out" / "notes.txt"), "mine");
+  std::ofstream(d / "file") << "x";
+  EXPECT_THROW(StagedFolder((d / "file").string()), WriteError);
+  fs::remove_all(d);
+}
+
+TEST(StagedFolder, FollowsASymlinkToAFolder) {
+  const fs::path d = testDir("link");
+  writeRun((d / "real").string(), "first");
+  fs::create_directory_symlink("real", d / "out");
+  writeRun((d / "out").string(), "second");
+  EXPECT_TRUE(fs::is_symlink(d / "out"));
+  EXPECT_EQ(slurp(d / "real" / "a.txt"), "second a");
+  fs::remove_all(d);
+}
+
+// Runs killed at random moments: the folder is always one whole run's output, and the next
+// run removes the staging folders the killed ones left.
+TEST(StagedFolder, KilledRunsLeaveACompleteFolder) {
+  const fs::path d = testDir("kill");
+  const std::string out = (d / "out").string();
+  writeRun(out, "run0");
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> delay_us(0, 20000);
+  for (int round = 0; round < 20; ++round) {
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      for (int i = 1;; ++i) writeRun(out, "run" + std::to_string(i));
+    }
+    ::usleep(static_cast<useconds_t>(delay_us(rng)));
+    ::kill(pid, SIGKILL);
+    int st = 0;
+    ::waitpid(pid, &st, 0);
+    ASSERT_TRUE(fs::is_directory(out)) << "round " << round;
+    const std::string a = slurp(fs::path(out) / "a.txt"), b = slurp(fs::path(out) / "b.txt");
+    ASSERT_EQ(a.substr(0, a.size() - 2), b.substr(0, b.size() - 2)) << "a mix of two runs, round " << round;
+  }
+  writeRun(out, "last");
+  EXPECT_EQ(names(d), (std::vector<std::string>{"out"}));
+  fs::remove_all(d);
+}
