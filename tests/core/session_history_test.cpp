@@ -1,0 +1,71 @@
+// The runs of a session file (core/session_history.cpp): traces, feedback, counts, memory.
+#include <gtest/gtest.h>
+
+#include "session_fixture.h"
+
+using namespace scaffold::core;
+using scaffold::test::goodSession;
+using scaffold::test::sessionError;
+using scaffold::test::sessionTextError;
+
+TEST(SessionHistory, ZAndAOfRunsWithoutAFullTraceAreDropped) {
+  json j = goodSession();
+  j["history"][0]["full_trace"] = false;
+  const Session s = sessionFromJson(j);
+  EXPECT_EQ(s.history[0].trace[0].z, Obs::Zero());
+  j["history"][0]["full_trace"] = true;
+  j["history"][0]["trace"].erase("z");
+  EXPECT_EQ(sessionError(j), "/history/0/trace: missing required field \"z\"");
+}
+
+TEST(SessionHistory, TraceColumnsMustAgree) {
+  json j = goodSession();
+  j["history"][0]["trace"]["y"].push_back(1);
+  EXPECT_NE(sessionError(j).find("/history/0/trace/y: has more entries than"), std::string::npos) << sessionError(j);
+  j = goodSession();
+  j["history"][0]["trace"]["z"][1] = {1, 2, 3};
+  EXPECT_EQ(sessionError(j), "/history/0/trace/z/1: expected 6 numbers");
+}
+
+TEST(SessionHistory, LinearTimeForAMillionRunObjects) {
+  std::string text = goodSession().dump();
+  std::string runs = "\"history\":[";
+  for (int i = 0; i < 1'000'000; ++i) runs += i ? ",{}" : "{}";
+  text.replace(text.find("\"history\":["), 11, runs);
+  EXPECT_EQ(sessionTextError(text), "/history/0: missing required field \"id\"");
+  // Valid runs beyond the count: refused at the first one too many.
+  const json g = goodSession();
+  std::string many = "\"history\":[";
+  const std::string run = g["history"][0].dump();
+  for (int i = 0; i < 2000; ++i) many.append(i ? "," : "").append(run);
+  text = g.dump();
+  text.replace(text.find("\"history\":["), 11, many);
+  SessionLimits lim;
+  lim.max_runs = 1000;
+  EXPECT_EQ(sessionTextError(text, lim), "/history: has more than the limit of 1000 runs");
+}
+
+// Memory: what a session needs in memory is bounded by its file's size. Long traces of "0"
+// take 128 bytes per step from 18 bytes of text; beyond twice the text plus 48 MiB they are
+// refused as they arrive.
+TEST(SessionHistory, MemoryIsBoundedByTheFileSize) {
+  json j = goodSession();
+  auto& tr = j["history"][0]["trace"];
+  j["history"][0]["full_trace"] = false;
+  j["history"][0]["feedback"] = json::array();
+  j["datasets"][3]["points"] = json::array();
+  tr.erase("z"), tr.erase("a");
+  std::string text = j.dump();
+  // 900,000 steps of zeros in every column.
+  std::string zeros = "[";
+  for (int i = 0; i < 900'000; ++i) zeros += i ? ",0" : "0";
+  zeros += "]";
+  for (const char* c : {"nn_distance", "progress", "selected", "strong", "support_level", "t", "theta", "x", "y"}) {
+    std::string key = "\"";  // (built in steps: GCC 12 warns falsely about the one-line form)
+    key.append(c).append("\":[");
+    const auto b = text.find(key) + key.size() - 1;
+    text.replace(b, text.find(']', b) - b + 1, zeros);
+  }
+  EXPECT_NE(sessionTextError(text).find("/history/0/trace/nn_distance: holding this session would take more than"), std::string::npos)
+      << sessionTextError(text);
+}

@@ -1,0 +1,39 @@
+// Settings and bandwidths of a session file (core/session_settings.cpp).
+#include <gtest/gtest.h>
+
+#include "session_fixture.h"
+
+using namespace scaffold::core;
+using scaffold::test::goodSession;
+using scaffold::test::sessionError;
+using scaffold::test::sessionTextError;
+
+TEST(SessionSettings, TuningSettingsBeyondTheirLimitsAreRefusedNamingTheSetting) {
+  json j = goodSession();
+  j["settings"]["tune_global_grid"] = json::array();
+  for (int i = 0; i < 20; ++i) j["settings"]["tune_global_grid"].push_back(1.0 + i);
+  j["settings"]["tune_sweeps"] = 2;
+  j["settings"]["tune_dim_factors"] = {0.25, 0.5, 2, 4};
+  EXPECT_EQ(sessionError(j), "/settings: tune_global_grid, tune_sweeps and tune_dim_factors ask the tuning search to try 20 + 2 "
+                      "x 6 x 4 = 68 candidate bandwidths, more than the limit of 64 (which keeps re-tuning at load "
+                      "within seconds)");
+  j = goodSession();
+  j["settings"]["tune_max_points"] = 1001;
+  EXPECT_EQ(sessionError(j), "/settings/tune_max_points: value 1001 is outside [10, 1000]");
+  j = goodSession();
+  j["settings"]["cv_folds"] = 1000;
+  EXPECT_EQ(sessionError(j), "/settings/cv_folds: value 1000 is outside [2, 100]");
+  j = goodSession();
+  j["settings"]["k_select"] = 17;
+  EXPECT_EQ(sessionError(j), "/settings/k_select: value 17 is outside [1, 16]");
+}
+
+TEST(SessionSettings, InverseBandwidthsStayInTheSharedRange) {
+  scaffold::core::json j = goodSession();
+  j["datasets"][1]["bandwidth"] = {{"inv_bandwidth", {1, 1, 1, 1e300, 1, 1}}};
+  EXPECT_EQ(sessionError(j), "/datasets/1/bandwidth/inv_bandwidth/3: value 1e+300 is outside [1e-100, 1e+100]");
+  j["datasets"][1]["bandwidth"] = {{"inv_bandwidth", {1, 1, 1, 0, 1, 1}}};
+  EXPECT_EQ(sessionError(j), "/datasets/1/bandwidth/inv_bandwidth/3: inverse bandwidth must be > 0");
+  j["datasets"][1]["bandwidth"] = {{"inv_bandwidth", {1, 1, 1, 1e-90, 1, 1}}, {"tuned_at", 2}, {"fixed", true}};
+  EXPECT_EQ(sessionError(j), "");
+}
