@@ -1,5 +1,6 @@
 // Integration tests of the scaffold binary's headless subcommands.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -11,6 +12,7 @@
 #include <sstream>
 
 #include "core/csv.h"
+#include "core/session.h"
 #include "sim/demonstrator.h"
 
 using namespace scaffold;
@@ -169,7 +171,7 @@ TEST(Cli, BadInputExitsTwoWithAMessage) {
   EXPECT_FALSE(fs::exists(dir() / "x.json"));
   r = run("inspect " + (dir() / "missing.json").string());
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("missing.json: cannot open file"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("missing.json: cannot open file: No such file or directory"), std::string::npos) << r.err;
   std::ofstream(dir() / "broken.json") << "{\"format\": \"scaffold-session\", \"version\": 1}";
   r = run("evaluate " + (dir() / "broken.json").string());
   EXPECT_EQ(r.code, 2);
@@ -190,4 +192,173 @@ TEST(Cli, BadInputExitsTwoWithAMessage) {
   r = run("export " + session().string() + " --help");
   EXPECT_EQ(r.code, 0);
   EXPECT_NE(r.out.find("--dataset"), std::string::npos);
+}
+
+// ---- nothing hangs, nothing is lost --------------------------------------------------
+
+namespace {
+bool isCharDevice(const char* p) {
+  struct stat st {};
+  return ::stat(p, &st) == 0 && S_ISCHR(st.st_mode);
+}
+}  // namespace
+
+TEST(Cli, UnwritableOutputsExitTwoAndReplaceNothing) {
+  const std::string s = session().string();
+  for (const char* dev : {"/dev/null", "/dev/full"}) {
+    const Result r = run("export " + s + " --dataset left --out " + dev);
+    EXPECT_EQ(r.code, 2) << dev;
+    std::string words = dev;  // (appended: GCC 12 warns falsely about the one-line form)
+    words.append(": is a character device, not a regular file; refusing to replace it");
+    EXPECT_NE(r.err.find(words), std::string::npos) << r.err;
+    EXPECT_TRUE(isCharDevice(dev));
+  }
+  const fs::path fifo = dir() / "out.fifo";
+  fs::remove(fifo);
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  Result r = run("export " + s + " --dataset left --out " + fifo.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("is a FIFO (named pipe)"), std::string::npos) << r.err;
+  EXPECT_EQ(fs::status(fifo).type(), fs::file_type::fifo);
+  r = run("render " + s + " --out " + fifo.string());
+  EXPECT_EQ(r.code, 2) << r.err;
+  r = run("import --dataset left=" + (dir() / "left.csv").string() + " --out " + dir().string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("is a folder"), std::string::npos) << r.err;
+  r = run("export " + s + " --dataset left --out /nonexistent-folder/x.csv");
+  EXPECT_EQ(r.code, 2) << r.err;
+  // Through a link to a 0600 file: the file is replaced, the link stays, the mode is kept.
+  const fs::path real = dir() / "real.csv", link = dir() / "link.csv";
+  std::ofstream(real) << "old";
+  ::chmod(real.c_str(), 0600);
+  fs::remove(link);
+  fs::create_symlink(real, link);
+  r = run("export " + s + " --dataset left --out " + link.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::is_symlink(link));
+  EXPECT_EQ(slurp(real), slurp(dir() / "left.csv"));
+  EXPECT_EQ(fs::status(real).permissions() & fs::perms::all, fs::perms::owner_read | fs::perms::owner_write);
+}
+
+TEST(Cli, SpecialInputFilesAreRefusedWithoutBlocking) {
+  const fs::path fifo = dir() / "in.fifo";
+  fs::remove(fifo);
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const std::string out = " --out " + (dir() / "never.json").string();
+  Result r = run("import --dataset left=" + fifo.string() + out);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find(fifo.string() + ": is a FIFO (named pipe), not a regular file"), std::string::npos) << r.err;
+  r = run("import --dataset left=/dev/zero" + out);  // read 2.2 GB before the line limit
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("/dev/zero: is a character device"), std::string::npos) << r.err;
+  r = run("import --track " + fifo.string() + " --dataset left=" + (dir() / "left.csv").string() + out);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("is a FIFO"), std::string::npos) << r.err;
+  r = run("inspect " + fifo.string());
+  EXPECT_EQ(r.code, 2);
+  r = run("inspect " + dir().string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find(dir().string() + ": is a folder, not a file"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir() / "never.json"));
+}
+
+TEST(Cli, ValuesThatCannotRoundTripAreRefusedWithTheirLine) {
+  std::ofstream(dir() / "huge.csv") << "1,2,3,4,5,6,7,8\n1,1e160,3,4,5,6,7,8\n";
+  Result r = run("import --dataset left=" + (dir() / "huge.csv").string() + " --out " + (dir() / "huge.json").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("huge.csv:2: column 2: value 1e160 is outside the accepted range"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir() / "huge.json"));
+  r = run("predict " + session().string(), "1,0,0,0,0,0\n1e154,0,0,0,0,0\n");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("stdin:2: column 1: value 1e154 is outside the accepted range"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out, "");  // nothing printed for a refused input
+  // At the edge of the range the predictions are finite.
+  r = run("predict " + session().string(), "1e6,-1e6,1e6,-1e6,1e6,-1e6\n");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out.find("nan"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("inf"), std::string::npos) << r.out;
+}
+
+TEST(Cli, FileNamesInAnyEncodingAndOfAnyLength) {
+  session();
+  const std::string latin1 = (dir() / "caf\xe9.csv").string();  // not UTF-8
+  fs::copy_file(dir() / "left.csv", latin1, fs::copy_options::overwrite_existing);
+  const std::string longOut = (dir() / (std::string(245, 'o') + ".json")).string();
+  const Result r = run("import --dataset left=" + latin1 + " --out " + longOut);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(longOut));
+  std::ofstream(dir() / "bom.csv") << "\xEF\xBB\xBFv,omega,a,b,c,d,target_v,target_omega\n1,0,0,0,0,0,1,0\n";
+  EXPECT_EQ(run("import --dataset left=" + (dir() / "bom.csv").string() + " --out " + (dir() / "bom.json").string()).code, 0);
+}
+
+TEST(Cli, ErrorsInTheEmbeddedTrackNameTheSessionAndTheFullPointer) {
+  nlohmann::json j = nlohmann::json::parse(slurp(session()));
+  j["track"]["width"] = -1;
+  const fs::path bad = dir() / "badtrack.json";
+  std::ofstream(bad) << j.dump();
+  const Result r = run("render " + bad.string() + " --out " + (dir() / "t.png").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find(bad.string() + ": /track/width: value -1 is outside"), std::string::npos) << r.err;
+}
+
+#ifdef SCAFFOLD_HAS_UI
+TEST(Cli, TheWorkstationWithoutADisplaySaysSoAndExitsTwo) {
+  const std::string bin = std::string(SCAFFOLD_BINARY) + " " + session().string() + " 2>" + (dir() / "ws.txt").string();
+  int st = std::system(("env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM " + bin).c_str());
+  EXPECT_EQ(WIFEXITED(st) ? WEXITSTATUS(st) : -1, 2);
+  EXPECT_NE(slurp(dir() / "ws.txt").find("the workstation needs a display"), std::string::npos) << slurp(dir() / "ws.txt");
+  // A display that cannot be opened: Qt's abort becomes the same exit code.
+  st = std::system(("env -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM DISPLAY=:97 " + bin).c_str());
+  EXPECT_EQ(WIFEXITED(st) ? WEXITSTATUS(st) : -1, 2);
+  EXPECT_NE(slurp(dir() / "ws.txt").find("the workstation cannot start"), std::string::npos) << slurp(dir() / "ws.txt");
+}
+#endif
+
+// 150,000 identical rows (a robot standing still) never finished importing (quadratic 1-NN
+// support). Guarded by the TIMEOUT; the speed is in BM_ImportIdentical/150000.
+TEST(Cli, LinearTimeImportOfIdenticalRows) {
+  {
+    std::ofstream o(dir() / "still.csv");
+    o << "v,omega,a,b,c,d,target_v,target_omega\n";
+    for (int i = 0; i < 150'000; ++i) o << "0.5,0.1,0.01,0.2,-0.3,-0.75,0.5,0.1\n";
+  }
+  const fs::path out = dir() / "still.json";
+  Result r = run("import --dataset left=" + (dir() / "still.csv").string() + " --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = run("inspect " + out.string() + " --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["datasets"][0]["size"], 150000);
+}
+
+// Every tuning setting at its limit, 16 primitives, no bandwidths (so all 33 are tuned when
+// the session is opened): the limits keep this within seconds (60 s and more before).
+TEST(Cli, LinearTimeLoadWithEveryTuningSettingAtItsLimit) {
+  core::Session s;
+  s.track = nlohmann::json::parse(slurp(trackFile()));
+  s.primitives.clear();
+  for (int i = 0; i < 16; ++i) s.primitives.push_back(std::string(1, static_cast<char>('a' + i)));
+  s.config.tuning.max_points = 1000;
+  s.config.tuning.global_grid.clear();
+  for (int i = 0; i < 16; ++i) s.config.tuning.global_grid.push_back(std::pow(2.0, i - 8));
+  s.config.tuning.dim_factors = {0.25, 0.5, 2, 4};
+  s.config.tuning.sweeps = 2;  // 16 + 2 * 6 * 4 = 64 candidates, the limit
+  s.config.tuning.folds = 100;
+  s.config.k_select = 16;
+  for (int j = 0; j < 32; ++j) {
+    core::Dataset d;
+    d.name = s.primitives[static_cast<std::size_t>(j % 16)];
+    if (j >= 16) d.name.append(".feedback");
+    for (int i = 0; i < 1000; ++i) {
+      core::DataPoint p;
+      for (int k = 0; k < core::kObsDim; ++k) p.z[k] = std::sin(0.37 * i * (k + 1) + j);
+      p.a = core::Act(std::cos(0.1 * i), std::sin(0.2 * i + j));
+      d.points.push_back(p);
+    }
+    s.datasets.push_back(d);
+    s.bandwidths.push_back({});
+  }
+  const fs::path p = dir() / "limits.json";
+  core::saveSession(p.string(), s);
+  const Result r = run("inspect " + p.string());
+  EXPECT_EQ(r.code, 0) << r.err;
 }
