@@ -285,7 +285,9 @@ Session read(Input&& in, std::size_t bytes, const SessionLimits& lim, const std:
   } catch (const JsonSyntaxError&) {
     throw;
   } catch (const LoadError&) {
-    if (root.finished()) throw;  // format and version were checked first
+    // Format and version were checked first when the root ended; a second pass over more
+    // than 64 MiB would double the cost of refusing a large file.
+    if (root.finished() || bytes > (std::size_t(64) << 20)) throw;
     Peek p;
     try {
       peek(p);

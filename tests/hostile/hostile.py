@@ -30,29 +30,39 @@ def sha(path):
 
 
 def run(args, timeout=60, stdin=None, env=None):
-    """Runs BIN with args; returns (code, stderr, seconds, peak RSS in kB); code None on a hang."""
+    """Runs BIN with args; returns (code, stderr, seconds, peak RSS in kB); code None on a hang.
+
+    The peak RSS comes from GNU time, whose child is forked from a small process: a child of
+    this (large) Python process would inherit its high-water mark across exec."""
     e = dict(os.environ)
     e.pop("DISPLAY", None)
     e.pop("WAYLAND_DISPLAY", None)
     if env:
         e.update(env)
+    rss_file = os.path.join(WORK, ".rss")
     t0 = time.monotonic()
-    p = subprocess.Popen([BIN] + args, stdin=stdin if stdin is not None else subprocess.DEVNULL,
-                         stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, env=e)
-    deadline = t0 + timeout
-    err = b""
-    while True:
-        pid, status, ru = os.wait4(p.pid, os.WNOHANG)
-        if pid:
-            break
-        if time.monotonic() > deadline:
-            p.kill()
-            os.wait4(p.pid, 0)
-            return None, p.stderr.read().decode(errors="replace"), timeout, 0
-        time.sleep(0.01)
-    err = p.stderr.read().decode(errors="replace")
-    code = os.waitstatus_to_exitcode(status)
-    return code, err, time.monotonic() - t0, ru.ru_maxrss
+    p = subprocess.Popen(["/usr/bin/time", "-q", "-f", "%M", "-o", rss_file, BIN] + args,
+                         stdin=stdin if stdin is not None else subprocess.DEVNULL,
+                         stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, env=e, start_new_session=True)
+    try:
+        _, err = p.communicate(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        os.killpg(p.pid, signal.SIGKILL)
+        p.communicate()
+        return None, "", timeout, 0
+    secs = time.monotonic() - t0
+    code = p.returncode
+    try:
+        with open(rss_file) as f:
+            lines = f.read().split()
+        rss = int(lines[-1])
+        if any("signal" in x for x in lines):
+            code = -int(lines[lines.index("signal") + 1]) if "signal" in lines else code
+    except (OSError, ValueError, IndexError):
+        rss = 0
+    if code is not None and code > 128 and code - 128 < 65:
+        code = -(code - 128)  # GNU time exits 128 + N for a command killed by signal N
+    return code, err.decode(errors="replace"), secs, rss
 
 
 def record(group, name, ok, detail, **extra):
@@ -218,21 +228,28 @@ def outputs(session, csv):
         "import": lambda out: ["import", "--dataset", f"left={csv}", "--out", out],
         "render": lambda out: ["render", session, "--out", out, "--size", "320x240"],
         "screenshot": lambda out: ["screenshot", session, "--out", out, "--size", "640x400"],
-        "video": lambda out: ["video", session, "--out", out + ("" if out.endswith(".mp4") else ".mp4"), "--size", "160x120"],
+        "video": lambda out: ["video", session, "--out", out, "--size", "160x120"],
     }
+    # The video writer needs a name ending in .mp4 or .avi: its own special files.
+    vfifo = os.path.join(d, "pipe.mp4")
+    if not os.path.exists(vfifo):
+        os.mkfifo(vfifo)
+    vlink = os.path.join(d, "link-to-pipe.mp4")
+    if not os.path.lexists(vlink):
+        os.symlink(vfifo, vlink)
+    vdir = os.path.join(d, "folder.mp4")
+    os.makedirs(vdir, exist_ok=True)
+    vdev = os.path.join(d, "null.mp4")
+    if not os.path.exists(vdev):
+        os.mknod(vdev, 0o666 | stat.S_IFCHR, os.makedev(1, 3))  # a second /dev/null
+    video_special = {"FIFO": vfifo, "link to a FIFO": vlink, "/dev/null": vdev, "folder": vdir}
     for wname, cmd in writers.items():
         for what in ("FIFO", "link to a FIFO", "/dev/null", "folder"):
-            p = sp[what]
-            if wname == "video" and what != "folder":
-                continue  # needs a .mp4 name: covered below
+            p = video_special[what] if wname == "video" else sp[what]
             expect("output", f"{wname} --out {what}", cmd(p), protect=[p] if what != "folder" else [])
-        expect("output", f"{wname} --out /dev/full", cmd("/dev/full") if wname != "video" else cmd("/dev/full.mp4"),
-               code=2, protect=["/dev/full"] if wname != "video" else [])
-        expect("output", f"{wname} into a missing folder", cmd(os.path.join(d, "missing", "x.out")))
-    fifo_mp4 = os.path.join(d, "pipe.mp4")
-    if not os.path.exists(fifo_mp4):
-        os.mkfifo(fifo_mp4)
-    expect("output", "video --out FIFO", ["video", session, "--out", fifo_mp4, "--size", "160x120"], protect=[fifo_mp4])
+        if wname != "video":
+            expect("output", f"{wname} --out /dev/full", cmd("/dev/full"), protect=["/dev/full"])
+        expect("output", f"{wname} into a missing folder", cmd(os.path.join(d, "missing", "x.mp4")))
     expect("output", "export through a link (written through, mode kept)", writers["export"](link_good), code=0,
            check=lambda: None if os.path.islink(link_good) and stat.S_IMODE(os.stat(good).st_mode) == 0o600
            else "link replaced or mode changed")
@@ -272,11 +289,13 @@ def full_disk(session, csv):
                 protect = [p]
             # Fill the disk but for 100 KiB.
             filler = os.path.join(mnt, "filler")
-            with open(filler, "wb") as f:
-                try:
-                    f.write(b"\0" * (1024 * 1024))
-                except OSError:
+            fd = os.open(filler, os.O_WRONLY | os.O_CREAT | os.O_TRUNC)
+            try:
+                while os.write(fd, b"\0" * 4096) > 0:
                     pass
+            except OSError:
+                pass
+            os.close(fd)
             os.truncate(filler, max(0, os.path.getsize(filler) - 100 * 1024))
             expect("full disk", name, cmd + [p], protect=protect, timeout=300,
                    check=lambda: "temporaries left: " + str(hidden_leftovers(mnt)) if hidden_leftovers(mnt) else
