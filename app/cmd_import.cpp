@@ -34,6 +34,7 @@ int cmdImport(const QStringList& args) {
   const core::Session defaults;  // the default primitives and settings
   core::Learner l(defaults.primitives, defaults.config);
   int demo_id = 0;
+  std::size_t total_points = 0;
   for (const QString& spec : p.values("dataset")) {
     const int eq = spec.indexOf('=');
     if (eq <= 0) throw UsageError("--dataset needs NAME=FILE.csv, got \"" + str(spec) + "\"");
@@ -51,9 +52,10 @@ int cmdImport(const QStringList& args) {
       throw UsageError(e.what());
     }
     f.checkRead();
-    if (merged.size() + d.size() > limits.max_points)
-      throw UsageError(file + ": dataset \"" + name + "\" would hold " + std::to_string(merged.size() + d.size()) +
-                       " points, more than the limit of " + std::to_string(limits.max_points) + " per dataset");
+    total_points += d.size();
+    if (total_points > limits.max_points)
+      throw UsageError(file + ": the session would hold " + std::to_string(total_points) +
+                       " points, more than the limit of " + std::to_string(limits.max_points) + " (all datasets together)");
     merged.points.insert(merged.points.end(), d.points.begin(), d.points.end());
     l.setDataset(j, std::move(merged));
   }

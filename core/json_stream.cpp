@@ -82,7 +82,13 @@ std::string JsonReader::pointer() const {
 
 void JsonReader::fail(const std::string& problem) const { throw LoadError(pointer(), problem); }
 
+void JsonReader::count() {
+  if (++values_ > lim_.max_values)
+    fail("the file holds more than the limit of " + std::to_string(lim_.max_values) + " JSON values");
+}
+
 JsonHandler& JsonReader::target() {
+  count();
   if (frames_.empty()) {
     if (root_done_) fail("more than one JSON value");
     root_done_ = true;

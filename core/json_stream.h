@@ -6,6 +6,7 @@
 // Every error is a LoadError carrying the JSON pointer of the offending value.
 #pragma once
 #include <istream>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <unordered_set>
@@ -63,6 +64,7 @@ class JsonDomHandler : public JsonHandler {
 struct JsonLimits {
   int max_depth = 64;
   std::size_t max_members = 10'000;  // per object
+  std::size_t max_values = std::numeric_limits<std::size_t>::max();  // in the whole input, skipped ones too
 };
 
 // The SAX receiver: keeps the path to the current value (for messages), the nesting depth,
@@ -104,8 +106,10 @@ class JsonReader final : public nlohmann::json_sax<json> {
   void leaveValue();
   bool onScalar(json&& v);
 
+  void count();  // one more value: refused beyond max_values
   JsonHandler* root_;
   JsonLimits lim_;
+  std::size_t values_ = 0;
   std::vector<Frame> frames_;
   bool root_done_ = false;
 };

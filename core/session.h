@@ -16,13 +16,19 @@ namespace scaffold::core {
 
 constexpr int kSessionVersion = 1;
 
+// What a session file may hold. Chosen so that opening any accepted session takes seconds on
+// a 2-core machine (docs/reliability.md gives the measured worst cases): the support model's
+// exact 1-NN search costs ~15 us of CPU per point of 6-D random data, parsing ~10 ns per byte
+// and ~100 ns per value. Checked while the file streams in.
 struct SessionLimits {
-  std::size_t max_points = 2'000'000;   // per dataset
-  std::size_t max_steps = 1'000'000;    // per trace
+  std::size_t max_points = 250'000;          // in all datasets together
+  std::size_t max_steps = 1'000'000;         // per trace
+  std::size_t max_total_steps = 2'000'000;   // in all traces together
   std::size_t max_runs = 100'000;
-  std::size_t max_feedback = 100'000;   // feedback items per run
+  std::size_t max_feedback = 100'000;        // feedback items per run
   std::size_t max_primitives = 16;
-  std::size_t max_bytes = std::size_t(1) << 30;  // file size
+  std::size_t max_bytes = std::size_t(256) << 20;  // file size
+  std::size_t max_values = 24'000'000;       // JSON values in the whole file, members not read included
 };
 
 struct Session {

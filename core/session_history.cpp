@@ -20,7 +20,7 @@ constexpr int width(int c) { return c == Z ? kObsDim : c == A ? kActDim : 1; }
 // fixes the number of steps, and every later column is written straight into the steps.
 class Trace final : public JsonHandler {
  public:
-  Trace(const SessionLimits& lim, MemoryBudget& b) : lim_(lim), budget_(b), cell_(*this), row_(*this) {}
+  Trace(const SessionLimits& lim, LoadTally& b) : lim_(lim), budget_(b), cell_(*this), row_(*this) {}
   Trace& into(std::vector<TraceStep>& out) { return out_ = &out, *this; }
   unsigned present() const { return present_; }
   int maxSelected() const { return max_selected_; }
@@ -79,6 +79,9 @@ class Trace final : public JsonHandler {
     if (first_ >= 0 && i >= out_->size())
       r.fail("has more entries than \"" + std::string(kColumnNames[first_]) + "\" (" + std::to_string(out_->size()) + ")");
     if (i >= lim_.max_steps) r.fail("has more than the limit of " + std::to_string(lim_.max_steps) + " steps per trace");
+    if (first_ < 0 && budget_.steps + i >= lim_.max_total_steps)
+      r.fail("the session's traces hold more than the limit of " + std::to_string(lim_.max_total_steps) +
+             " steps (all runs together)");
     i_ = i;
     k_ = 0;
     return width(col_) == 1 ? static_cast<JsonHandler&>(cell_) : row_;
@@ -126,6 +129,7 @@ class Trace final : public JsonHandler {
       return;
     }
     budget_.take(r, n * sizeof(TraceStep));
+    budget_.steps += n;
     first_ = col_;
     out_->resize(n);
     const int w = width(col_);
@@ -136,7 +140,7 @@ class Trace final : public JsonHandler {
   }
 
   const SessionLimits& lim_;
-  MemoryBudget& budget_;
+  LoadTally& budget_;
   std::vector<TraceStep>* out_ = nullptr;
   std::vector<double> flat_;
   Cell cell_;
@@ -150,7 +154,7 @@ class Trace final : public JsonHandler {
 
 class FeedbackEntry final : public JsonHandler {
  public:
-  explicit FeedbackEntry(MemoryBudget& b) : budget_(b), dom_(kSmallElements, 1000) {}
+  explicit FeedbackEntry(LoadTally& b) : budget_(b), dom_(kSmallElements, 1000) {}
   FeedbackEntry& into(std::vector<FeedbackRecord>& out) { return out_ = &out, *this; }
   const char* expects() const override { return "an object"; }
   void beginObject(JsonReader&) override { item_ = json::object(); }
@@ -173,7 +177,7 @@ class FeedbackEntry final : public JsonHandler {
   }
 
  private:
-  MemoryBudget& budget_;
+  LoadTally& budget_;
   JsonDomHandler dom_;
   json item_;
   std::vector<FeedbackRecord>* out_ = nullptr;
@@ -197,7 +201,7 @@ class FeedbackList final : public JsonHandler {
 
 class RunEntry final : public JsonHandler {
  public:
-  RunEntry(std::vector<RunRecord>& runs, std::vector<RunFacts>& facts, const SessionLimits& lim, MemoryBudget& b)
+  RunEntry(std::vector<RunRecord>& runs, std::vector<RunFacts>& facts, const SessionLimits& lim, LoadTally& b)
       : runs_(runs), facts_(facts), trace_(lim, b), entry_(b), feedback_(lim, entry_), dom_(kSmallElements, 1000) {}
   const char* expects() const override { return "an object"; }
   void beginObject(JsonReader&) override {
@@ -264,14 +268,14 @@ class RunEntry final : public JsonHandler {
 }  // namespace
 
 struct HistoryReader::Impl {
-  Impl(std::vector<RunRecord>& runs, std::vector<RunFacts>& facts, const SessionLimits& lim, MemoryBudget& b)
+  Impl(std::vector<RunRecord>& runs, std::vector<RunFacts>& facts, const SessionLimits& lim, LoadTally& b)
       : lim(lim), run(runs, facts, lim, b) {}
   const SessionLimits& lim;
   RunEntry run;
 };
 
 HistoryReader::HistoryReader(std::vector<RunRecord>& runs, std::vector<RunFacts>& facts, const SessionLimits& lim,
-                             MemoryBudget& b)
+                             LoadTally& b)
     : impl_(std::make_unique<Impl>(runs, facts, lim, b)) {}
 HistoryReader::~HistoryReader() = default;
 

@@ -12,16 +12,17 @@
 
 namespace scaffold::core {
 
-// Memory the decoded session may take: 2 x the file size + 48 MiB. A growing array may hold
-// twice its size for a moment, so the process stays within 4 x the file size + ~100 MiB.
-// Files Scaffold writes need well under 1 x their size; only hand-made files with unusually
-// short numbers (e.g. long runs of "0,") come near the budget.
-struct MemoryBudget {
-  std::size_t limit = 0, used = 0;
+// What has been read so far against the session's totals. Memory: the decoded session may
+// take 2 x the file size + 48 MiB; a growing array may hold twice its size for a moment, so
+// the process stays within 4 x the file size + ~100 MiB. Files Scaffold writes need well under
+// 1 x their size; only hand-made files with unusually short numbers (e.g. long runs of "0,")
+// come near the budget. Points and steps: the totals SessionLimits allows.
+struct LoadTally {
+  std::size_t memory_limit = 0, memory = 0, points = 0, steps = 0;
   void take(JsonReader& r, std::size_t bytes) {
-    used += bytes;
-    if (used > limit)
-      r.fail("holding this session would take more than " + std::to_string(limit >> 20) +
+    memory += bytes;
+    if (memory > memory_limit)
+      r.fail("holding this session would take more than " + std::to_string(memory_limit >> 20) +
              " MiB of memory (twice the file's size plus 48 MiB): the file has unusually many values for its size");
   }
 };
@@ -38,7 +39,7 @@ constexpr std::size_t kSmallElements = 10'000, kSmallValues = 200'000;
 
 class HistoryReader final : public JsonHandler {
  public:
-  HistoryReader(std::vector<RunRecord>& runs, std::vector<RunFacts>& facts, const SessionLimits& lim, MemoryBudget& b);
+  HistoryReader(std::vector<RunRecord>& runs, std::vector<RunFacts>& facts, const SessionLimits& lim, LoadTally& b);
   ~HistoryReader() override;
   const char* expects() const override { return "an array"; }
   void beginArray(JsonReader&) override {}

@@ -69,27 +69,29 @@ class PointRow final : public JsonHandler {
 
 class Points final : public JsonHandler {
  public:
-  Points(const SessionLimits& lim, MemoryBudget& budget) : lim_(lim), budget_(budget), row_(out_) {}
+  Points(const SessionLimits& lim, LoadTally& budget) : lim_(lim), budget_(budget), row_(out_) {}
   Points& into(std::vector<DataPoint>& out) { return out_ = &out, *this; }
   const char* expects() const override { return "an array"; }
   void beginArray(JsonReader&) override { out_->clear(); }
   JsonHandler& element(JsonReader& r, std::size_t i) override {
-    if (i >= lim_.max_points)
-      r.fail("has more than the limit of " + std::to_string(lim_.max_points) + " points per dataset");
+    (void)i;
+    if (++budget_.points > lim_.max_points)
+      r.fail("the session holds more than the limit of " + std::to_string(lim_.max_points) +
+             " points (all datasets together)");
     budget_.take(r, sizeof(DataPoint));
     return row_;
   }
 
  private:
   const SessionLimits& lim_;
-  MemoryBudget& budget_;
+  LoadTally& budget_;
   std::vector<DataPoint>* out_ = nullptr;
   PointRow row_;
 };
 
 class DatasetEntry final : public JsonHandler {
  public:
-  DatasetEntry(Session& s, const SessionLimits& lim, MemoryBudget& b) : s_(s), points_(lim, b), dom_(kSmallElements, kSmallValues) {}
+  DatasetEntry(Session& s, const SessionLimits& lim, LoadTally& b) : s_(s), points_(lim, b), dom_(kSmallElements, kSmallValues) {}
   const char* expects() const override { return "an object"; }
   void beginObject(JsonReader&) override {
     s_.datasets.emplace_back();
@@ -140,7 +142,7 @@ class Root final : public JsonHandler {
         datasets_(dataset_),
         history_(s_.history, facts_, lim, budget_),
         dom_(kSmallElements, kSmallValues) {
-    budget_.limit = 2 * input_bytes + (std::size_t(48) << 20);
+    budget_.memory_limit = 2 * input_bytes + (std::size_t(48) << 20);
   }
   Session take() { return std::move(s_); }
   const char* expects() const override { return "an object"; }
@@ -164,7 +166,7 @@ class Root final : public JsonHandler {
 
   const SessionLimits& lim_;
   Session s_;
-  MemoryBudget budget_;
+  LoadTally budget_;
   std::vector<RunFacts> facts_;
   DatasetEntry dataset_;
   Datasets datasets_;
@@ -280,8 +282,10 @@ class Peek final : public JsonHandler {
 template <class Input>
 Session read(Input&& in, std::size_t bytes, const SessionLimits& lim, const std::function<void(Peek&)>& peek) {
   Root root(lim, bytes);
+  JsonLimits jl;
+  jl.max_values = lim.max_values;
   try {
-    readJson(std::forward<Input>(in), root);
+    readJson(std::forward<Input>(in), root, jl);
   } catch (const JsonSyntaxError&) {
     throw;
   } catch (const LoadError&) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <nanoflann.hpp>
+#include <thread>
 
 namespace scaffold::core {
 
@@ -28,7 +29,7 @@ int SupportModel::level(double distance) const {
   return static_cast<int>(kappas.size());
 }
 
-std::vector<double> nearestNeighbourDistances(const ObsMatrix& Z, const InvBandwidth& s) {
+std::vector<double> nearestNeighbourDistances(const ObsMatrix& Z, const InvBandwidth& s, int threads) {
   const auto n = static_cast<std::size_t>(Z.rows());
   std::vector<double> out;
   if (n < 2) return out;
@@ -60,16 +61,26 @@ std::vector<double> nearestNeighbourDistances(const ObsMatrix& Z, const InvBandw
   if (cloud.n < 2) return out;  // all points coincide
   Tree tree(kObsDim, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
   tree.buildIndex();
-  for (std::size_t c = 0; c < cloud.n; ++c) {
-    if (cloud.owner[c] == n) continue;
-    std::size_t idx[2];
-    double d2[2];
-    const std::size_t found = tree.knnSearch(&cloud.pts[c * kObsDim], 2, idx, d2);
-    double best = std::numeric_limits<double>::infinity();
-    for (std::size_t j = 0; j < found; ++j)
-      if (idx[j] != c) best = std::min(best, d2[j]);
-    out[cloud.owner[c]] = std::sqrt(std::max(0.0, best));
-  }
+  // The searches are independent (each writes its own entry), so threads split them and the
+  // result does not depend on their number.
+  const auto search = [&](std::size_t begin, std::size_t end) {
+    for (std::size_t c = begin; c < end; ++c) {
+      if (cloud.owner[c] == n) continue;
+      std::size_t idx[2];
+      double d2[2];
+      const std::size_t found = tree.knnSearch(&cloud.pts[c * kObsDim], 2, idx, d2);
+      double best = std::numeric_limits<double>::infinity();
+      for (std::size_t j = 0; j < found; ++j)
+        if (idx[j] != c) best = std::min(best, d2[j]);
+      out[cloud.owner[c]] = std::sqrt(std::max(0.0, best));
+    }
+  };
+  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const std::size_t parts = std::min<std::size_t>(static_cast<std::size_t>(threads), cloud.n / 4096 + 1);
+  std::vector<std::thread> pool;
+  for (std::size_t t = 1; t < parts; ++t) pool.emplace_back(search, cloud.n * t / parts, cloud.n * (t + 1) / parts);
+  search(0, cloud.n / parts);
+  for (auto& th : pool) th.join();
   return out;
 }
 

@@ -31,8 +31,10 @@ struct SupportModel {
   int level(double distance) const;
 };
 
-// 1-NN distance of every row of Z to the other rows, metric diag(s). Uses a kd-tree.
-std::vector<double> nearestNeighbourDistances(const ObsMatrix& Z, const InvBandwidth& s);
+// 1-NN distance of every row of Z to the other rows, metric diag(s): exact twins are found by
+// sorting (distance 0), the rest by a kd-tree over the distinct rows, O(n log n) however many
+// points coincide. `threads` split the searches (0: all hardware threads); the result is the same.
+std::vector<double> nearestNeighbourDistances(const ObsMatrix& Z, const InvBandwidth& s, int threads = 0);
 SupportModel fitSupport(const std::vector<double>& nn_distances, const SupportConfig& cfg);
 
 }  // namespace scaffold::core

@@ -103,6 +103,10 @@ TEST(JsonStream, LimitsAreCheckedAsValuesArrive) {
   lim.max_depth = 3;
   EXPECT_EQ(domError("[[[1]]]", 1000, 1000, lim), "");
   EXPECT_EQ(domError("[[[[1]]]]", 1000, 1000, lim), "/0/0/0: nesting deeper than 3 levels");
+  lim = {};
+  lim.max_values = 4;  // every value counts, members nobody reads too
+  EXPECT_EQ(domError("[1, 2, 3]", 1000, 1000, lim), "");
+  EXPECT_EQ(domError("[1, 2, 3, 4]", 1000, 1000, lim), "/3: the file holds more than the limit of 4 JSON values");
 }
 
 TEST(JsonStream, SyntaxErrorsGiveLineAndColumnAndAByteOrderMarkIsSkipped) {

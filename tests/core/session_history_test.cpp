@@ -69,3 +69,18 @@ TEST(SessionHistory, MemoryIsBoundedByTheFileSize) {
   EXPECT_NE(sessionTextError(text).find("/history/0/trace/nn_distance: holding this session would take more than"), std::string::npos)
       << sessionTextError(text);
 }
+
+TEST(SessionHistory, TotalStepsAreLimited) {
+  json j = goodSession();
+  for (int i = 0; i < 3; ++i) {
+    j["history"].push_back(j["history"][0]);
+    j["history"].back()["id"] = 10 + i;
+  }
+  j["next_id"] = 20;
+  SessionLimits lim;
+  lim.max_total_steps = 10;  // 4 runs of 3 steps
+  EXPECT_EQ(sessionError(j, lim), "/history/3/trace/a: the session's traces hold more than the limit of 10 steps (all "
+                                  "runs together)");
+  lim.max_total_steps = 12;
+  EXPECT_EQ(sessionError(j, lim), "");
+}

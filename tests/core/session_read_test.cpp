@@ -108,7 +108,9 @@ TEST(SessionRead, LinearTimeForTooManyPoints) {
   text.replace(text.find("\"points\":["), 10, pts);
   SessionLimits lim;
   lim.max_points = 100'000;
-  EXPECT_EQ(errorText(text, lim), "/datasets/0/points: has more than the limit of 100000 points per dataset");
-  EXPECT_EQ(errorText(text), "");  // within the real limit it loads
+  EXPECT_EQ(errorText(text, lim),
+            "/datasets/0/points: the session holds more than the limit of 100000 points (all datasets together)");
+  EXPECT_EQ(errorText(text), "/datasets/0/points: the session holds more than the limit of 250000 points (all datasets "
+                             "together)");
 }
 
