@@ -88,21 +88,21 @@ void JsonReader::count() {
 }
 
 JsonHandler& JsonReader::target() {
-  count();
   if (frames_.empty()) {
     if (root_done_) fail("more than one JSON value");
     root_done_ = true;
+    count();
     return *root_;
   }
   Frame& f = frames_.back();
+  JsonHandler* h = f.pending;
   if (f.array) {
-    JsonHandler& h = f.handler->element(*this, f.count);
+    h = &f.handler->element(*this, f.count);
     ++f.count;
-    f.in_value = true;
-    return h;
   }
   f.in_value = true;
-  return *f.pending;
+  count();  // at the value's own pointer
+  return *h;
 }
 
 void JsonReader::leaveValue() {
