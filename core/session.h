@@ -18,10 +18,10 @@ constexpr int kSessionVersion = 1;
 
 // What a session file may hold. Chosen so that opening any accepted session takes seconds on
 // a 2-core machine (docs/reliability.md gives the measured worst cases): the support model's
-// exact 1-NN search costs ~15 us of CPU per point of 6-D random data, parsing ~10 ns per byte
+// exact 1-NN search costs ~20 us of CPU per point of 6-D random data, parsing ~10 ns per byte
 // and ~100 ns per value. Checked while the file streams in.
 struct SessionLimits {
-  std::size_t max_points = 250'000;          // in all datasets together
+  std::size_t max_points = 200'000;          // in all datasets together
   std::size_t max_steps = 1'000'000;         // per trace
   std::size_t max_total_steps = 2'000'000;   // in all traces together
   std::size_t max_runs = 100'000;

@@ -110,7 +110,7 @@ TEST(SessionRead, LinearTimeForTooManyPoints) {
   lim.max_points = 100'000;
   EXPECT_EQ(errorText(text, lim),
             "/datasets/0/points: the session holds more than the limit of 100000 points (all datasets together)");
-  EXPECT_EQ(errorText(text), "/datasets/0/points: the session holds more than the limit of 250000 points (all datasets "
+  EXPECT_EQ(errorText(text), "/datasets/0/points: the session holds more than the limit of 200000 points (all datasets "
                              "together)");
 }
 

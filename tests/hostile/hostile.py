@@ -172,7 +172,7 @@ def shapes(session, track, csv):
             o.write(chunk)
         o.write(text[i:])
     expect("shape", f"session of 1e7 points ({os.path.getsize(f) / 1e6:.0f} MB)", ["inspect", f],
-           words="more than the limit of 250000 points")
+           words="more than the limit of 200000 points")
     os.remove(f)
     # Other shapes.
     cases = {
@@ -202,7 +202,7 @@ def shapes(session, track, csv):
         "1e400": (header + "1,1e400,0,0,0,0,0,0\n", 2),
         "NUL byte": (header + "1,2,3\x004,5,6,7,8\n", 2),
         "BOM": ("\ufeff" + header + "1,2,3,4,5,6,7,8\n", 0),
-        "250001 rows": (header + "0,0,0,0,0,0,0,0\n" * 250_001, 2),
+        "200001 rows": (header + "0,0,0,0,0,0,0,0\n" * 200_001, 2),
     }
     for name, (body, code) in csvs.items():
         f = w(os.path.join(d, "case.csv"), body)
