@@ -9,7 +9,7 @@ APT_PACKAGES := cmake g++ make pkg-config \
   libeigen3-dev libbox2d-dev libopencv-dev libosmesa6-dev nlohmann-json3-dev libnanoflann-dev \
   libgtest-dev libgmock-dev libbenchmark-dev libsimdjson-dev xvfb xauth xdotool clang libclang-rt-14-dev python3 time
 
-.PHONY: deps build test sanitize fuzz fuzz-build fuzz-smoke soak run run-headless reproduce screenshots bench clean
+.PHONY: deps build test sanitize fuzz fuzz-build fuzz-smoke hostile soak run run-headless reproduce screenshots bench clean
 
 deps:
 	@missing=""; for p in $(APT_PACKAGES); do \
@@ -57,6 +57,13 @@ fuzz: fuzz-build
 
 fuzz-smoke:
 	$(MAKE) --no-print-directory fuzz FUZZ_SECONDS=10
+
+# The hostile corpus (docs/reliability.md): special files, pathological shapes, a full tmpfs
+# (as root), kill -9 during every kind of save; about 20 minutes. Not part of `make test`.
+HOSTILE_ROUNDS ?= 10
+hostile: build
+	python3 tests/hostile/hostile.py --binary $(BUILD)/app/scaffold --work $(BUILD)/hostile \
+	  --rounds $(HOSTILE_ROUNDS) --json $(BUILD)/hostile.json
 
 # Soak: SOAK_RUNS full-track practice runs with the scripted teacher (docs/reliability.md).
 soak: build
