@@ -22,6 +22,7 @@ import time
 BIN = None
 WORK = None
 RESULTS = []
+BASELINE_MB = 0.0  # peak RSS of `scaffold --help`: the binary's own libraries
 
 
 def sha(path):
@@ -70,8 +71,10 @@ def record(group, name, ok, detail, **extra):
     print(f"{'ok  ' if ok else 'FAIL'} {group:10s} {name}: {detail}", flush=True)
 
 
-def expect(group, name, args, code=2, words=None, protect=(), timeout=60, stdin=None, check=None):
-    """One case: the exit code, the message, the protected files unchanged, no hang or crash."""
+def expect(group, name, args, code=2, words=None, protect=(), timeout=60, stdin=None, check=None, size=None):
+    """One case: the exit code, the message, the protected files unchanged, no hang or crash.
+    With `size` (the input's bytes), memory beyond the binary's own must stay within
+    4 x size + 100 MB."""
     before = {p: (sha(p) if os.path.isfile(p) else os.lstat(p).st_mode) for p in protect}
     got, err, secs, rss = run(args, timeout, stdin)
     problems = []
@@ -91,9 +94,17 @@ def expect(group, name, args, code=2, words=None, protect=(), timeout=60, stdin=
         c = check()
         if c:
             problems.append(c)
-    record(group, name, not problems, "; ".join(problems) or f"exit {got} in {secs:.2f} s, {rss / 1024:.0f} MB",
-           seconds=round(secs, 3), peak_mb=round(rss / 1024, 1), hang=got is None,
-           crash=got is not None and got < 0, lost=any("LOST" in p for p in problems))
+    extra = {}
+    if size is not None:
+        above = rss / 1024 - BASELINE_MB
+        bound = 4 * size / 2**20 + 100
+        extra = dict(input_mb=round(size / 2**20, 1), above_baseline_mb=round(above, 1), memory_bound_mb=round(bound, 1))
+        if above > bound:
+            problems.append(f"MEMORY {above:.0f} MB above the binary's own, bound {bound:.0f} MB")
+    detail = "; ".join(problems) or f"exit {got} in {secs:.2f} s, {rss / 1024:.0f} MB" + (
+        f" ({extra['above_baseline_mb']:.0f} MB above the binary's own; bound {extra['memory_bound_mb']:.0f})" if extra else "")
+    record(group, name, not problems, detail, seconds=round(secs, 3), peak_mb=round(rss / 1024, 1), hang=got is None,
+           crash=got is not None and got < 0, lost=any("LOST" in p for p in problems), **extra)
 
 
 def w(path, text, mode="w"):
@@ -152,7 +163,8 @@ def shapes(session, track, csv):
     for f, label in ((big, "1e6 real segments"), (empty, "1e6 {} segments")):
         mb = os.path.getsize(f) / 1e6
         expect("shape", f"track of {label} ({mb:.0f} MB)", ["import", "--track", f, "--dataset", f"left={csv}", "--out",
-                                                            os.path.join(d, "x.json")], words="more than the limit of 10000")
+                                                            os.path.join(d, "x.json")], words="more than the limit of 10000",
+               size=os.path.getsize(f))
     # Sessions with a million small objects in each bulk place.
     text = json.dumps(base, separators=(",", ":"))
     for where, inner in (("history", "{}"), ("points", "[0,0,0,0,0,0,0,0,0,-1,-1,0]")):
@@ -160,7 +172,7 @@ def shapes(session, track, csv):
         s = text.replace(key, key + ",".join([inner] * 1_000_000) + ",", 1)
         f = w(os.path.join(d, f"session_1e6_{where}.json"), s)
         expect("shape", f"session with 1e6 objects in {where} ({os.path.getsize(f) / 1e6:.0f} MB)",
-               ["inspect", f], code=2)
+               ["inspect", f], code=2, size=os.path.getsize(f))
     # 10^7 points (280 MB): refused at point 2,000,001.
     f = os.path.join(d, "session_1e7_points.json")
     with open(f, "w") as o:
@@ -172,7 +184,7 @@ def shapes(session, track, csv):
             o.write(chunk)
         o.write(text[i:])
     expect("shape", f"session of 1e7 points ({os.path.getsize(f) / 1e6:.0f} MB)", ["inspect", f],
-           words="more than the limit of 200000 points")
+           words="more than the limit of 200000 points", size=os.path.getsize(f))
     os.remove(f)
     # Other shapes.
     cases = {
@@ -192,7 +204,7 @@ def shapes(session, track, csv):
         f = os.path.join(d, "case.json")
         with open(f, "wb") as o:
             o.write(body.encode("utf-8", "surrogateescape") if "\xff" not in body else body.encode("latin-1", "replace"))
-        expect("shape", name, ["inspect", f], code=0 if name == "a BOM then the session" else 2)
+        expect("shape", name, ["inspect", f], code=0 if name == "a BOM then the session" else 2, size=os.path.getsize(f))
     # CSV shapes.
     header = "v,omega,a,b,c,d,target_v,target_omega\n"
     csvs = {
@@ -207,7 +219,18 @@ def shapes(session, track, csv):
     for name, (body, code) in csvs.items():
         f = w(os.path.join(d, "case.csv"), body)
         expect("shape", f"CSV {name}", ["import", "--dataset", f"left={f}", "--out", os.path.join(d, "c.json")], code=code,
-               timeout=120)
+               timeout=120, size=os.path.getsize(f))
+    # Accepted sessions at the size limits, made by import from random rows: 130,000 points
+    # (a 34 MB session) and 200,000 (the limit of points): opened within 10 s.
+    rng = random.Random(3)
+    for n in (130_000, 200_000):
+        rows = "".join(",".join(f"{rng.gauss(0, 1):.17g}" for _ in range(8)) + "\n" for _ in range(n))
+        f = w(os.path.join(d, f"random{n}.csv"), header + rows)
+        out = os.path.join(d, f"random{n}.json")
+        expect("shape", f"import of {n} random rows", ["import", "--dataset", f"left={f}", "--out", out], code=0,
+               timeout=120, size=os.path.getsize(f))
+        expect("shape", f"inspect of {n} random points ({os.path.getsize(out) / 1e6:.0f} MB)", ["inspect", out], code=0,
+               timeout=120, size=os.path.getsize(out))
     expect("shape", "predict 1e154", ["predict", session], stdin=open(w(os.path.join(d, "q.csv"), "1e154,0,0,0,0,0\n")),
            words="stdin:1: column 1")
 
@@ -375,6 +398,9 @@ def main():
     os.makedirs(WORK)
     src = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
     track = os.path.join(src, "resources", "tracks", "paper.json")
+    global BASELINE_MB
+    BASELINE_MB = run(["--help"])[3] / 1024
+    print(f"the binary's own peak RSS (scaffold --help): {BASELINE_MB:.0f} MB", flush=True)
     # A session with runs (for render, video, screenshot): the quick reproduction's.
     print("making a session with the quick reproduction ...", flush=True)
     code, err, _, _ = run(["reproduce", "--quick", "--out", os.path.join(WORK, "quick")], timeout=900)
@@ -390,7 +416,9 @@ def main():
     killed(session, csv, a.rounds)
     n = len(RESULTS)
     summary = dict(cases=n, passed=sum(r["ok"] for r in RESULTS), hangs=sum(r.get("hang", False) for r in RESULTS),
-                   crashes=sum(r.get("crash", False) for r in RESULTS), lost=sum(r.get("lost", False) for r in RESULTS))
+                   crashes=sum(r.get("crash", False) for r in RESULTS), lost=sum(r.get("lost", False) for r in RESULTS),
+                   over_memory=sum("MEMORY" in r["detail"] for r in RESULTS), baseline_mb=round(BASELINE_MB, 1),
+                   load_average=os.getloadavg()[0])
     print(json.dumps(summary))
     if a.json:
         with open(a.json, "w") as f:
