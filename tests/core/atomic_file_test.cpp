@@ -1,13 +1,21 @@
 #include "core/atomic_file.h"
 
 #include <gtest/gtest.h>
-
+#include <poll.h>
+#include <signal.h>
 #include <sys/mount.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
+
+#include "core/session.h"
 
 using namespace scaffold::core;
 namespace fs = std::filesystem;
@@ -173,14 +181,6 @@ TEST(AtomicFile, AFullDiskIsAnErrorAndTheOldFileStays) {
 // A save killed at any moment leaves the previous file loadable: a child process saves two
 // large sessions alternately as fast as it can; the parent kills it (SIGKILL) after a random
 // delay, then loads the file, which must be one of the two (or the first one written).
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <random>
-
-#include "core/session.h"
-
 namespace {
 Session bigSession(double value) {
   const Session defaults;
@@ -203,26 +203,48 @@ TEST(AtomicFile, KilledSavesLeaveALoadableSession) {
   fs::create_directories(dir);
   const std::string path = (dir / "s.json").string();
   const Session a = bigSession(1.0), b = bigSession(2.0);
+  // The kill moments scale with how long a save takes here and now (under a sanitizer on a
+  // loaded machine it is many times longer than in a quiet Release build).
+  const auto t0 = std::chrono::steady_clock::now();
   saveSession(path, a);
+  const auto save_us = std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - t0).count();
   std::mt19937 rng(12345);
-  std::uniform_int_distribution<int> delay_us(0, 250000);  // a save takes tens of ms (fsync)
-  int saw_b = 0;
+  std::uniform_int_distribution<long> delay_us(0, 3 * std::max<long>(save_us, 1000));
+  int completed = 0;  // saves the children reported finished, over all rounds
   for (int round = 0; round < 20; ++round) {
+    // The child reports each finished save with one byte on a pipe. Every other round the
+    // parent waits for the first one, so kills also land in saves that replace a file the
+    // child itself wrote, however slow the machine is.
+    int report[2];
+    ASSERT_EQ(::pipe(report), 0);
     const pid_t pid = ::fork();
     ASSERT_GE(pid, 0);
     if (pid == 0) {
-      for (int i = 0;; ++i) saveSession(path, i % 2 ? a : b);
+      ::close(report[0]);
+      for (int i = 0;; ++i) {
+        saveSession(path, i % 2 ? a : b);
+        const char done = 1;
+        if (::write(report[1], &done, 1) != 1) ::_exit(1);
+      }
+    }
+    ::close(report[1]);
+    char byte = 0;
+    if (round % 2) {
+      pollfd pfd{report[0], POLLIN, 0};
+      ASSERT_EQ(::poll(&pfd, 1, 120000), 1) << "round " << round << ": no save finished in 120 s";
     }
     ::usleep(static_cast<useconds_t>(delay_us(rng)));
     ::kill(pid, SIGKILL);
     int st = 0;
     ::waitpid(pid, &st, 0);
+    EXPECT_TRUE(WIFSIGNALED(st) && WTERMSIG(st) == SIGKILL) << "round " << round << ": the child ended otherwise";
+    while (::read(report[0], &byte, 1) == 1) ++completed;
+    ::close(report[0]);
     const Session got = loadSession(path);  // throws if the file were torn
     const bool is_a = got.datasets[0] == a.datasets[0], is_b = got.datasets[0] == b.datasets[0];
     EXPECT_TRUE(is_a || is_b) << "round " << round;
-    saw_b += is_b;
   }
-  EXPECT_GT(saw_b, 0);  // the child did complete saves: the test exercised replacement
+  EXPECT_GE(completed, 10);  // at least one finished save in each waiting round: replacement was exercised
   // Killed saves may have left temporaries; the next save removes them all.
   saveSession(path, a);
   int files = 0;

@@ -113,8 +113,10 @@ def w(path, text, mode="w"):
     return path
 
 
-def hidden_leftovers(folder):
-    return [n for n in os.listdir(folder) if ".tmp-" in n or ".old-" in n]
+def leftovers(folder, keep):
+    """Every entry of `folder` but those named in `keep`: hidden temporaries, and also
+    visible ones such as a video encoder's "X.mp4.part.mp4"."""
+    return sorted(n for n in os.listdir(folder) if n not in keep)
 
 
 # ---- inputs ---------------------------------------------------------------------------
@@ -320,9 +322,9 @@ def full_disk(session, csv):
                 pass
             os.close(fd)
             os.truncate(filler, max(0, os.path.getsize(filler) - 100 * 1024))
+            keep = {"filler", fname} if fname != "rep" else {"filler"}
             expect("full disk", name, cmd + [p], protect=protect, timeout=300,
-                   check=lambda: "temporaries left: " + str(hidden_leftovers(mnt)) if hidden_leftovers(mnt) else
-                   (("folder appeared" if fname == "rep" and os.path.exists(p) else None)))
+                   check=lambda: "left behind: " + str(leftovers(mnt, keep)) if leftovers(mnt, keep) else None)
             os.remove(filler)
             if os.path.isfile(p):
                 os.remove(p)
@@ -378,7 +380,7 @@ def killed(session, csv, rounds):
                 bad.append(f"round {i}: output is neither the old nor a complete new one")
         # The next uninterrupted save removes what killed ones left.
         run(cmd + [p], timeout=600)
-        left = hidden_leftovers(d)
+        left = leftovers(d, {f for _, f in savers.values()})
         if left:
             bad.append(f"temporaries left after the next save: {left}")
         record("kill -9", f"{name}, {n} kills", not bad, "; ".join(bad) or "output always whole; no temporaries left",
