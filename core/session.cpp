@@ -1,5 +1,9 @@
 #include "core/session.h"
 
+#include <functional>
+#include <utility>
+#include <vector>
+
 #include "core/atomic_file.h"
 
 namespace scaffold::core {
@@ -100,12 +104,23 @@ json traceJson(const RunRecord& r) {
 
 }  // namespace
 
-json sessionToJson(const Session& s) {
+namespace {
+// Marks where sessionToText writes a bulk part; U+0001 makes it unlike any name a person
+// types, and sessionToText checks that it occurs nowhere else.
+const std::string& bulkToken() {
+  static const std::string t = "\x01scaffold-bulk-";
+  return t;
+}
+
+// The DOM of a session; with `bulk` false each dataset's points and each run's trace is a
+// placeholder string (bulkToken() + "P<dataset>" or "T<run>") that sessionToText fills in.
+json sessionJson(const Session& s, bool bulk) {
   json ds = json::array();
   for (std::size_t j = 0; j < s.datasets.size(); ++j) {
     const Dataset& d = s.datasets[j];
     json pts = json::array();
     for (const auto& p : d.points) {
+      if (!bulk) break;
       json row = json::array();
       for (int k = 0; k < kObsDim; ++k) row.push_back(p.z[k]);
       row.push_back(p.a[0]), row.push_back(p.a[1]);
@@ -113,12 +128,13 @@ json sessionToJson(const Session& s) {
       row.push_back(p.origin.run);
       pts.push_back(std::move(row));
     }
-    json dj = {{"name", d.name}, {"points", std::move(pts)}};
+    json dj = {{"name", d.name}, {"points", bulk ? std::move(pts) : json(bulkToken() + "P" + std::to_string(j))}};
     if (j < s.bandwidths.size()) dj["bandwidth"] = bandwidthJson(s.bandwidths[j]);
     ds.push_back(std::move(dj));
   }
   json hist = json::array();
-  for (const auto& r : s.history) {
+  for (std::size_t i = 0; i < s.history.size(); ++i) {
+    const RunRecord& r = s.history[i];
     json fb = json::array();
     for (const auto& f : r.feedback)
       fb.push_back({{"first", f.item.first}, {"last", f.item.last}, {"credit", f.item.credit}, {"op", f.item.op},
@@ -127,7 +143,8 @@ json sessionToJson(const Session& s) {
                     {"region", r.course.region()},
                     {"seed", r.seed}, {"outcome", outcomeName(r.outcome)}, {"completion", r.completion},
                     {"duration", r.duration}, {"speed_mean", r.speed_mean}, {"full_trace", r.full_trace},
-                    {"feedback", fb}, {"trace", traceJson(r)}});
+                    {"feedback", fb},
+                    {"trace", bulk ? traceJson(r) : json(bulkToken() + "T" + std::to_string(i))}});
   }
   return {{"format", "scaffold-session"},
           {"version", kSessionVersion},
@@ -142,7 +159,115 @@ json sessionToJson(const Session& s) {
           {"history", hist}};
 }
 
-std::string sessionToText(const Session& s) { return sessionToJson(s).dump(1) + "\n"; }
+// Text in exactly the layout json::dump(1) gives (an array: "[\n", each element on its own
+// line one space deeper, "]" at the array's own indent; "[]" when empty), written straight
+// from the session's vectors.
+template <class Elem>
+void writeArray(std::string& o, int indent, std::size_t n, Elem&& elem) {
+  if (n == 0) {
+    o += "[]";
+    return;
+  }
+  o += "[\n";
+  for (std::size_t i = 0; i < n; ++i) {
+    o.append(static_cast<std::size_t>(indent + 1), ' ');
+    elem(o, i, indent + 1);
+    o += i + 1 < n ? ",\n" : "\n";
+  }
+  o.append(static_cast<std::size_t>(indent), ' ');
+  o += ']';
+}
+
+template <class T>
+void writeValue(std::string& o, const T& v) {
+  o += json(v).dump();  // the DOM's number formatting, so the text is the same
+}
+
+void writePoints(std::string& o, int indent, const Dataset& d) {
+  writeArray(o, indent, d.points.size(), [&](std::string& o, std::size_t i, int in) {
+    const DataPoint& p = d.points[i];
+    writeArray(o, in, 12, [&](std::string& o, std::size_t k, int) {
+      if (k < kObsDim) writeValue(o, p.z[static_cast<Eigen::Index>(k)]);
+      else if (k < 8) writeValue(o, p.a[static_cast<Eigen::Index>(k - kObsDim)]);
+      else if (k == 8) writeValue(o, static_cast<int>(p.origin.kind));
+      else writeValue(o, k == 9 ? p.origin.op : k == 10 ? p.origin.param : p.origin.run);
+    });
+  });
+}
+
+// The trace object as traceJson builds it: members in the DOM's (sorted) key order.
+void writeTrace(std::string& o, int indent, const RunRecord& r) {
+  using Column = std::function<void(std::string&, const TraceStep&, int)>;
+  const auto num = [](auto f) { return Column([f](std::string& o, const TraceStep& s, int) { writeValue(o, f(s)); }); };
+  const auto vecColumn = [](auto f) {
+    return Column([f](std::string& o, const TraceStep& s, int in) {
+      const auto v = f(s);
+      writeArray(o, in, static_cast<std::size_t>(v.size()),
+                 [&](std::string& o, std::size_t k, int) { writeValue(o, v[static_cast<Eigen::Index>(k)]); });
+    });
+  };
+  std::vector<std::pair<const char*, Column>> cols;
+  if (r.full_trace) cols.emplace_back("a", vecColumn([](const TraceStep& s) { return s.a; }));
+  cols.emplace_back("nn_distance", num([](const TraceStep& s) { return s.nn_distance; }));
+  cols.emplace_back("progress", num([](const TraceStep& s) { return s.progress; }));
+  cols.emplace_back("selected", num([](const TraceStep& s) { return s.selected; }));
+  cols.emplace_back("strong", num([](const TraceStep& s) { return s.strong ? 1 : 0; }));
+  cols.emplace_back("support_level", num([](const TraceStep& s) { return s.support_level; }));
+  cols.emplace_back("t", num([](const TraceStep& s) { return s.t; }));
+  cols.emplace_back("theta", num([](const TraceStep& s) { return s.theta; }));
+  cols.emplace_back("x", num([](const TraceStep& s) { return s.x; }));
+  cols.emplace_back("y", num([](const TraceStep& s) { return s.y; }));
+  if (r.full_trace) cols.emplace_back("z", vecColumn([](const TraceStep& s) { return s.z; }));
+  o += "{\n";
+  for (std::size_t c = 0; c < cols.size(); ++c) {
+    o.append(static_cast<std::size_t>(indent + 1), ' ');
+    o += '"';
+    o += cols[c].first;
+    o += "\": ";
+    writeArray(o, indent + 1, r.trace.size(),
+               [&](std::string& o, std::size_t i, int in) { cols[c].second(o, r.trace[i], in); });
+    o += c + 1 < cols.size() ? ",\n" : "\n";
+  }
+  o.append(static_cast<std::size_t>(indent), ' ');
+  o += '}';
+}
+
+}  // namespace
+
+json sessionToJson(const Session& s) { return sessionJson(s, true); }
+
+// The same text as sessionToJson(s).dump(1), without the DOM of the bulk (points, traces),
+// which takes about 300 bytes a point, several times the text: the DOM of everything else
+// is dumped with placeholders, which are then replaced by the bulk written as text.
+std::string sessionToText(const Session& s) {
+  const std::string skeleton = sessionJson(s, false).dump(1);
+  const std::string quoted = json(bulkToken()).dump();  // the token as the dump spells it
+  const std::string mark = quoted.substr(0, quoted.size() - 1);  // without the closing quote
+  std::size_t marks = 0;
+  for (std::size_t at = skeleton.find(mark); at != std::string::npos; at = skeleton.find(mark, at + 1)) ++marks;
+  if (marks != s.datasets.size() + s.history.size()) return sessionToJson(s).dump(1) + "\n";  // a name held the token
+  std::string out;
+  std::size_t from = 0;
+  const auto fill = [&](char part, std::size_t index, auto&& write) {
+    std::string placeholder = mark;
+    placeholder += part;
+    placeholder += std::to_string(index);
+    placeholder += '"';
+    const std::size_t at = skeleton.find(placeholder, from);
+    const std::size_t line = skeleton.rfind('\n', at) + 1;
+    const int indent = static_cast<int>(skeleton.find_first_not_of(' ', line) - line);
+    out.append(skeleton, from, at - from);
+    write(out, indent);
+    from = at + placeholder.size();
+  };
+  for (std::size_t j = 0; j < s.datasets.size(); ++j)
+    fill('P', j, [&](std::string& o, int in) { writePoints(o, in, s.datasets[j]); });
+  for (std::size_t i = 0; i < s.history.size(); ++i)
+    fill('T', i, [&](std::string& o, int in) { writeTrace(o, in, s.history[i]); });
+  out.append(skeleton, from, std::string::npos);
+  out += '\n';
+  return out;
+}
 
 void saveSession(const std::string& path, const Session& s) { writeFileAtomic(path, sessionToText(s)); }
 

@@ -142,3 +142,24 @@ TEST(Session, DeepNestingIsRefused) {
   deep += std::string(200, ']');
   EXPECT_THROW(parseJsonText(deep), LoadError);
 }
+
+// sessionToText writes the bulk (points, traces) without a DOM: its text must be exactly
+// the DOM's dump, for full and short traces, empty datasets and runs without steps.
+TEST(Session, TextEqualsTheDomsDump) {
+  Session s = sample();
+  EXPECT_EQ(sessionToText(s), sessionToJson(s).dump(1) + "\n");
+  RunRecord full = s.history[0];
+  full.id = 9, full.full_trace = true;
+  s.history.push_back(full);
+  RunRecord empty;
+  empty.id = 10;
+  s.history.push_back(empty);
+  s.next_id = 11;
+  s.datasets[1].points.clear();
+  EXPECT_EQ(sessionToText(s), sessionToJson(s).dump(1) + "\n");
+  // A name that holds the placeholder's spelling: still the same text.
+  s.track_file = "\x01scaffold-bulk-P0";
+  s.datasets[0].points[0].z[0] = 1e-300;
+  EXPECT_EQ(sessionToText(s), sessionToJson(s).dump(1) + "\n");
+  EXPECT_EQ(sessionFromText(sessionToText(s)), s);
+}

@@ -169,13 +169,14 @@ def shapes(session, track, csv):
                size=os.path.getsize(f))
     # Sessions with a million small objects in each bulk place.
     text = json.dumps(base, separators=(",", ":"))
-    for where, inner in (("history", "{}"), ("points", "[0,0,0,0,0,0,0,0,0,-1,-1,0]")):
+    for where, inner, words in (("history", "{}", 'missing required field "id"'),
+                                ("points", "[0,0,0,0,0,0,0,0,0,-1,-1,0]", "more than the limit of 200000 points")):
         key = f'"{where}":['
         s = text.replace(key, key + ",".join([inner] * 1_000_000) + ",", 1)
         f = w(os.path.join(d, f"session_1e6_{where}.json"), s)
         expect("shape", f"session with 1e6 objects in {where} ({os.path.getsize(f) / 1e6:.0f} MB)",
-               ["inspect", f], code=2, size=os.path.getsize(f))
-    # 10^7 points (280 MB): refused at point 2,000,001.
+               ["inspect", f], code=2, words=words, size=os.path.getsize(f))
+    # 10^7 points (293 MB): beyond the file size limit, refused before any read.
     f = os.path.join(d, "session_1e7_points.json")
     with open(f, "w") as o:
         i = text.index('"points":[') + len('"points":[')
@@ -186,7 +187,7 @@ def shapes(session, track, csv):
             o.write(chunk)
         o.write(text[i:])
     expect("shape", f"session of 1e7 points ({os.path.getsize(f) / 1e6:.0f} MB)", ["inspect", f],
-           words="more than the limit of 200000 points", size=os.path.getsize(f))
+           words="larger than the limit of 256 MiB", size=os.path.getsize(f))
     os.remove(f)
     # Other shapes.
     cases = {
