@@ -7,9 +7,9 @@ OUT      ?= out
 APT_PACKAGES := cmake g++ make pkg-config \
   qt6-base-dev qt6-charts-dev qt6-svg-dev libqt6opengl6-dev libgl-dev \
   libeigen3-dev libbox2d-dev libopencv-dev libosmesa6-dev nlohmann-json3-dev libnanoflann-dev \
-  libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth xdotool clang libclang-rt-14-dev parallel
+  libgtest-dev libgmock-dev libbenchmark-dev libsimdjson-dev xvfb xauth xdotool clang libclang-rt-14-dev parallel python3 time
 
-.PHONY: sweep docs-reproduction deps build test sanitize fuzz fuzz-build fuzz-smoke soak run run-headless reproduce screenshots bench clean
+.PHONY: sweep docs-reproduction deps build test sanitize fuzz fuzz-build fuzz-smoke hostile soak run run-headless reproduce screenshots bench clean
 
 deps:
 	@missing=""; for p in $(APT_PACKAGES); do \
@@ -51,12 +51,19 @@ fuzz: fuzz-build
 	@for t in session track csv; do \
 	  mkdir -p build-fuzz/corpus-$$t && cp -n tests/fuzz/corpus/$$t/* build-fuzz/corpus-$$t/; \
 	  echo "fuzzing $$t for $(FUZZ_SECONDS) s"; \
-	  build-fuzz/$${t}_fuzz -max_total_time=$(FUZZ_SECONDS) -max_len=20000 -rss_limit_mb=2048 -timeout=10 \
-	    -artifact_prefix=build-fuzz/crash-$$t- build-fuzz/corpus-$$t || exit 1; \
+	  build-fuzz/$${t}_fuzz -max_total_time=$(FUZZ_SECONDS) -max_len=20000 -rss_limit_mb=2048 -timeout=2 \
+	    -dict=tests/fuzz/$$t.dict -artifact_prefix=build-fuzz/crash-$$t- build-fuzz/corpus-$$t || exit 1; \
 	done
 
 fuzz-smoke:
 	$(MAKE) --no-print-directory fuzz FUZZ_SECONDS=10
+
+# The hostile corpus (docs/reliability.md): special files, pathological shapes, a full tmpfs
+# (as root), kill -9 during every kind of save; about 20 minutes. Not part of `make test`.
+HOSTILE_ROUNDS ?= 10
+hostile: build
+	python3 tests/hostile/hostile.py --binary $(BUILD)/app/scaffold --work $(BUILD)/hostile \
+	  --rounds $(HOSTILE_ROUNDS) --json $(BUILD)/hostile.json
 
 # Soak: SOAK_RUNS full-track practice runs with the scripted teacher (docs/reliability.md).
 soak: build

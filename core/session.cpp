@@ -1,5 +1,9 @@
 #include "core/session.h"
 
+#include <functional>
+#include <utility>
+#include <vector>
+
 #include "core/atomic_file.h"
 
 namespace scaffold::core {
@@ -103,12 +107,23 @@ json traceJson(const RunRecord& r) {
 
 }  // namespace
 
-json sessionToJson(const Session& s) {
+namespace {
+// Marks where sessionToText writes a bulk part; U+0001 makes it unlike any name a person
+// types, and sessionToText checks that it occurs nowhere else.
+const std::string& bulkToken() {
+  static const std::string t = "\x01scaffold-bulk-";
+  return t;
+}
+
+// The DOM of a session; with `bulk` false each dataset's points and each run's trace is a
+// placeholder string (bulkToken() + "P<dataset>" or "T<run>") that sessionToText fills in.
+json sessionJson(const Session& s, bool bulk) {
   json ds = json::array();
   for (std::size_t j = 0; j < s.datasets.size(); ++j) {
     const Dataset& d = s.datasets[j];
     json pts = json::array();
     for (const auto& p : d.points) {
+      if (!bulk) break;
       json row = json::array();
       for (int k = 0; k < kObsDim; ++k) row.push_back(p.z[k]);
       row.push_back(p.a[0]), row.push_back(p.a[1]);
@@ -116,12 +131,13 @@ json sessionToJson(const Session& s) {
       row.push_back(p.origin.run);
       pts.push_back(std::move(row));
     }
-    json dj = {{"name", d.name}, {"points", std::move(pts)}};
+    json dj = {{"name", d.name}, {"points", bulk ? std::move(pts) : json(bulkToken() + "P" + std::to_string(j))}};
     if (j < s.bandwidths.size()) dj["bandwidth"] = bandwidthJson(s.bandwidths[j]);
     ds.push_back(std::move(dj));
   }
   json hist = json::array();
-  for (const auto& r : s.history) {
+  for (std::size_t i = 0; i < s.history.size(); ++i) {
+    const RunRecord& r = s.history[i];
     json fb = json::array();
     for (const auto& f : r.feedback)
       fb.push_back({{"first", f.item.first}, {"last", f.item.last}, {"credit", f.item.credit}, {"op", f.item.op},
@@ -130,7 +146,8 @@ json sessionToJson(const Session& s) {
                     {"region", r.course.region()},
                     {"seed", r.seed}, {"outcome", outcomeName(r.outcome)}, {"completion", r.completion},
                     {"duration", r.duration}, {"speed_mean", r.speed_mean}, {"full_trace", r.full_trace},
-                    {"feedback", fb}, {"trace", traceJson(r)}});
+                    {"feedback", fb},
+                    {"trace", bulk ? traceJson(r) : json(bulkToken() + "T" + std::to_string(i))}});
   }
   return {{"format", "scaffold-session"},
           {"version", kSessionVersion},
@@ -145,233 +162,116 @@ json sessionToJson(const Session& s) {
           {"history", hist}};
 }
 
-std::string sessionToText(const Session& s) { return sessionToJson(s).dump(1) + "\n"; }
-
-void saveSession(const std::string& path, const Session& s) { writeFileAtomic(path, sessionToText(s)); }
-
-// ---- reading --------------------------------------------------------------------------
-
-namespace {
-
-InvBandwidth readVec6(const Node& n) {
-  if (n.arraySize(kObsDim) != kObsDim) n.fail("expected " + std::to_string(kObsDim) + " numbers");
-  InvBandwidth v;
-  for (int k = 0; k < kObsDim; ++k) v[k] = n.at(static_cast<std::size_t>(k)).number();
-  return v;
+// Text in exactly the layout json::dump(1) gives (an array: "[\n", each element on its own
+// line one space deeper, "]" at the array's own indent; "[]" when empty), written straight
+// from the session's vectors.
+template <class Elem>
+void writeArray(std::string& o, int indent, std::size_t n, Elem&& elem) {
+  if (n == 0) {
+    o += "[]";
+    return;
+  }
+  o += "[\n";
+  for (std::size_t i = 0; i < n; ++i) {
+    o.append(static_cast<std::size_t>(indent + 1), ' ');
+    elem(o, i, indent + 1);
+    o += i + 1 < n ? ",\n" : "\n";
+  }
+  o.append(static_cast<std::size_t>(indent), ' ');
+  o += ']';
 }
 
-BandwidthState readBandwidth(const Node& n) {
-  n.requireObject();
-  BandwidthState b;
-  b.s = readVec6(n.at("inv_bandwidth"));
-  for (int k = 0; k < kObsDim; ++k)
-    if (!(b.s[k] > 0)) n.at("inv_bandwidth").at(static_cast<std::size_t>(k)).fail("inverse bandwidth must be > 0");
-  b.tuned_at = static_cast<std::size_t>(n.integerOr("tuned_at", 0, 0, 1'000'000'000));
-  b.fixed = n.booleanOr("fixed", false);
-  return b;
+template <class T>
+void writeValue(std::string& o, const T& v) {
+  o += json(v).dump();  // the DOM's number formatting, so the text is the same
 }
 
-std::vector<double> readNumbers(const Node& n, std::size_t max, double lo, double hi) {
-  const std::size_t sz = n.arraySize(max);
-  std::vector<double> v(sz);
-  for (std::size_t i = 0; i < sz; ++i) v[i] = n.at(i).number(lo, hi);
-  return v;
+void writePoints(std::string& o, int indent, const Dataset& d) {
+  writeArray(o, indent, d.points.size(), [&](std::string& o, std::size_t i, int in) {
+    const DataPoint& p = d.points[i];
+    writeArray(o, in, 12, [&](std::string& o, std::size_t k, int) {
+      if (k < kObsDim) writeValue(o, p.z[static_cast<Eigen::Index>(k)]);
+      else if (k < 8) writeValue(o, p.a[static_cast<Eigen::Index>(k - kObsDim)]);
+      else if (k == 8) writeValue(o, static_cast<int>(p.origin.kind));
+      else writeValue(o, k == 9 ? p.origin.op : k == 10 ? p.origin.param : p.origin.run);
+    });
+  });
 }
 
-LearnerConfig readConfig(const Node& n, int& keep_full) {
-  n.requireObject();
-  LearnerConfig c;
-  if (n.has("kappas")) {
-    c.support.kappas = readNumbers(n.at("kappas"), 16, 0, 1e6);
-    if (c.support.kappas.empty()) n.at("kappas").fail("needs at least one kappa");
-    for (std::size_t i = 1; i < c.support.kappas.size(); ++i)
-      if (!(c.support.kappas[i] > c.support.kappas[i - 1])) n.at("kappas").at(i).fail("kappas must increase");
+// The trace object as traceJson builds it: members in the DOM's (sorted) key order.
+void writeTrace(std::string& o, int indent, const RunRecord& r) {
+  using Column = std::function<void(std::string&, const TraceStep&, int)>;
+  const auto num = [](auto f) { return Column([f](std::string& o, const TraceStep& s, int) { writeValue(o, f(s)); }); };
+  const auto vecColumn = [](auto f) {
+    return Column([f](std::string& o, const TraceStep& s, int in) {
+      const auto v = f(s);
+      writeArray(o, in, static_cast<std::size_t>(v.size()),
+                 [&](std::string& o, std::size_t k, int) { writeValue(o, v[static_cast<Eigen::Index>(k)]); });
+    });
+  };
+  std::vector<std::pair<const char*, Column>> cols;
+  if (r.full_trace) cols.emplace_back("a", vecColumn([](const TraceStep& s) { return s.a; }));
+  cols.emplace_back("nn_distance", num([](const TraceStep& s) { return s.nn_distance; }));
+  cols.emplace_back("progress", num([](const TraceStep& s) { return s.progress; }));
+  cols.emplace_back("selected", num([](const TraceStep& s) { return s.selected; }));
+  cols.emplace_back("strong", num([](const TraceStep& s) { return s.strong ? 1 : 0; }));
+  cols.emplace_back("support_level", num([](const TraceStep& s) { return s.support_level; }));
+  cols.emplace_back("t", num([](const TraceStep& s) { return s.t; }));
+  cols.emplace_back("theta", num([](const TraceStep& s) { return s.theta; }));
+  cols.emplace_back("x", num([](const TraceStep& s) { return s.x; }));
+  cols.emplace_back("y", num([](const TraceStep& s) { return s.y; }));
+  if (r.full_trace) cols.emplace_back("z", vecColumn([](const TraceStep& s) { return s.z; }));
+  o += "{\n";
+  for (std::size_t c = 0; c < cols.size(); ++c) {
+    o.append(static_cast<std::size_t>(indent + 1), ' ');
+    o += '"';
+    o += cols[c].first;
+    o += "\": ";
+    writeArray(o, indent + 1, r.trace.size(),
+               [&](std::string& o, std::size_t i, int in) { cols[c].second(o, r.trace[i], in); });
+    o += c + 1 < cols.size() ? ",\n" : "\n";
   }
-  c.support.strong_kappa = n.numberOr("strong_kappa", c.support.strong_kappa, 0, 1e6);
-  c.support.bins = static_cast<int>(n.integerOr("support_bins", c.support.bins, 1, 100000));
-  c.k_select = static_cast<int>(n.integerOr("k_select", c.k_select, 1, 1000));
-  c.tuning.folds = static_cast<int>(n.integerOr("cv_folds", c.tuning.folds, 2, 1000));
-  c.tuning.max_points = static_cast<std::size_t>(n.integerOr("tune_max_points", static_cast<long long>(c.tuning.max_points), 10, 10'000'000));
-  if (n.has("tune_global_grid")) c.tuning.global_grid = readNumbers(n.at("tune_global_grid"), 100, 1e-12, 1e12);
-  if (n.has("tune_dim_factors")) c.tuning.dim_factors = readNumbers(n.at("tune_dim_factors"), 100, 1e-12, 1e12);
-  if (c.tuning.global_grid.empty()) n.at("tune_global_grid").fail("needs at least one value");
-  c.tuning.sweeps = static_cast<int>(n.integerOr("tune_sweeps", c.tuning.sweeps, 0, 100));
-  c.tuning.max_train_points = static_cast<std::size_t>(
-      n.integerOr("tune_max_train_points", static_cast<long long>(c.tuning.max_train_points), 10, 10'000'000));
-  c.tuning.min_factor = n.numberOr("tune_min_factor", c.tuning.min_factor, 1e-12, 1e12);
-  c.tuning.max_factor = n.numberOr("tune_max_factor", c.tuning.max_factor, 1e-12, 1e12);
-  if (!(c.tuning.max_factor >= c.tuning.min_factor)) n.at("tune_max_factor").fail("must not be below tune_min_factor");
-  c.retune_growth = n.numberOr("retune_growth", c.retune_growth, 0, 1e6);
-  keep_full = static_cast<int>(n.integerOr("keep_full_traces", keep_full, 0, 1'000'000));
-  if (n.has("limits")) {
-    const Node l = n.at("limits");
-    l.requireObject();
-    c.limits.v_min = l.numberOr("v_min", c.limits.v_min, -100, 100);
-    c.limits.v_max = l.numberOr("v_max", c.limits.v_max, -100, 100);
-    c.limits.omega_min = l.numberOr("omega_min", c.limits.omega_min, -100, 100);
-    c.limits.omega_max = l.numberOr("omega_max", c.limits.omega_max, -100, 100);
-    if (!(c.limits.v_min < c.limits.v_max)) l.fail("v_min must be less than v_max");
-    if (!(c.limits.omega_min < c.limits.omega_max)) l.fail("omega_min must be less than omega_max");
-  }
-  if (n.has("operators")) {
-    const Node o = n.at("operators");
-    o.requireObject();
-    c.operators.static_rot = o.numberOr("static_rot", c.operators.static_rot, 0, 100);
-    c.operators.static_tr = o.numberOr("static_tr", c.operators.static_tr, 0, 100);
-    c.operators.fraction = o.numberOr("fraction", c.operators.fraction, 0, 1);
-    c.operators.ramp_fraction = o.numberOr("ramp_fraction", c.operators.ramp_fraction, 0, 1);
-  }
-  return c;
-}
-
-void readTrace(const Node& n, RunRecord& r, const SessionLimits& lim) {
-  n.requireObject();
-  const std::size_t steps = n.at("x").arraySize(lim.max_steps);
-  const char* names[] = {"y", "theta", "t", "selected", "support_level", "strong", "nn_distance", "progress"};
-  for (const char* nm : names)
-    if (n.at(nm).arraySize(lim.max_steps) != steps)
-      n.at(nm).fail("has " + std::to_string(n.at(nm).raw().size()) + " entries, \"x\" has " + std::to_string(steps));
-  if (r.full_trace) {
-    for (const char* nm : {"z", "a"})
-      if (n.at(nm).arraySize(lim.max_steps) != steps)
-        n.at(nm).fail("has " + std::to_string(n.at(nm).raw().size()) + " entries, \"x\" has " + std::to_string(steps));
-  }
-  r.trace.resize(steps);
-  for (std::size_t i = 0; i < steps; ++i) {
-    TraceStep& s = r.trace[i];
-    s.x = n.at("x").at(i).number();
-    s.y = n.at("y").at(i).number();
-    s.theta = n.at("theta").at(i).number();
-    s.t = n.at("t").at(i).number(0);
-    s.selected = static_cast<int>(n.at("selected").at(i).integer(-1, 1000));
-    s.support_level = static_cast<int>(n.at("support_level").at(i).integer(0, 1000));
-    s.strong = n.at("strong").at(i).integer(0, 1) == 1;
-    s.nn_distance = n.at("nn_distance").at(i).number(0);
-    s.progress = n.at("progress").at(i).number();
-    if (r.full_trace) {
-      const Node z = n.at("z").at(i), a = n.at("a").at(i);
-      s.z = readVec6(z);
-      if (a.arraySize(kActDim) != kActDim) a.fail("expected 2 numbers");
-      s.a = Act(a.at(0).number(), a.at(1).number());
-    }
-  }
+  o.append(static_cast<std::size_t>(indent), ' ');
+  o += '}';
 }
 
 }  // namespace
 
-Session sessionFromJson(const json& root, const SessionLimits& lim) {
-  const Node n(root, "");
-  n.requireObject();
-  if (n.at("format").string() != "scaffold-session") n.at("format").fail("not a Scaffold session (expected \"scaffold-session\")");
-  const long long version = n.at("version").integer(0, 1'000'000);
-  if (version > kSessionVersion)
-    n.at("version").fail("session format version " + std::to_string(version) + " is newer than this program's (" +
-                         std::to_string(kSessionVersion) + "); update Scaffold to open it");
-  if (version < 1) n.at("version").fail("unknown session format version " + std::to_string(version));
-  Session s;
-  s.track_file = n.stringOr("track_file", "");
-  s.track = n.at("track").raw();
-  n.at("track").requireObject();
-  s.config = readConfig(n.at("settings"), s.keep_full_traces);
-  const Node prim = n.at("primitives");
-  const std::size_t np = prim.arraySize(lim.max_primitives);
-  if (np == 0) prim.fail("needs at least one primitive");
-  s.primitives.clear();
-  for (std::size_t i = 0; i < np; ++i) {
-    const std::string name = prim.at(i).string();
-    if (name.empty() || name.find('.') != std::string::npos) prim.at(i).fail("primitive names must be non-empty and have no '.'");
-    for (const auto& o : s.primitives)
-      if (o == name) prim.at(i).fail("duplicate primitive \"" + name + "\"");
-    s.primitives.push_back(name);
-  }
-  s.phase = static_cast<int>(n.integerOr("phase", 1, 1, 2));
-  s.next_id = static_cast<int>(n.integerOr("next_id", 1, 1, 1'000'000'000));
-  if (n.has("selection_bandwidth")) s.selection = readBandwidth(n.at("selection_bandwidth"));
+json sessionToJson(const Session& s) { return sessionJson(s, true); }
 
-  const Node ds = n.at("datasets");
-  if (ds.arraySize(2 * np) != 2 * np)
-    ds.fail("expected " + std::to_string(2 * np) + " datasets (each primitive and its feedback set), found " +
-            std::to_string(ds.raw().size()));
-  for (std::size_t j = 0; j < 2 * np; ++j) {
-    const Node d = ds.at(j);
-    d.requireObject();
-    Dataset out;
-    out.name = d.at("name").string();
-    const std::string expect = j < np ? s.primitives[j] : s.primitives[j - np] + ".feedback";
-    if (out.name != expect) d.at("name").fail("expected dataset \"" + expect + "\", found \"" + out.name + "\"");
-    const Node pts = d.at("points");
-    const std::size_t npts = pts.arraySize(lim.max_points);
-    out.points.resize(npts);
-    for (std::size_t i = 0; i < npts; ++i) {
-      const Node row = pts.at(i);
-      if (row.arraySize(12) != 12) row.fail("a point needs 12 values: v,omega,a,b,c,d,target_v,target_omega,kind,op,param,run");
-      DataPoint& p = out.points[i];
-      for (int k = 0; k < kObsDim; ++k) p.z[k] = row.at(static_cast<std::size_t>(k)).number();
-      p.a = Act(row.at(6).number(), row.at(7).number());
-      const int kind = static_cast<int>(row.at(8).integer(0, 2));
-      p.origin.kind = static_cast<OriginKind>(kind);
-      p.origin.op = static_cast<int>(row.at(9).integer(-1, 8));
-      p.origin.param = static_cast<int>(row.at(10).integer(-1, 2));
-      p.origin.run = static_cast<int>(row.at(11).integer(-1, 1'000'000'000));
-      if (p.origin.kind == OriginKind::Operator && !validOperator(p.origin.op, p.origin.param))
-        row.at(9).fail("invalid operator " + std::to_string(p.origin.op) + " with parameter " +
-                       std::to_string(p.origin.param));
-    }
-    s.datasets.push_back(std::move(out));
-    s.bandwidths.push_back(d.has("bandwidth") ? readBandwidth(d.at("bandwidth")) : BandwidthState{});
-  }
-
-  const Node hist = n.at("history");
-  const std::size_t nh = hist.arraySize(lim.max_runs);
-  for (std::size_t i = 0; i < nh; ++i) {
-    const Node h = hist.at(i);
-    h.requireObject();
-    RunRecord r;
-    r.id = static_cast<int>(h.at("id").integer(0, 1'000'000'000));
-    if (!parseRunKind(h.at("kind").string(), r.kind)) h.at("kind").fail("expected \"practice\" or \"demo\"");
-    r.phase = static_cast<int>(h.at("phase").integer(1, 2));
-    r.policy = h.at("policy").string();
-    r.course = CourseId::parse(h.stringOr("region", ""));
-    r.seed = h.at("seed").unsignedInteger();
-    if (!parseOutcome(h.at("outcome").string(), r.outcome)) h.at("outcome").fail("unknown outcome");
-    r.completion = h.at("completion").number(0, 100);
-    r.duration = h.at("duration").number(0);
-    r.speed_mean = h.at("speed_mean").number(0);
-    r.full_trace = h.booleanOr("full_trace", true);
-    const Node fb = h.at("feedback");
-    const std::size_t nf = fb.arraySize(100000);
-    for (std::size_t k = 0; k < nf; ++k) {
-      const Node f = fb.at(k);
-      FeedbackRecord rec;
-      rec.item.first = static_cast<int>(f.at("first").integer(0, 1'000'000'000));
-      rec.item.last = static_cast<int>(f.at("last").integer(0, 1'000'000'000));
-      if (rec.item.last < rec.item.first) f.at("last").fail("segment ends before it starts");
-      rec.item.credit = f.at("credit").boolean();
-      rec.item.op = static_cast<int>(f.at("op").integer(-1, 8));
-      rec.item.param = static_cast<int>(f.at("param").integer(-1, 2));
-      if (!rec.item.credit && !validOperator(rec.item.op, rec.item.param)) f.at("op").fail("invalid operator");
-      const Node added = f.at("added");
-      const std::size_t na = added.arraySize(2 * np);
-      for (std::size_t q = 0; q < na; ++q)
-        rec.added.push_back(static_cast<std::size_t>(added.at(q).integer(0, 1'000'000'000)));
-      r.feedback.push_back(std::move(rec));
-    }
-    readTrace(h.at("trace"), r, lim);
-    for (const auto& f : r.feedback)
-      if (f.item.last >= static_cast<int>(r.trace.size()) && !r.trace.empty())
-        h.at("feedback").fail("a segment ends past the run's last step");
-    s.history.push_back(std::move(r));
-  }
-  return s;
+// The same text as sessionToJson(s).dump(1), without the DOM of the bulk (points, traces),
+// which takes about 300 bytes a point, several times the text: the DOM of everything else
+// is dumped with placeholders, which are then replaced by the bulk written as text.
+std::string sessionToText(const Session& s) {
+  const std::string skeleton = sessionJson(s, false).dump(1);
+  const std::string quoted = json(bulkToken()).dump();  // the token as the dump spells it
+  const std::string mark = quoted.substr(0, quoted.size() - 1);  // without the closing quote
+  std::size_t marks = 0;
+  for (std::size_t at = skeleton.find(mark); at != std::string::npos; at = skeleton.find(mark, at + 1)) ++marks;
+  if (marks != s.datasets.size() + s.history.size()) return sessionToJson(s).dump(1) + "\n";  // a name held the token
+  std::string out;
+  std::size_t from = 0;
+  const auto fill = [&](char part, std::size_t index, auto&& write) {
+    std::string placeholder = mark;
+    placeholder += part;
+    placeholder += std::to_string(index);
+    placeholder += '"';
+    const std::size_t at = skeleton.find(placeholder, from);
+    const std::size_t line = skeleton.rfind('\n', at) + 1;
+    const int indent = static_cast<int>(skeleton.find_first_not_of(' ', line) - line);
+    out.append(skeleton, from, at - from);
+    write(out, indent);
+    from = at + placeholder.size();
+  };
+  for (std::size_t j = 0; j < s.datasets.size(); ++j)
+    fill('P', j, [&](std::string& o, int in) { writePoints(o, in, s.datasets[j]); });
+  for (std::size_t i = 0; i < s.history.size(); ++i)
+    fill('T', i, [&](std::string& o, int in) { writeTrace(o, in, s.history[i]); });
+  out.append(skeleton, from, std::string::npos);
+  out += '\n';
+  return out;
 }
 
-Session loadSession(const std::string& path, const SessionLimits& lim) {
-  const std::string text = readFileText(path);
-  try {
-    return sessionFromJson(parseJsonText(text), lim);
-  } catch (const LoadError& e) {
-    throw std::runtime_error(path + ": " + e.what());
-  }
-}
+void saveSession(const std::string& path, const Session& s) { writeFileAtomic(path, sessionToText(s)); }
 
 }  // namespace scaffold::core
