@@ -1,6 +1,4 @@
 // scaffold sweep: the reproduction for many seeds, and the summary over them.
-#include <unistd.h>
-
 #include <atomic>
 #include <chrono>
 #include <filesystem>
@@ -11,6 +9,7 @@
 #include "app/cli_common.h"
 #include "app/report.h"
 #include "app/sweep.h"
+#include "core/atomic_folder.h"
 #include "sim/protocol.h"
 
 namespace scaffold::app {
@@ -19,21 +18,15 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Writes one seed's reproduction into dir/seed-<N>: into a hidden folder beside it first, then
-// renamed, so that a seed folder is complete or absent.
+// Writes one seed's reproduction into dir/seed-<N>, staged beside it (core/atomic_folder.h):
+// a seed folder is complete or absent, and one holding anything but a reproduction's outputs is
+// refused before the seed runs.
 void runSeed(const sim::Track& track, const std::string& track_path, sim::ProtocolConfig cfg, const fs::path& dir,
              const std::function<void(const std::string&)>& say) {
+  core::StagedFolder folder((dir / ("seed-" + std::to_string(cfg.seed))).string(), outputNames());
   const sim::ProtocolResult res = sim::runProtocol(track, cfg, say);
-  const std::string name = "seed-" + std::to_string(cfg.seed);
-  const fs::path tmp = dir / ("." + name + ".partial-" + std::to_string(::getpid()));
-  const fs::path old = dir / ("." + name + ".old-" + std::to_string(::getpid()));
-  fs::remove_all(tmp);
-  fs::create_directories(tmp);
-  writeOutputs(ReportInput{track, track_path, cfg, res}, tmp.string());
-  std::error_code ec;
-  if (fs::exists(dir / name)) fs::rename(dir / name, old);
-  fs::rename(tmp, dir / name);
-  fs::remove_all(old, ec);
+  writeOutputs(ReportInput{track, track_path, cfg, res}, folder.path());
+  folder.commit();
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include <QStatusBar>
 #include <QTextBrowser>
 #include <QTimer>
+#include <QToolButton>
 #include <QVBoxLayout>
 
 #include "ui/analysis_dock.h"
@@ -135,6 +136,9 @@ void MainWindow::buildActions() {
 
 void MainWindow::buildDocks() {
   feedback_ = new FeedbackDock(action(Command::SuggestFeedback), this);
+  auto* here = new QToolButton;  // text, enabled state and tooltip follow the action
+  here->setDefaultAction(action(Command::DemonstrateHere));
+  feedback_->addSegmentAction(here);
   playback_ = new PlaybackDock(this);
   datasets_ = new DatasetsDock(this);
   history_ = new HistoryDock(this);
@@ -198,6 +202,14 @@ void MainWindow::connectCommands() {
     if (commands_->demonstrating()) return statusBar()->showMessage(tr("Finish the demonstration first (keep or discard it)."), 4000);
     playback_->stop();
     commands_->demonstrate();
+  });
+  on(Command::DemonstrateHere, [this] {
+    if (commands_->demonstrating()) return statusBar()->showMessage(tr("Finish the demonstration first (keep or discard it)."), 4000);
+    const auto [first, last] = shown_->selection();
+    const core::RunRecord* run = shown_->shownRun();
+    if (!run || first < 0) return statusBar()->showMessage(tr("Select a segment of a run first (drag along its path)."), 4000);
+    playback_->stop();
+    commands_->demonstrateFrom(*run, first, last);
   });
   on(Command::KeepDemo, [this] { commands_->keepDemo(); });
   on(Command::DiscardDemo, [this] { commands_->discardDemo(); });
@@ -388,6 +400,7 @@ void MainWindow::updateActions() {
   const bool busy = task_->running(), demo = commands_->demonstrating(), pending = commands_->demoPending();
   action(Command::Demonstrate)->setEnabled(!busy && !demo);
   action(Command::Practice)->setEnabled(!busy && !demo);
+  action(Command::DemonstrateHere)->setEnabled(!busy && !demo);
   action(Command::KeepDemo)->setEnabled(pending && !busy);
   action(Command::DiscardDemo)->setEnabled(pending);
   if (busy || demo) {

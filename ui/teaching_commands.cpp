@@ -63,6 +63,22 @@ void TeachingCommands::demonstrate() {
   emit demoChanged();
 }
 
+void TeachingCommands::demonstrateFrom(const core::RunRecord& run, int first, int last) {
+  if (busy() || demonstrating()) return;
+  if (!run.full_trace) return emit message(tr("Run #%1 keeps only its path: choose a recent run.").arg(run.id), 5000);
+  sim::Stretch s;
+  try {
+    s = t_->stretchOf(run, first, last);
+  } catch (const std::exception& e) {
+    return emit message(QString::fromStdString(e.what()), 5000);
+  }
+  p_.teleop->start(t_->arena(), s, t_->nextSeed(core::RunKind::Demo));
+  p_.shown->beginDemo(s.course);
+  p_.shown->demoStepped(*p_.teleop->episode());
+  demoProgress();
+  emit demoChanged();
+}
+
 // The bar's readout: the keys, the state, the commanded speeds.
 void TeachingCommands::demoProgress() {
   if (!p_.teleop->active()) return;

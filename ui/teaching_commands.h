@@ -41,6 +41,8 @@ class TeachingCommands : public QObject {
   bool demoPending() const { return pending_; }
 
   void demonstrate();  // starts teleoperation on the chosen course (it waits for the first arrow key)
+  // Starts teleoperation of steps first..last of `run` from where the robot was at `first`.
+  void demonstrateFrom(const core::RunRecord& run, int first, int last);
   void keepDemo();     // the ended demonstration goes into the datasets
   void discardDemo();
   // A practice run of the chosen course's policy. On the full track with some primitives

@@ -25,6 +25,16 @@ void TeleopLoop::start(const sim::Arena& arena, const core::CourseId& course, st
   setState(State::Waiting);
 }
 
+void TeleopLoop::start(const sim::Arena& arena, const sim::Stretch& stretch, std::uint64_t seed) {
+  teleop_.reset(stretch.target);
+  course_ = stretch.course;
+  seed_ = seed;
+  episode_ = arena.begin(stretch.along, seed, stretch.start);
+  pause_after_step_ = false;
+  state_ = State::Idle;
+  setState(State::Waiting);
+}
+
 bool TeleopLoop::key(int k) {
   if (!active()) return false;
   switch (k) {

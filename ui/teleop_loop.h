@@ -24,6 +24,10 @@ class TeleopLoop : public QObject {
   explicit TeleopLoop(QObject* parent = nullptr);
   // Starts a demonstration on `course` of the arena (which must outlive it) from `seed`.
   void start(const sim::Arena& arena, const core::CourseId& course, std::uint64_t seed);
+  // Starts a demonstration of a stretch of a run: from the robot's pose and velocity at its
+  // start, with the target at the command it was executing (so the robot does not stop when the
+  // hands take over); what is kept goes to the run's course.
+  void start(const sim::Arena& arena, const sim::Stretch& stretch, std::uint64_t seed);
   State state() const { return state_; }
   bool active() const { return state_ != State::Idle && state_ != State::Ended; }
   // A Qt key while demonstrating (one press, not auto-repeat): true if it was a teleoperation key.

@@ -1,7 +1,7 @@
 // The teaching commands through the window: a demonstration waits for its first key, ends
 // by Esc into the bar's Keep / Discard (a second Esc does not answer it), is kept into the
 // data or discarded; the status bar keeps no stale readout; the full track with an empty
-// primitive asks before practising.
+// primitive asks before practising; a stretch is demonstrated from where the robot was.
 #include "ui/teaching_commands.h"
 
 #include <QMessageBox>
@@ -9,6 +9,7 @@
 #include <QStatusBar>
 
 #include "ui/demo_bar.h"
+#include "ui/run_presenter.h"
 #include "ui/teleop_loop.h"
 #include "ui/world_view.h"
 #include "ui_test.h"
@@ -70,6 +71,48 @@ class TeachingCommandsTest : public QObject {
     // Undone like any step.
     w.undoStack().undo();
     QCOMPARE(w.teaching().learner().dataset(1).size(), before);
+  }
+
+  // "Demonstrate from here" on a selected segment: the robot starts where it was at the
+  // segment's first step, moving as it was, the teleop target at its command there; kept, the
+  // points go to the run's course.
+  void aStretchIsDemonstratedFromWhereTheRobotWas() {
+    ui::MainWindow w(uitest::taught(), {});
+    activate(w);
+    w.setCourse(core::CourseId::region("straight"));
+    w.practice();
+    w.waitIdle();
+    QTRY_VERIFY(!w.busy());
+    const core::RunRecord* run = w.teaching().history().latestPractice();
+    QVERIFY(run && run->trace.size() > 45);
+    const core::TraceStep at = run->trace[12];
+    // Without a selection it says what is missing and starts nothing.
+    w.action(ui::Command::DemonstrateHere)->trigger();
+    QVERIFY(!w.commands()->demonstrating());
+    QVERIFY2(w.statusBar()->currentMessage().contains("Select a segment"), qPrintable(w.statusBar()->currentMessage()));
+    w.presenter()->select(12, 41);
+    w.action(ui::Command::DemonstrateHere)->trigger();
+    QVERIFY(w.commands()->demonstrating());
+    const sim::Episode* e = w.teleop()->episode();
+    QVERIFY(e);
+    QCOMPARE(e->pose().x, at.x);
+    QCOMPARE(e->pose().theta, at.theta);
+    QCOMPARE(e->observation()[0], at.z[0]);  // its measured velocity
+    QCOMPARE(w.teleop()->teleop().target()[0], at.a[0]);
+    QCOMPARE(w.teleop()->teleop().target()[1], at.a[1]);
+    const std::size_t before = w.teaching().learner().dataset(1).size();
+    uitest::key(w.worldView(), Qt::Key_Left);  // the first key takes over: one turn step from the command
+    QTRY_VERIFY(w.teleop()->episode()->trace().size() >= 10);
+    uitest::key(w.worldView(), Qt::Key_Escape);
+    QTRY_VERIFY(w.commands()->demoPending());
+    w.action(ui::Command::KeepDemo)->trigger();
+    w.waitIdle();
+    QTRY_VERIFY(!w.busy());
+    const core::RunRecord& kept = w.teaching().history().runs.back();
+    QVERIFY(kept.kind == core::RunKind::Demo);
+    QVERIFY(kept.course == core::CourseId::region("straight"));
+    QCOMPARE(kept.trace.front().x, at.x);
+    QCOMPARE(w.teaching().learner().dataset(1).size(), before + kept.trace.size());
   }
 
   void aDiscardedDemonstrationLeavesNoTrace() {
