@@ -56,6 +56,7 @@ bool TeachingCommands::demonstrating() const { return pending_ || p_.teleop->act
 void TeachingCommands::demonstrate() {
   if (busy() || demonstrating()) return;
   const core::CourseId c = p_.toolbar->course();
+  take_over_.clear();
   p_.teleop->start(t_->arena(), c, t_->nextSeed(core::RunKind::Demo));
   p_.shown->beginDemo(c);
   p_.shown->demoStepped(*p_.teleop->episode());  // the robot at its start, before the first step
@@ -72,6 +73,7 @@ void TeachingCommands::demonstrateFrom(const core::RunRecord& run, int first, in
   } catch (const std::exception& e) {
     return emit message(QString::fromStdString(e.what()), 5000);
   }
+  take_over_ = tr("at step %1 of run #%2").arg(first).arg(run.id);
   p_.teleop->start(t_->arena(), s, t_->nextSeed(core::RunKind::Demo));
   p_.shown->beginDemo(s.course);
   p_.shown->demoStepped(*p_.teleop->episode());
@@ -88,6 +90,13 @@ void TeachingCommands::demoProgress() {
   const QString speeds = tr("target v %1 m/s, ω %2 rad/s · t %3 s").arg(a[0], 0, 'f', 2).arg(a[1], 0, 'f', 2).arg(e.time(), 0, 'f', 1);
   switch (p_.teleop->state()) {
     case TeleopLoop::State::Waiting:
+      if (!take_over_.isEmpty())
+        return p_.demo_bar->showDriving(tr("Ready to take over %1 on the %2, where the robot drove at v %3 m/s, ω %4 rad/s: "
+                                           "the first arrow key drives on from there (each press ±0.1 m/s or ±0.25 rad/s), "
+                                           "Space pauses, Esc ends.")
+                                            .arg(take_over_, where)
+                                            .arg(a[0], 0, 'f', 2)
+                                            .arg(a[1], 0, 'f', 2));
       return p_.demo_bar->showDriving(tr("Ready to demonstrate on the %1: press ↑ to start (each press +0.1 m/s), ←/→ "
                                          "turn (±0.25 rad/s per press), Space pauses, Esc ends.")
                                           .arg(where));

@@ -65,6 +65,7 @@ class TeachingCommands : public QObject {
   Parts p_;
   sim::Teaching* t_ = nullptr;
   bool pending_ = false;
+  QString take_over_;  // for a stretch: where the hands take over (the bar says it); else empty
 };
 
 }  // namespace scaffold::ui

@@ -73,7 +73,7 @@ class TeachingCommandsTest : public QObject {
     QCOMPARE(w.teaching().learner().dataset(1).size(), before);
   }
 
-  // "Demonstrate from here" on a selected segment: the robot starts where it was at the
+  // "Demonstrate here" on a selected segment: the robot starts where it was at the
   // segment's first step, moving as it was, the teleop target at its command there; kept, the
   // points go to the run's course.
   void aStretchIsDemonstratedFromWhereTheRobotWas() {
@@ -100,6 +100,8 @@ class TeachingCommandsTest : public QObject {
     QCOMPARE(e->observation()[0], at.z[0]);  // its measured velocity
     QCOMPARE(w.teleop()->teleop().target()[0], at.a[0]);
     QCOMPARE(w.teleop()->teleop().target()[1], at.a[1]);
+    QVERIFY2(w.demoBar()->text().contains(QString("Ready to take over at step 12 of run #%1").arg(run->id)),
+             qPrintable(w.demoBar()->text()));
     const std::size_t before = w.teaching().learner().dataset(1).size();
     uitest::key(w.worldView(), Qt::Key_Left);  // the first key takes over: one turn step from the command
     QTRY_VERIFY(w.teleop()->episode()->trace().size() >= 10);
