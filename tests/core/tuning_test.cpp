@@ -144,8 +144,9 @@ TEST(Tuning, AWarmStartRefinesThePreviousBandwidth) {
   const Dataset d = synthetic(400, 6);
   const TuningConfig cfg;
   const InvBandwidth base = baseInvBandwidth(observationMatrix(d));
-  // From a poor start the refinement never ends worse than where it started ...
-  const InvBandwidth start = base * 0.25;
+  // From a poor start the refinement never ends worse than where it started ... (0.3 is no
+  // power of sqrt2, so a search that ignored the start could not end on start's lattice)
+  const InvBandwidth start = base * 0.3;
   const InvBandwidth s = tuneRegression(d, cfg, {}, &start);
   EXPECT_LT(cvAt(d, s, cfg), cvAt(d, start, cfg));
   // ... and it moves by steps of at most x2: every factor is start's times a power of sqrt2.
