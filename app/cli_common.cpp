@@ -2,6 +2,7 @@
 
 #include <QCoreApplication>
 #include <QFileInfo>
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
@@ -103,6 +104,10 @@ void addProtocolOptions(QCommandLineParser& p) {
   p.addOption({"track", "Track file (default: the paper track).", "FILE"});
   p.addOption({"generalise", "Also evaluate the final SF_F on this track (repeatable; default: resources/tracks/tight.json "
                              "and shuffle.json; \"none\" for none).", "FILE"});
+  p.addOption({"keep-traces", "Runs whose full trace (observations, actions) the sessions keep: a number, or \"all\" "
+                              "(default 5; older runs keep their path). For `export --format robomimic`.", "N"});
+  p.addOption({"methods", "Teaching methods, comma-separated, among fps, demo, dagger, hgdagger (default fps,demo; "
+                          "fps and demo always: the paper's comparison). docs/methods.md.", "LIST"});
 }
 
 ProtocolSetup protocolSetup(const QCommandLineParser& p) {
@@ -111,6 +116,19 @@ ProtocolSetup protocolSetup(const QCommandLineParser& p) {
   for (const char* r : {"left", "straight", "right"})
     if (!s.track->region(r)) throw UsageError(s.track_path + ": the protocol needs a region named \"" + r + "\"");
   s.quick = p.isSet("quick");
+  if (p.isSet("keep-traces")) {
+    const std::string k = str(p.value("keep-traces"));
+    if (k == "all") s.keep_full_traces = 1'000'000;
+    else s.keep_full_traces = static_cast<int>(integerOption(p, "keep-traces", 5, 0, 1'000'000));
+  }
+  try {
+    s.methods = sim::parseMethods(p.isSet("methods") ? str(p.value("methods")) : "fps,demo");
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--methods: ") + e.what());
+  }
+  const auto has = [&](sim::Method m) { return std::find(s.methods.begin(), s.methods.end(), m) != s.methods.end(); };
+  if (!has(sim::Method::Fps) || !has(sim::Method::Demo))
+    throw UsageError("--methods: fps and demo always run (the paper's comparison); add dagger and/or hgdagger to them");
   QStringList gen = p.values("generalise");
   if (gen.isEmpty())
     gen = {QString::fromStdString(resourcePath("resources/tracks/tight.json")),
@@ -125,6 +143,8 @@ sim::ProtocolConfig ProtocolSetup::config(std::uint64_t seed, int jobs) const {
   cfg.seed = seed;
   cfg.jobs = jobs;
   cfg.generalisation = generalisation;
+  cfg.methods = methods;
+  cfg.keep_full_traces = keep_full_traces;
   return cfg;
 }
 

@@ -45,6 +45,8 @@ struct ProtocolSetup {
   std::unique_ptr<sim::Track> track;
   std::vector<sim::Track> generalisation;
   bool quick = false;
+  std::vector<sim::Method> methods;
+  int keep_full_traces = 5;
   sim::ProtocolConfig config(std::uint64_t seed, int jobs) const;
 };
 ProtocolSetup protocolSetup(const QCommandLineParser& p);  // UsageError for a bad track

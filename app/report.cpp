@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "app/plots.h"
+#include "app/report_methods.h"
 #include "core/atomic_file.h"
 
 namespace scaffold::app {
@@ -78,13 +79,15 @@ nlohmann::json resultsJson(const ReportInput& in) {
   }
   nlohmann::json dev = nlohmann::json::object();
   for (const auto& [name, d] : in.res.development)
-    dev[name] = {{"practice_runs", d.practice_runs}, {"datapoints", d.datapoints}, {"stop_reason", d.stop_reason}};
+    dev[name] = {{"practice_runs", d.practice_runs}, {"datapoints", d.datapoints}, {"stop_reason", d.stop_reason},
+                 {"teacher", effortJson(d.effort, in.cfg.effort)}};
   nlohmann::json curve = nlohmann::json::array();
   for (const auto& c : in.res.learning_curve)
     curve.push_back({{"practice_runs", c.practice_runs}, {"completion_mean", c.summary.completion_mean},
                      {"completion_std", c.summary.completion_std}, {"speed_mean", c.summary.speed_mean}});
   return {{"seed", in.cfg.seed}, {"track", in.track.name()}, {"quick", in.cfg.quick}, {"policies", pol},
-          {"development", dev}, {"learning_curve", curve}};
+          {"development", dev}, {"learning_curve", curve}, {"methods", methodsJson(in.res, in.cfg.effort)},
+          {"effort_model", effortModelJson(in.cfg.effort)}};
 }
 
 std::string reportMarkdown(const ReportInput& in) {
@@ -166,6 +169,7 @@ std::string reportMarkdown(const ReportInput& in) {
         << pm(e.summary.speed_mean, e.summary.speed_mean_std, 2) << " | " << e.summary.complete << "/" << e.summary.runs << " |\n";
     }
   if (any_gen) o << "\n";
+  o << methodsMarkdown(r, in.cfg.effort);
   o << "Stop reasons: ";
   bool first = true;
   for (const auto& [name, d] : r.development)
@@ -221,7 +225,8 @@ std::string reportMarkdown(const ReportInput& in) {
 
 const std::vector<std::string>& outputNames() {
   static const std::vector<std::string> names = {
-      "results.json", "report.md", "evaluations.csv", "learning_curve.csv", "session.json", "session_demo.json",
+      "results.json", "report.md", "evaluations.csv", "learning_curve.csv", "methods_curve.csv", "session.json",
+      "session_demo.json",
       "fig3_selection.png", "fig4_completion_primitives.png", "fig5_speed_primitives.png", "fig6_learning_curve.png",
       "fig7_completion_scaffolded.png", "fig8_speed_scaffolded.png"};
   return names;
@@ -248,6 +253,7 @@ void writeOutputs(const ReportInput& in, const std::string& dir) {
   for (const auto& c : r.learning_curve)
     lc << c.practice_runs << "," << c.summary.completion_mean << "," << c.summary.completion_std << "," << c.summary.speed_mean << "\n";
   core::writeFileAtomic(path("learning_curve.csv"), lc.str());
+  core::writeFileAtomic(path("methods_curve.csv"), methodsCurveCsv(r, in.cfg.effort));
   core::Session fps = r.session, md = r.demo_session;
   fps.track_file = md.track_file = in.track_path;
   core::saveSession(path("session.json"), fps);

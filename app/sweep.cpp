@@ -10,6 +10,7 @@
 
 #include "app/cli_common.h"
 #include "app/plots.h"
+#include "app/sweep_methods.h"
 #include "core/atomic_file.h"
 #include "core/stats.h"
 
@@ -140,7 +141,7 @@ json sweepSummary(const std::vector<std::pair<std::uint64_t, json>>& seeds) {
   const json& first = seeds.front().second;
   return {{"format", "scaffold-sweep"}, {"version", 1}, {"track", first.value("track", "")},
           {"quick", first.value("quick", false)}, {"seeds", seed_list}, {"policies", policies},
-          {"development", development}};
+          {"development", development}, {"methods", methodsSummary(seeds, policies)}};
 }
 
 namespace {
@@ -198,6 +199,7 @@ std::string sweepMarkdown(const json& sm) {
     << (sm["quick"].get<bool>() ? "quick mode" : "full protocol") << ", " << sm["seeds"].size() << " seeds ("
     << seeds << "). Each seed is one whole reproduction (`seed-<N>/report.md`).\n\n";
   o << goalsMarkdown(sm);
+  o << methodsSweepMarkdown(sm);
   o << "## Policies\n\nCompletion and mean speed: the median over seeds [min, max], and mean ± sd. Success: "
        "complete runs over every evaluation run of every seed, with the Wilson 95 % interval.\n\n";
   o << "| policy | course | completion % median [min, max] | mean ± sd | speed m/s median [min, max] | success | Wilson 95 % |\n";

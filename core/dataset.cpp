@@ -20,6 +20,8 @@ OriginBreakdown breakdown(const Dataset& d) {
     switch (p.origin.kind) {
       case OriginKind::Demo: ++b.demo; break;
       case OriginKind::Credit: ++b.credit; break;
+      case OriginKind::Label: ++b.label; break;
+      case OriginKind::Intervention: ++b.intervention; break;
       case OriginKind::Operator:
         if (p.origin.op >= 0 && p.origin.op < 9) ++b.op[static_cast<std::size_t>(p.origin.op)];
         break;

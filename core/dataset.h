@@ -7,7 +7,10 @@
 
 namespace scaffold::core {
 
-enum class OriginKind { Demo = 0, Credit = 1, Operator = 2 };
+// Demo: a demonstration's step; Credit / Operator: a feedback item's point; Label: the action a
+// teacher labelled at an observation a practice run visited (DAgger); Intervention: a step a
+// teacher drove after taking over a practice run (HG-DAgger).
+enum class OriginKind { Demo = 0, Credit = 1, Operator = 2, Label = 3, Intervention = 4 };
 
 struct Origin {
   OriginKind kind = OriginKind::Demo;
@@ -37,7 +40,7 @@ struct Dataset {
 
 // Counts of points per origin: demo, credit, and each operator 0..8.
 struct OriginBreakdown {
-  std::size_t demo = 0, credit = 0;
+  std::size_t demo = 0, credit = 0, label = 0, intervention = 0;
   std::array<std::size_t, 9> op{};
 };
 OriginBreakdown breakdown(const Dataset& d);

@@ -85,18 +85,30 @@ void Learner::addPoints(int j, const std::vector<DataPoint>& pts) {
 }
 
 RouteCounts Learner::addDemonstration(const std::vector<TraceStep>& trace, PolicyId into, int demo_id) {
+  std::vector<std::pair<int, Act>> given;
+  given.reserve(trace.size());
+  for (std::size_t i = 0; i < trace.size(); ++i) given.emplace_back(static_cast<int>(i), trace[i].a);
+  return addTeacherPoints(trace, given, into, {OriginKind::Demo, -1, -1, demo_id});
+}
+
+RouteCounts Learner::addTeacherPoints(const std::vector<TraceStep>& trace, const std::vector<std::pair<int, Act>>& given,
+                                      PolicyId into, Origin origin) {
   // Every target is found before any point is added: routing sees the policies as they were.
   std::vector<std::vector<DataPoint>> add(datasets_.size());
-  for (const auto& st : trace) {
+  for (const auto& [i, a] : given) {
+    if (i < 0 || i >= static_cast<int>(trace.size()))
+      throw std::invalid_argument("step " + std::to_string(i) + " is outside the execution's " +
+                                  std::to_string(trace.size()) + " steps");
+    const Obs& z = trace[static_cast<std::size_t>(i)].z;
     int target;
     if (into.isScaffold()) {
-      const PolicyOutput o = scaffold(st.z);
+      const PolicyOutput o = scaffold(z);
       if (o.selected < 0) continue;
       target = routeTarget(o.selected, o.strong, primitiveCount(), 2);
     } else {
       target = into.dataset();
     }
-    add.at(static_cast<std::size_t>(target)).push_back({st.z, st.a, {OriginKind::Demo, -1, -1, demo_id}});
+    add.at(static_cast<std::size_t>(target)).push_back({z, a, origin});
   }
   RouteCounts counts(datasets_.size(), 0);
   for (std::size_t j = 0; j < add.size(); ++j) {

@@ -9,6 +9,7 @@
 #pragma once
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/dataset.h"
@@ -101,6 +102,12 @@ class Learner {
   // that prediction's support (so the policies must be up to date). Steps where no dataset
   // can be selected (all empty) are skipped. Returns the counts per dataset.
   RouteCounts addDemonstration(const std::vector<TraceStep>& trace, PolicyId into, int demo_id);
+  // Points a teacher gave on a practice run: for each (step index, action), the step's z with
+  // that action and `origin` (Label or Intervention, run = the practice run's id), placed as a
+  // demonstration's steps are (see addDemonstration). std::invalid_argument for a step outside
+  // the trace.
+  RouteCounts addTeacherPoints(const std::vector<TraceStep>& trace, const std::vector<std::pair<int, Act>>& given,
+                               PolicyId into, Origin origin);
   // Makes the points of one feedback item from an execution trace and adds each to the
   // dataset the routing rule picks (phase 1: the dataset that predicted it). Steps without a
   // predicting dataset (teleoperation) are skipped. Returns the counts per dataset.

@@ -92,15 +92,15 @@ json configJson(const LearnerConfig& c, int keep_full) {
 json traceJson(const RunRecord& r) {
   json x = json::array(), y = json::array(), th = json::array(), t = json::array(), sel = json::array(),
        lvl = json::array(), strong = json::array(), nn = json::array(), prog = json::array(), z = json::array(),
-       a = json::array();
+       a = json::array(), mode = json::array();
   for (const auto& s : r.trace) {
     x.push_back(s.x), y.push_back(s.y), th.push_back(s.theta), t.push_back(s.t), sel.push_back(s.selected);
     lvl.push_back(s.support_level), strong.push_back(s.strong ? 1 : 0), nn.push_back(s.nn_distance);
-    prog.push_back(s.progress);
+    prog.push_back(s.progress), mode.push_back(static_cast<int>(s.mode));
     if (r.full_trace) z.push_back(vec(s.z)), a.push_back(vec(s.a));
   }
   json j = {{"x", x}, {"y", y}, {"theta", th}, {"t", t}, {"selected", sel}, {"support_level", lvl},
-            {"strong", strong}, {"nn_distance", nn}, {"progress", prog}};
+            {"strong", strong}, {"nn_distance", nn}, {"progress", prog}, {"mode", mode}};
   if (r.full_trace) j["z"] = z, j["a"] = a;
   return j;
 }
@@ -211,6 +211,7 @@ void writeTrace(std::string& o, int indent, const RunRecord& r) {
   };
   std::vector<std::pair<const char*, Column>> cols;
   if (r.full_trace) cols.emplace_back("a", vecColumn([](const TraceStep& s) { return s.a; }));
+  cols.emplace_back("mode", num([](const TraceStep& s) { return static_cast<int>(s.mode); }));
   cols.emplace_back("nn_distance", num([](const TraceStep& s) { return s.nn_distance; }));
   cols.emplace_back("progress", num([](const TraceStep& s) { return s.progress; }));
   cols.emplace_back("selected", num([](const TraceStep& s) { return s.selected; }));

@@ -14,7 +14,9 @@
 
 namespace scaffold::core {
 
-constexpr int kSessionVersion = 1;
+// 2: each trace step records who drove it ("mode"); version 1 files, which lack it, are read
+// with the mode their run's kind implies.
+constexpr int kSessionVersion = 2;
 
 // What a session file may hold. Chosen so that opening any accepted session takes seconds on
 // a 2-core machine (docs/reliability.md gives the measured worst cases): the support model's

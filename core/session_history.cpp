@@ -11,9 +11,11 @@ namespace {
 
 // ---- traces -----------------------------------------------------------------------------
 
-enum Column { X, Y, Theta, T, Selected, Level, Strong, Nn, Progress, Z, A, kColumns };
+// Mode is optional (version 1 files lack it); the columns before it are required for every run,
+// z and a for runs that keep their full trace.
+enum Column { X, Y, Theta, T, Selected, Level, Strong, Nn, Progress, Mode, Z, A, kColumns };
 constexpr const char* kColumnNames[kColumns] = {"x", "y", "theta", "t", "selected", "support_level",
-                                                "strong", "nn_distance", "progress", "z", "a"};
+                                                "strong", "nn_distance", "progress", "mode", "z", "a"};
 constexpr int width(int c) { return c == Z ? kObsDim : c == A ? kActDim : 1; }
 
 // The columns of one trace. The first column to arrive is kept in a flat buffer; its length
@@ -53,7 +55,7 @@ class Trace final : public JsonHandler {
     explicit Cell(Trace& t) : t(t) {}
     Trace& t;
     const char* expects() const override {
-      return t.col_ == Selected || t.col_ == Level || t.col_ == Strong ? "an integer" : "a number";
+      return t.col_ == Selected || t.col_ == Level || t.col_ == Strong || t.col_ == Mode ? "an integer" : "a number";
     }
     void scalar(JsonReader& r, json&& v) override { t.value(r, v); }
   };
@@ -96,6 +98,7 @@ class Trace final : public JsonHandler {
       case Selected: x = static_cast<double>(Node::integer(v, -1, static_cast<long long>(kMaxSessionDatasets) - 1, ptr)); break;
       case Level: x = static_cast<double>(Node::integer(v, 0, 16, ptr)); break;
       case Strong: x = static_cast<double>(Node::integer(v, 0, 1, ptr)); break;
+      case Mode: x = static_cast<double>(Node::integer(v, -1, 1, ptr)); break;
       case Z: case A: x = Node::number(v, -kMaxAbsValue, kMaxAbsValue, ptr); break;
       default: x = Node::number(v, -1e300, 1e300, ptr);
     }
@@ -116,6 +119,7 @@ class Trace final : public JsonHandler {
       case Strong: s.strong = x != 0; break;
       case Nn: s.nn_distance = x; break;
       case Progress: s.progress = x; break;
+      case Mode: s.mode = static_cast<ActionMode>(static_cast<int>(x)); break;
       case Z: s.z[k] = x; break;
       case A: s.a[k] = x; break;
     }
@@ -239,7 +243,15 @@ class RunEntry final : public JsonHandler {
     if (!has_trace_) h.fail("missing required field \"trace\"");
     const std::string tp = r.pointer() + "/trace";
     for (int c = 0; c < (rr.full_trace ? kColumns : Z); ++c)
-      if (!(trace_.present() & (1u << c))) throw LoadError(tp, "missing required field \"" + std::string(kColumnNames[c]) + "\"");
+      if (c != Mode && !(trace_.present() & (1u << c)))
+        throw LoadError(tp, "missing required field \"" + std::string(kColumnNames[c]) + "\"");
+    if (!(trace_.present() & (1u << Mode))) {  // a version 1 file: a demonstration is teleoperated throughout
+      const ActionMode m = rr.kind == RunKind::Demo ? ActionMode::Teleop : ActionMode::Robot;
+      for (auto& st : rr.trace) st.mode = m;
+    }
+    for (const auto& st : rr.trace)
+      if (rr.kind == RunKind::Demo && st.mode != ActionMode::Teleop)
+        throw LoadError(tp + "/mode", "a demonstration's steps are all teleoperated (-1)");
     if (!rr.full_trace)  // z and a are not kept for such runs, even when the file has them
       for (auto& st : rr.trace) st.z.setZero(), st.a.setZero();
     RunFacts f;

@@ -54,7 +54,7 @@ class PointRow final : public JsonHandler {
     const auto ptr = [&] { return r.pointer(); };
     switch (col_) {
       case 6: case 7: p_.a[static_cast<int>(col_ - 6)] = Node::number(v, -kMaxAbsValue, kMaxAbsValue, ptr); break;
-      case 8: p_.origin.kind = static_cast<OriginKind>(Node::integer(v, 0, 2, ptr)); break;
+      case 8: p_.origin.kind = static_cast<OriginKind>(Node::integer(v, 0, 4, ptr)); break;
       case 9: p_.origin.op = static_cast<int>(Node::integer(v, -1, 8, ptr)); break;
       case 10: p_.origin.param = static_cast<int>(Node::integer(v, -1, 2, ptr)); break;
       case 11: p_.origin.run = static_cast<int>(Node::integer(v, -1, 1'000'000'000, ptr)); break;
@@ -179,7 +179,6 @@ class Root final : public JsonHandler {
 void checkFormatAndVersion(const Node& n) {
   if (n.at("format").string() != "scaffold-session")
     n.at("format").fail("not a Scaffold session (expected \"scaffold-session\")");
-  // Only version 1 exists: nothing to migrate yet.
   const Node v = n.at("version");
   const json& j = v.raw();
   if (!j.is_number_integer()) v.fail(std::string("expected an integer, found ") + j.type_name());

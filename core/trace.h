@@ -9,6 +9,10 @@
 
 namespace scaffold::core {
 
+// Who drove a step, as robomimic's human-in-the-loop datasets tag it: a person teleoperating a
+// demonstration, the robot's own policy, or a person who took over a practice run.
+enum class ActionMode : int { Teleop = -1, Robot = 0, Intervention = 1 };
+
 struct TraceStep {
   Obs z = Obs::Zero();
   Act a = Act::Zero();       // the action the policy predicted (clamped), before actuation noise
@@ -19,6 +23,7 @@ struct TraceStep {
   bool strong = false;       // strongly supported (kappa = strong kappa)
   int support_level = 0;     // index into the display kappas; == kappas.size() when weak
   double progress = 0;       // arc length along the course driven so far, metres
+  ActionMode mode = ActionMode::Robot;
 };
 
 enum class Outcome { Success, OffTrack, Stopped, Timeout, Aborted };

@@ -1,7 +1,8 @@
 # The racetrack world: no Qt here.
 add_library(scaffold_sim STATIC
   track.cpp world.cpp camera.cpp features.cpp teleop.cpp episode.cpp policy.cpp evaluation.cpp demonstrator.cpp
-  teacher.cpp teaching.cpp protocol.cpp replay.cpp support_map.cpp reference.cpp cloning.cpp)
+  teacher.cpp teaching.cpp protocol.cpp replay.cpp support_map.cpp reference.cpp cloning.cpp
+  methods.cpp intervention.cpp)
 # The workstation's teacher suggestions and its example session.
 target_sources(scaffold_sim PRIVATE suggestions.cpp example.cpp)
 target_link_libraries(scaffold_sim PUBLIC scaffold_core box2d::box2d ${OpenCV_LIBS})

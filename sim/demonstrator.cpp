@@ -1,5 +1,6 @@
 #include "sim/demonstrator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -12,6 +13,23 @@ double wrap(double a) {
   return a;
 }
 }  // namespace
+
+core::Act wantedAction(const Track& track, const DemonstratorConfig& cfg, const Pose& p, const Track::Projection& proj,
+                       double cruise, double line, double v_now) {
+  // Aim point ahead on the teacher's line.
+  const Pose aim = track.poseAt(proj.s + cfg.lookahead);
+  const double ax = aim.x - line * std::sin(aim.theta), ay = aim.y + line * std::cos(aim.theta);
+  const double bearing = wrap(std::atan2(ay - p.y, ax - p.x) - p.theta);
+  // Speed: cautious where the track ahead curves.
+  double kmax = 0;
+  const double horizon = std::max(1.5, 1.5 * v_now);
+  const auto& sm = track.samples();
+  auto it = std::lower_bound(sm.begin(), sm.end(), proj.s, [](const TrackSample& a, double x) { return a.s < x; });
+  for (; it != sm.end() && it->s <= proj.s + horizon; ++it) kmax = std::max(kmax, std::abs(it->curvature));
+  double v_want = cruise;
+  if (kmax > 1e-6) v_want = std::min(v_want, std::sqrt(cfg.lateral_accel / kmax));
+  return core::Act(v_want, cfg.steer_gain * bearing);
+}
 
 Demonstrator::Demonstrator(const Track& track, const Course& course, std::uint64_t seed, DemonstratorConfig cfg)
     : track_(track), course_(course), cfg_(cfg), teleop_(cfg.teleop) {
@@ -35,19 +53,8 @@ Decision Demonstrator::decide(const core::Obs&, int step, const Pose& pose) {
     const Pose& p = seen_.front();
     proj_ = track_.project(p.x, p.y, have_proj_ ? &proj_ : nullptr);
     have_proj_ = true;
-    // Aim point ahead on the teacher's line.
-    const double s_aim = proj_.s + cfg_.lookahead;
-    const Pose aim = track_.poseAt(s_aim);
-    const double ax = aim.x - line_ * std::sin(aim.theta), ay = aim.y + line_ * std::cos(aim.theta);
-    const double bearing = wrap(std::atan2(ay - p.y, ax - p.x) - p.theta);
-    // Speed: cautious where the track ahead curves.
-    double kmax = 0;
-    const double horizon = std::max(1.5, 1.5 * teleop_.target()[0]);
-    for (const auto& sm : track_.samples())
-      if (sm.s >= proj_.s && sm.s <= proj_.s + horizon) kmax = std::max(kmax, std::abs(sm.curvature));
-    double v_want = cruise_;
-    if (kmax > 1e-6) v_want = std::min(v_want, std::sqrt(cfg_.lateral_accel / kmax));
-    const double w_want = cfg_.steer_gain * bearing;
+    const core::Act want = wantedAction(track_, cfg_, p, proj_, cruise_, line_, teleop_.target()[0]);
+    const double v_want = want[0], w_want = want[1];
     // One key: whichever target is further off, in key steps, beyond half a step.
     const double ev = (v_want - teleop_.target()[0]) / cfg_.teleop.dv;
     const double ew = (w_want - teleop_.target()[1]) / cfg_.teleop.domega;
@@ -59,6 +66,7 @@ Decision Demonstrator::decide(const core::Obs&, int step, const Pose& pose) {
   }
   Decision d;
   d.a = teleop_.target();
+  d.mode = core::ActionMode::Teleop;
   return d;
 }
 

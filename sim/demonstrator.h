@@ -27,6 +27,13 @@ struct DemonstratorConfig {
   TeleopConfig teleop;
 };
 
+// What the teacher wants the robot to do at `pose` (world frame): v toward its cruise, slower
+// where the track within max(1.5 m, 1.5 s at `v_now`) ahead curves (lateral acceleration at
+// most lateral_accel), and omega steering at the point `lookahead` ahead on its line (`line`
+// metres left of the centre). `proj` is the pose's projection on the track. m/s, rad/s.
+core::Act wantedAction(const Track& track, const DemonstratorConfig& cfg, const Pose& pose,
+                       const Track::Projection& proj, double cruise, double line, double v_now);
+
 class Demonstrator : public Controller {
  public:
   // seed: varies cruise and line between demonstrations.

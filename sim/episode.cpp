@@ -66,6 +66,7 @@ void Episode::step(const Decision& d) {
   st.strong = d.strong;
   st.support_level = d.support_level;
   st.progress = best_progress_;
+  st.mode = d.mode;
   trace_.push_back(st);
 
   const bool on_track = world_.step(st.a, act_rng_);

@@ -57,6 +57,7 @@ struct Decision {
   double nn_distance = 0;
   bool strong = false;
   int support_level = 0;
+  core::ActionMode mode = core::ActionMode::Robot;  // who decided: the policy, or a person's keys
 };
 
 class Controller {

@@ -1,8 +1,12 @@
 #include "sim/protocol.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <memory>
+#include <stdexcept>
 
+#include "sim/policy.h"
 #include "sim/teaching.h"
 
 namespace scaffold::sim {
@@ -62,10 +66,15 @@ class Runner {
   }
 
   // A scripted demonstration of course c, kept in `t`.
-  const core::RunRecord& demonstrate(Teaching& t, const core::CourseId& c, std::uint64_t seed,
-                                     core::RouteCounts* added = nullptr) {
+  const core::RunRecord& demonstrate(Teaching& t, const core::CourseId& c, std::uint64_t seed, TeacherEffort& e) {
     Demonstrator hands(arena_.track(), arena_.course(c), seed, cfg_.demonstrator);
-    return t.demonstrate(c, seed, hands, added);
+    core::RouteCounts n;
+    const core::RunRecord& run = t.demonstrate(c, seed, hands, &n);
+    ++e.demonstrations;
+    e.key_presses += hands.keysPressed();
+    e.driven_seconds += run.duration;
+    for (auto x : n) e.datapoints += x;
+    return run;
   }
 
   PolicyEvaluation evaluate(const std::string& name, const core::Learner& l, core::PolicyId policy,
@@ -85,16 +94,51 @@ class Runner {
     return e;
   }
 
-  // The answer to a practice run that did not end practice. FPS: the teacher's feedback items.
-  // The baseline: for each item, a demonstration of its stretch from where the robot was.
-  // Returns the points added.
-  std::size_t answer(Teaching& t, const core::RunRecord& run, const View& view, bool feedback, int j, int i) {
-    std::size_t added = 0;
+  // A practice run of `policy` on course c; hgdagger's is supervised by the teacher, who may
+  // take over (its steps are then data). Adds the run's cost to `e`.
+  const core::RunRecord& practise(Teaching& t, Method m, core::PolicyId policy, const core::CourseId& c,
+                                  std::uint64_t seed, int phase, int j, int i, TeacherEffort& e, int* alone) {
+    const core::RunRecord* run = nullptr;
+    *alone = -1;
+    if (m != Method::HgDagger) {
+      run = &t.practise(policy, c, seed);
+    } else {
+      LearnedPolicy robot(t.learner(), policy);
+      Demonstrator hands(arena_.track(), arena_.course(c), seeds::takeover(cfg_.seed, phase, j, i), cfg_.demonstrator);
+      Supervisor gate(arena_.track(), robot, hands, cfg_.intervention);
+      const EpisodeResult r = arena_.run(c, gate, seed);
+      core::RouteCounts n;
+      run = &t.recordPractice(policy, c, seed, r, &n);
+      for (auto x : n) e.datapoints += x;
+      e.takeovers += gate.takeovers(), e.key_presses += gate.keysPressed();
+      e.driven_seconds += gate.interventionSteps() * arena_.episode().world.dt;
+      *alone = gate.firstTakeoverStep();
+    }
+    ++e.practice_runs;
+    int robot_steps = 0;
+    for (const auto& st : run->trace) robot_steps += st.mode != core::ActionMode::Intervention;
+    e.watched_seconds += robot_steps * arena_.episode().world.dt;
+    return *run;
+  }
+
+  // The answer to a practice run that did not end practice. fps: the teacher's feedback
+  // items. demo: for each item, a demonstration of its stretch from where the robot was.
+  // dagger: labels of the visited observations. hgdagger: none (its take-overs were the
+  // answer). Adds the cost to `e`.
+  void answer(Teaching& t, Method m, const core::RunRecord& run, const View& view, int j, int i, TeacherEffort& e) {
+    if (m == Method::HgDagger) return;
+    if (m == Method::Dagger) {
+      const auto labels = daggerLabels(arena_.track(), cfg_.demonstrator, run.trace, cfg_.label_every);
+      e.labels += static_cast<int>(labels.size());
+      for (auto x : t.giveLabels(labels)) e.datapoints += x;
+      return;
+    }
     const std::vector<core::FeedbackItem> items = teacher_.critique(view);
-    if (feedback) {
+    if (m == Method::Fps) {
+      e.feedback_items += static_cast<int>(items.size());
       for (const auto& item : items)
-        for (auto n : t.giveFeedback(item)) added += n;
-      return added;
+        for (auto n : t.giveFeedback(item)) e.datapoints += n;
+      return;
     }
     std::vector<Stretch> stretches;  // made first: keeping a demonstration adds to the history
     for (const auto& item : items) stretches.push_back(t.stretchOf(run, item.first, item.last));
@@ -105,75 +149,80 @@ class Runner {
       core::RouteCounts n;
       // Full-track demonstrations are routed by the scaffolded policy: it must be up to date
       // for the next one (as in the workstation, which re-derives after each).
-      if (t.demonstrateStretch(stretches[k], seed, hands, &n) && j < 0 && k + 1 < stretches.size()) t.update();
-      for (auto x : n) added += x;
+      const core::RunRecord* kept = t.demonstrateStretch(stretches[k], seed, hands, &n);
+      if (kept && j < 0 && k + 1 < stretches.size()) t.update();
+      for (auto x : n) e.datapoints += x;
+      ++e.stretches, ++e.demonstrations;
+      e.key_presses += hands.keysPressed();
+      // A discarded demonstration was driven too: its length is where the robot left the track.
+      e.driven_seconds += kept ? kept->duration : lastDuration(t, stretches[k], seed);
     }
-    return added;
   }
 
-  // Phase 1 on primitive j's region: practice runs judged by the teacher until it stops; each
-  // run that does not stop it is answered (see answer), then policy j is re-derived. Both
-  // methods share these runs' seeds.
-  Development phase1(Teaching& t, int j, bool feedback) {
-    const core::CourseId c = regionOf(j);
-    const core::PolicyId policy = core::PolicyId::dataset(j);
-    PracticeJudge judge(teacher_, arena_.course(c), cfg_.phase1_budget);
-    Development dev;
-    for (int i = 0;; ++i) {
-      const core::RunRecord& run = t.practise(policy, c, seeds::practice(cfg_.seed, j, i));
-      const View view = t.view(run);
-      const bool stop = judge.record(view, run.completion, run.speed_mean);
-      char buf[160];
-      std::snprintf(buf, sizeof buf, "phase 1 %s %-8s run %2d: %-9s %5.1f%% %.2f m/s", feedback ? "feedback" : "more-demo",
-                    kPrimitives[static_cast<std::size_t>(j)].c_str(), i + 1, core::outcomeName(run.outcome).c_str(),
-                    run.completion, run.speed_mean);
-      if (!stop) {
-        dev.datapoints += answer(t, run, view, feedback, j, i);
-        t.update(policy);
-      }
-      say(buf);
-      if (stop) break;
-    }
-    dev.practice_runs = judge.runs();
-    dev.stop_reason = judge.reason();
-    return dev;
+  // How long a stretch demonstration lasted when it was not kept (run again: it is
+  // deterministic in its seed and start).
+  double lastDuration(const Teaching& t, const Stretch& s, std::uint64_t seed) {
+    Demonstrator hands(arena_.track(), s.along, seed, cfg_.demonstrator);
+    hands.setStartTarget(s.target);
+    return t.arena().run(s.along, hands, seed, s.start).metrics.time;
   }
 
-  // Phase 2 for both methods (the baseline's demonstrated points routed by the FPS rule).
-  // tape[k]: the learner after k practice runs.
-  Development phase2(Teaching& t, bool feedback, std::vector<Checkpoint>& tape, std::vector<CurvePoint>* curve) {
-    const core::CourseId c = core::CourseId::full();
-    const core::PolicyId policy = core::PolicyId::scaffold();
-    PracticeJudge judge(teacher_, arena_.course(c), cfg_.phase2_budget);
+  // Practice with method m on primitive j's region (phase 1) or, for j < 0, on the full track
+  // with the scaffolded policy (phase 2): runs judged by the teacher until it stops; each run
+  // that does not stop it is answered (see answer), then the policies are re-derived. Every
+  // method shares these runs' seeds. tape (phase 2): the learner after k practice runs;
+  // curve (phase 2): samples with the method's effort so far, `before` being the effort
+  // spent before this practice.
+  Development practice(Teaching& t, Method m, int j, std::vector<Checkpoint>* tape, std::vector<CurvePoint>* curve,
+                       const TeacherEffort& before) {
+    const bool full = j < 0;
+    const core::CourseId c = full ? core::CourseId::full() : regionOf(j);
+    const core::PolicyId policy = full ? core::PolicyId::scaffold() : core::PolicyId::dataset(j);
+    PracticeJudge judge(teacher_, arena_.course(c), full ? cfg_.phase2_budget : cfg_.phase1_budget);
     Development dev;
-    const char* label = feedback ? "feedback" : "more-demo";
-    tape.assign(1, checkpointOf(t.learner()));
+    TeacherEffort& e = dev.effort;
+    const std::string label = methodName(m) + (full ? "" : " " + kPrimitives[static_cast<std::size_t>(j)]);
+    if (tape) tape->assign(1, checkpointOf(t.learner()));
     for (int i = 0;; ++i) {
-      if (curve && i % cfg_.curve_every == 0) {
-        curve->push_back({i, curvePoint(t.learner())});
-        char buf[120];
-        std::snprintf(buf, sizeof buf, "learning curve at %d practice runs: completion %.1f%%", i, curve->back().summary.completion_mean);
-        say(buf);
+      if (curve && i % cfg_.curve_every == 0) sample(t, i, before, e, *curve);
+      const std::uint64_t seed = full ? seeds::fullPractice(cfg_.seed, i) : seeds::practice(cfg_.seed, j, i);
+      int alone = -1;
+      const core::RunRecord& run = practise(t, m, policy, c, seed, full ? 2 : 1, j, i, e, &alone);
+      View view = t.view(run);
+      // A run the teacher had to take over is judged as far as the robot got alone.
+      double completion = run.completion;
+      if (alone >= 0) {
+        view.outcome = core::Outcome::Aborted;
+        completion = 100.0 * run.trace[static_cast<std::size_t>(alone)].progress / arena_.course(c).length();
       }
-      const core::RunRecord& run = t.practise(policy, c, seeds::fullPractice(cfg_.seed, i));
-      const View view = t.view(run);
-      const bool stop = judge.record(view, run.completion, run.speed_mean);
-      char buf[160];
-      std::snprintf(buf, sizeof buf, "phase 2 %-9s run %3d: %-9s %5.1f%% %.2f m/s", label, i + 1,
+      const bool stop = judge.record(view, completion, run.speed_mean);
+      char buf[200];
+      std::snprintf(buf, sizeof buf, "phase %d %-16s run %3d: %-9s %5.1f%% %.2f m/s", full ? 2 : 1, label.c_str(), i + 1,
                     core::outcomeName(run.outcome).c_str(), run.completion, run.speed_mean);
-      if (!stop) {
-        dev.datapoints += answer(t, run, view, feedback, -1, i);
-        t.update();
-      }
-      tape.push_back(checkpointOf(t.learner()));
+      if (!stop) answer(t, m, run, view, j, i, e);
+      if (full) t.update();
+      else t.update(policy);
+      if (tape) tape->push_back(checkpointOf(t.learner()));
       say(buf);
       if (stop) break;
     }
     dev.practice_runs = judge.runs();
+    dev.datapoints = e.datapoints;
     dev.stop_reason = judge.reason();
     if (curve && (curve->empty() || curve->back().practice_runs != dev.practice_runs))
-      curve->push_back({dev.practice_runs, curvePoint(t.learner())});
+      sample(t, dev.practice_runs, before, e, *curve);
     return dev;
+  }
+
+  void sample(const Teaching& t, int runs, const TeacherEffort& before, const TeacherEffort& now,
+              std::vector<CurvePoint>& curve) {
+    TeacherEffort total = before;
+    total += now;
+    curve.push_back({runs, curvePoint(t.learner()), total});
+    char buf[120];
+    std::snprintf(buf, sizeof buf, "learning curve at %d practice runs: completion %.1f%%", runs,
+                  curve.back().summary.completion_mean);
+    say(buf);
   }
 
   Summary curvePoint(const core::Learner& l) {
@@ -183,11 +232,13 @@ class Runner {
 
   // PD_I: cfg.demos demonstrations of each primitive on its region, into a new learner whose
   // primitive policies are then derived (the selection is left to the caller).
-  TeachingState initialDemonstrations(bool report) {
-    Teaching t(arena_, {core::Learner(kPrimitives, cfg_.learner), {}});
+  TeachingState initialDemonstrations(bool report, TeacherEffort& e) {
+    core::History h;
+    h.keep_full_traces = cfg_.keep_full_traces;
+    Teaching t(arena_, {core::Learner(kPrimitives, cfg_.learner), std::move(h)});
     for (int j = 0; j < static_cast<int>(kPrimitives.size()); ++j) {
       for (int k = 0; k < cfg_.demos; ++k) {
-        const core::RunRecord& run = demonstrate(t, regionOf(j), seeds::demo(cfg_.seed, j, k));
+        const core::RunRecord& run = demonstrate(t, regionOf(j), seeds::demo(cfg_.seed, j, k), e);
         if (!report) continue;
         char buf[120];
         std::snprintf(buf, sizeof buf, "demonstration %-8s %d: %s, %zu points", kPrimitives[static_cast<std::size_t>(j)].c_str(),
@@ -200,8 +251,9 @@ class Runner {
   }
 
   core::Session soak(int runs, const SoakCallback& after_run) {
-    Teaching fps(arena_, initialDemonstrations(false));
-    for (int j = 0; j < static_cast<int>(kPrimitives.size()); ++j) phase1(fps, j, true);
+    TeacherEffort e;
+    Teaching fps(arena_, initialDemonstrations(false, e));
+    for (int j = 0; j < static_cast<int>(kPrimitives.size()); ++j) practice(fps, Method::Fps, j, nullptr, nullptr, e);
     fps.update();
     fps.setPhase(2);
     const core::CourseId c = core::CourseId::full();
@@ -219,45 +271,75 @@ class Runner {
     return fps.image();
   }
 
+  // One method from the shared demonstrations: phase 1 on every primitive, the selection,
+  // phase 2; its developments and curve into res. Returns the teaching at its end, and sets
+  // the learners after phase 1 (sfi) and the phase-2 tape for the STAR policies.
+  std::unique_ptr<Teaching> teach(Method m, const TeachingState& pdi, const TeacherEffort& pdi_effort, ProtocolResult& res,
+                                  core::Learner& after_phase1, std::vector<Checkpoint>& tape) {
+    const auto N = static_cast<int>(kPrimitives.size());
+    const char L = methodLetter(m);
+    auto t = std::make_unique<Teaching>(arena_, pdi);
+    MethodResult mr;
+    mr.method = m;
+    mr.final_policy = std::string("S") + L + "_F";
+    mr.effort = pdi_effort;
+    for (int j = 0; j < N; ++j) {
+      Development d = practice(*t, m, j, nullptr, nullptr, mr.effort);
+      mr.effort += d.effort;
+      res.development[std::string("P") + L + "_F." + kPrimitives[static_cast<std::size_t>(j)]] = std::move(d);
+    }
+    t->update();
+    t->setPhase(2);
+    after_phase1 = t->learner();
+    Development d = practice(*t, m, -1, &tape, &mr.curve, mr.effort);
+    mr.effort += d.effort;
+    res.development[mr.final_policy] = std::move(d);
+    res.methods.push_back(std::move(mr));
+    return t;
+  }
+
   ProtocolResult run() {
     ProtocolResult res;
     const auto N = static_cast<int>(kPrimitives.size());
-    // PD_I, then the two arms from the same demonstrations (and the same history of them).
-    Teaching fps(arena_, initialDemonstrations(true));
-    fps.update();
-    Teaching md(arena_, fps.state());
-    const core::Learner pdi = fps.learner();
+    // PD_I, then every method from the same demonstrations (and the same history of them).
+    TeacherEffort pdi_effort;
+    Teaching first(arena_, initialDemonstrations(true, pdi_effort));
+    first.update();
+    const TeachingState pdi_state = first.state();
+    const core::Learner pdi = first.learner();
+    res.development["PD_I"] = {0, pdi_effort.datapoints, "", pdi_effort};
 
-    // Phase 1, both methods; then the selection over the primitives' datasets.
-    for (int j = 0; j < N; ++j) {
-      res.development["PF_F." + kPrimitives[static_cast<std::size_t>(j)]] = phase1(fps, j, true);
-      res.development["PD_F." + kPrimitives[static_cast<std::size_t>(j)]] = phase1(md, j, false);
+    // Each method: phase 1, the selection over the primitives' datasets, phase 2.
+    std::map<Method, core::Learner> phase1;
+    std::map<Method, std::vector<Checkpoint>> tapes;
+    std::map<Method, std::unique_ptr<Teaching>> arms;
+    for (Method m : cfg_.methods) {
+      core::Learner l = pdi;
+      arms[m] = teach(m, pdi_state, pdi_effort, res, l, tapes[m]);
+      phase1.emplace(m, std::move(l));
     }
-    fps.update();
-    md.update();
-
-    // Phase 2, both methods; then both after the same number of practice runs n*.
-    fps.setPhase(2);
-    md.setPhase(2);
-    const core::Learner sdi = md.learner(), sfi = fps.learner();  // also PD_F and PF_F
-    std::vector<Checkpoint> md_tape, fps_tape;
-    res.development["SD_F"] = phase2(md, false, md_tape, nullptr);
-    res.development["SF_F"] = phase2(fps, true, fps_tape, &res.learning_curve);
+    Teaching& fps = *arms.at(Method::Fps);
+    Teaching& md = *arms.at(Method::Demo);
+    res.learning_curve = res.methods.front().curve;
+    // Both paper arms after the same number of practice runs n*.
+    const core::Learner &sfi = phase1.at(Method::Fps), &sdi = phase1.at(Method::Demo);  // also PF_F and PD_F
     const int n_star = std::min(res.development["SD_F"].practice_runs, res.development["SF_F"].practice_runs);
-    const core::Learner star = rebuild(fps.learner(), fps_tape[static_cast<std::size_t>(n_star)]);
-    const core::Learner sd_star = rebuild(md.learner(), md_tape[static_cast<std::size_t>(n_star)]);
-    res.development["SF_STAR"] = {n_star, star.totalPoints() - sfi.totalPoints(), ""};
-    res.development["SD_STAR"] = {n_star, sd_star.totalPoints() - sdi.totalPoints(), ""};
+    const core::Learner star = rebuild(fps.learner(), tapes.at(Method::Fps)[static_cast<std::size_t>(n_star)]);
+    const core::Learner sd_star = rebuild(md.learner(), tapes.at(Method::Demo)[static_cast<std::size_t>(n_star)]);
+    res.development["SF_STAR"] = {n_star, star.totalPoints() - sfi.totalPoints(), "", {}};
+    res.development["SD_STAR"] = {n_star, sd_star.totalPoints() - sdi.totalPoints(), "", {}};
 
     // Evaluation: primitives on their regions, scaffolded policies on the full track, all on
     // the same seeded starts.
     const std::uint64_t es = seeds::evaluation(cfg_.seed);
-    for (const char* set : {"PD_I", "PF_F", "PD_F"}) {
-      const core::Learner& l = std::string(set) == "PD_I" ? pdi : std::string(set) == "PF_F" ? sfi : sdi;
+    const auto primitives = [&](const std::string& set, const core::Learner& l) {
       for (int j = 0; j < N; ++j)
-        res.evaluations.push_back(evaluate(std::string(set) + "." + kPrimitives[static_cast<std::size_t>(j)], l,
+        res.evaluations.push_back(evaluate(set + "." + kPrimitives[static_cast<std::size_t>(j)], l,
                                            core::PolicyId::dataset(j), regionOf(j), cfg_.eval_runs, es));
-    }
+    };
+    primitives("PD_I", pdi);
+    primitives("PF_F", sfi);
+    primitives("PD_F", sdi);
     const core::CourseId full = core::CourseId::full();
     const core::PolicyId scaffold = core::PolicyId::scaffold();
     res.evaluations.push_back(evaluate("SF_I", sfi, scaffold, full, cfg_.eval_runs, es));
@@ -267,6 +349,13 @@ class Runner {
     res.evaluations.push_back(evaluate("SD_STAR", sd_star, scaffold, full, cfg_.eval_runs, es));
     res.evaluations.push_back(evaluate("SD_F", md.learner(), scaffold, full, cfg_.eval_runs, es));
     if (res.selection_runs.size() > 5) res.selection_runs.resize(5);
+    for (Method m : cfg_.methods) {
+      if (m == Method::Fps || m == Method::Demo) continue;
+      const char L = methodLetter(m);
+      primitives(std::string("P") + L + "_F", phase1.at(m));
+      res.evaluations.push_back(evaluate(std::string("S") + L + "_I", phase1.at(m), scaffold, full, cfg_.eval_runs, es));
+      res.evaluations.push_back(evaluate(std::string("S") + L + "_F", arms.at(m)->learner(), scaffold, full, cfg_.eval_runs, es));
+    }
     for (const Track& g : cfg_.generalisation)
       res.evaluations.push_back(evaluate("SF_F@" + g.name(), fps.learner(), scaffold, full, cfg_.eval_runs, es, nullptr, &g));
 
@@ -285,6 +374,9 @@ class Runner {
 }  // namespace
 
 ProtocolResult runProtocol(const Track& track, const ProtocolConfig& cfg, const Progress& progress) {
+  const auto has = [&](Method m) { return std::find(cfg.methods.begin(), cfg.methods.end(), m) != cfg.methods.end(); };
+  if (!has(Method::Fps) || !has(Method::Demo))
+    throw std::invalid_argument("the methods must include fps and demo (the paper's comparison)");
   Runner r(track, cfg, progress);
   return r.run();
 }

@@ -5,7 +5,9 @@
 // practice runs, the smaller of the two), the learning curve, the evaluation of every policy
 // and of SF_F on other tracks. FPS and the baseline get the same teacher, rules, budgets and
 // seeds; the baseline's answer to a practice run is a demonstration of each stretch the
-// teacher would have corrected (docs/teacher.md).
+// teacher would have corrected (docs/teacher.md). Beside them, on request, the interactive-
+// imitation methods DAgger and HG-DAgger with the same phases, budgets, stop rules and seeds
+// (sim/methods.h, docs/methods.md); every method's teacher effort is counted.
 #pragma once
 #include <functional>
 #include <map>
@@ -15,6 +17,8 @@
 #include "core/session.h"
 #include "sim/demonstrator.h"
 #include "sim/evaluation.h"
+#include "sim/intervention.h"
+#include "sim/methods.h"
 #include "sim/teacher.h"
 
 namespace scaffold::sim {
@@ -29,8 +33,16 @@ struct ProtocolConfig {
   int eval_runs = 50;
   int curve_every = 10;       // full-track practice runs between learning-curve samples
   int curve_runs = 10;        // executions per learning-curve sample
+  // The methods taught (fps and demo always: the paper's comparison), in methodName order.
+  std::vector<Method> methods = {Method::Fps, Method::Demo};
+  int label_every = 3;        // dagger: steps between labels (10 Hz)
+  // Runs whose full trace (observations and actions) the sessions keep; older runs keep their
+  // path (core::History::keep_full_traces). `reproduce --keep-traces all` keeps every run's.
+  int keep_full_traces = 5;
   TeacherConfig teacher;
   DemonstratorConfig demonstrator;
+  InterventionConfig intervention;  // hgdagger's gate
+  EffortModel effort;
   EpisodeConfig episode;
   core::LearnerConfig learner;
   // Tracks the final SF_F is also evaluated on, with no further teaching (generalisation).
@@ -43,11 +55,22 @@ struct Development {
   int practice_runs = 0;
   std::size_t datapoints = 0;  // new points added by feedback or demonstration
   std::string stop_reason;
+  TeacherEffort effort;        // what this development cost the teacher
 };
 
 struct CurvePoint {
-  int practice_runs = 0;
+  int practice_runs = 0;  // full-track practice runs so far
   Summary summary;
+  TeacherEffort effort;   // the method's whole effort so far (demonstrations, phase 1, phase 2)
+};
+
+// One method's course through the protocol: its final scaffolded policy (e.g. "SF_F"), the
+// effort of all of it, and its learning curve over full-track practice.
+struct MethodResult {
+  Method method = Method::Fps;
+  std::string final_policy;
+  TeacherEffort effort;
+  std::vector<CurvePoint> curve;
 };
 
 struct PolicyEvaluation {
@@ -60,9 +83,11 @@ struct PolicyEvaluation {
 
 struct ProtocolResult {
   std::vector<PolicyEvaluation> evaluations;  // in report order
-  // "PF_F.left", "PD_F.left", ..., "SF_F", "SF_STAR", "SD_F", "SD_STAR"
+  // "PD_I" (the shared demonstrations), "PF_F.left", "PD_F.left", ..., "SF_F", "SF_STAR",
+  // "SD_F", "SD_STAR", and the other methods' ("PA_F.left", "SA_F", ...)
   std::map<std::string, Development> development;
-  std::vector<CurvePoint> learning_curve;
+  std::vector<CurvePoint> learning_curve;  // fps's (the paper's Fig. 6)
+  std::vector<MethodResult> methods;       // in ProtocolConfig::methods order
   core::Session session;       // FPS: the final SF_F session, with the history of every run
   core::Session demo_session;  // the more-demonstration baseline's final session
   std::vector<std::vector<core::TraceStep>> selection_runs;  // five SF_F full-track runs (Fig. 3)

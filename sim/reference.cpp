@@ -36,6 +36,7 @@ core::Act ReferenceController::act(const core::Obs& z) const {
 Decision ReferenceController::decide(const core::Obs& z, int, const Pose&) {
   Decision dec;
   dec.a = act(z);
+  dec.mode = core::ActionMode::Teleop;  // it stands in for a demonstrating person
   return dec;
 }
 

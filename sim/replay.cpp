@@ -17,7 +17,9 @@ void RunReplay::seek(int k) {
   if (k < episode_->stepIndex()) episode_ = std::make_unique<Episode>(track_, camera_, course_, run_.seed, cfg_);
   while (episode_->stepIndex() < k && !episode_->done()) {
     Decision d;
-    d.a = run_.trace[static_cast<std::size_t>(episode_->stepIndex())].a;
+    const core::TraceStep& st = run_.trace[static_cast<std::size_t>(episode_->stepIndex())];
+    d.a = st.a;
+    d.mode = st.mode;
     episode_->step(d);
   }
 }

@@ -42,6 +42,10 @@ std::uint64_t stretchDemo(std::uint64_t s, int phase, int j, int i, int k) {
   return streamSeed(s, 100000 + 100000 * static_cast<std::uint64_t>(phase) + 10000 * static_cast<std::uint64_t>(j + 1) +
                            10 * static_cast<std::uint64_t>(i) + static_cast<std::uint64_t>(k));
 }
+std::uint64_t takeover(std::uint64_t s, int phase, int j, int i) {
+  return streamSeed(s, 400000 + 100000 * static_cast<std::uint64_t>(phase) + 10000 * static_cast<std::uint64_t>(j + 1) +
+                           static_cast<std::uint64_t>(i));
+}
 std::uint64_t evaluation(std::uint64_t s) { return streamSeed(s, 90000); }
 std::uint64_t workstation(core::RunKind kind, std::uint64_t n, int next_id) {
   // Distinct multipliers keep a demonstration's start apart from a practice run's.
@@ -167,15 +171,32 @@ const core::RunRecord& Teaching::practise(const core::CourseId& c, std::uint64_t
   return practise(policyFor(c), c, seed);
 }
 
-const core::RunRecord& Teaching::practise(core::PolicyId policy, const core::CourseId& c, std::uint64_t seed) {
-  if (!s_.learner.hasData(policy))
+namespace {
+void requireData(const core::Learner& l, core::PolicyId policy) {
+  if (!l.hasData(policy))
     throw std::runtime_error(policy.isScaffold() ? "no dataset has data yet: demonstrate the primitives first"
-                                                 : "the " + s_.learner.policyName(policy) +
-                                                       " primitive has no data yet: demonstrate it first");
+                                                 : "the " + l.policyName(policy) + " primitive has no data yet: demonstrate it first");
+}
+}  // namespace
+
+const core::RunRecord& Teaching::practise(core::PolicyId policy, const core::CourseId& c, std::uint64_t seed) {
+  requireData(s_.learner, policy);
   LearnedPolicy driver(s_.learner, policy);
-  const EpisodeResult r = arena_->run(c, driver, seed);
+  return recordPractice(policy, c, seed, arena_->run(c, driver, seed));
+}
+
+const core::RunRecord& Teaching::recordPractice(core::PolicyId policy, const core::CourseId& c, std::uint64_t seed,
+                                                const EpisodeResult& r, core::RouteCounts* added) {
+  requireData(s_.learner, policy);
+  const int id = s_.history.takeId();
+  std::vector<std::pair<int, core::Act>> driven;
+  for (std::size_t i = 0; i < r.trace.size(); ++i)
+    if (r.trace[i].mode == core::ActionMode::Intervention) driven.emplace_back(static_cast<int>(i), r.trace[i].a);
+  const core::RouteCounts n =
+      s_.learner.addTeacherPoints(r.trace, driven, policy, {core::OriginKind::Intervention, -1, -1, id});
+  if (added) *added = n;
   if (policy.isScaffold()) s_.history.phase = 2;
-  return record(s_.history.takeId(), core::RunKind::Practice, policy, c, seed, r);
+  return record(id, core::RunKind::Practice, policy, c, seed, r);
 }
 
 View Teaching::view(const core::RunRecord& run) const { return viewOf(run.trace, run.outcome, arena_->course(run.course)); }
@@ -186,6 +207,16 @@ core::RouteCounts Teaching::giveFeedback(const core::FeedbackItem& item) {
   const core::RouteCounts added = s_.learner.applyFeedback(r->trace, item, r->phase, r->id);
   r->feedback.push_back({item, added});
   return added;
+}
+
+core::RouteCounts Teaching::giveLabels(const std::vector<std::pair<int, core::Act>>& labels) {
+  core::RunRecord* r = s_.history.latestPractice();
+  if (!r) throw std::runtime_error("no practice run to label");
+  core::PolicyId into = core::PolicyId::scaffold();
+  if (r->phase == 1 && !s_.learner.policyNamed(r->policy, into))
+    throw std::runtime_error("run " + std::to_string(r->id) + " names an unknown policy \"" + r->policy + "\"");
+  return s_.learner.addTeacherPoints(r->trace, labels, r->phase == 1 ? into : core::PolicyId::scaffold(),
+                                     {core::OriginKind::Label, -1, -1, r->id});
 }
 
 CorrectionPreview Teaching::preview(const core::RunRecord& run, const core::FeedbackItem& item) const {

@@ -58,6 +58,8 @@ std::uint64_t fullDemo(std::uint64_t seed, int i);                 // the baseli
 // The k-th stretch demonstration answering phase-`phase` practice run i (primitive j, or -1
 // for the full track).
 std::uint64_t stretchDemo(std::uint64_t seed, int phase, int j, int i, int k);
+// The teacher's hands when it takes over phase-`phase` practice run i (hgdagger).
+std::uint64_t takeover(std::uint64_t seed, int phase, int j, int i);
 std::uint64_t curve(std::uint64_t seed);                           // learning-curve evaluations
 std::uint64_t evaluation(std::uint64_t seed);                      // final evaluations, every policy
 // The workstation: the n-th run started in the window (n = 1, 2, ...) of a session whose
@@ -146,6 +148,14 @@ class Teaching {
   // phase 2. Throws std::runtime_error when the policy has no data yet.
   const core::RunRecord& practise(const core::CourseId& c, std::uint64_t seed);
   const core::RunRecord& practise(core::PolicyId policy, const core::CourseId& c, std::uint64_t seed);
+  // A practice run of `policy` driven elsewhere (live in the window, or supervised by the
+  // scripted teacher), recorded; the steps a teacher drove after taking over
+  // (ActionMode::Intervention) are added as data, placed as a demonstration's steps are (into
+  // the primitive's dataset, or routed by the FPS rule for the scaffolded policy), origin
+  // Intervention with the run's id. `added`: points per dataset. The policy must be up to
+  // date (it drove the run); std::runtime_error when it has no data.
+  const core::RunRecord& recordPractice(core::PolicyId policy, const core::CourseId& c, std::uint64_t seed,
+                                        const EpisodeResult& r, core::RouteCounts* added = nullptr);
 
   // What the F3MRP view shows of a run: what the scripted teacher judges.
   View view(const core::RunRecord& run) const;
@@ -153,6 +163,9 @@ class Teaching {
   // routed into the learner (phase of the run) and the item recorded with the run. Throws
   // std::runtime_error without such a run, std::invalid_argument for a bad item.
   core::RouteCounts giveFeedback(const core::FeedbackItem& item);
+  // Action labels (step index, action) on the latest practice run (DAgger): placed as a
+  // demonstration's steps are, origin Label with the run's id. Throws as giveFeedback does.
+  core::RouteCounts giveLabels(const std::vector<std::pair<int, core::Act>>& labels);
   // The corrected actions and ghost path of an item on `run` (which needs its full trace).
   CorrectionPreview preview(const core::RunRecord& run, const core::FeedbackItem& item) const;
   // Deletes demonstration `id`: its points from every dataset and its run from the history.

@@ -65,6 +65,7 @@ void TeleopLoop::tick() {
   if (!episode_ || state_ != State::Driving) return timer_.stop();
   sim::Decision d;
   d.a = teleop_.target();
+  d.mode = core::ActionMode::Teleop;
   episode_->step(d);
   emit stepped();
   if (episode_->done()) {

@@ -46,7 +46,7 @@ TEST(SessionHistory, LinearTimeForAMillionRunObjects) {
 }
 
 // Memory: what a session needs in memory is bounded by its file's size. Long traces of "0"
-// take 128 bytes per step from 18 bytes of text; beyond twice the text plus 48 MiB they are
+// take 144 bytes per step from 18 bytes of text; beyond twice the text plus 48 MiB they are
 // refused as they arrive.
 TEST(SessionHistory, MemoryIsBoundedByTheFileSize) {
   json j = goodSession();
@@ -60,13 +60,13 @@ TEST(SessionHistory, MemoryIsBoundedByTheFileSize) {
   std::string zeros = "[";
   for (int i = 0; i < 900'000; ++i) zeros += i ? ",0" : "0";
   zeros += "]";
-  for (const char* c : {"nn_distance", "progress", "selected", "strong", "support_level", "t", "theta", "x", "y"}) {
+  for (const char* c : {"mode", "nn_distance", "progress", "selected", "strong", "support_level", "t", "theta", "x", "y"}) {
     std::string key = "\"";  // (built in steps: GCC 12 warns falsely about the one-line form)
     key.append(c).append("\":[");
     const auto b = text.find(key) + key.size() - 1;
     text.replace(b, text.find(']', b) - b + 1, zeros);
   }
-  EXPECT_NE(sessionTextError(text).find("/history/0/trace/nn_distance: holding this session would take more than"), std::string::npos)
+  EXPECT_NE(sessionTextError(text).find("/history/0/trace/mode: holding this session would take more than"), std::string::npos)
       << sessionTextError(text);
 }
 
@@ -83,4 +83,46 @@ TEST(SessionHistory, TotalStepsAreLimited) {
                                   "runs together)");
   lim.max_total_steps = 12;
   EXPECT_EQ(sessionError(j, lim), "");
+}
+
+TEST(SessionHistory, WhoDroveEachStepRoundTrips) {
+  json j = goodSession();
+  j["history"][0]["trace"]["mode"] = {0, 1, 1};
+  const Session s = sessionFromJson(j);
+  EXPECT_EQ(s.history[0].trace[0].mode, ActionMode::Robot);
+  EXPECT_EQ(s.history[0].trace[2].mode, ActionMode::Intervention);
+  EXPECT_EQ(sessionToJson(s)["history"][0]["trace"]["mode"], json({0, 1, 1}));
+  EXPECT_EQ(sessionToText(s), sessionToJson(s).dump(1) + "\n") << "the streamed writer and the DOM agree";
+  j["history"][0]["trace"]["mode"] = {0, 2, 1};
+  EXPECT_EQ(sessionError(j), "/history/0/trace/mode/1: value 2 is outside [-1, 1]");
+  j["history"][0]["trace"]["mode"] = {0, 1};
+  EXPECT_NE(sessionError(j).find("/history/0/trace/mode: has 2 entries"), std::string::npos) << sessionError(j);
+}
+
+TEST(SessionHistory, AVersionOneFileGetsTheModesItsRunKindsImply) {
+  json j = goodSession();
+  j["version"] = 1;
+  j["history"][0]["trace"].erase("mode");
+  json demo = j["history"][0];
+  demo["id"] = 1, demo["kind"] = "demo", demo["feedback"] = json::array();
+  j["history"].insert(j["history"].begin(), demo);
+  const Session s = sessionFromJson(j);
+  for (const auto& st : s.history[0].trace) EXPECT_EQ(st.mode, ActionMode::Teleop);
+  for (const auto& st : s.history[1].trace) EXPECT_EQ(st.mode, ActionMode::Robot);
+  EXPECT_EQ(sessionToJson(s)["version"], 2);
+  // In any version, a demonstration is teleoperated throughout.
+  j["history"][0]["trace"]["mode"] = {-1, 0, -1};
+  EXPECT_EQ(sessionError(j), "/history/0/trace/mode: a demonstration's steps are all teleoperated (-1)");
+}
+
+TEST(SessionHistory, LabelAndInterventionPointsNameTheirRun) {
+  json j = goodSession();
+  j["datasets"][1]["points"] = {{0, 0, 0, 0, 0, 0, 1, 0, 3, -1, -1, 2}, {0, 0, 0, 0, 0, 0, 1, 0, 4, -1, -1, 2}};
+  const Session s = sessionFromJson(j);
+  EXPECT_EQ(s.datasets[1].points[0].origin.kind, OriginKind::Label);
+  EXPECT_EQ(s.datasets[1].points[1].origin.kind, OriginKind::Intervention);
+  j["datasets"][1]["points"][1][11] = 7;  // no run 7
+  EXPECT_NE(sessionError(j), "");
+  j["datasets"][1]["points"][1][8] = 5;
+  EXPECT_NE(sessionError(j).find("/datasets/1/points/1/8"), std::string::npos) << sessionError(j);
 }

@@ -55,7 +55,9 @@ TEST(SessionRead, VersionsAndOtherFiles) {
   json j = good();
   j["version"] = 2000000000;
   EXPECT_EQ(error(j), "/version: written by a newer Scaffold (session format version 2000000000; this program reads "
-                      "version 1): update Scaffold to open it");
+                      "version 2): update Scaffold to open it");
+  j["version"] = 3;
+  EXPECT_NE(error(j).find("written by a newer Scaffold (session format version 3"), std::string::npos);
   j["version"] = 0;
   EXPECT_EQ(error(j), "/version: unknown session format version 0");
   // A newer version is the explanation even when the file fails earlier (the version comes

@@ -141,3 +141,86 @@ TEST(Protocol, SessionsDoNotDependOnTheNumberOfThreads) {
   EXPECT_EQ(core::sessionToText(one.session), core::sessionToText(result().session));
   EXPECT_EQ(core::sessionToText(one.demo_session), core::sessionToText(result().demo_session));
 }
+
+namespace {
+const sim::ProtocolResult& allMethods() {
+  static const sim::ProtocolResult r = [] {
+    sim::ProtocolConfig c = tiny(2);
+    c.methods = {sim::Method::Fps, sim::Method::Demo, sim::Method::Dagger, sim::Method::HgDagger};
+    return sim::runProtocol(test::paperTrack(), c);
+  }();
+  return r;
+}
+}  // namespace
+
+TEST(Protocol, EveryMethodIsTaughtAndEvaluatedWithItsOwnNames) {
+  const auto& r = allMethods();
+  ASSERT_EQ(r.methods.size(), 4u);
+  const char* finals[] = {"SF_F", "SD_F", "SA_F", "SH_F"};
+  for (std::size_t m = 0; m < 4; ++m) {
+    EXPECT_EQ(r.methods[m].final_policy, finals[m]);
+    EXPECT_EQ(r.development.at(finals[m]).practice_runs, r.methods[m].curve.back().practice_runs);
+  }
+  for (const char* name : {"PA_F.left", "PA_F.straight", "PA_F.right", "SA_I", "SA_F", "PH_F.left", "SH_I", "SH_F"}) {
+    bool found = false;
+    for (const auto& e : r.evaluations) found |= e.name == name;
+    EXPECT_TRUE(found) << name;
+  }
+  // The paper's arms are what they are without the other methods.
+  EXPECT_EQ(core::sessionToText(r.session), core::sessionToText(result().session));
+  EXPECT_EQ(r.development.at("SD_F").datapoints, result().development.at("SD_F").datapoints);
+}
+
+TEST(Protocol, EachMethodCostsTheTeacherItsOwnKindOfEffort) {
+  const auto& r = allMethods();
+  const sim::TeacherEffort& pdi = r.development.at("PD_I").effort;
+  EXPECT_EQ(pdi.demonstrations, 3);  // tiny(): one per primitive
+  EXPECT_GT(pdi.key_presses, 0);
+  EXPECT_GT(pdi.driven_seconds, 1.0);
+  std::size_t demo_steps = 0;
+  for (int j = 0; j < 3; ++j) demo_steps += r.session.history[static_cast<std::size_t>(j)].trace.size();
+  EXPECT_EQ(pdi.datapoints, demo_steps);
+  for (const auto& m : r.methods) {
+    const sim::TeacherEffort& e = m.effort;
+    // Every method's total starts with the same demonstrations and sums its developments.
+    int runs = 0;
+    std::size_t points = pdi.datapoints;
+    for (const auto& [name, d] : r.development)
+      if (name != "PD_I" && name[1] == sim::methodLetter(m.method) && name.find("STAR") == std::string::npos)
+        runs += d.practice_runs, points += d.datapoints;
+    EXPECT_EQ(e.practice_runs, runs) << sim::methodName(m.method);
+    EXPECT_EQ(e.datapoints, points) << sim::methodName(m.method);
+    EXPECT_GT(e.watched_seconds, 0.0);
+    EXPECT_EQ(m.curve.back().effort.seconds(), e.seconds());
+    switch (m.method) {
+      case sim::Method::Fps:
+        EXPECT_GT(e.feedback_items, 0);
+        EXPECT_EQ(e.labels + e.takeovers + e.stretches, 0);
+        break;
+      case sim::Method::Demo:
+        EXPECT_GT(e.stretches, 0);
+        EXPECT_EQ(e.demonstrations, 3 + e.stretches);
+        EXPECT_EQ(e.labels + e.takeovers + e.feedback_items, 0);
+        break;
+      case sim::Method::Dagger:
+        EXPECT_GT(e.labels, 0);
+        EXPECT_EQ(e.feedback_items + e.takeovers + e.stretches, 0);
+        EXPECT_EQ(e.datapoints - pdi.datapoints, static_cast<std::size_t>(e.labels));  // each label one point
+        break;
+      case sim::Method::HgDagger:
+        EXPECT_EQ(e.feedback_items + e.labels + e.stretches, 0);
+        break;
+    }
+  }
+}
+
+TEST(Protocol, HgDaggerTakeOversAreTheOnlyDataItAdds) {
+  const auto& r = allMethods();
+  const sim::MethodResult& hg = r.methods[3];
+  ASSERT_EQ(hg.method, sim::Method::HgDagger);
+  // Driven seconds are the take-over steps; each step became one point (dt = 1/30 s).
+  const std::size_t added = hg.effort.datapoints - r.development.at("PD_I").effort.datapoints;
+  EXPECT_NEAR(hg.effort.driven_seconds - r.development.at("PD_I").effort.driven_seconds, static_cast<double>(added) / 30.0,
+              1e-9);
+  EXPECT_EQ(hg.effort.takeovers > 0, added > 0);
+}
