@@ -41,7 +41,8 @@ int cmdInspect(const QStringList& args) {
     }
     ds.push_back({{"name", l.dataset(j).name},
                   {"size", l.dataset(j).size()},
-                  {"origins", {{"demo", b.demo}, {"credit", b.credit}, {"operators", b.op}}},
+                  {"origins", {{"demo", b.demo}, {"credit", b.credit}, {"operators", b.op}, {"label", b.label},
+                               {"intervention", b.intervention}}},
                   {"inv_bandwidth", vecJson(l.bandwidth(j).s)},
                   {"bandwidth_fixed", l.bandwidth(j).fixed},
                   {"support", {{"lambda", sup.lambda}, {"bin_width", sup.bin_width}, {"mu", sup.mu}, {"sigma", sup.sigma},

@@ -1,4 +1,10 @@
 include(GoogleTest)
+# Under the sanitizers, -O3 makes the test sources (GoogleTest macros, Eigen) about three times
+# slower to compile than -O1 (learner_test.cpp, compiled both ways side by side); their run
+# time is spent in the libraries they call, which keep the build type's optimisation.
+if(SCAFFOLD_SANITIZE)
+  add_compile_options(-O1)
+endif()
 set(SCAFFOLD_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
 set(SCAFFOLD_REPRODUCE_DIR ${CMAKE_CURRENT_BINARY_DIR}/reproduce_quick)
@@ -37,7 +43,7 @@ scaffold_test(learning_tests integration sim/cloning_test.cpp)
 scaffold_test(cli_tests integration app/cli_test.cpp)
 scaffold_test(reproduce_tests integration app/reproduce_test.cpp)
 scaffold_test(render_tests integration app/render_test.cpp)
-scaffold_test(sweep_tests integration app/sweep_test.cpp)
+scaffold_test(sweep_tests integration app/sweep_test.cpp app/sweep_methods_test.cpp app/report_methods_test.cpp)
 add_dependencies(sweep_tests scaffold)
 target_link_libraries(sweep_tests PRIVATE scaffold_cli)
 add_dependencies(render_tests scaffold)

@@ -37,8 +37,11 @@ void DatasetsDock::refresh(const core::Learner& l) {
     std::size_t ops = 0;
     for (auto n : b.op) ops += n;
     const auto& sup = l.support(j);
+    // Points a teacher drove after taking over a practice run, and labels, count as demonstrated.
+    const std::size_t taken = b.intervention + b.label;
+    const QString demo = taken ? tr("%1 (+%2)").arg(b.demo).arg(taken) : QString::number(b.demo);
     const QStringList cells = {QString::fromStdString(l.dataset(j).name), QString::number(l.dataset(j).size()),
-                               QString::number(b.demo), QString::number(b.credit), QString::number(ops),
+                               demo, QString::number(b.credit), QString::number(ops),
                                QString::number(sup.threshold(sup.kappas.front()), 'g', 3),
                                QString::number(sup.threshold(sup.strong_kappa), 'g', 3)};
     for (int c = 0; c < cells.size(); ++c) table_->setItem(j, c, new QTableWidgetItem(cells[c]));
@@ -46,6 +49,10 @@ void DatasetsDock::refresh(const core::Learner& l) {
     for (std::size_t k = 0; k < b.op.size(); ++k)
       if (b.op[k]) tip << tr("operator %1: %2").arg(k).arg(b.op[k]);
     table_->item(j, 4)->setToolTip(tip.join("\n"));
+    table_->item(j, 2)->setToolTip(tr("demonstrated: %1\ndriven after taking over a practice run: %2\nlabelled (DAgger): %3")
+                                       .arg(b.demo)
+                                       .arg(b.intervention)
+                                       .arg(b.label));
   }
 }
 
