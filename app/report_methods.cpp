@@ -65,7 +65,7 @@ std::string methodsMarkdown(const sim::ProtocolResult& r, const sim::EffortModel
        "Every method starts from the same 3 demonstrations per primitive and practises with the same teacher, "
        "budgets, stop rules and practice-run seeds (docs/methods.md). Effort counts everything from the first "
        "demonstration; teacher minutes is the estimate of docs/methods.md.\n\n"
-       "| method | final policy | completion % | speed m/s | full-track runs | datapoints | keys | feedback items | "
+       "| method | final policy | completion % | speed m/s | full-track runs | datapoints (all phases) | keys | feedback items | "
        "stretches | take-overs | labels | driven s | teacher min | first >= 90 % at (runs, teacher min) |\n"
        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& mr : r.methods) {

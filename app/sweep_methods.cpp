@@ -77,7 +77,7 @@ std::string methodsSweepMarkdown(const json& sm) {
        "Wilson 95 % interval. Teacher minutes: the estimate of docs/methods.md, from the first demonstration on. "
        "First >= 90 %: the learning-curve sample (every 10 full-track practice runs) at which the final-policy "
        "completion first reached 90 %, over the seeds that reached it.\n\n"
-       "| method | policy | completion % | success | Wilson 95 % | speed m/s | full-track runs | datapoints | "
+       "| method | policy | completion % | success | Wilson 95 % | speed m/s | practice runs (all phases) | datapoints (all) | "
        "teacher min | first >= 90 %: seeds, runs, teacher min |\n|---|---|---|---|---|---|---|---|---|---|\n";
   char buf[640];
   const auto med = [](const json& s, double scale = 1.0) {
