@@ -2,7 +2,7 @@
 add_library(scaffold_sim STATIC
   track.cpp world.cpp camera.cpp features.cpp teleop.cpp episode.cpp policy.cpp evaluation.cpp demonstrator.cpp
   teacher.cpp teaching.cpp protocol.cpp replay.cpp support_map.cpp reference.cpp cloning.cpp
-  methods.cpp intervention.cpp)
+  methods.cpp intervention.cpp live_practice.cpp)
 # The workstation's teacher suggestions and its example session.
 target_sources(scaffold_sim PRIVATE suggestions.cpp example.cpp)
 target_link_libraries(scaffold_sim PUBLIC scaffold_core box2d::box2d ${OpenCV_LIBS})

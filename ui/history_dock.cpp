@@ -4,6 +4,7 @@
 #include <QPushButton>
 #include <QVBoxLayout>
 
+#include "sim/live_practice.h"
 #include "ui/wording.h"
 
 namespace scaffold::ui {
@@ -38,6 +39,9 @@ QString HistoryDock::describe(const core::RunRecord& r) {
   QString text = QString("#%1 %2 · %3: %4").arg(r.id).arg(demo ? tr("demo") : tr("practice"), courseText(r.course), outcomeText(r.outcome));
   if (r.outcome != core::Outcome::Success) text += tr(" at %1%").arg(r.completion, 0, 'f', 0);
   text += tr(" · %1 m/s").arg(r.speed_mean, 0, 'f', 2);
+  // Practice runs a person took over (live practice): how often, and how long they drove.
+  if (const sim::TakeoverCount n = sim::countTakeovers(r.trace); !demo && n.takeovers > 0)
+    text += tr(" · %1, %2 driven").arg(takeoversText(n.takeovers), stepsText(n.steps));
   if (!r.feedback.empty()) text += r.feedback.size() == 1 ? tr(" · 1 feedback item") : tr(" · %1 feedback items").arg(r.feedback.size());
   return text;
 }

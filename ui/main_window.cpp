@@ -92,7 +92,8 @@ MainWindow::MainWindow(std::unique_ptr<sim::Teaching> t, const QString& path, QW
   // The first words for a newcomer: where to start (a session with runs speaks for itself).
   if (t_->history().runs.empty())
     statusBar()->showMessage(RecentFiles::examplePath().isEmpty()
-                               ? tr("Pick a course, then Demonstrate (Ctrl+D) or Practice run (Ctrl+P). F1 lists the keys.")
+                               ? tr("Pick a course, then Demonstrate (Ctrl+D) or Practice run (Ctrl+P, or live: Ctrl+L). F1 "
+                                    "lists the keys.")
                                : tr("New here? File > Open example shows a taught robot. Or pick a course and Demonstrate "
                                     "(Ctrl+D). F1 lists the keys."));
 }
@@ -128,7 +129,8 @@ void MainWindow::buildActions() {
   menus["File"]->insertMenu(action(Command::Save), recent);
   recent_ = new RecentFiles(recent, this);
   action(Command::OpenExample)->setEnabled(!RecentFiles::examplePath().isEmpty());
-  toolbar_ = new TeachingToolbar({action(Command::Demonstrate), action(Command::Practice), action(Command::PlayPause)}, this);
+  toolbar_ = new TeachingToolbar(
+      {action(Command::Demonstrate), action(Command::Practice), action(Command::PractiseLive), action(Command::PlayPause)}, this);
   view_bar_ = new ViewToolbar(action(Command::FollowRobot), action(Command::SupportMap), this);
   addToolBar(toolbar_);
   addToolBar(view_bar_);
@@ -200,12 +202,12 @@ void MainWindow::connectCommands() {
   });
   on(Command::Quit, [this] { close(); });
   on(Command::Demonstrate, [this] {
-    if (commands_->demonstrating()) return statusBar()->showMessage(tr("Finish the demonstration first (keep or discard it)."), 4000);
+    if (commands_->demonstrating()) return statusBar()->showMessage(commands_->finishFirst(), 4000);
     playback_->stop();
     commands_->demonstrate();
   });
   on(Command::DemonstrateHere, [this] {
-    if (commands_->demonstrating()) return statusBar()->showMessage(tr("Finish the demonstration first (keep or discard it)."), 4000);
+    if (commands_->demonstrating()) return statusBar()->showMessage(commands_->finishFirst(), 4000);
     const auto [first, last] = shown_->selection();
     const core::RunRecord* run = shown_->shownRun();
     if (!run || first < 0) return statusBar()->showMessage(tr("Select a segment of a run first (drag along its path)."), 4000);
@@ -215,6 +217,10 @@ void MainWindow::connectCommands() {
   on(Command::KeepDemo, [this] { commands_->keepDemo(); });
   on(Command::DiscardDemo, [this] { commands_->discardDemo(); });
   on(Command::Practice, [this] { commands_->practice(); });
+  on(Command::PractiseLive, [this] {
+    playback_->stop();
+    commands_->practiseLive();
+  });
   on(Command::PlayPause, [this] { playback_->togglePlay(); });
   on(Command::SuggestFeedback, [this] { shown_->suggest(); });
   on(Command::ToggleColouring, [this] { view_bar_->setColouring(!shown_->bySelection()); });
@@ -401,6 +407,7 @@ void MainWindow::updateActions() {
   const bool busy = task_->running(), demo = commands_->demonstrating(), pending = commands_->demoPending();
   action(Command::Demonstrate)->setEnabled(!busy && !demo);
   action(Command::Practice)->setEnabled(!busy && !demo);
+  action(Command::PractiseLive)->setEnabled(!busy && !demo);
   action(Command::DemonstrateHere)->setEnabled(!busy && !demo);
   action(Command::KeepDemo)->setEnabled(pending && !busy);
   action(Command::DiscardDemo)->setEnabled(pending);

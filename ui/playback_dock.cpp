@@ -1,5 +1,6 @@
 #include "ui/playback_dock.h"
 
+#include <QColor>
 #include <QComboBox>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -7,6 +8,7 @@
 #include <QVBoxLayout>
 #include <algorithm>
 
+#include "ui/scene_renderer.h"
 #include "ui/speed_plot.h"
 
 namespace scaffold::ui {
@@ -34,6 +36,8 @@ PlaybackDock::PlaybackDock(QWidget* parent) : QDockWidget(tr("Playback"), parent
   plot_ = new SpeedPlot(w);
   legend_ = new QLabel(w);
   legend_->setWordWrap(true);
+  legend_->setTextFormat(Qt::RichText);
+  legend_->setObjectName("PathLegend");
   l->addLayout(row);
   l->addWidget(plot_);
   l->addWidget(legend_);
@@ -89,10 +93,16 @@ void PlaybackDock::playFromStart() {
 }
 
 void PlaybackDock::setLegend(bool by_selection) {
-  legend_->setText(by_selection ? tr("Path colour = selected policy: dark = primitive (blue left, green straight, orange "
-                                     "right), light = its feedback policy.")
-                                : tr("Path colour = data support: green within τ(κ=1), yellow within τ(3), orange within "
-                                     "τ(5), red weak (beyond τ(5))."));
+  const QString colours = by_selection ? tr("Path colour = selected policy: dark = primitive (blue left, green straight, "
+                                            "orange right), light = its feedback policy.")
+                                       : tr("Path colour = data support: green within τ(κ=1), yellow within τ(3), orange "
+                                            "within τ(5), red weak (beyond τ(5)).");
+  // The take-over swatch in the path's own colour (ui::takeoverColour), in both colourings.
+  const Rgba c = takeoverColour();
+  const QString swatch = QColor::fromRgbF(c.r, c.g, c.b).name();
+  legend_->setText(QString("%1 <span style=\"color:%2; font-weight:bold\">&#9679;</span> %3")
+                       .arg(colours.toHtmlEscaped(), swatch,
+                            tr("ringed pink: steps you drove after taking over a live practice run (T).").toHtmlEscaped()));
 }
 
 void PlaybackDock::tick() {

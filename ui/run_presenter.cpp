@@ -59,7 +59,7 @@ std::optional<core::FeedbackItem> RunPresenter::applicableItem(QString* why) con
     return std::nullopt;
   };
   if (!t_) return no({});
-  if (demo_) return no(tr("Finish the demonstration first."));
+  if (demo_) return no(live_ ? tr("Finish the live practice run first.") : tr("Finish the demonstration first."));
   const core::RunRecord* r = shownRun();
   const core::RunRecord* latest = t_->history().latestPractice();
   if (!r) return no(latest ? tr("Feedback goes on the latest practice run (#%1): choose it in the history.").arg(latest->id)
@@ -155,7 +155,9 @@ void RunPresenter::updatePreview() {
   w_.view->scene().ghost.clear();
   w_.playback->plot()->setPreview(-1, {}, {});
   if (!r || first_ < 0 || last_ >= static_cast<int>(r->trace.size())) {
-    w_.feedback->showNoSelection(demo_ ? tr("Demonstrating: the palette is for practice runs.") : QString());
+    w_.feedback->showNoSelection(live_   ? tr("Live practice: feedback on the run once it has ended.")
+                                 : demo_ ? tr("Demonstrating: the palette is for practice runs.")
+                                         : QString());
     updateApply();
     return w_.view->redraw();
   }
@@ -181,7 +183,7 @@ void RunPresenter::suggest() {
   const core::RunRecord* latest = t_ ? t_->history().latestPractice() : nullptr;
   suggestions_.clear();
   suggestions_run_ = -1;
-  if (demo_) return w_.feedback->showSuggestions({}, tr("Finish the demonstration first."));
+  if (demo_) return w_.feedback->showSuggestions({}, live_ ? tr("Finish the live practice run first.") : tr("Finish the demonstration first."));
   if (!latest) return w_.feedback->showSuggestions({}, tr("The teacher comments on practice runs: press Practice run (Ctrl+P) first."));
   if (r != latest)
     return w_.feedback->showSuggestions(
@@ -243,8 +245,9 @@ void RunPresenter::updateSupportMap() {
   w_.view->redraw();
 }
 
-void RunPresenter::beginDemo(const core::CourseId& c) {
+void RunPresenter::beginDemo(const core::CourseId& c, bool live) {
   before_demo_ = shown_;
+  live_ = live;
   clearSelection();
   shown_ = -1;
   demo_ = true;
@@ -263,7 +266,11 @@ void RunPresenter::demoStepped(const sim::Episode& e) {
   Scene& sc = w_.view->scene();
   if (!e.trace().empty()) {
     const auto& s = e.trace().back();
-    sc.path.push_back({static_cast<float>(s.x), static_cast<float>(s.y), static_cast<float>(s.theta), {0.3f, 0.3f, 0.35f, 1}});
+    const int n_levels = static_cast<int>(t_->learner().config().support.kappas.size());
+    const core::RunKind kind = live_ ? core::RunKind::Practice : core::RunKind::Demo;
+    sc.path.push_back({static_cast<float>(s.x), static_cast<float>(s.y), static_cast<float>(s.theta),
+                       stepColour(s, kind, by_selection_, t_->learner().primitiveCount(), n_levels),
+                       live_ && s.mode == core::ActionMode::Intervention});
   }
   sc.robot = e.pose();
   w_.view->redraw();
@@ -272,7 +279,7 @@ void RunPresenter::demoStepped(const sim::Episode& e) {
 void RunPresenter::demoEnded() { w_.view->setFollowing(false); }
 
 void RunPresenter::endDemo(const core::RunRecord* kept) {
-  demo_ = false;
+  demo_ = live_ = false;
   w_.view->setFollowing(false);
   const core::RunRecord* r = kept ? kept : t_->history().find(before_demo_);
   before_demo_ = -1;

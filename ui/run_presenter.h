@@ -65,8 +65,10 @@ class RunPresenter : public QObject {
   void setSupportMap(bool on, double speed);
   // A live demonstration on course c: the shown run and its selection cleared, the view
   // following the robot; its path and robot after each step; when it has ended the whole path;
-  // afterwards the kept demonstration, or (discarded) the run shown before.
-  void beginDemo(const core::CourseId& c);
+  // afterwards the kept demonstration, or (discarded) the run shown before. A live practice
+  // run (`live`) is shown the same way, its path coloured as a practice run's as it grows
+  // (take-over steps marked); afterwards the recorded run.
+  void beginDemo(const core::CourseId& c, bool live = false);
   void demoStepped(const sim::Episode& e);
   void demoEnded();
   void endDemo(const core::RunRecord* kept);
@@ -86,7 +88,7 @@ class RunPresenter : public QObject {
   int shown_ = -1;       // history id on display
   int before_demo_ = -1;  // shown before the demonstration began
   int first_ = -1, last_ = -1;
-  bool by_selection_ = false, support_on_ = false, busy_ = false, demo_ = false;
+  bool by_selection_ = false, support_on_ = false, busy_ = false, demo_ = false, live_ = false;
   double support_speed_ = 1.0;
   std::vector<sim::Suggestion> suggestions_;
   int suggestions_run_ = -1;  // the run they are for

@@ -51,6 +51,17 @@ Rgba selectionColour(int dataset, int n) {
   return feedback ? fb[j] : prim[j];
 }
 
+Rgba takeoverColour() { return {0.90f, 0.05f, 0.60f, 1}; }
+
+// A 7-pixel dot in a 10-pixel near-black ring (the path's dots are 4 pixels).
+Outlined takeoverDot() { return {{0.05f, 0.02f, 0.08f, 1}, takeoverColour(), 10, 7}; }
+
+Rgba stepColour(const core::TraceStep& s, core::RunKind kind, bool by_sel, int n_primitives, int n_levels) {
+  if (kind == core::RunKind::Demo || s.mode == core::ActionMode::Teleop) return {0.3f, 0.3f, 0.35f, 1};
+  if (s.mode == core::ActionMode::Intervention) return takeoverColour();
+  return by_sel ? selectionColour(s.selected, n_primitives) : supportColour(s.support_level, n_levels);
+}
+
 Rgba asphaltColour() { return {0.86f, 0.86f, 0.84f, 1}; }
 
 Rgba regionTint(const std::string& name, bool hl) {
@@ -82,10 +93,9 @@ void setRunPath(Scene& sc, const core::RunRecord& r, bool by_sel, int n_primitiv
   const int shown = upto < 0 ? n : std::min(upto + 1, n);
   for (int i = 0; i < shown; ++i) {
     const auto& s = r.trace[static_cast<std::size_t>(i)];
-    const Rgba c = r.kind == core::RunKind::Demo ? Rgba{0.3f, 0.3f, 0.35f, 1}
-                   : by_sel         ? selectionColour(s.selected, n_primitives)
-                                    : supportColour(s.support_level, n_levels);
-    sc.path.push_back({static_cast<float>(s.x), static_cast<float>(s.y), static_cast<float>(s.theta), c});
+    sc.path.push_back({static_cast<float>(s.x), static_cast<float>(s.y), static_cast<float>(s.theta),
+                       stepColour(s, r.kind, by_sel, n_primitives, n_levels),
+                       r.kind == core::RunKind::Practice && s.mode == core::ActionMode::Intervention});
   }
   if (shown > 0) {
     const auto& s = r.trace[static_cast<std::size_t>(shown - 1)];
@@ -101,7 +111,7 @@ int setSupportMap(Scene& sc, const std::vector<sim::SupportSample>& map, int lev
   int weak = 0;
   for (const auto& x : map) {
     sc.support_map.push_back({static_cast<float>(x.pose.x), static_cast<float>(x.pose.y), static_cast<float>(x.pose.theta),
-                              supportColour(x.support_level, levels)});
+                              supportColour(x.support_level, levels), false});
     weak += x.support_level >= levels;
   }
   return weak;
@@ -338,6 +348,19 @@ void SceneRenderer::draw(const Scene& s, const ViewTransform& v) {
     g.Enable(kPointSmooth);
     g.PointSize(4.0f);
     g.DrawArrays(kPoints, 0, n);
+    // Take-over steps: larger ringed dots over the rest of the path.
+    std::vector<sim::Vec2> taken;
+    for (auto it = drawn.rbegin(); it != drawn.rend(); ++it)
+      if (s.path[*it].takeover) taken.push_back({s.path[*it].x, s.path[*it].y});
+    if (!taken.empty()) {
+      g.DisableClientState(kColorArray);
+      const Outlined dot = takeoverDot();
+      for (const auto& [c, size] : {std::pair{dot.edge, dot.edge_px}, std::pair{dot.core, dot.core_px}}) {
+        g.PointSize(size);
+        strip(taken, c, 1, kPoints);
+      }
+      g.EnableClientState(kColorArray);
+    }
     if (!tv.empty()) {
       g.ColorPointer(4, kFloat, 0, tc.data());
       g.VertexPointer(2, kFloat, 0, tv.data());

@@ -21,10 +21,24 @@ struct Rgba {
   float r = 0, g = 0, b = 0, a = 1;
 };
 
+// An outlined line or dot: a wide edge under a narrower core (widths in pixels).
+struct Outlined {
+  Rgba edge, core;
+  float edge_px, core_px;
+};
+
 // Colours of the F3MRP path: by support level (one per kappa threshold, then "weak"), or by
 // the selected dataset (primitive j, feedback j + N).
 Rgba supportColour(int level, int n_levels);
 Rgba selectionColour(int dataset, int n_primitives);
+// The steps a person drove after taking over a practice run (ActionMode::Intervention), in
+// both colourings: a colour that neither colouring uses (magenta-pink), each dot drawn larger
+// and ringed in near-black so that it stands out on every tint and beside every path colour.
+Rgba takeoverColour();
+Outlined takeoverDot();
+// A step's colour on the path: a demonstration's grey, a take-over's takeoverColour(), else
+// by support or by the selected dataset.
+Rgba stepColour(const core::TraceStep& s, core::RunKind kind, bool by_selection, int n_primitives, int n_levels);
 
 // The ground the path is drawn on: the asphalt, and each region's translucent tint over it
 // (the practised region's stronger).
@@ -33,10 +47,6 @@ Rgba regionTint(const std::string& region, bool highlighted);
 // What must stand out on every tint and beside every path colour: the selected segment is a
 // wide dark band with a light core under the path; the ghost path of a correction a cyan
 // line with a dark edge over everything.
-struct Outlined {
-  Rgba edge, core;
-  float edge_px, core_px;  // line widths
-};
 Outlined selectionBand();
 Outlined ghostLine();
 // Colour `over` (with its alpha) composited over opaque `under`; the WCAG 2 contrast ratio of
@@ -50,6 +60,7 @@ constexpr double kMinRobotPx = 7.0;
 struct PathPoint {
   float x, y, theta;
   Rgba colour;
+  bool takeover;  // a step a person drove after taking over: drawn as takeoverDot()
 };
 
 struct Scene {
@@ -76,7 +87,8 @@ struct ViewTransform {
 };
 
 // The F3MRP path of a run (steps 0..upto, all if upto < 0) coloured by support or by the
-// selected policy, with the robot at its last shown step; teleoperated runs in grey.
+// selected policy (stepColour), with the robot at its last shown step; teleoperated runs in
+// grey, take-over steps marked.
 void setRunPath(Scene& s, const core::RunRecord& r, bool by_selection, int n_primitives, int n_levels, int upto = -1);
 // The support map drawn as the centreline coloured by support level; returns how many
 // samples are weakly supported (beyond the largest kappa).

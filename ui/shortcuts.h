@@ -12,7 +12,7 @@ namespace scaffold::ui {
 enum class Command {
   New, Open, OpenExample, Save, SaveAs, ExportVideo, Quit,  // File
   Undo, Redo,                                               // Edit
-  Demonstrate, DemonstrateHere, KeepDemo, DiscardDemo, Practice, PlayPause,  // Teach
+  Demonstrate, DemonstrateHere, KeepDemo, DiscardDemo, Practice, PractiseLive, PlayPause,  // Teach
   SuggestFeedback, ToggleColouring, FollowRobot, FitView, SupportMap,
   ApplyFeedback,                                            // the feedback palette's button
   Shortcuts                                                 // Help

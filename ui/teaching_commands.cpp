@@ -38,6 +38,9 @@ TeachingCommands::TeachingCommands(Parts p, QObject* parent) : QObject(parent), 
     demoProgress();
   });
   connect(p_.teleop, &TeleopLoop::stateChanged, this, &TeachingCommands::demoProgress);
+  connect(p_.teleop, &TeleopLoop::controlChanged, this, &TeachingCommands::controlChanged);
+  connect(p_.teleop, &TeleopLoop::keyIgnored, this,
+          [this] { emit message(tr("The robot is driving: press T to take over, then the arrow keys steer."), 4000); });
 }
 
 void TeachingCommands::setTeaching(sim::Teaching* t) {
@@ -52,6 +55,13 @@ void TeachingCommands::setTeaching(sim::Teaching* t) {
 bool TeachingCommands::busy() const { return p_.task->running(); }
 
 bool TeachingCommands::demonstrating() const { return pending_ || p_.teleop->active(); }
+
+bool TeachingCommands::practisingLive() const { return p_.teleop->active() && p_.teleop->practising(); }
+
+QString TeachingCommands::finishFirst() const {
+  return practisingLive() ? tr("Finish the live practice run first (Esc ends it).")
+                          : tr("Finish the demonstration first (keep or discard it).");
+}
 
 void TeachingCommands::demonstrate() {
   if (busy() || demonstrating()) return;
@@ -84,6 +94,7 @@ void TeachingCommands::demonstrateFrom(const core::RunRecord& run, int first, in
 // The bar's readout: the keys, the state, the commanded speeds.
 void TeachingCommands::demoProgress() {
   if (!p_.teleop->active()) return;
+  if (p_.teleop->practising()) return liveProgress();
   const sim::Episode& e = *p_.teleop->episode();
   const core::Act& a = p_.teleop->teleop().target();
   const QString where = courseText(p_.teleop->course());
@@ -108,6 +119,7 @@ void TeachingCommands::demoProgress() {
 }
 
 void TeachingCommands::finishDemo() {
+  if (p_.teleop->practising()) return finishLive();
   const sim::Episode& e = *p_.teleop->episode();
   p_.shown->demoEnded();
   if (e.trace().empty()) {
@@ -152,31 +164,35 @@ void TeachingCommands::discardDemo() {
   emit message(tr("Demonstration discarded."), 4000);
 }
 
+bool TeachingCommands::confirmCourse(const core::CourseId& c) {
+  if (!c.isFull()) return true;
+  // The scaffolded policy selects among the primitives; an empty one can never be selected.
+  const core::Learner& l = t_->learner();
+  QStringList empty;
+  for (int j = 0; j < l.primitiveCount(); ++j)
+    if (!l.hasData(core::PolicyId::dataset(j))) empty << QString::fromStdString(l.dataset(j).name);
+  if (empty.isEmpty() || empty.size() == l.primitiveCount()) return true;
+  QMessageBox box(QMessageBox::Question, tr("Practice on the full track"),
+                  tr("The full track is driven by the scaffolded policy, which chooses among the primitives at every "
+                     "step. %1 has no demonstrations yet, so it can never be chosen, and the run will likely fail "
+                     "there.\n\nDemonstrate it on its region first (pick it as the course, then Demonstrate), or "
+                     "practise anyway?")
+                      .arg(empty.join(", ")),
+                  QMessageBox::Cancel, p_.window);
+  box.setObjectName("FullTrackQuestion");
+  QPushButton* anyway = box.addButton(tr("Practise anyway"), QMessageBox::AcceptRole);
+  box.setDefaultButton(QMessageBox::Cancel);
+  box.exec();
+  if (box.clickedButton() == anyway) return true;
+  emit message(tr("No practice run: demonstrate the empty primitives first."), 5000);
+  return false;
+}
+
 void TeachingCommands::practice() {
   if (busy()) return;
-  if (demonstrating()) return emit message(tr("Finish the demonstration first (keep or discard it)."), 4000);
+  if (demonstrating()) return emit message(finishFirst(), 4000);
   const core::CourseId c = p_.toolbar->course();
-  if (c.isFull()) {
-    // The scaffolded policy selects among the primitives; an empty one can never be selected.
-    const core::Learner& l = t_->learner();
-    QStringList empty;
-    for (int j = 0; j < l.primitiveCount(); ++j)
-      if (!l.hasData(core::PolicyId::dataset(j))) empty << QString::fromStdString(l.dataset(j).name);
-    if (!empty.isEmpty() && empty.size() < l.primitiveCount()) {
-      QMessageBox box(QMessageBox::Question, tr("Practice on the full track"),
-                      tr("The full track is driven by the scaffolded policy, which chooses among the primitives at every "
-                         "step. %1 has no demonstrations yet, so it can never be chosen, and the run will likely fail "
-                         "there.\n\nDemonstrate it on its region first (pick it as the course, then Demonstrate), or "
-                         "practise anyway?")
-                          .arg(empty.join(", ")),
-                      QMessageBox::Cancel, p_.window);
-      box.setObjectName("FullTrackQuestion");
-      QPushButton* anyway = box.addButton(tr("Practise anyway"), QMessageBox::AcceptRole);
-      box.setDefaultButton(QMessageBox::Cancel);
-      box.exec();
-      if (box.clickedButton() != anyway) return emit message(tr("No practice run: demonstrate the empty primitives first."), 5000);
-    }
-  }
+  if (!confirmCourse(c)) return;
   const int phase_before = t_->history().phase;
   sim::TeachingState before = t_->state();
   try {
@@ -231,6 +247,117 @@ void TeachingCommands::deleteDemonstration(int id) {
   }
   rederive(tr("Delete demonstration #%1").arg(id), std::move(before),
            [id, n] { return tr("Deleted demonstration #%1 (%2 points)").arg(id).arg(n); });
+}
+
+void TeachingCommands::practiseLive() {
+  if (busy()) return;
+  if (demonstrating()) return emit message(finishFirst(), 4000);
+  const core::CourseId c = p_.toolbar->course();
+  if (!confirmCourse(c)) return;
+  core::PolicyId policy = core::PolicyId::scaffold();
+  try {
+    policy = t_->policyFor(c);
+    if (!t_->learner().hasData(policy))
+      throw std::runtime_error(policy.isScaffold() ? "no dataset has data yet: demonstrate the primitives first"
+                                                   : "the " + t_->learner().policyName(policy) +
+                                                         " primitive has no data yet: demonstrate it first");
+  } catch (const std::exception& e) {
+    QMessageBox::information(p_.window, tr("Live practice run"), QString::fromStdString(e.what()));
+    return;
+  }
+  take_over_.clear();
+  p_.teleop->startPractice(t_->arena(), t_->learner(), policy, c, t_->nextSeed(core::RunKind::Practice));
+  p_.shown->beginDemo(c, true);
+  p_.shown->demoStepped(*p_.teleop->episode());  // the robot at its start, before the first step
+  demoProgress();
+  emit demoChanged();
+}
+
+// The bar's readout of a live practice run: who drives, the keys, the commanded speeds.
+void TeachingCommands::liveProgress() {
+  const sim::Episode& e = *p_.teleop->episode();
+  const sim::LivePractice& live = *p_.teleop->livePractice();
+  const core::Act& a = live.lastCommand();
+  const QString where = courseText(p_.teleop->course());
+  const QString speeds = tr("v %1 m/s, ω %2 rad/s · t %3 s").arg(a[0], 0, 'f', 2).arg(a[1], 0, 'f', 2).arg(e.time(), 0, 'f', 1);
+  if (live.personDriving()) {
+    const core::Act& target = live.teleop().target();
+    return p_.demo_bar->showDriving(tr("You are driving (take-over %1): ↑/↓ speed ±0.1 m/s, ←/→ turn ±0.25 rad/s, T hands "
+                                       "back to the robot, Esc ends.   target v %2 m/s, ω %3 rad/s · t %4 s")
+                                        .arg(live.takeovers())
+                                        .arg(target[0], 0, 'f', 2)
+                                        .arg(target[1], 0, 'f', 2)
+                                        .arg(e.time(), 0, 'f', 1));
+  }
+  const QString who = QString::fromStdString(t_->learner().policyName(p_.teleop->policy()));
+  p_.demo_bar->showDriving(tr("Live practice on the %1: the %2 policy drives. T takes over (the arrow keys then steer "
+                              "from its speed), Esc ends.   %3")
+                               .arg(where, who, speeds));
+}
+
+void TeachingCommands::controlChanged(bool person) {
+  const sim::LivePractice& live = *p_.teleop->livePractice();
+  const int step = p_.teleop->episode()->stepIndex();
+  if (person) {
+    const core::Act& a = live.teleop().target();
+    return emit message(tr("You have control (take-over %1, at step %2): driving on at v %3 m/s, ω %4 rad/s. T hands back.")
+                            .arg(live.takeovers())
+                            .arg(step)
+                            .arg(a[0], 0, 'f', 2)
+                            .arg(a[1], 0, 'f', 2),
+                        0);
+  }
+  emit message(tr("Handed back to the robot at step %1 (%2 driven by you so far).").arg(step).arg(stepsText(live.interventionSteps())),
+               5000);
+}
+
+void TeachingCommands::finishLive() {
+  p_.shown->demoEnded();
+  p_.demo_bar->dismiss();
+  if (p_.teleop->episode()->trace().empty()) {
+    // Ended before the first step: no run.
+    p_.teleop->discard();
+    p_.shown->endDemo(nullptr);
+    emit demoChanged();
+    return emit message(tr("Live practice run cancelled before it started."), 4000);
+  }
+  const core::PolicyId policy = p_.teleop->policy();
+  const core::CourseId c = p_.teleop->course();
+  const std::uint64_t seed = p_.teleop->seed();
+  const int phase_before = t_->history().phase;
+  sim::TeachingState before = t_->state();
+  core::RouteCounts added;
+  const core::RunRecord* r = nullptr;
+  try {
+    r = &t_->recordPractice(policy, c, seed, p_.teleop->take(), &added);
+  } catch (const std::exception& e) {
+    t_->restore(std::move(before));
+    p_.shown->endDemo(nullptr);
+    emit demoChanged();
+    QMessageBox::warning(p_.window, tr("Live practice run"), QString::fromStdString(e.what()));
+    return;
+  }
+  p_.shown->endDemo(r);
+  emit demoChanged();
+  const sim::TakeoverCount n = sim::countTakeovers(r->trace);
+  const std::size_t points = std::accumulate(added.begin(), added.end(), std::size_t{0});
+  QString text = tr("Live practice run #%1 %2 (%3% of the course at %4 m/s)")
+                     .arg(r->id)
+                     .arg(outcomeText(r->outcome))
+                     .arg(r->completion, 0, 'f', 0)
+                     .arg(r->speed_mean, 0, 'f', 2);
+  if (n.takeovers > 0)
+    text += tr(", %1, %2 driven by you: %3 points added.").arg(takeoversText(n.takeovers), stepsText(n.steps)).arg(points);
+  else
+    text += ".";
+  text += tr(" Select a segment to give feedback, or ask for suggestions (Ctrl+T).");
+  if (phase_before == 1 && t_->history().phase == 2)
+    text = tr("Phase 2 from now on: feedback on full-track runs is routed to each primitive or its feedback dataset. ") + text;
+  if (points == 0) {
+    done(tr("Live practice run"), std::move(before));
+    return emit message(text, 0);
+  }
+  rederive(tr("Live practice run"), std::move(before), [text] { return text; });
 }
 
 void TeachingCommands::done(const QString& text, sim::TeachingState before) {

@@ -1,5 +1,5 @@
 // The workstation's teaching commands: demonstrate (and keep or discard what was driven),
-// practise, apply feedback, delete a demonstration. Each does its quick part with
+// practise (in one go, or live with take-overs), apply feedback, delete a demonstration. Each does its quick part with
 // sim::Teaching on the GUI thread; re-deriving the stale policies runs on the background
 // task, so the window stays responsive. A completed step goes onto the undo stack with the
 // states before and after it (derived policies included: undo and redo re-derive nothing); a
@@ -36,8 +36,11 @@ class TeachingCommands : public QObject {
   TeachingCommands(Parts p, QObject* parent);
   void setTeaching(sim::Teaching* t);
   bool busy() const;
-  // A demonstration is being driven, or has ended and waits for Keep or Discard.
+  // A demonstration or a live practice run is being driven, or a demonstration has ended and
+  // waits for Keep or Discard.
   bool demonstrating() const;
+  bool practisingLive() const;  // a live practice run is being driven
+  QString finishFirst() const;   // what to do before another step, while demonstrating()
   bool demoPending() const { return pending_; }
 
   void demonstrate();  // starts teleoperation on the chosen course (it waits for the first arrow key)
@@ -48,6 +51,11 @@ class TeachingCommands : public QObject {
   // A practice run of the chosen course's policy. On the full track with some primitives
   // still empty it asks first (the scaffolded policy cannot choose them).
   void practice();
+  // A live practice run of the chosen course's policy (asking first as practice() does): the
+  // policy drives in real time, T takes over and hands back. When it ends it is recorded, its
+  // take-over steps added as data (an undoable step, re-derived on the background task), and
+  // shown as the latest practice run.
+  void practiseLive();
   void applyFeedback(const core::FeedbackItem& item);  // on the latest practice run, which must be shown
   void deleteDemonstration(int id);
 
@@ -59,6 +67,11 @@ class TeachingCommands : public QObject {
  private:
   void demoProgress();
   void finishDemo();
+  void finishLive();
+  void liveProgress();
+  void controlChanged(bool person);
+  // On the full track with some primitives empty: asks whether to practise anyway.
+  bool confirmCourse(const core::CourseId& c);
   void done(const QString& text, sim::TeachingState before);
   // The step's policies are re-derived on the background task; message() when done.
   void rederive(const QString& text, sim::TeachingState before, std::function<QString()> message);

@@ -1,5 +1,5 @@
 // The toolbars: teaching (the course to teach on — a primitive's region or the full track —,
-// the demonstrate / practise / play actions, the session's phase and practice count) and
+// the demonstrate / practise / practise live / play actions, the session's phase and practice count) and
 // view (the path colouring, following the robot, the support map with its speed). The
 // window puts the view toolbar on a second row when one row cannot hold both.
 #pragma once
@@ -16,7 +16,7 @@ namespace scaffold::ui {
 class TeachingToolbar : public QToolBar {
   Q_OBJECT
  public:
-  // `actions`: demonstrate, practise, play.
+  // `actions`: demonstrate, practise, practise live, play.
   TeachingToolbar(const QList<QAction*>& actions, QWidget* parent);
   core::CourseId course() const;
   void setCourse(const core::CourseId& c);

@@ -1,5 +1,7 @@
 #include "ui/teleop_loop.h"
 
+#include "sim/policy.h"
+
 namespace scaffold::ui {
 
 TeleopLoop::TeleopLoop(QObject* parent) : QObject(parent) {
@@ -15,28 +17,72 @@ void TeleopLoop::setState(State s) {
   emit stateChanged();
 }
 
-void TeleopLoop::start(const sim::Arena& arena, const core::CourseId& course, std::uint64_t seed) {
-  teleop_.reset();
+void TeleopLoop::begin(std::unique_ptr<sim::Episode> e, const core::CourseId& course, std::uint64_t seed) {
   course_ = course;
   seed_ = seed;
-  episode_ = arena.begin(course, seed);
+  episode_ = std::move(e);
   pause_after_step_ = false;
   state_ = State::Idle;
+}
+
+void TeleopLoop::start(const sim::Arena& arena, const core::CourseId& course, std::uint64_t seed) {
+  teleop_.reset();
+  live_.reset();
+  begin(arena.begin(course, seed), course, seed);
   setState(State::Waiting);
 }
 
 void TeleopLoop::start(const sim::Arena& arena, const sim::Stretch& stretch, std::uint64_t seed) {
   teleop_.reset(stretch.target);
-  course_ = stretch.course;
-  seed_ = seed;
-  episode_ = arena.begin(stretch.along, seed, stretch.start);
-  pause_after_step_ = false;
-  state_ = State::Idle;
+  live_.reset();
+  begin(arena.begin(stretch.along, seed, stretch.start), stretch.course, seed);
   setState(State::Waiting);
+}
+
+void TeleopLoop::startPractice(const sim::Arena& arena, const core::Learner& learner, core::PolicyId policy,
+                               const core::CourseId& course, std::uint64_t seed) {
+  live_ = std::make_unique<sim::LivePractice>(std::make_unique<sim::LearnedPolicy>(learner, policy), teleop_.config());
+  live_->begin();
+  policy_ = policy;
+  begin(arena.begin(course, seed), course, seed);
+  setState(State::Driving);  // the policy drives from the first tick
+}
+
+bool TeleopLoop::practiceKey(int k) {
+  const auto arrow = [](int q) -> std::optional<sim::Key> {
+    switch (q) {
+      case Qt::Key_Up: return sim::Key::Up;
+      case Qt::Key_Down: return sim::Key::Down;
+      case Qt::Key_Left: return sim::Key::Left;
+      case Qt::Key_Right: return sim::Key::Right;
+      default: return std::nullopt;
+    }
+  };
+  if (k == Qt::Key_T) {
+    const bool take = !live_->personDriving();
+    if (take) live_->takeOver();
+    else live_->handBack();
+    emit controlChanged(take);
+    emit stateChanged();
+    return true;
+  }
+  if (const auto a = arrow(k)) {
+    if (!live_->press(*a)) emit keyIgnored();
+    else emit stateChanged();
+    return true;
+  }
+  if (k == Qt::Key_Escape) {
+    episode_->abort();
+    setState(State::Ended);
+    emit finished();
+    return true;
+  }
+  return k == Qt::Key_Space;  // no pause in a live practice run: the key is taken, nothing happens
 }
 
 bool TeleopLoop::key(int k) {
   if (!active()) return false;
+  if (live_) return practiceKey(k);
   switch (k) {
     case Qt::Key_Up: teleop_.press(sim::Key::Up); break;
     case Qt::Key_Down: teleop_.press(sim::Key::Down); break;
@@ -63,10 +109,14 @@ bool TeleopLoop::key(int k) {
 
 void TeleopLoop::tick() {
   if (!episode_ || state_ != State::Driving) return timer_.stop();
-  sim::Decision d;
-  d.a = teleop_.target();
-  d.mode = core::ActionMode::Teleop;
-  episode_->step(d);
+  if (live_) {
+    episode_->step(live_->decide(episode_->observation(), episode_->stepIndex(), episode_->pose()));
+  } else {
+    sim::Decision d;
+    d.a = teleop_.target();
+    d.mode = core::ActionMode::Teleop;
+    episode_->step(d);
+  }
   emit stepped();
   if (episode_->done()) {
     setState(State::Ended);
@@ -86,6 +136,7 @@ sim::EpisodeResult TeleopLoop::take() {
 void TeleopLoop::discard() {
   timer_.stop();
   episode_.reset();
+  live_.reset();
   pause_after_step_ = false;
   state_ = State::Idle;
   emit stateChanged();

@@ -6,12 +6,18 @@
 // zero, takes that one step and pauses — paused time is not stepped, not recorded and does
 // not count toward the stopped rule — until the next arrow key; Esc ends it. What is kept
 // of it is the teaching's business (sim::Teaching::keepDemonstration).
+// Live practice: the same loop with a learned policy driving (sim::LivePractice) from the
+// first tick. T takes control — the arrow keys then steer the teleop target with the same
+// static steps, from the robot's last command — and T again hands back; arrow keys while the
+// policy drives are ignored (keyIgnored). No pause. Esc, or the episode's own end, ends it;
+// recording it is the teaching's business (sim::Teaching::recordPractice).
 #pragma once
 #include <QObject>
 #include <QTimer>
 #include <memory>
 #include <optional>
 
+#include "sim/live_practice.h"
 #include "sim/teaching.h"
 #include "sim/teleop.h"
 
@@ -28,12 +34,21 @@ class TeleopLoop : public QObject {
   // start, with the target at the command it was executing (so the robot does not stop when the
   // hands take over); what is kept goes to the run's course.
   void start(const sim::Arena& arena, const sim::Stretch& stretch, std::uint64_t seed);
+  // Starts a live practice run of `policy` of the learner (both must outlive it, and the
+  // learner must not change while it runs) on `course` from `seed`: the policy drives at once.
+  void startPractice(const sim::Arena& arena, const core::Learner& learner, core::PolicyId policy,
+                     const core::CourseId& course, std::uint64_t seed);
+  // A live practice run (active or ended), not a demonstration.
+  bool practising() const { return live_ != nullptr; }
+  const sim::LivePractice* livePractice() const { return live_.get(); }
+  core::PolicyId policy() const { return policy_; }
   State state() const { return state_; }
   bool active() const { return state_ != State::Idle && state_ != State::Ended; }
-  // A Qt key while demonstrating (one press, not auto-repeat): true if it was a teleoperation key.
+  // A Qt key while driving (one press, not auto-repeat): true if it was a teleoperation key.
   bool key(int qt_key);
   const sim::Episode* episode() const { return episode_.get(); }
-  const sim::Teleop& teleop() const { return teleop_; }
+  // The target the keys steer: the demonstration's, or the live practice run's.
+  const sim::Teleop& teleop() const { return live_ ? live_->teleop() : teleop_; }
   const core::CourseId& course() const { return *course_; }
   std::uint64_t seed() const { return seed_; }
   // The ended episode, handed over; the loop is idle after take() or discard().
@@ -44,13 +59,19 @@ class TeleopLoop : public QObject {
   void stepped();       // after each 30 Hz step
   void stateChanged();  // waiting -> driving <-> paused
   void finished();      // the episode ended: success, off track, stopped, or Esc
+  void controlChanged(bool person);  // live practice: T took control (true) or handed it back
+  void keyIgnored();                 // live practice: an arrow key while the policy drives
 
  private:
   void tick();
   void setState(State s);
+  bool practiceKey(int qt_key);
+  void begin(std::unique_ptr<sim::Episode> e, const core::CourseId& course, std::uint64_t seed);
   QTimer timer_;
   std::unique_ptr<sim::Episode> episode_;
   sim::Teleop teleop_;
+  std::unique_ptr<sim::LivePractice> live_;  // live practice only
+  core::PolicyId policy_ = core::PolicyId::scaffold();
   std::optional<core::CourseId> course_;
   std::uint64_t seed_ = 0;
   State state_ = State::Idle;

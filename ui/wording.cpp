@@ -52,6 +52,8 @@ QString outcomeText(core::Outcome o) {
 
 QString stepsText(int n) { return n == 1 ? tr("1 step") : tr("%1 steps").arg(n); }
 
+QString takeoversText(int n) { return n == 1 ? tr("1 take-over") : tr("%1 take-overs").arg(n); }
+
 QString courseText(const core::CourseId& c) {
   if (c.isFull()) return tr("full track");
   const std::string& r = c.region();

@@ -11,6 +11,7 @@ namespace scaffold::ui {
 
 QString outcomeText(core::Outcome o);  // "reached the finish", "left the track", ...
 QString stepsText(int n);              // "1 step", "31 steps"
+QString takeoversText(int n);          // "1 take-over", "2 take-overs"
 QString courseText(const core::CourseId& c);  // "left turn region", "full track"
 
 // "Adjust turn, fractional" (the paper's name) and its key: "(rot)" rotational speed ω,

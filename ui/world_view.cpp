@@ -213,6 +213,7 @@ void WorldView::keyPressEvent(QKeyEvent* e) {
     case Qt::Key_Right:
     case Qt::Key_Space:
     case Qt::Key_Escape:
+    case Qt::Key_T:  // live practice: take over / hand back
       // One static step per press, as in the paper: a held key's repeats are not presses.
       if (!e->isAutoRepeat()) emit teleopKey(e->key());
       e->accept();

@@ -184,7 +184,7 @@ static void BM_RenderPath(benchmark::State& st) {
   const auto n = static_cast<std::size_t>(st.range(0));
   for (std::size_t i = 0; i < n; ++i) {
     const sim::Pose p = t.poseAt(t.length() * static_cast<double>(i) / static_cast<double>(n));
-    sc.path.push_back({static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.theta), ui::supportColour(static_cast<int>(i % 4), 3)});
+    sc.path.push_back({static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.theta), ui::supportColour(static_cast<int>(i % 4), 3), false});
   }
   sc.robot = t.poseAt(t.length() / 2);
   ui::OffscreenRenderer r(1200, 900);

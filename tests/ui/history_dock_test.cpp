@@ -25,6 +25,23 @@ class HistoryDockTest : public QObject {
     QVERIFY(ui::HistoryDock::describe(off).endsWith("· 2 feedback items"));
   }
 
+  // A practice run a person took over counts its take-overs and the steps they drove.
+  void countsTakeovers() {
+    core::RunRecord r;
+    r.id = 7, r.kind = core::RunKind::Practice, r.course = core::CourseId::region("straight");
+    r.outcome = core::Outcome::Success, r.completion = 100, r.speed_mean = 0.8;
+    r.trace.resize(200);
+    QCOMPARE(ui::HistoryDock::describe(r), QString("#7 practice · straight region: reached the finish · 0.80 m/s"));
+    // Steps 20..49 and 100..114: two take-overs, 30 + 15 steps.
+    for (int i = 20; i < 50; ++i) r.trace[static_cast<std::size_t>(i)].mode = core::ActionMode::Intervention;
+    for (int i = 100; i < 115; ++i) r.trace[static_cast<std::size_t>(i)].mode = core::ActionMode::Intervention;
+    r.feedback.push_back({});
+    QCOMPARE(ui::HistoryDock::describe(r),
+             QString("#7 practice · straight region: reached the finish · 0.80 m/s · 2 take-overs, 45 steps driven · 1 feedback item"));
+    r.trace.resize(40);  // one take-over, 20 steps
+    QVERIFY(ui::HistoryDock::describe(r).contains("· 1 take-over, 20 steps driven ·"));
+  }
+
   void onlyADemonstrationCanBeDeleted() {
     ui::HistoryDock dock;
     core::History h;

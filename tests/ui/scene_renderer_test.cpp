@@ -127,7 +127,7 @@ TEST(SceneDrawing, TheSelectedSegmentStandsOutOnTheLeftRegionsTint) {
   s.highlight_region = "left";
   for (const auto& smp : t.samples())
     if (smp.s >= left.from && smp.s <= left.to)
-      s.path.push_back({static_cast<float>(smp.p.x), static_cast<float>(smp.p.y), static_cast<float>(smp.heading), ui::supportColour(0, 3)});
+      s.path.push_back({static_cast<float>(smp.p.x), static_cast<float>(smp.p.y), static_cast<float>(smp.heading), ui::supportColour(0, 3), false});
   ASSERT_GT(s.path.size(), 60u);
   const int n = static_cast<int>(s.path.size());
   s.sel_first = n / 3, s.sel_last = 2 * n / 3;
@@ -151,4 +151,79 @@ TEST(SceneDrawing, TheSelectedSegmentStandsOutOnTheLeftRegionsTint) {
     EXPECT_GE(ui::contrastRatio(inside, outside), 4.5) << "band " << inside.r << "," << inside.g << "," << inside.b << " tint "
                                                        << outside.r << "," << outside.g << "," << outside.b;
   }
+}
+
+namespace {
+double rgbDistance(Rgba a, Rgba b) { return std::sqrt(std::pow(a.r - b.r, 2) + std::pow(a.g - b.g, 2) + std::pow(a.b - b.b, 2)); }
+}  // namespace
+
+TEST(SceneColours, TakeoverStepsStandOutInBothColourings) {
+  const ui::Outlined dot = ui::takeoverDot();
+  EXPECT_EQ(dot.core.r, ui::takeoverColour().r);
+  // Its ring on every ground, and its core on its ring.
+  for (const Rgba& g : grounds()) {
+    EXPECT_GE(ui::contrastRatio(ui::composite(dot.edge, g), g), 4.5);
+    EXPECT_GE(ui::contrastRatio(dot.core, ui::composite(dot.edge, g)), 4.5);
+  }
+  EXPECT_GT(dot.edge_px, dot.core_px + 2);  // the ring shows round the core
+  EXPECT_GT(dot.core_px, 4);                // larger than the path's 4-pixel dots
+  // A hue no path colour has (support levels, every dataset of three primitives, teleoperation).
+  for (const Rgba& c : pathColours()) EXPECT_GE(rgbDistance(ui::takeoverColour(), c), 0.35) << c.r << " " << c.g << " " << c.b;
+  // Which colour a step gets: the take-over's in both colourings, else the colouring's.
+  core::TraceStep s;
+  s.selected = 2, s.support_level = 1;
+  for (bool by_sel : {false, true}) {
+    s.mode = core::ActionMode::Intervention;
+    EXPECT_EQ(ui::stepColour(s, core::RunKind::Practice, by_sel, 3, 3).g, ui::takeoverColour().g);
+    s.mode = core::ActionMode::Robot;
+    const Rgba want = by_sel ? ui::selectionColour(2, 3) : ui::supportColour(1, 3);
+    EXPECT_EQ(ui::stepColour(s, core::RunKind::Practice, by_sel, 3, 3).g, want.g);
+    s.mode = core::ActionMode::Teleop;
+    EXPECT_FLOAT_EQ(ui::stepColour(s, core::RunKind::Demo, by_sel, 3, 3).b, 0.35f);
+  }
+}
+
+TEST(SceneDrawing, TakeoverStepsAreRingedDotsOnThePath) {
+  // A practice run along the straight region's centreline whose middle third a person drove.
+  const sim::Track& t = paper();
+  const sim::Region& straight = *t.region("straight");
+  core::RunRecord run;
+  run.kind = core::RunKind::Practice;
+  run.course = core::CourseId::region("straight");
+  for (const auto& smp : t.samples())
+    if (smp.s >= straight.from && smp.s <= straight.to) {
+      core::TraceStep st;
+      st.x = smp.p.x, st.y = smp.p.y, st.theta = smp.heading;
+      run.trace.push_back(st);
+    }
+  const int n = static_cast<int>(run.trace.size());
+  ASSERT_GT(n, 60);
+  for (int i = n / 3; i <= 2 * n / 3; ++i) run.trace[static_cast<std::size_t>(i)].mode = core::ActionMode::Intervention;
+  ui::Scene s;
+  s.track = &t;
+  s.heading_ticks = false;
+  ui::setRunPath(s, run, false, 3, 3);
+  s.robot.reset();
+  ASSERT_EQ(static_cast<int>(s.path.size()), n);
+  EXPECT_FALSE(s.path[static_cast<std::size_t>(n / 3 - 1)].takeover);
+  EXPECT_TRUE(s.path[static_cast<std::size_t>(n / 2)].takeover);
+  const int w = 900, h = 600;
+  ui::ViewTransform v;
+  v.width = w, v.height = h, v.scale = 60;
+  const auto& mid = s.path[static_cast<std::size_t>(n / 2)];
+  v.cx = mid.x, v.cy = mid.y;
+  ui::OffscreenRenderer r(w, h);
+  const cv::Mat img = r.render(s, v);
+  const auto at = [&](int i, double side_px) {
+    const auto& p = s.path[static_cast<std::size_t>(i)];
+    const double off = side_px / v.scale, nx = -std::sin(p.theta), ny = std::cos(p.theta);
+    const auto [x, y] = toPixel(v, p.x + off * nx, p.y + off * ny);
+    return pixel(img, x, y);
+  };
+  const Rgba ground = ui::composite(ui::regionTint("straight", true), ui::asphaltColour());
+  // On a driven step: the pink core, and 4 px beside it the dark ring.
+  EXPECT_LT(rgbDistance(at(n / 2, 0), ui::takeoverColour()), 0.15);
+  EXPECT_GE(ui::contrastRatio(at(n / 2, 4), ground), 3.0);
+  // On the robot's steps, 4 px beside the path is the ground.
+  for (int i : {n / 6, 5 * n / 6}) EXPECT_LT(rgbDistance(at(i, 4), ground), 0.1);
 }

@@ -26,8 +26,24 @@ class ShortcutsTest : public QObject {
     QVERIFY(keyed >= 18);
     for (const auto& s : ui::shortcutTable())
       if (s.command && s.menu) QCOMPARE(w.action(*s.command)->shortcuts(), s.keys);
-    for (const char* k : {"Ctrl+M", "Ctrl+E", "Ctrl+D", "Ctrl+T", "Ctrl+Y", "Ctrl+Shift+Z", "Return", "Esc", "Space"})
+    for (const char* k : {"Ctrl+M", "Ctrl+E", "Ctrl+D", "Ctrl+T", "Ctrl+Y", "Ctrl+Shift+Z", "Return", "Esc", "Space", "Ctrl+L"})
       QVERIFY2(list.contains(k), k);
+    // The take-over key of a live practice run is listed with what it does.
+    QVERIFY(list.contains("<td>T</td>"));
+    QVERIFY(list.contains("take over the live practice run"));
+  }
+
+  // No key sequence belongs to two actions (Qt would then fire neither).
+  void noKeyIsShared() {
+    ui::MainWindow w(sim::Teaching::onTrack(uitest::trackPath()), {});
+    std::map<QString, QString> owner;
+    for (QAction* a : w.findChildren<QAction*>())
+      for (const QKeySequence& k : a->shortcuts()) {
+        const QString key = k.toString(QKeySequence::PortableText);
+        QVERIFY2(!owner.count(key), qPrintable(key + ": " + owner[key] + " and " + a->text()));
+        owner[key] = a->text();
+      }
+    QCOMPARE(w.action(ui::Command::PractiseLive)->shortcut(), QKeySequence(Qt::CTRL | Qt::Key_L));
   }
 
   void ctrlYRedoes() {

@@ -1,6 +1,7 @@
 // The teleoperation loop of a demonstration: it waits for the first arrow key, one static
 // step of the target per press, Space pauses at v = 0 without recording or counting toward
-// the stopped rule, Esc ends it.
+// the stopped rule, Esc ends it. Live practice: the policy drives from the first tick, T
+// takes over (arrow keys then steer from the robot's command), T hands back, Esc ends.
 #include "ui/teleop_loop.h"
 
 #include <QSignalSpy>
@@ -16,6 +17,12 @@ const sim::Arena& arena() {
   static const sim::Arena a(sim::Track::load(uitest::trackPath()));
   return a;
 }
+// Two scripted demonstrations of each primitive, derived.
+const sim::Teaching& teaching() {
+  static const std::unique_ptr<sim::Teaching> t = uitest::taught();
+  return *t;
+}
+const core::CourseId kStraight = core::CourseId::region("straight");
 }  // namespace
 
 class TeleopLoopTest : public QObject {
@@ -86,6 +93,84 @@ class TeleopLoopTest : public QObject {
     const std::size_t n = loop.episode()->trace().size();
     QTest::qWait(200);
     QCOMPARE(loop.episode()->trace().size(), n);
+  }
+
+  void livePracticeStepsThePolicy() {
+    const sim::Teaching& t = teaching();
+    const core::PolicyId p = t.policyFor(kStraight);
+    ui::TeleopLoop loop;
+    loop.startPractice(t.arena(), t.learner(), p, kStraight, 11);
+    QVERIFY(loop.practising());
+    QVERIFY(loop.state() == State::Driving);  // no first key to wait for: the policy drives
+    QTRY_VERIFY(loop.episode()->trace().size() >= 12);
+    for (const auto& s : loop.episode()->trace()) {
+      QVERIFY(s.mode == core::ActionMode::Robot);
+      QCOMPARE(s.selected, 1);  // the straight primitive's dataset
+      const core::PolicyOutput o = t.learner().predict(p, s.z);
+      QCOMPARE(s.a[0], o.a[0]);
+      QCOMPARE(s.a[1], o.a[1]);
+    }
+  }
+
+  void tTakesOverAndHandsBack() {
+    const sim::Teaching& t = teaching();
+    ui::TeleopLoop loop;
+    QSignalSpy control(&loop, &ui::TeleopLoop::controlChanged);
+    QSignalSpy ignored(&loop, &ui::TeleopLoop::keyIgnored);
+    loop.startPractice(t.arena(), t.learner(), t.policyFor(kStraight), kStraight, 11);
+    QTRY_VERIFY(loop.episode()->trace().size() >= 10);
+    // An arrow key while the policy drives steers nothing.
+    QVERIFY(loop.key(Qt::Key_Up));
+    QCOMPARE(ignored.count(), 1);
+    QVERIFY(!loop.livePractice()->personDriving());
+    QVERIFY(loop.key(Qt::Key_T));
+    QCOMPARE(control.count(), 1);
+    QCOMPARE(control.at(0).at(0).toBool(), true);
+    const std::size_t taken = loop.episode()->trace().size();
+    const core::Act robot = loop.episode()->trace().back().a;
+    QCOMPARE(loop.teleop().target(), robot);  // from the robot's command
+    loop.key(Qt::Key_Up);
+    loop.key(Qt::Key_Left);
+    const core::Act driven(robot[0] + 0.1, robot[1] + 0.25);
+    QTRY_VERIFY(loop.episode()->trace().size() >= taken + 8);
+    QVERIFY(loop.key(Qt::Key_T));
+    QCOMPARE(control.count(), 2);
+    QCOMPARE(control.at(1).at(0).toBool(), false);
+    const std::size_t back = loop.episode()->trace().size();
+    QTRY_VERIFY(loop.episode()->trace().size() >= back + 6);
+    const auto& trace = loop.episode()->trace();
+    for (std::size_t i = 0; i < trace.size(); ++i) {
+      const bool person = i >= taken && i < back;
+      QVERIFY(trace[i].mode == (person ? core::ActionMode::Intervention : core::ActionMode::Robot));
+      if (person) {
+        QVERIFY(std::abs(trace[i].a[0] - driven[0]) < 1e-12);
+        QVERIFY(std::abs(trace[i].a[1] - driven[1]) < 1e-12);
+        QCOMPARE(trace[i].selected, -1);
+      } else {
+        QCOMPARE(trace[i].selected, 1);
+      }
+    }
+    QCOMPARE(loop.livePractice()->takeovers(), 1);
+    QCOMPARE(loop.livePractice()->interventionSteps(), static_cast<int>(back - taken));
+    QVERIFY(!loop.episode()->done());
+  }
+
+  void escEndsALivePracticeRun() {
+    const sim::Teaching& t = teaching();
+    ui::TeleopLoop loop;
+    QSignalSpy finished(&loop, &ui::TeleopLoop::finished);
+    loop.startPractice(t.arena(), t.learner(), t.policyFor(kStraight), kStraight, 11);
+    QTRY_VERIFY(loop.episode()->trace().size() >= 3);
+    QVERIFY(loop.key(Qt::Key_Space));  // taken, but no pause in a live run
+    QVERIFY(loop.state() == State::Driving);
+    QVERIFY(loop.key(Qt::Key_Escape));
+    QCOMPARE(finished.count(), 1);
+    QVERIFY(loop.state() == State::Ended);
+    QVERIFY(loop.episode()->outcome() == core::Outcome::Aborted);
+    const sim::EpisodeResult r = loop.take();
+    QVERIFY(!r.trace.empty());
+    QVERIFY(!loop.practising());  // idle again: the next start may be a demonstration
+    QVERIFY(!loop.active());
   }
 };
 

@@ -22,6 +22,8 @@ class WordingTest : public QObject {
     QCOMPARE(ui::stepsText(1), QString("1 step"));
     QCOMPARE(ui::stepsText(0), QString("0 steps"));
     QCOMPARE(ui::stepsText(31), QString("31 steps"));
+    QCOMPARE(ui::takeoversText(1), QString("1 take-over"));
+    QCOMPARE(ui::takeoversText(2), QString("2 take-overs"));
     QCOMPARE(ui::courseText(core::CourseId::full()), QString("full track"));
     QCOMPARE(ui::courseText(core::CourseId::region("left")), QString("left turn region"));
     QCOMPARE(ui::courseText(core::CourseId::region("bend")), QString("bend region"));
