@@ -289,7 +289,8 @@ void TeachingCommands::liveProgress() {
                                         .arg(target[1], 0, 'f', 2)
                                         .arg(e.time(), 0, 'f', 1));
   }
-  const QString who = QString::fromStdString(t_->learner().policyName(p_.teleop->policy()));
+  const core::PolicyId p = p_.teleop->policy();
+  const QString who = p.isScaffold() ? tr("scaffolded") : QString::fromStdString(t_->learner().policyName(p));
   p_.demo_bar->showDriving(tr("Live practice on the %1: the %2 policy drives. T takes over (the arrow keys then steer "
                               "from its speed), Esc ends.   %3")
                                .arg(where, who, speeds));
