@@ -3,6 +3,7 @@
 // output that cannot be written, 1 an internal error).
 #pragma once
 #include <QCommandLineParser>
+#include <QCoreApplication>
 #include <QStringList>
 #include <stdexcept>
 #include <string>
@@ -82,6 +83,11 @@ int cmdReference(const QStringList& args);
 int cmdSweep(const QStringList& args);
 int cmdClone(const QStringList& args);
 int runScreenshot(int argc, char** argv);  // app/gui_main.cpp (offscreen Qt + OSMesa)
+// The application object of a headless command (app/gui_main.cpp, app/gui_stub.cpp). One that
+// writes figures gets, in a build with the UI, a QApplication on Qt's offscreen platform (no
+// display is ever used) with the figure writer installed (app/figures.h); every other command,
+// and every command of a build without the UI, a QCoreApplication.
+std::unique_ptr<QCoreApplication> headlessApplication(int& argc, char** argv, bool figures);
 int runWorkstation(int argc, char** argv);  // app/gui_main.cpp
 
 }  // namespace scaffold::app

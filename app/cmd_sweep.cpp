@@ -4,9 +4,9 @@
 #include <filesystem>
 #include <iostream>
 #include <mutex>
-#include <thread>
 
 #include "app/cli_common.h"
+#include "app/figures.h"
 #include "app/report.h"
 #include "app/sweep.h"
 #include "core/atomic_folder.h"
@@ -46,7 +46,8 @@ int cmdSweep(const QStringList& args) {
     if (p.isSet("seeds") || p.isSet("out")) throw UsageError("--collect takes only the folder");
     const std::string dir = str(p.value("collect"));
     writeSweepSummary(dir);
-    std::cerr << "wrote " << dir << "/sweep.json, sweep.md and sweep_spread.png\n";
+    std::cerr << "wrote " << dir << "/sweep.json, sweep.md" << (figures::writer() ? " and sweep_spread.png, .svg" : "")
+              << "\n";
     return kExitOk;
   }
   const std::vector<std::uint64_t> seeds = parseSeeds(required(p, "seeds"));
@@ -83,15 +84,13 @@ int cmdSweep(const QStringList& args) {
       }
     }
   };
-  std::vector<std::thread> pool;
-  for (int w = 1; w < workers; ++w) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
+  // The seeds' figures are drawn on this thread while the workers run (app/figures.h).
+  figures::runConcurrently(workers, worker);
   if (failure) std::rethrow_exception(failure);
   writeSweepSummary(out);
   const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::fprintf(stderr, "[%7.1f s] wrote %s/sweep.json, sweep.md and sweep_spread.png (%zu seeds)\n", t, out.c_str(),
-               seeds.size());
+  std::fprintf(stderr, "[%7.1f s] wrote %s/sweep.json, sweep.md%s (%zu seeds)\n", t, out.c_str(),
+               figures::writer() ? " and sweep_spread.png, .svg" : "", seeds.size());
   return kExitOk;
 }
 

@@ -79,7 +79,9 @@ int runWorkstation(int argc, char** argv) {
 #include <QDockWidget>
 
 #include "ui/camera_panel.h"
+#include "app/figures.h"
 #include "ui/evaluate_view.h"
+#include "ui/figure_writer.h"
 #include "ui/learning_curve_view.h"
 #include "ui/selection_view.h"
 
@@ -162,6 +164,16 @@ int screenshot(const QStringList& args) {
   return kExitOk;
 }
 }  // namespace
+
+std::unique_ptr<QCoreApplication> headlessApplication(int& argc, char** argv, bool figures) {
+  if (!figures) return std::make_unique<QCoreApplication>(argc, argv);
+  // Always offscreen: a report's figures never depend on, or open, a display.
+  qputenv("QT_QPA_PLATFORM", "offscreen");
+  auto app = std::make_unique<QApplication>(argc, argv);
+  static ui::ReportFigureWriter writer;  // draws on this (the main) thread
+  figures::setWriter(&writer);
+  return app;
+}
 
 int runScreenshot(int argc, char** argv) {
   // No display needed: Qt's offscreen platform unless the caller chose one.

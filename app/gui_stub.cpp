@@ -15,3 +15,9 @@ int runScreenshot(int, char**) {
   return kExitBadInput;
 }
 }  // namespace scaffold::app
+
+namespace scaffold::app {
+std::unique_ptr<QCoreApplication> headlessApplication(int& argc, char** argv, bool) {
+  return std::make_unique<QCoreApplication>(argc, argv);  // no figure writer: reports say so
+}
+}  // namespace scaffold::app

@@ -46,7 +46,9 @@ int main(int argc, char** argv) {
   if (argc < 2 || (commands().find(argv[1]) == commands().end() && std::strlen(argv[1]) > 5 &&
                    !std::strcmp(argv[1] + std::strlen(argv[1]) - 5, ".json")))
     return runWorkstation(argc, argv);
-  QCoreApplication app(argc, argv);
+  // reproduce and sweep draw the report's figures (QtCharts, in a build with the UI).
+  const bool figures = !std::strcmp(argv[1], "reproduce") || !std::strcmp(argv[1], "sweep");
+  const std::unique_ptr<QCoreApplication> app = headlessApplication(argc, argv, figures);
   QCoreApplication::setApplicationName("scaffold");
   QCoreApplication::setOrganizationName("Scaffold");
   if (!std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {

@@ -4,9 +4,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include <opencv2/imgproc.hpp>
-
-#include "app/plots.h"
+#include "app/report_figures.h"
 #include "app/report_methods.h"
 #include "core/atomic_file.h"
 
@@ -174,10 +172,7 @@ std::string reportMarkdown(const ReportInput& in) {
   bool first = true;
   for (const auto& [name, d] : r.development)
     if (!d.stop_reason.empty()) o << (first ? "" : ", ") << name << " " << d.stop_reason, first = false;
-  o << ".\n\n## Figures\n\n";
-  o << "![Fig. 4](fig4_completion_primitives.png)\n![Fig. 5](fig5_speed_primitives.png)\n"
-       "![Fig. 6](fig6_learning_curve.png)\n![Fig. 7](fig7_completion_scaffolded.png)\n"
-       "![Fig. 8](fig8_speed_scaffolded.png)\n![Fig. 3](fig3_selection.png)\n\n";
+  o << ".\n\n" << reportFiguresMarkdown(in);
   // A reading generated from the figures: every statement is a comparison of numbers above.
   o << "## Reading\n\n";
   const auto& sff = find(r, "SF_F")->summary;
@@ -224,11 +219,12 @@ std::string reportMarkdown(const ReportInput& in) {
 }
 
 const std::vector<std::string>& outputNames() {
-  static const std::vector<std::string> names = {
-      "results.json", "report.md", "evaluations.csv", "learning_curve.csv", "methods_curve.csv", "session.json",
-      "session_demo.json",
-      "fig3_selection.png", "fig4_completion_primitives.png", "fig5_speed_primitives.png", "fig6_learning_curve.png",
-      "fig7_completion_scaffolded.png", "fig8_speed_scaffolded.png"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n = {"results.json",       "report.md",    "evaluations.csv",  "learning_curve.csv",
+                                  "methods_curve.csv", "session.json", "session_demo.json"};
+    for (const auto& f : reportFigureStems()) n.push_back(f + ".png"), n.push_back(f + ".svg");
+    return n;
+  }();
   return names;
 }
 
@@ -259,74 +255,7 @@ void writeOutputs(const ReportInput& in, const std::string& dir) {
   core::saveSession(path("session.json"), fps);
   core::saveSession(path("session_demo.json"), md);
 
-  // Figures 4, 5: primitives.
-  auto prim = [&](bool speed) {
-    BarChart c;
-    c.title = speed ? "Fig. 5: mean translational speed, primitive policies" : "Fig. 4: completion, primitive policies";
-    c.ylabel = speed ? "speed (m/s)" : "completion (%)";
-    c.groups = {"left", "straight", "right"};
-    c.series = {"Baseline (PD_I)", "Feedback (PF_F)", "More Demo (PD_F)"};
-    if (!speed) c.ymax = 100;
-    for (const char* set : {"PD_I", "PF_F", "PD_F"}) {
-      std::vector<double> v, e;
-      for (const char* p : kPrims) {
-        const auto& s = find(r, std::string(set) + "." + p)->summary;
-        v.push_back(speed ? s.speed_mean : s.completion_mean);
-        e.push_back(speed ? s.speed_mean_std : s.completion_std);
-      }
-      c.value.push_back(v), c.error.push_back(e);
-    }
-    return drawBarChart(c);
-  };
-  writePng(path("fig4_completion_primitives.png"), prim(false));
-  writePng(path("fig5_speed_primitives.png"), prim(true));
-  // Figure 6: learning curve.
-  LineChart lcc;
-  lcc.title = "Fig. 6: full-track completion during practice (FPS)";
-  lcc.xlabel = "practice runs";
-  lcc.ylabel = "completion (%)";
-  for (const auto& c : r.learning_curve)
-    lcc.x.push_back(c.practice_runs), lcc.y.push_back(c.summary.completion_mean), lcc.err.push_back(c.summary.completion_std);
-  writePng(path("fig6_learning_curve.png"), drawLineChart(lcc));
-  // Figures 7, 8: scaffolded policies.
-  const std::vector<std::string> full = {"SF_I", "SF_STAR", "SF_F", "SD_I", "SD_F"};
-  BarChart c7;
-  c7.title = "Fig. 7: completion, full-track policies";
-  c7.ylabel = "completion (%)";
-  c7.ymax = 100;
-  c7.groups = {"Feedback Initial", "Feedback*", "Feedback Final", "Demo Initial", "Demo Final"};
-  c7.series = {"completion"};
-  c7.value.resize(1), c7.error.resize(1);
-  BarChart c8;
-  c8.title = "Fig. 8: speeds, full-track policies";
-  c8.ylabel = "m/s, rad/s";
-  c8.groups = c7.groups;
-  c8.series = {"mean transl. (m/s)", "max transl. (m/s)", "max rot. (rad/s)"};
-  c8.value.resize(3), c8.error.resize(3);
-  for (const auto& k : full) {
-    const auto& s = find(r, k)->summary;
-    c7.value[0].push_back(s.completion_mean), c7.error[0].push_back(s.completion_std);
-    c8.value[0].push_back(s.speed_mean), c8.error[0].push_back(s.speed_mean_std);
-    c8.value[1].push_back(s.speed_max), c8.error[1].push_back(s.speed_max_std);
-    c8.value[2].push_back(s.rot_max), c8.error[2].push_back(s.rot_max_std);
-  }
-  writePng(path("fig7_completion_scaffolded.png"), drawBarChart(c7));
-  writePng(path("fig8_speed_scaffolded.png"), drawBarChart(c8));
-  // Figure 3: primitive selection in five SF_F runs.
-  const int panel = 300, rows = static_cast<int>(r.selection_runs.size());
-  if (rows > 0) {
-    const int head = 30;
-    cv::Mat grid(head + panel * rows, panel * 3, CV_8UC3, cv::Scalar(255, 255, 255));
-    cv::putText(grid, "Fig. 3: SF_F runs A-E; blue: primitive selected, red: its feedback policy, cyan: path",
-                {10, 20}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(40, 40, 40), 1, cv::LINE_AA);
-    for (int i = 0; i < rows; ++i)
-      for (int j = 0; j < 3; ++j) {
-        const std::string title = std::string(1, static_cast<char>('A' + i)) + ": " + kPrims[j];
-        drawSelectionPanel(in.track, r.selection_runs[static_cast<std::size_t>(i)], j, 3, title, panel)
-            .copyTo(grid(cv::Rect(j * panel, head + i * panel, panel, panel)));
-      }
-    writePng(path("fig3_selection.png"), grid);
-  }
+  writeReportFigures(in, dir);
 }
 
 }  // namespace scaffold::app

@@ -1,6 +1,6 @@
 // Files written by `scaffold reproduce`: results.json (deterministic for a seed), report.md
-// (the paper's Tables 3-6 beside ours), PNG figures, CSVs of every evaluation run, and the
-// final sessions.
+// (the paper's Tables 3-6 beside ours), the figures as PNG and SVG (app/report_figures.h), CSVs
+// of every evaluation run, and the final sessions.
 #pragma once
 #include <string>
 #include <vector>
@@ -19,8 +19,9 @@ struct ReportInput {
 nlohmann::json resultsJson(const ReportInput& in);
 std::string reportMarkdown(const ReportInput& in);
 void writeOutputs(const ReportInput& in, const std::string& dir);
-// Every file writeOutputs may write (fig3_selection.png only when there are selection runs):
-// an earlier reproduction's folder holds nothing else and may be replaced whole.
+// Every file writeOutputs may write (the figures only in a build that draws them, fig3 only
+// when there are selection runs): an earlier reproduction's folder holds nothing else and may
+// be replaced whole.
 const std::vector<std::string>& outputNames();
 
 }  // namespace scaffold::app

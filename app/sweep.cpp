@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "app/cli_common.h"
-#include "app/plots.h"
+#include "app/figures.h"
 #include "app/sweep_methods.h"
 #include "core/atomic_file.h"
 #include "core/stats.h"
@@ -244,7 +244,8 @@ std::string sweepMarkdown(const json& sm) {
     }
     o << "\n";
   }
-  o << "\n![per-seed spread](sweep_spread.png)\n";
+  if (figures::writer()) o << "\n![per-seed spread](sweep_spread.svg)\n";
+  else o << "\n" << figures::kNotDrawn << ".\n";
   return o.str();
 }
 
@@ -254,16 +255,18 @@ void writeSweepSummary(const std::string& dir) {
   const auto path = [&](const char* f) { return (fs::path(dir) / f).string(); };
   core::writeFileAtomic(path("sweep.json"), sm.dump(2) + "\n");
   core::writeFileAtomic(path("sweep.md"), sweepMarkdown(sm));
-  StripChart c;
-  c.title = "Completion per seed (one point per seed)";
-  c.ylabel = "completion (%)";
+  figures::FigureWriter* w = figures::writer();
+  if (!w) return;
+  figures::StripChart c;
+  c.title = "Completion per seed (one point per seed, the bar at the median)";
+  c.y.title = "completion (%)";
+  c.y.percent = true;
   for (const auto& [name, p] : sm["policies"].items()) {
-    c.groups.push_back(name);
-    std::vector<double> v;
-    for (const auto& s : p["seeds"]) v.push_back(s["completion"].get<double>());
-    c.values.push_back(v);
+    figures::Strip g{name, {}};
+    for (const auto& s : p["seeds"]) g.values.push_back(s["completion"].get<double>());
+    c.groups.push_back(g);
   }
-  writePng(path("sweep_spread.png"), drawStripChart(c));
+  w->strips(c, path("sweep_spread"), {1100, 560});
 }
 
 }  // namespace scaffold::app

@@ -23,7 +23,8 @@ std::vector<std::pair<std::uint64_t, nlohmann::json>> readSeedResults(const std:
 nlohmann::json sweepSummary(const std::vector<std::pair<std::uint64_t, nlohmann::json>>& seeds);
 std::string sweepMarkdown(const nlohmann::json& summary);
 
-// Writes sweep.json, sweep.md and sweep_spread.png into dir (each atomically).
+// Writes sweep.json, sweep.md and, when this build draws figures, sweep_spread.png and .svg
+// into dir (each atomically).
 void writeSweepSummary(const std::string& dir);
 
 }  // namespace scaffold::app

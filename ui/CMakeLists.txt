@@ -18,6 +18,6 @@ add_library(scaffold_ui STATIC main_window.cpp teaching_commands.cpp run_present
   feedback_dock.cpp playback_dock.cpp datasets_dock.cpp history_dock.cpp analysis_dock.cpp
   background_task.cpp shortcuts.cpp teleop_loop.cpp recent_files.cpp video_export.cpp
   world_view.cpp speed_plot.cpp evaluate_view.cpp learning_curve_view.cpp selection_view.cpp camera_panel.cpp
-  demo_bar.cpp wording.cpp)
+  demo_bar.cpp wording.cpp figure_writer.cpp)
 target_compile_definitions(scaffold_ui PRIVATE SCAFFOLD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(scaffold_ui PUBLIC scaffold_render scaffold_headless scaffold_sim Qt6::Widgets Qt6::OpenGLWidgets Qt6::Concurrent Qt6::Charts)
+target_link_libraries(scaffold_ui PUBLIC scaffold_render scaffold_headless scaffold_sim Qt6::Widgets Qt6::OpenGLWidgets Qt6::Concurrent Qt6::Charts Qt6::Svg)

@@ -1,4 +1,4 @@
-// Value axes with ticks at round numbers, shared by the QtCharts views.
+// Value axes with ticks at round numbers, shared by the QtCharts views and the report's figures.
 #pragma once
 #include <QChart>
 #include <QFontMetrics>
@@ -14,6 +14,47 @@ inline double niceStep(double span, int ticks) {
   for (const double m : {1.0, 2.0, 5.0})
     if (m * p >= raw) return m * p;
   return 10 * p;
+}
+
+// The ticks of an axis over [lo, hi]: the smallest step of 1, 2 or 5 times a power of ten that
+// covers the range in at most `intervals` whole steps, and the range widened to those steps
+// (0..22 in at most 5 intervals: step 5, axis 0..25, labels 0, 5, ..., 25). decimals: the
+// digits after the point a label needs (step 0.5: 1).
+struct Ticks {
+  double lo = 0, hi = 1, step = 1;
+  int decimals = 0;
+  int intervals() const { return static_cast<int>(std::lround((hi - lo) / step)); }
+};
+
+inline double nextNiceStep(double step) {
+  const double p = std::pow(10.0, std::floor(std::log10(step) + 1e-9)), m = step / p;
+  return (m < 1.5 ? 2.0 : m < 3.5 ? 5.0 : 10.0) * p;
+}
+
+inline Ticks roundTicks(double lo, double hi, int intervals) {
+  intervals = std::max(1, intervals);
+  if (!(hi > lo)) hi = lo + 1;
+  Ticks t;
+  t.step = niceStep(hi - lo, intervals);
+  for (;;) {
+    // The tolerance keeps a bound that is a whole step (20.000000001 from arithmetic) from
+    // gaining an interval.
+    t.lo = std::floor(lo / t.step + 1e-9) * t.step;
+    t.hi = std::ceil(hi / t.step - 1e-9) * t.step;
+    if (t.intervals() <= intervals) break;
+    t.step = nextNiceStep(t.step);
+  }
+  t.decimals = std::max(0, static_cast<int>(std::ceil(-std::log10(t.step) - 1e-9)));
+  return t;
+}
+
+// An axis showing exactly the ticks t, labelled with t.decimals digits.
+inline void applyTicks(QValueAxis* a, const Ticks& t) {
+  a->setRange(t.lo, t.hi);
+  a->setTickType(QValueAxis::TicksDynamic);
+  a->setTickAnchor(t.lo);
+  a->setTickInterval(t.step);
+  a->setLabelFormat(QString("%.%1f").arg(t.decimals));
 }
 
 // [0, top] with ticks every niceStep(top, ticks) from 0; a percent axis runs to 105 (so that

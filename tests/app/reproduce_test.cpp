@@ -13,6 +13,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "tests/figure_files.h"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -59,9 +61,7 @@ fs::path quick(int seed, int jobs) {
 TEST(Reproduce, WritesEveryFileWithTheSchema) {
   const fs::path out = quick(1, 2);
   for (const char* f : {"results.json", "report.md", "evaluations.csv", "learning_curve.csv", "session.json",
-                        "session_demo.json", "fig3_selection.png", "fig4_completion_primitives.png",
-                        "fig5_speed_primitives.png", "fig6_learning_curve.png", "fig7_completion_scaffolded.png",
-                        "fig8_speed_scaffolded.png"})
+                        "session_demo.json"})
     EXPECT_TRUE(fs::exists(out / f) && fs::file_size(out / f) > 0) << f;
   const auto j = nlohmann::json::parse(slurp(out / "results.json"));
   EXPECT_EQ(j["seed"], 1);
@@ -105,10 +105,66 @@ TEST(Reproduce, WritesEveryFileWithTheSchema) {
   EXPECT_EQ(nlohmann::json::parse(slurp(base() / ("e" + std::to_string(::getpid()) + ".json")))["runs"], 2);
 }
 
+#ifdef SCAFFOLD_HAS_UI
+// Every figure as PNG and SVG; the SVGs' axes at round ticks that cover the plotted values;
+// report.md embeds the SVGs.
+TEST(Reproduce, FiguresAsPngAndSvgWithRoundTicks) {
+  const fs::path out = quick(1, 2);
+  const auto j = nlohmann::json::parse(slurp(out / "results.json"));
+  const std::string report = slurp(out / "report.md");
+  const std::vector<double> percent = {0, 20, 40, 60, 80, 100};
+  for (const char* f : {"fig4_completion_primitives", "fig7_completion_scaffolded"}) {
+    const svgtest::Svg s = figtest::checkFigure(out / f, 900, 520);
+    EXPECT_EQ(figtest::axisLabels(s, false, 900, 520), percent) << f;
+    EXPECT_NE(report.find(std::string("](") + f + ".svg)"), std::string::npos) << f;
+  }
+  // Speeds: the axis reaches the largest bar with its error bar.
+  double reach5 = 0, reach8 = 0;
+  for (const auto& [name, p] : j["policies"].items()) {
+    const double top = p["speed_mean"].get<double>() + p["speed_mean_std"].get<double>();
+    if (name.find('.') != std::string::npos) reach5 = std::max(reach5, top);
+    if (name == "SF_I" || name == "SF_STAR" || name == "SF_F" || name == "SD_I" || name == "SD_F")
+      for (const char* k : {"speed_mean", "speed_max", "rot_max"})
+        reach8 = std::max(reach8, p[k].get<double>() + p[std::string(k) + "_std"].get<double>());
+  }
+  figtest::expectRoundTicks(figtest::axisLabels(figtest::checkFigure(out / "fig5_speed_primitives", 900, 520), false, 900, 520),
+                            reach5, "fig5");
+  figtest::expectRoundTicks(figtest::axisLabels(figtest::checkFigure(out / "fig8_speed_scaffolded", 900, 520), false, 900, 520),
+                            reach8, "fig8");
+  // The learning curve: x to the last practice run, y in percent.
+  const svgtest::Svg lc = figtest::checkFigure(out / "fig6_learning_curve", 900, 520);
+  figtest::expectRoundTicks(figtest::axisLabels(lc, true, 900, 520), j["learning_curve"].back()["practice_runs"].get<double>(),
+                            "fig6 x");
+  EXPECT_EQ(figtest::axisLabels(lc, false, 900, 520), percent);
+  // Fig. 3: three 300-pixel panels per selection run under a 46-pixel head; run A's panels named.
+  const cv::Mat f3 = cv::imread((out / "fig3_selection.png").string());
+  ASSERT_FALSE(f3.empty());
+  EXPECT_EQ((f3.rows - 46) % 300, 0);
+  const svgtest::Svg s3 = figtest::checkFigure(out / "fig3_selection", 900, f3.rows);
+  int named = 0;
+  for (const auto& t : s3.texts) named += t.text.rfind("A: left (", 0) == 0 || t.text.rfind("A: right (", 0) == 0;
+  EXPECT_EQ(named, 2);
+  for (const char* f : {"fig4_completion_primitives", "fig5_speed_primitives", "fig6_learning_curve", "fig7_completion_scaffolded",
+                        "fig8_speed_scaffolded", "fig3_selection"})
+    EXPECT_NE(report.find(std::string("](") + f + ".svg)"), std::string::npos) << f;
+  EXPECT_EQ(report.find(".png)"), std::string::npos);
+}
+#else
+TEST(Reproduce, ReportSaysFiguresWereNotDrawn) {
+  const fs::path out = quick(1, 2);
+  EXPECT_NE(slurp(out / "report.md").find("figures not drawn: this build has no UI"), std::string::npos);
+  for (const auto& e : fs::directory_iterator(out)) EXPECT_NE(e.path().filename().string().rfind("fig", 0), 0u) << e.path();
+}
+#endif
+
 TEST(Reproduce, DeterministicForASeedAndAcrossJobs) {
   const std::string a = slurp(quick(1, 2) / "results.json"), b = slurp(quick(1, 1) / "results.json");
   EXPECT_EQ(a, b);
   EXPECT_EQ(slurp(quick(1, 2) / "session.json"), slurp(quick(1, 1) / "session.json"));
+#ifdef SCAFFOLD_HAS_UI
+  for (const char* f : {"fig3_selection.svg", "fig6_learning_curve.svg", "fig6_learning_curve.png"})
+    EXPECT_EQ(slurp(quick(1, 2) / f), slurp(quick(1, 1) / f)) << f;
+#endif
   const std::string c = slurp(quick(2, 2) / "results.json");
   EXPECT_NE(a, c);
 }

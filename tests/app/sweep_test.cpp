@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "app/sweep.h"
+#include "tests/figure_files.h"
 
 namespace fs = std::filesystem;
 
@@ -40,8 +41,21 @@ TEST(Sweep, ParallelAndSlurmRunsCollectToTheSameBytes) {
   const fs::path a = base() / "inprocess", b = base() / "parallel", c = base() / "slurm";
   ASSERT_EQ(sh(kBin + " sweep --seeds 1-2 --quick --jobs 2 --out " + a.string() + " 2>" + (base() / "a.err").string()), 0)
       << slurp(base() / "a.err");
-  for (const char* f : {"sweep.json", "sweep.md", "sweep_spread.png", "seed-1/results.json", "seed-2/report.md"})
+  for (const char* f : {"sweep.json", "sweep.md", "seed-1/results.json", "seed-2/report.md"})
     EXPECT_TRUE(fs::exists(a / f)) << f;
+#ifdef SCAFFOLD_HAS_UI
+  // The spread figure (drawn on the main thread while the seeds ran on two others): one label
+  // per policy, completion at round percent ticks; sweep.md embeds its SVG.
+  const svgtest::Svg spread = figtest::checkFigure(a / "sweep_spread", 1100, 560);
+  for (const char* name : {"SF_F", "SD_F", "PD_I.left", "SF_F@shuffle"}) EXPECT_TRUE(spread.hasText(name)) << name;
+  EXPECT_EQ(figtest::axisLabels(spread, false, 1100, 560), (std::vector<double>{0, 20, 40, 60, 80, 100}));
+  EXPECT_NE(slurp(a / "sweep.md").find("](sweep_spread.svg)"), std::string::npos);
+  // and each seed's report figures, drawn the same way
+  figtest::checkFigure(a / "seed-2" / "fig7_completion_scaffolded", 900, 520);
+#else
+  EXPECT_NE(slurp(a / "sweep.md").find("figures not drawn: this build has no UI"), std::string::npos);
+  EXPECT_FALSE(fs::exists(a / "sweep_spread.png"));
+#endif
   // GNU parallel, one process per seed, then --collect.
   ASSERT_EQ(sh("parallel --will-cite -j2 " + kBin + " reproduce --quick --seed {} --out " + b.string() + "/seed-{} ::: 1 2 2>" +
                (base() / "b.err").string()),
