@@ -88,17 +88,18 @@ sweep: build
 
 # docs/reproduction/: the sweep's summary and its seed-1 reproduction (docs/reproduction.md).
 docs-reproduction: sweep
-	cp $(OUT)/sweep/sweep.json $(OUT)/sweep/sweep.md $(OUT)/sweep/sweep_spread.png docs/reproduction/
+	cp $(OUT)/sweep/sweep.json $(OUT)/sweep/sweep.md $(OUT)/sweep/sweep_spread.png $(OUT)/sweep/sweep_spread.svg docs/reproduction/
 	cp $(OUT)/sweep/seed-1/report.md $(OUT)/sweep/seed-1/results.json $(OUT)/sweep/seed-1/learning_curve.csv \
-	  $(OUT)/sweep/seed-1/fig*.png docs/reproduction/
+	  $(OUT)/sweep/seed-1/fig*.png $(OUT)/sweep/seed-1/fig*.svg docs/reproduction/
 
 # The images in docs/, headless (no display: offscreen Qt, OSMesa): the reproduction report's
-# figures from a fresh full reproduction, and the user guide's screenshots of its session.
+# figures (PNG and SVG, docs/figures.md) from a fresh full reproduction, and the user guide's
+# screenshots of its session.
 SHOTS := docs/user-guide
 screenshots: build
 	$(BUILD)/app/scaffold reproduce --seed $(SEED) --jobs $(JOBS) --out $(OUT)/reproduce
 	cp $(OUT)/reproduce/report.md $(OUT)/reproduce/results.json $(OUT)/reproduce/learning_curve.csv \
-	  $(OUT)/reproduce/fig*.png docs/reproduction/
+	  $(OUT)/reproduce/fig*.png $(OUT)/reproduce/fig*.svg docs/reproduction/
 	mkdir -p $(SHOTS)
 	@set -e; S=$(OUT)/reproduce/session.json; E=$(BUILD)/resources/sessions/example.json; \
 	B="env -u DISPLAY -u WAYLAND_DISPLAY $(BUILD)/app/scaffold"; \
