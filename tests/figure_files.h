@@ -31,7 +31,9 @@ inline svgtest::Svg checkFigure(const std::filesystem::path& stem, int width, in
   EXPECT_FALSE(img.empty()) << png;
   if (!img.empty()) {
     EXPECT_EQ(img.cols, width) << png;
-    if (height > 0) EXPECT_EQ(img.rows, height) << png;
+    if (height > 0) {
+      EXPECT_EQ(img.rows, height) << png;
+    }
     cv::Mat white;
     cv::inRange(img, cv::Scalar(255, 255, 255), cv::Scalar(255, 255, 255), white);
     const double inked = 1.0 - static_cast<double>(cv::countNonZero(white)) / (img.rows * img.cols);
