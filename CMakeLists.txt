@@ -37,6 +37,10 @@ else()
   find_package(Qt6 REQUIRED COMPONENTS Core)
 endif()
 find_package(Threads REQUIRED)
+# The robomimic-layout export (app/export_robomimic.cpp): Debian's serial libhdf5, C API.
+# FindHDF5 checks its C component with a C test program, so C is enabled (no C sources).
+enable_language(C)
+find_package(HDF5 REQUIRED COMPONENTS C)
 
 add_subdirectory(core)
 add_subdirectory(sim)

@@ -7,7 +7,7 @@ OUT      ?= out
 APT_PACKAGES := cmake g++ make pkg-config \
   qt6-base-dev qt6-charts-dev qt6-svg-dev libqt6opengl6-dev libgl-dev \
   libeigen3-dev libbox2d-dev libopencv-dev libosmesa6-dev nlohmann-json3-dev libnanoflann-dev \
-  libgtest-dev libgmock-dev libbenchmark-dev libsimdjson-dev xvfb xauth xdotool clang libclang-rt-14-dev parallel python3 time
+  libgtest-dev libgmock-dev libbenchmark-dev libsimdjson-dev libhdf5-dev python3-h5py python3-numpy xvfb xauth xdotool clang libclang-rt-14-dev parallel python3 time
 
 .PHONY: sweep docs-reproduction deps build test sanitize fuzz fuzz-build fuzz-smoke hostile soak run run-headless reproduce screenshots bench clean
 

@@ -1,6 +1,6 @@
-add_library(scaffold_cli STATIC cli_common.cpp cmd_import.cpp cmd_inspect.cpp cmd_predict.cpp cmd_export.cpp cmd_evaluate.cpp cmd_reproduce.cpp cmd_soak.cpp cmd_render.cpp cmd_video.cpp cmd_reference.cpp cmd_sweep.cpp sweep.cpp sweep_methods.cpp cmd_clone.cpp report.cpp report_methods.cpp plots.cpp)
+add_library(scaffold_cli STATIC cli_common.cpp cmd_import.cpp cmd_inspect.cpp cmd_predict.cpp cmd_export.cpp export_feedback.cpp export_robomimic.cpp export_csv_runs.cpp cmd_evaluate.cpp cmd_reproduce.cpp cmd_soak.cpp cmd_render.cpp cmd_video.cpp cmd_reference.cpp cmd_sweep.cpp sweep.cpp sweep_methods.cpp cmd_clone.cpp report.cpp report_methods.cpp plots.cpp)
 target_sources(scaffold_cli PRIVATE cmd_example.cpp)
-target_link_libraries(scaffold_cli PUBLIC scaffold_sim scaffold_headless Qt6::Core)
+target_link_libraries(scaffold_cli PUBLIC scaffold_sim scaffold_headless Qt6::Core PRIVATE hdf5::hdf5)
 target_compile_definitions(scaffold_cli PUBLIC SCAFFOLD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(SCAFFOLD_BUILD_UI)
   add_executable(scaffold main.cpp gui_main.cpp)

@@ -1,26 +1,65 @@
-// scaffold export: one dataset as CSV.
+// scaffold export: one dataset as CSV (the default), every step of the runs as one long CSV
+// (csv-runs), or the whole session in robomimic's HDF5 layout (robomimic). docs/export.md.
 #include <iostream>
 
 #include "app/cli_common.h"
+#include "app/export_csv_runs.h"
+#include "app/export_robomimic.h"
 #include "core/atomic_file.h"
 #include "core/csv.h"
 
 namespace scaffold::app {
 
+namespace {
+void writeOut(const QCommandLineParser& p, const std::string& text) {
+  if (p.isSet("out")) core::writeFileAtomic(str(p.value("out")), text);
+  else std::cout << text;
+}
+}  // namespace
+
 int cmdExport(const QStringList& args) {
   QCommandLineParser p;
   p.addPositionalArgument("session", "Session file.");
-  p.addOption({"dataset", "Dataset name.", "NAME"});
-  p.addOption({"out", "CSV file to write (default: stdout).", "FILE"});
-  if (!parseOrHelp(p, args, "Write one dataset as CSV (v,omega,a,b,c,d,target_v,target_omega).")) return kExitOk;
+  p.addOption({"format",
+               "csv (one dataset: v,omega,a,b,c,d,target_v,target_omega; the default), csv-runs (one row per step "
+               "of every run with a full trace) or robomimic (HDF5, docs/export.md).",
+               "FORMAT"});
+  p.addOption({"dataset", "Dataset name (--format csv).", "NAME"});
+  p.addOption({"out", "File to write (default for the CSV formats: stdout; required for robomimic).", "FILE"});
+  if (!parseOrHelp(p, args,
+                   "Export a session: one dataset as CSV, every step of its runs as CSV, or the whole session as "
+                   "robomimic-layout HDF5."))
+    return kExitOk;
   if (p.positionalArguments().size() != 1) throw UsageError("give one SESSION file");
-  const core::Session s = loadSessionOrThrow(str(p.positionalArguments()[0]));
-  const std::string name = required(p, "dataset");
-  const core::Learner l(s.primitives, s.config);  // names only; no derivation needed
-  const int j = datasetIndexOrThrow(l, name);
-  const std::string csv = core::datasetToCsv(s.datasets.at(static_cast<std::size_t>(j)));
-  if (p.isSet("out")) core::writeFileAtomic(str(p.value("out")), csv);
-  else std::cout << csv;
+  const std::string format = p.isSet("format") ? str(p.value("format")) : "csv";
+  if (format != "csv" && format != "csv-runs" && format != "robomimic")
+    throw UsageError("unknown --format \"" + format + "\": use csv, csv-runs or robomimic");
+  if (format != "csv" && p.isSet("dataset"))
+    throw UsageError("--dataset is for --format csv; --format " + format + " writes every run");
+  const std::string out = format == "robomimic" ? required(p, "out") : "";
+  const std::string path = str(p.positionalArguments()[0]);
+  const core::Session s = loadSessionOrThrow(path);
+  if (format == "csv") {
+    const std::string name = required(p, "dataset");
+    const core::Learner l(s.primitives, s.config);  // names only; no derivation needed
+    const int j = datasetIndexOrThrow(l, name);
+    writeOut(p, core::datasetToCsv(s.datasets.at(static_cast<std::size_t>(j))));
+  } else if (format == "csv-runs") {
+    std::string text;
+    try {
+      text = csvRuns(s);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(path + ": " + e.what());
+    }
+    writeOut(p, text);
+  } else {
+    const RobomimicSummary sum = writeRobomimic(out, s);
+    std::cerr << "wrote " << out << ": " << sum.demos << " demos, " << sum.steps << " steps";
+    if (!sum.left_out.empty())
+      std::cerr << "; " << sum.left_out.size()
+                << " runs keep only their path and were left out (data attribute runs_without_full_trace)";
+    std::cerr << "\n";
+  }
   return kExitOk;
 }
 

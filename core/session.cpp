@@ -275,4 +275,6 @@ std::string sessionToText(const Session& s) {
 
 void saveSession(const std::string& path, const Session& s) { writeFileAtomic(path, sessionToText(s)); }
 
+json settingsJson(const LearnerConfig& c, int keep_full_traces) { return configJson(c, keep_full_traces); }
+
 }  // namespace scaffold::core

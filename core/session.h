@@ -56,6 +56,8 @@ Learner learnerOf(const Session& s);
 History historyOf(const Session& s);
 
 json sessionToJson(const Session& s);
+// The "settings" member of a session file: the learner's settings and keep_full_traces.
+json settingsJson(const LearnerConfig& c, int keep_full_traces);
 std::string sessionToText(const Session& s);
 
 // Reading (core/session_read.cpp) streams the text once, in linear time and memory bounded

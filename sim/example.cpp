@@ -40,6 +40,9 @@ core::Session teachExample(const Track& track, const std::string& track_file, co
   for (int j = 0; j < static_cast<int>(prims.size()); ++j)
     for (int i = 0; i < cfg.region_runs; ++i)
       practise(core::CourseId::region(prims[static_cast<std::size_t>(j)]), seeds::practice(cfg.seed, j, i));
+  // The full track runs the scaffolded policy, whose selection the demonstrations alone (no
+  // region practice) left stale.
+  t.update();
   for (int i = 0; i < cfg.full_runs; ++i) practise(core::CourseId::full(), seeds::fullPractice(cfg.seed, i));
   // The last run is the newcomer's to correct.
   say(t.practise(core::CourseId::full(), seeds::fullPractice(cfg.seed, cfg.full_runs)), 0);

@@ -34,7 +34,7 @@ scaffold_test(sim_tests unit
   sim/suggestions_test.cpp sim/example_test.cpp)
 # Closed-loop learning checks, minutes in a sanitizer build: Release only (make test excludes them there).
 scaffold_test(learning_tests integration sim/cloning_test.cpp)
-scaffold_test(cli_tests integration app/cli_test.cpp)
+scaffold_test(cli_tests integration app/cli_test.cpp app/export_test.cpp)
 scaffold_test(reproduce_tests integration app/reproduce_test.cpp)
 scaffold_test(render_tests integration app/render_test.cpp)
 scaffold_test(sweep_tests integration app/sweep_test.cpp)
@@ -43,6 +43,14 @@ target_link_libraries(sweep_tests PRIVATE scaffold_cli)
 add_dependencies(render_tests scaffold)
 add_dependencies(reproduce_tests scaffold)
 add_dependencies(cli_tests scaffold)
+
+# The robomimic export read back with h5py (Debian's python3-h5py and python3-numpy, which
+# the system interpreter has; a python3 earlier on PATH, e.g. pyenv's, may lack them).
+find_program(SCAFFOLD_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(SCAFFOLD_PYTHON3 python3 REQUIRED)
+add_test(NAME export_h5py COMMAND ${SCAFFOLD_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/app/export_h5py_test.py
+         $<TARGET_FILE:scaffold> ${CMAKE_CURRENT_BINARY_DIR}/export_h5py)
+set_tests_properties(export_h5py PROPERTIES LABELS integration TIMEOUT 120)
 
 if(SCAFFOLD_BUILD_UI)
 # Workstation tests need an X display: run under xvfb-run.

@@ -251,6 +251,7 @@ def outputs(session, csv):
         os.symlink(good, link_good)
     writers = {
         "export": lambda out: ["export", session, "--dataset", "left", "--out", out],
+        "export robomimic": lambda out: ["export", session, "--format", "robomimic", "--out", out],
         "import": lambda out: ["import", "--dataset", f"left={csv}", "--out", out],
         "render": lambda out: ["render", session, "--out", out, "--size", "320x240"],
         "screenshot": lambda out: ["screenshot", session, "--out", out, "--size", "640x400"],
@@ -302,6 +303,8 @@ def full_disk(session, csv):
         targets = {
             "session (import)": (["import", "--dataset", f"left={csv}", "--out"], "s.json"),
             "CSV (export)": (["export", session, "--dataset", "left", "--out"], "d.csv"),
+        "HDF5 (export robomimic)": (["export", session, "--format", "robomimic", "--out"], "d.hdf5"),
+            "HDF5 (export robomimic)": (["export", session, "--format", "robomimic", "--out"], "d.hdf5"),
             "PNG (render)": (["render", session, "--size", "2000x2000", "--out"], "r.png"),
             "PNG (screenshot)": (["screenshot", session, "--size", "2000x1500", "--out"], "w.png"),
             "video": (["video", session, "--size", "640x480", "--out"], "v.mp4"),

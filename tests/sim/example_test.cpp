@@ -66,6 +66,15 @@ TEST(Example, TheTeacherDemonstratesPractisesAndLeavesTheLastRun) {
   EXPECT_NE(core::sessionToText(sim::teachExample(paper(), "resources/tracks/paper.json", c)), core::sessionToText(s));
 }
 
+TEST(Example, WithoutRegionPracticeTheFullTrackStillRuns) {
+  sim::ExampleConfig c;
+  c.demos = 1, c.region_runs = 0, c.full_runs = 1;
+  const core::Session s = sim::teachExample(paper(), "resources/tracks/paper.json", c);
+  expectShape(s, c);
+  EXPECT_EQ(s.history.size(), 5u);  // 3 demonstrations, 1 answered and 1 open full-track run
+  for (const auto& r : s.history) EXPECT_TRUE(r.full_trace) << "run " << r.id;  // keep_full_traces 5
+}
+
 TEST(Example, TheDefaultExampleHasItsShapeAndOpens) {
   const core::Session s = sim::teachExample(paper(), "resources/tracks/paper.json");
   expectShape(s, sim::ExampleConfig{});
