@@ -221,7 +221,8 @@ std::string reportMarkdown(const ReportInput& in) {
 const std::vector<std::string>& outputNames() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> n = {"results.json",       "report.md",    "evaluations.csv",  "learning_curve.csv",
-                                  "methods_curve.csv", "session.json", "session_demo.json"};
+                                  "methods_curve.csv", "session.json", "session_demo.json",
+                                  "session_dagger.json", "session_hgdagger.json"};
     for (const auto& f : reportFigureStems()) n.push_back(f + ".png"), n.push_back(f + ".svg");
     return n;
   }();
@@ -254,6 +255,10 @@ void writeOutputs(const ReportInput& in, const std::string& dir) {
   fps.track_file = md.track_file = in.track_path;
   core::saveSession(path("session.json"), fps);
   core::saveSession(path("session_demo.json"), md);
+  for (auto [m, s] : r.method_sessions) {
+    s.track_file = in.track_path;
+    core::saveSession(path("session_" + sim::methodName(m) + ".json"), s);
+  }
 
   writeReportFigures(in, dir);
 }

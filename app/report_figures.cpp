@@ -44,7 +44,8 @@ figures::BarChart primitives(const sim::ProtocolResult& r, bool speed) {
 const std::vector<std::string>& reportFigureStems() {
   static const std::vector<std::string> stems = {"fig3_selection",          "fig4_completion_primitives",
                                                  "fig5_speed_primitives",   "fig6_learning_curve",
-                                                 "fig7_completion_scaffolded", "fig8_speed_scaffolded"};
+                                                 "fig7_completion_scaffolded", "fig8_speed_scaffolded",
+                                                 "fig9_methods_by_runs",    "fig10_methods_by_effort"};
   return stems;
 }
 
@@ -58,7 +59,8 @@ std::string reportFiguresMarkdown(const ReportInput& in) {
   o << "Each as SVG (shown) and PNG beside it.\n\n";
   o << "![Fig. 4](fig4_completion_primitives.svg)\n![Fig. 5](fig5_speed_primitives.svg)\n"
        "![Fig. 6](fig6_learning_curve.svg)\n![Fig. 7](fig7_completion_scaffolded.svg)\n"
-       "![Fig. 8](fig8_speed_scaffolded.svg)\n";
+       "![Fig. 8](fig8_speed_scaffolded.svg)\n![Fig. 9](fig9_methods_by_runs.svg)\n"
+       "![Fig. 10](fig10_methods_by_effort.svg)\n";
   if (!in.res.selection_runs.empty()) o << "![Fig. 3](fig3_selection.svg)\n";
   o << "\n";
   return o.str();
@@ -105,6 +107,24 @@ void writeReportFigures(const ReportInput& in, const std::string& dir) {
   }
   w->bars(c7, stem("fig7_completion_scaffolded"), {});
   w->bars(c8, stem("fig8_speed_scaffolded"), {});
+  // Figs. 9 and 10: every method's learning curve against full-track practice runs and
+  // against the teacher's time (docs/methods.md).
+  for (const bool effort : {false, true}) {
+    figures::LineChart mc;
+    mc.title = effort ? "Fig. 10: completion against teacher time, every method"
+                      : "Fig. 9: completion during full-track practice, every method";
+    mc.x.title = effort ? "teacher minutes (from the first demonstration)" : "full-track practice runs";
+    mc.y.title = "completion (%)";
+    mc.y.percent = true;
+    for (const auto& m : r.methods) {
+      figures::Series s{sim::methodName(m.method) + " (" + m.final_policy + ")", {}, {}, {}};
+      for (const auto& c : m.curve)
+        s.x.push_back(effort ? c.effort.seconds(in.cfg.effort) / 60.0 : c.practice_runs),
+            s.y.push_back(c.summary.completion_mean);
+      mc.series.push_back(s);
+    }
+    w->line(mc, stem(effort ? "fig10_methods_by_effort" : "fig9_methods_by_runs"), {});
+  }
   // Fig. 3: primitive selection along five SF_F runs.
   if (!r.selection_runs.empty()) {
     figures::SelectionPanels p;

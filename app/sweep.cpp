@@ -257,6 +257,7 @@ void writeSweepSummary(const std::string& dir) {
   core::writeFileAtomic(path("sweep.md"), sweepMarkdown(sm));
   figures::FigureWriter* w = figures::writer();
   if (!w) return;
+  writeMethodsFigures(sm, dir);
   figures::StripChart c;
   c.title = "Completion per seed (one point per seed, the bar at the median)";
   c.y.title = "completion (%)";

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <sstream>
 
+#include "app/figures.h"
 #include "core/stats.h"
 
 namespace scaffold::app {
@@ -30,6 +32,29 @@ const char* kCounts[] = {"key_presses", "feedback_items", "stretches", "demonstr
 
 }  // namespace
 
+// The learning curve over seeds: at every 10th full-track practice run r up to the longest
+// seed's, the median over seeds of the completion and the teacher seconds of each seed's latest
+// sample at or before r (a method that stopped keeps its final policy and effort).
+static json medianCurve(const std::vector<const json*>& curves) {
+  double last = 0;
+  for (const json* c : curves)
+    if (!c->empty()) last = std::max(last, numberAt(c->back(), "practice_runs"));
+  json out = json::array();
+  for (double r = 0;; r = std::min(r + 10, last)) {
+    std::vector<double> comp, secs;
+    for (const json* c : curves) {
+      const json* at = nullptr;
+      for (const auto& p : *c)
+        if (numberAt(p, "practice_runs") <= r) at = &p;
+      if (at) comp.push_back(numberAt(*at, "completion_mean")), secs.push_back(numberAt(*at, "teacher_seconds"));
+    }
+    if (!comp.empty())
+      out.push_back({{"practice_runs", r}, {"completion_median", core::median(comp)}, {"teacher_seconds_median", core::median(secs)}});
+    if (r >= last) break;
+  }
+  return out;
+}
+
 json methodsSummary(const std::vector<std::pair<std::uint64_t, json>>& seeds, const json& policies) {
   std::vector<std::string> order;
   for (const auto& [s, j] : seeds)
@@ -41,6 +66,7 @@ json methodsSummary(const std::vector<std::pair<std::uint64_t, json>>& seeds, co
     std::string final_policy;
     std::map<std::string, std::vector<double>> counts;
     std::vector<double> runs90, seconds90;
+    std::vector<const json*> curves;
     int seeds_with = 0;
     for (const auto& [s, j] : seeds) {
       if (!j.contains("methods")) continue;
@@ -48,6 +74,7 @@ json methodsSummary(const std::vector<std::pair<std::uint64_t, json>>& seeds, co
         if (m.value("method", "") != name) continue;
         ++seeds_with;
         final_policy = m.value("final_policy", "");
+        if (m.contains("curve") && m["curve"].is_array()) curves.push_back(&m["curve"]);
         for (const char* k : kCounts) counts[k].push_back(numberAt(m["teacher"], k));
         if (m.contains("first_90") && m["first_90"].is_object()) {
           runs90.push_back(numberAt(m["first_90"], "practice_runs"));
@@ -59,7 +86,8 @@ json methodsSummary(const std::vector<std::pair<std::uint64_t, json>>& seeds, co
     for (const char* k : kCounts) teacher[k] = spreadOf(counts[k]);
     json entry = {{"method", name}, {"final_policy", final_policy}, {"seeds", seeds_with}, {"teacher", teacher},
                   {"first_90", {{"seeds_reached", runs90.size()}, {"practice_runs", spreadOf(runs90)},
-                                {"teacher_seconds", spreadOf(seconds90)}}}};
+                                {"teacher_seconds", spreadOf(seconds90)}}},
+                  {"curve", medianCurve(curves)}};
     if (policies.contains(final_policy)) {
       const json& p = policies[final_policy];
       entry["completion"] = p["completion"], entry["speed"] = p["speed"], entry["success"] = p["success"];
@@ -111,6 +139,10 @@ std::string methodsSweepMarkdown(const json& sm) {
                   first.c_str());
     o << buf;
   }
+  if (figures::writer())
+    o << "\nThe learning curves over seeds (the median over seeds of each seed's latest sample by every 10th "
+         "full-track practice run; a method that stopped keeps its final policy and effort):\n\n"
+         "![by practice runs](sweep_methods_by_runs.svg)\n![by teacher time](sweep_methods_by_effort.svg)\n";
   o << "\nTeacher effort per method, median over seeds (all phases):\n\n"
        "| method | keys | feedback items | stretches | demonstrations | take-overs | labels | driven s | watched s |\n"
        "|---|---|---|---|---|---|---|---|---|\n";
@@ -124,6 +156,28 @@ std::string methodsSweepMarkdown(const json& sm) {
   }
   o << "\n";
   return o.str();
+}
+
+void writeMethodsFigures(const json& sm, const std::string& dir) {
+  figures::FigureWriter* w = figures::writer();
+  if (!w || !sm.contains("methods") || sm["methods"].empty()) return;
+  for (const bool effort : {false, true}) {
+    figures::LineChart c;
+    c.title = effort ? "Completion against teacher time, median over seeds"
+                     : "Completion during full-track practice, median over seeds";
+    c.x.title = effort ? "teacher minutes (median, from the first demonstration)" : "full-track practice runs";
+    c.y.title = "completion (%, median)";
+    c.y.percent = true;
+    for (const auto& m : sm["methods"]) {
+      figures::Series s{m["method"].get<std::string>() + " (" + m["final_policy"].get<std::string>() + ")", {}, {}, {}};
+      for (const auto& p : m["curve"]) {
+        s.x.push_back(effort ? p["teacher_seconds_median"].get<double>() / 60 : p["practice_runs"].get<double>());
+        s.y.push_back(p["completion_median"].get<double>());
+      }
+      c.series.push_back(s);
+    }
+    w->line(c, (std::filesystem::path(dir) / (effort ? "sweep_methods_by_effort" : "sweep_methods_by_runs")).string(), {});
+  }
 }
 
 }  // namespace scaffold::app

@@ -9,10 +9,15 @@
 
 namespace scaffold::app {
 
-// `policies`: sweepSummary's per-policy summary (for completion, speed, success).
+// `policies`: sweepSummary's per-policy summary (for completion, speed, success). Each method
+// also gets "curve": at every 10th full-track practice run, the medians over seeds of the
+// completion and teacher seconds of each seed's latest learning-curve sample by then.
 nlohmann::json methodsSummary(const std::vector<std::pair<std::uint64_t, nlohmann::json>>& seeds,
                               const nlohmann::json& policies);
 // The sweep report's section; empty when no seed has methods.
 std::string methodsSweepMarkdown(const nlohmann::json& summary);
+// sweep_methods_by_runs and sweep_methods_by_effort (.png, .svg) into dir, from the summary's
+// median curves, when this build draws figures and the sweep has methods.
+void writeMethodsFigures(const nlohmann::json& summary, const std::string& dir);
 
 }  // namespace scaffold::app

@@ -361,6 +361,8 @@ class Runner {
 
     res.session = fps.image();
     res.demo_session = md.image();
+    for (Method m : cfg_.methods)
+      if (m != Method::Fps && m != Method::Demo) res.method_sessions.emplace_back(m, arms.at(m)->image());
     return res;
   }
 

@@ -90,6 +90,8 @@ struct ProtocolResult {
   std::vector<MethodResult> methods;       // in ProtocolConfig::methods order
   core::Session session;       // FPS: the final SF_F session, with the history of every run
   core::Session demo_session;  // the more-demonstration baseline's final session
+  // The other methods' final sessions (dagger, hgdagger), when they were taught.
+  std::vector<std::pair<Method, core::Session>> method_sessions;
   std::vector<std::vector<core::TraceStep>> selection_runs;  // five SF_F full-track runs (Fig. 3)
 };
 

@@ -38,7 +38,9 @@ fs::path fixedSession() {
   core::RunRecord rec;
   rec.id = h.takeId(), rec.kind = core::RunKind::Practice, rec.phase = 2, rec.policy = "scaffold", rec.seed = 11, rec.outcome = r.outcome;
   rec.completion = r.metrics.completion, rec.duration = r.metrics.time, rec.trace = r.trace;
-  for (std::size_t i = 0; i < rec.trace.size(); ++i) rec.trace[i].support_level = static_cast<int>(i / 300 % 4);
+  // A practice run of the robot's (the demonstrator's steps stand in for a policy's).
+  for (std::size_t i = 0; i < rec.trace.size(); ++i)
+    rec.trace[i].support_level = static_cast<int>(i / 300 % 4), rec.trace[i].mode = core::ActionMode::Robot;
   h.add(rec);
   const core::Session s = core::sessionImage(l, h, t.json(), "");
   const fs::path p = dir() / "render_session.json";

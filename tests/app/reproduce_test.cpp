@@ -144,8 +144,23 @@ TEST(Reproduce, FiguresAsPngAndSvgWithRoundTicks) {
   int named = 0;
   for (const auto& t : s3.texts) named += t.text.rfind("A: left (", 0) == 0 || t.text.rfind("A: right (", 0) == 0;
   EXPECT_EQ(named, 2);
+  // Figs. 9, 10: one named curve per method; x to the last full-track run, and to the teacher's
+  // minutes of the costliest method.
+  const svgtest::Svg f9 = figtest::checkFigure(out / "fig9_methods_by_runs", 900, 520);
+  const svgtest::Svg f10 = figtest::checkFigure(out / "fig10_methods_by_effort", 900, 520);
+  double runs = 0, minutes = 0;
+  for (const auto& m : j["methods"])
+    for (const auto& c : m["curve"])
+      runs = std::max(runs, c["practice_runs"].get<double>()), minutes = std::max(minutes, c["teacher_seconds"].get<double>() / 60);
+  figtest::expectRoundTicks(figtest::axisLabels(f9, true, 900, 520), runs, "fig9 x");
+  figtest::expectRoundTicks(figtest::axisLabels(f10, true, 900, 520), minutes, "fig10 x");
+  for (const svgtest::Svg* s : {&f9, &f10}) {
+    int names = 0;
+    for (const auto& t : s->texts) names += t.text == "fps (SF_F)" || t.text == "demo (SD_F)";
+    EXPECT_EQ(names, 2);
+  }
   for (const char* f : {"fig4_completion_primitives", "fig5_speed_primitives", "fig6_learning_curve", "fig7_completion_scaffolded",
-                        "fig8_speed_scaffolded", "fig3_selection"})
+                        "fig8_speed_scaffolded", "fig9_methods_by_runs", "fig10_methods_by_effort", "fig3_selection"})
     EXPECT_NE(report.find(std::string("](") + f + ".svg)"), std::string::npos) << f;
   EXPECT_EQ(report.find(".png)"), std::string::npos);
 }

@@ -223,4 +223,19 @@ TEST(Protocol, HgDaggerTakeOversAreTheOnlyDataItAdds) {
   EXPECT_NEAR(hg.effort.driven_seconds - r.development.at("PD_I").effort.driven_seconds, static_cast<double>(added) / 30.0,
               1e-9);
   EXPECT_EQ(hg.effort.takeovers > 0, added > 0);
+  // Its session: every take-over step of every run is in the history, and one point each.
+  ASSERT_EQ(r.method_sessions.size(), 2u);
+  EXPECT_EQ(r.method_sessions[0].first, sim::Method::Dagger);
+  const core::Session& s = r.method_sessions[1].second;
+  ASSERT_EQ(r.method_sessions[1].first, sim::Method::HgDagger);
+  std::size_t driven = 0, points = 0;
+  for (const auto& run : s.history)
+    for (const auto& st : run.trace) driven += st.mode == core::ActionMode::Intervention;
+  for (const auto& d : s.datasets) points += core::breakdown(d).intervention;
+  EXPECT_EQ(driven, added);
+  EXPECT_EQ(points, added);
+  // DAgger's session holds its labels as points of their own origin.
+  std::size_t labels = 0;
+  for (const auto& d : r.method_sessions[0].second.datasets) labels += core::breakdown(d).label;
+  EXPECT_EQ(labels, static_cast<std::size_t>(r.methods[2].effort.labels));
 }
