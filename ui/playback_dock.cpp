@@ -102,7 +102,7 @@ void PlaybackDock::setLegend(bool by_selection) {
   const QString swatch = QColor::fromRgbF(c.r, c.g, c.b).name();
   legend_->setText(QString("%1 <span style=\"color:%2; font-weight:bold\">&#9679;</span> %3")
                        .arg(colours.toHtmlEscaped(), swatch,
-                            tr("ringed pink: steps you drove after taking over a live practice run (T).").toHtmlEscaped()));
+                            tr("pink: you drove (take-over, T).").toHtmlEscaped()));
 }
 
 void PlaybackDock::tick() {
