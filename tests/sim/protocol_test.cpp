@@ -239,3 +239,18 @@ TEST(Protocol, HgDaggerTakeOversAreTheOnlyDataItAdds) {
   for (const auto& d : r.method_sessions[0].second.datasets) labels += core::breakdown(d).label;
   EXPECT_EQ(labels, static_cast<std::size_t>(r.methods[2].effort.labels));
 }
+
+TEST(Protocol, EveryMethodIsTheSameForAnyNumberOfThreads) {
+  sim::ProtocolConfig c = tiny(1);
+  c.methods = {sim::Method::Fps, sim::Method::Demo, sim::Method::Dagger, sim::Method::HgDagger};
+  const sim::ProtocolResult one = sim::runProtocol(test::paperTrack(), c);
+  const auto& two = allMethods();  // jobs 2
+  ASSERT_EQ(one.method_sessions.size(), two.method_sessions.size());
+  for (std::size_t i = 0; i < one.method_sessions.size(); ++i)
+    EXPECT_EQ(core::sessionToText(one.method_sessions[i].second), core::sessionToText(two.method_sessions[i].second));
+  for (std::size_t m = 0; m < one.methods.size(); ++m) {
+    EXPECT_EQ(one.methods[m].effort.seconds(), two.methods[m].effort.seconds());
+    ASSERT_EQ(one.methods[m].curve.size(), two.methods[m].curve.size());
+    EXPECT_EQ(one.methods[m].curve.back().summary.completion_mean, two.methods[m].curve.back().summary.completion_mean);
+  }
+}
