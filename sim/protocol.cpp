@@ -149,22 +149,14 @@ class Runner {
       core::RouteCounts n;
       // Full-track demonstrations are routed by the scaffolded policy: it must be up to date
       // for the next one (as in the workstation, which re-derives after each).
-      const core::RunRecord* kept = t.demonstrateStretch(stretches[k], seed, hands, &n);
+      double seconds = 0;
+      const core::RunRecord* kept = t.demonstrateStretch(stretches[k], seed, hands, &n, &seconds);
       if (kept && j < 0 && k + 1 < stretches.size()) t.update();
       for (auto x : n) e.datapoints += x;
       ++e.stretches, ++e.demonstrations;
       e.key_presses += hands.keysPressed();
-      // A discarded demonstration was driven too: its length is where the robot left the track.
-      e.driven_seconds += kept ? kept->duration : lastDuration(t, stretches[k], seed);
+      e.driven_seconds += seconds;  // a discarded demonstration was driven too
     }
-  }
-
-  // How long a stretch demonstration lasted when it was not kept (run again: it is
-  // deterministic in its seed and start).
-  double lastDuration(const Teaching& t, const Stretch& s, std::uint64_t seed) {
-    Demonstrator hands(arena_.track(), s.along, seed, cfg_.demonstrator);
-    hands.setStartTarget(s.target);
-    return t.arena().run(s.along, hands, seed, s.start).metrics.time;
   }
 
   // Practice with method m on primitive j's region (phase 1) or, for j < 0, on the full track

@@ -160,8 +160,9 @@ Stretch Teaching::stretchOf(const core::RunRecord& run, int first, int last) con
 }
 
 const core::RunRecord* Teaching::demonstrateStretch(const Stretch& s, std::uint64_t seed, Controller& hands,
-                                                    core::RouteCounts* added) {
+                                                    core::RouteCounts* added, double* driven) {
   const EpisodeResult r = arena_->run(s.along, hands, seed, s.start);
+  if (driven) *driven = r.metrics.time;
   if (added) *added = core::RouteCounts(static_cast<std::size_t>(s_.learner.datasetCount()), 0);
   if (r.outcome == core::Outcome::OffTrack) return nullptr;
   return &keepDemonstration(s.course, seed, r, added);

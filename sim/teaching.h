@@ -139,9 +139,10 @@ class Teaching {
   Stretch stretchOf(const core::RunRecord& run, int first, int last) const;
   // A demonstration of that stretch from its start (Demonstrator hands: its teleop target is
   // set to the stretch's), kept like any demonstration unless it left the track: a careful
-  // teacher discards a demonstration that failed. Returns the kept run, or null.
+  // teacher discards a demonstration that failed. Returns the kept run, or null. `driven`:
+  // the seconds it lasted, kept or not.
   const core::RunRecord* demonstrateStretch(const Stretch& s, std::uint64_t seed, Controller& hands,
-                                            core::RouteCounts* added = nullptr);
+                                            core::RouteCounts* added = nullptr, double* driven = nullptr);
 
   // A practice run of `policy` (by default the course's own) from `seed`, recorded. Phase 1
   // for a dataset policy; the scaffolded policy's runs are phase 2 and move the session to

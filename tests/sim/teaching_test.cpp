@@ -279,8 +279,10 @@ TEST(Teaching, AStretchDemonstrationIsKeptAndRoutedFromItsStart) {
   sim::Demonstrator hands(arena().track(), s.along, 6);
   hands.setStartTarget(s.target);
   core::RouteCounts added;
-  const core::RunRecord* d = t.demonstrateStretch(s, 6, hands, &added);
+  double driven = 0;
+  const core::RunRecord* d = t.demonstrateStretch(s, 6, hands, &added, &driven);
   ASSERT_NE(d, nullptr);
+  EXPECT_EQ(driven, d->duration);
   EXPECT_EQ(d->kind, core::RunKind::Demo);
   EXPECT_TRUE(d->course == CourseId::full());
   EXPECT_EQ(d->trace.front().x, s.start.pose.x);  // it starts from the robot's pose ...
