@@ -149,11 +149,16 @@ sim::ProtocolConfig ProtocolSetup::config(std::uint64_t seed, int jobs) const {
 }
 
 core::Session loadSessionOrThrow(const std::string& path) {
+  core::Session s;
   try {
-    return core::loadSession(path);
+    s = core::loadSession(path);
   } catch (const std::exception& e) {
     throw UsageError(e.what());
   }
+  // The embedded track is part of the session: every command refuses a session whose track is
+  // broken (not only those that drive), and before deriving its policies, which can take seconds.
+  (void)trackOf(s, path);
+  return s;
 }
 
 sim::Track trackOf(const core::Session& s, const std::string& session_path) {

@@ -51,6 +51,7 @@ struct ProtocolSetup {
   sim::ProtocolConfig config(std::uint64_t seed, int jobs) const;
 };
 ProtocolSetup protocolSetup(const QCommandLineParser& p);  // UsageError for a bad track
+// The session at path, its embedded track checked too; UsageError naming the file and place.
 core::Session loadSessionOrThrow(const std::string& path);
 // The track the session embeds; errors read "SESSION: /track/...: problem".
 sim::Track trackOf(const core::Session& s, const std::string& session_path);

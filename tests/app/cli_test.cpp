@@ -301,6 +301,25 @@ TEST(Cli, ErrorsInTheEmbeddedTrackNameTheSessionAndTheFullPointer) {
   EXPECT_NE(r.err.find(bad.string() + ": /track/width: value -1 is outside"), std::string::npos) << r.err;
 }
 
+// predict and export never drive the track, but a session with a broken track is a broken
+// session: they refuse it as inspect and render do (they used to answer from it).
+TEST(Cli, EveryCommandRefusesASessionWhoseTrackIsBroken) {
+  nlohmann::json j = nlohmann::json::parse(slurp(session()));
+  j["track"]["width"] = -1;
+  const fs::path bad = dir() / "badtrack_all.json";
+  std::ofstream(bad) << j.dump();
+  const std::string where = bad.string() + ": /track/width: value -1 is outside";
+  const fs::path out = dir() / "badtrack_out.csv";
+  for (const std::string& cmd : {"predict " + bad.string(), "export " + bad.string() + " --out " + out.string(),
+                                 "inspect " + bad.string(), "evaluate " + bad.string() + " --runs 1"}) {
+    const Result r = run(cmd, "0,0,0,0,0,0\n");
+    EXPECT_EQ(r.code, 2) << cmd;
+    EXPECT_NE(r.err.find(where), std::string::npos) << cmd << ": " << r.err;
+    EXPECT_EQ(r.out, "") << cmd;
+  }
+  EXPECT_FALSE(fs::exists(out));
+}
+
 #ifdef SCAFFOLD_HAS_UI
 TEST(Cli, TheWorkstationWithoutADisplaySaysSoAndExitsTwo) {
   const std::string bin = std::string(SCAFFOLD_BINARY) + " " + session().string() + " 2>" + (dir() / "ws.txt").string();
