@@ -1,32 +1,41 @@
 #include "ui/camera_panel.h"
 
+#include <QBoxLayout>
 #include <QLabel>
 #include <QPainter>
-#include <QVBoxLayout>
+#include <QResizeEvent>
 
 namespace scaffold::ui {
 
-// The camera image scaled to the panel's width, keeping its aspect; or a message.
+// The camera image as large as fits in the widget, keeping its aspect (320 x 120); or a message.
+// It takes the room it is given in both directions, so a wide, low dock shows the whole image
+// (ground and borders included) instead of a wide top part of it.
 class CameraPanel::Image : public QWidget {
  public:
   explicit Image(QWidget* parent) : QWidget(parent) {
-    setMinimumSize(320, 180);
-    setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Preferred);
+    setMinimumSize(kMinWidth, kMinWidth * 3 / 8);
+    setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
   }
+  static constexpr int kMinWidth = 240;
   void setImage(QImage img) { img_ = std::move(img), text_.clear(), update(); }
   void setText(const QString& t) { img_ = {}, text_ = t, update(); }
   void clear() { setText({}); }
-  bool hasHeightForWidth() const override { return true; }
-  int heightForWidth(int w) const override { return w * 3 / 8; }  // the camera's 320 x 120
-  QSize sizeHint() const override { return {640, 240}; }
+  // Small: the scroll area sizes the panel by its hints (heightForWidth), and the image is
+  // to take the height the dock has, not to ask for more.
+  QSize sizeHint() const override { return {320, 120}; }
+  // Where the image is drawn (empty without one).
+  QRect imageRect() const {
+    if (img_.isNull()) return {};
+    const QSize s = img_.size().scaled(size(), Qt::KeepAspectRatio);
+    return {QPoint((width() - s.width()) / 2, (height() - s.height()) / 2), s};
+  }
 
  protected:
   void paintEvent(QPaintEvent*) override {
     QPainter p(this);
     if (img_.isNull()) return void(p.drawText(rect(), Qt::AlignCenter | Qt::TextWordWrap, text_));
-    const QSize s = img_.size().scaled(size(), Qt::KeepAspectRatio);
     p.setRenderHint(QPainter::SmoothPixmapTransform);
-    p.drawImage(QRect(QPoint((width() - s.width()) / 2, 0), s), img_);
+    p.drawImage(imageRect(), img_);
   }
 
  private:
@@ -39,11 +48,26 @@ CameraPanel::CameraPanel(QWidget* parent) : QWidget(parent) {
   values_ = new QLabel(this);
   values_->setTextFormat(Qt::RichText);
   values_->setWordWrap(true);
-  auto* l = new QVBoxLayout(this);
-  l->addWidget(image_);
-  l->addWidget(values_);
-  l->addStretch();
+  values_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
+  layout_ = new QBoxLayout(QBoxLayout::TopToBottom, this);
+  layout_->addWidget(image_, 1);
+  layout_->addWidget(values_);
   setRun(nullptr, nullptr, nullptr);
+}
+
+QRect CameraPanel::imageRect() const {
+  const QRect r = image_->imageRect();
+  return r.isNull() ? r : r.translated(image_->pos());
+}
+
+void CameraPanel::resizeEvent(QResizeEvent* e) {
+  // Wide and low (the bottom dock area): the values beside the image, which then gets the
+  // full height; narrow (a side dock or floating): below it.
+  const bool wide = e->size().width() >= Image::kMinWidth + kValuesWidth;
+  layout_->setDirection(wide ? QBoxLayout::LeftToRight : QBoxLayout::TopToBottom);
+  if (wide) values_->setFixedWidth(kValuesWidth);
+  else values_->setMinimumWidth(0), values_->setMaximumWidth(QWIDGETSIZE_MAX);
+  QWidget::resizeEvent(e);
 }
 
 CameraPanel::~CameraPanel() = default;

@@ -10,6 +10,7 @@
 #include "core/history.h"
 #include "sim/replay.h"
 
+class QBoxLayout;
 class QLabel;
 
 namespace scaffold::ui {
@@ -23,10 +24,17 @@ class CameraPanel : public QWidget {
   void setStep(int k);
   // The observation shown (for tests); empty before a frame is shown.
   std::optional<core::Obs> shownObservation() const { return shown_; }
+  // Where the camera image is drawn in the panel (empty when none is shown).
+  QRect imageRect() const;
+
+ protected:
+  void resizeEvent(QResizeEvent* e) override;
 
  private:
   class Image;
+  static constexpr int kValuesWidth = 400;  // px: the values' table and notes in a few lines
   Image* image_ = nullptr;
+  QBoxLayout* layout_ = nullptr;
   QLabel* values_ = nullptr;
   const sim::Track* track_ = nullptr;
   const sim::Camera* camera_ = nullptr;

@@ -88,14 +88,20 @@ EvaluateView::EvaluateView(QWidget* parent) : QWidget(parent) {
   auto* state = new QHBoxLayout;
   state->addWidget(progress_);
   state->addWidget(status_, 1);
-  // The table and the two charts side by side: a low dock gives each its full height.
+  // The table and the two charts side by side: a low dock gives each its full height. The
+  // progress and status sit above the table, whose minimum height is below the charts'.
+  auto* table_column = new QVBoxLayout;
+  table_column->addLayout(state);
+  table_column->addWidget(table_, 1);
   auto* results = new QHBoxLayout;
-  results->addWidget(table_, 3);
+  results->addLayout(table_column, 3);
   results->addWidget(completion_, 2);
   results->addWidget(speed_, 2);
   auto* l = new QVBoxLayout(this);
+  // Tight margins: docked below the world view the charts need every pixel of height.
+  l->setContentsMargins(6, 4, 6, 4);
+  l->setSpacing(4);
   l->addLayout(top);
-  l->addLayout(state);
   l->addLayout(results, 1);
   task_ = new BackgroundTask(this);
   connect(task_, &BackgroundTask::progress, progress_, &QProgressBar::setValue);

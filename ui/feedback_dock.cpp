@@ -31,6 +31,9 @@ FeedbackDock::FeedbackDock(QAction* suggest, QWidget* parent) : QDockWidget(tr("
   setObjectName("FeedbackDock");
   auto* w = new QWidget(this);
   auto* l = new QVBoxLayout(w);
+  // Tight spacing: the dock is to show a selection, its preview and the suggestions at once.
+  l->setContentsMargins(8, 4, 8, 4);
+  l->setSpacing(4);
   selection_ = wrapped(w);
   selection_->setObjectName("SegmentText");
   op_ = new QComboBox(w);
@@ -75,8 +78,9 @@ FeedbackDock::FeedbackDock(QAction* suggest, QWidget* parent) : QDockWidget(tr("
   suggestions_->setSpacing(3);
   suggestions_->setAlternatingRowColors(true);
   suggest_hint_ = wrapped(w);
-  suggest_hint_->setText(tr("Click a suggestion to load its segment and correction into the palette above; look at "
-                            "the preview, then Apply, change it, or ignore it."));
+  suggest_hint_->setText(tr("Click one to load it above, then Apply, change or ignore it."));
+  suggestions_->setToolTip(tr("Click a suggestion to load its segment and correction into the palette above; look at "
+                              "the preview, then Apply, change it, or ignore it."));
   l->addWidget(selection_);
   l->addLayout(form);
   l->addWidget(effect_);
@@ -211,8 +215,8 @@ void FeedbackDock::showSegment(const core::RunRecord& r, int first, int last, co
   preview_->show();
   if (!r.full_trace) return preview_->setText(tr("This older run keeps only its path: feedback needs a recent run."));
   if (!p) return preview_->setText(tr("Choose a correction to see its preview."));
-  preview_->setText(tr("Executed mean v %1 m/s, ω %2 rad/s\nCorrected mean v %3 m/s, ω %4 rad/s\n(cyan line on the "
-                       "track: where the corrected actions would drive)")
+  preview_->setText(tr("Executed mean v %1 m/s, ω %2 rad/s\nCorrected mean v %3 m/s, ω %4 rad/s\n(cyan line: where the "
+                       "corrected actions drive)")
                         .arg(p->executed_mean[0], 0, 'f', 2)
                         .arg(p->executed_mean[1], 0, 'f', 2)
                         .arg(p->corrected_mean[0], 0, 'f', 2)

@@ -204,7 +204,7 @@ void RunPresenter::updateSuggestions() {
   }
   w_.feedback->showSuggestions(
       rows, rows.empty() ? tr("The scripted teacher would give no feedback on this run.")
-                         : tr("The scripted teacher's second opinion on run #%1 (%2 of them):").arg(r->id).arg(rows.size()));
+                         : tr("The teacher's suggestions for run #%1 (%2):").arg(r->id).arg(rows.size()));
 }
 
 bool RunPresenter::useSuggestion(int i) {

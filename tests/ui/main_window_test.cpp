@@ -17,6 +17,9 @@
 #include <fstream>
 #include <opencv2/videoio.hpp>
 
+#include <QScrollArea>
+#include <QScrollBar>
+
 #include "core/session.h"
 #include "sim/evaluation.h"
 #include "sim/support_map.h"
@@ -45,7 +48,7 @@ QRect inWindow(const QWidget* w, const QWidget* win) { return QRect(w->mapTo(win
 // window rather than hiding them).
 bool onScreen(const QWidget* w) { return w->isVisible() && !w->visibleRegion().isEmpty(); }
 
-QStringList layoutProblems(QMainWindow& win) {
+QStringList layoutProblems(QMainWindow& win, bool docks_may_scroll) {
   QStringList bad;
   std::vector<std::pair<QString, QRect>> areas{{"centre", inWindow(win.centralWidget(), &win)}};
   for (QDockWidget* d : win.findChildren<QDockWidget*>())
@@ -87,6 +90,13 @@ QStringList layoutProblems(QMainWindow& win) {
   }
   for (QComboBox* c : win.findChildren<QComboBox*>())
     if (visibleInWindow(c) && c->width() < c->minimumSizeHint().width()) bad << "combo box " + c->objectName() + " is cut";
+  // A dock whose content does not fit shows a scroll bar: part of it is out of sight.
+  for (QScrollArea* a : win.findChildren<QScrollArea*>()) {
+    if (!visibleInWindow(a) || !a->widget()) continue;
+    const int over = a->widget()->height() - a->viewport()->height();
+    if (!docks_may_scroll && a->verticalScrollBar()->isVisible() && over > 0)
+      bad << QString("%1 scrolls (%2 px out of sight)").arg(a->parentWidget()->objectName()).arg(over);
+  }
   return bad;
 }
 
@@ -214,8 +224,31 @@ class MainWindowTest : public QObject {
     QCOMPARE(w.teaching().history().runs.size(), runs);
   }
 
-  void layoutFitsAt900x600() { checkLayout(900, 600); }
-  void layoutFitsAt1280x800() { checkLayout(1280, 800); }
+  // Below 1280x800 a dock may scroll rather than shrink its charts below readability
+  // (docs/workstation.md); at 1280x800 every dock shows all of its content.
+  void layoutFitsAt900x600() { checkLayout(900, 600, true); }
+  void layoutFitsAt1280x800() { checkLayout(1280, 800, false); }
+  // Docked below the world view, the camera shows its whole image (the ground and the
+  // borders are in its lower part), not a wide top slice of it with a scroll bar.
+  void cameraImageIsWholeWhenDocked() {
+    for (const QSize size : {QSize(900, 600), QSize(1280, 800)}) {
+      ui::MainWindow w(taught(), {});
+      uitest::showAt(w, size.width(), size.height());
+      w.setCourse(core::CourseId::full());
+      w.practice();
+      w.findChild<QDockWidget*>("CameraDock")->raise();
+      QTest::qWait(50);
+      w.cameraPanel()->setStep(30);
+      QApplication::processEvents();
+      const QRect img = w.cameraPanel()->imageRect();
+      const QRect seen = w.cameraPanel()->visibleRegion().boundingRect();
+      QVERIFY2(!img.isEmpty() && seen.contains(img),
+               qPrintable(QString("%1x%2: image %3,%4 %5x%6 seen %7,%8 %9x%10").arg(size.width()).arg(size.height())
+                              .arg(img.x()).arg(img.y()).arg(img.width()).arg(img.height())
+                              .arg(seen.x()).arg(seen.y()).arg(seen.width()).arg(seen.height())));
+      QVERIFY2(img.height() >= 0.8 * seen.height(), qPrintable(QString("image %1 px high of %2").arg(img.height()).arg(seen.height())));
+    }
+  }
 
   // The charts of Evaluate and Learning curve, docked at their default size, show whole
   // axis labels and titles.
@@ -293,7 +326,7 @@ class MainWindowTest : public QObject {
   }
 
  private:
-  void checkLayout(int width, int height) {
+  void checkLayout(int width, int height, bool docks_may_scroll) {
     ui::MainWindow w(taught(), {});
     uitest::showAt(w, width, height);
     QCOMPARE(w.size(), QSize(width, height));
@@ -318,7 +351,7 @@ class MainWindowTest : public QObject {
       d->raise();
       QTest::qWait(50);
       QApplication::processEvents();
-      for (const QString& p : layoutProblems(w))
+      for (const QString& p : layoutProblems(w, docks_may_scroll))
         if (!bad.contains(p)) bad << p + " (" + d->objectName() + " in front)";
     }
     playback->raise();

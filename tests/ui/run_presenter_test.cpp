@@ -5,6 +5,7 @@
 #include "ui/run_presenter.h"
 
 #include <QDir>
+#include <QListWidget>
 
 #include "core/session.h"
 #include "ui/feedback_dock.h"
@@ -131,7 +132,8 @@ class RunPresenterTest : public QObject {
     activate(w);
     const core::RunRecord* run = w.teaching().history().latestPractice();
     QCOMPARE(w.presenter()->shownRun(), run);
-    w.action(ui::Command::SuggestFeedback)->trigger();
+    QTest::keyClick(w.windowHandle(), Qt::Key_T, Qt::ControlModifier);  // Suggest feedback
+    QApplication::processEvents();
     const auto suggestions = w.presenter()->suggestions();
     QVERIFY(!suggestions.empty());
     QCOMPARE(w.feedbackDock()->suggestionCount(), static_cast<int>(suggestions.size()));
@@ -144,7 +146,13 @@ class RunPresenterTest : public QObject {
     }
     // Ignored, nothing happens; loaded, it is the palette's item with its preview.
     QCOMPARE(feedbackOnLatest(w), std::size_t{0});
-    QVERIFY(w.presenter()->useSuggestion(0));
+    // A person's click on the first suggestion, as the X server delivers it to the list.
+    auto* list = w.feedbackDock()->findChild<QListWidget*>("SuggestionList");
+    QVERIFY(list && list->isVisible());
+    list->scrollToItem(list->item(0));
+    QApplication::processEvents();
+    QTest::mouseClick(list->viewport(), Qt::LeftButton, {}, list->visualItemRect(list->item(0)).center());
+    QApplication::processEvents();
     QCOMPARE(w.presenter()->selection(), std::make_pair(items[0].first, items[0].last));
     QVERIFY(*w.presenter()->applicableItem() == items[0]);
     QVERIFY(!w.worldView()->scene().ghost.empty());
