@@ -11,8 +11,11 @@ APT_PACKAGES := cmake g++ make pkg-config \
 
 .PHONY: sweep docs-reproduction deps build test sanitize fuzz fuzz-build fuzz-smoke hostile soak run run-headless reproduce screenshots bench clean
 
+# Packages only some targets need (target-specific: `bench` sets them for its prerequisites).
+MORE_PACKAGES :=
+
 deps:
-	@missing=""; for p in $(APT_PACKAGES); do \
+	@missing=""; for p in $(APT_PACKAGES) $(MORE_PACKAGES); do \
 	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q 'install ok installed' || missing="$$missing $$p"; \
 	done; \
 	if [ -n "$$missing" ]; then \
@@ -113,11 +116,16 @@ screenshots: build
 	$$B render $$S --out $(SHOTS)/render-selection.png --colour selection; \
 	cp $(SHOTS)/main.png docs/workstation.png
 
-# BM_PolicyStep and BM_Evaluate50 use the session of a full reproduction (made first if missing).
+# BM_PolicyStep, BM_Evaluate50 and BM_Evaluate use the session of a full reproduction (made
+# first if missing). The JSON goes to $(BUILD)/bench.json, the cost curves (one SVG per
+# BM_<name>/<n> family, tools/plot_bench.py) to $(BUILD)/bench/. BENCH_FILTER selects (a regex).
+BENCH_FILTER ?= .
+bench: MORE_PACKAGES := python3-matplotlib
 bench: build
 	@[ -f $(OUT)/reproduce/session.json ] || $(BUILD)/app/scaffold reproduce --seed $(SEED) --jobs $(JOBS) --out $(OUT)/reproduce
 	SCAFFOLD_BENCH_SESSION=$(OUT)/reproduce/session.json $(BUILD)/tests/bench/scaffold_bench \
-	  --benchmark_out=$(BUILD)/bench.json --benchmark_out_format=json
+	  --benchmark_filter='$(BENCH_FILTER)' --benchmark_out=$(BUILD)/bench.json --benchmark_out_format=json
+	python3 tools/plot_bench.py $(BUILD)/bench.json $(BUILD)/bench
 
 clean:
 	rm -rf $(BUILD)

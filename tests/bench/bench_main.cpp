@@ -57,7 +57,7 @@ static void BM_LwlPredict(benchmark::State& st) {
     z[0] += 1e-9;
   }
 }
-BENCHMARK(BM_LwlPredict)->Arg(1000)->Arg(5000)->Arg(20000);
+BENCHMARK(BM_LwlPredict)->Arg(1000)->Arg(5000)->Arg(20000)->Arg(100000)->Arg(500000);
 
 static void BM_LwlPredictScalar(benchmark::State& st) {
   const auto d = randomDataset(static_cast<std::size_t>(st.range(0)), 7);
@@ -176,7 +176,7 @@ static void BM_Evaluate50(benchmark::State& st) {
 }
 BENCHMARK(BM_Evaluate50)->Unit(benchmark::kMillisecond);
 
-// One frame of the world view with a 20,000-point path, headless (OSMesa, llvmpipe).
+// One frame of the world view with an n-point path, headless (OSMesa, llvmpipe).
 static void BM_RenderPath(benchmark::State& st) {
   const sim::Track& t = benchTrack();
   ui::Scene sc;
@@ -191,6 +191,6 @@ static void BM_RenderPath(benchmark::State& st) {
   const auto v = ui::ViewTransform::fit(t, 1200, 900);
   for (auto _ : st) r.draw(sc, v);
 }
-BENCHMARK(BM_RenderPath)->Arg(20000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RenderPath)->Arg(1000)->Arg(5000)->Arg(20000)->Arg(100000)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -93,7 +93,7 @@ static void BM_LoadSession(benchmark::State& st) {
   for (auto _ : st) benchmark::DoNotOptimize(core::loadSession(f));
   st.counters["MB"] = static_cast<double>(text.size()) / 1e6;
 }
-BENCHMARK(BM_LoadSession)->Arg(130000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LoadSession)->Arg(10000)->Arg(30000)->Arg(130000)->Arg(200000)->Unit(benchmark::kMillisecond);
 
 // The import of n identical rows: read the CSV, derive the policies (tuning, support), write
 // the session text and check it with the loader, as `scaffold import` does.
