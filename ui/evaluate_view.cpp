@@ -68,7 +68,7 @@ EvaluateView::EvaluateView(QWidget* parent) : QWidget(parent) {
   top->addWidget(stop_);
   top->addWidget(clear);
   progress_ = new QProgressBar(this);
-  status_ = new QLabel(this);
+  top->addWidget(progress_);
   table_ = new QTableWidget(this);
   table_->setColumnCount(8);
   table_->setHorizontalHeaderLabels({tr("policy / course"), tr("runs"), tr("success"), tr("completion %"),
@@ -82,19 +82,13 @@ EvaluateView::EvaluateView(QWidget* parent) : QWidget(parent) {
   completion_ = makeChart(tr("Completion % by table row"), this);
   completion_->chart()->legend()->hide();  // one series: the title says it
   speed_ = makeChart(tr("Speed m/s by table row"), this);
-  status_->setWordWrap(true);
   progress_->setMaximumWidth(200);
   progress_->hide();  // shown while an evaluation runs
-  auto* state = new QHBoxLayout;
-  state->addWidget(progress_);
-  state->addWidget(status_, 1);
-  // The table and the two charts side by side: a low dock gives each its full height. The
-  // progress and status sit above the table, whose minimum height is below the charts'.
-  auto* table_column = new QVBoxLayout;
-  table_column->addLayout(state);
-  table_column->addWidget(table_, 1);
+  // The table and the two charts side by side: a low dock gives each its full height. What
+  // the evaluation is doing and what came of it goes to the window's status bar (message()),
+  // so the dock's layout does not change when an evaluation starts or ends.
   auto* results = new QHBoxLayout;
-  results->addLayout(table_column, 3);
+  results->addWidget(table_, 3);
   results->addWidget(completion_, 2);
   results->addWidget(speed_, 2);
   auto* l = new QVBoxLayout(this);
@@ -146,14 +140,19 @@ void EvaluateView::setTeaching(const sim::Teaching* t) {
 
 void EvaluateView::chooseTrackTarget() {
   const QString p = QFileDialog::getOpenFileName(this, tr("Track to evaluate on"), {}, tr("Tracks (*.json)"));
-  if (!p.isEmpty() && addTrackTarget(p) < 0) QMessageBox::warning(this, tr("Track"), status_->text());
+  if (!p.isEmpty() && addTrackTarget(p) < 0) QMessageBox::warning(this, tr("Track"), status_);
+}
+
+void EvaluateView::say(const QString& text) {
+  status_ = text;
+  emit message(text);
 }
 
 int EvaluateView::addTrackTarget(const QString& p) {
   try {
     sim::Track::load(p.toStdString());
   } catch (const std::exception& e) {
-    status_->setText(QString::fromStdString(e.what()));
+    say(QString::fromStdString(e.what()));
     return -1;
   }
   targets_.push_back({tr("scaffolded policy on %1").arg(QFileInfo(p).fileName()), core::PolicyId::scaffold(),
@@ -167,11 +166,11 @@ bool EvaluateView::start(int i, int runs, std::uint64_t seed) {
   if (running() || !t_ || i < 0 || i >= static_cast<int>(targets_.size())) return false;
   const Target tg = targets_[static_cast<std::size_t>(i)];
   if (learner_busy_) {
-    status_->setText(tr("The policies are being re-derived: evaluate when that is done."));
+    say(tr("The policies are being re-derived: evaluate when that is done."));
     return false;
   }
   if (!t_->learner().hasData(tg.policy)) {
-    status_->setText(tr("%1: no data yet, nothing to evaluate.").arg(tg.label));
+    say(tr("%1: no data yet, nothing to evaluate.").arg(tg.label));
     return false;
   }
   // Copies: teaching goes on while the executions run.
@@ -180,14 +179,14 @@ bool EvaluateView::start(int i, int runs, std::uint64_t seed) {
   try {
     track = std::make_shared<sim::Track>(tg.track_file.isEmpty() ? t_->arena().track() : sim::Track::load(tg.track_file.toStdString()));
   } catch (const std::exception& e) {
-    status_->setText(QString::fromStdString(e.what()));
+    say(QString::fromStdString(e.what()));
     return false;
   }
   const QString label = QString("%1 (N=%2, seed %3)").arg(tg.label).arg(runs).arg(seed);
   auto out = std::make_shared<std::vector<sim::RunResult>>();
   progress_->setRange(0, runs);
   progress_->setValue(0);
-  status_->setText(tr("Evaluating %1...").arg(label));
+  say(tr("Evaluating %1...").arg(label));
   const int jobs = std::max(1, QThread::idealThreadCount());
   const sim::EpisodeConfig episode = t_->arena().episode();
   task_->start(
@@ -198,10 +197,10 @@ bool EvaluateView::start(int i, int runs, std::uint64_t seed) {
       [this, label, out](BackgroundTask::Result r, const QString& error) {
         if (r == BackgroundTask::Result::Done) {
           rows_.push_back({label, sim::summarize(*out)});
-          status_->setText(tr("%1: %2 executions done.").arg(label).arg(out->size()));
+          say(tr("%1: %2 executions done.").arg(label).arg(out->size()));
           refreshResults();
         } else {
-          status_->setText(r == BackgroundTask::Result::Cancelled ? tr("Cancelled: no results recorded.") : error);
+          say(r == BackgroundTask::Result::Cancelled ? tr("Cancelled: no results recorded.") : error);
         }
         emit evaluationFinished();
       });

@@ -59,6 +59,8 @@ class EvaluateView : public QWidget {
 
  signals:
   void evaluationFinished();
+  // What the view is doing or what came of it (for the window's status bar).
+  void message(const QString& text);
 
  private:
   void chooseTrackTarget();
@@ -71,7 +73,8 @@ class EvaluateView : public QWidget {
   QSpinBox *runs_ = nullptr, *seed_ = nullptr;
   QPushButton *run_ = nullptr, *stop_ = nullptr;
   QProgressBar* progress_ = nullptr;
-  QLabel* status_ = nullptr;
+  QString status_;  // the last message
+  void say(const QString& text);
   QTableWidget* table_ = nullptr;
   QChartView *completion_ = nullptr, *speed_ = nullptr;
   BackgroundTask* task_ = nullptr;

@@ -247,6 +247,12 @@ void FeedbackDock::showSuggestions(const std::vector<SuggestionRow>& rows, const
   });
 }
 
+void FeedbackDock::showPalette() {
+  // A short dock scrolled down to the suggestions: back up to the correction and Apply.
+  if (auto* scroll = qobject_cast<QScrollArea*>(widget())) scroll->ensureWidgetVisible(apply_, 0, 4);
+  if (auto* scroll = qobject_cast<QScrollArea*>(widget())) scroll->ensureWidgetVisible(op_, 0, 4);
+}
+
 // As tall as its rows (up to 260 px), so the hint stays close under them; the rows wrap at
 // the list's width, so this is measured once the list is shown and laid out.
 void FeedbackDock::fitSuggestionList() {

@@ -59,6 +59,8 @@ class FeedbackDock : public QDockWidget {
   // The teacher's suggestions (none: `status` says why), or nothing (hidden).
   void showSuggestions(const std::vector<SuggestionRow>& rows, const QString& status);
   void clearSuggestions();
+  // Scrolls a short dock so that the correction, its parameter and Apply are in sight.
+  void showPalette();
   int suggestionCount() const;
 
  signals:

@@ -181,9 +181,8 @@ void MainWindow::connectCommands() {
     }
   });
   on(Command::Open, [this] {
-    if (!confirmDiscard()) return;
     const QString p = QFileDialog::getOpenFileName(this, tr("Open session"), {}, tr("Sessions (*.json)"));
-    if (!p.isEmpty()) openSession(p);
+    if (!p.isEmpty()) openSession(p, true);
   });
   on(Command::OpenExample, [this] {
     if (confirmDiscard()) openExample();
@@ -222,6 +221,8 @@ void MainWindow::connectCommands() {
     commands_->practiseLive();
   });
   on(Command::PlayPause, [this] { playback_->togglePlay(); });
+  on(Command::PlaybackStart, [this] { playback_->seek(0); });
+  on(Command::PlaybackEnd, [this] { playback_->seek(-1); });
   on(Command::SuggestFeedback, [this] { shown_->suggest(); });
   on(Command::ToggleColouring, [this] { view_bar_->setColouring(!shown_->bySelection()); });
   on(Command::FollowRobot, [this] { view_->setFollowEnabled(action(Command::FollowRobot)->isChecked()); });
@@ -245,9 +246,7 @@ void MainWindow::connectCommands() {
     const QUndoCommand* c = undo_.command(undo_.index() - 1);
     if (c) statusBar()->showMessage(tr("Redone: %1.").arg(c->text()), 5000);
   });
-  connect(recent_, &RecentFiles::openRequested, this, [this](const QString& p) {
-    if (confirmDiscard()) openSession(p);
-  });
+  connect(recent_, &RecentFiles::openRequested, this, [this](const QString& p) { openSession(p, true); });
   connect(view_bar_, &ViewToolbar::colouringChanged, shown_, &RunPresenter::setColouring);
   connect(view_bar_, &ViewToolbar::supportSpeedChanged, this, [this] { updateSupportMap(); });
   connect(view_, &WorldView::teleopKey, teleop_, &TeleopLoop::key);
@@ -260,6 +259,7 @@ void MainWindow::connectCommands() {
   });
   auto show = [this](const QString& m, int ms) { statusBar()->showMessage(m, ms); };
   connect(datasets_, &DatasetsDock::message, this, [show](const QString& m) { show(m, 4000); });
+  connect(eval_, &EvaluateView::message, this, [show](const QString& m) { show(m, 10000); });
   connect(shown_, &RunPresenter::message, this, show);
   connect(commands_, &TeachingCommands::message, this, show);
   connect(commands_, &TeachingCommands::restored, this, &MainWindow::refreshAll);
@@ -301,15 +301,23 @@ void MainWindow::setTeaching(std::unique_ptr<sim::Teaching> t, const QString& pa
   updateActions();
 }
 
-bool MainWindow::openSession(const QString& p) {
+bool MainWindow::openSession(const QString& p, bool confirm_discard) {
+  std::unique_ptr<sim::Teaching> t;
   try {
-    setTeaching(sim::Teaching::open(p.toStdString()), p);
-    statusBar()->showMessage(tr("Opened %1").arg(p), 4000);
-    return true;
+    t = sim::Teaching::open(p.toStdString());
   } catch (const std::exception& e) {
     QMessageBox::warning(this, tr("Cannot open session"), QString::fromStdString(e.what()) + tr("\n\nThe current session is kept."));
     return false;
   }
+  // Asked only once the file is known to open: a broken file never costs the current work.
+  if (confirm_discard && !confirmDiscard()) return false;
+  setTeaching(std::move(t), p);
+  const core::RunRecord* r = t_->history().latestPractice();
+  statusBar()->showMessage(r ? tr("Opened %1. Practice run #%2 is shown: drag along its path to correct it, or Suggest "
+                                  "feedback (Ctrl+T).").arg(QFileInfo(p).fileName()).arg(r->id)
+                             : tr("Opened %1.").arg(QFileInfo(p).fileName()),
+                           0);
+  return true;
 }
 
 bool MainWindow::openExample() {

@@ -69,7 +69,9 @@ class MainWindow : public QMainWindow {
   void setCourse(const core::CourseId& c);
   void practice();
   void applyFeedback(const core::FeedbackItem& item);
-  bool openSession(const QString& path);  // false: error shown, current session kept
+  // false: error shown, current session kept. With confirm_discard, unsaved work is asked
+  // about once the file has opened.
+  bool openSession(const QString& path, bool confirm_discard = false);
   // The example session, as an untitled copy (Save asks where); false if there is none.
   bool openExample();
   bool saveSessionTo(const QString& path);

@@ -87,6 +87,11 @@ void PlaybackDock::togglePlay() {
   setPlaying(true);
 }
 
+void PlaybackDock::seek(int k) {
+  setPlaying(false);
+  timeline_->setValue(k < 0 ? timeline_->maximum() : k);  // emits stepChanged
+}
+
 void PlaybackDock::playFromStart() {
   timeline_->setValue(0);
   setPlaying(true);

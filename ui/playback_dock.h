@@ -29,6 +29,8 @@ class PlaybackDock : public QDockWidget {
   void togglePlay();
   void playFromStart();
   void stop() { setPlaying(false); }
+  // Stops and moves to step k (-1: the last) as the timeline would: the run's view follows.
+  void seek(int k);
   bool playing() const { return timer_.isActive(); }
   void setLegend(bool by_selection);
 

@@ -93,7 +93,10 @@ void RunPresenter::show(const core::RunRecord* r, std::optional<int> step) {
   if (!r) return;
   const bool other = r->id != shown_;
   if (other) {
+    // Another run: nothing chosen for it yet, neither segment nor correction (a correction
+    // left from the last run would go to the next segment selected with one Return).
     clearSelection();
+    w_.feedback->setOperator(FeedbackDock::kNoChoice);
     if (!step) step = -1;  // another run: its whole path
   }
   shown_ = r->id;
@@ -192,6 +195,11 @@ void RunPresenter::suggest() {
   suggestions_ = sim::suggestFeedback(teacher, t_->arena().track(), t_->view(*r));
   suggestions_run_ = r->id;
   updateSuggestions();
+  emit message(suggestions_.empty() ? tr("The teacher would give no feedback on run #%1.").arg(r->id)
+                                    : tr("%1 for run #%2 in the Feedback dock: click one to load it.")
+                                          .arg(suggestions_.size() == 1 ? tr("1 suggestion") : tr("%1 suggestions").arg(suggestions_.size()))
+                                          .arg(r->id),
+               8000);
 }
 
 void RunPresenter::updateSuggestions() {
@@ -217,6 +225,9 @@ bool RunPresenter::useSuggestion(int i) {
   else w_.feedback->setOperator(it.op, core::operatorTable()[static_cast<std::size_t>(it.op)].params[static_cast<std::size_t>(it.param)]);
   select(it.first, it.last);
   updatePath();
+  w_.feedback->showPalette();  // what was loaded, and Apply
+  emit message(tr("Loaded the suggestion on steps %1–%2: look at the preview, then Apply (Return), change it or "
+                  "ignore it.").arg(it.first).arg(it.last), 8000);
   return true;
 }
 
@@ -249,6 +260,7 @@ void RunPresenter::beginDemo(const core::CourseId& c, bool live) {
   before_demo_ = shown_;
   live_ = live;
   clearSelection();
+  w_.feedback->setOperator(FeedbackDock::kNoChoice);
   shown_ = -1;
   demo_ = true;
   w_.playback->stop();

@@ -17,6 +17,12 @@ void SelectionView::setRun(const sim::Track* track, const core::RunRecord* run, 
   update();
 }
 
+QString SelectionView::title(int j) const {
+  const QString name = QString::fromStdString(primitives_.at(static_cast<std::size_t>(j)));
+  const int n = static_cast<int>(primitives_.size());
+  return tr("%1: %2 steps\nits feedback set: %3").arg(name).arg(count(j)).arg(count(j + n));
+}
+
 int SelectionView::count(int dataset) const {
   int n = 0;
   for (const auto& s : trace_) n += s.selected == dataset;
@@ -35,9 +41,9 @@ void SelectionView::paintEvent(QPaintEvent*) {
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
   for (const auto* b : {&track_->leftBorder(), &track_->rightBorder()})
     for (const auto& q : *b) x0 = std::min(x0, q.x), y0 = std::min(y0, q.y), x1 = std::max(x1, q.x), y1 = std::max(y1, q.y);
-  const double pw = static_cast<double>(width()) / n, title_h = 36;
+  const double pw = static_cast<double>(width()) / n, line = fontMetrics().height(), title_h = 2 * line + 6;
   for (int j = 0; j < n; ++j) {
-    const QRectF cell(j * pw + 6, title_h, pw - 12, height() - title_h - 8);
+    const QRectF cell(j * pw + 6, title_h, pw - 12, height() - title_h - line - 6);
     const double sc = std::min(cell.width() / (x1 - x0), cell.height() / (y1 - y0));
     const double ox = cell.center().x() - sc * (x0 + x1) / 2, oy = cell.center().y() + sc * (y0 + y1) / 2;
     auto map = [&](double x, double y) { return QPointF(ox + sc * x, oy - sc * y); };  // world y up
@@ -62,11 +68,13 @@ void SelectionView::paintEvent(QPaintEvent*) {
       p.drawEllipse(map(s.x, s.y), r, r);
     }
     p.setPen(Qt::black);
-    const QString name = QString::fromStdString(primitives_[static_cast<std::size_t>(j)]);
-    p.drawText(QRectF(j * pw, 2, pw, title_h - 4), Qt::AlignCenter,
-               tr("%1: primitive %2 steps (dark), feedback %3 (light)").arg(name).arg(count(j)).arg(count(j + n)));
+    // Two short lines that fit a third of a 480-px view; what dark and light mean is said once,
+    // under the panels.
+    p.drawText(QRectF(j * pw, 2, pw, title_h - 4), Qt::AlignCenter, title(j));
   }
   p.setPen(QColor(120, 120, 120));
+  p.drawText(rect().adjusted(6, 0, -6, -2), Qt::AlignBottom | Qt::AlignLeft,
+             tr("dark: steps that selected the primitive; light: its feedback set"));
   p.drawText(rect().adjusted(6, 0, -6, -2), Qt::AlignBottom | Qt::AlignRight, tr("run #%1").arg(run_id_));
 }
 

@@ -17,6 +17,8 @@ class SelectionView : public QWidget {
   void setRun(const sim::Track* track, const core::RunRecord* run, std::vector<std::string> primitives);
   // Steps of the run at which dataset j was selected (j < N primitive, j + N its feedback).
   int count(int dataset) const;
+  // Primitive j's panel title: two lines, short enough for a third of the view's minimum width.
+  QString title(int j) const;
   QSize sizeHint() const override { return {900, 320}; }
 
  protected:

@@ -37,6 +37,8 @@ const std::vector<Shortcut>& shortcutTable() {
       {std::nullopt, nullptr, nullptr, {}, "T",
        "take over the live practice run (the arrow keys then drive on from the robot's speed); T again hands back"},
       {C::PlayPause, "Teach", "Play / &pause", {K(Qt::Key_K)}, nullptr, "play / pause the shown run"},
+      {C::PlaybackStart, "Teach", "Playback to s&tart", {K(Qt::Key_Home)}, nullptr, "the shown run's first step"},
+      {C::PlaybackEnd, "Teach", "Playback to &end", {K(Qt::Key_End)}, nullptr, "the shown run's last step (its whole path)"},
       {C::SuggestFeedback, "Teach", "&Suggest feedback", {K(Qt::CTRL | Qt::Key_T)}, nullptr,
        "the scripted teacher's suggestions for the latest practice run"},
       {C::ApplyFeedback, nullptr, "Apply", {K(Qt::Key_Return)}, nullptr, "apply the chosen feedback to the selected segment"},

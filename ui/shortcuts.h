@@ -12,7 +12,8 @@ namespace scaffold::ui {
 enum class Command {
   New, Open, OpenExample, Save, SaveAs, ExportVideo, Quit,  // File
   Undo, Redo,                                               // Edit
-  Demonstrate, DemonstrateHere, KeepDemo, DiscardDemo, Practice, PractiseLive, PlayPause,  // Teach
+  Demonstrate, DemonstrateHere, KeepDemo, DiscardDemo, Practice, PractiseLive, PlayPause, PlaybackStart,  // Teach
+  PlaybackEnd,
   SuggestFeedback, ToggleColouring, FollowRobot, FitView, SupportMap,
   ApplyFeedback,                                            // the feedback palette's button
   Shortcuts                                                 // Help

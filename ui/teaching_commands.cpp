@@ -203,10 +203,10 @@ void TeachingCommands::practice() {
   }
   done(tr("Practice run"), std::move(before));
   const core::RunRecord& r = t_->history().runs.back();
-  p_.shown->show(&r, 0);
-  p_.shown->play();
-  QString text = tr("Practice run #%1 %2 (%3% of the course at %4 m/s). Select a segment to give feedback, or ask "
-                    "for suggestions (Ctrl+T).")
+  // Shown whole at once, so that its path can be selected and corrected right away; K replays it.
+  p_.shown->show(&r);
+  QString text = tr("Practice run #%1 %2 (%3% of the course at %4 m/s). Select a segment to give feedback, ask "
+                    "for suggestions (Ctrl+T) or replay it (K).")
                      .arg(r.id)
                      .arg(outcomeText(r.outcome))
                      .arg(r.completion, 0, 'f', 0)

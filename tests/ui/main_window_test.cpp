@@ -173,6 +173,19 @@ class MainWindowTest : public QObject {
     });
     QVERIFY(!w.openSession(QDir::temp().filePath("scaffold_ui_bad.json")));
     QCOMPARE(w.teaching().learner().dataset(0).size(), before[0].size() + 20);
+    // With unsaved work, opening (File > Open, a recent file) asks about it only once the
+    // file has opened: a broken file is reported, and nothing is asked.
+    w.practice();
+    QVERIFY(w.isWindowModified());
+    QStringList seen;
+    uitest::answerDialog([&seen](QWidget* top) {
+      auto* box = qobject_cast<QMessageBox*>(top);
+      if (box) seen << box->windowTitle(), box->accept();
+      return box != nullptr;
+    });
+    QVERIFY(!w.openSession(QDir::temp().filePath("scaffold_ui_bad.json"), true));
+    QCOMPARE(seen, QStringList{"Cannot open session"});
+    QVERIFY(w.isWindowModified());
   }
 
   // Another session: its own latest run from its start to its end, no rows of the previous
@@ -307,6 +320,12 @@ class MainWindowTest : public QObject {
     int left = 0;
     for (const auto& s : run.trace) left += s.selected == 0;
     QCOMPARE(w.selectionView()->count(0), left);
+    // Each panel's title fits its third of the view at the view's minimum width (at 900x600
+    // the titles ran into each other).
+    const int third = w.selectionView()->minimumWidth() / 3;
+    for (int j = 0; j < 3; ++j)
+      for (const QString& line : w.selectionView()->title(j).split('\n'))
+        QVERIFY2(w.selectionView()->fontMetrics().horizontalAdvance(line) <= third - 8, qPrintable(line));
     QVERIFY(w.showRunId(run.id, 30));
     w.cameraPanel()->setStep(30);
     QVERIFY(w.cameraPanel()->shownObservation().has_value());
@@ -337,6 +356,11 @@ class MainWindowTest : public QObject {
     w.presenter()->select(10, 40);
     w.feedbackDock()->setOperator(7, "tighten");
     w.presenter()->suggest();
+    // And an evaluation's results in the Evaluate dock, its outcome in the status bar.
+    QVERIFY(w.evaluateView()->start(0, 3, 1));
+    w.evaluateView()->waitIdle();
+    QTRY_COMPARE(w.evaluateView()->rows().size(), std::size_t{1});
+    QVERIFY2(w.statusBar()->currentMessage().contains("3 executions done"), qPrintable(w.statusBar()->currentMessage()));
     QTest::qWait(100);
     QApplication::processEvents();
     QVERIFY(r);

@@ -6,9 +6,11 @@
 
 #include <QDir>
 #include <QListWidget>
+#include <QStatusBar>
 
 #include "core/session.h"
 #include "ui/feedback_dock.h"
+#include "ui/playback_dock.h"
 #include "ui/recent_files.h"
 #include "ui/teaching_commands.h"
 #include "ui/teleop_loop.h"
@@ -54,6 +56,39 @@ class RunPresenterTest : public QObject {
     pressReturn(w);
     w.waitIdle();
     QCOMPARE(feedbackOnLatest(w), std::size_t{0});
+    // Nor is the correction kept: a segment selected on the new run is not applied by Return
+    // with the last run's choice.
+    QCOMPARE(w.feedbackDock()->operatorId(), ui::FeedbackDock::kNoChoice);
+    w.presenter()->select(3, 41);
+    QVERIFY(!w.presenter()->applicableItem().has_value());
+    pressReturn(w);
+    w.waitIdle();
+    QCOMPARE(feedbackOnLatest(w), std::size_t{0});
+  }
+
+  // A new practice run is shown whole, so its path can be selected at once; Home and End move
+  // the playback to its first and last step; K replays it.
+  void aNewPracticeRunIsShownWhole() {
+    ui::MainWindow w(uitest::taught(), {});
+    activate(w);
+    w.setCourse(core::CourseId::region("left"));
+    w.practice();
+    auto* playback = w.findChild<ui::PlaybackDock*>();
+    const core::RunRecord* r = w.teaching().history().latestPractice();
+    QVERIFY(r && playback);
+    const int last = static_cast<int>(r->trace.size()) - 1;
+    QCOMPARE(playback->step(), last);
+    QVERIFY(!playback->playing());
+    QCOMPARE(w.worldView()->scene().path.size(), r->trace.size());
+    QVERIFY(w.statusBar()->currentMessage().contains("replay it (K)"));
+    QTest::keyClick(w.windowHandle(), Qt::Key_Home);
+    QCOMPARE(playback->step(), 0);
+    QCOMPARE(w.worldView()->scene().path.size(), std::size_t{1});
+    QTest::keyClick(w.windowHandle(), Qt::Key_End);
+    QCOMPARE(playback->step(), last);
+    QCOMPARE(w.worldView()->scene().path.size(), r->trace.size());
+    QTest::keyClick(w.windowHandle(), Qt::Key_K);
+    QVERIFY(playback->playing());
   }
 
   void anotherSessionClearsTheSelection() {
@@ -135,6 +170,7 @@ class RunPresenterTest : public QObject {
     QTest::keyClick(w.windowHandle(), Qt::Key_T, Qt::ControlModifier);  // Suggest feedback
     QApplication::processEvents();
     const auto suggestions = w.presenter()->suggestions();
+    QVERIFY(w.statusBar()->currentMessage().contains("for run #" + QString::number(run->id)));
     QVERIFY(!suggestions.empty());
     QCOMPARE(w.feedbackDock()->suggestionCount(), static_cast<int>(suggestions.size()));
     const sim::Teacher teacher(w.teaching().arena().track());
@@ -155,6 +191,7 @@ class RunPresenterTest : public QObject {
     QApplication::processEvents();
     QCOMPARE(w.presenter()->selection(), std::make_pair(items[0].first, items[0].last));
     QVERIFY(*w.presenter()->applicableItem() == items[0]);
+    QVERIFY(w.statusBar()->currentMessage().startsWith("Loaded the suggestion"));
     QVERIFY(!w.worldView()->scene().ghost.empty());
     pressReturn(w);
     w.waitIdle();
