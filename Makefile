@@ -125,7 +125,7 @@ bench: build
 	@[ -f $(OUT)/reproduce/session.json ] || $(BUILD)/app/scaffold reproduce --seed $(SEED) --jobs $(JOBS) --out $(OUT)/reproduce
 	SCAFFOLD_BENCH_SESSION=$(OUT)/reproduce/session.json $(BUILD)/tests/bench/scaffold_bench \
 	  --benchmark_filter='$(BENCH_FILTER)' --benchmark_out=$(BUILD)/bench.json --benchmark_out_format=json
-	python3 tools/plot_bench.py $(BUILD)/bench.json $(BUILD)/bench
+	/usr/bin/python3 tools/plot_bench.py $(BUILD)/bench.json $(BUILD)/bench
 
 clean:
 	rm -rf $(BUILD)

@@ -17,6 +17,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.ticker  # noqa: E402
 
 TO_SECONDS = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
 SECOND_ARG = {"BM_Evaluate": "jobs", "BM_Sweep": "jobs"}
@@ -49,13 +50,36 @@ def families(doc):
         if not args:
             continue
         seconds = b["real_time"] * TO_SECONDS[b.get("time_unit", "ns")]
-        fam[parts[0]].append((args, seconds))
+        fam[parts[0]].append((args, seconds, b))
     return fam
+
+
+def plot_memory(name, rows, out_dir):
+    """Peak memory against file size, for a family that reports both (BM_OpenSession)."""
+    pts = sorted((b["MB"], b[key]) for _, _, b in rows for key in b if key.endswith("peak_MB") and "MB" in b)
+    if len(pts) < 2:
+        return None
+    fig, ax = plt.subplots(figsize=(5.0, 3.4), dpi=100)
+    ax.plot([p[0] for p in pts], [p[1] for p in pts], marker="o", label="peak resident memory")
+    ax.set_xlabel("session file size (MB)")
+    ax.set_ylabel("MB")
+    ax.set_title(name + ": peak memory of `scaffold inspect`")
+    ax.grid(True, linewidth=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    return save(fig, os.path.join(out_dir, name + "_memory.svg"))
+
+
+def save(fig, path):
+    fig.savefig(path + ".part", format="svg")
+    plt.close(fig)
+    os.replace(path + ".part", path)  # complete or absent
+    return path
 
 
 def plot(name, rows, out_dir):
     series = collections.defaultdict(list)
-    for args, t in rows:
+    for args, t, _ in rows:
         key = args[1] if len(args) > 1 else None
         series[key].append((args[0], t))
     if max(len(v) for v in series.values()) < 2:
@@ -72,17 +96,22 @@ def plot(name, rows, out_dir):
     ax.plot([x0, x1], [y0, y0 * x1 / x0], linestyle="--", color="grey", label="slope 1 (linear)")
     ax.set_xscale("log")
     ax.set_yscale("log")
+    # Plain numbers at the ticks (1,000 rather than 10^3), none at the minor ticks.
+    plain = matplotlib.ticker.FuncFormatter(lambda v, _: f"{v:,.0f}" if v >= 1 else f"{v:g}")
+    ax.xaxis.set_major_formatter(plain)
+    ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
+    ax.yaxis.set_major_formatter(matplotlib.ticker.FuncFormatter(lambda v, _: f"{v:g}"))
+    ax.yaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
+    xs_all = sorted({a[0] for a, _, _ in rows})
+    if len(xs_all) <= 6:
+        ax.set_xticks(xs_all)
     ax.set_xlabel(X_LABEL.get(name, "n"))
     ax.set_ylabel("wall time per call (s)")
     ax.set_title(name)
     ax.grid(True, which="both", linewidth=0.3)
     ax.legend(fontsize=8)
     fig.tight_layout()
-    path = os.path.join(out_dir, name + ".svg")
-    fig.savefig(path + ".part", format="svg")
-    plt.close(fig)
-    os.replace(path + ".part", path)  # complete or absent
-    return path
+    return save(fig, os.path.join(out_dir, name + ".svg"))
 
 
 def main():
@@ -97,9 +126,9 @@ def main():
         sys.exit(2)
     os.makedirs(out_dir, exist_ok=True)
     for name, rows in sorted(families(doc).items()):
-        path = plot(name, rows, out_dir)
-        if path:
-            print("wrote", path)
+        for path in (plot(name, rows, out_dir), plot_memory(name, rows, out_dir)):
+            if path:
+                print("wrote", path)
 
 
 if __name__ == "__main__":
