@@ -288,11 +288,16 @@ void RunPresenter::demoStepped(const sim::Episode& e) {
   w_.view->redraw();
 }
 
-void RunPresenter::demoEnded() { w_.view->setFollowing(false); }
+// Until it is kept or discarded, the view frames what was driven and where the robot stopped.
+void RunPresenter::demoEnded() {
+  w_.view->setFollowing(false);
+  w_.view->reviewPath();
+}
 
 void RunPresenter::endDemo(const core::RunRecord* kept) {
   demo_ = live_ = false;
   w_.view->setFollowing(false);
+  w_.view->endReview();
   const core::RunRecord* r = kept ? kept : t_->history().find(before_demo_);
   before_demo_ = -1;
   if (r) return show(r);

@@ -78,6 +78,33 @@ void WorldView::follow() {
   view_.cx = scene_.robot->x, view_.cy = scene_.robot->y;
 }
 
+void WorldView::reviewPath() {
+  if (scene_.path.empty()) return;
+  before_review_ = view_;
+  frameReview();
+  redraw();
+}
+
+void WorldView::frameReview() {
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  auto take = [&](double x, double y) { x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y); };
+  for (const auto& p : scene_.path) take(p.x, p.y);
+  if (scene_.robot) take(scene_.robot->x, scene_.robot->y);
+  if (x0 > x1) return;
+  const double m = 2 * kFitMarginPx;  // px: the robot's disc and the path's dots stay inside
+  const double w = std::max(x1 - x0, kReviewSpanM), h = std::max(y1 - y0, kReviewSpanM);
+  view_ = *before_review_;
+  view_.cx = (x0 + x1) / 2, view_.cy = (y0 + y1) / 2;
+  view_.scale = std::max(before_review_->scale, std::min((view_.width - m) / w, (view_.height - m) / h));
+}
+
+void WorldView::endReview() {
+  if (!before_review_) return;
+  view_ = *before_review_;
+  before_review_.reset();
+  redraw();
+}
+
 void WorldView::resizeEvent(QResizeEvent*) {
   if (canvas_) canvas_->setGeometry(rect());
   view_.width = static_cast<int>(width() * devicePixelRatio()), view_.height = static_cast<int>(height() * devicePixelRatio());
@@ -112,9 +139,10 @@ void WorldView::fitView() {
   if (scene_.track && width() > 0) {
     const ViewTransform fit =
         ViewTransform::fit(*scene_.track, static_cast<int>(width() * devicePixelRatio()), static_cast<int>(height() * devicePixelRatio()));
-    // While following, the fit is where the view goes back to.
-    (following() ? before_follow_ : view_) = fit;
+    // While following or reviewing, the fit is where the view goes back to.
+    (following() ? before_follow_ : before_review_ ? *before_review_ : view_) = fit;
     fitted_ = true;
+    if (before_review_ && !following()) frameReview();
   }
   redraw();
 }

@@ -11,6 +11,7 @@
 #pragma once
 #include <QWidget>
 #include <memory>
+#include <optional>
 
 #include "ui/scene_renderer.h"
 
@@ -37,6 +38,11 @@ class WorldView : public QWidget {
   void setFollowing(bool active);
   bool following() const { return follow_on_ && following_; }
   const ViewTransform& transform() const { return view_; }
+  // Frames the scene's path and robot (at least kReviewSpanM across, never farther out than
+  // the view was), to judge a demonstration that just ended; endReview() goes back.
+  void reviewPath();
+  void endReview();
+  static constexpr double kReviewSpanM = 6.0;
   // Step of the path nearest to a widget position, within `max_px` pixels; -1 if none.
   int stepAt(QPointF pos, double max_px = 14) const;
 
@@ -62,9 +68,11 @@ class WorldView : public QWidget {
   Scene scene_;
   ViewTransform view_;
   void follow();  // the transform centred on the robot
+  void frameReview();  // view_ framing the path, from before_review_'s size
   bool fitted_ = false, panning_ = false, selecting_ = false, user_moved_ = false;
   bool follow_on_ = true, following_ = false;
   ViewTransform before_follow_;
+  std::optional<ViewTransform> before_review_;
   double follow_scale_ = 0;  // pixels per metre while following (the wheel changes it)
   QPointF last_;
   int anchor_ = -1;

@@ -42,6 +42,7 @@ class TeachingCommandsTest : public QObject {
     activate(w);
     w.setCourse(core::CourseId::region("straight"));
     const std::size_t before = w.teaching().learner().dataset(1).size();
+    const ui::ViewTransform whole = w.worldView()->transform();
     w.action(ui::Command::Demonstrate)->trigger();
     QVERIFY(w.commands()->demonstrating());
     QVERIFY(w.demoBar()->isVisible());
@@ -52,6 +53,14 @@ class TeachingCommandsTest : public QObject {
     QTRY_VERIFY(w.commands()->demoPending());
     QVERIFY(w.demoBar()->askingToKeep());
     QVERIFY2(w.demoBar()->text().contains("ended by you"), qPrintable(w.demoBar()->text()));
+    // To judge it, the view frames what was driven, closer than the whole track.
+    const ui::ViewTransform review = w.worldView()->transform();
+    QVERIFY2(review.scale > 1.5 * whole.scale, qPrintable(QString("%1 vs %2 px/m, %3x%4").arg(review.scale).arg(whole.scale).arg(review.width).arg(review.height)));
+    for (const auto& p : w.worldView()->scene().path) {
+      const double px = (p.x - review.cx) * review.scale + review.width / 2.0, py = review.height / 2.0 - (p.y - review.cy) * review.scale;
+      QVERIFY(px >= ui::kFitMarginPx && px <= review.width - ui::kFitMarginPx);
+      QVERIFY(py >= ui::kFitMarginPx && py <= review.height - ui::kFitMarginPx);
+    }
     // Another Esc, meant for the demonstration, does not discard it.
     uitest::key(w.worldView(), Qt::Key_Escape);
     QVERIFY(w.commands()->demoPending());
@@ -66,6 +75,7 @@ class TeachingCommandsTest : public QObject {
     QTRY_VERIFY(!w.busy());
     QVERIFY(!w.commands()->demonstrating());
     QVERIFY(!w.demoBar()->isVisible());
+    QCOMPARE(w.worldView()->transform().scale, whole.scale);  // kept: back to the whole track
     QVERIFY(w.teaching().learner().dataset(1).size() > before);
     QVERIFY(w.teaching().history().runs.back().kind == core::RunKind::Demo);
     QVERIFY2(!w.statusBar()->currentMessage().contains("target v"), qPrintable(w.statusBar()->currentMessage()));
