@@ -1,6 +1,7 @@
 #include "ui/camera_panel.h"
 
 #include <QBoxLayout>
+#include <algorithm>
 #include <QLabel>
 #include <QPainter>
 #include <QResizeEvent>
@@ -98,7 +99,17 @@ void CameraPanel::setRun(const sim::Track* track, const sim::Camera* camera, con
 void CameraPanel::setStep(int k) {
   if (!replay_ || k < 0 || k >= replay_->steps()) return;
   replay_->seek(k);
-  const sim::Episode& e = replay_->episode();
+  showFrame(replay_->episode(), k);
+}
+
+void CameraPanel::showLive(const sim::Track& track, const sim::Camera& camera, const sim::Episode& e) {
+  // A demonstration or live run in progress: its own frame, not a replay of a recorded run.
+  replay_.reset();
+  track_ = &track, camera_ = &camera;
+  showFrame(e, std::max(0, static_cast<int>(e.trace().size()) - 1));
+}
+
+void CameraPanel::showFrame(const sim::Episode& e, int k) {
   const sim::EdgeFit& fit = e.features().lastFit();
   const cv::Mat img = sim::annotatedCameraImage(*camera_, e.frame(), fit, track_->width(), 2);
   image_->setImage(QImage(img.data, img.cols, img.rows, static_cast<int>(img.step), QImage::Format_BGR888).copy());

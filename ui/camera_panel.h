@@ -22,6 +22,8 @@ class CameraPanel : public QWidget {
   ~CameraPanel() override;
   void setRun(const sim::Track* track, const sim::Camera* camera, const core::RunRecord* run);
   void setStep(int k);
+  // The frame the robot sees now, in an episode being driven (a demonstration, a live run).
+  void showLive(const sim::Track& track, const sim::Camera& camera, const sim::Episode& e);
   // The observation shown (for tests); empty before a frame is shown.
   std::optional<core::Obs> shownObservation() const { return shown_; }
   // Where the camera image is drawn in the panel (empty when none is shown).
@@ -32,6 +34,7 @@ class CameraPanel : public QWidget {
 
  private:
   class Image;
+  void showFrame(const sim::Episode& e, int k);
   static constexpr int kValuesWidth = 400;  // px: the values' table and notes in a few lines
   Image* image_ = nullptr;
   QBoxLayout* layout_ = nullptr;

@@ -286,6 +286,7 @@ void RunPresenter::demoStepped(const sim::Episode& e) {
   }
   sc.robot = e.pose();
   w_.view->redraw();
+  if (w_.camera_dock->isVisible()) w_.camera->showLive(t_->arena().track(), t_->arena().camera(), e);
 }
 
 // Until it is kept or discarded, the view frames what was driven and where the robot stopped.

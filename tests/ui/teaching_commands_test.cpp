@@ -5,10 +5,12 @@
 // practice run is taken over with T, recorded with its take-over steps as data, and undone.
 #include "ui/teaching_commands.h"
 
+#include <QDockWidget>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QStatusBar>
 
+#include "ui/camera_panel.h"
 #include "ui/demo_bar.h"
 #include "ui/run_presenter.h"
 #include "ui/teleop_loop.h"
@@ -43,6 +45,8 @@ class TeachingCommandsTest : public QObject {
     w.setCourse(core::CourseId::region("straight"));
     const std::size_t before = w.teaching().learner().dataset(1).size();
     const ui::ViewTransform whole = w.worldView()->transform();
+    w.findChild<QDockWidget*>("CameraDock")->raise();  // the camera in view while driving
+    QApplication::processEvents();
     w.action(ui::Command::Demonstrate)->trigger();
     QVERIFY(w.commands()->demonstrating());
     QVERIFY(w.demoBar()->isVisible());
@@ -53,6 +57,10 @@ class TeachingCommandsTest : public QObject {
     QTRY_VERIFY(w.commands()->demoPending());
     QVERIFY(w.demoBar()->askingToKeep());
     QVERIFY2(w.demoBar()->text().contains("ended by you"), qPrintable(w.demoBar()->text()));
+    // The camera showed what the robot saw as it was driven (not the previous run's replay).
+    QVERIFY(w.teleop()->episode());
+    QVERIFY(w.cameraPanel()->shownObservation().has_value());
+    QVERIFY(*w.cameraPanel()->shownObservation() == w.teleop()->episode()->observation());
     // To judge it, the view frames what was driven, closer than the whole track.
     const ui::ViewTransform review = w.worldView()->transform();
     QVERIFY2(review.scale > 1.5 * whole.scale, qPrintable(QString("%1 vs %2 px/m, %3x%4").arg(review.scale).arg(whole.scale).arg(review.width).arg(review.height)));
