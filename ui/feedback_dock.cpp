@@ -214,7 +214,8 @@ void FeedbackDock::showSegment(const core::RunRecord& r, int first, int last, co
                           .arg(policies.join(", ")));
   preview_->show();
   if (!r.full_trace) return preview_->setText(tr("This older run keeps only its path: feedback needs a recent run."));
-  if (!p) return preview_->setText(tr("Choose a correction to see its preview."));
+  // No correction chosen yet: the line under Apply already says to choose one.
+  if (!p) return preview_->clear(), preview_->hide();
   preview_->setText(tr("Executed mean v %1 m/s, ω %2 rad/s\nCorrected mean v %3 m/s, ω %4 rad/s\n(cyan line: where the "
                        "corrected actions drive)")
                         .arg(p->executed_mean[0], 0, 'f', 2)

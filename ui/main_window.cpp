@@ -98,7 +98,8 @@ MainWindow::MainWindow(std::unique_ptr<sim::Teaching> t, const QString& path, QW
                                     "(Ctrl+D). F1 lists the keys."));
 }
 
-MainWindow::~MainWindow() { waitIdle(); }
+// Clearing the undo stack on destruction emits its signals: nothing of the window may react then.
+MainWindow::~MainWindow() { waitIdle(), undo_.disconnect(this); }
 
 void MainWindow::waitIdle() { task_->wait(); }
 
@@ -251,6 +252,7 @@ void MainWindow::connectCommands() {
   connect(view_bar_, &ViewToolbar::supportSpeedChanged, this, [this] { updateSupportMap(); });
   connect(view_, &WorldView::teleopKey, teleop_, &TeleopLoop::key);
   connect(commands_, &TeachingCommands::demoChanged, this, &MainWindow::updateActions);
+  connect(shown_, &RunPresenter::selectionChanged, this, &MainWindow::updateActions);
   connect(feedback_, &FeedbackDock::applyRequested, this, [this] {
     QString why;
     const auto item = shown_->applicableItem(&why);
@@ -416,7 +418,7 @@ void MainWindow::updateActions() {
   action(Command::Demonstrate)->setEnabled(!busy && !demo);
   action(Command::Practice)->setEnabled(!busy && !demo);
   action(Command::PractiseLive)->setEnabled(!busy && !demo);
-  action(Command::DemonstrateHere)->setEnabled(!busy && !demo);
+  action(Command::DemonstrateHere)->setEnabled(!busy && !demo && shown_->selection().first >= 0);  // a segment to take over at
   action(Command::KeepDemo)->setEnabled(pending && !busy);
   action(Command::DiscardDemo)->setEnabled(pending);
   if (busy || demo) {

@@ -51,6 +51,7 @@ void RunPresenter::clearSelection() {
   suggestions_run_ = -1;
   w_.feedback->clearSuggestions();
   updatePreview();
+  emit selectionChanged();
 }
 
 std::optional<core::FeedbackItem> RunPresenter::applicableItem(QString* why) const {
@@ -138,6 +139,7 @@ void RunPresenter::select(int first, int last) {
   w_.view->setSelection(first, last);
   w_.playback->plot()->setSelection(first, last);
   updatePreview();
+  emit selectionChanged();
 }
 
 void RunPresenter::updatePath() {
@@ -212,7 +214,7 @@ void RunPresenter::updateSuggestions() {
   }
   w_.feedback->showSuggestions(
       rows, rows.empty() ? tr("The scripted teacher would give no feedback on this run.")
-                         : tr("The teacher's suggestions for run #%1 (%2):").arg(r->id).arg(rows.size()));
+                         : tr("The teacher's suggestions for run #%1 (%2), most important first:").arg(r->id).arg(rows.size()));
 }
 
 bool RunPresenter::useSuggestion(int i) {

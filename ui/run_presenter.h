@@ -75,6 +75,7 @@ class RunPresenter : public QObject {
 
  signals:
   void message(const QString& text, int timeout_ms);
+  void selectionChanged();  // a segment was selected or the selection cleared
 
  private:
   void clearSelection();

@@ -45,10 +45,13 @@ class RunPresenterTest : public QObject {
     activate(w);
     w.setCourse(core::CourseId::region("left"));
     w.practice();
+    QVERIFY(!w.action(ui::Command::DemonstrateHere)->isEnabled());  // nothing to take over at yet
     w.feedbackDock()->setOperator(7, "tighten");
     w.presenter()->select(3, 41);
     QVERIFY(w.presenter()->applicableItem().has_value());
+    QVERIFY(w.action(ui::Command::DemonstrateHere)->isEnabled());
     w.practice();
+    QVERIFY(!w.action(ui::Command::DemonstrateHere)->isEnabled());
     QCOMPARE(w.presenter()->selection(), std::make_pair(-1, -1));
     QCOMPARE(w.worldView()->scene().sel_first, -1);
     QVERIFY(!w.presenter()->applicableItem().has_value());
