@@ -2,6 +2,7 @@
 
 #include <QListWidget>
 #include <QPushButton>
+#include <QScrollBar>
 #include <QVBoxLayout>
 
 #include "sim/live_practice.h"
@@ -48,12 +49,21 @@ QString HistoryDock::describe(const core::RunRecord& r) {
 
 void HistoryDock::refresh(const core::History& h, int shown_id) {
   const QSignalBlocker block(list_);
+  // Rebuilt after every change (feedback, undo): the list stays where the person scrolled it,
+  // moving only to bring the shown run into sight.
+  const int scrolled = list_->verticalScrollBar()->value();
   list_->clear();
+  QListWidgetItem* shown = nullptr;
   for (const auto& r : h.runs) {
     auto* item = new QListWidgetItem(describe(r), list_);
     item->setData(Qt::UserRole, r.id);
     item->setData(Qt::UserRole + 1, r.kind == core::RunKind::Demo);
-    if (r.id == shown_id) list_->setCurrentItem(item);
+    if (r.id == shown_id) shown = item;
+  }
+  list_->verticalScrollBar()->setValue(scrolled);
+  if (shown) {
+    list_->setCurrentItem(shown, QItemSelectionModel::ClearAndSelect);
+    list_->scrollToItem(shown, QAbstractItemView::EnsureVisible);
   }
   updateDelete();
 }

@@ -3,6 +3,7 @@
 
 #include <QListWidget>
 #include <QPushButton>
+#include <QScrollBar>
 
 #include "ui_test.h"
 
@@ -23,6 +24,39 @@ class HistoryDockTest : public QObject {
     QCOMPARE(ui::HistoryDock::describe(demo), QString("#3 demo · left turn region: reached the finish · 0.95 m/s"));
     off.feedback.push_back({});
     QVERIFY(ui::HistoryDock::describe(off).endsWith("· 2 feedback items"));
+  }
+
+  // Rebuilt after feedback or an undo, the list keeps its scroll position while the shown run
+  // is in sight (it jumped), and scrolls to a shown run out of sight.
+  void refreshKeepsTheScrollPosition() {
+    core::History h;
+    for (int i = 1; i <= 40; ++i) {
+      core::RunRecord r;
+      r.id = i, r.kind = core::RunKind::Practice, r.course = core::CourseId::full();
+      h.runs.push_back(r);
+    }
+    ui::HistoryDock dock;
+    dock.resize(260, 200);
+    dock.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&dock));
+    dock.refresh(h, 20);
+    auto* list = dock.findChild<QListWidget*>();
+    QVERIFY(list);
+    QApplication::processEvents();
+    // Scrolled so that run 20 is in sight but not at the edge the view would scroll it to.
+    list->scrollToItem(list->item(19), QAbstractItemView::PositionAtCenter);
+    QApplication::processEvents();
+    const int before = list->verticalScrollBar()->value();
+    QVERIFY(before > 0);
+    h.runs[19].feedback.push_back({});
+    dock.refresh(h, 20);
+    QApplication::processEvents();
+    QCOMPARE(list->verticalScrollBar()->value(), before);
+    QCOMPARE(list->currentItem()->data(Qt::UserRole).toInt(), 20);
+    dock.refresh(h, 40);  // the newest run, below the fold
+    QApplication::processEvents();
+    QVERIFY(list->visualItemRect(list->item(39)).bottom() <= list->viewport()->height());
+    QCOMPARE(list->currentItem()->data(Qt::UserRole).toInt(), 40);
   }
 
   // A practice run a person took over counts its take-overs and the steps they drove.
