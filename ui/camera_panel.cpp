@@ -64,7 +64,9 @@ QRect CameraPanel::imageRect() const {
 void CameraPanel::resizeEvent(QResizeEvent* e) {
   // Wide and low (the bottom dock area): the values beside the image, which then gets the
   // full height; narrow (a side dock or floating): below it.
-  const bool wide = e->size().width() >= Image::kMinWidth + kValuesWidth;
+  // Beside it when the image then still gets (nearly) the panel's full height: 320 x 120 at a
+  // height h needs 2.67 h of width.
+  const bool wide = e->size().width() - kValuesWidth >= 2 * e->size().height();
   layout_->setDirection(wide ? QBoxLayout::LeftToRight : QBoxLayout::TopToBottom);
   if (wide) values_->setFixedWidth(kValuesWidth);
   else values_->setMinimumWidth(0), values_->setMaximumWidth(QWIDGETSIZE_MAX);
