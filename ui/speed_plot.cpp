@@ -20,8 +20,12 @@ void SpeedPlot::setPreview(int first, std::vector<double> v, std::vector<double>
 void SpeedPlot::setCursor(int step) { cursor_ = step, update(); }
 void SpeedPlot::setSelection(int a, int b) { sel0_ = a, sel1_ = b, update(); }
 
+QRectF SpeedPlot::plotRect() const { return QRectF(rect()).adjusted(kMarginPx, 8, -kMarginPx, -16); }
+QColor SpeedPlot::vColour() { return {30, 90, 200}; }
+QColor SpeedPlot::omegaColour() { return {200, 90, 30}; }
+
 int SpeedPlot::stepAt(double x) const {
-  const QRectF r = rect().adjusted(30, 8, -8, -16);
+  const QRectF r = plotRect();
   const int n = static_cast<int>(v_.size());
   if (n < 2) return -1;
   return std::clamp(static_cast<int>(std::lround((x - r.left()) / r.width() * (n - 1))), 0, n - 1);
@@ -40,11 +44,23 @@ void SpeedPlot::mouseMoveEvent(QMouseEvent* e) {
 void SpeedPlot::paintEvent(QPaintEvent*) {
   QPainter p(this);
   p.fillRect(rect(), QColor(252, 252, 250));
-  const QRectF r = rect().adjusted(30, 8, -8, -16);
+  const QRectF r = plotRect();
   const int n = static_cast<int>(v_.size());
+  // Two scales over the same height: v's on the left in its curve's colour, ω's on the right in
+  // its own (v from 0 at the bottom to 3.5 m/s at the top; ω from -5 to +5 rad/s, 0 mid-height).
+  const QRectF left(0, 0, kMarginPx - 3, height()), right(r.right() + 3, 0, kMarginPx - 3, height());
+  auto label = [&](const QRectF& side, double y, const QString& t, Qt::Alignment a) {
+    p.drawText(QRectF(side.left(), y - 8, side.width(), 16), a | Qt::AlignVCenter, t);
+  };
+  p.setPen(vColour());
+  label(left, r.top() + 4, "3.5", Qt::AlignRight);
+  label(left, r.center().y(), "v", Qt::AlignRight);
+  label(left, r.bottom() - 4, "0", Qt::AlignRight);
+  p.setPen(omegaColour());
+  label(right, r.top() + 4, "+5", Qt::AlignLeft);
+  label(right, r.center().y(), "ω 0", Qt::AlignLeft);
+  label(right, r.bottom() - 4, "−5", Qt::AlignLeft);
   p.setPen(QColor(120, 120, 120));
-  p.drawText(2, 14, "v");
-  p.drawText(2, static_cast<int>(r.bottom()), "ω");
   if (n < 2) {
     p.drawText(r, Qt::AlignCenter, tr("no execution"));
     return;
@@ -65,18 +81,18 @@ void SpeedPlot::paintEvent(QPaintEvent*) {
     p.setPen(QPen(c, 1.5, st));
     p.drawPath(path);
   };
-  curve(v_, 0, Yv, QColor(30, 90, 200), Qt::SolidLine);
-  curve(w_, 0, Yw, QColor(200, 90, 30), Qt::SolidLine);
+  curve(v_, 0, Yv, vColour(), Qt::SolidLine);
+  curve(w_, 0, Yw, omegaColour(), Qt::SolidLine);
   if (pfirst_ >= 0) {
-    curve(pv_, pfirst_, Yv, QColor(30, 90, 200), Qt::DashLine);
-    curve(pw_, pfirst_, Yw, QColor(200, 90, 30), Qt::DashLine);
+    curve(pv_, pfirst_, Yv, vColour(), Qt::DashLine);
+    curve(pw_, pfirst_, Yw, omegaColour(), Qt::DashLine);
   }
   if (cursor_ >= 0) {
     p.setPen(QPen(QColor(0, 0, 0), 1));
     p.drawLine(QPointF(X(cursor_), r.top()), QPointF(X(cursor_), r.bottom()));
   }
   p.setPen(QColor(90, 90, 90));
-  p.drawText(QPointF(r.left(), r.bottom() + 13), tr("blue: v (0-3.5 m/s)   orange: ω (±5 rad/s)   dashed: corrected"));
+  p.drawText(QPointF(r.left(), r.bottom() + 13), tr("blue: v (m/s, left scale)   orange: ω (rad/s, right scale)   dashed: corrected"));
 }
 
 }  // namespace scaffold::ui

@@ -15,6 +15,11 @@ class SpeedPlot : public QWidget {
   void setCursor(int step);
   void setSelection(int first, int last);
   QSize sizeHint() const override { return {360, 140}; }
+  // The plot's area (the scales' labels are in the margins beside it) and the curves' colours.
+  QRectF plotRect() const;
+  static QColor vColour();
+  static QColor omegaColour();
+  static constexpr int kMarginPx = 30;
 
  signals:
   // A drag along the plot (the timeline) selects the steps it covers.

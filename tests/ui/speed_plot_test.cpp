@@ -1,0 +1,44 @@
+// The playback's v/ω plot: each curve's scale beside the plot in the curve's colour (v on the
+// left, ω on the right), so the two scales over one height cannot be confused.
+#include "ui/speed_plot.h"
+
+#include <QImage>
+
+#include "ui_test.h"
+
+using namespace scaffold;
+
+namespace {
+// Pixels of about colour c (each channel within 60) in the columns [x0, x1) of the image.
+int pixelsNear(const QImage& img, QColor c, int x0, int x1) {
+  int n = 0;
+  for (int y = 0; y < img.height(); ++y)
+    for (int x = std::max(0, x0); x < std::min(img.width(), x1); ++x) {
+      const QColor p = img.pixelColor(x, y);
+      n += std::abs(p.red() - c.red()) < 60 && std::abs(p.green() - c.green()) < 60 && std::abs(p.blue() - c.blue()) < 60;
+    }
+  return n;
+}
+}  // namespace
+
+class SpeedPlotTest : public QObject {
+  Q_OBJECT
+ private slots:
+  void eachScaleIsBesideThePlotInItsCurvesColour() {
+    ui::SpeedPlot plot;
+    plot.resize(480, 140);
+    plot.setSeries(std::vector<double>(100, 1.0), std::vector<double>(100, 0.5));
+    const QImage img = plot.grab().toImage();
+    const QRectF r = plot.plotRect();
+    const int left = static_cast<int>(r.left()), right = static_cast<int>(r.right()) + 1;
+    QVERIFY(left >= ui::SpeedPlot::kMarginPx - 1 && right <= plot.width() - ui::SpeedPlot::kMarginPx + 1);
+    // The margins hold only the labels: v's in blue on the left, ω's in orange on the right.
+    QVERIFY(pixelsNear(img, ui::SpeedPlot::vColour(), 0, left - 1) > 20);
+    QCOMPARE(pixelsNear(img, ui::SpeedPlot::omegaColour(), 0, left - 1), 0);
+    QVERIFY(pixelsNear(img, ui::SpeedPlot::omegaColour(), right + 1, plot.width()) > 20);
+    QCOMPARE(pixelsNear(img, ui::SpeedPlot::vColour(), right + 1, plot.width()), 0);
+  }
+};
+
+static uitest::Register<SpeedPlotTest> reg("speed_plot");
+#include "speed_plot_test.moc"
