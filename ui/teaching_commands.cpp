@@ -14,6 +14,16 @@
 namespace scaffold::ui {
 
 namespace {
+// An error's words as a status-bar sentence: capital first letter, full stop.
+QString sentence(const char* what) {
+  QString t = QString::fromUtf8(what).trimmed();
+  if (!t.isEmpty()) t[0] = t[0].toUpper();
+  if (!t.isEmpty() && !t.endsWith('.')) t += '.';
+  return t;
+}
+}  // namespace
+
+namespace {
 class StepCommand : public QUndoCommand {
  public:
   StepCommand(sim::Teaching& t, const QString& text, sim::TeachingState before, sim::TeachingState after)
@@ -198,8 +208,7 @@ void TeachingCommands::practice() {
   try {
     t_->practise(c, t_->nextSeed(core::RunKind::Practice));
   } catch (const std::exception& e) {
-    QMessageBox::information(p_.window, tr("Practice run"), QString::fromStdString(e.what()));
-    return;
+    return emit message(sentence(e.what()), 8000);  // e.g. a primitive with no data: say what to do
   }
   done(tr("Practice run"), std::move(before));
   const core::RunRecord& r = t_->history().runs.back();
@@ -262,8 +271,7 @@ void TeachingCommands::practiseLive() {
                                                    : "the " + t_->learner().policyName(policy) +
                                                          " primitive has no data yet: demonstrate it first");
   } catch (const std::exception& e) {
-    QMessageBox::information(p_.window, tr("Live practice run"), QString::fromStdString(e.what()));
-    return;
+    return emit message(sentence(e.what()), 8000);
   }
   take_over_.clear();
   p_.teleop->startPractice(t_->arena(), t_->learner(), policy, c, t_->nextSeed(core::RunKind::Practice));

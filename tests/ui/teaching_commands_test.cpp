@@ -159,6 +159,28 @@ class TeachingCommandsTest : public QObject {
     QVERIFY(!w.demoBar()->isVisible());
   }
 
+  // A practice run of a primitive with no data says in the status bar what to do, in a
+  // sentence; no dialog stops the person (it opened a modal box).
+  void aPracticeRunWithNoDataSaysWhatToDo() {
+    ui::MainWindow w(uitest::taught({"left", "straight"}), {});
+    activate(w);
+    w.setCourse(core::CourseId::region("right"));
+    const std::size_t runs = w.teaching().history().runs.size();
+    bool dialog = false;
+    for (const auto c : {ui::Command::Practice, ui::Command::PractiseLive}) {
+      // A modal box would block trigger(): close it, once, and remember it was there.
+      QTimer::singleShot(300, &w, [&dialog] {
+        if (QWidget* m = QApplication::activeModalWidget()) dialog = true, m->close();
+      });
+      w.action(c)->trigger();
+      QTest::qWait(400);
+      QCOMPARE(w.statusBar()->currentMessage(), QString("The right primitive has no data yet: demonstrate it first."));
+    }
+    QVERIFY(!dialog);
+    QCOMPARE(w.teaching().history().runs.size(), runs);
+    QVERIFY(!w.commands()->demonstrating());
+  }
+
   void theFullTrackWithAnEmptyPrimitiveAsksFirst() {
     ui::MainWindow w(uitest::taught({"left", "straight"}), {});
     activate(w);
