@@ -78,7 +78,7 @@ FeedbackDock::FeedbackDock(QAction* suggest, QWidget* parent) : QDockWidget(tr("
   suggestions_->setSpacing(3);
   suggestions_->setAlternatingRowColors(true);
   suggest_hint_ = wrapped(w);
-  suggest_hint_->setText(tr("Click one to load it above, then Apply, change or ignore it."));
+  suggest_hint_->setText(tr("Click one to load it above."));
   suggestions_->setToolTip(tr("Click a suggestion to load its segment and correction into the palette above; look at "
                               "the preview, then Apply, change it, or ignore it."));
   l->addWidget(selection_);

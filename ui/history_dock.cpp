@@ -2,7 +2,6 @@
 
 #include <QListWidget>
 #include <QPushButton>
-#include <QScrollBar>
 #include <QVBoxLayout>
 
 #include "sim/live_practice.h"
@@ -49,21 +48,21 @@ QString HistoryDock::describe(const core::RunRecord& r) {
 
 void HistoryDock::refresh(const core::History& h, int shown_id) {
   const QSignalBlocker block(list_);
-  // Rebuilt after every change (feedback, undo): the list stays where the person scrolled it,
-  // moving only to bring the shown run into sight.
-  const int scrolled = list_->verticalScrollBar()->value();
+  // After feedback or its undo the runs are the same: their lines are updated in place, so the
+  // list stays where the person scrolled it (rebuilding it made the view jump).
+  bool same = list_->count() == static_cast<int>(h.runs.size());
+  for (int i = 0; same && i < list_->count(); ++i) same = list_->item(i)->data(Qt::UserRole).toInt() == h.runs[static_cast<std::size_t>(i)].id;
+  if (same) {
+    for (int i = 0; i < list_->count(); ++i) list_->item(i)->setText(describe(h.runs[static_cast<std::size_t>(i)]));
+    if (currentId() != shown_id) select(shown_id);
+    return updateDelete();
+  }
   list_->clear();
-  QListWidgetItem* shown = nullptr;
   for (const auto& r : h.runs) {
     auto* item = new QListWidgetItem(describe(r), list_);
     item->setData(Qt::UserRole, r.id);
     item->setData(Qt::UserRole + 1, r.kind == core::RunKind::Demo);
-    if (r.id == shown_id) shown = item;
-  }
-  list_->verticalScrollBar()->setValue(scrolled);
-  if (shown) {
-    list_->setCurrentItem(shown, QItemSelectionModel::ClearAndSelect);
-    list_->scrollToItem(shown, QAbstractItemView::EnsureVisible);
+    if (r.id == shown_id) list_->setCurrentItem(item);
   }
   updateDelete();
 }

@@ -63,11 +63,11 @@ std::optional<core::FeedbackItem> RunPresenter::applicableItem(QString* why) con
   if (demo_) return no(live_ ? tr("Finish the live practice run first.") : tr("Finish the demonstration first."));
   const core::RunRecord* r = shownRun();
   const core::RunRecord* latest = t_->history().latestPractice();
-  if (!r) return no(latest ? tr("Feedback goes on the latest practice run (#%1): choose it in the history.").arg(latest->id)
-                           : tr("Feedback goes on a practice run: press Practice run (Ctrl+P) first."));
-  if (r != latest)
-    return no(latest ? tr("Feedback goes on the latest practice run (#%1): choose it in the history.").arg(latest->id)
-                     : tr("Feedback goes on a practice run: press Practice run (Ctrl+P) first."));
+  if (!latest)  // nothing to correct yet; with no data, a practice run cannot be made either
+    return no(t_->learner().totalPoints() == 0
+                  ? tr("Feedback goes on a practice run: demonstrate each primitive first (Ctrl+D), then press Practice run (Ctrl+P).")
+                  : tr("Feedback goes on a practice run: press Practice run (Ctrl+P) first."));
+  if (r != latest) return no(tr("Feedback goes on the latest practice run (#%1): choose it in the history.").arg(latest->id));
   if (first_ < 0) return no(tr("Select a segment of the path first (drag along it)."));
   const auto item = w_.feedback->item(first_, last_);
   if (!item) return no(tr("Choose credit or an operator for the segment."));
@@ -214,7 +214,7 @@ void RunPresenter::updateSuggestions() {
   }
   w_.feedback->showSuggestions(
       rows, rows.empty() ? tr("The scripted teacher would give no feedback on this run.")
-                         : tr("The teacher's suggestions for run #%1 (%2), most important first:").arg(r->id).arg(rows.size()));
+                         : tr("Suggestions for run #%1, most important first:").arg(r->id));
 }
 
 bool RunPresenter::useSuggestion(int i) {

@@ -26,8 +26,8 @@ class HistoryDockTest : public QObject {
     QVERIFY(ui::HistoryDock::describe(off).endsWith("· 2 feedback items"));
   }
 
-  // Rebuilt after feedback or an undo, the list keeps its scroll position while the shown run
-  // is in sight (it jumped), and scrolls to a shown run out of sight.
+  // After feedback or an undo (the same runs) the list stays where the person scrolled it,
+  // even away from the shown run (it jumped to the bottom); a new run is brought into sight.
   void refreshKeepsTheScrollPosition() {
     core::History h;
     for (int i = 1; i <= 40; ++i) {
@@ -39,24 +39,27 @@ class HistoryDockTest : public QObject {
     dock.resize(260, 200);
     dock.show();
     QVERIFY(QTest::qWaitForWindowExposed(&dock));
-    dock.refresh(h, 20);
+    dock.refresh(h, 40);  // the latest run shown, at the bottom
     auto* list = dock.findChild<QListWidget*>();
     QVERIFY(list);
     QApplication::processEvents();
-    // Scrolled so that run 20 is in sight but not at the edge the view would scroll it to.
-    list->scrollToItem(list->item(19), QAbstractItemView::PositionAtCenter);
+    list->scrollToItem(list->item(9), QAbstractItemView::PositionAtTop);  // scrolled up to #10
     QApplication::processEvents();
     const int before = list->verticalScrollBar()->value();
-    QVERIFY(before > 0);
-    h.runs[19].feedback.push_back({});
-    dock.refresh(h, 20);
+    QVERIFY(before > 0 && before < list->verticalScrollBar()->maximum());
+    h.runs[39].feedback.push_back({});  // feedback on the shown run
+    dock.refresh(h, 40);
     QApplication::processEvents();
     QCOMPARE(list->verticalScrollBar()->value(), before);
-    QCOMPARE(list->currentItem()->data(Qt::UserRole).toInt(), 20);
-    dock.refresh(h, 40);  // the newest run, below the fold
-    QApplication::processEvents();
-    QVERIFY(list->visualItemRect(list->item(39)).bottom() <= list->viewport()->height());
+    QVERIFY(list->item(39)->text().endsWith("1 feedback item"));
     QCOMPARE(list->currentItem()->data(Qt::UserRole).toInt(), 40);
+    core::RunRecord next;
+    next.id = 41, next.kind = core::RunKind::Practice, next.course = core::CourseId::full();
+    h.runs.push_back(next);
+    dock.refresh(h, 41);  // a new run: shown, and in sight
+    QApplication::processEvents();
+    QCOMPARE(list->currentItem()->data(Qt::UserRole).toInt(), 41);
+    QVERIFY(list->visualItemRect(list->item(40)).bottom() <= list->viewport()->height());
   }
 
   // A practice run a person took over counts its take-overs and the steps they drove.

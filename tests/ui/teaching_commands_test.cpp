@@ -12,6 +12,7 @@
 
 #include "ui/camera_panel.h"
 #include "ui/demo_bar.h"
+#include "ui/feedback_dock.h"
 #include "ui/run_presenter.h"
 #include "ui/teleop_loop.h"
 #include "ui/world_view.h"
@@ -179,6 +180,17 @@ class TeachingCommandsTest : public QObject {
     QVERIFY(!dialog);
     QCOMPARE(w.teaching().history().runs.size(), runs);
     QVERIFY(!w.commands()->demonstrating());
+  }
+
+  // A new, empty session: the Feedback dock says to demonstrate first (pressing Practice run,
+  // as it said, is refused without data).
+  void anEmptySessionSaysToDemonstrateFirst() {
+    ui::MainWindow w(sim::Teaching::onTrack(uitest::trackPath()), {});
+    activate(w);
+    QVERIFY2(w.feedbackDock()->applyHint().contains("demonstrate each primitive first"), qPrintable(w.feedbackDock()->applyHint()));
+    // With demonstrations but no practice run yet, it says to practise.
+    ui::MainWindow taught(uitest::taught(), {});
+    QCOMPARE(taught.feedbackDock()->applyHint(), QString("Feedback goes on a practice run: press Practice run (Ctrl+P) first."));
   }
 
   void theFullTrackWithAnEmptyPrimitiveAsksFirst() {
