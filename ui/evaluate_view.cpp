@@ -74,6 +74,12 @@ EvaluateView::EvaluateView(QWidget* parent) : QWidget(parent) {
   table_->setHorizontalHeaderLabels({tr("policy / course"), tr("runs"), tr("success"), tr("completion %"),
                                      tr("mean speed m/s"), tr("max speed m/s"), tr("max |ω| rad/s"), tr("time s (complete)")});
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  // The row's name wraps in a column of its own width, so that success, completion and mean
+  // speed stay in sight in a docked table (the rest scroll sideways).
+  table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Fixed);
+  table_->setColumnWidth(0, kNameColumnPx);
+  table_->setWordWrap(true);
+  table_->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   table_->horizontalHeader()->setStretchLastSection(true);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->setMinimumSize(240, 100);
@@ -197,7 +203,13 @@ bool EvaluateView::start(int i, int runs, std::uint64_t seed) {
       [this, label, out](BackgroundTask::Result r, const QString& error) {
         if (r == BackgroundTask::Result::Done) {
           rows_.push_back({label, sim::summarize(*out)});
-          say(tr("%1: %2 executions done.").arg(label).arg(out->size()));
+          const sim::Summary& m = rows_.back().summary;
+          say(tr("%1: %2 executions done: %3 complete, completion %4 %, mean speed %5 m/s.")
+                  .arg(label)
+                  .arg(out->size())
+                  .arg(m.complete)
+                  .arg(m.completion_mean, 0, 'f', 1)
+                  .arg(m.speed_mean, 0, 'f', 2));
           refreshResults();
         } else {
           say(r == BackgroundTask::Result::Cancelled ? tr("Cancelled: no results recorded.") : error);

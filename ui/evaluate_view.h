@@ -74,6 +74,7 @@ class EvaluateView : public QWidget {
   QPushButton *run_ = nullptr, *stop_ = nullptr;
   QProgressBar* progress_ = nullptr;
   QString status_;  // the last message
+  static constexpr int kNameColumnPx = 120;
   void say(const QString& text);
   QTableWidget* table_ = nullptr;
   QChartView *completion_ = nullptr, *speed_ = nullptr;

@@ -11,6 +11,7 @@
 #include <QLabel>
 #include <QScrollArea>
 #include <QStatusBar>
+#include <QTableWidget>
 #include <QTabBar>
 #include <QToolBar>
 #include <QtCharts/QChartView>
@@ -360,7 +361,8 @@ class MainWindowTest : public QObject {
     QVERIFY(w.evaluateView()->start(0, 3, 1));
     w.evaluateView()->waitIdle();
     QTRY_COMPARE(w.evaluateView()->rows().size(), std::size_t{1});
-    QVERIFY2(w.statusBar()->currentMessage().contains("3 executions done"), qPrintable(w.statusBar()->currentMessage()));
+    QVERIFY2(w.statusBar()->currentMessage().contains("3 executions done: "), qPrintable(w.statusBar()->currentMessage()));
+    QVERIFY(w.statusBar()->currentMessage().contains("complete, completion"));
     QTest::qWait(100);
     QApplication::processEvents();
     QVERIFY(r);
@@ -375,6 +377,16 @@ class MainWindowTest : public QObject {
       d->raise();
       QTest::qWait(50);
       QApplication::processEvents();
+      // The evaluation's name, runs, success and completion (and at 1280 px its mean speed) in
+      // sight without scrolling the table sideways.
+      if (d->objectName() == "EvaluateDock") {
+        auto* table = w.evaluateView()->findChild<QTableWidget*>();
+        QVERIFY(table);
+        const int shown = width >= 1280 ? 5 : 4;
+        for (int c = 0; c < shown; ++c)
+          if (table->columnViewportPosition(c) + table->columnWidth(c) > table->viewport()->width())
+            bad << QString("Evaluate column %1 out of sight").arg(table->horizontalHeaderItem(c)->text());
+      }
       for (const QString& p : layoutProblems(w, docks_may_scroll))
         if (!bad.contains(p)) bad << p + " (" + d->objectName() + " in front)";
     }
