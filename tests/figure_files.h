@@ -14,15 +14,11 @@
 #include <vector>
 
 #include "tests/svg_reader.h"
+#include "tests/test_files.h"
 
 namespace figtest {
 
-inline std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using testfiles::slurp;
 
 // STEM.png is width x height, at least 1 % of it not white; returns STEM.svg read back.
 inline svgtest::Svg checkFigure(const std::filesystem::path& stem, int width, int height) {

@@ -13,42 +13,23 @@
 
 #include "core/csv.h"
 #include "core/session.h"
+#include "tests/test_files.h"
 #include "sim/demonstrator.h"
 
 using namespace scaffold;
 namespace fs = std::filesystem;
 
 namespace {
-struct Result {
-  int code;
-  std::string out, err;
-};
+using testfiles::Result;
+using testfiles::slurp;
 
 const fs::path& dir() {
-  static const fs::path d = [] {
-    // One folder per process: ctest runs the cases of this file in parallel processes.
-    fs::path p = fs::temp_directory_path() / ("scaffold_cli_test_" + std::to_string(::getpid()));
-    fs::remove_all(p);
-    fs::create_directories(p);
-    return p;
-  }();
+  static const fs::path d = testfiles::freshDir("scaffold_cli_test");
   return d;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 Result run(const std::string& args, const std::string& stdin_text = "") {
-  const fs::path in = dir() / "stdin.txt", out = dir() / "stdout.txt", err = dir() / "stderr.txt";
-  std::ofstream(in) << stdin_text;
-  const std::string cmd = std::string(SCAFFOLD_BINARY) + " " + args + " <" + in.string() + " >" + out.string() + " 2>" +
-                          err.string();
-  const int st = std::system(cmd.c_str());
-  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, slurp(out), slurp(err)};
+  return testfiles::run(SCAFFOLD_BINARY, dir(), args, stdin_text);
 }
 
 std::string trackFile() { return std::string(SCAFFOLD_SOURCE_DIR) + "/resources/tracks/paper.json"; }

@@ -12,41 +12,22 @@
 
 #include "core/csv.h"
 #include "core/session.h"
+#include "tests/test_files.h"
 
 using namespace scaffold;
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int code;
-  std::string out, err;
-};
+using testfiles::Result;
+using testfiles::slurp;
 
 const fs::path& dir() {
-  static const fs::path d = [] {
-    fs::path p = fs::temp_directory_path() / ("scaffold_export_test_" + std::to_string(::getpid()));
-    fs::remove_all(p);
-    fs::create_directories(p);
-    return p;
-  }();
+  static const fs::path d = testfiles::freshDir("scaffold_export_test");
   return d;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-Result run(const std::string& args) {
-  const fs::path out = dir() / "stdout.txt", err = dir() / "stderr.txt";
-  const std::string cmd =
-      std::string(SCAFFOLD_BINARY) + " " + args + " </dev/null >" + out.string() + " 2>" + err.string();
-  const int st = std::system(cmd.c_str());
-  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, slurp(out), slurp(err)};
-}
+Result run(const std::string& args) { return testfiles::run(SCAFFOLD_BINARY, dir(), args); }
 
 // A small session of the scripted teacher: demonstrations, practice with feedback, and (with
 // the default keep_full_traces of 5) older runs that keep only their path.

@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "tests/figure_files.h"
+#include "tests/test_files.h"
 
 namespace fs = std::filesystem;
 
@@ -33,12 +34,7 @@ struct Lock {
   Lock() : fd(::open((base() / "lock").c_str(), O_CREAT | O_RDWR, 0644)) { ::flock(fd, LOCK_EX); }
   ~Lock() { ::flock(fd, LOCK_UN), ::close(fd); }
 };
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using testfiles::slurp;
 int run(const std::string& args) {
   const std::string cmd = std::string(SCAFFOLD_BINARY) + " " + args + " 2>" + (base() / ("stderr" + std::to_string(::getpid()))).string();
   const int st = std::system(cmd.c_str());

@@ -11,28 +11,19 @@
 
 #include "app/sweep.h"
 #include "tests/figure_files.h"
+#include "tests/test_files.h"
 
 namespace fs = std::filesystem;
 
 namespace {
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using testfiles::slurp;
 int sh(const std::string& cmd) {
   const int st = std::system(cmd.c_str());
   return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
 }
 const std::string kBin = SCAFFOLD_BINARY;
 fs::path base() {
-  static const fs::path d = [] {
-    const fs::path p = fs::temp_directory_path() / ("scaffold_sweep_test_" + std::to_string(::getpid()));
-    fs::remove_all(p);
-    fs::create_directories(p);
-    return p;
-  }();
+  static const fs::path d = testfiles::freshDir("scaffold_sweep_test");
   return d;
 }
 }  // namespace

@@ -15,17 +15,7 @@ using core::ActionMode;
 using core::CourseId;
 
 namespace {
-const sim::Arena& arena() {
-  static const sim::Arena a(test::paperTrack());
-  return a;
-}
-
-// A robot that always commands the same speeds.
-struct Constant : sim::Controller {
-  core::Act a;
-  explicit Constant(core::Act a) : a(a) {}
-  sim::Decision decide(const core::Obs&, int, const sim::Pose&) override { return {a}; }
-};
+const sim::Arena& arena() { return test::paperArena(); }
 
 sim::EpisodeResult supervised(sim::Controller& robot, const CourseId& c, std::uint64_t seed, sim::Supervisor** out,
                               sim::Demonstrator& hands) {
@@ -38,7 +28,7 @@ sim::EpisodeResult supervised(sim::Controller& robot, const CourseId& c, std::ui
 
 TEST(Supervisor, TakesOverARobotHeadingOffTheTrackAndHandsBack) {
   const CourseId straight = CourseId::region("straight");
-  Constant veer(core::Act(0.8, 0.5));  // turns left off a straight
+  test::ConstantController veer({core::Act(0.8, 0.5)});  // always turns left: off a straight
   const sim::EpisodeResult alone = arena().run(straight, veer, 3);
   ASSERT_EQ(alone.outcome, core::Outcome::OffTrack);
 
@@ -55,7 +45,9 @@ TEST(Supervisor, TakesOverARobotHeadingOffTheTrackAndHandsBack) {
     const ActionMode m = r.trace[i].mode;
     driven += m == ActionMode::Intervention;
     if (i > 0 && r.trace[i - 1].mode == ActionMode::Intervention && m == ActionMode::Robot) ++handbacks;
-    if (m == ActionMode::Robot) EXPECT_EQ(r.trace[i].a, veer.a);
+    if (m == ActionMode::Robot) {
+      EXPECT_EQ(r.trace[i].a, veer.decision.a);
+    }
   }
   EXPECT_EQ(driven, gate->interventionSteps());
   EXPECT_GE(handbacks, 1);
@@ -66,7 +58,9 @@ TEST(Supervisor, TakesOverARobotHeadingOffTheTrackAndHandsBack) {
   for (std::size_t i = 0; i <= r.trace.size(); ++i) {
     if (i < r.trace.size() && r.trace[i].mode == ActionMode::Intervention) ++run;
     else if (run > 0) {
-      if (i < r.trace.size()) EXPECT_GE(run, sim::InterventionConfig{}.min_frames);
+      if (i < r.trace.size()) {
+        EXPECT_GE(run, sim::InterventionConfig{}.min_frames);
+      }
       run = 0;
     }
   }

@@ -15,19 +15,7 @@ using core::ActionMode;
 using core::CourseId;
 
 namespace {
-const sim::Arena& arena() {
-  static const sim::Arena a(test::paperTrack());
-  return a;
-}
-
-// A robot that always commands the same speeds, from a dataset it names.
-struct Constant : sim::Controller {
-  core::Act a;
-  int begun = 0;
-  explicit Constant(core::Act a) : a(a) {}
-  void begin() override { ++begun; }
-  sim::Decision decide(const core::Obs&, int, const sim::Pose&) override { return {a, 2, 0.1, true, 1}; }
-};
+const sim::Arena& arena() { return test::paperArena(); }
 
 void stepN(sim::Episode& e, sim::Controller& c, int n) {
   for (int i = 0; i < n && !e.done(); ++i) e.step(c.decide(e.observation(), e.stepIndex(), e.pose()));
@@ -35,8 +23,9 @@ void stepN(sim::Episode& e, sim::Controller& c, int n) {
 }  // namespace
 
 TEST(LivePractice, TheRobotDrivesUntilThePersonTakesOverFromItsLastCommand) {
-  auto robot = std::make_unique<Constant>(core::Act(0.6, 0.2));
-  Constant* r = robot.get();
+  // A robot that always commands the same speeds, from a dataset it names.
+  auto robot = std::make_unique<test::ConstantController>(sim::Decision{core::Act(0.6, 0.2), 2, 0.1, true, 1});
+  test::ConstantController* r = robot.get();
   sim::LivePractice live(std::move(robot));
   live.begin();
   EXPECT_EQ(r->begun, 1);
@@ -47,12 +36,12 @@ TEST(LivePractice, TheRobotDrivesUntilThePersonTakesOverFromItsLastCommand) {
   ASSERT_EQ(e->trace().size(), 10u);
   for (const auto& s : e->trace()) {
     EXPECT_EQ(s.mode, ActionMode::Robot);
-    EXPECT_EQ(s.a, r->a);
+    EXPECT_EQ(s.a, r->decision.a);
     EXPECT_EQ(s.selected, 2);
   }
   live.takeOver();
   EXPECT_TRUE(live.personDriving());
-  EXPECT_EQ(live.teleop().target(), r->a);  // the robot's command, not zero
+  EXPECT_EQ(live.teleop().target(), r->decision.a);  // the robot's command, not zero
   EXPECT_TRUE(live.press(sim::Key::Up));
   EXPECT_TRUE(live.press(sim::Key::Right));
   EXPECT_TRUE(live.press(sim::Key::Right));
@@ -73,7 +62,7 @@ TEST(LivePractice, TheRobotDrivesUntilThePersonTakesOverFromItsLastCommand) {
   for (std::size_t i = 15; i < 19; ++i) EXPECT_EQ(e->trace()[i].mode, ActionMode::Robot);
   // A second take-over starts from the robot's command again, not from where the hands left it.
   live.takeOver();
-  EXPECT_EQ(live.teleop().target(), r->a);
+  EXPECT_EQ(live.teleop().target(), r->decision.a);
   stepN(*e, live, 3);
   EXPECT_EQ(live.takeovers(), 2);
   EXPECT_EQ(live.interventionSteps(), 8);

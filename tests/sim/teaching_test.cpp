@@ -18,10 +18,7 @@ using core::PolicyId;
 namespace {
 const CourseId kLeft = CourseId::region("left"), kStraight = CourseId::region("straight");
 
-const sim::Arena& arena() {
-  static const sim::Arena a(test::paperTrack());
-  return a;
-}
+const sim::Arena& arena() { return test::paperArena(); }
 
 sim::Teaching fresh() { return sim::Teaching(arena(), {core::Learner({"left", "straight", "right"}, {}), {}}); }
 

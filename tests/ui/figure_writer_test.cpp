@@ -16,6 +16,7 @@
 
 #include "core/atomic_file.h"
 #include "tests/svg_reader.h"
+#include "tests/test_files.h"
 #include "ui/scene_renderer.h"
 
 namespace fs = std::filesystem;
@@ -25,20 +26,10 @@ using scaffold::ui::ReportFigureWriter;
 namespace {
 
 fs::path dir() {
-  static const fs::path d = [] {
-    const fs::path p = fs::temp_directory_path() / ("scaffold_figure_test_" + std::to_string(::getpid()));
-    fs::remove_all(p);
-    fs::create_directories(p);
-    return p;
-  }();
+  static const fs::path d = testfiles::freshDir("scaffold_figure_test");
   return d;
 }
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using testfiles::slurp;
 // Share of pixels that are not white, and whether any is within 12 of colour c per channel.
 double inked(const QImage& img) {
   long n = 0;
