@@ -1,5 +1,7 @@
 // scaffold: the one binary. Headless subcommands need no display and no GUI code.
 #include <QCoreApplication>
+#include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <iostream>
 #include <map>
@@ -66,7 +68,19 @@ int main(int argc, char** argv) {
   args << QString("scaffold %1").arg(argv[1]);
   for (int i = 2; i < argc; ++i) args << argument(argv[i]);
   try {
-    return it->second.first(args);
+    const int rc = it->second.first(args);
+    // What went to stdout (export, predict, inspect, ...) is output too: a full disk or a
+    // closed stream is an error, not a silently short file.
+    std::cout.flush();
+    if (std::fflush(stdout) != 0 || std::ferror(stdout) || !std::cout) {
+      // errno still holds the failed write's reason unless a later call failed otherwise.
+      const int e = errno;
+      const bool write_error = e == ENOSPC || e == EBADF || e == EPIPE || e == EIO || e == EFBIG || e == EDQUOT;
+      std::cerr << "scaffold " << cmd << ": cannot write to standard output"
+                << (write_error ? std::string(": ") + std::strerror(e) : std::string()) << "\n";
+      return kExitBadInput;
+    }
+    return rc;
   } catch (const UsageError& e) {
     std::cerr << "scaffold " << cmd << ": " << e.what() << "\n";
     return kExitBadInput;

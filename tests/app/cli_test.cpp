@@ -221,6 +221,26 @@ TEST(Cli, UnwritableOutputsExitTwoAndReplaceNothing) {
   EXPECT_EQ(fs::status(real).permissions() & fs::perms::all, fs::perms::owner_read | fs::perms::owner_write);
 }
 
+TEST(Cli, StandardOutputThatCannotBeWrittenExitsTwo) {
+  // A full disk behind stdout, or a closed stdout, is an unwritable output like any other.
+  const std::string s = session().string();
+  const fs::path err = dir() / "stdout_err.txt";
+  const auto code = [&](const std::string& args, const char* redirect) {
+    const std::string cmd = std::string(SCAFFOLD_BINARY) + " " + args + " </dev/null " + redirect + " 2>" + err.string();
+    const int st = std::system(cmd.c_str());
+    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  };
+  for (const std::string args : {"export " + s + " --dataset left", "inspect " + s}) {
+    EXPECT_EQ(code(args, ">/dev/full"), 2) << args;
+    EXPECT_NE(slurp(err).find("cannot write to standard output: No space left on device"), std::string::npos)
+        << slurp(err);
+    EXPECT_EQ(code(args, ">&-"), 2) << args;
+    EXPECT_NE(slurp(err).find("cannot write to standard output"), std::string::npos) << slurp(err);
+  }
+  // Written in full, the same commands succeed.
+  EXPECT_EQ(code("inspect " + s, ">/dev/null"), 0);
+}
+
 TEST(Cli, SpecialInputFilesAreRefusedWithoutBlocking) {
   const fs::path fifo = dir() / "in.fifo";
   fs::remove(fifo);
