@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace testfiles {
 
@@ -21,10 +22,28 @@ inline std::string slurp(const std::filesystem::path& p) {
 }
 
 // TMP/NAME_PID, emptied: one folder per process (ctest runs a file's cases in parallel processes).
+// The scratch folders a test process made, removed when it exits (ctest runs every test in a
+// process of its own: without this, each run would leave a folder per test in /tmp).
+struct ScratchFolders {
+  std::vector<std::filesystem::path> made;
+  ~ScratchFolders() {
+    for (const auto& p : made) {
+      std::error_code ec;
+      std::filesystem::remove_all(p, ec);
+    }
+  }
+};
+inline ScratchFolders& scratchFolders() {
+  static ScratchFolders f;
+  return f;
+}
+
 inline std::filesystem::path freshDir(const std::string& name) {
+  ScratchFolders& folders = scratchFolders();
   const std::filesystem::path p = std::filesystem::temp_directory_path() / (name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(p);
   std::filesystem::create_directories(p);
+  folders.made.push_back(p);
   return p;
 }
 
