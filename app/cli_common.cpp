@@ -197,6 +197,7 @@ core::PolicyId policyOption(const QCommandLineParser& p, const core::Learner& l)
 core::Learner derivedLearner(const core::Session& s) {
   core::Learner l = core::learnerOf(s);
   l.update();
+  if (const std::string note = l.budgetNote(); !note.empty()) std::cerr << "note: " << note << "\n";
   return l;
 }
 

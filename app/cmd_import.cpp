@@ -74,6 +74,7 @@ int cmdImport(const QStringList& args) {
     l.setSelectionBandwidth(b);
   }
   l.update();
+  if (const std::string note = l.budgetNote(); !note.empty()) std::cerr << "note: " << note << "\n";
   core::History h;
   for (int j = l.primitiveCount(); j < l.datasetCount(); ++j)
     if (!l.dataset(j).empty()) h.phase = 2;

@@ -15,11 +15,12 @@
 // Tuning cost: a session whose bandwidths are absent (or stale) is re-tuned when it is opened.
 // One tuning tries at most |global grid| + |dim factors| * sweeps * 14 candidate bandwidths,
 // each a cross-validation of at most tune_max_points held-out points against at most
-// tune_max_train_points, for each of the 2N
-// datasets and for selection (whose cost grows with k_select). The limits below bound that
-// work: every setting at its limit with 16 primitives loads in 5.6 s on the project's 2-core
-// machine under a load of 6 (docs/reliability.md); beyond them a session is refused naming
-// the setting. To be revisited when the tuning search changes.
+// tune_max_train_points, for each of the 2N datasets and for selection (whose cost grows with
+// k_select). The limits below bound each setting; what bounds their product, and so the time
+// of opening any accepted session, is the learner's work budget per update
+// (LearnerConfig::tune_budget): 16 primitives (32 datasets of 6,218 random points) with every
+// setting at its limit open in 4.3-4.9 s on the project's 2-core machine (docs/reliability.md).
+// Beyond a limit a session is refused naming the setting.
 #pragma once
 #include <cstddef>
 

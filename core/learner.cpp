@@ -1,5 +1,7 @@
 #include "core/learner.h"
 
+#include <cstdio>
+
 #include "core/selection.h"
 
 namespace scaffold::core {
@@ -181,34 +183,78 @@ void Learner::requireFresh(PolicyId p) const {
   if (stale(p)) throw StalePolicy("the " + policyName(p) + " policy is out of date with its data: update() the learner first");
 }
 
-void Learner::update(const TaskControl& control) {
-  for (std::size_t j = 0; j < datasets_.size(); ++j)
-    if (stale_[j]) rederive(j, control);
-  if (selection_stale_) rederiveSelection(control);
-}
-
-void Learner::update(PolicyId p, const TaskControl& control) {
-  if (p.isScaffold()) return update(control);
-  const auto j = static_cast<std::size_t>(p.dataset());
-  if (stale_.at(j)) rederive(j, control);
-}
-
 namespace {
 // Whether a bandwidth tuned at `tuned_at` points is due for re-tuning at n points.
 bool retuneDue(std::size_t n, std::size_t tuned_at, double growth) {
   return tuned_at == 0 || static_cast<double>(n) >= (1.0 + growth) * static_cast<double>(tuned_at) ||
          static_cast<double>(n) <= static_cast<double>(tuned_at) / (1.0 + growth);
 }
+// A tune's share of what is left of an update's budget (a search's max_work; 0: no budget).
+double shareOf(double tune_budget, double left, int tunes_left) {
+  if (tune_budget <= 0) return 0;
+  return std::max(1.0, left / std::max(1, tunes_left));  // 1: only the first candidate
+}
 }  // namespace
 
-void Learner::rederive(std::size_t u, const TaskControl& control) {
+bool Learner::tuneDue(std::size_t j) const {
+  const BandwidthState& b = bw_[j];
+  const std::size_t n = datasets_[j].size();
+  return !b.fixed && n > 0 && retuneDue(n, b.tuned_at, cfg_.retune_growth);
+}
+
+bool Learner::selectionTuneDue() const {
+  const std::size_t total = totalPoints();
+  return !select_bw_.fixed && total > 0 && retuneDue(total, select_bw_.tuned_at, cfg_.retune_growth);
+}
+
+void Learner::update(const TaskControl& control) {
+  budget_cut_.clear();
+  int tunes = 0;
+  for (std::size_t j = 0; j < datasets_.size(); ++j) tunes += stale_[j] && tuneDue(j);
+  if (selection_stale_ && selectionTuneDue()) ++tunes;
+  double budget = cfg_.tune_budget;
+  for (std::size_t j = 0; j < datasets_.size(); ++j) {
+    if (!stale_[j]) continue;
+    const bool due = tuneDue(j);
+    rederive(j, control, budget, tunes);
+    tunes -= due;
+  }
+  if (selection_stale_) rederiveSelection(control, budget);
+}
+
+std::string Learner::budgetNote() const {
+  if (budget_cut_.empty()) return {};
+  std::string names;
+  const std::size_t n = budget_cut_.size(), shown = n <= 4 ? n : 3;
+  for (std::size_t i = 0; i < shown; ++i) names += (i ? ", " : "") + budget_cut_[i];
+  if (shown < n) names += " and " + std::to_string(n - shown) + " more";
+  char budget[32];
+  std::snprintf(budget, sizeof budget, "%.3g", cfg_.tune_budget);
+  return "tuning stopped at its work budget (" + std::string(budget) + " kernel evaluations) for " + names +
+         "; the best bandwidths found within it are used, and saving the session keeps them";
+}
+
+void Learner::update(PolicyId p, const TaskControl& control) {
+  if (p.isScaffold()) return update(control);
+  budget_cut_.clear();
+  const auto j = static_cast<std::size_t>(p.dataset());
+  double budget = cfg_.tune_budget;
+  if (stale_.at(j)) rederive(j, control, budget, 1);
+}
+
+void Learner::rederive(std::size_t u, const TaskControl& control, double& budget, int tunes_left) {
   const Dataset& d = datasets_[u];
   BandwidthState& b = bw_[u];
   const std::size_t n = d.size();
-  if (!b.fixed && n > 0 && retuneDue(n, b.tuned_at, cfg_.retune_growth)) {
+  if (tuneDue(u)) {
     // A re-tune refines the bandwidth tuned before (a warm start); the first tune searches afresh.
-    b.s = tuneRegression(d, cfg_.tuning, control, b.tuned_at > 0 ? &b.s : nullptr);
+    TuningConfig tc = cfg_.tuning;
+    tc.max_work = shareOf(cfg_.tune_budget, budget, tunes_left);
+    TuningStats st;
+    b.s = tuneRegression(d, tc, control, b.tuned_at > 0 ? &b.s : nullptr, &st);
     b.tuned_at = n;
+    budget -= st.work;
+    if (st.budget_hit) budget_cut_.push_back(datasets_[u].name);
   }
   lwl_[u].build(d, b.s);
   support_[u] = fitSupport(nearestNeighbourDistances(lwl_[u].observations(), b.s), cfg_.support);
@@ -216,14 +262,18 @@ void Learner::rederive(std::size_t u, const TaskControl& control) {
   stale_[u] = 0;
 }
 
-void Learner::rederiveSelection(const TaskControl& control) {
+void Learner::rederiveSelection(const TaskControl& control, double& budget) {
   std::vector<const Dataset*> ds;
   for (const auto& d : datasets_) ds.push_back(&d);
-  const std::size_t total = totalPoints();
   BandwidthState& b = select_bw_;
-  if (!b.fixed && total > 0 && retuneDue(total, b.tuned_at, cfg_.retune_growth)) {
-    b.s = tuneClassification(ds, cfg_.k_select, cfg_.tuning, control, b.tuned_at > 0 ? &b.s : nullptr);
-    b.tuned_at = total;
+  if (selectionTuneDue()) {
+    TuningConfig tc = cfg_.tuning;
+    tc.max_work = shareOf(cfg_.tune_budget, budget, 1);
+    TuningStats st;
+    b.s = tuneClassification(ds, cfg_.k_select, tc, control, b.tuned_at > 0 ? &b.s : nullptr, &st);
+    b.tuned_at = totalPoints();
+    budget -= st.work;
+    if (st.budget_hit) budget_cut_.push_back(kScaffoldPolicyName);
   }
   selection_stale_ = false;
 }

@@ -26,6 +26,11 @@ struct LearnerConfig {
   TuningConfig tuning;
   int k_select = 5;             // k largest kernel values summed for selection
   double retune_growth = 0.25;  // re-tune a bandwidth when its dataset grew by this fraction
+  // Kernel evaluations that one update() may spend on tuning, shared in order by the tunes it
+  // runs (each may use what is left divided by the tunes still to run). It bounds the time
+  // of opening any accepted session that must be tuned (about 10 s on the project's 2-core
+  // machine); the protocol's updates stay well below it. See docs/session-format.md.
+  double tune_budget = 4e9;  // <= 0: no budget
   Limits limits;
   OperatorAmounts operators;
   bool operator==(const LearnerConfig&) const = default;
@@ -131,6 +136,12 @@ class Learner {
   // everything for the scaffolded policy.
   void update(PolicyId p, const TaskControl& control = {});
 
+  // Names of the tunes that the last update() cut short at the work budget ("scaffold" for
+  // selection); empty when every search ran to its end.
+  const std::vector<std::string>& budgetCutTunes() const { return budget_cut_; }
+  // A sentence for the user about budgetCutTunes(); empty when it is empty.
+  std::string budgetNote() const;
+
   PolicyOutput predict(int j, const Obs& z) const;
   PolicyOutput predict(PolicyId p, const Obs& z) const;
   // Selection among every non-empty dataset (phase 2, or phase 1 with several primitives).
@@ -138,8 +149,12 @@ class Learner {
   PolicyOutput scaffold(const Obs& z) const;
 
  private:
-  void rederive(std::size_t j, const TaskControl& control);
-  void rederiveSelection(const TaskControl& control);
+  // budget: what is left of the update's tuning budget; a tune takes its share (divided among
+  // tunes_left) and subtracts what it spent.
+  void rederive(std::size_t j, const TaskControl& control, double& budget, int tunes_left);
+  void rederiveSelection(const TaskControl& control, double& budget);
+  bool tuneDue(std::size_t j) const;
+  bool selectionTuneDue() const;
   void changed(std::size_t j);  // dataset j's data changed
   void requireFresh(PolicyId p) const;
 
@@ -153,6 +168,7 @@ class Learner {
   std::vector<ObsMatrix> select_Z_;  // observations per dataset, for selection
   std::vector<char> stale_;          // per dataset policy
   bool selection_stale_ = false;
+  std::vector<std::string> budget_cut_;
 };
 
 }  // namespace scaffold::core

@@ -55,8 +55,13 @@ M stridedRows(const M& X, std::size_t max_points) {
 }
 
 // The search of the header comment, on factors m (s = base * m) held as log2 values.
+// candidate_cost: kernel evaluations of one error() call, for the work budget.
 InvBandwidth search(const InvBandwidth& base, const TuningConfig& cfg, const TaskControl& control,
-                    const std::function<double(const InvBandwidth&)>& error, const InvBandwidth* start) {
+                    const std::function<double(const InvBandwidth&)>& error, const InvBandwidth* start,
+                    double candidate_cost, TuningStats* stats) {
+  TuningStats local;
+  TuningStats& st = stats ? *stats : local;
+  st = {};
   using Point = std::array<double, kObsDim>;
   const double lo = std::log2(cfg.min_factor), hi = std::log2(cfg.max_factor);
   std::map<std::array<long long, kObsDim>, double> seen;  // each point's error is computed once
@@ -64,7 +69,14 @@ InvBandwidth search(const InvBandwidth& base, const TuningConfig& cfg, const Tas
     std::array<long long, kObsDim> key;
     for (int k = 0; k < kObsDim; ++k) key[static_cast<std::size_t>(k)] = std::llround(x[static_cast<std::size_t>(k)] * 4096);
     if (const auto it = seen.find(key); it != seen.end()) return it->second;
+    // The first candidate is always evaluated, so that a search has a result.
+    if (cfg.max_work > 0 && st.candidates > 0 && st.work + candidate_cost > cfg.max_work) {
+      st.budget_hit = true;
+      return std::numeric_limits<double>::infinity();  // never an improvement; not remembered
+    }
     control.check();
+    st.work += candidate_cost;
+    ++st.candidates;
     InvBandwidth s;
     for (int k = 0; k < kObsDim; ++k) s[k] = base[k] * std::exp2(x[static_cast<std::size_t>(k)]);
     const double e = error(s);
@@ -179,14 +191,21 @@ double cvRegressionError(const ObsMatrix& Z, const ActMatrix& A, const InvBandwi
 }
 
 InvBandwidth tuneRegression(const Dataset& d, const TuningConfig& cfg, const TaskControl& control,
-                            const InvBandwidth* start) {
+                            const InvBandwidth* start, TuningStats* stats) {
+  if (stats) *stats = {};
   const ObsMatrix Z = subsampleRows(observationMatrix(d), cfg.max_train_points);
   const ActMatrix A = subsampleRows(actionMatrix(d), cfg.max_train_points);
   const InvBandwidth base = baseInvBandwidth(Z);
   if (Z.rows() < 4) return base;
   const int threads = resolveThreads(control.threads);
+  // Each held-out point is compared with every training row (its own fold's rows are skipped
+  // but still read).
+  const auto n = static_cast<double>(Z.rows());
+  const double stride = std::max(1.0, std::ceil(n / static_cast<double>(std::max<std::size_t>(cfg.max_points, 1))));
+  const double queries = cfg.max_points == 0 ? n : std::ceil(n / stride);
   return search(base, cfg, control,
-                [&](const InvBandwidth& s) { return cvRegressionError(Z, A, s, cfg.folds, threads, cfg.max_points); }, start);
+                [&](const InvBandwidth& s) { return cvRegressionError(Z, A, s, cfg.folds, threads, cfg.max_points); }, start,
+                queries * n, stats);
 }
 
 double cvClassificationError(const std::vector<ObsMatrix>& classes, const InvBandwidth& s, int k, int folds,
@@ -235,7 +254,8 @@ double cvClassificationError(const std::vector<ObsMatrix>& classes, const InvBan
 }
 
 InvBandwidth tuneClassification(const std::vector<const Dataset*>& datasets, int k, const TuningConfig& cfg,
-                                const TaskControl& control, const InvBandwidth* start) {
+                                const TaskControl& control, const InvBandwidth* start, TuningStats* stats) {
+  if (stats) *stats = {};
   std::vector<ObsMatrix> classes;
   std::size_t total = 0;
   for (const Dataset* d : datasets)
@@ -257,8 +277,11 @@ InvBandwidth tuneClassification(const std::vector<const Dataset*>& datasets, int
   const InvBandwidth base = baseInvBandwidth(all);
   if (classes.size() < 2) return base;
   const int threads = resolveThreads(control.threads);
+  // Each point of every class is a query against every point of every class.
+  const auto rows = static_cast<double>(all.rows());
   return search(base, cfg, control,
-                [&](const InvBandwidth& s) { return cvClassificationError(classes, s, k, cfg.folds, threads); }, start);
+                [&](const InvBandwidth& s) { return cvClassificationError(classes, s, k, cfg.folds, threads); }, start,
+                rows * rows, stats);
 }
 
 }  // namespace scaffold::core

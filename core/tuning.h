@@ -42,7 +42,18 @@ struct TuningConfig {
   // feature (1/16), so no feature of z is switched off; and never narrower than 1/256 of one.
   double min_factor = 0.0625, max_factor = 65536;
   bool common_direction = true;  // the pattern search also scales all dimensions together
+  // Work budget of one search, in kernel evaluations (a held-out point against a training
+  // point); 0: none. A candidate that would take the search past it is not evaluated: the
+  // search ends with the best bandwidth found. Counted, not timed, so it is deterministic.
+  double max_work = 0;
   bool operator==(const TuningConfig&) const = default;
+};
+
+// What a search spent, for a caller that reports or shares a budget.
+struct TuningStats {
+  double work = 0;          // kernel evaluations
+  int candidates = 0;       // bandwidths cross-validated
+  bool budget_hit = false;  // a candidate was left out for the budget
 };
 
 struct Cancelled : std::runtime_error {
@@ -68,13 +79,14 @@ double cvRegressionError(const ObsMatrix& Z, const ActMatrix& A, const InvBandwi
                          std::size_t max_queries = 0);
 // start: the bandwidth to refine (a re-tune after the data grew), or null for a fresh search.
 InvBandwidth tuneRegression(const Dataset& d, const TuningConfig& cfg, const TaskControl& control = {},
-                            const InvBandwidth* start = nullptr);
+                            const InvBandwidth* start = nullptr, TuningStats* stats = nullptr);
 
 // Fraction of held-out points whose top-k kernel sum is largest for another dataset.
 double cvClassificationError(const std::vector<ObsMatrix>& classes, const InvBandwidth& s, int k, int folds,
                              int threads = 1);
 InvBandwidth tuneClassification(const std::vector<const Dataset*>& datasets, int k, const TuningConfig& cfg,
-                                const TaskControl& control = {}, const InvBandwidth* start = nullptr);
+                                const TaskControl& control = {}, const InvBandwidth* start = nullptr,
+                                TuningStats* stats = nullptr);
 
 // Every `stride`-th row so that at most max_points remain (all rows if fewer).
 ObsMatrix subsampleRows(const ObsMatrix& Z, std::size_t max_points);

@@ -319,6 +319,9 @@ bool MainWindow::openSession(const QString& p, bool confirm_discard) {
                                   "feedback (Ctrl+T).").arg(QFileInfo(p).fileName()).arg(r->id)
                              : tr("Opened %1.").arg(QFileInfo(p).fileName()),
                            0);
+  if (const std::string note = t_->learner().budgetNote(); !note.empty())
+    QMessageBox::information(this, tr("Tuning cut short"),
+                             tr("%1: %2.").arg(QFileInfo(p).fileName(), QString::fromStdString(note)));
   return true;
 }
 

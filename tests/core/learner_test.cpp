@@ -267,3 +267,30 @@ TEST(Learner, PoliciesHaveNamesAndDataOrNot) {
   EXPECT_THROW(PolicyId::dataset(-1), std::invalid_argument);
   EXPECT_THROW(PolicyId::scaffold().dataset(), std::logic_error);
 }
+
+TEST(Learner, AnUpdateSharesItsTuningBudgetAndNamesTheTunesItCut) {
+  // With the default budget these small datasets tune to the end.
+  Learner l = clusteredLearner();
+  EXPECT_TRUE(l.budgetCutTunes().empty());
+  EXPECT_EQ(l.budgetNote(), "");
+  // A budget of one kernel evaluation: every fresh search stops after its first candidate,
+  // the grid's first factor times the base bandwidth.
+  LearnerConfig cfg;
+  cfg.tune_budget = 1;
+  Learner cut({"left", "straight", "right"}, cfg);
+  for (int j = 0; j < 3; ++j) cut.setDataset(j, l.dataset(j));
+  cut.update();
+  EXPECT_EQ(cut.budgetCutTunes(), (std::vector<std::string>{"left", "straight", "right", "scaffold"}));
+  for (int j = 0; j < 3; ++j) {
+    const InvBandwidth base = baseInvBandwidth(observationMatrix(l.dataset(j)));
+    for (int k = 0; k < kObsDim; ++k) EXPECT_DOUBLE_EQ(cut.bandwidth(j).s[k], base[k] * cfg.tuning.global_grid[0]) << j;
+  }
+  EXPECT_NE(cut.budgetNote().find("left, straight, right, scaffold"), std::string::npos) << cut.budgetNote();
+  // No budget (<= 0) tunes as far as the search goes: the same bandwidths as the default.
+  cfg.tune_budget = 0;
+  Learner unbounded({"left", "straight", "right"}, cfg);
+  for (int j = 0; j < 3; ++j) unbounded.setDataset(j, l.dataset(j));
+  unbounded.update();
+  EXPECT_TRUE(unbounded.budgetCutTunes().empty());
+  for (int j = 0; j < 3; ++j) EXPECT_EQ(unbounded.bandwidth(j).s, l.bandwidth(j).s) << j;
+}

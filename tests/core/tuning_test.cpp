@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 using namespace scaffold::core;
@@ -181,4 +182,46 @@ TEST(Tuning, HeldOutQueriesAreAStrideOfTheRowsPredictedFromAllOthers) {
     want += ((a - d.points[static_cast<std::size_t>(i)].a).transpose().array().square() * inv_var.array()).sum();
   }
   EXPECT_NEAR(cvRegressionError(Z, A, s, 10, 2, 100), want / 100, 1e-9);
+}
+
+TEST(Tuning, TheWorkBudgetEndsTheSearchAfterTheCandidatesItPays) {
+  const Dataset d = synthetic(400, 8);
+  TuningConfig cfg;
+  // 400 rows, all held out in turn (max_points 1000), each against all 400 rows.
+  const double per_candidate = 400.0 * 400.0;
+  TuningStats full;
+  const InvBandwidth unbounded = tuneRegression(d, cfg, {}, nullptr, &full);
+  EXPECT_FALSE(full.budget_hit);
+  EXPECT_GT(full.candidates, 20);
+  EXPECT_DOUBLE_EQ(full.work, full.candidates * per_candidate);
+  // A budget of 5 candidates: the first 5 grid values, and the best of them is the answer.
+  cfg.max_work = 5.5 * per_candidate;
+  TuningStats cut;
+  const InvBandwidth s = tuneRegression(d, cfg, {}, nullptr, &cut);
+  EXPECT_TRUE(cut.budget_hit);
+  EXPECT_EQ(cut.candidates, 5);
+  EXPECT_DOUBLE_EQ(cut.work, 5 * per_candidate);
+  const InvBandwidth base = baseInvBandwidth(observationMatrix(d));
+  double best = std::numeric_limits<double>::infinity();
+  InvBandwidth expect = base;
+  for (int i = 0; i < 5; ++i) {
+    const double e = cvAt(d, base * cfg.global_grid[static_cast<std::size_t>(i)], cfg);
+    if (e < best) best = e, expect = base * cfg.global_grid[static_cast<std::size_t>(i)];
+  }
+  for (int k = 0; k < kObsDim; ++k) EXPECT_DOUBLE_EQ(s[k], expect[k]) << k;
+  // A budget below one candidate still evaluates the first; a budget the search never
+  // reaches changes nothing.
+  cfg.max_work = 1;
+  EXPECT_EQ((tuneRegression(d, cfg, {}, nullptr, &cut), cut.candidates), 1);
+  cfg.max_work = full.work;
+  EXPECT_EQ(tuneRegression(d, cfg, {}, nullptr, &cut), unbounded);
+  EXPECT_FALSE(cut.budget_hit);
+}
+
+TEST(Tuning, ClassificationWorkIsEveryPointAgainstEveryPoint) {
+  const Dataset a = synthetic(100, 9), b = synthetic(50, 10);
+  TuningStats st;
+  (void)tuneClassification({&a, &b}, 5, TuningConfig{}, {}, nullptr, &st);
+  EXPECT_GT(st.candidates, 0);
+  EXPECT_DOUBLE_EQ(st.work, st.candidates * 150.0 * 150.0);
 }

@@ -234,6 +234,24 @@ def shapes(session, track, csv):
                timeout=120, size=os.path.getsize(f))
         expect("shape", f"inspect of {n} random points ({os.path.getsize(out) / 1e6:.0f} MB)", ["inspect", out], code=0,
                timeout=120, size=os.path.getsize(out))
+    # Every tuning setting at its limit (448 candidates, 100 folds, 1000 held-out points,
+    # k_select 16), 16 primitives, 199,000 random points, no bandwidths: everything is tuned on
+    # opening, within the update's work budget, and said so.
+    s = json.load(open(session))
+    s["history"] = [dict(h, feedback=[]) for h in s["history"][:1]]
+    s["settings"].update(cv_folds=100, tune_max_points=1000, k_select=16, tune_max_train_points=20000,
+                         tune_global_grid=[10 ** (-3 + 6 * i / 27) for i in range(28)],
+                         tune_dim_factors=[4.0, 2.0, 1.4142135623730951], tune_sweeps=10)
+    prims = [f"p{i}" for i in range(16)]
+    s["primitives"] = prims
+    def point():  # z, a, then a demonstration's origin
+        return ([rng.uniform(0, 3.5), rng.uniform(-5, 5)] + [rng.uniform(-1, 1) for _ in range(4)] +
+                [rng.uniform(0, 3.5), rng.uniform(-5, 5), 0, -1, -1, 1])
+    s["datasets"] = [dict(name=n, points=[point() for _ in range(199_000 // 32)]) for n in prims + [p + ".feedback" for p in prims]]
+    s.pop("selection_bandwidth", None)
+    f = w(os.path.join(d, "tuning_limits.json"), json.dumps(s))
+    expect("shape", "inspect at every tuning limit, 199,000 points, no bandwidths", ["inspect", f], code=0,
+           words="tuning stopped at its work budget", timeout=30, size=os.path.getsize(f))
     expect("shape", "predict 1e154", ["predict", session], stdin=open(w(os.path.join(d, "q.csv"), "1e154,0,0,0,0,0\n")),
            words="stdin:1: column 1")
 
