@@ -299,6 +299,16 @@ void MainWindow::setTeaching(std::unique_ptr<sim::Teaching> t, const QString& pa
   refreshAll();
   shown_->show(t_->history().latestPractice(), -1);  // the whole run
   if (const core::RunRecord* r = t_->history().latestPractice()) toolbar_->setCourse(r->course);  // where teaching was
+  if (const std::string note = t_->learner().budgetNote(); !note.empty()) {
+    // Said once the window is up, without blocking: the session is usable meanwhile.
+    const QString text = (path.isEmpty() ? tr("This session") : QFileInfo(path).fileName()) + ": " +
+                         QString::fromStdString(note) + ".";
+    QTimer::singleShot(0, this, [this, text] {
+      auto* box = new QMessageBox(QMessageBox::Information, tr("Tuning cut short"), text, QMessageBox::Ok, this);
+      box->setAttribute(Qt::WA_DeleteOnClose);
+      box->open();
+    });
+  }
   updateTitle();
   updateActions();
 }
@@ -319,9 +329,6 @@ bool MainWindow::openSession(const QString& p, bool confirm_discard) {
                                   "feedback (Ctrl+T).").arg(QFileInfo(p).fileName()).arg(r->id)
                              : tr("Opened %1.").arg(QFileInfo(p).fileName()),
                            0);
-  if (const std::string note = t_->learner().budgetNote(); !note.empty())
-    QMessageBox::information(this, tr("Tuning cut short"),
-                             tr("%1: %2.").arg(QFileInfo(p).fileName(), QString::fromStdString(note)));
   return true;
 }
 
