@@ -143,12 +143,17 @@ bool PracticeJudge::record(const View& v, double completion, double speed_mean) 
   // Rank a run as a person would: how far it got, then how fast; follow the trend of the
   // mean rank over the last trend_window runs.
   scores_.push_back(completion + 10.0 * std::min(1.0, speed_mean / good_speed_));
-  const auto w = std::min<std::size_t>(scores_.size(), static_cast<std::size_t>(cfg.trend_window));
-  double trend = 0;
-  for (std::size_t i = scores_.size() - w; i < scores_.size(); ++i) trend += scores_[i];
-  trend /= static_cast<double>(w);
-  if (trend > best_ + cfg.trend_margin) best_ = trend, since_best_ = 0;
-  else ++since_best_;
+  // A trend is judged only once a full window of runs exists: the mean of the first one or
+  // two runs is one lucky or unlucky run, not a trend, and must not set the bar that later
+  // windows have to beat. Patience counts from the first full window.
+  const auto w = static_cast<std::size_t>(std::max(1, cfg.trend_window));
+  if (scores_.size() >= w) {
+    double trend = 0;
+    for (std::size_t i = scores_.size() - w; i < scores_.size(); ++i) trend += scores_[i];
+    trend /= static_cast<double>(w);
+    if (scores_.size() == w || trend > best_ + cfg.trend_margin) best_ = trend, since_best_ = 0;
+    else ++since_best_;
+  }
   if (streak_ >= cfg.satisfied_runs) return reason_ = "satisfied", true;
   if (since_best_ >= cfg.patience) return reason_ = "no further improvement", true;
   if (runs_ >= budget_) return reason_ = "budget", true;

@@ -124,10 +124,23 @@ TEST(PracticeJudge, GivesUpWhenTheTrendStopsImproving) {
   const sim::Teacher t(lTrack());
   sim::PracticeJudge judge(t, kFirstStraight, 1000);
   const sim::View failed = straightRun(10, 0.05, 1.0, core::Outcome::OffTrack);
-  // The same rank every run: the first sets the best trend, then `patience` (30) runs without
-  // an improvement of the trend by its margin.
+  // The same rank every run: the first full window of 10 runs sets the best trend, then
+  // `patience` (30) runs without an improvement of the trend by its margin.
   int runs = 0;
   while (!judge.record(failed, 40, 1.0)) ++runs;
-  EXPECT_EQ(judge.runs(), 31);
+  EXPECT_EQ(judge.runs(), 40);
   EXPECT_EQ(judge.reason(), "no further improvement");
+}
+
+TEST(PracticeJudge, ALuckyFirstRunDoesNotSetTheTrendToBeat) {
+  const sim::Teacher t(lTrack());
+  sim::PracticeJudge judge(t, kFirstStraight, 1000);
+  const sim::View failed = straightRun(10, 0.05, 1.0, core::Outcome::OffTrack);
+  const sim::View complete = straightRun(10, 0.05, 1.0, core::Outcome::Success);
+  // Run 1 completes by luck; then the runs improve steadily from 23 % by 1.5 points a run.
+  // Judged from run 1 (a window of one), the trend to beat would be 100 %, which no window of
+  // these runs reaches before run 31; judged over full windows the trend keeps improving.
+  EXPECT_FALSE(judge.record(complete, 100, 1.0));
+  for (int i = 2; i <= 45; ++i) EXPECT_FALSE(judge.record(failed, 20 + 1.5 * i, 1.0)) << "run " << i;
+  EXPECT_EQ(judge.runs(), 45);
 }
