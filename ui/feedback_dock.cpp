@@ -2,7 +2,9 @@
 
 #include <QAction>
 #include <QComboBox>
+#include <QAbstractItemView>
 #include <QFormLayout>
+#include <QKeyEvent>
 #include <QFrame>
 #include <QLabel>
 #include <QListWidget>
@@ -46,7 +48,8 @@ FeedbackDock::FeedbackDock(QAction* suggest, QWidget* parent) : QDockWidget(tr("
   param_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
   param_->setMinimumContentsLength(8);
   auto* form = new QFormLayout;
-  form->setRowWrapPolicy(QFormLayout::WrapLongRows);
+  form_ = form;
+  form->setRowWrapPolicy(QFormLayout::WrapLongRows);  // labels go above their fields when narrow: resizeEvent
   form->addRow(tr("Correction:"), op_);
   form->addRow(tr("Parameter:"), param_);
   effect_ = wrapped(w);
@@ -105,7 +108,9 @@ FeedbackDock::FeedbackDock(QAction* suggest, QWidget* parent) : QDockWidget(tr("
     updateEffect();
     emit choiceChanged();
   });
-  connect(apply_, &QPushButton::clicked, this, [this] { emit applyRequested(); });
+  connect(apply_, &QPushButton::clicked, this, [this] {
+    if (!picked_by_key_) emit applyRequested();
+  });
   connect(suggestions_, &QListWidget::itemClicked, this, [this](QListWidgetItem* it) { emit suggestionChosen(suggestions_->row(it)); });
   connect(suggestions_, &QListWidget::itemActivated, this, [this](QListWidgetItem* it) { emit suggestionChosen(suggestions_->row(it)); });
   setAmounts({});
@@ -128,6 +133,10 @@ void FeedbackDock::setAmounts(const core::OperatorAmounts& a) {
     op_->setItemData(op_->count() - 1, operatorToolTip(o.id, amounts_), Qt::ToolTipRole);
   }
   op_->setCurrentIndex(std::max(0, op_->findData(keep)));
+  // The open list shows whole names even when the box itself is narrower.
+  op_->view()->setMinimumWidth(op_->view()->sizeHintForColumn(0) + 24);
+  op_->view()->installEventFilter(this);
+  param_->view()->installEventFilter(this);
   b.unblock();
   operatorChanged();  // the parameters and their tooltips again
   if (keep_param >= 0 && keep_param < param_->count()) param_->setCurrentIndex(keep_param);
@@ -160,6 +169,19 @@ bool FeedbackDock::setOperator(int op, const std::string& param) {
   op_->setCurrentIndex(row);
   if (op >= 0) param_->setCurrentIndex(param_->findData(p));
   return true;
+}
+
+bool FeedbackDock::eventFilter(QObject* watched, QEvent* e) {
+  if (e->type() == QEvent::ShortcutOverride && (watched == op_->view() || watched == param_->view())) {
+    const int key = static_cast<QKeyEvent*>(e)->key();
+    if (key == Qt::Key_Return || key == Qt::Key_Enter) {
+      // The list picks the entry and closes (its own handling); the same key press must not
+      // also reach the Apply shortcut once the list is gone.
+      picked_by_key_ = true;
+      QTimer::singleShot(200, this, [this] { picked_by_key_ = false; });
+    }
+  }
+  return QDockWidget::eventFilter(watched, e);
 }
 
 int FeedbackDock::operatorId() const { return op_->currentIndex() < 0 ? kNoChoice : op_->currentData().toInt(); }
@@ -270,6 +292,10 @@ void FeedbackDock::fitSuggestionList() {
 
 void FeedbackDock::resizeEvent(QResizeEvent* e) {
   QDockWidget::resizeEvent(e);
+  // In a narrow dock the operator names (up to about 40 characters) do not fit beside their
+  // label: the labels then go above the fields, which take the dock's whole width.
+  form_->setRowWrapPolicy(width() < 20 * fontMetrics().averageCharWidth() + 160 ? QFormLayout::WrapAllRows
+                                                                               : QFormLayout::WrapLongRows);
   if (suggestions_->isVisible()) QTimer::singleShot(0, this, [this] { fitSuggestionList(); });
 }
 

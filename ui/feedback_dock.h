@@ -16,6 +16,7 @@
 
 class QAbstractButton;
 class QComboBox;
+class QFormLayout;
 class QHBoxLayout;
 class QLabel;
 class QListWidget;
@@ -70,8 +71,12 @@ class FeedbackDock : public QDockWidget {
 
  protected:
   void resizeEvent(QResizeEvent* e) override;
+  // Return in an open operator or parameter list picks the entry; it does not also apply.
+  bool eventFilter(QObject* watched, QEvent* e) override;
 
  private:
+  QFormLayout* form_ = nullptr;
+  bool picked_by_key_ = false;  // Return just picked an entry of an open list
   void operatorChanged();
   void fitSuggestionList();
   void updateEffect();

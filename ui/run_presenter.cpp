@@ -5,6 +5,7 @@
 
 #include "core/operators.h"
 #include "sim/support_map.h"
+#include "sim/world.h"
 #include "ui/camera_panel.h"
 #include "ui/feedback_dock.h"
 #include "ui/history_dock.h"
@@ -17,6 +18,11 @@ namespace scaffold::ui {
 
 RunPresenter::RunPresenter(Widgets w, QObject* parent) : QObject(parent), w_(w) {
   connect(w_.view, &WorldView::selectionChanged, this, &RunPresenter::select);
+  connect(w_.view, &WorldView::pressedOffPath, this, [this] {
+    if (shownRun() && !demo_)
+      emit message(tr("Press on the run's path to select: drag along the coloured line, or double-click a colour stretch."),
+                   5000);
+  });
   connect(w_.playback, &PlaybackDock::rangeSelected, this, &RunPresenter::select);
   connect(w_.playback, &PlaybackDock::stepChanged, this, [this](int k) {
     updatePath();
@@ -139,6 +145,14 @@ void RunPresenter::select(int first, int last) {
   w_.view->setSelection(first, last);
   w_.playback->plot()->setSelection(first, last);
   updatePreview();
+  // Replaces what the status bar said before (e.g. the practice run's outcome), which no
+  // longer describes what the user is doing.
+  if (first >= 0)
+    emit message(tr("Steps %1–%2 selected (%3 s): choose a correction, then Apply (Return).")
+                     .arg(first)
+                     .arg(last)
+                     .arg((last - first + 1) * sim::WorldConfig{}.dt, 0, 'f', 1),
+                 0);
   emit selectionChanged();
 }
 

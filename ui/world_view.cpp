@@ -173,7 +173,10 @@ void WorldView::mousePressEvent(QMouseEvent* e) {
   }
   if (e->button() != Qt::LeftButton) return;
   const int k = stepAt(e->position());
-  if (k < 0) return;
+  if (k < 0) {
+    if (!scene_.path.empty()) emit pressedOffPath();
+    return;
+  }
   if ((e->modifiers() & Qt::ShiftModifier) && anchor_ >= 0) {
     setSelection(std::min(anchor_, k), std::max(anchor_, k));
   } else {

@@ -48,6 +48,7 @@ class WorldView : public QWidget {
 
  signals:
   void selectionChanged(int first, int last);
+  void pressedOffPath();  // a left press too far from the shown path to select a step
   void teleopKey(int key);  // Qt::Key_* pressed (not auto-repeated) while the view has focus
 
  protected:

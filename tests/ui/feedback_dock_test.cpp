@@ -3,6 +3,8 @@
 // Apply's hint, and the row beside Apply for more segment buttons.
 #include "ui/feedback_dock.h"
 
+#include <QAbstractItemView>
+#include <QTest>
 #include <QAction>
 #include <QComboBox>
 #include <QLabel>
@@ -98,6 +100,32 @@ class FeedbackDockTest : public QObject {
     QCOMPARE(more->parentWidget(), apply->parentWidget());
     QCOMPARE(more->geometry().center().y(), apply->geometry().center().y());
     QVERIFY(more->geometry().left() > apply->geometry().right());
+  }
+
+  // Return in the open operator list picks the entry and closes the list; only the next
+  // Return applies.
+  void returnInTheOpenListPicksWithoutApplying() {
+    QAction suggest("Suggest", nullptr);
+    ui::FeedbackDock dock(&suggest);
+    dock.show();
+    dock.activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(&dock));
+    dock.setApply(true, {});
+    int applied = 0;
+    QObject::connect(&dock, &ui::FeedbackDock::applyRequested, [&] { ++applied; });
+    auto* ops = dock.findChild<QComboBox*>("OperatorBox");
+    ops->showPopup();
+    QTRY_VERIFY(ops->view()->isVisible());
+    ops->view()->setCurrentIndex(ops->model()->index(ops->findData(3), 0));
+    QTest::keyClick(ops->view(), Qt::Key_Return);
+    QTRY_VERIFY(!ops->view()->isVisible());
+    QCOMPARE(dock.operatorId(), 3);
+    QTest::qWait(50);
+    QCOMPARE(applied, 0);
+    QTest::qWait(300);
+    QVERIFY(QTest::qWaitForWindowActive(&dock));
+    QTest::keyClick(dock.windowHandle(), Qt::Key_Return);
+    QTRY_COMPARE(applied, 1);
   }
 };
 
