@@ -209,6 +209,9 @@ class CheckedChars {
     const char c = static_cast<char>(cur_);
     if (c == '\n') ++line_, col_ = 0;
     else ++col_;
+    // nlohmann's lexer takes a NUL byte for the end of the input: remember where it was, so
+    // that the error names it instead of "unexpected end of input".
+    if (c == '\0' && !in_string_ && !nul_) nul_ = true, nul_line_ = line_, nul_col_ = col_;
     if (in_string_) {
       if (escape_) escape_ = false;
       else if (c == '\\') escape_ = true;
@@ -221,6 +224,11 @@ class CheckedChars {
       run_ = 0;
     }
   }
+  void throwIfNul() const {
+    if (nul_)
+      throw JsonSyntaxError("", "line " + std::to_string(nul_line_) + ", column " + std::to_string(nul_col_) +
+                                    ": invalid JSON (a NUL byte)");
+  }
   void throwIfTooLong() const {
     if (too_long_)
       throw JsonSyntaxError("", "line " + std::to_string(line_) + ", column " + std::to_string(col_) +
@@ -232,7 +240,8 @@ class CheckedChars {
   std::streambuf* sb_;
   int cur_ = 0;
   std::size_t run_ = 0, line_ = 1, col_ = 0;
-  bool in_string_ = false, escape_ = false, too_long_ = false;
+  std::size_t nul_line_ = 0, nul_col_ = 0;
+  bool in_string_ = false, escape_ = false, too_long_ = false, nul_ = false;
 };
 
 struct CheckedIterator {
@@ -272,11 +281,13 @@ void run(std::streambuf* sb, JsonHandler& root, const JsonLimits& lim) {
     json::sax_parse(CheckedIterator{&chars}, CheckedIterator{}, &r);
   } catch (const JsonSyntaxError&) {
     chars.throwIfTooLong();
+    chars.throwIfNul();
     throw;
   } catch (const LoadError&) {
     throw;
   } catch (const json::exception& e) {
     chars.throwIfTooLong();
+    chars.throwIfNul();
     std::string what = e.what();
     const auto pos = what.find("] ");
     if (pos != std::string::npos) what = what.substr(pos + 2);

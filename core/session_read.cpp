@@ -5,6 +5,7 @@
 // object ends. Checks that need the whole file (dataset names against the primitives, ids,
 // references) run when the root object ends.
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <set>
 
@@ -12,6 +13,8 @@
 #include "core/input_limits.h"
 #include "core/json_stream.h"
 #include "core/session.h"
+
+#include <cmath>
 #include "core/session_history.h"
 #include "core/session_settings.h"
 
@@ -181,6 +184,11 @@ void checkFormatAndVersion(const Node& n) {
     n.at("format").fail("not a Scaffold session (expected \"scaffold-session\")");
   const Node v = n.at("version");
   const json& j = v.raw();
+  // A whole number beyond 64 bits arrives as a double: still a version, and a newer one.
+  if (j.is_number_float() && std::isfinite(j.get<double>()) && j.get<double>() == std::floor(j.get<double>()) &&
+      j.get<double>() > kSessionVersion)
+    v.fail("written by a newer Scaffold (session format version " + j.dump() + "; this program reads version " +
+           std::to_string(kSessionVersion) + "): update Scaffold to open it");
   if (!j.is_number_integer()) v.fail(std::string("expected an integer, found ") + j.type_name());
   const bool positive = j.is_number_unsigned() ? j.get<unsigned long long>() >= 1 : j.get<long long>() >= 1;
   if (positive && (j.is_number_unsigned() ? j.get<unsigned long long>() : static_cast<unsigned long long>(j.get<long long>())) >

@@ -115,6 +115,8 @@ TEST(JsonStream, SyntaxErrorsGiveLineAndColumnAndAByteOrderMarkIsSkipped) {
   EXPECT_NE(domError("[1, 2").find("unexpected end of input"), std::string::npos);
   EXPECT_NE(domError("[1] [2]").find("invalid JSON"), std::string::npos);  // one value only
   EXPECT_NE(domError("[\"\xff\"]").find("invalid JSON"), std::string::npos);  // not UTF-8
+  // A NUL byte between tokens is named with its place (nlohmann would call it the end).
+  EXPECT_EQ(domError(std::string("[1,\n \0 2]", 9)), "/: line 2, column 2: invalid JSON (a NUL byte)");
 }
 
 TEST(JsonStream, StreamsFromAnIstream) {

@@ -60,6 +60,12 @@ TEST(SessionRead, VersionsAndOtherFiles) {
   EXPECT_NE(error(j).find("written by a newer Scaffold (session format version 3"), std::string::npos);
   j["version"] = 0;
   EXPECT_EQ(error(j), "/version: unknown session format version 0");
+  // 2^64 and beyond do not fit an integer: still a newer version, not "expected an integer".
+  std::string text = good().dump();
+  text.replace(text.find("\"version\":2"), 11, "\"version\":18446744073709551616");
+  EXPECT_NE(errorText(text).find("/version: written by a newer Scaffold"), std::string::npos) << errorText(text);
+  j["version"] = 2.5;
+  EXPECT_EQ(error(j), "/version: expected an integer, found number");
   // A newer version is the explanation even when the file fails earlier (the version comes
   // last in a file Scaffold writes).
   j = good();
