@@ -113,6 +113,15 @@ void StagedFolder::commit() {
   mode_t mode = 0777;
   if (replacing) {
     mode = old.st_mode & 07777;
+    // A file that replaces one of the same name keeps that file's mode, as a single save does
+    // (a results.json made private stays private).
+    for (const std::string& name : staged) {
+      struct stat before {}, now {};
+      const std::string was = target_ + "/" + name, is = staging_ + "/" + name;
+      if (::lstat(was.c_str(), &before) == 0 && S_ISREG(before.st_mode) && ::lstat(is.c_str(), &now) == 0 &&
+          S_ISREG(now.st_mode))
+        ::chmod(is.c_str(), before.st_mode & 07777);
+    }
   } else {
     mode &= ~static_cast<mode_t>(processUmask());
   }

@@ -75,6 +75,18 @@ TEST(StagedFolder, ReplacesAnEarlierOutputWhole) {
   fs::remove_all(d);
 }
 
+TEST(StagedFolder, AReplacedFileKeepsItsMode) {
+  const fs::path d = testDir("modes");
+  const std::string out = (d / "out").string();
+  writeRun(out, "first");
+  fs::permissions(d / "out" / "a.txt", fs::perms::owner_read | fs::perms::owner_write);  // 0600
+  writeRun(out, "second");
+  EXPECT_EQ(slurp(d / "out" / "a.txt"), "second a");
+  EXPECT_EQ(fs::status(d / "out" / "a.txt").permissions() & fs::perms::all,
+            fs::perms::owner_read | fs::perms::owner_write);
+  fs::remove_all(d);
+}
+
 TEST(StagedFolder, NeverDeletesWhatAPersonPutThere) {
   const fs::path d = testDir("foreign");
   fs::create_directories(d / "out");
