@@ -46,7 +46,8 @@ std::vector<core::FeedbackItem> Teacher::critique(const View& v) const {
   const int n = static_cast<int>(v.steps.size());
   if (n == 0) return items;
   // Read the path against the track: arc length, lateral offset, curvature ahead.
-  std::vector<double> s(static_cast<std::size_t>(n)), lat(static_cast<std::size_t>(n)), curv(static_cast<std::size_t>(n));
+  std::vector<double> s(static_cast<std::size_t>(n)), lat(static_cast<std::size_t>(n)), curv(static_cast<std::size_t>(n)),
+      heading(static_cast<std::size_t>(n));
   Track::Projection pr = track_.project(v.steps[0].x, v.steps[0].y);
   for (int i = 0; i < n; ++i) {
     const auto& st = v.steps[static_cast<std::size_t>(i)];
@@ -54,6 +55,7 @@ std::vector<core::FeedbackItem> Teacher::critique(const View& v) const {
     s[static_cast<std::size_t>(i)] = pr.s;
     lat[static_cast<std::size_t>(i)] = pr.lateral;
     curv[static_cast<std::size_t>(i)] = track_.samples()[pr.index].curvature;
+    heading[static_cast<std::size_t>(i)] = track_.samples()[pr.index].heading;
   }
   auto meanCurv = [&](int a, int b) {
     double k = 0;
@@ -106,14 +108,23 @@ std::vector<core::FeedbackItem> Teacher::critique(const View& v) const {
     const int len = b - a + 1;
     vmean /= len, vgood /= len;
     const double lat_end = lat[static_cast<std::size_t>(b)], lat_start = lat[static_cast<std::size_t>(a)];
-    if (maxlat > cfg_.border_fraction * free_half && std::abs(lat_end) > std::abs(lat_start)) {
-      // Heading for a border: steer back toward the centre.
+    // Where the robot is heading at the window's end, as a person sees it from the heading
+    // tick: the lateral offset heading_lookahead seconds on at the commanded speed.
+    const ViewStep& end = v.steps[static_cast<std::size_t>(b)];
+    const double lat_ahead =
+        lat_end + end.v * std::sin(end.theta - heading[static_cast<std::size_t>(b)]) * cfg_.heading_lookahead;
+    const double border = cfg_.border_fraction * free_half;
+    const bool heading_out = std::abs(lat_ahead) > border && std::abs(lat_ahead) > std::abs(lat_end);
+    if ((maxlat > border && std::abs(lat_end) > std::abs(lat_start)) || heading_out) {
+      // Close to a border and moving toward it, or heading for one: steer back toward the
+      // centre, on the side it is heading for.
+      const double side = heading_out ? lat_ahead : lat_end;
       const double k = meanCurv(a, b);
-      const bool outside = std::abs(k) >= 0.05 && ((k > 0) != (lat_end > 0));
-      FeedbackItem it = std::abs(k) < 0.05 ? op(a, b, 0, lat_end > 0 ? "cw" : "ccw")
+      const bool outside = std::abs(k) >= 0.05 && ((k > 0) != (side > 0));
+      FeedbackItem it = std::abs(k) < 0.05 ? op(a, b, 0, side > 0 ? "cw" : "ccw")
                         : outside          ? op(a, b, 7, "tighten")
                                            : op(a, b, 7, "loosen");
-      cands.push_back({2.0 + maxlat / free_half, it});
+      cands.push_back({2.0 + std::max(maxlat, heading_out ? std::abs(lat_ahead) : 0.0) / free_half, it});
     } else if (v.outcome == core::Outcome::Success && vmean < cfg_.slow_fraction * vgood) {
       // Too slow for this stretch: faster; in turns keep the radius (adjust both). Only once
       // the run reaches the finish: first get it round, then make it fast.

@@ -34,6 +34,7 @@ struct TeacherConfig {
   double preview = 1.5;          // m
   double slow_fraction = 0.85;   // a stretch below this fraction of the good speed is "too slow"
   double border_fraction = 0.6;  // |lateral offset| above this fraction of the free half width is "too close"
+  double heading_lookahead = 0.5;  // s: the border rule also reads the offset this far ahead along the heading
   int window = 30;               // steps (1 s): the length of a feedback segment
   int failure_lookback = 30;     // steps before an off-track exit that get the correction
   int max_items = 2;             // feedback items per practice run

@@ -181,8 +181,8 @@ TEST(Reproduce, DeterministicForASeedAndAcrossJobs) {
 }
 
 // Full-track feedback raises the scaffolded policy above where it started during practice. (The
-// final quick-mode policy need not be the best: seed 1's learning curve goes 50, 90, 12, 45,
-// 100, 33 % — the instability docs/reproduction.md reports.)
+// final quick-mode policy need not be the best: seed 1's learning curve goes 45, 62, 85, 100,
+// 98, 37, 18 % — the instability docs/reproduction.md reports.)
 TEST(Reproduce, FeedbackRaisesCompletionDuringPractice) {
   const auto j = nlohmann::json::parse(slurp(quick(1, 2) / "results.json"));
   const auto& curve = j["learning_curve"];

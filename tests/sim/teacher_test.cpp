@@ -96,6 +96,28 @@ TEST(Teacher, ASlowCompleteRunIsMadeFasterWhereItIsSlowest) {
   EXPECT_TRUE(t.critique(straightRun(120, 0.05, 3.0, core::Outcome::Success)).empty());
 }
 
+TEST(Teacher, HeadingForABorderIsSteeredBackBeforeItIsReached) {
+  const sim::Teacher t(lTrack());  // free half width 0.45 m: "too close" beyond 0.27 m
+  // A complete run at the good speed (3 m/s), 0.2 m left of the centre all along: never too
+  // close. In steps 30-59 its heading points 0.3 rad to the left: 0.5 s on it would be
+  // 0.2 + 3 sin(0.3) 0.5 = 0.64 m out, past the border. That window, and only it, gets
+  // "rotate clockwise" (toward the centre).
+  sim::View view = straightRun(90, 0.1, 3.0, core::Outcome::Success, [](int) { return 0.2; });
+  for (int i = 30; i < 60; ++i) view.steps[static_cast<std::size_t>(i)].theta = 0.3;
+  auto items = t.critique(view);
+  ASSERT_EQ(items.size(), 1u);
+  EXPECT_EQ(items[0], op(30, 59, 0, "cw"));
+  // Heading back toward the centre from the same place is no cause for a correction.
+  for (int i = 30; i < 60; ++i) view.steps[static_cast<std::size_t>(i)].theta = -0.3;
+  EXPECT_TRUE(t.critique(view).empty());
+  // Without the look-ahead the teacher sees nothing wrong in the first case.
+  sim::TeacherConfig cfg;
+  cfg.heading_lookahead = 0;
+  const sim::Teacher blind(lTrack(), cfg);
+  for (int i = 30; i < 60; ++i) view.steps[static_cast<std::size_t>(i)].theta = 0.3;
+  EXPECT_TRUE(blind.critique(view).empty());
+}
+
 TEST(PracticeJudge, StopsAtTheBudget) {
   const sim::Teacher t(lTrack());
   sim::PracticeJudge judge(t, kFirstStraight, 3);
