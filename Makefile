@@ -38,12 +38,15 @@ test: build
 	$(MAKE) --no-print-directory sanitize
 	$(MAKE) --no-print-directory fuzz-smoke
 
+# The sanitizer run leaves out what only repeats the Release run at sanitizer speed: the
+# reproduction and sweep tests (whole protocols) and the linear-time guards (timeouts on
+# inputs whose parsing the other loader tests already run under the sanitizers).
 sanitize: deps
 	cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release -DSCAFFOLD_SANITIZE=ON -DSCAFFOLD_BUILD_UI=OFF -DSCAFFOLD_BUILD_BENCH=OFF
 	cmake --build build-asan -j$(JOBS)
 	cd build-asan && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp \
-	  ctest -j$(JOBS) --output-on-failure -E 'Reproduce|reproduce_quick_clean|Cloning|Sweep'
+	  ctest -j$(JOBS) --output-on-failure -E 'Reproduce|reproduce_quick_clean|Cloning|Sweep|LinearTime'
 
 fuzz-build: deps
 	cmake -S tests/fuzz -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=None
