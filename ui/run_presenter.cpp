@@ -152,7 +152,7 @@ void RunPresenter::select(int first, int last) {
                      .arg(first)
                      .arg(last)
                      .arg((last - first + 1) * sim::WorldConfig{}.dt, 0, 'f', 1),
-                 0);
+                 8000);  // not kept: it would outlive the selection (another run shown)
   emit selectionChanged();
 }
 
