@@ -242,8 +242,14 @@ bool RunPresenter::useSuggestion(int i) {
   select(it.first, it.last);
   updatePath();
   w_.feedback->showPalette();  // what was loaded, and Apply
-  emit message(tr("Loaded the suggestion on steps %1–%2: look at the preview, then Apply (Return), change it or "
-                  "ignore it.").arg(it.first).arg(it.last), 8000);
+  const core::RunRecord* r = shownRun();
+  const bool applied = r && std::any_of(r->feedback.begin(), r->feedback.end(), [&](const auto& f) { return f.item == it; });
+  if (applied)
+    emit message(tr("The suggestion on steps %1–%2 is already applied to this run: Undo (Ctrl+Z) takes it back, or "
+                    "change the correction to give another.").arg(it.first).arg(it.last), 8000);
+  else
+    emit message(tr("Loaded the suggestion on steps %1–%2: look at the preview, then Apply (Return), change it or "
+                    "ignore it.").arg(it.first).arg(it.last), 8000);
   return true;
 }
 

@@ -202,6 +202,11 @@ class RunPresenterTest : public QObject {
     QCOMPARE(feedbackOnLatest(w), std::size_t{1});
     QVERIFY(w.teaching().history().latestPractice()->feedback[0].item == items[0]);
     QVERIFY(!w.feedbackDock()->applyEnabled());  // not twice
+    // Clicked again, it says so instead of asking for an Apply that cannot happen.
+    QTest::mouseClick(list->viewport(), Qt::LeftButton, {}, list->visualItemRect(list->item(0)).center());
+    QApplication::processEvents();
+    QVERIFY(w.statusBar()->currentMessage().contains("already applied"));
+    QVERIFY(!w.feedbackDock()->applyEnabled());
     // Edited: the same segment with another correction is a new item.
     w.feedbackDock()->setOperator(-1);
     QVERIFY(w.feedbackDock()->applyEnabled());
