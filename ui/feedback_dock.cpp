@@ -46,6 +46,8 @@ FeedbackDock::FeedbackDock(QAction* suggest, QWidget* parent) : QDockWidget(tr("
   param_ = new QComboBox(w);
   param_->setObjectName("ParameterBox");
   param_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  op_->view()->installEventFilter(this);  // Return in an open list: eventFilter
+  param_->view()->installEventFilter(this);
   param_->setMinimumContentsLength(8);
   auto* form = new QFormLayout;
   form_ = form;
@@ -135,8 +137,6 @@ void FeedbackDock::setAmounts(const core::OperatorAmounts& a) {
   op_->setCurrentIndex(std::max(0, op_->findData(keep)));
   // The open list shows whole names even when the box itself is narrower.
   op_->view()->setMinimumWidth(op_->view()->sizeHintForColumn(0) + 24);
-  op_->view()->installEventFilter(this);
-  param_->view()->installEventFilter(this);
   b.unblock();
   operatorChanged();  // the parameters and their tooltips again
   if (keep_param >= 0 && keep_param < param_->count()) param_->setCurrentIndex(keep_param);

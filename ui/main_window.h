@@ -82,6 +82,9 @@ class MainWindow : public QMainWindow {
   void resizeEvent(QResizeEvent* e) override;
 
  private:
+  // Saved dock layouts of another version are ignored (4: the view toolbar; datasets and
+  // camera beside playback).
+  static constexpr int kLayoutVersion = 4;
   void buildActions();
   void buildDocks();
   void connectCommands();

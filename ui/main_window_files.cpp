@@ -1,0 +1,162 @@
+// The main window's session files: opening, saving, the title, closing with unsaved work,
+// autosave and video export (the rest of MainWindow is in main_window.cpp).
+#include <QCloseEvent>
+#include <QFile>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMessageBox>
+#include <QSettings>
+#include <QStatusBar>
+#include <QTimer>
+
+#include "core/session.h"
+#include "ui/background_task.h"
+#include "ui/evaluate_view.h"
+#include "ui/history_dock.h"
+#include "ui/main_window.h"
+#include "ui/playback_dock.h"
+#include "ui/recent_files.h"
+#include "ui/run_presenter.h"
+#include "ui/teaching_commands.h"
+#include "ui/teaching_toolbar.h"
+#include "ui/video_export.h"
+
+namespace scaffold::ui {
+
+// ---- files ----------------------------------------------------------------------------
+
+void MainWindow::setTeaching(std::unique_ptr<sim::Teaching> t, const QString& path) {
+  if (busy()) waitIdle();  // the worker may be re-deriving the teaching about to be replaced
+  playback_->stop();
+  // The old teaching lives until every view has let go of it: clearing the undo stack
+  // refreshes the views, so that comes after they have the new one.
+  const std::unique_ptr<sim::Teaching> old = std::move(t_);
+  t_ = std::move(t);
+  path_ = path;
+  example_ = false;
+  shown_->setTeaching(t_.get());
+  commands_->setTeaching(t_.get());
+  eval_->setTeaching(t_.get());
+  undo_.clear();
+  eval_->clearResults();  // the previous session's evaluations are not this one's
+  if (!path.isEmpty()) recent_->add(path);
+  refreshAll();
+  shown_->show(t_->history().latestPractice(), -1);  // the whole run
+  if (const core::RunRecord* r = t_->history().latestPractice()) toolbar_->setCourse(r->course);  // where teaching was
+  if (const std::string note = t_->learner().budgetNote(); !note.empty()) {
+    // Said once the window is up, without blocking: the session is usable meanwhile.
+    const QString text = (path.isEmpty() ? tr("This session") : QFileInfo(path).fileName()) + ": " +
+                         QString::fromStdString(note) + ".";
+    QTimer::singleShot(0, this, [this, text] {
+      auto* box = new QMessageBox(QMessageBox::Information, tr("Tuning cut short"), text, QMessageBox::Ok, this);
+      box->setAttribute(Qt::WA_DeleteOnClose);
+      box->open();
+    });
+  }
+  updateTitle();
+  updateActions();
+}
+
+bool MainWindow::openSession(const QString& p, bool confirm_discard) {
+  std::unique_ptr<sim::Teaching> t;
+  try {
+    t = sim::Teaching::open(p.toStdString());
+  } catch (const std::exception& e) {
+    QMessageBox::warning(this, tr("Cannot open session"), QString::fromStdString(e.what()) + tr("\n\nThe current session is kept."));
+    return false;
+  }
+  // Asked only once the file is known to open: a broken file never costs the current work.
+  if (confirm_discard && !confirmDiscard()) return false;
+  setTeaching(std::move(t), p);
+  const core::RunRecord* r = t_->history().latestPractice();
+  statusBar()->showMessage(r ? tr("Opened %1. Practice run #%2 is shown: drag along its path to correct it, or Suggest "
+                                  "feedback (Ctrl+T).").arg(QFileInfo(p).fileName()).arg(r->id)
+                             : tr("Opened %1.").arg(QFileInfo(p).fileName()),
+                           0);
+  return true;
+}
+
+bool MainWindow::openExample() {
+  const QString p = RecentFiles::examplePath();
+  if (p.isEmpty()) return false;
+  try {
+    // An untitled copy: Save asks where, so the example itself stays as it is.
+    setTeaching(sim::Teaching::open(p.toStdString()), {});
+    example_ = true;
+    updateTitle();
+    statusBar()->showMessage(tr("The example session. Its last run is yours to correct: drag along the path, or "
+                                "Suggest feedback (Ctrl+T)."),
+                             0);
+    return true;
+  } catch (const std::exception& e) {
+    QMessageBox::warning(this, tr("Cannot open the example"), QString::fromStdString(e.what()));
+    return false;
+  }
+}
+
+bool MainWindow::save() {
+  if (!path_.isEmpty()) return saveSessionTo(path_);
+  const QString p = QFileDialog::getSaveFileName(this, tr("Save session"), "session.json", tr("Sessions (*.json)"));
+  return !p.isEmpty() && saveSessionTo(p);
+}
+
+bool MainWindow::saveSessionTo(const QString& p) {
+  if (busy()) waitIdle();  // the image is made from the learner the worker may be re-deriving
+  try {
+    core::saveSession(p.toStdString(), t_->image());
+    path_ = p;
+    undo_.setClean();
+    recent_->add(p);
+    updateTitle();
+    QFile::remove(recoveryPath());
+    statusBar()->showMessage(tr("Saved %1").arg(p), 4000);
+    return true;
+  } catch (const std::exception& e) {
+    QMessageBox::warning(this, tr("Cannot save session"), QString::fromStdString(e.what()));
+    return false;
+  }
+}
+
+void MainWindow::updateTitle() {
+  const QString name = !path_.isEmpty() ? QFileInfo(path_).fileName() : example_ ? tr("example (a copy)") : tr("untitled");
+  setWindowTitle(tr("Scaffold — %1 [*]").arg(name));
+  setWindowModified(!undo_.isClean());
+}
+
+bool MainWindow::confirmDiscard() {
+  if (undo_.isClean() && !commands_->demoPending()) return true;
+  const auto b = QMessageBox::question(this, tr("Unsaved work"), tr("The session has unsaved changes. Save them first?"),
+                                       QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+  if (b == QMessageBox::Cancel) return false;
+  return b == QMessageBox::Discard || save();
+}
+
+void MainWindow::closeEvent(QCloseEvent* e) {
+  if (busy()) waitIdle();
+  if (!confirmDiscard()) return e->ignore();
+  QSettings s;
+  s.setValue("window/geometry", saveGeometry());
+  s.setValue("window/state", saveState(kLayoutVersion));
+  QFile::remove(recoveryPath());
+  e->accept();
+}
+
+void MainWindow::autosave() {
+  if (undo_.isClean() || busy()) return;
+  try {
+    core::saveSession(recoveryPath().toStdString(), t_->image());
+  } catch (const std::exception& e) {
+    statusBar()->showMessage(tr("Autosave failed: %1").arg(QString::fromStdString(e.what())), 5000);
+  }
+}
+
+bool MainWindow::exportVideo(const QString& path) {
+  const core::RunRecord* r = shown_->shownRun();
+  if (!r) return false;
+  QString message;
+  const bool ok = ui::exportRunVideo(this, path, *t_, *r, shown_->bySelection(), &message);
+  statusBar()->showMessage(message, 5000);
+  return ok;
+}
+
+}  // namespace scaffold::ui
