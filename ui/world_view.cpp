@@ -165,6 +165,41 @@ int WorldView::stepAt(QPointF pos, double max_px) const {
   return best;
 }
 
+int WorldView::dragStepAt(QPointF pos, double max_px, int near) const {
+  // The steps within max_px form stretches of consecutive indices; the drag's end moves to
+  // the nearest step of the stretch nearest in index to where the end was. Where the path
+  // passes close to itself (a hairpin, the start meeting the finish) the selection therefore
+  // follows the stretch being dragged along instead of jumping to the other one and taking
+  // in every step between.
+  const double dpr = devicePixelRatio();
+  const sim::Vec2 w = view_.toWorld(pos.x() * dpr, pos.y() * dpr);
+  const double r = max_px * dpr / view_.scale, r2 = r * r;
+  int best = -1, best_gap = 0;
+  double best_d = 0;
+  int run_start = -1;  // first index of the stretch being scanned, -1: outside any
+  int run_best = -1;
+  double run_d = 0;
+  const int n = static_cast<int>(scene_.path.size());
+  for (int i = 0; i <= n; ++i) {
+    double d = r2;
+    if (i < n) {
+      const double dx = scene_.path[static_cast<std::size_t>(i)].x - w.x, dy = scene_.path[static_cast<std::size_t>(i)].y - w.y;
+      d = dx * dx + dy * dy;
+    }
+    if (d < r2) {
+      if (run_start < 0) run_start = i, run_best = i, run_d = d;
+      else if (d < run_d) run_best = i, run_d = d;
+      continue;
+    }
+    if (run_start < 0) continue;
+    // The stretch run_start..i-1 ends here: its distance in index from `near`.
+    const int gap = near < run_start ? run_start - near : near > i - 1 ? near - (i - 1) : 0;
+    if (best < 0 || gap < best_gap || (gap == best_gap && run_d < best_d)) best = run_best, best_gap = gap, best_d = run_d;
+    run_start = -1;
+  }
+  return best;
+}
+
 void WorldView::mousePressEvent(QMouseEvent* e) {
   last_ = e->position();
   if (e->button() == Qt::RightButton || e->button() == Qt::MiddleButton) {
@@ -198,7 +233,8 @@ void WorldView::mouseMoveEvent(QMouseEvent* e) {
     return;
   }
   if (selecting_) {
-    const int k = stepAt(e->position(), 40);
+    const int end = scene_.sel_first == anchor_ ? scene_.sel_last : scene_.sel_first;
+    const int k = dragStepAt(e->position(), 40, end);
     if (k >= 0) {
       setSelection(std::min(anchor_, k), std::max(anchor_, k));
       emit selectionChanged(scene_.sel_first, scene_.sel_last);

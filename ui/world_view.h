@@ -45,6 +45,9 @@ class WorldView : public QWidget {
   static constexpr double kReviewSpanM = 6.0;
   // Step of the path nearest to a widget position, within `max_px` pixels; -1 if none.
   int stepAt(QPointF pos, double max_px = 14) const;
+  // The step a drag's end moves to: within `max_px`, on the stretch of the path nearest in
+  // index to `near` (the end's step before this move); -1 if none is within reach.
+  int dragStepAt(QPointF pos, double max_px, int near) const;
 
  signals:
   void selectionChanged(int first, int last);

@@ -1,7 +1,9 @@
-// The world view: a held key's auto-repeat is not a press, and the view follows the robot
-// (when following is on) and goes back to where it was afterwards.
+// The world view: a held key's auto-repeat is not a press, the view follows the robot (when
+// following is on) and goes back to where it was afterwards, and a drag's selection follows
+// the stretch of path being dragged along.
 #include "ui/world_view.h"
 
+#include <QMouseEvent>
 #include <QSignalSpy>
 
 #include "sim/track.h"
@@ -49,6 +51,39 @@ class WorldViewTest : public QObject {
     QVERIFY(!view.following());
     view.redraw();
     QCOMPARE(view.transform().cx, fitted.cx);
+  }
+
+  void aDragFollowsTheStretchItIsOnWhereThePathPassesCloseToItself() {
+    // A hairpin: steps 0..399 east along y = 0, steps 400..799 back west along y = 0.4 m.
+    ui::WorldView view;
+    view.resize(600, 400);
+    view.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&view));
+    for (int i = 0; i < 800; ++i) {
+      const float x = i < 400 ? 0.05f * static_cast<float>(i) : 0.05f * static_cast<float>(799 - i);
+      view.scene().path.push_back({x, i < 400 ? 0.0f : 0.4f, 0.0f, {0.5f, 0.5f, 0.5f, 1.0f}, false});
+    }
+    view.redraw();
+    const ui::ViewTransform t = view.transform();
+    const double dpr = view.devicePixelRatio();
+    auto at = [&](double x, double y) {  // widget position of a world point (the inverse of toWorld)
+      return QPointF(((x - t.cx) * t.scale + t.width / 2.0) / dpr, ((t.cy - y) * t.scale + t.height / 2.0) / dpr);
+    };
+    auto send = [&](QEvent::Type type, QPointF p, Qt::MouseButtons buttons) {
+      QMouseEvent e(type, p, view.mapToGlobal(p), Qt::LeftButton, buttons, Qt::NoModifier);
+      QApplication::sendEvent(&view, &e);
+    };
+    QSignalSpy sel(&view, &ui::WorldView::selectionChanged);
+    send(QEvent::MouseButtonPress, at(0.5, 0), Qt::LeftButton);  // step 10
+    for (int i = 12; i <= 60; i += 2) send(QEvent::MouseMove, at(0.05 * i, 0), Qt::LeftButton);
+    QCOMPARE(sel.last().at(1).toInt(), 60);
+    // Slipping off toward the returning leg, now nearer than the leg being dragged along (0.1 m
+    // against 0.3 m, both within the drag's reach): the selection stays on the first leg instead
+    // of taking in the 680 steps up to the other.
+    send(QEvent::MouseMove, at(3.05, 0.3), Qt::LeftButton);
+    QCOMPARE(sel.last().at(0).toInt(), 10);
+    QCOMPARE(sel.last().at(1).toInt(), 61);
+    send(QEvent::MouseButtonRelease, at(3.05, 0.3), Qt::NoButton);
   }
 };
 
