@@ -202,7 +202,15 @@ void FeedbackDock::updateEffect() {
 }
 
 void FeedbackDock::setApply(bool enabled, const QString& hint) {
+  const bool became = enabled && !apply_->isEnabled();
   apply_->setEnabled(enabled);
+  if (became) {
+    // A short dock scrolled elsewhere (to the suggestions, or to the effect's text) brings Apply
+    // into view the moment it can be pressed, once the layout has placed the new texts.
+    QTimer::singleShot(0, this, [this] {
+      if (auto* scroll = qobject_cast<QScrollArea*>(widget())) scroll->ensureWidgetVisible(apply_, 0, 4);
+    });
+  }
   apply_hint_->setText(hint);
   apply_hint_->setVisible(!hint.isEmpty());
 }

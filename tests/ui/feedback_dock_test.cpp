@@ -9,6 +9,8 @@
 #include <QComboBox>
 #include <QLabel>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
 
 #include "ui/wording.h"
 #include "ui_test.h"
@@ -100,6 +102,34 @@ class FeedbackDockTest : public QObject {
     QCOMPARE(more->parentWidget(), apply->parentWidget());
     QCOMPARE(more->geometry().center().y(), apply->geometry().center().y());
     QVERIFY(more->geometry().left() > apply->geometry().right());
+  }
+
+  // In a dock too short for its contents, scrolled away, Apply comes into view when it can be
+  // pressed.
+  void applyScrollsIntoViewWhenItBecomesAvailable() {
+    QAction suggest("Suggest", nullptr);
+    ui::FeedbackDock dock(&suggest);
+    dock.resize(300, 160);
+    dock.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&dock));
+    auto* scroll = qobject_cast<QScrollArea*>(dock.widget());
+    QVERIFY(scroll);
+    QTRY_VERIFY(scroll->verticalScrollBar()->maximum() > 0);
+    auto* apply = dock.findChild<QPushButton*>("ApplyButton");
+    auto shown = [&] {
+      const QRect r(apply->mapTo(scroll->viewport(), QPoint(0, 0)), apply->size());
+      return scroll->viewport()->rect().contains(r);
+    };
+    scroll->verticalScrollBar()->setValue(0);
+    QTRY_VERIFY(!shown());
+    QVERIFY(dock.setOperator(3, "inc"));
+    dock.setApply(true, "Return applies it to steps 1–9.");
+    QTRY_VERIFY(shown());
+    // Already available: a later hint does not move the view.
+    scroll->verticalScrollBar()->setValue(0);
+    dock.setApply(true, "Return applies it to steps 1–8.");
+    QTest::qWait(50);
+    QCOMPARE(scroll->verticalScrollBar()->value(), 0);
   }
 
   // Return in the open operator list picks the entry and closes the list; only the next
