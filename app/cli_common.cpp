@@ -111,7 +111,8 @@ void addProtocolOptions(QCommandLineParser& p) {
 }
 
 ProtocolSetup protocolSetup(const QCommandLineParser& p) {
-  ProtocolSetup s{p.isSet("track") ? str(p.value("track")) : defaultTrackPath(), {}, {}};
+  ProtocolSetup s;
+  s.track_path = p.isSet("track") ? str(p.value("track")) : defaultTrackPath();
   s.track = std::make_unique<sim::Track>(loadTrackOrThrow(s.track_path));
   for (const char* r : {"left", "straight", "right"})
     if (!s.track->region(r)) throw UsageError(s.track_path + ": the protocol needs a region named \"" + r + "\"");

@@ -225,6 +225,8 @@ void MainWindow::connectCommands() {
   on(Command::ToggleColouring, [this] { view_bar_->setColouring(!shown_->bySelection()); });
   on(Command::FollowRobot, [this] { view_->setFollowEnabled(action(Command::FollowRobot)->isChecked()); });
   on(Command::FitView, [this] { view_->endReview(), view_->fitView(); });
+  on(Command::ZoomIn, [this] { view_->zoomBy(kZoomStep); });
+  on(Command::ZoomOut, [this] { view_->zoomBy(1 / kZoomStep); });
   on(Command::SupportMap, [this] {
     // Switched on: at the current speed, i.e. the shown run's commanded speed at the playback step.
     const core::RunRecord* r = shown_->shownRun();

@@ -85,6 +85,7 @@ class MainWindow : public QMainWindow {
   // Saved dock layouts of another version are ignored (4: the view toolbar; datasets and
   // camera beside playback).
   static constexpr int kLayoutVersion = 4;
+  static constexpr double kZoomStep = 1.25;  // one Zoom in / Zoom out
   void buildActions();
   void buildDocks();
   void connectCommands();

@@ -20,7 +20,7 @@ RunPresenter::RunPresenter(Widgets w, QObject* parent) : QObject(parent), w_(w) 
   connect(w_.view, &WorldView::selectionChanged, this, &RunPresenter::select);
   connect(w_.view, &WorldView::pressedOffPath, this, [this] {
     if (shownRun() && !demo_)
-      emit message(tr("Press on the run's path to select: drag along the coloured line, or double-click a colour stretch."),
+      emit message(tr("Press on the run's path to select: drag along the coloured line, or double-click a colour stretch (+ or the wheel zooms in)."),
                    5000);
   });
   connect(w_.playback, &PlaybackDock::rangeSelected, this, &RunPresenter::select);

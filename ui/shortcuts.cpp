@@ -47,11 +47,14 @@ const std::vector<Shortcut>& shortcutTable() {
       {C::FollowRobot, "View", "F&ollow robot", {K(Qt::CTRL | Qt::Key_F)}, nullptr,
        "follow the robot while demonstrating and playing back"},
       {C::FitView, "View", "&Fit view", {K(Qt::Key_F)}, nullptr, "fit the track in the view"},
+      {C::ZoomIn, "View", "Zoom &in", {K(Qt::Key_Plus), K(Qt::Key_Equal), K(Qt::CTRL | Qt::Key_Plus)}, nullptr,
+       "zoom in on the view's centre (or the wheel, on the point under the mouse)"},
+      {C::ZoomOut, "View", "Zoom o&ut", {K(Qt::Key_Minus), K(Qt::CTRL | Qt::Key_Minus)}, nullptr, "zoom out"},
       {C::SupportMap, "View", "Support &map", {K(Qt::CTRL | Qt::Key_M)}, nullptr,
        "colour the centreline by the scaffolded policy's data support"},
       {std::nullopt, nullptr, nullptr, {}, "Mouse",
-       "left drag on the path: select; click / shift-click / double-click: step / extend / colour stretch; right drag: "
-       "pan; wheel: zoom"},
+       "left drag on the path: select; click / shift-click / double-click: step / extend / colour stretch; right or "
+       "middle drag: pan; wheel: zoom"},
       {C::Shortcuts, "Help", "&Keyboard shortcuts", {K(Qt::Key_F1)}, nullptr, "this list"},
   };
   return table;

@@ -14,7 +14,7 @@ enum class Command {
   Undo, Redo,                                               // Edit
   Demonstrate, DemonstrateHere, KeepDemo, DiscardDemo, Practice, PractiseLive, PlayPause, PlaybackStart,  // Teach
   PlaybackEnd,
-  SuggestFeedback, ToggleColouring, FollowRobot, FitView, SupportMap,
+  SuggestFeedback, ToggleColouring, FollowRobot, FitView, ZoomIn, ZoomOut, SupportMap,
   ApplyFeedback,                                            // the feedback palette's button
   Shortcuts                                                 // Help
 };

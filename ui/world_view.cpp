@@ -259,18 +259,21 @@ void WorldView::mouseDoubleClickEvent(QMouseEvent* e) {
   emit selectionChanged(a, b);
 }
 
-void WorldView::wheelEvent(QWheelEvent* e) {
+void WorldView::zoomAt(QPointF pos, double factor) {
   const double dpr = devicePixelRatio();
-  const sim::Vec2 before = view_.toWorld(e->position().x() * dpr, e->position().y() * dpr);
-  view_.scale *= std::pow(1.0015, e->angleDelta().y());
-  view_.scale = std::clamp(view_.scale, 1.0, 2000.0);
-  const sim::Vec2 after = view_.toWorld(e->position().x() * dpr, e->position().y() * dpr);
-  view_.cx += before.x - after.x;
+  const sim::Vec2 before = view_.toWorld(pos.x() * dpr, pos.y() * dpr);
+  view_.scale = std::clamp(view_.scale * factor, 1.0, 2000.0);  // pixels per metre
+  const sim::Vec2 after = view_.toWorld(pos.x() * dpr, pos.y() * dpr);
+  view_.cx += before.x - after.x;  // the world point under pos stays there
   view_.cy += before.y - after.y;
   if (following()) follow_scale_ = view_.scale;  // the zoom of the following view
   user_moved_ = true;
   redraw();
 }
+
+void WorldView::zoomBy(double factor) { zoomAt(QPointF(width() / 2.0, height() / 2.0), factor); }
+
+void WorldView::wheelEvent(QWheelEvent* e) { zoomAt(e->position(), std::pow(1.0015, e->angleDelta().y())); }
 
 void WorldView::keyPressEvent(QKeyEvent* e) {
   switch (e->key()) {

@@ -32,6 +32,8 @@ class WorldView : public QWidget {
   // Shows steps first..last as selected (-1: none; that also forgets the shift-click anchor).
   void setSelection(int first, int last);
   void fitView();
+  // Zooms by `factor` (> 1: in) about the view's centre, within the wheel's limits.
+  void zoomBy(double factor);
   // Follow the robot while `active` (a demonstration or playback runs) if following is on.
   void setFollowEnabled(bool on);
   bool followEnabled() const { return follow_on_; }
@@ -72,6 +74,7 @@ class WorldView : public QWidget {
   Scene scene_;
   ViewTransform view_;
   void follow();  // the transform centred on the robot
+  void zoomAt(QPointF pos, double factor);  // pos: widget pixels, kept on the same world point
   void frameReview();  // view_ framing the path, from before_review_'s size
   bool fitted_ = false, panning_ = false, selecting_ = false, user_moved_ = false;
   bool follow_on_ = true, following_ = false;

@@ -53,6 +53,28 @@ class WorldViewTest : public QObject {
     QCOMPARE(view.transform().cx, fitted.cx);
   }
 
+  void zoomKeepsTheCentreAndStaysWithinLimits() {
+    const sim::Track track = sim::Track::load(uitest::trackPath());
+    ui::WorldView view;
+    view.resize(600, 400);
+    view.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&view));
+    view.setTrack(&track);
+    view.fitView();
+    const ui::ViewTransform fitted = view.transform();
+    view.zoomBy(2.0);
+    QCOMPARE(view.transform().scale, 2 * fitted.scale);
+    QVERIFY(std::abs(view.transform().cx - fitted.cx) < 1e-9 && std::abs(view.transform().cy - fitted.cy) < 1e-9);
+    for (int i = 0; i < 40; ++i) view.zoomBy(2.0);
+    QCOMPARE(view.transform().scale, 2000.0);  // px per metre: the wheel's limit
+    for (int i = 0; i < 40; ++i) view.zoomBy(0.5);
+    QCOMPARE(view.transform().scale, 1.0);
+    // Zoomed by hand: a resize no longer refits the track.
+    view.resize(500, 400);
+    QTRY_COMPARE(view.transform().width, static_cast<int>(500 * view.devicePixelRatio()));
+    QCOMPARE(view.transform().scale, 1.0);
+  }
+
   void aDragFollowsTheStretchItIsOnWhereThePathPassesCloseToItself() {
     // A hairpin: steps 0..399 east along y = 0, steps 400..799 back west along y = 0.4 m.
     ui::WorldView view;
