@@ -73,7 +73,8 @@ nlohmann::json resultsJson(const ReportInput& in) {
                    {"efficiency_mean", opt(s.efficiency_mean)}, {"efficiency_std", opt(s.efficiency_std)},
                    {"runs", s.runs},                       {"complete", s.complete},
                    {"course", e.course},
-                   {"track", e.track}};
+                   {"track", e.track},
+                   {"max_curvature", e.max_curvature}};
   }
   nlohmann::json dev = nlohmann::json::object();
   for (const auto& [name, d] : in.res.development)
@@ -161,9 +162,17 @@ std::string reportMarkdown(const ReportInput& in) {
   bool any_gen = false;
   for (const auto& e : r.evaluations)
     if (e.name.rfind("SF_F@", 0) == 0) {
-      if (!any_gen) o << "## Generalisation: SF_F on other tracks, no further teaching\n\n| track | completion % | speed mean m/s | complete |\n|---|---|---|---|\n";
+      if (!any_gen) {
+        char train[120];
+        std::snprintf(train, sizeof train, "The training track's sharpest turn has a radius of %.2f m.",
+                      in.track.maxCurvature() > 0 ? 1 / in.track.maxCurvature() : 0.0);
+        o << "## Generalisation: SF_F on other tracks, no further teaching\n\n" << train
+          << "\n\n| track | sharpest turn radius m | completion % | speed mean m/s | complete |\n|---|---|---|---|---|\n";
+      }
       any_gen = true;
-      o << "| " << e.track << " | " << pm(e.summary.completion_mean, e.summary.completion_std) << " | "
+      char radius[32];
+      std::snprintf(radius, sizeof radius, "%.2f", e.max_curvature > 0 ? 1 / e.max_curvature : 0.0);
+      o << "| " << e.track << " | " << radius << " | " << pm(e.summary.completion_mean, e.summary.completion_std) << " | "
         << pm(e.summary.speed_mean, e.summary.speed_mean_std, 2) << " | " << e.summary.complete << "/" << e.summary.runs << " |\n";
     }
   if (any_gen) o << "\n";

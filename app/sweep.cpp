@@ -105,9 +105,11 @@ json sweepSummary(const std::vector<std::pair<std::uint64_t, json>>& seeds) {
     json per_seed = json::array();
     std::size_t complete = 0, runs = 0;
     std::string course;
+    double kmax = 0;  // 1/m: the sharpest turn of the track it was evaluated on (the same for every seed)
     for (const auto& [s, j] : seeds) {
       if (!j["policies"].contains(name)) continue;
       const json& p = j["policies"][name];
+      if (p.contains("max_curvature") && p["max_curvature"].is_number()) kmax = std::max(kmax, num(p, "max_curvature"));
       comp.push_back(num(p, "completion_mean"));
       speed.push_back(num(p, "speed_mean"));
       complete += static_cast<std::size_t>(num(p, "complete"));
@@ -117,6 +119,7 @@ json sweepSummary(const std::vector<std::pair<std::uint64_t, json>>& seeds) {
     }
     const core::Interval w = core::wilson(complete, runs);
     policies[name] = {{"course", course},
+                      {"max_curvature", kmax},
                       {"seeds", per_seed},
                       {"completion", spread(comp)},
                       {"speed", spread(speed)},
@@ -181,11 +184,23 @@ std::string goalsMarkdown(const json& sm) {
     std::snprintf(buf, sizeof buf, "%s < %s in completion on every seed (%d of %d seeds)", md, fb, below, n);
     line(n > 0 && below == n, buf);
   }
+  // Generalisation: the goal holds for a track whose turns are no sharper than the training
+  // track's; a sharper one is reported without a goal (0.1 % for rounding of the samples).
+  const double k_train = P["SF_F"].value("max_curvature", 0.0);
   for (const auto& [name, p] : P.items())
     if (name.rfind("SF_F@", 0) == 0) {
+      const double k = p.value("max_curvature", 0.0), median = p["completion"]["median"].get<double>();
+      if (k_train > 0 && k > k_train * 1.001) {
+        std::snprintf(buf, sizeof buf,
+                      "%s completion median %.1f %%: no goal, its sharpest turn (radius %.2f m) is sharper than the "
+                      "training track's (radius %.2f m)",
+                      name.c_str(), median, 1 / k, 1 / k_train);
+        o << "- reported: " << buf << "\n";
+        continue;
+      }
       std::snprintf(buf, sizeof buf, "%s completion median %.1f %% (goal >= 90 %% where the track stays within the training track's curvatures)",
-                    name.c_str(), p["completion"]["median"].get<double>());
-      line(p["completion"]["median"].get<double>() >= 90, buf);
+                    name.c_str(), median);
+      line(median >= 90, buf);
     }
   return "## Goals\n\n" + o.str() + "\n";
 }

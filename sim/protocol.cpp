@@ -85,6 +85,7 @@ class Runner {
     e.course = c.name();
     const Track& track = on ? *on : arena_.track();
     e.track = track.name();
+    e.max_curvature = track.maxCurvature();
     e.runs = evaluatePolicy(track, l, policy, courseFor(track, c), runs, seed, cfg_.jobs, arena_.episode(), traces);
     e.summary = summarize(e.runs);
     char buf[160];

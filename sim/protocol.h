@@ -77,6 +77,7 @@ struct PolicyEvaluation {
   std::string name;     // e.g. "PF_F.left", "SF_F", "SF_F@tight" (on another track)
   std::string course;   // region name or "full"
   std::string track;    // the track's name
+  double max_curvature = 0;  // 1/m: that track's sharpest turn (Track::maxCurvature)
   Summary summary;
   std::vector<RunResult> runs;
 };

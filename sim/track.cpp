@@ -1,5 +1,6 @@
 #include "sim/track.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -236,6 +237,12 @@ Track::Projection Track::project(double x, double y, const Projection* hint, dou
   pr.s = bs;
   pr.lateral = blat;
   return pr;
+}
+
+double Track::maxCurvature() const {
+  double k = 0;
+  for (const auto& s : samples_) k = std::max(k, std::abs(s.curvature));
+  return k;
 }
 
 }  // namespace scaffold::sim

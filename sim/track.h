@@ -72,6 +72,8 @@ class Track {
 
   // Samples including run-in and run-out, ordered by s.
   const std::vector<TrackSample>& samples() const { return samples_; }
+  // 1/m: the largest |curvature| of the centreline (the sharpest turn's 1 / radius).
+  double maxCurvature() const;
   // Visible borders (at width/2) and the shrunk collision borders (at freeHalfWidth()).
   const std::vector<Vec2>& leftBorder() const { return left_; }
   const std::vector<Vec2>& rightBorder() const { return right_; }

@@ -230,7 +230,7 @@ TEST(Cli, StandardOutputThatCannotBeWrittenExitsTwo) {
     const int st = std::system(cmd.c_str());
     return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
   };
-  for (const std::string args : {"export " + s + " --dataset left", "inspect " + s}) {
+  for (const std::string& args : {"export " + s + " --dataset left", "inspect " + s}) {
     EXPECT_EQ(code(args, ">/dev/full"), 2) << args;
     EXPECT_NE(slurp(err).find("cannot write to standard output: No space left on device"), std::string::npos)
         << slurp(err);

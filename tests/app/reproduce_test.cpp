@@ -42,7 +42,9 @@ int run(const std::string& args) {
 }
 // Output folder of a quick run, made once per (seed, jobs).
 fs::path quick(int seed, int jobs) {
-  const fs::path out = base() / ("s" + std::to_string(seed) + "_j" + std::to_string(jobs));
+  std::string name = "s";  // built by appends: GCC 12 warns falsely (-Wrestrict) on "s" + std::string
+  name += std::to_string(seed) + "_j" + std::to_string(jobs);
+  const fs::path out = base() / name;
   Lock lock;
   if (!fs::exists(out / "results.json")) {
     EXPECT_EQ(run("reproduce --quick --seed " + std::to_string(seed) + " --jobs " + std::to_string(jobs) + " --out " +
@@ -95,6 +97,11 @@ TEST(Reproduce, WritesEveryFileWithTheSchema) {
   const std::string report = slurp(out / "report.md");
   EXPECT_NE(report.find("Table 5"), std::string::npos);
   EXPECT_NE(report.find("97.5 ± 7.9"), std::string::npos);
+  // Each generalisation track beside its sharpest turn: tight.json's r = 2 m turns are
+  // sharper than paper.json's r = 2.5 m.
+  EXPECT_NE(report.find("The training track's sharpest turn has a radius of 2.50 m."), std::string::npos);
+  EXPECT_NE(report.find("| tight | 2.00 | "), std::string::npos);
+  EXPECT_DOUBLE_EQ(j["policies"]["SF_F@tight"]["max_curvature"].get<double>(), 0.5);
   // The final session loads in `scaffold evaluate`.
   EXPECT_EQ(run("evaluate " + (out / "session.json").string() + " --runs 2 --json >" + (base() / ("e" + std::to_string(::getpid()) + ".json")).string()), 0)
       << slurp(base() / ("stderr" + std::to_string(::getpid())));

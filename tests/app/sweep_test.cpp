@@ -90,6 +90,11 @@ nlohmann::json seedResult(double sf, double sd, double sf_star, double sd_star, 
                           {"course", "full"}};
   };
   r["policies"] = {{"SF_F", pol(sf)}, {"SD_F", pol(sd)}, {"SF_STAR", pol(sf_star)}, {"SD_STAR", pol(sd_star)}};
+  r["policies"]["SF_F"]["max_curvature"] = 1 / 2.5;  // 1/m
+  r["policies"]["SF_F@gentle"] = pol(sf);
+  r["policies"]["SF_F@gentle"]["max_curvature"] = 1 / 3.0;
+  r["policies"]["SF_F@tight"] = pol(20);
+  r["policies"]["SF_F@tight"]["max_curvature"] = 1 / 2.0;
   r["development"] = {{"SF_F", {{"practice_runs", runs}, {"datapoints", points}, {"stop_reason", "satisfied"}}}};
   return r;
 }
@@ -108,4 +113,11 @@ TEST(Sweep, GoalsAreJudgedOverEverySeed) {
   EXPECT_NE(md.find("- met: phase-2 datapoints <= 4,503 on every seed (most 3000"), std::string::npos);
   EXPECT_NE(md.find("- met: SD_F < SF_F in completion on every seed (3 of 3 seeds)"), std::string::npos);
   EXPECT_NE(md.find("- **not met**: SD_STAR < SF_STAR in completion on every seed (2 of 3 seeds)"), std::string::npos);
+  // Generalisation: a goal on a track within the training track's curvatures, none beyond them.
+  EXPECT_EQ(sm["policies"]["SF_F@tight"]["max_curvature"].get<double>(), 0.5);
+  EXPECT_NE(md.find("- met: SF_F@gentle completion median 98.0 % (goal >= 90 %"), std::string::npos) << md;
+  EXPECT_NE(md.find("- reported: SF_F@tight completion median 20.0 %: no goal, its sharpest turn (radius 2.00 m) is sharper "
+                    "than the training track's (radius 2.50 m)"),
+            std::string::npos)
+      << md;
 }

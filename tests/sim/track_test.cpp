@@ -68,6 +68,9 @@ TEST(Track, SecondTrackLoadsAndDiffers) {
   const sim::Track t = sim::Track::load(test::trackPath("tight"));
   EXPECT_NE(t.length(), paperTrack().length());
   EXPECT_EQ(t.regions().size(), 3u);
+  // The sharpest turns, from the files' radii: paper.json's r = 2.5 m, tight.json's r = 2 m.
+  EXPECT_NEAR(paperTrack().maxCurvature(), 1 / 2.5, 1e-9);
+  EXPECT_NEAR(t.maxCurvature(), 1 / 2.0, 1e-9);
 }
 
 TEST(Track, BadFilesAreRejectedWithFileAndPlace) {
