@@ -239,10 +239,21 @@ void TeachingCommands::applyFeedback(const core::FeedbackItem& item) {
     return;
   }
   QStringList parts;
+  std::size_t total = 0;
   for (std::size_t j = 0; j < added.size(); ++j)
-    if (added[j]) parts << QString("%1 → %2").arg(added[j]).arg(QString::fromStdString(t_->learner().dataset(static_cast<int>(j)).name));
+    if (added[j]) {
+      parts << tr("%1 to %2").arg(added[j]).arg(QString::fromStdString(t_->learner().dataset(static_cast<int>(j)).name));
+      total += added[j];
+    }
   const QString what = itemText(item);
-  rederive(what, std::move(before), [what, parts] { return tr("%1 applied: %2 points").arg(what, parts.join(", ")); });
+  // On the full track the points are routed (docs/teacher.md): say by what, once per message.
+  const QString why = r->course == core::CourseId::full()
+                          ? tr(" (each to the primitive selected at its step; to its feedback set where that "
+                               "primitive's support was weak)")
+                          : QString();
+  rederive(what, std::move(before), [what, parts, total, why] {
+    return tr("%1 applied to %2 points: %3%4").arg(what).arg(total).arg(parts.join(", "), why);
+  });
 }
 
 void TeachingCommands::deleteDemonstration(int id) {

@@ -201,6 +201,10 @@ class RunPresenterTest : public QObject {
     QTRY_VERIFY(!w.busy());
     QCOMPARE(feedbackOnLatest(w), std::size_t{1});
     QVERIFY(w.teaching().history().latestPractice()->feedback[0].item == items[0]);
+    // The message counts the points and says how a full-track run's points were routed.
+    const QString applied = w.statusBar()->currentMessage();
+    QVERIFY2(applied.contains(QString(" applied to %1 points: ").arg(items[0].last - items[0].first + 1)), qPrintable(applied));
+    QVERIFY2(applied.contains("to the primitive selected at its step"), qPrintable(applied));
     QVERIFY(!w.feedbackDock()->applyEnabled());  // not twice
     // Clicked again, it says so instead of asking for an Apply that cannot happen.
     QTest::mouseClick(list->viewport(), Qt::LeftButton, {}, list->visualItemRect(list->item(0)).center());
