@@ -321,7 +321,6 @@ def full_disk(session, csv):
         targets = {
             "session (import)": (["import", "--dataset", f"left={csv}", "--out"], "s.json"),
             "CSV (export)": (["export", session, "--dataset", "left", "--out"], "d.csv"),
-        "HDF5 (export robomimic)": (["export", session, "--format", "robomimic", "--out"], "d.hdf5"),
             "HDF5 (export robomimic)": (["export", session, "--format", "robomimic", "--out"], "d.hdf5"),
             "PNG (render)": (["render", session, "--size", "2000x2000", "--out"], "r.png"),
             "PNG (screenshot)": (["screenshot", session, "--size", "2000x1500", "--out"], "w.png"),
@@ -350,6 +349,23 @@ def full_disk(session, csv):
             os.remove(filler)
             if os.path.isfile(p):
                 os.remove(p)
+        # No space at all: the video encoder cannot even open its file; the message names the
+        # system's reason.
+        p = os.path.join(mnt, "v.mp4")
+        w(p, "the old file, which must stay\n")
+        filler = os.path.join(mnt, "filler")
+        fd = os.open(filler, os.O_WRONLY | os.O_CREAT | os.O_TRUNC)
+        try:
+            while os.write(fd, b"\0" * 4096) > 0:
+                pass
+        except OSError:
+            pass
+        os.close(fd)
+        expect("full disk", "video, no space at all", targets["video"][0] + [p], protect=[p], timeout=120,
+               words="No space left on device",
+               check=lambda: "left behind: " + str(leftovers(mnt, {"filler", "v.mp4"})) if leftovers(mnt, {"filler", "v.mp4"}) else None)
+        os.remove(filler)
+        os.remove(p)
     finally:
         subprocess.call(["umount", mnt])
 
