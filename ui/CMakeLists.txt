@@ -6,7 +6,10 @@ target_link_libraries(scaffold_render PUBLIC scaffold_sim)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 add_library(scaffold_headless STATIC osmesa_render.cpp video.cpp)
-target_link_libraries(scaffold_headless PUBLIC scaffold_render PkgConfig::OSMESA)
+# Only OSMesa's header: the library is opened at run time (osmesa_render.cpp), when something
+# is first drawn offscreen.
+target_include_directories(scaffold_headless PRIVATE ${OSMESA_INCLUDE_DIRS})
+target_link_libraries(scaffold_headless PUBLIC scaffold_render ${CMAKE_DL_LIBS})
 
 if(NOT SCAFFOLD_BUILD_UI)
   return()
@@ -18,6 +21,6 @@ add_library(scaffold_ui STATIC main_window.cpp main_window_files.cpp teaching_co
   feedback_dock.cpp playback_dock.cpp datasets_dock.cpp history_dock.cpp analysis_dock.cpp
   background_task.cpp shortcuts.cpp teleop_loop.cpp recent_files.cpp video_export.cpp
   world_view.cpp speed_plot.cpp evaluate_view.cpp learning_curve_view.cpp selection_view.cpp camera_panel.cpp
-  demo_bar.cpp wording.cpp figure_writer.cpp)
+  demo_bar.cpp wording.cpp figure_writer.cpp save_dialog.cpp)
 target_compile_definitions(scaffold_ui PRIVATE SCAFFOLD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(scaffold_ui PUBLIC scaffold_render scaffold_headless scaffold_sim Qt6::Widgets Qt6::OpenGLWidgets Qt6::Concurrent Qt6::Charts Qt6::Svg)

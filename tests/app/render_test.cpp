@@ -7,6 +7,8 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
@@ -81,6 +83,24 @@ TEST(Render, MatchesTheGoldenImageWithNoDisplay) {
   cv::split(got, ch);  // B, G, R
   EXPECT_GT(cv::countNonZero((ch[2] > 180) & (ch[1] < 80) & (ch[0] < 80)), 50);
   EXPECT_GT(cv::countNonZero((ch[1] > 130) & (ch[2] < 90) & (ch[0] < 110)), 50);
+}
+
+// The software rasterizer (libOSMesa and the LLVM it brings, ~45 MB resident) is loaded by a
+// command that draws, not by every command at start. The dynamic loader's own log says which
+// libraries it loads.
+TEST(Render, OffscreenGlIsLoadedOnlyByCommandsThatDraw) {
+  const fs::path log = dir() / "ld.log";
+  const auto loads = [&](const std::string& args) {
+    const int st = std::system(("env -u DISPLAY LD_DEBUG=files " + std::string(SCAFFOLD_BINARY) + " " + args + " >/dev/null 2>" +
+                                log.string()).c_str());
+    EXPECT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0) << args;
+    std::ifstream f(log);
+    const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("libQt6Core"), std::string::npos) << "no loader log for " << args;
+    return text.find("libOSMesa") != std::string::npos;
+  };
+  EXPECT_FALSE(loads("inspect " + fixedSession().string()));
+  EXPECT_TRUE(loads("render " + fixedSession().string() + " --out " + (dir() / "drawn.png").string() + " --size 64x48"));
 }
 
 TEST(Render, BadArguments) {
