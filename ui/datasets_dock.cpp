@@ -1,6 +1,5 @@
 #include "ui/datasets_dock.h"
 
-#include <QFileDialog>
 #include <QHeaderView>
 #include <QMessageBox>
 #include <QPushButton>
@@ -9,6 +8,7 @@
 
 #include "core/atomic_file.h"
 #include "core/csv.h"
+#include "ui/save_dialog.h"
 
 namespace scaffold::ui {
 
@@ -60,7 +60,7 @@ void DatasetsDock::exportSelected() {
   const int row = table_->currentRow();
   if (row < 0 || !learner_) return;
   const core::Dataset& d = learner_->dataset(row);
-  const QString p = QFileDialog::getSaveFileName(this, tr("Export dataset"), QString::fromStdString(d.name) + ".csv");
+  const QString p = askSaveFileName(this, tr("Export dataset"), QString::fromStdString(d.name) + ".csv", tr("CSV (*.csv)"), "csv");
   if (p.isEmpty()) return;
   try {
     core::writeFileAtomic(p.toStdString(), core::datasetToCsv(d));

@@ -17,6 +17,7 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 
+#include "ui/save_dialog.h"
 #include "ui/analysis_dock.h"
 #include "ui/background_task.h"
 #include "ui/camera_panel.h"
@@ -71,12 +72,12 @@ MainWindow::MainWindow(std::unique_ptr<sim::Teaching> t, const QString& path, QW
     refreshAll();
   });
   QSettings s;
-  if (!restoreGeometry(s.value("window/geometry").toByteArray())) {
+  if (!restoreGeometry(s.value(layoutKey("geometry")).toByteArray())) {
     // 1280x820, or the screen's available area if smaller (a 900x600 screen gets all of it).
     const QRect avail = screen() ? screen()->availableGeometry() : QRect(0, 0, 1280, 820);
     resize(std::min(1280, avail.width()), std::min(820, avail.height()));
   }
-  if (!restoreState(s.value("window/state").toByteArray(), kLayoutVersion)) {
+  if (!restoreState(s.value(layoutKey("state")).toByteArray(), kLayoutVersion)) {
     // First start: most of the window for the world view (once the window is laid out),
     // docks in proportion to the window so that a small one keeps a usable view.
     QTimer::singleShot(0, this, [this] {
@@ -86,8 +87,9 @@ MainWindow::MainWindow(std::unique_ptr<sim::Teaching> t, const QString& path, QW
     });
   }
   setTeaching(std::move(t_), path_);
-  // The first words for a newcomer: where to start (a session with runs speaks for itself).
-  if (t_->history().runs.empty())
+  // The first words for a newcomer: where to start, or what the opened session shows.
+  if (!path_.isEmpty() && !t_->history().runs.empty()) showOpened(path_);
+  else if (t_->history().runs.empty())
     statusBar()->showMessage(RecentFiles::examplePath().isEmpty()
                                ? tr("Pick a course, then Demonstrate (Ctrl+D) or Practice run (Ctrl+P, or live: Ctrl+L). F1 "
                                     "lists the keys.")
@@ -187,14 +189,13 @@ void MainWindow::connectCommands() {
   });
   on(Command::Save, [this] { save(); });
   on(Command::SaveAs, [this] {
-    const QString p = QFileDialog::getSaveFileName(this, tr("Save session as"), path_, tr("Sessions (*.json)"));
+    const QString p = askSaveFileName(this, tr("Save session as"), path_, tr("Sessions (*.json)"), "json");
     if (!p.isEmpty()) saveSessionTo(p);
   });
   on(Command::ExportVideo, [this] {
     const core::RunRecord* r = shown_->shownRun();
     if (!r) return statusBar()->showMessage(tr("Pick a run in the history first."), 4000);
-    const QString p = QFileDialog::getSaveFileName(this, tr("Export video"), QString("run%1.mp4").arg(r->id),
-                                                   tr("Videos (*.mp4 *.avi)"));
+    const QString p = askSaveFileName(this, tr("Export video"), QString("run%1.mp4").arg(r->id), tr("Videos (*.mp4 *.avi)"), "mp4");
     if (!p.isEmpty()) exportVideo(p);
   });
   on(Command::Quit, [this] { close(); });
@@ -257,6 +258,9 @@ void MainWindow::connectCommands() {
     const auto item = shown_->applicableItem(&why);
     if (!item) return statusBar()->showMessage(why, 5000);
     commands_->applyFeedback(*item);
+    // Applied: the choice is spent, so a reflex Return on the next segment applies nothing
+    // until a correction is chosen for it.
+    feedback_->setOperator(FeedbackDock::kNoChoice);
   });
   auto show = [this](const QString& m, int ms) { statusBar()->showMessage(m, ms); };
   connect(datasets_, &DatasetsDock::message, this, [show](const QString& m) { show(m, 4000); });

@@ -86,6 +86,8 @@ class MainWindow : public QMainWindow {
   // camera beside playback).
   static constexpr int kLayoutVersion = 4;
   static constexpr double kZoomStep = 1.25;  // one Zoom in / Zoom out
+  void showOpened(const QString& path);  // the status bar's words on what an opened session shows
+  QString layoutKey(const char* what) const;  // QSettings key of the saved layout for this screen size
   void buildActions();
   void buildDocks();
   void connectCommands();

@@ -2,14 +2,15 @@
 // autosave and video export (the rest of MainWindow is in main_window.cpp).
 #include <QCloseEvent>
 #include <QFile>
-#include <QFileDialog>
 #include <QFileInfo>
 #include <QMessageBox>
+#include <QScreen>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTimer>
 
 #include "core/session.h"
+#include "ui/save_dialog.h"
 #include "ui/background_task.h"
 #include "ui/evaluate_view.h"
 #include "ui/history_dock.h"
@@ -68,12 +69,23 @@ bool MainWindow::openSession(const QString& p, bool confirm_discard) {
   // Asked only once the file is known to open: a broken file never costs the current work.
   if (confirm_discard && !confirmDiscard()) return false;
   setTeaching(std::move(t), p);
+  showOpened(p);
+  return true;
+}
+
+void MainWindow::showOpened(const QString& p) {
   const core::RunRecord* r = t_->history().latestPractice();
   statusBar()->showMessage(r ? tr("Opened %1. Practice run #%2 is shown: drag along its path to correct it, or Suggest "
                                   "feedback (Ctrl+T).").arg(QFileInfo(p).fileName()).arg(r->id)
                              : tr("Opened %1.").arg(QFileInfo(p).fileName()),
                            0);
-  return true;
+}
+
+QString MainWindow::layoutKey(const char* what) const {
+  // One layout per screen size: a layout arranged on a small screen is not forced onto a
+  // larger one (nor the reverse); each size keeps its own.
+  const QSize avail = screen() ? screen()->availableGeometry().size() : QSize();
+  return QString("window/%1x%2/%3").arg(avail.width()).arg(avail.height()).arg(what);
 }
 
 bool MainWindow::openExample() {
@@ -96,7 +108,7 @@ bool MainWindow::openExample() {
 
 bool MainWindow::save() {
   if (!path_.isEmpty()) return saveSessionTo(path_);
-  const QString p = QFileDialog::getSaveFileName(this, tr("Save session"), "session.json", tr("Sessions (*.json)"));
+  const QString p = askSaveFileName(this, tr("Save session"), "session.json", tr("Sessions (*.json)"), "json");
   return !p.isEmpty() && saveSessionTo(p);
 }
 
@@ -135,8 +147,8 @@ void MainWindow::closeEvent(QCloseEvent* e) {
   if (busy()) waitIdle();
   if (!confirmDiscard()) return e->ignore();
   QSettings s;
-  s.setValue("window/geometry", saveGeometry());
-  s.setValue("window/state", saveState(kLayoutVersion));
+  s.setValue(layoutKey("geometry"), saveGeometry());
+  s.setValue(layoutKey("state"), saveState(kLayoutVersion));
   QFile::remove(recoveryPath());
   e->accept();
 }

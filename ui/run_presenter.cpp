@@ -148,10 +148,9 @@ void RunPresenter::select(int first, int last) {
   // Replaces what the status bar said before (e.g. the practice run's outcome), which no
   // longer describes what the user is doing.
   if (first >= 0)
-    emit message(tr("Steps %1–%2 selected (%3 s): choose a correction, then Apply (Return).")
-                     .arg(first)
-                     .arg(last)
-                     .arg((last - first + 1) * sim::WorldConfig{}.dt, 0, 'f', 1),
+    emit message((first == last ? tr("Step %1 selected").arg(first) : tr("Steps %1–%2 selected").arg(first).arg(last)) +
+                     tr(" (%1 s): choose a correction, then Apply (Return).")
+                         .arg((last - first + 1) * sim::WorldConfig{}.dt, 0, 'f', 1),
                  8000);  // not kept: it would outlive the selection (another run shown)
   emit selectionChanged();
 }

@@ -246,13 +246,11 @@ void TeachingCommands::applyFeedback(const core::FeedbackItem& item) {
       total += added[j];
     }
   const QString what = itemText(item);
-  // On the full track the points are routed (docs/teacher.md): say by what, once per message.
-  const QString why = r->course == core::CourseId::full()
-                          ? tr(" (each to the primitive selected at its step; to its feedback set where that "
-                               "primitive's support was weak)")
-                          : QString();
+  // On the full track the points are routed (docs/teacher.md): say by what, briefly enough for
+  // the status bar of a small window.
+  const QString why = r->course == core::CourseId::full() ? tr(", by the selected primitive's support") : QString();
   rederive(what, std::move(before), [what, parts, total, why] {
-    return tr("%1 applied to %2 points: %3%4").arg(what).arg(total).arg(parts.join(", "), why);
+    return tr("%1 applied: %2 points (%3%4)").arg(what).arg(total).arg(parts.join(", "), why);
   });
 }
 

@@ -1,6 +1,7 @@
 // The main window on a real X display: teaching steps with routing and exact undo, sessions,
 // the example session, the layout at small and usual sizes (widget geometry: nothing
 // overlaps, nothing is elided or hidden behind an extension button), the analysis views.
+#include <QScreen>
 #include <QAbstractButton>
 #include <QAction>
 #include <QComboBox>
@@ -236,6 +237,28 @@ class MainWindowTest : public QObject {
     const auto runs = h.runs.size();
     QVERIFY(w.openSession(path));
     QCOMPARE(w.teaching().history().runs.size(), runs);
+  }
+
+  // The layout is kept per screen size: one arranged on another screen is not restored here.
+  void theLayoutIsKeptPerScreenSize() {
+    QSize avail;
+    {
+      ui::MainWindow w(taught(), {});
+      uitest::showAt(w, 700, 500);
+      avail = w.screen()->availableGeometry().size();
+      QVERIFY(w.close());
+    }
+    QSettings s;
+    const QString here = QString("window/%1x%2/").arg(avail.width()).arg(avail.height());
+    QVERIFY(s.contains(here + "geometry") && s.contains(here + "state"));
+    // Moved to another screen size's key: a new window starts with the default layout.
+    s.setValue("window/640x480/geometry", s.value(here + "geometry"));
+    s.remove(here + "geometry");
+    ui::MainWindow w(taught(), {});
+    QCOMPARE(w.size(), QSize(std::min(1280, avail.width()), std::min(820, avail.height())));
+    s.setValue(here + "geometry", s.value("window/640x480/geometry"));
+    ui::MainWindow again(taught(), {});
+    QCOMPARE(again.size(), QSize(700, 500));
   }
 
   // Below 1280x800 a dock may scroll rather than shrink its charts below readability

@@ -133,7 +133,9 @@ class RunPresenterTest : public QObject {
     QCOMPARE(feedbackOnLatest(w), std::size_t{0});
   }
 
-  void aSecondReturnDoesNothingUntilTheSelectionChanges() {
+  // An Apply spends the chosen correction: a second Return applies nothing, on this segment or
+  // the next, until one is chosen again.
+  void anAppliedCorrectionIsSpent() {
     ui::MainWindow w(uitest::taught(), {});
     activate(w);
     w.setCourse(core::CourseId::region("straight"));
@@ -146,11 +148,18 @@ class RunPresenterTest : public QObject {
     QTRY_VERIFY(!w.busy());
     QCOMPARE(feedbackOnLatest(w), std::size_t{1});
     QVERIFY(!w.feedbackDock()->applyEnabled());
-    QVERIFY(w.feedbackDock()->applyHint().contains("Applied to this segment"));
+    // The choice is spent with the Apply: neither the same nor another segment gets it again
+    // from a reflex Return.
+    QCOMPARE(w.feedbackDock()->operatorId(), ui::FeedbackDock::kNoChoice);
+    QVERIFY(w.feedbackDock()->applyHint().contains("Choose credit or an operator"));
     pressReturn(w);
     w.waitIdle();
     QCOMPARE(feedbackOnLatest(w), std::size_t{1});
-    // Another segment: Return applies again.
+    // The same correction chosen again for the same segment: already there.
+    w.feedbackDock()->setOperator(3, "inc");
+    QVERIFY(!w.feedbackDock()->applyEnabled());
+    QVERIFY(w.feedbackDock()->applyHint().contains("Applied to this segment"));
+    // Another segment, with it chosen: Return applies.
     w.presenter()->select(30, 49);
     QVERIFY(w.feedbackDock()->applyEnabled());
     pressReturn(w);
@@ -160,6 +169,7 @@ class RunPresenterTest : public QObject {
     // Undone, the item may be given again.
     w.undoStack().undo();
     QCOMPARE(feedbackOnLatest(w), std::size_t{1});
+    w.feedbackDock()->setOperator(3, "inc");
     QVERIFY(w.feedbackDock()->applyEnabled());
   }
 
@@ -203,8 +213,11 @@ class RunPresenterTest : public QObject {
     QVERIFY(w.teaching().history().latestPractice()->feedback[0].item == items[0]);
     // The message counts the points and says how a full-track run's points were routed.
     const QString applied = w.statusBar()->currentMessage();
-    QVERIFY2(applied.contains(QString(" applied to %1 points: ").arg(items[0].last - items[0].first + 1)), qPrintable(applied));
-    QVERIFY2(applied.contains("to the primitive selected at its step"), qPrintable(applied));
+    QVERIFY2(applied.contains(QString(" applied: %1 points (").arg(items[0].last - items[0].first + 1)) &&
+                 applied.endsWith(", by the selected primitive's support)"),
+             qPrintable(applied));
+    // The choice is spent: the next segment needs a correction of its own.
+    QCOMPARE(w.feedbackDock()->operatorId(), ui::FeedbackDock::kNoChoice);
     QVERIFY(!w.feedbackDock()->applyEnabled());  // not twice
     // Clicked again, it says so instead of asking for an Apply that cannot happen.
     QTest::mouseClick(list->viewport(), Qt::LeftButton, {}, list->visualItemRect(list->item(0)).center());
