@@ -57,6 +57,7 @@ FeedbackDock::FeedbackDock(QAction* suggest, QWidget* parent) : QDockWidget(tr("
   effect_ = wrapped(w);
   effect_->setObjectName("EffectText");
   preview_ = wrapped(w);
+  preview_->setObjectName("PreviewText");
   const Shortcut& apply = shortcutOf(Command::ApplyFeedback);
   apply_ = new QPushButton(tr("%1 (%2)").arg(tr(apply.text), keyOf(Command::ApplyFeedback)), w);
   apply_->setObjectName("ApplyButton");
@@ -246,6 +247,11 @@ void FeedbackDock::showSegment(const core::RunRecord& r, int first, int last, co
   if (!r.full_trace) return preview_->setText(tr("This older run keeps only its path: feedback needs a recent run."));
   // No correction chosen yet: the line under Apply already says to choose one.
   if (!p) return preview_->clear(), preview_->hide();
+  // Credit changes no action: only what was driven is shown.
+  if (operatorId() == -1)
+    return preview_->setText(tr("Executed mean v %1 m/s, ω %2 rad/s (credit adds these as driven)")
+                                 .arg(p->executed_mean[0], 0, 'f', 2)
+                                 .arg(p->executed_mean[1], 0, 'f', 2));
   preview_->setText(tr("Executed mean v %1 m/s, ω %2 rad/s\nCorrected mean v %3 m/s, ω %4 rad/s\n(cyan line: where the "
                        "corrected actions drive)")
                         .arg(p->executed_mean[0], 0, 'f', 2)

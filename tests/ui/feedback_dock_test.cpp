@@ -85,6 +85,19 @@ class FeedbackDockTest : public QObject {
     dock.showSegment(r, 2, 4, nullptr, {"left", "left.feedback"});
     QVERIFY(dock.segmentText().contains("(3 steps,"));
     QVERIFY(dock.segmentText().endsWith("predicted by: left, left.feedback"));
+    // The preview: executed against corrected means; credit corrects nothing, so only the first.
+    r.full_trace = true;
+    sim::CorrectionPreview p;
+    p.executed_mean << 1.0, 0.5;
+    p.corrected_mean << 0.75, 0.6;
+    auto* preview = dock.findChild<QLabel*>("PreviewText");
+    QVERIFY(preview);
+    QVERIFY(dock.setOperator(7, "tighten"));
+    dock.showSegment(r, 2, 4, &p, {"left"});
+    QVERIFY2(preview->text().contains("Corrected mean v 0.75 m/s, ω 0.60 rad/s"), qPrintable(preview->text()));
+    QVERIFY(dock.setOperator(-1));
+    dock.showSegment(r, 2, 4, &p, {"left"});
+    QCOMPARE(preview->text(), QString("Executed mean v 1.00 m/s, ω 0.50 rad/s (credit adds these as driven)"));
     dock.setApply(false, "Select a segment of the path first (drag along it).");
     QCOMPARE(dock.applyHint(), QString("Select a segment of the path first (drag along it)."));
   }
