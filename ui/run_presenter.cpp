@@ -123,7 +123,12 @@ void RunPresenter::refresh() {
   if (support_on_) updateSupportMap();
   if (demo_) return updateApply();
   if (const core::RunRecord* r = shownRun()) return show(r);
-  // The shown run is gone (a deleted demonstration, an undone practice run): show none.
+  // The shown run is gone (a deleted or undone demonstration, an undone practice run): the
+  // latest practice run instead, or else the latest run, as after opening a session.
+  const core::History& h = t_->history();
+  const core::RunRecord* next = h.latestPractice();
+  if (!next && !h.runs.empty()) next = &h.runs.back();
+  if (next) return show(next);
   shown_ = -1;
   w_.playback->setRun(core::RunRecord{});
   w_.view->scene().path.clear();

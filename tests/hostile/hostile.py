@@ -102,7 +102,8 @@ def expect(group, name, args, code=2, words=None, protect=(), timeout=60, stdin=
         if above > bound:
             problems.append(f"MEMORY {above:.0f} MB above the binary's own, bound {bound:.0f} MB")
     detail = "; ".join(problems) or f"exit {got} in {secs:.2f} s, {rss / 1024:.0f} MB" + (
-        f" ({extra['above_baseline_mb']:.0f} MB above the binary's own; bound {extra['memory_bound_mb']:.0f})" if extra else "")
+        f" ({extra['above_baseline_mb']:.0f} MB above the binary's own; bound {extra['memory_bound_mb']:.0f}"
+        f"{', the whole peak above it too' if extra and rss / 1024 > extra['memory_bound_mb'] else ''})" if extra else "")
     record(group, name, not problems, detail, seconds=round(secs, 3), peak_mb=round(rss / 1024, 1), hang=got is None,
            crash=got is not None and got < 0, lost=any("LOST" in p for p in problems), **extra)
 

@@ -88,9 +88,11 @@ class TeachingCommandsTest : public QObject {
     QVERIFY(w.teaching().learner().dataset(1).size() > before);
     QVERIFY(w.teaching().history().runs.back().kind == core::RunKind::Demo);
     QVERIFY2(!w.statusBar()->currentMessage().contains("target v"), qPrintable(w.statusBar()->currentMessage()));
-    // Undone like any step.
+    // Undone like any step; the window then shows the latest run that is left, not an empty view.
     w.undoStack().undo();
     QCOMPARE(w.teaching().learner().dataset(1).size(), before);
+    QCOMPARE(w.presenter()->shownRun(), &w.teaching().history().runs.back());
+    QVERIFY(!w.worldView()->scene().path.empty());
   }
 
   // "Demonstrate here" on a selected segment: the robot starts where it was at the
