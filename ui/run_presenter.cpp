@@ -12,6 +12,7 @@
 #include "ui/playback_dock.h"
 #include "ui/selection_view.h"
 #include "ui/speed_plot.h"
+#include "ui/wording.h"
 #include "ui/world_view.h"
 
 namespace scaffold::ui {
@@ -81,7 +82,15 @@ std::optional<core::FeedbackItem> RunPresenter::applicableItem(QString* why) con
     if (f.item == *item)
       return no(tr("Applied to this segment. Select another segment, or choose another correction, to give more."));
   if (busy_) return no(tr("Re-deriving the policies..."));
-  if (why) *why = tr("Return applies it to steps %1–%2.").arg(first_).arg(last_);
+  if (why) {
+    *why = tr("Return applies it to steps %1–%2.").arg(first_).arg(last_);
+    // Steps already corrected get both corrections' points: say so before it happens.
+    for (const auto& f : r->feedback)
+      if (f.item.first <= last_ && first_ <= f.item.last) {
+        *why += tr(" It overlaps “%1” on steps %2–%3.").arg(itemText(f.item)).arg(f.item.first).arg(f.item.last);
+        break;
+      }
+  }
   return item;
 }
 

@@ -14,6 +14,7 @@
 #include "ui/recent_files.h"
 #include "ui/teaching_commands.h"
 #include "ui/teleop_loop.h"
+#include "ui/wording.h"
 #include "ui/world_view.h"
 #include "ui_test.h"
 
@@ -33,6 +34,9 @@ void pressReturn(ui::MainWindow& w) {
   QTest::qWait(200);
 }
 std::size_t feedbackOnLatest(ui::MainWindow& w) { return w.teaching().history().latestPractice()->feedback.size(); }
+const core::FeedbackItem& feedbackItem(ui::MainWindow& w, std::size_t i) {
+  return w.teaching().history().latestPractice()->feedback.at(i).item;
+}
 }  // namespace
 
 class RunPresenterTest : public QObject {
@@ -159,9 +163,15 @@ class RunPresenterTest : public QObject {
     w.feedbackDock()->setOperator(3, "inc");
     QVERIFY(!w.feedbackDock()->applyEnabled());
     QVERIFY(w.feedbackDock()->applyHint().contains("Applied to this segment"));
+    // A segment overlapping it: allowed, and the line under Apply says so first.
+    w.presenter()->select(20, 39);
+    QVERIFY(w.feedbackDock()->applyEnabled());
+    QVERIFY2(w.feedbackDock()->applyHint().endsWith("It overlaps “" + ui::itemText(feedbackItem(w, 0)) + "” on steps 10–29."),
+             qPrintable(w.feedbackDock()->applyHint()));
     // Another segment, with it chosen: Return applies.
     w.presenter()->select(30, 49);
     QVERIFY(w.feedbackDock()->applyEnabled());
+    QVERIFY(!w.feedbackDock()->applyHint().contains("overlaps"));
     pressReturn(w);
     w.waitIdle();
     QTRY_VERIFY(!w.busy());
