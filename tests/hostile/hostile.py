@@ -312,6 +312,19 @@ def outputs(session, csv):
 
 # ---- a full disk ----------------------------------------------------------------------
 
+def fill(mnt):
+    """Fills the file system at mnt with a file `filler` until a write fails; returns its path."""
+    filler = os.path.join(mnt, "filler")
+    fd = os.open(filler, os.O_WRONLY | os.O_CREAT | os.O_TRUNC)
+    try:
+        while os.write(fd, b"\0" * 4096) > 0:
+            pass
+    except OSError:
+        pass
+    os.close(fd)
+    return filler
+
+
 def full_disk(session, csv):
     mnt = os.path.join(WORK, "full")
     os.makedirs(mnt, exist_ok=True)
@@ -335,14 +348,7 @@ def full_disk(session, csv):
                 w(p, "the old file, which must stay\n")
                 protect = [p]
             # Fill the disk but for 100 KiB.
-            filler = os.path.join(mnt, "filler")
-            fd = os.open(filler, os.O_WRONLY | os.O_CREAT | os.O_TRUNC)
-            try:
-                while os.write(fd, b"\0" * 4096) > 0:
-                    pass
-            except OSError:
-                pass
-            os.close(fd)
+            filler = fill(mnt)
             os.truncate(filler, max(0, os.path.getsize(filler) - 100 * 1024))
             keep = {"filler", fname} if fname != "rep" else {"filler"}
             expect("full disk", name, cmd + [p], protect=protect, timeout=300,
@@ -354,14 +360,7 @@ def full_disk(session, csv):
         # system's reason.
         p = os.path.join(mnt, "v.mp4")
         w(p, "the old file, which must stay\n")
-        filler = os.path.join(mnt, "filler")
-        fd = os.open(filler, os.O_WRONLY | os.O_CREAT | os.O_TRUNC)
-        try:
-            while os.write(fd, b"\0" * 4096) > 0:
-                pass
-        except OSError:
-            pass
-        os.close(fd)
+        filler = fill(mnt)
         expect("full disk", "video, no space at all", targets["video"][0] + [p], protect=[p], timeout=120,
                words="No space left on device",
                check=lambda: "left behind: " + str(leftovers(mnt, {"filler", "v.mp4"})) if leftovers(mnt, {"filler", "v.mp4"}) else None)

@@ -11,6 +11,18 @@
 
 using namespace scaffold;
 
+namespace {
+// A 600 x 400 view of `track`, shown and fitted to it.
+bool showFitted(ui::WorldView& view, const sim::Track& track) {
+  view.resize(600, 400);
+  view.show();
+  if (!QTest::qWaitForWindowExposed(&view)) return false;
+  view.setTrack(&track);
+  view.fitView();
+  return true;
+}
+}  // namespace
+
 class WorldViewTest : public QObject {
   Q_OBJECT
  private slots:
@@ -28,11 +40,7 @@ class WorldViewTest : public QObject {
   void followsTheRobotAndReturns() {
     const sim::Track track = sim::Track::load(uitest::trackPath());
     ui::WorldView view;
-    view.resize(600, 400);
-    view.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&view));
-    view.setTrack(&track);
-    view.fitView();
+    QVERIFY(showFitted(view, track));
     const ui::ViewTransform fitted = view.transform();
     view.scene().robot = sim::Pose{track.samples()[40].p.x, track.samples()[40].p.y, 0};
     view.setFollowing(true);
@@ -56,11 +64,7 @@ class WorldViewTest : public QObject {
   void zoomKeepsTheCentreAndStaysWithinLimits() {
     const sim::Track track = sim::Track::load(uitest::trackPath());
     ui::WorldView view;
-    view.resize(600, 400);
-    view.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&view));
-    view.setTrack(&track);
-    view.fitView();
+    QVERIFY(showFitted(view, track));
     const ui::ViewTransform fitted = view.transform();
     view.zoomBy(2.0);
     QCOMPARE(view.transform().scale, 2 * fitted.scale);
