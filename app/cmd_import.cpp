@@ -31,66 +31,73 @@ int cmdImport(const QStringList& args) {
   const sim::Track track = loadTrackOrThrow(track_path);
   if (!p.isSet("dataset")) throw UsageError("give at least one --dataset NAME=FILE.csv");
 
-  const core::Session defaults;  // the default primitives and settings
-  core::Learner l(defaults.primitives, defaults.config);
-  int demo_id = 0;
-  std::size_t total_points = 0;
-  for (const QString& spec : p.values("dataset")) {
-    const int eq = spec.indexOf('=');
-    if (eq <= 0) throw UsageError("--dataset needs NAME=FILE.csv, got \"" + str(spec) + "\"");
-    const std::string name = str(spec.left(eq)), file = str(spec.mid(eq + 1));
-    const int j = datasetIndexOrThrow(l, name);
-    // A regular file only (a FIFO would block, /dev/zero never end), rows and lines bounded
-    // while read; the values range and row limit are the session loader's.
-    core::InputFile f(file, kMaxCsvFileBytes);
-    core::Dataset merged = l.dataset(j);
-    core::Dataset d;
-    try {
-      d = core::readDatasetCsv(f.stream(), file, name, demo_id++, limits.max_points);
-    } catch (const core::CsvError& e) {
+  // The learner lives only until the session image is made: its copy of the data is not
+  // needed for writing, and peak memory is what bounds the largest import.
+  core::Session s;
+  {
+    const core::Session defaults;  // the default primitives and settings
+    core::Learner l(defaults.primitives, defaults.config);
+    int demo_id = 0;
+    std::size_t total_points = 0;
+    for (const QString& spec : p.values("dataset")) {
+      const int eq = spec.indexOf('=');
+      if (eq <= 0) throw UsageError("--dataset needs NAME=FILE.csv, got \"" + str(spec) + "\"");
+      const std::string name = str(spec.left(eq)), file = str(spec.mid(eq + 1));
+      const int j = datasetIndexOrThrow(l, name);
+      // A regular file only (a FIFO would block, /dev/zero never end), rows and lines bounded
+      // while read; the values range and row limit are the session loader's.
+      core::InputFile f(file, kMaxCsvFileBytes);
+      core::Dataset merged = l.dataset(j);
+      core::Dataset d;
+      try {
+        d = core::readDatasetCsv(f.stream(), file, name, demo_id++, limits.max_points);
+      } catch (const core::CsvError& e) {
+        f.checkRead();
+        throw UsageError(e.what());
+      }
       f.checkRead();
-      throw UsageError(e.what());
+      total_points += d.size();
+      if (total_points > limits.max_points)
+        throw UsageError(file + ": the session would hold " + std::to_string(total_points) +
+                         " points, more than the limit of " + std::to_string(limits.max_points) + " (all datasets together)");
+      merged.points.insert(merged.points.end(), d.points.begin(), d.points.end());
+      l.setDataset(j, std::move(merged));
     }
-    f.checkRead();
-    total_points += d.size();
-    if (total_points > limits.max_points)
-      throw UsageError(file + ": the session would hold " + std::to_string(total_points) +
-                       " points, more than the limit of " + std::to_string(limits.max_points) + " (all datasets together)");
-    merged.points.insert(merged.points.end(), d.points.begin(), d.points.end());
-    l.setDataset(j, std::move(merged));
-  }
-  if (p.isSet("inv-bandwidth")) {
-    const QStringList parts = p.value("inv-bandwidth").split(',');
-    if (parts.size() != core::kObsDim) throw UsageError("--inv-bandwidth needs 6 comma-separated numbers");
-    core::BandwidthState b;
-    for (int k = 0; k < core::kObsDim; ++k) {
-      bool ok = false;
-      b.s[k] = parts[k].toDouble(&ok);
-      if (!ok || !(b.s[k] >= core::kMinInvBandwidth && b.s[k] <= core::kMaxInvBandwidth))
-        throw UsageError("--inv-bandwidth: \"" + str(parts[k]) + "\" is not a number in [1e-100, 1e100]");
+    if (p.isSet("inv-bandwidth")) {
+      const QStringList parts = p.value("inv-bandwidth").split(',');
+      if (parts.size() != core::kObsDim) throw UsageError("--inv-bandwidth needs 6 comma-separated numbers");
+      core::BandwidthState b;
+      for (int k = 0; k < core::kObsDim; ++k) {
+        bool ok = false;
+        b.s[k] = parts[k].toDouble(&ok);
+        if (!ok || !(b.s[k] >= core::kMinInvBandwidth && b.s[k] <= core::kMaxInvBandwidth))
+          throw UsageError("--inv-bandwidth: \"" + str(parts[k]) + "\" is not a number in [1e-100, 1e100]");
+      }
+      b.fixed = true;
+      for (int j = 0; j < l.datasetCount(); ++j) l.setBandwidth(j, b);
+      l.setSelectionBandwidth(b);
     }
-    b.fixed = true;
-    for (int j = 0; j < l.datasetCount(); ++j) l.setBandwidth(j, b);
-    l.setSelectionBandwidth(b);
+    l.update();
+    if (const std::string note = l.budgetNote(); !note.empty()) std::cerr << "note: " << note << "\n";
+    core::History h;
+    for (int j = l.primitiveCount(); j < l.datasetCount(); ++j)
+      if (!l.dataset(j).empty()) h.phase = 2;
+    h.next_id = demo_id + 1;
+    s = core::sessionImage(l, h, track.json(), track_path);
   }
-  l.update();
-  if (const std::string note = l.budgetNote(); !note.empty()) std::cerr << "note: " << note << "\n";
-  core::History h;
-  for (int j = l.primitiveCount(); j < l.datasetCount(); ++j)
-    if (!l.dataset(j).empty()) h.phase = 2;
-  h.next_id = demo_id + 1;
-  const core::Session s = core::sessionImage(l, h, track.json(), track_path);
   // What is written is what the loader accepts: checked by the loader itself.
   const std::string text = core::sessionToText(s);
+  std::size_t total = 0;
+  for (const auto& d : s.datasets) total += d.size();
+  const std::size_t datasets = s.datasets.size();
+  s = core::Session{};  // the text holds it now
   try {
     (void)core::sessionFromText(text, limits);
   } catch (const core::LoadError& e) {
     throw std::runtime_error(std::string("the imported session fails the session checks: ") + e.what());
   }
   core::writeFileAtomic(out, text);
-  std::size_t total = 0;
-  for (const auto& d : s.datasets) total += d.size();
-  std::cerr << "wrote " << out << ": " << total << " points in " << s.datasets.size() << " datasets\n";
+  std::cerr << "wrote " << out << ": " << total << " points in " << datasets << " datasets\n";
   return kExitOk;
 }
 
