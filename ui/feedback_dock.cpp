@@ -209,7 +209,7 @@ void FeedbackDock::setApply(bool enabled, const QString& hint) {
     // A short dock scrolled elsewhere (to the suggestions, or to the effect's text) brings Apply
     // into view the moment it can be pressed, once the layout has placed the new texts.
     QTimer::singleShot(0, this, [this] {
-      if (auto* scroll = qobject_cast<QScrollArea*>(widget())) scroll->ensureWidgetVisible(apply_, 0, 4);
+      scrollTo(apply_);
     });
   }
   apply_hint_->setText(hint);
@@ -280,14 +280,18 @@ void FeedbackDock::showSuggestions(const std::vector<SuggestionRow>& rows, const
   QWidget* last = rows.empty() ? static_cast<QWidget*>(suggest_status_) : suggest_hint_;
   QTimer::singleShot(0, this, [this, last] {  // once the layout has placed them
     fitSuggestionList();
-    if (auto* scroll = qobject_cast<QScrollArea*>(widget())) scroll->ensureWidgetVisible(last);
+    scrollTo(last, 50);
   });
 }
 
 void FeedbackDock::showPalette() {
   // A short dock scrolled down to the suggestions: back up to the correction and Apply.
-  if (auto* scroll = qobject_cast<QScrollArea*>(widget())) scroll->ensureWidgetVisible(apply_, 0, 4);
-  if (auto* scroll = qobject_cast<QScrollArea*>(widget())) scroll->ensureWidgetVisible(op_, 0, 4);
+  scrollTo(apply_);
+  scrollTo(op_);
+}
+
+void FeedbackDock::scrollTo(QWidget* w, int margin) {
+  if (auto* scroll = qobject_cast<QScrollArea*>(widget())) scroll->ensureWidgetVisible(w, 0, margin);
 }
 
 // As tall as its rows (up to 260 px), so the hint stays close under them; the rows wrap at

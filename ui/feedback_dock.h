@@ -79,6 +79,7 @@ class FeedbackDock : public QDockWidget {
   bool picked_by_key_ = false;  // Return just picked an entry of an open list
   void operatorChanged();
   void fitSuggestionList();
+  void scrollTo(QWidget* w, int margin = 4);  // a short dock scrolls so that w shows (margin: px below it)
   void updateEffect();
   core::OperatorAmounts amounts_;
   QLabel *selection_ = nullptr, *effect_ = nullptr, *preview_ = nullptr, *apply_hint_ = nullptr;

@@ -1,33 +1,16 @@
 #include "ui/video.h"
 
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 #include <stdexcept>
+#include <string_view>
 
 #include "core/atomic_file.h"
 #include "ui/osmesa_render.h"
 
 namespace scaffold::ui {
-
-namespace {
-// The encoder says only that it could not open: try the temporary file ourselves for the
-// system's reason (a full disk, no permission), which is what a person can act on.
-std::string whyNoWriter(const std::string& tmp) {
-  errno = 0;
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (!f) return std::string("cannot write the video: ") + std::strerror(errno);
-  const bool wrote = std::fputc(0, f) != EOF && std::fflush(f) == 0;
-  const int err = errno;
-  std::fclose(f);
-  std::remove(tmp.c_str());
-  if (!wrote) return std::string("cannot write the video: ") + std::strerror(err) + "; nothing was replaced";
-  return "the video encoder (OpenCV with FFmpeg) cannot open a writer for this file; nothing was replaced";
-}
-}  // namespace
 
 int writeRunVideo(const std::string& path, const core::Session& session, const sim::Track& track,
                   const core::RunRecord& run, const VideoOptions& opt) {
@@ -47,7 +30,13 @@ int writeRunVideo(const std::string& path, const core::Session& session, const s
   // old file as it was.
   core::AtomicFile file(path, ext);
   cv::VideoWriter writer(file.tempPath(), cv::CAP_FFMPEG, fourcc, opt.fps, cv::Size(w, h));
-  if (!writer.isOpened()) throw core::WriteError(path + ": " + whyNoWriter(file.tempPath()));
+  if (!writer.isOpened()) {
+    // The encoder says only that it could not open: a byte written to the temporary gives the
+    // system's reason (a full disk), which is what a person can act on.
+    file.write(std::string_view("\0", 1));
+    throw core::WriteError(path + ": the video encoder (OpenCV with FFmpeg) cannot open a writer for this file; "
+                           "nothing was replaced");
+  }
   Scene scene;
   scene.track = &track;
   const int n = static_cast<int>(run.trace.size());
