@@ -242,15 +242,15 @@ void TeachingCommands::applyFeedback(const core::FeedbackItem& item) {
   std::size_t total = 0;
   for (std::size_t j = 0; j < added.size(); ++j)
     if (added[j]) {
-      parts << tr("%1 to %2").arg(added[j]).arg(QString::fromStdString(t_->learner().dataset(static_cast<int>(j)).name));
+      parts << QString("%1 %2").arg(QString::fromStdString(t_->learner().dataset(static_cast<int>(j)).name)).arg(added[j]);
       total += added[j];
     }
   const QString what = itemText(item);
-  // On the full track the points are routed (docs/teacher.md): say by what, briefly enough for
-  // the status bar of a small window.
-  const QString why = r->course == core::CourseId::full() ? tr(", by the selected primitive's support") : QString();
-  rederive(what, std::move(before), [what, parts, total, why] {
-    return tr("%1 applied: %2 points (%3%4)").arg(what).arg(total).arg(parts.join(", "), why);
+  // On the full track the points are routed to the selected primitive or its feedback set
+  // (docs/teacher.md); short enough for the status bar of a 900 px window with four datasets.
+  const QString routed = r->course == core::CourseId::full() ? tr(" routed") : QString();
+  rederive(what, std::move(before), [what, parts, total, routed] {
+    return tr("%1 applied: %2 points%3 (%4)").arg(what).arg(total).arg(routed, parts.join(", "));
   });
 }
 

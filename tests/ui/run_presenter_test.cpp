@@ -223,9 +223,8 @@ class RunPresenterTest : public QObject {
     QVERIFY(w.teaching().history().latestPractice()->feedback[0].item == items[0]);
     // The message counts the points and says how a full-track run's points were routed.
     const QString applied = w.statusBar()->currentMessage();
-    QVERIFY2(applied.contains(QString(" applied: %1 points (").arg(items[0].last - items[0].first + 1)) &&
-                 applied.endsWith(", by the selected primitive's support)"),
-             qPrintable(applied));
+    QVERIFY2(applied.contains(QString(" applied: %1 points routed (").arg(items[0].last - items[0].first + 1)), qPrintable(applied));
+    QVERIFY2(applied.size() <= 130, qPrintable(applied));  // the status bar of a 900 px window
     // The choice is spent: the next segment needs a correction of its own.
     QCOMPARE(w.feedbackDock()->operatorId(), ui::FeedbackDock::kNoChoice);
     QVERIFY(!w.feedbackDock()->applyEnabled());  // not twice
