@@ -1,18 +1,16 @@
 // scaffold render: the world view of a session's run, drawn headless through OSMesa.
 #include <iostream>
 
-#include <opencv2/imgcodecs.hpp>
-
 #include "app/cli_common.h"
 #include "core/atomic_file.h"
+#include "ui/media.h"
 #include "ui/osmesa_render.h"
 
 namespace scaffold::app {
 
 namespace {
 void writePng(const std::string& path, const cv::Mat& img) {
-  std::vector<unsigned char> buf;
-  if (!cv::imencode(".png", img, buf)) throw std::runtime_error(path + ": PNG encoding failed");
+  const std::vector<unsigned char> buf = ui::media::encodePng(path, img);
   core::writeFileAtomic(path, std::string_view(reinterpret_cast<const char*>(buf.data()), buf.size()));
 }
 }  // namespace

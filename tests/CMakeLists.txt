@@ -13,7 +13,8 @@ set_tests_properties(reproduce_quick_clean PROPERTIES FIXTURES_SETUP reproduce_q
 
 function(scaffold_test name label)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE scaffold_sim GTest::gtest GTest::gtest_main)
+  # imgcodecs and videoio: the tests read back the images and videos written.
+  target_link_libraries(${name} PRIVATE scaffold_sim GTest::gtest GTest::gtest_main opencv_imgcodecs opencv_videoio)
   target_compile_definitions(${name} PRIVATE SCAFFOLD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              SCAFFOLD_BINARY="$<TARGET_FILE:scaffold>" SCAFFOLD_REPRODUCE_DIR="${SCAFFOLD_REPRODUCE_DIR}")
   if(SCAFFOLD_BUILD_UI)
@@ -73,7 +74,7 @@ foreach(t ${SCAFFOLD_UI_TESTS})
   list(APPEND SCAFFOLD_UI_TEST_SOURCES ui/${t}_test.cpp)
 endforeach()
 add_executable(ui_tests ${SCAFFOLD_UI_TEST_SOURCES})
-target_link_libraries(ui_tests PRIVATE scaffold_ui Qt6::Test)
+target_link_libraries(ui_tests PRIVATE scaffold_ui Qt6::Test opencv_imgcodecs opencv_videoio)
 add_dependencies(ui_tests example_session)  # File > Open example
 target_compile_definitions(ui_tests PRIVATE SCAFFOLD_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SCAFFOLD_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 find_program(XVFB_RUN xvfb-run REQUIRED)
@@ -82,13 +83,13 @@ foreach(t ${SCAFFOLD_UI_TESTS})
   set_tests_properties(ui_${t} PROPERTIES LABELS gui TIMEOUT 300)
 endforeach()
 # The scene renderer's colours and drawing, headless (OSMesa): no display needed.
-add_executable(render_unit_tests ui/scene_renderer_test.cpp)
-target_link_libraries(render_unit_tests PRIVATE scaffold_headless GTest::gtest GTest::gtest_main)
+add_executable(render_unit_tests ui/scene_renderer_test.cpp ui/media_test.cpp)
+target_link_libraries(render_unit_tests PRIVATE scaffold_headless GTest::gtest GTest::gtest_main opencv_imgcodecs)
 target_compile_definitions(render_unit_tests PRIVATE SCAFFOLD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(render_unit_tests PROPERTIES LABELS unit TIMEOUT 120 DISCOVERY_TIMEOUT 60)
 # The report's figures and their ticks: QtCharts on the offscreen platform, no display needed.
 add_executable(figure_tests ui/figure_test_main.cpp ui/figure_writer_test.cpp ui/chart_axis_test.cpp)
-target_link_libraries(figure_tests PRIVATE scaffold_ui GTest::gtest)
+target_link_libraries(figure_tests PRIVATE scaffold_ui GTest::gtest opencv_imgcodecs)
 target_compile_definitions(figure_tests PRIVATE SCAFFOLD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(figure_tests PROPERTIES LABELS unit TIMEOUT 120 DISCOVERY_TIMEOUT 60)
 find_program(XDOTOOL xdotool REQUIRED)

@@ -5,7 +5,14 @@ target_link_libraries(scaffold_render PUBLIC scaffold_sim)
 # Headless rendering through OSMesa (no Qt, no display).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-add_library(scaffold_headless STATIC osmesa_render.cpp video.cpp)
+add_library(scaffold_headless STATIC osmesa_render.cpp video.cpp media.cpp)
+# PNG and video encoding: a module opened at run time (ui/media.h), built beside the binary.
+add_library(scaffold_media MODULE media_module.cpp)
+set_target_properties(scaffold_media PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/app)
+target_include_directories(scaffold_media PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(scaffold_media PRIVATE opencv_core opencv_imgcodecs opencv_videoio)
+add_dependencies(scaffold_headless scaffold_media)
+target_compile_definitions(scaffold_headless PRIVATE SCAFFOLD_MEDIA_MODULE_PATH="$<TARGET_FILE:scaffold_media>")
 # Only OSMesa's header: the library is opened at run time (osmesa_render.cpp), when something
 # is first drawn offscreen.
 target_include_directories(scaffold_headless PRIVATE ${OSMESA_INCLUDE_DIRS})

@@ -3,11 +3,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
 #include <stdexcept>
 #include <string_view>
 
 #include "core/atomic_file.h"
+#include "ui/media.h"
 #include "ui/osmesa_render.h"
 
 namespace scaffold::ui {
@@ -16,10 +16,7 @@ int writeRunVideo(const std::string& path, const core::Session& session, const s
                   const core::RunRecord& run, const VideoOptions& opt) {
   std::string ext = std::filesystem::path(path).extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  int fourcc = 0;
-  if (ext == ".mp4") fourcc = cv::VideoWriter::fourcc('m', 'p', '4', 'v');
-  else if (ext == ".avi") fourcc = cv::VideoWriter::fourcc('M', 'J', 'P', 'G');
-  else throw std::runtime_error(path + ": the video file must end in .mp4 or .avi");
+  if (ext != ".mp4" && ext != ".avi") throw std::runtime_error(path + ": the video file must end in .mp4 or .avi");
   if (run.trace.empty()) throw std::runtime_error("run " + std::to_string(run.id) + " has no path to play");
   // Even sizes: MPEG-4 encoders reject odd frame dimensions.
   const int w = opt.width & ~1, h = opt.height & ~1;
@@ -29,8 +26,8 @@ int writeRunVideo(const std::string& path, const core::Session& session, const s
   // extension the encoder picks the container by; a failed or cancelled export leaves the
   // old file as it was.
   core::AtomicFile file(path, ext);
-  cv::VideoWriter writer(file.tempPath(), cv::CAP_FFMPEG, fourcc, opt.fps, cv::Size(w, h));
-  if (!writer.isOpened()) {
+  const std::unique_ptr<media::VideoSink> writer = media::openVideo(file.tempPath(), ext, opt.fps, w, h);
+  if (!writer) {
     // The encoder says only that it could not open: a byte written to the temporary gives the
     // system's reason (a full disk), which is what a person can act on.
     file.write(std::string_view("\0", 1));
@@ -49,18 +46,13 @@ int writeRunVideo(const std::string& path, const core::Session& session, const s
     char hud[160];
     std::snprintf(hud, sizeof hud, "run #%d  t %5.2f s   v %4.2f m/s   w %+5.2f rad/s", run.id, s.t, s.a[0], s.a[1]);
     cv::putText(frame, hud, cv::Point(12, 28), cv::FONT_HERSHEY_SIMPLEX, 0.7, cv::Scalar(40, 40, 40), 2, cv::LINE_AA);
-    writer.write(frame);
+    writer->write(frame);
     if (opt.progress && !opt.progress(k + 1, n)) throw std::runtime_error("cancelled");
   }
-  writer.release();
-  // VideoWriter reports no write errors: on a full disk it leaves a file without its index
+  writer->close();
+  // The encoder reports no write errors: on a full disk it leaves a file without its index
   // (unplayable). So the file is read back: it must open, hold n frames, and give the last.
-  cv::VideoCapture check(file.tempPath(), cv::CAP_FFMPEG);
-  bool ok = check.isOpened() && static_cast<int>(check.get(cv::CAP_PROP_FRAME_COUNT)) == n;
-  if (ok && n > 1) ok = check.set(cv::CAP_PROP_POS_FRAMES, n - 1);
-  ok = ok && check.grab();
-  check.release();
-  if (!ok)
+  if (!media::api().video_complete(file.tempPath(), n))
     throw core::WriteError(path + ": the video could not be written completely (is the disk full?); nothing was replaced");
   file.commit();
   return n;

@@ -88,19 +88,39 @@ TEST(Render, MatchesTheGoldenImageWithNoDisplay) {
 // The software rasterizer (libOSMesa and the LLVM it brings, ~45 MB resident) is loaded by a
 // command that draws, not by every command at start. The dynamic loader's own log says which
 // libraries it loads.
-TEST(Render, OffscreenGlIsLoadedOnlyByCommandsThatDraw) {
+// libOSMesa and the media module (with FFmpeg and the image codecs behind it) are opened only
+// by commands that draw or encode: the rest start without them.
+TEST(Render, DrawingAndMediaLibrariesAreLoadedOnlyByCommandsThatUseThem) {
   const fs::path log = dir() / "ld.log";
-  const auto loads = [&](const std::string& args) {
+  const auto loaded = [&](const std::string& args) {
     const int st = std::system(("env -u DISPLAY LD_DEBUG=files " + std::string(SCAFFOLD_BINARY) + " " + args + " >/dev/null 2>" +
                                 log.string()).c_str());
     EXPECT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0) << args;
     std::ifstream f(log);
     const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
     EXPECT_NE(text.find("libQt6Core"), std::string::npos) << "no loader log for " << args;
-    return text.find("libOSMesa") != std::string::npos;
+    std::string out;
+    for (const char* lib : {"libOSMesa", "scaffold_media", "libavcodec", "libopencv_imgcodecs", "libgdal"})
+      if (text.find(lib) != std::string::npos) out += std::string(out.empty() ? "" : " ") + lib;
+    return out;
   };
-  EXPECT_FALSE(loads("inspect " + fixedSession().string()));
-  EXPECT_TRUE(loads("render " + fixedSession().string() + " --out " + (dir() / "drawn.png").string() + " --size 64x48"));
+  EXPECT_EQ(loaded("inspect " + fixedSession().string()), "");
+  EXPECT_EQ(loaded("render " + fixedSession().string() + " --out " + (dir() / "drawn.png").string() + " --size 64x48"),
+            "libOSMesa scaffold_media libavcodec libopencv_imgcodecs libgdal");
+}
+
+TEST(Render, MissingMediaModuleIsNamedAndWritesNothing) {
+  const fs::path out = dir() / "nomodule.png";
+  const fs::path err = dir() / "nomodule.err";
+  const int st = std::system(("env -u DISPLAY SCAFFOLD_MEDIA_MODULE=/nonexistent/scaffold_media.so " + std::string(SCAFFOLD_BINARY) +
+                              " render " + fixedSession().string() + " --out " + out.string() + " --size 64x48 2>" + err.string())
+                                 .c_str());
+  EXPECT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) != 0);
+  std::ifstream f(err);
+  const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("cannot load the media module"), std::string::npos) << text;
+  EXPECT_NE(text.find("/nonexistent/scaffold_media.so: no such file"), std::string::npos) << text;
+  EXPECT_FALSE(fs::exists(out));
 }
 
 TEST(Render, BadArguments) {
