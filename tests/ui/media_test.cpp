@@ -3,22 +3,18 @@
 #include "ui/media.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
-#include <fstream>
 #include <opencv2/imgcodecs.hpp>
+
+#include "tests/test_files.h"
 
 using namespace scaffold::ui;
 namespace fs = std::filesystem;
 
 namespace {
 fs::path dir() {
-  static const fs::path d = [] {
-    fs::path p = fs::temp_directory_path() / ("scaffold_media_test_" + std::to_string(::getpid()));
-    fs::create_directories(p);
-    return p;
-  }();
+  static const fs::path d = testfiles::freshDir("scaffold_media_test");
   return d;
 }
 // A 64 x 48 BGR picture with a different value in every pixel and channel.
