@@ -192,7 +192,9 @@ class Runner {
       char buf[200];
       std::snprintf(buf, sizeof buf, "phase %d %-16s run %3d: %-9s %5.1f%% %.2f m/s", full ? 2 : 1, label.c_str(), i + 1,
                     core::outcomeName(run.outcome).c_str(), run.completion, run.speed_mean);
-      if (!stop) answer(t, m, run, view, j, i, e);
+      // DAgger's labels are its definition (every state the learner visited), not a judgement
+      // of the run: they are given whenever practice goes on.
+      if (m == Method::Dagger ? !stop : judge.answersLastRun()) answer(t, m, run, view, j, i, e);
       if (full) t.update();
       else t.update(policy);
       if (tape) tape->push_back(checkpointOf(t.learner()));

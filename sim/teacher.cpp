@@ -165,10 +165,11 @@ bool PracticeJudge::record(const View& v, double completion, double speed_mean) 
     if (scores_.size() == w || trend > best_ + cfg.trend_margin) best_ = trend, since_best_ = 0;
     else ++since_best_;
   }
-  if (streak_ >= cfg.satisfied_runs) return reason_ = "satisfied", true;
-  if (since_best_ >= cfg.patience) return reason_ = "no further improvement", true;
-  if (runs_ >= budget_) return reason_ = "budget", true;
-  return false;
+  if (streak_ >= cfg.satisfied_runs) reason_ = "satisfied";
+  else if (since_best_ >= cfg.patience) reason_ = "no further improvement";
+  else if (runs_ >= budget_) reason_ = "budget";
+  stopped_ = !reason_.empty();
+  return stopped_;
 }
 
 }  // namespace scaffold::sim

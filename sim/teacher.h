@@ -42,9 +42,12 @@ struct TeacherConfig {
   // Stopping: satisfied after `satisfied_runs` complete runs in a row at >= `good_fraction`
   // of the good speed; or when the mean rank of the last `trend_window` runs has not improved
   // by `trend_margin` for `patience` runs (a person judges the trend, not single runs); or
-  // the budget.
-  int satisfied_runs = 5;
+  // the budget. A streak is of one policy: a run that counts toward it (complete, at the good
+  // fraction) is not answered, so the teacher watches the same policy again; that is how a
+  // careful person tells a policy that is reliable from one that had a few lucky runs.
+  int satisfied_runs = 10;
   double good_fraction = 0.8;
+  bool answer_good_runs = false;  // true: a run that counts toward the streak is answered too
   int trend_window = 10;
   double trend_margin = 1.0;
   int patience = 30;
@@ -72,11 +75,15 @@ class PracticeJudge {
   bool record(const View& v, double completion, double speed_mean);
   int runs() const { return runs_; }
   std::string reason() const { return reason_; }
+  // Whether the teacher answers the run just recorded with feedback or a demonstration: not
+  // when it ended practice, nor when it counted toward the streak (unless answer_good_runs).
+  bool answersLastRun() const { return !stopped_ && (streak_ == 0 || teacher_.config().answer_good_runs); }
 
  private:
   const Teacher& teacher_;
   double good_speed_;
   int budget_, runs_ = 0, streak_ = 0, since_best_ = 0;
+  bool stopped_ = false;
   double best_ = -1;
   std::vector<double> scores_;
   std::string reason_;

@@ -1,5 +1,6 @@
 // Integration test of `scaffold reproduce --quick`: files, schema, determinism across runs
-// and --jobs, a different seed gives different runs, and feedback raises completion over SF_I.
+// and --jobs, a different seed gives different runs, feedback raises completion over SF_I, and
+// the runs that count toward the teacher's streak get no feedback.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,10 +14,16 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "core/session.h"
+#include "sim/episode.h"
+#include "sim/protocol.h"
+#include "sim/teacher.h"
+#include "sim/track.h"
 #include "tests/figure_files.h"
 #include "tests/test_files.h"
 
 namespace fs = std::filesystem;
+using namespace scaffold;
 
 namespace {
 // Shared by the test processes of this file (ctest runs each case in its own process): a
@@ -202,4 +209,33 @@ TEST(Reproduce, FeedbackRaisesCompletionDuringPractice) {
 TEST(Reproduce, BadArgumentsExitTwo) {
   EXPECT_EQ(run("reproduce --quick --seed x --out " + (base() / "bad").string()), 2);
   EXPECT_EQ(run("reproduce --quick --track /nonexistent.json --out " + (base() / "bad").string()), 2);
+}
+
+// The teacher watches a streak of one policy: a full-track practice run that counts toward it
+// (complete, at the good fraction of the course's good speed) gets no feedback; the runs that
+// do not count are answered. The quick protocol's robot is slow (its primitives had 8 runs
+// each), so the good fraction is lowered to 0.2 for its complete runs to count; the test
+// checks that some do (it is not vacuous).
+TEST(Reproduce, RunsThatCountTowardTheStreakGetNoFeedback) {
+  const sim::Track track = sim::Track::load(std::string(SCAFFOLD_SOURCE_DIR) + "/resources/tracks/paper.json");
+  sim::ProtocolConfig cfg = sim::ProtocolConfig::quickConfig(1);
+  cfg.teacher.good_fraction = 0.2;
+  cfg.eval_runs = 1;
+  cfg.curve_runs = 1;
+  cfg.jobs = 2;
+  const sim::ProtocolResult r = sim::runProtocol(track, cfg);
+  const sim::Teacher teacher(track, cfg.teacher);
+  const double good = cfg.teacher.good_fraction * teacher.courseGoodSpeed(sim::courseFor(track, core::CourseId::full()));
+  int good_runs = 0, answered = 0;
+  for (const core::RunRecord& run : r.session.history) {
+    if (run.kind != core::RunKind::Practice || run.phase != 2) continue;
+    if (run.outcome == core::Outcome::Success && run.speed_mean >= good) {
+      ++good_runs;
+      EXPECT_TRUE(run.feedback.empty()) << "run " << run.id << " counted toward the streak and got feedback";
+    } else {
+      answered += !run.feedback.empty();
+    }
+  }
+  EXPECT_GT(good_runs, 0);
+  EXPECT_GT(answered, 0);
 }

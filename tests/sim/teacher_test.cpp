@@ -129,17 +129,47 @@ TEST(PracticeJudge, StopsAtTheBudget) {
   EXPECT_EQ(judge.reason(), "budget");
 }
 
-TEST(PracticeJudge, IsSatisfiedAfterFiveGoodRunsInARow) {
+TEST(PracticeJudge, IsSatisfiedAfterTenGoodRunsInARow) {
   const sim::Teacher t(lTrack());
   sim::PracticeJudge judge(t, kFirstStraight, 100);
   const sim::View complete = straightRun(10, 0.05, 2.5, core::Outcome::Success);
   // 2.5 m/s >= 0.8 * 3 m/s; a slower run in between restarts the count.
-  for (int i = 0; i < 4; ++i) EXPECT_FALSE(judge.record(complete, 100, 2.5));
+  for (int i = 0; i < 9; ++i) EXPECT_FALSE(judge.record(complete, 100, 2.5));
   EXPECT_FALSE(judge.record(complete, 100, 2.0));
-  for (int i = 0; i < 4; ++i) EXPECT_FALSE(judge.record(complete, 100, 2.5));
+  for (int i = 0; i < 9; ++i) EXPECT_FALSE(judge.record(complete, 100, 2.5));
   EXPECT_TRUE(judge.record(complete, 100, 2.5));
-  EXPECT_EQ(judge.runs(), 10);
+  EXPECT_EQ(judge.runs(), 20);
   EXPECT_EQ(judge.reason(), "satisfied");
+}
+
+// A streak is of one policy: a run that counts toward it gets no answer, so the next run is
+// driven by the same policy; a run that breaks it, or any run before a streak, is answered.
+TEST(PracticeJudge, AnswersOnlyRunsThatDoNotCountTowardTheStreak) {
+  const sim::Teacher t(lTrack());
+  sim::PracticeJudge judge(t, kFirstStraight, 100);
+  const sim::View complete = straightRun(10, 0.05, 2.5, core::Outcome::Success);
+  const sim::View failed = straightRun(10, 0.05, 2.5, core::Outcome::OffTrack);
+  judge.record(failed, 40, 2.5);
+  EXPECT_TRUE(judge.answersLastRun());
+  judge.record(complete, 100, 2.0);  // complete but slow (below 0.8 of 3 m/s): answered
+  EXPECT_TRUE(judge.answersLastRun());
+  for (int i = 0; i < 3; ++i) {
+    judge.record(complete, 100, 2.5);
+    EXPECT_FALSE(judge.answersLastRun()) << "good run " << i + 1;
+  }
+  judge.record(failed, 60, 2.5);
+  EXPECT_TRUE(judge.answersLastRun());
+  // The run that ends practice is never answered.
+  for (int i = 0; i < 9; ++i) judge.record(complete, 100, 2.5);
+  EXPECT_TRUE(judge.record(complete, 100, 2.5));
+  EXPECT_FALSE(judge.answersLastRun());
+  // A teacher that comments on good runs too (the earlier habit) answers every run but the last.
+  sim::TeacherConfig cfg;
+  cfg.answer_good_runs = true;
+  const sim::Teacher talkative(lTrack(), cfg);
+  sim::PracticeJudge j2(talkative, kFirstStraight, 100);
+  j2.record(complete, 100, 2.5);
+  EXPECT_TRUE(j2.answersLastRun());
 }
 
 TEST(PracticeJudge, GivesUpWhenTheTrendStopsImproving) {
