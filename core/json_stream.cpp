@@ -1,5 +1,7 @@
 #include "core/json_stream.h"
 
+#include "core/json_lexer.h"
+
 namespace scaffold::core {
 
 // ---- handlers ---------------------------------------------------------------------------
@@ -171,135 +173,20 @@ bool JsonReader::end_array() {
   return true;
 }
 
+// core/json_lexer reports syntax errors itself; the json_sax interface still asks for this.
 bool JsonReader::parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& ex) {
-  // nlohmann's message: "[json.exception.parse_error.101] parse error at line L, column C:
-  // syntax error while parsing value - ...". Keep "line L, column C" and the problem.
-  std::string what = ex.what();
-  const auto b = what.find("] ");
-  if (b != std::string::npos) what = what.substr(b + 2);
-  std::string where = "byte " + std::to_string(position);
-  const auto at = what.find(" at line ");
-  if (at != std::string::npos) {
-    const auto colon = what.find(": ", at);
-    if (colon != std::string::npos) {
-      where = what.substr(at + 4, colon - at - 4);
-      what = what.substr(colon + 2);
-    }
-  }
-  throw JsonSyntaxError("", where + ": invalid JSON (" + what + ")");
+  throw JsonSyntaxError("", "byte " + std::to_string(position) + ": invalid JSON (" + ex.what() + ")");
 }
 
 // ---- entry points -----------------------------------------------------------------------
 
-namespace {
-
-constexpr std::size_t kMaxNumberChars = 1000;
-
-// The characters of the input for nlohmann's iterator adapter, checked on the way: a number
-// of more than kMaxNumberChars characters ends the input (and is reported as such). glibc's
-// strtod, which the parser calls, takes time quadratic in the digits: a number of a million
-// digits took minutes. JSON needs no more than 17 significant digits for a double.
-class CheckedChars {
- public:
-  explicit CheckedChars(std::streambuf* sb) : sb_(sb) { advance(); }
-  int current() const { return cur_; }
-  void advance() {
-    cur_ = sb_->sbumpc();
-    if (cur_ == std::char_traits<char>::eof()) return;
-    const char c = static_cast<char>(cur_);
-    if (c == '\n') ++line_, col_ = 0;
-    else ++col_;
-    // nlohmann's lexer takes a NUL byte for the end of the input: remember where it was, so
-    // that the error names it instead of "unexpected end of input".
-    if (c == '\0' && !in_string_ && !nul_) nul_ = true, nul_line_ = line_, nul_col_ = col_;
-    if (in_string_) {
-      if (escape_) escape_ = false;
-      else if (c == '\\') escape_ = true;
-      else if (c == '"') in_string_ = false;
-    } else if (c == '"') {
-      in_string_ = true, run_ = 0;
-    } else if ((c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.' || c == 'e' || c == 'E') {
-      if (++run_ > kMaxNumberChars) too_long_ = true, cur_ = std::char_traits<char>::eof();
-    } else {
-      run_ = 0;
-    }
-  }
-  void throwIfNul() const {
-    if (nul_)
-      throw JsonSyntaxError("", "line " + std::to_string(nul_line_) + ", column " + std::to_string(nul_col_) +
-                                    ": invalid JSON (a NUL byte)");
-  }
-  void throwIfTooLong() const {
-    if (too_long_)
-      throw JsonSyntaxError("", "line " + std::to_string(line_) + ", column " + std::to_string(col_) +
-                                    ": invalid JSON (a number longer than " + std::to_string(kMaxNumberChars) +
-                                    " characters)");
-  }
-
- private:
-  std::streambuf* sb_;
-  int cur_ = 0;
-  std::size_t run_ = 0, line_ = 1, col_ = 0;
-  std::size_t nul_line_ = 0, nul_col_ = 0;
-  bool in_string_ = false, escape_ = false, too_long_ = false, nul_ = false;
-};
-
-struct CheckedIterator {
-  using iterator_category = std::input_iterator_tag;
-  using value_type = char;
-  using difference_type = std::ptrdiff_t;
-  using pointer = const char*;
-  using reference = char;
-  CheckedChars* src = nullptr;  // null: the end
-  char operator*() const { return static_cast<char>(src->current()); }
-  CheckedIterator& operator++() {
-    src->advance();
-    return *this;
-  }
-  CheckedIterator operator++(int) {
-    CheckedIterator old = *this;
-    src->advance();
-    return old;
-  }
-  bool atEnd() const { return !src || src->current() == std::char_traits<char>::eof(); }
-  bool operator==(const CheckedIterator& o) const { return atEnd() == o.atEnd(); }
-  bool operator!=(const CheckedIterator& o) const { return !(*this == o); }
-};
-
-// A read-only stream buffer over text in memory (no copy).
-struct MemoryBuf : std::streambuf {
-  explicit MemoryBuf(std::string_view t) {
-    char* p = const_cast<char*>(t.data());  // only read
-    setg(p, p, p + t.size());
-  }
-};
-
-void run(std::streambuf* sb, JsonHandler& root, const JsonLimits& lim) {
+void readJson(std::istream& in, JsonHandler& root, const JsonLimits& lim) {
   JsonReader r(root, lim);
-  CheckedChars chars(sb);
-  try {
-    json::sax_parse(CheckedIterator{&chars}, CheckedIterator{}, &r);
-  } catch (const JsonSyntaxError&) {
-    chars.throwIfTooLong();
-    chars.throwIfNul();
-    throw;
-  } catch (const LoadError&) {
-    throw;
-  } catch (const json::exception& e) {
-    chars.throwIfTooLong();
-    chars.throwIfNul();
-    std::string what = e.what();
-    const auto pos = what.find("] ");
-    if (pos != std::string::npos) what = what.substr(pos + 2);
-    throw JsonSyntaxError("", "invalid JSON (" + what + ")");
-  }
+  parseJson(*in.rdbuf(), r);
 }
-}  // namespace
-
-void readJson(std::istream& in, JsonHandler& root, const JsonLimits& lim) { run(in.rdbuf(), root, lim); }
 void readJson(std::string_view text, JsonHandler& root, const JsonLimits& lim) {
-  MemoryBuf buf(text);
-  run(&buf, root, lim);
+  JsonReader r(root, lim);
+  parseJson(text, r);
 }
 
 }  // namespace scaffold::core

@@ -1,4 +1,4 @@
-// Streaming JSON reading in linear time and bounded memory. nlohmann-json's SAX parser (no
+// Streaming JSON reading in linear time and bounded memory. core/json_lexer's parser (no
 // DOM, no callback re-scans) drives a tree of handlers, one per expected value, which check
 // and store what they expect as it arrives. Nesting, object sizes and duplicate keys are
 // checked by the reader; each handler checks its own counts, so an oversized or pathological

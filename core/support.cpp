@@ -19,6 +19,18 @@ struct ScaledCloud {
   template <class BBox>
   bool kdtree_get_bbox(BBox&) const { return false; }
 };
+// The nearest point other than `self` below an initial bound on its squared distance (which
+// must exceed the true one: then `worst` ends as that distance).
+struct NearestOther {
+  std::size_t self;
+  double worst;
+  double worstDist() const { return worst; }
+  bool full() const { return true; }
+  bool addPoint(double d2, std::size_t i) {
+    if (i != self && d2 < worst) worst = d2;
+    return true;
+  }
+};
 using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, ScaledCloud>, ScaledCloud,
                                                   kObsDim, std::size_t>;
 }  // namespace
@@ -62,17 +74,28 @@ std::vector<double> nearestNeighbourDistances(const ObsMatrix& Z, const InvBandw
   Tree tree(kObsDim, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
   tree.buildIndex();
   // The searches are independent (each writes its own entry), so threads split them and the
-  // result does not depend on their number.
+  // result does not depend on their number. Each starts with the distance to the point's
+  // neighbours in recording order as its bound: along a trajectory that is near the nearest
+  // distance, so the search prunes from its first node instead of after its first leaves.
+  // The bound is a little above that distance, so the tree still finds and measures the
+  // nearest point itself: the same distance as an unbounded search, bit for bit.
   const auto search = [&](std::size_t begin, std::size_t end) {
     for (std::size_t c = begin; c < end; ++c) {
-      if (cloud.owner[c] == n) continue;
-      std::size_t idx[2];
-      double d2[2];
-      const std::size_t found = tree.knnSearch(&cloud.pts[c * kObsDim], 2, idx, d2);
-      double best = std::numeric_limits<double>::infinity();
-      for (std::size_t j = 0; j < found; ++j)
-        if (idx[j] != c) best = std::min(best, d2[j]);
-      out[cloud.owner[c]] = std::sqrt(std::max(0.0, best));
+      const std::size_t i = cloud.owner[c];
+      if (i == n) continue;
+      double bound = std::numeric_limits<double>::infinity();
+      for (std::size_t j : {i - 1, i + 1}) {
+        if (j >= n) continue;  // i - 1 wraps around for i = 0
+        double d2 = 0;
+        for (int k = 0; k < kObsDim; ++k) {
+          const double diff = row(i)[k] - row(j)[k];
+          d2 += diff * diff;
+        }
+        bound = std::min(bound, d2);
+      }
+      NearestOther result{c, bound * (1 + 1e-9) + std::numeric_limits<double>::min()};
+      tree.findNeighbors(result, &cloud.pts[c * kObsDim], nanoflann::SearchParams());
+      out[i] = std::sqrt(std::max(0.0, result.worst));
     }
   };
   if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));

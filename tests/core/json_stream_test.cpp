@@ -110,7 +110,7 @@ TEST(JsonStream, LimitsAreCheckedAsValuesArrive) {
 }
 
 TEST(JsonStream, SyntaxErrorsGiveLineAndColumnAndAByteOrderMarkIsSkipped) {
-  EXPECT_EQ(domError("{\n  \"a\": 1,\n  \"b\" 2}").rfind("/: line 3, column 7: invalid JSON (syntax error", 0), 0u);
+  EXPECT_EQ(domError("{\n  \"a\": 1,\n  \"b\" 2}").rfind("/: line 3, column 7: invalid JSON (unexpected '2'", 0), 0u);
   EXPECT_EQ(domError("\xEF\xBB\xBF{\"a\": 1}"), "");
   EXPECT_NE(domError("[1, 2").find("unexpected end of input"), std::string::npos);
   EXPECT_NE(domError("[1] [2]").find("invalid JSON"), std::string::npos);  // one value only

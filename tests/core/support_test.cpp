@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 using namespace scaffold::core;
 
@@ -88,6 +89,41 @@ TEST(Support, NearestNeighbourDistancesWithDuplicatesMatchBruteForce) {
   }
   EXPECT_EQ(d[0], 0.0);
   EXPECT_NEAR(d[96], std::sqrt(1e-6 * s.sum()), 1e-12);
+}
+
+// Practice runs: laps of one loop with noise, and a jump between runs. A point's nearest
+// neighbour is often on another lap rather than next in time (the search's starting bound),
+// and the distances are exactly brute force's (scaled first, summed in dimension order).
+TEST(Support, NearestNeighbourDistancesAlongLapsAreExact) {
+  const int n = 3000;
+  ObsMatrix Z(n, kObsDim);
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0, 0.01);
+  for (int i = 0; i < n; ++i) {
+    const double t = 2 * M_PI * (i % 700) / 700.0 + (i >= 2100 ? 3.0 : 0.0);  // the last run starts elsewhere
+    for (int k = 0; k < kObsDim; ++k) Z(i, k) = std::sin(t * (1 + k % 3) + k) + noise(rng);
+  }
+  InvBandwidth s;
+  s << 4, 1, 0.5, 2, 1, 8;
+  const auto d = nearestNeighbourDistances(Z, s, 2);
+  ASSERT_EQ(d.size(), static_cast<std::size_t>(n));
+  int elsewhere = 0;  // points whose nearest neighbour is not next to them in time
+  for (int i = 0; i < n; ++i) {
+    double best = HUGE_VAL;
+    int arg = -1;
+    for (int j = 0; j < n; ++j) {
+      if (j == i) continue;
+      double acc = 0;
+      for (int k = 0; k < kObsDim; ++k) {
+        const double diff = Z(i, k) * std::sqrt(s[k]) - Z(j, k) * std::sqrt(s[k]);
+        acc += diff * diff;
+      }
+      if (acc < best) best = acc, arg = j;
+    }
+    elsewhere += std::abs(arg - i) > 1;
+    ASSERT_EQ(d[static_cast<std::size_t>(i)], std::sqrt(best)) << "row " << i;
+  }
+  EXPECT_GT(elsewhere, n / 4);
 }
 
 // 150,000 identical points: O(n^2) before (20,000 took 2 s), now a sort. Guarded by the ctest

@@ -14,7 +14,7 @@ add_library(fuzz_core STATIC
   ${ROOT}/core/operators.cpp ${ROOT}/core/selection.cpp ${ROOT}/core/learner.cpp ${ROOT}/core/history.cpp
   ${ROOT}/core/trace.cpp ${ROOT}/core/session.cpp
   ${ROOT}/core/csv.cpp ${ROOT}/core/stats.cpp ${ROOT}/core/atomic_file.cpp ${ROOT}/core/json_util.cpp
-  ${ROOT}/core/session_read.cpp ${ROOT}/core/session_history.cpp ${ROOT}/core/session_settings.cpp ${ROOT}/core/json_stream.cpp ${ROOT}/core/input_file.cpp ${ROOT}/core/atomic_folder.cpp
+  ${ROOT}/core/session_read.cpp ${ROOT}/core/session_history.cpp ${ROOT}/core/session_settings.cpp ${ROOT}/core/json_stream.cpp ${ROOT}/core/json_lexer.cpp ${ROOT}/core/input_file.cpp ${ROOT}/core/atomic_folder.cpp
   ${ROOT}/sim/track.cpp)
 target_include_directories(fuzz_core PUBLIC ${ROOT})
 set_source_files_properties(${ROOT}/core/lwl_kernel.cpp PROPERTIES COMPILE_OPTIONS "-Wno-psabi")
