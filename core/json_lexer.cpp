@@ -68,15 +68,22 @@ class Parser {
   std::size_t offset() const { return base_ + static_cast<std::size_t>(p_ - start_); }
 
   // ---- errors -------------------------------------------------------------------------
-  [[noreturn]] void failAtOffset(std::size_t at, const std::string& problem) const {
-    throw JsonSyntaxError("", "line " + std::to_string(line_) + ", column " + std::to_string(at - line_start_ + 1) +
+  [[noreturn]] static void failAt(std::size_t line, std::size_t column, const std::string& problem) {
+    throw JsonSyntaxError("", "line " + std::to_string(line) + ", column " + std::to_string(column) +
                                   ": invalid JSON (" + problem + ")");
+  }
+  // At the byte at offset `at` on the current line.
+  [[noreturn]] void failAtOffset(std::size_t at, const std::string& problem) const {
+    failAt(line_, at - line_start_ + 1, problem);
   }
   // At the byte peek() returned (or the end of the input when it returned -1).
   [[noreturn]] void fail(int c, const std::string& expected) const {
-    if (c < 0) {
+    if (c < 0) {  // at the last byte, which may be the newline that ended the line before
       const std::size_t end = offset();
-      failAtOffset(end > line_start_ ? end - 1 : end, "unexpected end of input; expected " + expected);
+      const std::string problem = "unexpected end of input; expected " + expected;
+      if (end > line_start_) failAtOffset(end - 1, problem);
+      if (line_ > 1) failAt(line_ - 1, line_start_ - previous_line_start_, problem);
+      failAt(1, 1, problem);  // an empty input
     }
     if (c == 0) failAtOffset(offset(), "a NUL byte");
     failAtOffset(offset(), "unexpected " + describe(c) + "; expected " + expected);
@@ -102,6 +109,7 @@ class Parser {
         } else if (c == '\n') {
           ++p_;
           ++line_;
+          previous_line_start_ = line_start_;
           line_start_ = offset();
         } else {
           return;
@@ -394,6 +402,7 @@ class Parser {
   const char* start_ = nullptr;  // the byte at offset base_
   std::size_t base_ = 0;
   std::size_t line_ = 1, line_start_ = 0;  // line number and offset of its first byte
+  std::size_t previous_line_start_ = 0;
   std::vector<char> stack_;                // '[' or '{' for each open container
   std::string str_;
   std::string token_;  // number_float's token string: receivers here do not read it

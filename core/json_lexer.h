@@ -7,7 +7,9 @@
 // 0.35-0.5 s to parse. This one scans a buffer of the input directly and converts numbers with
 // std::from_chars (correctly rounded, so the doubles are the same as strtod's). What it accepts
 // and the values it gives are nlohmann's (tests/core/json_lexer_test.cpp compares the two on
-// edge cases and on mutated documents); the wording of its syntax errors is its own.
+// edge cases and on mutated documents), with one exception: a NUL byte after the value is
+// refused, where nlohmann takes it for the end of the input and ignores what follows. The
+// wording of its syntax errors is its own.
 //
 // Errors: JsonSyntaxError("", "line L, column C: invalid JSON (problem)"), L and C 1-based,
 // C counted in bytes, at the byte where the problem was found (at the last byte for an

@@ -11,6 +11,7 @@
 
 #include "core/atomic_file.h"
 #include "core/csv.h"
+#include "core/json_lexer.h"
 #include "core/json_stream.h"
 #include "core/session.h"
 #include "sim/track.h"
@@ -115,7 +116,7 @@ static void BM_ImportIdentical(benchmark::State& st) {
 BENCHMARK(BM_ImportIdentical)->Arg(150000)->Unit(benchmark::kMillisecond);
 
 // The parsers compared on the 34 MB session text, each visiting every value: nlohmann's DOM
-// parse, nlohmann's SAX (no DOM; what the loaders use), simdjson's On-Demand API.
+// parse, nlohmann's SAX, core/json_lexer (what the loaders use) and simdjson's On-Demand API.
 namespace {
 struct CountingSax : nlohmann::json_sax<nlohmann::json> {
   std::size_t n = 0;
@@ -168,6 +169,17 @@ static void BM_ParseNlohmannSax(benchmark::State& st) {
   st.SetBytesProcessed(static_cast<std::int64_t>(text.size() * st.iterations()));
 }
 BENCHMARK(BM_ParseNlohmannSax)->Unit(benchmark::kMillisecond);
+
+static void BM_ParseScaffold(benchmark::State& st) {
+  const std::string& text = sessionText(130000);
+  for (auto _ : st) {
+    CountingSax h;
+    core::parseJson(std::string_view(text), h);
+    benchmark::DoNotOptimize(h.n);
+  }
+  st.SetBytesProcessed(static_cast<std::int64_t>(text.size() * st.iterations()));
+}
+BENCHMARK(BM_ParseScaffold)->Unit(benchmark::kMillisecond);
 
 static void BM_ParseSimdjsonOnDemand(benchmark::State& st) {
   const simdjson::padded_string text(sessionText(130000));

@@ -62,7 +62,8 @@ std::string error(const std::string& text) {
 void expectSameAsNlohmann(const std::string& text) {
   json ours;
   const std::string err = parseOurs(text, ours);
-  const bool theirs_ok = json::accept(text);
+  // nlohmann's one difference (see json_lexer.h): it accepts a value followed by a NUL.
+  const bool theirs_ok = json::accept(text) && text.find('\0') == std::string::npos;
   ASSERT_EQ(err.empty(), theirs_ok) << "input: " << testing::PrintToString(text) << "\nours: " << err;
   json streamed;
   const std::string streamed_err = parseOurs(text, streamed, true);
@@ -100,6 +101,11 @@ TEST(JsonLexer, AcceptsAndRefusesWhatNlohmannDoesOnEdgeCases) {
   };
   for (const char* c : cases) expectSameAsNlohmann(c);
   expectSameAsNlohmann(std::string("[1,\0 2]", 7));
+  // The one difference: nlohmann stops reading at a NUL byte, so it accepts what follows a
+  // value and a NUL; this parser reads to the end and refuses the NUL.
+  EXPECT_TRUE(json::accept(std::string("[1]\0x", 5)));
+  EXPECT_EQ(error(std::string("[1]\0x", 5)), "/: line 1, column 4: invalid JSON (a NUL byte)");
+  EXPECT_EQ(error(std::string("{\"a\": 1}\n\0", 10)), "/: line 2, column 1: invalid JSON (a NUL byte)");
   expectSameAsNlohmann(std::string("\"a\0b\"", 5));
 }
 
@@ -109,7 +115,7 @@ TEST(JsonLexer, AgreesWithNlohmannOnMutatedDocuments) {
       R"( "ok": [true, false, null], "nested": {"a": {"b": []}, "c": ""}})",
       "[\"\xc3\xa9\xe2\x82\xac\xf0\x9f\x98\x80\", -9223372036854775808, 1.7976931348623157e308, 4.9e-324, {\"\": 0}]",
   };
-  const std::string alphabet = std::string("{}[]\",:\\ \n\t0123456789eE+-.tfnulrsa/bu\xff\xc3\xa9\xed\xa0\x80\xf4\x8f", 53) +
+  const std::string alphabet =std::string("{}[]\",:\\ \n\t0123456789eE+-.tfnulrsa/bu\xff\xc3\xa9\xed\xa0\x80\xf4\x8f", 53) +
                                std::string(1, '\0');
   std::mt19937 rng(20261217);
   int accepted = 0;
@@ -127,7 +133,7 @@ TEST(JsonLexer, AgreesWithNlohmannOnMutatedDocuments) {
     }
     expectSameAsNlohmann(t);
     if (::testing::Test::HasFailure()) return;  // one input is enough to read
-    accepted += json::accept(t) ? 1 : 0;
+    accepted += error(t).empty() ? 1 : 0;
   }
   EXPECT_GT(accepted, 1000);  // the mutations also give valid documents, so values are compared too
 }
@@ -171,6 +177,10 @@ TEST(JsonLexer, ErrorsNameLineColumnAndProblem) {
   EXPECT_EQ(error("[tru]"), "/: line 1, column 5: invalid JSON (unexpected ']'; expected the literal true)");
   EXPECT_EQ(error("{\"v\": 1e999}"), "/: line 1, column 7: invalid JSON (number overflow: 1e999 is beyond the range of a double)");
   EXPECT_EQ(error("[\"\\ude00\"]"), "/: line 1, column 8: invalid JSON (a low surrogate (U+DC00 to U+DFFF) without a high one before it)");
+  // An input that ends with a newline ends at that newline, not on a line after it.
+  EXPECT_EQ(error("[1,\n"), "/: line 1, column 4: invalid JSON (unexpected end of input; expected a JSON value)");
+  EXPECT_EQ(error("\n\n"), "/: line 2, column 1: invalid JSON (unexpected end of input; expected a JSON value)");
+  EXPECT_EQ(error(""), "/: line 1, column 1: invalid JSON (unexpected end of input; expected a JSON value)");
   // Lines are counted across the stream's blocks.
   json out;
   const std::string many_lines = cat({"[", std::string(200000, '\n'), "1,]"});
