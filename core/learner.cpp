@@ -1,6 +1,10 @@
 #include "core/learner.h"
 
+#include <algorithm>
+#include <atomic>
 #include <cstdio>
+#include <exception>
+#include <thread>
 
 #include "core/selection.h"
 
@@ -213,6 +217,7 @@ void Learner::update(const TaskControl& control) {
   for (std::size_t j = 0; j < datasets_.size(); ++j) tunes += stale_[j] && tuneDue(j);
   if (selection_stale_ && selectionTuneDue()) ++tunes;
   double budget = cfg_.tune_budget;
+  rederiveUntuned(control);
   for (std::size_t j = 0; j < datasets_.size(); ++j) {
     if (!stale_[j]) continue;
     const bool due = tuneDue(j);
@@ -220,6 +225,38 @@ void Learner::update(const TaskControl& control) {
     tunes -= due;
   }
   if (selection_stale_) rederiveSelection(control, budget);
+}
+
+// The stale datasets that need no tuning, side by side: each one's policy and support model
+// depend on that dataset alone, so the threads change only the time (opening a saved session
+// derives every dataset, and its kd-tree builds and copies are serial within one dataset).
+// Largest first, each thread taking the next, so one large dataset does not wait behind small
+// ones. Tuning ones stay in order below: they share the work budget, and each uses every thread.
+void Learner::rederiveUntuned(const TaskControl& control) {
+  std::vector<std::size_t> todo;
+  for (std::size_t j = 0; j < datasets_.size(); ++j)
+    if (stale_[j] && !tuneDue(j)) todo.push_back(j);
+  std::stable_sort(todo.begin(), todo.end(),
+                   [&](std::size_t a, std::size_t b) { return datasets_[a].size() > datasets_[b].size(); });
+  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t threads = std::min<std::size_t>(todo.size(), control.threads > 0 ? static_cast<std::size_t>(control.threads) : hw);
+  std::atomic<std::size_t> next{0};
+  std::vector<std::exception_ptr> failed(threads);  // rethrown here: the first thread's first
+  const auto work = [&](std::size_t t) {
+    try {
+      double unused = 0;
+      for (std::size_t i; (i = next.fetch_add(1)) < todo.size();) rederive(todo[i], control, unused, 0);
+    } catch (...) {
+      failed[t] = std::current_exception();
+      next = todo.size();  // the others stop after their current dataset
+    }
+  };
+  std::vector<std::thread> pool;
+  for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work, t);
+  if (threads > 0) work(0);
+  for (auto& th : pool) th.join();
+  for (const auto& e : failed)
+    if (e) std::rethrow_exception(e);
 }
 
 std::string Learner::budgetNote() const {

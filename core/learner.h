@@ -151,6 +151,7 @@ class Learner {
  private:
   // budget: what is left of the update's tuning budget; a tune takes its share (divided among
   // tunes_left) and subtracts what it spent.
+  void rederiveUntuned(const TaskControl& control);
   void rederive(std::size_t j, const TaskControl& control, double& budget, int tunes_left);
   void rederiveSelection(const TaskControl& control, double& budget);
   bool tuneDue(std::size_t j) const;

@@ -65,22 +65,34 @@ core::Obs query(std::size_t i) {
   return z;
 }
 
-// Peak resident memory (bytes) of `scaffold ARGS...` run as its own process (0 if it failed).
+// Peak resident memory (bytes) of `scaffold ARGS...` run as its own process (0 if it failed),
+// as GNU time reports it. Not the rusage of a child forked from here: a forked child's peak
+// starts from this process's own resident pages (copied at the fork, kept across the exec), so
+// it counted the benchmark's memory, tens of MB of session texts, as the binary's.
 double binaryPeakBytes(const std::vector<std::string>& args) {
+  char report[] = "/tmp/scaffold_bench_peak_XXXXXX";
+  const int fd = mkstemp(report);
+  if (fd < 0) return 0;
+  close(fd);
   const pid_t pid = fork();
   if (pid < 0) return 0;
   if (pid == 0) {
-    std::vector<char*> argv{const_cast<char*>(SCAFFOLD_BINARY)};
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    std::vector<std::string> all = {"time", "-f", "%M", "-o", report, SCAFFOLD_BINARY};
+    all.insert(all.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (auto& a : all) argv.push_back(a.data());
     argv.push_back(nullptr);
     if (!std::freopen("/dev/null", "w", stdout)) _exit(127);
-    execv(SCAFFOLD_BINARY, argv.data());
+    execv("/usr/bin/time", argv.data());
     _exit(127);
   }
   int status = 0;
-  rusage ru{};
-  wait4(pid, &status, 0, &ru);
-  return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? static_cast<double>(ru.ru_maxrss) * 1024.0 : 0.0;
+  waitpid(pid, &status, 0);
+  double kb = 0;
+  std::ifstream in(report);
+  in >> kb;
+  std::remove(report);
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? kb * 1024.0 : 0.0;
 }
 
 const std::vector<std::int64_t> kSizes = {1000, 5000, 20000, 100000, 500000};

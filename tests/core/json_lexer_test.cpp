@@ -115,7 +115,7 @@ TEST(JsonLexer, AgreesWithNlohmannOnMutatedDocuments) {
       R"( "ok": [true, false, null], "nested": {"a": {"b": []}, "c": ""}})",
       "[\"\xc3\xa9\xe2\x82\xac\xf0\x9f\x98\x80\", -9223372036854775808, 1.7976931348623157e308, 4.9e-324, {\"\": 0}]",
   };
-  const std::string alphabet =std::string("{}[]\",:\\ \n\t0123456789eE+-.tfnulrsa/bu\xff\xc3\xa9\xed\xa0\x80\xf4\x8f", 53) +
+  const std::string alphabet = std::string("{}[]\",:\\ \n\t0123456789eE+-.tfnulrsa/bu\xff\xc3\xa9\xed\xa0\x80\xf4\x8f") +
                                std::string(1, '\0');
   std::mt19937 rng(20261217);
   int accepted = 0;

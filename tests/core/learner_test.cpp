@@ -294,3 +294,43 @@ TEST(Learner, AnUpdateSharesItsTuningBudgetAndNamesTheTunesItCut) {
   EXPECT_TRUE(unbounded.budgetCutTunes().empty());
   for (int j = 0; j < 3; ++j) EXPECT_EQ(unbounded.bandwidth(j).s, l.bandwidth(j).s) << j;
 }
+
+// Datasets that need no tuning are derived side by side: the policies and support models do
+// not depend on the number of threads, and equal those derived one dataset at a time.
+TEST(Learner, UntunedDatasetsDeriveTheSameOnAnyNumberOfThreads) {
+  const auto make = [] {
+    Learner l({"left", "straight", "right"}, LearnerConfig{});
+    std::mt19937 g(5);
+    std::normal_distribution<double> n(0, 0.3);
+    for (int j = 0; j < l.datasetCount(); ++j) {
+      Dataset d;
+      for (int i = 0; i < 200 + 150 * j; ++i) {  // sizes differ, so threads finish out of order
+        DataPoint p;
+        for (int k = 0; k < kObsDim; ++k) p.z[k] = n(g) + 0.01 * i;
+        p.a = Act(std::sin(p.z[0]), std::cos(p.z[1]));
+        d.points.push_back(p);
+      }
+      l.setDataset(j, d);
+      l.setBandwidth(j, {InvBandwidth::Constant(1.5 + j), d.size(), true});
+    }
+    l.setSelectionBandwidth({InvBandwidth::Constant(2.0), l.totalPoints(), true});
+    return l;
+  };
+  Learner one = make(), four = make(), each = make();
+  one.update(TaskControl{1, nullptr});
+  four.update(TaskControl{4, nullptr});
+  for (int j = 0; j < each.datasetCount(); ++j) each.update(PolicyId::dataset(j));
+  for (int j = 0; j < one.datasetCount(); ++j) {
+    for (const Learner* l : {&four, &each}) {
+      EXPECT_EQ(l->support(j).lambda, one.support(j).lambda) << j;
+      EXPECT_EQ(l->support(j).mu, one.support(j).mu) << j;
+      EXPECT_EQ(l->support(j).sigma, one.support(j).sigma) << j;
+    }
+    EXPECT_GT(one.support(j).mu, 0) << j;  // a real model, not the empty one
+    for (int q = 0; q < 5; ++q) {
+      const Obs z = Obs::Constant(0.1 * q);
+      EXPECT_EQ(four.predict(j, z).a, one.predict(j, z).a);
+      EXPECT_EQ(four.predict(j, z).nn_distance, one.predict(j, z).nn_distance);
+    }
+  }
+}
