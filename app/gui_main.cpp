@@ -9,6 +9,7 @@
 #include "app/cli_common.h"
 #include "core/atomic_file.h"
 #include "ui/main_window.h"
+#include "ui/media.h"
 
 namespace scaffold::app {
 
@@ -191,6 +192,9 @@ int runScreenshot(int argc, char** argv) {
   } catch (const core::WriteError& e) {
     std::cerr << "scaffold screenshot: " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const ui::media::ModuleMissing& e) {  // the installation, not the input
+    std::cerr << "scaffold screenshot: " << e.what() << "\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "scaffold screenshot: internal error: " << e.what() << "\n";
     return 1;

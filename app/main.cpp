@@ -10,6 +10,7 @@
 #include "core/atomic_file.h"
 #include "core/csv.h"
 #include "core/input_file.h"
+#include "ui/media.h"
 
 using namespace scaffold::app;
 
@@ -93,6 +94,9 @@ int main(int argc, char** argv) {
   } catch (const scaffold::core::CsvError& e) {
     std::cerr << "scaffold " << cmd << ": " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const scaffold::ui::media::ModuleMissing& e) {  // the installation, not the input
+    std::cerr << "scaffold " << cmd << ": " << e.what() << "\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "scaffold " << cmd << ": internal error: " << e.what() << "\n";
     return 1;

@@ -44,7 +44,9 @@ const Api* load(std::string& error) {
     if (a && a->version == kApiVersion) return a;
     tried += file + (a ? ": a module of another version" : ": not a Scaffold media module");
   }
-  error = "cannot load the media module that writes PNG images and videos (" + tried + ")";
+  error = "cannot load the media module that writes PNG images and videos (" + tried +
+          "): the installation is incomplete; put scaffold_media.so beside the scaffold binary, or set "
+          "SCAFFOLD_MEDIA_MODULE to its path";
   return nullptr;
 }
 }  // namespace
@@ -52,7 +54,7 @@ const Api* load(std::string& error) {
 const Api& api() {
   static std::string error;
   static const Api* const a = load(error);
-  if (!a) throw std::runtime_error(error);
+  if (!a) throw ModuleMissing(error);
   return *a;
 }
 

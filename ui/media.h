@@ -5,6 +5,7 @@
 #pragma once
 #include <memory>
 #include <opencv2/core.hpp>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -36,9 +37,14 @@ inline constexpr int kApiVersion = 1;
 // The module exports this C symbol: `const Api* scaffold_media_api()`.
 inline constexpr const char* kEntryPoint = "scaffold_media_api";
 
+// The module cannot be opened: the installation is incomplete (not a problem of the input).
+struct ModuleMissing : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 // The module, opened on first use: from $SCAFFOLD_MEDIA_MODULE if set, else beside the
-// executable, else where the build put it. Throws std::runtime_error naming the file tried and
-// the loader's reason.
+// executable, else where the build put it. Throws ModuleMissing naming each file tried, the
+// loader's reason and what to do.
 const Api& api();
 
 // Convenience wrappers that throw std::runtime_error naming `path`.

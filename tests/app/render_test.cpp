@@ -115,11 +115,15 @@ TEST(Render, MissingMediaModuleIsNamedAndWritesNothing) {
   const int st = std::system(("env -u DISPLAY SCAFFOLD_MEDIA_MODULE=/nonexistent/scaffold_media.so " + std::string(SCAFFOLD_BINARY) +
                               " render " + fixedSession().string() + " --out " + out.string() + " --size 64x48 2>" + err.string())
                                  .c_str());
-  EXPECT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) != 0);
+  EXPECT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 1);  // the installation, not the input (2)
   std::ifstream f(err);
   const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("cannot load the media module"), std::string::npos) << text;
   EXPECT_NE(text.find("/nonexistent/scaffold_media.so: no such file"), std::string::npos) << text;
+  // Said as what it is, with what to do: not an "internal error".
+  EXPECT_EQ(text.find("internal error"), std::string::npos) << text;
+  EXPECT_NE(text.find("put scaffold_media.so beside the scaffold binary, or set SCAFFOLD_MEDIA_MODULE"), std::string::npos)
+      << text;
   EXPECT_FALSE(fs::exists(out));
 }
 
