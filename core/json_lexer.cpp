@@ -29,9 +29,11 @@ std::string describe(int c) {
 }
 
 // strtod in the "C" locale, whatever locale the program runs in (Qt sets the user's).
+// (Should the "C" locale object not be made, plain strtod: right unless the locale's decimal
+// point is not '.'.)
 double strtodC(const char* s) {
   static const locale_t c_locale = newlocale(LC_ALL_MASK, "C", locale_t{});
-  return strtod_l(s, nullptr, c_locale);
+  return c_locale ? strtod_l(s, nullptr, c_locale) : std::strtod(s, nullptr);
 }
 
 class Parser {
