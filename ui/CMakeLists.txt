@@ -1,5 +1,5 @@
 # The GL scene renderer has no Qt: the headless renderer (OSMesa) shares it.
-add_library(scaffold_render STATIC scene_renderer.cpp)
+add_library(scaffold_render STATIC scene_renderer.cpp track_layer.cpp)
 target_link_libraries(scaffold_render PUBLIC scaffold_sim)
 
 # Headless rendering through OSMesa (no Qt, no display).

@@ -1,5 +1,7 @@
 #include "ui/scene_renderer.h"
 
+#include "ui/track_layer.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -8,7 +10,7 @@ namespace scaffold::ui {
 
 namespace {
 // GL constants (compatibility profile), so that no GL header is needed.
-constexpr unsigned kLines = 0x0001, kLineStrip = 0x0003, kTriangleFan = 0x0006, kPoints = 0x0000, kTriangles = 0x0004;
+constexpr unsigned kLines = 0x0001, kLineStrip = 0x0003, kTriangleFan = 0x0006, kPoints = 0x0000;
 constexpr unsigned kColorBufferBit = 0x00004000, kProjection = 0x1701, kModelview = 0x1700;
 constexpr unsigned kVertexArray = 0x8074, kColorArray = 0x8076, kFloat = 0x1406, kBlend = 0x0BE2;
 constexpr unsigned kSrcAlpha = 0x0302, kOneMinusSrcAlpha = 0x0303, kLineSmooth = 0x0B20, kPointSmooth = 0x0B10;
@@ -164,23 +166,6 @@ bool SceneRenderer::init(const GetProc& get) {
   return ok;
 }
 
-namespace {
-// Level of detail: a polyline's vertices closer than `min_d` (world units: about a pixel) to the
-// last kept one are dropped; the first and last are kept. The picture is the same to the pixel,
-// and llvmpipe's cost per antialiased primitive no longer scales with sub-pixel detail.
-std::vector<sim::Vec2> decimated(const std::vector<sim::Vec2>& pts, double min_d) {
-  if (pts.size() < 3) return pts;
-  std::vector<sim::Vec2> out{pts.front()};
-  const double m2 = min_d * min_d;
-  for (std::size_t i = 1; i + 1 < pts.size(); ++i) {
-    const double dx = pts[i].x - out.back().x, dy = pts[i].y - out.back().y;
-    if (dx * dx + dy * dy >= m2) out.push_back(pts[i]);
-  }
-  out.push_back(pts.back());
-  return out;
-}
-}  // namespace
-
 void SceneRenderer::strip(const std::vector<sim::Vec2>& pts, Rgba c, float width, unsigned mode) {
   if (pts.empty()) return;
   verts_.clear();
@@ -212,47 +197,14 @@ void SceneRenderer::draw(const Scene& s, const ViewTransform& v) {
   g.Enable(kLineSmooth);
   g.EnableClientState(kVertexArray);
   const double px = 1.0 / v.scale;  // one pixel in metres
-  if (s.track) {
-    const sim::Track& t = *s.track;
-    // Samples to draw: about every 3 pixels (the chord error of a turn of radius R at spacing h
-    // is h^2 / 8R: a fraction of a pixel), plus the last one and those at region edges.
-    const auto &L = t.leftBorder(), &R = t.rightBorder();
-    const auto& S = t.samples();
-    const double h = S.size() > 1 ? std::max(1e-9, S[1].s - S[0].s) : 1.0;
-    const std::size_t stride = std::max<std::size_t>(1, static_cast<std::size_t>(3 * px / h));
-    std::vector<std::size_t> keep;
-    for (std::size_t i = 0; i < L.size(); ++i) {
-      bool edge = i + 1 == L.size() || i % stride == 0;
-      for (const auto& [name, r] : t.regions())
-        for (const double b : {r.from, r.to})
-          edge = edge || (S[i].s < b && i + 1 < S.size() && S[i + 1].s >= b) || (i > 0 && S[i - 1].s < b && S[i].s >= b);
-      if (edge) keep.push_back(i);
+  if (s.track)
+    for (const Stroke& k : trackStrokes(*s.track, s.highlight_region, px)) {
+      if (k.xy.empty()) continue;
+      g.Color4f(k.r, k.g, k.b, k.a);
+      g.LineWidth(k.width);
+      g.VertexPointer(2, kFloat, 0, k.xy.data());
+      g.DrawArrays(k.mode, 0, static_cast<int>(k.xy.size() / 2));
     }
-    // Asphalt: a triangle strip between the borders, drawn as triangles.
-    std::vector<sim::Vec2> tri;
-    for (std::size_t k = 0; k + 1 < keep.size(); ++k) {
-      const std::size_t i = keep[k], j = keep[k + 1];
-      tri.insert(tri.end(), {L[i], R[i], L[j], R[i], R[j], L[j]});
-    }
-    strip(tri, asphaltColour(), 1, kTriangles);
-    // Regions: a tinted band along their stretch.
-    for (const auto& [name, r] : t.regions()) {
-      std::vector<sim::Vec2> band;
-      for (std::size_t k = 0; k + 1 < keep.size(); ++k) {
-        const std::size_t i = keep[k], j = keep[k + 1];
-        if (S[i].s < r.from || S[i].s >= r.to) continue;
-        band.insert(band.end(), {L[i], R[i], L[j], R[i], R[j], L[j]});
-      }
-      strip(band, regionTint(name, name == s.highlight_region), 1, kTriangles);
-    }
-    strip(decimated(L, 3 * px), {0.25f, 0.25f, 0.25f, 1}, 2, kLineStrip);
-    strip(decimated(R, 3 * px), {0.25f, 0.25f, 0.25f, 1}, 2, kLineStrip);
-    strip(decimated(t.leftCollision(), 3 * px), {0.6f, 0.3f, 0.3f, 0.5f}, 1, kLineStrip);
-    strip(decimated(t.rightCollision(), 3 * px), {0.6f, 0.3f, 0.3f, 0.5f}, 1, kLineStrip);
-    const auto st = t.lineAt(t.startS()), fi = t.lineAt(t.finishS());
-    strip({st.first, st.second}, {0.0f, 0.65f, 0.0f, 1}, 4, kLines);
-    strip({fi.first, fi.second}, {0.8f, 0.0f, 0.8f, 1}, 4, kLines);
-  }
   // Support map: a wide translucent band along the centreline, coloured per sample.
   if (!s.support_map.empty()) {
     verts_.clear(), cols_.clear();
@@ -340,11 +292,27 @@ void SceneRenderer::draw(const Scene& s, const ViewTransform& v) {
       }
     }
     const int n = static_cast<int>(verts_.size() / 2);
+    // The line joining the dots, less the segments that lie inside both of their opaque dots
+    // (ends at most 2 px apart: the 1.5 px line then stays over a pixel inside the 4 px dots'
+    // antialiased rims), which the dots would paint over.
+    std::vector<float> lv, lc;
+    const double hidden2 = (2.0 * px) * (2.0 * px);
+    for (int k = 0; k + 1 < n; ++k) {
+      const float *a = &verts_[2 * static_cast<std::size_t>(k)], *ca = &cols_[4 * static_cast<std::size_t>(k)];
+      const double dx = a[2] - a[0], dy = a[3] - a[1];
+      if (dx * dx + dy * dy <= hidden2 && ca[3] == 1 && ca[7] == 1) continue;
+      lv.insert(lv.end(), a, a + 4);
+      lc.insert(lc.end(), ca, ca + 8);
+    }
     g.EnableClientState(kColorArray);
+    g.LineWidth(1.5f);
+    if (!lv.empty()) {
+      g.ColorPointer(4, kFloat, 0, lc.data());
+      g.VertexPointer(2, kFloat, 0, lv.data());
+      g.DrawArrays(kLines, 0, static_cast<int>(lv.size() / 2));
+    }
     g.ColorPointer(4, kFloat, 0, cols_.data());
     g.VertexPointer(2, kFloat, 0, verts_.data());
-    g.LineWidth(1.5f);
-    g.DrawArrays(kLineStrip, 0, n);
     g.Enable(kPointSmooth);
     g.PointSize(4.0f);
     g.DrawArrays(kPoints, 0, n);

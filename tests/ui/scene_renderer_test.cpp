@@ -227,3 +227,33 @@ TEST(SceneDrawing, TakeoverStepsAreRingedDotsOnThePath) {
   // On the robot's steps, 4 px beside the path is the ground.
   for (int i : {n / 6, 5 * n / 6}) EXPECT_LT(rgbDistance(at(i, 4), ground), 0.1);
 }
+
+TEST(SceneDrawing, DotsCloseEnoughToHideTheirJoiningLineLookAsIfItWereDrawn) {
+  // The line joining opaque dots at most 2 px apart is not drawn. Dots a hair from opaque
+  // (alpha 1 - 1e-7, the same in 8 bits) have their line drawn: the pictures must agree. (They
+  // differ from 3 px apart: not drawing the line there fails this test.)
+  const int w = 400, h = 200;
+  ui::ViewTransform v;
+  v.width = w, v.height = h, v.scale = 50, v.cx = 0.013, v.cy = -0.021;
+  for (const double gap_px : {1.3, 1.6, 1.99}) {
+    cv::Mat img[2];
+    for (int line = 0; line < 2; ++line) {
+      ui::Scene s;
+      s.heading_ticks = false;
+      int k = 0;
+      // A wavy path, its colour changing every 7 dots.
+      for (double x = -3.5; x <= 3.5; x += gap_px / v.scale, ++k) {
+        Rgba c = ui::supportColour((k / 7) % 4, 3);
+        if (line) c.a = 1 - 1e-7f;
+        s.path.push_back({static_cast<float>(x), static_cast<float>(0.4 * std::sin(2 * x)), 0.0f, c, false});
+      }
+      ui::OffscreenRenderer r(w, h);
+      img[line] = r.render(s, v);
+    }
+    cv::Mat d;
+    cv::absdiff(img[0], img[1], d);
+    double worst = 0;
+    cv::minMaxLoc(d.reshape(1), nullptr, &worst);
+    EXPECT_LE(worst, 1) << "at " << gap_px << " px apart";
+  }
+}
