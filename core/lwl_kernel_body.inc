@@ -39,16 +39,27 @@ typedef double v8du __attribute__((vector_size(64), aligned(8)));  // unaligned 
 
 [[gnu::always_inline]] inline double sumLanes(v8d v) { return ((v[0] + v[1]) + (v[2] + v[3])) + ((v[4] + v[5]) + (v[6] + v[7])); }
 
-// d for one block of 8 rows from 8 contiguous values per column.
-[[gnu::always_inline]] inline v8d blockDistances(const double* const* z, std::size_t b, const v8d* q, const v8d* s) {
-  // s_k (z_k - q_k)^2 summed over k in order (as multiply-adds where the copy has FMA).
-  v8d t = load(z[0] + b) - q[0];
-  v8d acc = s[0] * (t * t);
-  for (int k = 1; k < kObsDim; ++k) {
-    t = load(z[k] + b) - q[k];
+// The terms k in [from, to) of d for one block of 8 rows (8 contiguous values per column),
+// added to acc in order. Each term is >= 0, so with rounding to nearest the sum never
+// decreases as terms are added: a partial sum already at a threshold says the whole one is.
+[[gnu::always_inline]] inline v8d addTerms(const double* const* z, std::size_t b, const v8d* q, const v8d* s, int from,
+                                           int to, v8d acc) {
+  for (int k = from; k < to; ++k) {
+    const v8d t = load(z[k] + b) - q[k];
     acc = acc + s[k] * (t * t);
   }
   return acc;
+}
+
+[[gnu::always_inline]] inline v8d firstTerm(const double* const* z, std::size_t b, const v8d* q, const v8d* s) {
+  const v8d t = load(z[0] + b) - q[0];
+  return s[0] * (t * t);
+}
+
+// d for one block of 8 rows: s_k (z_k - q_k)^2 summed over k in order (as multiply-adds where
+// the copy has FMA).
+[[gnu::always_inline]] inline v8d blockDistances(const double* const* z, std::size_t b, const v8d* q, const v8d* s) {
+  return addTerms(z, b, q, s, 1, kObsDim, firstTerm(z, b, q, s));
 }
 
 Nearest distances(const Columns& c, const double* qp, const double* sp, double* d, std::size_t skip_begin,
@@ -151,13 +162,26 @@ int smallestK(const Columns& c, const double* qp, const double* sp, int k, doubl
     }
   };
   // Four blocks at a time: one test of their lane-wise minimum against the threshold, so the
-  // horizontal test (a serial chain) is paid once per 32 rows.
+  // horizontal test (a serial chain) is paid once per 32 rows. The test is made first on the
+  // sums of the first kPartial terms: once k rows are held most blocks are already beyond
+  // the k-th smallest there, and the other columns are not read.
+  constexpr int kPartial = 3;
+  const auto below = [&](v8d a, v8d b2, v8d c2, v8d d2) __attribute__((always_inline)) {
+    const v8d m01 = a < b2 ? a : b2, m23 = c2 < d2 ? c2 : d2;
+    return anyLane((m01 < m23 ? m01 : m23) < splat(thr));
+  };
   const std::size_t full4 = skipping ? 0 : n / (4 * kLanes) * (4 * kLanes);
   for (std::size_t b = 0; b < full4; b += 4 * kLanes) {
-    const v8d d0 = blockDistances(c.z, b, q, s), d1 = blockDistances(c.z, b + kLanes, q, s);
-    const v8d d2 = blockDistances(c.z, b + 2 * kLanes, q, s), d3 = blockDistances(c.z, b + 3 * kLanes, q, s);
-    const v8d m01 = d0 < d1 ? d0 : d1, m23 = d2 < d3 ? d2 : d3;
-    if (!anyLane((m01 < m23 ? m01 : m23) < splat(thr))) continue;
+    v8d d0 = addTerms(c.z, b, q, s, 1, kPartial, firstTerm(c.z, b, q, s));
+    v8d d1 = addTerms(c.z, b + kLanes, q, s, 1, kPartial, firstTerm(c.z, b + kLanes, q, s));
+    v8d d2 = addTerms(c.z, b + 2 * kLanes, q, s, 1, kPartial, firstTerm(c.z, b + 2 * kLanes, q, s));
+    v8d d3 = addTerms(c.z, b + 3 * kLanes, q, s, 1, kPartial, firstTerm(c.z, b + 3 * kLanes, q, s));
+    if (!below(d0, d1, d2, d3)) continue;
+    d0 = addTerms(c.z, b, q, s, kPartial, kObsDim, d0);
+    d1 = addTerms(c.z, b + kLanes, q, s, kPartial, kObsDim, d1);
+    d2 = addTerms(c.z, b + 2 * kLanes, q, s, kPartial, kObsDim, d2);
+    d3 = addTerms(c.z, b + 3 * kLanes, q, s, kPartial, kObsDim, d3);
+    if (!below(d0, d1, d2, d3)) continue;
     offer(d0, b), offer(d1, b + kLanes), offer(d2, b + 2 * kLanes), offer(d3, b + 3 * kLanes);
   }
   for (std::size_t b = full4; b < full; b += kLanes) offer(blockDistances(c.z, b, q, s), b);

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -118,4 +119,45 @@ TEST(LwlKernel, HeldOutRangeAndPruning) {
   double out[3];
   kernel::weightedSums(c16, far.data(), 0.0, out);
   EXPECT_EQ(out[0], 8.0);  // the 8 rows at the minimum, each weight exactly 1
+}
+
+TEST(LwlKernel, SmallestKAreTheKSmallestDistancesBitForBitOnEveryIsa) {
+  // The k smallest found in one scan (with blocks left out by their first terms' sum) must be
+  // exactly the k smallest of every row's distance. Random rows, and rows laid in laps (a
+  // trajectory passing the query again and again, each pass nearer: many candidates).
+  IsaGuard guard;
+  scaffold::sim::Rng rng(11);
+  for (const kernel::Isa isa : {kernel::Isa::Base, kernel::Isa::Avx2, kernel::Isa::Avx512}) {
+    if (!kernel::setIsa(isa)) continue;
+    for (const std::size_t n : {1u, 7u, 31u, 32u, 33u, 100u, 1000u, 4099u}) {
+      for (const bool laps : {false, true}) {
+        Data d = randomData(n, 100 + n);
+        if (laps)
+          for (Eigen::Index i = 0; i < d.Z.rows(); ++i) {
+            const double t = 0.05 * static_cast<double>(i), lap = static_cast<double>(i / 97);
+            d.Z(i, 0) = std::cos(t) / (1 + lap), d.Z(i, 1) = std::sin(t), d.Z(i, 2) = 0.01 * lap;
+          }
+        const kernel::Columns c = columnsOf(d.Z, nullptr);
+        InvBandwidth s;
+        for (int k = 0; k < kObsDim; ++k) s[k] = std::exp2(rng.uniform(-4.0, 8.0));
+        const Obs q = laps ? Obs(d.Z.row(static_cast<Eigen::Index>(n / 2)).transpose() * 0.999) : Obs(Obs::Constant(0.2));
+        std::vector<double> all(n);
+        for (const auto& [skip_b, skip_e] : {std::pair<std::size_t, std::size_t>{0, 0}, {n / 3, n / 2}}) {
+          kernel::distances(c, q.data(), s.data(), all.data(), skip_b, skip_e);
+          std::vector<double> sorted;
+          for (std::size_t i = 0; i < n; ++i)
+            if (i < skip_b || i >= skip_e) sorted.push_back(all[i]);
+          std::sort(sorted.begin(), sorted.end());
+          for (const int k : {1, 5, 64}) {
+            double best[64];
+            const int m = kernel::smallestK(c, q.data(), s.data(), k, best, skip_b, skip_e);
+            ASSERT_EQ(static_cast<std::size_t>(m), std::min<std::size_t>(static_cast<std::size_t>(k), sorted.size()));
+            for (int j = 0; j < m; ++j)
+              ASSERT_EQ(best[j], sorted[static_cast<std::size_t>(j)])
+                  << kernel::isaName(isa) << " n " << n << (laps ? " laps" : " random") << " k " << k << " rank " << j;
+          }
+        }
+      }
+    }
+  }
 }
