@@ -145,7 +145,7 @@ int smallestK(const Columns& c, const double* qp, const double* sp, int k, doubl
   const v8d lo = splat(static_cast<double>(skip_begin)), hi = splat(static_cast<double>(skip_end));
   const bool skipping = skip_end > skip_begin;
   int m = 0;
-  double thr = HUGE_VAL;  // the k-th smallest so far (+inf until k are held)
+  double thr = HUGE_VAL;  // the k-th smallest so far (until k are held: +inf, or the bound)
   auto offer = [&](v8d acc, std::size_t b) __attribute__((always_inline)) {
     if (skipping) {
       const v8d idx = lane + static_cast<double>(b);
@@ -161,6 +161,16 @@ int smallestK(const Columns& c, const double* qp, const double* sp, int k, doubl
       if (m == k) thr = best[k - 1];
     }
   };
+  // The result does not depend on the order rows are offered in. Rows recorded along a path
+  // come nearer to the query pass after pass, and each comes in as a new k-th smallest; so
+  // first every 16th block is offered, and the k-th smallest of those (a bound: k rows lie
+  // within it) starts the scan, which takes every row up to that bound and then tightens it.
+  constexpr std::size_t kSampleStride = 16 * kLanes;
+  if (full >= 4 * kSampleStride) {
+    for (std::size_t b = 0; b < full; b += kSampleStride) offer(blockDistances(c.z, b, q, s), b);
+    thr = m == k ? std::nextafter(thr, HUGE_VAL) : HUGE_VAL;
+    m = 0;
+  }
   // Four blocks at a time: one test of their lane-wise minimum against the threshold, so the
   // horizontal test (a serial chain) is paid once per 32 rows. The test is made first on the
   // sums of the first kPartial terms: once k rows are held most blocks are already beyond
