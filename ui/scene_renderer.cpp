@@ -10,7 +10,7 @@ namespace scaffold::ui {
 
 namespace {
 // GL constants (compatibility profile), so that no GL header is needed.
-constexpr unsigned kLines = 0x0001, kLineStrip = 0x0003, kTriangleFan = 0x0006, kPoints = 0x0000;
+constexpr unsigned kLines = 0x0001, kLineStrip = 0x0003, kTriangleFan = 0x0006, kPoints = 0x0000, kTriangles = 0x0004;
 constexpr unsigned kColorBufferBit = 0x00004000, kProjection = 0x1701, kModelview = 0x1700;
 constexpr unsigned kVertexArray = 0x8074, kColorArray = 0x8076, kFloat = 0x1406, kBlend = 0x0BE2;
 constexpr unsigned kSrcAlpha = 0x0302, kOneMinusSrcAlpha = 0x0303, kLineSmooth = 0x0B20, kPointSmooth = 0x0B10;
@@ -197,14 +197,36 @@ void SceneRenderer::draw(const Scene& s, const ViewTransform& v) {
   g.Enable(kLineSmooth);
   g.EnableClientState(kVertexArray);
   const double px = 1.0 / v.scale;  // one pixel in metres
-  if (s.track)
-    for (const Stroke& k : trackStrokes(*s.track, s.highlight_region, px)) {
-      if (k.xy.empty()) continue;
-      g.Color4f(k.r, k.g, k.b, k.a);
-      g.LineWidth(k.width);
-      g.VertexPointer(2, kFloat, 0, k.xy.data());
-      g.DrawArrays(k.mode, 0, static_cast<int>(k.xy.size() / 2));
+  if (s.track) {
+    // Consecutive strokes of one kind and width in one draw call, with a colour per vertex
+    // (strips as their segments): GL keeps the primitives' order within a call, so blending
+    // is the same, and a software rasterizer pays its cost per call once per group.
+    const std::vector<Stroke> strokes = trackStrokes(*s.track, s.highlight_region, px);
+    g.EnableClientState(kColorArray);
+    for (std::size_t i = 0; i < strokes.size();) {
+      const bool tri = strokes[i].mode == kTriangles;
+      const float width = strokes[i].width;
+      verts_.clear(), cols_.clear();
+      for (; i < strokes.size() && (strokes[i].mode == kTriangles) == tri && strokes[i].width == width; ++i) {
+        const Stroke& k = strokes[i];
+        const std::size_t n = k.xy.size() / 2;
+        const auto put = [&](std::size_t j) {
+          verts_.push_back(k.xy[2 * j]), verts_.push_back(k.xy[2 * j + 1]);
+          cols_.insert(cols_.end(), {k.r, k.g, k.b, k.a});
+        };
+        if (k.mode == kLineStrip)
+          for (std::size_t j = 0; j + 1 < n; ++j) put(j), put(j + 1);
+        else
+          for (std::size_t j = 0; j < n; ++j) put(j);
+      }
+      if (verts_.empty()) continue;
+      g.LineWidth(width);
+      g.ColorPointer(4, kFloat, 0, cols_.data());
+      g.VertexPointer(2, kFloat, 0, verts_.data());
+      g.DrawArrays(tri ? kTriangles : kLines, 0, static_cast<int>(verts_.size() / 2));
     }
+    g.DisableClientState(kColorArray);
+  }
   // Support map: a wide translucent band along the centreline, coloured per sample.
   if (!s.support_map.empty()) {
     verts_.clear(), cols_.clear();
