@@ -125,6 +125,12 @@ std::vector<core::FeedbackItem> Teacher::critique(const View& v) const {
                         : outside          ? op(a, b, 7, "tighten")
                                            : op(a, b, 7, "loosen");
       cands.push_back({2.0 + std::max(maxlat, heading_out ? std::abs(lat_ahead) : 0.0) / free_half, it});
+    } else if (vmean > cfg_.fast_fraction * vgood) {
+      // Faster than the teacher would drive here, in any run: a person who asks for speed
+      // where the robot dawdles also asks it to slow down where it races (before a turn
+      // most of all); in turns at the same radius.
+      const bool turn = std::abs(meanCurv(a, b)) >= 0.05;
+      cands.push_back({1.0 + (vmean / vgood - 1.0), turn ? op(a, b, 6, "dec") : op(a, b, 3, "dec")});
     } else if (v.outcome == core::Outcome::Success && vmean < cfg_.slow_fraction * vgood) {
       // Too slow for this stretch: faster; in turns keep the radius (adjust both). Only once
       // the run reaches the finish: first get it round, then make it fast.

@@ -33,6 +33,7 @@ struct TeacherConfig {
   double lateral_accel = 2.0;    // m/s^2
   double preview = 1.5;          // m
   double slow_fraction = 0.85;   // a stretch below this fraction of the good speed is "too slow"
+  double fast_fraction = 1.15;   // ... above this fraction "too fast" (the same margin above)
   double border_fraction = 0.6;  // |lateral offset| above this fraction of the free half width is "too close"
   double heading_lookahead = 0.5;  // s: the border rule also reads the offset this far ahead along the heading
   int window = 30;               // steps (1 s): the length of a feedback segment

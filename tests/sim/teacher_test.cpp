@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "core/operators.h"
 
@@ -94,6 +95,34 @@ TEST(Teacher, ASlowCompleteRunIsMadeFasterWhereItIsSlowest) {
   EXPECT_EQ(items[1], op(30, 59, 3, "inc"));
   // At the good speed there is nothing to say.
   EXPECT_TRUE(t.critique(straightRun(120, 0.05, 3.0, core::Outcome::Success)).empty());
+}
+
+TEST(Teacher, ARunThatRacesIsSlowedWhereItDoesInTurnsAtTheSameRadius) {
+  const sim::Teacher t(lTrack());
+  // 3.6 m/s on the straight, where 3 m/s is good: above 1.15 of it in every window, so the
+  // first two windows get "slower" (operator 3 dec), whether or not the run got round.
+  auto items = t.critique(straightRun(120, 0.05, 3.6, core::Outcome::Success));
+  ASSERT_EQ(items.size(), 2u);
+  EXPECT_EQ(items[0], op(0, 29, 3, "dec"));
+  EXPECT_EQ(items[1], op(30, 59, 3, "dec"));
+  items = t.critique(straightRun(120, 0.05, 3.6, core::Outcome::Timeout));
+  ASSERT_EQ(items.size(), 2u);
+  EXPECT_EQ(items[1], op(0, 29, 3, "dec"));  // after the timeout's own item
+  // 3.4 m/s is within the margin: nothing to say.
+  EXPECT_TRUE(t.critique(straightRun(120, 0.05, 3.4, core::Outcome::Success)).empty());
+  // In the arc (radius 3 m: good speed sqrt(2 * 3) = 2.45 m/s), 3 m/s is too fast: slower at
+  // the same radius (operator 6 dec). The arc starts at (20, 0) heading +x, centre (20, 3).
+  sim::View arc{{}, core::Outcome::Success, sim::Course{20.0, 24.7, core::CourseId::full()}};
+  for (int i = 0; i < 46; ++i) {
+    const double phi = std::numbers::pi / 2 * i / 46;
+    arc.steps.push_back({20 + 3 * std::sin(phi), 3 - 3 * std::cos(phi), phi, 3.0, 1.0, 0});
+  }
+  items = t.critique(arc);
+  ASSERT_EQ(items.size(), 2u);
+  EXPECT_EQ(items[0], op(0, 29, 6, "dec"));
+  EXPECT_EQ(items[1], op(30, 45, 6, "dec"));
+  for (auto& st : arc.steps) st.v = 2.6, st.omega = 2.6 / 3;  // within 1.15 of 2.45
+  EXPECT_TRUE(t.critique(arc).empty());
 }
 
 TEST(Teacher, HeadingForABorderIsSteeredBackBeforeItIsReached) {
