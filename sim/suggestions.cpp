@@ -20,10 +20,10 @@ std::string format(const char* f, double a, double b = 0) {
   return buf;
 }
 
-// A speed-raising operator: 1, 3, 5 or 6 with "inc".
-bool raisesSpeed(const core::FeedbackItem& it) {
+// A speed-changing operator: 1, 3, 5 or 6 with "inc" (raising) or "dec" (lowering).
+bool changesSpeed(const core::FeedbackItem& it, const char* param) {
   if (it.credit || (it.op != 1 && it.op != 3 && it.op != 5 && it.op != 6)) return false;
-  return core::operatorTable()[static_cast<std::size_t>(it.op)].params[static_cast<std::size_t>(it.param)] == "inc";
+  return core::operatorTable()[static_cast<std::size_t>(it.op)].params[static_cast<std::size_t>(it.param)] == param;
 }
 }  // namespace
 
@@ -65,8 +65,10 @@ std::string reasonFor(const Teacher& teacher, const Track& track, const View& vi
   if (it.credit)
     return format("well driven, but %.0f of %.0f steps show thin data (orange or red): credit adds them as driven",
                   weak, len);
-  if (raisesSpeed(it))
+  if (changesSpeed(it, "inc"))
     return format("slower than a good speed here: %.1f m/s where %.1f m/s would do", vm, vg) + " on " + bend(k);
+  if (changesSpeed(it, "dec"))
+    return format("faster than a good speed here: %.1f m/s where %.1f m/s would do", vm, vg) + " on " + bend(k);
   const double gap = std::max(0.0, track.freeHalfWidth() - std::abs(maxlat));
   return (turn ? "came close to the " + side(maxlat) + " border of " + bend(k)
                : "drifted toward the " + side(maxlat) + " border of a straight") +

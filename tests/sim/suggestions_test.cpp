@@ -83,6 +83,16 @@ TEST(Suggestions, StoppedAndSlow) {
   EXPECT_EQ(out[0].reason, "slower than a good speed here: 1.0 m/s where 3.0 m/s would do on a straight");
 }
 
+TEST(Suggestions, TooFastOnAStraightAndInATurn) {
+  // 3.6 m/s on the first straight (good: 3 m/s), and 3 m/s in the arc (good: sqrt(2 * 3)).
+  auto out = suggest(run(2, 0.12, 120, 3.6, 0.0, core::Outcome::Success, nullptr));
+  ASSERT_FALSE(out.empty());
+  EXPECT_EQ(out[0].reason, "faster than a good speed here: 3.6 m/s where 3.0 m/s would do on a straight");
+  out = suggest(run(20.2, 0.1, 40, 3.0, 1.0, core::Outcome::Success, nullptr));
+  ASSERT_FALSE(out.empty());
+  EXPECT_EQ(out[0].reason, "faster than a good speed here: 3.0 m/s where 2.4 m/s would do on a left turn");
+}
+
 TEST(Suggestions, ANearMissAndThinData) {
   // A complete run at the good speed that swerves toward the right border (0.4 m off from
   // s = 4 m) and back, on the first straight. The teacher flags the 1 s window heading for the
