@@ -37,7 +37,7 @@ std::vector<std::size_t> keptVertices(const std::vector<const std::vector<sim::V
   // more and is shortened until it does not. A straight stretch becomes one segment.
   std::size_t k = 0;
   std::vector<sim::Vec2> dir(lines.size());
-  std::vector<double> reach(lines.size());
+  std::vector<double> reach(lines.size()), along(lines.size());
   const auto aim = [&](std::size_t from) {
     for (std::size_t l = 0; l < lines.size(); ++l) {
       const auto& p = *lines[l];
@@ -51,13 +51,13 @@ std::vector<std::size_t> keptVertices(const std::vector<const std::vector<sim::V
     bool stray = false;
     for (std::size_t l = 0; l < lines.size() && !stray; ++l) {
       const auto& p = *lines[l];
-      const double rx = p[i].x - p[k].x, ry = p[i].y - p[k].y, along = dir[l].x * rx + dir[l].y * ry;
+      const double rx = p[i].x - p[k].x, ry = p[i].y - p[k].y;
+      along[l] = dir[l].x * rx + dir[l].y * ry;
       // A zero direction (repeated vertices) keeps the next vertex.
-      stray = std::abs(dir[l].x * ry - dir[l].y * rx) > 3.8 * tol || along < reach[l] - tol || (dir[l].x == 0 && dir[l].y == 0);
+      stray = std::abs(dir[l].x * ry - dir[l].y * rx) > 3.8 * tol || along[l] < reach[l] - tol || (dir[l].x == 0 && dir[l].y == 0);
     }
     if (!stray)
-      for (std::size_t l = 0; l < lines.size(); ++l)
-        reach[l] = std::max(reach[l], dir[l].x * ((*lines[l])[i].x - (*lines[l])[k].x) + dir[l].y * ((*lines[l])[i].y - (*lines[l])[k].y));
+      for (std::size_t l = 0; l < lines.size(); ++l) reach[l] = std::max(reach[l], along[l]);
     if (stray && i - 1 > k) {
       std::size_t c = i - 1;
       while (c > k + 1 && chordError(lines, k, c) > tol) c = k + std::max<std::size_t>(1, (c - k) * 7 / 8);
