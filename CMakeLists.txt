@@ -16,6 +16,16 @@ option(SCAFFOLD_BUILD_BENCH "Build the Google Benchmark targets" ON)
 option(SCAFFOLD_NATIVE "Compile for the build machine's ISA (-march=native)" OFF)
 option(SCAFFOLD_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(SCAFFOLD_BUILD_UI "Build the Qt6 Widgets workstation" ON)
+# Sources compile in batches of 8 (unity builds): each file pulls in Eigen, nlohmann-json, Qt or
+# GoogleTest, whose parsing and template instantiation cost most of its compile time, and a
+# batch pays it once: a clean build is 2.6 times faster (README.md); an edit recompiles its
+# batch. Names private to a file (anonymous namespaces) must therefore be distinct within a
+# target. Files with their own compile options (the LWL kernel) are compiled alone.
+option(SCAFFOLD_UNITY "Compile each target's sources in batches (unity builds)" ON)
+if(SCAFFOLD_UNITY)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+endif()
 
 if(SCAFFOLD_NATIVE)
   add_compile_options(-march=native)

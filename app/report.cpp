@@ -12,12 +12,6 @@ namespace scaffold::app {
 
 namespace {
 
-const sim::PolicyEvaluation* find(const sim::ProtocolResult& r, const std::string& name) {
-  for (const auto& e : r.evaluations)
-    if (e.name == name) return &e;
-  return nullptr;
-}
-
 nlohmann::json opt(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
 
 // The paper's figures (Tables 3-6).
@@ -58,7 +52,6 @@ std::string pm(double m, double s, int prec = 1) {
   return buf;
 }
 
-const char* kPrims[] = {"left", "straight", "right"};
 
 }  // namespace
 
@@ -103,10 +96,10 @@ std::string reportMarkdown(const ReportInput& in) {
   o << "## Table 3: primitive policies on their regions\n\n";
   o << "| policy | completion % (ours) | paper | speed mean m/s (ours) | paper | efficiency s (ours) | paper |\n";
   o << "|---|---|---|---|---|---|---|\n";
-  for (const char* p : kPrims)
+  for (const std::string& p : sim::kPrimitives)
     for (const char* set : {"PD_I", "PF_F", "PD_F"}) {
       const std::string key = std::string(set) + "." + p;
-      const auto* e = find(r, key);
+      const auto* e = r.evaluation(key);
       if (!e) continue;
       const auto& pp = kPaperPrim.at(key);
       const auto& s = e->summary;
@@ -136,7 +129,7 @@ std::string reportMarkdown(const ReportInput& in) {
   o << "| policy | completion % (ours) | paper | speed mean (ours) | paper | speed max (ours) | paper | rot. max rad/s (ours) | paper |\n";
   o << "|---|---|---|---|---|---|---|---|---|\n";
   for (const char* k : {"SF_I", "SF_STAR", "SF_F", "SD_I", "SD_STAR", "SD_F"}) {
-    const auto* e = find(r, k);
+    const auto* e = r.evaluation(k);
     const auto& s = e->summary;
     const auto it = kPaperFull.find(k);
     const std::string name = it != kPaperFull.end() ? it->second.name : std::string("Demo* (equal practice)");
@@ -184,10 +177,10 @@ std::string reportMarkdown(const ReportInput& in) {
   o << ".\n\n" << reportFiguresMarkdown(in);
   // A reading generated from the figures: every statement is a comparison of numbers above.
   o << "## Reading\n\n";
-  const auto& sff = find(r, "SF_F")->summary;
-  const auto& star = find(r, "SF_STAR")->summary;
-  const auto& sdf = find(r, "SD_F")->summary;
-  const auto& sfi = find(r, "SF_I")->summary;
+  const auto& sff = r.evaluation("SF_F")->summary;
+  const auto& star = r.evaluation("SF_STAR")->summary;
+  const auto& sdf = r.evaluation("SD_F")->summary;
+  const auto& sfi = r.evaluation("SF_I")->summary;
   const auto& dF = r.development.at("SF_F");
   char buf[400];
   std::snprintf(buf, sizeof buf,
@@ -197,7 +190,7 @@ std::string reportMarkdown(const ReportInput& in) {
                 sff.speed_mean >= 2.3 ? "met" : "not met", dF.practice_runs, dF.practice_runs <= 159 ? "met" : "not met",
                 dF.datapoints, dF.datapoints <= 4503 ? "met" : "not met");
   o << buf;
-  const auto& sdstar = find(r, "SD_STAR")->summary;
+  const auto& sdstar = r.evaluation("SD_STAR")->summary;
   std::snprintf(buf, sizeof buf, "- At equal practice (%d runs): Demo* %.1f%% vs Feedback* %.1f%% — %s; datapoints %zu vs %zu (ratio %.2f; paper 8520 / 4503 = 1.89 at their final counts).\n",
                 r.development.at("SF_STAR").practice_runs, sdstar.completion_mean, star.completion_mean,
                 sdstar.completion_mean < star.completion_mean ? "feedback ahead" : "feedback not ahead",
@@ -212,13 +205,14 @@ std::string reportMarkdown(const ReportInput& in) {
   std::snprintf(buf, sizeof buf, "- Feedback on the full track %s completion over the initial scaffolded policy (SF_I %.1f%% -> SF_F %.1f%%); the paper went from 6.3%% to 97.5%%.\n",
                 sff.completion_mean > sfi.completion_mean ? "raised" : "did not raise", sfi.completion_mean, sff.completion_mean);
   o << buf;
-  for (const char* p : kPrims) {
-    const auto& b = find(r, std::string("PD_I.") + p)->summary;
-    const auto& f = find(r, std::string("PF_F.") + p)->summary;
-    const auto& m = find(r, std::string("PD_F.") + p)->summary;
+  for (const std::string& p : sim::kPrimitives) {
+    const auto& b = r.evaluation(std::string("PD_I.") + p)->summary;
+    const auto& f = r.evaluation(std::string("PF_F.") + p)->summary;
+    const auto& m = r.evaluation(std::string("PD_F.") + p)->summary;
     std::snprintf(buf, sizeof buf,
                   "- %s: feedback changed speed %.2f -> %.2f m/s and completion %.1f -> %.1f%%; more demonstrations gave %.2f m/s and %.1f%%.\n",
-                  p, b.speed_mean, f.speed_mean, b.completion_mean, f.completion_mean, m.speed_mean, m.completion_mean);
+                  p.c_str(), b.speed_mean, f.speed_mean, b.completion_mean, f.completion_mean, m.speed_mean,
+                  m.completion_mean);
     o << buf;
   }
   o << "- Differences from the paper have known sources: the teacher is a script with fixed rules, not the author; "

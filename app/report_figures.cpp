@@ -10,12 +10,10 @@ namespace scaffold::app {
 namespace {
 
 const sim::Summary& summary(const sim::ProtocolResult& r, const std::string& name) {
-  for (const auto& e : r.evaluations)
-    if (e.name == name) return e.summary;
+  if (const auto* e = r.evaluation(name)) return e->summary;
   throw std::logic_error("report figures: no evaluation " + name);
 }
 
-const char* const kPrims[] = {"left", "straight", "right"};
 
 // Figs. 4 and 5: the primitives on their regions, grouped by region.
 figures::BarChart primitives(const sim::ProtocolResult& r, bool speed) {
@@ -29,7 +27,7 @@ figures::BarChart primitives(const sim::ProtocolResult& r, bool speed) {
       {"PD_I", "Baseline (PD_I)"}, {"PF_F", "Feedback (PF_F)"}, {"PD_F", "More Demo (PD_F)"}};
   for (const auto& [set, name] : sets) {
     figures::BarSet b{name, {}, {}};
-    for (const char* p : kPrims) {
+    for (const std::string& p : sim::kPrimitives) {
       const auto& s = summary(r, std::string(set) + "." + p);
       b.value.push_back(speed ? s.speed_mean : s.completion_mean);
       b.err.push_back(speed ? s.speed_mean_std : s.completion_std);
@@ -132,7 +130,7 @@ void writeReportFigures(const ReportInput& in, const std::string& dir) {
     p.track = &in.track;
     p.runs = r.selection_runs;
     for (std::size_t i = 0; i < p.runs.size(); ++i) p.run_names.push_back(std::string(1, static_cast<char>('A' + i % 26)));
-    p.primitives = {kPrims[0], kPrims[1], kPrims[2]};
+    p.primitives = sim::kPrimitives;
     w->selection(p, stem("fig3_selection"), 300);
   }
 }

@@ -34,14 +34,6 @@ const sim::CurvePoint* firstReaching(const std::vector<sim::CurvePoint>& curve, 
   return nullptr;
 }
 
-namespace {
-const sim::PolicyEvaluation* find(const sim::ProtocolResult& r, const std::string& name) {
-  for (const auto& e : r.evaluations)
-    if (e.name == name) return &e;
-  return nullptr;
-}
-}  // namespace
-
 nlohmann::json methodsJson(const sim::ProtocolResult& r, const sim::EffortModel& m) {
   nlohmann::json out = nlohmann::json::array();
   for (const auto& mr : r.methods) {
@@ -69,7 +61,7 @@ std::string methodsMarkdown(const sim::ProtocolResult& r, const sim::EffortModel
        "stretches | take-overs | labels | driven s | teacher min | first >= 90 % at (runs, teacher min) |\n"
        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& mr : r.methods) {
-    const auto* e = find(r, mr.final_policy);
+    const auto* e = r.evaluation(mr.final_policy);
     const auto& dev = r.development.at(mr.final_policy);
     const sim::TeacherEffort& t = mr.effort;
     char buf[512];

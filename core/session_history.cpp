@@ -7,7 +7,8 @@
 
 namespace scaffold::core {
 
-namespace {
+// Named, not anonymous: HistoryReader::Impl (declared in the header) holds a RunEntry.
+namespace history_read {
 
 // ---- traces -----------------------------------------------------------------------------
 
@@ -277,13 +278,13 @@ class RunEntry final : public JsonHandler {
   bool has_trace_ = false, has_feedback_ = false;
 };
 
-}  // namespace
+}  // namespace history_read
 
 struct HistoryReader::Impl {
   Impl(std::vector<RunRecord>& runs, std::vector<RunFacts>& facts, const SessionLimits& lim, LoadTally& b)
       : lim(lim), run(runs, facts, lim, b) {}
   const SessionLimits& lim;
-  RunEntry run;
+  history_read::RunEntry run;
 };
 
 HistoryReader::HistoryReader(std::vector<RunRecord>& runs, std::vector<RunFacts>& facts, const SessionLimits& lim,

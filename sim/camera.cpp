@@ -10,7 +10,6 @@
 namespace scaffold::sim {
 
 namespace {
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 void addBorder(const std::vector<Vec2>& b, double spacing, BorderSide side, std::vector<cv::Point2d>& pts,
                std::vector<BorderSide>& sides) {

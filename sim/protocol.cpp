@@ -22,9 +22,13 @@ ProtocolConfig ProtocolConfig::quickConfig(std::uint64_t seed) {
   return c;
 }
 
-namespace {
+const PolicyEvaluation* ProtocolResult::evaluation(const std::string& name) const {
+  for (const auto& e : evaluations)
+    if (e.name == name) return &e;
+  return nullptr;
+}
 
-const std::vector<std::string> kPrimitives = {"left", "straight", "right"};
+namespace {
 
 core::CourseId regionOf(int j) { return core::CourseId::region(kPrimitives[static_cast<std::size_t>(j)]); }
 

@@ -82,8 +82,12 @@ struct PolicyEvaluation {
   std::vector<RunResult> runs;
 };
 
+// The paper's primitives, in order: the protocol's datasets and regions, the report's rows.
+inline const std::vector<std::string> kPrimitives = {"left", "straight", "right"};
+
 struct ProtocolResult {
   std::vector<PolicyEvaluation> evaluations;  // in report order
+  const PolicyEvaluation* evaluation(const std::string& name) const;  // null if absent
   // "PD_I" (the shared demonstrations), "PF_F.left", "PD_F.left", ..., "SF_F", "SF_STAR",
   // "SD_F", "SD_STAR", and the other methods' ("PA_F.left", "SA_F", ...)
   std::map<std::string, Development> development;

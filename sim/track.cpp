@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <stdexcept>
 #include <unordered_map>
 
@@ -21,7 +20,6 @@ const Region* Track::region(const std::string& name) const {
 
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 void buildSamples(const std::vector<Segment>& segs, Pose start, const TrackConfig& cfg, std::vector<TrackSample>& out,
                   double& length) {

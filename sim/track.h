@@ -7,10 +7,14 @@
 #pragma once
 #include <map>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <string>
 #include <vector>
 
 namespace scaffold::sim {
+
+// Radians per degree: track files and the camera's configuration give angles in degrees.
+inline constexpr double kDeg = std::numbers::pi / 180.0;
 
 struct Pose {
   double x = 0, y = 0, theta = 0;

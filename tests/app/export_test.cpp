@@ -22,19 +22,19 @@ namespace {
 using testfiles::Result;
 using testfiles::slurp;
 
-const fs::path& dir() {
+const fs::path& exportDir() {
   static const fs::path d = testfiles::freshDir("scaffold_export_test");
   return d;
 }
 
-Result run(const std::string& args) { return testfiles::run(SCAFFOLD_BINARY, dir(), args); }
+Result exportRun(const std::string& args) { return testfiles::run(SCAFFOLD_BINARY, exportDir(), args); }
 
 // A small session of the scripted teacher: demonstrations, practice with feedback, and (with
 // the default keep_full_traces of 5) older runs that keep only their path.
-const fs::path& session() {
+const fs::path& exportSession() {
   static const fs::path s = [] {
-    const fs::path p = dir() / "s.json";
-    const Result r = run("example --seed 2 --demos 1 --region-runs 1 --full-runs 2 --out " + p.string());
+    const fs::path p = exportDir() / "s.json";
+    const Result r = exportRun("example --seed 2 --demos 1 --region-runs 1 --full-runs 2 --out " + p.string());
     EXPECT_EQ(r.code, 0) << r.err;
     return p;
   }();
@@ -49,7 +49,7 @@ std::vector<std::string> split(const std::string& line) {
 }
 
 bool noTemporaries() {
-  for (const auto& e : fs::directory_iterator(dir()))
+  for (const auto& e : fs::directory_iterator(exportDir()))
     if (e.path().filename().string().find(".tmp-") != std::string::npos) return false;
   return true;
 }
@@ -57,19 +57,19 @@ bool noTemporaries() {
 }  // namespace
 
 TEST(Export, CsvOfOneDatasetIsTheDefault) {
-  const core::Session s = core::loadSession(session().string());
-  const Result r = run("export " + session().string() + " --dataset left");
+  const core::Session s = core::loadSession(exportSession().string());
+  const Result r = exportRun("export " + exportSession().string() + " --dataset left");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.out, core::datasetToCsv(s.datasets.at(0)));
-  const Result none = run("export " + session().string());
+  const Result none = exportRun("export " + exportSession().string());
   EXPECT_EQ(none.code, 2);
   EXPECT_NE(none.err.find("--dataset"), std::string::npos) << none.err;
 }
 
 TEST(Export, CsvRunsHasOneRowPerStepOfEveryFullTraceRun) {
-  const core::Session s = core::loadSession(session().string());
-  const fs::path out = dir() / "runs.csv";
-  const Result r = run("export " + session().string() + " --format csv-runs --out " + out.string());
+  const core::Session s = core::loadSession(exportSession().string());
+  const fs::path out = exportDir() / "runs.csv";
+  const Result r = exportRun("export " + exportSession().string() + " --format csv-runs --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.err;
   std::istringstream in(slurp(out));
   std::string line;
@@ -107,18 +107,18 @@ TEST(Export, CsvRunsHasOneRowPerStepOfEveryFullTraceRun) {
 }
 
 TEST(Export, RobomimicIsTheSameBytesEachTimeAndLeavesNoTemporary) {
-  const fs::path a = dir() / "a.hdf5", b = dir() / "b.hdf5";
-  const Result ra = run("export " + session().string() + " --format robomimic --out " + a.string());
+  const fs::path a = exportDir() / "a.hdf5", b = exportDir() / "b.hdf5";
+  const Result ra = exportRun("export " + exportSession().string() + " --format robomimic --out " + a.string());
   ASSERT_EQ(ra.code, 0) << ra.err;
   EXPECT_NE(ra.err.find("left out"), std::string::npos) << ra.err;  // names the runs without a full trace
-  const Result rb = run("export " + session().string() + " --format robomimic --out " + b.string());
+  const Result rb = exportRun("export " + exportSession().string() + " --format robomimic --out " + b.string());
   ASSERT_EQ(rb.code, 0) << rb.err;
   const std::string bytes = slurp(a);
   EXPECT_EQ(bytes.substr(0, 8), std::string("\x89HDF\r\n\x1a\n", 8));  // the HDF5 signature
   EXPECT_EQ(bytes, slurp(b));
   // Replacing an existing file keeps its permission bits.
   ::chmod(a.c_str(), 0640);
-  ASSERT_EQ(run("export " + session().string() + " --format robomimic --out " + a.string()).code, 0);
+  ASSERT_EQ(exportRun("export " + exportSession().string() + " --format robomimic --out " + a.string()).code, 0);
   struct stat st {};
   ASSERT_EQ(::stat(a.c_str(), &st), 0);
   EXPECT_EQ(st.st_mode & 0777, 0640u);
@@ -127,18 +127,21 @@ TEST(Export, RobomimicIsTheSameBytesEachTimeAndLeavesNoTemporary) {
 }
 
 TEST(Export, RefusesOutputsThatAreNotRegularFiles) {
-  const fs::path fifo = dir() / "fifo", folder = dir() / "folder", link = dir() / "null-link";
+  const fs::path fifo = exportDir() / "fifo", folder = exportDir() / "folder", link = exportDir() / "null-link";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   fs::create_directories(folder);
   fs::create_symlink("/dev/null", link);
   for (const std::string format : {"robomimic", "csv-runs"}) {
-    const Result f = run("export " + session().string() + " --format " + format + " --out " + fifo.string());
+    const Result f =
+        exportRun("export " + exportSession().string() + " --format " + format + " --out " + fifo.string());
     EXPECT_EQ(f.code, 2) << f.err;
     EXPECT_NE(f.err.find(fifo.string() + ": is a FIFO"), std::string::npos) << f.err;
-    const Result d = run("export " + session().string() + " --format " + format + " --out " + folder.string());
+    const Result d =
+        exportRun("export " + exportSession().string() + " --format " + format + " --out " + folder.string());
     EXPECT_EQ(d.code, 2) << d.err;
     EXPECT_NE(d.err.find(folder.string() + ": is a folder"), std::string::npos) << d.err;
-    const Result l = run("export " + session().string() + " --format " + format + " --out " + link.string());
+    const Result l =
+        exportRun("export " + exportSession().string() + " --format " + format + " --out " + link.string());
     EXPECT_EQ(l.code, 2) << l.err;
     EXPECT_NE(l.err.find("symbolic link to /dev/null, which is a character device"), std::string::npos) << l.err;
   }
@@ -147,21 +150,21 @@ TEST(Export, RefusesOutputsThatAreNotRegularFiles) {
   EXPECT_TRUE(S_ISCHR(st.st_mode));  // still the device
   EXPECT_TRUE(fs::is_fifo(fifo));
   EXPECT_TRUE(fs::is_empty(folder));
-  const Result missing = run("export " + session().string() + " --format robomimic --out " +
-                             (dir() / "no-such-folder" / "x.hdf5").string());
+  const Result missing = exportRun("export " + exportSession().string() + " --format robomimic --out " +
+                             (exportDir() / "no-such-folder" / "x.hdf5").string());
   EXPECT_EQ(missing.code, 2);
   EXPECT_NE(missing.err.find("cannot create a temporary file"), std::string::npos) << missing.err;
   EXPECT_TRUE(noTemporaries());
 }
 
 TEST(Export, RefusesUnknownFormatsAndMisplacedOptions) {
-  const Result f = run("export " + session().string() + " --format parquet --out x");
+  const Result f = exportRun("export " + exportSession().string() + " --format parquet --out x");
   EXPECT_EQ(f.code, 2);
   EXPECT_NE(f.err.find("unknown --format \"parquet\""), std::string::npos) << f.err;
-  const Result out = run("export " + session().string() + " --format robomimic");
+  const Result out = exportRun("export " + exportSession().string() + " --format robomimic");
   EXPECT_EQ(out.code, 2);
   EXPECT_NE(out.err.find("--out"), std::string::npos) << out.err;
-  const Result ds = run("export " + session().string() + " --format robomimic --dataset left --out x.hdf5");
+  const Result ds = exportRun("export " + exportSession().string() + " --format robomimic --dataset left --out x.hdf5");
   EXPECT_EQ(ds.code, 2);
   EXPECT_NE(ds.err.find("--dataset is for --format csv"), std::string::npos) << ds.err;
   EXPECT_FALSE(fs::exists("x.hdf5"));

@@ -15,24 +15,23 @@ using core::ActionMode;
 using core::CourseId;
 
 namespace {
-const sim::Arena& arena() { return test::paperArena(); }
 
 sim::EpisodeResult supervised(sim::Controller& robot, const CourseId& c, std::uint64_t seed, sim::Supervisor** out,
                               sim::Demonstrator& hands) {
   static std::unique_ptr<sim::Supervisor> gate;
-  gate = std::make_unique<sim::Supervisor>(arena().track(), robot, hands);
+  gate = std::make_unique<sim::Supervisor>(test::paperArena().track(), robot, hands);
   *out = gate.get();
-  return arena().run(c, *gate, seed);
+  return test::paperArena().run(c, *gate, seed);
 }
 }  // namespace
 
 TEST(Supervisor, TakesOverARobotHeadingOffTheTrackAndHandsBack) {
   const CourseId straight = CourseId::region("straight");
   test::ConstantController veer({core::Act(0.8, 0.5)});  // always turns left: off a straight
-  const sim::EpisodeResult alone = arena().run(straight, veer, 3);
+  const sim::EpisodeResult alone = test::paperArena().run(straight, veer, 3);
   ASSERT_EQ(alone.outcome, core::Outcome::OffTrack);
 
-  sim::Demonstrator hands(arena().track(), arena().course(straight), 3);
+  sim::Demonstrator hands(test::paperArena().track(), test::paperArena().course(straight), 3);
   sim::Supervisor* gate = nullptr;
   const sim::EpisodeResult r = supervised(veer, straight, 3, &gate, hands);
   EXPECT_NE(r.outcome, core::Outcome::OffTrack);
@@ -68,8 +67,8 @@ TEST(Supervisor, TakesOverARobotHeadingOffTheTrackAndHandsBack) {
 
 TEST(Supervisor, LeavesAGoodDriverAlone) {
   const CourseId left = CourseId::region("left");
-  sim::Demonstrator driver(arena().track(), arena().course(left), 5);
-  sim::Demonstrator hands(arena().track(), arena().course(left), 6);
+  sim::Demonstrator driver(test::paperArena().track(), test::paperArena().course(left), 5);
+  sim::Demonstrator hands(test::paperArena().track(), test::paperArena().course(left), 6);
   sim::Supervisor* gate = nullptr;
   const sim::EpisodeResult r = supervised(driver, left, 5, &gate, hands);
   EXPECT_EQ(r.outcome, core::Outcome::Success);
@@ -80,7 +79,7 @@ TEST(Supervisor, LeavesAGoodDriverAlone) {
 // Drives as the demonstrator does, then brakes to a halt at step 90.
 struct Brakes : sim::Controller {
   sim::Demonstrator driver;
-  explicit Brakes(const CourseId& c) : driver(arena().track(), arena().course(c), 5) {}
+  explicit Brakes(const CourseId& c) : driver(test::paperArena().track(), test::paperArena().course(c), 5) {}
   void begin() override { driver.begin(); }
   sim::Decision decide(const core::Obs& z, int step, const sim::Pose& p) override {
     sim::Decision d = driver.decide(z, step, p);
@@ -92,8 +91,8 @@ struct Brakes : sim::Controller {
 TEST(Supervisor, TakesOverARobotThatIsStopping) {
   const CourseId left = CourseId::region("left");  // the good driver of LeavesAGoodDriverAlone
   Brakes brakes(left);
-  EXPECT_EQ(arena().run(left, brakes, 5).outcome, core::Outcome::Stopped);  // 1 s after braking
-  sim::Demonstrator hands(arena().track(), arena().course(left), 2);
+  EXPECT_EQ(test::paperArena().run(left, brakes, 5).outcome, core::Outcome::Stopped);  // 1 s after braking
+  sim::Demonstrator hands(test::paperArena().track(), test::paperArena().course(left), 2);
   sim::Supervisor* gate = nullptr;
   const sim::EpisodeResult r = supervised(brakes, left, 5, &gate, hands);
   // Step 90's command shows in the pose of step 91, seen 6 frames late (97); slow for
@@ -119,16 +118,16 @@ TEST(DaggerLabels, AreTheDemonstratorsWishAtEveryThirdVisitedPose) {
 }
 
 TEST(Teaching, TakeOverStepsOfARecordedPracticeRunBecomeData) {
-  sim::Teaching t(arena(), {core::Learner({"left", "straight", "right"}, {}), {}});
+  sim::Teaching t(test::paperArena(), {core::Learner({"left", "straight", "right"}, {}), {}});
   const CourseId straight = CourseId::region("straight");
   EXPECT_THROW(t.recordPractice(core::PolicyId::dataset(1), straight, 1, {}), std::runtime_error);  // no data
-  sim::Demonstrator d(arena().track(), arena().course(straight), 8);
+  sim::Demonstrator d(test::paperArena().track(), test::paperArena().course(straight), 8);
   t.demonstrate(straight, 8, d);
   t.update();
   sim::LearnedPolicy robot(t.learner(), core::PolicyId::dataset(1));
-  sim::Demonstrator hands(arena().track(), arena().course(straight), 9);
-  sim::Supervisor gate(arena().track(), robot, hands);
-  sim::EpisodeResult r = arena().run(straight, gate, 4);
+  sim::Demonstrator hands(test::paperArena().track(), test::paperArena().course(straight), 9);
+  sim::Supervisor gate(test::paperArena().track(), robot, hands);
+  sim::EpisodeResult r = test::paperArena().run(straight, gate, 4);
   // Mark a known stretch as taken over, whatever the gate did.
   for (auto& st : r.trace) st.mode = ActionMode::Robot;
   for (int i = 10; i < 25; ++i) r.trace[static_cast<std::size_t>(i)].mode = ActionMode::Intervention;
@@ -147,10 +146,10 @@ TEST(Teaching, TakeOverStepsOfARecordedPracticeRunBecomeData) {
 }
 
 TEST(Teaching, LabelsGoOnTheLatestPracticeRun) {
-  sim::Teaching t(arena(), {core::Learner({"left", "straight", "right"}, {}), {}});
+  sim::Teaching t(test::paperArena(), {core::Learner({"left", "straight", "right"}, {}), {}});
   const CourseId straight = CourseId::region("straight");
   EXPECT_THROW(t.giveLabels({{0, core::Act(1, 0)}}), std::runtime_error);
-  sim::Demonstrator d(arena().track(), arena().course(straight), 8);
+  sim::Demonstrator d(test::paperArena().track(), test::paperArena().course(straight), 8);
   t.demonstrate(straight, 8, d);
   t.update();
   const core::RunRecord& run = t.practise(straight, 5);

@@ -15,7 +15,6 @@ using core::ActionMode;
 using core::CourseId;
 
 namespace {
-const sim::Arena& arena() { return test::paperArena(); }
 
 void stepN(sim::Episode& e, sim::Controller& c, int n) {
   for (int i = 0; i < n && !e.done(); ++i) e.step(c.decide(e.observation(), e.stepIndex(), e.pose()));
@@ -29,7 +28,7 @@ TEST(LivePractice, TheRobotDrivesUntilThePersonTakesOverFromItsLastCommand) {
   sim::LivePractice live(std::move(robot));
   live.begin();
   EXPECT_EQ(r->begun, 1);
-  const auto e = arena().begin(CourseId::region("straight"), 5);
+  const auto e = test::paperArena().begin(CourseId::region("straight"), 5);
   // Keys while the robot drives change nothing.
   EXPECT_FALSE(live.press(sim::Key::Up));
   stepN(*e, live, 10);
@@ -78,21 +77,21 @@ TEST(LivePractice, TheRobotDrivesUntilThePersonTakesOverFromItsLastCommand) {
 }
 
 TEST(LivePractice, TheLearnedPolicysStepsAreItsPredictions) {
-  sim::Teaching t(arena(), {core::Learner({"left", "straight", "right"}, {}), {}});
+  sim::Teaching t(test::paperArena(), {core::Learner({"left", "straight", "right"}, {}), {}});
   const CourseId straight = CourseId::region("straight");
   for (std::uint64_t k = 0; k < 2; ++k) {
-    sim::Demonstrator hands(arena().track(), arena().course(straight), k);
+    sim::Demonstrator hands(test::paperArena().track(), test::paperArena().course(straight), k);
     t.demonstrate(straight, 40 + k, hands);
   }
   t.update();
   const core::PolicyId p = t.policyFor(straight);
   sim::LivePractice live(std::make_unique<sim::LearnedPolicy>(t.learner(), p));
   live.begin();
-  const auto e = arena().begin(straight, 8);
+  const auto e = test::paperArena().begin(straight, 8);
   stepN(*e, live, 20);
   // Same as the policy driving alone from the same seed (the episode's noise is seeded).
   sim::LearnedPolicy alone(t.learner(), p);
-  const sim::EpisodeResult whole = arena().run(straight, alone, 8);
+  const sim::EpisodeResult whole = test::paperArena().run(straight, alone, 8);
   ASSERT_GE(whole.trace.size(), 20u);
   for (std::size_t i = 0; i < 20; ++i) {
     const auto& s = e->trace()[i];

@@ -18,12 +18,13 @@ using core::PolicyId;
 namespace {
 const CourseId kLeft = CourseId::region("left"), kStraight = CourseId::region("straight");
 
-const sim::Arena& arena() { return test::paperArena(); }
 
-sim::Teaching fresh() { return sim::Teaching(arena(), {core::Learner({"left", "straight", "right"}, {}), {}}); }
+sim::Teaching fresh() {
+  return sim::Teaching(test::paperArena(), {core::Learner({"left", "straight", "right"}, {}), {}});
+}
 
 const core::RunRecord& demo(sim::Teaching& t, const CourseId& c, std::uint64_t seed, core::RouteCounts* added = nullptr) {
-  sim::Demonstrator hands(arena().track(), arena().course(c), seed);
+  sim::Demonstrator hands(test::paperArena().track(), test::paperArena().course(c), seed);
   return t.demonstrate(c, seed, hands, added);
 }
 
@@ -41,15 +42,15 @@ sim::TeachingState taughtState() {
 }  // namespace
 
 TEST(Teaching, ArenaCoursesAndEpisodes) {
-  const sim::Course full = arena().course(CourseId::full());
-  EXPECT_EQ(full.s_start, arena().track().startS());
-  EXPECT_EQ(full.s_end, arena().track().finishS());
-  EXPECT_EQ(arena().course(kLeft).s_start, arena().track().region("left")->from);
-  EXPECT_THROW(arena().course(CourseId::region("chicane")), std::invalid_argument);
+  const sim::Course full = test::paperArena().course(CourseId::full());
+  EXPECT_EQ(full.s_start, test::paperArena().track().startS());
+  EXPECT_EQ(full.s_end, test::paperArena().track().finishS());
+  EXPECT_EQ(test::paperArena().course(kLeft).s_start, test::paperArena().track().region("left")->from);
+  EXPECT_THROW(test::paperArena().course(CourseId::region("chicane")), std::invalid_argument);
   // A live episode starts where a whole run from the same seed starts.
-  const auto live = arena().begin(kStraight, 9);
-  sim::Demonstrator hands(arena().track(), arena().course(kStraight), 1);
-  const sim::EpisodeResult whole = arena().run(kStraight, hands, 9);
+  const auto live = test::paperArena().begin(kStraight, 9);
+  sim::Demonstrator hands(test::paperArena().track(), test::paperArena().course(kStraight), 1);
+  const sim::EpisodeResult whole = test::paperArena().run(kStraight, hands, 9);
   EXPECT_EQ(live->pose().x, whole.trace.front().x);
   EXPECT_EQ(live->pose().theta, whole.trace.front().theta);
 }
@@ -96,7 +97,7 @@ TEST(Teaching, ARegionDemonstrationGoesToItsPrimitiveAndIsRecorded) {
 }
 
 TEST(Teaching, AFullTrackDemonstrationIsRoutedLikeFeedback) {
-  sim::Teaching t(arena(), taughtState());
+  sim::Teaching t(test::paperArena(), taughtState());
   const core::Learner before = t.learner();
   core::RouteCounts added;
   const core::RunRecord& r = demo(t, CourseId::full(), 8, &added);
@@ -126,7 +127,7 @@ TEST(Teaching, PracticeNeedsDataAndRecordsTheRun) {
   EXPECT_EQ(t.history().phase, 1);
   // The run is the learned policy driving from the seed, on the arena's episode configuration.
   sim::LearnedPolicy left(t.learner(), PolicyId::dataset(0));
-  const sim::EpisodeResult direct = arena().run(kLeft, left, 77);
+  const sim::EpisodeResult direct = test::paperArena().run(kLeft, left, 77);
   ASSERT_EQ(r.trace.size(), direct.trace.size());
   EXPECT_EQ(r.trace.back().x, direct.trace.back().x);
   EXPECT_EQ(r.completion, direct.metrics.completion);
@@ -138,7 +139,7 @@ TEST(Teaching, PracticeNeedsDataAndRecordsTheRun) {
 }
 
 TEST(Teaching, FeedbackGoesOnTheLatestPracticeRun) {
-  sim::Teaching t(arena(), taughtState());
+  sim::Teaching t(test::paperArena(), taughtState());
   EXPECT_THROW(t.giveFeedback({0, 3, true, -1, -1}), std::runtime_error);  // demonstrations only
   const core::RunRecord& r = t.practise(kStraight, 3);
   const std::size_t before = t.learner().dataset(1).size();
@@ -159,7 +160,7 @@ TEST(Teaching, FeedbackGoesOnTheLatestPracticeRun) {
 }
 
 TEST(Teaching, PreviewShowsTheCorrectionAndTheGhostPath) {
-  sim::Teaching t(arena(), taughtState());
+  sim::Teaching t(test::paperArena(), taughtState());
   const core::RunRecord& r = t.practise(kLeft, 12);
   ASSERT_GT(r.trace.size(), 40u);
   const core::FeedbackItem item{10, 39, false, 7, core::parameterIndex(7, "tighten")};
@@ -197,7 +198,7 @@ TEST(Teaching, DrivenPathIsTheNoiseFreeMotionModel) {
 }
 
 TEST(Teaching, DeletingADemonstration) {
-  sim::Teaching t(arena(), taughtState());
+  sim::Teaching t(test::paperArena(), taughtState());
   const std::size_t before = t.learner().dataset(1).size();
   const int id = t.history().runs[2].id;  // the first demonstration of "straight"
   const std::size_t n = t.history().runs[2].trace.size();
@@ -210,7 +211,7 @@ TEST(Teaching, DeletingADemonstration) {
 }
 
 TEST(Teaching, RestoreBringsBackLearnerAndHistory) {
-  sim::Teaching t(arena(), taughtState());
+  sim::Teaching t(test::paperArena(), taughtState());
   const sim::TeachingState before = t.state();
   t.practise(kLeft, 5);
   t.giveFeedback({0, 9, true, -1, -1});
@@ -222,7 +223,7 @@ TEST(Teaching, RestoreBringsBackLearnerAndHistory) {
 }
 
 TEST(Teaching, TheSessionImageRoundTrips) {
-  sim::Teaching t(arena(), taughtState());
+  sim::Teaching t(test::paperArena(), taughtState());
   t.practise(CourseId::full(), 21);
   t.giveFeedback({5, 25, false, 3, core::parameterIndex(3, "inc")});
   t.update();
@@ -240,12 +241,12 @@ TEST(Teaching, TheSessionImageRoundTrips) {
   for (int j = 0; j < 6; ++j) EXPECT_EQ(back->learner().bandwidth(j), t.learner().bandwidth(j));
   const core::Obs z = core::Obs::Constant(0.3);
   EXPECT_EQ(back->learner().scaffold(z).a, t.learner().scaffold(z).a);
-  EXPECT_EQ(back->arena().track().json(), arena().track().json());
+  EXPECT_EQ(back->arena().track().json(), test::paperArena().track().json());
   EXPECT_THROW(sim::Teaching::open(path), std::runtime_error);  // gone
 }
 
 TEST(Teaching, AStretchStartsWhereTheRobotWas) {
-  sim::Teaching t(arena(), taughtState());
+  sim::Teaching t(test::paperArena(), taughtState());
   const core::RunRecord& r = t.practise(CourseId::full(), 5);
   ASSERT_GT(r.trace.size(), 60u);
   const sim::Stretch s = t.stretchOf(r, 20, 49);
@@ -256,7 +257,7 @@ TEST(Teaching, AStretchStartsWhereTheRobotWas) {
   EXPECT_EQ(s.start.velocity, core::Act(a.z[0], a.z[1]));  // the measured velocity there
   EXPECT_EQ(s.target, a.a);                                  // the command the teleop target starts at
   // The stretch runs from the robot's arc length at step 20 to that at step 49, within the course.
-  const sim::Course full = arena().course(CourseId::full());
+  const sim::Course full = test::paperArena().course(CourseId::full());
   EXPECT_NEAR(s.along.s_start, full.s_start + a.progress, 0.3);
   EXPECT_NEAR(s.along.s_end, full.s_start + r.trace[49].progress, 0.3);
   EXPECT_GE(s.along.s_end, s.along.s_start + 0.5);
@@ -268,12 +269,12 @@ TEST(Teaching, AStretchStartsWhereTheRobotWas) {
 }
 
 TEST(Teaching, AStretchDemonstrationIsKeptAndRoutedFromItsStart) {
-  sim::Teaching t(arena(), taughtState());
+  sim::Teaching t(test::paperArena(), taughtState());
   const core::RunRecord& r = t.practise(CourseId::full(), 5);
   const int id = r.id;
   const sim::Stretch s = t.stretchOf(r, 20, 79);
   const core::Learner before = t.learner();
-  sim::Demonstrator hands(arena().track(), s.along, 6);
+  sim::Demonstrator hands(test::paperArena().track(), s.along, 6);
   hands.setStartTarget(s.target);
   core::RouteCounts added;
   double driven = 0;

@@ -41,5 +41,5 @@ class BackgroundTaskTest : public QObject {
   }
 };
 
-static uitest::Register<BackgroundTaskTest> reg("background_task");
+static uitest::Register<BackgroundTaskTest> registered_background_task("background_task");
 #include "background_task_test.moc"

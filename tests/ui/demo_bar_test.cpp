@@ -60,5 +60,5 @@ class DemoBarTest : public QObject {
   }
 };
 
-static uitest::Register<DemoBarTest> reg("demo_bar");
+static uitest::Register<DemoBarTest> registered_demo_bar("demo_bar");
 #include "demo_bar_test.moc"

@@ -172,5 +172,5 @@ class FeedbackDockTest : public QObject {
   }
 };
 
-static uitest::Register<FeedbackDockTest> reg("feedback_dock");
+static uitest::Register<FeedbackDockTest> registered_feedback_dock("feedback_dock");
 #include "feedback_dock_test.moc"

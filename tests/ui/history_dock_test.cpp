@@ -96,5 +96,5 @@ class HistoryDockTest : public QObject {
   }
 };
 
-static uitest::Register<HistoryDockTest> reg("history_dock");
+static uitest::Register<HistoryDockTest> registered_history_dock("history_dock");
 #include "history_dock_test.moc"

@@ -421,5 +421,5 @@ class MainWindowTest : public QObject {
   }
 };
 
-static uitest::Register<MainWindowTest> reg("main_window");
+static uitest::Register<MainWindowTest> registered_main_window("main_window");
 #include "main_window_test.moc"

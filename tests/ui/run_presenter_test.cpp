@@ -21,12 +21,7 @@
 using namespace scaffold;
 
 namespace {
-void activate(ui::MainWindow& w) {
-  w.show();
-  QVERIFY(QTest::qWaitForWindowExposed(&w));
-  w.activateWindow();
-  QVERIFY(QTest::qWaitForWindowActive(&w));
-}
+using uitest::activate;
 // Return as the X server delivers it: to the window, through the shortcut map; the button's
 // shortcut clicks it from the event loop, so the loop runs a little after it.
 void pressReturn(ui::MainWindow& w) {
@@ -254,5 +249,5 @@ class RunPresenterTest : public QObject {
   }
 };
 
-static uitest::Register<RunPresenterTest> reg("run_presenter");
+static uitest::Register<RunPresenterTest> registered_run_presenter("run_presenter");
 #include "run_presenter_test.moc"

@@ -39,5 +39,5 @@ class SaveDialogTest : public QObject {
   }
 };
 
-static uitest::Register<SaveDialogTest> reg("save_dialog");
+static uitest::Register<SaveDialogTest> registered_save_dialog("save_dialog");
 #include "save_dialog_test.moc"

@@ -69,5 +69,5 @@ class ShortcutsTest : public QObject {
   }
 };
 
-static uitest::Register<ShortcutsTest> reg("shortcuts");
+static uitest::Register<ShortcutsTest> registered_shortcuts("shortcuts");
 #include "shortcuts_test.moc"

@@ -40,5 +40,5 @@ class SpeedPlotTest : public QObject {
   }
 };
 
-static uitest::Register<SpeedPlotTest> reg("speed_plot");
+static uitest::Register<SpeedPlotTest> registered_speed_plot("speed_plot");
 #include "speed_plot_test.moc"

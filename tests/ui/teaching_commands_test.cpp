@@ -21,12 +21,7 @@
 using namespace scaffold;
 
 namespace {
-void activate(ui::MainWindow& w) {
-  w.show();
-  QVERIFY(QTest::qWaitForWindowExposed(&w));
-  w.activateWindow();
-  QVERIFY(QTest::qWaitForWindowActive(&w));
-}
+using uitest::activate;
 // Drives a demonstration of `steps` 30 Hz steps at 0.3 m/s, then Esc.
 void drive(ui::MainWindow& w, std::size_t steps) {
   for (int i = 0; i < 3; ++i) uitest::key(w.worldView(), Qt::Key_Up);
@@ -302,5 +297,5 @@ class TeachingCommandsTest : public QObject {
   }
 };
 
-static uitest::Register<TeachingCommandsTest> reg("teaching_commands");
+static uitest::Register<TeachingCommandsTest> registered_teaching_commands("teaching_commands");
 #include "teaching_commands_test.moc"

@@ -174,5 +174,5 @@ class TeleopLoopTest : public QObject {
   }
 };
 
-static uitest::Register<TeleopLoopTest> reg("teleop_loop");
+static uitest::Register<TeleopLoopTest> registered_teleop_loop("teleop_loop");
 #include "teleop_loop_test.moc"

@@ -37,6 +37,8 @@ void freshSettings();
 void answerDialog(std::function<bool(QWidget*)> answer, int ms = 200);
 // A window shown at w x h (the default layout), laid out.
 void showAt(scaffold::ui::MainWindow& win, int w, int h);
+// Shows the window and waits until it is exposed and active (keys reach it).
+void activate(scaffold::ui::MainWindow& w);
 // Sends a key press (auto_repeat: as a held key's repeat) and its release to `w`.
 void key(QWidget* w, int qt_key, bool auto_repeat = false);
 

@@ -50,6 +50,13 @@ void showAt(scaffold::ui::MainWindow& win, int w, int h) {
   QApplication::processEvents();
 }
 
+void activate(scaffold::ui::MainWindow& w) {
+  w.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&w));
+  w.activateWindow();
+  QVERIFY(QTest::qWaitForWindowActive(&w));
+}
+
 void key(QWidget* w, int k, bool auto_repeat) {
   QKeyEvent press(QEvent::KeyPress, k, Qt::NoModifier, QString(), auto_repeat);
   QApplication::sendEvent(w, &press);

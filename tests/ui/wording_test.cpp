@@ -51,5 +51,5 @@ class WordingTest : public QObject {
   }
 };
 
-static uitest::Register<WordingTest> reg("wording");
+static uitest::Register<WordingTest> registered_wording("wording");
 #include "wording_test.moc"

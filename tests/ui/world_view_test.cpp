@@ -113,5 +113,5 @@ class WorldViewTest : public QObject {
   }
 };
 
-static uitest::Register<WorldViewTest> reg("world_view");
+static uitest::Register<WorldViewTest> registered_world_view("world_view");
 #include "world_view_test.moc"
