@@ -1,11 +1,9 @@
 #include "core/learner.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cstdio>
-#include <exception>
-#include <thread>
 
+#include "core/parallel.h"
 #include "core/selection.h"
 
 namespace scaffold::core {
@@ -238,25 +236,10 @@ void Learner::rederiveUntuned(const TaskControl& control) {
     if (stale_[j] && !tuneDue(j)) todo.push_back(j);
   std::stable_sort(todo.begin(), todo.end(),
                    [&](std::size_t a, std::size_t b) { return datasets_[a].size() > datasets_[b].size(); });
-  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-  const std::size_t threads = std::min<std::size_t>(todo.size(), control.threads > 0 ? static_cast<std::size_t>(control.threads) : hw);
-  std::atomic<std::size_t> next{0};
-  std::vector<std::exception_ptr> failed(threads);  // rethrown here: the first thread's first
-  const auto work = [&](std::size_t t) {
-    try {
-      double unused = 0;
-      for (std::size_t i; (i = next.fetch_add(1)) < todo.size();) rederive(todo[i], control, unused, 0);
-    } catch (...) {
-      failed[t] = std::current_exception();
-      next = todo.size();  // the others stop after their current dataset
-    }
-  };
-  std::vector<std::thread> pool;
-  for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work, t);
-  if (threads > 0) work(0);
-  for (auto& th : pool) th.join();
-  for (const auto& e : failed)
-    if (e) std::rethrow_exception(e);
+  parallelEach(todo.size(), control.threads, [&](std::size_t i) {
+    double unused = 0;
+    rederive(todo[i], control, unused, 0);
+  });
 }
 
 std::string Learner::budgetNote() const {

@@ -4,7 +4,8 @@
 #include <cmath>
 #include <limits>
 #include <nanoflann.hpp>
-#include <thread>
+
+#include "core/parallel.h"
 
 namespace scaffold::core {
 
@@ -98,12 +99,9 @@ std::vector<double> nearestNeighbourDistances(const ObsMatrix& Z, const InvBandw
       out[i] = std::sqrt(std::max(0.0, result.worst));
     }
   };
-  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const std::size_t parts = std::min<std::size_t>(static_cast<std::size_t>(threads), cloud.n / 4096 + 1);
-  std::vector<std::thread> pool;
-  for (std::size_t t = 1; t < parts; ++t) pool.emplace_back(search, cloud.n * t / parts, cloud.n * (t + 1) / parts);
-  search(0, cloud.n / parts);
-  for (auto& th : pool) th.join();
+  // At least 4,096 points a thread: fewer cost less than starting it.
+  const std::size_t parts = std::min<std::size_t>(static_cast<std::size_t>(resolveThreads(threads)), cloud.n / 4096 + 1);
+  parallelChunks(cloud.n, static_cast<int>(parts), search);
   return out;
 }
 

@@ -1,6 +1,7 @@
 #include "core/tuning.h"
 
 #include "core/lwl_kernel.h"
+#include "core/parallel.h"
 #include "core/selection.h"
 
 #include <algorithm>
@@ -11,7 +12,6 @@
 #include <cmath>
 #include <functional>
 #include <limits>
-#include <thread>
 
 namespace scaffold::core {
 
@@ -20,27 +20,6 @@ namespace {
 // Contiguous fold of row i in a set of n rows.
 inline int foldOf(Eigen::Index i, Eigen::Index n, int folds) {
   return static_cast<int>((i * folds) / std::max<Eigen::Index>(n, 1));
-}
-
-int resolveThreads(int t) {
-  if (t > 0) return t;
-  const unsigned h = std::thread::hardware_concurrency();
-  return h == 0 ? 1 : static_cast<int>(h);
-}
-
-// Runs body(begin, end) over [0, n) split into `threads` contiguous chunks.
-void parallelFor(Eigen::Index n, int threads, const std::function<void(Eigen::Index, Eigen::Index)>& body) {
-  threads = std::max(1, std::min<int>(threads, static_cast<int>(std::max<Eigen::Index>(n, 1))));
-  if (threads == 1) {
-    body(0, n);
-    return;
-  }
-  std::vector<std::thread> pool;
-  for (int t = 0; t < threads; ++t) {
-    const Eigen::Index b = n * t / threads, e = n * (t + 1) / threads;
-    pool.emplace_back([&, b, e] { body(b, e); });
-  }
-  for (auto& th : pool) th.join();
 }
 
 template <class M>
@@ -168,9 +147,9 @@ double cvRegressionError(const ObsMatrix& Z, const ActMatrix& A, const InvBandwi
   // Per-query errors summed in query order afterwards: the result does not depend on threads.
   std::vector<double> row_err(static_cast<std::size_t>(nq), 0.0);
   const kernel::Columns c = columnsOf(Z, &A);
-  parallelFor(nq, resolveThreads(threads), [&](Eigen::Index b, Eigen::Index e) {
+  parallelChunks(static_cast<std::size_t>(nq), threads, [&](std::size_t b, std::size_t e) {
     std::vector<double> d(static_cast<std::size_t>(n));
-    for (Eigen::Index qi = b; qi < e; ++qi) {
+    for (auto qi = static_cast<Eigen::Index>(b); qi < static_cast<Eigen::Index>(e); ++qi) {
       const Eigen::Index i = qi * stride;
       const int f = foldOf(i, n, folds);
       const Eigen::Index fb = (static_cast<Eigen::Index>(f) * n + folds - 1) / folds;
@@ -220,8 +199,8 @@ double cvClassificationError(const std::vector<ObsMatrix>& classes, const InvBan
     for (Eigen::Index i = 0; i < classes[c].rows(); ++i) queries.emplace_back(static_cast<int>(c), i);
   const int nthreads = resolveThreads(threads);
   std::vector<std::size_t> wrong(static_cast<std::size_t>(nthreads), 0);
-  parallelFor(nthreads, nthreads, [&](Eigen::Index tb, Eigen::Index te) {
-    for (Eigen::Index t = tb; t < te; ++t) {
+  parallelChunks(static_cast<std::size_t>(nthreads), nthreads, [&](std::size_t tb, std::size_t te) {
+    for (auto t = static_cast<Eigen::Index>(tb); t < static_cast<Eigen::Index>(te); ++t) {
       const auto qn = static_cast<Eigen::Index>(queries.size());
       for (Eigen::Index q = qn * t / nthreads; q < qn * (t + 1) / nthreads; ++q) {
         const auto [ci, i] = queries[static_cast<std::size_t>(q)];

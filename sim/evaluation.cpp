@@ -1,8 +1,8 @@
 #include "sim/evaluation.h"
 
 #include <atomic>
-#include <thread>
 
+#include "core/parallel.h"
 #include "core/stats.h"
 #include "core/tuning.h"
 #include "sim/policy.h"
@@ -40,28 +40,18 @@ std::vector<RunResult> evaluateController(const Track& track, const ControllerFa
   const Camera camera(track, cfg.camera);
   std::vector<RunResult> out(static_cast<std::size_t>(std::max(0, runs)));
   if (traces) traces->assign(out.size(), {});
-  std::atomic<int> next{0};
-  auto worker = [&] {
-    for (int i = next++; i < runs; i = next++) {
-      if (control.cancel && control.cancel->load()) return;
-      const std::unique_ptr<Controller> c = make();
-      const std::uint64_t s = streamSeed(seed, 1000 + static_cast<std::uint64_t>(i));
-      Episode e(track, camera, course, s, cfg);
-      e.runToEnd(*c);
-      auto& r = out[static_cast<std::size_t>(i)];
-      r.index = i, r.seed = s, r.outcome = e.outcome(), r.metrics = e.metrics();
-      if (traces) (*traces)[static_cast<std::size_t>(i)] = e.trace();
-      if (control.done) ++*control.done;
-    }
-  };
-  jobs = std::max(1, std::min(jobs, runs));
-  if (jobs == 1) {
-    worker();
-  } else {
-    std::vector<std::thread> pool;
-    for (int t = 0; t < jobs; ++t) pool.emplace_back(worker);
-    for (auto& th : pool) th.join();
-  }
+  // Each run writes its own entry: the results do not depend on `jobs`.
+  core::parallelEach(out.size(), std::max(1, jobs), [&](std::size_t i) {
+    if (control.cancel && control.cancel->load()) return;
+    const std::unique_ptr<Controller> c = make();
+    const std::uint64_t s = streamSeed(seed, 1000 + static_cast<std::uint64_t>(i));
+    Episode e(track, camera, course, s, cfg);
+    e.runToEnd(*c);
+    auto& r = out[i];
+    r.index = static_cast<int>(i), r.seed = s, r.outcome = e.outcome(), r.metrics = e.metrics();
+    if (traces) (*traces)[i] = e.trace();
+    if (control.done) ++*control.done;
+  });
   if (control.cancel && control.cancel->load()) throw core::Cancelled();
   return out;
 }

@@ -68,6 +68,18 @@ TEST(Evaluation, ProgressCountsRunsAndCancelStops) {
   EXPECT_EQ(done.load(), 0);  // set before the start: no execution ran
 }
 
+TEST(Evaluation, AFailingRunIsAnErrorForTheCallerWithAnyNumberOfJobs) {
+  // A stale policy cannot drive (the learner refuses to predict): with 2 jobs the runs fail
+  // on worker threads, and the caller gets the learner's error, not a terminated process.
+  const sim::Track& t = test::paperTrack();
+  core::Learner l({"left", "straight", "right"}, {});
+  core::Dataset d;
+  d.points.push_back({core::Obs::Zero(), core::Act(0.5, 0.0), {}});
+  l.setDataset(1, d);  // not updated: stale
+  const sim::Course c = sim::courseFor(t, core::CourseId::region("straight"));
+  for (int jobs : {1, 2}) EXPECT_THROW(sim::evaluatePolicy(t, l, core::PolicyId::dataset(1), c, 4, 2, jobs), core::StalePolicy) << jobs;
+}
+
 // Pinned: a scaffolded policy learned from scripted demonstrations (tuned bandwidths, the
 // search of docs/learner.md), evaluated on the full track. The values were taken from the
 // kernels as they are and re-taken when the bandwidth search changed; an optimisation that
