@@ -80,6 +80,9 @@ class MainWindow : public QMainWindow {
  protected:
   void closeEvent(QCloseEvent* e) override;
   void resizeEvent(QResizeEvent* e) override;
+  // A modal dialog over the window holds a demonstration or live practice run being driven:
+  // no key can steer it while the dialog is up.
+  bool event(QEvent* e) override;
 
  private:
   // Saved dock layouts of another version are ignored (4: the view toolbar; datasets and

@@ -20,6 +20,7 @@
 #include "ui/run_presenter.h"
 #include "ui/teaching_commands.h"
 #include "ui/teaching_toolbar.h"
+#include "ui/teleop_loop.h"
 #include "ui/video_export.h"
 
 namespace scaffold::ui {
@@ -41,6 +42,7 @@ void MainWindow::setTeaching(std::unique_ptr<sim::Teaching> t, const QString& pa
   undo_.clear();
   eval_->clearResults();  // the previous session's evaluations are not this one's
   if (!path.isEmpty()) recent_->add(path);
+  statusBar()->clearMessage();  // words about the session before (a take-over, a run) no longer hold
   refreshAll();
   shown_->show(t_->history().latestPractice(), -1);  // the whole run
   if (const core::RunRecord* r = t_->history().latestPractice()) toolbar_->setCourse(r->course);  // where teaching was
@@ -136,11 +138,29 @@ void MainWindow::updateTitle() {
 }
 
 bool MainWindow::confirmDiscard() {
-  if (undo_.isClean() && !commands_->demoPending()) return true;
-  const auto b = QMessageBox::question(this, tr("Unsaved work"), tr("The session has unsaved changes. Save them first?"),
+  // A demonstration or live practice run being driven, or a demonstration not yet kept, is not
+  // in the session: saving cannot keep it, so it is named on its own.
+  const bool driving = commands_->demonstrating();
+  if (undo_.isClean() && !driving) return true;
+  const QString what = !driving                      ? QString()
+                       : commands_->practisingLive() ? tr("The live practice run has not ended: it would be lost.")
+                                                     : tr("The demonstration has not been kept: it would be lost.");
+  if (undo_.isClean()) {
+    const auto b = QMessageBox::question(this, tr("Unsaved work"), what, QMessageBox::Discard | QMessageBox::Cancel,
+                                         QMessageBox::Cancel);
+    return b == QMessageBox::Discard;
+  }
+  const QString text = tr("The session has unsaved changes. Save them first?");
+  const auto b = QMessageBox::question(this, tr("Unsaved work"), driving ? what + "\n\n" + text : text,
                                        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
   if (b == QMessageBox::Cancel) return false;
   return b == QMessageBox::Discard || save();
+}
+
+bool MainWindow::event(QEvent* e) {
+  if (e->type() == QEvent::WindowBlocked) teleop_->hold(true);
+  if (e->type() == QEvent::WindowUnblocked) teleop_->hold(false);
+  return QMainWindow::event(e);
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {

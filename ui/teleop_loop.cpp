@@ -12,9 +12,15 @@ TeleopLoop::TeleopLoop(QObject* parent) : QObject(parent) {
 void TeleopLoop::setState(State s) {
   if (s == state_) return;
   state_ = s;
-  if (s == State::Driving) timer_.start();
+  if (s == State::Driving && !held_) timer_.start();
   else timer_.stop();
   emit stateChanged();
+}
+
+void TeleopLoop::hold(bool on) {
+  held_ = on;
+  if (on) timer_.stop();
+  else if (state_ == State::Driving) timer_.start();
 }
 
 void TeleopLoop::begin(std::unique_ptr<sim::Episode> e, const core::CourseId& course, std::uint64_t seed) {
@@ -108,7 +114,7 @@ bool TeleopLoop::key(int k) {
 }
 
 void TeleopLoop::tick() {
-  if (!episode_ || state_ != State::Driving) return timer_.stop();
+  if (!episode_ || state_ != State::Driving || held_) return timer_.stop();
   if (live_) {
     episode_->step(live_->decide(episode_->observation(), episode_->stepIndex(), episode_->pose()));
   } else {

@@ -51,6 +51,10 @@ class TeleopLoop : public QObject {
   const sim::Teleop& teleop() const { return live_ ? live_->teleop() : teleop_; }
   const core::CourseId& course() const { return *course_; }
   std::uint64_t seed() const { return seed_; }
+  // Held (a modal dialog is up, so no key can reach the loop): no step is taken and no time
+  // passes for the episode, whatever its state; released, it goes on as it was.
+  void hold(bool on);
+  bool held() const { return held_; }
   // The ended episode, handed over; the loop is idle after take() or discard().
   sim::EpisodeResult take();
   void discard();
@@ -76,6 +80,7 @@ class TeleopLoop : public QObject {
   std::uint64_t seed_ = 0;
   State state_ = State::Idle;
   bool pause_after_step_ = false;
+  bool held_ = false;
 };
 
 }  // namespace scaffold::ui

@@ -190,6 +190,46 @@ class TeachingCommandsTest : public QObject {
     QCOMPARE(taught.feedbackDock()->applyHint(), QString("Feedback goes on a practice run: press Practice run (Ctrl+P) first."));
   }
 
+  // New (or Open, or Quit) while a demonstration is being driven: it is not in the session, so
+  // a clean undo stack is no reason to drop it unasked; while the question is up the robot
+  // is held (no key can steer it); Cancel goes on driving, Discard ends it.
+  void aDemonstrationBeingDrivenIsNotDroppedUnasked() {
+    ui::MainWindow w(uitest::taught(), {});
+    activate(w);
+    w.setCourse(core::CourseId::region("straight"));
+    QVERIFY(!w.teaching().history().runs.empty());
+    w.action(ui::Command::Demonstrate)->trigger();
+    for (int i = 0; i < 3; ++i) uitest::key(w.worldView(), Qt::Key_Up);
+    QTRY_VERIFY(w.teleop()->episode()->trace().size() >= 5);
+    const auto steps = [&] { return w.teleop()->episode()->trace().size(); };
+    const std::size_t at_question = steps();
+    QString asked;
+    std::size_t while_asked = 0;
+    uitest::answerDialog([&](QWidget* top) {
+      auto* box = qobject_cast<QMessageBox*>(top);
+      if (!box) return false;
+      asked = box->text();
+      while_asked = steps();  // 200 ms after the question came up
+      box->button(QMessageBox::Cancel)->click();
+      return true;
+    });
+    w.action(ui::Command::New)->trigger();
+    QVERIFY2(asked.contains("has not been kept"), qPrintable(asked));
+    QCOMPARE(while_asked, at_question);
+    QVERIFY(w.commands()->demonstrating());
+    QTRY_VERIFY(steps() > at_question);  // driving again
+    uitest::answerDialog([&](QWidget* top) {
+      auto* box = qobject_cast<QMessageBox*>(top);
+      if (!box) return false;
+      box->button(QMessageBox::Discard)->click();
+      return true;
+    });
+    w.action(ui::Command::New)->trigger();
+    QVERIFY(!w.commands()->demonstrating());
+    QCOMPARE(w.teaching().history().runs.size(), std::size_t{0});  // the new, empty session
+    QVERIFY(w.statusBar()->currentMessage().isEmpty());
+  }
+
   void theFullTrackWithAnEmptyPrimitiveAsksFirst() {
     ui::MainWindow w(uitest::taught({"left", "straight"}), {});
     activate(w);

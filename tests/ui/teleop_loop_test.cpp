@@ -43,6 +43,20 @@ class TeleopLoopTest : public QObject {
     QTRY_VERIFY(loop.episode()->trace().size() >= 3);
   }
 
+  void aHeldLoopTakesNoStepAndGoesOnWhenReleased() {
+    ui::TeleopLoop loop;
+    loop.start(arena(), kStraight, 7);
+    loop.key(Qt::Key_Up);
+    QTRY_VERIFY(loop.episode()->trace().size() >= 3);
+    loop.hold(true);
+    const std::size_t n = loop.episode()->trace().size();
+    QTest::qWait(300);  // nine steps' time
+    QCOMPARE(loop.episode()->trace().size(), n);
+    QVERIFY(loop.state() == State::Driving);  // held, not paused: no key is needed to go on
+    loop.hold(false);
+    QTRY_VERIFY(loop.episode()->trace().size() >= n + 3);
+  }
+
   void oneStaticStepPerPress() {
     ui::TeleopLoop loop;
     loop.start(arena(), core::CourseId::region("straight"), 7);
