@@ -82,8 +82,7 @@ MainWindow::MainWindow(std::unique_ptr<sim::Teaching> t, const QString& path, QW
     // docks in proportion to the window so that a small one keeps a usable view.
     QTimer::singleShot(0, this, [this] {
       resizeDocks({playback_}, {std::clamp(height() * 31 / 100, 150, 260)}, Qt::Vertical);
-      resizeDocks({feedback_, history_}, {std::clamp(width() * 27 / 100, 240, 380), std::clamp(width() * 17 / 100, 150, 260)},
-                  Qt::Horizontal);
+      resizeDocks({feedback_, history_}, {sideDockWidth(feedback_), sideDockWidth(history_)}, Qt::Horizontal);
     });
   }
   setTeaching(std::move(t_), path_);
@@ -326,6 +325,21 @@ void MainWindow::showShortcuts() {
 void MainWindow::resizeEvent(QResizeEvent* e) {
   QMainWindow::resizeEvent(e);
   updateToolbarRows();
+  // A smaller window squeezes the side docks, and a larger one gives the room back to the
+  // world view only: a Feedback dock left 60 px wide cuts off its buttons. Growing, a side
+  // dock narrower than the first start would make it at this width gets that width back.
+  if (e->oldSize().isValid() && e->size().width() > e->oldSize().width())
+    QTimer::singleShot(0, this, [this] {
+      QList<QDockWidget*> docks;
+      QList<int> widths;
+      for (QDockWidget* d : {static_cast<QDockWidget*>(feedback_), static_cast<QDockWidget*>(history_)})
+        if (d->isVisible() && !d->isFloating() && d->width() < sideDockWidth(d)) docks.push_back(d), widths.push_back(sideDockWidth(d));
+      if (!docks.isEmpty()) resizeDocks(docks, widths, Qt::Horizontal);
+    });
+}
+
+int MainWindow::sideDockWidth(const QDockWidget* d) const {
+  return d == feedback_ ? std::clamp(width() * 27 / 100, 240, 380) : std::clamp(width() * 17 / 100, 150, 260);
 }
 
 // One row of toolbars when both fit in the window's width, two when not (nothing hidden

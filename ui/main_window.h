@@ -103,6 +103,7 @@ class MainWindow : public QMainWindow {
   void setBusy(bool busy);
   void updateActions();  // what can be done now: busy, demonstrating, a demonstration to keep
   void updateToolbarRows();
+  int sideDockWidth(const QDockWidget* d) const;  // the Feedback or Run history dock's width at first start
   void showShortcuts();
   void autosave();
 

@@ -239,6 +239,21 @@ class MainWindowTest : public QObject {
     QCOMPARE(w.teaching().history().runs.size(), runs);
   }
 
+  // Made small and then large again, the window gives the Feedback dock back a usable width
+  // (Qt squeezes side docks and gives the regained room to the central widget only).
+  void sideDocksRegainTheirWidthWhenTheWindowGrowsAgain() {
+    ui::MainWindow w(taught(), {});
+    uitest::showAt(w, 900, 600);
+    const int start = w.feedbackDock()->width();
+    QVERIFY2(start >= 240, qPrintable(QString::number(start)));
+    w.resize(400, 300);
+    QTest::qWait(100);
+    QVERIFY(w.feedbackDock()->width() < 200);  // squeezed
+    w.resize(900, 600);
+    QTRY_VERIFY2(w.feedbackDock()->width() >= 240, qPrintable(QString::number(w.feedbackDock()->width())));
+    QTRY_VERIFY(w.findChild<QDockWidget*>("HistoryDock")->width() >= 150);
+  }
+
   // The layout is kept per screen size: one arranged on another screen is not restored here.
   void theLayoutIsKeptPerScreenSize() {
     QSize avail;
