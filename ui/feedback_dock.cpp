@@ -250,14 +250,14 @@ void FeedbackDock::showSegment(const core::RunRecord& r, int first, int last, co
   // Credit changes no action: only what was driven is shown.
   if (operatorId() == -1)
     return preview_->setText(tr("Executed mean v %1 m/s, ω %2 rad/s (credit adds these as driven)")
-                                 .arg(p->executed_mean[0], 0, 'f', 2)
-                                 .arg(p->executed_mean[1], 0, 'f', 2));
+                                 .arg(fixedText(p->executed_mean[0], 2))
+                                 .arg(fixedText(p->executed_mean[1], 2)));
   preview_->setText(tr("Executed mean v %1 m/s, ω %2 rad/s\nCorrected mean v %3 m/s, ω %4 rad/s\n(cyan line: where the "
                        "corrected actions drive)")
-                        .arg(p->executed_mean[0], 0, 'f', 2)
-                        .arg(p->executed_mean[1], 0, 'f', 2)
-                        .arg(p->corrected_mean[0], 0, 'f', 2)
-                        .arg(p->corrected_mean[1], 0, 'f', 2));
+                        .arg(fixedText(p->executed_mean[0], 2))
+                        .arg(fixedText(p->executed_mean[1], 2))
+                        .arg(fixedText(p->corrected_mean[0], 2))
+                        .arg(fixedText(p->corrected_mean[1], 2)));
 }
 
 void FeedbackDock::showSuggestions(const std::vector<SuggestionRow>& rows, const QString& status) {

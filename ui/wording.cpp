@@ -2,6 +2,7 @@
 
 #include <QCoreApplication>
 #include <QStringList>
+#include <algorithm>
 #include <map>
 #include <utility>
 
@@ -51,6 +52,13 @@ QString outcomeText(core::Outcome o) {
 }
 
 QString stepsText(int n) { return n == 1 ? tr("1 step") : tr("%1 steps").arg(n); }
+
+QString fixedText(double x, int decimals) {
+  QString t = QString::number(x, 'f', decimals);
+  const bool zero = std::none_of(t.begin(), t.end(), [](QChar c) { return c >= '1' && c <= '9'; });
+  if (zero && t.startsWith('-')) t.remove(0, 1);
+  return t;
+}
 
 QString takeoversText(int n) { return n == 1 ? tr("1 take-over") : tr("%1 take-overs").arg(n); }
 

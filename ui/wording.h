@@ -13,6 +13,9 @@ QString outcomeText(core::Outcome o);  // "reached the finish", "left the track"
 QString stepsText(int n);              // "1 step", "31 steps"
 QString takeoversText(int n);          // "1 take-over", "2 take-overs"
 QString courseText(const core::CourseId& c);  // "left turn region", "full track"
+// x with `decimals` digits after the point; a value that shows as zero has no minus sign
+// ("0.00", not "-0.00", for -0.001).
+QString fixedText(double x, int decimals);
 
 // "Adjust turn, fractional" (the paper's name) and its key: "(rot)" rotational speed ω,
 // "(tr)" translational speed v.

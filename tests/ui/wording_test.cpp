@@ -29,6 +29,14 @@ class WordingTest : public QObject {
     QCOMPARE(ui::courseText(core::CourseId::region("bend")), QString("bend region"));
   }
 
+  void numbersThatShowAsZeroHaveNoSign() {
+    QCOMPARE(ui::fixedText(-0.001, 2), QString("0.00"));
+    QCOMPARE(ui::fixedText(-0.0, 2), QString("0.00"));
+    QCOMPARE(ui::fixedText(-0.006, 2), QString("-0.01"));
+    QCOMPARE(ui::fixedText(1.234, 2), QString("1.23"));
+    QCOMPARE(ui::fixedText(-10.0, 1), QString("-10.0"));
+  }
+
   // Every operator: the paper's name, and what each parameter does to v and ω with the amounts.
   void operatorsWithPaperNamesAndEffects() {
     const core::OperatorAmounts a;
