@@ -48,6 +48,7 @@ class MainWindow : public QMainWindow {
   RunPresenter* presenter() { return shown_; }
   TeachingCommands* commands() { return commands_; }
   TeleopLoop* teleop() { return teleop_; }
+  TeachingToolbar* toolbar() { return toolbar_; }
   DemoBar* demoBar() { return demo_bar_; }
   EvaluateView* evaluateView() { return eval_; }
   LearningCurveView* learningCurveView() { return curve_; }

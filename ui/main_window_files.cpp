@@ -45,7 +45,10 @@ void MainWindow::setTeaching(std::unique_ptr<sim::Teaching> t, const QString& pa
   statusBar()->clearMessage();  // words about the session before (a take-over, a run) no longer hold
   refreshAll();
   shown_->show(t_->history().latestPractice(), -1);  // the whole run
-  if (const core::RunRecord* r = t_->history().latestPractice()) toolbar_->setCourse(r->course);  // where teaching was
+  // Where teaching was; with no practice run yet, the first primitive's region (a new session
+  // is in phase 1, whose courses are the regions).
+  if (const core::RunRecord* r = t_->history().latestPractice()) toolbar_->setCourse(r->course);
+  else if (!t_->learner().primitives().empty()) toolbar_->setCourse(core::CourseId::region(t_->learner().primitives().front()));
   if (const std::string note = t_->learner().budgetNote(); !note.empty()) {
     // Said once the window is up, without blocking: the session is usable meanwhile.
     const QString text = (path.isEmpty() ? tr("This session") : QFileInfo(path).fileName()) + ": " +

@@ -14,6 +14,7 @@
 #include "ui/demo_bar.h"
 #include "ui/feedback_dock.h"
 #include "ui/run_presenter.h"
+#include "ui/teaching_toolbar.h"
 #include "ui/teleop_loop.h"
 #include "ui/world_view.h"
 #include "ui_test.h"
@@ -227,6 +228,7 @@ class TeachingCommandsTest : public QObject {
     w.action(ui::Command::New)->trigger();
     QVERIFY(!w.commands()->demonstrating());
     QCOMPARE(w.teaching().history().runs.size(), std::size_t{0});  // the new, empty session
+    QVERIFY(w.toolbar()->course() == core::CourseId::region("left"));  // phase 1: a region, not the full track
     QVERIFY(w.statusBar()->currentMessage().isEmpty());
   }
 
