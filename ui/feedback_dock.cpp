@@ -265,8 +265,11 @@ void FeedbackDock::showSuggestions(const std::vector<SuggestionRow>& rows, const
   for (const auto& r : rows) {
     QString reason = r.reason;
     if (!reason.isEmpty()) reason[0] = reason[0].toUpper();
+    // The paper's operator name, and what it asks in plain words ("turn more to the left").
+    const QString plain = itemPurpose(r.item);
     const QString text = QString("%1%2\n→ %3, steps %4–%5")
-                             .arg(r.applied ? tr("✓ applied: ") : QString(), reason, itemText(r.item))
+                             .arg(r.applied ? tr("✓ applied: ") : QString(), reason,
+                                  plain.isEmpty() ? itemText(r.item) : itemText(r.item) + " (" + plain + ")")
                              .arg(r.item.first)
                              .arg(r.item.last);
     auto* it = new QListWidgetItem(text, suggestions_);

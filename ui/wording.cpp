@@ -94,4 +94,10 @@ QString itemText(const core::FeedbackItem& it) {
   return QString("%1 %2: %3").arg(it.op).arg(operatorName(it.op), QString::fromStdString(params.at(static_cast<std::size_t>(it.param))));
 }
 
+QString itemPurpose(const core::FeedbackItem& it) {
+  if (it.credit) return {};
+  const auto& params = core::operatorTable().at(static_cast<std::size_t>(it.op)).params;
+  return purpose(it.op, params.at(static_cast<std::size_t>(it.param)));
+}
+
 }  // namespace scaffold::ui

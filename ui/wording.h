@@ -26,5 +26,7 @@ QString parameterText(int op, int param, const core::OperatorAmounts& amounts);
 QString operatorToolTip(int op, const core::OperatorAmounts& amounts);
 // "Credit" or "7 Adjust turn, fractional: tighten"
 QString itemText(const core::FeedbackItem& item);
+// What the item asks of the robot in plain words: "a tighter turn, and slower"; credit: "".
+QString itemPurpose(const core::FeedbackItem& item);
 
 }  // namespace scaffold::ui

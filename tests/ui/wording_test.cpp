@@ -29,6 +29,15 @@ class WordingTest : public QObject {
     QCOMPARE(ui::courseText(core::CourseId::region("bend")), QString("bend region"));
   }
 
+  void anItemInPlainWords() {
+    core::FeedbackItem ccw;
+    ccw.credit = false, ccw.op = 0, ccw.param = core::parameterIndex(0, "ccw");
+    QCOMPARE(ui::itemPurpose(ccw), QString("turn more to the left (counter-clockwise)"));
+    core::FeedbackItem credit;
+    credit.credit = true;
+    QVERIFY(ui::itemPurpose(credit).isEmpty());
+  }
+
   void numbersThatShowAsZeroHaveNoSign() {
     QCOMPARE(ui::fixedText(-0.001, 2), QString("0.00"));
     QCOMPARE(ui::fixedText(-0.0, 2), QString("0.00"));
