@@ -333,7 +333,10 @@ void MainWindow::resizeEvent(QResizeEvent* e) {
       QList<QDockWidget*> docks;
       QList<int> widths;
       for (QDockWidget* d : {static_cast<QDockWidget*>(feedback_), static_cast<QDockWidget*>(history_)})
-        if (d->isVisible() && !d->isFloating() && d->width() < sideDockWidth(d)) docks.push_back(d), widths.push_back(sideDockWidth(d));
+        if (d->isVisible() && !d->isFloating() && d->width() < sideDockWidth(d)) {
+          docks.push_back(d);
+          widths.push_back(sideDockWidth(d));
+        }
       if (!docks.isEmpty()) resizeDocks(docks, widths, Qt::Horizontal);
     });
 }
