@@ -1,6 +1,7 @@
 #include "ui/feedback_dock.h"
 
 #include <QAction>
+#include <QApplication>
 #include <QComboBox>
 #include <QAbstractItemView>
 #include <QFormLayout>
@@ -207,8 +208,13 @@ void FeedbackDock::setApply(bool enabled, const QString& hint) {
   apply_->setEnabled(enabled);
   if (became) {
     // A short dock scrolled elsewhere (to the suggestions, or to the effect's text) brings Apply
-    // into view the moment it can be pressed, once the layout has placed the new texts.
+    // into view the moment it can be pressed, once the layout has placed the new texts. Not
+    // while the person works in the dock (the focus is on its Correction or Parameter list):
+    // moving the lists from under the pointer makes the next click land elsewhere, and Return
+    // applies without Apply in view (the hint under it says so).
     QTimer::singleShot(0, this, [this] {
+      const QWidget* f = QApplication::focusWidget();
+      if (f == op_ || f == param_) return;
       scrollTo(apply_);
     });
   }

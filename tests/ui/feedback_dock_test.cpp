@@ -145,6 +145,27 @@ class FeedbackDockTest : public QObject {
     QCOMPARE(scroll->verticalScrollBar()->value(), 0);
   }
 
+  // The person choosing in the Correction list: the dock does not scroll from under the
+  // pointer when Apply becomes available (Return applies; the hint says so).
+  void theDockDoesNotMoveUnderAPersonChoosingACorrection() {
+    QAction suggest("Suggest", nullptr);
+    ui::FeedbackDock dock(&suggest);
+    dock.resize(300, 160);
+    dock.show();
+    dock.activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(&dock));
+    auto* scroll = qobject_cast<QScrollArea*>(dock.widget());
+    QTRY_VERIFY(scroll->verticalScrollBar()->maximum() > 0);
+    auto* op = dock.findChild<QComboBox*>("OperatorBox");
+    op->setFocus();
+    QTRY_VERIFY(op->hasFocus());
+    scroll->verticalScrollBar()->setValue(0);
+    QVERIFY(dock.setOperator(3, "inc"));
+    dock.setApply(true, "Return applies it to steps 1–9.");
+    QTest::qWait(50);
+    QCOMPARE(scroll->verticalScrollBar()->value(), 0);
+  }
+
   // Return in the open operator list picks the entry and closes the list; only the next
   // Return applies.
   void returnInTheOpenListPicksWithoutApplying() {
