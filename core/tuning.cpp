@@ -35,8 +35,11 @@ M stridedRows(const M& X, std::size_t max_points) {
 
 // The search of the header comment, on factors m (s = base * m) held as log2 values.
 // candidate_cost: kernel evaluations of one error() call, for the work budget.
+// error(s, bound) may stop early and return +inf once its error is known to be >= bound: the
+// search only ever asks "is this candidate better than the best so far?", and the best only
+// gets better, so a candidate once known not to beat it never will (also from the cache).
 InvBandwidth search(const InvBandwidth& base, const TuningConfig& cfg, const TaskControl& control,
-                    const std::function<double(const InvBandwidth&)>& error, const InvBandwidth* start,
+                    const std::function<double(const InvBandwidth&, double)>& error, const InvBandwidth* start,
                     double candidate_cost, TuningStats* stats) {
   TuningStats local;
   TuningStats& st = stats ? *stats : local;
@@ -44,7 +47,7 @@ InvBandwidth search(const InvBandwidth& base, const TuningConfig& cfg, const Tas
   using Point = std::array<double, kObsDim>;
   const double lo = std::log2(cfg.min_factor), hi = std::log2(cfg.max_factor);
   std::map<std::array<long long, kObsDim>, double> seen;  // each point's error is computed once
-  const auto eval = [&](const Point& x) {
+  const auto eval = [&](const Point& x, double bound) {
     std::array<long long, kObsDim> key;
     for (int k = 0; k < kObsDim; ++k) key[static_cast<std::size_t>(k)] = std::llround(x[static_cast<std::size_t>(k)] * 4096);
     if (const auto it = seen.find(key); it != seen.end()) return it->second;
@@ -58,7 +61,8 @@ InvBandwidth search(const InvBandwidth& base, const TuningConfig& cfg, const Tas
     ++st.candidates;
     InvBandwidth s;
     for (int k = 0; k < kObsDim; ++k) s[k] = base[k] * std::exp2(x[static_cast<std::size_t>(k)]);
-    const double e = error(s);
+    const double e = error(s, bound);
+    if (bound < kNoBound && e == kNoBound) ++st.stopped_early;
     seen.emplace(key, e);
     return e;
   };
@@ -75,12 +79,12 @@ InvBandwidth search(const InvBandwidth& base, const TuningConfig& cfg, const Tas
       const double r = (*start)[k] / base[k];
       best[static_cast<std::size_t>(k)] = std::clamp(r > 0 && std::isfinite(r) ? std::log2(r) : 0.0, lo, hi);
     }
-    best_err = eval(best);
+    best_err = eval(best, kNoBound);
   } else {
     for (double g : cfg.global_grid) {
       Point x;
       x.fill(std::clamp(std::log2(g), lo, hi));
-      const double e = eval(x);
+      const double e = eval(x, best_err);
       if (e < best_err) best_err = e, best = x;
     }
   }
@@ -102,8 +106,9 @@ InvBandwidth search(const InvBandwidth& base, const TuningConfig& cfg, const Tas
           if (k < kObsDim) x[static_cast<std::size_t>(k)] += sign * step;
           else for (double& v : x) v += sign * step;
           if (!inside(x)) continue;
-          const double e = eval(x);
-          if (e < best_err - 1e-12 * std::abs(best_err)) best_err = e, best = x, improved = true;
+          const double bound = best_err - 1e-12 * std::abs(best_err);
+          const double e = eval(x, bound);
+          if (e < bound) best_err = e, best = x, improved = true;
         }
       }
       if (!improved) break;
@@ -131,7 +136,7 @@ InvBandwidth baseInvBandwidth(const ObsMatrix& Z) {
 }
 
 double cvRegressionError(const ObsMatrix& Z, const ActMatrix& A, const InvBandwidth& s, int folds, int threads,
-                         std::size_t max_queries) {
+                         std::size_t max_queries, double bound) {
   const Eigen::Index n = Z.rows();
   if (n < 2) return 0.0;
   const Eigen::Index stride =
@@ -146,10 +151,18 @@ double cvRegressionError(const ObsMatrix& Z, const ActMatrix& A, const InvBandwi
   }
   // Per-query errors summed in query order afterwards: the result does not depend on threads.
   std::vector<double> row_err(static_cast<std::size_t>(nq), 0.0);
+  // Stopping early: the errors so far, summed in whatever order the threads finish them. That
+  // sum and the final one (in query order) are sums of the same non-negative terms, each within
+  // a relative n * 2^-53 of the exact sum, so a partial sum beyond the bound by a relative 1e-6
+  // proves the mean is at or above it.
+  const double stop_at = bound * static_cast<double>(nq) * (1 + 1e-6);
+  std::atomic<double> so_far{0.0};
+  std::atomic<bool> stopped{false};
   const kernel::Columns c = columnsOf(Z, &A);
   parallelChunks(static_cast<std::size_t>(nq), threads, [&](std::size_t b, std::size_t e) {
     std::vector<double> d(static_cast<std::size_t>(n));
     for (auto qi = static_cast<Eigen::Index>(b); qi < static_cast<Eigen::Index>(e); ++qi) {
+      if (stopped.load(std::memory_order_relaxed)) return;
       const Eigen::Index i = qi * stride;
       const int f = foldOf(i, n, folds);
       const Eigen::Index fb = (static_cast<Eigen::Index>(f) * n + folds - 1) / folds;
@@ -161,9 +174,13 @@ double cvRegressionError(const ObsMatrix& Z, const ActMatrix& A, const InvBandwi
       double sums[3];
       kernel::weightedSums(c, d.data(), nn.d, sums);
       const Act a(sums[1] / sums[0], sums[2] / sums[0]);
-      row_err[static_cast<std::size_t>(qi)] = ((a.transpose().array() - A.row(i).array()).square() * inv_var).sum();
+      const double err = ((a.transpose().array() - A.row(i).array()).square() * inv_var).sum();
+      row_err[static_cast<std::size_t>(qi)] = err;
+      if (stop_at < kNoBound && so_far.fetch_add(err, std::memory_order_relaxed) + err >= stop_at)
+        stopped.store(true, std::memory_order_relaxed);
     }
   });
+  if (stopped.load()) return kNoBound;
   double total = 0;
   for (double x : row_err) total += x;
   return total / static_cast<double>(nq);
@@ -183,12 +200,15 @@ InvBandwidth tuneRegression(const Dataset& d, const TuningConfig& cfg, const Tas
   const double stride = std::max(1.0, std::ceil(n / static_cast<double>(std::max<std::size_t>(cfg.max_points, 1))));
   const double queries = cfg.max_points == 0 ? n : std::ceil(n / stride);
   return search(base, cfg, control,
-                [&](const InvBandwidth& s) { return cvRegressionError(Z, A, s, cfg.folds, threads, cfg.max_points); }, start,
+                [&](const InvBandwidth& s, double bound) {
+                  return cvRegressionError(Z, A, s, cfg.folds, threads, cfg.max_points, bound);
+                },
+                start,
                 queries * n, stats);
 }
 
 double cvClassificationError(const std::vector<ObsMatrix>& classes, const InvBandwidth& s, int k, int folds,
-                             int threads) {
+                             int threads, double bound) {
   std::size_t total = 0;
   for (const auto& c : classes) total += static_cast<std::size_t>(c.rows());
   if (total == 0 || classes.size() < 2) return 0.0;
@@ -199,10 +219,15 @@ double cvClassificationError(const std::vector<ObsMatrix>& classes, const InvBan
     for (Eigen::Index i = 0; i < classes[c].rows(); ++i) queries.emplace_back(static_cast<int>(c), i);
   const int nthreads = resolveThreads(threads);
   std::vector<std::size_t> wrong(static_cast<std::size_t>(nthreads), 0);
+  // Stopping early: the count so far only grows, and so does count / total.
+  std::atomic<std::size_t> wrong_so_far{0};
+  std::atomic<bool> stopped{false};
+  const auto reaches = [&](std::size_t w) { return static_cast<double>(w) / static_cast<double>(total) >= bound; };
   parallelChunks(static_cast<std::size_t>(nthreads), nthreads, [&](std::size_t tb, std::size_t te) {
     for (auto t = static_cast<Eigen::Index>(tb); t < static_cast<Eigen::Index>(te); ++t) {
       const auto qn = static_cast<Eigen::Index>(queries.size());
       for (Eigen::Index q = qn * t / nthreads; q < qn * (t + 1) / nthreads; ++q) {
+        if (stopped.load(std::memory_order_relaxed)) return;
         const auto [ci, i] = queries[static_cast<std::size_t>(q)];
         const Obs z = classes[static_cast<std::size_t>(ci)].row(i).transpose();
         int best_c = -1;
@@ -223,10 +248,15 @@ double cvClassificationError(const std::vector<ObsMatrix>& classes, const InvBan
           if (!std::isfinite(w)) continue;
           if (w > best_w) best_w = w, best_c = static_cast<int>(c);
         }
-        if (best_c != ci) ++wrong[static_cast<std::size_t>(t)];
+        if (best_c != ci) {
+          ++wrong[static_cast<std::size_t>(t)];
+          if (bound < kNoBound && reaches(wrong_so_far.fetch_add(1, std::memory_order_relaxed) + 1))
+            stopped.store(true, std::memory_order_relaxed);
+        }
       }
     }
   });
+  if (stopped.load()) return kNoBound;
   std::size_t w = 0;
   for (auto x : wrong) w += x;
   return static_cast<double>(w) / static_cast<double>(total);
@@ -259,7 +289,10 @@ InvBandwidth tuneClassification(const std::vector<const Dataset*>& datasets, int
   // Each point of every class is a query against every point of every class.
   const auto rows = static_cast<double>(all.rows());
   return search(base, cfg, control,
-                [&](const InvBandwidth& s) { return cvClassificationError(classes, s, k, cfg.folds, threads); }, start,
+                [&](const InvBandwidth& s, double bound) {
+                  return cvClassificationError(classes, s, k, cfg.folds, threads, bound);
+                },
+                start,
                 rows * rows, stats);
 }
 

@@ -23,6 +23,7 @@
 // the new evidence takes it. Deterministic.
 #pragma once
 #include <atomic>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -54,6 +55,7 @@ struct TuningStats {
   double work = 0;          // kernel evaluations
   int candidates = 0;       // bandwidths cross-validated
   bool budget_hit = false;  // a candidate was left out for the budget
+  int stopped_early = 0;    // candidates whose cross-validation stopped once it could not win
 };
 
 struct Cancelled : std::runtime_error {
@@ -72,18 +74,26 @@ struct TaskControl {
 
 InvBandwidth baseInvBandwidth(const ObsMatrix& Z);
 
+inline constexpr double kNoBound = std::numeric_limits<double>::infinity();
+
 // Mean over held-out points of sum_k (a_pred_k - a_k)^2 / var_k. With max_queries > 0 only every
 // stride-th row is held out (at most max_queries of them); each is predicted from all rows
 // outside its fold.
+//
+// `bound`: the caller only wants to know whether the error is below it. The held-out errors
+// are non-negative, so once those computed so far already reach the bound the rest cannot
+// bring the mean under it: the evaluation stops and returns +inf. An error below the bound is
+// always computed whole and is the same value, to the bit, as with no bound.
 double cvRegressionError(const ObsMatrix& Z, const ActMatrix& A, const InvBandwidth& s, int folds, int threads = 1,
-                         std::size_t max_queries = 0);
+                         std::size_t max_queries = 0, double bound = kNoBound);
 // start: the bandwidth to refine (a re-tune after the data grew), or null for a fresh search.
 InvBandwidth tuneRegression(const Dataset& d, const TuningConfig& cfg, const TaskControl& control = {},
                             const InvBandwidth* start = nullptr, TuningStats* stats = nullptr);
 
-// Fraction of held-out points whose top-k kernel sum is largest for another dataset.
+// Fraction of held-out points whose top-k kernel sum is largest for another dataset. `bound`
+// as for cvRegressionError: +inf once the misclassified points counted so far reach it.
 double cvClassificationError(const std::vector<ObsMatrix>& classes, const InvBandwidth& s, int k, int folds,
-                             int threads = 1);
+                             int threads = 1, double bound = kNoBound);
 InvBandwidth tuneClassification(const std::vector<const Dataset*>& datasets, int k, const TuningConfig& cfg,
                                 const TaskControl& control = {}, const InvBandwidth* start = nullptr,
                                 TuningStats* stats = nullptr);

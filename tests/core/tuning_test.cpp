@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -224,4 +226,68 @@ TEST(Tuning, ClassificationWorkIsEveryPointAgainstEveryPoint) {
   (void)tuneClassification({&a, &b}, 5, TuningConfig{}, {}, nullptr, &st);
   EXPECT_GT(st.candidates, 0);
   EXPECT_DOUBLE_EQ(st.work, st.candidates * 150.0 * 150.0);
+}
+
+TEST(Tuning, ACrossValidationAskedAboutABoundStopsOnlyWhenItCannotBeBelowIt) {
+  const Dataset d = synthetic(500, 11);
+  const ObsMatrix Z = observationMatrix(d);
+  const ActMatrix A = actionMatrix(d);
+  const InvBandwidth s = baseInvBandwidth(Z) * 2.0;
+  for (int threads : {1, 2}) {
+    const double e = cvRegressionError(Z, A, s, 10, threads, 200);
+    ASSERT_GT(e, 0);
+    // Below the bound (or at it): computed whole, the same bits as without a bound.
+    EXPECT_EQ(cvRegressionError(Z, A, s, 10, threads, 200, e * 1.001), e) << threads;
+    EXPECT_EQ(cvRegressionError(Z, A, s, 10, threads, 200, e), e) << threads;
+    // Known to reach the bound: +inf, never a value that could pass for an improvement.
+    EXPECT_EQ(cvRegressionError(Z, A, s, 10, threads, 200, e * 0.999), kNoBound) << threads;
+    EXPECT_EQ(cvRegressionError(Z, A, s, 10, threads, 200, 0.0), kNoBound) << threads;
+  }
+  std::vector<ObsMatrix> classes = {observationMatrix(synthetic(150, 12)), observationMatrix(synthetic(150, 13))};
+  const InvBandwidth sc = baseInvBandwidth(classes[0]);
+  const double ce = cvClassificationError(classes, sc, 5, 10, 2);
+  ASSERT_GT(ce, 0);  // two samples of one distribution: about half are taken for the other
+  EXPECT_EQ(cvClassificationError(classes, sc, 5, 10, 2, ce + 1e-9), ce);
+  EXPECT_EQ(cvClassificationError(classes, sc, 5, 10, 2, ce), kNoBound);  // ce itself reaches it
+  EXPECT_EQ(cvClassificationError(classes, sc, 5, 10, 1, ce * 0.5), kNoBound);
+}
+
+TEST(Tuning, TheSearchStopsCandidatesThatCannotWinAndFindsWhatEveryCandidateWholeFinds) {
+  const Dataset d = synthetic(400, 14);
+  TuningConfig cfg;
+  TuningStats st;
+  const InvBandwidth s = tuneRegression(d, cfg, {}, nullptr, &st);
+  EXPECT_GT(st.stopped_early, st.candidates / 2);
+  // The same search with each candidate cross-validated whole: the grid, then the pattern.
+  const ObsMatrix Z = observationMatrix(d);
+  const ActMatrix A = actionMatrix(d);
+  const InvBandwidth base = baseInvBandwidth(Z);
+  std::array<double, kObsDim> best{};
+  double best_err = kNoBound;
+  const auto err = [&](const std::array<double, kObsDim>& x) {
+    InvBandwidth c;
+    for (int k = 0; k < kObsDim; ++k) c[k] = base[k] * std::exp2(x[static_cast<std::size_t>(k)]);
+    return cvRegressionError(Z, A, c, cfg.folds, 1, cfg.max_points);
+  };
+  for (double g : cfg.global_grid) {
+    std::array<double, kObsDim> x;
+    x.fill(std::log2(g));
+    if (const double e = err(x); e < best_err) best_err = e, best = x;
+  }
+  const double lo = std::log2(cfg.min_factor), hi = std::log2(cfg.max_factor);
+  for (double step : {2.0, 1.0, 0.5}) {  // log2 of 4, 2 and sqrt 2
+    for (int sweep = 0; sweep < cfg.sweeps; ++sweep) {
+      bool improved = false;
+      for (int k = 0; k <= kObsDim; ++k)
+        for (double sign : {1.0, -1.0}) {
+          std::array<double, kObsDim> x = best;
+          if (k < kObsDim) x[static_cast<std::size_t>(k)] += sign * step;
+          else for (double& v : x) v += sign * step;
+          if (std::any_of(x.begin(), x.end(), [&](double v) { return v < lo - 1e-9 || v > hi + 1e-9; })) continue;
+          if (const double e = err(x); e < best_err - 1e-12 * std::abs(best_err)) best_err = e, best = x, improved = true;
+        }
+      if (!improved) break;
+    }
+  }
+  for (int k = 0; k < kObsDim; ++k) EXPECT_EQ(s[k], base[k] * std::exp2(best[static_cast<std::size_t>(k)])) << k;
 }
