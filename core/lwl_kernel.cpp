@@ -1,5 +1,6 @@
 #include "core/lwl_kernel.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstring>

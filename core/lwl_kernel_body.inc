@@ -80,7 +80,14 @@ Nearest distances(const Columns& c, const double* qp, const double* sp, double* 
     best_i = better ? idx : best_i;
     return acc;
   };
-  for (std::size_t b = 0; b < full; b += kLanes, idx += step) store(d + b, take(blockDistances(c.z, b, q, s)));
+  // Blocks wholly inside the held-out range are +inf without being computed; only the blocks
+  // at its ends are masked lane by lane.
+  const std::size_t in_b = skipping ? std::min(full, (skip_begin + kLanes - 1) / kLanes * kLanes) : full;
+  const std::size_t in_e = skipping ? std::max(in_b, std::min(full, skip_end / kLanes * kLanes)) : full;
+  std::size_t b = 0;
+  for (; b < in_b; b += kLanes, idx += step) store(d + b, take(blockDistances(c.z, b, q, s)));
+  for (; b < in_e; b += kLanes, idx += step) store(d + b, inf);
+  for (; b < full; b += kLanes, idx += step) store(d + b, take(blockDistances(c.z, b, q, s)));
   if (full < n) {  // the last rows, through zero-padded copies; padding lanes get +inf
     const std::size_t rem = n - full;
     alignas(64) double tail[kObsDim][kLanes] = {};

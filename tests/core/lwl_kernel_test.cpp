@@ -121,6 +121,37 @@ TEST(LwlKernel, HeldOutRangeAndPruning) {
   EXPECT_EQ(out[0], 8.0);  // the 8 rows at the minimum, each weight exactly 1
 }
 
+TEST(LwlKernel, AHeldOutRangeIsInfiniteAndEveryOtherRowKeepsItsDistanceOnEveryIsa) {
+  IsaGuard guard;
+  const InvBandwidth s = (InvBandwidth() << 1, 2, 0.5, 3, 1, 0.25).finished();
+  for (std::size_t n : {5u, 8u, 37u, 64u, 100u}) {
+    const Data d = randomData(n, 3 + n);
+    const kernel::Columns c = columnsOf(d.Z, &d.A);
+    const Obs q = d.Z.row(static_cast<Eigen::Index>(n / 2)).transpose() * 0.9;
+    for (int isa = 0; isa <= static_cast<int>(kernel::bestIsa()); ++isa) {
+      ASSERT_TRUE(kernel::setIsa(static_cast<kernel::Isa>(isa)));
+      std::vector<double> all(n), held(n + 8, -1.0);  // past n: must stay untouched
+      kernel::distances(c, q.data(), s.data(), all.data());
+      for (std::size_t b = 0; b <= n; b += 3)
+        for (std::size_t e = b + 1; e <= n + 2; e += 5) {
+          const kernel::Nearest got = kernel::distances(c, q.data(), s.data(), held.data(), b, e);
+          kernel::Nearest want{HUGE_VAL, -1};
+          for (std::size_t i = 0; i < n; ++i) {
+            if (i >= b && i < e) {
+              EXPECT_EQ(held[i], HUGE_VAL) << n << " " << b << " " << e << " " << i;
+              continue;
+            }
+            EXPECT_EQ(held[i], all[i]) << n << " " << b << " " << e << " " << i;
+            if (all[i] < want.d) want = {all[i], static_cast<std::ptrdiff_t>(i)};
+          }
+          for (std::size_t i = n; i < n + 8; ++i) EXPECT_EQ(held[i], -1.0) << n << " " << b << " " << e;
+          EXPECT_EQ(got.d, want.d) << n << " " << b << " " << e;
+          EXPECT_EQ(got.i, want.i) << n << " " << b << " " << e;
+        }
+    }
+  }
+}
+
 TEST(LwlKernel, SmallestKAreTheKSmallestDistancesBitForBitOnEveryIsa) {
   // The k smallest found in one scan (with blocks left out by their first terms' sum) must be
   // exactly the k smallest of every row's distance. Random rows, and rows laid in laps (a
