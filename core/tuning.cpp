@@ -135,8 +135,14 @@ InvBandwidth baseInvBandwidth(const ObsMatrix& Z) {
   return s;
 }
 
-double cvRegressionError(const ObsMatrix& Z, const ActMatrix& A, const InvBandwidth& s, int folds, int threads,
-                         std::size_t max_queries, double bound) {
+namespace {
+// cvRegressionError, with the held-out queries taken in `order` (a permutation of the query
+// numbers; null: in query order) and the per-query errors left in *rows. The order decides
+// only when a bounded evaluation can stop: the errors, and their sum in query order, are the
+// same for every order.
+double cvRegression(const ObsMatrix& Z, const ActMatrix& A, const InvBandwidth& s, int folds, int threads,
+                    std::size_t max_queries, double bound, const std::vector<std::size_t>* order,
+                    std::vector<double>* rows) {
   const Eigen::Index n = Z.rows();
   if (n < 2) return 0.0;
   const Eigen::Index stride =
@@ -150,7 +156,9 @@ double cvRegressionError(const ObsMatrix& Z, const ActMatrix& A, const InvBandwi
     inv_var[k] = var > 1e-12 ? 1.0 / var : 1.0;
   }
   // Per-query errors summed in query order afterwards: the result does not depend on threads.
-  std::vector<double> row_err(static_cast<std::size_t>(nq), 0.0);
+  std::vector<double> local;
+  std::vector<double>& row_err = rows ? *rows : local;
+  row_err.assign(static_cast<std::size_t>(nq), 0.0);
   // Stopping early: the errors so far, summed in whatever order the threads finish them. That
   // sum and the final one (in query order) are sums of the same non-negative terms, each within
   // a relative n * 2^-53 of the exact sum, so a partial sum beyond the bound by a relative 1e-6
@@ -159,10 +167,14 @@ double cvRegressionError(const ObsMatrix& Z, const ActMatrix& A, const InvBandwi
   std::atomic<double> so_far{0.0};
   std::atomic<bool> stopped{false};
   const kernel::Columns c = columnsOf(Z, &A);
-  parallelChunks(static_cast<std::size_t>(nq), threads, [&](std::size_t b, std::size_t e) {
+  // Thread t takes the t-th, (t + P)-th, ... query of the order, so that all of them work
+  // down the order together.
+  const auto parts = static_cast<std::size_t>(std::max<Eigen::Index>(1, std::min<Eigen::Index>(resolveThreads(threads), nq)));
+  parallelChunks(parts, static_cast<int>(parts), [&](std::size_t tb, std::size_t te) {
     std::vector<double> d(static_cast<std::size_t>(n));
-    for (auto qi = static_cast<Eigen::Index>(b); qi < static_cast<Eigen::Index>(e); ++qi) {
+    for (std::size_t pos = tb; te > tb && pos < static_cast<std::size_t>(nq); pos += parts) {
       if (stopped.load(std::memory_order_relaxed)) return;
+      const auto qi = static_cast<Eigen::Index>(order ? (*order)[pos] : pos);
       const Eigen::Index i = qi * stride;
       const int f = foldOf(i, n, folds);
       const Eigen::Index fb = (static_cast<Eigen::Index>(f) * n + folds - 1) / folds;
@@ -185,6 +197,12 @@ double cvRegressionError(const ObsMatrix& Z, const ActMatrix& A, const InvBandwi
   for (double x : row_err) total += x;
   return total / static_cast<double>(nq);
 }
+}  // namespace
+
+double cvRegressionError(const ObsMatrix& Z, const ActMatrix& A, const InvBandwidth& s, int folds, int threads,
+                         std::size_t max_queries, double bound) {
+  return cvRegression(Z, A, s, folds, threads, max_queries, bound, nullptr, nullptr);
+}
 
 InvBandwidth tuneRegression(const Dataset& d, const TuningConfig& cfg, const TaskControl& control,
                             const InvBandwidth* start, TuningStats* stats) {
@@ -199,9 +217,21 @@ InvBandwidth tuneRegression(const Dataset& d, const TuningConfig& cfg, const Tas
   const auto n = static_cast<double>(Z.rows());
   const double stride = std::max(1.0, std::ceil(n / static_cast<double>(std::max<std::size_t>(cfg.max_points, 1))));
   const double queries = cfg.max_points == 0 ? n : std::ceil(n / stride);
+  std::vector<double> rows;          // the last evaluation's per-query errors
+  std::vector<std::size_t> order;    // the queries by the best candidate's error, largest first
   return search(base, cfg, control,
                 [&](const InvBandwidth& s, double bound) {
-                  return cvRegressionError(Z, A, s, cfg.folds, threads, cfg.max_points, bound);
+                  const double e = cvRegression(Z, A, s, cfg.folds, threads, cfg.max_points, bound,
+                                                order.empty() ? nullptr : &order, &rows);
+                  // Below its bound: the search's new best (it takes every such candidate).
+                  // Candidates near it err most where it errs most, so later ones take those
+                  // queries first and, if they cannot win, reach the bound sooner.
+                  if (e < bound) {
+                    order.resize(rows.size());
+                    for (std::size_t q = 0; q < order.size(); ++q) order[q] = q;
+                    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return rows[a] > rows[b]; });
+                  }
+                  return e;
                 },
                 start,
                 queries * n, stats);
