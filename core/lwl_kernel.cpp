@@ -5,6 +5,11 @@
 #include <cmath>
 #include <cstring>
 
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#define SCAFFOLD_X86 1
+#endif
+
 namespace scaffold::core::kernel {
 
 #ifdef __clang__
@@ -19,9 +24,14 @@ namespace scaffold::core::kernel {
 // Clang (the fuzz build) ignores the pragmas: its three copies are the same generic code.
 #pragma GCC push_options
 #pragma GCC target("avx512f,avx512dq,fma")
+// Clang ignores the target pragmas, so it cannot compile AVX-512 intrinsics here.
+#if defined(SCAFFOLD_X86) && !defined(__clang__)
+#define SCAFFOLD_KERNEL_MASKS 1
+#endif
 namespace isa_avx512 {
 #include "core/lwl_kernel_body.inc"
 }
+#undef SCAFFOLD_KERNEL_MASKS
 #pragma GCC pop_options
 #pragma GCC push_options
 #pragma GCC target("avx2,fma")

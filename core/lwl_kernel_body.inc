@@ -37,6 +37,28 @@ typedef double v8du __attribute__((vector_size(64), aligned(8)));  // unaligned 
   return p * (v8d)bits;
 }
 
+// expNonPositive of J vectors, step by step across them: the same operations on every lane,
+// so the same bits, but J independent chains side by side in the instruction stream. A core
+// that has to find independent work in one vector's 12-deep multiply-add chain holds few of
+// them in flight; interleaved, every step has J ready multiply-adds.
+template <int J>
+[[gnu::always_inline]] inline void expNonPositiveN(const v8d* xin, v8d* out) {
+  const v8d lo = splat(-708.0), magic = splat(0x1.8p52);
+  v8d x[J], t[J], r[J], p[J];
+  for (int j = 0; j < J; ++j) x[j] = xin[j] < lo ? lo : xin[j];
+  for (int j = 0; j < J; ++j) t[j] = x[j] * splat(1.4426950408889634) + magic;
+  for (int j = 0; j < J; ++j) {
+    const v8d n = t[j] - magic;
+    r[j] = (x[j] - n * splat(0.693145751953125)) - n * splat(1.4286068203094172321e-6);
+  }
+  for (int j = 0; j < J; ++j) p[j] = splat(1.0 / 479001600.0);
+  constexpr double kCoef[12] = {1.0 / 39916800.0, 1.0 / 3628800.0, 1.0 / 362880.0, 1.0 / 40320.0, 1.0 / 5040.0, 1.0 / 720.0,
+                                1.0 / 120.0,      1.0 / 24.0,      1.0 / 6.0,      0.5,          1.0,          1.0};
+  for (double c : kCoef)
+    for (int j = 0; j < J; ++j) p[j] = p[j] * r[j] + splat(c);
+  for (int j = 0; j < J; ++j) out[j] = p[j] * (v8d)(((v8l)t[j] - (v8l)magic + 1023) << 52);
+}
+
 [[gnu::always_inline]] inline double sumLanes(v8d v) { return ((v[0] + v[1]) + (v[2] + v[3])) + ((v[4] + v[5]) + (v[6] + v[7])); }
 
 // The terms k in [from, to) of d for one block of 8 rows (8 contiguous values per column),
@@ -68,40 +90,79 @@ Nearest distances(const Columns& c, const double* qp, const double* sp, double* 
   // Broadcast once: d does not alias q or s, but the compiler cannot know that.
   v8d q[kObsDim], s[kObsDim];
   for (int k = 0; k < kObsDim; ++k) q[k] = splat(qp[k]), s[k] = splat(sp[k]);
-  const v8d inf = splat(HUGE_VAL), step = splat(kLanes);
+  const v8d inf = splat(HUGE_VAL), lane = v8d{0, 1, 2, 3, 4, 5, 6, 7};
   const v8d lo = splat(static_cast<double>(skip_begin)), hi = splat(static_cast<double>(skip_end));
   const bool skipping = skip_end > skip_begin;
-  v8d best = inf, best_i = splat(-1.0), idx = v8d{0, 1, 2, 3, 4, 5, 6, 7};
-  // A held-out range (cross-validation) is +inf in d and left out of the minimum.
-  auto take = [&](v8d acc) __attribute__((always_inline)) {
-    if (skipping) acc = ((idx >= lo) & (idx < hi)) ? inf : acc;
-    const auto better = acc < best;
-    best = better ? acc : best;
-    best_i = better ? idx : best_i;
-    return acc;
+  // The nearest row so far, per lane, in four trackers that take blocks in turn: one tracker's
+  // compare-and-select chain per block would bound the loop. Each keeps its first minimum
+  // (strict <); the merge below takes the lowest distance, ties to the lowest row.
+  v8d best[4], best_i[4];
+  for (int j = 0; j < 4; ++j) best[j] = inf, best_i[j] = splat(-1.0);
+  auto take = [&](int j, v8d acc, v8d idx) __attribute__((always_inline)) {
+    const auto better = acc < best[j];
+    best[j] = better ? acc : best[j];
+    best_i[j] = better ? idx : best_i[j];
   };
-  // Blocks wholly inside the held-out range are +inf without being computed; only the blocks
-  // at its ends are masked lane by lane.
-  const std::size_t in_b = skipping ? std::min(full, (skip_begin + kLanes - 1) / kLanes * kLanes) : full;
-  const std::size_t in_e = skipping ? std::max(in_b, std::min(full, skip_end / kLanes * kLanes)) : full;
-  std::size_t b = 0;
-  for (; b < in_b; b += kLanes, idx += step) store(d + b, take(blockDistances(c.z, b, q, s)));
-  for (; b < in_e; b += kLanes, idx += step) store(d + b, inf);
-  for (; b < full; b += kLanes, idx += step) store(d + b, take(blockDistances(c.z, b, q, s)));
+  // Blocks clear of the held-out range, four at a time.
+  auto clear = [&](std::size_t b0, std::size_t b1) __attribute__((always_inline)) {
+    std::size_t b = b0;
+    for (; b + 4 * kLanes <= b1; b += 4 * kLanes) {
+      v8d acc[4];
+      for (int j = 0; j < 4; ++j) acc[j] = blockDistances(c.z, b + j * kLanes, q, s);
+      for (int j = 0; j < 4; ++j) {
+        store(d + b + j * kLanes, acc[j]);
+        take(j, acc[j], lane + static_cast<double>(b + j * kLanes));
+      }
+    }
+    for (; b < b1; b += kLanes) {
+      const v8d acc = blockDistances(c.z, b, q, s);
+      store(d + b, acc);
+      take(0, acc, lane + static_cast<double>(b));
+    }
+  };
+  // Blocks at the ends of the held-out range: its lanes are +inf and left out of the minimum.
+  auto edge = [&](std::size_t b0, std::size_t b1) __attribute__((always_inline)) {
+    for (std::size_t b = b0; b < b1; b += kLanes) {
+      const v8d idx = lane + static_cast<double>(b);
+      const v8d acc = ((idx >= lo) & (idx < hi)) ? inf : blockDistances(c.z, b, q, s);
+      store(d + b, acc);
+      take(0, acc, idx);
+    }
+  };
+  if (!skipping) {
+    clear(0, full);
+  } else {
+    // [0, e0) clear, [e0, in_b) edge, [in_b, in_e) inside (+inf, not computed), [in_e, e1)
+    // edge, [e1, full) clear; all multiples of 8 within [0, full].
+    const std::size_t e0 = std::min(full, skip_begin / kLanes * kLanes);
+    const std::size_t in_b = std::min(full, (skip_begin + kLanes - 1) / kLanes * kLanes);
+    const std::size_t in_e = std::max(in_b, std::min(full, skip_end / kLanes * kLanes));
+    const std::size_t e1 = std::max(in_e, std::min(full, (skip_end + kLanes - 1) / kLanes * kLanes));
+    clear(0, e0);
+    edge(e0, in_b);
+    for (std::size_t b = in_b; b < in_e; b += kLanes) store(d + b, inf);
+    edge(in_e, e1);
+    clear(e1, full);
+  }
   if (full < n) {  // the last rows, through zero-padded copies; padding lanes get +inf
     const std::size_t rem = n - full;
     alignas(64) double tail[kObsDim][kLanes] = {};
     const double* z[kObsDim];
     for (int k = 0; k < kObsDim; ++k) std::memcpy(tail[k], c.z[k] + full, rem * sizeof(double)), z[k] = tail[k];
-    const v8d lane = v8d{0, 1, 2, 3, 4, 5, 6, 7};
-    const v8d acc = take(lane < splat(static_cast<double>(rem)) ? blockDistances(z, 0, q, s) : inf);
+    const v8d idx = lane + static_cast<double>(full);
+    v8d acc = lane < splat(static_cast<double>(rem)) ? blockDistances(z, 0, q, s) : inf;
+    if (skipping) acc = ((idx >= lo) & (idx < hi)) ? inf : acc;
+    take(0, acc, idx);
     for (std::size_t i = 0; i < rem; ++i) d[full + i] = acc[i];
   }
   Nearest r{HUGE_VAL, -1};
   // Lowest distance, ties to the lowest row: the first nearest row, as a scan would find.
-  for (int l = 0; l < kLanes; ++l)
-    if (best_i[l] >= 0 && best[l] < HUGE_VAL && (best[l] < r.d || (best[l] == r.d && best_i[l] < static_cast<double>(r.i))))
-      r.d = best[l], r.i = static_cast<std::ptrdiff_t>(best_i[l]);
+  for (int j = 0; j < 4; ++j)
+    for (int l = 0; l < kLanes; ++l) {
+      const double bd = best[j][l], bi = best_i[j][l];
+      if (bi >= 0 && bd < HUGE_VAL && (bd < r.d || (bd == r.d && bi < static_cast<double>(r.i))))
+        r.d = bd, r.i = static_cast<std::ptrdiff_t>(bi);
+    }
   return r;
 }
 
@@ -113,6 +174,23 @@ Nearest distances(const Columns& c, const double* qp, const double* sp, double* 
   return m[0] != 0;
 }
 
+// Whether a < b, or a >= b, in any lane (false for NaN, as the comparisons are). With AVX-512
+// one comparison into a mask register and a test of it; otherwise the comparison's lanes folded.
+[[gnu::always_inline]] inline bool anyLess(v8d a, v8d b) {
+#if defined(SCAFFOLD_KERNEL_MASKS)
+  return _mm512_cmp_pd_mask(reinterpret_cast<__m512d>(a), reinterpret_cast<__m512d>(b), _CMP_LT_OQ) != 0;
+#else
+  return anyLane(a < b);
+#endif
+}
+[[gnu::always_inline]] inline bool anyAtLeast(v8d a, v8d b) {
+#if defined(SCAFFOLD_KERNEL_MASKS)
+  return _mm512_cmp_pd_mask(reinterpret_cast<__m512d>(a), reinterpret_cast<__m512d>(b), _CMP_GE_OQ) != 0;
+#else
+  return anyLane(a >= b);
+#endif
+}
+
 void weightedSums(const Columns& c, const double* d, double dmin, double out[3]) {
   const std::size_t n = c.n;
   const v8d lim = splat(-pruneMargin(n)), under = splat(-708.0), dm = splat(dmin), zero = splat(0.0);
@@ -120,14 +198,36 @@ void weightedSums(const Columns& c, const double* d, double dmin, double out[3])
   const std::size_t full = n / kLanes * kLanes;
   auto block = [&](v8d db, const double* a0p, const double* a1p) __attribute__((always_inline)) {
     const v8d x = dm - db;
-    if (!anyLane(x >= lim)) return;  // all 8 rows below e^-margin of the nearest: provably negligible
+    if (!anyAtLeast(x, lim)) return;  // all 8 rows below e^-margin of the nearest: provably negligible
     v8d w = expNonPositive(x);
     w = x >= under ? w : zero;
     w_acc += w;
     a0_acc += w * load(a0p);
     a1_acc += w * load(a1p);
   };
-  for (std::size_t b = 0; b < full; b += kLanes) block(load(d + b), c.a[0] + b, c.a[1] + b);
+  // Four blocks at a time: their exps are independent chains of dependent multiply-adds,
+  // written side by side so the core can overlap them (one block's chain alone leaves most
+  // of the FP units idle). Each block's sums are still added in block order, and a block all
+  // below the margin is still not added, so the result is that of one block at a time.
+  const std::size_t full4 = n / (4 * kLanes) * (4 * kLanes);
+  std::size_t b = 0;
+  for (; b < full4; b += 4 * kLanes) {
+    v8d x[4], w[4];
+    bool keep[4];
+    for (int j = 0; j < 4; ++j) x[j] = dm - load(d + b + j * kLanes), keep[j] = anyAtLeast(x[j], lim);
+    if (!(keep[0] || keep[1] || keep[2] || keep[3])) continue;
+    expNonPositiveN<4>(x, w);
+    for (int j = 0; j < 4; ++j) {
+      // A block left out adds w = +0: with finite actions every sum stays exactly as it was
+      // (the sums start at +0 and so are never -0). Adding zeros instead of branching keeps
+      // the four exps side by side.
+      const v8d wj = (x[j] >= under) & (keep[j] ? v8l{} - 1 : v8l{}) ? w[j] : zero;
+      w_acc += wj;
+      a0_acc += wj * load(c.a[0] + b + j * kLanes);
+      a1_acc += wj * load(c.a[1] + b + j * kLanes);
+    }
+  }
+  for (; b < full; b += kLanes) block(load(d + b), c.a[0] + b, c.a[1] + b);
   if (full < n) {  // padding lanes: +inf distance and zero action add exactly nothing
     const std::size_t rem = n - full;
     alignas(64) double dt[kLanes], a0[kLanes] = {}, a1[kLanes] = {};
@@ -158,7 +258,7 @@ int smallestK(const Columns& c, const double* qp, const double* sp, int k, doubl
       const v8d idx = lane + static_cast<double>(b);
       acc = ((idx >= lo) & (idx < hi)) ? inf : acc;
     }
-    if (!anyLane(acc < splat(thr))) return;
+    if (!anyLess(acc, splat(thr))) return;
     for (int l = 0; l < kLanes; ++l) {
       const double x = acc[l];
       if (!(x < thr)) continue;
@@ -185,7 +285,7 @@ int smallestK(const Columns& c, const double* qp, const double* sp, int k, doubl
   constexpr int kPartial = 3;
   const auto below = [&](v8d a, v8d b2, v8d c2, v8d d2) __attribute__((always_inline)) {
     const v8d m01 = a < b2 ? a : b2, m23 = c2 < d2 ? c2 : d2;
-    return anyLane((m01 < m23 ? m01 : m23) < splat(thr));
+    return anyLess(m01 < m23 ? m01 : m23, splat(thr));
   };
   const std::size_t full4 = skipping ? 0 : n / (4 * kLanes) * (4 * kLanes);
   for (std::size_t b = 0; b < full4; b += 4 * kLanes) {

@@ -152,6 +152,64 @@ TEST(LwlKernel, AHeldOutRangeIsInfiniteAndEveryOtherRowKeepsItsDistanceOnEveryIs
   }
 }
 
+TEST(LwlKernel, BlocksBeyondTheMarginAddExactlyNothingWhereverTheyFallOnEveryIsa) {
+  // The weights pass works on groups of four blocks of 8 rows and on single blocks after them;
+  // a block whose rows all lie beyond the margin is left out. So the sums of some blocks must
+  // not change, to the bit, when far blocks (with huge actions, which would show) are put
+  // between them: the near blocks then fall in other groups, other places in a group, or the
+  // single-block part.
+  IsaGuard guard;
+  const Data near = randomData(75, 21);  // 9 blocks and 3 rows
+  const kernel::Columns cn = columnsOf(near.Z, &near.A);
+  const Obs q = Obs::Constant(0.1);
+  const InvBandwidth s = InvBandwidth::Constant(0.5);
+  for (int isa = 0; isa <= static_cast<int>(kernel::bestIsa()); ++isa) {
+    ASSERT_TRUE(kernel::setIsa(static_cast<kernel::Isa>(isa)));
+    std::vector<double> dn(75);
+    const double dmin = kernel::distances(cn, q.data(), s.data(), dn.data()).d;
+    double want[3];
+    kernel::weightedSums(cn, dn.data(), dmin, want);
+    for (const std::vector<int>& far_before : {std::vector<int>{1, 0, 2, 0, 0, 3, 1, 0, 0, 1}, {0, 0, 0, 4, 0, 0, 0, 0, 0, 5},
+                                               {3, 1, 1, 1, 1, 1, 1, 1, 1, 0}}) {
+      // far_before[b]: far blocks put before near block b (b = 9: before the last 3 rows).
+      std::vector<double> d, a0, a1;
+      std::size_t far_blocks = 0;
+      for (int v : far_before) far_blocks += static_cast<std::size_t>(v);
+      const double far = dmin + kernel::pruneMargin(75 + 8 * far_blocks) + 0.5;  // beyond it, above -708
+      for (std::size_t b = 0; b < far_before.size(); ++b) {
+        for (int f = 0; f < far_before[b] * 8; ++f) d.push_back(far), a0.push_back(1e12), a1.push_back(-1e12);
+        for (std::size_t i = 8 * b; i < std::min<std::size_t>(75, 8 * b + 8); ++i)
+          d.push_back(dn[i]), a0.push_back(near.A(static_cast<Eigen::Index>(i), 0)), a1.push_back(near.A(static_cast<Eigen::Index>(i), 1));
+      }
+      ASSERT_EQ(d.size(), 75 + 8 * far_blocks);
+      kernel::Columns c;
+      c.n = d.size();
+      c.a[0] = a0.data(), c.a[1] = a1.data();
+      double got[3];
+      kernel::weightedSums(c, d.data(), dmin, got);
+      for (int k = 0; k < 3; ++k) EXPECT_EQ(got[k], want[k]) << kernel::isaName(static_cast<kernel::Isa>(isa)) << " " << k;
+    }
+  }
+}
+
+TEST(LwlKernel, TheNearestOfEqualRowsIsTheFirstOnEveryIsa) {
+  IsaGuard guard;
+  Data d = randomData(100, 22);
+  const InvBandwidth s = InvBandwidth::Constant(1.0);
+  for (int i : {9, 50, 90, 97}) d.Z.row(i) = d.Z.row(70);  // rows in each of the four trackers and the tail
+  const kernel::Columns c = columnsOf(d.Z, &d.A);
+  const Obs q = d.Z.row(70).transpose();
+  std::vector<double> buf(100);
+  for (int isa = 0; isa <= static_cast<int>(kernel::bestIsa()); ++isa) {
+    ASSERT_TRUE(kernel::setIsa(static_cast<kernel::Isa>(isa)));
+    EXPECT_EQ(kernel::distances(c, q.data(), s.data(), buf.data()).i, 9);
+    EXPECT_EQ(kernel::distances(c, q.data(), s.data(), buf.data(), 0, 10).i, 50);
+    EXPECT_EQ(kernel::distances(c, q.data(), s.data(), buf.data(), 5, 60).i, 70);
+    EXPECT_EQ(kernel::distances(c, q.data(), s.data(), buf.data(), 0, 95).i, 97);
+    EXPECT_EQ(kernel::distances(c, q.data(), s.data(), buf.data(), 40, 100).i, 9);
+  }
+}
+
 TEST(LwlKernel, SmallestKAreTheKSmallestDistancesBitForBitOnEveryIsa) {
   // The k smallest found in one scan (with blocks left out by their first terms' sum) must be
   // exactly the k smallest of every row's distance. Random rows, and rows laid in laps (a
