@@ -311,18 +311,20 @@ PolicyOutput Learner::predict(int j, const Obs& z) const {
   return out;
 }
 
-PolicyOutput Learner::predict(PolicyId p, const Obs& z) const { return p.isScaffold() ? scaffold(z) : predict(p.dataset(), z); }
+PolicyOutput Learner::predict(PolicyId p, const Obs& z, SelectionHint* hint) const {
+  return p.isScaffold() ? scaffold(z, hint) : predict(p.dataset(), z);
+}
 
-int Learner::select(const Obs& z, std::vector<double>* log_weights) const {
+int Learner::select(const Obs& z, std::vector<double>* log_weights, SelectionHint* hint) const {
   requireFresh(PolicyId::scaffold());
   std::vector<const ObsMatrix*> ptrs;
   ptrs.reserve(select_Z_.size());
   for (const auto& m : select_Z_) ptrs.push_back(&m);
-  return selectDataset(ptrs, z, select_bw_.s, cfg_.k_select, log_weights);
+  return selectDataset(ptrs, z, select_bw_.s, cfg_.k_select, log_weights, hint);
 }
 
-PolicyOutput Learner::scaffold(const Obs& z) const {
-  const int j = select(z);
+PolicyOutput Learner::scaffold(const Obs& z, SelectionHint* hint) const {
+  const int j = select(z, nullptr, hint);
   if (j < 0) return {};
   return predict(j, z);
 }

@@ -15,6 +15,7 @@
 #include "core/dataset.h"
 #include "core/lwl.h"
 #include "core/operators.h"
+#include "core/selection.h"
 #include "core/support.h"
 #include "core/trace.h"
 #include "core/tuning.h"
@@ -143,10 +144,12 @@ class Learner {
   std::string budgetNote() const;
 
   PolicyOutput predict(int j, const Obs& z) const;
-  PolicyOutput predict(PolicyId p, const Obs& z) const;
+  // hint: the caller's record of the previous query's selection, for one execution; it makes
+  // the next selection cheaper, never different (SelectionHint).
+  PolicyOutput predict(PolicyId p, const Obs& z, SelectionHint* hint = nullptr) const;
   // Selection among every non-empty dataset (phase 2, or phase 1 with several primitives).
-  int select(const Obs& z, std::vector<double>* log_weights = nullptr) const;
-  PolicyOutput scaffold(const Obs& z) const;
+  int select(const Obs& z, std::vector<double>* log_weights = nullptr, SelectionHint* hint = nullptr) const;
+  PolicyOutput scaffold(const Obs& z, SelectionHint* hint = nullptr) const;
 
  private:
   // budget: what is left of the update's tuning budget; a tune takes its share (divided among

@@ -81,13 +81,19 @@ Nearest distances(const Columns& c, const double* q, const double* s, double* d,
 }
 
 int smallestK(const Columns& c, const double* q, const double* s, int k, double* best, std::size_t skip_begin,
-              std::size_t skip_end) {
+              std::size_t skip_end, double start_bound, std::size_t* rows) {
   k = k < 1 ? 1 : k > 64 ? 64 : k;
-  switch (activeIsa()) {
-    case Isa::Avx512: return isa_avx512::smallestK(c, q, s, k, best, skip_begin, skip_end);
-    case Isa::Avx2: return isa_avx2::smallestK(c, q, s, k, best, skip_begin, skip_end);
-    default: return isa_base::smallestK(c, q, s, k, best, skip_begin, skip_end);
-  }
+  const auto run = [&](double bound) {
+    switch (activeIsa()) {
+      case Isa::Avx512: return isa_avx512::smallestK(c, q, s, k, best, skip_begin, skip_end, bound, rows);
+      case Isa::Avx2: return isa_avx2::smallestK(c, q, s, k, best, skip_begin, skip_end, bound, rows);
+      default: return isa_base::smallestK(c, q, s, k, best, skip_begin, skip_end, bound, rows);
+    }
+  };
+  // NaN counts as no bound.
+  const bool bounded = start_bound < HUGE_VAL;
+  const int m = run(bounded ? start_bound : HUGE_VAL);
+  return bounded && m < k ? run(HUGE_VAL) : m;
 }
 
 void weightedSums(const Columns& c, const double* d, double dmin, double out[3]) {

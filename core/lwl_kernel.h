@@ -11,6 +11,7 @@
 // one of its rows has d_i - dmin > ln(n) + ln(1e12): the nearest row has weight 1, so all the
 // skipped rows together hold less than 1e-12 of the kernel mass.
 #pragma once
+#include <cmath>
 #include <cstddef>
 
 #include "core/types.h"
@@ -44,9 +45,15 @@ void weightedSums(const Columns& c, const double* d, double dmin, double out[3])
 
 // The k smallest distances (1 <= k <= 64, clamped), ascending, into best[0..k); returns how
 // many rows there were to hold (min(k, rows outside the skipped range)). Exact: the same values
-// distances() computes, offered in row order.
+// distances() computes, offered in row order. rows (optional, k entries): the row of each value
+// (of equal values, any of their rows).
+//
+// start_bound: a distance believed to exceed the k-th smallest, e.g. from the rows nearest a
+// previous query close to this one; the search then starts from it instead of from a sample of
+// the rows, which prunes more when it is tight. The result never depends on it: if fewer than
+// k rows lie below it, the search is made again without it.
 int smallestK(const Columns& c, const double* q, const double* s, int k, double* best, std::size_t skip_begin = 0,
-              std::size_t skip_end = 0);
+              std::size_t skip_end = 0, double start_bound = HUGE_VAL, std::size_t* rows = nullptr);
 
 // The pruning margin for n rows: ln(n) + ln(1e12).
 double pruneMargin(std::size_t n);

@@ -239,12 +239,13 @@ void weightedSums(const Columns& c, const double* d, double dmin, double out[3])
   out[0] = sumLanes(w_acc), out[1] = sumLanes(a0_acc), out[2] = sumLanes(a1_acc);
 }
 
-// The k smallest distances, ascending, into best[0..k) (k <= 64); returns how many were found.
-// Rows in [skip_begin, skip_end) are left out. A block is looked at row by row only when one
+// The k smallest distances, ascending, into best[0..k) (k <= 64), and their rows into rows[]
+// when given; returns how many were found. Rows in [skip_begin, skip_end) are left out. Only
+// rows below start_bound are taken: the caller retries without it when fewer than k were. A block is looked at row by row only when one
 // of its rows beats the current k-th smallest, so most of the work stays in vector registers.
 // Rows are offered in row order, so the result is that of a sequential scan.
 int smallestK(const Columns& c, const double* qp, const double* sp, int k, double* best, std::size_t skip_begin,
-              std::size_t skip_end) {
+              std::size_t skip_end, double start_bound, std::size_t* rows) {
   const std::size_t n = c.n, full = n / kLanes * kLanes;
   v8d q[kObsDim], s[kObsDim];
   for (int j = 0; j < kObsDim; ++j) q[j] = splat(qp[j]), s[j] = splat(sp[j]);
@@ -253,6 +254,7 @@ int smallestK(const Columns& c, const double* qp, const double* sp, int k, doubl
   const bool skipping = skip_end > skip_begin;
   int m = 0;
   double thr = HUGE_VAL;  // the k-th smallest so far (until k are held: +inf, or the bound)
+  std::size_t held[64];   // the row of each best[] entry
   auto offer = [&](v8d acc, std::size_t b) __attribute__((always_inline)) {
     if (skipping) {
       const v8d idx = lane + static_cast<double>(b);
@@ -263,8 +265,8 @@ int smallestK(const Columns& c, const double* qp, const double* sp, int k, doubl
       const double x = acc[l];
       if (!(x < thr)) continue;
       int j = m < k ? m++ : m - 1;
-      while (j > 0 && best[j - 1] > x) best[j] = best[j - 1], --j;
-      best[j] = x;
+      while (j > 0 && best[j - 1] > x) best[j] = best[j - 1], held[j] = held[j - 1], --j;
+      best[j] = x, held[j] = b + static_cast<std::size_t>(l);
       if (m == k) thr = best[k - 1];
     }
   };
@@ -272,8 +274,11 @@ int smallestK(const Columns& c, const double* qp, const double* sp, int k, doubl
   // come nearer to the query pass after pass, and each comes in as a new k-th smallest; so
   // first every 16th block is offered, and the k-th smallest of those (a bound: k rows lie
   // within it) starts the scan, which takes every row up to that bound and then tightens it.
+  // A caller's bound (k rows lie below it) takes the place of the sample.
   constexpr std::size_t kSampleStride = 16 * kLanes;
-  if (full >= 4 * kSampleStride) {
+  if (start_bound < HUGE_VAL) {
+    thr = start_bound;
+  } else if (full >= 4 * kSampleStride) {
     for (std::size_t b = 0; b < full; b += kSampleStride) offer(blockDistances(c.z, b, q, s), b);
     thr = m == k ? std::nextafter(thr, HUGE_VAL) : HUGE_VAL;
     m = 0;
@@ -310,5 +315,7 @@ int smallestK(const Columns& c, const double* qp, const double* sp, int k, doubl
     const v8d acc = blockDistances(z, 0, q, s);
     offer(lane < splat(static_cast<double>(rem)) ? acc : inf, full);
   }
+  if (rows)
+    for (int j = 0; j < m; ++j) rows[j] = held[j];
   return m;
 }

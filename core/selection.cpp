@@ -45,14 +45,48 @@ double selectionLogWeight(const ObsMatrix& Z, const Obs& z, const InvBandwidth& 
   return logSumExpSmallest(Z, z, s, k);
 }
 
+namespace {
+// selectionLogWeight, starting from the rows a previous query found nearest (rows), which it
+// then replaces with this query's. Their distances, computed here in another order than the
+// kernel's, are within a relative 1e-15 of its values; the bound's 1e-9 margin keeps every one
+// of them below it, so at least k rows lie under the bound whenever k rows are hinted.
+double hintedLogWeight(const ObsMatrix& Z, const Obs& z, const InvBandwidth& s, int k, std::vector<std::size_t>& rows) {
+  const auto n = static_cast<std::size_t>(Z.rows());
+  double bound = std::numeric_limits<double>::infinity();
+  if (static_cast<int>(rows.size()) == k) {
+    double worst = 0;
+    for (std::size_t r : rows) {
+      if (r >= n) {
+        worst = std::numeric_limits<double>::infinity();
+        break;
+      }
+      double d = 0;
+      for (int c = 0; c < kObsDim; ++c) {
+        const double t = Z(static_cast<Eigen::Index>(r), c) - z[c];
+        d += s[c] * (t * t);
+      }
+      worst = std::max(worst, d);
+    }
+    bound = std::nextafter(worst * (1 + 1e-9), std::numeric_limits<double>::infinity());
+  }
+  double best[64];
+  std::size_t found[64];
+  const int m = kernel::smallestK(columnsOf(Z, nullptr), z.data(), s.data(), k, best, 0, 0, bound, found);
+  rows.assign(found, found + m);
+  return logSumExpSorted(best, m);
+}
+}  // namespace
+
 int selectDataset(const std::vector<const ObsMatrix*>& datasets, const Obs& z, const InvBandwidth& s, int k,
-                  std::vector<double>* log_weights) {
+                  std::vector<double>* log_weights, SelectionHint* hint) {
   int best = -1;
   double best_w = -std::numeric_limits<double>::infinity();
   if (log_weights) log_weights->assign(datasets.size(), -std::numeric_limits<double>::infinity());
+  if (hint) hint->rows.resize(datasets.size());
   for (std::size_t j = 0; j < datasets.size(); ++j) {
     if (!datasets[j] || datasets[j]->rows() == 0) continue;
-    const double w = selectionLogWeight(*datasets[j], z, s, k);
+    const double w = hint ? hintedLogWeight(*datasets[j], z, s, std::clamp(k, 1, 64), hint->rows[j])
+                          : selectionLogWeight(*datasets[j], z, s, k);
     if (log_weights) (*log_weights)[j] = w;
     if (best < 0 || w > best_w) best_w = w, best = static_cast<int>(j);
   }

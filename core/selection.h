@@ -1,5 +1,6 @@
 // Primitive selection (paper section 3.3.1) and feedback routing (section 3.3.2).
 #pragma once
+#include <cstddef>
 #include <vector>
 
 #include "core/lwl.h"
@@ -11,10 +12,18 @@ namespace scaffold::core {
 // dataset: normalised weights would favour sparse datasets far from the query.
 double selectionLogWeight(const ObsMatrix& Z, const Obs& z, const InvBandwidth& s, int k);
 
+// What one query's selection leaves for the next: the rows nearest it in each dataset. Along a
+// trajectory the next query is close, so those rows' distances bound its k-th smallest and the
+// search starts from that bound. Only the work depends on the hint, never the result; rows no
+// longer in a dataset (it was replaced) are ignored. One per execution: not shared by threads.
+struct SelectionHint {
+  std::vector<std::vector<std::size_t>> rows;  // per dataset
+};
+
 // Index of the dataset with the largest weight; empty datasets are never chosen; -1 if all empty.
 // Ties go to the lower index.
 int selectDataset(const std::vector<const ObsMatrix*>& datasets, const Obs& z, const InvBandwidth& s, int k,
-                  std::vector<double>* log_weights = nullptr);
+                  std::vector<double>* log_weights = nullptr, SelectionHint* hint = nullptr);
 
 // Routing of one feedback-corrected point, for N primitives (datasets 0..N-1 primitive,
 // N..2N-1 feedback). Phase 1 always returns `selected`. In phase 2 a point predicted by

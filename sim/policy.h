@@ -15,6 +15,7 @@ class LearnedPolicy : public Controller {
  private:
   const core::Learner& l_;
   core::PolicyId policy_;
+  core::SelectionHint hint_;  // this execution's previous selection
 };
 
 Decision toDecision(const core::PolicyOutput& o);

@@ -250,3 +250,44 @@ TEST(LwlKernel, SmallestKAreTheKSmallestDistancesBitForBitOnEveryIsa) {
     }
   }
 }
+
+TEST(LwlKernel, ASearchStartedFromABoundFindsWhatTheFullSearchFindsOnEveryIsa) {
+  // Any start bound, tight, loose, below the k-th smallest (too few rows under it: searched
+  // again without it) or at zero, gives the k smallest of every row's distance bit for bit,
+  // and the rows returned are rows at those distances.
+  IsaGuard guard;
+  scaffold::sim::Rng rng(12);
+  for (const kernel::Isa isa : {kernel::Isa::Base, kernel::Isa::Avx2, kernel::Isa::Avx512}) {
+    if (!kernel::setIsa(isa)) continue;
+    for (const std::size_t n : {3u, 40u, 1000u, 4099u}) {
+      Data d = randomData(n, 300 + n);
+      for (Eigen::Index i = 0; i < d.Z.rows(); ++i) {  // laps: many rows come nearer in turn
+        const double t = 0.05 * static_cast<double>(i), lap = static_cast<double>(i / 97);
+        d.Z(i, 0) = std::cos(t) / (1 + lap), d.Z(i, 1) = std::sin(t);
+      }
+      const kernel::Columns c = columnsOf(d.Z, nullptr);
+      InvBandwidth s;
+      for (int k = 0; k < kObsDim; ++k) s[k] = std::exp2(rng.uniform(-2.0, 4.0));
+      const Obs q = d.Z.row(static_cast<Eigen::Index>(n / 2)).transpose() * 0.999;
+      std::vector<double> all(n);
+      kernel::distances(c, q.data(), s.data(), all.data());
+      std::vector<double> sorted = all;
+      std::sort(sorted.begin(), sorted.end());
+      for (const int k : {1, 5}) {
+        const std::size_t want = std::min<std::size_t>(static_cast<std::size_t>(k), n);
+        const double kth = sorted[want - 1];
+        for (const double bound : {std::nextafter(kth, HUGE_VAL), kth, 0.5 * kth, 2 * kth + 1, 0.0, sorted.back() * 4}) {
+          double best[64];
+          std::size_t rows[64];
+          const int m = kernel::smallestK(c, q.data(), s.data(), k, best, 0, 0, bound, rows);
+          ASSERT_EQ(static_cast<std::size_t>(m), want) << kernel::isaName(isa) << " n " << n << " bound " << bound;
+          for (int j = 0; j < m; ++j) {
+            ASSERT_EQ(best[j], sorted[static_cast<std::size_t>(j)]) << kernel::isaName(isa) << " n " << n << " bound " << bound;
+            ASSERT_LT(rows[j], n);
+            ASSERT_EQ(all[rows[j]], best[j]);
+          }
+        }
+      }
+    }
+  }
+}

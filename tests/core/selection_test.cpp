@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <random>
 
 using namespace scaffold::core;
@@ -53,4 +55,53 @@ TEST(Selection, TopKSumMatchesHandComputation) {
 TEST(Selection, AllEmptyGivesMinusOne) {
   ObsMatrix empty(0, kObsDim);
   EXPECT_EQ(selectDataset({&empty, &empty}, Obs::Zero(), InvBandwidth::Ones(), 5), -1);
+}
+
+TEST(Selection, AHintChangesNothingButKeepsTheNearestRows) {
+  // Queries along a path through datasets laid out as laps: with a hint carried from query to
+  // query (and with a stale one: rows of another dataset, rows beyond the end) the selection
+  // and every log weight are the same, to the bit, as without; the hint then holds the k
+  // nearest rows of each dataset.
+  std::mt19937 g(5);
+  std::normal_distribution<double> n(0, 0.05);
+  std::vector<ObsMatrix> sets;
+  for (int c = 0; c < 3; ++c) {
+    ObsMatrix Z(700 + 300 * c, kObsDim);
+    for (Eigen::Index i = 0; i < Z.rows(); ++i) {
+      const double t = 0.03 * static_cast<double>(i);
+      for (int k = 0; k < kObsDim; ++k) Z(i, k) = n(g);
+      Z(i, 0) += std::cos(t + c), Z(i, 1) += std::sin(t + c), Z(i, 3) += 0.3 * c;
+    }
+    sets.push_back(Z);
+  }
+  std::vector<const ObsMatrix*> ptrs = {&sets[0], &sets[1], &sets[2]};
+  const InvBandwidth s = InvBandwidth::Constant(4.0);
+  SelectionHint carried, stale;
+  stale.rows = {{1, 2, 3, 4, 5}, {999999, 0, 1, 2, 3}, {7}};
+  int changes = 0, last = -1;
+  for (int step = 0; step < 400; ++step) {
+    Obs z = Obs::Zero();
+    z[0] = std::cos(0.02 * step), z[1] = std::sin(0.02 * step), z[3] = 0.6 * std::sin(0.01 * step) + 0.3;
+    std::vector<double> plain, hinted, from_stale;
+    const int a = selectDataset(ptrs, z, s, 5, &plain);
+    const int b = selectDataset(ptrs, z, s, 5, &hinted, &carried);
+    SelectionHint st = stale;
+    const int c = selectDataset(ptrs, z, s, 5, &from_stale, &st);
+    ASSERT_EQ(a, b);
+    ASSERT_EQ(a, c);
+    for (std::size_t j = 0; j < ptrs.size(); ++j) {
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(plain[j]), std::bit_cast<std::uint64_t>(hinted[j])) << "step " << step;
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(plain[j]), std::bit_cast<std::uint64_t>(from_stale[j])) << "step " << step;
+      // The hint's rows are 5 distinct rows whose kernel values sum to the weight.
+      ASSERT_EQ(carried.rows[j].size(), 5u);
+      double sum = 0;
+      for (std::size_t r : carried.rows[j]) {
+        const Eigen::Index i = static_cast<Eigen::Index>(r);
+        sum += std::exp(-((ptrs[j]->row(i).transpose() - z).array().square() * s.array()).sum());
+      }
+      ASSERT_NEAR(std::log(sum), plain[j], 1e-9);
+    }
+    changes += a != last, last = a;
+  }
+  EXPECT_GT(changes, 1);  // the path crosses from one dataset's region to another's
 }
