@@ -49,7 +49,8 @@ namespace {
 // selectionLogWeight, starting from the rows a previous query found nearest (rows), which it
 // then replaces with this query's. Their distances, computed here in another order than the
 // kernel's, are within a relative 1e-15 of its values; the bound's 1e-9 margin keeps every one
-// of them below it, so at least k rows lie under the bound whenever k rows are hinted.
+// of them below it, so at least k rows lie under the bound whenever k distinct rows are
+// hinted (otherwise the kernel searches again without the bound).
 double hintedLogWeight(const ObsMatrix& Z, const Obs& z, const InvBandwidth& s, int k, std::vector<std::size_t>& rows) {
   const auto n = static_cast<std::size_t>(Z.rows());
   double bound = std::numeric_limits<double>::infinity();
