@@ -16,6 +16,7 @@ std::vector<SupportSample> supportMap(const Track& track, const Camera& camera, 
   const auto n = static_cast<std::size_t>(std::floor(course.length() / ds));
   out.reserve(n + 1);
   Pose prev = track.poseAt(course.s_start);
+  core::SelectionHint hint;  // the samples follow the centre line: each query is near the last
   for (std::size_t i = 0; i <= n; ++i) {
     const double s = course.s_start + static_cast<double>(i) * ds;
     const Pose p = track.poseAt(s);
@@ -23,7 +24,7 @@ std::vector<SupportSample> supportMap(const Track& track, const Camera& camera, 
     const double dth = std::remainder(p.theta - prev.theta, 2 * M_PI);
     const core::Act measured(i == 0 ? 0.0 : cfg.speed, i == 0 ? 0.0 : dth / cfg.dt);
     const core::Obs z = fx.update(camera.capture(p, rng), p, measured);
-    const core::PolicyOutput o = learner.scaffold(z);
+    const core::PolicyOutput o = learner.scaffold(z, &hint);
     out.push_back({s, p, o.selected, o.nn_distance, o.support_level, o.strong});
     prev = p;
   }
