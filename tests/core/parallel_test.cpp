@@ -78,15 +78,23 @@ TEST(Parallel, AnExceptionInAWorkerReachesTheCaller) {
 }
 
 TEST(Parallel, AfterAThrowTheOtherThreadsTakeNoNewIndex) {
-  // Each piece takes about a microsecond, so the 100,000 take about 0.1 s; once one throws
-  // the other thread ends within the few pieces it takes while the exception unwinds.
+  // Each piece takes about a microsecond, so the 2,000,000 would take seconds; once one throws
+  // the other thread ends within the pieces it takes while the exception unwinds. That is
+  // microseconds, but the first exception a process throws also loads the unwinder's tables
+  // (about a millisecond) and a busy machine can suspend the throwing thread for longer: the
+  // bound allows a quarter of the pieces, which only a missing stop reaches.
+  try {
+    throw std::runtime_error("warm up the unwinder");
+  } catch (const std::runtime_error&) {
+  }
   const auto work = [] {
     volatile double x = 0;
     for (int k = 0; k < 300; ++k) x = x + 1;
   };
-  std::atomic<int> after{0};
+  constexpr std::size_t kPieces = 2'000'000;
+  std::atomic<std::size_t> after{0};
   std::atomic<bool> thrown{false};
-  EXPECT_THROW(parallelEach(100000, 2,
+  EXPECT_THROW(parallelEach(kPieces, 2,
                             [&](std::size_t i) {
                               if (thrown) ++after;
                               if (i == 10) {
@@ -96,5 +104,5 @@ TEST(Parallel, AfterAThrowTheOtherThreadsTakeNoNewIndex) {
                               work();
                             }),
                std::runtime_error);
-  EXPECT_LT(after.load(), 1000);
+  EXPECT_LT(after.load(), kPieces / 4);
 }
