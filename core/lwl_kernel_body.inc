@@ -241,9 +241,10 @@ void weightedSums(const Columns& c, const double* d, double dmin, double out[3])
 
 // The k smallest distances, ascending, into best[0..k) (k <= 64), and their rows into rows[]
 // when given; returns how many were found. Rows in [skip_begin, skip_end) are left out. Only
-// rows below start_bound are taken: the caller retries without it when fewer than k were. A block is looked at row by row only when one
-// of its rows beats the current k-th smallest, so most of the work stays in vector registers.
-// Rows are offered in row order, so the result is that of a sequential scan.
+// rows below start_bound are taken: the caller retries without it when fewer than k were.
+// A block is looked at row by row only when one of its rows beats the current k-th smallest,
+// so most of the work stays in vector registers. Rows are offered in row order, so the result
+// is that of a sequential scan.
 int smallestK(const Columns& c, const double* qp, const double* sp, int k, double* best, std::size_t skip_begin,
               std::size_t skip_end, double start_bound, std::size_t* rows) {
   const std::size_t n = c.n, full = n / kLanes * kLanes;
