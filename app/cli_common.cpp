@@ -110,12 +110,16 @@ void addProtocolOptions(QCommandLineParser& p) {
                           "fps and demo always: the paper's comparison). docs/methods.md.", "LIST"});
 }
 
+void checkPrimitiveRegions(const sim::Track& track, const std::string& path) {
+  for (const char* r : {"left", "straight", "right"})
+    if (!track.region(r)) throw UsageError(path + ": the protocol needs a region named \"" + r + "\"");
+}
+
 ProtocolSetup protocolSetup(const QCommandLineParser& p) {
   ProtocolSetup s;
   s.track_path = p.isSet("track") ? str(p.value("track")) : defaultTrackPath();
   s.track = std::make_unique<sim::Track>(loadTrackOrThrow(s.track_path));
-  for (const char* r : {"left", "straight", "right"})
-    if (!s.track->region(r)) throw UsageError(s.track_path + ": the protocol needs a region named \"" + r + "\"");
+  checkPrimitiveRegions(*s.track, s.track_path);
   s.quick = p.isSet("quick");
   if (p.isSet("keep-traces")) {
     const std::string k = str(p.value("keep-traces"));

@@ -50,6 +50,8 @@ struct ProtocolSetup {
   int keep_full_traces = 5;
   sim::ProtocolConfig config(std::uint64_t seed, int jobs) const;
 };
+// UsageError naming the track file when it lacks a region of the primitives (left, straight, right).
+void checkPrimitiveRegions(const sim::Track& track, const std::string& path);
 ProtocolSetup protocolSetup(const QCommandLineParser& p);  // UsageError for a bad track
 // The session at path, its embedded track checked too; UsageError naming the file and place.
 core::Session loadSessionOrThrow(const std::string& path);

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "app/cli_common.h"
+#include "core/atomic_file.h"
 #include "sim/example.h"
 
 namespace scaffold::app {
@@ -22,6 +23,7 @@ int cmdExample(const QStringList& args) {
                    "you to correct."))
     return kExitOk;
   const std::string out = required(p, "out");
+  core::checkSaveTarget(out);  // before the teaching, not after it
   sim::ExampleConfig cfg;
   cfg.seed = seedOption(p, "seed", 1);
   cfg.demos = static_cast<int>(integerOption(p, "demos", cfg.demos, 1, 100));
@@ -31,6 +33,7 @@ int cmdExample(const QStringList& args) {
   // machine's paths); the track itself is embedded in the session.
   const std::string track_file = p.isSet("track") ? str(p.value("track")) : "resources/tracks/paper.json";
   const sim::Track track = loadTrackOrThrow(p.isSet("track") ? track_file : defaultTrackPath());
+  checkPrimitiveRegions(track, track_file);
   const core::Session s =
       sim::teachExample(track, track_file, cfg, [](const std::string& line) { std::cerr << line << "\n"; });
   core::saveSession(out, s);

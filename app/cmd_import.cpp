@@ -25,7 +25,7 @@ int cmdImport(const QStringList& args) {
   if (!parseOrHelp(p, args, "Build a session from CSV datasets (columns v,omega,a,b,c,d,target_v,target_omega)."))
     return kExitOk;
   const std::string out = required(p, "out");
-  core::resolveSaveTarget(out);  // a FIFO, device or folder is refused before any work
+  core::checkSaveTarget(out);  // a FIFO, device, folder or read-only place is refused before any work
   const core::SessionLimits limits;
   const std::string track_path = p.isSet("track") ? str(p.value("track")) : defaultTrackPath();
   const sim::Track track = loadTrackOrThrow(track_path);

@@ -2,10 +2,12 @@
 // resident memory and time per practice run recorded (docs/reliability.md).
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 #include "app/cli_common.h"
 #include "core/atomic_file.h"
+#include "core/session.h"
 #include "sim/protocol.h"
 
 namespace scaffold::app {
@@ -35,6 +37,11 @@ int cmdSoak(const QStringList& args) {
   const int runs = static_cast<int>(integerOption(p, "runs", 500, 1, 1'000'000));
   sim::ProtocolConfig cfg = sim::ProtocolConfig::quickConfig(seedOption(p, "seed", 1));
   const sim::Track track = loadTrackOrThrow(defaultTrackPath());
+  // Both outputs are checked before the runs, and both are written before either replaces
+  // anything, so a full disk leaves both files as they were.
+  const std::string out = p.isSet("out") ? str(p.value("out")) : "soak.csv";
+  core::checkSaveTarget(out);
+  if (p.isSet("session")) core::checkSaveTarget(str(p.value("session")));
   std::ostringstream csv;
   csv << "run,seconds,rss_kb,peak_rss_kb,datapoints,history_steps,explained_kb\n";
   // Memory the data itself needs: each dataset point lives in the dataset, the regression
@@ -47,8 +54,15 @@ int cmdSoak(const QStringList& args) {
     if ((i + 1) % 25 == 0 || i == 0)
       std::fprintf(stderr, "soak run %d: %.3f s, RSS %ld kB (peak %ld kB), %zu datapoints\n", i + 1, sec, rss, hwm, pts);
   });
-  core::writeFileAtomic(p.isSet("out") ? str(p.value("out")) : "soak.csv", csv.str());
-  if (p.isSet("session")) core::saveSession(str(p.value("session")), s);
+  core::AtomicFile csv_file(out);
+  csv_file.write(csv.str());
+  std::unique_ptr<core::AtomicFile> session_file;
+  if (p.isSet("session")) {
+    session_file = std::make_unique<core::AtomicFile>(str(p.value("session")));
+    session_file->write(core::sessionToText(s));
+  }
+  csv_file.commit();
+  if (session_file) session_file->commit();
   return kExitOk;
 }
 

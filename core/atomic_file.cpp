@@ -45,6 +45,7 @@ bool isTempChar(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'
 }  // namespace
 
 std::string resolveSaveTarget(const std::string& path) {
+  if (path.empty()) throw WriteError("the output's path is empty");
   std::string p = path, chain;
   for (int hops = 0;; ++hops) {
     struct stat st {};
@@ -80,20 +81,23 @@ std::string temporaryTemplate(const std::string& target, const std::string& tag,
   return (fs::path(dirOf(target)) / ("." + base + tag + "XXXXXX" + suffix)).string();
 }
 
-void removeStaleTemporaries(const std::string& target, const std::string& tag, bool folders) {
-  const std::string tmpl = baseOf(temporaryTemplate(target, tag, ""));
-  const std::string prefix = tmpl.substr(0, tmpl.size() - 6);
+void removeStaleTemporaries(const std::string& target, const std::string& tag, const std::string& suffix, bool folders) {
+  const std::string tmpl = baseOf(temporaryTemplate(target, tag, suffix));
+  const std::string prefix = tmpl.substr(0, tmpl.size() - 6 - suffix.size());
   const std::string dir = dirOf(target);
   DIR* d = ::opendir(dir.c_str());
   if (!d) return;
   std::vector<std::string> stale;
   while (const dirent* e = ::readdir(d)) {
+    // Exactly a temporary's name for this target and this kind of save: the prefix, the six
+    // characters mkstemps puts in, the suffix. Anything else is not ours.
     const std::string name = e->d_name;
-    if (name.size() < prefix.size() + 6 || name.compare(0, prefix.size(), prefix) != 0) continue;
+    if (name.size() != prefix.size() + 6 + suffix.size() || name.compare(0, prefix.size(), prefix) != 0 ||
+        name.compare(prefix.size() + 6, suffix.size(), suffix) != 0)
+      continue;
     bool random = true;
     for (std::size_t i = prefix.size(); i < prefix.size() + 6; ++i) random = random && isTempChar(name[i]);
-    const std::size_t rest = prefix.size() + 6;  // nothing more, or an extension (".mp4")
-    if (random && (name.size() == rest || name[rest] == '.')) stale.push_back(name);
+    if (random) stale.push_back(name);
   }
   ::closedir(d);
   for (const std::string& name : stale) {
@@ -101,7 +105,10 @@ void removeStaleTemporaries(const std::string& target, const std::string& tag, b
     const int fd = ::open(p.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC | (folders ? O_DIRECTORY : 0));
     if (fd < 0) continue;
     struct stat st {};
-    const bool kind_ok = ::fstat(fd, &st) == 0 && (folders ? S_ISDIR(st.st_mode) : S_ISREG(st.st_mode));
+    // A save's temporary is owned by the user who saved. (Its mode tells nothing: a save
+    // killed between setting the final mode and the rename leaves one with the final mode.)
+    const bool kind_ok = ::fstat(fd, &st) == 0 && (folders ? S_ISDIR(st.st_mode) : S_ISREG(st.st_mode)) &&
+                         st.st_uid == ::geteuid();
     // A live save holds its temporary locked; a killed one's lock went with its process.
     if (kind_ok && ::flock(fd, LOCK_EX | LOCK_NB) == 0) {
       std::error_code ec;
@@ -114,8 +121,8 @@ void removeStaleTemporaries(const std::string& target, const std::string& tag, b
 
 AtomicFile::AtomicFile(const std::string& path, const std::string& suffix) : path_(path) {
   target_ = resolveSaveTarget(path);
-  removeStaleTemporaries(target_, ".tmp-", false);
-  tmp_ = temporaryTemplate(target_, ".tmp-", suffix);
+  removeStaleTemporaries(target_, kTemporaryTag, suffix, false);
+  tmp_ = temporaryTemplate(target_, kTemporaryTag, suffix);
   fd_ = ::mkstemps(tmp_.data(), static_cast<int>(suffix.size()));
   if (fd_ < 0) {
     const int err = errno;
@@ -167,6 +174,11 @@ void AtomicFile::commit() {
     ::fsync(dfd);
     ::close(dfd);
   }
+}
+
+std::string checkSaveTarget(const std::string& path) {
+  const AtomicFile probe(path);  // its destructor removes the empty temporary
+  return probe.target();
 }
 
 void writeFileAtomic(const std::string& path, std::string_view content) {

@@ -9,10 +9,11 @@
 // in its own folder (the link stays a link); a folder, FIFO, device or socket is refused.
 // The replaced file's permission bits (and, when allowed, owner) are kept.
 //
-// Temporary files are named ".NAME.tmp-XXXXXX" (cut so the name fits in 255 bytes), unique
-// (mkstemp) and locked (flock) while their save runs. A save killed with SIGKILL leaves its
-// temporary behind; the next save of the same target removes every such file that no live
-// save holds locked.
+// Temporary files are named ".NAME.scaffold-tmp-XXXXXX" (cut so the name fits in 255 bytes),
+// unique (mkstemp) and locked (flock) while their save runs. A save killed with SIGKILL leaves
+// its temporary behind; the next save of the same target removes every such file that no live
+// save holds locked, that the saving user owns and whose name is exactly a temporary's (the
+// tag, six characters, the save's suffix): a person's ".NAME.scaffold-tmp-backup.txt" is kept.
 #pragma once
 #include <stdexcept>
 #include <string>
@@ -31,12 +32,24 @@ class WriteError : public std::runtime_error {
 // when that is a folder, FIFO, device or socket.
 std::string resolveSaveTarget(const std::string& path);
 
-// The name of a hidden temporary beside `target` for mkstemps: ".NAME.tmp-XXXXXX" + suffix,
-// NAME shortened (at a UTF-8 character boundary) so the whole fits in 255 bytes.
+// The tags of a save's temporary and of a replaced folder moved aside: names nobody gives a
+// file of their own by chance.
+inline constexpr const char* kTemporaryTag = ".scaffold-tmp-";
+inline constexpr const char* kAsideTag = ".scaffold-old-";
+
+// The name of a hidden temporary beside `target` for mkstemps: "." + NAME + tag + "XXXXXX" +
+// suffix, NAME shortened (at a UTF-8 character boundary) so the whole fits in 255 bytes.
 std::string temporaryTemplate(const std::string& target, const std::string& prefix_tag, const std::string& suffix);
 
-// Removes the temporaries of earlier saves of `target` that no live save holds locked.
-void removeStaleTemporaries(const std::string& target, const std::string& prefix_tag, bool folders);
+// Checks before any work that a save to `path` can be made: resolves it as a save does and
+// creates (and removes) a temporary beside the target. Throws WriteError naming the problem
+// (a device, FIFO or folder; a missing or read-only folder; no space for a file).
+std::string checkSaveTarget(const std::string& path);
+
+// Removes the temporaries (files, or folders when `folders`) of earlier saves of `target`
+// with this tag and suffix that no live save holds locked and the saving user owns.
+void removeStaleTemporaries(const std::string& target, const std::string& prefix_tag, const std::string& suffix,
+                            bool folders);
 
 // The process's umask, read without changing it (umask(2) can only set it, which would race
 // with other threads creating files): Linux reports it in /proc/self/status.

@@ -25,9 +25,26 @@ std::string dirOf(const std::string& p) {
   return f.has_parent_path() ? f.parent_path().string() : std::string(".");
 }
 
+// The folder a path names, as a path whose last part is that folder's own name: "out/rep/" is
+// "out/rep", and ".", ".." or "out/rep/." are made absolute. The staging folder is made
+// beside the target, in its parent, so it must not be made inside it.
+std::string namedFolder(const std::string& path) {
+  if (path.empty()) throw WriteError("the output folder's path is empty");
+  std::string s = fs::path(path).lexically_normal().string();
+  while (s.size() > 1 && s.back() == '/') s.pop_back();
+  const fs::path name = fs::path(s).filename();
+  if (name == "." || name == "..") {
+    std::error_code ec;
+    s = fs::canonical(fs::absolute(s), ec).string();
+    if (ec) throw WriteError(path + ": cannot find the folder: " + ec.message());
+  }
+  if (s == "/") throw WriteError(path + ": is the root folder; refusing to replace it");
+  return s;
+}
+
 // The folder a link chain ends at; the path itself when it is a folder or absent.
 std::string resolveFolder(const std::string& path) {
-  std::string p = path;
+  std::string p = namedFolder(path);
   for (int hops = 0; hops <= 40; ++hops) {
     struct stat st {};
     if (::lstat(p.c_str(), &st) != 0) {
@@ -71,9 +88,9 @@ StagedFolder::StagedFolder(const std::string& target, std::vector<std::string> r
   fs::create_directories(dirOf(target_), ec);
   if (ec) throw WriteError(target + ": cannot create the folder " + dirOf(target_) + ": " + ec.message());
   if (!replaceable_.empty()) checkReplaceable({});
-  removeStaleTemporaries(target_, ".tmp-", true);
-  removeStaleTemporaries(target_, ".old-", true);
-  staging_ = temporaryTemplate(target_, ".tmp-", "");
+  removeStaleTemporaries(target_, kTemporaryTag, "", true);
+  removeStaleTemporaries(target_, kAsideTag, "", true);
+  staging_ = temporaryTemplate(target_, kTemporaryTag, "");
   if (!::mkdtemp(staging_.data())) {
     const int err = errno;
     staging_.clear();
@@ -141,7 +158,7 @@ void StagedFolder::commit() {
   } else {
     if (errno != EINVAL) fail("cannot put the folder in place");
     // No atomic exchange on this file system: move the old folder aside, then the new in.
-    std::string aside = temporaryTemplate(target_, ".old-", "");
+    std::string aside = temporaryTemplate(target_, kAsideTag, "");
     if (!::mkdtemp(aside.data())) fail("cannot make room for the new folder");
     if (::rename(target_.c_str(), aside.c_str()) != 0) fail("cannot move the old folder aside");
     if (::rename(staging_.c_str(), target_.c_str()) != 0) {

@@ -1,6 +1,6 @@
 // Writing a folder of outputs so that it is complete or absent (a reproduction's report, a
 // sweep's seed folders): every file goes into a hidden staging folder beside the target,
-// ".NAME.tmp-XXXXXX", and the staging folder takes the target's place in one rename once
+// ".NAME.scaffold-tmp-XXXXXX", and the staging folder takes the target's place in one rename once
 // everything is written. A run killed at any moment leaves the target as it was (absent, or
 // the previous complete output), never a mix of two runs.
 //

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 
 #include "core/input_limits.h"
@@ -83,6 +84,10 @@ void readCsvRows(std::istream& in, const std::string& source, std::size_t column
         if (cell.empty() || (r.ec != std::errc() && r.ec != std::errc::result_out_of_range) || r.ptr != e)
           throw CsvError(where + quoteForMessage(cell) + " is not a number");
         if (r.ec == std::errc() && !std::isfinite(v)) throw CsvError(where + "value is not finite");
+        // Out of a double's range both ways: far too large, or so small it would be read as 0.
+        if (r.ec == std::errc::result_out_of_range && std::abs(std::strtod(std::string(cell).c_str(), nullptr)) < 1)
+          throw CsvError(where + "value " + std::string(cell.substr(0, 60)) +
+                         " is too small for a double (it would be read as 0); write 0 if that is meant");
         if (r.ec == std::errc::result_out_of_range || !(std::abs(v) <= kMaxAbsValue))
           throw CsvError(where + "value " + std::string(cell.substr(0, 60)) +  // parsed as a number: plain ASCII
                          " is outside the accepted range [-1e6, 1e6]");

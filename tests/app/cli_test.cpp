@@ -382,3 +382,45 @@ TEST(Cli, LinearTimeLoadWithEveryTuningSettingAtItsLimit) {
   const Result r = run("inspect " + p.string());
   EXPECT_EQ(r.code, 0) << r.err;
 }
+
+// Outputs are checked before the work, and a command with two outputs replaces neither when
+// one cannot be written. The error is the only line: no run was made before it.
+TEST(Cli, OutputsAreCheckedBeforeTheWork) {
+  auto oneLine = [](const Result& r) { return std::count(r.err.begin(), r.err.end(), '\n') == 1; };
+  Result r = run("example --out /dev/null");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("/dev/null: is a character device"), std::string::npos) << r.err;
+  EXPECT_TRUE(oneLine(r)) << r.err;
+  r = run("reference --runs 2 --out /dev/null");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(oneLine(r)) << r.err;
+  EXPECT_EQ(r.out, "");
+  r = run("soak --runs 2 --out /dev/null");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(oneLine(r)) << r.err;
+  const fs::path csv = dir() / "soak_kept.csv";
+  std::ofstream(csv) << "the old one";
+  r = run("soak --runs 2 --out " + csv.string() + " --session /nonexistent-folder/s.json");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("/nonexistent-folder/s.json"), std::string::npos) << r.err;
+  EXPECT_EQ(slurp(csv), "the old one");
+  r = run("export " + session().string() + " --dataset left --out /nonexistent-folder/x.csv");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(oneLine(r)) << r.err;
+  r = run("export " + session().string() + " --dataset left --out \"\"");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("the output's path is empty"), std::string::npos) << r.err;
+}
+
+// A track without the primitives' regions is bad input naming the track file (exit 2), not an
+// internal error naming the track's "name" field.
+TEST(Cli, ExampleOnATrackWithoutRegionsNamesTheFile) {
+  auto j = nlohmann::json::parse(slurp(trackFile()));
+  j["regions"] = nlohmann::json::object();
+  const fs::path t = dir() / "no_regions.json";
+  std::ofstream(t) << j.dump();
+  const Result r = run("example --track " + t.string() + " --out " + (dir() / "e.json").string());
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find(t.string() + ": the protocol needs a region named \"left\""), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir() / "e.json"));
+}

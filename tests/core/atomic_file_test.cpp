@@ -136,29 +136,59 @@ TEST(AtomicFile, LongNamesFitTheirTemporary) {
   writeFileAtomic((d / name).string(), "ok");
   EXPECT_EQ(slurp(d / name), "ok");
   EXPECT_EQ(entries(d), 1u);
-  const std::string t = temporaryTemplate((d / name).string(), ".tmp-", ".mp4");
+  const std::string t = temporaryTemplate((d / name).string(), kTemporaryTag, ".mp4");
   EXPECT_LE(fs::path(t).filename().string().size(), 255u);
   EXPECT_EQ(fs::path(t).filename().string().front(), '.');  // hidden
   fs::remove_all(d);
 }
 
+namespace {
+// A file as a killed save leaves it: private (0600), as mkstemps made it.
+void leftBehind(const fs::path& p, const std::string& text) {
+  std::ofstream(p) << text;
+  fs::permissions(p, fs::perms::owner_read | fs::perms::owner_write);
+}
+}  // namespace
+
 TEST(AtomicFile, TheNextSaveRemovesStaleTemporariesButNotLiveOnes) {
   const fs::path d = testDir("stale");
   const std::string p = (d / "s.json").string();
-  std::ofstream(d / ".s.json.tmp-AbC123") << "left by a killed save";
-  std::ofstream(d / ".s.json.tmp-Xyz789.mp4") << "left by a killed video export";
-  std::ofstream(d / ".other.json.tmp-AbC123") << "another target's";
-  std::ofstream(d / ".s.json.tmp-notmine") << "not a temporary's name";
+  leftBehind(d / ".s.json.scaffold-tmp-AbC123", "left by a killed save");
+  leftBehind(d / ".s.json.scaffold-tmp-Xyz789.mp4", "left by a killed video export");
+  leftBehind(d / ".other.json.scaffold-tmp-AbC123", "another target's");
+  leftBehind(d / ".s.json.scaffold-tmp-notmine", "not a temporary's name");
   AtomicFile live(p);  // a save in progress holds its temporary locked
   live.write("live");
   writeFileAtomic(p, "saved");
-  EXPECT_FALSE(fs::exists(d / ".s.json.tmp-AbC123"));
-  EXPECT_FALSE(fs::exists(d / ".s.json.tmp-Xyz789.mp4"));
-  EXPECT_TRUE(fs::exists(d / ".other.json.tmp-AbC123"));
-  EXPECT_TRUE(fs::exists(d / ".s.json.tmp-notmine"));
+  EXPECT_FALSE(fs::exists(d / ".s.json.scaffold-tmp-AbC123"));
+  EXPECT_TRUE(fs::exists(d / ".s.json.scaffold-tmp-Xyz789.mp4"));  // only a video save's own kind
+  EXPECT_TRUE(fs::exists(d / ".other.json.scaffold-tmp-AbC123"));
+  EXPECT_TRUE(fs::exists(d / ".s.json.scaffold-tmp-notmine"));
   EXPECT_TRUE(fs::exists(live.tempPath()));
   live.commit();
   EXPECT_EQ(slurp(p), "live");
+  {
+    AtomicFile video(p, ".mp4");
+    EXPECT_FALSE(fs::exists(d / ".s.json.scaffold-tmp-Xyz789.mp4"));
+  }
+  fs::remove_all(d);
+}
+
+// Files a person keeps beside a target under names like a temporary's are never removed: not
+// with more or less than the six characters, not of the old ".tmp-" form, not a link.
+TEST(AtomicFile, ASaveNeverRemovesFilesThatOnlyLookLikeTemporaries) {
+  const fs::path d = testDir("lookalike");
+  const std::string p = (d / "left.csv").string();
+  const std::vector<std::string> kept = {".left.csv.tmp-backup.txt", ".left.csv.tmp-AbC123", ".left.csv.scaffold-tmp-backup.txt",
+                                         ".left.csv.scaffold-tmp-AbC123.bak", ".left.csv.scaffold-tmp-AbC12"};
+  for (const std::string& n : kept) leftBehind(d / n, "precious");
+  leftBehind(d / "real", "precious");
+  fs::create_symlink("real", d / ".left.csv.scaffold-tmp-LinkAB");
+  writeFileAtomic(p, "saved");
+  for (const std::string& n : kept) EXPECT_EQ(slurp(d / n), "precious") << n;
+  EXPECT_TRUE(fs::is_symlink(d / ".left.csv.scaffold-tmp-LinkAB"));
+  EXPECT_EQ(slurp(d / "real"), "precious");
+  EXPECT_EQ(slurp(p), "saved");
   fs::remove_all(d);
 }
 

@@ -140,3 +140,42 @@ TEST(StagedFolder, KilledRunsLeaveACompleteFolder) {
   EXPECT_EQ(names(d), (std::vector<std::string>{"out"}));
   fs::remove_all(d);
 }
+
+// "out/" and "." name the folder itself: its staging folder is made beside it, not inside it
+// (inside, the check that the target holds only this output's files refused every such run).
+TEST(StagedFolder, ATrailingSlashOrADotNamesTheFolderItself) {
+  const fs::path d = testDir("slash");
+  const std::string out = (d / "out").string();
+  writeRun(out, "first");
+  writeRun(out + "/", "second");
+  EXPECT_EQ(slurp(d / "out" / "a.txt"), "second a");
+  writeRun(out + "/./", "third");
+  EXPECT_EQ(slurp(d / "out" / "a.txt"), "third a");
+  EXPECT_EQ(names(d), (std::vector<std::string>{"out"}));
+  const fs::path before = fs::current_path();
+  fs::current_path(d / "out");
+  writeRun(".", "fourth");
+  fs::current_path(before);
+  EXPECT_EQ(slurp(d / "out" / "a.txt"), "fourth a");
+  EXPECT_EQ(names(d), (std::vector<std::string>{"out"}));
+  fs::remove_all(d);
+}
+
+// Folders a person keeps beside the output under names like a moved-aside or staging folder's
+// survive a run: only folders with exactly such a name (the tag, six characters) are a killed run's.
+TEST(StagedFolder, KeepsFoldersThatOnlyLookLikeStagingFolders) {
+  const fs::path d = testDir("lookalike");
+  const std::string out = (d / "rep").string();
+  for (const char* n : {".rep.old-backup", ".rep.tmp-backup", ".rep.scaffold-old-backup.d", ".rep.scaffold-tmp-Backup.d"}) {
+    fs::create_directories(d / n);
+    fs::permissions(d / n, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec | fs::perms::others_read |
+                               fs::perms::others_exec);  // 0755, whatever the umask
+    std::ofstream(d / n / "notes.txt") << "precious";
+  }
+  fs::create_directories(d / ".rep.scaffold-tmp-killed");
+  writeRun(out, "run");
+  for (const char* n : {".rep.old-backup", ".rep.tmp-backup", ".rep.scaffold-old-backup.d", ".rep.scaffold-tmp-Backup.d"})
+    EXPECT_EQ(slurp(d / n / "notes.txt"), "precious") << n;
+  EXPECT_FALSE(fs::exists(d / ".rep.scaffold-tmp-killed"));
+  fs::remove_all(d);
+}

@@ -69,6 +69,9 @@ TEST(Csv, ValuesBeyondTheSharedRangeAreRefused) {
   EXPECT_EQ(error("1,2,3,4,5,6,7,1e400\n"), "data.csv:1: column 8: value 1e400 is outside the accepted range [-1e6, 1e6]");
   EXPECT_EQ(error("1,2,3,4,5,6,7,-1000000\n"), "");
   EXPECT_EQ(error("1,2,3,4,5,6,7,1e-320\n"), "");  // subnormal: tiny, not out of range
+  // Below the smallest subnormal: not "outside [-1e6, 1e6]", which it is not.
+  EXPECT_EQ(error("1,2,3,4,5,6,7,-1e-400\n"),
+            "data.csv:1: column 8: value -1e-400 is too small for a double (it would be read as 0); write 0 if that is meant");
 }
 
 TEST(Csv, TheLineLimitHoldsWhileReading) {
