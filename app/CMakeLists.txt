@@ -1,6 +1,6 @@
 add_library(scaffold_cli STATIC cli_common.cpp cmd_import.cpp cmd_inspect.cpp cmd_predict.cpp cmd_export.cpp
   export_feedback.cpp export_robomimic.cpp export_csv_runs.cpp cmd_evaluate.cpp cmd_reproduce.cpp cmd_soak.cpp
-  cmd_render.cpp cmd_video.cpp cmd_reference.cpp cmd_sweep.cpp sweep.cpp sweep_methods.cpp cmd_clone.cpp report.cpp
+  cmd_render.cpp cmd_video.cpp cmd_reference.cpp cmd_sweep.cpp sweep.cpp sweep_read.cpp sweep_methods.cpp cmd_clone.cpp report.cpp
   report_methods.cpp report_figures.cpp figures.cpp)
 target_sources(scaffold_cli PRIVATE cmd_example.cpp)
 target_link_libraries(scaffold_cli PUBLIC scaffold_sim scaffold_headless Qt6::Core PRIVATE hdf5::hdf5)

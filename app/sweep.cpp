@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <regex>
 #include <sstream>
@@ -11,6 +10,7 @@
 #include "app/cli_common.h"
 #include "app/figures.h"
 #include "app/sweep_methods.h"
+#include "app/sweep_read.h"
 #include "core/atomic_file.h"
 #include "core/stats.h"
 
@@ -39,34 +39,6 @@ std::vector<std::uint64_t> parseSeeds(const std::string& spec) {
   if (out.empty()) throw UsageError("--seeds: no seed given");
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
-  return out;
-}
-
-std::vector<std::pair<std::uint64_t, json>> readSeedResults(const std::string& dir) {
-  std::vector<std::pair<std::uint64_t, json>> out;
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec)) throw UsageError(dir + ": not a folder");
-  const std::regex name("seed-(\\d{1,9})");
-  for (const auto& e : fs::directory_iterator(dir, ec)) {
-    std::smatch m;
-    const std::string n = e.path().filename().string();
-    if (!e.is_directory() || !std::regex_match(n, m, name)) continue;
-    const fs::path f = e.path() / "results.json";
-    std::ifstream in(f);
-    if (!in) throw UsageError(f.string() + ": cannot open file (an unfinished seed?)");
-    json j;
-    try {
-      j = json::parse(in);
-    } catch (const std::exception& ex) {
-      throw UsageError(f.string() + ": not valid JSON: " + ex.what());
-    }
-    if (!j.contains("policies") || !j["policies"].is_object() || !j.contains("development"))
-      throw UsageError(f.string() + ": not a results.json of scaffold reproduce");
-    out.emplace_back(std::stoull(m[1]), std::move(j));
-  }
-  if (ec) throw UsageError(dir + ": cannot list the folder: " + ec.message());
-  if (out.empty()) throw UsageError(dir + ": no seed-<N> folder with a results.json");
-  std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   return out;
 }
 
@@ -222,10 +194,10 @@ std::string sweepMarkdown(const json& sm) {
   char buf[512];
   for (const auto& [name, p] : sm["policies"].items()) {
     const json &c = p["completion"], &v = p["speed"], &s = p["success"];
-    std::snprintf(buf, sizeof buf, "| %s | %s | %.1f [%.1f, %.1f] | %.1f ± %.1f | %.2f [%.2f, %.2f] | %d/%d | %.1f–%.1f %% |\n",
+    std::snprintf(buf, sizeof buf, "| %s | %s | %.1f [%.1f, %.1f] | %.1f ± %.1f | %.2f [%.2f, %.2f] | %lld/%lld | %.1f–%.1f %% |\n",
                   name.c_str(), p["course"].get<std::string>().c_str(), c["median"].get<double>(), c["min"].get<double>(),
                   c["max"].get<double>(), c["mean"].get<double>(), c["sd"].get<double>(), v["median"].get<double>(),
-                  v["min"].get<double>(), v["max"].get<double>(), s["complete"].get<int>(), s["runs"].get<int>(),
+                  v["min"].get<double>(), v["max"].get<double>(), s["complete"].get<long long>(), s["runs"].get<long long>(),
                   100 * s["wilson95"][0].get<double>(), 100 * s["wilson95"][1].get<double>());
     o << buf;
   }

@@ -8,14 +8,12 @@
 #include <string>
 #include <vector>
 
+#include "app/sweep_read.h"
+
 namespace scaffold::app {
 
 // "1-10", "1,3,5", "1-3,7": ascending, without repeats. Throws UsageError.
 std::vector<std::uint64_t> parseSeeds(const std::string& spec);
-
-// The seed folders "seed-<N>" of dir with their results.json, by ascending seed. Throws
-// UsageError when there is none or one cannot be read.
-std::vector<std::pair<std::uint64_t, nlohmann::json>> readSeedResults(const std::string& dir);
 
 // Per policy: per-seed completion and speed, their median/min/max/mean/sd, the success rate
 // over every evaluation run with its Wilson 95 % interval; per development entry: practice runs

@@ -44,7 +44,7 @@ scaffold_test(learning_tests integration sim/cloning_test.cpp)
 scaffold_test(cli_tests integration app/cli_test.cpp app/export_test.cpp)
 scaffold_test(reproduce_tests integration app/reproduce_test.cpp)
 scaffold_test(render_tests integration app/render_test.cpp)
-scaffold_test(sweep_tests integration app/sweep_test.cpp app/sweep_methods_test.cpp app/report_methods_test.cpp)
+scaffold_test(sweep_tests integration app/sweep_test.cpp app/sweep_read_test.cpp app/sweep_methods_test.cpp app/report_methods_test.cpp)
 add_dependencies(sweep_tests scaffold)
 target_link_libraries(sweep_tests PRIVATE scaffold_cli)
 target_link_libraries(reproduce_tests PRIVATE Qt6::Core)  # QXmlStreamReader: the SVGs

@@ -121,3 +121,16 @@ TEST(Sweep, GoalsAreJudgedOverEverySeed) {
             std::string::npos)
       << md;
 }
+
+TEST(Sweep, SuccessCountsBeyondAnIntAreShownWhole) {
+  // 3 seeds of 1e9 runs each (what the reader accepts per policy and seed): 3e9 in all.
+  std::vector<std::pair<std::uint64_t, nlohmann::json>> seeds;
+  for (std::uint64_t s = 1; s <= 3; ++s) {
+    nlohmann::json r = seedResult(100, 40, 90, 95, 50, 2000);
+    r["policies"]["SF_F"]["complete"] = 1'000'000'000;
+    r["policies"]["SF_F"]["runs"] = 1'000'000'000;
+    seeds.emplace_back(s, r);
+  }
+  const std::string md = scaffold::app::sweepMarkdown(scaffold::app::sweepSummary(seeds));
+  EXPECT_NE(md.find("| 3000000000/3000000000 |"), std::string::npos) << md;
+}

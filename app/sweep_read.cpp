@@ -1,0 +1,195 @@
+#include "app/sweep_read.h"
+
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <cstring>
+#include <filesystem>
+#include <map>
+#include <regex>
+
+#include "app/cli_common.h"
+#include "core/input_file.h"
+#include "core/input_limits.h"
+#include "core/json_util.h"
+
+namespace scaffold::app {
+
+namespace fs = std::filesystem;
+using core::Node;
+using nlohmann::json;
+
+namespace {
+
+// Evaluation runs of one policy on one seed, and practice runs: a reproduction has tens and
+// hundreds; the bounds keep every sum over seeds exact and the summary's learning curve (one
+// sample every 10 practice runs up to the largest) short.
+constexpr long long kMaxRuns = 1'000'000'000;
+constexpr long long kMaxPracticeRuns = 100'000;
+constexpr long long kMaxDatapoints = 1'000'000'000;
+constexpr double kMaxSeconds = 1e12;  // teacher time, s
+constexpr double kMaxCount = 1e12;    // any count of teacher effort
+constexpr std::size_t kMaxMethods = 1000, kMaxCurveSamples = 100'000;
+
+json policy(const Node& p) {
+  p.requireObject();
+  json out = {{"completion_mean", p.at("completion_mean").number(0, 100)},
+              {"speed_mean", p.at("speed_mean").number(-core::kMaxAbsValue, core::kMaxAbsValue)}};
+  const long long runs = p.at("runs").integer(0, kMaxRuns);
+  const Node c = p.at("complete");
+  const long long complete = c.integer(0, kMaxRuns);
+  if (complete > runs)
+    c.fail("more complete runs (" + std::to_string(complete) + ") than runs (" + std::to_string(runs) + ")");
+  out["complete"] = complete;
+  out["runs"] = runs;
+  if (p.has("course")) out["course"] = p.at("course").string();
+  if (p.has("max_curvature")) out["max_curvature"] = p.at("max_curvature").number(0, core::kMaxAbsValue);  // 1/m
+  return out;
+}
+
+json development(const Node& d) {
+  d.requireObject();
+  json out = {{"practice_runs", d.at("practice_runs").integer(0, kMaxPracticeRuns)},
+              {"datapoints", d.at("datapoints").integer(0, kMaxDatapoints)}};
+  if (d.has("stop_reason")) out["stop_reason"] = d.at("stop_reason").string();
+  return out;
+}
+
+json method(const Node& m) {
+  m.requireObject();
+  json out = {{"method", m.at("method").string()}};
+  if (m.has("final_policy")) out["final_policy"] = m.at("final_policy").string();
+  const Node t = m.at("teacher");
+  t.requireObject();
+  json teacher = json::object();
+  for (const auto& [k, v] : t.raw().items()) teacher[k] = t.at(k).number(0, std::max(kMaxCount, kMaxSeconds));
+  out["teacher"] = std::move(teacher);
+  if (m.has("curve")) {
+    const Node c = m.at("curve");
+    json curve = json::array();
+    double last_runs = 0;
+    for (std::size_t i = 0, n = c.arraySize(kMaxCurveSamples); i < n; ++i) {
+      const Node s = c.at(i);
+      s.requireObject();
+      const Node r = s.at("practice_runs");
+      const double runs = static_cast<double>(r.integer(0, kMaxPracticeRuns));
+      if (runs < last_runs) r.fail("the curve's practice runs go down (from " + std::to_string(static_cast<long long>(last_runs)) + ")");
+      last_runs = runs;
+      curve.push_back({{"practice_runs", runs},
+                       {"completion_mean", s.at("completion_mean").number(0, 100)},
+                       {"teacher_seconds", s.at("teacher_seconds").number(0, kMaxSeconds)}});
+    }
+    out["curve"] = std::move(curve);
+  }
+  if (m.has("first_90") && !m.at("first_90").raw().is_null()) {
+    const Node f = m.at("first_90");
+    if (!f.raw().is_object()) f.fail(std::string("expected an object or null, found ") + f.raw().type_name());
+    out["first_90"] = {{"practice_runs", f.at("practice_runs").integer(0, kMaxPracticeRuns)},
+                       {"teacher_seconds", f.at("teacher_seconds").number(0, kMaxSeconds)}};
+  }
+  return out;
+}
+
+}  // namespace
+
+json checkSeedResults(const json& results, std::uint64_t seed) {
+  const Node r(results, "");
+  r.requireObject();
+  if (r.has("seed")) {
+    const Node s = r.at("seed");
+    if (s.unsignedInteger() != seed) s.fail("the results of seed " + s.raw().dump() + " in the folder of seed " + std::to_string(seed));
+  }
+  json out = json::object();
+  out["track"] = r.has("track") ? r.at("track").string() : std::string();
+  out["quick"] = r.has("quick") ? r.at("quick").boolean() : false;
+  const Node pols = r.at("policies");
+  pols.requireObject();
+  out["policies"] = json::object();
+  for (const auto& [k, v] : pols.raw().items()) out["policies"][k] = policy(pols.at(k));
+  const Node devs = r.at("development");
+  devs.requireObject();
+  out["development"] = json::object();
+  for (const auto& [k, v] : devs.raw().items()) out["development"][k] = development(devs.at(k));
+  if (r.has("methods")) {
+    const Node ms = r.at("methods");
+    out["methods"] = json::array();
+    for (std::size_t i = 0, n = ms.arraySize(kMaxMethods); i < n; ++i) out["methods"].push_back(method(ms.at(i)));
+  }
+  return out;
+}
+
+namespace {
+
+std::string reason(int err) { return std::strerror(err); }
+
+// The seed a folder name gives ("seed-007": 7), or a UsageError beyond the largest seed.
+std::uint64_t folderSeed(const fs::path& folder, const std::string& digits) {
+  std::uint64_t seed = 0;
+  const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), seed);
+  if (ec != std::errc() || end != digits.data() + digits.size())
+    throw UsageError(folder.string() + ": seed " + digits + " is beyond the largest seed, " +
+                     std::to_string(UINT64_MAX));
+  return seed;
+}
+
+json readOne(const fs::path& folder, std::uint64_t seed) {
+  struct stat st {};
+  if (::stat(folder.c_str(), &st) != 0) throw UsageError(folder.string() + ": cannot open the seed folder: " + reason(errno));
+  if (!S_ISDIR(st.st_mode)) {
+    const std::string what = core::describeFileType(st.st_mode);
+    throw UsageError(folder.string() + ": is " + (what.empty() ? "a regular file" : what) + ", not a seed folder");
+  }
+  const fs::path f = folder / "results.json";
+  if (::lstat(f.c_str(), &st) != 0 && errno == ENOENT)
+    throw UsageError(f.string() + ": cannot open file: " + reason(ENOENT) + " (an unfinished seed?)");
+  try {
+    return checkSeedResults(core::parseJsonFile(f.string(), kMaxResultsBytes, kMaxResultsElements, kMaxResultsValues), seed);
+  } catch (const core::LoadError& e) {
+    throw UsageError(f.string() + ": " + e.what());
+  } catch (const std::runtime_error& e) {  // core::InputError and the parser's "FILE: /pointer: problem"
+    throw UsageError(e.what());
+  }
+}
+
+}  // namespace
+
+std::vector<std::pair<std::uint64_t, json>> readSeedResults(const std::string& dir) {
+  struct stat st {};
+  if (::stat(dir.c_str(), &st) != 0) throw UsageError(dir + ": cannot open the folder: " + reason(errno));
+  if (!S_ISDIR(st.st_mode)) throw UsageError(dir + ": not a folder");
+  std::error_code ec;
+  fs::directory_iterator it(dir, ec);
+  if (ec) throw UsageError(dir + ": cannot list the folder: " + ec.message());
+  const std::regex name("seed-(\\d+)");
+  std::map<std::uint64_t, fs::path> folders;  // by seed
+  for (; it != fs::directory_iterator(); it.increment(ec)) {
+    if (ec) break;
+    std::smatch m;
+    const std::string n = it->path().filename().string();
+    if (!std::regex_match(n, m, name)) continue;
+    const std::uint64_t seed = folderSeed(it->path(), m[1]);
+    const auto [at, fresh] = folders.emplace(seed, it->path());
+    if (!fresh) {
+      const std::string other = at->second.filename().string();
+      throw UsageError(dir + ": " + std::min(other, n) + " and " + std::max(other, n) + " are both seed " +
+                       std::to_string(seed) + "; keep one");
+    }
+  }
+  if (ec) throw UsageError(dir + ": cannot list the folder: " + ec.message());
+  if (folders.empty()) throw UsageError(dir + ": no seed-<N> folder with a results.json");
+  std::vector<std::pair<std::uint64_t, json>> out;
+  for (const auto& [seed, folder] : folders) {
+    out.emplace_back(seed, readOne(folder, seed));
+    const json &first = out.front().second, &j = out.back().second;
+    for (const char* key : {"track", "quick"})
+      if (j[key] != first[key])
+        throw UsageError((folder / "results.json").string() + ": /" + key + ": " + j[key].dump() + ", but seed " +
+                         std::to_string(out.front().first) + " has " + first[key].dump() +
+                         " (a sweep summarises one track in one mode)");
+  }
+  return out;
+}
+
+}  // namespace scaffold::app
