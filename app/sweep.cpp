@@ -1,6 +1,12 @@
 #include "app/sweep.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -12,6 +18,7 @@
 #include "app/sweep_methods.h"
 #include "app/sweep_read.h"
 #include "core/atomic_file.h"
+#include "core/atomic_folder.h"
 #include "core/stats.h"
 
 namespace scaffold::app {
@@ -239,22 +246,47 @@ std::string sweepMarkdown(const json& sm) {
 void writeSweepSummary(const std::string& dir) {
   const auto seeds = readSeedResults(dir);
   const json sm = sweepSummary(seeds);
-  const auto path = [&](const char* f) { return (fs::path(dir) / f).string(); };
+  // Every output is written (and flushed) into a locked staging folder in dir first, so a full
+  // disk or a failing figure leaves the previous summary as it was; only then do renames,
+  // which need no space, put them in place: the figures, sweep.md, and sweep.json last.
+  core::StagedFolder staged((fs::path(dir) / "sweep-summary").string());
+  const auto path = [&](const char* f) { return staged.file(f); };
   core::writeFileAtomic(path("sweep.json"), sm.dump(2) + "\n");
   core::writeFileAtomic(path("sweep.md"), sweepMarkdown(sm));
-  figures::FigureWriter* w = figures::writer();
-  if (!w) return;
-  writeMethodsFigures(sm, dir);
-  figures::StripChart c;
-  c.title = "Completion per seed (one point per seed, the bar at the median)";
-  c.y.title = "completion (%)";
-  c.y.percent = true;
-  for (const auto& [name, p] : sm["policies"].items()) {
-    figures::Strip g{name, {}};
-    for (const auto& s : p["seeds"]) g.values.push_back(s["completion"].get<double>());
-    c.groups.push_back(g);
+  if (figures::FigureWriter* w = figures::writer()) {
+    writeMethodsFigures(sm, staged.path());
+    figures::StripChart c;
+    c.title = "Completion per seed (one point per seed, the bar at the median)";
+    c.y.title = "completion (%)";
+    c.y.percent = true;
+    for (const auto& [name, p] : sm["policies"].items()) {
+      figures::Strip g{name, {}};
+      for (const auto& s : p["seeds"]) g.values.push_back(s["completion"].get<double>());
+      c.groups.push_back(g);
+    }
+    w->strips(c, path("sweep_spread"), {1100, 560});
   }
-  w->strips(c, path("sweep_spread"), {1100, 560});
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (fs::directory_iterator it(staged.path(), ec), end; !ec && it != end; it.increment(ec))
+    names.push_back(it->path().filename().string());
+  if (ec) throw core::WriteError(staged.path() + ": cannot list the staged summary: " + ec.message());
+  const auto rank = [](const std::string& n) { return n == "sweep.json" ? 2 : n == "sweep.md" ? 1 : 0; };
+  std::sort(names.begin(), names.end(), [&](const auto& a, const auto& b) { return std::pair(rank(a), a) < std::pair(rank(b), b); });
+  // Where each goes (through symbolic links, as a single save), refused before anything moves.
+  std::vector<std::string> targets;
+  for (const auto& n : names) targets.push_back(core::resolveSaveTarget((fs::path(dir) / n).string()));
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const std::string from = staged.file(names[i]);
+    struct stat old {};
+    if (::stat(targets[i].c_str(), &old) == 0) ::chmod(from.c_str(), old.st_mode & 07777);  // keep its permissions
+    if (::rename(from.c_str(), targets[i].c_str()) != 0)
+      throw core::WriteError(targets[i] + ": cannot put it in place: " + std::strerror(errno) +
+                             " (" + std::to_string(i) + " of the summary's " + std::to_string(names.size()) +
+                             " files were replaced before it, sweep.json is replaced last)");
+  }
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd >= 0) ::fsync(fd), ::close(fd);
 }
 
 }  // namespace scaffold::app

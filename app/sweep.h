@@ -22,7 +22,9 @@ nlohmann::json sweepSummary(const std::vector<std::pair<std::uint64_t, nlohmann:
 std::string sweepMarkdown(const nlohmann::json& summary);
 
 // Writes sweep.json, sweep.md and, when this build draws figures, sweep_spread.png and .svg
-// into dir (each atomically).
+// (and the methods' figures) into dir, all or none: each is written into a staging folder in
+// dir first, and only once every one is written are they renamed into place (sweep.json last).
+// Throws core::WriteError; a failure while writing leaves the previous summary as it was.
 void writeSweepSummary(const std::string& dir);
 
 }  // namespace scaffold::app

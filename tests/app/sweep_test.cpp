@@ -3,13 +3,16 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "app/figures.h"
 #include "app/sweep.h"
+#include "core/atomic_file.h"
 #include "tests/figure_files.h"
 #include "tests/test_files.h"
 
@@ -133,4 +136,39 @@ TEST(Sweep, SuccessCountsBeyondAnIntAreShownWhole) {
   }
   const std::string md = scaffold::app::sweepMarkdown(scaffold::app::sweepSummary(seeds));
   EXPECT_NE(md.find("| 3000000000/3000000000 |"), std::string::npos) << md;
+}
+
+namespace {
+// Draws nothing and fails as a full disk would, on the spread figure (the summary's last).
+struct FailingFigureWriter : scaffold::app::figures::FigureWriter {
+  void line(const scaffold::app::figures::LineChart&, const std::string&, scaffold::app::figures::Size) override {}
+  void bars(const scaffold::app::figures::BarChart&, const std::string&, scaffold::app::figures::Size) override {}
+  void strips(const scaffold::app::figures::StripChart&, const std::string& stem, scaffold::app::figures::Size) override {
+    throw scaffold::core::WriteError(stem + ".png: cannot write: No space left on device");
+  }
+  void selection(const scaffold::app::figures::SelectionPanels&, const std::string&, int) override {}
+  void serveUntil(const std::function<bool()>&) override {}
+};
+}  // namespace
+
+TEST(Sweep, AFailedFigureLeavesThePreviousSummaryInPlace) {
+  const fs::path d = base() / "failing_figure";
+  fs::create_directories(d / "seed-1");
+  std::ofstream(d / "seed-1" / "results.json") << seedResult(100, 40, 90, 95, 50, 2000).dump();
+  std::ofstream(d / "sweep.json") << "previous";
+  std::ofstream(d / "sweep.md") << "previous";
+  FailingFigureWriter failing;
+  scaffold::app::figures::FigureWriter* const before = scaffold::app::figures::writer();
+  scaffold::app::figures::setWriter(&failing);
+  EXPECT_THROW(scaffold::app::writeSweepSummary(d.string()), scaffold::core::WriteError);
+  scaffold::app::figures::setWriter(before);
+  EXPECT_EQ(slurp(d / "sweep.json"), "previous");
+  EXPECT_EQ(slurp(d / "sweep.md"), "previous");
+  std::vector<std::string> left;  // the staging folder is gone
+  for (const auto& e : fs::directory_iterator(d)) left.push_back(e.path().filename().string());
+  std::sort(left.begin(), left.end());
+  EXPECT_EQ(left, (std::vector<std::string>{"seed-1", "sweep.json", "sweep.md"}));
+  // and once figures can be written, the whole summary is replaced
+  scaffold::app::writeSweepSummary(d.string());
+  EXPECT_NE(slurp(d / "sweep.json"), "previous");
 }
