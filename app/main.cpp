@@ -56,6 +56,11 @@ int main(int argc, char** argv) {
   QCoreApplication::setOrganizationName("Scaffold");
   if (!std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
     usage(std::cout);
+    std::cout.flush();
+    if (std::fflush(stdout) != 0 || std::ferror(stdout) || !std::cout) {
+      std::cerr << "scaffold: cannot write to standard output: " << std::strerror(errno) << "\n";
+      return kExitBadInput;
+    }
     return kExitOk;
   }
   const std::string cmd = argv[1];

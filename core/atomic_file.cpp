@@ -50,7 +50,15 @@ std::string resolveSaveTarget(const std::string& path) {
   for (int hops = 0;; ++hops) {
     struct stat st {};
     if (::lstat(p.c_str(), &st) != 0) {
-      if (errno == ENOENT) return p;  // a new file (or the missing target of a link)
+      if (errno == ENOENT) {
+        // A link whose text names no file but which the kernel follows: /dev/stdout into a
+        // pipe reads "pipe:[N]". What it ends at is refused like any other non-file.
+        struct stat end {};
+        if (!chain.empty() && ::stat(path.c_str(), &end) == 0 && !S_ISREG(end.st_mode))
+          throw WriteError(path + ": is a symbolic link to " + describeFileType(end.st_mode) +
+                           ", not a regular file; refusing to replace it");
+        return p;  // a new file (or the missing target of a link)
+      }
       throw WriteError(path + ": cannot check the file: " + std::strerror(errno));
     }
     if (S_ISREG(st.st_mode)) return p;

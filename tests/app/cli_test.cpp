@@ -230,7 +230,7 @@ TEST(Cli, StandardOutputThatCannotBeWrittenExitsTwo) {
     const int st = std::system(cmd.c_str());
     return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
   };
-  for (const std::string& args : {"export " + s + " --dataset left", "inspect " + s}) {
+  for (const std::string& args : {"export " + s + " --dataset left", "inspect " + s, std::string("--help")}) {
     EXPECT_EQ(code(args, ">/dev/full"), 2) << args;
     EXPECT_NE(slurp(err).find("cannot write to standard output: No space left on device"), std::string::npos)
         << slurp(err);
@@ -239,6 +239,13 @@ TEST(Cli, StandardOutputThatCannotBeWrittenExitsTwo) {
   }
   // Written in full, the same commands succeed.
   EXPECT_EQ(code("inspect " + s, ">/dev/null"), 0);
+  // --out /dev/stdout into a pipe is a link to a FIFO (its text, pipe:[N], names no file).
+  const fs::path rc = dir() / "pipe_rc.txt";
+  const std::string piped = "(" + std::string(SCAFFOLD_BINARY) + " export " + s + " --dataset left --out /dev/stdout 2>" +
+                            err.string() + "; echo $? >" + rc.string() + ") | cat >/dev/null";
+  ASSERT_EQ(std::system(piped.c_str()), 0);
+  EXPECT_EQ(slurp(rc), "2\n");
+  EXPECT_NE(slurp(err).find("/dev/stdout: is a symbolic link to a FIFO (named pipe)"), std::string::npos) << slurp(err);
 }
 
 TEST(Cli, SpecialInputFilesAreRefusedWithoutBlocking) {
