@@ -4,7 +4,6 @@ add_library(scaffold_cli STATIC cli_common.cpp cmd_import.cpp cmd_inspect.cpp cm
   report_methods.cpp report_figures.cpp figures.cpp)
 target_sources(scaffold_cli PRIVATE cmd_example.cpp)
 target_link_libraries(scaffold_cli PUBLIC scaffold_sim scaffold_headless Qt6::Core PRIVATE hdf5::hdf5)
-target_compile_definitions(scaffold_cli PUBLIC SCAFFOLD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(SCAFFOLD_BUILD_UI)
   add_executable(scaffold main.cpp gui_main.cpp)
   target_link_libraries(scaffold PRIVATE scaffold_cli scaffold_ui)

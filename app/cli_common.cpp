@@ -1,10 +1,8 @@
 #include "app/cli_common.h"
 
-#include <QCoreApplication>
 #include <QFileInfo>
 #include <algorithm>
 #include <cstring>
-#include <filesystem>
 #include <iostream>
 
 namespace scaffold::app {
@@ -87,16 +85,6 @@ std::uint64_t seedOption(const QCommandLineParser& p, const QString& name, std::
   const qulonglong v = p.value(name).toULongLong(&ok);
   if (!ok) throw UsageError("--" + str(name) + " must be a non-negative integer, got \"" + str(p.value(name)) + "\"");
   return v;
-}
-
-std::string defaultTrackPath() { return resourcePath("resources/tracks/paper.json"); }
-
-std::string resourcePath(const std::string& rel) {
-  namespace fs = std::filesystem;
-  const QString exeDir = QCoreApplication::instance() ? QCoreApplication::applicationDirPath() : QString(".");
-  for (const fs::path& base : {fs::path(str(exeDir)) / "..", fs::path(str(exeDir)), fs::path(SCAFFOLD_SOURCE_DIR)})
-    if (fs::exists(base / rel)) return (base / rel).lexically_normal().string();
-  return rel;
 }
 
 void addProtocolOptions(QCommandLineParser& p) {

@@ -12,6 +12,7 @@
 
 #include "core/session.h"
 #include "sim/protocol.h"
+#include "sim/resources.h"
 #include "sim/track.h"
 
 namespace scaffold::app {
@@ -36,8 +37,9 @@ std::string required(const QCommandLineParser& p, const QString& name);
 long long integerOption(const QCommandLineParser& p, const QString& name, long long def, long long lo, long long hi);
 std::uint64_t seedOption(const QCommandLineParser& p, const QString& name, std::uint64_t def);
 
-std::string defaultTrackPath();  // resources/tracks/paper.json of the source tree or next to the binary
-std::string resourcePath(const std::string& rel);  // a file under resources/, found the same way
+// Files under resources/, found wherever the command is started from (sim/resources.h).
+using sim::defaultTrackPath;
+using sim::resourcePath;
 
 // The options `reproduce` and `sweep` share (--quick, --track, --generalise) and what they give.
 void addProtocolOptions(QCommandLineParser& p);

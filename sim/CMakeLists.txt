@@ -5,5 +5,8 @@ add_library(scaffold_sim STATIC
   methods.cpp intervention.cpp live_practice.cpp)
 # The workstation's teacher suggestions and its example session.
 target_sources(scaffold_sim PRIVATE suggestions.cpp example.cpp)
+# The shipped files (tracks, the example session), found from the binary or the source tree.
+target_sources(scaffold_sim PRIVATE resources.cpp)
+target_compile_definitions(scaffold_sim PRIVATE SCAFFOLD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(scaffold_sim PUBLIC scaffold_core box2d::box2d opencv_core opencv_imgproc)
 target_include_directories(scaffold_sim PUBLIC ${PROJECT_SOURCE_DIR} ${OpenCV_INCLUDE_DIRS})

@@ -76,8 +76,10 @@ std::vector<Vec2> drivenPath(const Pose& start, const std::vector<core::Act>& ac
 
 Teaching::Teaching(const Arena& arena, TeachingState state) : arena_(&arena), s_(std::move(state)) {}
 
-std::unique_ptr<Teaching> Teaching::onTrack(const std::string& track_path) {
-  auto arena = std::make_unique<Arena>(Track::load(track_path), EpisodeConfig{}, track_path);
+std::unique_ptr<Teaching> Teaching::onTrack(const std::string& track_path) { return onTrack(Track::load(track_path), track_path); }
+
+std::unique_ptr<Teaching> Teaching::onTrack(Track track, std::string track_file) {
+  auto arena = std::make_unique<Arena>(std::move(track), EpisodeConfig{}, std::move(track_file));
   const core::Session defaults;  // the default primitives and settings
   auto t = std::make_unique<Teaching>(*arena, TeachingState{core::Learner(defaults.primitives, defaults.config), {}});
   t->own_arena_ = std::move(arena);

@@ -109,6 +109,8 @@ class Teaching {
   // own their arena (default episode configuration). Throw std::runtime_error with the file
   // and the problem.
   static std::unique_ptr<Teaching> onTrack(const std::string& track_path);
+  // A new session on a track already read (`track_file`: where it came from, informational).
+  static std::unique_ptr<Teaching> onTrack(Track track, std::string track_file);
   static std::unique_ptr<Teaching> open(const std::string& session_path);
   Teaching(const Teaching&) = delete;
   Teaching& operator=(const Teaching&) = delete;

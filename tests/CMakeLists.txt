@@ -38,7 +38,7 @@ scaffold_test(sim_tests unit
   sim/teleop_test.cpp sim/episode_test.cpp sim/policy_test.cpp sim/evaluation_test.cpp
   sim/replay_test.cpp sim/support_map_test.cpp sim/teaching_test.cpp sim/teacher_test.cpp sim/demonstrator_test.cpp
   sim/protocol_test.cpp sim/reference_test.cpp sim/intervention_test.cpp sim/methods_test.cpp
-  sim/suggestions_test.cpp sim/example_test.cpp sim/live_practice_test.cpp)
+  sim/suggestions_test.cpp sim/example_test.cpp sim/live_practice_test.cpp sim/resources_test.cpp)
 # Closed-loop learning checks, minutes in a sanitizer build: Release only (make test excludes them there).
 scaffold_test(learning_tests integration sim/cloning_test.cpp)
 scaffold_test(cli_tests integration app/cli_test.cpp app/export_test.cpp)
@@ -68,7 +68,7 @@ set(CMAKE_AUTOMOC ON)
 # One binary holds every test class; ctest runs each class as its own test (ui_tests NAME).
 set(SCAFFOLD_UI_TESTS main_window feedback_dock run_presenter teaching_commands teleop_loop world_view shortcuts
   background_task demo_bar
-  history_dock wording speed_plot save_dialog)
+  history_dock wording speed_plot save_dialog teaching_toolbar)
 set(SCAFFOLD_UI_TEST_SOURCES ui/ui_test_main.cpp)
 foreach(t ${SCAFFOLD_UI_TESTS})
   list(APPEND SCAFFOLD_UI_TEST_SOURCES ui/${t}_test.cpp)

@@ -29,5 +29,4 @@ add_library(scaffold_ui STATIC main_window.cpp main_window_files.cpp teaching_co
   background_task.cpp shortcuts.cpp teleop_loop.cpp recent_files.cpp video_export.cpp
   world_view.cpp speed_plot.cpp evaluate_view.cpp learning_curve_view.cpp selection_view.cpp camera_panel.cpp
   demo_bar.cpp wording.cpp figure_writer.cpp save_dialog.cpp)
-target_compile_definitions(scaffold_ui PRIVATE SCAFFOLD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(scaffold_ui PUBLIC scaffold_render scaffold_headless scaffold_sim Qt6::Widgets Qt6::OpenGLWidgets Qt6::Concurrent Qt6::Charts Qt6::Svg)

@@ -71,16 +71,19 @@ EvaluateView::EvaluateView(QWidget* parent) : QWidget(parent) {
   top->addWidget(progress_);
   table_ = new QTableWidget(this);
   table_->setColumnCount(8);
-  table_->setHorizontalHeaderLabels({tr("policy / course"), tr("runs"), tr("success"), tr("completion %"),
-                                     tr("mean speed m/s"), tr("max speed m/s"), tr("max |ω| rad/s"), tr("time s (complete)")});
+  // Each header on two lines, its unit below: a one-line header is wider than the values under
+  // it ("mean speed m/s" over "1.23 ± 0.05"), and with them the eight columns need about 750
+  // px, more than the table has beside its charts at 1280 px.
+  table_->setHorizontalHeaderLabels({tr("policy /\ncourse"), tr("runs"), tr("success"), tr("completion\n%"),
+                                     tr("mean speed\nm/s"), tr("max speed\nm/s"), tr("max |ω|\nrad/s"),
+                                     tr("time s\n(complete)")});
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   // The row's name wraps in a column of its own width, so that success, completion and mean
-  // speed stay in sight in a docked table (the rest scroll sideways).
+  // speed stay in sight in a narrow docked table (the rest then scroll sideways).
   table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Fixed);
   table_->setColumnWidth(0, kNameColumnPx);
   table_->setWordWrap(true);
   table_->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-  table_->horizontalHeader()->setStretchLastSection(true);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->setMinimumSize(240, 100);
   // The x axis is the table's row number, said in the titles (an axis title would take the
@@ -93,10 +96,16 @@ EvaluateView::EvaluateView(QWidget* parent) : QWidget(parent) {
   // The table and the two charts side by side: a low dock gives each its full height. What
   // the evaluation is doing and what came of it goes to the window's status bar (message()),
   // so the dock's layout does not change when an evaluation starts or ends.
+  // The table asks for the width of its columns, the charts share what is left: at 1280 px
+  // every column is in sight with charts of about 300 px each; in a narrower dock the table
+  // gives way first (down to its minimum) and scrolls sideways. No section stretches: a
+  // stretched last column would make the table ask for the width it already has, and it
+  // would keep all it was ever given, the charts squeezed to their minimum.
+  table_->setSizeAdjustPolicy(QAbstractScrollArea::AdjustToContents);
   auto* results = new QHBoxLayout;
-  results->addWidget(table_, 3);
-  results->addWidget(completion_, 2);
-  results->addWidget(speed_, 2);
+  results->addWidget(table_, 0);
+  results->addWidget(completion_, 1);
+  results->addWidget(speed_, 1);
   auto* l = new QVBoxLayout(this);
   // Tight margins: docked below the world view the charts need every pixel of height.
   l->setContentsMargins(6, 4, 6, 4);

@@ -335,4 +335,17 @@ void FeedbackDock::clearSuggestions() {
 
 int FeedbackDock::suggestionCount() const { return suggestions_->count(); }
 
+void FeedbackDock::markSuggestion(int index) {
+  if (index < 0 || index >= suggestions_->count()) {
+    suggestions_->clearSelection();
+    return suggestions_->setCurrentItem(nullptr);
+  }
+  suggestions_->setCurrentRow(index);
+}
+
+int FeedbackDock::markedSuggestion() const {
+  const QList<QListWidgetItem*> marked = suggestions_->selectedItems();
+  return marked.isEmpty() ? -1 : suggestions_->row(marked.front());
+}
+
 }  // namespace scaffold::ui

@@ -60,6 +60,10 @@ class FeedbackDock : public QDockWidget {
   // The teacher's suggestions (none: `status` says why), or nothing (hidden).
   void showSuggestions(const std::vector<SuggestionRow>& rows, const QString& status);
   void clearSuggestions();
+  // The suggestion loaded into the palette is marked in the list (-1: none); unmarked when
+  // the person selects a segment of their own.
+  void markSuggestion(int index);
+  int markedSuggestion() const;
   // Scrolls a short dock so that the correction, its parameter and Apply are in sight.
   void showPalette();
   int suggestionCount() const;

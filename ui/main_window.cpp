@@ -103,6 +103,24 @@ void MainWindow::waitIdle() { task_->wait(); }
 
 bool MainWindow::busy() const { return task_->running(); }
 
+namespace {
+// A menu shows only an action's first key; one with more (Redo: Ctrl+Shift+Z and Ctrl+Y, the
+// zoom keys) would hide keys that work and that F1 lists. Text after a tab is what a menu
+// shows in the key column instead. The undo stack rewrites Redo's text after every step
+// ("Redo Practice run"), so the keys are put back whenever the text changes.
+void showAllKeysInMenu(QAction* a, const QList<QKeySequence>& keys) {
+  if (keys.size() < 2) return;
+  QStringList names;
+  for (const QKeySequence& k : keys) names << k.toString(QKeySequence::NativeText);
+  const QString column = names.join(", ");
+  auto put = [a, column] {
+    if (!a->text().contains('\t')) a->setText(a->text() + '\t' + column);
+  };
+  QObject::connect(a, &QAction::changed, a, put);
+  put();
+}
+}  // namespace
+
 // The menus' actions from the shortcut table; the toolbar shows the teaching ones.
 void MainWindow::buildActions() {
   std::map<std::string, QMenu*> menus;
@@ -114,6 +132,7 @@ void MainWindow::buildActions() {
                  : *s.command == Command::Redo ? undo_.createRedoAction(this, tr(s.text))
                                                : new QAction(tr(s.text), this);
     a->setShortcuts(s.keys);
+    showAllKeysInMenu(a, s.keys);
     a->setToolTip(QString("%1 (%2)").arg(tr(s.help), s.keys.value(0).toString(QKeySequence::NativeText)));
     a->setObjectName(QString("Action%1").arg(static_cast<int>(*s.command)));
     const Command c = *s.command;
@@ -172,12 +191,11 @@ void MainWindow::connectCommands() {
   auto on = [this](Command c, auto slot) { connect(action(c), &QAction::triggered, this, slot); };
   on(Command::New, [this] {
     if (!confirmDiscard()) return;
-    try {
-      const std::string& f = t_->arena().trackFile();
-      setTeaching(sim::Teaching::onTrack(f.empty() ? "resources/tracks/paper.json" : f), {});
-    } catch (const std::exception& e) {
-      QMessageBox::warning(this, tr("New session"), QString::fromStdString(e.what()));
-    }
+    // The track the session carries, not its file read again: the file may have moved, or be
+    // named relative to wherever the session was made (the example names the shipped track
+    // "resources/tracks/paper.json"), and a new session on the same track needs neither.
+    const sim::Arena& a = t_->arena();
+    setTeaching(sim::Teaching::onTrack(a.track(), a.trackFile()), {});
   });
   on(Command::Open, [this] {
     const QString p = QFileDialog::getOpenFileName(this, tr("Open session"), {}, tr("Sessions (*.json)"));
@@ -240,7 +258,9 @@ void MainWindow::connectCommands() {
   // Undo and redo say what they did (the stack has already moved when these run).
   on(Command::Undo, [this] {
     const QUndoCommand* c = undo_.command(undo_.index());
-    if (c) statusBar()->showMessage(tr("Undone: %1. Redo: %2.").arg(c->text(), action(Command::Redo)->shortcut().toString(QKeySequence::NativeText)), 5000);
+    QStringList redo;
+    for (const QKeySequence& k : action(Command::Redo)->shortcuts()) redo << k.toString(QKeySequence::NativeText);
+    if (c) statusBar()->showMessage(tr("Undone: %1. Redo: %2.").arg(c->text(), redo.join(tr(" or "))), 5000);
   });
   on(Command::Redo, [this] {
     const QUndoCommand* c = undo_.command(undo_.index() - 1);
@@ -365,8 +385,7 @@ void MainWindow::refreshAll() {
   const core::History& h = t_->history();
   datasets_->refresh(t_->learner());
   history_->refresh(h, shown_->shownRun() ? shown_->shownRun()->id : -1);
-  const auto practice = std::count_if(h.runs.begin(), h.runs.end(), [](const auto& r) { return r.kind == core::RunKind::Practice; });
-  toolbar_->showCounts(h.phase, static_cast<int>(practice));
+  toolbar_->showCounts(h);
   curve_->setHistory(h.runs);
   shown_->refresh();
 }

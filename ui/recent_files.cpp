@@ -1,11 +1,12 @@
 #include "ui/recent_files.h"
 
-#include <QCoreApplication>
 #include <QDir>
 #include <QFileInfo>
 #include <QMenu>
 #include <QSettings>
 #include <QStandardPaths>
+
+#include "sim/resources.h"
 
 namespace scaffold::ui {
 
@@ -18,11 +19,7 @@ QString RecentFiles::recoveryPath() {
 }
 
 QString RecentFiles::examplePath() {
-  const QString rel = "resources/sessions/example.json";
-  const QString exe = QCoreApplication::applicationDirPath();
-  for (const QString& base : {exe + "/..", exe, QString(SCAFFOLD_SOURCE_DIR)})
-    if (QFileInfo(base + "/" + rel).isFile()) return QDir::cleanPath(base + "/" + rel);
-  return {};
+  return QString::fromStdString(sim::findResource("resources/sessions/example.json"));
 }
 
 void RecentFiles::add(const QString& p) {

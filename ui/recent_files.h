@@ -14,8 +14,8 @@ class RecentFiles : public QObject {
   RecentFiles(QMenu* menu, QObject* parent);
   void add(const QString& path);  // first in the list, at most 8 kept
   static QString recoveryPath();
-  // resources/sessions/example.json next to the binary or one level up (the build makes it in
-  // build/resources/sessions/), or in the source tree; empty if there is none.
+  // resources/sessions/example.json where sim/resources.h finds shipped files (the build makes
+  // it in build/resources/sessions/); empty if there is none.
   static QString examplePath();
 
  signals:

@@ -56,6 +56,7 @@ void RunPresenter::clearSelection() {
   w_.playback->plot()->setSelection(-1, -1);
   suggestions_.clear();
   suggestions_run_ = -1;
+  loaded_ = -1;
   w_.feedback->clearSuggestions();
   updatePreview();
   emit selectionChanged();
@@ -156,6 +157,19 @@ void RunPresenter::setColouring(bool by_selection) {
 void RunPresenter::select(int first, int last) {
   if (!shownRun() || demo_) first = last = -1;
   first_ = first, last_ = last;
+  if (loaded_ >= 0 && loaded_ < static_cast<int>(suggestions_.size())) {
+    // A segment of the person's own is not the suggestion's: its correction, left in the
+    // palette, would go to these steps with one reflex Return. The palette goes back to no
+    // choice, as after Apply, unless the person has chosen another correction since.
+    const core::FeedbackItem& s = suggestions_[static_cast<std::size_t>(loaded_)].item;
+    if (first != s.first || last != s.last) {
+      loaded_ = -1;
+      w_.feedback->markSuggestion(-1);
+      const auto chosen = w_.feedback->item(s.first, s.last);
+      const QSignalBlocker b(w_.feedback);  // the preview is redone below
+      if (chosen && *chosen == s) w_.feedback->setOperator(FeedbackDock::kNoChoice);
+    }
+  }
   w_.view->setSelection(first, last);
   w_.playback->plot()->setSelection(first, last);
   updatePreview();
@@ -252,6 +266,8 @@ bool RunPresenter::useSuggestion(int i) {
   const QSignalBlocker b(w_.feedback);  // one preview, after both are set
   if (it.credit) w_.feedback->setOperator(-1);
   else w_.feedback->setOperator(it.op, core::operatorTable()[static_cast<std::size_t>(it.op)].params[static_cast<std::size_t>(it.param)]);
+  loaded_ = i;
+  w_.feedback->markSuggestion(i);
   select(it.first, it.last);
   updatePath();
   w_.feedback->showPalette();  // what was loaded, and Apply

@@ -24,7 +24,11 @@ TeachingToolbar::TeachingToolbar(const QList<QAction*>& actions, QWidget* parent
   counter_ = new QLabel(this);
   counter_->setObjectName("PhaseCounter");
   addWidget(counter_);
-  connect(course_, &QComboBox::currentIndexChanged, this, &TeachingToolbar::courseChanged);
+  connect(course_, &QComboBox::currentIndexChanged, this, [this] {
+    updateCounter();
+    emit courseChanged();
+  });
+  updateCounter();
 }
 
 core::CourseId TeachingToolbar::course() const { return core::CourseId::parse(course_->currentData().toString().toStdString()); }
@@ -33,9 +37,36 @@ void TeachingToolbar::setCourse(const core::CourseId& c) {
   course_->setCurrentIndex(course_->findData(QString::fromStdString(c.name())));
 }
 
-void TeachingToolbar::showCounts(int phase, int practice_runs) {
-  counter_->setText(practice_runs == 1 ? tr(" phase %1 · 1 practice run ").arg(phase)
-                                       : tr(" phase %1 · %2 practice runs ").arg(phase).arg(practice_runs));
+void TeachingToolbar::showCounts(const core::History& h) {
+  practice_.clear();
+  practice_all_ = 0;
+  for (const core::RunRecord& r : h.runs)
+    if (r.kind == core::RunKind::Practice) ++practice_[r.course], ++practice_all_;
+  updateCounter();
+}
+
+QString TeachingToolbar::counterText() const { return counter_->text(); }
+
+void TeachingToolbar::updateCounter() {
+  // The course's phase rather than the session's: the session reaches phase 2 with its first
+  // full-track run and stays there, while a run on a region is still a phase-1 run, its
+  // feedback going to that primitive alone.
+  const core::CourseId c = course();
+  const int phase = c.isFull() ? 2 : 1;
+  const auto it = practice_.find(c);
+  const int here = it == practice_.end() ? 0 : it->second;
+  counter_->setText(tr(" phase %1 · %2 here (%3 in all) ")
+                        .arg(phase)
+                        .arg(here == 1 ? tr("1 practice run") : tr("%1 practice runs").arg(here))
+                        .arg(practice_all_));
+  counter_->setToolTip(tr("Phase %1: %2. Practice runs on the %3: %4; in the session: %5.")
+                           .arg(phase)
+                           .arg(c.isFull() ? tr("the full track with the scaffolded policy, its feedback routed to each "
+                                                "primitive or its feedback dataset")
+                                           : tr("a primitive practised on its region, its feedback going to that primitive"))
+                           .arg(course_->currentText())
+                           .arg(here)
+                           .arg(practice_all_));
 }
 
 ViewToolbar::ViewToolbar(QAction* follow, QAction* support, QWidget* parent) : QToolBar(tr("View"), parent) {

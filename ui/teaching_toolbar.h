@@ -1,9 +1,10 @@
 // The toolbars: teaching (the course to teach on — a primitive's region or the full track —,
-// the demonstrate / practise / practise live / play actions, the session's phase and practice count) and
+// the demonstrate / practise / practise live / play actions, the course's phase and practice count) and
 // view (the path colouring, following the robot, the support map with its speed). The
 // window puts the view toolbar on a second row when one row cannot hold both.
 #pragma once
 #include <QToolBar>
+#include <map>
 
 #include "core/history.h"
 
@@ -20,7 +21,11 @@ class TeachingToolbar : public QToolBar {
   TeachingToolbar(const QList<QAction*>& actions, QWidget* parent);
   core::CourseId course() const;
   void setCourse(const core::CourseId& c);
-  void showCounts(int phase, int practice_runs);
+  // The counter: the chosen course's phase (1 on a region, 2 on the full track: what its next
+  // practice run and feedback will be) and the session's practice runs on it and in all;
+  // it follows the course box.
+  void showCounts(const core::History& h);
+  QString counterText() const;
 
  signals:
   void courseChanged();
@@ -28,6 +33,9 @@ class TeachingToolbar : public QToolBar {
  private:
   QComboBox* course_ = nullptr;
   QLabel* counter_ = nullptr;
+  std::map<core::CourseId, int> practice_;  // practice runs per course
+  int practice_all_ = 0;
+  void updateCounter();
 };
 
 class ViewToolbar : public QToolBar {

@@ -239,6 +239,31 @@ class MainWindowTest : public QObject {
     QCOMPARE(w.teaching().history().runs.size(), runs);
   }
 
+  // File > New from a folder other than the repository's: the new session is on the track of
+  // the one before (the example names its track by a relative file name), with no file to
+  // open and so nothing to fail.
+  void newStartsOnTheSameTrackFromAnyFolder() {
+    ui::MainWindow w(sim::Teaching::open(ui::RecentFiles::examplePath().toStdString()), {});
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    const nlohmann::json track = w.teaching().arena().track().json();
+    const QString before = QDir::currentPath();
+    QVERIFY(QDir::setCurrent(QDir::tempPath()));
+    // A warning, if one comes up, is read and closed (the watcher ends with the test).
+    QString warned;
+    QTimer watch;
+    connect(&watch, &QTimer::timeout, [&] {
+      for (QWidget* top : QApplication::topLevelWidgets())
+        if (auto* box = qobject_cast<QMessageBox*>(top); box && box->isVisible()) warned = box->text(), box->close();
+    });
+    watch.start(100);
+    w.action(ui::Command::New)->trigger();
+    QDir::setCurrent(before);
+    QVERIFY2(warned.isEmpty(), qPrintable(warned));
+    QCOMPARE(w.teaching().history().runs.size(), std::size_t{0});  // the undo stack was clean: no question
+    QVERIFY(w.teaching().arena().track().json() == track);
+  }
+
   // Made small and then large again, the window gives the Feedback dock back a usable width
   // (Qt squeezes side docks and gives the regained room to the central widget only).
   void sideDocksRegainTheirWidthWhenTheWindowGrowsAgain() {
@@ -415,12 +440,13 @@ class MainWindowTest : public QObject {
       d->raise();
       QTest::qWait(50);
       QApplication::processEvents();
-      // The evaluation's name, runs, success and completion (and at 1280 px its mean speed) in
-      // sight without scrolling the table sideways.
+      // The evaluation's name, runs, success and completion (at 1280 px every column) in sight
+      // without scrolling the table sideways.
       if (d->objectName() == "EvaluateDock") {
         auto* table = w.evaluateView()->findChild<QTableWidget*>();
         QVERIFY(table);
-        const int shown = width >= 1280 ? 5 : 4;
+        const int shown = width >= 1280 ? table->columnCount() : 4;
+        if (width >= 1280 && table->horizontalScrollBar()->isVisible()) bad << "the Evaluate table scrolls sideways";
         for (int c = 0; c < shown; ++c)
           if (table->columnViewportPosition(c) + table->columnWidth(c) > table->viewport()->width())
             bad << QString("Evaluate column %1 out of sight").arg(table->horizontalHeaderItem(c)->text());

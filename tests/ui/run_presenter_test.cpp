@@ -235,6 +235,48 @@ class RunPresenterTest : public QObject {
     QCOMPARE(feedbackOnLatest(w), std::size_t{0});
   }
 
+  // A suggestion clicked and not applied, then a segment the person drags: the suggestion's
+  // correction does not carry over to it (one reflex Return would apply the teacher's
+  // correction to other steps). A correction the person chose since is theirs, and stays.
+  void aSegmentOfYourOwnLetsTheSuggestionGo() {
+    ui::MainWindow w(sim::Teaching::open(ui::RecentFiles::examplePath().toStdString()), {});
+    activate(w);
+    w.presenter()->suggest();
+    const auto suggestions = w.presenter()->suggestions();
+    QVERIFY(!suggestions.empty());
+    const core::FeedbackItem s = suggestions[0].item;
+    auto* list = w.feedbackDock()->findChild<QListWidget*>("SuggestionList");
+    const auto clickFirst = [&] {
+      list->scrollToItem(list->item(0));
+      QApplication::processEvents();
+      QTest::mouseClick(list->viewport(), Qt::LeftButton, {}, list->visualItemRect(list->item(0)).center());
+      QApplication::processEvents();
+    };
+    clickFirst();
+    QCOMPARE(w.feedbackDock()->markedSuggestion(), 0);
+    QVERIFY(*w.presenter()->applicableItem() == s);
+    // Another stretch of the same run, as a drag along the path reports it.
+    const int n = static_cast<int>(w.presenter()->shownRun()->trace.size());
+    const auto [a, b] = s.first >= 40 ? std::make_pair(5, 35) : std::make_pair(s.last + 5, std::min(n - 1, s.last + 35));
+    emit w.worldView()->selectionChanged(a, b);
+    QCOMPARE(w.presenter()->selection(), std::make_pair(a, b));
+    QCOMPARE(w.feedbackDock()->operatorId(), ui::FeedbackDock::kNoChoice);
+    QCOMPARE(w.feedbackDock()->markedSuggestion(), -1);
+    QVERIFY(!w.feedbackDock()->applyEnabled());
+    QVERIFY2(!w.feedbackDock()->applyHint().contains("Return applies"), qPrintable(w.feedbackDock()->applyHint()));
+    pressReturn(w);
+    w.waitIdle();
+    QCOMPARE(feedbackOnLatest(w), std::size_t{0});
+    // Loaded again and edited: the edited correction is the person's choice.
+    clickFirst();
+    QCOMPARE(w.presenter()->selection(), std::make_pair(s.first, s.last));
+    const int own = s.credit ? 0 : -1;
+    QVERIFY(w.feedbackDock()->setOperator(own));
+    emit w.worldView()->selectionChanged(a, b);
+    QCOMPARE(w.feedbackDock()->operatorId(), own);
+    QVERIFY(w.feedbackDock()->applyHint().contains(QString("Return applies it to steps %1–%2").arg(a).arg(b)));
+  }
+
   void suggestionsAreForTheLatestPracticeRun() {
     ui::MainWindow w(uitest::taught(), {});
     activate(w);

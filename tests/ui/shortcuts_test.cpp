@@ -1,4 +1,5 @@
-// One shortcut table makes the menu actions and the F1 list; redo answers Ctrl+Y as well.
+// One shortcut table makes the menu actions and the F1 list; the menus show every key of an
+// action; redo answers Ctrl+Y as well.
 #include "ui/shortcuts.h"
 
 #include <QAction>
@@ -31,6 +32,38 @@ class ShortcutsTest : public QObject {
     // The take-over key of a live practice run is listed with what it does.
     QVERIFY(list.contains("<td>T</td>"));
     QVERIFY(list.contains("take over the live practice run"));
+  }
+
+  // A menu shows one key column per entry: every key F1 lists for the entry is in it, Redo's
+  // Ctrl+Y too, also after the undo stack has renamed Redo for the step it would redo.
+  void theMenusShowEveryKey() {
+    ui::MainWindow w(sim::Teaching::onTrack(uitest::trackPath()), {});
+    // What QMenu draws in the key column: the text after a tab, or else the first shortcut.
+    const auto column = [](const QAction* a) {
+      return a->text().contains('\t') ? a->text().section('\t', 1) : a->shortcut().toString(QKeySequence::NativeText);
+    };
+    const auto check = [&] {
+      for (const auto& s : ui::shortcutTable()) {
+        if (!s.command || !s.menu) continue;
+        const QAction* a = w.action(*s.command);
+        QVERIFY(!a->text().section('\t', 0, 0).isEmpty());
+        for (const QKeySequence& k : s.keys) {
+          const QString key = k.toString(QKeySequence::NativeText);
+          QVERIFY2(column(a).split(", ").contains(key), qPrintable(a->text() + " does not show " + key));
+        }
+      }
+    };
+    check();
+    struct Step : QUndoCommand {
+      Step() : QUndoCommand("a step") {}
+      void undo() override {}
+      void redo() override {}
+    };
+    w.undoStack().push(new Step);
+    w.undoStack().undo();
+    QVERIFY(w.action(ui::Command::Redo)->text().contains("a step"));
+    check();
+    QCOMPARE(w.action(ui::Command::Redo)->text().count('\t'), 1);
   }
 
   // No key sequence belongs to two actions (Qt would then fire neither).
