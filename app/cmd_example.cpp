@@ -23,7 +23,7 @@ int cmdExample(const QStringList& args) {
                    "you to correct."))
     return kExitOk;
   const std::string out = required(p, "out");
-  core::checkSaveTarget(out);  // before the teaching, not after it
+  core::checkSaveTarget(out, {p.isSet("track") ? str(p.value("track")) : defaultTrackPath()});  // before the teaching
   sim::ExampleConfig cfg;
   cfg.seed = seedOption(p, "seed", 1);
   cfg.demos = static_cast<int>(integerOption(p, "demos", cfg.demos, 1, 100));

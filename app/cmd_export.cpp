@@ -37,8 +37,8 @@ int cmdExport(const QStringList& args) {
   if (format != "csv" && p.isSet("dataset"))
     throw UsageError("--dataset is for --format csv; --format " + format + " writes every run");
   const std::string out = format == "robomimic" ? required(p, "out") : "";
-  if (p.isSet("out")) core::checkSaveTarget(str(p.value("out")));  // before the session is read
   const std::string path = str(p.positionalArguments()[0]);
+  if (p.isSet("out")) core::checkSaveTarget(str(p.value("out")), {path});  // before the session is read
   const core::Session s = loadSessionOrThrow(path);
   if (format == "csv") {
     const std::string name = required(p, "dataset");

@@ -25,9 +25,12 @@ int cmdImport(const QStringList& args) {
   if (!parseOrHelp(p, args, "Build a session from CSV datasets (columns v,omega,a,b,c,d,target_v,target_omega)."))
     return kExitOk;
   const std::string out = required(p, "out");
-  core::checkSaveTarget(out);  // a FIFO, device, folder or read-only place is refused before any work
   const core::SessionLimits limits;
   const std::string track_path = p.isSet("track") ? str(p.value("track")) : defaultTrackPath();
+  // A FIFO, device, folder, read-only place or one of the inputs is refused before any work.
+  std::vector<std::string> inputs = {track_path};
+  for (const QString& spec : p.values("dataset")) inputs.push_back(str(spec.mid(spec.indexOf('=') + 1)));
+  core::checkSaveTarget(out, inputs);
   const sim::Track track = loadTrackOrThrow(track_path);
   if (!p.isSet("dataset")) throw UsageError("give at least one --dataset NAME=FILE.csv");
 

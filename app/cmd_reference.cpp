@@ -37,7 +37,7 @@ int cmdReference(const QStringList& args) {
   const int jobs = static_cast<int>(integerOption(p, "jobs", 1, 1, 256));
   const std::uint64_t seed = seedOption(p, "seed", 1);
   std::vector<std::vector<core::TraceStep>> traces;
-  if (p.isSet("out")) core::checkSaveTarget(str(p.value("out")));  // before the runs, not after them
+  if (p.isSet("out")) core::checkSaveTarget(str(p.value("out")), {track_path});  // before the runs, not after them
   const sim::ControllerFactory make = [&] { return std::make_unique<sim::ReferenceController>(track.width()); };
   const auto results = sim::evaluateController(track, make, course, runs, seed, jobs, {}, &traces);
   const sim::Summary sum = sim::summarize(results);

@@ -37,7 +37,7 @@ int cmdRender(const QStringList& args) {
   scene.track = &track;
   if (run) ui::setRunPath(scene, *run, colour == "selection", static_cast<int>(s.primitives.size()),
                           static_cast<int>(s.config.support.kappas.size()));
-  core::checkSaveTarget(out);  // refuses a FIFO, device, folder or read-only place before rendering
+  core::checkSaveTarget(out, {str(p.positionalArguments()[0])});  // a FIFO, device, folder, read-only place or the input
   cv::Mat img;
   try {
     ui::OffscreenRenderer r(w, h);

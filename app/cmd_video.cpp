@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "app/cli_common.h"
+#include "core/atomic_file.h"
 #include "ui/video.h"
 
 namespace scaffold::app {
@@ -20,6 +21,7 @@ int cmdVideo(const QStringList& args) {
   const std::string out = required(p, "out");
   const QString ext = QString::fromStdString(out).section('.', -1).toLower();
   if (ext != "mp4" && ext != "avi") throw UsageError("--out must end in .mp4 or .avi, got \"" + out + "\"");
+  core::checkSaveTarget(out, {str(p.positionalArguments()[0])});
   const core::Session s = loadSessionOrThrow(str(p.positionalArguments()[0]));
   const sim::Track track = trackOf(s, str(p.positionalArguments()[0]));
   ui::VideoOptions opt;

@@ -275,7 +275,24 @@ void writeSweepSummary(const std::string& dir) {
   std::sort(names.begin(), names.end(), [&](const auto& a, const auto& b) { return std::pair(rank(a), a) < std::pair(rank(b), b); });
   // Where each goes (through symbolic links, as a single save), refused before anything moves.
   std::vector<std::string> targets;
-  for (const auto& n : names) targets.push_back(core::resolveSaveTarget((fs::path(dir) / n).string()));
+  struct stat staging {};
+  if (::stat(staged.path().c_str(), &staging) != 0)
+    throw core::WriteError(staged.path() + ": cannot check the staged summary: " + std::strerror(errno));
+  for (const auto& n : names) {
+    const std::string asked = (fs::path(dir) / n).string();
+    targets.push_back(core::resolveSaveTarget(asked));
+    // A rename cannot cross file systems: a link to a file elsewhere (or into a missing
+    // folder) is refused here, before any of the summary's files is replaced.
+    const fs::path t(targets.back());
+    const std::string parent = t.has_parent_path() ? t.parent_path().string() : ".";
+    struct stat at {};
+    if (::stat(parent.c_str(), &at) != 0)
+      throw core::WriteError(asked + ": cannot put the summary there: " + parent + ": " + std::strerror(errno));
+    if (at.st_dev != staging.st_dev)
+      throw core::WriteError(asked + ": leads to another file system (" + targets.back() +
+                             "); the summary's files are put in place together by renames, which cannot cross "
+                             "file systems; nothing was replaced");
+  }
   for (std::size_t i = 0; i < names.size(); ++i) {
     const std::string from = staged.file(names[i]);
     struct stat old {};

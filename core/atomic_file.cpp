@@ -39,9 +39,25 @@ unsigned processUmask() {
   return 022;
 }
 
-namespace {
+bool stillAt(int fd, const std::string& path) {
+  struct stat a {}, b {};
+  return ::fstat(fd, &a) == 0 && ::lstat(path.c_str(), &b) == 0 && a.st_dev == b.st_dev && a.st_ino == b.st_ino;
+}
 
+namespace {
 bool isTempChar(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9'); }
+
+// The kernel's links to a process's open files: /dev/stdout, /dev/fd/N, /proc/self/fd/N, ...
+bool namesDescriptor(const std::string& p) {
+  for (const char* d : {"/dev/stdin", "/dev/stdout", "/dev/stderr"})
+    if (p == d) return true;
+  for (const char* d : {"/dev/fd/", "/proc/self/fd/", "/proc/thread-self/fd/"})
+    if (p.rfind(d, 0) == 0) return true;
+  if (p.rfind("/proc/", 0) != 0) return false;
+  std::size_t i = 6;
+  while (i < p.size() && p[i] >= '0' && p[i] <= '9') ++i;
+  return i > 6 && p.compare(i, 4, "/fd/") == 0;
+}
 }  // namespace
 
 std::string resolveSaveTarget(const std::string& path) {
@@ -50,15 +66,7 @@ std::string resolveSaveTarget(const std::string& path) {
   for (int hops = 0;; ++hops) {
     struct stat st {};
     if (::lstat(p.c_str(), &st) != 0) {
-      if (errno == ENOENT) {
-        // A link whose text names no file but which the kernel follows: /dev/stdout into a
-        // pipe reads "pipe:[N]". What it ends at is refused like any other non-file.
-        struct stat end {};
-        if (!chain.empty() && ::stat(path.c_str(), &end) == 0 && !S_ISREG(end.st_mode))
-          throw WriteError(path + ": is a symbolic link to " + describeFileType(end.st_mode) +
-                           ", not a regular file; refusing to replace it");
-        return p;  // a new file (or the missing target of a link)
-      }
+      if (errno == ENOENT) return p;  // a new file (or the missing target of a link)
       throw WriteError(path + ": cannot check the file: " + std::strerror(errno));
     }
     if (S_ISREG(st.st_mode)) return p;
@@ -68,6 +76,11 @@ std::string resolveSaveTarget(const std::string& path) {
                        ", not a regular file; refusing to replace it");
     }
     if (hops == 40) throw WriteError(path + ": too many levels of symbolic links");
+    if (namesDescriptor(p))
+      throw WriteError(path + ": names an open stream (" + p +
+                       "), not a file of its own: a save puts a new file in place by a rename, which would drop "
+                       "what the stream's file holds; give the file's own path, or leave the option out where "
+                       "the command writes to standard output");
     std::vector<char> buf(static_cast<std::size_t>(st.st_size > 0 ? st.st_size : 255) + 2);
     const ssize_t n = ::readlink(p.c_str(), buf.data(), buf.size() - 1);
     if (n < 0) throw WriteError(path + ": cannot read the symbolic link: " + std::strerror(errno));
@@ -130,14 +143,20 @@ void removeStaleTemporaries(const std::string& target, const std::string& tag, c
 AtomicFile::AtomicFile(const std::string& path, const std::string& suffix) : path_(path) {
   target_ = resolveSaveTarget(path);
   removeStaleTemporaries(target_, kTemporaryTag, suffix, false);
-  tmp_ = temporaryTemplate(target_, kTemporaryTag, suffix);
-  fd_ = ::mkstemps(tmp_.data(), static_cast<int>(suffix.size()));
-  if (fd_ < 0) {
-    const int err = errno;
-    throw WriteError(path + ": cannot create a temporary file in " + dirOf(target_) + ": " + std::strerror(err));
+  // Between mkstemps and flock another save of the same target may take the new temporary for
+  // a killed save's and remove it: once locked, it must still be the file at its name.
+  for (int attempt = 0;; ++attempt) {
+    tmp_ = temporaryTemplate(target_, kTemporaryTag, suffix);
+    fd_ = ::mkstemps(tmp_.data(), static_cast<int>(suffix.size()));
+    if (fd_ < 0) {
+      const int err = errno;
+      throw WriteError(path + ": cannot create a temporary file in " + dirOf(target_) + ": " + std::strerror(err));
+    }
+    ::fcntl(fd_, F_SETFD, FD_CLOEXEC);
+    ::flock(fd_, LOCK_EX);  // this save is alive (see removeStaleTemporaries)
+    if (stillAt(fd_, tmp_) || attempt == 100) break;
+    ::close(fd_);
   }
-  ::fcntl(fd_, F_SETFD, FD_CLOEXEC);
-  ::flock(fd_, LOCK_EX);  // this save is alive (see removeStaleTemporaries)
 }
 
 AtomicFile::~AtomicFile() {
@@ -184,8 +203,15 @@ void AtomicFile::commit() {
   }
 }
 
-std::string checkSaveTarget(const std::string& path) {
+std::string checkSaveTarget(const std::string& path, const std::vector<std::string>& inputs) {
   const AtomicFile probe(path);  // its destructor removes the empty temporary
+  struct stat out {};
+  if (::stat(probe.target().c_str(), &out) == 0)
+    for (const std::string& in : inputs) {
+      struct stat st {};
+      if (::stat(in.c_str(), &st) == 0 && st.st_dev == out.st_dev && st.st_ino == out.st_ino)
+        throw WriteError(path + ": is the input " + in + "; refusing to replace a file this command reads");
+    }
   return probe.target();
 }
 

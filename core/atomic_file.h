@@ -18,6 +18,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace scaffold::core {
 
@@ -44,12 +45,18 @@ std::string temporaryTemplate(const std::string& target, const std::string& pref
 // Checks before any work that a save to `path` can be made: resolves it as a save does and
 // creates (and removes) a temporary beside the target. Throws WriteError naming the problem
 // (a device, FIFO or folder; a missing or read-only folder; no space for a file).
-std::string checkSaveTarget(const std::string& path);
+// `inputs`: the files the command reads; an output that is one of them (the same file, by any
+// name or link) is refused, so a slip such as `export s.json --out s.json` never replaces the
+// session it reads.
+std::string checkSaveTarget(const std::string& path, const std::vector<std::string>& inputs = {});
 
 // Removes the temporaries (files, or folders when `folders`) of earlier saves of `target`
 // with this tag and suffix that no live save holds locked and the saving user owns.
 void removeStaleTemporaries(const std::string& target, const std::string& prefix_tag, const std::string& suffix,
                             bool folders);
+
+// Whether `path` is still the file or folder open as `fd` (not removed or replaced).
+bool stillAt(int fd, const std::string& path);
 
 // The process's umask, read without changing it (umask(2) can only set it, which would race
 // with other threads creating files): Linux reports it in /proc/self/status.

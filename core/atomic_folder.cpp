@@ -25,13 +25,20 @@ std::string dirOf(const std::string& p) {
   return f.has_parent_path() ? f.parent_path().string() : std::string(".");
 }
 
-// The folder a path names, as a path whose last part is that folder's own name: "out/rep/" is
-// "out/rep", and ".", ".." or "out/rep/." are made absolute. The staging folder is made
-// beside the target, in its parent, so it must not be made inside it.
+// The folder a path names, as a path whose last part is that folder's own name: "out/rep/"
+// and "out/rep/." are "out/rep"; ".", ".." and "x/.." are made absolute as the kernel resolves
+// them (through links). The staging folder is made beside the target, in its parent, so it
+// must not be made inside it. Nothing else is simplified as text: "lnk/../rep" is the "rep"
+// beside the folder lnk points to, as for every other program.
 std::string namedFolder(const std::string& path) {
   if (path.empty()) throw WriteError("the output folder's path is empty");
-  std::string s = fs::path(path).lexically_normal().string();
-  while (s.size() > 1 && s.back() == '/') s.pop_back();
+  std::string s = path;
+  for (bool again = true; again;) {
+    while (s.size() > 1 && s.back() == '/') s.pop_back();
+    again = s.size() > 2 && s.compare(s.size() - 2, 2, "/.") == 0;
+    if (again) s.resize(s.size() - 2);
+  }
+  if (s == "/.") s = "/";
   const fs::path name = fs::path(s).filename();
   if (name == "." || name == "..") {
     std::error_code ec;
@@ -59,7 +66,7 @@ std::string resolveFolder(const std::string& path) {
     const ssize_t n = ::readlink(p.c_str(), buf, sizeof buf - 1);
     if (n < 0) throw WriteError(path + ": cannot read the symbolic link: " + std::strerror(errno));
     const std::string link(buf, static_cast<std::size_t>(n));
-    p = link.front() == '/' ? link : (fs::path(dirOf(p)) / link).string();
+    p = namedFolder(link.front() == '/' ? link : (fs::path(dirOf(p)) / link).string());
   }
   throw WriteError(path + ": too many levels of symbolic links");
 }
@@ -90,19 +97,26 @@ StagedFolder::StagedFolder(const std::string& target, std::vector<std::string> r
   if (!replaceable_.empty()) checkReplaceable({});
   removeStaleTemporaries(target_, kTemporaryTag, "", true);
   removeStaleTemporaries(target_, kAsideTag, "", true);
-  staging_ = temporaryTemplate(target_, kTemporaryTag, "");
-  if (!::mkdtemp(staging_.data())) {
-    const int err = errno;
-    staging_.clear();
-    throw WriteError(target + ": cannot create a staging folder in " + dirOf(target_) + ": " + std::strerror(err));
+  // As for a file's temporary: once locked, the new staging folder must still be at its name
+  // (another run for the same target may have removed it between mkdtemp and flock).
+  for (int attempt = 0;; ++attempt) {
+    staging_ = temporaryTemplate(target_, kTemporaryTag, "");
+    if (!::mkdtemp(staging_.data())) {
+      const int err = errno;
+      staging_.clear();
+      throw WriteError(target + ": cannot create a staging folder in " + dirOf(target_) + ": " + std::strerror(err));
+    }
+    fd_ = ::open(staging_.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (fd_ >= 0) ::flock(fd_, LOCK_EX);  // alive (see removeStaleTemporaries)
+    if ((fd_ >= 0 && stillAt(fd_, staging_)) || attempt == 100) break;
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = -1;
   }
-  fd_ = ::open(staging_.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (fd_ >= 0) ::flock(fd_, LOCK_EX);  // alive (see removeStaleTemporaries)
 }
 
 StagedFolder::~StagedFolder() {
   if (fd_ >= 0) ::close(fd_);
-  if (!committed_ && !staging_.empty()) {
+  if (!committed_ && !keep_ && !staging_.empty()) {
     std::error_code ec;
     fs::remove_all(staging_, ec);
   }
@@ -114,16 +128,34 @@ void StagedFolder::checkReplaceable(const std::vector<std::string>& also) const 
   struct stat st {};
   if (::stat(target_.c_str(), &st) != 0) return;  // absent: nothing to replace
   for (const std::string& e : entries(target_)) {
-    if (std::find(replaceable_.begin(), replaceable_.end(), e) != replaceable_.end()) continue;
-    if (std::binary_search(also.begin(), also.end(), e)) continue;
+    const bool named = std::find(replaceable_.begin(), replaceable_.end(), e) != replaceable_.end() ||
+                       std::binary_search(also.begin(), also.end(), e);
+    if (named) {
+      // The outputs are files: what is replaced under an output's name must be a file (or a
+      // link, replaced as an entry; what it points to stays). A folder of that name is a
+      // person's, and replacing the folder would delete everything in it.
+      struct stat es {};
+      const std::string p = target_ + "/" + e;
+      if (::lstat(p.c_str(), &es) != 0 || S_ISREG(es.st_mode) || S_ISLNK(es.st_mode)) continue;
+      throw WriteError(path_ + ": the folder holds " + describeFileType(es.st_mode) + " " + quoteForMessage(e) +
+                       " where this output writes a file; move it away or choose another folder" +
+                       (also.empty() ? std::string() : keptNote()));
+    }
     throw WriteError(path_ + ": the folder holds " + quoteForMessage(e) +
                      ", which this output does not write; move it away or choose another folder" +
-                     (staging_.empty() || also.empty() ? std::string() : " (this output is in " + staging_ + ")"));
+                     (also.empty() ? std::string() : keptNote()));
   }
+}
+
+std::string StagedFolder::keptNote() const {
+  return " (this run's output is kept in " + staging_ + " until the next run to " + path_ + ")";
 }
 
 void StagedFolder::commit() {
   const std::vector<std::string> staged = entries(staging_);
+  // From here a failure keeps the staging folder, which holds the whole run's output: the
+  // message names it, and the next StagedFolder for this target removes it.
+  keep_ = true;
   checkReplaceable(staged);
   struct stat old {};
   const bool replacing = ::stat(target_.c_str(), &old) == 0;
@@ -143,14 +175,23 @@ void StagedFolder::commit() {
     mode &= ~static_cast<mode_t>(processUmask());
   }
   ::chmod(staging_.c_str(), mode);
-  if (fd_ >= 0 && ::fsync(fd_) != 0) throw WriteError(path_ + ": cannot write (fsync): " + std::strerror(errno));
+  if (fd_ >= 0 && ::fsync(fd_) != 0) throw WriteError(path_ + ": cannot write (fsync): " + std::strerror(errno) + keptNote());
   auto fail = [&](const char* what) {
-    throw WriteError(path_ + ": " + what + ": " + std::strerror(errno) + " (this output is in " + staging_ + ")");
+    throw WriteError(path_ + ": " + what + ": " + std::strerror(errno) + keptNote());
   };
+  bool placed = false;
   if (!replacing) {
-    if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, target_.c_str(), RENAME_NOREPLACE) != 0) {
-      if (errno != EINVAL || ::rename(staging_.c_str(), target_.c_str()) != 0) fail("cannot put the folder in place");
-    }
+    if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, target_.c_str(), RENAME_NOREPLACE) == 0)
+      placed = true;
+    else if (errno == EEXIST)
+      checkReplaceable(staged);  // another run put its output there since: replace that one
+    else if (errno == EINVAL && ::rename(staging_.c_str(), target_.c_str()) == 0)
+      placed = true;
+    else
+      fail("cannot put the folder in place");
+  }
+  if (placed) {
+    // in place, nothing was replaced
   } else if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE) == 0) {
     // The old folder now sits at the staging name.
     std::error_code ec;

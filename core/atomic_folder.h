@@ -26,7 +26,7 @@ class StagedFolder {
  public:
   // Creates the target's parent folders if needed. Throws WriteError.
   explicit StagedFolder(const std::string& target, std::vector<std::string> replaceable = {});
-  ~StagedFolder();  // removes the staging folder unless committed
+  ~StagedFolder();  // removes the staging folder unless committed, or a commit failed (it names it)
   StagedFolder(const StagedFolder&) = delete;
   StagedFolder& operator=(const StagedFolder&) = delete;
 
@@ -38,10 +38,11 @@ class StagedFolder {
 
  private:
   void checkReplaceable(const std::vector<std::string>& also) const;
+  std::string keptNote() const;
   std::string path_, target_, staging_;
   std::vector<std::string> replaceable_;
   int fd_ = -1;  // the staging folder, locked
-  bool committed_ = false;
+  bool committed_ = false, keep_ = false;
 };
 
 }  // namespace scaffold::core

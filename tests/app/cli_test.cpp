@@ -239,13 +239,18 @@ TEST(Cli, StandardOutputThatCannotBeWrittenExitsTwo) {
   }
   // Written in full, the same commands succeed.
   EXPECT_EQ(code("inspect " + s, ">/dev/null"), 0);
-  // --out /dev/stdout into a pipe is a link to a FIFO (its text, pipe:[N], names no file).
+  // --out /dev/stdout is refused whatever it is: into a pipe (whose link text, pipe:[N], names
+  // no file) and appended to a file (which a rename would replace, dropping what it held).
   const fs::path rc = dir() / "pipe_rc.txt";
   const std::string piped = "(" + std::string(SCAFFOLD_BINARY) + " export " + s + " --dataset left --out /dev/stdout 2>" +
                             err.string() + "; echo $? >" + rc.string() + ") | cat >/dev/null";
   ASSERT_EQ(std::system(piped.c_str()), 0);
   EXPECT_EQ(slurp(rc), "2\n");
-  EXPECT_NE(slurp(err).find("/dev/stdout: is a symbolic link to a FIFO (named pipe)"), std::string::npos) << slurp(err);
+  EXPECT_NE(slurp(err).find("/dev/stdout: names an open stream (/dev/stdout)"), std::string::npos) << slurp(err);
+  const fs::path log = dir() / "appended.log";
+  std::ofstream(log) << "L1\nL2\n";
+  EXPECT_EQ(code("export " + s + " --dataset left --out /dev/stdout", (">>" + log.string()).c_str()), 2);
+  EXPECT_EQ(slurp(log), "L1\nL2\n");
 }
 
 TEST(Cli, SpecialInputFilesAreRefusedWithoutBlocking) {
@@ -414,6 +419,14 @@ TEST(Cli, OutputsAreCheckedBeforeTheWork) {
   r = run("export " + session().string() + " --dataset left --out /nonexistent-folder/x.csv");
   EXPECT_EQ(r.code, 2);
   EXPECT_TRUE(oneLine(r)) << r.err;
+  const std::string before = slurp(session());
+  r = run("export " + session().string() + " --dataset left --out " + session().string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("is the input"), std::string::npos) << r.err;
+  EXPECT_EQ(slurp(session()), before);
+  r = run("import --dataset left=" + (dir() / "left.csv").string() + " --out " + (dir() / "left.csv").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("is the input"), std::string::npos) << r.err;
   r = run("export " + session().string() + " --dataset left --out \"\"");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("the output's path is empty"), std::string::npos) << r.err;

@@ -1,7 +1,9 @@
 // Integration test of `scaffold sweep`: the in-process sweep, the same seeds run by GNU parallel
 // and collected, and the Slurm array script's body run locally give the same bytes.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -171,4 +173,29 @@ TEST(Sweep, AFailedFigureLeavesThePreviousSummaryInPlace) {
   // and once figures can be written, the whole summary is replaced
   scaffold::app::writeSweepSummary(d.string());
   EXPECT_NE(slurp(d / "sweep.json"), "previous");
+}
+
+// A summary file that is a link to another file system cannot be put in place by a rename: it
+// is refused before any of the summary's files is replaced (it was refused after seven).
+TEST(Sweep, ALinkToAnotherFileSystemIsRefusedBeforeAnythingMoves) {
+  const fs::path d = base() / "cross_device";
+  fs::create_directories(d / "seed-1");
+  std::ofstream(d / "seed-1" / "results.json") << seedResult(100, 40, 90, 95, 50, 2000).dump();
+  const fs::path elsewhere = fs::path("/dev/shm") / ("scaffold_sweep_" + std::to_string(::getpid()) + ".json");
+  struct stat a {}, b {};
+  if (::stat("/dev/shm", &a) != 0 || ::stat(d.c_str(), &b) != 0 || a.st_dev == b.st_dev)
+    GTEST_SKIP() << "no second file system at /dev/shm";
+  std::ofstream(elsewhere) << "previous";
+  std::ofstream(d / "sweep.md") << "previous";
+  fs::remove(d / "sweep.json");
+  fs::create_symlink(elsewhere, d / "sweep.json");
+  try {
+    scaffold::app::writeSweepSummary(d.string());
+    ADD_FAILURE() << "not refused";
+  } catch (const scaffold::core::WriteError& e) {
+    EXPECT_NE(std::string(e.what()).find("another file system"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(slurp(d / "sweep.md"), "previous");
+  EXPECT_EQ(slurp(elsewhere), "previous");
+  fs::remove(elsewhere);
 }

@@ -9,11 +9,13 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <random>
 #include <sstream>
+#include <thread>
 
 #include "core/session.h"
 
@@ -281,4 +283,42 @@ TEST(AtomicFile, KilledSavesLeaveALoadableSession) {
   for (const auto& e : fs::directory_iterator(dir)) ++files, (void)e;
   EXPECT_EQ(files, 1);
   fs::remove_all(dir);
+}
+
+// Saves of one target from several threads at once: each takes its own temporary, and none
+// removes another's between its creation and its lock (which made a save fail with "cannot
+// replace the file: No such file or directory").
+TEST(AtomicFile, ConcurrentSavesOfOneTargetAllSucceed) {
+  const fs::path d = testDir("concurrent");
+  const std::string p = (d / "o.csv").string();
+  std::atomic<int> failures{0};
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t)
+    threads.emplace_back([&, t] {
+      for (int i = 0; i < 300; ++i) {
+        try {
+          writeFileAtomic(p, "thread " + std::to_string(t));
+        } catch (const WriteError&) {
+          ++failures;
+        }
+      }
+    });
+  for (auto& th : threads) th.join();
+  EXPECT_EQ(failures.load(), 0);
+  EXPECT_EQ(slurp(p).rfind("thread ", 0), 0u);
+  EXPECT_EQ(entries(d), 1u);
+  fs::remove_all(d);
+}
+
+// An output equal to an input, by name or through a link, is refused before anything is
+// written; a different file is fine.
+TEST(AtomicFile, CheckSaveTargetRefusesAnInput) {
+  const fs::path d = testDir("input");
+  std::ofstream(d / "s.json") << "the session";
+  fs::create_symlink("s.json", d / "link.json");
+  for (const char* out : {"s.json", "link.json"})
+    EXPECT_THROW(checkSaveTarget((d / out).string(), {(d / "s.json").string()}), WriteError) << out;
+  EXPECT_NO_THROW(checkSaveTarget((d / "other.csv").string(), {(d / "s.json").string()}));
+  EXPECT_EQ(slurp(d / "s.json"), "the session");
+  fs::remove_all(d);
 }

@@ -5,10 +5,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <random>
 #include <sstream>
+#include <thread>
 
 #include "core/atomic_file.h"
 
@@ -177,5 +179,89 @@ TEST(StagedFolder, KeepsFoldersThatOnlyLookLikeStagingFolders) {
   for (const char* n : {".rep.old-backup", ".rep.tmp-backup", ".rep.scaffold-old-backup.d", ".rep.scaffold-tmp-Backup.d"})
     EXPECT_EQ(slurp(d / n / "notes.txt"), "precious") << n;
   EXPECT_FALSE(fs::exists(d / ".rep.scaffold-tmp-killed"));
+  fs::remove_all(d);
+}
+
+// A folder a person made inside the output under an output's name is not replaced with the
+// output folder (which would delete what it holds): the run is refused.
+TEST(StagedFolder, RefusesAFolderUnderAnOutputsName) {
+  const fs::path d = testDir("typed");
+  const std::string out = (d / "rep").string();
+  writeRun(out, "first");
+  fs::remove(d / "rep" / "b.txt");
+  fs::create_directories(d / "rep" / "b.txt");
+  std::ofstream(d / "rep" / "b.txt" / "thesis.txt") << "precious";
+  EXPECT_THROW(writeRun(out, "second"), WriteError);
+  EXPECT_EQ(slurp(d / "rep" / "b.txt" / "thesis.txt"), "precious");
+  EXPECT_EQ(slurp(d / "rep" / "a.txt"), "first a");
+  fs::remove_all(d);
+}
+
+// "lnk/../rep" is the rep beside the folder lnk points to, as the kernel resolves it (read as
+// text, it was ./rep); a link whose text ends in "/" or "/." names its folder, so the staging
+// folder goes beside it, not inside.
+TEST(StagedFolder, PathsAreResolvedAsTheKernelDoes) {
+  const fs::path d = testDir("kernel");
+  fs::create_directories(d / "far" / "sub");
+  fs::create_directories(d / "here");
+  fs::create_symlink(d / "far" / "sub", d / "here" / "lnk");
+  writeRun((d / "here" / "rep").string(), "near");
+  writeRun((d / "here" / "lnk" / ".." / "rep").string(), "far");
+  EXPECT_EQ(slurp(d / "far" / "rep" / "a.txt"), "far a");
+  EXPECT_EQ(slurp(d / "here" / "rep" / "a.txt"), "near a");
+  fs::create_directories(d / "target");
+  fs::create_symlink((d / "target").string() + "/", d / "slash");
+  fs::create_symlink("target/.", d / "dot");
+  writeRun((d / "slash").string(), "slash");
+  writeRun((d / "dot").string(), "dot");
+  EXPECT_EQ(slurp(d / "target" / "a.txt"), "dot a");
+  EXPECT_EQ(names(d / "target"), (std::vector<std::string>{"a.txt", "b.txt"}));
+  EXPECT_TRUE(fs::is_symlink(d / "slash"));
+  fs::remove_all(d);
+}
+
+// A commit refused at the end keeps the run's output where the message says it is.
+TEST(StagedFolder, ARefusedCommitKeepsTheOutputItNames) {
+  const fs::path d = testDir("kept");
+  const std::string out = (d / "rep").string();
+  std::string message;
+  {
+    StagedFolder f(out, {"a.txt"});
+    writeFileAtomic(f.file("a.txt"), "the run's result");
+    fs::create_directories(out);
+    std::ofstream(d / "rep" / "extra.txt") << "put there during the run";
+    try {
+      f.commit();
+    } catch (const WriteError& e) {
+      message = e.what();
+    }
+    EXPECT_NE(message.find("kept in " + f.path()), std::string::npos) << message;
+  }
+  const std::string staging = message.substr(message.find("kept in ") + 8, message.find(" until") - message.find("kept in ") - 8);
+  EXPECT_EQ(slurp(fs::path(staging) / "a.txt"), "the run's result");
+  EXPECT_EQ(slurp(d / "rep" / "extra.txt"), "put there during the run");
+  fs::remove_all(d);
+}
+
+// Runs for one target from several threads at once: none removes another's new staging
+// folder between its creation and its lock.
+TEST(StagedFolder, ConcurrentRunsForOneTargetAllSucceed) {
+  const fs::path d = testDir("concurrent");
+  const std::string out = (d / "rep").string();
+  std::atomic<int> failures{0};
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t)
+    threads.emplace_back([&, t] {
+      for (int i = 0; i < 100; ++i) {
+        try {
+          writeRun(out, "thread " + std::to_string(t));
+        } catch (const WriteError& e) {
+          if (++failures < 4) ADD_FAILURE() << e.what();
+        }
+      }
+    });
+  for (auto& th : threads) th.join();
+  EXPECT_EQ(failures.load(), 0);
+  EXPECT_EQ(names(d), (std::vector<std::string>{"rep"}));
   fs::remove_all(d);
 }
