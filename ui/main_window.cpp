@@ -152,6 +152,10 @@ void MainWindow::buildActions() {
   view_bar_ = new ViewToolbar(action(Command::FollowRobot), action(Command::SupportMap), this);
   addToolBar(toolbar_);
   addToolBar(view_bar_);
+  // A longer count widens the teaching toolbar: look again at whether one row holds both,
+  // once the label's new size has reached the toolbar's layout.
+  connect(toolbar_, &TeachingToolbar::counterChanged, this,
+          [this] { QMetaObject::invokeMethod(this, &MainWindow::updateToolbarRows, Qt::QueuedConnection); });
 }
 
 void MainWindow::buildDocks() {
@@ -342,7 +346,7 @@ void MainWindow::showShortcuts() {
   d.exec();
 }
 
-void MainWindow::resizeEvent(QResizeEvent* e) {
+void MainWindow::resizeEvent(QResizeEvent* e) {  // and when the counter's width changes (below)
   QMainWindow::resizeEvent(e);
   updateToolbarRows();
   // A smaller window squeezes the side docks, and a larger one gives the room back to the

@@ -29,6 +29,7 @@ class TeachingToolbar : public QToolBar {
 
  signals:
   void courseChanged();
+  void counterChanged();  // its text, and so the toolbar's width, changed
 
  private:
   QComboBox* course_ = nullptr;

@@ -31,14 +31,42 @@ class TeachingToolbarTest : public QObject {
     w.setCourse(core::CourseId::region("left"));
     const auto left = practice(core::CourseId::region("left"));
     QVERIFY(left > 0 && left < all);
-    QCOMPARE(counter->text(), QString(" phase 1 · %1 practice runs here (%2 in all) ").arg(left).arg(all));
+    QCOMPARE(counter->text(), QString(" phase 1 · %1 runs here, %2 in all ").arg(left).arg(all));
     QVERIFY2(counter->toolTip().contains("left turn region"), qPrintable(counter->toolTip()));
     w.setCourse(core::CourseId::full());
-    QCOMPARE(counter->text(), QString(" phase 2 · %1 practice runs here (%2 in all) ").arg(practice(core::CourseId::full())).arg(all));
+    QCOMPARE(counter->text(), QString(" phase 2 · %1 runs here, %2 in all ").arg(practice(core::CourseId::full())).arg(all));
     // A new practice run counts on its course at once.
     w.setCourse(core::CourseId::region("left"));
     w.practice();
-    QCOMPARE(counter->text(), QString(" phase 1 · %1 practice runs here (%2 in all) ").arg(left + 1).arg(all + 1));
+    QCOMPARE(counter->text(), QString(" phase 1 · %1 runs here, %2 in all ").arg(left + 1).arg(all + 1));
+  }
+
+  // The toolbars take one row when both fit, two when not, and this is judged again when the
+  // counter grows: a wider count in a window that just held both one row used to push the
+  // view toolbar's last tools behind a "»" button.
+  void aWiderCounterTakesASecondRow() {
+    ui::MainWindow w(sim::Teaching::open(ui::RecentFiles::examplePath().toStdString()), {});
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    auto* view = w.findChild<QToolBar*>("ViewToolbar");
+    QVERIFY(view);
+    // A window exactly as wide as both bars with the session's counts: one row.
+    w.resize(w.toolbar()->sizeHint().width() + view->sizeHint().width() + 8, w.height());
+    QTRY_VERIFY(!w.toolBarBreak(view));
+    // The counts of a long session (counted as the window counts a history): a wider counter.
+    const int before = w.toolbar()->sizeHint().width();
+    core::History many;
+    for (int i = 0; i < 12345; ++i) {
+      core::RunRecord r;
+      r.kind = core::RunKind::Practice;
+      r.course = w.toolbar()->course();
+      many.runs.push_back(r);
+    }
+    w.toolbar()->showCounts(many);
+    QTRY_VERIFY(w.toolbar()->sizeHint().width() > before);
+    QTRY_VERIFY(w.toolBarBreak(view));
+    w.toolbar()->showCounts(w.teaching().history());
+    QTRY_VERIFY(!w.toolBarBreak(view));
   }
 };
 
