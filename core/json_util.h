@@ -17,6 +17,12 @@ class LoadError : public std::runtime_error {
       : std::runtime_error((pointer.empty() ? std::string("/") : pointer) + ": " + problem),
         pointer_(std::move(pointer)),
         problem_(std::move(problem)) {}
+
+ protected:
+  struct WithoutPointer {};
+  LoadError(WithoutPointer, std::string problem) : std::runtime_error(problem), problem_(std::move(problem)) {}
+
+ public:
   const std::string& pointer() const { return pointer_; }
   const std::string& problem() const { return problem_; }
 
@@ -24,10 +30,12 @@ class LoadError : public std::runtime_error {
   std::string pointer_, problem_;
 };
 
-// A text that is not JSON at all, as opposed to JSON of the wrong shape.
+// A text that is not JSON at all, as opposed to JSON of the wrong shape. Its place is a line
+// and column (or byte), so its message has no JSON pointer: "line 3, column 7: invalid JSON (...)".
 class JsonSyntaxError : public LoadError {
  public:
-  using LoadError::LoadError;
+  JsonSyntaxError(const std::string& pointer, std::string problem)
+      : LoadError(WithoutPointer{}, pointer.empty() ? std::move(problem) : pointer + ": " + problem) {}
 };
 
 // Parses text in linear time (core/json_stream.h), refusing nesting deeper than max_depth,

@@ -167,6 +167,8 @@ Track Track::fromJson(const nlohmann::json& root, const std::string& source, con
           }
         }
     }
+  } catch (const core::JsonSyntaxError& e) {  // placed by line and column, not by pointer
+    throw std::runtime_error(source + ": " + e.what());
   } catch (const core::LoadError& e) {
     const std::string ptr = pointer_prefix + e.pointer();
     throw std::runtime_error(source + ": " + (ptr.empty() ? "/" : ptr) + ": " + e.problem());

@@ -104,8 +104,8 @@ TEST(JsonLexer, AcceptsAndRefusesWhatNlohmannDoesOnEdgeCases) {
   // The one difference: nlohmann stops reading at a NUL byte, so it accepts what follows a
   // value and a NUL; this parser reads to the end and refuses the NUL.
   EXPECT_TRUE(json::accept(std::string("[1]\0x", 5)));
-  EXPECT_EQ(error(std::string("[1]\0x", 5)), "/: line 1, column 4: invalid JSON (a NUL byte)");
-  EXPECT_EQ(error(std::string("{\"a\": 1}\n\0", 10)), "/: line 2, column 1: invalid JSON (a NUL byte)");
+  EXPECT_EQ(error(std::string("[1]\0x", 5)), "line 1, column 4: invalid JSON (a NUL byte)");
+  EXPECT_EQ(error(std::string("{\"a\": 1}\n\0", 10)), "line 2, column 1: invalid JSON (a NUL byte)");
   expectSameAsNlohmann(std::string("\"a\0b\"", 5));
 }
 
@@ -168,23 +168,23 @@ TEST(JsonLexer, TokensAcrossTheStreamBlocksAreReadWhole) {
 }
 
 TEST(JsonLexer, ErrorsNameLineColumnAndProblem) {
-  EXPECT_EQ(error("{\n  \"a\": 1,\n  \"b\" 2}"), "/: line 3, column 7: invalid JSON (unexpected '2'; expected ':' after an object key)");
-  EXPECT_EQ(error("[1, 2"), "/: line 1, column 5: invalid JSON (unexpected end of input; expected ',' or ']' after an array element)");
-  EXPECT_EQ(error(std::string("[1,\n \0 2]", 9)), "/: line 2, column 2: invalid JSON (a NUL byte)");
-  EXPECT_EQ(error("[\"a\tb\"]"), "/: line 1, column 4: invalid JSON (control character U+0009 in a string; write it as \\u0009)");
-  EXPECT_EQ(error("[\"\xff\"]"), "/: line 1, column 3: invalid JSON (byte 0xFF in a string is not UTF-8)");
-  EXPECT_EQ(error("[1] [2]"), "/: line 1, column 5: invalid JSON (unexpected '['; expected the end of the input after the JSON value)");
-  EXPECT_EQ(error("[tru]"), "/: line 1, column 5: invalid JSON (unexpected ']'; expected the literal true)");
-  EXPECT_EQ(error("{\"v\": 1e999}"), "/: line 1, column 7: invalid JSON (number overflow: 1e999 is beyond the range of a double)");
-  EXPECT_EQ(error("[\"\\ude00\"]"), "/: line 1, column 8: invalid JSON (a low surrogate (U+DC00 to U+DFFF) without a high one before it)");
+  EXPECT_EQ(error("{\n  \"a\": 1,\n  \"b\" 2}"), "line 3, column 7: invalid JSON (unexpected '2'; expected ':' after an object key)");
+  EXPECT_EQ(error("[1, 2"), "line 1, column 5: invalid JSON (unexpected end of input; expected ',' or ']' after an array element)");
+  EXPECT_EQ(error(std::string("[1,\n \0 2]", 9)), "line 2, column 2: invalid JSON (a NUL byte)");
+  EXPECT_EQ(error("[\"a\tb\"]"), "line 1, column 4: invalid JSON (control character U+0009 in a string; write it as \\u0009)");
+  EXPECT_EQ(error("[\"\xff\"]"), "line 1, column 3: invalid JSON (byte 0xFF in a string is not UTF-8)");
+  EXPECT_EQ(error("[1] [2]"), "line 1, column 5: invalid JSON (unexpected '['; expected the end of the input after the JSON value)");
+  EXPECT_EQ(error("[tru]"), "line 1, column 5: invalid JSON (unexpected ']'; expected the literal true)");
+  EXPECT_EQ(error("{\"v\": 1e999}"), "line 1, column 7: invalid JSON (number overflow: 1e999 is beyond the range of a double)");
+  EXPECT_EQ(error("[\"\\ude00\"]"), "line 1, column 8: invalid JSON (a low surrogate (U+DC00 to U+DFFF) without a high one before it)");
   // An input that ends with a newline ends at that newline, not on a line after it.
-  EXPECT_EQ(error("[1,\n"), "/: line 1, column 4: invalid JSON (unexpected end of input; expected a JSON value)");
-  EXPECT_EQ(error("\n\n"), "/: line 2, column 1: invalid JSON (unexpected end of input; expected a JSON value)");
-  EXPECT_EQ(error(""), "/: line 1, column 1: invalid JSON (unexpected end of input; expected a JSON value)");
+  EXPECT_EQ(error("[1,\n"), "line 1, column 4: invalid JSON (unexpected end of input; expected a JSON value)");
+  EXPECT_EQ(error("\n\n"), "line 2, column 1: invalid JSON (unexpected end of input; expected a JSON value)");
+  EXPECT_EQ(error(""), "line 1, column 1: invalid JSON (unexpected end of input; expected a JSON value)");
   // Lines are counted across the stream's blocks.
   json out;
   const std::string many_lines = cat({"[", std::string(200000, '\n'), "1,]"});
-  EXPECT_EQ(parseOurs(many_lines, out, true), "/: line 200001, column 3: invalid JSON (unexpected ']'; expected a JSON value)");
+  EXPECT_EQ(parseOurs(many_lines, out, true), "line 200001, column 3: invalid JSON (unexpected ']'; expected a JSON value)");
 }
 
 TEST(JsonLexer, ANumberOfTooManyDigitsIsRefusedAtTheLimit) {
@@ -193,7 +193,7 @@ TEST(JsonLexer, ANumberOfTooManyDigitsIsRefusedAtTheLimit) {
   EXPECT_EQ(parseOurs(cat({"[", digits, "]"}), out), "");
   EXPECT_EQ(out[0].get<double>(), std::strtod(digits.c_str(), nullptr));
   EXPECT_EQ(error(cat({"[", std::string(kMaxJsonNumberChars + 1, '7'), "]"})),
-            "/: line 1, column 1002: invalid JSON (a number longer than 1000 characters)");
+            "line 1, column 1002: invalid JSON (a number longer than 1000 characters)");
 }
 
 TEST(JsonLexer, DeepNestingCostsNoNativeStack) {

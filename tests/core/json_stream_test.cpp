@@ -110,13 +110,13 @@ TEST(JsonStream, LimitsAreCheckedAsValuesArrive) {
 }
 
 TEST(JsonStream, SyntaxErrorsGiveLineAndColumnAndAByteOrderMarkIsSkipped) {
-  EXPECT_EQ(domError("{\n  \"a\": 1,\n  \"b\" 2}").rfind("/: line 3, column 7: invalid JSON (unexpected '2'", 0), 0u);
+  EXPECT_EQ(domError("{\n  \"a\": 1,\n  \"b\" 2}").rfind("line 3, column 7: invalid JSON (unexpected '2'", 0), 0u);
   EXPECT_EQ(domError("\xEF\xBB\xBF{\"a\": 1}"), "");
   EXPECT_NE(domError("[1, 2").find("unexpected end of input"), std::string::npos);
   EXPECT_NE(domError("[1] [2]").find("invalid JSON"), std::string::npos);  // one value only
   EXPECT_NE(domError("[\"\xff\"]").find("invalid JSON"), std::string::npos);  // not UTF-8
   // A NUL byte between tokens is named with its place (nlohmann would call it the end).
-  EXPECT_EQ(domError(std::string("[1,\n \0 2]", 9)), "/: line 2, column 2: invalid JSON (a NUL byte)");
+  EXPECT_EQ(domError(std::string("[1,\n \0 2]", 9)), "line 2, column 2: invalid JSON (a NUL byte)");
 }
 
 TEST(JsonStream, StreamsFromAnIstream) {

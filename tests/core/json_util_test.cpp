@@ -26,7 +26,7 @@ TEST(JsonUtil, SyntaxErrorsGiveLineAndColumn) {
     parseJsonText("{\n\"a\": 1,\n\"b\" 2}");
     FAIL();
   } catch (const LoadError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("/: line 3, column 5: invalid JSON", 0), 0u) << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind("line 3, column 5: invalid JSON", 0), 0u) << e.what();
   }
 }
 

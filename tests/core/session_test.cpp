@@ -131,7 +131,7 @@ TEST(Session, FileErrorsNameTheFile) {
     FAIL() << "no error";
   } catch (const std::runtime_error& e) {
     const std::string m = e.what();
-    EXPECT_EQ(m.rfind(path + ": /: line 4, column 3: invalid JSON", 0), 0u) << m;
+    EXPECT_EQ(m.rfind(path + ": line 4, column 3: invalid JSON", 0), 0u) << m;
   }
   fs::remove(path);
   EXPECT_THROW(loadSession(tempPath("missing.json")), std::runtime_error);
