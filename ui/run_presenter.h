@@ -40,6 +40,9 @@ class RunPresenter : public QObject {
   // A new teaching to show (it must outlive the presenter or the next call): no run shown.
   void setTeaching(const sim::Teaching* t);
   const core::RunRecord* shownRun() const;
+  // The id of the run on display, or during a demonstration of the one shown before it
+  // began (-1: none): what undoing the step about to be taken should show again.
+  int lastShown() const { return demo_ ? before_demo_ : shown_; }
   // Shows run r at playback step `step` (negative: the last); by default another run from its
   // last step (the whole path), the shown run where the playback is.
   void show(const core::RunRecord* r, std::optional<int> step = std::nullopt);

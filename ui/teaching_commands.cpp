@@ -1,5 +1,6 @@
 #include "ui/teaching_commands.h"
 
+#include <QCheckBox>
 #include <QMessageBox>
 #include <QPushButton>
 #include <numeric>
@@ -24,19 +25,37 @@ QString sentence(const char* what) {
 }  // namespace
 
 namespace {
+// A step with the states before and after it, and the run shown on each side of it: undo and
+// redo show that run again (selected in the history, drawn, ready for feedback), as right
+// before or right after the step; without it the views would stay on whatever run still
+// exists, so a redone practice run came back in the history but not on screen.
 class StepCommand : public QUndoCommand {
  public:
-  StepCommand(sim::Teaching& t, const QString& text, sim::TeachingState before, sim::TeachingState after)
-      : QUndoCommand(text), t_(t), before_(std::move(before)), after_(std::move(after)) {}
-  void undo() override { t_.restore(before_); }
+  struct Shown {
+    int before = -1, after = -1;  // run ids; -1 (or a run that is gone): the views choose
+  };
+  StepCommand(sim::Teaching& t, RunPresenter& p, const QString& text, sim::TeachingState before, sim::TeachingState after,
+              Shown shown)
+      : QUndoCommand(text), t_(t), p_(p), before_(std::move(before)), after_(std::move(after)), shown_(shown) {}
+  void undo() override {
+    t_.restore(before_);
+    show(shown_.before);
+  }
   void redo() override {
-    if (first_) first_ = false;  // already applied when pushed
-    else t_.restore(after_);
+    if (first_) return void(first_ = false);  // already applied (and shown) when pushed
+    t_.restore(after_);
+    show(shown_.after);
   }
 
  private:
+  // The window refreshes every view after the stack moves; this only picks the run it shows.
+  void show(int id) {
+    if (const core::RunRecord* r = t_.history().find(id)) p_.show(r);
+  }
   sim::Teaching& t_;
+  RunPresenter& p_;
   sim::TeachingState before_, after_;
+  Shown shown_;
   bool first_ = true;
 };
 }  // namespace
@@ -58,6 +77,7 @@ void TeachingCommands::setTeaching(sim::Teaching* t) {
   p_.teleop->discard();
   p_.demo_bar->dismiss();
   pending_ = false;
+  unasked_.clear();  // another session: its empty primitives are asked about afresh
   t_ = t;
   emit demoChanged();
 }
@@ -153,6 +173,7 @@ void TeachingCommands::keepDemo() {
   if (!pending_ || busy()) return;
   pending_ = false;
   p_.demo_bar->dismiss();
+  const int shown_before = p_.shown->lastShown();
   sim::TeachingState before = t_->state();
   core::RouteCounts added;
   const core::CourseId c = p_.teleop->course();
@@ -161,7 +182,7 @@ void TeachingCommands::keepDemo() {
   const std::size_t n = std::accumulate(added.begin(), added.end(), std::size_t{0});
   p_.shown->endDemo(&kept);
   emit demoChanged();
-  rederive(tr("Demonstration"), std::move(before), [n] { return tr("Kept the demonstration: %1 points.").arg(n); });
+  rederive(tr("Demonstration"), std::move(before), shown_before, kept.id, [n] { return tr("Kept the demonstration: %1 points.").arg(n); });
 }
 
 void TeachingCommands::discardDemo() {
@@ -179,9 +200,18 @@ bool TeachingCommands::confirmCourse(const core::CourseId& c) {
   // The scaffolded policy selects among the primitives; an empty one can never be selected.
   const core::Learner& l = t_->learner();
   QStringList empty;
-  for (int j = 0; j < l.primitiveCount(); ++j)
-    if (!l.hasData(core::PolicyId::dataset(j))) empty << QString::fromStdString(l.dataset(j).name);
-  if (empty.isEmpty() || empty.size() == l.primitiveCount()) return true;
+  std::set<int> empty_ids;
+  bool news = false;  // an empty primitive the person has not said to stop asking about
+  for (int j = 0; j < l.primitiveCount(); ++j) {
+    if (l.hasData(core::PolicyId::dataset(j))) {
+      unasked_.erase(j);  // it got data: should it become empty again, that is worth asking about
+      continue;
+    }
+    empty << QString::fromStdString(l.dataset(j).name);
+    empty_ids.insert(j);
+    news = news || !unasked_.count(j);
+  }
+  if (empty.isEmpty() || empty.size() == l.primitiveCount() || !news) return true;
   QMessageBox box(QMessageBox::Question, tr("Practice on the full track"),
                   tr("The full track is driven by the scaffolded policy, which chooses among the primitives at every "
                      "step. %1 has no demonstrations yet, so it can never be chosen, and the run will likely fail "
@@ -191,9 +221,18 @@ bool TeachingCommands::confirmCourse(const core::CourseId& c) {
                   QMessageBox::Cancel, p_.window);
   box.setObjectName("FullTrackQuestion");
   QPushButton* anyway = box.addButton(tr("Practise anyway"), QMessageBox::AcceptRole);
+  // For a person who practises without that primitive on purpose; it holds only with
+  // "Practise anyway" (a remembered Cancel would make Ctrl+P silently do nothing).
+  auto* again = new QCheckBox(tr("Don't ask again this session"), &box);
+  again->setObjectName("DontAskAgain");
+  box.setCheckBox(again);
   box.setDefaultButton(QMessageBox::Cancel);
+  box.setEscapeButton(QMessageBox::Cancel);
   box.exec();
-  if (box.clickedButton() == anyway) return true;
+  if (box.clickedButton() == anyway) {
+    if (again->isChecked()) unasked_.insert(empty_ids.begin(), empty_ids.end());
+    return true;
+  }
   emit message(tr("No practice run: demonstrate the empty primitives first."), 5000);
   return false;
 }
@@ -204,14 +243,15 @@ void TeachingCommands::practice() {
   const core::CourseId c = p_.toolbar->course();
   if (!confirmCourse(c)) return;
   const int phase_before = t_->history().phase;
+  const int shown_before = p_.shown->lastShown();
   sim::TeachingState before = t_->state();
   try {
     t_->practise(c, t_->nextSeed(core::RunKind::Practice));
   } catch (const std::exception& e) {
     return emit message(sentence(e.what()), 8000);  // e.g. a primitive with no data: say what to do
   }
-  done(tr("Practice run"), std::move(before));
   const core::RunRecord& r = t_->history().runs.back();
+  done(tr("Practice run"), std::move(before), shown_before, r.id);
   // Shown whole at once, so that its path can be selected and corrected right away; K replays it.
   p_.shown->show(&r);
   QString text = tr("Practice run #%1 %2 (%3% of the course at %4 m/s). Select a segment to give feedback, ask "
@@ -249,13 +289,14 @@ void TeachingCommands::applyFeedback(const core::FeedbackItem& item) {
   // On the full track the points are routed to the selected primitive or its feedback set
   // (docs/teacher.md); short enough for the status bar of a 900 px window with four datasets.
   const QString routed = r->course == core::CourseId::full() ? tr(" routed") : QString();
-  rederive(what, std::move(before), [what, parts, total, routed] {
+  rederive(what, std::move(before), r->id, r->id, [what, parts, total, routed] {
     return tr("%1 applied: %2 points%3 (%4)").arg(what).arg(total).arg(routed, parts.join(", "));
   });
 }
 
 void TeachingCommands::deleteDemonstration(int id) {
   if (busy() || demonstrating()) return;
+  const int shown_before = p_.shown->lastShown();
   sim::TeachingState before = t_->state();
   std::size_t n = 0;
   try {
@@ -263,7 +304,7 @@ void TeachingCommands::deleteDemonstration(int id) {
   } catch (const std::invalid_argument&) {
     return emit message(tr("Select a demonstration in the history."), 4000);
   }
-  rederive(tr("Delete demonstration #%1").arg(id), std::move(before),
+  rederive(tr("Delete demonstration #%1").arg(id), std::move(before), shown_before, -1,
            [id, n] { return tr("Deleted demonstration #%1 (%2 points)").arg(id).arg(n); });
 }
 
@@ -330,6 +371,7 @@ void TeachingCommands::controlChanged(bool person) {
 }
 
 void TeachingCommands::finishLive() {
+  const int shown_before = p_.shown->lastShown();
   p_.shown->demoEnded();
   p_.demo_bar->dismiss();
   if (p_.teleop->episode()->trace().empty()) {
@@ -372,23 +414,24 @@ void TeachingCommands::finishLive() {
   if (phase_before == 1 && t_->history().phase == 2)
     text = tr("Phase 2 from now on: feedback on full-track runs is routed to each primitive or its feedback dataset. ") + text;
   if (points == 0) {
-    done(tr("Live practice run"), std::move(before));
+    done(tr("Live practice run"), std::move(before), shown_before, r->id);
     return emit message(text, 0);
   }
-  rederive(tr("Live practice run"), std::move(before), [text] { return text; });
+  rederive(tr("Live practice run"), std::move(before), shown_before, r->id, [text] { return text; });
 }
 
-void TeachingCommands::done(const QString& text, sim::TeachingState before) {
-  p_.undo->push(new StepCommand(*t_, text, std::move(before), t_->state()));
+void TeachingCommands::done(const QString& text, sim::TeachingState before, int shown_before, int shown_after) {
+  p_.undo->push(new StepCommand(*t_, *p_.shown, text, std::move(before), t_->state(), {shown_before, shown_after}));
 }
 
-void TeachingCommands::rederive(const QString& text, sim::TeachingState before, std::function<QString()> message) {
+void TeachingCommands::rederive(const QString& text, sim::TeachingState before, int shown_before, int shown_after,
+                                std::function<QString()> message) {
   emit this->message(tr("%1: re-deriving the policies...").arg(text), 0);
   sim::Teaching* t = t_;
   p_.task->start([t](const BackgroundTask::Control& c) { t->update(c.task()); },
                  [=, this, before = std::move(before)](BackgroundTask::Result r, const QString& error) mutable {
                    if (r == BackgroundTask::Result::Done) {
-                     done(text, std::move(before));
+                     done(text, std::move(before), shown_before, shown_after);
                      return emit this->message(message(), 6000);
                    }
                    t->restore(std::move(before));

@@ -8,6 +8,7 @@
 #include <QObject>
 #include <QUndoStack>
 #include <functional>
+#include <set>
 
 #include "sim/teaching.h"
 
@@ -70,14 +71,20 @@ class TeachingCommands : public QObject {
   void finishLive();
   void liveProgress();
   void controlChanged(bool person);
-  // On the full track with some primitives empty: asks whether to practise anyway.
+  // On the full track with some primitives empty: asks whether to practise anyway, unless the
+  // person said not to ask again about those primitives in this session.
   bool confirmCourse(const core::CourseId& c);
-  void done(const QString& text, sim::TeachingState before);
+  // Pushes the step; undo shows run `shown_before` again, redo run `shown_after` (ids, -1: none).
+  void done(const QString& text, sim::TeachingState before, int shown_before, int shown_after);
   // The step's policies are re-derived on the background task; message() when done.
-  void rederive(const QString& text, sim::TeachingState before, std::function<QString()> message);
+  void rederive(const QString& text, sim::TeachingState before, int shown_before, int shown_after,
+                std::function<QString()> message);
   Parts p_;
   sim::Teaching* t_ = nullptr;
   bool pending_ = false;
+  // Empty primitives the person chose to practise without, "don't ask again" ticked: not asked
+  // about again in this session while they stay empty.
+  std::set<int> unasked_;
   QString take_over_;  // for a stretch: where the hands take over (the bar says it); else empty
 };
 

@@ -1,14 +1,19 @@
 // The teaching commands through the window: a demonstration waits for its first key, ends
 // by Esc into the bar's Keep / Discard (a second Esc does not answer it), is kept into the
 // data or discarded; the status bar keeps no stale readout; the full track with an empty
-// primitive asks before practising; a stretch is demonstrated from where the robot was; a live
-// practice run is taken over with T, recorded with its take-over steps as data, and undone.
+// primitive asks before practising (once, if told not to ask again); a stretch is
+// demonstrated from where the robot was; a live practice run is taken over with T, recorded
+// with its take-over steps as data, and undone; undo and redo show the run shown on that side
+// of the step.
 #include "ui/teaching_commands.h"
 
+#include <QCheckBox>
 #include <QDockWidget>
+#include <QListWidget>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QStatusBar>
+#include <QTemporaryDir>
 
 #include "ui/camera_panel.h"
 #include "ui/demo_bar.h"
@@ -23,6 +28,42 @@ using namespace scaffold;
 
 namespace {
 using uitest::activate;
+// The run selected in the history dock (-1: none).
+int historyRow(ui::MainWindow& w) {
+  const QListWidgetItem* it = w.findChild<QListWidget*>("HistoryList")->currentItem();
+  return it ? it->data(Qt::UserRole).toInt() : -1;
+}
+// Run `id` is on display as right after it was made: shown, selected in the history, its
+// whole path drawn, and (a practice run) ready for feedback.
+void verifyShown(ui::MainWindow& w, int id) {
+  const core::RunRecord* r = w.presenter()->shownRun();
+  QVERIFY(r);
+  QCOMPARE(r->id, id);
+  QCOMPARE(historyRow(w), id);
+  QCOMPARE(w.worldView()->scene().path.size(), r->trace.size());
+  if (r->kind == core::RunKind::Practice)
+    QCOMPARE(w.feedbackDock()->applyHint(), QString("Select a segment of the path first (drag along it)."));
+}
+// The test stops at the first run not shown (the rest would only repeat it).
+#define VERIFY_SHOWN(w, id)                \
+  do {                                     \
+    verifyShown(w, id);                    \
+    if (QTest::currentTestFailed()) return; \
+  } while (0)
+// Answers the full-track question, with "Don't ask again" ticked or not (`check`: its text,
+// empty if it has none); counts the questions.
+void answerFullTrack(int& asked, bool anyway, bool tick, QString* check = nullptr) {
+  uitest::answerDialog([&asked, anyway, tick, check](QWidget* top) {
+    auto* box = qobject_cast<QMessageBox*>(top);
+    if (!box || box->objectName() != "FullTrackQuestion") return false;
+    ++asked;
+    if (check) *check = box->checkBox() ? box->checkBox()->text() : QString();
+    if (tick && box->checkBox()) box->checkBox()->setChecked(true);
+    for (QAbstractButton* b : box->buttons())
+      if (anyway ? b->text() == "Practise anyway" : box->standardButton(b) == QMessageBox::Cancel) b->click();
+    return true;
+  });
+}
 // Drives a demonstration of `steps` 30 Hz steps at 0.3 m/s, then Esc.
 void drive(ui::MainWindow& w, std::size_t steps) {
   for (int i = 0; i < 3; ++i) uitest::key(w.worldView(), Qt::Key_Up);
@@ -249,6 +290,103 @@ class TeachingCommandsTest : public QObject {
     QVERIFY2(asked.contains("right has no demonstrations yet"), qPrintable(asked));
     QCOMPARE(w.teaching().history().runs.size(), runs);
     QCOMPARE(w.teaching().history().phase, 1);
+  }
+
+  // "Don't ask again this session", ticked with Practise anyway: the next practice runs go
+  // without the question while the primitive stays empty; ticked with Cancel (or Return, or
+  // Esc, which cancel) it does not hold; a new session asks again.
+  void theFullTrackQuestionCanBeAskedOnce() {
+    ui::MainWindow w(uitest::taught({"left", "straight"}), {});
+    activate(w);
+    w.setCourse(core::CourseId::full());
+    const std::size_t runs = w.teaching().history().runs.size();
+    int asked = 0;
+    QString check;
+    answerFullTrack(asked, false, true, &check);  // ticked, but cancelled: not remembered
+    w.practice();
+    QCOMPARE(asked, 1);
+    QCOMPARE(check, QString("Don't ask again this session"));
+    QCOMPARE(w.teaching().history().runs.size(), runs);
+    for (Qt::Key k : {Qt::Key_Return, Qt::Key_Escape}) {  // the keys stay safe with the box ticked
+      uitest::answerDialog([&asked, k](QWidget* top) {
+        auto* box = qobject_cast<QMessageBox*>(top);
+        if (!box || box->objectName() != "FullTrackQuestion") return false;
+        ++asked;
+        if (box->checkBox()) box->checkBox()->setChecked(true);
+        QTest::keyClick(box->focusWidget() ? box->focusWidget() : box, k);
+        return true;
+      });
+      w.practice();
+      QCOMPARE(w.teaching().history().runs.size(), runs);
+    }
+    QCOMPARE(asked, 3);
+    answerFullTrack(asked, true, true);
+    w.practice();
+    QCOMPARE(asked, 4);
+    QCOMPARE(w.teaching().history().runs.size(), runs + 1);
+    bool dialog = false;
+    for (int i = 0; i < 2; ++i) {
+      // A question would block practice(): close it, and remember it was there.
+      QTimer::singleShot(300, &w, [&dialog] {
+        if (QWidget* m = QApplication::activeModalWidget()) dialog = true, m->close();
+      });
+      w.practice();
+      QTest::qWait(400);
+    }
+    QVERIFY(!dialog);
+    QCOMPARE(w.teaching().history().runs.size(), runs + 3);
+    // Another session (opened, or new) asks afresh.
+    QTemporaryDir dir;
+    const QString path = dir.filePath("s.json");
+    QVERIFY(w.saveSessionTo(path));
+    QVERIFY(w.openSession(path));
+    w.setCourse(core::CourseId::full());
+    answerFullTrack(asked, false, false);
+    w.practice();
+    QCOMPARE(asked, 5);
+    QCOMPARE(w.teaching().history().runs.size(), runs + 3);
+  }
+
+  // Undo and redo show the run shown on that side of the step: a redone practice run is shown
+  // again as right after it was made (it stayed on the run before it), an undone one gives
+  // back what was shown before it, a demonstration being shown first.
+  void undoAndRedoShowTheirRun() {
+    ui::MainWindow w(uitest::taught(), {});
+    activate(w);
+    w.setCourse(core::CourseId::region("straight"));
+    w.practice();
+    const int a = w.teaching().history().runs.back().id;
+    VERIFY_SHOWN(w, a);
+    w.practice();
+    const int b = w.teaching().history().runs.back().id;
+    VERIFY_SHOWN(w, b);
+    w.undoStack().undo();
+    VERIFY_SHOWN(w, a);
+    w.undoStack().redo();
+    VERIFY_SHOWN(w, b);
+    // Shown before the run: a demonstration, not the latest practice run.
+    const int demo = w.teaching().history().runs.front().id;
+    QVERIFY(w.showRunId(demo));
+    w.practice();
+    const int c = w.teaching().history().runs.back().id;
+    VERIFY_SHOWN(w, c);
+    w.action(ui::Command::Undo)->trigger();
+    VERIFY_SHOWN(w, demo);
+    w.action(ui::Command::Redo)->trigger();
+    VERIFY_SHOWN(w, c);
+    // A kept demonstration too.
+    w.action(ui::Command::Demonstrate)->trigger();
+    drive(w, 10);
+    QTRY_VERIFY(w.commands()->demoPending());
+    w.action(ui::Command::KeepDemo)->trigger();
+    w.waitIdle();
+    QTRY_VERIFY(!w.busy());
+    const int kept = w.teaching().history().runs.back().id;
+    VERIFY_SHOWN(w, kept);
+    w.undoStack().undo();
+    VERIFY_SHOWN(w, c);
+    w.undoStack().redo();
+    VERIFY_SHOWN(w, kept);
   }
 
   void aLivePracticeRunIsTakenOverRecordedAndUndone() {
