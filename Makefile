@@ -46,7 +46,7 @@ sanitize: deps
 	cmake --build build-asan -j$(JOBS)
 	cd build-asan && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp \
-	  ctest -j$(JOBS) --output-on-failure -E 'Reproduce|reproduce_quick_clean|Cloning|Sweep|LinearTime'
+	  ctest -j$(JOBS) --output-on-failure -E 'Reproduce|reproduce_quick_clean|Cloning|Sweep\.|SweepMethods|LinearTime'
 
 fuzz-build: deps
 	cmake -S tests/fuzz -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=None
