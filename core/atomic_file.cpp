@@ -18,11 +18,12 @@ namespace scaffold::core {
 
 namespace fs = std::filesystem;
 
-namespace {
-std::string dirOf(const std::string& p) {
+std::string parentFolderOf(const std::string& p) {
   const fs::path f(p);
   return f.has_parent_path() ? f.parent_path().string() : std::string(".");
 }
+
+namespace {
 std::string baseOf(const std::string& p) { return fs::path(p).filename().string(); }
 
 }  // namespace
@@ -85,7 +86,7 @@ std::string resolveSaveTarget(const std::string& path) {
     const ssize_t n = ::readlink(p.c_str(), buf.data(), buf.size() - 1);
     if (n < 0) throw WriteError(path + ": cannot read the symbolic link: " + std::strerror(errno));
     const std::string link(buf.data(), static_cast<std::size_t>(n));
-    p = link.front() == '/' ? link : (fs::path(dirOf(p)) / link).string();
+    p = link.front() == '/' ? link : (fs::path(parentFolderOf(p)) / link).string();
     chain = p;
   }
 }
@@ -99,13 +100,13 @@ std::string temporaryTemplate(const std::string& target, const std::string& tag,
     while (cut > 0 && (static_cast<unsigned char>(base[cut]) & 0xC0) == 0x80) --cut;  // not inside a UTF-8 character
     base.resize(cut);
   }
-  return (fs::path(dirOf(target)) / ("." + base + tag + "XXXXXX" + suffix)).string();
+  return (fs::path(parentFolderOf(target)) / ("." + base + tag + "XXXXXX" + suffix)).string();
 }
 
 void removeStaleTemporaries(const std::string& target, const std::string& tag, const std::string& suffix, bool folders) {
   const std::string tmpl = baseOf(temporaryTemplate(target, tag, suffix));
   const std::string prefix = tmpl.substr(0, tmpl.size() - 6 - suffix.size());
-  const std::string dir = dirOf(target);
+  const std::string dir = parentFolderOf(target);
   DIR* d = ::opendir(dir.c_str());
   if (!d) return;
   std::vector<std::string> stale;
@@ -150,7 +151,7 @@ AtomicFile::AtomicFile(const std::string& path, const std::string& suffix) : pat
     fd_ = ::mkstemps(tmp_.data(), static_cast<int>(suffix.size()));
     if (fd_ < 0) {
       const int err = errno;
-      throw WriteError(path + ": cannot create a temporary file in " + dirOf(target_) + ": " + std::strerror(err));
+      throw WriteError(path + ": cannot create a temporary file in " + parentFolderOf(target_) + ": " + std::strerror(err));
     }
     ::fcntl(fd_, F_SETFD, FD_CLOEXEC);
     ::flock(fd_, LOCK_EX);  // this save is alive (see removeStaleTemporaries)
@@ -196,7 +197,7 @@ void AtomicFile::commit() {
   ::close(fd_);
   fd_ = -1;
   // Make the rename itself durable.
-  const int dfd = ::open(dirOf(target_).c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  const int dfd = ::open(parentFolderOf(target_).c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (dfd >= 0) {
     ::fsync(dfd);
     ::close(dfd);

@@ -28,6 +28,9 @@ class WriteError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The folder `path` is in, as written ("." for a bare name).
+std::string parentFolderOf(const std::string& path);
+
 // Where a save to `path` goes: `path` itself when it is a regular file or does not exist,
 // the final target of a chain of symbolic links (at most 40) otherwise. Throws WriteError
 // when that is a folder, FIFO, device or socket.

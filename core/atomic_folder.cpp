@@ -20,11 +20,6 @@ namespace scaffold::core {
 namespace fs = std::filesystem;
 
 namespace {
-std::string dirOf(const std::string& p) {
-  const fs::path f(p);
-  return f.has_parent_path() ? f.parent_path().string() : std::string(".");
-}
-
 // The folder a path names, as a path whose last part is that folder's own name: "out/rep/"
 // and "out/rep/." are "out/rep"; ".", ".." and "x/.." are made absolute as the kernel resolves
 // them (through links). The staging folder is made beside the target, in its parent, so it
@@ -66,7 +61,7 @@ std::string resolveFolder(const std::string& path) {
     const ssize_t n = ::readlink(p.c_str(), buf, sizeof buf - 1);
     if (n < 0) throw WriteError(path + ": cannot read the symbolic link: " + std::strerror(errno));
     const std::string link(buf, static_cast<std::size_t>(n));
-    p = namedFolder(link.front() == '/' ? link : (fs::path(dirOf(p)) / link).string());
+    p = namedFolder(link.front() == '/' ? link : (fs::path(parentFolderOf(p)) / link).string());
   }
   throw WriteError(path + ": too many levels of symbolic links");
 }
@@ -92,8 +87,8 @@ StagedFolder::StagedFolder(const std::string& target, std::vector<std::string> r
     : path_(target), replaceable_(std::move(replaceable)) {
   target_ = resolveFolder(target);
   std::error_code ec;
-  fs::create_directories(dirOf(target_), ec);
-  if (ec) throw WriteError(target + ": cannot create the folder " + dirOf(target_) + ": " + ec.message());
+  fs::create_directories(parentFolderOf(target_), ec);
+  if (ec) throw WriteError(target + ": cannot create the folder " + parentFolderOf(target_) + ": " + ec.message());
   if (!replaceable_.empty()) checkReplaceable({});
   removeStaleTemporaries(target_, kTemporaryTag, "", true);
   removeStaleTemporaries(target_, kAsideTag, "", true);
@@ -104,7 +99,7 @@ StagedFolder::StagedFolder(const std::string& target, std::vector<std::string> r
     if (!::mkdtemp(staging_.data())) {
       const int err = errno;
       staging_.clear();
-      throw WriteError(target + ": cannot create a staging folder in " + dirOf(target_) + ": " + std::strerror(err));
+      throw WriteError(target + ": cannot create a staging folder in " + parentFolderOf(target_) + ": " + std::strerror(err));
     }
     fd_ = ::open(staging_.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
     if (fd_ >= 0) ::flock(fd_, LOCK_EX);  // alive (see removeStaleTemporaries)
@@ -210,7 +205,7 @@ void StagedFolder::commit() {
     fs::remove_all(aside, ec);
   }
   committed_ = true;
-  syncDir(dirOf(target_));
+  syncDir(parentFolderOf(target_));
 }
 
 }  // namespace scaffold::core

@@ -72,8 +72,8 @@ std::vector<double> nearestNeighbourDistances(const ObsMatrix& Z, const InvBandw
     g = e;
   }
   if (cloud.n < 2) return out;  // all points coincide
+  // The constructor builds the tree (the cloud is complete here): no second buildIndex().
   Tree tree(kObsDim, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
-  tree.buildIndex();
   // The searches are independent (each writes its own entry), so threads split them and the
   // result does not depend on their number. Each starts with the distance to the point's
   // neighbours in recording order as its bound: along a trajectory that is near the nearest
