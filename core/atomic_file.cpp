@@ -124,7 +124,12 @@ void removeStaleTemporaries(const std::string& target, const std::string& tag, c
   ::closedir(d);
   for (const std::string& name : stale) {
     const std::string p = (fs::path(dir) / name).string();
-    const int fd = ::open(p.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC | (folders ? O_DIRECTORY : 0));
+    const int flags = O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC | (folders ? O_DIRECTORY : 0);
+    int fd = ::open(p.c_str(), O_RDONLY | flags);
+    // A killed save's temporary can already have its target's mode: a write-only one (0200)
+    // is opened for writing, which changes nothing without O_TRUNC. One its owner can neither
+    // read nor write (0000) cannot be locked, so it stays: it may be a live save's.
+    if (fd < 0 && errno == EACCES && !folders) fd = ::open(p.c_str(), O_WRONLY | flags);
     if (fd < 0) continue;
     struct stat st {};
     // A save's temporary is owned by the user who saved. (Its mode tells nothing: a save

@@ -176,6 +176,39 @@ TEST(AtomicFile, TheNextSaveRemovesStaleTemporariesButNotLiveOnes) {
   fs::remove_all(d);
 }
 
+// A killed save can leave its temporary with the target's own mode. A write-only one (0200)
+// is still removed by the next save of an unprivileged user, who cannot read it; one with
+// mode 0000 cannot be locked and stays. Run as the user nobody when the test runs as root,
+// who could read any file.
+TEST(AtomicFile, AWriteOnlyLeftoverIsRemovedByItsOwner) {
+  const fs::path d = testDir("writeonly");
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    if (::geteuid() == 0) {
+      if (::chown(d.c_str(), 65534, 65534) != 0 || ::setgid(65534) != 0 || ::setuid(65534) != 0) ::_exit(10);
+    }
+    const std::string p = (d / "s.json").string();
+    const fs::path wo = d / ".s.json.scaffold-tmp-AbC123", none = d / ".s.json.scaffold-tmp-Zz0000";
+    for (const fs::path& f : {wo, none}) std::ofstream(f) << "left by a killed save";
+    ::chmod(wo.c_str(), 0200);
+    ::chmod(none.c_str(), 0000);
+    try {
+      writeFileAtomic(p, "saved");
+    } catch (...) {
+      ::_exit(11);
+    }
+    ::_exit(fs::exists(wo) ? 12 : !fs::exists(none) ? 13 : 0);
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "10: could not become nobody, 11: the save failed, 12: the 0200 leftover "
+                                       "stayed, 13: the 0000 one was removed";
+  EXPECT_EQ(slurp(d / "s.json"), "saved");
+  fs::remove_all(d);
+}
+
 // Files a person keeps beside a target under names like a temporary's are never removed: not
 // with more or less than the six characters, not of the old ".tmp-" form, not a link.
 TEST(AtomicFile, ASaveNeverRemovesFilesThatOnlyLookLikeTemporaries) {
