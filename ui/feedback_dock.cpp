@@ -84,6 +84,7 @@ FeedbackDock::FeedbackDock(QAction* suggest, QWidget* parent) : QDockWidget(tr("
   suggestions_->setTextElideMode(Qt::ElideNone);
   suggestions_->setSpacing(3);
   suggestions_->setAlternatingRowColors(true);
+  suggestions_->viewport()->installEventFilter(this);  // rows fitted again when it resizes
   suggest_hint_ = wrapped(w);
   suggest_hint_->setText(tr("Click one to load it above."));
   suggestions_->setToolTip(tr("Click a suggestion to load its segment and correction into the palette above; look at "
@@ -183,6 +184,10 @@ bool FeedbackDock::eventFilter(QObject* watched, QEvent* e) {
       QTimer::singleShot(200, this, [this] { picked_by_key_ = false; });
     }
   }
+  // The list narrowed or widened (the dock's scroll bar came or went): its rows wrap anew.
+  if (e->type() == QEvent::Resize && watched == suggestions_->viewport() && suggestions_->count() > 0 &&
+      suggestions_->viewport()->width() != fitted_width_)
+    QTimer::singleShot(0, this, [this] { fitSuggestionList(); });
   return QDockWidget::eventFilter(watched, e);
 }
 
@@ -308,12 +313,18 @@ void FeedbackDock::scrollTo(QWidget* w, int margin) {
 void FeedbackDock::fitSuggestionList() {
   // The item's text wrapped at the viewport's width (less the item's margins, ~8 px): the
   // view's own sizeHintForRow does not wrap.
+  // Each row is given that height: the view measures rows once, at the width it had then, and
+  // does not measure them again when the dock's scroll bar narrows it (the last lines were cut).
   const QFontMetrics fm = suggestions_->fontMetrics();
-  const int wrap = std::max(60, suggestions_->viewport()->width() - 2 * suggestions_->spacing() - 8);
+  const int row_w = std::max(68, suggestions_->viewport()->width() - 2 * suggestions_->spacing());
+  const int wrap = row_w - 8;
   int h = 2 * suggestions_->frameWidth();
-  for (int i = 0; i < suggestions_->count(); ++i)
-    h += fm.boundingRect(QRect(0, 0, wrap, 10000), Qt::TextWordWrap, suggestions_->item(i)->text()).height() + 4 +
-         2 * suggestions_->spacing();
+  for (int i = 0; i < suggestions_->count(); ++i) {
+    const int text_h = fm.boundingRect(QRect(0, 0, wrap, 10000), Qt::TextWordWrap, suggestions_->item(i)->text()).height() + 4;
+    suggestions_->item(i)->setSizeHint(QSize(row_w, text_h));
+    h += text_h + 2 * suggestions_->spacing();
+  }
+  fitted_width_ = suggestions_->viewport()->width();
   suggestions_->setFixedHeight(std::clamp(h, 60, 260));
 }
 

@@ -8,6 +8,7 @@
 #include <QAction>
 #include <QComboBox>
 #include <QLabel>
+#include <QListWidget>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QScrollBar>
@@ -164,6 +165,36 @@ class FeedbackDockTest : public QObject {
     dock.setApply(true, "Return applies it to steps 1–9.");
     QTest::qWait(50);
     QCOMPARE(scroll->verticalScrollBar()->value(), 0);
+  }
+
+  // At any width of a short dock each suggestion's row is as tall as its text wrapped at the
+  // width the row draws it: the view's own measure wrapped at the viewport's width and then drew
+  // in a row narrower by its margins, so at some widths the last line was cut with "…".
+  void everySuggestionShowsItsWholeText() {
+    QAction suggest("Suggest", nullptr);
+    ui::FeedbackDock dock(&suggest);
+    dock.resize(300, 260);
+    dock.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&dock));
+    std::vector<ui::FeedbackDock::SuggestionRow> rows;
+    rows.push_back({core::FeedbackItem{716, 746, false, 7, 0}, "left the track on the outside of a right turn", false});
+    rows.push_back({core::FeedbackItem{510, 539, false, 7, 0},
+                    "came close to the outside border of a left turn (0.11 m from it)", false});
+    dock.showSuggestions(rows, "Suggestions for run #28, most important first:");
+    auto* list = dock.findChild<QListWidget*>("SuggestionList");
+    QTRY_VERIFY(list->isVisible());
+    const QFontMetrics fm = list->fontMetrics();
+    for (int width = 300; width >= 200; width -= 4) {
+      dock.resize(width, 260);
+      QTest::qWait(30);
+      for (int i = 0; i < list->count(); ++i) {
+        const QRect r = list->visualItemRect(list->item(i));
+        // The delegate draws the text inside the row less its margins (3-4 px a side).
+        const int need = fm.boundingRect(QRect(0, 0, r.width() - 8, 10000), Qt::TextWordWrap, list->item(i)->text()).height();
+        QVERIFY2(r.height() >= need,
+                 qPrintable(QString("dock %1 px wide, row %2: %3 px for %4 px of text").arg(width).arg(i).arg(r.height()).arg(need)));
+      }
+    }
   }
 
   // Return in the open operator list picks the entry and closes the list; only the next
