@@ -28,6 +28,29 @@ QLabel* wrapped(QWidget* parent) {
   return l;
 }
 QString keyOf(Command c) { return shortcutOf(c).keys.value(0).toString(QKeySequence::NativeText); }
+
+// The segment's line: at any width at least as tall as the no-selection text there, so that
+// selecting a segment (a shorter text) does not move everything under it up, away from the
+// pointer, and back down when the selection is cleared. A hidden label with that text measures it.
+class SegmentLabel : public QLabel {
+ public:
+  SegmentLabel(const QString& idle, QWidget* parent) : QLabel(parent), idle_(idle) {
+    for (QLabel* l : {static_cast<QLabel*>(this), &idle_}) {
+      l->setWordWrap(true);
+      l->setTextFormat(Qt::PlainText);
+      l->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+    }
+    setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Minimum);
+  }
+  int heightForWidth(int w) const override { return std::max(QLabel::heightForWidth(w), idle_.heightForWidth(w)); }
+  QSize minimumSizeHint() const override {
+    const QSize s = QLabel::minimumSizeHint();
+    return {s.width(), std::max(s.height(), heightForWidth(width()))};
+  }
+
+ private:
+  QLabel idle_;
+};
 }  // namespace
 
 FeedbackDock::FeedbackDock(QAction* suggest, QWidget* parent) : QDockWidget(tr("Feedback"), parent) {
@@ -37,7 +60,7 @@ FeedbackDock::FeedbackDock(QAction* suggest, QWidget* parent) : QDockWidget(tr("
   // Tight spacing: the dock is to show a selection, its preview and the suggestions at once.
   l->setContentsMargins(8, 4, 8, 4);
   l->setSpacing(4);
-  selection_ = wrapped(w);
+  selection_ = new SegmentLabel(noSelectionText(), w);
   selection_->setObjectName("SegmentText");
   op_ = new QComboBox(w);
   op_->setObjectName("OperatorBox");
@@ -233,13 +256,17 @@ QString FeedbackDock::applyHint() const { return apply_hint_->text(); }
 
 void FeedbackDock::addSegmentAction(QAbstractButton* b) { segment_actions_->insertWidget(segment_actions_->count() - 1, b); }
 
+QString FeedbackDock::noSelectionText() {
+  return tr("No segment selected: drag along the path, click a step, shift-click to extend, double-click a colour "
+            "stretch.");
+}
+
 void FeedbackDock::showNoSelection(const QString& hint) {
-  selection_->setText(hint.isEmpty() ? tr("No segment selected: drag along the path, click a step, shift-click to "
-                                          "extend, double-click a colour stretch.")
-                                     : hint);
+  selection_->setText(hint.isEmpty() ? noSelectionText() : hint);
   preview_->clear();
   preview_->hide();
 }
+
 
 QString FeedbackDock::segmentText() const { return selection_->text(); }
 

@@ -83,6 +83,7 @@ class FeedbackDock : public QDockWidget {
   bool picked_by_key_ = false;  // Return just picked an entry of an open list
   void operatorChanged();
   void fitSuggestionList();
+  static QString noSelectionText();
   int fitted_width_ = -1;  // the list's viewport width the rows were fitted at
   void scrollTo(QWidget* w, int margin = 4);  // a short dock scrolls so that w shows (margin: px below it)
   void updateEffect();

@@ -167,6 +167,28 @@ class FeedbackDockTest : public QObject {
     QCOMPARE(scroll->verticalScrollBar()->value(), 0);
   }
 
+  // Selecting a segment (a shorter text than "No segment selected: ...") leaves the palette and
+  // the suggestions where they were, at any width: they no longer jumped up under the pointer.
+  void selectingASegmentMovesNothingBelowIt() {
+    QAction suggest("Suggest", nullptr);
+    ui::FeedbackDock dock(&suggest);
+    dock.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&dock));
+    core::RunRecord r;
+    r.trace.resize(600);
+    for (int i = 0; i < 600; ++i) r.trace[static_cast<std::size_t>(i)].t = i / 30.0;
+    auto* button = dock.findChild<QPushButton*>("SuggestButton");
+    for (int width : {340, 300, 260}) {
+      dock.resize(width, 500);
+      dock.showNoSelection({});
+      QTest::qWait(50);
+      const int y = button->mapTo(&dock, QPoint(0, 0)).y();
+      dock.showSegment(r, 331, 581, nullptr, {"left", "straight"});
+      QTest::qWait(50);
+      QCOMPARE(button->mapTo(&dock, QPoint(0, 0)).y(), y);
+    }
+  }
+
   // At any width of a short dock each suggestion's row is as tall as its text wrapped at the
   // width the row draws it: the view's own measure wrapped at the viewport's width and then drew
   // in a row narrower by its margins, so at some widths the last line was cut with "…".
