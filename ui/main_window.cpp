@@ -18,6 +18,7 @@
 #include <QVBoxLayout>
 
 #include "ui/save_dialog.h"
+#include "ui/status_line.h"
 #include "ui/analysis_dock.h"
 #include "ui/background_task.h"
 #include "ui/camera_panel.h"
@@ -58,6 +59,7 @@ MainWindow::MainWindow(std::unique_ptr<sim::Teaching> t, const QString& path, QW
   cl->addWidget(demo_bar_);
   cl->addWidget(view_, 1);
   setCentralWidget(centre);
+  setStatusBar(new StatusLine(this));
   buildDocks();
   connectCommands();
   statusBar()->addPermanentWidget(new TaskIndicator(task_, this));

@@ -261,7 +261,7 @@ void TeachingCommands::practice() {
                      .arg(r.completion, 0, 'f', 0)
                      .arg(r.speed_mean, 0, 'f', 2);
   if (phase_before == 1 && t_->history().phase == 2)
-    text = tr("Phase 2 from now on: feedback on full-track runs is routed to each primitive or its feedback dataset. ") + text;
+    text = tr("Now phase 2: full-track feedback goes to each primitive or its feedback dataset. ") + text;
   emit message(text, 0);
 }
 
@@ -412,7 +412,7 @@ void TeachingCommands::finishLive() {
     text += ".";
   text += tr(" Select a segment to give feedback, or ask for suggestions (Ctrl+T).");
   if (phase_before == 1 && t_->history().phase == 2)
-    text = tr("Phase 2 from now on: feedback on full-track runs is routed to each primitive or its feedback dataset. ") + text;
+    text = tr("Now phase 2: full-track feedback goes to each primitive or its feedback dataset. ") + text;
   if (points == 0) {
     done(tr("Live practice run"), std::move(before), shown_before, r->id);
     return emit message(text, 0);
