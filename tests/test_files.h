@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <functional>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -45,6 +46,45 @@ inline std::filesystem::path freshDir(const std::string& name) {
   std::filesystem::create_directories(p);
   folders.made.push_back(p);
   return p;
+}
+
+// body() run in a child process as an unprivileged user, so that file permissions hold: as
+// the user nobody (65534) when the tests run as root (dir and all in it are given to nobody
+// first), as the present user otherwise. Returns body's message ("" for success), or why the
+// child could not run it.
+inline std::string asUnprivileged(const std::filesystem::path& dir, const std::function<std::string()>& body) {
+  int fds[2];
+  if (::pipe(fds) != 0) return "cannot make a pipe";
+  const pid_t pid = ::fork();
+  if (pid < 0) return "cannot fork";
+  if (pid == 0) {
+    ::close(fds[0]);
+    std::string msg;
+    if (::geteuid() == 0) {
+      bool given = ::chown(dir.c_str(), 65534, 65534) == 0;
+      std::error_code ec;
+      for (const auto& e : std::filesystem::recursive_directory_iterator(dir, ec))
+        given = given && ::lchown(e.path().c_str(), 65534, 65534) == 0;
+      if (!given || ::setgid(65534) != 0 || ::setuid(65534) != 0) msg = "cannot become the user nobody";
+    }
+    if (msg.empty()) {
+      try {
+        msg = body();
+      } catch (const std::exception& e) {
+        msg = std::string("threw: ") + e.what();
+      }
+    }
+    if (!msg.empty() && ::write(fds[1], msg.data(), msg.size()) < 0) msg.clear();
+    ::_exit(msg.empty() ? 0 : 1);
+  }
+  ::close(fds[1]);
+  std::string msg;
+  char buf[512];
+  for (ssize_t n; (n = ::read(fds[0], buf, sizeof buf)) > 0;) msg.append(buf, static_cast<std::size_t>(n));
+  ::close(fds[0]);
+  int status = 0;
+  if (::waitpid(pid, &status, 0) != pid || !WIFEXITED(status)) return "the child did not exit";
+  return WEXITSTATUS(status) == 0 ? std::string() : msg.empty() ? "failed without a message" : msg;
 }
 
 struct Result {

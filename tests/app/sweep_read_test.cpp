@@ -193,13 +193,18 @@ TEST(SweepRead, UnreadableSeedFoldersSayWhy) {
 }
 
 TEST(SweepRead, PermissionDeniedSaysSo) {
-  if (::geteuid() == 0) GTEST_SKIP() << "root reads files whatever their permissions";
   const fs::path d = scratch("denied");
-  const fs::path f = writeSeedResults(d, "seed-1", minimalResults().dump());
-  fs::permissions(f, fs::perms::none);
-  EXPECT_NE(collectRefusal(d).find(f.string() + ": cannot open file: Permission denied"), std::string::npos) << collectRefusal(d);
-  fs::permissions(f, fs::perms::owner_all);
-  fs::permissions(d / "seed-1", fs::perms::none);
-  EXPECT_NE(collectRefusal(d).find("Permission denied"), std::string::npos) << collectRefusal(d);
-  fs::permissions(d / "seed-1", fs::perms::owner_all);
+  // As an unprivileged user: root reads files whatever their permissions.
+  EXPECT_EQ(testfiles::asUnprivileged(d, [&]() -> std::string {
+              const fs::path f = writeSeedResults(d, "seed-1", minimalResults().dump());
+              fs::permissions(f, fs::perms::none);
+              std::string got = collectRefusal(d);
+              if (got.find(f.string() + ": cannot open file: Permission denied") == std::string::npos) return "file: " + got;
+              fs::permissions(f, fs::perms::owner_all);
+              fs::permissions(d / "seed-1", fs::perms::none);
+              got = collectRefusal(d);
+              fs::permissions(d / "seed-1", fs::perms::owner_all);
+              return got.find("Permission denied") == std::string::npos ? "folder: " + got : "";
+            }),
+            "");
 }

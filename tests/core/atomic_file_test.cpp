@@ -18,6 +18,7 @@
 #include <thread>
 
 #include "core/session.h"
+#include "tests/test_files.h"
 
 using namespace scaffold::core;
 namespace fs = std::filesystem;
@@ -182,29 +183,17 @@ TEST(AtomicFile, TheNextSaveRemovesStaleTemporariesButNotLiveOnes) {
 // who could read any file.
 TEST(AtomicFile, AWriteOnlyLeftoverIsRemovedByItsOwner) {
   const fs::path d = testDir("writeonly");
-  const pid_t pid = ::fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    if (::geteuid() == 0) {
-      if (::chown(d.c_str(), 65534, 65534) != 0 || ::setgid(65534) != 0 || ::setuid(65534) != 0) ::_exit(10);
-    }
-    const std::string p = (d / "s.json").string();
+  const std::string failed = testfiles::asUnprivileged(d, [&]() -> std::string {
     const fs::path wo = d / ".s.json.scaffold-tmp-AbC123", none = d / ".s.json.scaffold-tmp-Zz0000";
     for (const fs::path& f : {wo, none}) std::ofstream(f) << "left by a killed save";
-    ::chmod(wo.c_str(), 0200);
-    ::chmod(none.c_str(), 0000);
-    try {
-      writeFileAtomic(p, "saved");
-    } catch (...) {
-      ::_exit(11);
-    }
-    ::_exit(fs::exists(wo) ? 12 : !fs::exists(none) ? 13 : 0);
-  }
-  int status = 0;
-  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 0) << "10: could not become nobody, 11: the save failed, 12: the 0200 leftover "
-                                       "stayed, 13: the 0000 one was removed";
+    fs::permissions(wo, fs::perms::owner_write);
+    fs::permissions(none, fs::perms::none);
+    writeFileAtomic((d / "s.json").string(), "saved");
+    if (fs::exists(wo)) return "the 0200 leftover stayed";
+    if (!fs::exists(none)) return "the 0000 leftover was removed";
+    return "";
+  });
+  EXPECT_EQ(failed, "");
   EXPECT_EQ(slurp(d / "s.json"), "saved");
   fs::remove_all(d);
 }
