@@ -1,5 +1,6 @@
 // The main window's session files: opening, saving, the title, closing with unsaved work,
 // autosave and video export (the rest of MainWindow is in main_window.cpp).
+#include <QApplication>
 #include <QCloseEvent>
 #include <QFile>
 #include <QFileInfo>
@@ -162,7 +163,14 @@ bool MainWindow::confirmDiscard() {
 
 bool MainWindow::event(QEvent* e) {
   if (e->type() == QEvent::WindowBlocked) teleop_->hold(true);
-  if (e->type() == QEvent::WindowUnblocked) teleop_->hold(false);
+  if (e->type() == QEvent::WindowUnblocked) {
+    teleop_->hold(false);
+    // A dialog closed. Without a window manager to hand the keyboard back (a bare X server, some
+    // kiosk set-ups) it went to no window, and the keys that drive and teach did nothing.
+    QTimer::singleShot(0, this, [this] {
+      if (!QApplication::activeWindow() && isVisible() && !QApplication::activeModalWidget()) activateWindow();
+    });
+  }
   return QMainWindow::event(e);
 }
 

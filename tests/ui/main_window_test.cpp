@@ -10,6 +10,8 @@
 #include <QGraphicsScene>
 #include <QGraphicsTextItem>
 #include <QLabel>
+#include <QMessageBox>
+#include <QTimer>
 #include <QScrollArea>
 #include <QStatusBar>
 #include <QTableWidget>
@@ -129,6 +131,22 @@ class MainWindowTest : public QObject {
     QVERIFY2(w.statusBar()->currentMessage().contains("Open example"), qPrintable(w.statusBar()->currentMessage()));
     w.action(ui::Command::Quit)->trigger();
     QVERIFY(!w.isVisible());
+  }
+
+  // With no window manager to give it back (as here, under Xvfb), the keyboard focus went
+  // nowhere when a modal dialog closed, so the next keys (arrows, Ctrl+P) did nothing. The
+  // window takes it back when a dialog stops blocking it.
+  void theWindowHasTheKeysAgainAfterADialog() {
+    ui::MainWindow w(sim::Teaching::onTrack(trackPath()), {});
+    w.show();
+    w.activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(&w));
+    QTimer::singleShot(300, [] {
+      if (QWidget* m = QApplication::activeModalWidget()) m->close();
+    });
+    QMessageBox::information(&w, "A dialog", "Closed by the test.");
+    QTRY_VERIFY(QApplication::activeWindow() == &w);
+    QTRY_VERIFY(w.isActiveWindow());
   }
 
   void feedbackIsRoutedAndUndoRestoresExactly() {
