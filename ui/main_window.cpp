@@ -79,14 +79,17 @@ MainWindow::MainWindow(std::unique_ptr<sim::Teaching> t, const QString& path, QW
     const QRect avail = screen() ? screen()->availableGeometry() : QRect(0, 0, 1280, 820);
     resize(std::min(1280, avail.width()), std::min(820, avail.height()));
   }
-  if (!restoreState(s.value(layoutKey("state")).toByteArray(), kLayoutVersion)) {
-    // First start: most of the window for the world view (once the window is laid out),
-    // docks in proportion to the window so that a small one keeps a usable view.
-    QTimer::singleShot(0, this, [this] {
-      resizeDocks({playback_}, {std::clamp(height() * 31 / 100, 150, 260)}, Qt::Vertical);
-      resizeDocks({feedback_, history_}, {sideDockWidth(feedback_), sideDockWidth(history_)}, Qt::Horizontal);
-    });
-  }
+  // The docks' layout once the window is shown at its size: restored before, the docks' sizes
+  // were lost (Qt gave them their defaults, squeezing the world view), and saved so again.
+  const QByteArray state = s.value(layoutKey("state")).toByteArray();
+  QTimer::singleShot(0, this, [this, state] {
+    keepOnScreen();
+    if (restoreState(state, kLayoutVersion)) return;
+    // First start: most of the window for the world view, docks in proportion to the window
+    // so that a small one keeps a usable view.
+    resizeDocks({playback_}, {std::clamp(height() * 31 / 100, 150, 260)}, Qt::Vertical);
+    resizeDocks({feedback_, history_}, {sideDockWidth(feedback_), sideDockWidth(history_)}, Qt::Horizontal);
+  });
   setTeaching(std::move(t_), path_);
   // The first words for a newcomer: where to start, or what the opened session shows.
   if (!path_.isEmpty() && !t_->history().runs.empty()) showOpened(path_);
@@ -102,6 +105,19 @@ MainWindow::MainWindow(std::unique_ptr<sim::Teaching> t, const QString& path, QW
 MainWindow::~MainWindow() { waitIdle(), undo_.disconnect(this); }
 
 void MainWindow::waitIdle() { task_->wait(); }
+
+// A restored position that leaves part of the window off the screen (without a window manager
+// the window came back 20 px lower each time, its status bar below the screen's edge) is moved,
+// and if need be shrunk, to lie within the screen's available area.
+void MainWindow::keepOnScreen() {
+  if (!screen() || isMaximized() || isFullScreen()) return;
+  const QRect avail = screen()->availableGeometry(), frame = frameGeometry();
+  if (avail.contains(frame)) return;
+  const QSize margins = frame.size() - size();
+  resize(std::min(width(), avail.width() - margins.width()), std::min(height(), avail.height() - margins.height()));
+  const QRect f = frameGeometry();
+  move(std::clamp(f.x(), avail.left(), avail.right() + 1 - f.width()), std::clamp(f.y(), avail.top(), avail.bottom() + 1 - f.height()));
+}
 
 bool MainWindow::busy() const { return task_->running(); }
 

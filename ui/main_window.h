@@ -86,6 +86,7 @@ class MainWindow : public QMainWindow {
   bool event(QEvent* e) override;
 
  private:
+  void keepOnScreen();  // the restored window moved within the screen if it is not
   // Saved dock layouts of another version are ignored (4: the view toolbar; datasets and
   // camera beside playback).
   static constexpr int kLayoutVersion = 4;

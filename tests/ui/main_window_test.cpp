@@ -298,6 +298,39 @@ class MainWindowTest : public QObject {
   }
 
   // The layout is kept per screen size: one arranged on another screen is not restored here.
+  // The docks come back at the sizes they were left at, and the window inside the screen.
+  // Restored before the window was shown, the sizes were lost: the docks got Qt's defaults
+  // (the world view squeezed to a strip), and so on every later start.
+  void theDocksComeBackAtTheirSizes() {
+    QSize history, feedback, playback;
+    {
+      ui::MainWindow w(taught(), {});
+      // The whole screen, at its top: without a window manager, Qt put such a window back 20 px
+      // lower, its bottom off the screen.
+      const QRect avail = w.screen()->availableGeometry();
+      w.move(avail.topLeft());
+      uitest::showAt(w, avail.width(), avail.height());
+      QTest::qWait(100);
+      auto* h = w.findChild<QDockWidget*>("HistoryDock");
+      auto* p = w.findChild<QDockWidget*>("PlaybackDock");
+      w.resizeDocks({h}, {190}, Qt::Horizontal);
+      w.resizeDocks({p}, {170}, Qt::Vertical);
+      QTest::qWait(100);
+      history = h->size(), feedback = w.findChild<QDockWidget*>("FeedbackDock")->size(), playback = p->size();
+      QVERIFY(w.close());
+    }
+    ui::MainWindow w(taught(), {});
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QTest::qWait(100);
+    QTRY_COMPARE(w.findChild<QDockWidget*>("HistoryDock")->size(), history);
+    QCOMPARE(w.findChild<QDockWidget*>("FeedbackDock")->size(), feedback);
+    QCOMPARE(w.findChild<QDockWidget*>("PlaybackDock")->size(), playback);
+    QVERIFY2(w.screen()->availableGeometry().contains(w.frameGeometry()),
+             qPrintable(QString("frame at %1,%2 %3x%4").arg(w.frameGeometry().x()).arg(w.frameGeometry().y())
+                            .arg(w.frameGeometry().width()).arg(w.frameGeometry().height())));
+  }
+
   void theLayoutIsKeptPerScreenSize() {
     QSize avail;
     {
