@@ -2,7 +2,6 @@
 // autosave and video export (the rest of MainWindow is in main_window.cpp).
 #include <QApplication>
 #include <QCloseEvent>
-#include <QDockWidget>
 #include <QFile>
 #include <QFileInfo>
 #include <QMessageBox>
@@ -179,7 +178,6 @@ void MainWindow::closeEvent(QCloseEvent* e) {
   if (busy()) waitIdle();
   if (!confirmDiscard()) return e->ignore();
   QSettings s;
-  if (qEnvironmentVariableIsSet("LAYOUT_DEBUG")) for (QDockWidget* d : findChildren<QDockWidget*>()) qWarning("close %s %d,%d %dx%d vis %d win %dx%d", qPrintable(d->objectName()), d->x(), d->y(), d->width(), d->height(), d->isVisible(), width(), height());
   s.setValue(layoutKey("geometry"), saveGeometry());
   s.setValue(layoutKey("state"), saveState(kLayoutVersion));
   QFile::remove(recoveryPath());
