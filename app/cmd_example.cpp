@@ -31,7 +31,7 @@ int cmdExample(const QStringList& args) {
   cfg.full_runs = static_cast<int>(integerOption(p, "full-runs", cfg.full_runs, 0, 1000));
   // The session names its track file as given (a relative name keeps the file free of this
   // machine's paths); the track itself is embedded in the session.
-  const std::string track_file = p.isSet("track") ? str(p.value("track")) : "resources/tracks/paper.json";
+  const std::string track_file = p.isSet("track") ? str(p.value("track")) : std::string(sim::kDefaultTrackFile);
   const sim::Track track = loadTrackOrThrow(p.isSet("track") ? track_file : defaultTrackPath());
   checkPrimitiveRegions(track, track_file);
   const core::Session s =

@@ -29,6 +29,6 @@ std::string resourcePath(const std::string& rel) {
   return found.empty() ? rel : found;
 }
 
-std::string defaultTrackPath() { return resourcePath("resources/tracks/paper.json"); }
+std::string defaultTrackPath() { return resourcePath(kDefaultTrackFile); }
 
 }  // namespace scaffold::sim

@@ -12,7 +12,8 @@ namespace scaffold::sim {
 std::string findResource(const std::string& rel);
 // findResource, or `rel` itself when it is nowhere (so that opening it names the file missing).
 std::string resourcePath(const std::string& rel);
-// The paper's track, resources/tracks/paper.json.
+// The paper's track: its name as sessions record it, and where it is found.
+inline constexpr const char* kDefaultTrackFile = "resources/tracks/paper.json";
 std::string defaultTrackPath();
 
 }  // namespace scaffold::sim

@@ -86,9 +86,10 @@ std::unique_ptr<Teaching> Teaching::onTrack(Track track, std::string track_file)
   return t;
 }
 
-std::unique_ptr<Teaching> Teaching::open(const std::string& path) {
-  const core::Session s = core::loadSession(path);
-  auto arena = std::make_unique<Arena>(Track::fromJson(s.track, path, {}, "/track"), EpisodeConfig{}, s.track_file);
+std::unique_ptr<Teaching> Teaching::open(const std::string& path) { return fromSession(core::loadSession(path), path); }
+
+std::unique_ptr<Teaching> Teaching::fromSession(const core::Session& s, const std::string& source) {
+  auto arena = std::make_unique<Arena>(Track::fromJson(s.track, source, {}, "/track"), EpisodeConfig{}, s.track_file);
   core::Learner l = core::learnerOf(s);
   l.update();
   auto t = std::make_unique<Teaching>(*arena, TeachingState{std::move(l), core::historyOf(s)});

@@ -112,6 +112,8 @@ class Teaching {
   // A new session on a track already read (`track_file`: where it came from, informational).
   static std::unique_ptr<Teaching> onTrack(Track track, std::string track_file);
   static std::unique_ptr<Teaching> open(const std::string& session_path);
+  // A session already read or made (`source`: where it came from, for messages).
+  static std::unique_ptr<Teaching> fromSession(const core::Session& s, const std::string& source);
   Teaching(const Teaching&) = delete;
   Teaching& operator=(const Teaching&) = delete;
 

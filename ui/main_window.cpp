@@ -94,11 +94,8 @@ MainWindow::MainWindow(std::unique_ptr<sim::Teaching> t, const QString& path, QW
   // The first words for a newcomer: where to start, or what the opened session shows.
   if (!path_.isEmpty() && !t_->history().runs.empty()) showOpened(path_);
   else if (t_->history().runs.empty())
-    statusBar()->showMessage(RecentFiles::examplePath().isEmpty()
-                               ? tr("Pick a course, then Demonstrate (Ctrl+D) or Practice run (Ctrl+P, or live: Ctrl+L). F1 "
-                                    "lists the keys.")
-                               : tr("New here? File > Open example shows a taught robot. Or pick a course and Demonstrate "
-                                    "(Ctrl+D). F1 lists the keys."));
+    statusBar()->showMessage(tr("New here? File > Open example shows a taught robot. Or pick a course and Demonstrate "
+                                "(Ctrl+D). F1 lists the keys."));
 }
 
 // Clearing the undo stack on destruction emits its signals: nothing of the window may react then.
@@ -164,7 +161,6 @@ void MainWindow::buildActions() {
   auto* recent = new QMenu(tr("Open &Recent"), this);
   menus["File"]->insertMenu(action(Command::Save), recent);
   recent_ = new RecentFiles(recent, this);
-  action(Command::OpenExample)->setEnabled(!RecentFiles::examplePath().isEmpty());
   toolbar_ = new TeachingToolbar(
       {action(Command::Demonstrate), action(Command::Practice), action(Command::PractiseLive), action(Command::PlayPause)}, this);
   view_bar_ = new ViewToolbar(action(Command::FollowRobot), action(Command::SupportMap), this);

@@ -73,8 +73,11 @@ class MainWindow : public QMainWindow {
   // false: error shown, current session kept. With confirm_discard, unsaved work is asked
   // about once the file has opened.
   bool openSession(const QString& path, bool confirm_discard = false);
-  // The example session, as an untitled copy (Save asks where); false if there is none.
+  // The example session, as an untitled copy (Save asks where): the file the build made
+  // (RecentFiles::examplePath()), or with none (empty), the same session taught here by the
+  // scripted teacher. false: the error is shown, the current session kept.
   bool openExample();
+  bool openExample(const QString& prebuilt);
   bool saveSessionTo(const QString& path);
   void waitIdle();  // for tests: until the background task is done
 

@@ -11,6 +11,8 @@
 #include <QTimer>
 
 #include "core/session.h"
+#include "sim/example.h"
+#include "sim/resources.h"
 #include "ui/save_dialog.h"
 #include "ui/background_task.h"
 #include "ui/evaluate_view.h"
@@ -94,12 +96,26 @@ QString MainWindow::layoutKey(const char* what) const {
   return QString("window/%1x%2/%3").arg(avail.width()).arg(avail.height()).arg(what);
 }
 
-bool MainWindow::openExample() {
-  const QString p = RecentFiles::examplePath();
-  if (p.isEmpty()) return false;
+bool MainWindow::openExample() { return openExample(RecentFiles::examplePath()); }
+
+bool MainWindow::openExample(const QString& p) {
   try {
+    std::unique_ptr<sim::Teaching> t;
+    if (!p.isEmpty()) {
+      t = sim::Teaching::open(p.toStdString());
+    } else {
+      // No example beside the binary (a copy run from elsewhere, or not built): taught here by
+      // the same scripted teacher and seed as `scaffold example`, the same session, in about
+      // a second.
+      QApplication::setOverrideCursor(Qt::WaitCursor);
+      struct Restore {
+        ~Restore() { QApplication::restoreOverrideCursor(); }
+      } restore;
+      const sim::Track track = sim::Track::load(sim::defaultTrackPath());
+      t = sim::Teaching::fromSession(sim::teachExample(track, sim::kDefaultTrackFile), "the example session");
+    }
     // An untitled copy: Save asks where, so the example itself stays as it is.
-    setTeaching(sim::Teaching::open(p.toStdString()), {});
+    setTeaching(std::move(t), {});
     example_ = true;
     updateTitle();
     statusBar()->showMessage(tr("The example session. Its last run is yours to correct: drag along the path, or "

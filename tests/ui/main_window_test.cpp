@@ -260,6 +260,22 @@ class MainWindowTest : public QObject {
   // File > New from a folder other than the repository's: the new session is on the track of
   // the one before (the example names its track by a relative file name), with no file to
   // open and so nothing to fail.
+  // With no example file beside the binary (a copy of it run from elsewhere), Open example
+  // still opens it: the same session, taught in the window by the same teacher and seed.
+  void theExampleIsMadeWhenNoFileHasIt() {
+    ui::MainWindow w(sim::Teaching::onTrack(trackPath()), {});
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.action(ui::Command::OpenExample)->isEnabled());
+    QVERIFY(w.openExample(QString()));
+    const core::Session made = w.teaching().image();
+    const core::Session built = core::loadSession(ui::RecentFiles::examplePath().toStdString());
+    QCOMPARE(made.history.size(), built.history.size());
+    QCOMPARE(w.teaching().learner().totalPoints(), core::learnerOf(built).totalPoints());
+    QCOMPARE(QString::fromStdString(core::sessionToText(made)), QString::fromStdString(core::sessionToText(built)));
+    QVERIFY2(w.windowTitle().contains("example (a copy)"), qPrintable(w.windowTitle()));
+  }
+
   void newStartsOnTheSameTrackFromAnyFolder() {
     ui::MainWindow w(sim::Teaching::open(ui::RecentFiles::examplePath().toStdString()), {});
     w.show();
