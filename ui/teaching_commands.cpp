@@ -162,10 +162,19 @@ void TeachingCommands::finishDemo() {
   }
   pending_ = true;
   const sim::Metrics m = e.metrics();
-  p_.demo_bar->showEnded(tr("The demonstration %1 after %2 (%3 s, %4% of the course). Keep it in the data?")
-                             .arg(outcomeText(e.outcome()), stepsText(m.steps))
-                             .arg(m.time, 0, 'f', 1)
-                             .arg(m.completion, 0, 'f', 0));
+  if (!take_over_.isEmpty())
+    // A take-over drives the selected stretch, not the course: its end is the stretch's.
+    p_.demo_bar->showEnded(tr("The take-over %1 %2 after %3 (%4 s, %5% of the stretch). Keep it in the data?")
+                               .arg(take_over_,
+                                    e.outcome() == core::Outcome::Success ? tr("reached the stretch's end") : outcomeText(e.outcome()),
+                                    stepsText(m.steps))
+                               .arg(m.time, 0, 'f', 1)
+                               .arg(m.completion, 0, 'f', 0));
+  else
+    p_.demo_bar->showEnded(tr("The demonstration %1 after %2 (%3 s, %4% of the course). Keep it in the data?")
+                               .arg(outcomeText(e.outcome()), stepsText(m.steps))
+                               .arg(m.time, 0, 'f', 1)
+                               .arg(m.completion, 0, 'f', 0));
   emit demoChanged();
 }
 
@@ -182,7 +191,8 @@ void TeachingCommands::keepDemo() {
   const std::size_t n = std::accumulate(added.begin(), added.end(), std::size_t{0});
   p_.shown->endDemo(&kept);
   emit demoChanged();
-  rederive(tr("Demonstration"), std::move(before), shown_before, kept.id, [n] { return tr("Kept the demonstration: %1 points.").arg(n); });
+  const QString what = take_over_.isEmpty() ? tr("the demonstration") : tr("the take-over %1").arg(take_over_);
+  rederive(tr("Demonstration"), std::move(before), shown_before, kept.id, [n, what] { return tr("Kept %1: %2 points.").arg(what).arg(n); });
 }
 
 void TeachingCommands::discardDemo() {

@@ -166,9 +166,14 @@ class TeachingCommandsTest : public QObject {
     QTRY_VERIFY(w.teleop()->episode()->trace().size() >= 10);
     uitest::key(w.worldView(), Qt::Key_Escape);
     QTRY_VERIFY(w.commands()->demoPending());
+    // The end is told as a take-over of the stretch, not as a drive of the whole course.
+    const QString took = QString("take-over at step 12 of run #%1").arg(run->id);
+    QVERIFY2(w.demoBar()->text().startsWith("The " + took) && w.demoBar()->text().contains("% of the stretch"),
+             qPrintable(w.demoBar()->text()));
     w.action(ui::Command::KeepDemo)->trigger();
     w.waitIdle();
     QTRY_VERIFY(!w.busy());
+    QVERIFY2(w.statusBar()->currentMessage().startsWith("Kept the " + took), qPrintable(w.statusBar()->currentMessage()));
     const core::RunRecord& kept = w.teaching().history().runs.back();
     QVERIFY(kept.kind == core::RunKind::Demo);
     QVERIFY(kept.course == core::CourseId::region("straight"));
