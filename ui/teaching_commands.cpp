@@ -299,8 +299,17 @@ void TeachingCommands::applyFeedback(const core::FeedbackItem& item) {
   // On the full track the points are routed to the selected primitive or its feedback set
   // (docs/teacher.md); short enough for the status bar of a 900 px window with four datasets.
   const QString routed = r->course == core::CourseId::full() ? tr(" routed") : QString();
-  rederive(what, std::move(before), r->id, r->id, [what, parts, total, routed] {
-    return tr("%1 applied: %2 points%3 (%4)").arg(what).arg(total).arg(routed, parts.join(", "));
+  // Steps the person drove (a take-over) are in the data already, as they were driven: feedback
+  // adds nothing for them, which the count alone left unexplained.
+  int driven = 0;
+  for (int i = item.first; i <= item.last && i < static_cast<int>(r->trace.size()); ++i)
+    driven += r->trace[static_cast<std::size_t>(i)].selected < 0;
+  const QString skipped = driven == 0 ? QString()
+                                      : tr("; the %1 you drove %2 in the data already")
+                                            .arg(stepsText(driven), driven == 1 ? tr("is") : tr("are"));
+  rederive(what, std::move(before), r->id, r->id, [what, parts, total, routed, skipped] {
+    if (total == 0) return tr("%1 added nothing%2.").arg(what, skipped);
+    return tr("%1 applied: %2 points%3 (%4)%5").arg(what).arg(total).arg(routed, parts.join(", "), skipped);
   });
 }
 

@@ -457,6 +457,17 @@ class TeachingCommandsTest : public QObject {
     w.undoStack().redo();
     QCOMPARE(w.teaching().learner().dataset(1).size(), was.size() + driven.size());
     QCOMPARE(w.teaching().history().runs.back().id, id);
+
+    // Credit over five robot steps and the first five the person drove adds the robot's five,
+    // and says why the others add nothing.
+    const int first = static_cast<int>(taken) - 5, last = static_cast<int>(taken) + 4;
+    w.applyFeedback(core::FeedbackItem{first, last, true, -1, 0});
+    w.waitIdle();
+    QTRY_VERIFY(!w.busy());
+    QCOMPARE(w.teaching().learner().dataset(1).size(), was.size() + driven.size() + 5);
+    QVERIFY2(w.statusBar()->currentMessage().contains("5 points") &&
+                 w.statusBar()->currentMessage().endsWith("; the 5 steps you drove are in the data already"),
+             qPrintable(w.statusBar()->currentMessage()));
   }
 
   void aLivePracticeRunNobodyTookOverAddsNoData() {
