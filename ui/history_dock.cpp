@@ -34,6 +34,13 @@ HistoryDock::HistoryDock(QWidget* parent) : QDockWidget(tr("Run history"), paren
   });
 }
 
+namespace {
+// A line as the list wraps it: a speed and its unit stay together ("0.80 m/" and "s" were
+// broken over two lines in a narrow dock): a no-break space before the unit, a word joiner
+// after its slash.
+QString shown(QString text) { return text.replace(" m/s", QString(QChar(0x00A0)) + "m/" + QChar(0x2060) + "s"); }
+}  // namespace
+
 QString HistoryDock::describe(const core::RunRecord& r) {
   const bool demo = r.kind == core::RunKind::Demo;
   QString text = QString("#%1 %2 · %3: %4").arg(r.id).arg(demo ? tr("demo") : tr("practice"), courseText(r.course), outcomeText(r.outcome));
@@ -53,13 +60,13 @@ void HistoryDock::refresh(const core::History& h, int shown_id) {
   bool same = list_->count() == static_cast<int>(h.runs.size());
   for (int i = 0; same && i < list_->count(); ++i) same = list_->item(i)->data(Qt::UserRole).toInt() == h.runs[static_cast<std::size_t>(i)].id;
   if (same) {
-    for (int i = 0; i < list_->count(); ++i) list_->item(i)->setText(describe(h.runs[static_cast<std::size_t>(i)]));
+    for (int i = 0; i < list_->count(); ++i) list_->item(i)->setText(shown(describe(h.runs[static_cast<std::size_t>(i)])));
     if (currentId() != shown_id) select(shown_id);
     return updateDelete();
   }
   list_->clear();
   for (const auto& r : h.runs) {
-    auto* item = new QListWidgetItem(describe(r), list_);
+    auto* item = new QListWidgetItem(shown(describe(r)), list_);
     item->setData(Qt::UserRole, r.id);
     item->setData(Qt::UserRole + 1, r.kind == core::RunKind::Demo);
     if (r.id == shown_id) list_->setCurrentItem(item);

@@ -4,6 +4,7 @@
 #include <QListWidget>
 #include <QPushButton>
 #include <QScrollBar>
+#include <QTextLayout>
 
 #include "ui_test.h"
 
@@ -24,6 +25,35 @@ class HistoryDockTest : public QObject {
     QCOMPARE(ui::HistoryDock::describe(demo), QString("#3 demo · left turn region: reached the finish · 0.95 m/s"));
     off.feedback.push_back({});
     QVERIFY(ui::HistoryDock::describe(off).endsWith("· 2 feedback items"));
+  }
+
+  // However narrow the dock, a line never breaks a speed from its unit or inside "m/s".
+  void aSpeedAndItsUnitStayOnOneLine() {
+    core::History h;
+    core::RunRecord r;
+    r.id = 27, r.kind = core::RunKind::Practice, r.course = core::CourseId::region("left");
+    r.outcome = core::Outcome::OffTrack, r.completion = 85, r.speed_mean = 0.8;
+    h.runs.push_back(r);
+    ui::HistoryDock dock;
+    dock.refresh(h, 27);
+    auto* list = dock.findChild<QListWidget*>();
+    QVERIFY(list && list->count() == 1);
+    const QString text = list->item(0)->text();
+    for (int width = 60; width <= 320; width += 2) {
+      QTextLayout layout(text, list->font());
+      QTextOption wrap;
+      wrap.setWrapMode(QTextOption::WrapAtWordBoundaryOrAnywhere);
+      layout.setTextOption(wrap);
+      layout.beginLayout();
+      for (QTextLine line = layout.createLine(); line.isValid(); line = layout.createLine()) line.setLineWidth(width);
+      layout.endLayout();
+      for (int i = 0; i + 1 < layout.lineCount(); ++i) {
+        const QTextLine line = layout.lineAt(i);
+        const QString head = text.left(line.textStart() + line.textLength()).trimmed(), tail = text.mid(line.textStart() + line.textLength());
+        QVERIFY2(!head.endsWith("m/") && !(head.endsWith("0.80") && tail.contains("m/")),
+                 qPrintable(QString("at %1 px: \"%2\" | \"%3\"").arg(width).arg(head, tail)));
+      }
+    }
   }
 
   // After feedback or an undo (the same runs) the list stays where the person scrolled it,
