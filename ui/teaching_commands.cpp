@@ -97,6 +97,7 @@ void TeachingCommands::demonstrate() {
   if (busy() || demonstrating()) return;
   const core::CourseId c = p_.toolbar->course();
   take_over_.clear();
+  emit message({}, 0);  // the bar above the view says what to do now; older words no longer hold
   p_.teleop->start(t_->arena(), c, t_->nextSeed(core::RunKind::Demo));
   p_.shown->beginDemo(c);
   p_.shown->demoStepped(*p_.teleop->episode());  // the robot at its start, before the first step
@@ -114,6 +115,7 @@ void TeachingCommands::demonstrateFrom(const core::RunRecord& run, int first, in
     return emit message(QString::fromStdString(e.what()), 5000);
   }
   take_over_ = tr("at step %1 of run #%2").arg(first).arg(run.id);
+  emit message({}, 0);
   p_.teleop->start(t_->arena(), s, t_->nextSeed(core::RunKind::Demo));
   p_.shown->beginDemo(s.course);
   p_.shown->demoStepped(*p_.teleop->episode());

@@ -161,6 +161,8 @@ class TeachingCommandsTest : public QObject {
     QCOMPARE(w.teleop()->teleop().target()[1], at.a[1]);
     QVERIFY2(w.demoBar()->text().contains(QString("Ready to take over at step 12 of run #%1").arg(run->id)),
              qPrintable(w.demoBar()->text()));
+    // The status bar's words from before ("Select a segment ...") are gone: the bar says what to do.
+    QVERIFY2(w.statusBar()->currentMessage().isEmpty(), qPrintable(w.statusBar()->currentMessage()));
     const std::size_t before = w.teaching().learner().dataset(1).size();
     uitest::key(w.worldView(), Qt::Key_Left);  // the first key takes over: one turn step from the command
     QTRY_VERIFY(w.teleop()->episode()->trace().size() >= 10);
