@@ -326,9 +326,11 @@ void FeedbackDock::showSuggestions(const std::vector<SuggestionRow>& rows, const
 }
 
 void FeedbackDock::showPalette() {
-  // A short dock scrolled down to the suggestions: back up to the correction and Apply.
+  // A short dock scrolled down to the suggestions: back up to the segment's line, the
+  // correction and Apply (the last brought into view wins when not all fit).
   scrollTo(apply_);
   scrollTo(op_);
+  scrollTo(selection_);
 }
 
 void FeedbackDock::scrollTo(QWidget* w, int margin) {

@@ -4,8 +4,12 @@
 // palette and go through the same Apply and undo.
 #include "ui/run_presenter.h"
 
+#include <QComboBox>
 #include <QDir>
+#include <QLabel>
 #include <QListWidget>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QStatusBar>
 
 #include "core/session.h"
@@ -176,6 +180,30 @@ class RunPresenterTest : public QObject {
     QCOMPARE(feedbackOnLatest(w), std::size_t{1});
     w.feedbackDock()->setOperator(3, "inc");
     QVERIFY(w.feedbackDock()->applyEnabled());
+  }
+
+  // At 900x600 the Feedback dock scrolls; left scrolled down to the suggestions, it comes back
+  // to the segment's line and the palette when the person selects a segment.
+  void selectingASegmentShowsThePalette() {
+    ui::MainWindow w(sim::Teaching::open(ui::RecentFiles::examplePath().toStdString()), {});
+    w.resize(900, 600);
+    activate(w);
+    QTest::keyClick(w.windowHandle(), Qt::Key_T, Qt::ControlModifier);  // suggestions fill the dock
+    QTRY_VERIFY(w.feedbackDock()->suggestionCount() > 0);
+    QTest::qWait(100);
+    auto* scroll = w.feedbackDock()->findChild<QScrollArea*>();
+    QVERIFY(scroll && scroll->verticalScrollBar()->maximum() > 0);
+    scroll->verticalScrollBar()->setValue(scroll->verticalScrollBar()->maximum());
+    QApplication::processEvents();
+    auto* ops = w.feedbackDock()->findChild<QComboBox*>("OperatorBox");
+    const auto inView = [&](QWidget* c) {
+      const QRect r(c->mapTo(scroll->viewport(), QPoint(0, 0)), c->size());
+      return scroll->viewport()->rect().contains(r);
+    };
+    QVERIFY(!inView(ops));
+    w.presenter()->select(5, 40);
+    QTRY_VERIFY(inView(ops));
+    QVERIFY(inView(w.feedbackDock()->findChild<QLabel*>("SegmentText")));
   }
 
   // The scripted teacher's suggestions on the example's last run: each with its reason,
