@@ -337,6 +337,8 @@ void RunPresenter::demoStepped(const sim::Episode& e) {
     sc.path.push_back({static_cast<float>(s.x), static_cast<float>(s.y), static_cast<float>(s.theta),
                        stepColour(s, kind, by_selection_, t_->learner().primitiveCount(), n_levels),
                        live_ && s.mode == core::ActionMode::Intervention});
+    // The commanded v and ω as they are driven (the plot had "no execution" until the end).
+    if (w_.playback->plot()->steps() < static_cast<int>(e.trace().size())) w_.playback->plot()->append(s.a[0], s.a[1]);
   }
   sc.robot = e.pose();
   w_.view->redraw();

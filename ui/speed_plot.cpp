@@ -17,6 +17,11 @@ void SpeedPlot::setPreview(int first, std::vector<double> v, std::vector<double>
   pfirst_ = first, pv_ = std::move(v), pw_ = std::move(w);
   update();
 }
+void SpeedPlot::append(double v, double w) {
+  v_.push_back(v), w_.push_back(w);
+  update();
+}
+
 void SpeedPlot::setCursor(int step) { cursor_ = step, update(); }
 void SpeedPlot::setSelection(int a, int b) { sel0_ = a, sel1_ = b, update(); }
 
@@ -62,7 +67,7 @@ void SpeedPlot::paintEvent(QPaintEvent*) {
   label(right, r.bottom() - 4, "−5", Qt::AlignLeft);
   p.setPen(QColor(120, 120, 120));
   if (n < 2) {
-    p.drawText(r, Qt::AlignCenter, tr("no execution"));
+    p.drawText(r, Qt::AlignCenter, tr("no run shown"));
     return;
   }
   auto X = [&](double i) { return r.left() + r.width() * i / (n - 1); };

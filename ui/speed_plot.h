@@ -11,6 +11,9 @@ class SpeedPlot : public QWidget {
  public:
   explicit SpeedPlot(QWidget* parent = nullptr);
   void setSeries(std::vector<double> v, std::vector<double> w);
+  // One more step at the end (a demonstration or live run as it is driven).
+  void append(double v, double w);
+  int steps() const { return static_cast<int>(v_.size()); }
   void setPreview(int first, std::vector<double> v, std::vector<double> w);
   void setCursor(int step);
   void setSelection(int first, int last);

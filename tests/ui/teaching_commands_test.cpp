@@ -22,6 +22,7 @@
 #include "ui/teaching_toolbar.h"
 #include "ui/teleop_loop.h"
 #include "ui/world_view.h"
+#include "ui/speed_plot.h"
 #include "ui_test.h"
 
 using namespace scaffold;
@@ -94,6 +95,10 @@ class TeachingCommandsTest : public QObject {
     drive(w, 18);
     QTRY_VERIFY(w.commands()->demoPending());
     QVERIFY(w.demoBar()->askingToKeep());
+    // The v/ω plot followed the driving: one step per step driven, at the commanded speeds.
+    auto* plot = w.findChild<ui::SpeedPlot*>();
+    QVERIFY(plot);
+    QCOMPARE(plot->steps(), static_cast<int>(w.teleop()->episode()->trace().size()));
     QVERIFY2(w.demoBar()->text().contains("ended by you"), qPrintable(w.demoBar()->text()));
     // The camera showed what the robot saw as it was driven (not the previous run's replay).
     QVERIFY(w.teleop()->episode());
