@@ -74,7 +74,8 @@ MainWindow::MainWindow(std::unique_ptr<sim::Teaching> t, const QString& path, QW
     refreshAll();
   });
   QSettings s;
-  if (!restoreGeometry(s.value(layoutKey("geometry")).toByteArray())) {
+  const bool placed = restoreGeometry(s.value(layoutKey("geometry")).toByteArray());
+  if (!placed) {
     // 1280x820, or the screen's available area if smaller (a 900x600 screen gets all of it).
     const QRect avail = screen() ? screen()->availableGeometry() : QRect(0, 0, 1280, 820);
     resize(std::min(1280, avail.width()), std::min(820, avail.height()));
@@ -82,8 +83,11 @@ MainWindow::MainWindow(std::unique_ptr<sim::Teaching> t, const QString& path, QW
   // The docks' layout once the window is shown at its size: restored before, the docks' sizes
   // were lost (Qt gave them their defaults, squeezing the world view), and saved so again.
   const QByteArray state = s.value(layoutKey("state")).toByteArray();
-  QTimer::singleShot(0, this, [this, state] {
-    keepOnScreen();
+  const QRect restored = placed ? geometry() : QRect();
+  QTimer::singleShot(0, this, [this, state, restored] {
+    // Only the restored place is corrected: a size the caller set since (`scaffold screenshot
+    // --size`) is kept as it is.
+    if (restored.isValid() && size() == restored.size()) keepOnScreen();
     if (restoreState(state, kLayoutVersion)) return;
     // First start: most of the window for the world view, docks in proportion to the window
     // so that a small one keeps a usable view.
