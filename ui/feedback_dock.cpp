@@ -305,7 +305,8 @@ void FeedbackDock::showSuggestions(const std::vector<SuggestionRow>& rows, const
     if (!reason.isEmpty()) reason[0] = reason[0].toUpper();
     // The paper's operator name, and what it asks in plain words ("turn more to the left").
     const QString plain = itemPurpose(r.item);
-    const QString text = QString("%1%2\n→ %3, steps %4–%5")
+    // The step range is not broken at its dash (no-break space, word joiner).
+    const QString text = QString("%1%2\n→ %3, steps\u00a0%4–\u2060%5")
                              .arg(r.applied ? tr("✓ applied: ") : QString(), reason,
                                   plain.isEmpty() ? itemText(r.item) : itemText(r.item) + " (" + plain + ")")
                              .arg(r.item.first)

@@ -2,6 +2,7 @@
 
 #include <QListWidget>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QVBoxLayout>
 
 #include "sim/live_practice.h"
@@ -35,10 +36,14 @@ HistoryDock::HistoryDock(QWidget* parent) : QDockWidget(tr("Run history"), paren
 }
 
 namespace {
-// A line as the list wraps it: a speed and its unit stay together ("0.80 m/" and "s" were
-// broken over two lines in a narrow dock): a no-break space before the unit, a word joiner
-// after its slash.
-QString shown(QString text) { return text.replace(" m/s", QString(QChar(0x00A0)) + "m/" + QChar(0x2060) + "s"); }
+// A line as the list wraps it: a number stays with the word after it ("· 1" and "feedback
+// item" were broken over two lines in a narrow dock), and a speed with its unit ("0.80 m/"
+// and "s"): no-break spaces after numbers, a word joiner after the unit's slash.
+QString shown(QString text) {
+  static const QRegularExpression number_space("(\\d) ");
+  text.replace(number_space, QString("\\1") + QChar(0x00A0));
+  return text.replace("m/s", "m/" + QString(QChar(0x2060)) + "s");
+}
 }  // namespace
 
 QString HistoryDock::describe(const core::RunRecord& r) {

@@ -27,12 +27,14 @@ class HistoryDockTest : public QObject {
     QVERIFY(ui::HistoryDock::describe(off).endsWith("· 2 feedback items"));
   }
 
-  // However narrow the dock, a line never breaks a speed from its unit or inside "m/s".
+  // However narrow the dock, a line never breaks a number from the word after it ("1 feedback
+  // item", "0.80 m/s") or inside "m/s".
   void aSpeedAndItsUnitStayOnOneLine() {
     core::History h;
     core::RunRecord r;
     r.id = 27, r.kind = core::RunKind::Practice, r.course = core::CourseId::region("left");
     r.outcome = core::Outcome::OffTrack, r.completion = 85, r.speed_mean = 0.8;
+    r.feedback.push_back({});
     h.runs.push_back(r);
     ui::HistoryDock dock;
     dock.refresh(h, 27);
@@ -50,7 +52,7 @@ class HistoryDockTest : public QObject {
       for (int i = 0; i + 1 < layout.lineCount(); ++i) {
         const QTextLine line = layout.lineAt(i);
         const QString head = text.left(line.textStart() + line.textLength()).trimmed(), tail = text.mid(line.textStart() + line.textLength());
-        QVERIFY2(!head.endsWith("m/") && !(head.endsWith("0.80") && tail.contains("m/")),
+        QVERIFY2(!head.endsWith("m/") && !head.back().isDigit(),
                  qPrintable(QString("at %1 px: \"%2\" | \"%3\"").arg(width).arg(head, tail)));
       }
     }
@@ -81,7 +83,7 @@ class HistoryDockTest : public QObject {
     dock.refresh(h, 40);
     QApplication::processEvents();
     QCOMPARE(list->verticalScrollBar()->value(), before);
-    QVERIFY(list->item(39)->text().endsWith("1 feedback item"));
+    QVERIFY(list->item(39)->text().replace(QChar(0x00A0), QChar(0x20)).endsWith("1 feedback item"));
     QCOMPARE(list->currentItem()->data(Qt::UserRole).toInt(), 40);
     core::RunRecord next;
     next.id = 41, next.kind = core::RunKind::Practice, next.course = core::CourseId::full();

@@ -95,10 +95,8 @@ class TeachingCommandsTest : public QObject {
     drive(w, 18);
     QTRY_VERIFY(w.commands()->demoPending());
     QVERIFY(w.demoBar()->askingToKeep());
-    // The v/ω plot followed the driving: one step per step driven, at the commanded speeds.
-    auto* plot = w.findChild<ui::SpeedPlot*>();
-    QVERIFY(plot);
-    QCOMPARE(plot->steps(), static_cast<int>(w.teleop()->episode()->trace().size()));
+    // The v/ω plot followed the driving: one step per step driven.
+    QCOMPARE(w.findChild<ui::SpeedPlot*>()->steps(), static_cast<int>(w.teleop()->episode()->trace().size()));
     QVERIFY2(w.demoBar()->text().contains("ended by you"), qPrintable(w.demoBar()->text()));
     // The camera showed what the robot saw as it was driven (not the previous run's replay).
     QVERIFY(w.teleop()->episode());
@@ -467,14 +465,12 @@ class TeachingCommandsTest : public QObject {
 
     // Credit over five robot steps and the first five the person drove adds the robot's five,
     // and says why the others add nothing.
-    const int first = static_cast<int>(taken) - 5, last = static_cast<int>(taken) + 4;
-    w.applyFeedback(core::FeedbackItem{first, last, true, -1, 0});
+    w.applyFeedback(core::FeedbackItem{static_cast<int>(taken) - 5, static_cast<int>(taken) + 4, true, -1, 0});
     w.waitIdle();
     QTRY_VERIFY(!w.busy());
     QCOMPARE(w.teaching().learner().dataset(1).size(), was.size() + driven.size() + 5);
-    QVERIFY2(w.statusBar()->currentMessage().contains("5 points") &&
-                 w.statusBar()->currentMessage().endsWith("; the 5 steps you drove are in the data already"),
-             qPrintable(w.statusBar()->currentMessage()));
+    const QString said = w.statusBar()->currentMessage();
+    QVERIFY2(said.contains("5 points") && said.endsWith("; the 5 steps you drove are in the data already"), qPrintable(said));
   }
 
   void aLivePracticeRunNobodyTookOverAddsNoData() {

@@ -1,0 +1,134 @@
+// The main window's session files (ui/main_window_files.cpp): opening another session, the
+// example (as a copy, or taught in the window when no file has it), File > New from any
+// folder, and the keyboard coming back to the window after a dialog.
+#include <QComboBox>
+#include <QDir>
+#include <QMessageBox>
+#include <QTimer>
+#include <nlohmann/json.hpp>
+
+#include "core/session.h"
+#include "ui/evaluate_view.h"
+#include "ui/playback_dock.h"
+#include "ui/recent_files.h"
+#include "ui/run_presenter.h"
+#include "ui_test.h"
+
+using namespace scaffold;
+using uitest::taught;
+using uitest::trackPath;
+
+class MainWindowFilesTest : public QObject {
+  Q_OBJECT
+ private slots:
+  void init() { uitest::freshSettings(); }
+
+  // Another session: its own latest run from its start to its end, no rows of the previous
+  // session's evaluations, the course it was taught on.
+  void openingASessionStartsAfresh() {
+    ui::MainWindow w(taught(), {});
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.setCourse(core::CourseId::region("straight"));
+    w.practice();
+    QVERIFY(w.evaluateView()->start(0, 2, 1));
+    w.evaluateView()->waitIdle();
+    QTRY_COMPARE(w.evaluateView()->rows().size(), std::size_t{1});
+    QVERIFY(w.showRunId(w.teaching().history().latestPractice()->id, 5));
+    auto other = taught();
+    other->practise(core::CourseId::region("right"), 77);
+    const QString path = QDir::temp().filePath("scaffold_ui_other.json");
+    core::saveSession(path.toStdString(), other->image());
+    QVERIFY(w.openSession(path));
+    const core::RunRecord* shown = w.presenter()->shownRun();
+    QVERIFY(shown);
+    QCOMPARE(shown->course, core::CourseId::region("right"));
+    auto* playback = w.findChild<ui::PlaybackDock*>();
+    QCOMPARE(playback->step(), static_cast<int>(shown->trace.size()) - 1);
+    QCOMPARE(w.evaluateView()->rows().size(), std::size_t{0});
+    QCOMPARE(w.findChild<QComboBox*>("CourseBox")->currentData().toString(), QString("right"));
+  }
+
+  // File > Open example: a taught session as an untitled copy; saving asks for a new name,
+  // and the saved session reopens as it was.
+  void theExampleOpensAsACopy() {
+    QVERIFY2(!ui::RecentFiles::examplePath().isEmpty(), "resources/sessions/example.json is missing: make example");
+    ui::MainWindow w(sim::Teaching::onTrack(trackPath()), {});
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.action(ui::Command::OpenExample)->isEnabled());
+    w.action(ui::Command::OpenExample)->trigger();
+    const core::History& h = w.teaching().history();
+    QVERIFY(std::count_if(h.runs.begin(), h.runs.end(), [](auto& r) { return r.kind == core::RunKind::Demo; }) >= 3);
+    QVERIFY(std::any_of(h.runs.begin(), h.runs.end(), [](auto& r) { return !r.feedback.empty(); }));
+    QVERIFY(h.latestPractice() && h.latestPractice()->feedback.empty());  // the newcomer's to correct
+    QVERIFY2(w.windowTitle().contains("example (a copy)"), qPrintable(w.windowTitle()));
+    QCOMPARE(w.presenter()->shownRun(), h.latestPractice());
+    const QString path = QDir::temp().filePath("scaffold_ui_example_copy.json");
+    QVERIFY(w.saveSessionTo(path));
+    QVERIFY(w.windowTitle().contains("scaffold_ui_example_copy.json"));
+    const auto runs = h.runs.size();
+    QVERIFY(w.openSession(path));
+    QCOMPARE(w.teaching().history().runs.size(), runs);
+  }
+
+  // With no example file beside the binary (a copy of it run from elsewhere), Open example
+  // still opens it: the same session, taught in the window by the same teacher and seed.
+  void theExampleIsMadeWhenNoFileHasIt() {
+    ui::MainWindow w(sim::Teaching::onTrack(trackPath()), {});
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.action(ui::Command::OpenExample)->isEnabled());
+    QVERIFY(w.openExample(QString()));
+    const core::Session made = w.teaching().image();
+    const core::Session built = core::loadSession(ui::RecentFiles::examplePath().toStdString());
+    QCOMPARE(made.history.size(), built.history.size());
+    QCOMPARE(w.teaching().learner().totalPoints(), core::learnerOf(built).totalPoints());
+    QCOMPARE(QString::fromStdString(core::sessionToText(made)), QString::fromStdString(core::sessionToText(built)));
+    QVERIFY2(w.windowTitle().contains("example (a copy)"), qPrintable(w.windowTitle()));
+  }
+
+  // File > New from a folder other than the repository's: the new session is on the track of
+  // the one before (the example names its track by a relative file name), with no file to
+  // open and so nothing to fail.
+  void newStartsOnTheSameTrackFromAnyFolder() {
+    ui::MainWindow w(sim::Teaching::open(ui::RecentFiles::examplePath().toStdString()), {});
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    const nlohmann::json track = w.teaching().arena().track().json();
+    const QString before = QDir::currentPath();
+    QVERIFY(QDir::setCurrent(QDir::tempPath()));
+    // A warning, if one comes up, is read and closed (the watcher ends with the test).
+    QString warned;
+    QTimer watch;
+    connect(&watch, &QTimer::timeout, [&] {
+      for (QWidget* top : QApplication::topLevelWidgets())
+        if (auto* box = qobject_cast<QMessageBox*>(top); box && box->isVisible()) warned = box->text(), box->close();
+    });
+    watch.start(100);
+    w.action(ui::Command::New)->trigger();
+    QDir::setCurrent(before);
+    QVERIFY2(warned.isEmpty(), qPrintable(warned));
+    QCOMPARE(w.teaching().history().runs.size(), std::size_t{0});  // the undo stack was clean: no question
+    QVERIFY(w.teaching().arena().track().json() == track);
+  }
+
+  // With no window manager to give it back (as here, under Xvfb), the keyboard focus went
+  // nowhere when a modal dialog closed, so the next keys (arrows, Ctrl+P) did nothing. The
+  // window takes it back when a dialog stops blocking it.
+  void theWindowHasTheKeysAgainAfterADialog() {
+    ui::MainWindow w(sim::Teaching::onTrack(trackPath()), {});
+    w.show();
+    w.activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(&w));
+    QTimer::singleShot(300, [] {
+      if (QWidget* m = QApplication::activeModalWidget()) m->close();
+    });
+    QMessageBox::information(&w, "A dialog", "Closed by the test.");
+    QTRY_VERIFY(QApplication::activeWindow() == &w);
+    QTRY_VERIFY(w.isActiveWindow());
+  }
+};
+
+static uitest::Register<MainWindowFilesTest> registered_main_window_files("main_window_files");
+#include "main_window_files_test.moc"
