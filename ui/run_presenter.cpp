@@ -1,6 +1,7 @@
 #include "ui/run_presenter.h"
 
 #include <QDockWidget>
+#include <QTimer>
 #include <algorithm>
 
 #include "core/operators.h"
@@ -326,6 +327,9 @@ void RunPresenter::beginDemo(const core::CourseId& c, bool live) {
   w_.view->setFollowing(true);
   w_.view->setFocus();
   updatePreview();
+  // A dock left scrolled down (to suggestions now gone) shows its first line: what the palette
+  // waits for. Once laid out, as the suggestions' rows leave it shorter.
+  QTimer::singleShot(0, w_.feedback, [f = w_.feedback] { f->showPalette(); });
 }
 
 void RunPresenter::demoStepped(const sim::Episode& e) {

@@ -204,6 +204,15 @@ class RunPresenterTest : public QObject {
     w.presenter()->select(5, 40);
     QTRY_VERIFY(inView(ops));
     QVERIFY(inView(w.feedbackDock()->findChild<QLabel*>("SegmentText")));
+    // The same when a demonstration begins: the dock's first line says the palette waits.
+    w.presenter()->select(-1, -1);
+    QTest::qWait(100);
+    scroll->verticalScrollBar()->setValue(scroll->verticalScrollBar()->maximum());
+    QApplication::processEvents();
+    QVERIFY(!inView(w.feedbackDock()->findChild<QLabel*>("SegmentText")));
+    w.action(ui::Command::Demonstrate)->trigger();
+    QTRY_VERIFY(inView(w.feedbackDock()->findChild<QLabel*>("SegmentText")));
+    QVERIFY2(w.feedbackDock()->segmentText().startsWith("Demonstrating"), qPrintable(w.feedbackDock()->segmentText()));
   }
 
   // The scripted teacher's suggestions on the example's last run: each with its reason,
