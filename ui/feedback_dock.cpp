@@ -267,7 +267,6 @@ void FeedbackDock::showNoSelection(const QString& hint) {
   preview_->hide();
 }
 
-
 QString FeedbackDock::segmentText() const { return selection_->text(); }
 
 void FeedbackDock::showSegment(const core::RunRecord& r, int first, int last, const sim::CorrectionPreview* p,
@@ -341,10 +340,8 @@ void FeedbackDock::scrollTo(QWidget* w, int margin) {
 // As tall as its rows (up to 260 px), so the hint stays close under them; the rows wrap at
 // the list's width, so this is measured once the list is shown and laid out.
 void FeedbackDock::fitSuggestionList() {
-  // The item's text wrapped at the viewport's width (less the item's margins, ~8 px): the
-  // view's own sizeHintForRow does not wrap.
-  // Each row is given that height: the view measures rows once, at the width it had then, and
-  // does not measure them again when the dock's scroll bar narrows it (the last lines were cut).
+  // Each row is given the height of its text wrapped at the row's width less the item's margins
+  // (~8 px): the view's own measure wrapped at another width and then cut the last line.
   const QFontMetrics fm = suggestions_->fontMetrics();
   const int row_w = std::max(68, suggestions_->viewport()->width() - 2 * suggestions_->spacing());
   const int wrap = row_w - 8;

@@ -174,11 +174,11 @@ void RunPresenter::select(int first, int last) {
   w_.view->setSelection(first, last);
   w_.playback->plot()->setSelection(first, last);
   updatePreview();
-  // Replaces what the status bar said before (e.g. the practice run's outcome), which no
-  // longer describes what the user is doing.
   // A short Feedback dock left scrolled down (to the suggestions) shows the segment's line and
   // the palette the selection is for.
   if (first >= 0) w_.feedback->showPalette();
+  // Replaces what the status bar said before (e.g. the practice run's outcome), which no
+  // longer describes what the user is doing.
   if (first >= 0)
     emit message((first == last ? tr("Step %1 selected").arg(first) : tr("Steps %1–%2 selected").arg(first).arg(last)) +
                      tr(" (%1 s): choose a correction, then Apply (Return).")

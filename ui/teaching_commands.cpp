@@ -150,6 +150,10 @@ void TeachingCommands::demoProgress() {
   }
 }
 
+QString TeachingCommands::demoName() const {
+  return take_over_.isEmpty() ? tr("demonstration") : tr("take-over %1").arg(take_over_);
+}
+
 void TeachingCommands::finishDemo() {
   if (p_.teleop->practising()) return finishLive();
   const sim::Episode& e = *p_.teleop->episode();
@@ -164,19 +168,14 @@ void TeachingCommands::finishDemo() {
   }
   pending_ = true;
   const sim::Metrics m = e.metrics();
-  if (!take_over_.isEmpty())
-    // A take-over drives the selected stretch, not the course: its end is the stretch's.
-    p_.demo_bar->showEnded(tr("The take-over %1 %2 after %3 (%4 s, %5% of the stretch). Keep it in the data?")
-                               .arg(take_over_,
-                                    e.outcome() == core::Outcome::Success ? tr("reached the stretch's end") : outcomeText(e.outcome()),
-                                    stepsText(m.steps))
-                               .arg(m.time, 0, 'f', 1)
-                               .arg(m.completion, 0, 'f', 0));
-  else
-    p_.demo_bar->showEnded(tr("The demonstration %1 after %2 (%3 s, %4% of the course). Keep it in the data?")
-                               .arg(outcomeText(e.outcome()), stepsText(m.steps))
-                               .arg(m.time, 0, 'f', 1)
-                               .arg(m.completion, 0, 'f', 0));
+  // A take-over drives the selected stretch, not the course: its end is the stretch's.
+  const bool stretch = !take_over_.isEmpty();
+  const QString ended = stretch && e.outcome() == core::Outcome::Success ? tr("reached the stretch's end") : outcomeText(e.outcome());
+  p_.demo_bar->showEnded(tr("The %1 %2 after %3 (%4 s, %5% of the %6). Keep it in the data?")
+                             .arg(demoName(), ended, stepsText(m.steps))
+                             .arg(m.time, 0, 'f', 1)
+                             .arg(m.completion, 0, 'f', 0)
+                             .arg(stretch ? tr("stretch") : tr("course")));
   emit demoChanged();
 }
 
@@ -193,8 +192,8 @@ void TeachingCommands::keepDemo() {
   const std::size_t n = std::accumulate(added.begin(), added.end(), std::size_t{0});
   p_.shown->endDemo(&kept);
   emit demoChanged();
-  const QString what = take_over_.isEmpty() ? tr("the demonstration") : tr("the take-over %1").arg(take_over_);
-  rederive(tr("Demonstration"), std::move(before), shown_before, kept.id, [n, what] { return tr("Kept %1: %2 points.").arg(what).arg(n); });
+  rederive(tr("Demonstration"), std::move(before), shown_before, kept.id,
+           [n, what = demoName()] { return tr("Kept the %1: %2 points.").arg(what).arg(n); });
 }
 
 void TeachingCommands::discardDemo() {
@@ -301,11 +300,10 @@ void TeachingCommands::applyFeedback(const core::FeedbackItem& item) {
   // On the full track the points are routed to the selected primitive or its feedback set
   // (docs/teacher.md); short enough for the status bar of a 900 px window with four datasets.
   const QString routed = r->course == core::CourseId::full() ? tr(" routed") : QString();
-  // Steps the person drove (a take-over) are in the data already, as they were driven: feedback
-  // adds nothing for them, which the count alone left unexplained.
-  int driven = 0;
-  for (int i = item.first; i <= item.last && i < static_cast<int>(r->trace.size()); ++i)
-    driven += r->trace[static_cast<std::size_t>(i)].selected < 0;
+  // The learner adds a point for every step a policy drove; the steps it left out are the ones
+  // the person drove (a take-over), in the data already as driven. Said, since the count alone
+  // left it unexplained.
+  const int driven = item.last - item.first + 1 - static_cast<int>(total);
   const QString skipped = driven == 0 ? QString()
                                       : tr("; the %1 you drove %2 in the data already")
                                             .arg(stepsText(driven), driven == 1 ? tr("is") : tr("are"));

@@ -68,6 +68,7 @@ class TeachingCommands : public QObject {
  private:
   void demoProgress();
   void finishDemo();
+  QString demoName() const;  // "demonstration", or "take-over at step N of run #M"
   void finishLive();
   void liveProgress();
   void controlChanged(bool person);
