@@ -30,6 +30,7 @@ Learner::Learner(std::vector<std::string> primitives, LearnerConfig cfg)
   lwl_.resize(2 * n);
   support_.resize(2 * n);
   select_Z_.resize(2 * n);
+  sorted_.resize(2 * n);
   // Empty models are what empty datasets derive: nothing is stale yet.
   stale_.assign(2 * n, 0);
   for (auto& s : support_) s = fitSupport({}, cfg_.support);
@@ -279,6 +280,7 @@ void Learner::rederive(std::size_t u, const TaskControl& control, double& budget
   lwl_[u].build(d, b.s);
   support_[u] = fitSupport(nearestNeighbourDistances(lwl_[u].observations(), b.s), cfg_.support);
   select_Z_[u] = lwl_[u].observations();
+  sorted_[u] = SortedRows(select_Z_[u], SortedRows::narrowestColumn(select_Z_[u], select_bw_.s));
   stale_[u] = 0;
 }
 
@@ -294,6 +296,11 @@ void Learner::rederiveSelection(const TaskControl& control, double& budget) {
     b.tuned_at = totalPoints();
     budget -= st.work;
     if (st.budget_hit) budget_cut_.push_back(kScaffoldPolicyName);
+  }
+  // The sorted column was chosen under the metric before; a new one may narrow more.
+  for (std::size_t u = 0; u < select_Z_.size(); ++u) {
+    const int c = SortedRows::narrowestColumn(select_Z_[u], b.s);
+    if (c != sorted_[u].column()) sorted_[u] = SortedRows(select_Z_[u], c);
   }
   selection_stale_ = false;
 }
@@ -320,7 +327,12 @@ int Learner::select(const Obs& z, std::vector<double>* log_weights, SelectionHin
   std::vector<const ObsMatrix*> ptrs;
   ptrs.reserve(select_Z_.size());
   for (const auto& m : select_Z_) ptrs.push_back(&m);
-  return selectDataset(ptrs, z, select_bw_.s, cfg_.k_select, log_weights, hint);
+  std::vector<const SortedRows*> sorted;
+  if (hint) {
+    sorted.reserve(sorted_.size());
+    for (const auto& r : sorted_) sorted.push_back(&r);
+  }
+  return selectDataset(ptrs, z, select_bw_.s, cfg_.k_select, log_weights, hint, hint ? &sorted : nullptr);
 }
 
 PolicyOutput Learner::scaffold(const Obs& z, SelectionHint* hint) const {

@@ -170,6 +170,7 @@ class Learner {
   std::vector<LwlModel> lwl_;
   std::vector<SupportModel> support_;
   std::vector<ObsMatrix> select_Z_;  // observations per dataset, for selection
+  std::vector<SortedRows> sorted_;   // the same sorted by a column, for hinted selection
   std::vector<char> stale_;          // per dataset policy
   bool selection_stale_ = false;
   std::vector<std::string> budget_cut_;

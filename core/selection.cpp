@@ -46,12 +46,29 @@ double selectionLogWeight(const ObsMatrix& Z, const Obs& z, const InvBandwidth& 
 }
 
 namespace {
+// The k smallest distances from z to the rows of Z below `bound` (finite), by a window of
+// sorted's rows: every row below the bound lies in it. false when fewer than k lie below it.
+bool smallestInWindow(const SortedRows& sorted, const Obs& z, const InvBandwidth& s, int k, double bound, double* best,
+                      std::vector<std::size_t>& rows) {
+  const int c = sorted.column();
+  const auto [lo, hi] = sorted.window(z[c], s[c], bound);
+  std::size_t found[64];
+  const int m = kernel::smallestK(sorted.columns(lo, hi), z.data(), s.data(), k, best, 0, 0, bound, found);
+  // Had fewer than k window rows been below the bound, the kernel searched the window again
+  // without it, and its k-th smallest is then at or above the bound.
+  if (m < k || !(best[m - 1] < bound)) return false;
+  rows.resize(static_cast<std::size_t>(m));
+  for (int j = 0; j < m; ++j) rows[static_cast<std::size_t>(j)] = sorted.storedRow(lo + found[j]);
+  return true;
+}
+
 // selectionLogWeight, starting from the rows a previous query found nearest (rows), which it
 // then replaces with this query's. Their distances, computed here in another order than the
 // kernel's, are within a relative 1e-15 of its values; the bound's 1e-9 margin keeps every one
 // of them below it, so at least k rows lie under the bound whenever k distinct rows are
 // hinted (otherwise the kernel searches again without the bound).
-double hintedLogWeight(const ObsMatrix& Z, const Obs& z, const InvBandwidth& s, int k, std::vector<std::size_t>& rows) {
+double hintedLogWeight(const ObsMatrix& Z, const SortedRows* sorted, const Obs& z, const InvBandwidth& s, int k,
+                       std::vector<std::size_t>& rows) {
   const auto n = static_cast<std::size_t>(Z.rows());
   double bound = std::numeric_limits<double>::infinity();
   if (static_cast<int>(rows.size()) == k) {
@@ -71,6 +88,9 @@ double hintedLogWeight(const ObsMatrix& Z, const Obs& z, const InvBandwidth& s, 
     bound = std::nextafter(worst * (1 + 1e-9), std::numeric_limits<double>::infinity());
   }
   double best[64];
+  if (sorted && sorted->column() >= 0 && sorted->rows() == n && s[sorted->column()] > 0 && bound < HUGE_VAL &&
+      smallestInWindow(*sorted, z, s, k, bound, best, rows))
+    return logSumExpSorted(best, static_cast<int>(rows.size()));
   std::size_t found[64];
   const int m = kernel::smallestK(columnsOf(Z, nullptr), z.data(), s.data(), k, best, 0, 0, bound, found);
   rows.assign(found, found + m);
@@ -79,14 +99,15 @@ double hintedLogWeight(const ObsMatrix& Z, const Obs& z, const InvBandwidth& s, 
 }  // namespace
 
 int selectDataset(const std::vector<const ObsMatrix*>& datasets, const Obs& z, const InvBandwidth& s, int k,
-                  std::vector<double>* log_weights, SelectionHint* hint) {
+                  std::vector<double>* log_weights, SelectionHint* hint, const std::vector<const SortedRows*>* sorted) {
   int best = -1;
   double best_w = -std::numeric_limits<double>::infinity();
   if (log_weights) log_weights->assign(datasets.size(), -std::numeric_limits<double>::infinity());
   if (hint) hint->rows.resize(datasets.size());
   for (std::size_t j = 0; j < datasets.size(); ++j) {
     if (!datasets[j] || datasets[j]->rows() == 0) continue;
-    const double w = hint ? hintedLogWeight(*datasets[j], z, s, std::clamp(k, 1, 64), hint->rows[j])
+    const SortedRows* sj = sorted && j < sorted->size() ? (*sorted)[j] : nullptr;
+    const double w = hint ? hintedLogWeight(*datasets[j], sj, z, s, std::clamp(k, 1, 64), hint->rows[j])
                           : selectionLogWeight(*datasets[j], z, s, k);
     if (log_weights) (*log_weights)[j] = w;
     if (best < 0 || w > best_w) best_w = w, best = static_cast<int>(j);

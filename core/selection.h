@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "core/lwl.h"
+#include "core/sorted_rows.h"
 
 namespace scaffold::core {
 
@@ -21,9 +22,13 @@ struct SelectionHint {
 };
 
 // Index of the dataset with the largest weight; empty datasets are never chosen; -1 if all empty.
-// Ties go to the lower index.
+// Ties go to the lower index. sorted (optional, one per dataset, null entries allowed): each
+// dataset's rows sorted by a column, which a hinted search narrows to a window of; like the
+// hint, it changes the work, never the result. A sorted copy with another row count than its
+// dataset is not used.
 int selectDataset(const std::vector<const ObsMatrix*>& datasets, const Obs& z, const InvBandwidth& s, int k,
-                  std::vector<double>* log_weights = nullptr, SelectionHint* hint = nullptr);
+                  std::vector<double>* log_weights = nullptr, SelectionHint* hint = nullptr,
+                  const std::vector<const SortedRows*>* sorted = nullptr);
 
 // Routing of one feedback-corrected point, for N primitives (datasets 0..N-1 primitive,
 // N..2N-1 feedback). Phase 1 always returns `selected`. In phase 2 a point predicted by

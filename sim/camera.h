@@ -8,6 +8,7 @@
 // Frames: robot frame x forward, y left, metres. Image: u right, v down, pixels.
 #pragma once
 #include <opencv2/core.hpp>
+#include <cstdint>
 #include <vector>
 
 #include "sim/rng.h"
@@ -52,12 +53,13 @@ class Camera {
  private:
   CameraConfig cfg_;
   cv::Matx33d H_, Hinv_;
-  // Visible border points in the world frame with a uniform grid for range queries.
-  std::vector<cv::Point2d> pts_;
-  std::vector<BorderSide> pts_side_;
-  double cell_ = 1.0, gx0_ = 0, gy0_ = 0;
+  // Visible border points in the world frame (m), sorted by the cell of a uniform grid for range
+  // queries: the points of cell c are [cell_start_[c], cell_start_[c + 1]), in border order.
+  std::vector<double> px_, py_;
+  std::vector<BorderSide> pside_;
+  double cell_ = 1.0, gx0_ = 0, gy0_ = 0;  // m
   int gw_ = 0, gh_ = 0;
-  std::vector<std::vector<int>> grid_;
+  std::vector<std::uint32_t> cell_start_;
 };
 
 }  // namespace scaffold::sim

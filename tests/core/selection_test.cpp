@@ -60,8 +60,9 @@ TEST(Selection, AllEmptyGivesMinusOne) {
 TEST(Selection, AHintChangesNothingButKeepsTheNearestRows) {
   // Queries along a path through datasets laid out as laps: with a hint carried from query to
   // query (and with a stale one: rows of another dataset, rows beyond the end) the selection
-  // and every log weight are the same, to the bit, as without; the hint then holds the k
-  // nearest rows of each dataset.
+  // and every log weight are the same, to the bit, as without, also when the hinted search
+  // looks only at a window of the rows sorted by a column; the hint then holds the k nearest
+  // rows of each dataset.
   std::mt19937 g(5);
   std::normal_distribution<double> n(0, 0.05);
   std::vector<ObsMatrix> sets;
@@ -76,7 +77,11 @@ TEST(Selection, AHintChangesNothingButKeepsTheNearestRows) {
   }
   std::vector<const ObsMatrix*> ptrs = {&sets[0], &sets[1], &sets[2]};
   const InvBandwidth s = InvBandwidth::Constant(4.0);
-  SelectionHint carried, stale;
+  // Sorted copies by another column each; the third dataset's is of another dataset (its row
+  // count differs), which selection must not use.
+  const std::vector<SortedRows> sorted_rows = {SortedRows(sets[0], 1), SortedRows(sets[1], 3), SortedRows(sets[0], 0)};
+  const std::vector<const SortedRows*> sorted = {&sorted_rows[0], &sorted_rows[1], &sorted_rows[2]};
+  SelectionHint carried, stale, windowed;
   stale.rows = {{1, 2, 3, 4, 5}, {999999, 0, 1, 2, 3}, {7}};
   int changes = 0, last = -1;
   for (int step = 0; step < 400; ++step) {
@@ -87,11 +92,16 @@ TEST(Selection, AHintChangesNothingButKeepsTheNearestRows) {
     const int b = selectDataset(ptrs, z, s, 5, &hinted, &carried);
     SelectionHint st = stale;
     const int c = selectDataset(ptrs, z, s, 5, &from_stale, &st);
+    std::vector<double> in_window;
+    const int d = selectDataset(ptrs, z, s, 5, &in_window, &windowed, &sorted);
     ASSERT_EQ(a, b);
     ASSERT_EQ(a, c);
+    ASSERT_EQ(a, d);
+    ASSERT_EQ(carried.rows, windowed.rows) << "step " << step;  // stored rows, not sorted ones
     for (std::size_t j = 0; j < ptrs.size(); ++j) {
       ASSERT_EQ(std::bit_cast<std::uint64_t>(plain[j]), std::bit_cast<std::uint64_t>(hinted[j])) << "step " << step;
       ASSERT_EQ(std::bit_cast<std::uint64_t>(plain[j]), std::bit_cast<std::uint64_t>(from_stale[j])) << "step " << step;
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(plain[j]), std::bit_cast<std::uint64_t>(in_window[j])) << "step " << step;
       // The hint's rows are 5 distinct rows whose kernel values sum to the weight.
       ASSERT_EQ(carried.rows[j].size(), 5u);
       double sum = 0;
