@@ -180,6 +180,7 @@ class Root final : public JsonHandler {
 };
 
 void checkFormatAndVersion(const Node& n) {
+  if (!n.raw().contains("format")) n.fail("not a Scaffold session (it has no \"format\": \"scaffold-session\")");
   if (n.at("format").string() != "scaffold-session")
     n.at("format").fail("not a Scaffold session (expected \"scaffold-session\")");
   const Node v = n.at("version");
@@ -300,12 +301,15 @@ Session read(Input&& in, std::size_t bytes, const SessionLimits& lim, const std:
     // than 64 MiB would double the cost of refusing a large file.
     if (root.finished() || bytes > (std::size_t(64) << 20)) throw;
     Peek p;
+    bool whole = false;  // the peek read the whole file: what it did not find is not there
     try {
       peek(p);
+      whole = true;
     } catch (const LoadError&) {
     } catch (const PeekDone&) {
     }
-    if (p.meta.contains("format") && p.meta.contains("version")) checkFormatAndVersion(Node(p.meta, ""));
+    if ((p.meta.contains("format") && p.meta.contains("version")) || (whole && !p.meta.contains("format")))
+      checkFormatAndVersion(Node(p.meta, ""));
     throw;
   }
   return root.take();

@@ -15,8 +15,8 @@ core::Session teachExample(const Track& track, const std::string& track_file, co
   const auto say = [&](const core::RunRecord& r, std::size_t items) {
     if (!progress) return;
     char buf[160];
-    std::snprintf(buf, sizeof buf, "#%d %s %s: %s, %.0f%%, %zu feedback items", r.id, core::runKindName(r.kind).c_str(),
-                  r.course.name().c_str(), core::outcomeName(r.outcome).c_str(), r.completion, items);
+    std::snprintf(buf, sizeof buf, "#%d %s %s: %s, %.0f%%, %zu feedback item%s", r.id, core::runKindName(r.kind).c_str(),
+                  r.course.name().c_str(), core::outcomeName(r.outcome).c_str(), r.completion, items, items == 1 ? "" : "s");
     progress(buf);
   };
   const auto& prims = t.learner().primitives();

@@ -212,7 +212,7 @@ void MainWindow::buildDocks() {
 void MainWindow::connectCommands() {
   auto on = [this](Command c, auto slot) { connect(action(c), &QAction::triggered, this, slot); };
   on(Command::New, [this] {
-    if (!confirmDiscard()) return;
+    if (!confirmDiscard(tr("start a new session"))) return;
     // The track the session carries, not its file read again: the file may have moved, or be
     // named relative to wherever the session was made (the example names the shipped track
     // "resources/tracks/paper.json"), and a new session on the same track needs neither.
@@ -224,7 +224,7 @@ void MainWindow::connectCommands() {
     if (!p.isEmpty()) openSession(p, true);
   });
   on(Command::OpenExample, [this] {
-    if (confirmDiscard()) openExample();
+    if (confirmDiscard(tr("open the example"))) openExample();
   });
   on(Command::Save, [this] { save(); });
   on(Command::SaveAs, [this] {
@@ -309,7 +309,12 @@ void MainWindow::connectCommands() {
   connect(shown_, &RunPresenter::message, this, show);
   connect(commands_, &TeachingCommands::message, this, show);
   connect(commands_, &TeachingCommands::restored, this, &MainWindow::refreshAll);
-  connect(history_, &HistoryDock::runChosen, this, [this](int id) { shown_->show(t_->history().find(id)); });
+  connect(history_, &HistoryDock::runChosen, this, [this](int id) {
+    // A message about the run shown before ("Practice run #28 is shown: ...") would now
+    // describe the wrong run.
+    if (!shown_->shownRun() || shown_->shownRun()->id != id) statusBar()->clearMessage();
+    shown_->show(t_->history().find(id));
+  });
   connect(history_, &HistoryDock::deleteRequested, commands_, &TeachingCommands::deleteDemonstration);
 }
 

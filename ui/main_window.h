@@ -103,7 +103,9 @@ class MainWindow : public QMainWindow {
   void refreshAll();
   void updateTitle();
   void updateSupportMap();
-  bool confirmDiscard();
+  // Asks about unsaved work before the window will `going` ("quit", "open another session"):
+  // true to go on.
+  bool confirmDiscard(const QString& going);
   bool save();
   void setBusy(bool busy);
   void updateActions();  // what can be done now: busy, demonstrating, a demonstration to keep

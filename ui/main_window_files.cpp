@@ -75,7 +75,7 @@ bool MainWindow::openSession(const QString& p, bool confirm_discard) {
     return false;
   }
   // Asked only once the file is known to open: a broken file never costs the current work.
-  if (confirm_discard && !confirmDiscard()) return false;
+  if (confirm_discard && !confirmDiscard(tr("open another session"))) return false;
   setTeaching(std::move(t), p);
   showOpened(p);
   return true;
@@ -157,14 +157,20 @@ void MainWindow::updateTitle() {
   setWindowModified(!undo_.isClean());
 }
 
-bool MainWindow::confirmDiscard() {
+bool MainWindow::confirmDiscard(const QString& going) {
   // A demonstration or live practice run being driven, or a demonstration not yet kept, is not
-  // in the session: saving cannot keep it, so it is named on its own.
+  // in the session: saving cannot keep it, so it is named on its own, with what keeps it.
   const bool driving = commands_->demonstrating();
   if (undo_.isClean() && !driving) return true;
-  const QString what = !driving                      ? QString()
-                       : commands_->practisingLive() ? tr("The live practice run has not ended: it would be lost.")
-                                                     : tr("The demonstration has not been kept: it would be lost.");
+  const QString name = commands_->demoName();
+  const QString what =
+      !driving                      ? QString()
+      : commands_->practisingLive() ? tr("The live practice run has not ended: if you %1 now, it is lost.").arg(going)
+      : commands_->demoPending()
+          ? tr("The %1 has ended but has not been kept: if you %2 now, it is lost. To keep it, choose Cancel, "
+               "then Keep (Ctrl+K).").arg(name, going)
+          : tr("The %1 is still being driven: if you %2 now, it is lost. To keep it, choose Cancel, end it (Esc), "
+               "then Keep (Ctrl+K).").arg(name, going);
   if (undo_.isClean()) {
     const auto b = QMessageBox::question(this, tr("Unsaved work"), what, QMessageBox::Discard | QMessageBox::Cancel,
                                          QMessageBox::Cancel);
@@ -192,7 +198,7 @@ bool MainWindow::event(QEvent* e) {
 
 void MainWindow::closeEvent(QCloseEvent* e) {
   if (busy()) waitIdle();
-  if (!confirmDiscard()) return e->ignore();
+  if (!confirmDiscard(tr("quit"))) return e->ignore();
   QSettings s;
   s.setValue(layoutKey("geometry"), saveGeometry());
   s.setValue(layoutKey("state"), saveState(kLayoutVersion));

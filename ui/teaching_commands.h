@@ -43,6 +43,7 @@ class TeachingCommands : public QObject {
   bool practisingLive() const;  // a live practice run is being driven
   QString finishFirst() const;   // what to do before another step, while demonstrating()
   bool demoPending() const { return pending_; }
+  QString demoName() const;  // "demonstration", or "take-over at step N of run #M"
 
   void demonstrate();  // starts teleoperation on the chosen course (it waits for the first arrow key)
   // Starts teleoperation of steps first..last of `run` from where the robot was at `first`.
@@ -68,7 +69,6 @@ class TeachingCommands : public QObject {
  private:
   void demoProgress();
   void finishDemo();
-  QString demoName() const;  // "demonstration", or "take-over at step N of run #M"
   void finishLive();
   void liveProgress();
   void controlChanged(bool person);

@@ -74,6 +74,18 @@ TEST(SessionRead, VersionsAndOtherFiles) {
   EXPECT_NE(error(j).find("/version: written by a newer Scaffold"), std::string::npos) << error(j);
   const json track = {{"format", "scaffold-track"}, {"version", 1}, {"segments", json::array()}};
   EXPECT_EQ(error(track), "/format: not a Scaffold session (expected \"scaffold-session\")");
+  // JSON of another kind with no "format" at all is said to be no session, also when one of
+  // its members would fail first.
+  const std::string no_session = "/: not a Scaffold session (it has no \"format\": \"scaffold-session\")";
+  EXPECT_EQ(error(json{{"foo", 1}}), no_session);
+  EXPECT_EQ(error(json{{"datasets", "x"}, {"foo", 1}}), no_session);
+  // A session that lost its "format" is not one either; one with it keeps its own error.
+  j = good();
+  j.erase("format");
+  EXPECT_EQ(error(j), no_session);
+  j = good();
+  j["datasets"] = "x";
+  EXPECT_NE(error(j).find("/datasets"), std::string::npos) << error(j);
 }
 
 TEST(SessionRead, ValuesOutsideTheSharedRangesAreRefused) {

@@ -76,8 +76,21 @@ TEST(Example, WithoutRegionPracticeTheFullTrackStillRuns) {
 }
 
 TEST(Example, TheDefaultExampleHasItsShapeAndOpens) {
-  const core::Session s = sim::teachExample(paper(), "resources/tracks/paper.json");
+  std::vector<std::string> said;
+  const core::Session s = sim::teachExample(paper(), "resources/tracks/paper.json", {},
+                                            [&](const std::string& line) { said.push_back(line); });
   expectShape(s, sim::ExampleConfig{});
+  // Its progress lines count items in words: "1 feedback item", "0 feedback items".
+  ASSERT_EQ(said.size(), s.history.size());  // a line per run
+  const auto endsWith = [](const std::string& a, const std::string& b) {
+    return a.size() >= b.size() && a.compare(a.size() - b.size(), b.size(), b) == 0;
+  };
+  int singular = 0;
+  for (const std::string& line : said) {
+    EXPECT_FALSE(endsWith(line, " 1 feedback items")) << line;
+    singular += endsWith(line, ", 1 feedback item");
+  }
+  EXPECT_GT(singular, 0);
   // It opens as a teaching session, its policies derivable.
   const std::string path = ::testing::TempDir() + "scaffold_example_test.json";
   core::saveSession(path, s);

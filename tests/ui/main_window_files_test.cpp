@@ -4,12 +4,18 @@
 #include <QComboBox>
 #include <QDir>
 #include <QMessageBox>
+#include <QPushButton>
+#include <QStatusBar>
 #include <QTimer>
 #include <nlohmann/json.hpp>
 
 #include "core/session.h"
 #include "ui/evaluate_view.h"
+#include "ui/history_dock.h"
 #include "ui/playback_dock.h"
+#include "ui/teaching_commands.h"
+#include "ui/teleop_loop.h"
+#include "ui/world_view.h"
 #include "ui/recent_files.h"
 #include "ui/run_presenter.h"
 #include "ui_test.h"
@@ -47,6 +53,65 @@ class MainWindowFilesTest : public QObject {
     QCOMPARE(playback->step(), static_cast<int>(shown->trace.size()) - 1);
     QCOMPARE(w.evaluateView()->rows().size(), std::size_t{0});
     QCOMPARE(w.findChild<QComboBox*>("CourseBox")->currentData().toString(), QString("right"));
+  }
+
+  // The message naming the run shown on opening goes when another run is chosen in the history.
+  void choosingAnotherRunClearsTheOpeningMessage() {
+    ui::MainWindow w(sim::Teaching::onTrack(trackPath()), {});
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    auto t = taught();
+    t->practise(core::CourseId::region("straight"), 5);
+    const QString path = QDir::temp().filePath("scaffold_ui_status.json");
+    core::saveSession(path.toStdString(), t->image());
+    QVERIFY(w.openSession(path));
+    const int latest = w.teaching().history().latestPractice()->id;
+    QVERIFY2(w.statusBar()->currentMessage().contains(QString("Practice run #%1 is shown").arg(latest)),
+             qPrintable(w.statusBar()->currentMessage()));
+    auto* history = w.findChild<ui::HistoryDock*>();
+    emit history->runChosen(latest);  // the same run: the message still holds
+    QVERIFY(!w.statusBar()->currentMessage().isEmpty());
+    const int other = w.teaching().history().runs.front().id;
+    QVERIFY(other != latest);
+    emit history->runChosen(other);
+    QCOMPARE(w.presenter()->shownRun()->id, other);
+    QCOMPARE(w.statusBar()->currentMessage(), QString());
+  }
+
+  // Quitting with a demonstration not in the session says what would be lost by quitting and
+  // how to keep it, while it is driven and once it has ended; Cancel keeps the window.
+  void quittingWithAnUnkeptDemonstrationSaysHowToKeepIt() {
+    ui::MainWindow w(taught(), {});
+    uitest::activate(w);
+    w.setCourse(core::CourseId::region("straight"));
+    w.action(ui::Command::Demonstrate)->trigger();
+    QVERIFY(w.commands()->demonstrating());
+    const auto askedOnClose = [&w] {
+      QString asked;
+      uitest::answerDialog([&asked](QWidget* top) {
+        auto* box = qobject_cast<QMessageBox*>(top);
+        if (!box) return false;
+        asked = box->text();
+        box->button(QMessageBox::Cancel)->click();
+        return true;
+      });
+      w.close();
+      return asked;
+    };
+    QString asked = askedOnClose();
+    QVERIFY2(asked.contains("The demonstration is still being driven: if you quit now, it is lost."), qPrintable(asked));
+    QVERIFY2(asked.contains("choose Cancel, end it (Esc), then Keep (Ctrl+K)"), qPrintable(asked));
+    QVERIFY(w.isVisible());
+    for (int i = 0; i < 3; ++i) uitest::key(w.worldView(), Qt::Key_Up);
+    QTRY_VERIFY(w.teleop()->episode() && w.teleop()->episode()->trace().size() >= 10);
+    uitest::key(w.worldView(), Qt::Key_Escape);
+    QTRY_VERIFY(w.commands()->demoPending());
+    asked = askedOnClose();
+    QVERIFY2(asked.contains("The demonstration has ended but has not been kept: if you quit now, it is lost."),
+             qPrintable(asked));
+    QVERIFY2(asked.contains("choose Cancel, then Keep (Ctrl+K)"), qPrintable(asked));
+    QVERIFY(w.isVisible());
+    QVERIFY(w.commands()->demoPending());  // still there to keep
   }
 
   // File > Open example: a taught session as an untitled copy; saving asks for a new name,
