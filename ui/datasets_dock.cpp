@@ -4,6 +4,7 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <QTableWidget>
+#include <QHBoxLayout>
 #include <QVBoxLayout>
 
 #include "core/atomic_file.h"
@@ -15,16 +16,29 @@ namespace scaffold::ui {
 DatasetsDock::DatasetsDock(QWidget* parent) : QDockWidget(tr("Datasets"), parent) {
   setObjectName("DatasetsDock");
   auto* w = new QWidget(this);
-  auto* l = new QVBoxLayout(w);
+  // The table beside its button, not above it: the dock is a short strip below the world view,
+  // and the 2N rows need its height more than the table needs its width.
+  auto* l = new QHBoxLayout(w);
   table_ = new QTableWidget(w);
   table_->setColumnCount(7);
   table_->setHorizontalHeaderLabels({tr("dataset"), tr("points"), tr("demo"), tr("credit"), tr("operators"), tr("τ(1)"), tr("τ(5)")});
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  // Rows one line of text tall (Qt's default leaves about a third more), no row numbers (the
+  // names say which dataset a row is), and the table as wide as its columns.
+  table_->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
+  table_->verticalHeader()->setDefaultSectionSize(table_->fontMetrics().height() + 6);
+  table_->verticalHeader()->hide();
+  table_->setSizeAdjustPolicy(QAbstractScrollArea::AdjustToContents);
+  table_->setSizePolicy(QSizePolicy::Maximum, QSizePolicy::Expanding);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   auto* exp = new QPushButton(tr("Export selected dataset as CSV..."), w);
+  auto* side = new QVBoxLayout;
+  side->addWidget(exp);
+  side->addStretch(1);
   l->addWidget(table_);
-  l->addWidget(exp);
+  l->addLayout(side);
+  l->addStretch(1);
   setWidget(w);
   connect(exp, &QPushButton::clicked, this, &DatasetsDock::exportSelected);
 }

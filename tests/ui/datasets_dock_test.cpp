@@ -1,0 +1,48 @@
+// The Datasets tab: one row per dataset with its size, and at the default layout of a
+// 1280x800 screen every row in sight with no scrolling.
+#include "ui/datasets_dock.h"
+
+#include <QDockWidget>
+#include <QHeaderView>
+#include <QScrollBar>
+#include <QTableWidget>
+
+#include "ui/main_window.h"
+#include "ui_test.h"
+
+using namespace scaffold;
+
+class DatasetsDockTest : public QObject {
+  Q_OBJECT
+ private slots:
+  void init() { uitest::freshSettings(); }
+
+  void everyDatasetIsInSightAt1280x800() {
+    ui::MainWindow w(uitest::taught(), {});
+    uitest::showAt(w, 1280, 800);
+    auto* dock = w.findChild<ui::DatasetsDock*>();
+    QVERIFY(dock);
+    dock->raise();
+    QTest::qWait(50);
+    QApplication::processEvents();
+    auto* table = dock->findChild<QTableWidget*>();
+    const core::Learner& l = w.teaching().learner();
+    QCOMPARE(table->rowCount(), l.datasetCount());
+    QCOMPARE(l.datasetCount(), 6);
+    for (int j = 0; j < l.datasetCount(); ++j) {
+      QCOMPARE(table->item(j, 0)->text(), QString::fromStdString(l.dataset(j).name));
+      QCOMPARE(table->item(j, 1)->text(), QString::number(l.dataset(j).size()));
+    }
+    // The last row lies whole inside the viewport, and nothing scrolls either way.
+    const QRect last = table->visualItemRect(table->item(l.datasetCount() - 1, 0));
+    QVERIFY2(last.bottom() < table->viewport()->height(),
+             qPrintable(QString("last row ends at %1, viewport %2 px tall").arg(last.bottom()).arg(table->viewport()->height())));
+    QVERIFY(!table->verticalScrollBar()->isVisible());
+    QVERIFY(!table->horizontalScrollBar()->isVisible());
+    // Rows are one line of text tall, not Qt's default.
+    QVERIFY(last.height() <= table->fontMetrics().height() + 8);
+  }
+};
+
+static uitest::Register<DatasetsDockTest> registered_datasets_dock("datasets_dock");
+#include "datasets_dock_test.moc"
