@@ -358,7 +358,7 @@ void RunPresenter::demoEnded() {
 void RunPresenter::endDemo(const core::RunRecord* kept) {
   demo_ = live_ = false;
   w_.view->setFollowing(false);
-  w_.view->endReview();
+  w_.view->endReview(kept != nullptr);  // a kept run stays in sight
   const core::RunRecord* r = kept ? kept : t_->history().find(before_demo_);
   before_demo_ = -1;
   if (r) return show(r);

@@ -7,6 +7,7 @@
 #include <QOpenGLWidget>
 #include <QPainter>
 #include <QWheelEvent>
+#include <algorithm>
 #include <cmath>
 
 #include "ui/osmesa_render.h"
@@ -98,10 +99,17 @@ void WorldView::frameReview() {
   view_.scale = std::max(before_review_->scale, std::min((view_.width - m) / w, (view_.height - m) / h));
 }
 
-void WorldView::endReview() {
+void WorldView::endReview(bool keep_in_sight) {
   if (!before_review_) return;
-  view_ = *before_review_;
+  const ViewTransform before = *before_review_;
   before_review_.reset();
+  const auto inSight = [&](const PathPoint& p) {
+    const double px = (p.x - before.cx) * before.scale + before.width / 2.0;
+    const double py = before.height / 2.0 - (p.y - before.cy) * before.scale;
+    return px >= 0 && px <= before.width && py >= 0 && py <= before.height;
+  };
+  if (keep_in_sight && !std::all_of(scene_.path.begin(), scene_.path.end(), inSight)) return;
+  view_ = before;
   redraw();
 }
 

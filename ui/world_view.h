@@ -41,9 +41,11 @@ class WorldView : public QWidget {
   bool following() const { return follow_on_ && following_; }
   const ViewTransform& transform() const { return view_; }
   // Frames the scene's path and robot (at least kReviewSpanM across, never farther out than
-  // the view was), to judge a demonstration that just ended; endReview() goes back.
+  // the view was), to judge a demonstration that just ended; endReview() goes back to the view
+  // before, unless `keep_in_sight` and some of the path would then be out of sight (a kept
+  // demonstration driven outside the part of the track the view was zoomed in on).
   void reviewPath();
-  void endReview();
+  void endReview(bool keep_in_sight = false);
   static constexpr double kReviewSpanM = 6.0;
   // Step of the path nearest to a widget position, within `max_px` pixels; -1 if none.
   int stepAt(QPointF pos, double max_px = 14) const;

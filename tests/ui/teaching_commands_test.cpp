@@ -266,7 +266,7 @@ class TeachingCommandsTest : public QObject {
       return true;
     });
     w.action(ui::Command::New)->trigger();
-    QVERIFY2(asked.contains("has not been kept"), qPrintable(asked));
+    QVERIFY2(asked.contains("is still being driven: if you start a new session now, it is lost"), qPrintable(asked));
     QCOMPARE(while_asked, at_question);
     QVERIFY(w.commands()->demonstrating());
     QTRY_VERIFY(steps() > at_question);  // driving again

@@ -61,6 +61,42 @@ class WorldViewTest : public QObject {
     QCOMPARE(view.transform().cx, fitted.cx);
   }
 
+  // After reviewing a demonstration, the view goes back to where it was; a kept one that would
+  // then be out of sight (the view was zoomed in elsewhere) stays framed.
+  void aKeptPathOutOfSightStaysFramedAfterItsReview() {
+    const sim::Track track = sim::Track::load(uitest::trackPath());
+    ui::WorldView view;
+    QVERIFY(showFitted(view, track));
+    for (int i = 0; i < 6; ++i) view.zoomBy(1.5);  // about 11 times closer, on the track's middle
+    const ui::ViewTransform zoomed = view.transform();
+    const auto& far = track.samples()[10].p;  // near the start, far outside the zoomed view
+    const auto inSight = [&view](double x, double y) {
+      const ui::ViewTransform& t = view.transform();
+      const double px = (x - t.cx) * t.scale + t.width / 2.0, py = t.height / 2.0 - (y - t.cy) * t.scale;
+      return px >= 0 && px <= t.width && py >= 0 && py <= t.height;
+    };
+    QVERIFY(!inSight(far.x, far.y));
+    for (bool keep : {false, true}) {
+      view.scene().path = {{static_cast<float>(far.x), static_cast<float>(far.y), 0.f, {}, false}};
+      view.reviewPath();
+      QVERIFY(inSight(far.x, far.y));
+      view.endReview(keep);
+      if (keep) {
+        QVERIFY(inSight(far.x, far.y));
+      } else {
+        QCOMPARE(view.transform().cx, zoomed.cx);
+        QCOMPARE(view.transform().scale, zoomed.scale);
+      }
+    }
+    // A kept path already in sight of the view before: the view goes back.
+    view.fitView();
+    const ui::ViewTransform fitted = view.transform();
+    view.reviewPath();
+    view.endReview(true);
+    QCOMPARE(view.transform().cx, fitted.cx);
+    QCOMPARE(view.transform().scale, fitted.scale);
+  }
+
   void zoomKeepsTheCentreAndStaysWithinLimits() {
     const sim::Track track = sim::Track::load(uitest::trackPath());
     ui::WorldView view;
