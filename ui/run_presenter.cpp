@@ -320,6 +320,8 @@ void RunPresenter::beginDemo(const core::CourseId& c, bool live) {
   demo_ = true;
   w_.playback->stop();
   w_.playback->setRun(core::RunRecord{});
+  // The run chosen before stays chosen in the history: "no run shown" would contradict it.
+  w_.playback->plot()->setEmptyText(tr("v and ω appear here as the robot is driven"));
   Scene& sc = w_.view->scene();
   sc.path.clear();
   sc.robot.reset();
@@ -357,6 +359,7 @@ void RunPresenter::demoEnded() {
 
 void RunPresenter::endDemo(const core::RunRecord* kept) {
   demo_ = live_ = false;
+  w_.playback->plot()->setEmptyText(tr("no run shown"));
   w_.view->setFollowing(false);
   w_.view->endReview(kept != nullptr);  // a kept run stays in sight
   const core::RunRecord* r = kept ? kept : t_->history().find(before_demo_);

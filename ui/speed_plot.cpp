@@ -6,7 +6,12 @@
 
 namespace scaffold::ui {
 
-SpeedPlot::SpeedPlot(QWidget* parent) : QWidget(parent) { setMinimumHeight(110); }
+SpeedPlot::SpeedPlot(QWidget* parent) : QWidget(parent), empty_text_(tr("no run shown")) { setMinimumHeight(110); }
+
+void SpeedPlot::setEmptyText(const QString& text) {
+  empty_text_ = text;
+  update();
+}
 
 void SpeedPlot::setSeries(std::vector<double> v, std::vector<double> w) {
   v_ = std::move(v), w_ = std::move(w);
@@ -67,7 +72,7 @@ void SpeedPlot::paintEvent(QPaintEvent*) {
   label(right, r.bottom() - 4, "−5", Qt::AlignLeft);
   p.setPen(QColor(120, 120, 120));
   if (n < 2) {
-    p.drawText(r, Qt::AlignCenter, tr("no run shown"));
+    p.drawText(r, Qt::AlignCenter, empty_text_);
     return;
   }
   auto X = [&](double i) { return r.left() + r.width() * i / (n - 1); };

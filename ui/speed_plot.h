@@ -14,6 +14,9 @@ class SpeedPlot : public QWidget {
   // One more step at the end (a demonstration or live run as it is driven).
   void append(double v, double w);
   int steps() const { return static_cast<int>(v_.size()); }
+  // What the plot says while it has no curves ("no run shown" unless set).
+  void setEmptyText(const QString& text);
+  QString emptyText() const { return empty_text_; }
   void setPreview(int first, std::vector<double> v, std::vector<double> w);
   void setCursor(int step);
   void setSelection(int first, int last);
@@ -36,6 +39,7 @@ class SpeedPlot : public QWidget {
  private:
   std::vector<double> v_, w_, pv_, pw_;
   int pfirst_ = -1, cursor_ = -1, sel0_ = -1, sel1_ = -1, anchor_ = -1;
+  QString empty_text_;
   int stepAt(double x) const;
 };
 

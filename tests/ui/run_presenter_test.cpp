@@ -16,6 +16,7 @@
 #include "ui/feedback_dock.h"
 #include "ui/playback_dock.h"
 #include "ui/recent_files.h"
+#include "ui/speed_plot.h"
 #include "ui/teaching_commands.h"
 #include "ui/teleop_loop.h"
 #include "ui/wording.h"
@@ -123,11 +124,16 @@ class RunPresenterTest : public QObject {
     w.presenter()->select(3, 41);
     w.action(ui::Command::Demonstrate)->trigger();
     QCOMPARE(w.presenter()->selection(), std::make_pair(-1, -1));
+    // Before the first key the v/ω plot says what will come, not that no run is shown.
+    ui::SpeedPlot* plot = w.findChild<ui::PlaybackDock*>()->plot();
+    QCOMPARE(plot->steps(), 0);
+    QCOMPARE(plot->emptyText(), QString("v and ω appear here as the robot is driven"));
     uitest::key(w.worldView(), Qt::Key_Up);
     QTRY_VERIFY(w.teleop()->episode() && !w.teleop()->episode()->trace().empty());
     uitest::key(w.worldView(), Qt::Key_Escape);
     QTRY_VERIFY(w.commands()->demoPending());
     w.action(ui::Command::DiscardDemo)->trigger();
+    QCOMPARE(plot->emptyText(), QString("no run shown"));
     // Back on the run shown before, with nothing selected: Return does nothing.
     QCOMPARE(w.presenter()->shownRun(), w.teaching().history().latestPractice());
     QCOMPARE(w.presenter()->selection(), std::make_pair(-1, -1));
