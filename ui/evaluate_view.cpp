@@ -26,6 +26,8 @@
 namespace scaffold::ui {
 
 namespace {
+const QColor kMeanSpeedColour(32, 159, 223), kMaxSpeedColour(153, 202, 83);  // the charts' theme's first two
+
 QChartView* makeChart(const QString& title, QWidget* parent) {
   auto* chart = new QChart();
   chart->setTitle(title);
@@ -90,7 +92,13 @@ EvaluateView::EvaluateView(QWidget* parent) : QWidget(parent) {
   // height a docked chart needs for its plot).
   completion_ = makeChart(tr("Completion % by table row"), this);
   completion_->chart()->legend()->hide();  // one series: the title says it
-  speed_ = makeChart(tr("Speed m/s by table row"), this);
+  // Its two series are named under the title, in their colours: the legend below took more
+  // height (docked at 900x600 it left the plot a strip with one tick label).
+  speed_ = makeChart(tr("Speed m/s by table row<br><span style='color:%1'>■</span> mean  "
+                        "<span style='color:%2'>■</span> max")
+                         .arg(kMeanSpeedColour.name(), kMaxSpeedColour.name()),
+                     this);
+  speed_->chart()->legend()->hide();
   progress_->setMaximumWidth(200);
   progress_->hide();  // shown while an evaluation runs
   // The table and the two charts side by side: a low dock gives each its full height. What
@@ -281,6 +289,8 @@ void EvaluateView::refreshResults() {
   rebuild(speed_, {{tr("mean speed"), [](const sim::Summary& s) { return s.speed_mean; }},
                    {tr("max speed"), [](const sim::Summary& s) { return s.speed_max; }}},
           0);
+  const QList<QBarSet*> sets = static_cast<QBarSeries*>(speed_->chart()->series().front())->barSets();
+  sets[0]->setColor(kMeanSpeedColour), sets[1]->setColor(kMaxSpeedColour);
 }
 
 }  // namespace scaffold::ui

@@ -312,6 +312,13 @@ class MainWindowTest : public QObject {
         QWidget* view = QString(v) == "evaluate" ? static_cast<QWidget*>(w.evaluateView()) : w.learningCurveView();
         const QStringList cut = elidedChartTexts(view);
         QVERIFY2(cut.isEmpty(), qPrintable(QString("%1 at %2x%3: %4").arg(v).arg(size.width()).arg(size.height()).arg(cut.join(" | "))));
+        // Each Evaluate chart keeps a plot tall enough for its bars and at least two labelled
+        // ticks (a legend below the speed chart once left it a strip with one label).
+        if (QString(v) == "evaluate")
+          for (QChartView* cv : view->findChildren<QChartView*>())
+            QVERIFY2(cv->chart()->plotArea().height() >= 60,
+                     qPrintable(QString("%1 at %2x%3: plot %4 px tall").arg(cv->chart()->title()).arg(size.width())
+                                    .arg(size.height()).arg(cv->chart()->plotArea().height())));
       }
     }
   }
