@@ -48,6 +48,10 @@ void weightedSums(const Columns& c, const double* d, double dmin, double out[3])
 // distances() computes, offered in row order. rows (optional, k entries): the row of each value
 // (of equal values, any of their rows).
 //
+// Rows and the query must be finite (the loaders refuse other values; tuning keeps s finite
+// and positive): the block test takes lane-wise minima of 4 blocks, and a NaN distance there
+// can hide a nearer row of the same 32.
+//
 // start_bound: a distance believed to exceed the k-th smallest, e.g. from the rows nearest a
 // previous query close to this one; the search then starts from it instead of from a sample of
 // the rows, which prunes more when it is tight. The result never depends on it: if fewer than

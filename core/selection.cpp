@@ -88,7 +88,7 @@ double hintedLogWeight(const ObsMatrix& Z, const SortedRows* sorted, const Obs& 
     bound = std::nextafter(worst * (1 + 1e-9), std::numeric_limits<double>::infinity());
   }
   double best[64];
-  if (sorted && sorted->column() >= 0 && sorted->rows() == n && s[sorted->column()] > 0 && bound < HUGE_VAL &&
+  if (sorted && sorted->column() >= 0 && sorted->rows() == n && SortedRows::windowExact(s[sorted->column()], bound) &&
       smallestInWindow(*sorted, z, s, k, bound, best, rows))
     return logSumExpSorted(best, static_cast<int>(rows.size()));
   std::size_t found[64];

@@ -34,10 +34,19 @@ int SortedRows::narrowestColumn(const ObsMatrix& Z, const InvBandwidth& s) {
   return best;
 }
 
+bool SortedRows::windowExact(double s_c, double bound) {
+  // 2^-960: every product and square below stays a normal number, so each rounding is relative
+  // (at most 2^-53), which the window's relative margins cover many times over.
+  constexpr double kLow = 0x1p-960, kHigh = 0x1p960;
+  const double r = bound / s_c;
+  return s_c >= kLow && s_c <= kHigh && bound >= kLow && bound <= kHigh && r >= kLow && r <= kHigh;
+}
+
 std::pair<std::size_t, std::size_t> SortedRows::window(double q_c, double s_c, double bound) const {
-  // |z_c - q_c| <= sqrt(bound / s_c), widened by a relative 1e-6 and an absolute 1e-300 far
-  // beyond every rounding in the kernel's term and in this half width.
-  const double half = std::sqrt(bound / s_c) * (1 + 1e-6) + 1e-300;
+  // |z_c - q_c| <= sqrt(bound / s_c), widened by a relative 1e-6, far beyond every rounding in
+  // the kernel's term and in this half width (windowExact: all of them relative); and by
+  // |q_c| * 1e-12 for the rounding of z_c - q_c when q_c is large beside the half width.
+  const double half = std::sqrt(bound / s_c) * (1 + 1e-6);
   const double lo_v = q_c - half * (1 + 1e-6) - std::abs(q_c) * 1e-12;
   const double hi_v = q_c + half * (1 + 1e-6) + std::abs(q_c) * 1e-12;
   const double* col = sorted_.col(column_).data();

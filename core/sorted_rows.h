@@ -29,8 +29,13 @@ class SortedRows {
   int column() const { return column_; }  // -1: no rows sorted
   std::size_t rows() const { return static_cast<std::size_t>(sorted_.rows()); }
 
+  // Whether a window for this s_c and bound is exact: both, and bound / s_c, are finite normal
+  // numbers far from underflow. Below that the kernel's term s_c * (t_c * t_c) can round to 0
+  // (t_c * t_c underflows for |t_c| below about 1e-162) where the window's bound says it is
+  // above the bound; the caller then searches every row.
+  static bool windowExact(double s_c, double bound);
   // The sorted rows [lo, hi) that can have s_c (z_c - q_c)^2 <= bound in the sorted column c
-  // (a few more, for rounding). Needs column() >= 0, s_c > 0 and a finite bound >= 0.
+  // (a few more, for rounding). Needs column() >= 0 and windowExact(s_c, bound).
   std::pair<std::size_t, std::size_t> window(double q_c, double s_c, double bound) const;
   // The kernel's view of the sorted rows [lo, hi).
   kernel::Columns columns(std::size_t lo, std::size_t hi) const;

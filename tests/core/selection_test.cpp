@@ -115,3 +115,33 @@ TEST(Selection, AHintChangesNothingButKeepsTheNearestRows) {
   }
   EXPECT_GT(changes, 1);  // the path crosses from one dataset's region to another's
 }
+
+TEST(Selection, ASortedWindowIsNotUsedWhereItsTermsCouldUnderflow) {
+  // Values about 1e-162 from the query: their squares round to 0 in the kernel's distance
+  // although the window's arithmetic says they lie beyond the bound. Row 1 is at distance 0 to
+  // z = 0 (its only value, 1e-162, squares to 0); the hint from the previous query (row 0, at
+  // distance 4.9e-324) bounds the search at about 1e-323, whose window in column 1 would leave
+  // row 1 out. The result must be the plain search's, bit for bit.
+  ObsMatrix Z0 = ObsMatrix::Zero(4, kObsDim), Z1 = ObsMatrix::Zero(1, kObsDim);
+  Z0(0, 0) = 2.3e-162, Z0(1, 1) = 1e-162, Z0(2, 1) = 1, Z0(3, 1) = -1;
+  InvBandwidth s = InvBandwidth::Ones();
+  s[1] = 4;
+  const SortedRows r0(Z0, SortedRows::narrowestColumn(Z0, s)), r1(Z1, SortedRows::narrowestColumn(Z1, s));
+  ASSERT_EQ(r0.column(), 1);
+  const std::vector<const ObsMatrix*> ptrs = {&Z0, &Z1};
+  const std::vector<const SortedRows*> sorted = {&r0, &r1};
+  Obs before = Obs::Zero();
+  before[0] = 2.3e-162;
+  SelectionHint hint;
+  selectDataset(ptrs, before, s, 1, nullptr, &hint, &sorted);
+  ASSERT_EQ(hint.rows[0], std::vector<std::size_t>{0});
+  std::vector<double> plain, windowed;
+  const int a = selectDataset(ptrs, Obs::Zero(), s, 1, &plain);
+  const int b = selectDataset(ptrs, Obs::Zero(), s, 1, &windowed, &hint, &sorted);
+  EXPECT_EQ(a, 0);
+  EXPECT_EQ(b, a);
+  for (std::size_t j = 0; j < 2; ++j) EXPECT_EQ(std::bit_cast<std::uint64_t>(windowed[j]), std::bit_cast<std::uint64_t>(plain[j]));
+  EXPECT_FALSE(SortedRows::windowExact(4, 1e-323));
+  EXPECT_TRUE(SortedRows::windowExact(4, 0.5));
+  EXPECT_FALSE(SortedRows::windowExact(1e-300, 0.5));  // bound / s beyond 2^960
+}
