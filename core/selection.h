@@ -23,9 +23,10 @@ struct SelectionHint {
 
 // Index of the dataset with the largest weight; empty datasets are never chosen; -1 if all empty.
 // Ties go to the lower index. sorted (optional, one per dataset, null entries allowed): each
-// dataset's rows sorted by a column, which a hinted search narrows to a window of; like the
-// hint, it changes the work, never the result. A sorted copy with another row count than its
-// dataset is not used.
+// dataset's rows sorted by a column (SortedRows of that very matrix), which a hinted search
+// narrows to a window of; like the hint, it changes the work, never the result. A sorted copy
+// with another row count than its dataset is not used; one of another matrix with the same
+// count would give wrong weights (the Learner builds each copy from its dataset only).
 int selectDataset(const std::vector<const ObsMatrix*>& datasets, const Obs& z, const InvBandwidth& s, int k,
                   std::vector<double>* log_weights = nullptr, SelectionHint* hint = nullptr,
                   const std::vector<const SortedRows*>* sorted = nullptr);
