@@ -57,17 +57,20 @@ int runWorkstation(int argc, char** argv) {
   }
   // A recovery file left by a crash: offer it.
   const QString rec = ui::MainWindow::recoveryPath();
+  bool recovered = false;
   if (QFileInfo::exists(rec) &&
       QMessageBox::question(nullptr, "Scaffold", "Scaffold did not close cleanly last time. Recover the unsaved session?") ==
           QMessageBox::Yes) {
     try {
       t = sim::Teaching::open(rec.toStdString());
       path.clear();
+      recovered = true;
     } catch (const std::exception& e) {
       QMessageBox::warning(nullptr, "Scaffold", QString("The recovery file cannot be read: %1").arg(e.what()));
     }
   }
   ui::MainWindow w(std::move(t), path);
+  if (recovered) w.markRecovered();
   w.show();
   return app.exec();
 }

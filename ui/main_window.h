@@ -40,6 +40,9 @@ class MainWindow : public QMainWindow {
  public:
   MainWindow(std::unique_ptr<sim::Teaching> t, const QString& session_path, QWidget* parent = nullptr);
   ~MainWindow() override;
+  // The session shown was recovered from the autosave after a crash: it is unsaved work (the
+  // title has "*", Quit and New ask) until it is saved, and the status bar says so.
+  void markRecovered();
 
   sim::Teaching& teaching() { return *t_; }
   QUndoStack& undoStack() { return undo_; }
@@ -117,6 +120,7 @@ class MainWindow : public QMainWindow {
   std::unique_ptr<sim::Teaching> t_;
   QString path_;
   bool example_ = false;  // an untitled copy of the example session
+  bool recovered_ = false;  // the autosave of a session that was not closed cleanly
   QUndoStack undo_;
   std::map<Command, QAction*> actions_;
   WorldView* view_ = nullptr;

@@ -38,7 +38,7 @@ void MainWindow::setTeaching(std::unique_ptr<sim::Teaching> t, const QString& pa
   const std::unique_ptr<sim::Teaching> old = std::move(t_);
   t_ = std::move(t);
   path_ = path;
-  example_ = false;
+  example_ = recovered_ = false;
   shown_->setTeaching(t_.get());
   commands_->setTeaching(t_.get());
   eval_->setTeaching(t_.get());
@@ -151,8 +151,20 @@ bool MainWindow::saveSessionTo(const QString& p) {
   }
 }
 
+void MainWindow::markRecovered() {
+  recovered_ = true;
+  undo_.resetClean();  // nothing on the stack, but not what any file holds
+  updateTitle();
+  statusBar()->showMessage(tr("Recovered the session autosaved before Scaffold last closed without saving. It is not "
+                              "saved yet: Save (Ctrl+S) keeps it."),
+                           0);
+}
+
 void MainWindow::updateTitle() {
-  const QString name = !path_.isEmpty() ? QFileInfo(path_).fileName() : example_ ? tr("example (a copy)") : tr("untitled");
+  const QString name = !path_.isEmpty() ? QFileInfo(path_).fileName()
+                       : example_         ? tr("example (a copy)")
+                       : recovered_       ? tr("recovered session")
+                                          : tr("untitled");
   setWindowTitle(tr("Scaffold — %1 [*]").arg(name));
   setWindowModified(!undo_.isClean());
 }
@@ -165,7 +177,9 @@ bool MainWindow::confirmDiscard(const QString& going) {
   const QString name = commands_->demoName();
   const QString what =
       !driving                      ? QString()
-      : commands_->practisingLive() ? tr("The live practice run has not ended: if you %1 now, it is lost.").arg(going)
+      : commands_->practisingLive()
+          ? tr("The live practice run has not ended: if you %1 now, it is lost. To keep it, choose Cancel, then end "
+               "it (Esc): it is recorded as a practice run.").arg(going)
       : commands_->demoPending()
           ? tr("The %1 has ended but has not been kept: if you %2 now, it is lost. To keep it, choose Cancel, "
                "then Keep (Ctrl+K).").arg(name, going)

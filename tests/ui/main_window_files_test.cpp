@@ -114,6 +114,38 @@ class MainWindowFilesTest : public QObject {
     QVERIFY(w.commands()->demoPending());  // still there to keep
   }
 
+  // A session recovered after a crash is unsaved work until saved: "*" and "recovered" in the
+  // title, Quit asks (and Cancel keeps the window and the recovery file), saving clears both.
+  void aRecoveredSessionIsUnsavedWork() {
+    ui::MainWindow w(taught(), {});
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    const QString rec = ui::MainWindow::recoveryPath();
+    QDir().mkpath(QFileInfo(rec).path());
+    core::saveSession(rec.toStdString(), w.teaching().image());
+    w.markRecovered();
+    QVERIFY(w.isWindowModified());
+    QVERIFY2(w.windowTitle().contains("recovered session"), qPrintable(w.windowTitle()));
+    QVERIFY2(w.statusBar()->currentMessage().contains("not saved yet"), qPrintable(w.statusBar()->currentMessage()));
+    QString asked;
+    uitest::answerDialog([&asked](QWidget* top) {
+      auto* box = qobject_cast<QMessageBox*>(top);
+      if (!box) return false;
+      asked = box->text();
+      box->button(QMessageBox::Cancel)->click();
+      return true;
+    });
+    w.close();
+    QVERIFY2(asked.contains("unsaved changes"), qPrintable(asked));
+    QVERIFY(w.isVisible());
+    QVERIFY(QFile::exists(rec));
+    const QString path = QDir::temp().filePath("scaffold_ui_recovered.json");
+    QVERIFY(w.saveSessionTo(path));
+    QVERIFY(!w.isWindowModified());
+    QVERIFY(!QFile::exists(rec));
+    QVERIFY(w.windowTitle().contains("scaffold_ui_recovered.json"));
+  }
+
   // File > Open example: a taught session as an untitled copy; saving asks for a new name,
   // and the saved session reopens as it was.
   void theExampleOpensAsACopy() {
