@@ -144,6 +144,9 @@ void RunPresenter::refresh() {
   w_.playback->setRun(core::RunRecord{});
   w_.view->scene().path.clear();
   w_.view->scene().robot.reset();
+  // The analysis views let go of the run too (after File > New they showed the old session's).
+  w_.selection->setRun(&t_->arena().track(), nullptr, t_->learner().primitives());
+  w_.camera->setRun(&t_->arena().track(), &t_->arena().camera(), nullptr);
   clearSelection();
 }
 

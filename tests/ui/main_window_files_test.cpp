@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/session.h"
+#include "ui/camera_panel.h"
 #include "ui/evaluate_view.h"
 #include "ui/history_dock.h"
 #include "ui/playback_dock.h"
@@ -18,6 +19,7 @@
 #include "ui/world_view.h"
 #include "ui/recent_files.h"
 #include "ui/run_presenter.h"
+#include "ui/selection_view.h"
 #include "ui_test.h"
 
 using namespace scaffold;
@@ -192,6 +194,16 @@ class MainWindowFilesTest : public QObject {
     ui::MainWindow w(sim::Teaching::open(ui::RecentFiles::examplePath().toStdString()), {});
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
+    // The analysis views show the example's run; after New they show none.
+    w.dock("camera")->raise();
+    QVERIFY(w.showRunId(w.teaching().history().latestPractice()->id, 20));
+    QTRY_VERIFY(w.cameraPanel()->shownObservation().has_value());
+    const auto stepsSelected = [&w] {
+      int n = 0;
+      for (int j = 0; j < w.teaching().learner().datasetCount(); ++j) n += w.selectionView()->count(j);
+      return n;
+    };
+    QVERIFY(stepsSelected() > 0);
     const nlohmann::json track = w.teaching().arena().track().json();
     const QString before = QDir::currentPath();
     QVERIFY(QDir::setCurrent(QDir::tempPath()));
@@ -208,6 +220,8 @@ class MainWindowFilesTest : public QObject {
     QVERIFY2(warned.isEmpty(), qPrintable(warned));
     QCOMPARE(w.teaching().history().runs.size(), std::size_t{0});  // the undo stack was clean: no question
     QVERIFY(w.teaching().arena().track().json() == track);
+    QCOMPARE(stepsSelected(), 0);
+    QVERIFY(!w.cameraPanel()->shownObservation().has_value());
   }
 
   // With no window manager to give it back (as here, under Xvfb), the keyboard focus went
