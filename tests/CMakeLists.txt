@@ -83,7 +83,7 @@ foreach(t ${SCAFFOLD_UI_TESTS})
   set_tests_properties(ui_${t} PROPERTIES LABELS gui TIMEOUT 300)
 endforeach()
 # The scene renderer's colours and drawing, headless (OSMesa): no display needed.
-add_executable(render_unit_tests ui/scene_renderer_test.cpp ui/track_layer_test.cpp ui/media_test.cpp)
+add_executable(render_unit_tests ui/scene_renderer_test.cpp ui/track_layer_test.cpp ui/media_test.cpp ui/video_test.cpp)
 target_link_libraries(render_unit_tests PRIVATE scaffold_headless GTest::gtest GTest::gtest_main opencv_imgcodecs)
 target_compile_definitions(render_unit_tests PRIVATE SCAFFOLD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(render_unit_tests PROPERTIES LABELS unit TIMEOUT 120 DISCOVERY_TIMEOUT 60)

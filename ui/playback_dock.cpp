@@ -56,7 +56,12 @@ PlaybackDock::PlaybackDock(QWidget* parent) : QDockWidget(tr("Playback"), parent
 void PlaybackDock::setRun(const core::RunRecord& r, std::optional<int> step) {
   if (step) step_ = *step;
   std::vector<double> v, w;
-  for (const auto& s : r.trace) v.push_back(s.a[0]), w.push_back(s.a[1]);
+  // An older run keeps only its path: its speeds are not in the session (they read as zeros).
+  if (r.full_trace)
+    for (const auto& s : r.trace) v.push_back(s.a[0]), w.push_back(s.a[1]);
+  plot_->setEmptyText(r.full_trace || r.trace.empty()
+                          ? tr("no run shown")
+                          : tr("run #%1 keeps only its path: its speeds are not in the session").arg(r.id));
   plot_->setSeries(v, w);
   const QSignalBlocker b(timeline_);
   timeline_->setRange(0, std::max<int>(0, static_cast<int>(r.trace.size()) - 1));

@@ -12,6 +12,16 @@
 
 namespace scaffold::ui {
 
+std::string videoCaption(const core::RunRecord& run, int k) {
+  const auto& s = run.trace.at(static_cast<std::size_t>(k));
+  char hud[160];
+  if (run.full_trace)
+    std::snprintf(hud, sizeof hud, "run #%d  t %5.2f s   v %4.2f m/s   w %+5.2f rad/s", run.id, s.t, s.a[0], s.a[1]);
+  else
+    std::snprintf(hud, sizeof hud, "run #%d  t %5.2f s   (path only: speeds not kept)", run.id, s.t);
+  return hud;
+}
+
 int writeRunVideo(const std::string& path, const core::Session& session, const sim::Track& track,
                   const core::RunRecord& run, const VideoOptions& opt) {
   std::string ext = std::filesystem::path(path).extension().string();
@@ -42,10 +52,8 @@ int writeRunVideo(const std::string& path, const core::Session& session, const s
   for (int k = 0; k < n; ++k) {
     setRunPath(scene, run, opt.by_selection, prims, levels, k);
     cv::Mat frame = renderer.render(scene, view);
-    const auto& s = run.trace[static_cast<std::size_t>(k)];
-    char hud[160];
-    std::snprintf(hud, sizeof hud, "run #%d  t %5.2f s   v %4.2f m/s   w %+5.2f rad/s", run.id, s.t, s.a[0], s.a[1]);
-    cv::putText(frame, hud, cv::Point(12, 28), cv::FONT_HERSHEY_SIMPLEX, 0.7, cv::Scalar(40, 40, 40), 2, cv::LINE_AA);
+    cv::putText(frame, videoCaption(run, k), cv::Point(12, 28), cv::FONT_HERSHEY_SIMPLEX, 0.7, cv::Scalar(40, 40, 40), 2,
+                cv::LINE_AA);
     writer->write(frame);
     if (opt.progress && !opt.progress(k + 1, n)) throw std::runtime_error("cancelled");
   }

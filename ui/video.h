@@ -18,6 +18,11 @@ struct VideoOptions {
   std::function<bool(int, int)> progress;
 };
 
+// The line written over frame k: the run, the time and the commanded speeds; for a run that
+// keeps only its path (an older run, core::RunRecord::full_trace false) no speeds, which it
+// does not have, and a word that says so.
+std::string videoCaption(const core::RunRecord& run, int k);
+
 // Returns the number of frames written. The file is replaced atomically and read back before
 // (core/atomic_file.h): a full disk or an unwritable target is a core::WriteError and the old
 // file stays. Throws std::runtime_error for an unknown extension or a run without a path, and

@@ -316,7 +316,7 @@ class MainWindowTest : public QObject {
         // ticks (a legend below the speed chart once left it a strip with one label).
         if (QString(v) == "evaluate")
           for (QChartView* cv : view->findChildren<QChartView*>())
-            QVERIFY2(cv->chart()->plotArea().height() >= 60,
+            QTRY_VERIFY2(cv->chart()->plotArea().height() >= 60,  // laid out once the dock is in front
                      qPrintable(QString("%1 at %2x%3: plot %4 px tall").arg(cv->chart()->title()).arg(size.width())
                                     .arg(size.height()).arg(cv->chart()->plotArea().height())));
       }

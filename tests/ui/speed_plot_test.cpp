@@ -2,6 +2,9 @@
 // left, ω on the right), so the two scales over one height cannot be confused.
 #include "ui/speed_plot.h"
 
+#include "core/history.h"
+#include "ui/playback_dock.h"
+
 #include <QImage>
 
 #include "ui_test.h"
@@ -37,6 +40,23 @@ class SpeedPlotTest : public QObject {
     QCOMPARE(pixelsNear(img, ui::SpeedPlot::omegaColour(), 0, left - 1), 0);
     QVERIFY(pixelsNear(img, ui::SpeedPlot::omegaColour(), right + 1, plot.width()) > 20);
     QCOMPARE(pixelsNear(img, ui::SpeedPlot::vColour(), right + 1, plot.width()), 0);
+  }
+
+  // The playback's plot of an older run that keeps only its path: no curves (its speeds are
+  // not in the session; drawn, they read as zero), and a line that says why.
+  void aPathOnlyRunHasNoCurvesAndSaysWhy() {
+    ui::PlaybackDock dock;
+    core::RunRecord r;
+    r.id = 12;
+    r.trace.resize(40);
+    dock.setRun(r);
+    QCOMPARE(dock.plot()->steps(), 40);
+    QCOMPARE(dock.plot()->emptyText(), QString("no run shown"));
+    r.full_trace = false;
+    dock.setRun(r);
+    QCOMPARE(dock.plot()->steps(), 0);
+    QCOMPARE(dock.plot()->emptyText(), QString("run #12 keeps only its path: its speeds are not in the session"));
+    QCOMPARE(dock.lastStep(), 39);  // the timeline still plays the path
   }
 };
 
