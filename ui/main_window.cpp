@@ -4,6 +4,7 @@
 #include <QCloseEvent>
 #include <QDialog>
 #include <QDialogButtonBox>
+#include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
@@ -291,6 +292,13 @@ void MainWindow::connectCommands() {
   connect(recent_, &RecentFiles::openRequested, this, [this](const QString& p) { openSession(p, true); });
   connect(view_bar_, &ViewToolbar::colouringChanged, shown_, &RunPresenter::setColouring);
   connect(view_bar_, &ViewToolbar::supportSpeedChanged, this, [this] { updateSupportMap(); });
+  // A speed typed and entered (Return) hands the keyboard back to the world view: left in the
+  // box, it took the window's keys (Ctrl+Z undid the typing, Ctrl+E moved to the line's end).
+  // Not when the box lost the focus to something else: that keeps it.
+  if (auto* box = view_bar_->findChild<QDoubleSpinBox*>("SupportSpeed"))
+    connect(box, &QDoubleSpinBox::editingFinished, this, [this, box] {
+      if (box->hasFocus()) view_->setFocus();
+    });
   connect(view_, &WorldView::teleopKey, teleop_, &TeleopLoop::key);
   connect(commands_, &TeachingCommands::demoChanged, this, &MainWindow::updateActions);
   connect(shown_, &RunPresenter::selectionChanged, this, &MainWindow::updateActions);

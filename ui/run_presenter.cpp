@@ -306,7 +306,7 @@ void RunPresenter::updateSupportMap() {
     const int weak = ui::setSupportMap(sc, m, static_cast<int>(kappas.size()));
     emit message(m.empty() ? tr("Support map: no data yet.")
                            : tr("Support map at %1 m/s: %2% of the centreline beyond τ(κ=%3) (red).")
-                                 .arg(cfg.speed, 0, 'f', 1)
+                                 .arg(cfg.speed, 0, 'f', 2)
                                  .arg(100.0 * weak / static_cast<double>(m.size()), 0, 'f', 0)
                                  .arg(kappas.back()),
                  6000);

@@ -2,9 +2,12 @@
 // run and its feedback will be — with the practice runs on that course and in the session.
 #include "ui/teaching_toolbar.h"
 
+#include <QDoubleSpinBox>
 #include <QLabel>
+#include <QStatusBar>
 
 #include "ui/recent_files.h"
+#include "ui/world_view.h"
 #include "ui_test.h"
 
 using namespace scaffold;
@@ -67,6 +70,24 @@ class TeachingToolbarTest : public QObject {
     QTRY_VERIFY(w.toolBarBreak(view));
     w.toolbar()->showCounts(w.teaching().history());
     QTRY_VERIFY(!w.toolBarBreak(view));
+  }
+
+  // A support-map speed typed and entered gives the keyboard back to the world view (left in
+  // the box, Ctrl+Z and Ctrl+E went to its text); the status line gives the speed as the box does.
+  void anEnteredSupportSpeedGivesTheKeysBack() {
+    ui::MainWindow w(sim::Teaching::open(ui::RecentFiles::examplePath().toStdString()), {});
+    uitest::activate(w);
+    w.action(ui::Command::SupportMap)->setChecked(true);
+    auto* box = w.findChild<QDoubleSpinBox*>("SupportSpeed");
+    QVERIFY(box);
+    box->setFocus();
+    QTRY_VERIFY(box->hasFocus());
+    box->selectAll();
+    QTest::keyClicks(box, "0.63");
+    QTest::keyClick(box, Qt::Key_Return);
+    QCOMPARE(box->value(), 0.63);
+    QTRY_VERIFY(w.worldView()->hasFocus());
+    QTRY_VERIFY2(w.statusBar()->currentMessage().startsWith("Support map at 0.63 m/s"), qPrintable(w.statusBar()->currentMessage()));
   }
 };
 
