@@ -182,11 +182,21 @@ void RunPresenter::select(int first, int last) {
   if (first >= 0) w_.feedback->showPalette();
   // Replaces what the status bar said before (e.g. the practice run's outcome), which no
   // longer describes what the user is doing.
-  if (first >= 0)
+  // What the segment can be used for on this run: feedback on the latest practice run, a
+  // take-over on any run with its full trace, nothing on a run that keeps only its path.
+  if (first >= 0) {
+    const core::RunRecord* r = shownRun();
+    const core::RunRecord* latest = t_ ? t_->history().latestPractice() : nullptr;
+    const QString next = !r || r == latest ? tr(": choose a correction, then Apply (Return).")
+                         : !r->full_trace
+                             ? tr(". Run #%1 keeps only its path: feedback and taking over need a recent run.").arg(r->id)
+                         : latest ? tr(": Take over here (Ctrl+H) demonstrates it; feedback goes on the latest practice run "
+                                       "(#%1).").arg(latest->id)
+                                  : tr(": Take over here (Ctrl+H) demonstrates it.");
     emit message((first == last ? tr("Step %1 selected").arg(first) : tr("Steps %1–%2 selected").arg(first).arg(last)) +
-                     tr(" (%1 s): choose a correction, then Apply (Return).")
-                         .arg((last - first + 1) * sim::WorldConfig{}.dt, 0, 'f', 1),
+                     tr(" (%1 s)").arg((last - first + 1) * sim::WorldConfig{}.dt, 0, 'f', 1) + next,
                  8000);  // not kept: it would outlive the selection (another run shown)
+  }
   emit selectionChanged();
 }
 

@@ -188,6 +188,32 @@ class RunPresenterTest : public QObject {
     QVERIFY(w.feedbackDock()->applyEnabled());
   }
 
+  // Selecting a segment says what it is for on the run shown: a correction on the latest
+  // practice run, a take-over on an older run with its full trace, nothing on a run that keeps
+  // only its path.
+  void theSelectionMessageSaysWhatTheSegmentIsFor() {
+    ui::MainWindow w(sim::Teaching::open(ui::RecentFiles::examplePath().toStdString()), {});
+    activate(w);
+    const core::History& h = w.teaching().history();
+    const int latest = h.latestPractice()->id;
+    w.presenter()->select(5, 40);
+    QVERIFY2(w.statusBar()->currentMessage().endsWith("(1.2 s): choose a correction, then Apply (Return)."),
+             qPrintable(w.statusBar()->currentMessage()));
+    const auto full = std::find_if(h.runs.rbegin() + 1, h.runs.rend(), [](const auto& r) { return r.full_trace; });
+    const auto path_only = std::find_if(h.runs.begin(), h.runs.end(), [](const auto& r) { return !r.full_trace; });
+    QVERIFY(full != h.runs.rend() && path_only != h.runs.end());
+    QVERIFY(w.showRunId(full->id, 0));
+    w.presenter()->select(5, 40);
+    QVERIFY2(w.statusBar()->currentMessage().endsWith(
+                 QString(": Take over here (Ctrl+H) demonstrates it; feedback goes on the latest practice run (#%1).").arg(latest)),
+             qPrintable(w.statusBar()->currentMessage()));
+    QVERIFY(w.showRunId(path_only->id, 0));
+    w.presenter()->select(5, 40);
+    QVERIFY2(w.statusBar()->currentMessage().endsWith(
+                 QString("Run #%1 keeps only its path: feedback and taking over need a recent run.").arg(path_only->id)),
+             qPrintable(w.statusBar()->currentMessage()));
+  }
+
   // At 900x600 the Feedback dock scrolls; left scrolled down to the suggestions, it comes back
   // to the segment's line and the palette when the person selects a segment.
   void selectingASegmentShowsThePalette() {
