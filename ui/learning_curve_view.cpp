@@ -7,6 +7,7 @@
 #include <QScatterSeries>
 #include <QValueAxis>
 #include <QHBoxLayout>
+#include <algorithm>
 #include <map>
 
 #include "ui/chart_axis.h"
@@ -67,7 +68,9 @@ void LearningCurveView::setHistory(const std::vector<core::RunRecord>& history) 
     roundAxisFitted(ch, y, top > 0 ? top : 1, 5, ymax > 0);
     x->setTickType(QValueAxis::TicksDynamic);
     x->setTickAnchor(0);
-    x->setTickInterval(niceStep(points_ + 1, 8));  // the range stays [0, runs + 1]
+    // Whole run numbers only (with fewer than 8 runs a finer step labelled "0 0 0 0 0 1 1 ..."),
+    // the range staying [0, runs + 1].
+    x->setTickInterval(std::max(1.0, niceStep(points_ + 1, 8)));
     ch->addAxis(x, Qt::AlignBottom);
     ch->addAxis(y, Qt::AlignLeft);
     for (const auto& [course, pts] : data) {
