@@ -234,7 +234,11 @@ void MainWindow::connectCommands() {
   });
   on(Command::ExportVideo, [this] {
     const core::RunRecord* r = shown_->shownRun();
-    if (!r) return statusBar()->showMessage(tr("Pick a run in the history first."), 4000);
+    if (!r)
+      return statusBar()->showMessage(t_->history().runs.empty()
+                                          ? tr("No run to export yet: demonstrate (Ctrl+D) or make a practice run (Ctrl+P) first.")
+                                          : tr("Pick a run in the history first."),
+                                      4000);
     const QString p = askSaveFileName(this, tr("Export video"), QString("run%1.mp4").arg(r->id), tr("Videos (*.mp4 *.avi)"), "mp4");
     if (!p.isEmpty()) exportVideo(p);
   });

@@ -222,6 +222,10 @@ class MainWindowFilesTest : public QObject {
     QVERIFY(w.teaching().arena().track().json() == track);
     QCOMPARE(stepsSelected(), 0);
     QVERIFY(!w.cameraPanel()->shownObservation().has_value());
+    // With no run at all, exporting a video says how to make one.
+    w.action(ui::Command::ExportVideo)->trigger();
+    QVERIFY2(w.statusBar()->currentMessage().startsWith("No run to export yet: demonstrate (Ctrl+D)"),
+             qPrintable(w.statusBar()->currentMessage()));
   }
 
   // With no window manager to give it back (as here, under Xvfb), the keyboard focus went
