@@ -2,6 +2,7 @@
 
 #include <QPainter>
 #include <QPainterPath>
+#include <algorithm>
 
 #include "ui/scene_renderer.h"
 
@@ -21,6 +22,12 @@ QString SelectionView::title(int j) const {
   const QString name = QString::fromStdString(primitives_.at(static_cast<std::size_t>(j)));
   const int n = static_cast<int>(primitives_.size());
   return tr("%1: %2 steps\nits feedback set: %3").arg(name).arg(count(j)).arg(count(j + n));
+}
+
+QString SelectionView::legend() const {
+  const bool driven = std::any_of(trace_.begin(), trace_.end(), [](const core::TraceStep& s) { return s.selected >= 0; });
+  return driven ? tr("dark: steps that selected the primitive; light: its feedback set")
+                : tr("no policy drove this run (a person did): no step selected a primitive");
 }
 
 int SelectionView::count(int dataset) const {
@@ -73,8 +80,7 @@ void SelectionView::paintEvent(QPaintEvent*) {
     p.drawText(QRectF(j * pw, 2, pw, title_h - 4), Qt::AlignCenter, title(j));
   }
   p.setPen(QColor(120, 120, 120));
-  p.drawText(rect().adjusted(6, 0, -6, -2), Qt::AlignBottom | Qt::AlignLeft,
-             tr("dark: steps that selected the primitive; light: its feedback set"));
+  p.drawText(rect().adjusted(6, 0, -6, -2), Qt::AlignBottom | Qt::AlignLeft, legend());
   p.drawText(rect().adjusted(6, 0, -6, -2), Qt::AlignBottom | Qt::AlignRight, tr("run #%1").arg(run_id_));
 }
 

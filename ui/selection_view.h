@@ -19,6 +19,9 @@ class SelectionView : public QWidget {
   int count(int dataset) const;
   // Primitive j's panel title: two lines, short enough for a third of the view's minimum width.
   QString title(int j) const;
+  // The line under the panels: what dark and light mean, or, for a run no policy drove (a
+  // demonstration), that nothing was selected.
+  QString legend() const;
   QSize sizeHint() const override { return {900, 320}; }
 
  protected:

@@ -353,6 +353,11 @@ class MainWindowTest : public QObject {
     int left = 0;
     for (const auto& s : run.trace) left += s.selected == 0;
     QCOMPARE(w.selectionView()->count(0), left);
+    QVERIFY(w.selectionView()->legend().startsWith("dark: steps that selected"));
+    // A demonstration: no policy selected anything, and the view says so (it showed "0 steps").
+    QVERIFY(w.showRunId(w.teaching().history().runs.front().id, 0));
+    QCOMPARE(w.selectionView()->legend(), QString("no policy drove this run (a person did): no step selected a primitive"));
+    QVERIFY(w.showRunId(run.id, 0));
     // Each panel's title fits its third of the view at the view's minimum width (at 900x600
     // the titles ran into each other).
     const int third = w.selectionView()->minimumWidth() / 3;
