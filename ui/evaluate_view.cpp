@@ -22,6 +22,7 @@
 
 #include "ui/background_task.h"
 #include "ui/chart_axis.h"
+#include "ui/save_dialog.h"
 
 namespace scaffold::ui {
 
@@ -162,7 +163,7 @@ void EvaluateView::setTeaching(const sim::Teaching* t) {
 }
 
 void EvaluateView::chooseTrackTarget() {
-  const QString p = QFileDialog::getOpenFileName(this, tr("Track to evaluate on"), {}, tr("Tracks (*.json)"));
+  const QString p = askOpenFileName(this, tr("Track to evaluate on"), tr("Tracks (*.json)"));
   if (!p.isEmpty() && addTrackTarget(p) < 0) QMessageBox::warning(this, tr("Track"), status_);
 }
 

@@ -221,7 +221,7 @@ void MainWindow::connectCommands() {
     setTeaching(sim::Teaching::onTrack(a.track(), a.trackFile()), {});
   });
   on(Command::Open, [this] {
-    const QString p = QFileDialog::getOpenFileName(this, tr("Open session"), {}, tr("Sessions (*.json)"));
+    const QString p = askOpenFileName(this, tr("Open session"), tr("Sessions (*.json)"));
     if (!p.isEmpty()) openSession(p, true);
   });
   on(Command::OpenExample, [this] {

@@ -1,18 +1,46 @@
 #include "ui/save_dialog.h"
 
+#include <QDir>
 #include <QFileDialog>
+#include <QFileInfo>
+#include <QSettings>
 
 namespace scaffold::ui {
 
+namespace {
+constexpr const char* kFolderKey = "files/folder";
+
+QString chosen(QFileDialog& dialog) {
+  if (dialog.exec() != QDialog::Accepted || dialog.selectedFiles().isEmpty()) return {};
+  const QString file = dialog.selectedFiles().first();
+  QSettings().setValue(kFolderKey, QFileInfo(file).absolutePath());
+  return file;
+}
+}  // namespace
+
+QString lastFolder() {
+  const QString folder = QSettings().value(kFolderKey).toString();
+  return !folder.isEmpty() && QFileInfo(folder).isDir() ? folder : QString();
+}
+
 QString askSaveFileName(QWidget* parent, const QString& title, const QString& start, const QString& filter,
                         const QString& suffix) {
-  QFileDialog dialog(parent, title, start, filter);
+  const QString folder = lastFolder();
+  const bool bare = !start.contains('/');  // a name, or nothing
+  QFileDialog dialog(parent, title, bare && !folder.isEmpty() ? QDir(folder).filePath(start) : start, filter);
   dialog.setObjectName("SaveDialog");
   dialog.setAcceptMode(QFileDialog::AcceptSave);
   dialog.setFileMode(QFileDialog::AnyFile);
   dialog.setDefaultSuffix(suffix);
-  if (dialog.exec() != QDialog::Accepted || dialog.selectedFiles().isEmpty()) return {};
-  return dialog.selectedFiles().first();
+  return chosen(dialog);
+}
+
+QString askOpenFileName(QWidget* parent, const QString& title, const QString& filter) {
+  QFileDialog dialog(parent, title, lastFolder(), filter);
+  dialog.setObjectName("OpenDialog");
+  dialog.setAcceptMode(QFileDialog::AcceptOpen);
+  dialog.setFileMode(QFileDialog::ExistingFile);
+  return chosen(dialog);
 }
 
 }  // namespace scaffold::ui

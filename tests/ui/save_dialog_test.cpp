@@ -3,6 +3,7 @@
 #include "ui/save_dialog.h"
 
 #include <QDir>
+#include <QFile>
 #include <QFileDialog>
 #include <QLineEdit>
 #include <QTemporaryDir>
@@ -27,6 +28,8 @@ void typeAndAccept(const QString& name) {
 class SaveDialogTest : public QObject {
   Q_OBJECT
  private slots:
+  void init() { uitest::freshSettings(); }
+
   void aNameWithoutAnExtensionGetsTheFilters() {
     QTemporaryDir dir;
     QVERIFY(dir.isValid());
@@ -36,6 +39,39 @@ class SaveDialogTest : public QObject {
     typeAndAccept("run3.avi");
     QCOMPARE(scaffold::ui::askSaveFileName(nullptr, "Export video", dir.path(), "Videos (*.mp4 *.avi)", "mp4"),
              QDir(dir.path()).filePath("run3.avi"));
+  }
+
+  // The next question starts where the last one chose a file: a save of a bare name and an
+  // open (they started in the working directory, which was the source tree under `make run`).
+  void theNextQuestionStartsInTheLastFolder() {
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    typeAndAccept("first.json");
+    QCOMPARE(scaffold::ui::askSaveFileName(nullptr, "Save session as", QDir(dir.path()).filePath("x.json"),
+                                           "Sessions (*.json)", "json"),
+             QDir(dir.path()).filePath("first.json"));
+    QCOMPARE(scaffold::ui::lastFolder(), dir.path());
+    QString started;
+    const auto startsAt = [&started](const QString& name) {
+      uitest::answerDialog([&started, name](QWidget* w) {
+        auto* d = qobject_cast<QFileDialog*>(w);
+        if (!d) return false;
+        started = d->directory().absolutePath();
+        if (auto* edit = d->findChild<QLineEdit*>("fileNameEdit")) edit->setText(name);
+        QMetaObject::invokeMethod(d, "accept", Qt::QueuedConnection);
+        return true;
+      });
+    };
+    startsAt("left.csv");
+    QCOMPARE(scaffold::ui::askSaveFileName(nullptr, "Export dataset", "left.csv", "CSV (*.csv)", "csv"),
+             QDir(dir.path()).filePath("left.csv"));
+    QCOMPARE(started, dir.path());
+    QFile f(QDir(dir.path()).filePath("first.json"));
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.close();
+    startsAt("first.json");
+    QCOMPARE(scaffold::ui::askOpenFileName(nullptr, "Open session", "Sessions (*.json)"), QDir(dir.path()).filePath("first.json"));
+    QCOMPARE(started, dir.path());
   }
 };
 
