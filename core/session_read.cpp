@@ -150,6 +150,11 @@ class Root final : public JsonHandler {
   Session take() { return std::move(s_); }
   const char* expects() const override { return "an object"; }
   void beginObject(JsonReader&) override {}
+  // JSON of another shape at the top is some other file: say so, not only what was expected.
+  void beginArray(JsonReader& r) override { r.fail("not a Scaffold session (a session is a JSON object, not an array)"); }
+  void scalar(JsonReader& r, json&& v) override {
+    r.fail(std::string("not a Scaffold session (a session is a JSON object, not a ") + v.type_name() + ")");
+  }
   JsonHandler& member(JsonReader&, const std::string& key) override {
     if (key == "datasets") return seen_datasets_ = true, datasets_;
     if (key == "history") return seen_history_ = true, history_;
