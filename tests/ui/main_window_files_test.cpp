@@ -26,6 +26,22 @@ using namespace scaffold;
 using uitest::taught;
 using uitest::trackPath;
 
+namespace {
+// Closes the window and answers the question it asks with Cancel; returns the question's text.
+QString questionOnClose(ui::MainWindow& w) {
+  QString asked;
+  uitest::answerDialog([&asked](QWidget* top) {
+    auto* box = qobject_cast<QMessageBox*>(top);
+    if (!box) return false;
+    asked = box->text();
+    box->button(QMessageBox::Cancel)->click();
+    return true;
+  });
+  w.close();
+  return asked;
+}
+}  // namespace
+
 class MainWindowFilesTest : public QObject {
   Q_OBJECT
  private slots:
@@ -88,18 +104,7 @@ class MainWindowFilesTest : public QObject {
     w.setCourse(core::CourseId::region("straight"));
     w.action(ui::Command::Demonstrate)->trigger();
     QVERIFY(w.commands()->demonstrating());
-    const auto askedOnClose = [&w] {
-      QString asked;
-      uitest::answerDialog([&asked](QWidget* top) {
-        auto* box = qobject_cast<QMessageBox*>(top);
-        if (!box) return false;
-        asked = box->text();
-        box->button(QMessageBox::Cancel)->click();
-        return true;
-      });
-      w.close();
-      return asked;
-    };
+    const auto askedOnClose = [&w] { return questionOnClose(w); };
     QString asked = askedOnClose();
     QVERIFY2(asked.contains("The demonstration is still being driven: if you quit now, it is lost."), qPrintable(asked));
     QVERIFY2(asked.contains("choose Cancel, end it (Esc), then Keep (Ctrl+K)"), qPrintable(asked));
@@ -129,15 +134,7 @@ class MainWindowFilesTest : public QObject {
     QVERIFY(w.isWindowModified());
     QVERIFY2(w.windowTitle().contains("recovered session"), qPrintable(w.windowTitle()));
     QVERIFY2(w.statusBar()->currentMessage().contains("not saved yet"), qPrintable(w.statusBar()->currentMessage()));
-    QString asked;
-    uitest::answerDialog([&asked](QWidget* top) {
-      auto* box = qobject_cast<QMessageBox*>(top);
-      if (!box) return false;
-      asked = box->text();
-      box->button(QMessageBox::Cancel)->click();
-      return true;
-    });
-    w.close();
+    const QString asked = questionOnClose(w);
     QVERIFY2(asked.contains("unsaved changes"), qPrintable(asked));
     QVERIFY(w.isVisible());
     QVERIFY(QFile::exists(rec));
