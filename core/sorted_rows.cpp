@@ -47,8 +47,8 @@ std::pair<std::size_t, std::size_t> SortedRows::window(double q_c, double s_c, d
   // the kernel's term and in this half width (windowExact: all of them relative); and by
   // |q_c| * 1e-12 for the rounding of z_c - q_c when q_c is large beside the half width.
   const double half = std::sqrt(bound / s_c) * (1 + 1e-6);
-  const double lo_v = q_c - half * (1 + 1e-6) - std::abs(q_c) * 1e-12;
-  const double hi_v = q_c + half * (1 + 1e-6) + std::abs(q_c) * 1e-12;
+  const double lo_v = q_c - half - std::abs(q_c) * 1e-12;
+  const double hi_v = q_c + half + std::abs(q_c) * 1e-12;
   const double* col = sorted_.col(column_).data();
   const double* lo = std::lower_bound(col, col + numbers_, lo_v);
   const double* hi = std::upper_bound(lo, col + numbers_, hi_v);

@@ -104,8 +104,7 @@ class MainWindowFilesTest : public QObject {
     w.setCourse(core::CourseId::region("straight"));
     w.action(ui::Command::Demonstrate)->trigger();
     QVERIFY(w.commands()->demonstrating());
-    const auto askedOnClose = [&w] { return questionOnClose(w); };
-    QString asked = askedOnClose();
+    QString asked = questionOnClose(w);
     QVERIFY2(asked.contains("The demonstration is still being driven: if you quit now, it is lost."), qPrintable(asked));
     QVERIFY2(asked.contains("choose Cancel, end it (Esc), then Keep (Ctrl+K)"), qPrintable(asked));
     QVERIFY(w.isVisible());
@@ -113,7 +112,7 @@ class MainWindowFilesTest : public QObject {
     QTRY_VERIFY(w.teleop()->episode() && w.teleop()->episode()->trace().size() >= 10);
     uitest::key(w.worldView(), Qt::Key_Escape);
     QTRY_VERIFY(w.commands()->demoPending());
-    asked = askedOnClose();
+    asked = questionOnClose(w);
     QVERIFY2(asked.contains("The demonstration has ended but has not been kept: if you quit now, it is lost."),
              qPrintable(asked));
     QVERIFY2(asked.contains("choose Cancel, then Keep (Ctrl+K)"), qPrintable(asked));
