@@ -44,46 +44,60 @@ LearningCurveView::LearningCurveView(QWidget* parent) : QWidget(parent) {
 }
 
 void LearningCurveView::setHistory(const std::vector<core::RunRecord>& history) {
-  // Series per course, x = the practice run's number in the session (1, 2, ...).
-  std::map<core::CourseId, std::vector<QPointF>> comp, speed;
+  // Per course, stretches of practice runs with no other course's practice run between them;
+  // x = the run's number in the history (#N), so a point can be found there. A course taken up
+  // again after another course's runs starts a new line: feedback in between may have changed
+  // its policy, so the join would claim a continuity that was not there.
+  std::map<core::CourseId, std::vector<std::vector<QPointF>>> comp, speed;
   points_ = 0;
+  last_id_ = 0;
+  const core::CourseId* previous = nullptr;
   for (const auto& r : history) {
     if (r.kind != core::RunKind::Practice) continue;
     ++points_;
-    comp[r.course].push_back({static_cast<double>(points_), r.completion});
-    speed[r.course].push_back({static_cast<double>(points_), r.speed_mean});
+    last_id_ = std::max(last_id_, r.id);
+    if (!previous || !(*previous == r.course)) comp[r.course].emplace_back(), speed[r.course].emplace_back();
+    previous = &r.course;
+    comp[r.course].back().push_back({static_cast<double>(r.id), r.completion});
+    speed[r.course].back().push_back({static_cast<double>(r.id), r.speed_mean});
   }
-  auto fill = [&](QChartView* view, const std::map<core::CourseId, std::vector<QPointF>>& data, double ymax) {
+  using Lines = std::map<core::CourseId, std::vector<std::vector<QPointF>>>;
+  auto fill = [&](QChartView* view, const Lines& data, double ymax) {
     QChart* ch = view->chart();
     ch->removeAllSeries();
     for (QAbstractAxis* a : ch->axes()) ch->removeAxis(a), delete a;
     auto* x = new QValueAxis;
-    x->setRange(0, std::max(1, points_) + 1);
+    x->setRange(0, std::max(1, last_id_) + 1);
     x->setLabelFormat("%d");
-    // (the x axis is the practice run's number: the titles say so)
     auto* y = new QValueAxis;
     double top = 0;
-    for (const auto& [course, pts] : data)
-      for (const auto& p : pts) top = std::max(top, p.y() * 1.1);
+    for (const auto& [course, lines] : data)
+      for (const auto& pts : lines)
+        for (const auto& p : pts) top = std::max(top, p.y() * 1.1);
     roundAxisFitted(ch, y, top > 0 ? top : 1, 5, ymax > 0);
     x->setTickType(QValueAxis::TicksDynamic);
     x->setTickAnchor(0);
     // Whole run numbers only (with fewer than 8 runs a finer step labelled "0 0 0 0 0 1 1 ..."),
-    // the range staying [0, runs + 1].
-    x->setTickInterval(std::max(1.0, niceStep(points_ + 1, 8)));
+    // the range staying [0, last run + 1].
+    x->setTickInterval(std::max(1.0, niceStep(last_id_ + 1, 8)));
     ch->addAxis(x, Qt::AlignBottom);
     ch->addAxis(y, Qt::AlignLeft);
-    for (const auto& [course, pts] : data) {
-      auto* line = new QLineSeries;
+    for (const auto& [course, lines] : data) {
       auto* dots = new QScatterSeries;
-      line->setName(course.isFull() ? tr("full track") : QString::fromStdString(course.region()));
-      line->setColor(courseColour(course));
       dots->setColor(courseColour(course));
       dots->setMarkerSize(6);
-      for (const auto& p : pts) line->append(p), dots->append(p);
-      ch->addSeries(line);
+      for (std::size_t i = 0; i < lines.size(); ++i) {
+        auto* line = new QLineSeries;
+        line->setName(course.isFull() ? tr("full track") : QString::fromStdString(course.region()));
+        line->setColor(courseColour(course));
+        for (const auto& p : lines[i]) line->append(p), dots->append(p);
+        ch->addSeries(line);
+        line->attachAxis(x), line->attachAxis(y);
+        // One legend entry per course: its first line's.
+        if (i > 0 && !ch->legend()->markers(line).isEmpty()) ch->legend()->markers(line).front()->setVisible(false);
+      }
       ch->addSeries(dots);
-      for (auto* s : {static_cast<QXYSeries*>(line), static_cast<QXYSeries*>(dots)}) s->attachAxis(x), s->attachAxis(y);
+      dots->attachAxis(x), dots->attachAxis(y);
       if (!ch->legend()->markers(dots).isEmpty()) ch->legend()->markers(dots).front()->setVisible(false);
     }
   };

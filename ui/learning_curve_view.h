@@ -1,6 +1,6 @@
-// The learning curve (paper Fig. 6) from the session's history: for every practice run, in
-// the order they were driven, the completion (% of its course) and the mean translational
-// speed, one series per course (each primitive's region and the full track), side by side.
+// The learning curve (paper Fig. 6) from the session's history: for every practice run, at its
+// history number, the completion (% of its course) and the mean translational speed, one
+// colour per course (each primitive's region and the full track), the two charts side by side.
 #pragma once
 #include <QWidget>
 
@@ -16,10 +16,12 @@ class LearningCurveView : public QWidget {
   explicit LearningCurveView(QWidget* parent = nullptr);
   void setHistory(const std::vector<core::RunRecord>& history);
   int pointCount() const { return points_; }  // practice runs plotted
+  int lastRun() const { return last_id_; }     // the highest history number plotted (0: none)
 
  private:
   QChartView *completion_ = nullptr, *speed_ = nullptr;
   int points_ = 0;
+  int last_id_ = 0;
 };
 
 }  // namespace scaffold::ui

@@ -1,8 +1,13 @@
-// The learning curve's x axis is the practice run's number: its ticks are whole numbers, also
-// for a session with few runs or none (a step of 0.2 under "%d" labels read 0 0 0 0 0 1 1 ...).
+// The learning curve's x axis is the run's history number: its ticks are whole numbers, also
+// for a session with few runs or none (a step of 0.2 under "%d" labels read 0 0 0 0 0 1 1 ...);
+// a course taken up again after another course's runs starts a new line.
 #include "ui/learning_curve_view.h"
 
 #include <QChartView>
+#include <QLegend>
+#include <QLegendMarker>
+#include <QLineSeries>
+#include <QScatterSeries>
 #include <QValueAxis>
 #include <cmath>
 
@@ -40,6 +45,62 @@ class LearningCurveViewTest : public QObject {
         QCOMPARE(x->max(), std::max(1, n) + 1.0);
       }
     }
+  }
+
+  void pointsSitAtTheirHistoryNumbersAndACourseTakenUpAgainStartsANewLine() {
+    ui::LearningCurveView view;
+    view.resize(700, 220);
+    // #1 a demonstration, #2-#3 left practice, #4 full track, #5 left again, #6 a demonstration.
+    std::vector<core::RunRecord> runs;
+    auto add = [&](core::RunKind kind, core::CourseId course, double completion) {
+      core::RunRecord r;
+      r.id = static_cast<int>(runs.size()) + 1;
+      r.kind = kind;
+      r.course = course;
+      r.completion = completion;
+      r.speed_mean = 1;
+      runs.push_back(r);
+    };
+    const auto left = core::CourseId::region("left");
+    add(core::RunKind::Demo, left, 100);
+    add(core::RunKind::Practice, left, 20);
+    add(core::RunKind::Practice, left, 30);
+    add(core::RunKind::Practice, core::CourseId::full(), 40);
+    add(core::RunKind::Practice, left, 50);
+    add(core::RunKind::Demo, left, 100);
+    view.setHistory(runs);
+    view.show();  // a legend marker of a widget never shown reads invisible
+    QVERIFY(QTest::qWaitForWindowExposed(&view));
+    QCOMPARE(view.pointCount(), 4);
+    QCOMPARE(view.lastRun(), 5);
+    QChartView* completion = view.findChildren<QChartView*>().value(0);
+    QVERIFY(completion);
+    QCOMPARE(qobject_cast<QValueAxis*>(completion->chart()->axes(Qt::Horizontal).value(0))->max(), 6.0);
+    std::vector<std::vector<QPointF>> left_lines, full_lines;
+    std::vector<QPointF> left_dots;
+    int left_entries = 0;
+    for (QAbstractSeries* a : completion->chart()->series()) {
+      auto* xy = static_cast<QXYSeries*>(a);
+      const QList<QPointF> p = xy->points();
+      const std::vector<QPointF> pts(p.begin(), p.end());
+      if (qobject_cast<QScatterSeries*>(a)) {
+        if (pts.size() == 3) left_dots = pts;
+      } else {
+        (xy->name() == "left" ? left_lines : full_lines).push_back(pts);
+      }
+    }
+    // The legend (on the speed chart): one entry for left, however many lines it has.
+    QChartView* speed = view.findChildren<QChartView*>().value(1);
+    for (QLegendMarker* m : speed->chart()->legend()->markers())
+      if (m->isVisible() && m->label() == "left") ++left_entries;
+    // Left: #2-#3, then #5 alone (not joined across the full-track run #4), one legend entry.
+    QCOMPARE(left_lines.size(), std::size_t{2});
+    QCOMPARE(left_lines[0], (std::vector<QPointF>{{2, 20}, {3, 30}}));
+    QCOMPARE(left_lines[1], (std::vector<QPointF>{{5, 50}}));
+    QCOMPARE(full_lines.size(), std::size_t{1});
+    QCOMPARE(full_lines[0], (std::vector<QPointF>{{4, 40}}));
+    QCOMPARE(left_dots, (std::vector<QPointF>{{2, 20}, {3, 30}, {5, 50}}));
+    QCOMPARE(left_entries, 1);
   }
 };
 
