@@ -14,7 +14,8 @@ using nlohmann::json;
 class LoadError : public std::runtime_error {
  public:
   LoadError(std::string pointer, std::string problem)
-      : std::runtime_error((pointer.empty() ? std::string("/") : pointer) + ": " + problem),
+      // A problem of the whole document (empty pointer) reads "FILE: problem", not "FILE: /: ...".
+      : std::runtime_error(pointer.empty() ? problem : pointer + ": " + problem),
         pointer_(std::move(pointer)),
         problem_(std::move(problem)) {}
 

@@ -171,7 +171,7 @@ Track Track::fromJson(const nlohmann::json& root, const std::string& source, con
     throw std::runtime_error(source + ": " + e.what());
   } catch (const core::LoadError& e) {
     const std::string ptr = pointer_prefix + e.pointer();
-    throw std::runtime_error(source + ": " + (ptr.empty() ? "/" : ptr) + ": " + e.problem());
+    throw std::runtime_error(source + ": " + (ptr.empty() ? "" : ptr + ": ") + e.problem());
   }
   return t;
 }

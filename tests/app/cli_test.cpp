@@ -156,7 +156,7 @@ TEST(Cli, BadInputExitsTwoWithAMessage) {
   std::ofstream(dir() / "broken.json") << "{\"format\": \"scaffold-session\", \"version\": 1}";
   r = run("evaluate " + (dir() / "broken.json").string());
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("broken.json: /: missing required field"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("broken.json: missing required field"), std::string::npos) << r.err;
   r = run("predict " + session().string() + " --policy nope", "");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("unknown dataset \"nope\""), std::string::npos);

@@ -94,11 +94,11 @@ TEST(JsonStream, DuplicateKeysAreRefusedWithTheirPointer) {
 }
 
 TEST(JsonStream, LimitsAreCheckedAsValuesArrive) {
-  EXPECT_EQ(domError("[1, 2, 3, 4]", 3), "/: array has more than the limit of 3 elements");
+  EXPECT_EQ(domError("[1, 2, 3, 4]", 3), "array has more than the limit of 3 elements");
   EXPECT_EQ(domError("{\"x\": [[1, 2], [3]]}", 1000, 4), "/x/0/1: holds more than the limit of 4 values");
   JsonLimits lim;
   lim.max_members = 2;
-  EXPECT_EQ(domError(R"({"a": 1, "b": 2, "c": 3})", 1000, 1000, lim), "/: object has more than the limit of 2 members");
+  EXPECT_EQ(domError(R"({"a": 1, "b": 2, "c": 3})", 1000, 1000, lim), "object has more than the limit of 2 members");
   lim = {};
   lim.max_depth = 3;
   EXPECT_EQ(domError("[[[1]]]", 1000, 1000, lim), "");
@@ -138,5 +138,5 @@ TEST(JsonStream, LinearTimeForAMillionEmptyObjects) {
   JsonDomHandler dom(2'000'000, 3'000'000);
   readJson(text, dom.into(out));
   EXPECT_EQ(out.size(), 1'000'000u);
-  EXPECT_EQ(domError(text, 10'000), "/: array has more than the limit of 10000 elements");
+  EXPECT_EQ(domError(text, 10'000), "array has more than the limit of 10000 elements");
 }

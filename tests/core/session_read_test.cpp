@@ -76,10 +76,10 @@ TEST(SessionRead, VersionsAndOtherFiles) {
   EXPECT_EQ(error(track), "/format: not a Scaffold session (expected \"scaffold-session\")");
   // JSON of another kind with no "format" at all is said to be no session, also when one of
   // its members would fail first.
-  const std::string no_session = "/: not a Scaffold session (it has no \"format\": \"scaffold-session\")";
+  const std::string no_session = "not a Scaffold session (it has no \"format\": \"scaffold-session\")";
   EXPECT_EQ(error(json{{"foo", 1}}), no_session);
-  EXPECT_EQ(error(json::array({1, 2})), "/: not a Scaffold session (a session is a JSON object, not an array)");
-  EXPECT_EQ(error(json(3)), "/: not a Scaffold session (a session is a JSON object, not a number)");
+  EXPECT_EQ(error(json::array({1, 2})), "not a Scaffold session (a session is a JSON object, not an array)");
+  EXPECT_EQ(error(json(3)), "not a Scaffold session (a session is a JSON object, not a number)");
   EXPECT_EQ(error(json{{"datasets", "x"}, {"foo", 1}}), no_session);
   // A session that lost its "format" is not one either; one with it keeps its own error.
   j = good();

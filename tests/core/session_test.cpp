@@ -102,7 +102,7 @@ TEST(Session, MalformedFilesNameThePlaceAndProblem) {
   EXPECT_NE(loadError(j).find("/datasets/0/points/0: a point needs 12 values"), std::string::npos);
   j = good;
   j.erase("history");
-  EXPECT_EQ(loadError(j), "/: missing required field \"history\"");
+  EXPECT_EQ(loadError(j), "missing required field \"history\"");
   j = good;
   j["version"] = 99;
   EXPECT_NE(loadError(j).find("/version: written by a newer Scaffold (session format version 99"), std::string::npos);

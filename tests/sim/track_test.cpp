@@ -84,6 +84,10 @@ TEST(Track, BadFilesAreRejectedWithFileAndPlace) {
   j = good;
   j["segments"][1].erase("radius");
   EXPECT_EQ(test::trackError(j), "bad.json: /segments/1: missing required field \"radius\"");
+  // A problem of the whole file names no pointer (it read "bad.json: /: ...").
+  j = good;
+  j.erase("width");
+  EXPECT_EQ(test::trackError(j), "bad.json: missing required field \"width\"");
   j = good;
   j["segments"][1]["radius"] = 0.5;
   EXPECT_NE(test::trackError(j).find("/segments/1/radius: arc radius must exceed half the track width"), std::string::npos);
