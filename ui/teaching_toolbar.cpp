@@ -5,6 +5,8 @@
 #include <QDoubleSpinBox>
 #include <QLabel>
 
+#include "ui/wording.h"
+
 namespace scaffold::ui {
 
 TeachingToolbar::TeachingToolbar(const QList<QAction*>& actions, QWidget* parent) : QToolBar(tr("Teaching"), parent) {
@@ -14,10 +16,10 @@ TeachingToolbar::TeachingToolbar(const QList<QAction*>& actions, QWidget* parent
   course_->setToolTip(tr("Where to demonstrate and practise: a primitive on its region (phase 1), or the full track "
                          "with the scaffolded policy (phase 2)"));
   // Data: the course's name as core::CourseId::parse reads it.
-  course_->addItem(tr("left turn region"), "left");
-  course_->addItem(tr("straight region"), "straight");
-  course_->addItem(tr("right turn region"), "right");
-  course_->addItem(tr("full track (phase 2)"), "full");
+  for (const char* name : {"left", "straight", "right", "full"}) {
+    const core::CourseId c = core::CourseId::parse(name);
+    course_->addItem(tr("%1 (phase %2)").arg(courseText(c)).arg(c.isFull() ? 2 : 1), QString(name));
+  }
   addWidget(new QLabel(tr(" Course: "), this));
   addWidget(course_);
   addActions(actions);
@@ -65,7 +67,7 @@ void TeachingToolbar::updateCounter() {
                            .arg(c.isFull() ? tr("the full track with the scaffolded policy, its feedback routed to each "
                                                 "primitive or its feedback dataset")
                                            : tr("a primitive practised on its region, its feedback going to that primitive"))
-                           .arg(course_->currentText())
+                           .arg(courseText(c))
                            .arg(here)
                            .arg(practice_all_));
 }

@@ -3,6 +3,7 @@
 #include "ui/teaching_toolbar.h"
 
 #include <QDoubleSpinBox>
+#include <QComboBox>
 #include <QLabel>
 #include <QStatusBar>
 
@@ -36,6 +37,13 @@ class TeachingToolbarTest : public QObject {
     QVERIFY(left > 0 && left < all);
     QCOMPARE(counter->text(), QString(" phase 1 · %1 runs here, %2 in all ").arg(left).arg(all));
     QVERIFY2(counter->toolTip().contains("left turn region"), qPrintable(counter->toolTip()));
+    // Every course entry says its phase, not only the full track's.
+    const auto* box = w.toolbar()->findChild<QComboBox*>("CourseBox");
+    QVERIFY(box);
+    QStringList entries;
+    for (int i = 0; i < box->count(); ++i) entries << box->itemText(i);
+    QCOMPARE(entries, (QStringList{"left turn region (phase 1)", "straight region (phase 1)", "right turn region (phase 1)",
+                                   "full track (phase 2)"}));
     w.setCourse(core::CourseId::full());
     QCOMPARE(counter->text(), QString(" phase 2 · %1 runs here, %2 in all ").arg(practice(core::CourseId::full())).arg(all));
     // A new practice run counts on its course at once.
