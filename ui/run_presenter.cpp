@@ -160,7 +160,12 @@ void RunPresenter::setColouring(bool by_selection) {
 
 void RunPresenter::select(int first, int last) {
   if (!shownRun() || demo_) first = last = -1;
+  const int was_first = first_;
   first_ = first, last_ = last;
+  // The camera shows what the robot saw at the step pointed at: the step clicked, or the end
+  // of the segment being dragged (the end that moved); with no segment, the playback step.
+  // The playback itself stays, so that the whole path, and the segment on it, stays drawn.
+  if (w_.camera_dock->isVisible()) w_.camera->setStep(first < 0 ? w_.playback->step() : first != was_first ? first : last);
   if (loaded_ >= 0 && loaded_ < static_cast<int>(suggestions_.size())) {
     // A segment of the person's own is not the suggestion's: its correction, left in the
     // palette, would go to these steps with one reflex Return. The palette goes back to no

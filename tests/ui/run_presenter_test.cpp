@@ -13,6 +13,8 @@
 #include <QStatusBar>
 
 #include "core/session.h"
+#include "sim/teaching.h"
+#include <QDockWidget>
 #include "ui/feedback_dock.h"
 #include "ui/playback_dock.h"
 #include "ui/recent_files.h"
@@ -43,6 +45,28 @@ class RunPresenterTest : public QObject {
   Q_OBJECT
  private slots:
   void init() { uitest::freshSettings(); }
+
+  // Clicking a path step, or dragging a segment's end, shows the camera frame of that step;
+  // the playback stays at the whole path, so the segment stays drawn.
+  void theCameraShowsTheStepPointedAt() {
+    ui::MainWindow w(sim::Teaching::open(ui::RecentFiles::examplePath().toStdString()), {});
+    activate(w);
+    w.dock("camera")->raise();
+    const core::RunRecord& run = *w.teaching().history().latestPractice();
+    QVERIFY(run.full_trace && run.trace.size() > 60);
+    QVERIFY(w.showRunId(run.id));
+    QTRY_VERIFY(w.dock("camera")->isVisible());
+    auto shows = [&](int k) { return w.cameraPanel()->shownObservation() && *w.cameraPanel()->shownObservation() == run.trace[k].z; };
+    w.presenter()->select(20, 20);  // a click
+    QVERIFY(shows(20));
+    w.presenter()->select(20, 45);  // dragged forward: the moving end
+    QVERIFY(shows(45));
+    w.presenter()->select(12, 20);  // dragged back past the anchor
+    QVERIFY(shows(12));
+    QCOMPARE(w.findChild<ui::PlaybackDock*>()->step(), static_cast<int>(run.trace.size()) - 1);
+    w.presenter()->select(-1, -1);  // no segment: the playback step again
+    QVERIFY(shows(static_cast<int>(run.trace.size()) - 1));
+  }
 
   void aNewPracticeRunClearsTheSelection() {
     ui::MainWindow w(uitest::taught(), {});
