@@ -39,8 +39,8 @@ LearningCurveView::LearningCurveView(QWidget* parent) : QWidget(parent) {
   }
   completion_->chart()->legend()->hide();
   speed_->chart()->legend()->setAlignment(Qt::AlignRight);
-  completion_->chart()->setTitle(tr("Completion % per practice run"));
-  speed_->chart()->setTitle(tr("Mean speed m/s per practice run"));
+  completion_->chart()->setTitle(tr("Completion % by practice run #"));
+  speed_->chart()->setTitle(tr("Mean speed m/s by practice run #"));
 }
 
 void LearningCurveView::setHistory(const std::vector<core::RunRecord>& history) {
@@ -51,10 +51,12 @@ void LearningCurveView::setHistory(const std::vector<core::RunRecord>& history) 
   std::map<core::CourseId, std::vector<std::vector<QPointF>>> comp, speed;
   points_ = 0;
   last_id_ = 0;
+  int first_id = 0;
   const core::CourseId* previous = nullptr;
   for (const auto& r : history) {
     if (r.kind != core::RunKind::Practice) continue;
-    ++points_;
+    if (++points_ == 1) first_id = r.id;
+    first_id = std::min(first_id, r.id);
     last_id_ = std::max(last_id_, r.id);
     if (!previous || !(*previous == r.course)) comp[r.course].emplace_back(), speed[r.course].emplace_back();
     previous = &r.course;
@@ -67,7 +69,9 @@ void LearningCurveView::setHistory(const std::vector<core::RunRecord>& history) 
     ch->removeAllSeries();
     for (QAbstractAxis* a : ch->axes()) ch->removeAxis(a), delete a;
     auto* x = new QValueAxis;
-    x->setRange(0, std::max(1, last_id_) + 1);
+    // From just before the first practice run (the demonstrations before it would leave the
+    // left of the chart empty) to just after the last.
+    x->setRange(std::max(0, first_id - 1), std::max({1, first_id, last_id_}) + 1);
     x->setLabelFormat("%d");
     auto* y = new QValueAxis;
     double top = 0;
@@ -79,7 +83,7 @@ void LearningCurveView::setHistory(const std::vector<core::RunRecord>& history) 
     x->setTickAnchor(0);
     // Whole run numbers only (with fewer than 8 runs a finer step labelled "0 0 0 0 0 1 1 ..."),
     // the range staying [0, last run + 1].
-    x->setTickInterval(std::max(1.0, niceStep(last_id_ + 1, 8)));
+    x->setTickInterval(std::max(1.0, niceStep(x->max() - x->min(), 8)));
     ch->addAxis(x, Qt::AlignBottom);
     ch->addAxis(y, Qt::AlignLeft);
     for (const auto& [course, lines] : data) {

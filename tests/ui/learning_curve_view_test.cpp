@@ -75,7 +75,10 @@ class LearningCurveViewTest : public QObject {
     QCOMPARE(view.lastRun(), 5);
     QChartView* completion = view.findChildren<QChartView*>().value(0);
     QVERIFY(completion);
-    QCOMPARE(qobject_cast<QValueAxis*>(completion->chart()->axes(Qt::Horizontal).value(0))->max(), 6.0);
+    // From just before the first practice run (#2) to just after the last (#5).
+    const auto* x = qobject_cast<QValueAxis*>(completion->chart()->axes(Qt::Horizontal).value(0));
+    QCOMPARE(x->min(), 1.0);
+    QCOMPARE(x->max(), 6.0);
     std::vector<std::vector<QPointF>> left_lines, full_lines;
     std::vector<QPointF> left_dots;
     int left_entries = 0;
