@@ -1,6 +1,8 @@
 // The workstation tests' main: `ui_tests` runs every registered test class, `ui_tests NAME
 // [QtTest options]` one of them (ctest runs each as its own test under xvfb-run).
+#include <QDir>
 #include <QDockWidget>
+#include <QTemporaryDir>
 #include <cstring>
 #include <iostream>
 
@@ -67,6 +69,16 @@ void key(QWidget* w, int k, bool auto_repeat) {
 }  // namespace uitest
 
 int main(int argc, char** argv) {
+  // A home of this process's own: QSettings (the window's layout, recent files, last folder)
+  // and the recovery file live under $HOME/.qttest in test mode, and ctest runs the classes
+  // side by side; with one shared home, one class's window saved or cleared the layout another
+  // class's test had just saved and was about to restore.
+  QTemporaryDir home(QDir::tempPath() + "/scaffold-ui-tests-XXXXXX");
+  if (!home.isValid()) {
+    std::cerr << "cannot make a temporary home under " << QDir::tempPath().toStdString() << "\n";
+    return 2;
+  }
+  qputenv("HOME", home.path().toLocal8Bit());
   QApplication app(argc, argv);
   QApplication::setApplicationName("scaffold-ui-tests");
   QApplication::setOrganizationName("Scaffold");
