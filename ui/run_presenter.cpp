@@ -126,6 +126,8 @@ void RunPresenter::show(const core::RunRecord* r, std::optional<int> step) {
   if (w_.camera_dock->isVisible()) w_.camera->setStep(w_.playback->step());
   if (last_ >= static_cast<int>(r->trace.size())) clearSelection();
   updatePath();
+  // Another run, e.g. a practice run on another course than the view was zoomed in on: in sight.
+  if (other) w_.view->bringPathIntoSight();
   updatePreview();
   updateSuggestions();
 }

@@ -99,6 +99,30 @@ void WorldView::frameReview() {
   view_.scale = std::max(before_review_->scale, std::min((view_.width - m) / w, (view_.height - m) / h));
 }
 
+bool WorldView::inSight(double x, double y) const {
+  const double px = (x - view_.cx) * view_.scale + view_.width / 2.0;
+  const double py = view_.height / 2.0 - (y - view_.cy) * view_.scale;
+  return px >= 0 && px <= view_.width && py >= 0 && py <= view_.height;
+}
+
+void WorldView::bringPathIntoSight() {
+  if (following()) return;  // the robot is being followed: it is in sight
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  bool all = true;
+  auto take = [&](double x, double y) {
+    x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
+    all = all && inSight(x, y);
+  };
+  for (const auto& p : scene_.path) take(p.x, p.y);
+  if (scene_.robot) take(scene_.robot->x, scene_.robot->y);
+  if (all || x0 > x1) return;
+  const double m = 2 * kFitMarginPx;  // px: the robot's disc and the path's dots stay inside
+  const double fit = std::min((view_.width - m) / std::max(x1 - x0, 1e-3), (view_.height - m) / std::max(y1 - y0, 1e-3));
+  view_.cx = (x0 + x1) / 2, view_.cy = (y0 + y1) / 2;
+  view_.scale = std::min(view_.scale, fit);  // as close as the view was, if the path fits there
+  redraw();
+}
+
 void WorldView::endReview(bool keep_in_sight) {
   if (!before_review_) return;
   const ViewTransform before = *before_review_;

@@ -46,6 +46,10 @@ class WorldView : public QWidget {
   // demonstration driven outside the part of the track the view was zoomed in on).
   void reviewPath();
   void endReview(bool keep_in_sight = false);
+  // If some of the path or the robot is out of sight (the view zoomed in elsewhere), centres
+  // the view on them, zoomed out just enough for all of them to fit; else leaves it as it is.
+  void bringPathIntoSight();
+  bool inSight(double x, double y) const;  // world point (m) within the view
   static constexpr double kReviewSpanM = 6.0;
   // Step of the path nearest to a widget position, within `max_px` pixels; -1 if none.
   int stepAt(QPointF pos, double max_px = 14) const;

@@ -68,6 +68,21 @@ class RunPresenterTest : public QObject {
     QVERIFY(shows(static_cast<int>(run.trace.size()) - 1));
   }
 
+  // A practice run on another course than the view is zoomed in on is brought into sight
+  // (it used to leave the view on an empty stretch of track, Follow robot or not).
+  void aNewPracticeRunIsBroughtIntoSight() {
+    ui::MainWindow w(uitest::taught(), {});
+    activate(w);
+    w.setCourse(core::CourseId::region("left"));
+    w.practice();
+    for (int i = 0; i < 8; ++i) w.worldView()->zoomBy(1.5);
+    w.setCourse(core::CourseId::region("straight"));
+    w.practice();
+    const auto& path = w.worldView()->scene().path;
+    QVERIFY(!path.empty());
+    for (const auto& p : path) QVERIFY(w.worldView()->inSight(p.x, p.y));
+  }
+
   void aNewPracticeRunClearsTheSelection() {
     ui::MainWindow w(uitest::taught(), {});
     activate(w);

@@ -97,6 +97,34 @@ class WorldViewTest : public QObject {
     QCOMPARE(view.transform().scale, fitted.scale);
   }
 
+  // A path out of sight is brought into it: at the same zoom if it fits there, else zoomed out
+  // just enough; a path in sight leaves the view as it is.
+  void aPathOutOfSightIsBroughtIntoSight() {
+    const sim::Track track = sim::Track::load(uitest::trackPath());
+    ui::WorldView view;
+    QVERIFY(showFitted(view, track));
+    for (int i = 0; i < 6; ++i) view.zoomBy(1.5);  // about 11 times closer, on the track's middle
+    const ui::ViewTransform zoomed = view.transform();
+    const auto& sm = track.samples();
+    const auto at = [&](std::size_t i) { return ui::PathPoint{static_cast<float>(sm[i].p.x), static_cast<float>(sm[i].p.y), 0.f, {}, false}; };
+    // Two steps close together near the start: they fit at this zoom, so only the centre moves.
+    view.scene().path = {at(10), at(12)};
+    QVERIFY(!view.inSight(sm[10].p.x, sm[10].p.y));
+    view.bringPathIntoSight();
+    QVERIFY(view.inSight(sm[10].p.x, sm[10].p.y) && view.inSight(sm[12].p.x, sm[12].p.y));
+    QCOMPARE(view.transform().scale, zoomed.scale);
+    // Already in sight: nothing moves.
+    const ui::ViewTransform now = view.transform();
+    view.bringPathIntoSight();
+    QCOMPARE(view.transform().cx, now.cx);
+    QCOMPARE(view.transform().cy, now.cy);
+    // From the start to the finish: zoomed out until both ends are in sight.
+    view.scene().path = {at(0), at(sm.size() / 2), at(sm.size() - 1)};
+    view.bringPathIntoSight();
+    for (std::size_t i : {std::size_t{0}, sm.size() / 2, sm.size() - 1}) QVERIFY(view.inSight(sm[i].p.x, sm[i].p.y));
+    QVERIFY(view.transform().scale < zoomed.scale);
+  }
+
   void zoomKeepsTheCentreAndStaysWithinLimits() {
     const sim::Track track = sim::Track::load(uitest::trackPath());
     ui::WorldView view;
