@@ -289,17 +289,20 @@ void TeachingCommands::applyFeedback(const core::FeedbackItem& item) {
     QMessageBox::warning(p_.window, tr("Feedback"), QString::fromStdString(e.what()));
     return;
   }
-  QStringList parts;
+  QStringList parts, names;  // "left 26", and the names alone
   std::size_t total = 0;
   for (std::size_t j = 0; j < added.size(); ++j)
     if (added[j]) {
-      parts << QString("%1 %2").arg(QString::fromStdString(t_->learner().dataset(static_cast<int>(j)).name)).arg(added[j]);
+      names << QString::fromStdString(t_->learner().dataset(static_cast<int>(j)).name);
+      parts << QString("%1 %2").arg(names.back()).arg(added[j]);
       total += added[j];
     }
   const QString what = itemText(item);
   // On the full track the points are routed to the selected primitive or its feedback set
   // (docs/teacher.md); short enough for the status bar of a 900 px window with four datasets.
-  const QString routed = r->course == core::CourseId::full() ? tr(" routed") : QString();
+  // "added to left" for one dataset ("149 points (left 149)" read as 149 left over).
+  const QString verb = r->course == core::CourseId::full() ? tr("routed") : tr("added");
+  const QString where = names.size() == 1 ? tr("%1 to %2").arg(verb, names.front()) : tr("%1 (%2)").arg(verb, parts.join(", "));
   // The learner adds a point for every step a policy drove; the steps it left out are the ones
   // the person drove (a take-over), in the data already as driven. Said, since the count alone
   // left it unexplained.
@@ -307,9 +310,9 @@ void TeachingCommands::applyFeedback(const core::FeedbackItem& item) {
   const QString skipped = driven == 0 ? QString()
                                       : tr("; the %1 you drove %2 in the data already")
                                             .arg(stepsText(driven), driven == 1 ? tr("is") : tr("are"));
-  rederive(what, std::move(before), r->id, r->id, [what, parts, total, routed, skipped] {
+  rederive(what, std::move(before), r->id, r->id, [what, where, total, skipped] {
     if (total == 0) return tr("%1 added nothing%2.").arg(what, skipped);
-    return tr("%1 applied: %2 points%3 (%4)%5").arg(what).arg(total).arg(routed, parts.join(", "), skipped);
+    return tr("%1 applied: %2 points %3%4").arg(what).arg(total).arg(where, skipped);
   });
 }
 

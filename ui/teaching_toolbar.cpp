@@ -59,7 +59,7 @@ void TeachingToolbar::updateCounter() {
   const int here = it == practice_.end() ? 0 : it->second;
   counter_->setText(tr(" phase %1 · %2 here, %3 in all ")
                         .arg(phase)
-                        .arg(here == 1 ? tr("1 run") : tr("%1 runs").arg(here))
+                        .arg(here == 1 ? tr("1 practice run") : tr("%1 practice runs").arg(here))
                         .arg(practice_all_));
   emit counterChanged();
   counter_->setToolTip(tr("Phase %1: %2. Practice runs on the %3: %4; in the session: %5.")

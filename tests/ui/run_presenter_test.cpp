@@ -8,6 +8,7 @@
 #include <QDir>
 #include <QLabel>
 #include <QListWidget>
+#include <QRegularExpression>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QStatusBar>
@@ -195,6 +196,9 @@ class RunPresenterTest : public QObject {
     w.waitIdle();
     QTRY_VERIFY(!w.busy());
     QCOMPARE(feedbackOnLatest(w), std::size_t{1});
+    // One dataset: "added to straight" ("20 points (straight 20)" read as 20 left over).
+    QVERIFY2(w.statusBar()->currentMessage().contains(" applied: 20 points added to straight"),
+             qPrintable(w.statusBar()->currentMessage()));
     QVERIFY(!w.feedbackDock()->applyEnabled());
     // The choice is spent with the Apply: neither the same nor another segment gets it again
     // from a reflex Return.
@@ -326,7 +330,10 @@ class RunPresenterTest : public QObject {
     QVERIFY(w.teaching().history().latestPractice()->feedback[0].item == items[0]);
     // The message counts the points and says how a full-track run's points were routed.
     const QString applied = w.statusBar()->currentMessage();
-    QVERIFY2(applied.contains(QString(" applied: %1 points routed (").arg(items[0].last - items[0].first + 1)), qPrintable(applied));
+    const int n = items[0].last - items[0].first + 1;
+    QVERIFY2(applied.contains(QString(" applied: %1 points routed (").arg(n)) ||
+                 applied.contains(QRegularExpression(QString(" applied: %1 points routed to [a-z.]+$").arg(n))),
+             qPrintable(applied));
     QVERIFY2(applied.size() <= 130, qPrintable(applied));  // the status bar of a 900 px window
     // The choice is spent: the next segment needs a correction of its own.
     QCOMPARE(w.feedbackDock()->operatorId(), ui::FeedbackDock::kNoChoice);
