@@ -5,6 +5,7 @@
 #include <QPushButton>
 #include <numeric>
 
+#include "sim/episode.h"
 #include "ui/background_task.h"
 #include "ui/demo_bar.h"
 #include "ui/run_presenter.h"
@@ -140,9 +141,13 @@ void TeachingCommands::demoProgress() {
                                             .arg(take_over_, where)
                                             .arg(a[0], 0, 'f', 2)
                                             .arg(a[1], 0, 'f', 2));
+      // Every run starts a little off the centre line and askew (EpisodeConfig's start
+      // spread), and a newcomer who drives straight ahead leaves the track without knowing why.
       return p_.demo_bar->showDriving(tr("Ready to demonstrate on the %1: press ↑ to start (each press +0.1 m/s), ←/→ "
-                                         "turn (±0.25 rad/s per press), Space pauses, Esc ends.")
-                                          .arg(where));
+                                         "turn (±0.25 rad/s per press), Space pauses, Esc ends. Like every run, it starts "
+                                         "up to %2° askew and off the centre line: steer it back first.")
+                                          .arg(where)
+                                          .arg(sim::EpisodeConfig{}.start_heading_deg, 0, 'f', 0));
     case TeleopLoop::State::Paused:
       return p_.demo_bar->showDriving(tr("Paused at v = 0 (nothing is recorded): an arrow key drives on, Esc ends.   %1").arg(speeds));
     default:

@@ -16,10 +16,10 @@ TeachingToolbar::TeachingToolbar(const QList<QAction*>& actions, QWidget* parent
   course_->setToolTip(tr("Where to demonstrate and practise: a primitive on its region (phase 1), or the full track "
                          "with the scaffolded policy (phase 2)"));
   // Data: the course's name as core::CourseId::parse reads it.
-  for (const char* name : {"left", "straight", "right", "full"}) {
-    const core::CourseId c = core::CourseId::parse(name);
-    course_->addItem(tr("%1 (phase %2)").arg(courseText(c)).arg(c.isFull() ? 2 : 1), QString(name));
-  }
+  // The phase is the counter's, right beside (in the entries too, the box was wide enough to
+  // push the view toolbar to a second row at 1280 px).
+  for (const char* name : {"left", "straight", "right", "full"})
+    course_->addItem(courseText(core::CourseId::parse(name)), QString(name));
   addWidget(new QLabel(tr(" Course: "), this));
   addWidget(course_);
   addActions(actions);
@@ -57,10 +57,8 @@ void TeachingToolbar::updateCounter() {
   const int phase = c.isFull() ? 2 : 1;
   const auto it = practice_.find(c);
   const int here = it == practice_.end() ? 0 : it->second;
-  counter_->setText(tr(" phase %1 · %2 here, %3 in all ")
-                        .arg(phase)
-                        .arg(here == 1 ? tr("1 practice run") : tr("%1 practice runs").arg(here))
-                        .arg(practice_all_));
+  // "practice": demonstrations are not counted (a newcomer read "0 runs" beside a listed demo).
+  counter_->setText(tr(" phase %1 · practice %2 here, %3 in all ").arg(phase).arg(here).arg(practice_all_));
   emit counterChanged();
   counter_->setToolTip(tr("Phase %1: %2. Practice runs on the %3: %4; in the session: %5.")
                            .arg(phase)

@@ -76,7 +76,12 @@ void WorldView::follow() {
   const double span = 12.0;
   if (follow_scale_ <= 0) follow_scale_ = std::max(before_follow_.scale, std::min(view_.width, view_.height) / span);
   view_.scale = follow_scale_;
-  view_.cx = scene_.robot->x, view_.cy = scene_.robot->y;
+  // The robot a little behind the centre, so that more of the view is where it is going: in a
+  // low view (a 900x600 window, the demonstration bar above it) a centred robot had only a
+  // few metres of track in sight ahead.
+  const double ahead = kFollowLead * std::min(view_.width, view_.height) / view_.scale;  // m
+  view_.cx = scene_.robot->x + ahead * std::cos(scene_.robot->theta);
+  view_.cy = scene_.robot->y + ahead * std::sin(scene_.robot->theta);
 }
 
 void WorldView::reviewPath() {

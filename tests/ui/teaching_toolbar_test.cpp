@@ -35,21 +35,21 @@ class TeachingToolbarTest : public QObject {
     w.setCourse(core::CourseId::region("left"));
     const auto left = practice(core::CourseId::region("left"));
     QVERIFY(left > 0 && left < all);
-    QCOMPARE(counter->text(), QString(" phase 1 · %1 practice runs here, %2 in all ").arg(left).arg(all));
+    QCOMPARE(counter->text(), QString(" phase 1 · practice %1 here, %2 in all ").arg(left).arg(all));
     QVERIFY2(counter->toolTip().contains("left turn region"), qPrintable(counter->toolTip()));
-    // Every course entry says its phase, not only the full track's.
+    // The course entries are alike: none says a phase (the counter beside says the chosen one's;
+    // only the full track's entry said it).
     const auto* box = w.toolbar()->findChild<QComboBox*>("CourseBox");
     QVERIFY(box);
     QStringList entries;
     for (int i = 0; i < box->count(); ++i) entries << box->itemText(i);
-    QCOMPARE(entries, (QStringList{"left turn region (phase 1)", "straight region (phase 1)", "right turn region (phase 1)",
-                                   "full track (phase 2)"}));
+    QCOMPARE(entries, (QStringList{"left turn region", "straight region", "right turn region", "full track"}));
     w.setCourse(core::CourseId::full());
-    QCOMPARE(counter->text(), QString(" phase 2 · %1 practice runs here, %2 in all ").arg(practice(core::CourseId::full())).arg(all));
+    QCOMPARE(counter->text(), QString(" phase 2 · practice %1 here, %2 in all ").arg(practice(core::CourseId::full())).arg(all));
     // A new practice run counts on its course at once.
     w.setCourse(core::CourseId::region("left"));
     w.practice();
-    QCOMPARE(counter->text(), QString(" phase 1 · %1 practice runs here, %2 in all ").arg(left + 1).arg(all + 1));
+    QCOMPARE(counter->text(), QString(" phase 1 · practice %1 here, %2 in all ").arg(left + 1).arg(all + 1));
   }
 
   // The toolbars take one row when both fit, two when not, and this is judged again when the

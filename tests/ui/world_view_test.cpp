@@ -3,6 +3,8 @@
 // the stretch of path being dragged along.
 #include "ui/world_view.h"
 
+#include <cmath>
+
 #include <QMouseEvent>
 #include <QSignalSpy>
 
@@ -46,10 +48,17 @@ class WorldViewTest : public QObject {
     view.setFollowing(true);
     QVERIFY(view.following());
     view.redraw();
-    QCOMPARE(view.transform().cx, view.scene().robot->x);
-    QCOMPARE(view.transform().cy, view.scene().robot->y);
     // Zoomed in to about 12 m across the view's smaller side (400 px), never out.
-    QVERIFY(view.transform().scale >= std::max(fitted.scale, 400 / 12.0) - 1e-9);
+    const double scale = view.transform().scale;
+    QVERIFY(scale >= std::max(fitted.scale, 400 / 12.0) - 1e-9);
+    // The robot (heading along +x) 0.2 of the smaller side behind the centre: 80 px, in metres.
+    QCOMPARE(view.transform().cx, view.scene().robot->x + 0.2 * 400 / scale);
+    QCOMPARE(view.transform().cy, view.scene().robot->y);
+    // Heading along +y: the lead turns with it.
+    view.scene().robot->theta = M_PI / 2;
+    view.redraw();
+    QVERIFY(std::abs(view.transform().cx - view.scene().robot->x) < 1e-9);
+    QVERIFY(std::abs(view.transform().cy - (view.scene().robot->y + 0.2 * 400 / scale)) < 1e-9);
     view.setFollowing(false);
     QCOMPARE(view.transform().cx, fitted.cx);
     QCOMPARE(view.transform().scale, fitted.scale);
