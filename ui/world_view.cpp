@@ -288,9 +288,27 @@ void WorldView::mouseDoubleClickEvent(QMouseEvent* e) {
     const auto &a = scene_.path[static_cast<std::size_t>(i)].colour, &b = scene_.path[static_cast<std::size_t>(k)].colour;
     return a.r == b.r && a.g == b.g && a.b == b.b;
   };
+  // The stretch of this colour, across interruptions of at most kColourGap steps: the support
+  // colour flickers between neighbouring levels from step to step, and without them the
+  // "stretch" was often 2 steps long.
+  const int n = static_cast<int>(scene_.path.size());
   int a = k, b = k;
-  while (a > 0 && same(a - 1)) --a;
-  while (b + 1 < static_cast<int>(scene_.path.size()) && same(b + 1)) ++b;
+  for (bool moved = true; moved;) {
+    moved = false;
+    for (int i = a - 1; i >= std::max(0, a - 1 - kColourGap); --i)
+      if (same(i)) {
+        a = i, moved = true;
+        break;
+      }
+  }
+  for (bool moved = true; moved;) {
+    moved = false;
+    for (int i = b + 1; i <= std::min(n - 1, b + 1 + kColourGap); ++i)
+      if (same(i)) {
+        b = i, moved = true;
+        break;
+      }
+  }
   anchor_ = a;
   setSelection(a, b);
   emit selectionChanged(a, b);

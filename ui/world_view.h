@@ -53,6 +53,9 @@ class WorldView : public QWidget {
   static constexpr double kReviewSpanM = 6.0;
   // While following, the view's centre is this fraction of its smaller side ahead of the robot.
   static constexpr double kFollowLead = 0.2;
+  // A double-click selects the stretch of the clicked step's colour, across interruptions by
+  // other colours of at most this many steps (0.2 s).
+  static constexpr int kColourGap = 6;
   // Step of the path nearest to a widget position, within `max_px` pixels; -1 if none.
   int stepAt(QPointF pos, double max_px = 14) const;
   // The step a drag's end moves to: within `max_px`, on the stretch of the path nearest in

@@ -184,6 +184,32 @@ class WorldViewTest : public QObject {
     QCOMPARE(sel.last().at(1).toInt(), 61);
     send(QEvent::MouseButtonRelease, at(3.05, 0.3), Qt::NoButton);
   }
+
+  // A double-click takes the stretch of its colour across short interruptions (the support
+  // colour flickers from step to step), and stops at a longer one.
+  void aDoubleClickTakesTheColourStretchAcrossFlicker() {
+    ui::WorldView view;
+    view.resize(600, 400);
+    view.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&view));
+    const ui::Rgba green{0, 1, 0, 1}, yellow{1, 1, 0, 1};
+    // Steps 0..99 along y = 0: green, with yellow flicker at 30-33 and 50 (4 and 1 steps), then
+    // yellow 70..79 (10 steps, longer than the gap), then green 80..99.
+    for (int i = 0; i < 100; ++i) {
+      const bool y = (i >= 30 && i <= 33) || i == 50 || (i >= 70 && i <= 79);
+      view.scene().path.push_back({0.05f * static_cast<float>(i), 0.0f, 0.0f, y ? yellow : green, false});
+    }
+    view.redraw();
+    const ui::ViewTransform t = view.transform();
+    const double dpr = view.devicePixelRatio();
+    const QPointF p(((0.05 * 40 - t.cx) * t.scale + t.width / 2.0) / dpr, (t.cy * t.scale + t.height / 2.0) / dpr);
+    QSignalSpy sel(&view, &ui::WorldView::selectionChanged);
+    QMouseEvent e(QEvent::MouseButtonDblClick, p, view.mapToGlobal(p), Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(&view, &e);
+    QVERIFY(!sel.isEmpty());
+    QCOMPARE(sel.last().at(0).toInt(), 0);
+    QCOMPARE(sel.last().at(1).toInt(), 69);
+  }
 };
 
 static uitest::Register<WorldViewTest> registered_world_view("world_view");
