@@ -112,12 +112,15 @@ FeedbackDock::FeedbackDock(QAction* suggest, QWidget* parent) : QDockWidget(tr("
   suggest_hint_->setText(tr("Click one to load it above."));
   suggestions_->setToolTip(tr("Click a suggestion to load its segment and correction into the palette above; look at "
                               "the preview, then Apply, change it, or ignore it."));
+  // Apply right under the choice it applies, the explanation of its effect and the preview's
+  // numbers after: in a short dock (a 900x600 window) Apply was below the fold once a
+  // correction was chosen and its text had grown.
   l->addWidget(selection_);
   l->addLayout(form);
-  l->addWidget(effect_);
-  l->addWidget(preview_);
   l->addLayout(segment_actions_);
   l->addWidget(apply_hint_);
+  l->addWidget(effect_);
+  l->addWidget(preview_);
   l->addWidget(line);
   l->addLayout(ask_row);
   l->addWidget(suggest_status_);

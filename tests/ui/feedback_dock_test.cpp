@@ -123,7 +123,7 @@ class FeedbackDockTest : public QObject {
   void applyScrollsIntoViewWhenItBecomesAvailable() {
     QAction suggest("Suggest", nullptr);
     ui::FeedbackDock dock(&suggest);
-    dock.resize(300, 160);
+    dock.resize(300, 110);  // Apply, under the segment's line and the two lists, out of sight
     dock.show();
     QVERIFY(QTest::qWaitForWindowExposed(&dock));
     auto* scroll = qobject_cast<QScrollArea*>(dock.widget());
@@ -144,6 +144,37 @@ class FeedbackDockTest : public QObject {
     dock.setApply(true, "Return applies it to steps 1–8.");
     QTest::qWait(50);
     QCOMPARE(scroll->verticalScrollBar()->value(), 0);
+  }
+
+  // In a dock of about the size it has in a 900x600 window, Apply is in sight with a segment
+  // selected and a correction chosen, its preview shown, without scrolling; it comes right
+  // under the choice, before the texts that grow with it (the effect, the preview's numbers),
+  // where a short dock squeezed it out of sight or clipped it.
+  void applyIsInSightInA900x600Window() {
+    QAction suggest("Suggest", nullptr);
+    ui::FeedbackDock dock(&suggest);
+    dock.resize(225, 265);
+    dock.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&dock));
+    core::RunRecord r;
+    r.full_trace = true;
+    r.trace.resize(200);
+    for (int i = 0; i < 200; ++i) r.trace[static_cast<std::size_t>(i)].t = i / 30.0;
+    sim::CorrectionPreview p;
+    p.executed_mean << 1.0, 0.5;
+    p.corrected_mean << 0.75, 0.6;
+    QVERIFY(dock.setOperator(7, "tighten"));
+    dock.showSegment(r, 43, 191, &p, {"right", "right.feedback", "straight", "left"});
+    dock.setApply(true, "Return applies it to steps 43–191.");
+    auto* scroll = qobject_cast<QScrollArea*>(dock.widget());
+    scroll->verticalScrollBar()->setValue(0);
+    QTest::qWait(50);
+    auto* apply = dock.findChild<QPushButton*>("ApplyButton");
+    const QRect at(apply->mapTo(scroll->viewport(), QPoint(0, 0)), apply->size());
+    const auto* preview = dock.findChild<QLabel*>("PreviewText");
+    QVERIFY(preview && preview->isVisible());
+    QVERIFY(apply->mapTo(scroll->widget(), QPoint(0, apply->height())).y() <= preview->mapTo(scroll->widget(), QPoint(0, 0)).y());
+    QVERIFY2(scroll->viewport()->rect().contains(at), qPrintable(QString("Apply at y %1-%2 of %3").arg(at.top()).arg(at.bottom()).arg(scroll->viewport()->height())));
   }
 
   // The person choosing in the Correction list: the dock does not scroll from under the
