@@ -55,10 +55,15 @@ int cmdSweep(const QStringList& args) {
   const ProtocolSetup setup = protocolSetup(p);
   const sim::Track& track = *setup.track;
   const std::string& track_path = setup.track_path;
+  const int jobs = static_cast<int>(integerOption(p, "jobs", 1, 1, 256));  // before anything is made
   std::error_code ec;
   fs::create_directories(out, ec);
   if (ec) throw UsageError(out + ": cannot create folder: " + ec.message());
-  const int jobs = static_cast<int>(integerOption(p, "jobs", 1, 1, 256));
+  // Every seed's folder is checked before any seed runs: one holding something else than a
+  // reproduction's outputs is refused now, not after the seeds before it have run for minutes.
+  for (const std::uint64_t seed : seeds) {
+    const core::StagedFolder check((fs::path(out) / ("seed-" + std::to_string(seed))).string(), outputNames());
+  }
   const int workers = std::min<int>(jobs, static_cast<int>(seeds.size()));
   const int per_seed_jobs = std::max(1, jobs / workers);
   const auto t0 = std::chrono::steady_clock::now();
@@ -87,10 +92,19 @@ int cmdSweep(const QStringList& args) {
   // The seeds' figures are drawn on this thread while the workers run (app/figures.h).
   figures::runConcurrently(workers, worker);
   if (failure) std::rethrow_exception(failure);
-  writeSweepSummary(out);
+  // The summary is of the seeds asked for: seed folders an earlier sweep left in the folder
+  // are named, not summarised (they were, under a heading that counted them as this sweep's).
+  std::vector<std::string> left_out;
+  writeSweepSummary(out, &seeds, &left_out);
   const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::fprintf(stderr, "[%7.1f s] wrote %s/sweep.json, sweep.md%s (%zu seeds)\n", t, out.c_str(),
-               figures::writer() ? " and sweep_spread.png, .svg" : "", seeds.size());
+  std::fprintf(stderr, "[%7.1f s] wrote %s/sweep.json, sweep.md%s (%zu seed%s)\n", t, out.c_str(),
+               figures::writer() ? " and sweep_spread.png, .svg" : "", seeds.size(), seeds.size() == 1 ? "" : "s");
+  if (!left_out.empty()) {
+    std::string names;
+    for (const std::string& n : left_out) names += (names.empty() ? "" : ", ") + n;
+    std::fprintf(stderr, "note: %s also holds %s from before, not in this summary (`scaffold sweep --collect %s` "
+                 "summarises every seed folder)\n", out.c_str(), names.c_str(), out.c_str());
+  }
   return kExitOk;
 }
 

@@ -190,7 +190,7 @@ std::string sweepMarkdown(const json& sm) {
   std::string seeds;
   for (const auto& s : sm["seeds"]) seeds += (seeds.empty() ? "" : ", ") + std::to_string(s.get<std::uint64_t>());
   o << "# Sweep over seeds\n\nTrack `" << sm["track"].get<std::string>() << "`, "
-    << (sm["quick"].get<bool>() ? "quick mode" : "full protocol") << ", " << sm["seeds"].size() << " seeds ("
+    << (sm["quick"].get<bool>() ? "quick mode" : "full protocol") << ", " << sm["seeds"].size() << (sm["seeds"].size() == 1 ? " seed (" : " seeds (")
     << seeds << "). Each seed is one whole reproduction (`seed-<N>/report.md`).\n\n";
   o << goalsMarkdown(sm);
   o << methodsSweepMarkdown(sm);
@@ -243,8 +243,8 @@ std::string sweepMarkdown(const json& sm) {
   return o.str();
 }
 
-void writeSweepSummary(const std::string& dir) {
-  const auto seeds = readSeedResults(dir);
+void writeSweepSummary(const std::string& dir, const std::vector<std::uint64_t>* only, std::vector<std::string>* left_out) {
+  const auto seeds = readSeedResults(dir, only, left_out);
   const json sm = sweepSummary(seeds);
   // Every output is written (and flushed) into a locked staging folder in dir first, so a full
   // disk or a failing figure leaves the previous summary as it was; only then do renames,

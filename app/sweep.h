@@ -25,6 +25,9 @@ std::string sweepMarkdown(const nlohmann::json& summary);
 // (and the methods' figures) into dir, all or none: each is written into a staging folder in
 // dir first, and only once every one is written are they renamed into place (sweep.json last).
 // Throws core::WriteError; a failure while writing leaves the previous summary as it was.
-void writeSweepSummary(const std::string& dir);
+// With `only`, the summary is of those seeds (ascending) alone: the seed folders of other seeds
+// in dir (an earlier sweep's) are named in `left_out` and not read.
+void writeSweepSummary(const std::string& dir, const std::vector<std::uint64_t>* only = nullptr,
+                       std::vector<std::string>* left_out = nullptr);
 
 }  // namespace scaffold::app

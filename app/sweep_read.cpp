@@ -155,7 +155,8 @@ json readOne(const fs::path& folder, std::uint64_t seed) {
 
 }  // namespace
 
-std::vector<std::pair<std::uint64_t, json>> readSeedResults(const std::string& dir) {
+std::vector<std::pair<std::uint64_t, json>> readSeedResults(const std::string& dir, const std::vector<std::uint64_t>* only,
+                                                             std::vector<std::string>* left_out) {
   struct stat st {};
   if (::stat(dir.c_str(), &st) != 0) throw UsageError(dir + ": cannot open the folder: " + reason(errno));
   if (!S_ISDIR(st.st_mode)) throw UsageError(dir + ": not a folder");
@@ -170,6 +171,10 @@ std::vector<std::pair<std::uint64_t, json>> readSeedResults(const std::string& d
     const std::string n = it->path().filename().string();
     if (!std::regex_match(n, m, name)) continue;
     const std::uint64_t seed = folderSeed(it->path(), m[1]);
+    if (only && !std::binary_search(only->begin(), only->end(), seed)) {
+      if (left_out) left_out->push_back(n);
+      continue;
+    }
     const auto [at, fresh] = folders.emplace(seed, it->path());
     if (!fresh) {
       const std::string other = at->second.filename().string();
@@ -178,6 +183,7 @@ std::vector<std::pair<std::uint64_t, json>> readSeedResults(const std::string& d
     }
   }
   if (ec) throw UsageError(dir + ": cannot list the folder: " + ec.message());
+  if (left_out) std::sort(left_out->begin(), left_out->end());
   if (folders.empty()) throw UsageError(dir + ": no seed-<N> folder with a results.json");
   std::vector<std::pair<std::uint64_t, json>> out;
   for (const auto& [seed, folder] : folders) {

@@ -30,7 +30,10 @@ nlohmann::json checkSeedResults(const nlohmann::json& results, std::uint64_t see
 // UsageError ("PATH: problem", JSON problems as "FILE: /pointer: problem") when there is none,
 // when two folders name the same seed (seed-1 and seed-01), when a "seed-<digits>" entry is
 // not a readable folder or names a seed beyond 2^64 - 1, when a results.json cannot be read,
-// and when the seeds differ in track or in quick mode.
-std::vector<std::pair<std::uint64_t, nlohmann::json>> readSeedResults(const std::string& dir);
+// and when the seeds differ in track or in quick mode. With `only` (ascending), the folders of
+// other seeds are not read; their names go to `left_out` (sorted) when given.
+std::vector<std::pair<std::uint64_t, nlohmann::json>> readSeedResults(const std::string& dir,
+                                                                      const std::vector<std::uint64_t>* only = nullptr,
+                                                                      std::vector<std::string>* left_out = nullptr);
 
 }  // namespace scaffold::app

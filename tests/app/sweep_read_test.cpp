@@ -208,3 +208,23 @@ TEST(SweepRead, PermissionDeniedSaysSo) {
             }),
             "");
 }
+
+// A sweep summarises the seeds it ran: the folders of other seeds an earlier sweep left (here
+// one of another mode, which would refuse the whole summary) are named and not read.
+TEST(SweepRead, OnlyTheSeedsAskedForAreRead) {
+  const fs::path d = scratch("only");
+  json full = minimalResults(1);
+  full["quick"] = false;
+  writeSeedResults(d, "seed-1", full.dump());
+  writeSeedResults(d, "seed-2", minimalResults(2).dump());
+  writeSeedResults(d, "seed-3", minimalResults(3).dump());
+  const std::vector<std::uint64_t> only{2, 3};
+  std::vector<std::string> left_out;
+  const auto seeds = readSeedResults(d.string(), &only, &left_out);
+  ASSERT_EQ(seeds.size(), 2u);
+  EXPECT_EQ(seeds[0].first, 2u);
+  EXPECT_EQ(seeds[1].first, 3u);
+  EXPECT_EQ(left_out, (std::vector<std::string>{"seed-1"}));
+  // Without the list, every folder, and the mixed modes are refused.
+  EXPECT_THROW(readSeedResults(d.string()), UsageError);
+}

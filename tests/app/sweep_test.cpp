@@ -79,6 +79,17 @@ TEST(Sweep, ParallelAndSlurmRunsCollectToTheSameBytes) {
 }
 
 TEST(Sweep, BadSeedListsAreRefused) {
+  // A seed folder holding something else is refused before any seed runs (it was refused only
+  // when its turn came, after the seeds before it had run), and --jobs 0 makes no folder.
+  const fs::path mine = base() / "mine";
+  fs::create_directories(mine / "seed-2");
+  std::ofstream(mine / "seed-2" / "notes.txt") << "mine\n";
+  EXPECT_EQ(sh(kBin + " sweep --seeds 1-2 --quick --out " + mine.string() + " 2>" + (base() / "mine.err").string()), 2);
+  EXPECT_NE(slurp(base() / "mine.err").find("notes.txt"), std::string::npos) << slurp(base() / "mine.err");
+  EXPECT_FALSE(fs::exists(mine / "seed-1"));
+  EXPECT_EQ(slurp(mine / "seed-2" / "notes.txt"), "mine\n");
+  EXPECT_EQ(sh(kBin + " sweep --seeds 1 --jobs 0 --out " + (base() / "jobs0").string() + " 2>/dev/null"), 2);
+  EXPECT_FALSE(fs::exists(base() / "jobs0"));
   EXPECT_EQ(sh(kBin + " sweep --seeds 3-1 --out " + (base() / "x").string() + " 2>/dev/null"), 2);
   EXPECT_EQ(sh(kBin + " sweep --seeds a --out " + (base() / "x").string() + " 2>/dev/null"), 2);
   EXPECT_EQ(sh(kBin + " sweep --collect " + (base() / "nothing").string() + " 2>/dev/null"), 2);
