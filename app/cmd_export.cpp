@@ -1,5 +1,6 @@
 // scaffold export: one dataset as CSV (the default), every step of the runs as one long CSV
 // (csv-runs), or the whole session in robomimic's HDF5 layout (robomimic). docs/export.md.
+#include <algorithm>
 #include <iostream>
 
 #include "app/cli_common.h"
@@ -53,6 +54,12 @@ int cmdExport(const QStringList& args) {
       throw UsageError(path + ": " + e.what());
     }
     writeOut(p, text);
+    // Said as the robomimic export says it: a run that keeps only its path has no steps here.
+    const auto without = std::count_if(s.history.begin(), s.history.end(), [](const core::RunRecord& r) { return !r.full_trace; });
+    if (without > 0)
+      std::cerr << "note: " << without << " of " << s.history.size()
+                << " runs keep only their path and were left out (a session keeps the full trace of its latest runs; "
+                   "`reproduce` and `sweep` keep more with --keep-traces)\n";
   } else {
     const RobomimicSummary sum = writeRobomimic(out, s);
     std::cerr << "wrote " << out << ": " << sum.demos << " demos, " << sum.steps << " steps";

@@ -104,6 +104,11 @@ TEST(Export, CsvRunsHasOneRowPerStepOfEveryFullTraceRun) {
   EXPECT_FALSE(std::getline(in, line)) << "rows beyond the full-trace runs' steps: " << line;
   EXPECT_GE(full, 3u);
   EXPECT_LT(full, s.history.size());  // some runs kept only their path and are not there
+  // ... and the export says so (it left them out without a word).
+  EXPECT_NE(r.err.find("note: " + std::to_string(s.history.size() - full) + " of " + std::to_string(s.history.size()) +
+                       " runs keep only their path and were left out"),
+            std::string::npos)
+      << r.err;
 }
 
 TEST(Export, RobomimicIsTheSameBytesEachTimeAndLeavesNoTemporary) {
