@@ -1,6 +1,9 @@
 // scaffold import: a session from CSV datasets.
+#include <sys/stat.h>
+
 #include <cmath>
 #include <iostream>
+#include <set>
 
 #include "app/cli_common.h"
 #include "core/atomic_file.h"
@@ -42,6 +45,8 @@ int cmdImport(const QStringList& args) {
     core::Learner l(defaults.primitives, defaults.config);
     int demo_id = 0;
     std::size_t total_points = 0;
+    std::set<std::pair<dev_t, ino_t>> seen;  // each file once: twice would double its points
+    std::vector<std::string> empty;
     for (const QString& spec : p.values("dataset")) {
       const int eq = spec.indexOf('=');
       if (eq <= 0) throw UsageError("--dataset needs NAME=FILE.csv, got \"" + str(spec) + "\"");
@@ -50,6 +55,9 @@ int cmdImport(const QStringList& args) {
       // A regular file only (a FIFO would block, /dev/zero never end), rows and lines bounded
       // while read; the values range and row limit are the session loader's.
       core::InputFile f(file, kMaxCsvFileBytes);
+      struct stat st {};
+      if (::stat(file.c_str(), &st) == 0 && !seen.emplace(st.st_dev, st.st_ino).second)
+        throw UsageError(file + ": given twice (its points would be in the session twice)");
       core::Dataset merged = l.dataset(j);
       core::Dataset d;
       try {
@@ -59,6 +67,9 @@ int cmdImport(const QStringList& args) {
         throw UsageError(e.what());
       }
       f.checkRead();
+      // A header alone, or nothing: said (an exported empty feedback dataset is one), and an
+      // import in which every file is so is refused: it makes no session to teach from.
+      if (d.empty()) empty.push_back(file);
       total_points += d.size();
       if (total_points > limits.max_points)
         throw UsageError(file + ": the session would hold " + std::to_string(total_points) +
@@ -66,6 +77,10 @@ int cmdImport(const QStringList& args) {
       merged.points.insert(merged.points.end(), d.points.begin(), d.points.end());
       l.setDataset(j, std::move(merged));
     }
+    if (total_points == 0)
+      throw UsageError(empty.front() + ": no data rows in any file given (expected a header line, then "
+                       "v,omega,a,b,c,d,target_v,target_omega per row)");
+    for (const std::string& e : empty) std::cerr << "note: " << e << " has no data rows: its dataset stays empty\n";
     if (p.isSet("inv-bandwidth")) {
       const QStringList parts = p.value("inv-bandwidth").split(',');
       if (parts.size() != core::kObsDim) throw UsageError("--inv-bandwidth needs 6 comma-separated numbers");

@@ -150,6 +150,28 @@ TEST(Cli, BadInputExitsTwoWithAMessage) {
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("nan.csv:3: column 4: value is not finite"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir() / "x.json"));
+  // An empty file, or a header alone, adds no point: refused when every file is so, said when
+  // one is (an exported empty feedback dataset); the same file twice would add its points
+  // twice (all three imported with exit 0 and no word before).
+  std::ofstream(dir() / "empty.csv") << "";
+  std::ofstream(dir() / "header.csv") << "v,omega,a,b,c,d,target_v,target_omega\n";
+  for (const char* f : {"empty.csv", "header.csv"}) {
+    r = run("import --dataset left=" + (dir() / f).string() + " --out " + (dir() / "x.json").string());
+    EXPECT_EQ(r.code, 2) << f;
+    EXPECT_NE(r.err.find(std::string(f) + ": no data rows in any file given"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir() / "x.json"));
+  }
+  std::ofstream(dir() / "one.csv") << "v,omega,a,b,c,d,target_v,target_omega\n1,2,3,4,5,6,7,8\n";
+  r = run("import --dataset left=" + (dir() / "one.csv").string() + " --dataset left.feedback=" +
+          (dir() / "header.csv").string() + " --out " + (dir() / "x.json").string());
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("note: " + (dir() / "header.csv").string() + " has no data rows"), std::string::npos) << r.err;
+  fs::remove(dir() / "x.json");
+  r = run("import --dataset left=" + (dir() / "one.csv").string() + " --dataset right=" + (dir() / "one.csv").string() +
+          " --out " + (dir() / "x.json").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("one.csv: given twice"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir() / "x.json"));
   r = run("inspect " + (dir() / "missing.json").string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("missing.json: cannot open file: No such file or directory"), std::string::npos) << r.err;
