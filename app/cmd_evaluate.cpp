@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "app/cli_common.h"
+#include "sim/teaching.h"
 #include "sim/evaluation.h"
 
 namespace scaffold::app {
@@ -34,6 +35,8 @@ int cmdEvaluate(const QStringList& args) {
                          "has it, else the full track; \"full\" for the full track).", "R"});
   p.addOption({"runs", "Number of executions (default 50).", "N"});
   p.addOption({"seed", "Seed (default 1).", "S"});
+  p.addOption({"protocol-seed", "Use the starts `scaffold reproduce --seed N` evaluated its policies on (instead of "
+                                "--seed): with --runs as in its results.json, the figures come out the same.", "N"});
   p.addOption({"jobs", "Threads (default 1); results are the same for any value.", "J"});
   p.addOption({"json", "Print JSON."});
   if (!parseOrHelp(p, args, "Run N executions of a policy from seeded random starts and print completion, speeds and "
@@ -60,7 +63,10 @@ int cmdEvaluate(const QStringList& args) {
   }
   const int runs = static_cast<int>(integerOption(p, "runs", 50, 1, 1'000'000));
   const int jobs = static_cast<int>(integerOption(p, "jobs", 1, 1, 256));
-  const std::uint64_t seed = seedOption(p, "seed", 1);
+  if (p.isSet("seed") && p.isSet("protocol-seed")) throw UsageError("give --seed or --protocol-seed, not both");
+  // The reproduction draws its evaluation starts from a stream of its seed (sim/teaching.h).
+  const std::uint64_t seed =
+      p.isSet("protocol-seed") ? sim::seeds::evaluation(seedOption(p, "protocol-seed", 1)) : seedOption(p, "seed", 1);
   const auto t0 = std::chrono::steady_clock::now();
   const auto results = sim::evaluatePolicy(track, l, policy, course, runs, seed, jobs);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

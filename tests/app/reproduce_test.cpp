@@ -206,6 +206,23 @@ TEST(Reproduce, FeedbackRaisesCompletionDuringPractice) {
   EXPECT_GT(best, curve[0]["completion_mean"].get<double>() + 20);
 }
 
+// A report's figure can be checked from its session: `evaluate --protocol-seed N` drives the
+// starts the reproduction of seed N evaluated on (with --seed N it drove others, and a
+// researcher found 16.8 % where the report said 44.1 %).
+TEST(Reproduce, EvaluateWithTheProtocolSeedGivesTheReportsFigure) {
+  const fs::path out = quick(1, 2);
+  const auto j = nlohmann::json::parse(slurp(out / "results.json"));
+  const auto& sf = j["policies"]["SF_F"];
+  const std::string json_out = (base() / ("eval" + std::to_string(::getpid()) + ".json")).string();
+  ASSERT_EQ(run("evaluate " + (out / "session.json").string() + " --protocol-seed 1 --runs " +
+                std::to_string(sf["runs"].get<int>()) + " --json > " + json_out),
+            0);
+  const auto e = nlohmann::json::parse(slurp(json_out));
+  EXPECT_EQ(e["completion_mean"].get<double>(), sf["completion_mean"].get<double>()) << e.dump();
+  EXPECT_EQ(e["speed_mean"].get<double>(), sf["speed_mean"].get<double>());
+  EXPECT_EQ(run("evaluate " + (out / "session.json").string() + " --protocol-seed 1 --seed 1"), 2);
+}
+
 TEST(Reproduce, BadArgumentsExitTwo) {
   EXPECT_EQ(run("reproduce --quick --seed x --out " + (base() / "bad").string()), 2);
   EXPECT_EQ(run("reproduce --quick --track /nonexistent.json --out " + (base() / "bad").string()), 2);
