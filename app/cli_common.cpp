@@ -1,5 +1,6 @@
 #include "app/cli_common.h"
 
+#include <QCoreApplication>
 #include <QFileInfo>
 #include <algorithm>
 #include <cstring>
@@ -58,7 +59,12 @@ bool parseOrHelp(QCommandLineParser& p, const QStringList& args, const QString& 
   p.addHelpOption();
   if (!p.parse(args)) throw UsageError(str(p.errorText()));
   if (p.isSet("help")) {
-    std::cout << str(p.helpText());
+    // Qt names the program by its path ("Usage: /usr/local/bin/scaffold [options]"); the usage
+    // a person can type is the command's, "scaffold sweep [options]" (args[0]).
+    QString help = p.helpText();
+    const QString qt_usage = "Usage: " + QCoreApplication::arguments().value(0);
+    if (!args.isEmpty() && help.startsWith(qt_usage)) help.replace(0, qt_usage.size(), "Usage: " + args.first());
+    std::cout << str(help);
     return false;
   }
   return true;

@@ -20,7 +20,7 @@ const std::map<std::string, std::pair<int (*)(const QStringList&), const char*>>
       {"import", {cmdImport, "build a session from CSV datasets"}},
       {"inspect", {cmdInspect, "show a session's datasets, bandwidths and support thresholds"}},
       {"predict", {cmdPredict, "predict actions for CSV observations read on stdin"}},
-      {"export", {cmdExport, "write one dataset as CSV"}},
+      {"export", {cmdExport, "write a dataset as CSV, every run's steps as CSV, or the session as robomimic HDF5"}},
       {"evaluate", {cmdEvaluate, "run N executions of a policy and print the paper's metrics"}},
       {"reproduce", {cmdReproduce, "run the paper's whole protocol with the scripted teacher"}},
       {"render", {cmdRender, "draw a run over the track to PNG, headless (OSMesa)"}},

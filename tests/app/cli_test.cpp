@@ -195,6 +195,8 @@ TEST(Cli, BadInputExitsTwoWithAMessage) {
   r = run("export " + session().string() + " --help");
   EXPECT_EQ(r.code, 0);
   EXPECT_NE(r.out.find("--dataset"), std::string::npos);
+  // The usage names the command as it is typed, not the binary's path.
+  EXPECT_EQ(r.out.rfind("Usage: scaffold export [options]", 0), 0u) << r.out.substr(0, 80);
 }
 
 // ---- nothing hangs, nothing is lost --------------------------------------------------
