@@ -1,6 +1,7 @@
 #include "app/sweep_methods.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -115,6 +116,15 @@ std::string methodsSweepMarkdown(const json& sm) {
                   s["max"].get<double>() * scale);
     return std::string(b);
   };
+  // Counts (runs, points): whole numbers as such, the median with its .5 when it has one.
+  const auto count = [](const json& s) {
+    char b[80];
+    if (s.is_null()) return std::string("–");
+    const double m = s["median"].get<double>();
+    std::snprintf(b, sizeof b, m == std::floor(m) ? "%.0f [%.0f, %.0f]" : "%.1f [%.0f, %.0f]", m, s["min"].get<double>(),
+                  s["max"].get<double>());
+    return std::string(b);
+  };
   for (const auto& m : sm["methods"]) {
     const json& t = m["teacher"];
     const json& f = m["first_90"];
@@ -131,11 +141,11 @@ std::string methodsSweepMarkdown(const json& sm) {
     }
     const std::string first = std::to_string(f["seeds_reached"].get<long>()) + " of " + std::to_string(m["seeds"].get<long>()) +
                               (f["seeds_reached"].get<long>() > 0
-                                   ? "; " + med(f["practice_runs"]) + "; " + med(f["teacher_seconds"], 1.0 / 60)
+                                   ? "; " + count(f["practice_runs"]) + "; " + med(f["teacher_seconds"], 1.0 / 60)
                                    : std::string());
     std::snprintf(buf, sizeof buf, "| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", m["method"].get<std::string>().c_str(),
                   m["final_policy"].get<std::string>().c_str(), comp.c_str(), success.c_str(), wil.c_str(), speed.c_str(),
-                  med(t["practice_runs"]).c_str(), med(t["datapoints"]).c_str(), med(t["teacher_seconds"], 1.0 / 60).c_str(),
+                  count(t["practice_runs"]).c_str(), count(t["datapoints"]).c_str(), med(t["teacher_seconds"], 1.0 / 60).c_str(),
                   first.c_str());
     o << buf;
   }

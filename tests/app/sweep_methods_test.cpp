@@ -45,10 +45,10 @@ TEST(SweepMethods, MediansOverSeedsAndTheSeedsThatReached90) {
   EXPECT_FALSE(m[1].contains("completion"));  // SA_F was not among the policies
 
   const std::string md = app::methodsSweepMarkdown({{"methods", m}});
-  EXPECT_NE(md.find("| fps | SF_F | 90.0 [80.0, 95.0] | 120/150 | 73.0–86.0 % | 2.00 [1.90, 2.20] | 20.0 [20.0, 20.0] |"),
+  EXPECT_NE(md.find("| fps | SF_F | 90.0 [80.0, 95.0] | 120/150 | 73.0–86.0 % | 2.00 [1.90, 2.20] | 20 [20, 20] |"),
             std::string::npos)
       << md;
-  EXPECT_NE(md.find("| 15.0 [10.0, 20.0] | 2 of 3; 40.0 [30.0, 50.0]; 10.0 [6.7, 13.3] |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 15.0 [10.0, 20.0] | 2 of 3; 40 [30, 50]; 10.0 [6.7, 13.3] |"), std::string::npos) << md;
   EXPECT_NE(md.find("| dagger | SA_F | – |"), std::string::npos) << md;
   EXPECT_NE(md.find("0 of 3 |"), std::string::npos) << md;
   EXPECT_EQ(app::methodsSweepMarkdown({{"methods", json::array()}}), "");
