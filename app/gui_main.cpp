@@ -169,10 +169,22 @@ int screenshot(const QStringList& args) {
 }
 }  // namespace
 
+namespace {
+// Qt warns on every start of a GUI application without XDG_RUNTIME_DIR (a batch job, a
+// container); the offscreen platform never uses that folder, so for the headless commands the
+// line is only noise in every log of a sweep. Everything else passes to Qt's handler.
+QtMessageHandler qt_handler = nullptr;
+void quietRuntimeDir(QtMsgType type, const QMessageLogContext& ctx, const QString& msg) {
+  if (type == QtWarningMsg && msg.startsWith("QStandardPaths: XDG_RUNTIME_DIR not set")) return;
+  if (qt_handler) qt_handler(type, ctx, msg);
+}
+}  // namespace
+
 std::unique_ptr<QCoreApplication> headlessApplication(int& argc, char** argv, bool figures) {
   if (!figures) return std::make_unique<QCoreApplication>(argc, argv);
   // Always offscreen: a report's figures never depend on, or open, a display.
   qputenv("QT_QPA_PLATFORM", "offscreen");
+  qt_handler = qInstallMessageHandler(quietRuntimeDir);
   auto app = std::make_unique<QApplication>(argc, argv);
   static ui::ReportFigureWriter writer;  // draws on this (the main) thread
   figures::setWriter(&writer);
@@ -182,6 +194,7 @@ std::unique_ptr<QCoreApplication> headlessApplication(int& argc, char** argv, bo
 int runScreenshot(int argc, char** argv) {
   // No display needed: Qt's offscreen platform unless the caller chose one.
   if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+  qt_handler = qInstallMessageHandler(quietRuntimeDir);
   QApplication app(argc, argv);
   QApplication::setApplicationName("scaffold-screenshot");  // its own settings: not the user's layout
   QApplication::setOrganizationName("Scaffold");

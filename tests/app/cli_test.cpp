@@ -197,6 +197,11 @@ TEST(Cli, BadInputExitsTwoWithAMessage) {
   EXPECT_NE(r.out.find("--dataset"), std::string::npos);
   // The usage names the command as it is typed, not the binary's path.
   EXPECT_EQ(r.out.rfind("Usage: scaffold export [options]", 0), 0u) << r.out.substr(0, 80);
+  // The commands that draw figures start Qt's offscreen platform: without XDG_RUNTIME_DIR (a
+  // batch job) Qt's warning about it was on stderr of every reproduction and sweep.
+  r = testfiles::run("env -u XDG_RUNTIME_DIR " SCAFFOLD_BINARY, dir(), "sweep --help");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_EQ(r.err, "");
 }
 
 // ---- nothing hangs, nothing is lost --------------------------------------------------
