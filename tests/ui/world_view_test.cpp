@@ -23,6 +23,12 @@ bool showFitted(ui::WorldView& view, const sim::Track& track) {
   view.fitView();
   return true;
 }
+// Fitted, then about 11 times closer, on the track's middle.
+bool showZoomedIn(ui::WorldView& view, const sim::Track& track) {
+  if (!showFitted(view, track)) return false;
+  for (int i = 0; i < 6; ++i) view.zoomBy(1.5);
+  return true;
+}
 }  // namespace
 
 class WorldViewTest : public QObject {
@@ -75,15 +81,10 @@ class WorldViewTest : public QObject {
   void aKeptPathOutOfSightStaysFramedAfterItsReview() {
     const sim::Track track = sim::Track::load(uitest::trackPath());
     ui::WorldView view;
-    QVERIFY(showFitted(view, track));
-    for (int i = 0; i < 6; ++i) view.zoomBy(1.5);  // about 11 times closer, on the track's middle
+    QVERIFY(showZoomedIn(view, track));
     const ui::ViewTransform zoomed = view.transform();
     const auto& far = track.samples()[10].p;  // near the start, far outside the zoomed view
-    const auto inSight = [&view](double x, double y) {
-      const ui::ViewTransform& t = view.transform();
-      const double px = (x - t.cx) * t.scale + t.width / 2.0, py = t.height / 2.0 - (y - t.cy) * t.scale;
-      return px >= 0 && px <= t.width && py >= 0 && py <= t.height;
-    };
+    const auto inSight = [&view](double x, double y) { return view.inSight(x, y); };
     QVERIFY(!inSight(far.x, far.y));
     for (bool keep : {false, true}) {
       view.scene().path = {{static_cast<float>(far.x), static_cast<float>(far.y), 0.f, {}, false}};
@@ -111,8 +112,7 @@ class WorldViewTest : public QObject {
   void aPathOutOfSightIsBroughtIntoSight() {
     const sim::Track track = sim::Track::load(uitest::trackPath());
     ui::WorldView view;
-    QVERIFY(showFitted(view, track));
-    for (int i = 0; i < 6; ++i) view.zoomBy(1.5);  // about 11 times closer, on the track's middle
+    QVERIFY(showZoomedIn(view, track));
     const ui::ViewTransform zoomed = view.transform();
     const auto& sm = track.samples();
     const auto at = [&](std::size_t i) { return ui::PathPoint{static_cast<float>(sm[i].p.x), static_cast<float>(sm[i].p.y), 0.f, {}, false}; };
