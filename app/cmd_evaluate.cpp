@@ -5,8 +5,8 @@
 #include <iostream>
 
 #include "app/cli_common.h"
-#include "sim/teaching.h"
 #include "sim/evaluation.h"
+#include "sim/teaching.h"
 
 namespace scaffold::app {
 

@@ -167,9 +167,7 @@ int screenshot(const QStringList& args) {
   std::cerr << "wrote " << out << " (" << img.width() << "x" << img.height() << ", view " << str(view) << ")\n";
   return kExitOk;
 }
-}  // namespace
 
-namespace {
 // Qt warns on every start of a GUI application without XDG_RUNTIME_DIR (a batch job, a
 // container); the offscreen platform never uses that folder, so for the headless commands the
 // line is only noise in every log of a sweep. Everything else passes to Qt's handler.

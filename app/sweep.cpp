@@ -190,8 +190,8 @@ std::string sweepMarkdown(const json& sm) {
   std::string seeds;
   for (const auto& s : sm["seeds"]) seeds += (seeds.empty() ? "" : ", ") + std::to_string(s.get<std::uint64_t>());
   o << "# Sweep over seeds\n\nTrack `" << sm["track"].get<std::string>() << "`, "
-    << (sm["quick"].get<bool>() ? "quick mode" : "full protocol") << ", " << sm["seeds"].size() << (sm["seeds"].size() == 1 ? " seed (" : " seeds (")
-    << seeds << "). Each seed is one whole reproduction (`seed-<N>/report.md`).\n\n";
+    << (sm["quick"].get<bool>() ? "quick mode" : "full protocol") << ", " << sm["seeds"].size()
+    << (sm["seeds"].size() == 1 ? " seed (" : " seeds (") << seeds << "). Each seed is one whole reproduction (`seed-<N>/report.md`).\n\n";
   o << goalsMarkdown(sm);
   o << methodsSweepMarkdown(sm);
   o << "## Policies\n\nCompletion and mean speed: the median over seeds [min, max], and mean ± sd. Success: "
