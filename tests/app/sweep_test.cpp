@@ -122,6 +122,10 @@ TEST(Sweep, GoalsAreJudgedOverEverySeed) {
   EXPECT_EQ(sm["policies"]["SF_F"]["completion"]["median"].get<double>(), 98.0);
   EXPECT_EQ(sm["policies"]["SF_F"]["success"]["complete"].get<int>(), 10);
   const std::string md = scaffold::app::sweepMarkdown(sm);
+  EXPECT_NE(md.find("full protocol, 3 seeds (1, 2, 3)."), std::string::npos) << md;
+  EXPECT_NE(scaffold::app::sweepMarkdown(scaffold::app::sweepSummary({{7, seedResult(100, 40, 90, 95, 50, 2000)}}))
+                .find("full protocol, 1 seed (7)."),
+            std::string::npos);  // it said "1 seeds"
   EXPECT_NE(md.find("- met: SF_F completion median 98.0 % (goal >= 97.5 %)"), std::string::npos) << md;
   EXPECT_NE(md.find("- met: SF_F completion on every seed >= 90 % (lowest 96.0 %)"), std::string::npos);
   EXPECT_NE(md.find("- **not met**: SF_F mean speed median 2.00 m/s"), std::string::npos);
