@@ -2,8 +2,10 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <string>
 
 #include "app/cli_common.h"
+#include "core/operators.h"
 
 namespace scaffold::app {
 
@@ -27,6 +29,10 @@ int cmdInspect(const QStringList& args) {
   const core::Learner l = derivedLearner(s);
   nlohmann::json out = {{"session", path}, {"track", trackOf(s, path).name()}, {"phase", s.phase},
                         {"runs", s.history.size()}, {"selection_inv_bandwidth", vecJson(l.selectionBandwidth().s)}};
+  // What origins.operators counts, by index: the operators' names (the paper's Table 1).
+  nlohmann::json names = nlohmann::json::array();
+  for (const auto& o : core::operatorTable()) names.push_back(o.name);
+  out["operator_names"] = names;
   nlohmann::json ds = nlohmann::json::array();
   for (int j = 0; j < l.datasetCount(); ++j) {
     const auto& sup = l.support(j);
@@ -62,6 +68,22 @@ int cmdInspect(const QStringList& args) {
     std::printf("%-20s %7zu %9.4f %9.4f %9.4f  %.3g %.3g %.3g %.3g %.3g %.3g\n", l.dataset(j).name.c_str(),
                 l.dataset(j).size(), sup.mu, sup.sigma, sup.threshold(sup.strong_kappa), bw[0], bw[1], bw[2], bw[3],
                 bw[4], bw[5]);
+  }
+  // Where each dataset's points came from: demonstrations, credit, each advice-operator (by
+  // id, as the Feedback dock lists them), DAgger's labels, take-overs.
+  std::printf("\n%-20s origins of the points\n", "dataset");
+  for (int j = 0; j < l.datasetCount(); ++j) {
+    const auto b = core::breakdown(l.dataset(j));
+    std::string o;
+    const auto add = [&o](const std::string& what, std::size_t n) {
+      if (n) o += (o.empty() ? "" : " · ") + what + " " + std::to_string(n);
+    };
+    add("demonstrated", b.demo);
+    add("credit", b.credit);
+    for (std::size_t k = 0; k < b.op.size(); ++k) add("operator " + std::to_string(k), b.op[k]);
+    add("labelled", b.label);
+    add("taken over", b.intervention);
+    std::printf("%-20s %s\n", l.dataset(j).name.c_str(), o.empty() ? "(empty)" : o.c_str());
   }
   return kExitOk;
 }

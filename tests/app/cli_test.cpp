@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "core/csv.h"
+#include "core/operators.h"
 #include "core/session.h"
 #include "tests/test_files.h"
 #include "sim/demonstrator.h"
@@ -77,9 +78,18 @@ TEST(Cli, ImportThenInspect) {
   EXPECT_GT(sup["mu"].get<double>(), 0);
   EXPECT_NEAR(sup["thresholds"]["5"].get<double>(), sup["mu"].get<double>() + 5 * sup["sigma"].get<double>(), 1e-9);
   EXPECT_EQ(j["datasets"][1]["inv_bandwidth"].size(), 6u);
+  // origins.operators is indexed by operator id; the names are there to read it by.
+  ASSERT_EQ(j["operator_names"].size(), 9u);
+  EXPECT_EQ(j["operator_names"][7], core::operatorTable()[7].name);
   const Result text = run("inspect " + session().string());
   EXPECT_EQ(text.code, 0);
   EXPECT_NE(text.out.find("straight.feedback"), std::string::npos);
+  // The origins, which the help promised and the text left out: every point of the imported
+  // left dataset counts as demonstrated; the empty feedback datasets say so.
+  EXPECT_NE(text.out.find("left                 demonstrated " + std::to_string(j["datasets"][0]["size"].get<int>()) + "\n"),
+            std::string::npos)
+      << text.out;
+  EXPECT_NE(text.out.find("left.feedback        (empty)\n"), std::string::npos) << text.out;
 }
 
 TEST(Cli, PredictWritesOneRowPerQuery) {
