@@ -171,6 +171,9 @@ void MainWindow::buildActions() {
   view_bar_ = new ViewToolbar(action(Command::FollowRobot), action(Command::SupportMap), this);
   addToolBar(toolbar_);
   addToolBar(view_bar_);
+  // The course chosen is tinted on the track: where the next demonstration or practice run
+  // goes (a newcomer could not tell where "left turn region" was until one started).
+  connect(toolbar_, &TeachingToolbar::courseChanged, this, &MainWindow::highlightCourse);
   // A longer count widens the teaching toolbar: look again at whether one row holds both,
   // once the label's new size has reached the toolbar's layout.
   connect(toolbar_, &TeachingToolbar::counterChanged, this,
@@ -338,6 +341,11 @@ QDockWidget* MainWindow::dock(const QString& v) const {
 }
 
 void MainWindow::setCourse(const core::CourseId& c) { toolbar_->setCourse(c); }
+
+void MainWindow::highlightCourse() {
+  view_->scene().highlight_region = toolbar_->course().region();  // "" for the full track: none
+  view_->redraw();
+}
 
 
 // ---- teaching commands ----------------------------------------------------------------

@@ -71,6 +71,7 @@ class MainWindow : public QMainWindow {
 
   // Teaching commands (also used by tests).
   void setCourse(const core::CourseId& c);
+  void highlightCourse();  // tints the chosen course's region on the track
   void practice();
   void applyFeedback(const core::FeedbackItem& item);
   // false: error shown, current session kept. With confirm_discard, unsaved work is asked

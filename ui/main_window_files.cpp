@@ -52,6 +52,7 @@ void MainWindow::setTeaching(std::unique_ptr<sim::Teaching> t, const QString& pa
   // is in phase 1, whose courses are the regions).
   if (const core::RunRecord* r = t_->history().latestPractice()) toolbar_->setCourse(r->course);
   else if (!t_->learner().primitives().empty()) toolbar_->setCourse(core::CourseId::region(t_->learner().primitives().front()));
+  if (!t_->history().latestPractice()) highlightCourse();  // no run to show: where teaching starts
   if (const std::string note = t_->learner().budgetNote(); !note.empty()) {
     // Said once the window is up, without blocking: the session is usable meanwhile.
     const QString text = (path.isEmpty() ? tr("This session") : QFileInfo(path).fileName()) + ": " +

@@ -2,8 +2,8 @@
 // run and its feedback will be — with the practice runs on that course and in the session.
 #include "ui/teaching_toolbar.h"
 
-#include <QDoubleSpinBox>
 #include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QLabel>
 #include <QStatusBar>
 
@@ -50,6 +50,19 @@ class TeachingToolbarTest : public QObject {
     w.setCourse(core::CourseId::region("left"));
     w.practice();
     QCOMPARE(counter->text(), QString(" phase 1 · practice %1 here, %2 in all ").arg(left + 1).arg(all + 1));
+  }
+
+  // The course chosen is tinted on the track, from the start of a new session: where the next
+  // demonstration or practice run goes (none was, until a run on it was shown).
+  void theChosenCourseIsTintedOnTheTrack() {
+    ui::MainWindow w(sim::Teaching::onTrack(uitest::trackPath()), {});
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QCOMPARE(w.worldView()->scene().highlight_region, std::string("left"));
+    w.setCourse(core::CourseId::region("right"));
+    QCOMPARE(w.worldView()->scene().highlight_region, std::string("right"));
+    w.setCourse(core::CourseId::full());
+    QCOMPARE(w.worldView()->scene().highlight_region, std::string());
   }
 
   // The toolbars take one row when both fit, two when not, and this is judged again when the
