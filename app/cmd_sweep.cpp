@@ -61,6 +61,7 @@ int cmdSweep(const QStringList& args) {
   if (ec) throw UsageError(out + ": cannot create folder: " + ec.message());
   // Every seed's folder is checked before any seed runs: one holding something else than a
   // reproduction's outputs is refused now, not after the seeds before it have run for minutes.
+  checkSeedFoldersToWrite(out, seeds);
   for (const std::uint64_t seed : seeds) {
     const core::StagedFolder check((fs::path(out) / ("seed-" + std::to_string(seed))).string(), outputNames());
   }

@@ -43,6 +43,9 @@ std::vector<std::uint64_t> parseSeeds(const std::string& spec) {
       throw UsageError("--seeds: \"" + part + "\" is not a seed or a range A-B (e.g. 1-10 or 1,3,5)");
     }
   }
+  // getline drops a last empty part: "1," read as "1".
+  const auto last = spec.find_last_not_of(" \t");
+  if (last != std::string::npos && spec[last] == ',') throw UsageError("--seeds: \"" + spec + "\" ends with a comma");
   if (out.empty()) throw UsageError("--seeds: no seed given");
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());

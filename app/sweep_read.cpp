@@ -155,6 +155,34 @@ json readOne(const fs::path& folder, std::uint64_t seed) {
 
 }  // namespace
 
+void checkSeedFoldersToWrite(const std::string& dir, const std::vector<std::uint64_t>& seeds) {
+  std::error_code ec;
+  fs::directory_iterator it(dir, ec);
+  if (ec) throw UsageError(dir + ": cannot list the folder: " + ec.message());
+  const std::regex name("seed-(\\d+)");
+  for (; it != fs::directory_iterator(); it.increment(ec)) {
+    if (ec) break;
+    std::smatch m;
+    const std::string n = it->path().filename().string();
+    if (!std::regex_match(n, m, name)) continue;
+    std::uint64_t seed = 0;
+    const std::string digits = m[1];
+    const auto [end, bad] = std::from_chars(digits.data(), digits.data() + digits.size(), seed);
+    if (bad != std::errc() || end != digits.data() + digits.size() || !std::binary_search(seeds.begin(), seeds.end(), seed))
+      continue;  // not a seed of this sweep
+    const std::string own = "seed-" + std::to_string(seed);
+    if (n != own)
+      throw UsageError(dir + ": " + n + " is seed " + std::to_string(seed) + ", which this sweep writes as " + own +
+                       "; rename or remove it (a summary cannot hold both)");
+    // A link would send the seed's outputs out of the folder, and replace whatever is where it
+    // points (or make that place, for a dangling one).
+    if (it->is_symlink(ec))
+      throw UsageError((it->path()).string() + ": is a symbolic link; a sweep writes its seed folders inside " + dir +
+                       " (remove the link)");
+  }
+  if (ec) throw UsageError(dir + ": cannot list the folder: " + ec.message());
+}
+
 std::vector<std::pair<std::uint64_t, json>> readSeedResults(const std::string& dir, const std::vector<std::uint64_t>* only,
                                                              std::vector<std::string>* left_out) {
   struct stat st {};
@@ -170,6 +198,15 @@ std::vector<std::pair<std::uint64_t, json>> readSeedResults(const std::string& d
     std::smatch m;
     const std::string n = it->path().filename().string();
     if (!std::regex_match(n, m, name)) continue;
+    if (only) {  // a name beyond the largest seed is no seed of this sweep either
+      std::uint64_t v = 0;
+      const std::string digits = m[1];
+      const auto [end, bad] = std::from_chars(digits.data(), digits.data() + digits.size(), v);
+      if (bad != std::errc() || end != digits.data() + digits.size()) {
+        if (left_out) left_out->push_back(n);
+        continue;
+      }
+    }
     const std::uint64_t seed = folderSeed(it->path(), m[1]);
     if (only && !std::binary_search(only->begin(), only->end(), seed)) {
       if (left_out) left_out->push_back(n);

@@ -32,6 +32,11 @@ nlohmann::json checkSeedResults(const nlohmann::json& results, std::uint64_t see
 // not a readable folder or names a seed beyond 2^64 - 1, when a results.json cannot be read,
 // and when the seeds differ in track or in quick mode. With `only` (ascending), the folders of
 // other seeds are not read; their names go to `left_out` (sorted) when given.
+// Before a sweep writes the seed folders of `seeds` (ascending) into dir: refuses (UsageError)
+// a folder that names one of them another way ("seed-03" for seed 3, written as "seed-3"), and
+// a seed folder that is a symbolic link (its outputs would go, and replace, elsewhere).
+void checkSeedFoldersToWrite(const std::string& dir, const std::vector<std::uint64_t>& seeds);
+
 std::vector<std::pair<std::uint64_t, nlohmann::json>> readSeedResults(const std::string& dir,
                                                                       const std::vector<std::uint64_t>* only = nullptr,
                                                                       std::vector<std::string>* left_out = nullptr);

@@ -228,3 +228,23 @@ TEST(SweepRead, OnlyTheSeedsAskedForAreRead) {
   // Without the list, every folder, and the mixed modes are refused.
   EXPECT_THROW(readSeedResults(d.string()), UsageError);
 }
+
+// Before a sweep writes its seed folders: another name for one of its seeds, and a seed folder
+// that is a link, are refused up front (the first was refused only after the seed had run; a
+// link sent the seed's outputs elsewhere, and a dangling one made its target).
+TEST(SweepRead, SeedFoldersASweepWouldWriteAreCheckedFirst) {
+  const fs::path d = scratch("to-write");
+  writeSeedResults(d, "seed-03", minimalResults(3).dump());
+  EXPECT_NO_THROW(scaffold::app::checkSeedFoldersToWrite(d.string(), {1, 2, 4}));
+  try {
+    scaffold::app::checkSeedFoldersToWrite(d.string(), {3});
+    ADD_FAILURE() << "seed-03 was not refused";
+  } catch (const UsageError& e) {
+    EXPECT_EQ(std::string(e.what()), d.string() + ": seed-03 is seed 3, which this sweep writes as seed-3; rename or remove "
+                                                  "it (a summary cannot hold both)");
+  }
+  fs::create_symlink("/nonexistent-scaffold-target", d / "seed-5");
+  EXPECT_THROW(scaffold::app::checkSeedFoldersToWrite(d.string(), {5}), UsageError);
+  EXPECT_FALSE(fs::exists("/nonexistent-scaffold-target"));
+  EXPECT_NO_THROW(scaffold::app::checkSeedFoldersToWrite(d.string(), {6}));
+}

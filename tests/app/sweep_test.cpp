@@ -91,6 +91,7 @@ TEST(Sweep, BadSeedListsAreRefused) {
   EXPECT_EQ(sh(kBin + " sweep --seeds 1 --jobs 0 --out " + (base() / "jobs0").string() + " 2>/dev/null"), 2);
   EXPECT_FALSE(fs::exists(base() / "jobs0"));
   EXPECT_EQ(sh(kBin + " sweep --seeds 3-1 --out " + (base() / "x").string() + " 2>/dev/null"), 2);
+  EXPECT_EQ(sh(kBin + " sweep --seeds 1, --out " + (base() / "x").string() + " 2>/dev/null"), 2);  // read as "1"
   EXPECT_EQ(sh(kBin + " sweep --seeds a --out " + (base() / "x").string() + " 2>/dev/null"), 2);
   EXPECT_EQ(sh(kBin + " sweep --collect " + (base() / "nothing").string() + " 2>/dev/null"), 2);
 }
