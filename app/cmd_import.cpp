@@ -20,7 +20,8 @@ constexpr std::size_t kMaxCsvFileBytes = std::size_t(1) << 30;
 int cmdImport(const QStringList& args) {
   QCommandLineParser p;
   p.addOption({"track", "Track file (default: the paper track).", "FILE"});
-  p.addOption({"dataset", "Dataset to load, NAME=FILE.csv (repeatable). Names: left, straight, right, and NAME.feedback.",
+  p.addOption({"dataset", "Dataset to load, NAME=FILE.csv (repeatable; a NAME given again appends that file's rows). "
+                          "Names: left, straight, right, and NAME.feedback.",
                "NAME=FILE"});
   p.addOption({"inv-bandwidth", "Fix the inverse bandwidth diagonal s0,...,s5 for every dataset instead of tuning it.",
                "S"});
