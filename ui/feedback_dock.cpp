@@ -276,13 +276,16 @@ void FeedbackDock::showSegment(const core::RunRecord& r, int first, int last, co
                                const std::vector<QString>& names) {
   QStringList policies;
   for (const QString& n : names) policies << n;
-  selection_->setText(tr("Steps %1–%2 (%3, t = %4–%5 s), predicted by: %6")
-                          .arg(first)
-                          .arg(last)
-                          .arg(stepsText(last - first + 1))
-                          .arg(r.trace[static_cast<std::size_t>(first)].t, 0, 'f', 2)
-                          .arg(r.trace[static_cast<std::size_t>(last)].t, 0, 'f', 2)
-                          .arg(policies.join(", ")));
+  const double t0 = r.trace[static_cast<std::size_t>(first)].t, t1 = r.trace[static_cast<std::size_t>(last)].t;
+  selection_->setText(first == last  // one step: "Step 323 (t = 10.77 s)", not "Steps 323–323 (1 step, ...)"
+                          ? tr("Step %1 (t = %2 s), predicted by: %3").arg(first).arg(t0, 0, 'f', 2).arg(policies.join(", "))
+                          : tr("Steps %1–%2 (%3, t = %4–%5 s), predicted by: %6")
+                                .arg(first)
+                                .arg(last)
+                                .arg(stepsText(last - first + 1))
+                                .arg(t0, 0, 'f', 2)
+                                .arg(t1, 0, 'f', 2)
+                                .arg(policies.join(", ")));
   preview_->show();
   if (!r.full_trace) return preview_->setText(tr("This older run keeps only its path: feedback needs a recent run."));
   // No correction chosen yet: the line under Apply already says to choose one.

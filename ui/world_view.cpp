@@ -104,10 +104,10 @@ void WorldView::frameReview() {
   view_.scale = std::max(before_review_->scale, std::min((view_.width - m) / w, (view_.height - m) / h));
 }
 
-bool WorldView::inSight(double x, double y) const {
+bool WorldView::inSight(double x, double y, double margin_px) const {
   const double px = (x - view_.cx) * view_.scale + view_.width / 2.0;
   const double py = view_.height / 2.0 - (y - view_.cy) * view_.scale;
-  return px >= 0 && px <= view_.width && py >= 0 && py <= view_.height;
+  return px >= margin_px && px <= view_.width - margin_px && py >= margin_px && py <= view_.height - margin_px;
 }
 
 void WorldView::bringPathIntoSight() {
@@ -116,12 +116,12 @@ void WorldView::bringPathIntoSight() {
   bool all = true;
   auto take = [&](double x, double y) {
     x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
-    all = all && inSight(x, y);
+    all = all && inSight(x, y, kFitMarginPx);  // the robot's disc and cone, the dots, inside
   };
   for (const auto& p : scene_.path) take(p.x, p.y);
   if (scene_.robot) take(scene_.robot->x, scene_.robot->y);
   if (all || x0 > x1) return;
-  const double m = 2 * kFitMarginPx;  // px: the robot's disc and the path's dots stay inside
+  const double m = 2 * kFitMarginPx;  // px: the margin on both sides
   const double fit = std::min((view_.width - m) / std::max(x1 - x0, 1e-3), (view_.height - m) / std::max(y1 - y0, 1e-3));
   view_.cx = (x0 + x1) / 2, view_.cy = (y0 + y1) / 2;
   view_.scale = std::min(view_.scale, fit);  // as close as the view was, if the path fits there

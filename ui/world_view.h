@@ -46,10 +46,12 @@ class WorldView : public QWidget {
   // demonstration driven outside the part of the track the view was zoomed in on).
   void reviewPath();
   void endReview(bool keep_in_sight = false);
-  // If some of the path or the robot is out of sight (the view zoomed in elsewhere), centres
-  // the view on them, zoomed out just enough for all of them to fit; else leaves it as it is.
+  // If some of the path or the robot is out of sight, or within kFitMarginPx of the edge (the
+  // view zoomed in elsewhere), centres the view on them, zoomed out just enough for all of them
+  // to fit with that margin; else leaves it as it is.
   void bringPathIntoSight();
-  bool inSight(double x, double y) const;  // world point (m) within the view
+  // World point (m) within the view, at least margin_px from its edges.
+  bool inSight(double x, double y, double margin_px = 0) const;
   static constexpr double kReviewSpanM = 6.0;
   // While following, the view's centre is this fraction of its smaller side ahead of the robot.
   static constexpr double kFollowLead = 0.2;

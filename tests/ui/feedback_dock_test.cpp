@@ -82,7 +82,7 @@ class FeedbackDockTest : public QObject {
     r.trace.resize(10);
     for (int i = 0; i < 10; ++i) r.trace[static_cast<std::size_t>(i)].t = i / 30.0;
     dock.showSegment(r, 4, 4, nullptr, {"left"});
-    QVERIFY2(dock.segmentText().contains("(1 step,"), qPrintable(dock.segmentText()));
+    QCOMPARE(dock.segmentText(), QString("Step 4 (t = 0.13 s), predicted by: left"));  // not "Steps 4–4 (1 step, ..."
     dock.showSegment(r, 2, 4, nullptr, {"left", "left.feedback"});
     QVERIFY(dock.segmentText().contains("(3 steps,"));
     QVERIFY(dock.segmentText().endsWith("predicted by: left, left.feedback"));

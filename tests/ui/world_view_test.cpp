@@ -127,10 +127,21 @@ class WorldViewTest : public QObject {
     view.bringPathIntoSight();
     QCOMPARE(view.transform().cx, now.cx);
     QCOMPARE(view.transform().cy, now.cy);
+    // In sight but 3 px from the edge (the robot's disc and cone were cut there): moved in.
+    {
+      const ui::ViewTransform& t = view.transform();
+      const float x = static_cast<float>(t.cx + (3 - t.width / 2.0) / t.scale), y = static_cast<float>(t.cy);
+      view.scene().path = {{x, y, 0.f, {}, false}, {static_cast<float>(t.cx), y, 0.f, {}, false}};
+      QVERIFY(view.inSight(x, y) && !view.inSight(x, y, ui::kFitMarginPx));
+      view.bringPathIntoSight();
+      QVERIFY(view.inSight(x, y, ui::kFitMarginPx - 1e-6));
+    }
     // From the start to the finish: zoomed out until both ends are in sight.
     view.scene().path = {at(0), at(sm.size() / 2), at(sm.size() - 1)};
     view.bringPathIntoSight();
-    for (std::size_t i : {std::size_t{0}, sm.size() / 2, sm.size() - 1}) QVERIFY(view.inSight(sm[i].p.x, sm[i].p.y));
+    // ... with the margin round them (the robot's disc and cone were cut at the edge).
+    for (std::size_t i : {std::size_t{0}, sm.size() / 2, sm.size() - 1})
+      QVERIFY(view.inSight(sm[i].p.x, sm[i].p.y, ui::kFitMarginPx - 1e-6));
     QVERIFY(view.transform().scale < zoomed.scale);
   }
 
