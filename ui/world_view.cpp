@@ -146,7 +146,15 @@ void WorldView::resizeEvent(QResizeEvent*) {
   if (canvas_) canvas_->setGeometry(rect());
   view_.width = static_cast<int>(width() * devicePixelRatio()), view_.height = static_cast<int>(height() * devicePixelRatio());
   if (following()) before_follow_.width = view_.width, before_follow_.height = view_.height, follow_scale_ = 0;
-  if (!fitted_ || !user_moved_) fitView();  // follow the window until the user pans or zooms
+  if (!fitted_ || !user_moved_) return fitView();  // follow the window until the user pans or zooms
+  if (before_review_ && !following()) {
+    // Reviewing a run just driven in a view the user had zoomed: framed again at the new size
+    // (the bar above the view grows to two lines when a demonstration ends, and the robot at
+    // the frame's top went under it), and the view to return to keeps its centre and scale.
+    before_review_->width = view_.width, before_review_->height = view_.height;
+    frameReview();
+    redraw();
+  }
 }
 
 void WorldView::paintEvent(QPaintEvent*) {

@@ -107,6 +107,23 @@ class WorldViewTest : public QObject {
     QCOMPARE(view.transform().scale, fitted.scale);
   }
 
+  // A review (the run just driven, framed) is framed again when the view gets lower, also in a
+  // view the user had zoomed (the Keep/Discard bar above it grows; the path's top went under it).
+  void aReviewIsFramedAgainWhenTheViewShrinks() {
+    const sim::Track track = sim::Track::load(uitest::trackPath());
+    ui::WorldView view;
+    QVERIFY(showFitted(view, track));
+    view.zoomBy(1.5);  // the user's own zoom: the view no longer follows the window's size
+    // The first straight, 4 m along x: the review frames it (at least 6 m across) in 600 px.
+    for (const auto& t : track.samples())
+      if (t.s <= 4.0) view.scene().path.push_back({static_cast<float>(t.p.x), static_cast<float>(t.p.y), 0.f, {}, false});
+    view.reviewPath();
+    for (const auto& p : view.scene().path) QVERIFY(view.inSight(p.x, p.y));
+    view.resize(200, 400);
+    QTRY_COMPARE(view.transform().width, static_cast<int>(200 * view.devicePixelRatio()));
+    for (const auto& p : view.scene().path) QVERIFY(view.inSight(p.x, p.y));
+  }
+
   // A path out of sight is brought into it: at the same zoom if it fits there, else zoomed out
   // just enough; a path in sight leaves the view as it is.
   void aPathOutOfSightIsBroughtIntoSight() {
