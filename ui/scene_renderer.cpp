@@ -67,7 +67,7 @@ Rgba stepColour(const core::TraceStep& s, core::RunKind kind, bool by_sel, int n
 Rgba asphaltColour() { return {0.86f, 0.86f, 0.84f, 1}; }
 
 Rgba regionTint(const std::string& name, bool hl) {
-  const float a = hl ? 0.35f : 0.15f;
+  const float a = hl ? 0.5f : 0.15f;
   return name == "left" ? Rgba{0.3f, 0.5f, 1.0f, a} : name == "right" ? Rgba{1.0f, 0.6f, 0.2f, a} : Rgba{0.3f, 0.8f, 0.3f, a};
 }
 

@@ -183,6 +183,18 @@ TEST(SceneColours, TakeoverStepsStandOutInBothColourings) {
   }
 }
 
+// The chosen course's region is told apart from the other regions at a glance: its tint over
+// the asphalt is at least 0.2 (RGB distance, channels in 0..1) away from the same region's
+// plain tint. At an alpha of 0.35 it was 0.14 to 0.16, and a newcomer could not see which
+// region was chosen; at 0.5 it is 0.24 to 0.27.
+TEST(SceneColours, TheChosenRegionStandsOutFromTheOthers) {
+  for (const char* r : {"left", "straight", "right"}) {
+    const Rgba chosen = ui::composite(ui::regionTint(r, true), ui::asphaltColour());
+    const Rgba plain = ui::composite(ui::regionTint(r, false), ui::asphaltColour());
+    EXPECT_GE(rgbDistance(chosen, plain), 0.2) << r << ": " << rgbDistance(chosen, plain);
+  }
+}
+
 TEST(SceneDrawing, TakeoverStepsAreRingedDotsOnThePath) {
   // A practice run along the straight region's centreline whose middle third a person drove.
   const sim::Track& t = paper();
