@@ -8,6 +8,7 @@
 #include <cstring>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <regex>
 
 #include "app/cli_common.h"
@@ -124,14 +125,24 @@ namespace {
 
 std::string reason(int err) { return std::strerror(err); }
 
-// The seed a folder name gives ("seed-007": 7), or a UsageError beyond the largest seed.
-std::uint64_t folderSeed(const fs::path& folder, const std::string& digits) {
+// A seed folder's name, "seed-<digits>".
+const std::regex& seedFolderName() {
+  static const std::regex r("seed-(\\d+)");
+  return r;
+}
+
+// The seed the digits of a folder name give ("007": 7); none beyond the largest seed.
+std::optional<std::uint64_t> parsedSeed(const std::string& digits) {
   std::uint64_t seed = 0;
   const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), seed);
-  if (ec != std::errc() || end != digits.data() + digits.size())
-    throw UsageError(folder.string() + ": seed " + digits + " is beyond the largest seed, " +
-                     std::to_string(UINT64_MAX));
+  if (ec != std::errc() || end != digits.data() + digits.size()) return std::nullopt;
   return seed;
+}
+
+// The seed a folder name gives ("seed-007": 7), or a UsageError beyond the largest seed.
+std::uint64_t folderSeed(const fs::path& folder, const std::string& digits) {
+  if (const auto seed = parsedSeed(digits)) return *seed;
+  throw UsageError(folder.string() + ": seed " + digits + " is beyond the largest seed, " + std::to_string(UINT64_MAX));
 }
 
 json readOne(const fs::path& folder, std::uint64_t seed) {
@@ -159,17 +170,14 @@ void checkSeedFoldersToWrite(const std::string& dir, const std::vector<std::uint
   std::error_code ec;
   fs::directory_iterator it(dir, ec);
   if (ec) throw UsageError(dir + ": cannot list the folder: " + ec.message());
-  const std::regex name("seed-(\\d+)");
   for (; it != fs::directory_iterator(); it.increment(ec)) {
     if (ec) break;
     std::smatch m;
     const std::string n = it->path().filename().string();
-    if (!std::regex_match(n, m, name)) continue;
-    std::uint64_t seed = 0;
-    const std::string digits = m[1];
-    const auto [end, bad] = std::from_chars(digits.data(), digits.data() + digits.size(), seed);
-    if (bad != std::errc() || end != digits.data() + digits.size() || !std::binary_search(seeds.begin(), seeds.end(), seed))
-      continue;  // not a seed of this sweep
+    if (!std::regex_match(n, m, seedFolderName())) continue;
+    const auto parsed = parsedSeed(m[1]);
+    if (!parsed || !std::binary_search(seeds.begin(), seeds.end(), *parsed)) continue;  // not a seed of this sweep
+    const std::uint64_t seed = *parsed;
     const std::string own = "seed-" + std::to_string(seed);
     if (n != own)
       throw UsageError(dir + ": " + n + " is seed " + std::to_string(seed) + ", which this sweep writes as " + own +
@@ -191,21 +199,15 @@ std::vector<std::pair<std::uint64_t, json>> readSeedResults(const std::string& d
   std::error_code ec;
   fs::directory_iterator it(dir, ec);
   if (ec) throw UsageError(dir + ": cannot list the folder: " + ec.message());
-  const std::regex name("seed-(\\d+)");
   std::map<std::uint64_t, fs::path> folders;  // by seed
   for (; it != fs::directory_iterator(); it.increment(ec)) {
     if (ec) break;
     std::smatch m;
     const std::string n = it->path().filename().string();
-    if (!std::regex_match(n, m, name)) continue;
-    if (only) {  // a name beyond the largest seed is no seed of this sweep either
-      std::uint64_t v = 0;
-      const std::string digits = m[1];
-      const auto [end, bad] = std::from_chars(digits.data(), digits.data() + digits.size(), v);
-      if (bad != std::errc() || end != digits.data() + digits.size()) {
-        if (left_out) left_out->push_back(n);
-        continue;
-      }
+    if (!std::regex_match(n, m, seedFolderName())) continue;
+    if (only && !parsedSeed(m[1])) {  // a name beyond the largest seed is no seed of this sweep either
+      if (left_out) left_out->push_back(n);
+      continue;
     }
     const std::uint64_t seed = folderSeed(it->path(), m[1]);
     if (only && !std::binary_search(only->begin(), only->end(), seed)) {

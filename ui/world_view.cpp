@@ -91,12 +91,27 @@ void WorldView::reviewPath() {
   redraw();
 }
 
-void WorldView::frameReview() {
+namespace {
+// World point (m) within transform t's view, at least margin_px from its edges.
+bool inSightOf(const ViewTransform& t, double x, double y, double margin_px) {
+  const double px = (x - t.cx) * t.scale + t.width / 2.0, py = t.height / 2.0 - (y - t.cy) * t.scale;
+  return px >= margin_px && px <= t.width - margin_px && py >= margin_px && py <= t.height - margin_px;
+}
+}  // namespace
+
+std::optional<std::array<double, 4>> WorldView::pathBounds() const {
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
   auto take = [&](double x, double y) { x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y); };
   for (const auto& p : scene_.path) take(p.x, p.y);
   if (scene_.robot) take(scene_.robot->x, scene_.robot->y);
-  if (x0 > x1) return;
+  if (x0 > x1) return std::nullopt;
+  return std::array<double, 4>{x0, y0, x1, y1};
+}
+
+void WorldView::frameReview() {
+  const auto b = pathBounds();
+  if (!b) return;
+  const auto [x0, y0, x1, y1] = *b;
   const double m = 2 * kFitMarginPx;  // px: the robot's disc and the path's dots stay inside
   const double w = std::max(x1 - x0, kReviewSpanM), h = std::max(y1 - y0, kReviewSpanM);
   view_ = *before_review_;
@@ -104,23 +119,18 @@ void WorldView::frameReview() {
   view_.scale = std::max(before_review_->scale, std::min((view_.width - m) / w, (view_.height - m) / h));
 }
 
-bool WorldView::inSight(double x, double y, double margin_px) const {
-  const double px = (x - view_.cx) * view_.scale + view_.width / 2.0;
-  const double py = view_.height / 2.0 - (y - view_.cy) * view_.scale;
-  return px >= margin_px && px <= view_.width - margin_px && py >= margin_px && py <= view_.height - margin_px;
-}
+bool WorldView::inSight(double x, double y, double margin_px) const { return inSightOf(view_, x, y, margin_px); }
 
 void WorldView::bringPathIntoSight() {
   if (following()) return;  // the robot is being followed: it is in sight
-  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-  bool all = true;
-  auto take = [&](double x, double y) {
-    x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
-    all = all && inSight(x, y, kFitMarginPx);  // the robot's disc and cone, the dots, inside
-  };
-  for (const auto& p : scene_.path) take(p.x, p.y);
-  if (scene_.robot) take(scene_.robot->x, scene_.robot->y);
-  if (all || x0 > x1) return;
+  const auto b = pathBounds();
+  if (!b) return;
+  // In sight with a margin (the robot's disc and cone, the dots inside): the view stays.
+  const auto in = [&](double x, double y) { return inSight(x, y, kFitMarginPx); };
+  if (std::all_of(scene_.path.begin(), scene_.path.end(), [&](const PathPoint& p) { return in(p.x, p.y); }) &&
+      (!scene_.robot || in(scene_.robot->x, scene_.robot->y)))
+    return;
+  const auto [x0, y0, x1, y1] = *b;
   const double m = 2 * kFitMarginPx;  // px: the margin on both sides
   const double fit = std::min((view_.width - m) / std::max(x1 - x0, 1e-3), (view_.height - m) / std::max(y1 - y0, 1e-3));
   view_.cx = (x0 + x1) / 2, view_.cy = (y0 + y1) / 2;
@@ -132,11 +142,7 @@ void WorldView::endReview(bool keep_in_sight) {
   if (!before_review_) return;
   const ViewTransform before = *before_review_;
   before_review_.reset();
-  const auto inSight = [&](const PathPoint& p) {
-    const double px = (p.x - before.cx) * before.scale + before.width / 2.0;
-    const double py = before.height / 2.0 - (p.y - before.cy) * before.scale;
-    return px >= 0 && px <= before.width && py >= 0 && py <= before.height;
-  };
+  const auto inSight = [&](const PathPoint& p) { return inSightOf(before, p.x, p.y, 0); };
   if (keep_in_sight && !std::all_of(scene_.path.begin(), scene_.path.end(), inSight)) return;
   view_ = before;
   redraw();
@@ -300,23 +306,15 @@ void WorldView::mouseDoubleClickEvent(QMouseEvent* e) {
   // colour flickers between neighbouring levels from step to step, and without them the
   // "stretch" was often 2 steps long.
   const int n = static_cast<int>(scene_.path.size());
-  int a = k, b = k;
-  for (bool moved = true; moved;) {
-    moved = false;
-    for (int i = a - 1; i >= std::max(0, a - 1 - kColourGap); --i)
-      if (same(i)) {
-        a = i, moved = true;
-        break;
-      }
-  }
-  for (bool moved = true; moved;) {
-    moved = false;
-    for (int i = b + 1; i <= std::min(n - 1, b + 1 + kColourGap); ++i)
-      if (same(i)) {
-        b = i, moved = true;
-        break;
-      }
-  }
+  // From `end`, step by step in direction `dir`, to the last step of the colour reached with
+  // no more than kColourGap others between.
+  const auto extend = [&](int end, int dir) {
+    for (int gap = 0, i = end + dir; i >= 0 && i < n && gap <= kColourGap; i += dir)
+      if (same(i)) end = i, gap = 0;
+      else ++gap;
+    return end;
+  };
+  const int a = extend(k, -1), b = extend(k, +1);
   anchor_ = a;
   setSelection(a, b);
   emit selectionChanged(a, b);

@@ -10,6 +10,7 @@
 // OSMesa context whose frame is painted as an image: the picture is the same either way.
 #pragma once
 #include <QWidget>
+#include <array>
 #include <memory>
 #include <optional>
 
@@ -89,6 +90,7 @@ class WorldView : public QWidget {
   void follow();  // the transform centred on the robot
   void zoomAt(QPointF pos, double factor);  // pos: widget pixels, kept on the same world point
   void frameReview();  // view_ framing the path, from before_review_'s size
+  std::optional<std::array<double, 4>> pathBounds() const;  // x0, y0, x1, y1 (m) of the path and robot
   bool fitted_ = false, panning_ = false, selecting_ = false, user_moved_ = false;
   bool follow_on_ = true, following_ = false;
   ViewTransform before_follow_;
