@@ -10,6 +10,7 @@
 #include "core/atomic_file.h"
 #include "core/csv.h"
 #include "ui/save_dialog.h"
+#include "ui/wording.h"
 
 namespace scaffold::ui {
 
@@ -54,7 +55,7 @@ void DatasetsDock::refresh(const core::Learner& l) {
     // Points a teacher drove after taking over a practice run, and labels, count as demonstrated.
     const std::size_t taken = b.intervention + b.label;
     const QString demo = taken ? tr("%1 (+%2)").arg(b.demo).arg(taken) : QString::number(b.demo);
-    const QStringList cells = {QString::fromStdString(l.dataset(j).name), QString::number(l.dataset(j).size()),
+    const QStringList cells = {datasetText(l, j), QString::number(l.dataset(j).size()),
                                demo, QString::number(b.credit), QString::number(ops),
                                QString::number(sup.threshold(sup.kappas.front()), 'g', 3),
                                QString::number(sup.threshold(sup.strong_kappa), 'g', 3)};

@@ -233,7 +233,7 @@ void RunPresenter::updatePreview() {
   }
   std::vector<QString> names;
   for (int j : sim::segmentPolicies(*r, first_, last_))
-    names.push_back(j < 0 ? tr("teleoperation") : QString::fromStdString(t_->learner().dataset(j).name));
+    names.push_back(j < 0 ? tr("teleoperation") : datasetText(t_->learner(), j));
   std::optional<sim::CorrectionPreview> p;
   const auto item = w_.feedback->item(first_, last_);
   if (r->full_trace && item) p = t_->preview(*r, *item);

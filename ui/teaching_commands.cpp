@@ -223,7 +223,7 @@ bool TeachingCommands::confirmCourse(const core::CourseId& c) {
       unasked_.erase(j);  // it got data: should it become empty again, that is worth asking about
       continue;
     }
-    empty << QString::fromStdString(l.dataset(j).name);
+    empty << datasetText(l, j);
     empty_ids.insert(j);
     news = news || !unasked_.count(j);
   }
@@ -298,7 +298,7 @@ void TeachingCommands::applyFeedback(const core::FeedbackItem& item) {
   std::size_t total = 0;
   for (std::size_t j = 0; j < added.size(); ++j)
     if (added[j]) {
-      names << QString::fromStdString(t_->learner().dataset(static_cast<int>(j)).name);
+      names << datasetText(t_->learner(), static_cast<int>(j));
       parts << QString("%1 %2").arg(names.back()).arg(added[j]);
       total += added[j];
     }

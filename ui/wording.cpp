@@ -71,6 +71,13 @@ QString courseText(const core::CourseId& c) {
   return tr("%1 region").arg(QString::fromStdString(r));
 }
 
+QString datasetText(const core::Learner& l, int j) {
+  if (j >= 0 && j < l.primitiveCount()) return QString::fromStdString(l.dataset(j).name);
+  if (j >= l.primitiveCount() && j < l.datasetCount())
+    return tr("%1 feedback").arg(QString::fromStdString(l.dataset(j - l.primitiveCount()).name));
+  return QString::fromStdString(l.dataset(j).name);
+}
+
 QString operatorName(int op) { return QString::fromStdString(core::operatorTable().at(static_cast<std::size_t>(op)).name); }
 
 QString parameterText(int op, int param, const core::OperatorAmounts& amounts) {

@@ -5,6 +5,7 @@
 #include <QString>
 
 #include "core/history.h"
+#include "core/learner.h"
 #include "core/operators.h"
 
 namespace scaffold::ui {
@@ -13,6 +14,9 @@ QString outcomeText(core::Outcome o);  // "reached the finish", "left the track"
 QString stepsText(int n);              // "1 step", "31 steps"
 QString takeoversText(int n);          // "1 take-over", "2 take-overs"
 QString courseText(const core::CourseId& c);  // "left turn region", "full track"
+// Dataset j of the learner as the window names it: "left" for a primitive, "left feedback"
+// for its feedback set (the learner's own name, "left.feedback", stays in files and exports).
+QString datasetText(const core::Learner& l, int j);
 // x with `decimals` digits after the point; a value that shows as zero has no minus sign
 // ("0.00", not "-0.00", for -0.001).
 QString fixedText(double x, int decimals);

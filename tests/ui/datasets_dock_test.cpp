@@ -8,6 +8,7 @@
 #include <QTableWidget>
 
 #include "ui/main_window.h"
+#include "ui/wording.h"
 #include "ui_test.h"
 
 using namespace scaffold;
@@ -30,7 +31,7 @@ class DatasetsDockTest : public QObject {
     QCOMPARE(table->rowCount(), l.datasetCount());
     QCOMPARE(l.datasetCount(), 6);
     for (int j = 0; j < l.datasetCount(); ++j) {
-      QCOMPARE(table->item(j, 0)->text(), QString::fromStdString(l.dataset(j).name));
+      QCOMPARE(table->item(j, 0)->text(), ui::datasetText(l, j));  // "left feedback" for left.feedback
       QCOMPARE(table->item(j, 1)->text(), QString::number(l.dataset(j).size()));
     }
     // The last row lies whole inside the viewport, and nothing scrolls either way.

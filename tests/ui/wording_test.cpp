@@ -29,6 +29,16 @@ class WordingTest : public QObject {
     QCOMPARE(ui::courseText(core::CourseId::region("bend")), QString("bend region"));
   }
 
+  // The window says "left feedback"; the learner's "left.feedback" is a name for files.
+  void datasetsInTheWindowsWords() {
+    const core::Learner l({"left", "straight", "right"}, {});
+    QCOMPARE(ui::datasetText(l, 0), QString("left"));
+    QCOMPARE(ui::datasetText(l, 2), QString("right"));
+    QCOMPARE(ui::datasetText(l, 3), QString("left feedback"));
+    QCOMPARE(ui::datasetText(l, 5), QString("right feedback"));
+    QCOMPARE(QString::fromStdString(l.dataset(3).name), QString("left.feedback"));
+  }
+
   void anItemInPlainWords() {
     core::FeedbackItem ccw;
     ccw.credit = false, ccw.op = 0, ccw.param = core::parameterIndex(0, "ccw");
