@@ -10,18 +10,34 @@ RunReplay::RunReplay(const Track& track, const Camera& camera, const core::RunRe
   if (!run.full_trace || run.trace.empty())
     throw std::invalid_argument("run " + std::to_string(run.id) + " keeps only its path: it cannot be replayed");
   episode_ = std::make_unique<Episode>(track_, camera_, course_, run_.seed, cfg_);
+  keep();
 }
 
-void RunReplay::seek(int k) {
+void RunReplay::keep() {
+  ReplayStep s;
+  s.frame.pixels = episode_->frame().pixels;
+  s.frame.pixel_side = episode_->frame().pixel_side;
+  s.fit = episode_->features().lastFit();
+  s.z = episode_->observation();
+  s.pose = episode_->pose();
+  s.time = episode_->time();
+  kept_.push_back(std::move(s));
+}
+
+const ReplayStep& RunReplay::seek(int k) {
   if (k < 0 || k >= steps()) throw std::out_of_range("step " + std::to_string(k) + " is outside the run");
-  if (k < episode_->stepIndex()) episode_ = std::make_unique<Episode>(track_, camera_, course_, run_.seed, cfg_);
-  while (episode_->stepIndex() < k && !episode_->done()) {
+  while (simulated() <= k) {
+    // An episode that ended early (it cannot, replaying its own actions) would leave the
+    // remaining steps unreachable.
+    if (episode_->done()) throw std::logic_error("replay ended at step " + std::to_string(simulated() - 1));
     Decision d;
     const core::TraceStep& st = run_.trace[static_cast<std::size_t>(episode_->stepIndex())];
     d.a = st.a;
     d.mode = st.mode;
     episode_->step(d);
+    keep();
   }
+  return kept_[static_cast<std::size_t>(k)];
 }
 
 cv::Mat annotatedCameraImage(const Camera& camera, const CameraFrame& frame, const EdgeFit& fit, double track_width,

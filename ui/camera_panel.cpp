@@ -100,22 +100,21 @@ void CameraPanel::setRun(const sim::Track* track, const sim::Camera* camera, con
 
 void CameraPanel::setStep(int k) {
   if (!replay_ || k < 0 || k >= replay_->steps()) return;
-  replay_->seek(k);
-  showFrame(replay_->episode(), k);
+  const sim::ReplayStep& st = replay_->seek(k);
+  showFrame(st.frame, st.fit, st.z, st.time, k);
 }
 
 void CameraPanel::showLive(const sim::Track& track, const sim::Camera& camera, const sim::Episode& e) {
   // A demonstration or live run in progress: its own frame, not a replay of a recorded run.
   replay_.reset();
   track_ = &track, camera_ = &camera;
-  showFrame(e, std::max(0, static_cast<int>(e.trace().size()) - 1));
+  showFrame(e.frame(), e.features().lastFit(), e.observation(), e.time(), std::max(0, static_cast<int>(e.trace().size()) - 1));
 }
 
-void CameraPanel::showFrame(const sim::Episode& e, int k) {
-  const sim::EdgeFit& fit = e.features().lastFit();
-  const cv::Mat img = sim::annotatedCameraImage(*camera_, e.frame(), fit, track_->width(), 2);
+void CameraPanel::showFrame(const sim::CameraFrame& frame, const sim::EdgeFit& fit, const core::Obs& z, double time,
+                            int k) {
+  const cv::Mat img = sim::annotatedCameraImage(*camera_, frame, fit, track_->width(), 2);
   image_->setImage(QImage(img.data, img.cols, img.rows, static_cast<int>(img.step), QImage::Format_BGR888).copy());
-  const core::Obs& z = e.observation();
   shown_ = z;
   values_->setText(tr("<b>step %1</b> (t = %2 s) &nbsp; border pixels %3, fit on %4 points%5<br>"
                       "<table><tr><td>v</td><td>%6 m/s</td><td>&nbsp;&nbsp;a</td><td>%8 1/m²</td><td>&nbsp;&nbsp;c</td><td>%10</td></tr>"
@@ -123,8 +122,8 @@ void CameraPanel::showFrame(const sim::Episode& e, int k) {
                       "<small>right edge y = a x³ + b x² + c x + d in the robot frame (x forward, y left); "
                       "cyan: fitted right edge, magenta: left edge at + track width</small>")
                        .arg(k)
-                       .arg(e.time(), 0, 'f', 2)
-                       .arg(e.frame().pixels.size())
+                       .arg(time, 0, 'f', 2)
+                       .arg(frame.pixels.size())
                        .arg(fit.points)
                        .arg(fit.held ? tr(" (too few: previous fit held)") : QString())
                        .arg(z[0], 0, 'f', 3)

@@ -34,7 +34,7 @@ class CameraPanel : public QWidget {
 
  private:
   class Image;
-  void showFrame(const sim::Episode& e, int k);
+  void showFrame(const sim::CameraFrame& frame, const sim::EdgeFit& fit, const core::Obs& z, double time, int k);
   static constexpr int kValuesWidth = 400;  // px: the values' table and notes in a few lines
   Image* image_ = nullptr;
   QBoxLayout* layout_ = nullptr;
