@@ -2,6 +2,7 @@
 
 #include <QCoreApplication>
 #include <QFileInfo>
+#include <QRegularExpression>
 #include <algorithm>
 #include <cstring>
 #include <iostream>
@@ -54,7 +55,7 @@ std::string str(const QString& s) {
   return out;
 }
 
-bool parseOrHelp(QCommandLineParser& p, const QStringList& args, const QString& description) {
+bool parseOrHelp(QCommandLineParser& p, const QStringList& args, const QString& description, const ArgumentRules& rules) {
   p.setApplicationDescription(description);
   p.addHelpOption();
   if (!p.parse(args)) throw UsageError(str(p.errorText()));
@@ -66,6 +67,17 @@ bool parseOrHelp(QCommandLineParser& p, const QStringList& args, const QString& 
     if (!args.isEmpty() && help.startsWith(qt_usage)) help.replace(0, qt_usage.size(), "Usage: " + args.first());
     std::cout << str(help);
     return false;
+  }
+  const QStringList extra = p.positionalArguments().mid(rules.positional);
+  if (!extra.isEmpty())
+    throw UsageError("unexpected argument \"" + str(extra.front()) + "\" (" +
+                     (rules.positional == 1 ? std::string("the command takes one file and options") : std::string("the command takes options only")) +
+                     ", each option as --name VALUE; a list is one value, as in --seeds 3,4)");
+  QStringList seen;
+  for (const QString& name : p.optionNames()) {
+    if (seen.contains(name) && !rules.repeatable.contains(name))
+      throw UsageError("--" + str(name) + " is given more than once; give it once");
+    seen << name;
   }
   return true;
 }
@@ -89,7 +101,13 @@ std::uint64_t seedOption(const QCommandLineParser& p, const QString& name, std::
   if (!p.isSet(name)) return def;
   bool ok = false;
   const qulonglong v = p.value(name).toULongLong(&ok);
-  if (!ok) throw UsageError("--" + str(name) + " must be a non-negative integer, got \"" + str(p.value(name)) + "\"");
+  if (!ok) {
+    // A string of digits too long for 64 bits is a number, but not a seed this program can hold.
+    static const QRegularExpression digits("^\\s*\\+?\\d+\\s*$");
+    if (digits.match(p.value(name)).hasMatch())
+      throw UsageError("--" + str(name) + " must be at most 18446744073709551615 (2^64 - 1), got \"" + str(p.value(name)) + "\"");
+    throw UsageError("--" + str(name) + " must be a non-negative integer, got \"" + str(p.value(name)) + "\"");
+  }
   return v;
 }
 

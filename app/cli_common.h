@@ -26,8 +26,17 @@ class UsageError : public std::runtime_error {
 constexpr int kExitOk = 0;
 constexpr int kExitBadInput = 2;
 
-// Parses args (args[0] is "scaffold CMD"); handles --help (prints, returns false).
-bool parseOrHelp(QCommandLineParser& p, const QStringList& args, const QString& description);
+// What a command accepts beyond its options: how many positional arguments at most (the
+// command checks the exact number itself), and which options may be given more than once.
+struct ArgumentRules {
+  int positional = 0;
+  QStringList repeatable;
+};
+// Parses args (args[0] is "scaffold CMD"); handles --help (prints, returns false). UsageError
+// for an argument beyond `rules.positional` ("reproduce --quick 7" had run seed 1) and for an
+// option given twice that is not repeatable ("--seed 3 --seed 4" had used 4).
+bool parseOrHelp(QCommandLineParser& p, const QStringList& args, const QString& description,
+                 const ArgumentRules& rules = {});
 // Command-line bytes <-> QString without loss: UTF-8, and each byte that is not part of valid
 // UTF-8 kept as the lone surrogate U+DC00+byte (as Python's "surrogateescape"), so a file
 // name in another encoding still names its file.

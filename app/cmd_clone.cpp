@@ -22,7 +22,7 @@ int cmdClone(const QStringList& args) {
   p.addOption({"json", "Print JSON instead of a Markdown table."});
   if (!parseOrHelp(p, args,
                    "Clone N runs of the reference controller into one dataset, tune its bandwidth as the learner "
-                   "does, and evaluate the cloned policy on the full track: a table over N."))
+                   "does, and evaluate the cloned policy on the full track: a table over N.", {0, {"eval-track"}}))
     return kExitOk;
   const std::string train_path = p.isSet("track") ? str(p.value("track")) : defaultTrackPath();
   const sim::Track train = loadTrackOrThrow(train_path);
@@ -31,8 +31,8 @@ int cmdClone(const QStringList& args) {
   if (eval_paths.empty()) eval_paths.push_back(train_path);
   std::vector<sim::Track> evals;
   for (const auto& e : eval_paths) evals.push_back(loadTrackOrThrow(e));
-  const auto sizes = parseSeeds(p.isSet("runs") ? str(p.value("runs")) : "1,2,3,5,10,20");
-  const auto eval_seeds = parseSeeds(p.isSet("eval-seeds") ? str(p.value("eval-seeds")) : "1,2,3");
+  const auto sizes = parseSeeds(p.isSet("runs") ? str(p.value("runs")) : "1,2,3,5,10,20", "runs");
+  const auto eval_seeds = parseSeeds(p.isSet("eval-seeds") ? str(p.value("eval-seeds")) : "1,2,3", "eval-seeds");
   sim::CloneConfig cfg;
   cfg.eval_runs = static_cast<int>(integerOption(p, "eval-runs", 50, 1, 100000));
   cfg.train_seed = seedOption(p, "train-seed", 100);

@@ -40,7 +40,7 @@ int cmdEvaluate(const QStringList& args) {
   p.addOption({"jobs", "Threads (default 1); results are the same for any value.", "J"});
   p.addOption({"json", "Print JSON."});
   if (!parseOrHelp(p, args, "Run N executions of a policy from seeded random starts and print completion, speeds and "
-                            "efficiency (mean and standard deviation)."))
+                            "efficiency (mean and standard deviation).", {1, {}}))
     return kExitOk;
   if (p.positionalArguments().size() != 1) throw UsageError("give one SESSION file");
   const core::Session s = loadSessionOrThrow(str(p.positionalArguments()[0]));

@@ -29,7 +29,7 @@ int cmdExport(const QStringList& args) {
   p.addOption({"out", "File to write (default for the CSV formats: stdout; required for robomimic).", "FILE"});
   if (!parseOrHelp(p, args,
                    "Export a session: one dataset as CSV, every step of its runs as CSV, or the whole session as "
-                   "robomimic-layout HDF5."))
+                   "robomimic-layout HDF5.", {1, {}}))
     return kExitOk;
   if (p.positionalArguments().size() != 1) throw UsageError("give one SESSION file");
   const std::string format = p.isSet("format") ? str(p.value("format")) : "csv";

@@ -26,7 +26,7 @@ int cmdImport(const QStringList& args) {
   p.addOption({"inv-bandwidth", "Fix the inverse bandwidth diagonal s0,...,s5 for every dataset instead of tuning it.",
                "S"});
   p.addOption({"out", "Session file to write.", "SESSION"});
-  if (!parseOrHelp(p, args, "Build a session from CSV datasets (columns v,omega,a,b,c,d,target_v,target_omega)."))
+  if (!parseOrHelp(p, args, "Build a session from CSV datasets (columns v,omega,a,b,c,d,target_v,target_omega).", {0, {"dataset"}}))
     return kExitOk;
   const std::string out = required(p, "out");
   const core::SessionLimits limits;

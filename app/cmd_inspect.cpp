@@ -21,7 +21,7 @@ int cmdInspect(const QStringList& args) {
   QCommandLineParser p;
   p.addPositionalArgument("session", "Session file.");
   p.addOption({"json", "Print JSON."});
-  if (!parseOrHelp(p, args, "Show each dataset's size, origins, inverse bandwidth and data-support thresholds."))
+  if (!parseOrHelp(p, args, "Show each dataset's size, origins, inverse bandwidth and data-support thresholds.", {1, {}}))
     return kExitOk;
   if (p.positionalArguments().size() != 1) throw UsageError("give one SESSION file");
   const std::string path = str(p.positionalArguments()[0]);

@@ -14,7 +14,7 @@ int cmdPredict(const QStringList& args) {
   p.addOption({"policy", "Dataset name, or \"scaffold\" to select among all non-empty datasets (default).", "NAME"});
   if (!parseOrHelp(p, args,
                    "Read observations v,omega,a,b,c,d (CSV, optional header) on stdin; write target_v,target_omega,"
-                   "nn_distance,strongly_supported,selected for each."))
+                   "nn_distance,strongly_supported,selected for each.", {1, {}}))
     return kExitOk;
   if (p.positionalArguments().size() != 1) throw UsageError("give one SESSION file");
   const core::Session s = loadSessionOrThrow(str(p.positionalArguments()[0]));

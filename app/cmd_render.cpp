@@ -23,7 +23,7 @@ int cmdRender(const QStringList& args) {
   p.addOption({"run", "History id of the run to draw (default: the latest run with a path).", "K"});
   p.addOption({"colour", "Path colouring: support (default) or selection.", "MODE"});
   if (!parseOrHelp(p, args, "Draw the world view (track, run K's path, robot) with the workstation's renderer in an "
-                            "OSMesa context: no display needed."))
+                            "OSMesa context: no display needed.", {1, {}}))
     return kExitOk;
   if (p.positionalArguments().size() != 1) throw UsageError("give one SESSION file");
   const std::string out = required(p, "out");

@@ -15,7 +15,7 @@ int cmdVideo(const QStringList& args) {
   p.addOption({"size", "Frame size (default 960x720; rounded down to even numbers).", "WxH"});
   p.addOption({"colour", "Path colouring: support (default) or selection.", "MODE"});
   if (!parseOrHelp(p, args, "Play run K back at real time (one frame per 30 Hz step) with its path growing, drawn by "
-                            "the workstation's renderer through OSMesa: no display needed."))
+                            "the workstation's renderer through OSMesa: no display needed.", {1, {}}))
     return kExitOk;
   if (p.positionalArguments().size() != 1) throw UsageError("give one SESSION file");
   const std::string out = required(p, "out");

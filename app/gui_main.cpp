@@ -103,7 +103,7 @@ int screenshot(const QStringList& args) {
   p.addOption({"runs", "evaluate: executions per policy (default 10).", "N"});
   p.addOption({"support-map", "main: show the support map at this speed (m/s).", "SPEED"});
   if (!parseOrHelp(p, args, "Take a screenshot of the workstation window or one of its views with no display: Qt's "
-                            "offscreen platform, the world view drawn through OSMesa."))
+                            "offscreen platform, the world view drawn through OSMesa.", {1, {}}))
     return kExitOk;
   if (p.positionalArguments().size() != 1) throw UsageError("give one SESSION file");
   const std::string out = required(p, "out");

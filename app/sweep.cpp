@@ -26,7 +26,7 @@ namespace scaffold::app {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-std::vector<std::uint64_t> parseSeeds(const std::string& spec) {
+std::vector<std::uint64_t> parseSeeds(const std::string& spec, const std::string& option) {
   std::vector<std::uint64_t> out;
   std::stringstream ss(spec);
   std::string part;
@@ -37,18 +37,20 @@ std::vector<std::uint64_t> parseSeeds(const std::string& spec) {
       out.push_back(std::stoull(m[1]));
     } else if (std::regex_match(part, m, range)) {
       const std::uint64_t a = std::stoull(m[1]), b = std::stoull(m[2]);
-      if (b < a || b - a >= 10000) throw UsageError("--seeds: bad range \"" + part + "\" (A-B with A <= B, at most 10000 seeds)");
+      if (b < a || b - a >= 10000) throw UsageError("--" + option + ": bad range \"" + part + "\" (A-B with A <= B, at most 10000 seeds)");
       for (std::uint64_t s = a; s <= b; ++s) out.push_back(s);
     } else {
-      throw UsageError("--seeds: \"" + part + "\" is not a seed or a range A-B (e.g. 1-10 or 1,3,5)");
+      throw UsageError("--" + option + ": \"" + part + "\" is not a seed or a range A-B (e.g. 1-10 or 1,3,5)");
     }
   }
   // getline drops a last empty part: "1," read as "1".
   const auto last = spec.find_last_not_of(" \t");
-  if (last != std::string::npos && spec[last] == ',') throw UsageError("--seeds: \"" + spec + "\" ends with a comma");
-  if (out.empty()) throw UsageError("--seeds: no seed given");
+  if (last != std::string::npos && spec[last] == ',') throw UsageError("--" + option + ": \"" + spec + "\" ends with a comma");
+  if (out.empty()) throw UsageError("--" + option + ": no seed given");
   std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
+  // "3,3" or "1-5,3" is a typo more often than a wish: said, not merged silently.
+  const auto twice = std::adjacent_find(out.begin(), out.end());
+  if (twice != out.end()) throw UsageError("--" + option + ": " + std::to_string(*twice) + " is given more than once");
   return out;
 }
 
@@ -259,7 +261,13 @@ void writeSweepSummary(const std::string& dir, const std::vector<std::uint64_t>*
   if (figures::FigureWriter* w = figures::writer()) {
     writeMethodsFigures(sm, staged.path());
     figures::StripChart c;
-    c.title = "Completion per seed (one point per seed, the bar at the median)";
+    // Which dot is which seed: the seeds in the sweep's order, left to right in every column.
+    const json& sl = sm["seeds"];
+    const std::string first = sl.empty() ? "" : std::to_string(sl.front().get<std::uint64_t>());
+    const std::string last = sl.empty() ? "" : std::to_string(sl.back().get<std::uint64_t>());
+    c.title = sl.size() < 2 ? "Completion per seed (the bar at the median)"
+                            : "Completion per seed (seeds " + first + " to " + last +
+                                  " from left to right in each column; the bar at the median)";
     c.y.title = "completion (%)";
     c.y.percent = true;
     for (const auto& [name, p] : sm["policies"].items()) {

@@ -12,8 +12,9 @@
 
 namespace scaffold::app {
 
-// "1-10", "1,3,5", "1-3,7": ascending, without repeats. Throws UsageError.
-std::vector<std::uint64_t> parseSeeds(const std::string& spec);
+// "1-10", "1,3,5", "1-3,7": ascending. Throws UsageError naming --option, also for a seed
+// given twice.
+std::vector<std::uint64_t> parseSeeds(const std::string& spec, const std::string& option = "seeds");
 
 // Per policy: per-seed completion and speed, their median/min/max/mean/sd, the success rate
 // over every evaluation run with its Wilson 95 % interval; per development entry: practice runs

@@ -201,18 +201,23 @@ QChart* stripChart(const fig::StripChart& c, QSize size) {
   ch->addAxis(x, Qt::AlignBottom);
   ch->addAxis(y, Qt::AlignLeft);
   for (std::size_t g = 0; g < c.groups.size(); ++g) {
+    const std::vector<double>& all = c.groups[g].values;
     std::vector<double> v;
-    for (double d : c.groups[g].values)
+    for (double d : all)
       if (std::isfinite(d)) v.push_back(d);
     if (v.empty()) continue;
     const double xc = static_cast<double>(g);
-    // Dots spread sideways by their index, so that equal values stay visible.
+    // Dots spread sideways by their index among all the group's values (a value left out as
+    // not finite keeps its place empty), so that equal values stay visible and the i-th dot
+    // of every column is the same seed.
     auto* dots = new QScatterSeries;
     dots->setColor(palette(g));
     dots->setBorderColor(palette(g).darker(120));
     dots->setMarkerSize(8);
-    for (std::size_t i = 0; i < v.size(); ++i)
-      dots->append(xc + (v.size() > 1 ? (static_cast<double>(i) / static_cast<double>(v.size() - 1) - 0.5) * 0.5 : 0.0), v[i]);
+    for (std::size_t i = 0; i < all.size(); ++i)
+      if (std::isfinite(all[i]))
+        dots->append(xc + (all.size() > 1 ? (static_cast<double>(i) / static_cast<double>(all.size() - 1) - 0.5) * 0.5 : 0.0),
+                     all[i]);
     std::vector<double> sorted = v;
     std::sort(sorted.begin(), sorted.end());
     const std::size_t m = sorted.size() / 2;

@@ -1,0 +1,97 @@
+// The command line's shared rules: arguments a command does not take, and options given twice,
+// are refused instead of being dropped or overriding the first silently.
+#include "app/cli_common.h"
+
+#include <gtest/gtest.h>
+
+#include "app/sweep.h"
+
+using namespace scaffold;
+
+namespace {
+// A parser with the options of a small command: --seed N, --generalise FILE (repeatable), --quick.
+bool parse(const QStringList& args, const app::ArgumentRules& rules, QCommandLineParser& p) {
+  p.addOption({"seed", "Seed.", "N"});
+  p.addOption({"generalise", "Track (repeatable).", "FILE"});
+  p.addOption({"quick", "Quick."});
+  return app::parseOrHelp(p, QStringList{"scaffold test"} + args, "A test command.", rules);
+}
+std::string refusal(const QStringList& args, const app::ArgumentRules& rules = {}) {
+  QCommandLineParser p;
+  try {
+    parse(args, rules, p);
+  } catch (const app::UsageError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(CliCommon, AnArgumentTheCommandDoesNotTakeIsRefused) {
+  // "--quick 7" meant --seed 7: it had run seed 1 with exit 0.
+  EXPECT_EQ(refusal({"--quick", "7"}),
+            "unexpected argument \"7\" (the command takes options only, each option as --name VALUE; a list is one "
+            "value, as in --seeds 3,4)");
+  EXPECT_NE(refusal({"a.json", "b.json"}, {1, {}}).find("unexpected argument \"b.json\" (the command takes one file"),
+            std::string::npos);
+  EXPECT_EQ(refusal({"a.json", "--quick"}, {1, {}}), "");
+  QCommandLineParser p;
+  ASSERT_TRUE(parse({"a.json", "--seed", "7"}, {1, {}}, p));
+  EXPECT_EQ(p.positionalArguments(), QStringList{"a.json"});
+  EXPECT_EQ(p.value("seed"), "7");
+}
+
+TEST(CliCommon, AnOptionGivenTwiceIsRefusedUnlessRepeatable) {
+  EXPECT_EQ(refusal({"--seed", "3", "--seed", "4"}), "--seed is given more than once; give it once");
+  EXPECT_EQ(refusal({"--seed=3", "--seed=3"}), "--seed is given more than once; give it once");
+  EXPECT_EQ(refusal({"--quick", "--quick"}), "--quick is given more than once; give it once");
+  QCommandLineParser p;
+  ASSERT_TRUE(parse({"--generalise", "a.json", "--generalise", "b.json", "--seed", "2"}, {0, {"generalise"}}, p));
+  EXPECT_EQ(p.values("generalise"), (QStringList{"a.json", "b.json"}));
+}
+
+TEST(CliCommon, ASeedTooLargeIsNamedAsSuch) {
+  QCommandLineParser p;
+  ASSERT_TRUE(parse({"--seed", "99999999999999999999"}, {}, p));
+  try {
+    app::seedOption(p, "seed", 1);
+    FAIL() << "accepted";
+  } catch (const app::UsageError& e) {
+    EXPECT_EQ(std::string(e.what()), "--seed must be at most 18446744073709551615 (2^64 - 1), got \"99999999999999999999\"");
+  }
+  QCommandLineParser q;
+  ASSERT_TRUE(parse({"--seed", "-3"}, {}, q));
+  EXPECT_THROW(
+      {
+        try {
+          app::seedOption(q, "seed", 1);
+        } catch (const app::UsageError& e) {
+          EXPECT_EQ(std::string(e.what()), "--seed must be a non-negative integer, got \"-3\"");
+          throw;
+        }
+      },
+      app::UsageError);
+  QCommandLineParser r;
+  ASSERT_TRUE(parse({"--seed", "18446744073709551615"}, {}, r));
+  EXPECT_EQ(app::seedOption(r, "seed", 1), 18446744073709551615ull);
+}
+
+TEST(CliCommon, ASeedListedTwiceIsRefusedNamingTheOption) {
+  EXPECT_EQ(app::parseSeeds("1-3,7"), (std::vector<std::uint64_t>{1, 2, 3, 7}));
+  EXPECT_EQ(app::parseSeeds("5,2"), (std::vector<std::uint64_t>{2, 5}));
+  for (const auto& [spec, message] : std::vector<std::pair<std::string, std::string>>{
+           {"3,3", "--seeds: 3 is given more than once"}, {"1-5,3", "--seeds: 3 is given more than once"}}) {
+    try {
+      app::parseSeeds(spec);
+      ADD_FAILURE() << spec << " accepted";
+    } catch (const app::UsageError& e) {
+      EXPECT_EQ(std::string(e.what()), message);
+    }
+  }
+  try {
+    app::parseSeeds("1,1", "runs");
+    ADD_FAILURE() << "accepted";
+  } catch (const app::UsageError& e) {
+    EXPECT_EQ(std::string(e.what()), "--runs: 1 is given more than once");
+  }
+}
