@@ -58,14 +58,14 @@ void WorldView::setFollowEnabled(bool on) {
   const bool was = following();
   follow_on_ = on;
   if (was && !following()) view_ = before_follow_;
-  if (!was && following()) before_follow_ = view_, follow_scale_ = 0;
+  if (!was && following()) before_follow_ = view_, follow_scale_ = 0, follow_zoomed_ = false;
   redraw();
 }
 
 void WorldView::setFollowing(bool active) {
   const bool was = following();
   following_ = active;
-  if (!was && following()) before_follow_ = view_, follow_scale_ = 0;
+  if (!was && following()) before_follow_ = view_, follow_scale_ = 0, follow_zoomed_ = false;
   if (was && !following()) view_ = before_follow_;
   redraw();
 }
@@ -151,7 +151,12 @@ void WorldView::endReview(bool keep_in_sight) {
 void WorldView::resizeEvent(QResizeEvent*) {
   if (canvas_) canvas_->setGeometry(rect());
   view_.width = static_cast<int>(width() * devicePixelRatio()), view_.height = static_cast<int>(height() * devicePixelRatio());
-  if (following()) before_follow_.width = view_.width, before_follow_.height = view_.height, follow_scale_ = 0;
+  // The following view's default zoom depends on the size; a zoom the user chose stays (the bar
+  // above the view changing height when the first key starts a demonstration had undone it).
+  if (following()) {
+    before_follow_.width = view_.width, before_follow_.height = view_.height;
+    if (!follow_zoomed_) follow_scale_ = 0;
+  }
   if (!fitted_ || !user_moved_) return fitView();  // follow the window until the user pans or zooms
   if (before_review_ && !following()) {
     // Reviewing a run just driven in a view the user had zoomed: framed again at the new size
@@ -327,7 +332,7 @@ void WorldView::zoomAt(QPointF pos, double factor) {
   const sim::Vec2 after = view_.toWorld(pos.x() * dpr, pos.y() * dpr);
   view_.cx += before.x - after.x;  // the world point under pos stays there
   view_.cy += before.y - after.y;
-  if (following()) follow_scale_ = view_.scale;  // the zoom of the following view
+  if (following()) follow_scale_ = view_.scale, follow_zoomed_ = true;  // the zoom of the following view
   user_moved_ = true;
   redraw();
 }

@@ -96,6 +96,7 @@ class WorldView : public QWidget {
   ViewTransform before_follow_;
   std::optional<ViewTransform> before_review_;
   double follow_scale_ = 0;  // pixels per metre while following (the wheel changes it)
+  bool follow_zoomed_ = false;  // the user zoomed while following: a resize keeps that scale
   QPointF last_;
   int anchor_ = -1;
 };

@@ -65,9 +65,25 @@ class WorldViewTest : public QObject {
     view.redraw();
     QVERIFY(std::abs(view.transform().cx - view.scene().robot->x) < 1e-9);
     QVERIFY(std::abs(view.transform().cy - (view.scene().robot->y + 0.2 * 400 / scale)) < 1e-9);
+    // The user's zoom while following survives a resize (the demonstration bar above the view
+    // changes height at the first key); without one, the default zoom follows the size.
+    view.zoomBy(2.0);
+    const double zoomed = view.transform().scale;
+    QCOMPARE(zoomed, 2.0 * scale);
+    view.resize(view.width(), view.height() - 30);
+    QApplication::processEvents();
+    view.redraw();
+    QCOMPARE(view.transform().scale, zoomed);
+    view.resize(view.width(), view.height() + 30);
+    QApplication::processEvents();
     view.setFollowing(false);
     QCOMPARE(view.transform().cx, fitted.cx);
     QCOMPARE(view.transform().scale, fitted.scale);
+    // Following again starts from the default zoom.
+    view.setFollowing(true);
+    view.redraw();
+    QCOMPARE(view.transform().scale, scale);
+    view.setFollowing(false);
     // Following off (View > Follow robot): a demonstration leaves the view where it is.
     view.setFollowEnabled(false);
     view.setFollowing(true);
