@@ -138,6 +138,22 @@ void WorldView::bringPathIntoSight() {
   redraw();
 }
 
+void WorldView::framePathIfSmall() {
+  if (following()) return;
+  const auto b = pathBounds();
+  if (!b) return;
+  const auto [x0, y0, x1, y1] = *b;
+  const double w = (x1 - x0) * view_.scale, h = (y1 - y0) * view_.scale;  // px
+  if (w >= view_.width / 3.0 || h >= view_.height / 3.0) return;
+  const double m = 2 * kFitMarginPx;
+  const double scale = std::min((view_.width - m) / std::max(x1 - x0, kReviewSpanM), (view_.height - m) / std::max(y1 - y0, kReviewSpanM));
+  if (scale <= view_.scale) return;
+  view_.cx = (x0 + x1) / 2, view_.cy = (y0 + y1) / 2;
+  view_.scale = std::min(scale, 2000.0);
+  user_moved_ = true;  // a view chosen for this run: a resize keeps it
+  redraw();
+}
+
 void WorldView::endReview(bool keep_in_sight) {
   if (!before_review_) return;
   const ViewTransform before = *before_review_;

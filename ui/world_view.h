@@ -51,6 +51,11 @@ class WorldView : public QWidget {
   // view zoomed in elsewhere), centres the view on them, zoomed out just enough for all of them
   // to fit with that margin; else leaves it as it is.
   void bringPathIntoSight();
+  // If the path (and the robot) spans less than a third of the view both ways, as a region's
+  // practice run does in the whole-track view of a small window, zooms in on it (at least
+  // kReviewSpanM across, with the margin), so that a segment can be dragged along it; never
+  // zooms out. The view then stays there (F fits the track again).
+  void framePathIfSmall();
   // World point (m) within the view, at least margin_px from its edges.
   bool inSight(double x, double y, double margin_px = 0) const;
   static constexpr double kReviewSpanM = 6.0;

@@ -84,6 +84,24 @@ class RunPresenterTest : public QObject {
     for (const auto& p : path) QVERIFY(w.worldView()->inSight(p.x, p.y));
   }
 
+  // In a 900x600 window a region's practice run is zoomed in on, to be dragged along; a
+  // demonstration shown anew is not.
+  void aShortPracticeRunIsZoomedInOnInASmallWindow() {
+    ui::MainWindow w(uitest::taught(), {});
+    w.resize(900, 600);
+    activate(w);
+    w.worldView()->fitView();
+    const double whole = w.worldView()->transform().scale;
+    w.setCourse(core::CourseId::region("straight"));
+    w.practice();
+    QVERIFY2(w.worldView()->transform().scale > 1.5 * whole,
+             qPrintable(QString("%1 against %2 px/m").arg(w.worldView()->transform().scale).arg(whole)));
+    for (const auto& p : w.worldView()->scene().path) QVERIFY(w.worldView()->inSight(p.x, p.y));
+    w.worldView()->fitView();
+    w.presenter()->show(&w.teaching().history().runs.front());  // a demonstration
+    QCOMPARE(w.worldView()->transform().scale, whole);
+  }
+
   void aNewPracticeRunClearsTheSelection() {
     ui::MainWindow w(uitest::taught(), {});
     activate(w);

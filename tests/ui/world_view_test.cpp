@@ -178,6 +178,41 @@ class WorldViewTest : public QObject {
     QVERIFY(view.transform().scale < zoomed.scale);
   }
 
+  // A short run in the whole-track view (a region's practice run in a small window) is zoomed
+  // in on, so that a segment can be dragged along it; a long one, or one already large, is not.
+  void aShortPathIsZoomedInOn() {
+    const sim::Track track = sim::Track::load(uitest::trackPath());
+    ui::WorldView view;
+    QVERIFY(showFitted(view, track));
+    view.resize(490, 265);  // the world view of a 900x600 window
+    QTRY_COMPARE(view.transform().width, static_cast<int>(490 * view.devicePixelRatio()));
+    const ui::ViewTransform fitted = view.transform();
+    for (const auto& t : track.samples())
+      if (t.s <= 4.0) view.scene().path.push_back({static_cast<float>(t.p.x), static_cast<float>(t.p.y), 0.f, {}, false});
+    // 4 m of straight: under a third of the view at the fit's scale.
+    QVERIFY(4.0 * fitted.scale < fitted.width / 3.0);
+    view.framePathIfSmall();
+    const ui::ViewTransform framed = view.transform();
+    // At least 6 m across the view's smaller side, less the margins: 265 px / 6 m.
+    QCOMPARE(framed.scale, (framed.height - 2 * ui::kFitMarginPx) / ui::WorldView::kReviewSpanM);
+    QVERIFY(framed.scale > 2 * fitted.scale);
+    for (const auto& p : view.scene().path) QVERIFY(view.inSight(p.x, p.y, ui::kFitMarginPx - 1e-6));
+    // Framed, it is no longer small: nothing moves; nor does a resize undo it.
+    view.framePathIfSmall();
+    QCOMPARE(view.transform().scale, framed.scale);
+    view.resize(500, 265);
+    QTRY_COMPARE(view.transform().width, static_cast<int>(500 * view.devicePixelRatio()));
+    QCOMPARE(view.transform().scale, framed.scale);
+    // The whole track's run in the fitted view is not zoomed in on.
+    view.fitView();
+    view.scene().path.clear();
+    for (const auto& t : track.samples())
+      view.scene().path.push_back({static_cast<float>(t.p.x), static_cast<float>(t.p.y), 0.f, {}, false});
+    const double whole = view.transform().scale;
+    view.framePathIfSmall();
+    QCOMPARE(view.transform().scale, whole);
+  }
+
   void zoomKeepsTheCentreAndStaysWithinLimits() {
     const sim::Track track = sim::Track::load(uitest::trackPath());
     ui::WorldView view;
