@@ -184,7 +184,6 @@ void MainWindow::buildDocks() {
   feedback_ = new FeedbackDock(action(Command::SuggestFeedback), this);
   auto* here = new QToolButton;  // text, enabled state and tooltip follow the action
   here->setDefaultAction(action(Command::DemonstrateHere));
-  action(Command::DemonstrateHere)->setIconText(tr("Take over here"));  // the button's short text
   feedback_->addSegmentAction(here);
   playback_ = new PlaybackDock(this);
   datasets_ = new DatasetsDock(this);

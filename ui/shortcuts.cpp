@@ -25,7 +25,7 @@ const std::vector<Shortcut>& shortcutTable() {
       {std::nullopt, nullptr, nullptr, {}, "Arrow Left / Right", "target turn rate ±0.25 rad/s per press (while demonstrating or after taking over)"},
       {std::nullopt, nullptr, nullptr, {}, "Space", "pause: stop the robot until the next arrow key (while demonstrating)"},
       {std::nullopt, nullptr, nullptr, {}, "Esc", "end the demonstration or the live practice run"},
-      {C::DemonstrateHere, "Teach", "Demonstrate &here", {K(Qt::CTRL | Qt::Key_H)}, nullptr,
+      {C::DemonstrateHere, "Teach", "Take over &here", {K(Qt::CTRL | Qt::Key_H)}, nullptr,
        "take over at the selected segment's start (the robot's pose, speed and command there) and demonstrate "
        "that stretch"},
       {C::KeepDemo, "Teach", "&Keep demonstration", {K(Qt::CTRL | Qt::Key_K)}, nullptr, "keep the demonstration that ended"},
