@@ -23,7 +23,8 @@ int cmdImport(const QStringList& args) {
   p.addOption({"dataset", "Dataset to load, NAME=FILE.csv (repeatable; a NAME given again appends that file's rows). "
                           "Names: left, straight, right, and NAME.feedback.",
                "NAME=FILE"});
-  p.addOption({"inv-bandwidth", "Fix the inverse bandwidth diagonal s0,...,s5 for every dataset instead of tuning it.",
+  p.addOption({"inv-bandwidth", "Fix the inverse bandwidth diagonal s0,...,s5 for every dataset and for selection's metric "
+                                  "instead of tuning them.",
                "S"});
   p.addOption({"out", "Session file to write.", "SESSION"});
   if (!parseOrHelp(p, args, "Build a session from CSV datasets (columns v,omega,a,b,c,d,target_v,target_omega).", {0, {"dataset"}}))

@@ -210,6 +210,8 @@ void writeDemo(hid_t data, const std::string& key, const core::RunRecord& r, con
 
 void writeLearnerData(hid_t file, const core::Session& s, const Props& p) {
   Id all = group(file, "datasets", p);
+  // Selection's metric (which dataset the scaffolded policy predicts from), as each dataset's own.
+  attr(all, "selection_inv_bandwidth", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, s.selection.s.data(), core::kObsDim);
   for (std::size_t j = 0; j < s.datasets.size(); ++j) {
     const core::Dataset& d = s.datasets[j];
     checkName(d.name, "dataset");

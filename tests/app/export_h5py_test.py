@@ -166,8 +166,11 @@ def check_session(binary, work, example_args, has_left_out):
         expect(sorted(mask.keys()) == sorted(list(by_course) + ["demonstrations", "practice"]), "no other masks")
 
         expect(sorted(f["datasets"].keys()) == sorted(d["name"] for d in s["datasets"]), "2N learner datasets")
+        expect(list(f["datasets"].attrs["selection_inv_bandwidth"]) == s["selection_bandwidth"]["inv_bandwidth"],
+               "selection's inverse bandwidth")
         for j, d in enumerate(s["datasets"]):
             g = f["datasets"][d["name"]]
+            expect(list(g.attrs["inv_bandwidth"]) == d["bandwidth"]["inv_bandwidth"], d["name"] + " inv_bandwidth")
             pts = np.array(d["points"], dtype=np.float64).reshape(-1, 12)
             m = len(d["points"])
             expect(int(g.attrs["index"]) == j, d["name"] + " index")
