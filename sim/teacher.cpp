@@ -62,22 +62,31 @@ std::vector<core::FeedbackItem> Teacher::critique(const View& v) const {
     for (int i = a; i <= b; ++i) k += curv[static_cast<std::size_t>(i)];
     return k / (b - a + 1);
   };
+  const double straight = cfg_.turn_curvature;
+  // Does the robot's path turn the track's way (curvature k) over [a, b]? Its curvature,
+  // commanded omega over v, at least turn_curvature the track's way: a person sees a path that
+  // bends with the turn. One that runs straight (or bends the other way) into a border is not
+  // helped by operator 7, which scales omega (0.75 x 0 is 0) and changes only v; a person
+  // rotates it toward the centre (operator 0) instead.
+  auto turnsWithTrack = [&](int a, int b, double k) {
+    double w = 0, vs = 0;
+    for (int i = a; i <= b; ++i) w += v.steps[static_cast<std::size_t>(i)].omega, vs += v.steps[static_cast<std::size_t>(i)].v;
+    return vs > 1e-9 && (k > 0 ? w / vs : -w / vs) >= straight;
+  };
   int good_until = n - 1;  // steps after this were part of the failure
   // 1. How the run ended.
   if (v.outcome == core::Outcome::OffTrack) {
     const int last = n - 1, first = std::max(0, last - cfg_.failure_lookback);
     const double exit_side = lat[static_cast<std::size_t>(last)] > 0 ? 1.0 : -1.0;  // + left
     const double k = meanCurv(first, last);
-    if (std::abs(k) < 0.05) {
-      // Drifted off a straight: rotate back toward the centre.
+    if (std::abs(k) < straight || !turnsWithTrack(first, last, k)) {
+      // Drifted off a straight, or ran off a turn without turning with it: rotate back toward
+      // the centre.
       items.push_back(op(first, last, 0, exit_side > 0 ? "cw" : "ccw"));
     } else {
+      // Turned with the turn: too little (out on the outside) or too much (the inside).
       const bool outside = (k > 0) != (exit_side > 0);
-      double turning = 0;  // did the robot turn the track's way?
-      for (int i = first; i <= last; ++i) turning += v.steps[static_cast<std::size_t>(i)].omega;
-      if (outside && turning * k > 0) items.push_back(op(first, last, 7, "tighten"));
-      else if (outside) items.push_back(op(first, last, 0, k > 0 ? "ccw" : "cw"));
-      else items.push_back(op(first, last, 7, "loosen"));
+      items.push_back(op(first, last, 7, outside ? "tighten" : "loosen"));
     }
     // The stretch just before it belongs to the same mistake: one coherent correction, not
     // a second, possibly contrary one next to it.
@@ -120,21 +129,21 @@ std::vector<core::FeedbackItem> Teacher::critique(const View& v) const {
       // centre, on the side it is heading for.
       const double side = heading_out ? lat_ahead : lat_end;
       const double k = meanCurv(a, b);
-      const bool outside = std::abs(k) >= 0.05 && ((k > 0) != (side > 0));
-      FeedbackItem it = std::abs(k) < 0.05 ? op(a, b, 0, side > 0 ? "cw" : "ccw")
-                        : outside          ? op(a, b, 7, "tighten")
-                                           : op(a, b, 7, "loosen");
+      const bool outside = (k > 0) != (side > 0);
+      FeedbackItem it = std::abs(k) < straight || !turnsWithTrack(a, b, k) ? op(a, b, 0, side > 0 ? "cw" : "ccw")
+                        : outside                                      ? op(a, b, 7, "tighten")
+                                                                       : op(a, b, 7, "loosen");
       cands.push_back({2.0 + std::max(maxlat, heading_out ? std::abs(lat_ahead) : 0.0) / free_half, it});
     } else if (vmean > cfg_.fast_fraction * vgood) {
       // Faster than the teacher would drive here, in any run: a person who asks for speed
       // where the robot dawdles also asks it to slow down where it races (before a turn
       // most of all); in turns at the same radius.
-      const bool turn = std::abs(meanCurv(a, b)) >= 0.05;
+      const bool turn = std::abs(meanCurv(a, b)) >= straight;
       cands.push_back({1.0 + (vmean / vgood - 1.0), turn ? op(a, b, 6, "dec") : op(a, b, 3, "dec")});
     } else if (v.outcome == core::Outcome::Success && vmean < cfg_.slow_fraction * vgood) {
       // Too slow for this stretch: faster; in turns keep the radius (adjust both). Only once
       // the run reaches the finish: first get it round, then make it fast.
-      const bool turn = std::abs(meanCurv(a, b)) >= 0.05;
+      const bool turn = std::abs(meanCurv(a, b)) >= straight;
       cands.push_back({1.0 + (1.0 - vmean / vgood), turn ? op(a, b, 6, "inc") : op(a, b, 3, "inc")});
     } else if (weak > len / 2) {
       // Well driven where the colours show thin data: credit.

@@ -36,6 +36,9 @@ struct TeacherConfig {
   double fast_fraction = 1.15;   // ... above this fraction "too fast" (the same margin above)
   double border_fraction = 0.6;  // |lateral offset| above this fraction of the free half width is "too close"
   double heading_lookahead = 0.5;  // s: the border rule also reads the offset this far ahead along the heading
+  // 1/m: a stretch of track whose mean curvature is below this is a straight; a path whose
+  // curvature (commanded omega / v) is at least this the track's way turns with the turn.
+  double turn_curvature = 0.05;
   int window = 30;               // steps (1 s): the length of a feedback segment
   int failure_lookback = 30;     // steps before an off-track exit that get the correction
   int max_items = 2;             // feedback items per practice run

@@ -125,6 +125,56 @@ TEST(Teacher, ARunThatRacesIsSlowedWhereItDoesInTurnsAtTheSameRadius) {
   EXPECT_TRUE(t.critique(arc).empty());
 }
 
+namespace {
+// A run into the left arc that drifts from the centre line (radius 3 m) to radius 3 + drift
+// (negative: toward the inside) and leaves the track there, commanding v and omega all along.
+sim::View arcExit(double drift, double v, double omega) {
+  sim::View view{{}, core::Outcome::OffTrack, sim::Course{20.0, 24.7, core::CourseId::full()}};
+  for (int i = 0; i < 46; ++i) {
+    const double phi = std::numbers::pi / 4 * i / 45, r = 3 + drift * i / 45;
+    view.steps.push_back({20 + r * std::sin(phi), 3 - r * std::cos(phi), phi, v, omega, 0});
+  }
+  return view;
+}
+}  // namespace
+
+// Leaving a turn: tighten when out on the outside, loosen on the inside, when the path turned
+// with the turn (operator 7 scales omega); a path that did not turn with it is rotated toward
+// the centre (operator 0): 0.75 x omega = 0 would have changed only the speed.
+TEST(Teacher, LeavingATurnIsCorrectedByWhatTheRobotDidThere) {
+  const sim::Teacher t(lTrack());
+  // Inside (left of a left turn), turning with it (omega / v = 0.5 1/m): loosen.
+  auto items = t.critique(arcExit(-0.6, 2.0, 1.0));
+  ASSERT_EQ(items.size(), 1u);
+  EXPECT_EQ(items[0], op(15, 45, 7, "loosen"));
+  // Inside, driving straight (omega 0), or barely turning (0.04 1/m): rotate clockwise, to the right.
+  for (const double w : {0.0, 0.08}) {
+    items = t.critique(arcExit(-0.6, 2.0, w));
+    ASSERT_EQ(items.size(), 1u) << w;
+    EXPECT_EQ(items[0], op(15, 45, 0, "cw")) << w;
+  }
+  // Outside, turning with it but too little: tighten; turning the other way: counter-clockwise.
+  items = t.critique(arcExit(0.6, 2.0, 0.3));
+  ASSERT_EQ(items.size(), 1u);
+  EXPECT_EQ(items[0], op(15, 45, 7, "tighten"));
+  items = t.critique(arcExit(0.6, 2.0, -0.3));
+  ASSERT_EQ(items.size(), 1u);
+  EXPECT_EQ(items[0], op(15, 45, 0, "ccw"));
+  // The same in a complete run that comes close to the inner border (0.35 m in, growing;
+  // "too close" beyond 0.27 m) at the good speed: loosen when turning with the turn, else
+  // clockwise.
+  sim::View close = arcExit(-0.55, std::sqrt(6.0), std::sqrt(6.0) / 2.8);  // 0.35 m in at step 29
+  close.outcome = core::Outcome::Success;
+  close.steps.resize(30);
+  items = t.critique(close);
+  ASSERT_EQ(items.size(), 1u);
+  EXPECT_EQ(items[0], op(0, 29, 7, "loosen"));
+  for (auto& st : close.steps) st.omega = 0;
+  items = t.critique(close);
+  ASSERT_EQ(items.size(), 1u);
+  EXPECT_EQ(items[0], op(0, 29, 0, "cw"));
+}
+
 TEST(Teacher, HeadingForABorderIsSteeredBackBeforeItIsReached) {
   const sim::Teacher t(lTrack());  // free half width 0.45 m: "too close" beyond 0.27 m
   // A complete run at the good speed (3 m/s), 0.2 m left of the centre all along: never too
