@@ -1,5 +1,6 @@
 #include "core/csv.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -68,6 +69,18 @@ void readCsvRows(std::istream& in, const std::string& source, std::size_t column
         if (header_out) header_out->assign(cells.begin(), cells.end());
         first_record = false;
         continue;
+      }
+      // A first line of words, but not the header expected: said as such (a header with its
+      // columns in another order read as "column 1: "omega" is not a number").
+      if (first_record && !expected_header.empty() && std::none_of(cells.begin(), cells.end(), [](std::string_view c) {
+            double v = 0;
+            const char* b = c.data() + (!c.empty() && (c[0] == '+' || c[0] == '-'));
+            return b < c.data() + c.size() && std::from_chars(b, c.data() + c.size(), v).ec != std::errc::invalid_argument;
+          })) {
+        std::string want;
+        for (const auto& h : expected_header) want += (want.empty() ? "" : ",") + h;
+        throw CsvError(at(source, lineno) + "the header " + quoteForMessage(s, 120) + " is not the expected \"" +
+                       want + "\" (the columns must come in that order)");
       }
       first_record = false;
       if (cells.size() != columns)

@@ -36,6 +36,16 @@ TEST(Csv, RejectsBadInputNamingFileAndLine) {
   EXPECT_EQ(error("inf,2,3,4,5,6,7,8\n"), "data.csv:1: column 1: value is not finite");
   EXPECT_EQ(error("1,2,3,4,5,6,7,\n"), "data.csv:1: column 8: \"\" is not a number");
   EXPECT_EQ(error("1,2,3,4,5,6,7,8 9\n"), "data.csv:1: column 8: \"8 9\" is not a number");
+  // A first line of words that is not the header: said as a header, with the one expected.
+  EXPECT_EQ(error("omega,v,a,b,c,d,target_v,target_omega\n1,2,3,4,5,6,7,8\n"),
+            "data.csv:1: the header \"omega,v,a,b,c,d,target_v,target_omega\" is not the expected "
+            "\"v,omega,a,b,c,d,target_v,target_omega\" (the columns must come in that order)");
+  EXPECT_EQ(error("# made by hand\nx,y\n"),
+            "data.csv:2: the header \"x,y\" is not the expected \"v,omega,a,b,c,d,target_v,target_omega\" (the "
+            "columns must come in that order)");
+  // Not a header: a line with a number in it, as before.
+  EXPECT_EQ(error("x,2,3,4,5,6,7,8\n"), "data.csv:1: column 1: \"x\" is not a number");
+  EXPECT_EQ(error("1,2,3,4,5,6,7,8\nomega,v,a,b,c,d,target_v,target_omega\n"), "data.csv:2: column 1: \"omega\" is not a number");
 }
 
 TEST(Csv, ExportReadsBackExactly) {
