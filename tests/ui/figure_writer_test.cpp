@@ -7,6 +7,7 @@
 #include <QGraphicsScene>
 #include <QImage>
 #include <QLineSeries>
+#include <QScatterSeries>
 #include <atomic>
 #include <cmath>
 #include <filesystem>
@@ -192,6 +193,28 @@ TEST(FigureWriter, StripChartDotsAndMedians) {
   }
   EXPECT_EQ(first, 4);
   EXPECT_EQ(second, 3);
+}
+
+// The i-th dot of every column is the i-th value (the same seed in a sweep): a value that is not
+// finite leaves its place empty instead of moving the dots after it.
+TEST(FigureWriter, StripChartDotsKeepTheirPlaceAcrossAMissingValue) {
+  fig::StripChart c;
+  c.title = "t";
+  c.y.title = "y";
+  c.groups = {{"A", {10, std::nan(""), 30}}, {"B", {10, 20, 30}}};
+  QGraphicsScene scene;
+  QChart* ch = scaffold::ui::stripChart(c, QSize(600, 400));
+  scaffold::ui::layOut(scene, ch, QSize(600, 400));
+  std::vector<QList<QPointF>> dots;
+  for (QAbstractSeries* s : ch->series())
+    if (auto* sc = qobject_cast<QScatterSeries*>(s)) dots.push_back(sc->points());
+  ASSERT_EQ(dots.size(), 2u);
+  ASSERT_EQ(dots[0].size(), 2u);
+  // Group 0: the first and the third place (-0.25 and +0.25 about its centre), as in group 1.
+  EXPECT_DOUBLE_EQ(dots[0][0].x(), -0.25);
+  EXPECT_DOUBLE_EQ(dots[0][1].x(), 0.25);
+  EXPECT_DOUBLE_EQ(dots[0][1].y(), 30);
+  EXPECT_DOUBLE_EQ(dots[1][2].x(), 1.25);
 }
 
 TEST(FigureWriter, SelectionPanelsAreVectorMapsWithCounts) {
