@@ -5,6 +5,8 @@
 #include <QLabel>
 #include <QPushButton>
 
+#include "ui/wording.h"
+
 namespace scaffold::ui {
 
 namespace {
@@ -50,14 +52,14 @@ void DemoBar::resizeEvent(QResizeEvent* e) {
 }
 
 void DemoBar::showDriving(const QString& t) {
-  text_->setText(t);
+  text_->setText(wrapsWhole(t));
   keep_->hide();
   discard_->hide();
   show();
 }
 
 void DemoBar::showEnded(const QString& t) {
-  text_->setText(t);
+  text_->setText(wrapsWhole(t));
   keep_->show();
   discard_->show();
   show();
@@ -67,6 +69,9 @@ void DemoBar::dismiss() { hide(); }
 
 bool DemoBar::askingToKeep() const { return isVisible() && keep_->isVisible(); }
 
-QString DemoBar::text() const { return text_->text(); }
+QString DemoBar::text() const {
+  // As written, without the no-break space and word joiner that keep numbers and units whole.
+  return QString(text_->text()).replace(QChar(0x00A0), ' ').remove(QChar(0x2060));
+}
 
 }  // namespace scaffold::ui

@@ -19,7 +19,7 @@ class DemoBar : public QFrame {
   void showEnded(const QString& text);    // with Keep and Discard
   void dismiss();                         // hidden
   bool askingToKeep() const;
-  QString text() const;
+  QString text() const;  // as given (the label keeps numbers and units whole with joiners)
 
  protected:
   void resizeEvent(QResizeEvent* e) override;

@@ -35,16 +35,6 @@ HistoryDock::HistoryDock(QWidget* parent) : QDockWidget(tr("Run history"), paren
   });
 }
 
-namespace {
-// A line as the list wraps it: a number stays with the word after it ("· 1" and "feedback
-// item" were broken over two lines in a narrow dock), and a speed with its unit ("0.80 m/"
-// and "s"): no-break spaces after numbers, a word joiner after the unit's slash.
-QString shown(QString text) {
-  static const QRegularExpression number_space("(\\d) ");
-  text.replace(number_space, QString("\\1") + QChar(0x00A0));
-  return text.replace("m/s", "m/" + QString(QChar(0x2060)) + "s");
-}
-}  // namespace
 
 QString HistoryDock::describe(const core::RunRecord& r) {
   const bool demo = r.kind == core::RunKind::Demo;
@@ -65,13 +55,13 @@ void HistoryDock::refresh(const core::History& h, int shown_id) {
   bool same = list_->count() == static_cast<int>(h.runs.size());
   for (int i = 0; same && i < list_->count(); ++i) same = list_->item(i)->data(Qt::UserRole).toInt() == h.runs[static_cast<std::size_t>(i)].id;
   if (same) {
-    for (int i = 0; i < list_->count(); ++i) list_->item(i)->setText(shown(describe(h.runs[static_cast<std::size_t>(i)])));
+    for (int i = 0; i < list_->count(); ++i) list_->item(i)->setText(wrapsWhole(describe(h.runs[static_cast<std::size_t>(i)])));
     if (currentId() != shown_id) select(shown_id);
     return updateDelete();
   }
   list_->clear();
   for (const auto& r : h.runs) {
-    auto* item = new QListWidgetItem(shown(describe(r)), list_);
+    auto* item = new QListWidgetItem(wrapsWhole(describe(r)), list_);
     item->setData(Qt::UserRole, r.id);
     item->setData(Qt::UserRole + 1, r.kind == core::RunKind::Demo);
     if (r.id == shown_id) list_->setCurrentItem(item);

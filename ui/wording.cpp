@@ -1,6 +1,7 @@
 #include "ui/wording.h"
 
 #include <QCoreApplication>
+#include <QRegularExpression>
 #include <QStringList>
 #include <algorithm>
 #include <map>
@@ -69,6 +70,13 @@ QString courseText(const core::CourseId& c) {
   if (r == "right") return tr("right turn region");
   if (r == "straight") return tr("straight region");
   return tr("%1 region").arg(QString::fromStdString(r));
+}
+
+QString wrapsWhole(QString text) {
+  static const QRegularExpression number_space("(\\d) ");
+  text.replace(number_space, QString("\\1") + QChar(0x00A0));
+  static const QRegularExpression unit_slash("(m|rad)/s");
+  return text.replace(unit_slash, QString("\\1/") + QChar(0x2060) + "s");
 }
 
 QString datasetText(const core::Learner& l, int j) {

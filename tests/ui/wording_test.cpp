@@ -39,6 +39,15 @@ class WordingTest : public QObject {
     QCOMPARE(QString::fromStdString(l.dataset(3).name), QString("left.feedback"));
   }
 
+  // Numbers stay with their word and units whole where a label wraps ("+0.1 m/" and "s" had
+  // been broken over two lines in the demonstration bar).
+  void numbersAndUnitsWrapWhole() {
+    const QString nb(QChar(0x00A0)), wj(QChar(0x2060));
+    QCOMPARE(ui::wrapsWhole("each press +0.1 m/s, ω 0.00 rad/s · 2 feedback items"),
+             "each press +0.1" + nb + "m/" + wj + "s, ω 0.00" + nb + "rad/" + wj + "s · 2" + nb + "feedback items");
+    QCOMPARE(ui::wrapsWhole("no units here"), QString("no units here"));
+  }
+
   void anItemInPlainWords() {
     core::FeedbackItem ccw;
     ccw.credit = false, ccw.op = 0, ccw.param = core::parameterIndex(0, "ccw");
