@@ -3,6 +3,7 @@
 #include <QListWidget>
 #include <QPushButton>
 #include <QRegularExpression>
+#include <QTimer>
 #include <QVBoxLayout>
 
 #include "sim/live_practice.h"
@@ -55,8 +56,16 @@ void HistoryDock::refresh(const core::History& h, int shown_id) {
   bool same = list_->count() == static_cast<int>(h.runs.size());
   for (int i = 0; same && i < list_->count(); ++i) same = list_->item(i)->data(Qt::UserRole).toInt() == h.runs[static_cast<std::size_t>(i)].id;
   if (same) {
+    // The shown run's line grows by its feedback ("· 1 feedback item"); if it was in sight, it
+    // stays whole in sight (its new last line had been left below the list's edge).
+    QListWidgetItem* cur = list_->currentItem();
+    const bool in_sight = cur && list_->viewport()->rect().intersects(list_->visualItemRect(cur));
     for (int i = 0; i < list_->count(); ++i) list_->item(i)->setText(wrapsWhole(describe(h.runs[static_cast<std::size_t>(i)])));
     if (currentId() != shown_id) select(shown_id);
+    if (in_sight && list_->currentItem() == cur)
+      QTimer::singleShot(0, list_, [l = list_] {
+        if (l->currentItem()) l->scrollToItem(l->currentItem(), QAbstractItemView::EnsureVisible);
+      });
     return updateDelete();
   }
   list_->clear();

@@ -94,6 +94,32 @@ class HistoryDockTest : public QObject {
     QVERIFY(list->visualItemRect(list->item(40)).bottom() <= list->viewport()->height());
   }
 
+  // The shown run at the list's bottom, in sight, grows by a line when it gets feedback: the
+  // list scrolls so that its new last line is in sight (it was left below the edge).
+  void theShownRunStaysWholeInSightWhenItsLineGrows() {
+    core::History h;
+    for (int i = 1; i <= 40; ++i) {
+      core::RunRecord r;
+      r.id = i, r.kind = core::RunKind::Practice, r.course = core::CourseId::full();
+      h.runs.push_back(r);
+    }
+    ui::HistoryDock dock;
+    dock.resize(160, 200);  // narrow: the feedback count goes on a line of its own
+    dock.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&dock));
+    dock.refresh(h, 40);
+    auto* list = dock.findChild<QListWidget*>();
+    QApplication::processEvents();
+    QVERIFY(list->visualItemRect(list->item(39)).bottom() <= list->viewport()->height());
+    const int lines_before = list->visualItemRect(list->item(39)).height();
+    h.runs[39].feedback.push_back({});
+    h.runs[39].feedback.push_back({});
+    dock.refresh(h, 40);
+    QTRY_VERIFY(list->visualItemRect(list->item(39)).height() > lines_before);
+    QTRY_VERIFY2(list->visualItemRect(list->item(39)).bottom() <= list->viewport()->height(),
+                 qPrintable(QString("%1 > %2").arg(list->visualItemRect(list->item(39)).bottom()).arg(list->viewport()->height())));
+  }
+
   // A practice run a person took over counts its take-overs and the steps they drove.
   void countsTakeovers() {
     core::RunRecord r;
