@@ -100,24 +100,30 @@ class HistoryDockTest : public QObject {
     core::History h;
     for (int i = 1; i <= 40; ++i) {
       core::RunRecord r;
-      r.id = i, r.kind = core::RunKind::Practice, r.course = core::CourseId::full();
+      r.id = i, r.kind = i == 40 ? core::RunKind::Demo : core::RunKind::Practice, r.course = core::CourseId::full();
       h.runs.push_back(r);
     }
     ui::HistoryDock dock;
     dock.resize(160, 200);  // narrow: the feedback count goes on a line of its own
     dock.show();
     QVERIFY(QTest::qWaitForWindowExposed(&dock));
-    dock.refresh(h, 40);
     auto* list = dock.findChild<QListWidget*>();
+    dock.refresh(h, 39);  // the latest practice run shown, a demonstration after it
     QApplication::processEvents();
-    QVERIFY(list->visualItemRect(list->item(39)).bottom() <= list->viewport()->height());
-    const int lines_before = list->visualItemRect(list->item(39)).height();
-    h.runs[39].feedback.push_back({});
-    h.runs[39].feedback.push_back({});
-    dock.refresh(h, 40);
-    QTRY_VERIFY(list->visualItemRect(list->item(39)).height() > lines_before);
-    QTRY_VERIFY2(list->visualItemRect(list->item(39)).bottom() <= list->viewport()->height(),
-                 qPrintable(QString("%1 > %2").arg(list->visualItemRect(list->item(39)).bottom()).arg(list->viewport()->height())));
+    // A viewport of two items and less than a line more: once scrolled to, the item ends there.
+    const int item = list->visualItemRect(list->item(38)).height();
+    list->setFixedHeight(list->height() - (list->viewport()->height() - 2 * item - 6));
+    QApplication::processEvents();
+    list->scrollToItem(list->item(38), QAbstractItemView::PositionAtBottom);
+    QApplication::processEvents();
+    const QRect before = list->visualItemRect(list->item(38));
+    QVERIFY(before.bottom() <= list->viewport()->height() && before.top() >= 0);
+    h.runs[38].feedback.push_back({});
+    h.runs[38].feedback.push_back({});
+    dock.refresh(h, 39);
+    QTRY_VERIFY(list->visualItemRect(list->item(38)).height() > before.height());
+    QTRY_VERIFY2(list->visualItemRect(list->item(38)).bottom() <= list->viewport()->height(),
+                 qPrintable(QString("%1 > %2").arg(list->visualItemRect(list->item(38)).bottom()).arg(list->viewport()->height())));
   }
 
   // A practice run a person took over counts its take-overs and the steps they drove.
