@@ -20,6 +20,10 @@ TeachingToolbar::TeachingToolbar(const QList<QAction*>& actions, QWidget* parent
   // push the view toolbar to a second row at 1280 px).
   for (const char* name : {"left", "straight", "right", "full"})
     course_->addItem(courseText(core::CourseId::parse(name)), QString(name));
+  // The list opens below the box, its entries always in the same places; the style's popup
+  // over the box, with the current entry under the pointer, put them elsewhere each time, and
+  // a newcomer picked "full track" for "right turn region".
+  course_->setStyleSheet("QComboBox { combobox-popup: 0; }");
   addWidget(new QLabel(tr(" Course: "), this));
   addWidget(course_);
   addActions(actions);

@@ -2,6 +2,7 @@
 // run and its feedback will be — with the practice runs on that course and in the session.
 #include "ui/teaching_toolbar.h"
 
+#include <QAbstractItemView>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLabel>
@@ -63,6 +64,31 @@ class TeachingToolbarTest : public QObject {
     QCOMPARE(w.worldView()->scene().highlight_region, std::string("right"));
     w.setCourse(core::CourseId::full());
     QCOMPARE(w.worldView()->scene().highlight_region, std::string());
+  }
+
+  // The course list opens below the box whichever entry is chosen, so each entry is always in
+  // the same place (the style's popup was laid over the box, the chosen entry under the pointer).
+  void theCourseListOpensBelowTheBox() {
+    ui::MainWindow w(sim::Teaching::onTrack(uitest::trackPath()), {});
+    w.resize(900, 600);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    auto* box = w.findChild<QComboBox*>("CourseBox");
+    QVERIFY(box);
+    std::vector<int> tops;
+    for (int i : {0, 2, 3}) {
+      box->setCurrentIndex(i);
+      box->showPopup();
+      QWidget* popup = box->view()->window();
+      QTRY_VERIFY(popup->isVisible());
+      const int bottom = box->mapToGlobal(QPoint(0, box->height())).y();
+      QVERIFY2(popup->geometry().top() >= bottom - 1, qPrintable(QString("%1 < %2").arg(popup->geometry().top()).arg(bottom)));
+      tops.push_back(box->view()->mapToGlobal(box->view()->visualRect(box->model()->index(1, 0)).topLeft()).y());
+      box->hidePopup();
+      QTRY_VERIFY(!popup->isVisible());
+    }
+    QCOMPARE(tops[0], tops[1]);
+    QCOMPARE(tops[1], tops[2]);
   }
 
   // The toolbars take one row when both fit, two when not, and this is judged again when the
