@@ -40,7 +40,8 @@ int cmdPredict(const QStringList& args) {
     const core::PolicyOutput o = l.predict(policy, z);
     if (!std::isfinite(o.a[0]) || !std::isfinite(o.a[1]) || !std::isfinite(o.nn_distance))
       throw std::runtime_error("stdin:" + std::to_string(lines[i]) + ": the prediction is not finite");
-    std::snprintf(buf, sizeof buf, "%.10g,%.10g,%.10g,%d,%s\n", o.a[0], o.a[1], o.nn_distance, o.strong ? 1 : 0,
+    // 17 significant digits, as the exports: each value reads back as the same double.
+    std::snprintf(buf, sizeof buf, "%.17g,%.17g,%.17g,%d,%s\n", o.a[0], o.a[1], o.nn_distance, o.strong ? 1 : 0,
                   l.dataset(o.selected).name.c_str());
     out += buf;
   }

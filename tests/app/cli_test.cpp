@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "core/csv.h"
+#include "core/learner.h"
 #include "core/operators.h"
 #include "core/session.h"
 #include "tests/test_files.h"
@@ -118,6 +119,21 @@ TEST(Cli, PredictWritesOneRowPerQuery) {
   const Result one = run("predict " + session().string() + " --policy right", "1,0,0,-0.2,0,-0.75\n");
   ASSERT_EQ(one.code, 0);
   EXPECT_NE(one.out.find(",right\n"), std::string::npos);
+  // The values read back as the learner's own doubles (10 digits had left 5e-10 between them
+  // and the exported targets they were compared with).
+  core::Learner l = core::learnerOf(core::loadSession(session().string()));
+  l.update();
+  core::Obs z;
+  z << 1, 0, 0, -0.2, 0, -0.75;
+  core::PolicyId right = core::PolicyId::scaffold();
+  ASSERT_TRUE(l.policyNamed("right", right));
+  const core::PolicyOutput o = l.predict(right, z);
+  std::istringstream row(one.out.substr(one.out.find('\n') + 1));
+  std::string v, w, d;
+  std::getline(row, v, ','), std::getline(row, w, ','), std::getline(row, d, ',');
+  EXPECT_EQ(std::strtod(v.c_str(), nullptr), o.a[0]) << v;
+  EXPECT_EQ(std::strtod(w.c_str(), nullptr), o.a[1]) << w;
+  EXPECT_EQ(std::strtod(d.c_str(), nullptr), o.nn_distance) << d;
 }
 
 TEST(Cli, ExportReturnsTheImportedRows) {
