@@ -123,17 +123,12 @@ TEST(Cli, PredictWritesOneRowPerQuery) {
   // and the exported targets they were compared with).
   core::Learner l = core::learnerOf(core::loadSession(session().string()));
   l.update();
-  core::Obs z;
-  z << 1, 0, 0, -0.2, 0, -0.75;
   core::PolicyId right = core::PolicyId::scaffold();
   ASSERT_TRUE(l.policyNamed("right", right));
-  const core::PolicyOutput o = l.predict(right, z);
-  std::istringstream row(one.out.substr(one.out.find('\n') + 1));
-  std::string v, w, d;
-  std::getline(row, v, ','), std::getline(row, w, ','), std::getline(row, d, ',');
-  EXPECT_EQ(std::strtod(v.c_str(), nullptr), o.a[0]) << v;
-  EXPECT_EQ(std::strtod(w.c_str(), nullptr), o.a[1]) << w;
-  EXPECT_EQ(std::strtod(d.c_str(), nullptr), o.nn_distance) << d;
+  const core::PolicyOutput o = l.predict(right, (core::Obs() << 1, 0, 0, -0.2, 0, -0.75).finished());
+  double v = 0, w = 0, d = 0;
+  ASSERT_EQ(std::sscanf(one.out.substr(one.out.find('\n') + 1).c_str(), "%lf,%lf,%lf", &v, &w, &d), 3) << one.out;
+  EXPECT_TRUE(v == o.a[0] && w == o.a[1] && d == o.nn_distance) << one.out;
 }
 
 TEST(Cli, ExportReturnsTheImportedRows) {
