@@ -82,6 +82,15 @@ nlohmann::json resultsJson(const ReportInput& in) {
           {"effort_model", effortModelJson(in.cfg.effort)}};
 }
 
+std::string orderingText(double demo_final, double feedback_star, double feedback_final) {
+  // A tie of Feedback* and Feedback Final (both at 100 %, or FPS stopped first, so that Feedback*
+  // is Feedback Final) is said as a tie: "does not hold" read as if Feedback* were ahead.
+  if (!(demo_final < feedback_star)) return "does not hold";
+  if (feedback_star < feedback_final) return "holds";
+  if (feedback_star == feedback_final) return "holds but for a tie: Feedback* completes as much as Feedback Final";
+  return "does not hold";
+}
+
 std::string reportMarkdown(const ReportInput& in) {
   const auto& r = in.res;
   std::ostringstream o;
@@ -198,9 +207,9 @@ std::string reportMarkdown(const ReportInput& in) {
                 static_cast<double>(r.development.at("SD_STAR").datapoints) /
                     static_cast<double>(std::max<std::size_t>(1, r.development.at("SF_STAR").datapoints)));
   o << buf;
-  const bool order = sdf.completion_mean < star.completion_mean && star.completion_mean < sff.completion_mean;
   std::snprintf(buf, sizeof buf, "- Ordering Demo Final < Feedback* < Feedback Final in completion: %.1f, %.1f, %.1f — %s.\n",
-                sdf.completion_mean, star.completion_mean, sff.completion_mean, order ? "holds" : "does not hold");
+                sdf.completion_mean, star.completion_mean, sff.completion_mean,
+                orderingText(sdf.completion_mean, star.completion_mean, sff.completion_mean).c_str());
   o << buf;
   std::snprintf(buf, sizeof buf, "- Feedback on the full track %s completion over the initial scaffolded policy (SF_I %.1f%% -> SF_F %.1f%%); the paper went from 6.3%% to 97.5%%.\n",
                 sff.completion_mean > sfi.completion_mean ? "raised" : "did not raise", sfi.completion_mean, sff.completion_mean);

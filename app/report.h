@@ -18,6 +18,9 @@ struct ReportInput {
 
 nlohmann::json resultsJson(const ReportInput& in);
 std::string reportMarkdown(const ReportInput& in);
+// The report's reading of the paper's ordering Demo Final < Feedback* < Feedback Final in
+// completion (%): "holds", "holds but for a tie: ..." (Feedback* = Feedback Final) or "does not hold".
+std::string orderingText(double demo_final, double feedback_star, double feedback_final);
 void writeOutputs(const ReportInput& in, const std::string& dir);
 // Every file writeOutputs may write (the figures only in a build that draws them, fig3 only
 // when there are selection runs): an earlier reproduction's folder holds nothing else and may
