@@ -122,9 +122,17 @@ std::vector<Stroke> trackStrokes(const sim::Track& t, const std::string& highlig
     for (const std::size_t i : keptVertices({c}, kChordTolPx * px, {})) ck.push_back((*c)[i]);
     out.push_back(stroke(ck, collision, 1, kGlLineStrip));
   }
+  const Rgba start{0.0f, 0.65f, 0.0f, 1}, finish{0.8f, 0.0f, 0.8f, 1};
   const auto st = t.lineAt(t.startS()), fi = t.lineAt(t.finishS());
-  out.push_back(stroke({st.first, st.second}, {0.0f, 0.65f, 0.0f, 1}, 4, kGlLines));
-  out.push_back(stroke({fi.first, fi.second}, {0.8f, 0.0f, 0.8f, 1}, 4, kGlLines));
+  out.push_back(stroke({st.first, st.second}, start, 4, kGlLines));
+  out.push_back(stroke({fi.first, fi.second}, finish, 4, kGlLines));
+  // The chosen region's course starts and ends at its bounds: its own start and finish, in the
+  // same colours, thinner (a region run had no line to start from or to reach).
+  if (const sim::Region* r = highlight.empty() ? nullptr : t.region(highlight)) {
+    const auto a = t.lineAt(r->from), b = t.lineAt(r->to);
+    out.push_back(stroke({a.first, a.second}, start, 3, kGlLines));
+    out.push_back(stroke({b.first, b.second}, finish, 3, kGlLines));
+  }
   return out;
 }
 

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <tuple>
+
 #include <cmath>
 #include <numbers>
 
@@ -88,6 +90,29 @@ TEST(TrackLayer, RepeatedVerticesEndAndStayWithinTheTolerance) {
   EXPECT_LE(chordError(p, keep), 0.005 * 1.01);
 }
 
+// A region chosen as the course shows its start (green) and finish (magenta) across the track
+// at its bounds; with the full track chosen, only the track's own.
+TEST(TrackLayer, TheChosenRegionHasItsOwnStartAndFinish) {
+  const sim::Track& t = track("paper");
+  const double px = 0.05;
+  const auto full = ui::trackStrokes(t, "", px);
+  const auto left = ui::trackStrokes(t, "left", px);
+  ASSERT_EQ(left.size(), full.size() + 2);
+  const sim::Region* r = t.region("left");
+  ASSERT_NE(r, nullptr);
+  for (const auto& [k, s, green] : {std::tuple{left.size() - 2, r->from, true}, std::tuple{left.size() - 1, r->to, false}}) {
+    const ui::Stroke& line = left[k];
+    const auto ends = t.lineAt(s);
+    ASSERT_EQ(line.xy.size(), 4u);
+    EXPECT_NEAR(line.xy[0], ends.first.x, 1e-5);
+    EXPECT_NEAR(line.xy[1], ends.first.y, 1e-5);
+    EXPECT_NEAR(line.xy[2], ends.second.x, 1e-5);
+    EXPECT_NEAR(line.xy[3], ends.second.y, 1e-5);
+    EXPECT_EQ(line.g > 0.5f, green);
+    EXPECT_EQ(line.mode, ui::kGlLines);
+  }
+}
+
 TEST(TrackLayer, BothBordersOfTheShippedTracksAreDrawnWithinAQuarterPixel) {
   for (const char* name : {"paper", "tight", "shuffle"}) {
     const sim::Track& t = track(name);
@@ -95,8 +120,9 @@ TEST(TrackLayer, BothBordersOfTheShippedTracksAreDrawnWithinAQuarterPixel) {
       const ui::ViewTransform v = ui::ViewTransform::fit(t, size, size * 2 / 3);
       const double px = 1.0 / v.scale, tol = ui::kChordTolPx * px;
       const auto strokes = ui::trackStrokes(t, "left", px);
-      // The asphalt, a tint per region, two borders, two collision lines, start and finish.
-      ASSERT_EQ(strokes.size(), 1 + t.regions().size() + 6) << name;
+      // The asphalt, a tint per region, two borders, two collision lines, start and finish,
+      // and the chosen region's start and finish.
+      ASSERT_EQ(strokes.size(), 1 + t.regions().size() + 8) << name;
       const std::size_t b = 1 + t.regions().size();
       const std::pair<const std::vector<Vec2>*, const ui::Stroke*> lines[] = {
           {&t.leftBorder(), &strokes[b]}, {&t.rightBorder(), &strokes[b + 1]},
