@@ -36,7 +36,8 @@ int cmdEvaluate(const QStringList& args) {
   p.addOption({"runs", "Number of executions (default 50).", "N"});
   p.addOption({"seed", "Seed (default 1).", "S"});
   p.addOption({"protocol-seed", "Use the starts `scaffold reproduce --seed N` evaluated its policies on (instead of "
-                                "--seed): with --runs as in its results.json, the figures come out the same.", "N"});
+                                "--seed): with --runs as in its results.json (50; 10 for a --quick reproduction), the "
+                                "figures come out the same.", "N"});
   p.addOption({"jobs", "Threads (default 1); results are the same for any value.", "J"});
   p.addOption({"json", "Print JSON."});
   if (!parseOrHelp(p, args, "Run N executions of a policy from seeded random starts and print completion, speeds and "
