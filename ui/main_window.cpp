@@ -363,6 +363,7 @@ void MainWindow::updateActions() {
   action(Command::DemonstrateHere)->setEnabled(!busy && !demo && shown_->selection().first >= 0);  // a segment to take over at
   action(Command::KeepDemo)->setEnabled(pending && !busy);
   action(Command::DiscardDemo)->setEnabled(pending);
+  toolbar_->setCourseEnabled(!demo);
   if (busy || demo) {
     action(Command::Undo)->setEnabled(false);
     action(Command::Redo)->setEnabled(false);

@@ -37,6 +37,8 @@ TeachingToolbar::TeachingToolbar(const QList<QAction*>& actions, QWidget* parent
   updateCounter();
 }
 
+void TeachingToolbar::setCourseEnabled(bool on) { course_->setEnabled(on); }
+
 core::CourseId TeachingToolbar::course() const { return core::CourseId::parse(course_->currentData().toString().toStdString()); }
 
 void TeachingToolbar::setCourse(const core::CourseId& c) {

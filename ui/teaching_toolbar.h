@@ -21,6 +21,9 @@ class TeachingToolbar : public QToolBar {
   TeachingToolbar(const QList<QAction*>& actions, QWidget* parent);
   core::CourseId course() const;
   void setCourse(const core::CourseId& c);
+  // Off while a demonstration or live run is driven: the box had kept the arrow keys and
+  // changed the course under a demonstration that went on on the course it began on.
+  void setCourseEnabled(bool on);
   // The counter: the chosen course's phase (1 on a region, 2 on the full track: what its next
   // practice run and feedback will be) and the session's practice runs on it and in all;
   // it follows the course box.

@@ -9,6 +9,7 @@
 #include <QStatusBar>
 
 #include "ui/recent_files.h"
+#include "ui/teaching_commands.h"
 #include "ui/world_view.h"
 #include "ui_test.h"
 
@@ -89,6 +90,22 @@ class TeachingToolbarTest : public QObject {
     }
     QCOMPARE(tops[0], tops[1]);
     QCOMPARE(tops[1], tops[2]);
+  }
+
+  // The course cannot change under a demonstration: the box is off until it is kept,
+  // discarded or cancelled (it had kept the arrow keys, and said another course than the bar).
+  void theCourseStaysWhileADemonstrationIsDriven() {
+    ui::MainWindow w(uitest::taught(), {});
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    auto* box = w.findChild<QComboBox*>("CourseBox");
+    QVERIFY(box && box->isEnabled());
+    w.action(ui::Command::Demonstrate)->trigger();
+    QTRY_VERIFY(w.commands()->demonstrating());
+    QVERIFY(!box->isEnabled());
+    uitest::key(w.worldView(), Qt::Key_Escape);  // before the first key: cancelled
+    QTRY_VERIFY(!w.commands()->demonstrating());
+    QVERIFY(box->isEnabled());
   }
 
   // The toolbars take one row when both fit, two when not, and this is judged again when the
