@@ -299,7 +299,7 @@ void WorldView::mouseMoveEvent(QMouseEvent* e) {
     const QPointF d = (e->position() - last_) * devicePixelRatio();
     view_.cx -= d.x() / view_.scale;
     view_.cy += d.y() / view_.scale;
-    user_moved_ = true;
+    user_moved_ = user_moved_ || !following();  // following re-centres on the robot anyway
     last_ = e->position();
     redraw();
     return;
@@ -348,8 +348,11 @@ void WorldView::zoomAt(QPointF pos, double factor) {
   const sim::Vec2 after = view_.toWorld(pos.x() * dpr, pos.y() * dpr);
   view_.cx += before.x - after.x;  // the world point under pos stays there
   view_.cy += before.y - after.y;
-  if (following()) follow_scale_ = view_.scale, follow_zoomed_ = true;  // the zoom of the following view
-  user_moved_ = true;
+  // While following, the zoom is the following view's; the view to go back to is untouched,
+  // and still follows the window's size if it did (after a demonstration zoomed while it was
+  // driven, the whole track came back drawn at the size the view had with the bar above it).
+  if (following()) follow_scale_ = view_.scale, follow_zoomed_ = true;
+  else user_moved_ = true;
   redraw();
 }
 

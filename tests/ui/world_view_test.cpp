@@ -79,6 +79,14 @@ class WorldViewTest : public QObject {
     view.setFollowing(false);
     QCOMPARE(view.transform().cx, fitted.cx);
     QCOMPARE(view.transform().scale, fitted.scale);
+    // The zoom was the following view's: the view gone back to still follows the window's
+    // size (a fitted whole track came back at the size it had before a resize).
+    view.resize(600, 460);
+    QTRY_COMPARE(view.transform().height, static_cast<int>(460 * view.devicePixelRatio()));
+    QVERIFY(view.transform().scale > fitted.scale);  // fitted anew to the taller view
+    view.resize(600, 400);
+    QTRY_COMPARE(view.transform().height, static_cast<int>(400 * view.devicePixelRatio()));
+    QCOMPARE(view.transform().scale, fitted.scale);
     // Following again starts from the default zoom.
     view.setFollowing(true);
     view.redraw();
