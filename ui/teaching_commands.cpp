@@ -307,7 +307,8 @@ void TeachingCommands::applyFeedback(const core::FeedbackItem& item) {
   // (docs/teacher.md); short enough for the status bar of a 900 px window with four datasets.
   // "added to left" for one dataset ("149 points (left 149)" read as 149 left over).
   const QString verb = r->course == core::CourseId::full() ? tr("routed") : tr("added");
-  const QString where = names.size() == 1 ? tr("%1 to %2").arg(verb, names.front()) : tr("%1 (%2)").arg(verb, parts.join(", "));
+  // "added to the right dataset": "added to right" read as a direction.
+  const QString where = names.size() == 1 ? tr("%1 to the %2 dataset").arg(verb, names.front()) : tr("%1 (%2)").arg(verb, parts.join(", "));
   // The learner adds a point for every step a policy drove; the steps it left out are the ones
   // the person drove (a take-over), in the data already as driven. Said, since the count alone
   // left it unexplained.

@@ -75,6 +75,9 @@ QString courseText(const core::CourseId& c) {
 QString wrapsWhole(QString text) {
   static const QRegularExpression number_space("(\\d) ");
   text.replace(number_space, QString("\\1") + QChar(0x00A0));
+  // A one-letter name with its value: "t 2.1 s" ("· t" had ended a line, "2.1 s" begun the next).
+  static const QRegularExpression letter_number("(^|[\\s(·])(\\w) (?=[-+]?\\d)");
+  text.replace(letter_number, QString("\\1\\2") + QChar(0x00A0));
   static const QRegularExpression unit_slash("(m|rad)/s");
   return text.replace(unit_slash, QString("\\1/") + QChar(0x2060) + "s");
 }

@@ -214,8 +214,9 @@ class RunPresenterTest : public QObject {
     w.waitIdle();
     QTRY_VERIFY(!w.busy());
     QCOMPARE(feedbackOnLatest(w), std::size_t{1});
-    // One dataset: "added to straight" ("20 points (straight 20)" read as 20 left over).
-    QVERIFY2(w.statusBar()->currentMessage().contains(" applied: 20 points added to straight"),
+    // One dataset: "added to the straight dataset" ("20 points (straight 20)" read as 20 left over,
+    // "added to straight" as a direction).
+    QVERIFY2(w.statusBar()->currentMessage().contains(" applied: 20 points added to the straight dataset"),
              qPrintable(w.statusBar()->currentMessage()));
     QVERIFY(!w.feedbackDock()->applyEnabled());
     // The choice is spent with the Apply: neither the same nor another segment gets it again

@@ -46,6 +46,10 @@ class WordingTest : public QObject {
     QCOMPARE(ui::wrapsWhole("each press +0.1 m/s, ω 0.00 rad/s · 2 feedback items"),
              "each press +0.1" + nb + "m/" + wj + "s, ω 0.00" + nb + "rad/" + wj + "s · 2" + nb + "feedback items");
     QCOMPARE(ui::wrapsWhole("no units here"), QString("no units here"));
+    // A one-letter name keeps its value: "· t 2.1 s", "v -0.5 m/s"; a word before a number does not.
+    QCOMPARE(ui::wrapsWhole("rad/s · t 2.1 s"), "rad/" + wj + "s · t" + nb + "2.1" + nb + "s");
+    QCOMPARE(ui::wrapsWhole("at v -0.5 m/s"), "at v" + nb + "-0.5" + nb + "m/" + wj + "s");
+    QCOMPARE(ui::wrapsWhole("take-over 2"), QString("take-over 2"));
   }
 
   void anItemInPlainWords() {
