@@ -56,6 +56,8 @@ double contrastRatio(Rgba a, Rgba b);
 // The robot's disc is drawn at least this many pixels in radius, so it can be seen when the
 // whole track is in view.
 constexpr double kMinRobotPx = 7.0;
+// A selected segment is drawn at least this long on screen (px), about its middle step.
+constexpr double kMinSelectionPx = 16.0;
 
 struct PathPoint {
   float x, y, theta;

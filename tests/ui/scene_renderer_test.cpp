@@ -153,6 +153,32 @@ TEST(SceneDrawing, TheSelectedSegmentStandsOutOnTheLeftRegionsTint) {
   }
 }
 
+// A short selection (30 steps of a slow run, 8 px on screen) is drawn 16 px long about its
+// middle, so that it shows beyond the robot's disc at the run's end.
+TEST(SceneDrawing, AShortSelectionIsDrawnLongEnoughToSee) {
+  ui::Scene s;
+  for (int i = 0; i < 60; ++i) s.path.push_back({0.13f / 30 * static_cast<float>(i), 0.f, 0.f, ui::supportColour(0, 3), false});
+  s.sel_first = 30, s.sel_last = 59;  // 0.13 m: 7.7 px at 60 px/m
+  const int w = 300, h = 200;
+  ui::ViewTransform v;
+  v.width = w, v.height = h, v.scale = 60;
+  const auto& mid = s.path[45];
+  v.cx = mid.x, v.cy = mid.y;
+  ui::OffscreenRenderer r(w, h);
+  const cv::Mat img = r.render(s, v);
+  // 5 px each way along the path from the middle step, 3 px to its side: the band's white core,
+  // and 6 px to its side its dark edge; without the minimum length only the robot's end of it
+  // (3.6 px beyond the middle) had any band at all.
+  for (const double along : {-5.0, 5.0}) {
+    const auto [x, y] = toPixel(v, mid.x + along / v.scale, mid.y + 3.0 / v.scale);
+    const Rgba c = pixel(img, x, y);
+    EXPECT_GT(c.r + c.g + c.b, 2.5f) << along << ": " << c.r << "," << c.g << "," << c.b;
+    const auto [xe, ye] = toPixel(v, mid.x + along / v.scale, mid.y + 6.0 / v.scale);
+    const Rgba e = pixel(img, xe, ye);
+    EXPECT_LT(e.r + e.g + e.b, 1.0f) << along << ": the band's dark edge, " << e.r << "," << e.g << "," << e.b;
+  }
+}
+
 namespace {
 double rgbDistance(Rgba a, Rgba b) { return std::sqrt(std::pow(a.r - b.r, 2) + std::pow(a.g - b.g, 2) + std::pow(a.b - b.b, 2)); }
 }  // namespace
