@@ -78,6 +78,9 @@ QString wrapsWhole(QString text) {
   // A one-letter name with its value: "t 2.1 s" ("· t" had ended a line, "2.1 s" begun the next).
   static const QRegularExpression letter_number("(^|[\\s(·])(\\w) (?=[-+]?\\d)");
   text.replace(letter_number, QString("\\1\\2") + QChar(0x00A0));
+  // A key with the word it does: "Esc ends", "T hands back", "←/→ turn" ("Esc" had ended a line).
+  static const QRegularExpression key_word("(^|[\\s(,])(Esc|Space|T|↑/↓|←/→|↑|↓|←|→) (?=\\w)");
+  text.replace(key_word, QString("\\1\\2") + QChar(0x00A0));
   static const QRegularExpression unit_slash("(m|rad)/s");
   return text.replace(unit_slash, QString("\\1/") + QChar(0x2060) + "s");
 }

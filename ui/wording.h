@@ -19,7 +19,8 @@ QString courseText(const core::CourseId& c);  // "left turn region", "full track
 QString datasetText(const core::Learner& l, int j);
 // Text as a label wraps it: a number stays with the word after it ("· 1" and "feedback item"
 // were broken over two lines in a narrow dock), and a unit whole ("+0.1 m/" and "s"): no-break
-// spaces after numbers, a word joiner after a unit's slash (m/s, rad/s).
+// spaces after numbers, a one-letter name and a key name, a word joiner after a unit's slash
+// (m/s, rad/s).
 QString wrapsWhole(QString text);
 // x with `decimals` digits after the point; a value that shows as zero has no minus sign
 // ("0.00", not "-0.00", for -0.001).

@@ -50,6 +50,10 @@ class WordingTest : public QObject {
     QCOMPARE(ui::wrapsWhole("rad/s · t 2.1 s"), "rad/" + wj + "s · t" + nb + "2.1" + nb + "s");
     QCOMPARE(ui::wrapsWhole("at v -0.5 m/s"), "at v" + nb + "-0.5" + nb + "m/" + wj + "s");
     QCOMPARE(ui::wrapsWhole("take-over 2"), QString("take-over 2"));
+    // A key stays with what it does.
+    QCOMPARE(ui::wrapsWhole("Space pauses, Esc ends, T hands back, ←/→ turn"),
+             "Space" + nb + "pauses, Esc" + nb + "ends, T" + nb + "hands back, ←/→" + nb + "turn");
+    QCOMPARE(ui::wrapsWhole("Tea at Esc"), QString("Tea at Esc"));
   }
 
   void anItemInPlainWords() {
