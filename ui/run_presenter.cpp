@@ -127,11 +127,13 @@ void RunPresenter::show(const core::RunRecord* r, std::optional<int> step) {
   if (last_ >= static_cast<int>(r->trace.size())) clearSelection();
   updatePath();
   // Another run, e.g. a practice run on another course than the view was zoomed in on: in sight.
-  // A short practice run (a region's, in the whole-track view of a small window) is zoomed in
-  // on, so that a segment can be dragged along it; a demonstration takes no feedback, and after
-  // one is kept the view goes back to where it was.
+  // A region's practice run, short in the whole-track view of a small window, is zoomed in on,
+  // so that a segment can be dragged along it. Not a full-track run: one that left the track
+  // early was framed into a corner of the view with the robot's camera cut off, and the track
+  // it had yet to drive out of sight. Not a demonstration: it takes no feedback, and after one
+  // is kept the view goes back to where it was.
   if (other) w_.view->bringPathIntoSight();
-  if (other && r->kind == core::RunKind::Practice) w_.view->framePathIfSmall();
+  if (other && r->kind == core::RunKind::Practice && !r->course.isFull()) w_.view->framePathIfSmall();
   updatePreview();
   updateSuggestions();
 }

@@ -100,6 +100,13 @@ class RunPresenterTest : public QObject {
     w.worldView()->fitView();
     w.presenter()->show(&w.teaching().history().runs.front());  // a demonstration
     QCOMPARE(w.worldView()->transform().scale, whole);
+    // A full-track run, however short, keeps the whole track in view (one that left the track
+    // early was framed into a corner, the robot's camera cut off).
+    w.setCourse(core::CourseId::full());
+    w.practice();
+    const core::RunRecord* full = w.teaching().history().latestPractice();
+    QVERIFY(full && full->course.isFull());
+    QCOMPARE(w.worldView()->transform().scale, whole);
   }
 
   void aNewPracticeRunClearsTheSelection() {
