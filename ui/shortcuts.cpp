@@ -39,6 +39,8 @@ const std::vector<Shortcut>& shortcutTable() {
       {C::PlayPause, "Teach", "Play / &pause", {K(Qt::Key_K)}, nullptr, "play / pause the shown run"},
       {C::PlaybackStart, "Teach", "Playback to s&tart", {K(Qt::Key_Home)}, nullptr, "the shown run's first step"},
       {C::PlaybackEnd, "Teach", "Playback to &end", {K(Qt::Key_End)}, nullptr, "the shown run's last step (its whole path)"},
+      {std::nullopt, nullptr, nullptr, {}, "Arrow Left / Right on the playback slider",
+       "one step back / forward through the shown run (click the slider first; in the world view the arrows drive)"},
       {C::SuggestFeedback, "Teach", "&Suggest feedback", {K(Qt::CTRL | Qt::Key_T)}, nullptr,
        "the scripted teacher's suggestions for the latest practice run"},
       {C::ApplyFeedback, nullptr, "Apply", {K(Qt::Key_Return)}, nullptr, "apply the chosen feedback to the selected segment"},
