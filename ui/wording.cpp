@@ -86,10 +86,9 @@ QString wrapsWhole(QString text) {
 }
 
 QString datasetText(const core::Learner& l, int j) {
-  if (j >= 0 && j < l.primitiveCount()) return QString::fromStdString(l.dataset(j).name);
-  if (j >= l.primitiveCount() && j < l.datasetCount())
-    return tr("%1 feedback").arg(QString::fromStdString(l.dataset(j - l.primitiveCount()).name));
-  return QString::fromStdString(l.dataset(j).name);
+  const int n = l.primitiveCount();  // datasets 0..n-1 the primitives, n..2n-1 their feedback sets
+  if (j < n) return QString::fromStdString(l.dataset(j).name);
+  return tr("%1 feedback").arg(QString::fromStdString(l.dataset(j - n).name));
 }
 
 QString operatorName(int op) { return QString::fromStdString(core::operatorTable().at(static_cast<std::size_t>(op)).name); }
