@@ -4,6 +4,7 @@
 #include <QBoxLayout>
 #include <QLabel>
 #include <QPushButton>
+#include <algorithm>
 
 #include "ui/wording.h"
 
@@ -33,22 +34,37 @@ DemoBar::DemoBar(QAction* keep, QAction* discard, QWidget* parent) : QFrame(pare
   text_->setTextFormat(Qt::PlainText);
   keep_ = button(keep, this);
   discard_ = button(discard, this);
-  auto* buttons = new QHBoxLayout;
-  buttons->addStretch();
-  buttons->addWidget(keep_);
-  buttons->addWidget(discard_);
+  buttons_ = new QBoxLayout(QBoxLayout::LeftToRight);
+  buttons_->addStretch();
+  buttons_->addWidget(keep_);
+  buttons_->addWidget(discard_);
   layout_->addWidget(text_, 1);
-  layout_->addLayout(buttons);
+  layout_->addLayout(buttons_);
   hide();
 }
 
 // Beside the text when there is room for both (the text keeps at least 60 % of the width),
-// under it when not: a narrow bar would wrap the text into a tall column over the view.
+// under it when not: a narrow bar would wrap the text into a tall column over the view. Under
+// it, side by side while they fit, else one above the other.
 void DemoBar::resizeEvent(QResizeEvent* e) {
   QFrame::resizeEvent(e);
   const int buttons = keep_->sizeHint().width() + discard_->sizeHint().width() + 24;
   const auto dir = buttons < width() * 4 / 10 ? QBoxLayout::LeftToRight : QBoxLayout::TopToBottom;
   if (layout_->direction() != dir) layout_->setDirection(dir);
+  const auto row = buttons <= width() ? QBoxLayout::LeftToRight : QBoxLayout::TopToBottom;
+  if (buttons_->direction() != row) buttons_->setDirection(row);
+}
+
+// No wider than its widest button needs: the bar's buttons side by side must not widen the
+// world view's column, which would squeeze the side docks (and Qt does not give that room
+// back to them when the bar goes).
+QSize DemoBar::minimumSizeHint() const {
+  const QSize laid = QFrame::minimumSizeHint();
+  if (keep_->isHidden()) return laid;
+  const QMargins m = layout_->contentsMargins();
+  const int widest = std::max({text_->minimumSizeHint().width(), keep_->minimumSizeHint().width(),
+                               discard_->minimumSizeHint().width()});
+  return {std::min(laid.width(), widest + m.left() + m.right()), laid.height()};
 }
 
 void DemoBar::showDriving(const QString& t) {

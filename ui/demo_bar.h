@@ -20,12 +20,13 @@ class DemoBar : public QFrame {
   void dismiss();                         // hidden
   bool askingToKeep() const;
   QString text() const;  // as given (the label keeps numbers and units whole with joiners)
+  QSize minimumSizeHint() const override;
 
  protected:
   void resizeEvent(QResizeEvent* e) override;
 
  private:
-  QBoxLayout* layout_ = nullptr;
+  QBoxLayout *layout_ = nullptr, *buttons_ = nullptr;
   QLabel* text_ = nullptr;
   QPushButton *keep_ = nullptr, *discard_ = nullptr;
 };

@@ -6,6 +6,7 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QSignalSpy>
+#include <algorithm>
 
 #include "ui_test.h"
 
@@ -57,6 +58,39 @@ class DemoBarTest : public QObject {
       else QVERIFY2(button->geometry().top() > text->geometry().bottom(), qPrintable(QString::number(text->width())));
       QVERIFY(text->width() > w / 2);
     }
+  }
+
+  // Asking to keep, the bar needs no more width than its widest button (or word): in a window
+  // whose side docks were widened, the buttons side by side had widened the world view's
+  // column and squeezed the docks, which Qt does not give the width back to afterwards.
+  // Narrower than both buttons side by side, they stand one above the other, both whole.
+  void itNeverNeedsBothButtonsWidth() {
+    QWidget top;
+    QAction keep("&Keep take-over", &top), discard("D&iscard take-over", &top);
+    keep.setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Return));
+    discard.setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Backspace));
+    ui::DemoBar bar(&keep, &discard, &top);
+    top.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&top));
+    bar.showEnded("The take-over at step 12 of run #7 ended by you after 14 steps (0.5 s, 36% of the stretch). Keep it?");
+    const auto buttons = bar.findChildren<QPushButton*>();
+    const int pair = buttons[0]->sizeHint().width() + buttons[1]->sizeHint().width();
+    const int widest = std::max(buttons[0]->minimumSizeHint().width(), buttons[1]->minimumSizeHint().width());
+    QVERIFY2(bar.minimumSizeHint().width() <= widest + 16,
+             qPrintable(QString("%1 of %2").arg(bar.minimumSizeHint().width()).arg(widest)));
+    const int w = widest + 40;
+    QVERIFY(w < pair);
+    bar.resize(w, bar.heightForWidth(w) > 0 ? bar.heightForWidth(w) : 200);
+    QApplication::processEvents();
+    const QRect keep_at = buttons[0]->geometry(), discard_at = buttons[1]->geometry();
+    QVERIFY2(discard_at.top() > keep_at.bottom(), qPrintable(QString("%1 %2").arg(keep_at.bottom()).arg(discard_at.top())));
+    for (QPushButton* b : buttons) {
+      QVERIFY(bar.rect().contains(b->geometry()));
+      QVERIFY(b->width() >= b->minimumSizeHint().width());
+    }
+    // Driving (no buttons), the readout's own width counts.
+    bar.showDriving("Driving: v 0.30 m/s");
+    QCOMPARE(bar.minimumSizeHint().width(), bar.QFrame::minimumSizeHint().width());
   }
 };
 

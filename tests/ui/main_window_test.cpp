@@ -37,6 +37,8 @@
 #include "ui/run_presenter.h"
 #include "ui/selection_view.h"
 #include "ui/world_view.h"
+#include "ui/teleop_loop.h"
+#include "ui/teaching_commands.h"
 #include "ui_test.h"
 
 using namespace scaffold;
@@ -206,6 +208,35 @@ class MainWindowTest : public QObject {
     w.resize(900, 600);
     QTRY_VERIFY2(w.feedbackDock()->width() >= 240, qPrintable(QString::number(w.feedbackDock()->width())));
     QTRY_VERIFY(w.findChild<QDockWidget*>("HistoryDock")->width() >= 150);
+  }
+
+  // A take-over's Keep / Discard bar fits the world view's column as it is: the side docks,
+  // widened by the person, keep their widths while it asks and after it has gone.
+  void theTakeOverBarLeavesTheSideDocksTheirWidth() {
+    ui::MainWindow w(taught(), {});
+    uitest::showAt(w, 900, 600);
+    uitest::activate(w);
+    auto* h = w.findChild<QDockWidget*>("HistoryDock");
+    w.resizeDocks({h}, {300}, Qt::Horizontal);
+    QTest::qWait(50);
+    const int history = h->width(), feedback = w.feedbackDock()->width();
+    QVERIFY2(history >= 290, qPrintable(QString::number(history)));
+    w.setCourse(core::CourseId::region("straight"));
+    w.practice();
+    w.waitIdle();
+    QTRY_VERIFY(!w.busy());
+    w.presenter()->select(12, 41);
+    w.action(ui::Command::DemonstrateHere)->trigger();
+    uitest::key(w.worldView(), Qt::Key_Left);
+    QTRY_VERIFY(w.teleop()->episode() && w.teleop()->episode()->trace().size() >= 10);
+    uitest::key(w.worldView(), Qt::Key_Escape);
+    QTRY_VERIFY(w.commands()->demoPending());
+    QTest::qWait(50);
+    QCOMPARE(h->width(), history);
+    QCOMPARE(w.feedbackDock()->width(), feedback);
+    w.action(ui::Command::DiscardDemo)->trigger();
+    QTest::qWait(50);
+    QCOMPARE(h->width(), history);
   }
 
   // The layout is kept per screen size: one arranged on another screen is not restored here.
