@@ -145,6 +145,35 @@ TEST(Teaching, TakeOverStepsOfARecordedPracticeRunBecomeData) {
   EXPECT_EQ(core::breakdown(ds).intervention, 15u);
 }
 
+// A person who took over a robot that had not moved yet, and has not pressed a key, commands
+// it to stand: those steps are not data. The first step that drives is.
+TEST(Teaching, StandingTakeOverStepsAreNotData) {
+  sim::Teaching t(test::paperArena(), {core::Learner({"left", "straight", "right"}, {}), {}});
+  const CourseId straight = CourseId::region("straight");
+  sim::Demonstrator d(test::paperArena().track(), test::paperArena().course(straight), 8);
+  t.demonstrate(straight, 8, d);
+  t.update();
+  sim::LearnedPolicy robot(t.learner(), core::PolicyId::dataset(1));
+  sim::EpisodeResult r = test::paperArena().run(straight, robot, 4);
+  ASSERT_GT(r.trace.size(), 30u);
+  for (auto& st : r.trace) st.mode = ActionMode::Robot;
+  for (int i = 0; i < 20; ++i) {
+    auto& st = r.trace[static_cast<std::size_t>(i)];
+    st.mode = ActionMode::Intervention;
+    if (i < 12) st.a = core::Act::Zero();
+  }
+  r.trace[12].a = core::Act(0.1, 0.0);  // the first key: 0.1 m/s
+  r.trace[13].a = core::Act(0.0, 0.25);  // turning on the spot drives
+  const std::size_t before = t.learner().dataset(1).size();
+  core::RouteCounts added;
+  t.recordPractice(core::PolicyId::dataset(1), straight, 4, r, &added);
+  EXPECT_EQ(added, (core::RouteCounts{0, 8, 0, 0, 0, 0}));
+  const core::Dataset& ds = t.learner().dataset(1);
+  ASSERT_EQ(ds.size(), before + 8);
+  EXPECT_EQ(ds.points[before].z, r.trace[12].z);
+  EXPECT_EQ(ds.points[before + 1].a, core::Act(0.0, 0.25));
+}
+
 TEST(Teaching, LabelsGoOnTheLatestPracticeRun) {
   sim::Teaching t(test::paperArena(), {core::Learner({"left", "straight", "right"}, {}), {}});
   const CourseId straight = CourseId::region("straight");
