@@ -188,6 +188,7 @@ void RunPresenter::select(int first, int last) {
     }
   }
   w_.view->setSelection(first, last);
+  setBand();
   w_.playback->plot()->setSelection(first, last);
   updatePreview();
   // A short Feedback dock left scrolled down (to the suggestions) shows the segment's line and
@@ -222,8 +223,22 @@ void RunPresenter::updatePath() {
   const int n_levels = static_cast<int>(t_->learner().config().support.kappas.size());
   const int shown = std::min<int>(w_.playback->step() + 1, static_cast<int>(r->trace.size()));
   setRunPath(sc, *r, by_selection_, t_->learner().primitiveCount(), n_levels, shown - 1);
-  sc.sel_first = first_, sc.sel_last = std::min(last_, shown - 1);
+  sc.sel_first = first_, sc.sel_last = last_;
+  setBand();
   w_.view->redraw();
+}
+
+// The selected steps' poses from the whole run: the band shows before the playback has drawn
+// the path there (after Home, the segment stays in sight).
+void RunPresenter::setBand() {
+  std::vector<sim::Pose>& band = w_.view->scene().sel_poses;
+  band.clear();
+  const core::RunRecord* r = shownRun();
+  if (demo_ || !r || first_ < 0 || last_ < first_ || last_ >= static_cast<int>(r->trace.size())) return;
+  for (int i = first_; i <= last_; ++i) {
+    const core::TraceStep& s = r->trace[static_cast<std::size_t>(i)];
+    band.push_back({s.x, s.y, s.theta});
+  }
 }
 
 void RunPresenter::updatePreview() {

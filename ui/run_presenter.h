@@ -83,6 +83,7 @@ class RunPresenter : public QObject {
  private:
   void clearSelection();
   void updatePath();
+  void setBand();
   void updatePreview();
   void updateApply();
   void updateSuggestions();

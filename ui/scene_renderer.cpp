@@ -267,16 +267,22 @@ void SceneRenderer::draw(const Scene& s, const ViewTransform& v) {
   }
   // Selected segment: a wide dark band with a light core under the path (a single step: a
   // short stretch around it, so that it shows too).
-  if (s.sel_first >= 0 && s.sel_last >= s.sel_first && s.sel_last < static_cast<int>(s.path.size())) {
+  std::vector<sim::Pose> sel = s.sel_poses;
+  if (sel.empty() && s.sel_first >= 0 && s.sel_last >= s.sel_first && s.sel_last < static_cast<int>(s.path.size()))
+    for (int i = s.sel_first; i <= s.sel_last; ++i) {
+      const PathPoint& q = s.path[static_cast<std::size_t>(i)];
+      sel.push_back({q.x, q.y, q.theta});
+    }
+  if (s.sel_first >= 0 && !sel.empty()) {
     std::vector<sim::Vec2> seg;
-    for (int i = s.sel_first; i <= s.sel_last; ++i) seg.push_back({s.path[static_cast<std::size_t>(i)].x, s.path[static_cast<std::size_t>(i)].y});
+    for (const sim::Pose& q : sel) seg.push_back({q.x, q.y});
     // A segment shorter than kMinSelectionPx on screen (one step; or many of a slow run: 30 steps
     // at 0.13 m/s drew as a 3 px tick under the robot's disc) is drawn that long about its middle
     // step, along the heading there.
     double len = 0;
     for (std::size_t i = 1; i < seg.size(); ++i) len += std::hypot(seg[i].x - seg[i - 1].x, seg[i].y - seg[i - 1].y);
     if (len < kMinSelectionPx * px) {
-      const auto& p = s.path[static_cast<std::size_t>((s.sel_first + s.sel_last) / 2)];
+      const sim::Pose& p = sel[(sel.size() - 1) / 2];
       const double h = kMinSelectionPx / 2 * px;
       seg = {{p.x - h * std::cos(p.theta), p.y - h * std::sin(p.theta)}, {p.x + h * std::cos(p.theta), p.y + h * std::sin(p.theta)}};
     }

@@ -70,6 +70,9 @@ struct Scene {
   std::vector<PathPoint> path;
   bool heading_ticks = true;
   int sel_first = -1, sel_last = -1;       // highlighted step range, -1: none
+  // The highlighted steps' poses from the whole run, so that the band shows where the playback
+  // has not drawn the path yet; empty: the band is path[sel_first..sel_last].
+  std::vector<sim::Pose> sel_poses;
   std::vector<sim::Vec2> ghost;            // preview path of corrected actions
   std::vector<PathPoint> support_map;      // centreline coloured by support (a wide band)
   std::optional<sim::Pose> robot;

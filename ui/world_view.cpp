@@ -221,6 +221,7 @@ void WorldView::fitView() {
 
 void WorldView::setSelection(int first, int last) {
   scene_.sel_first = first, scene_.sel_last = last;
+  scene_.sel_poses.clear();  // the band is the path's steps, until the presenter gives the run's
   if (first < 0) anchor_ = -1;
   redraw();
 }

@@ -260,6 +260,31 @@ class RunPresenterTest : public QObject {
   // Selecting a segment says what it is for on the run shown: a correction on the latest
   // practice run, a take-over on an older run with its full trace, nothing on a run that keeps
   // only its path.
+  // Played back from the start (Home), the path is drawn up to the playback's step, and the
+  // selected segment stays in sight: its band is the run's own steps.
+  void theSelectionStaysInSightAfterHome() {
+    ui::MainWindow w(uitest::taught(), {});
+    uitest::activate(w);
+    w.setCourse(core::CourseId::region("straight"));
+    w.practice();
+    w.waitIdle();
+    QTRY_VERIFY(!w.busy());
+    const core::RunRecord* r = w.presenter()->shownRun();
+    QVERIFY(r && r->trace.size() > 60);
+    w.presenter()->select(40, 59);
+    w.action(ui::Command::PlaybackStart)->trigger();
+    QApplication::processEvents();
+    const ui::Scene& sc = w.worldView()->scene();
+    QVERIFY(sc.path.size() < 40);
+    QCOMPARE(sc.sel_first, 40);
+    QCOMPARE(sc.sel_last, 59);
+    QCOMPARE(sc.sel_poses.size(), std::size_t{20});
+    QCOMPARE(sc.sel_poses.front().x, r->trace[40].x);
+    QCOMPARE(sc.sel_poses.back().y, r->trace[59].y);
+    w.presenter()->select(-1, -1);
+    QVERIFY(w.worldView()->scene().sel_poses.empty());
+  }
+
   void theSelectionMessageSaysWhatTheSegmentIsFor() {
     ui::MainWindow w(sim::Teaching::open(ui::RecentFiles::examplePath().toStdString()), {});
     activate(w);

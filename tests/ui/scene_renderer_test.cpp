@@ -179,6 +179,27 @@ TEST(SceneDrawing, AShortSelectionIsDrawnLongEnoughToSee) {
   }
 }
 
+// The band of a selection the playback has not reached (after Home only the first step of the
+// path is drawn) comes from the run's poses, not from the drawn path.
+TEST(SceneDrawing, TheSelectionShowsWhereThePathIsNotDrawnYet) {
+  ui::Scene s;
+  s.path.push_back({0.f, 0.f, 0.f, ui::supportColour(0, 3), false});
+  s.sel_first = 30, s.sel_last = 59;
+  for (int i = 30; i <= 59; ++i) s.sel_poses.push_back({0.05 * i, 0.0, 0.0});
+  const int w = 300, h = 200;
+  ui::ViewTransform v;
+  v.width = w, v.height = h, v.scale = 60;
+  v.cx = 2.25, v.cy = 0;
+  ui::OffscreenRenderer r(w, h);
+  const cv::Mat img = r.render(s, v);
+  // Along the selected stretch (1.5–2.95 m), 6 px to its side: the band's dark edge.
+  for (const double x : {1.7, 2.25, 2.8}) {
+    const auto [px, py] = toPixel(v, x, 6.0 / v.scale);
+    const Rgba e = pixel(img, px, py);
+    EXPECT_LT(e.r + e.g + e.b, 1.0f) << x << ": " << e.r << "," << e.g << "," << e.b;
+  }
+}
+
 namespace {
 double rgbDistance(Rgba a, Rgba b) { return std::sqrt(std::pow(a.r - b.r, 2) + std::pow(a.g - b.g, 2) + std::pow(a.b - b.b, 2)); }
 }  // namespace
