@@ -25,6 +25,7 @@ bool RunRecord::operator==(const RunRecord& o) const {
   if (!(id == o.id && kind == o.kind && phase == o.phase && policy == o.policy && course == o.course &&
         seed == o.seed && outcome == o.outcome && completion == o.completion && duration == o.duration &&
         speed_mean == o.speed_mean && feedback == o.feedback && full_trace == o.full_trace &&
+        stretch_run == o.stretch_run && stretch_step == o.stretch_step &&
         trace.size() == o.trace.size()))
     return false;
   for (std::size_t i = 0; i < trace.size(); ++i) {

@@ -56,6 +56,10 @@ struct RunRecord {
   std::vector<FeedbackRecord> feedback;
   std::vector<TraceStep> trace;
   bool full_trace = true;  // false: z and a were dropped to save space (older runs)
+  // A demonstration of a stretch of another run (a take-over): that run's id and the step it
+  // took over at; -1 for a demonstration of a whole course and for practice runs. The run may
+  // since have been deleted from the history.
+  int stretch_run = -1, stretch_step = -1;
   bool operator==(const RunRecord& o) const;
 };
 

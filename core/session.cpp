@@ -148,6 +148,7 @@ json sessionJson(const Session& s, bool bulk) {
                     {"duration", r.duration}, {"speed_mean", r.speed_mean}, {"full_trace", r.full_trace},
                     {"feedback", fb},
                     {"trace", bulk ? traceJson(r) : json(bulkToken() + "T" + std::to_string(i))}});
+    if (r.stretch_run >= 0) hist.back()["stretch"] = {{"run", r.stretch_run}, {"step", r.stretch_step}};
   }
   return {{"format", "scaffold-session"},
           {"version", kSessionVersion},

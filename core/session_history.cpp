@@ -222,7 +222,7 @@ class RunEntry final : public JsonHandler {
       return feedback_;
     }
     static const std::set<std::string> kScalars = {"id", "kind", "phase", "policy", "region", "seed", "outcome",
-                                                   "completion", "duration", "speed_mean", "full_trace"};
+                                                   "completion", "duration", "speed_mean", "full_trace", "stretch"};
     if (kScalars.count(key)) return dom_.into(meta_[key]);
     return skipHandler();
   }
@@ -240,6 +240,12 @@ class RunEntry final : public JsonHandler {
     rr.duration = h.at("duration").number(0);
     rr.speed_mean = h.at("speed_mean").number(0);
     rr.full_trace = h.booleanOr("full_trace", true);
+    if (h.has("stretch")) {
+      const Node st = h.at("stretch");
+      if (rr.kind != RunKind::Demo) st.fail("only a demonstration takes over a stretch of a run");
+      rr.stretch_run = static_cast<int>(st.at("run").integer(0, 1'000'000'000));
+      rr.stretch_step = static_cast<int>(st.at("step").integer(0, 1'000'000'000));
+    }
     if (!has_feedback_) h.fail("missing required field \"feedback\"");
     if (!has_trace_) h.fail("missing required field \"trace\"");
     const std::string tp = r.pointer() + "/trace";

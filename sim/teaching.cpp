@@ -119,12 +119,15 @@ core::RunRecord& Teaching::record(int id, core::RunKind kind, core::PolicyId pol
 }
 
 const core::RunRecord& Teaching::keepDemonstration(const core::CourseId& c, std::uint64_t seed,
-                                                   const EpisodeResult& episode, core::RouteCounts* added) {
+                                                   const EpisodeResult& episode, core::RouteCounts* added,
+                                                   const Stretch* stretch) {
   const core::PolicyId into = policyFor(c);
   const int id = s_.history.takeId();
   const core::RouteCounts n = s_.learner.addDemonstration(episode.trace, into, id);
   if (added) *added = n;
-  return record(id, core::RunKind::Demo, into, c, seed, episode);
+  core::RunRecord& r = record(id, core::RunKind::Demo, into, c, seed, episode);
+  if (stretch) r.stretch_run = stretch->run, r.stretch_step = stretch->first;
+  return r;
 }
 
 const core::RunRecord& Teaching::demonstrate(const core::CourseId& c, std::uint64_t seed, Controller& hands,
@@ -159,6 +162,7 @@ Stretch Teaching::stretchOf(const core::RunRecord& run, int first, int last) con
   s.start.pose = {a.x, a.y, a.theta};
   s.start.velocity = core::Act(a.z[0], a.z[1]);
   s.target = a.a;
+  s.run = run.id, s.first = first;
   return s;
 }
 
@@ -168,7 +172,7 @@ const core::RunRecord* Teaching::demonstrateStretch(const Stretch& s, std::uint6
   if (driven) *driven = r.metrics.time;
   if (added) *added = core::RouteCounts(static_cast<std::size_t>(s_.learner.datasetCount()), 0);
   if (r.outcome == core::Outcome::OffTrack) return nullptr;
-  return &keepDemonstration(s.course, seed, r, added);
+  return &keepDemonstration(s.course, seed, r, added, &s);
 }
 
 const core::RunRecord& Teaching::practise(const core::CourseId& c, std::uint64_t seed) {

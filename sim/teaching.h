@@ -92,6 +92,7 @@ struct Stretch {
   Course along;           // the stretch itself
   StartState start;
   core::Act target = core::Act::Zero();
+  int run = -1, first = -1;  // the run and step it was taken from (recorded with the demonstration)
 };
 
 // The datasets that predicted steps first..last of a run, first seen first (-1: teleoperation).
@@ -132,9 +133,10 @@ class Teaching {
 
   // A finished demonstration on course c (started from `seed`) is kept: its steps are added
   // to the course's primitive dataset or, on the full track, each routed by the FPS rule
-  // (Learner::addDemonstration); the run is recorded. `added`: points per dataset.
+  // (Learner::addDemonstration); the run is recorded. `added`: points per dataset. `stretch`:
+  // the stretch it demonstrated, if it took over one (the record names its run and step).
   const core::RunRecord& keepDemonstration(const core::CourseId& c, std::uint64_t seed, const EpisodeResult& episode,
-                                           core::RouteCounts* added = nullptr);
+                                           core::RouteCounts* added = nullptr, const Stretch* stretch = nullptr);
   // A whole demonstration by scripted hands (a Demonstrator), kept.
   const core::RunRecord& demonstrate(const core::CourseId& c, std::uint64_t seed, Controller& hands,
                                      core::RouteCounts* added = nullptr);

@@ -39,8 +39,14 @@ HistoryDock::HistoryDock(QWidget* parent) : QDockWidget(tr("Run history"), paren
 
 QString HistoryDock::describe(const core::RunRecord& r) {
   const bool demo = r.kind == core::RunKind::Demo;
-  QString text = QString("#%1 %2 · %3: %4").arg(r.id).arg(demo ? tr("demo") : tr("practice"), courseText(r.course), outcomeText(r.outcome));
-  if (r.outcome != core::Outcome::Success) text += tr(" at %1%").arg(r.completion, 0, 'f', 0);
+  // A take-over of a stretch drove from that step to the stretch's end, not the course.
+  const bool stretch = demo && r.stretch_run >= 0;
+  const QString what = stretch ? tr("take-over of #%1 at step %2").arg(r.stretch_run).arg(r.stretch_step)
+                       : demo  ? tr("demo")
+                               : tr("practice");
+  QString text = QString("#%1 %2 · %3: %4").arg(r.id).arg(what, courseText(r.course), outcomeText(r.outcome, stretch));
+  if (r.outcome != core::Outcome::Success)
+    text += stretch ? tr(" at %1% of the stretch").arg(r.completion, 0, 'f', 0) : tr(" at %1%").arg(r.completion, 0, 'f', 0);
   text += tr(" · %1 m/s").arg(r.speed_mean, 0, 'f', 2);
   // Practice runs a person took over (live practice): how often, and how long they drove.
   if (const sim::TakeoverCount n = sim::countTakeovers(r.trace); !demo && n.takeovers > 0)

@@ -98,6 +98,7 @@ void TeachingCommands::demonstrate() {
   if (busy() || demonstrating()) return;
   const core::CourseId c = p_.toolbar->course();
   take_over_.clear();
+  stretch_ = {};
   emit message({}, 0);  // the bar above the view says what to do now; older words no longer hold
   p_.teleop->start(t_->arena(), c, t_->nextSeed(core::RunKind::Demo));
   p_.shown->beginDemo(c);
@@ -116,6 +117,7 @@ void TeachingCommands::demonstrateFrom(const core::RunRecord& run, int first, in
     return emit message(QString::fromStdString(e.what()), 5000);
   }
   take_over_ = tr("at step %1 of run #%2").arg(first).arg(run.id);
+  stretch_ = s;
   emit message({}, 0);
   p_.teleop->start(t_->arena(), s, t_->nextSeed(core::RunKind::Demo));
   p_.shown->beginDemo(s.course);
@@ -175,7 +177,7 @@ void TeachingCommands::finishDemo() {
   const sim::Metrics m = e.metrics();
   // A take-over drives the selected stretch, not the course: its end is the stretch's.
   const bool stretch = !take_over_.isEmpty();
-  const QString ended = stretch && e.outcome() == core::Outcome::Success ? tr("reached the stretch's end") : outcomeText(e.outcome());
+  const QString ended = outcomeText(e.outcome(), stretch);
   p_.demo_bar->showEnded(tr("The %1 %2 after %3 (%4 s, %5% of the %6). Keep it in the data?")
                              .arg(demoName(), ended, stepsText(m.steps))
                              .arg(m.time, 0, 'f', 1)
@@ -193,12 +195,14 @@ void TeachingCommands::keepDemo() {
   core::RouteCounts added;
   const core::CourseId c = p_.teleop->course();
   const std::uint64_t seed = p_.teleop->seed();
-  const core::RunRecord& kept = t_->keepDemonstration(c, seed, p_.teleop->take(), &added);
+  const core::RunRecord& kept =
+      t_->keepDemonstration(c, seed, p_.teleop->take(), &added, stretch_.run >= 0 ? &stretch_ : nullptr);
   const std::size_t n = std::accumulate(added.begin(), added.end(), std::size_t{0});
   p_.shown->endDemo(&kept);
   emit demoChanged();
-  rederive(tr("Demonstration"), std::move(before), shown_before, kept.id,
-           [n, what = demoName()] { return tr("Kept the %1: %2 points.").arg(what).arg(n); });
+  const QString name = demoName();
+  rederive(name.left(1).toUpper() + name.mid(1), std::move(before), shown_before, kept.id,
+           [n, name] { return tr("Kept the %1: %2 points.").arg(name).arg(n); });
 }
 
 void TeachingCommands::discardDemo() {
@@ -352,6 +356,7 @@ void TeachingCommands::practiseLive() {
     return emit message(sentence(e.what()), 8000);
   }
   take_over_.clear();
+  stretch_ = {};
   p_.teleop->startPractice(t_->arena(), t_->learner(), policy, c, t_->nextSeed(core::RunKind::Practice));
   p_.shown->beginDemo(c, true);
   p_.shown->demoStepped(*p_.teleop->episode());  // the robot at its start, before the first step

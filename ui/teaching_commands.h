@@ -87,6 +87,7 @@ class TeachingCommands : public QObject {
   // about again in this session while they stay empty.
   std::set<int> unasked_;
   QString take_over_;  // for a stretch: where the hands take over (the bar says it); else empty
+  sim::Stretch stretch_;  // the stretch being demonstrated (run -1: a whole course)
 };
 
 }  // namespace scaffold::ui

@@ -41,9 +41,9 @@ QString purpose(int op, const std::string& param) {
 }
 }  // namespace
 
-QString outcomeText(core::Outcome o) {
+QString outcomeText(core::Outcome o, bool stretch) {
   switch (o) {
-    case core::Outcome::Success: return tr("reached the finish");
+    case core::Outcome::Success: return stretch ? tr("reached the stretch's end") : tr("reached the finish");
     case core::Outcome::OffTrack: return tr("left the track");
     case core::Outcome::Stopped: return tr("stopped");
     case core::Outcome::Timeout: return tr("ran out of time");

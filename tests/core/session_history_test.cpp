@@ -99,6 +99,32 @@ TEST(SessionHistory, WhoDroveEachStepRoundTrips) {
   EXPECT_NE(sessionError(j).find("/history/0/trace/mode: has 2 entries"), std::string::npos) << sessionError(j);
 }
 
+// A demonstration of a stretch names the run and step it took over at; a whole demonstration
+// and a practice run name none.
+TEST(SessionHistory, AStretchDemonstrationNamesWhereItTookOver) {
+  json j = goodSession();
+  json demo = j["history"][0];
+  demo["id"] = 1, demo["kind"] = "demo", demo["feedback"] = json::array(), demo["trace"]["mode"] = {-1, -1, -1};
+  demo["stretch"] = {{"run", 7}, {"step", 12}};
+  j["history"].insert(j["history"].begin(), demo);
+  const Session s = sessionFromJson(j);
+  EXPECT_EQ(s.history[0].stretch_run, 7);
+  EXPECT_EQ(s.history[0].stretch_step, 12);
+  EXPECT_EQ(s.history[1].stretch_run, -1);
+  const json back = sessionToJson(s);
+  EXPECT_EQ(back["history"][0]["stretch"], json({{"run", 7}, {"step", 12}}));
+  EXPECT_FALSE(back["history"][1].contains("stretch"));
+  EXPECT_EQ(sessionToText(s), back.dump(1) + "\n") << "the streamed writer and the DOM agree";
+  EXPECT_TRUE(sessionFromJson(back) == s);
+  j["history"][1]["stretch"] = {{"run", 7}, {"step", 12}};
+  EXPECT_EQ(sessionError(j), "/history/1/stretch: only a demonstration takes over a stretch of a run");
+  j["history"][1].erase("stretch");
+  j["history"][0]["stretch"] = {{"run", 7}, {"step", -3}};
+  EXPECT_NE(sessionError(j).find("/history/0/stretch/step: "), std::string::npos) << sessionError(j);
+  j["history"][0]["stretch"] = 7;
+  EXPECT_NE(sessionError(j).find("/history/0/stretch"), std::string::npos) << sessionError(j);
+}
+
 TEST(SessionHistory, AVersionOneFileGetsTheModesItsRunKindsImply) {
   json j = goodSession();
   j["version"] = 1;

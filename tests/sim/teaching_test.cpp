@@ -285,6 +285,8 @@ TEST(Teaching, AStretchDemonstrationIsKeptAndRoutedFromItsStart) {
   EXPECT_TRUE(d->course == CourseId::full());
   EXPECT_EQ(d->trace.front().x, s.start.pose.x);  // it starts from the robot's pose ...
   EXPECT_EQ(d->trace.front().z[0], s.start.velocity[0]);  // ... moving as the robot was
+  EXPECT_EQ(d->stretch_run, id);  // the record names where it took over
+  EXPECT_EQ(d->stretch_step, 20);
   // Every demonstrated point is routed, as a full-track demonstration's are.
   std::size_t n = 0;
   for (auto x : added) n += x;

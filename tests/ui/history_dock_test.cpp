@@ -23,6 +23,14 @@ class HistoryDockTest : public QObject {
     demo.id = 3, demo.kind = core::RunKind::Demo, demo.course = core::CourseId::region("left");
     demo.outcome = core::Outcome::Success, demo.completion = 100, demo.speed_mean = 0.95;
     QCOMPARE(ui::HistoryDock::describe(demo), QString("#3 demo · left turn region: reached the finish · 0.95 m/s"));
+    // A take-over drove a stretch of another run: its line says which, and the stretch's end.
+    core::RunRecord took = demo;
+    took.id = 29, took.course = core::CourseId::full(), took.stretch_run = 28, took.stretch_step = 140;
+    QCOMPARE(ui::HistoryDock::describe(took),
+             QString("#29 take-over of #28 at step 140 · full track: reached the stretch's end · 0.95 m/s"));
+    took.outcome = core::Outcome::OffTrack, took.completion = 36.2;
+    QCOMPARE(ui::HistoryDock::describe(took),
+             QString("#29 take-over of #28 at step 140 · full track: left the track at 36% of the stretch · 0.95 m/s"));
     off.feedback.push_back({});
     QVERIFY(ui::HistoryDock::describe(off).endsWith("· 2 feedback items"));
   }

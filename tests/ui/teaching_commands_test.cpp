@@ -1,10 +1,6 @@
-// The teaching commands through the window: a demonstration waits for its first key, ends
-// by Esc into the bar's Keep / Discard (a second Esc does not answer it), is kept into the
-// data or discarded; the status bar keeps no stale readout; the full track with an empty
-// primitive asks before practising (once, if told not to ask again); a stretch is
-// demonstrated from where the robot was; a live practice run is taken over with T, recorded
-// with its take-over steps as data, and undone; undo and redo show the run shown on that side
-// of the step.
+// The teaching commands through the window: a demonstration (from its first key to the bar's
+// Keep / Discard), the full track's question about an empty primitive, a stretch taken over
+// where the robot was, a live run taken over with T, and undo and redo of each.
 #include "ui/teaching_commands.h"
 
 #include <QCheckBox>
@@ -183,6 +179,9 @@ class TeachingCommandsTest : public QObject {
     QVERIFY(kept.kind == core::RunKind::Demo);
     QVERIFY(kept.course == core::CourseId::region("straight"));
     QCOMPARE(kept.trace.front().x, at.x);
+    QCOMPARE(kept.stretch_run, run->id);
+    QCOMPARE(kept.stretch_step, 12);
+    QCOMPARE(w.undoStack().undoText(), "Take-over " + took.mid(10));
     QCOMPARE(w.teaching().learner().dataset(1).size(), before + kept.trace.size());
   }
 
