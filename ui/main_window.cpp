@@ -22,6 +22,7 @@
 #include "ui/status_line.h"
 #include "ui/analysis_dock.h"
 #include "ui/background_task.h"
+#include "ui/drive_keys.h"
 #include "ui/camera_panel.h"
 #include "ui/datasets_dock.h"
 #include "ui/demo_bar.h"
@@ -63,6 +64,7 @@ MainWindow::MainWindow(std::unique_ptr<sim::Teaching> t, const QString& path, QW
   setStatusBar(new StatusLine(this));
   buildDocks();
   connectCommands();
+  new DriveKeys(this, view_, [this] { return teleop_->active(); });
   statusBar()->addPermanentWidget(new TaskIndicator(task_, this));
   auto* autosave_timer = new QTimer(this);
   autosave_timer->setInterval(60'000);

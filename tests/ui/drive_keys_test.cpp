@@ -1,0 +1,70 @@
+// The driving keys while the robot is driven by hand go to the world view from anywhere in
+// the window; otherwise each widget keeps its own keys.
+#include "ui/drive_keys.h"
+
+#include <QListWidget>
+#include <QPushButton>
+
+#include "ui/teaching_commands.h"
+#include "ui/teleop_loop.h"
+#include "ui/world_view.h"
+#include "ui_test.h"
+
+using namespace scaffold;
+
+class DriveKeysTest : public QObject {
+  Q_OBJECT
+ private slots:
+  void init() { uitest::freshSettings(); }
+
+  // A demonstration waits for its first key; the person has clicked the run history. Up
+  // starts the demonstration (the robot's target speed 0.1 m/s) and does not move the history's
+  // row; the world view has the keyboard again, so Esc ends the demonstration.
+  void theArrowsDriveWhereverTheFocusIs() {
+    ui::MainWindow w(uitest::taught(), {});
+    uitest::activate(w);
+    w.setCourse(core::CourseId::region("straight"));
+    w.practice();
+    w.waitIdle();
+    QTRY_VERIFY(!w.busy());
+    auto* list = w.findChild<QListWidget*>("HistoryList");
+    QVERIFY(list && list->count() >= 2);
+    // Not driving: the list keeps its arrows.
+    list->setFocus();
+    list->setCurrentRow(0);
+    QTest::keyClick(list, Qt::Key_Down);
+    QCOMPARE(list->currentRow(), 1);
+    w.action(ui::Command::Demonstrate)->trigger();
+    QVERIFY(w.commands()->demonstrating());
+    list->setFocus();
+    QTRY_VERIFY(list->hasFocus());
+    const int row = list->currentRow();
+    QTest::keyClick(list, Qt::Key_Up);
+    QCOMPARE(list->currentRow(), row);
+    QVERIFY(w.worldView()->hasFocus());
+    QTRY_VERIFY(w.teleop()->episode() && w.teleop()->episode()->trace().size() >= 3);
+    QCOMPARE(w.teleop()->teleop().target()[0], 0.1);
+    // Space on a button does not press it: it pauses the robot.
+    auto* suggest = w.findChild<QPushButton*>("SuggestButton");
+    QVERIFY(suggest);
+    suggest->setFocus();
+    QTRY_VERIFY(suggest->hasFocus());
+    QTest::keyClick(suggest, Qt::Key_Space);
+    QTRY_VERIFY(w.teleop()->state() == ui::TeleopLoop::State::Paused);  // after one step at the zero target
+    // With a modifier the key is not the robot's: Ctrl+Down is the list's.
+    list->setFocus();
+    QTest::keyClick(list, Qt::Key_Down, Qt::ControlModifier);
+    QVERIFY(list->hasFocus());
+    QTest::keyClick(list, Qt::Key_Escape);
+    QTRY_VERIFY(w.commands()->demoPending());
+  }
+
+  void theDrivingKeys() {
+    for (int k : {Qt::Key_Up, Qt::Key_Down, Qt::Key_Left, Qt::Key_Right, Qt::Key_Space, Qt::Key_Escape, Qt::Key_T})
+      QVERIFY(ui::DriveKeys::isDrivingKey(k));
+    for (int k : {Qt::Key_Return, Qt::Key_Tab, Qt::Key_A, Qt::Key_Home, Qt::Key_Delete}) QVERIFY(!ui::DriveKeys::isDrivingKey(k));
+  }
+};
+
+static uitest::Register<DriveKeysTest> registered_drive_keys("drive_keys");
+#include "drive_keys_test.moc"
