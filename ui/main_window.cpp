@@ -326,6 +326,12 @@ void MainWindow::connectCommands() {
   connect(commands_, &TeachingCommands::message, this, show);
   connect(commands_, &TeachingCommands::restored, this, &MainWindow::refreshAll);
   connect(history_, &HistoryDock::runChosen, this, [this](int id) {
+    // While a demonstration or a live run is driven (or waits to be kept) the playback and the
+    // views are its own: another run is not shown, and the list goes back to where it was.
+    if (commands_->demonstrating()) {
+      history_->select(shown_->lastShown());
+      return statusBar()->showMessage(commands_->finishFirst(), 4000);
+    }
     // A message about the run shown before ("Practice run #28 is shown: ...") would now
     // describe the wrong run.
     if (!shown_->shownRun() || shown_->shownRun()->id != id) statusBar()->clearMessage();

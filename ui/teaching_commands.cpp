@@ -327,7 +327,8 @@ void TeachingCommands::applyFeedback(const core::FeedbackItem& item) {
 }
 
 void TeachingCommands::deleteDemonstration(int id) {
-  if (busy() || demonstrating()) return;
+  if (demonstrating()) return emit message(finishFirst(), 4000);
+  if (busy()) return;
   const int shown_before = p_.shown->lastShown();
   sim::TeachingState before = t_->state();
   std::size_t n = 0;

@@ -4,7 +4,9 @@
 
 #include <QListWidget>
 #include <QPushButton>
+#include <QStatusBar>
 
+#include "ui/run_presenter.h"
 #include "ui/teaching_commands.h"
 #include "ui/teleop_loop.h"
 #include "ui/world_view.h"
@@ -57,6 +59,33 @@ class DriveKeysTest : public QObject {
     QVERIFY(list->hasFocus());
     QTest::keyClick(list, Qt::Key_Escape);
     QTRY_VERIFY(w.commands()->demoPending());
+  }
+
+  // While a demonstration is driven, a click on another run in the history shows nothing else
+  // (the playback is the demonstration's): the list goes back, and the status bar says why.
+  void theHistoryWaitsWhileDriving() {
+    ui::MainWindow w(uitest::taught(), {});
+    uitest::activate(w);
+    w.setCourse(core::CourseId::region("straight"));
+    w.practice();
+    w.waitIdle();
+    QTRY_VERIFY(!w.busy());
+    const int shown = w.presenter()->lastShown();
+    auto* list = w.findChild<QListWidget*>("HistoryList");
+    w.action(ui::Command::Demonstrate)->trigger();
+    uitest::key(w.worldView(), Qt::Key_Up);
+    QTRY_VERIFY(w.teleop()->episode() && w.teleop()->episode()->trace().size() >= 3);
+    list->setCurrentRow(0);
+    QCOMPARE(list->currentItem()->data(Qt::UserRole).toInt(), shown);
+    QCOMPARE(w.presenter()->lastShown(), shown);
+    QCOMPARE(w.statusBar()->currentMessage(), w.commands()->finishFirst());
+    QVERIFY(w.commands()->demonstrating());
+    // Delete says the same, and deletes nothing.
+    const std::size_t runs = w.teaching().history().runs.size();
+    w.statusBar()->clearMessage();
+    w.commands()->deleteDemonstration(w.teaching().history().runs.front().id);
+    QCOMPARE(w.teaching().history().runs.size(), runs);
+    QCOMPARE(w.statusBar()->currentMessage(), w.commands()->finishFirst());
   }
 
   void theDrivingKeys() {
