@@ -232,13 +232,8 @@ bool TeachingCommands::confirmCourse(const core::CourseId& c) {
     news = news || !unasked_.count(j);
   }
   if (empty.isEmpty() || empty.size() == l.primitiveCount() || !news) return true;
-  QMessageBox box(QMessageBox::Question, tr("Practice on the full track"),
-                  tr("The full track is driven by the scaffolded policy, which chooses among the primitives at every "
-                     "step. %1 has no demonstrations yet, so it can never be chosen, and the run will likely fail "
-                     "there.\n\nDemonstrate it on its region first (pick it as the course, then Demonstrate), or "
-                     "practise anyway?")
-                      .arg(empty.join(", ")),
-                  QMessageBox::Cancel, p_.window);
+  QMessageBox box(QMessageBox::Question, tr("Practice on the full track"), emptyPrimitivesText(empty), QMessageBox::Cancel,
+                  p_.window);
   box.setObjectName("FullTrackQuestion");
   QPushButton* anyway = box.addButton(tr("Practise anyway"), QMessageBox::AcceptRole);
   // For a person who practises without that primitive on purpose; it holds only with

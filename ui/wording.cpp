@@ -85,6 +85,20 @@ QString wrapsWhole(QString text) {
   return text.replace(unit_slash, QString("\\1/") + QChar(0x2060) + "s");
 }
 
+QString emptyPrimitivesText(const QStringList& empty) {
+  const QString names = empty.size() == 1 ? empty.front() : empty.mid(0, empty.size() - 1).join(", ") + tr(" and ") + empty.back();
+  const QString missing =
+      empty.size() == 1
+          ? tr("The %1 primitive has no demonstrations yet, so it can never be chosen, and the run will likely fail "
+               "where it is needed.\n\nDemonstrate it on its region first (pick the region as the course, then "
+               "Demonstrate), or practise anyway?").arg(names)
+          : tr("The %1 primitives have no demonstrations yet, so they can never be chosen, and the run will likely "
+               "fail where they are needed.\n\nDemonstrate them on their regions first (pick a region as the course, "
+               "then Demonstrate), or practise anyway?").arg(names);
+  return tr("The full track is driven by the scaffolded policy, which chooses among the primitives at every step. ") +
+         missing;
+}
+
 QString datasetText(const core::Learner& l, int j) {
   const int n = l.primitiveCount();  // datasets 0..n-1 the primitives, n..2n-1 their feedback sets
   if (j < n) return QString::fromStdString(l.dataset(j).name);

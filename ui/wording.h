@@ -3,6 +3,7 @@
 // parameter does to v and ω with the session's amounts, and in plain words.
 #pragma once
 #include <QString>
+#include <QStringList>
 
 #include "core/history.h"
 #include "core/learner.h"
@@ -17,6 +18,9 @@ QString courseText(const core::CourseId& c);  // "left turn region", "full track
 // Dataset j of the learner as the window names it: "left" for a primitive, "left feedback"
 // for its feedback set (the learner's own name, "left.feedback", stays in files and exports).
 QString datasetText(const core::Learner& l, int j);
+// The question before a full-track practice run while primitives (their window names, in
+// order) have no data: one primitive in the singular, several in the plural ("straight and right").
+QString emptyPrimitivesText(const QStringList& empty);
 // Text as a label wraps it: a number stays with the word after it ("· 1" and "feedback item"
 // were broken over two lines in a narrow dock), and a unit whole ("+0.1 m/" and "s"): no-break
 // spaces after numbers, a one-letter name and a key name, a word joiner after a unit's slash

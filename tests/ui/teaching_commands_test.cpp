@@ -296,7 +296,7 @@ class TeachingCommandsTest : public QObject {
       return true;
     });
     w.practice();
-    QVERIFY2(asked.contains("right has no demonstrations yet"), qPrintable(asked));
+    QVERIFY2(asked.contains("The right primitive has no demonstrations yet"), qPrintable(asked));
     QCOMPARE(w.teaching().history().runs.size(), runs);
     QCOMPARE(w.teaching().history().phase, 1);
   }

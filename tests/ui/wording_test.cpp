@@ -41,6 +41,19 @@ class WordingTest : public QObject {
 
   // Numbers stay with their word and units whole where a label wraps ("+0.1 m/" and "s" had
   // been broken over two lines in the demonstration bar).
+  // The full track's question names the empty primitives as a sentence does: "straight, right
+  // has no demonstrations" was read aloud by a newcomer as a broken sentence.
+  void emptyPrimitivesInASentence() {
+    const QString one = ui::emptyPrimitivesText({"right"});
+    QVERIFY2(one.contains("step. The right primitive has no demonstrations yet, so it can never be chosen"), qPrintable(one));
+    QVERIFY(one.contains("Demonstrate it on its region first"));
+    const QString two = ui::emptyPrimitivesText({"straight", "right"});
+    QVERIFY2(two.contains("The straight and right primitives have no demonstrations yet, so they can never be chosen"),
+             qPrintable(two));
+    QVERIFY(two.contains("Demonstrate them on their regions first"));
+    QVERIFY(ui::emptyPrimitivesText({"a", "b", "c"}).contains("The a, b and c primitives have"));
+  }
+
   void numbersAndUnitsWrapWhole() {
     const QString nb(QChar(0x00A0)), wj(QChar(0x2060));
     QCOMPARE(ui::wrapsWhole("each press +0.1 m/s, ω 0.00 rad/s · 2 feedback items"),
