@@ -315,6 +315,7 @@ bool RunPresenter::useSuggestion(int i) {
   w_.feedback->markSuggestion(i);
   select(it.first, it.last);
   updatePath();
+  w_.view->frameSelection();
   w_.feedback->showPalette();  // what was loaded, and Apply
   const core::RunRecord* r = shownRun();
   const bool applied = r && std::any_of(r->feedback.begin(), r->feedback.end(), [&](const auto& f) { return f.item == it; });

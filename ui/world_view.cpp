@@ -138,6 +138,13 @@ void WorldView::bringPathIntoSight() {
   redraw();
 }
 
+// The scale (px/m) that frames bounds at least span_m across with the margins.
+double WorldView::spanScale(const std::array<double, 4>& b, double span_m) const {
+  const auto [x0, y0, x1, y1] = b;
+  const double m = 2 * kFitMarginPx;
+  return std::min((view_.width - m) / std::max(x1 - x0, span_m), (view_.height - m) / std::max(y1 - y0, span_m));
+}
+
 void WorldView::framePathIfSmall() {
   if (following()) return;
   const auto b = pathBounds();
@@ -145,12 +152,33 @@ void WorldView::framePathIfSmall() {
   const auto [x0, y0, x1, y1] = *b;
   const double w = (x1 - x0) * view_.scale, h = (y1 - y0) * view_.scale;  // px
   if (w >= view_.width / 3.0 || h >= view_.height / 3.0) return;
-  const double m = 2 * kFitMarginPx;
-  const double scale = std::min((view_.width - m) / std::max(x1 - x0, kReviewSpanM), (view_.height - m) / std::max(y1 - y0, kReviewSpanM));
+  const double scale = spanScale(*b);
   if (scale <= view_.scale) return;
   view_.cx = (x0 + x1) / 2, view_.cy = (y0 + y1) / 2;
   view_.scale = std::min(scale, 2000.0);
   user_moved_ = true;  // a view chosen for this run: a resize keeps it
+  redraw();
+}
+
+void WorldView::frameSelection() {
+  if (following()) return;
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  auto take = [&](double x, double y) { x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y); };
+  for (const sim::Pose& p : scene_.sel_poses) take(p.x, p.y);
+  if (scene_.sel_poses.empty() && scene_.sel_first >= 0)
+    for (int i = scene_.sel_first; i <= scene_.sel_last && i < static_cast<int>(scene_.path.size()); ++i)
+      take(scene_.path[static_cast<std::size_t>(i)].x, scene_.path[static_cast<std::size_t>(i)].y);
+  for (const sim::Vec2& g : scene_.ghost) take(g.x, g.y);
+  if (x0 > x1) return;
+  const std::array<double, 4> b{x0, y0, x1, y1};
+  const bool small = (x1 - x0) * view_.scale < view_.width / 3.0 && (y1 - y0) * view_.scale < view_.height / 3.0;
+  const bool seen = inSight(x0, y0, kFitMarginPx) && inSight(x1, y1, kFitMarginPx);
+  if (seen && !small) return;
+  const double m = 2 * kFitMarginPx;
+  const double fit = std::min((view_.width - m) / std::max(x1 - x0, 1e-3), (view_.height - m) / std::max(y1 - y0, 1e-3));
+  view_.scale = std::min({small ? std::max(view_.scale, spanScale(b, kSelectionSpanM)) : view_.scale, fit, 2000.0});
+  view_.cx = (x0 + x1) / 2, view_.cy = (y0 + y1) / 2;
+  user_moved_ = true;  // a view chosen for this segment: a resize keeps it
   redraw();
 }
 

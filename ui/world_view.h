@@ -56,9 +56,16 @@ class WorldView : public QWidget {
   // kReviewSpanM across, with the margin), so that a segment can be dragged along it; never
   // zooms out. The view then stays there (F fits the track again).
   void framePathIfSmall();
+  // The selected segment and its preview (the ghost path) in sight: if they span less than a
+  // third of the view both ways, zoomed in on (at least kSelectionSpanM across, never zoomed
+  // out), and centred if some of them is out of sight. For a suggestion loaded from the list:
+  // in the whole-track view its 1 s segment is a few pixels under the robot's disc.
+  void frameSelection();
   // World point (m) within the view, at least margin_px from its edges.
   bool inSight(double x, double y, double margin_px = 0) const;
   static constexpr double kReviewSpanM = 6.0;
+  // A framed selection spans at least this (m): a 1 s segment is then several robot discs long.
+  static constexpr double kSelectionSpanM = 3.0;
   // While following, the view's centre is this fraction of its smaller side ahead of the robot.
   static constexpr double kFollowLead = 0.2;
   // A double-click selects the stretch of the clicked step's colour, across interruptions by
@@ -94,7 +101,8 @@ class WorldView : public QWidget {
   ViewTransform view_;
   void follow();  // the transform centred on the robot
   void zoomAt(QPointF pos, double factor);  // pos: widget pixels, kept on the same world point
-  void frameReview();  // view_ framing the path, from before_review_'s size
+  void frameReview();
+  double spanScale(const std::array<double, 4>& bounds, double span_m = kReviewSpanM) const;  // view_ framing the path, from before_review_'s size
   std::optional<std::array<double, 4>> pathBounds() const;  // x0, y0, x1, y1 (m) of the path and robot
   bool fitted_ = false, panning_ = false, selecting_ = false, user_moved_ = false;
   bool follow_on_ = true, following_ = false;

@@ -374,6 +374,11 @@ class RunPresenterTest : public QObject {
     QVERIFY(*w.presenter()->applicableItem() == items[0]);
     QVERIFY(w.statusBar()->currentMessage().startsWith("Loaded the suggestion"));
     QVERIFY(!w.worldView()->scene().ghost.empty());
+    // Its segment and preview in sight, zoomed in on (a few pixels long in the whole track's view).
+    const ui::ViewTransform& v = w.worldView()->transform();
+    for (const sim::Vec2& g : w.worldView()->scene().ghost) QVERIFY(w.worldView()->inSight(g.x, g.y));
+    QVERIFY2(v.scale >= (std::min(v.width, v.height) - 2 * ui::kFitMarginPx) / ui::WorldView::kSelectionSpanM - 1e-9,
+             qPrintable(QString::number(v.scale)));
     pressReturn(w);
     w.waitIdle();
     QTRY_VERIFY(!w.busy());

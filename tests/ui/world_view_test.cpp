@@ -221,6 +221,48 @@ class WorldViewTest : public QObject {
     QCOMPARE(view.transform().scale, whole);
   }
 
+  // A loaded suggestion's 1 s segment in the whole-track view of a 900x600 window is a few
+  // pixels long: framed, it is at least 3 m across the view, its ghost in sight too. A
+  // segment already large in sight leaves the view as it is.
+  void aSmallSelectionIsFramed() {
+    const sim::Track track = sim::Track::load(uitest::trackPath());
+    ui::WorldView view;
+    QVERIFY(showFitted(view, track));
+    view.resize(490, 265);
+    QTRY_COMPARE(view.transform().width, static_cast<int>(490 * view.devicePixelRatio()));
+    for (const auto& t : track.samples())
+      view.scene().path.push_back({static_cast<float>(t.p.x), static_cast<float>(t.p.y), 0.f, {}, false});
+    const int n = static_cast<int>(view.scene().path.size());
+    const int first = n / 3;  // about 1 m of the track, a third of the way along
+    int last = first;
+    const auto& samples = track.samples();
+    for (int i = first; i < n; ++i)
+      if (samples[static_cast<std::size_t>(i)].s - samples[static_cast<std::size_t>(first)].s <= 1.0) last = i;
+    view.setSelection(first, last);
+    const auto& g = samples[static_cast<std::size_t>(last)].p;
+    view.scene().ghost = {{g.x, g.y}, {g.x + 0.5, g.y + 0.3}};
+    const double fitted = view.transform().scale;
+    view.frameSelection();
+    const ui::ViewTransform framed = view.transform();
+    QCOMPARE(framed.scale, (framed.height - 2 * ui::kFitMarginPx) / ui::WorldView::kSelectionSpanM);
+    QVERIFY(framed.scale > 2 * fitted);
+    for (int i = first; i <= last; ++i)
+      QVERIFY(view.inSight(view.scene().path[static_cast<std::size_t>(i)].x, view.scene().path[static_cast<std::size_t>(i)].y, ui::kFitMarginPx));
+    QVERIFY(view.inSight(g.x + 0.5, g.y + 0.3, ui::kFitMarginPx));
+    // In sight and no longer small: it stays.
+    view.frameSelection();
+    QCOMPARE(view.transform().scale, framed.scale);
+    QCOMPARE(view.transform().cx, framed.cx);
+    // The whole run selected, in the fitted view: nothing moves.
+    view.fitView();
+    view.scene().ghost.clear();
+    view.setSelection(0, n - 1);
+    const ui::ViewTransform whole = view.transform();
+    view.frameSelection();
+    QCOMPARE(view.transform().scale, whole.scale);
+    QCOMPARE(view.transform().cx, whole.cx);
+  }
+
   void zoomKeepsTheCentreAndStaysWithinLimits() {
     const sim::Track track = sim::Track::load(uitest::trackPath());
     ui::WorldView view;
