@@ -10,6 +10,7 @@
 #include <QLabel>
 #include <QListWidget>
 #include <QPushButton>
+#include <QResizeEvent>
 #include <QScrollArea>
 #include <QTimer>
 #include <QVBoxLayout>
@@ -51,11 +52,31 @@ class SegmentLabel : public QLabel {
  private:
   QLabel idle_;
 };
+
+// The scrolled content: at least as tall as its layout at the width it has, not at its
+// minimum width. A resizable QScrollArea takes the larger of the two, and the wrapped texts'
+// height at the minimum width (about 220 px) had made the content 80 px taller than it is at
+// the dock's width: a dock that fitted scrolled, with blank space under the suggestions.
+class FittedContent : public QWidget {
+ public:
+  using QWidget::QWidget;
+  QSize minimumSizeHint() const override {
+    QSize s = QWidget::minimumSizeHint();
+    if (layout() && layout()->hasHeightForWidth() && width() >= s.width()) s.setHeight(layout()->totalHeightForWidth(width()));
+    return s;
+  }
+
+ protected:
+  void resizeEvent(QResizeEvent* e) override {
+    QWidget::resizeEvent(e);
+    if (e->size().width() != e->oldSize().width()) updateGeometry();
+  }
+};
 }  // namespace
 
 FeedbackDock::FeedbackDock(QAction* suggest, QWidget* parent) : QDockWidget(tr("Feedback"), parent) {
   setObjectName("FeedbackDock");
-  auto* w = new QWidget(this);
+  auto* w = new FittedContent(this);
   auto* l = new QVBoxLayout(w);
   // Tight spacing: the dock is to show a selection, its preview and the suggestions at once.
   l->setContentsMargins(8, 4, 8, 4);

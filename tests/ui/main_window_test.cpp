@@ -11,6 +11,7 @@
 #include <QGraphicsScene>
 #include <QGraphicsTextItem>
 #include <QLabel>
+#include <QListWidget>
 #include <QMessageBox>
 #include <QTimer>
 #include <QScrollArea>
@@ -296,6 +297,29 @@ class MainWindowTest : public QObject {
 
   // Below 1280x800 a dock may scroll rather than shrink its charts below readability
   // (docs/workstation.md); at 1280x800 every dock shows all of its content.
+  // At 1280x800 the Feedback dock with the example's suggestions shows all of it unscrolled.
+  // Its content had been as tall as its wrapped texts at the dock's minimum width, 23 px more
+  // than the dock, and 80 px more than the content at the dock's width: it scrolled, with
+  // blank space under the suggestions.
+  void theFeedbackDockFitsTheExamplesSuggestionsAt1280x800() {
+    ui::MainWindow w(scaffold::sim::Teaching::open(ui::RecentFiles::examplePath().toStdString()), {});
+    uitest::showAt(w, 1280, 800);
+    w.presenter()->suggest();
+    QTest::qWait(100);
+    QApplication::processEvents();
+    QVERIFY(w.feedbackDock()->suggestionCount() > 0);
+    auto* scroll = w.feedbackDock()->findChild<QScrollArea*>();
+    QVERIFY(scroll);
+    QCOMPARE(scroll->verticalScrollBar()->maximum(), 0);
+    // Nor is the content taller than what it holds: the suggestions' hint is its last line.
+    QLabel* hint = nullptr;
+    for (QLabel* l : scroll->widget()->findChildren<QLabel*>())
+      if (l->text().startsWith("Click one to load it")) hint = l;
+    QVERIFY(hint && hint->isVisible());
+    QVERIFY2(scroll->widget()->minimumSizeHint().height() <= hint->geometry().bottom() + 40,
+             qPrintable(QString("%1 for %2").arg(scroll->widget()->minimumSizeHint().height()).arg(hint->geometry().bottom())));
+  }
+
   void layoutFitsAt900x600() { checkLayout(900, 600, true); }
   void layoutFitsAt1280x800() { checkLayout(1280, 800, false); }
   // Docked below the world view, the camera shows its whole image (the ground and the
