@@ -118,6 +118,7 @@ void TeachingCommands::demonstrateFrom(const core::RunRecord& run, int first, in
   }
   take_over_ = tr("at step %1 of run #%2").arg(first).arg(run.id);
   stretch_ = s;
+  had_suggestions_ = p_.shown->shownRun() == &run && !p_.shown->suggestions().empty();
   emit message({}, 0);
   p_.teleop->start(t_->arena(), s, t_->nextSeed(core::RunKind::Demo));
   p_.shown->beginDemo(s.course);
@@ -198,11 +199,19 @@ void TeachingCommands::keepDemo() {
   const core::RunRecord& kept =
       t_->keepDemonstration(c, seed, p_.teleop->take(), &added, stretch_.run >= 0 ? &stretch_ : nullptr);
   const std::size_t n = std::accumulate(added.begin(), added.end(), std::size_t{0});
-  p_.shown->endDemo(&kept);
+  // A take-over corrects the run it was taken from: that run is shown again (with its
+  // suggestions, if they were listed), to go on correcting it; the take-over is in the history.
+  const core::RunRecord* from = stretch_.run >= 0 ? t_->history().find(stretch_.run) : nullptr;
+  const bool back = from != nullptr, resuggest = back && had_suggestions_;
+  p_.shown->endDemo(back ? from : &kept);
   emit demoChanged();
   const QString name = demoName();
-  rederive(name.left(1).toUpper() + name.mid(1), std::move(before), shown_before, kept.id,
-           [n, name] { return tr("Kept the %1: %2 points.").arg(name).arg(n); });
+  rederive(name.left(1).toUpper() + name.mid(1), std::move(before), shown_before, back ? stretch_.run : kept.id,
+           [this, n, name, back, resuggest, id = kept.id, from = stretch_.run] {
+             if (resuggest) p_.shown->suggest();
+             return back ? tr("Kept the %1: %2 points, as run #%3. Run #%4 is shown again.").arg(name).arg(n).arg(id).arg(from)
+                         : tr("Kept the %1: %2 points.").arg(name).arg(n);
+           });
 }
 
 void TeachingCommands::discardDemo() {

@@ -88,6 +88,7 @@ class TeachingCommands : public QObject {
   std::set<int> unasked_;
   QString take_over_;  // for a stretch: where the hands take over (the bar says it); else empty
   sim::Stretch stretch_;  // the stretch being demonstrated (run -1: a whole course)
+  bool had_suggestions_ = false;  // the stretch's run had its suggestions listed when taken over
 };
 
 }  // namespace scaffold::ui
