@@ -12,6 +12,7 @@
 #include <QPushButton>
 #include <QResizeEvent>
 #include <QScrollArea>
+#include <QStyledItemDelegate>
 #include <QTimer>
 #include <QVBoxLayout>
 
@@ -51,6 +52,19 @@ class SegmentLabel : public QLabel {
 
  private:
   QLabel idle_;
+};
+
+// The parameter list's rows: the name and, after a dash, what it asks (kPurposeRole).
+class PurposeDelegate : public QStyledItemDelegate {
+ public:
+  using QStyledItemDelegate::QStyledItemDelegate;
+
+ protected:
+  void initStyleOption(QStyleOptionViewItem* o, const QModelIndex& i) const override {
+    QStyledItemDelegate::initStyleOption(o, i);
+    const QString purpose = i.data(FeedbackDock::kPurposeRole).toString();
+    if (!purpose.isEmpty()) o->text += " — " + purpose;
+  }
 };
 
 // The scrolled content: at least as tall as its layout at the width it has, not at its
@@ -93,6 +107,7 @@ FeedbackDock::FeedbackDock(QAction* suggest, QWidget* parent) : QDockWidget(tr("
   param_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
   op_->view()->installEventFilter(this);  // Return in an open list: eventFilter
   param_->view()->installEventFilter(this);
+  param_->view()->setItemDelegate(new PurposeDelegate(param_->view()));
   param_->setMinimumContentsLength(8);
   auto* form = new QFormLayout;
   form_ = form;
@@ -198,10 +213,14 @@ void FeedbackDock::operatorChanged() {
   const int op = operatorId();
   if (op >= 0) {
     const auto& params = core::operatorTable()[static_cast<std::size_t>(op)].params;
+    // The open list says what each asks in plain words ("inc — faster"): "dec / inc" alone
+    // had sent a newcomer to the tooltips to find "faster". The box keeps the paper's name.
     for (int k = 0; k < static_cast<int>(params.size()); ++k) {
       param_->addItem(QString::fromStdString(params[static_cast<std::size_t>(k)]), k);
       param_->setItemData(k, parameterText(op, k, amounts_), Qt::ToolTipRole);
+      param_->setItemData(k, itemPurpose(core::FeedbackItem{0, 0, false, op, k}), kPurposeRole);
     }
+    param_->view()->setMinimumWidth(param_->view()->sizeHintForColumn(0) + 24);
   }
   param_->setEnabled(op >= 0);
   updateEffect();

@@ -28,6 +28,8 @@ class FeedbackDock : public QDockWidget {
   Q_OBJECT
  public:
   static constexpr int kNoChoice = -2;  // operatorId() before a choice; -1 is credit
+  // A parameter's plain words in the parameter list ("faster"), shown after its name when open.
+  static constexpr int kPurposeRole = Qt::UserRole + 1;
   // `suggest`: the action that asks the teacher (its button is in the dock).
   FeedbackDock(QAction* suggest, QWidget* parent = nullptr);
   // The session's operator amounts: the tooltips and the effect line say them.

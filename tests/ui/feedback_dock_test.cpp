@@ -63,6 +63,12 @@ class FeedbackDockTest : public QObject {
     }
     QVERIFY(toolTipOf(ops, 7).contains("tighten: ω × 1.25, v × 0.75 — a tighter turn, and slower"));
     QVERIFY(dock.setOperator(7, "tighten"));
+    // The open list says what each parameter asks, in plain words; the box keeps the name.
+    QCOMPARE(params->currentText(), QString("tighten"));
+    QCOMPARE(params->itemData(params->currentIndex(), ui::FeedbackDock::kPurposeRole).toString(), QString("a tighter turn, and slower"));
+    QVERIFY(dock.setOperator(3, "inc"));
+    QCOMPARE(params->itemData(params->currentIndex(), ui::FeedbackDock::kPurposeRole).toString(), QString("faster"));
+    QVERIFY(dock.setOperator(7, "tighten"));
     QCOMPARE(dock.findChild<QLabel*>("EffectText")->text(), QString("tighten: ω × 1.25, v × 0.75 — a tighter turn, and slower"));
     QCOMPARE(params->itemData(params->findData(core::parameterIndex(7, "loosen")), Qt::ToolTipRole).toString(),
              QString("loosen: ω × 0.75, v × 1.25 — a wider turn, and faster"));
