@@ -162,7 +162,7 @@ Stretch Teaching::stretchOf(const core::RunRecord& run, int first, int last) con
   s.start.pose = {a.x, a.y, a.theta};
   s.start.velocity = core::Act(a.z[0], a.z[1]);
   s.target = a.a;
-  s.run = run.id, s.first = first;
+  s.run = run.id, s.first = first, s.last = last;
   return s;
 }
 

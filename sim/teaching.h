@@ -92,7 +92,7 @@ struct Stretch {
   Course along;           // the stretch itself
   StartState start;
   core::Act target = core::Act::Zero();
-  int run = -1, first = -1;  // the run and step it was taken from (recorded with the demonstration)
+  int run = -1, first = -1, last = -1;  // the run and steps it was taken from (the run and first are recorded)
 };
 
 // The datasets that predicted steps first..last of a run, first seen first (-1: teleoperation).

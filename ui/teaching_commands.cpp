@@ -220,8 +220,12 @@ void TeachingCommands::discardDemo() {
   p_.teleop->discard();
   p_.demo_bar->dismiss();
   p_.shown->endDemo(nullptr);
+  // A discarded take-over leaves its segment selected, to try again or correct it instead.
+  const core::RunRecord* from = stretch_.run >= 0 ? p_.shown->shownRun() : nullptr;
+  const bool again = from && from->id == stretch_.run && stretch_.last < static_cast<int>(from->trace.size());
+  if (again) p_.shown->select(stretch_.first, stretch_.last);
   emit demoChanged();
-  emit message(tr("Demonstration discarded."), 4000);
+  emit message(again ? tr("Take-over discarded: its segment is selected again.") : tr("Demonstration discarded."), 4000);
 }
 
 bool TeachingCommands::confirmCourse(const core::CourseId& c) {

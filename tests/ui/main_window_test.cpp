@@ -238,6 +238,8 @@ class MainWindowTest : public QObject {
     w.action(ui::Command::DiscardDemo)->trigger();
     QTest::qWait(50);
     QCOMPARE(h->width(), history);
+    // Discarded, the take-over leaves its segment selected, to try again or to correct it.
+    QCOMPARE(w.presenter()->selection(), std::make_pair(12, 41));
   }
 
   // The layout is kept per screen size: one arranged on another screen is not restored here.
