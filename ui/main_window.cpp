@@ -23,6 +23,7 @@
 #include "ui/analysis_dock.h"
 #include "ui/background_task.h"
 #include "ui/drive_keys.h"
+#include "ui/user_guide.h"
 #include "ui/camera_panel.h"
 #include "ui/datasets_dock.h"
 #include "ui/demo_bar.h"
@@ -286,6 +287,10 @@ void MainWindow::connectCommands() {
     updateSupportMap();
   });
   on(Command::Shortcuts, [this] { showShortcuts(); });
+  on(Command::UserGuide, [this] {
+    UserGuide guide(this);
+    guide.exec();
+  });
   // Undo and redo say what they did (the stack has already moved when these run).
   on(Command::Undo, [this] {
     const QUndoCommand* c = undo_.command(undo_.index());

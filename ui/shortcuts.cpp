@@ -58,6 +58,7 @@ const std::vector<Shortcut>& shortcutTable() {
        "left drag on the path: select; click / shift-click / double-click: step / extend / colour stretch; right or "
        "middle drag: pan; wheel: zoom"},
       {C::Shortcuts, "Help", "&Keyboard shortcuts", {K(Qt::Key_F1)}, nullptr, "this list"},
+      {C::UserGuide, "Help", "&User guide", {}, nullptr, "the user guide, in the window"},
   };
   return table;
 }

@@ -16,7 +16,7 @@ enum class Command {
   PlaybackEnd,
   SuggestFeedback, ToggleColouring, FollowRobot, FitView, ZoomIn, ZoomOut, SupportMap,
   ApplyFeedback,                                            // the feedback palette's button
-  Shortcuts                                                 // Help
+  Shortcuts, UserGuide                                      // Help
 };
 
 struct Shortcut {
