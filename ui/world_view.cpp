@@ -74,7 +74,10 @@ void WorldView::follow() {
   if (!scene_.robot) return;
   // About 12 m across the smaller side of the view, or closer if the fitted view already is.
   const double span = 12.0;
-  if (follow_scale_ <= 0) follow_scale_ = std::max(before_follow_.scale, std::min(view_.width, view_.height) / span);
+  // A view the window framed (a suggestion's segment, a short run) is not the person's zoom:
+  // following from it took over a segment 2.5 m across.
+  const double chosen = framed_ ? 0.0 : before_follow_.scale;
+  if (follow_scale_ <= 0) follow_scale_ = std::max(chosen, std::min(view_.width, view_.height) / span);
   view_.scale = follow_scale_;
   // The robot a little behind the centre, so that more of the view is where it is going: in a
   // low view (a 900x600 window, the demonstration bar above it) a centred robot had only a
@@ -116,7 +119,9 @@ void WorldView::frameReview() {
   const double w = std::max(x1 - x0, kReviewSpanM), h = std::max(y1 - y0, kReviewSpanM);
   view_ = *before_review_;
   view_.cx = (x0 + x1) / 2, view_.cy = (y0 + y1) / 2;
-  view_.scale = std::max(before_review_->scale, std::min((view_.width - m) / w, (view_.height - m) / h));
+  // Never farther out than the view was, unless the window framed that view (a suggestion's
+  // segment 3 m across): a take-over ended there was judged from too close.
+  view_.scale = std::max(framed_ ? 0.0 : before_review_->scale, std::min((view_.width - m) / w, (view_.height - m) / h));
 }
 
 bool WorldView::inSight(double x, double y, double margin_px) const { return inSightOf(view_, x, y, margin_px); }
@@ -156,7 +161,7 @@ void WorldView::framePathIfSmall() {
   if (scale <= view_.scale) return;
   view_.cx = (x0 + x1) / 2, view_.cy = (y0 + y1) / 2;
   view_.scale = std::min(scale, 2000.0);
-  user_moved_ = true;  // a view chosen for this run: a resize keeps it
+  user_moved_ = framed_ = true;  // a view chosen for this run: a resize keeps it
   redraw();
 }
 
@@ -178,7 +183,7 @@ void WorldView::frameSelection() {
   const double fit = std::min((view_.width - m) / std::max(x1 - x0, 1e-3), (view_.height - m) / std::max(y1 - y0, 1e-3));
   view_.scale = std::min({small ? std::max(view_.scale, spanScale(b, kSelectionSpanM)) : view_.scale, fit, 2000.0});
   view_.cx = (x0 + x1) / 2, view_.cy = (y0 + y1) / 2;
-  user_moved_ = true;  // a view chosen for this segment: a resize keeps it
+  user_moved_ = framed_ = true;  // a view chosen for this segment: a resize keeps it
   redraw();
 }
 
@@ -235,7 +240,7 @@ void WorldView::setTrack(const sim::Track* t) {
 }
 
 void WorldView::fitView() {
-  user_moved_ = false;
+  user_moved_ = framed_ = false;
   if (scene_.track && width() > 0) {
     const ViewTransform fit =
         ViewTransform::fit(*scene_.track, static_cast<int>(width() * devicePixelRatio()), static_cast<int>(height() * devicePixelRatio()));
@@ -381,7 +386,7 @@ void WorldView::zoomAt(QPointF pos, double factor) {
   // and still follows the window's size if it did (after a demonstration zoomed while it was
   // driven, the whole track came back drawn at the size the view had with the bar above it).
   if (following()) follow_scale_ = view_.scale, follow_zoomed_ = true;
-  else user_moved_ = true;
+  else user_moved_ = true, framed_ = false;
   redraw();
 }
 

@@ -110,6 +110,7 @@ class WorldView : public QWidget {
   std::optional<ViewTransform> before_review_;
   double follow_scale_ = 0;  // pixels per metre while following (the wheel changes it)
   bool follow_zoomed_ = false;  // the user zoomed while following: a resize keeps that scale
+  bool framed_ = false;  // the view is one the window framed (frameSelection, framePathIfSmall), not the person's
   QPointF last_;
   int anchor_ = -1;
 };

@@ -253,6 +253,29 @@ class WorldViewTest : public QObject {
     view.frameSelection();
     QCOMPARE(view.transform().scale, framed.scale);
     QCOMPARE(view.transform().cx, framed.cx);
+    // A take-over from there follows the robot at the usual 12 m across, not the framing's
+    // 3 m, and its review at the end frames at least 6 m; then the framed view is back.
+    view.scene().robot = sim::Pose{g.x, g.y, 0};
+    view.setFollowing(true);
+    view.redraw();
+    QCOMPARE(view.transform().scale, std::min(framed.width, framed.height) / 12.0);
+    view.setFollowing(false);
+    QCOMPARE(view.transform().scale, framed.scale);
+    const std::vector<ui::PathPoint> whole_path = view.scene().path;
+    view.scene().path.assign(whole_path.begin() + first, whole_path.begin() + last + 1);  // the take-over's 1 m
+    view.reviewPath();
+    QCOMPARE(view.transform().scale, (framed.height - 2 * ui::kFitMarginPx) / ui::WorldView::kReviewSpanM);
+    view.endReview();
+    QCOMPARE(view.transform().scale, framed.scale);
+    view.scene().path = whole_path;
+    // Zoomed by the person, it is theirs: following keeps at least that zoom.
+    view.zoomBy(1.25);
+    const double chosen = view.transform().scale;
+    view.setFollowing(true);
+    view.redraw();
+    QCOMPARE(view.transform().scale, chosen);
+    view.setFollowing(false);
+    view.scene().robot.reset();
     // The whole run selected, in the fitted view: nothing moves.
     view.fitView();
     view.scene().ghost.clear();
