@@ -334,7 +334,9 @@ void MainWindow::connectCommands() {
     // While a demonstration or a live run is driven (or waits to be kept) the playback and the
     // views are its own: another run is not shown, and the list goes back to where it was.
     if (commands_->demonstrating()) {
-      history_->select(shown_->lastShown());
+      // After the click is done with the list (which sets its current row once more after
+      // telling), not from within.
+      QTimer::singleShot(0, this, [this] { history_->select(shown_->lastShown()); });
       return statusBar()->showMessage(commands_->finishFirst(), 4000);
     }
     // A message about the run shown before ("Practice run #28 is shown: ...") would now

@@ -75,8 +75,14 @@ class DriveKeysTest : public QObject {
     w.action(ui::Command::Demonstrate)->trigger();
     uitest::key(w.worldView(), Qt::Key_Up);
     QTRY_VERIFY(w.teleop()->episode() && w.teleop()->episode()->trace().size() >= 3);
-    list->setCurrentRow(0);
+    // A person's click on the first run, as the X server delivers it to the list.
+    list->scrollToItem(list->item(0));
+    QTest::mouseClick(list->viewport(), Qt::LeftButton, {}, list->visualItemRect(list->item(0)).center());
+    QTRY_COMPARE(list->currentItem()->data(Qt::UserRole).toInt(), shown);
+    QTest::qWait(50);
     QCOMPARE(list->currentItem()->data(Qt::UserRole).toInt(), shown);
+    QCOMPARE(list->selectedItems().size(), 1);
+    QCOMPARE(list->selectedItems().front()->data(Qt::UserRole).toInt(), shown);
     QCOMPARE(w.presenter()->lastShown(), shown);
     QCOMPARE(w.statusBar()->currentMessage(), w.commands()->finishFirst());
     QVERIFY(w.commands()->demonstrating());
