@@ -47,6 +47,7 @@ void RunPresenter::setTeaching(const sim::Teaching* t) {
   w_.view->scene().path.clear();
   w_.view->scene().robot.reset();
   clearSelection();
+  w_.feedback->setOperator(FeedbackDock::kNoChoice);  // a correction chosen in the other session
 }
 
 const core::RunRecord* RunPresenter::shownRun() const { return t_ ? t_->history().find(shown_) : nullptr; }

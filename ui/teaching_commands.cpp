@@ -158,6 +158,16 @@ void TeachingCommands::demoProgress() {
   }
 }
 
+// A take-over discarded or cancelled leaves its run as it was: its suggestions listed again if
+// they were, and its segment selected, to try again or to correct it instead.
+bool TeachingCommands::backToStretch() {
+  const core::RunRecord* from = stretch_.run >= 0 ? p_.shown->shownRun() : nullptr;
+  if (!from || from->id != stretch_.run || stretch_.last >= static_cast<int>(from->trace.size())) return false;
+  if (had_suggestions_) p_.shown->suggest();
+  p_.shown->select(stretch_.first, stretch_.last);
+  return true;
+}
+
 QString TeachingCommands::demoName() const {
   return take_over_.isEmpty() ? tr("demonstration") : tr("take-over %1").arg(take_over_);
 }
@@ -171,8 +181,11 @@ void TeachingCommands::finishDemo() {
     p_.teleop->discard();
     p_.demo_bar->dismiss();
     p_.shown->endDemo(nullptr);
+    const bool again = backToStretch();
     emit demoChanged();
-    return emit message(tr("Demonstration cancelled before it started."), 4000);
+    return emit message(again ? tr("Take-over cancelled before it started: its segment is selected again.")
+                              : tr("Demonstration cancelled before it started."),
+                        4000);
   }
   pending_ = true;
   const sim::Metrics m = e.metrics();
@@ -220,10 +233,7 @@ void TeachingCommands::discardDemo() {
   p_.teleop->discard();
   p_.demo_bar->dismiss();
   p_.shown->endDemo(nullptr);
-  // A discarded take-over leaves its segment selected, to try again or correct it instead.
-  const core::RunRecord* from = stretch_.run >= 0 ? p_.shown->shownRun() : nullptr;
-  const bool again = from && from->id == stretch_.run && stretch_.last < static_cast<int>(from->trace.size());
-  if (again) p_.shown->select(stretch_.first, stretch_.last);
+  const bool again = backToStretch();
   emit demoChanged();
   emit message(again ? tr("Take-over discarded: its segment is selected again.") : tr("Demonstration discarded."), 4000);
 }

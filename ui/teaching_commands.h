@@ -75,6 +75,9 @@ class TeachingCommands : public QObject {
   // On the full track with some primitives empty: asks whether to practise anyway, unless the
   // person said not to ask again about those primitives in this session.
   bool confirmCourse(const core::CourseId& c);
+  // A take-over discarded or cancelled: its run's segment selected again (and its suggestions
+  // listed, if they were); false if that run is not the one shown.
+  bool backToStretch();
   // Pushes the step; undo shows run `shown_before` again, redo run `shown_after` (ids, -1: none).
   void done(const QString& text, sim::TeachingState before, int shown_before, int shown_after);
   // The step's policies are re-derived on the background task; message() when done.

@@ -179,6 +179,11 @@ class RunPresenterTest : public QObject {
     pressReturn(w);
     w.waitIdle();
     QCOMPARE(feedbackOnLatest(w), std::size_t{0});
+    // File > New (no run to show) does not keep a correction chosen before either.
+    w.feedbackDock()->setOperator(7, "tighten");
+    w.action(ui::Command::New)->trigger();
+    QCOMPARE(w.teaching().history().runs.size(), std::size_t{0});
+    QCOMPARE(w.feedbackDock()->operatorId(), ui::FeedbackDock::kNoChoice);
   }
 
   void aDemonstrationClearsTheSelection() {
@@ -309,6 +314,35 @@ class RunPresenterTest : public QObject {
     QVERIFY(!w.presenter()->suggestions().empty());
     QVERIFY2(w.statusBar()->currentMessage().endsWith(QString("as run #%1. Run #%2 is shown again.").arg(kept.id).arg(run)),
              qPrintable(w.statusBar()->currentMessage()));
+  }
+
+  // Discarded, or cancelled before its first key, a take-over leaves its run as it was: the
+  // suggestions listed and the segment selected.
+  void aDiscardedTakeOverLeavesItsRunAsItWas() {
+    ui::MainWindow w(sim::Teaching::open(ui::RecentFiles::examplePath().toStdString()), {});
+    activate(w);
+    w.presenter()->suggest();
+    const std::size_t listed = w.presenter()->suggestions().size();
+    QVERIFY(listed > 0 && w.presenter()->useSuggestion(0));
+    const auto segment = w.presenter()->selection();
+    for (const bool drive : {true, false}) {
+      w.action(ui::Command::DemonstrateHere)->trigger();
+      QVERIFY(w.commands()->demonstrating());
+      if (drive) {
+        uitest::key(w.worldView(), Qt::Key_Up);
+        QTRY_VERIFY(w.teleop()->episode() && w.teleop()->episode()->trace().size() >= 3);
+      }
+      uitest::key(w.worldView(), Qt::Key_Escape);
+      if (drive) {
+        QTRY_VERIFY(w.commands()->demoPending());
+        w.action(ui::Command::DiscardDemo)->trigger();
+      }
+      QTRY_VERIFY(!w.commands()->demonstrating());
+      QCOMPARE(w.presenter()->selection(), segment);
+      QCOMPARE(w.presenter()->suggestions().size(), listed);
+      QVERIFY2(w.statusBar()->currentMessage().contains("its segment is selected again"),
+               qPrintable(w.statusBar()->currentMessage()));
+    }
   }
 
   void theSelectionMessageSaysWhatTheSegmentIsFor() {
