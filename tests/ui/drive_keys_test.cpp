@@ -38,6 +38,9 @@ class DriveKeysTest : public QObject {
     QCOMPARE(list->currentRow(), 1);
     w.action(ui::Command::Demonstrate)->trigger();
     QVERIFY(w.commands()->demonstrating());
+    // The playback's keys are the shown run's: not while driving (K played the run shown before).
+    for (ui::Command c : {ui::Command::PlayPause, ui::Command::PlaybackStart, ui::Command::PlaybackEnd})
+      QVERIFY(!w.action(c)->isEnabled());
     list->setFocus();
     QTRY_VERIFY(list->hasFocus());
     const int row = list->currentRow();
