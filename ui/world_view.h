@@ -57,15 +57,18 @@ class WorldView : public QWidget {
   // zooms out. The view then stays there (F fits the track again).
   void framePathIfSmall();
   // The selected segment and its preview (the ghost path) in sight: if they span less than a
-  // third of the view both ways, zoomed in on (at least kSelectionSpanM across, never zoomed
-  // out), and centred if some of them is out of sight. For a suggestion loaded from the list:
-  // in the whole-track view its 1 s segment is a few pixels under the robot's disc.
+  // third of the view both ways, zoomed in on (at least kSelectionSpanM across, at most
+  // kSelectionPxPerM, never zoomed out), and centred if some of them is out of sight. For a
+  // suggestion loaded from the list: in the whole-track view its 1 s segment is a few pixels
+  // under the robot's disc.
   void frameSelection();
   // World point (m) within the view, at least margin_px from its edges.
   bool inSight(double x, double y, double margin_px = 0) const;
   static constexpr double kReviewSpanM = 6.0;
-  // A framed selection spans at least this (m): a 1 s segment is then several robot discs long.
+  // A framed selection spans at least this (m): a 1 s segment is then several robot discs long;
+  // and it is drawn at most kSelectionPxPerM px/m, so that a large view keeps the track around it.
   static constexpr double kSelectionSpanM = 3.0;
+  static constexpr double kSelectionPxPerM = 80.0;
   // While following, the view's centre is this fraction of its smaller side ahead of the robot.
   static constexpr double kFollowLead = 0.2;
   // A double-click selects the stretch of the clicked step's colour, across interruptions by

@@ -437,8 +437,9 @@ class RunPresenterTest : public QObject {
     // Its segment and preview in sight, zoomed in on (a few pixels long in the whole track's view).
     const ui::ViewTransform& v = w.worldView()->transform();
     for (const sim::Vec2& g : w.worldView()->scene().ghost) QVERIFY(w.worldView()->inSight(g.x, g.y));
-    QVERIFY2(v.scale >= (std::min(v.width, v.height) - 2 * ui::kFitMarginPx) / ui::WorldView::kSelectionSpanM - 1e-9,
-             qPrintable(QString::number(v.scale)));
+    const double framed = std::min((std::min(v.width, v.height) - 2 * ui::kFitMarginPx) / ui::WorldView::kSelectionSpanM,
+                                   ui::WorldView::kSelectionPxPerM * w.worldView()->devicePixelRatio());
+    QVERIFY2(v.scale >= framed - 1e-9, qPrintable(QString::number(v.scale)));
     pressReturn(w);
     w.waitIdle();
     QTRY_VERIFY(!w.busy());

@@ -249,6 +249,17 @@ class WorldViewTest : public QObject {
     for (int i = first; i <= last; ++i)
       QVERIFY(view.inSight(view.scene().path[static_cast<std::size_t>(i)].x, view.scene().path[static_cast<std::size_t>(i)].y, ui::kFitMarginPx));
     QVERIFY(view.inSight(g.x + 0.5, g.y + 0.3, ui::kFitMarginPx));
+    // In a large view it is drawn no closer than 80 px/m: the track around it stays in sight.
+    {
+      ui::WorldView big;
+      QVERIFY(showFitted(big, track));
+      big.resize(1200, 800);
+      QTRY_COMPARE(big.transform().width, static_cast<int>(1200 * big.devicePixelRatio()));
+      big.scene().path = view.scene().path;
+      big.setSelection(first, last);
+      big.frameSelection();
+      QCOMPARE(big.transform().scale, ui::WorldView::kSelectionPxPerM * big.devicePixelRatio());
+    }
     // In sight and no longer small: it stays.
     view.frameSelection();
     QCOMPARE(view.transform().scale, framed.scale);
