@@ -43,6 +43,10 @@ bool LivePractice::press(Key k) {
   return true;
 }
 
+bool isTakeoverData(const core::TraceStep& s) {
+  return s.mode == core::ActionMode::Intervention && s.a != core::Act::Zero();
+}
+
 TakeoverCount countTakeovers(const std::vector<core::TraceStep>& trace) {
   TakeoverCount n;
   bool in = false;
@@ -50,6 +54,7 @@ TakeoverCount countTakeovers(const std::vector<core::TraceStep>& trace) {
     const bool driven = s.mode == core::ActionMode::Intervention;
     if (driven && !in) ++n.takeovers;
     n.steps += driven;
+    n.data += isTakeoverData(s);
     in = driven;
   }
   return n;

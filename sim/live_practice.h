@@ -46,11 +46,17 @@ class LivePractice : public Controller {
   int takeovers_ = 0, steps_ = 0, keys_ = 0;
 };
 
-// The take-overs of a recorded run: how many stretches of consecutive Intervention steps, and
-// how many steps they hold.
+// A step a person drove after taking over that becomes data: every one but those that command
+// the robot to stand (0 m/s, 0 rad/s). Taken over before it moved, the robot stands until the
+// first key, and those steps would teach it to stand at the start of the course.
+bool isTakeoverData(const core::TraceStep& s);
+
+// The take-overs of a recorded run: how many stretches of consecutive Intervention steps, how
+// many steps they hold, and how many of those are data (isTakeoverData).
 struct TakeoverCount {
   int takeovers = 0;
   int steps = 0;
+  int data = 0;
 };
 TakeoverCount countTakeovers(const std::vector<core::TraceStep>& trace);
 

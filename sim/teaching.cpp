@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "sim/live_practice.h"
 #include "sim/policy.h"
 
 namespace scaffold::sim {
@@ -197,13 +198,9 @@ const core::RunRecord& Teaching::recordPractice(core::PolicyId policy, const cor
                                                 const EpisodeResult& r, core::RouteCounts* added) {
   requireData(s_.learner, policy);
   const int id = s_.history.takeId();
-  // A person's step that commands the robot to stand (0 m/s, 0 rad/s) is not data: taken over
-  // before it moved, the robot stands until the first key, and those steps would teach it to
-  // stand at the start of the course.
   std::vector<std::pair<int, core::Act>> driven;
   for (std::size_t i = 0; i < r.trace.size(); ++i)
-    if (r.trace[i].mode == core::ActionMode::Intervention && r.trace[i].a != core::Act::Zero())
-      driven.emplace_back(static_cast<int>(i), r.trace[i].a);
+    if (isTakeoverData(r.trace[i])) driven.emplace_back(static_cast<int>(i), r.trace[i].a);
   const core::RouteCounts n =
       s_.learner.addTeacherPoints(r.trace, driven, policy, {core::OriginKind::Intervention, -1, -1, id});
   if (added) *added = n;

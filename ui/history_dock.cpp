@@ -50,7 +50,10 @@ QString HistoryDock::describe(const core::RunRecord& r) {
   text += tr(" · %1 m/s").arg(r.speed_mean, 0, 'f', 2);
   // Practice runs a person took over (live practice): how often, and how long they drove.
   if (const sim::TakeoverCount n = sim::countTakeovers(r.trace); !demo && n.takeovers > 0)
-    text += tr(" · %1, %2 driven").arg(takeoversText(n.takeovers), stepsText(n.steps));
+    text += n.data == n.steps ? tr(" · %1, %2 driven").arg(takeoversText(n.takeovers), stepsText(n.steps))
+                              : tr(" · %1, %2 driven (%3 as data: the others stood)")
+                                    .arg(takeoversText(n.takeovers), stepsText(n.steps))
+                                    .arg(n.data);
   if (!r.feedback.empty()) text += r.feedback.size() == 1 ? tr(" · 1 feedback item") : tr(" · %1 feedback items").arg(r.feedback.size());
   return text;
 }

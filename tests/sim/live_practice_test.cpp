@@ -107,10 +107,14 @@ TEST(LivePractice, TheLearnedPolicysStepsAreItsPredictions) {
 
 TEST(LivePractice, CountsTakeoversInATrace) {
   std::vector<core::TraceStep> trace(12);
+  for (auto& s : trace) s.a = core::Act(0.5, 0.0);
   // R R I I I R I R R I I I: three take-overs, 7 steps.
   for (int i : {2, 3, 4, 6, 9, 10, 11}) trace[static_cast<std::size_t>(i)].mode = ActionMode::Intervention;
   trace[0].mode = ActionMode::Teleop;  // a person demonstrating is not a take-over
+  trace[9].a = core::Act::Zero();  // a step that commands the robot to stand is driven, not data
   const sim::TakeoverCount n = sim::countTakeovers(trace);
+  EXPECT_EQ(n.data, 6);
+  EXPECT_FALSE(sim::isTakeoverData(trace[9]));
   EXPECT_EQ(n.takeovers, 3);
   EXPECT_EQ(n.steps, 7);
   EXPECT_EQ(sim::countTakeovers({}).takeovers, 0);

@@ -33,6 +33,16 @@ class HistoryDockTest : public QObject {
              QString("#29 take-over of #28 at step 140 · full track: left the track at 36% of the stretch · 0.95 m/s"));
     off.feedback.push_back({});
     QVERIFY(ui::HistoryDock::describe(off).endsWith("· 2 feedback items"));
+    // A live run taken over before it moved: the steps that stood are driven, not data.
+    core::RunRecord live = off;
+    live.feedback.clear();
+    live.trace.resize(10);
+    for (int i = 2; i < 10; ++i) live.trace[static_cast<std::size_t>(i)].mode = core::ActionMode::Intervention;
+    for (int i = 6; i < 10; ++i) live.trace[static_cast<std::size_t>(i)].a = core::Act(0.1, 0.0);
+    QVERIFY2(ui::HistoryDock::describe(live).endsWith("· 1 take-over, 8 steps driven (4 as data: the others stood)"),
+             qPrintable(ui::HistoryDock::describe(live)));
+    for (int i = 2; i < 6; ++i) live.trace[static_cast<std::size_t>(i)].a = core::Act(0.0, 0.25);
+    QVERIFY(ui::HistoryDock::describe(live).endsWith("· 1 take-over, 8 steps driven"));
   }
 
   // However narrow the dock, a line never breaks a number from the word after it ("1 feedback
@@ -140,6 +150,7 @@ class HistoryDockTest : public QObject {
     r.id = 7, r.kind = core::RunKind::Practice, r.course = core::CourseId::region("straight");
     r.outcome = core::Outcome::Success, r.completion = 100, r.speed_mean = 0.8;
     r.trace.resize(200);
+    for (auto& s : r.trace) s.a = core::Act(0.5, 0.0);  // driving: every step commands a speed
     QCOMPARE(ui::HistoryDock::describe(r), QString("#7 practice · straight region: reached the finish · 0.80 m/s"));
     // Steps 20..49 and 100..114: two take-overs, 30 + 15 steps.
     for (int i = 20; i < 50; ++i) r.trace[static_cast<std::size_t>(i)].mode = core::ActionMode::Intervention;
