@@ -222,9 +222,15 @@ void FeedbackDock::operatorChanged() {
     }
     param_->view()->setMinimumWidth(param_->view()->sizeHintForColumn(0) + 24);
   }
-  param_->setEnabled(op >= 0);
+  param_->setEnabled(palette_on_ && op >= 0);
   updateEffect();
   emit choiceChanged();
+}
+
+void FeedbackDock::setPaletteEnabled(bool on) {
+  palette_on_ = on;
+  op_->setEnabled(on);
+  param_->setEnabled(on && operatorId() >= 0);
 }
 
 bool FeedbackDock::setOperator(int op, const std::string& param) {

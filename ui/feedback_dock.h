@@ -37,6 +37,9 @@ class FeedbackDock : public QDockWidget {
   // Chooses credit (-1), an operator by id (with a parameter by name; empty: the first) or no
   // choice (kNoChoice); false for an unknown id or name.
   bool setOperator(int op, const std::string& param = {});
+  // Off while a demonstration or live run is driven: the palette is for practice runs, and a
+  // correction chosen then would wait for the next segment.
+  void setPaletteEnabled(bool on);
   int operatorId() const;
   // The chosen correction on steps first..last; none before a choice is made.
   std::optional<core::FeedbackItem> item(int first, int last) const;
@@ -90,6 +93,7 @@ class FeedbackDock : public QDockWidget {
   void scrollTo(QWidget* w, int margin = 4);  // a short dock scrolls so that w shows (margin: px below it)
   void updateEffect();
   core::OperatorAmounts amounts_;
+  bool palette_on_ = true;
   QLabel *selection_ = nullptr, *effect_ = nullptr, *preview_ = nullptr, *apply_hint_ = nullptr;
   QLabel *suggest_status_ = nullptr, *suggest_hint_ = nullptr;
   QComboBox *op_ = nullptr, *param_ = nullptr;

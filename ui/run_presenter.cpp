@@ -359,6 +359,7 @@ void RunPresenter::beginDemo(const core::CourseId& c, bool live) {
   live_ = live;
   clearSelection();
   w_.feedback->setOperator(FeedbackDock::kNoChoice);
+  w_.feedback->setPaletteEnabled(false);
   shown_ = -1;
   demo_ = true;
   w_.playback->stop();
@@ -402,6 +403,7 @@ void RunPresenter::demoEnded() {
 
 void RunPresenter::endDemo(const core::RunRecord* kept) {
   demo_ = live_ = false;
+  w_.feedback->setPaletteEnabled(true);
   w_.playback->plot()->setEmptyText(tr("no run shown"));
   w_.view->setFollowing(false);
   w_.view->endReview(kept != nullptr);  // a kept run stays in sight

@@ -2,6 +2,7 @@
 // the window; otherwise each widget keeps its own keys.
 #include "ui/drive_keys.h"
 
+#include <QComboBox>
 #include <QListWidget>
 #include <QPushButton>
 #include <QStatusBar>
@@ -41,6 +42,9 @@ class DriveKeysTest : public QObject {
     // The playback's keys are the shown run's: not while driving (K played the run shown before).
     for (ui::Command c : {ui::Command::PlayPause, ui::Command::PlaybackStart, ui::Command::PlaybackEnd})
       QVERIFY(!w.action(c)->isEnabled());
+    // Nor is the palette, which is for practice runs.
+    auto* correction = w.findChild<QComboBox*>("OperatorBox");
+    QVERIFY(correction && !correction->isEnabled());
     list->setFocus();
     QTRY_VERIFY(list->hasFocus());
     const int row = list->currentRow();
@@ -62,6 +66,8 @@ class DriveKeysTest : public QObject {
     QVERIFY(list->hasFocus());
     QTest::keyClick(list, Qt::Key_Escape);
     QTRY_VERIFY(w.commands()->demoPending());
+    w.action(ui::Command::DiscardDemo)->trigger();
+    QVERIFY(correction->isEnabled());
   }
 
   // While a demonstration is driven, a click on another run in the history shows nothing else
