@@ -151,6 +151,9 @@ FeedbackDock::FeedbackDock(QAction* suggest, QWidget* parent) : QDockWidget(tr("
   // Apply right under the choice it applies, the explanation of its effect and the preview's
   // numbers after: in a short dock (a 900x600 window) Apply was below the fold once a
   // correction was chosen and its text had grown.
+  // Suggest feedback first: in a short dock (a 900x600 window) it was below the fold at the
+  // first start, where a newcomer looks for what to do with the run shown.
+  l->addLayout(ask_row);
   l->addWidget(selection_);
   l->addLayout(form);
   l->addLayout(segment_actions_);
@@ -158,7 +161,6 @@ FeedbackDock::FeedbackDock(QAction* suggest, QWidget* parent) : QDockWidget(tr("
   l->addWidget(effect_);
   l->addWidget(preview_);
   l->addWidget(line);
-  l->addLayout(ask_row);
   l->addWidget(suggest_status_);
   l->addWidget(suggestions_);
   l->addWidget(suggest_hint_);
