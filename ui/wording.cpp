@@ -52,6 +52,13 @@ QString outcomeText(core::Outcome o, bool stretch) {
   return {};
 }
 
+QString sentenceText(const char* what) {
+  QString t = QString::fromUtf8(what).trimmed();
+  if (!t.isEmpty()) t[0] = t[0].toUpper();
+  if (!t.isEmpty() && !t.endsWith('.')) t += '.';
+  return t;
+}
+
 QString stepsText(int n) { return n == 1 ? tr("1 step") : tr("%1 steps").arg(n); }
 
 QString fixedText(double x, int decimals) {

@@ -12,6 +12,8 @@
 namespace scaffold::ui {
 
 QString outcomeText(core::Outcome o, bool stretch = false);  // "reached the finish" (a stretch: "reached the stretch's end"), "left the track", ...
+// An error's words as a status-bar sentence: capital first letter, full stop.
+QString sentenceText(const char* what);
 QString stepsText(int n);              // "1 step", "31 steps"
 QString takeoversText(int n);          // "1 take-over", "2 take-overs"
 QString courseText(const core::CourseId& c);  // "left turn region", "full track"

@@ -290,61 +290,6 @@ class RunPresenterTest : public QObject {
     QVERIFY(w.worldView()->scene().sel_poses.empty());
   }
 
-  // A take-over of a loaded suggestion's segment, kept: the run it corrects is shown again with
-  // its suggestions, to go on correcting it; the take-over is the history's newest line.
-  void aKeptTakeOverShowsItsRunAgain() {
-    ui::MainWindow w(sim::Teaching::open(ui::RecentFiles::examplePath().toStdString()), {});
-    activate(w);
-    const int run = w.teaching().history().latestPractice()->id;
-    w.presenter()->suggest();
-    QVERIFY(!w.presenter()->suggestions().empty());
-    QVERIFY(w.presenter()->useSuggestion(0));
-    w.action(ui::Command::DemonstrateHere)->trigger();
-    QVERIFY(w.commands()->demonstrating());
-    uitest::key(w.worldView(), Qt::Key_Up);
-    QTRY_VERIFY(w.teleop()->episode() && w.teleop()->episode()->trace().size() >= 5);
-    uitest::key(w.worldView(), Qt::Key_Escape);
-    QTRY_VERIFY(w.commands()->demoPending());
-    w.action(ui::Command::KeepDemo)->trigger();
-    w.waitIdle();
-    QTRY_VERIFY(!w.busy());
-    const core::RunRecord& kept = w.teaching().history().runs.back();
-    QCOMPARE(kept.stretch_run, run);
-    QCOMPARE(w.presenter()->shownRun()->id, run);
-    QVERIFY(!w.presenter()->suggestions().empty());
-    QVERIFY2(w.statusBar()->currentMessage().endsWith(QString("as run #%1. Run #%2 is shown again.").arg(kept.id).arg(run)),
-             qPrintable(w.statusBar()->currentMessage()));
-  }
-
-  // Discarded, or cancelled before its first key, a take-over leaves its run as it was: the
-  // suggestions listed and the segment selected.
-  void aDiscardedTakeOverLeavesItsRunAsItWas() {
-    ui::MainWindow w(sim::Teaching::open(ui::RecentFiles::examplePath().toStdString()), {});
-    activate(w);
-    w.presenter()->suggest();
-    const std::size_t listed = w.presenter()->suggestions().size();
-    QVERIFY(listed > 0 && w.presenter()->useSuggestion(0));
-    const auto segment = w.presenter()->selection();
-    for (const bool drive : {true, false}) {
-      w.action(ui::Command::DemonstrateHere)->trigger();
-      QVERIFY(w.commands()->demonstrating());
-      if (drive) {
-        uitest::key(w.worldView(), Qt::Key_Up);
-        QTRY_VERIFY(w.teleop()->episode() && w.teleop()->episode()->trace().size() >= 3);
-      }
-      uitest::key(w.worldView(), Qt::Key_Escape);
-      if (drive) {
-        QTRY_VERIFY(w.commands()->demoPending());
-        w.action(ui::Command::DiscardDemo)->trigger();
-      }
-      QTRY_VERIFY(!w.commands()->demonstrating());
-      QCOMPARE(w.presenter()->selection(), segment);
-      QCOMPARE(w.presenter()->suggestions().size(), listed);
-      QVERIFY2(w.statusBar()->currentMessage().contains("its segment is selected again"),
-               qPrintable(w.statusBar()->currentMessage()));
-    }
-  }
-
   void theSelectionMessageSaysWhatTheSegmentIsFor() {
     ui::MainWindow w(sim::Teaching::open(ui::RecentFiles::examplePath().toStdString()), {});
     activate(w);

@@ -1,6 +1,7 @@
 // The teaching commands through the window: a demonstration (from its first key to the bar's
 // Keep / Discard), the full track's question about an empty primitive, a stretch taken over
-// where the robot was, a live run taken over with T, and undo and redo of each.
+// where the robot was (kept, discarded), and undo and redo of each. Live practice runs:
+// teaching_commands_live_test.cpp.
 #include "ui/teaching_commands.h"
 
 #include <QCheckBox>
@@ -398,100 +399,59 @@ class TeachingCommandsTest : public QObject {
     VERIFY_SHOWN(w, kept);
   }
 
-  void aLivePracticeRunIsTakenOverRecordedAndUndone() {
-    ui::MainWindow w(uitest::taught(), {});
+  // A take-over of a loaded suggestion's segment, kept: the run it corrects is shown again with
+  // its suggestions, to go on correcting it; the take-over is the history's newest line.
+  void aKeptTakeOverShowsItsRunAgain() {
+    ui::MainWindow w(sim::Teaching::open(ui::RecentFiles::examplePath().toStdString()), {});
     activate(w);
-    w.setCourse(core::CourseId::region("straight"));
-    const sim::TeachingState before = w.teaching().state();
-    const int id = w.teaching().history().next_id;
-    QVERIFY(w.action(ui::Command::PractiseLive)->isEnabled());
-    w.action(ui::Command::PractiseLive)->trigger();
-    QVERIFY(w.commands()->practisingLive());
-    QVERIFY(w.worldView()->hasFocus());
-    QVERIFY(!w.action(ui::Command::Practice)->isEnabled());
-    QVERIFY(!w.action(ui::Command::PractiseLive)->isEnabled());
-    QVERIFY2(w.demoBar()->text().contains("T takes over"), qPrintable(w.demoBar()->text()));
-    QTRY_VERIFY(w.teleop()->episode()->trace().size() >= 15);
-    uitest::key(w.worldView(), Qt::Key_T);
-    QVERIFY2(w.statusBar()->currentMessage().startsWith("You have control"), qPrintable(w.statusBar()->currentMessage()));
-    QVERIFY2(w.demoBar()->text().contains("You are driving"), qPrintable(w.demoBar()->text()));
+    const int run = w.teaching().history().latestPractice()->id;
+    w.presenter()->suggest();
+    QVERIFY(!w.presenter()->suggestions().empty());
+    QVERIFY(w.presenter()->useSuggestion(0));
+    w.action(ui::Command::DemonstrateHere)->trigger();
+    QVERIFY(w.commands()->demonstrating());
     uitest::key(w.worldView(), Qt::Key_Up);
-    const std::size_t taken = w.teleop()->episode()->trace().size();
-    QTRY_VERIFY(w.teleop()->episode()->trace().size() >= taken + 12);
-    uitest::key(w.worldView(), Qt::Key_T);
-    QVERIFY2(w.statusBar()->currentMessage().startsWith("Handed back to the robot"), qPrintable(w.statusBar()->currentMessage()));
-    const std::size_t back = w.teleop()->episode()->trace().size();
-    QTRY_VERIFY(w.teleop()->episode()->trace().size() >= back + 5);
+    QTRY_VERIFY(w.teleop()->episode() && w.teleop()->episode()->trace().size() >= 5);
     uitest::key(w.worldView(), Qt::Key_Escape);
-    QTRY_VERIFY(!w.commands()->demonstrating());
+    QTRY_VERIFY(w.commands()->demoPending());
+    w.action(ui::Command::KeepDemo)->trigger();
     w.waitIdle();
     QTRY_VERIFY(!w.busy());
-
-    // Recorded as the latest practice run, shown, its driven steps as data.
-    const core::RunRecord* r = w.teaching().history().latestPractice();
-    QVERIFY(r);
-    QCOMPARE(r->id, id);
-    QVERIFY(r->outcome == core::Outcome::Aborted);
-    QCOMPARE(w.presenter()->shownRun(), r);
-    std::vector<std::size_t> driven;
-    for (std::size_t i = 0; i < r->trace.size(); ++i)
-      if (r->trace[i].mode == core::ActionMode::Intervention) driven.push_back(i);
-    QCOMPARE(driven.size(), back - taken);
-    QCOMPARE(driven.front(), taken);
-    const core::Dataset& straight = w.teaching().learner().dataset(1);
-    const core::Dataset& was = before.learner.dataset(1);
-    QCOMPARE(straight.size(), was.size() + driven.size());
-    for (std::size_t k = 0; k < driven.size(); ++k) {
-      const core::DataPoint& p = straight.points[was.size() + k];
-      QVERIFY(p.origin.kind == core::OriginKind::Intervention);
-      QCOMPARE(p.origin.run, id);
-      QVERIFY(p.z == r->trace[driven[k]].z);
-      QVERIFY(p.a == r->trace[driven[k]].a);
-    }
-    for (int j = 0; j < w.teaching().learner().datasetCount(); ++j)
-      if (j != 1) QVERIFY(w.teaching().learner().dataset(j) == before.learner.dataset(j));
-    QVERIFY2(w.statusBar()->currentMessage().contains("1 take-over"), qPrintable(w.statusBar()->currentMessage()));
-    QVERIFY(w.action(ui::Command::Undo)->isEnabled());
-
-    // Undone: the datasets and the history exactly as before the run.
-    w.undoStack().undo();
-    for (int j = 0; j < w.teaching().learner().datasetCount(); ++j)
-      QVERIFY(w.teaching().learner().dataset(j) == before.learner.dataset(j));
-    QVERIFY(w.teaching().history() == before.history);
-    w.undoStack().redo();
-    QCOMPARE(w.teaching().learner().dataset(1).size(), was.size() + driven.size());
-    QCOMPARE(w.teaching().history().runs.back().id, id);
-
-    // Credit over five robot steps and the first five the person drove adds the robot's five,
-    // and says why the others add nothing.
-    w.applyFeedback(core::FeedbackItem{static_cast<int>(taken) - 5, static_cast<int>(taken) + 4, true, -1, 0});
-    w.waitIdle();
-    QTRY_VERIFY(!w.busy());
-    QCOMPARE(w.teaching().learner().dataset(1).size(), was.size() + driven.size() + 5);
-    const QString said = w.statusBar()->currentMessage();
-    QVERIFY2(said.contains("5 points") && said.endsWith("; the 5 steps you drove are in the data already"), qPrintable(said));
+    const core::RunRecord& kept = w.teaching().history().runs.back();
+    QCOMPARE(kept.stretch_run, run);
+    QCOMPARE(w.presenter()->shownRun()->id, run);
+    QVERIFY(!w.presenter()->suggestions().empty());
+    QVERIFY2(w.statusBar()->currentMessage().endsWith(QString("as run #%1. Run #%2 is shown again.").arg(kept.id).arg(run)),
+             qPrintable(w.statusBar()->currentMessage()));
   }
 
-  void aLivePracticeRunNobodyTookOverAddsNoData() {
-    ui::MainWindow w(uitest::taught(), {});
+  // Discarded, or cancelled before its first key, a take-over leaves its run as it was: the
+  // suggestions listed and the segment selected.
+  void aDiscardedTakeOverLeavesItsRunAsItWas() {
+    ui::MainWindow w(sim::Teaching::open(ui::RecentFiles::examplePath().toStdString()), {});
     activate(w);
-    w.setCourse(core::CourseId::region("left"));
-    const sim::TeachingState before = w.teaching().state();
-    w.action(ui::Command::PractiseLive)->trigger();
-    QTRY_VERIFY(w.teleop()->episode()->trace().size() >= 10);
-    uitest::key(w.worldView(), Qt::Key_Right);  // the robot drives: not a take-over
-    QVERIFY2(w.statusBar()->currentMessage().contains("press T to take over"), qPrintable(w.statusBar()->currentMessage()));
-    uitest::key(w.worldView(), Qt::Key_Escape);
-    QTRY_VERIFY(!w.commands()->demonstrating());
-    QVERIFY(!w.busy());  // nothing to re-derive
-    for (int j = 0; j < w.teaching().learner().datasetCount(); ++j)
-      QVERIFY(w.teaching().learner().dataset(j) == before.learner.dataset(j));
-    const core::RunRecord& r = w.teaching().history().runs.back();
-    QVERIFY(r.kind == core::RunKind::Practice);
-    QVERIFY(std::all_of(r.trace.begin(), r.trace.end(), [](const auto& s) { return s.mode == core::ActionMode::Robot; }));
-    QCOMPARE(w.undoStack().count(), 1);
-    w.undoStack().undo();
-    QVERIFY(w.teaching().history() == before.history);
+    w.presenter()->suggest();
+    const std::size_t listed = w.presenter()->suggestions().size();
+    QVERIFY(listed > 0 && w.presenter()->useSuggestion(0));
+    const auto segment = w.presenter()->selection();
+    for (const bool drive : {true, false}) {
+      w.action(ui::Command::DemonstrateHere)->trigger();
+      QVERIFY(w.commands()->demonstrating());
+      if (drive) {
+        uitest::key(w.worldView(), Qt::Key_Up);
+        QTRY_VERIFY(w.teleop()->episode() && w.teleop()->episode()->trace().size() >= 3);
+      }
+      uitest::key(w.worldView(), Qt::Key_Escape);
+      if (drive) {
+        QTRY_VERIFY(w.commands()->demoPending());
+        w.action(ui::Command::DiscardDemo)->trigger();
+      }
+      QTRY_VERIFY(!w.commands()->demonstrating());
+      QCOMPARE(w.presenter()->selection(), segment);
+      QCOMPARE(w.presenter()->suggestions().size(), listed);
+      QVERIFY2(w.statusBar()->currentMessage().contains("its segment is selected again"),
+               qPrintable(w.statusBar()->currentMessage()));
+    }
   }
 };
 

@@ -1,0 +1,129 @@
+// TeachingCommands' live practice run: the policy drives in real time, the person may take
+// over with T; the run is recorded when it ends, the steps the person drove as data.
+#include <QMessageBox>
+#include <numeric>
+
+#include "sim/episode.h"
+#include "ui/demo_bar.h"
+#include "ui/run_presenter.h"
+#include "ui/teaching_commands.h"
+#include "ui/teaching_toolbar.h"
+#include "ui/teleop_loop.h"
+#include "ui/wording.h"
+
+namespace scaffold::ui {
+
+void TeachingCommands::practiseLive() {
+  if (busy()) return;
+  if (demonstrating()) return emit message(finishFirst(), 4000);
+  const core::CourseId c = p_.toolbar->course();
+  if (!confirmCourse(c)) return;
+  core::PolicyId policy = core::PolicyId::scaffold();
+  try {
+    policy = t_->policyFor(c);
+    if (!t_->learner().hasData(policy))
+      throw std::runtime_error(policy.isScaffold() ? "no dataset has data yet: demonstrate the primitives first"
+                                                   : "the " + t_->learner().policyName(policy) +
+                                                         " primitive has no data yet: demonstrate it first");
+  } catch (const std::exception& e) {
+    return emit message(sentenceText(e.what()), 8000);
+  }
+  take_over_.clear();
+  stretch_ = {};
+  p_.teleop->startPractice(t_->arena(), t_->learner(), policy, c, t_->nextSeed(core::RunKind::Practice));
+  p_.shown->beginDemo(c, true);
+  p_.shown->demoStepped(*p_.teleop->episode());  // the robot at its start, before the first step
+  demoProgress();
+  emit demoChanged();
+}
+
+// The bar's readout of a live practice run: who drives, the keys, the commanded speeds.
+void TeachingCommands::liveProgress() {
+  const sim::Episode& e = *p_.teleop->episode();
+  const sim::LivePractice& live = *p_.teleop->livePractice();
+  const core::Act& a = live.lastCommand();
+  const QString where = courseText(p_.teleop->course());
+  const QString speeds = tr("v %1 m/s, ω %2 rad/s · t %3 s").arg(a[0], 0, 'f', 2).arg(a[1], 0, 'f', 2).arg(e.time(), 0, 'f', 1);
+  if (live.personDriving()) {
+    const core::Act& target = live.teleop().target();
+    return p_.demo_bar->showDriving(tr("You are driving (take-over %1): ↑/↓ speed ±0.1 m/s, ←/→ turn ±0.25 rad/s, T hands "
+                                       "back to the robot, Esc ends.   target v %2 m/s, ω %3 rad/s · t %4 s")
+                                        .arg(live.takeovers())
+                                        .arg(target[0], 0, 'f', 2)
+                                        .arg(target[1], 0, 'f', 2)
+                                        .arg(e.time(), 0, 'f', 1));
+  }
+  const core::PolicyId p = p_.teleop->policy();
+  const QString who = p.isScaffold() ? tr("scaffolded") : QString::fromStdString(t_->learner().policyName(p));
+  p_.demo_bar->showDriving(tr("Live practice on the %1: the %2 policy drives. T takes over (the arrow keys then steer "
+                              "from its speed), Esc ends.   %3")
+                               .arg(where, who, speeds));
+}
+
+void TeachingCommands::controlChanged(bool person) {
+  const sim::LivePractice& live = *p_.teleop->livePractice();
+  const int step = p_.teleop->episode()->stepIndex();
+  if (person) {
+    const core::Act& a = live.teleop().target();
+    return emit message(tr("You have control (take-over %1, at step %2): driving on at v %3 m/s, ω %4 rad/s. T hands back.")
+                            .arg(live.takeovers())
+                            .arg(step)
+                            .arg(a[0], 0, 'f', 2)
+                            .arg(a[1], 0, 'f', 2),
+                        0);
+  }
+  emit message(tr("Handed back to the robot at step %1 (%2 driven by you so far).").arg(step).arg(stepsText(live.interventionSteps())),
+               5000);
+}
+
+void TeachingCommands::finishLive() {
+  const int shown_before = p_.shown->lastShown();
+  p_.shown->demoEnded();
+  p_.demo_bar->dismiss();
+  if (p_.teleop->episode()->trace().empty()) {
+    // Ended before the first step: no run.
+    p_.teleop->discard();
+    p_.shown->endDemo(nullptr);
+    emit demoChanged();
+    return emit message(tr("Live practice run cancelled before it started."), 4000);
+  }
+  const core::PolicyId policy = p_.teleop->policy();
+  const core::CourseId c = p_.teleop->course();
+  const std::uint64_t seed = p_.teleop->seed();
+  const int phase_before = t_->history().phase;
+  sim::TeachingState before = t_->state();
+  core::RouteCounts added;
+  const core::RunRecord* r = nullptr;
+  try {
+    r = &t_->recordPractice(policy, c, seed, p_.teleop->take(), &added);
+  } catch (const std::exception& e) {
+    t_->restore(std::move(before));
+    p_.shown->endDemo(nullptr);
+    emit demoChanged();
+    QMessageBox::warning(p_.window, tr("Live practice run"), QString::fromStdString(e.what()));
+    return;
+  }
+  p_.shown->endDemo(r);
+  emit demoChanged();
+  const sim::TakeoverCount n = sim::countTakeovers(r->trace);
+  const std::size_t points = std::accumulate(added.begin(), added.end(), std::size_t{0});
+  QString text = tr("Live practice run #%1 %2 (%3% of the course at %4 m/s)")
+                     .arg(r->id)
+                     .arg(outcomeText(r->outcome))
+                     .arg(r->completion, 0, 'f', 0)
+                     .arg(r->speed_mean, 0, 'f', 2);
+  if (n.takeovers > 0)
+    text += tr(", %1, %2 driven by you: %3 points added.").arg(takeoversText(n.takeovers), stepsText(n.steps)).arg(points);
+  else
+    text += ".";
+  text += tr(" Select a segment to give feedback, or ask for suggestions (Ctrl+T).");
+  if (phase_before == 1 && t_->history().phase == 2)
+    text = tr("Now phase 2: full-track feedback goes to each primitive or its feedback dataset. ") + text;
+  if (points == 0) {
+    done(tr("Live practice run"), std::move(before), shown_before, r->id);
+    return emit message(text, 0);
+  }
+  rederive(tr("Live practice run"), std::move(before), shown_before, r->id, [text] { return text; });
+}
+
+}  // namespace scaffold::ui
