@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ui/drive_keys.h"
 #include "ui/osmesa_render.h"
 
 namespace scaffold::ui {
@@ -395,21 +396,11 @@ void WorldView::zoomBy(double factor) { zoomAt(QPointF(width() / 2.0, height() /
 void WorldView::wheelEvent(QWheelEvent* e) { zoomAt(e->position(), std::pow(1.0015, e->angleDelta().y())); }
 
 void WorldView::keyPressEvent(QKeyEvent* e) {
-  switch (e->key()) {
-    case Qt::Key_Up:
-    case Qt::Key_Down:
-    case Qt::Key_Left:
-    case Qt::Key_Right:
-    case Qt::Key_Space:
-    case Qt::Key_Escape:
-    case Qt::Key_T:  // live practice: take over / hand back
-      // One static step per press, as in the paper: a held key's repeats are not presses.
-      if (!e->isAutoRepeat()) emit teleopKey(e->key());
-      e->accept();
-      return;
-    default:
-      QWidget::keyPressEvent(e);
-  }
+  // The arrows, Space, Esc and T (live practice: take over / hand back). One static step per
+  // press, as in the paper: a held key's repeats are not presses.
+  if (!DriveKeys::isDrivingKey(e->key())) return QWidget::keyPressEvent(e);
+  if (!e->isAutoRepeat()) emit teleopKey(e->key());
+  e->accept();
 }
 
 }  // namespace scaffold::ui

@@ -26,10 +26,7 @@ class DriveKeysTest : public QObject {
   void theArrowsDriveWhereverTheFocusIs() {
     ui::MainWindow w(uitest::taught(), {});
     uitest::activate(w);
-    w.setCourse(core::CourseId::region("straight"));
-    w.practice();
-    w.waitIdle();
-    QTRY_VERIFY(!w.busy());
+    QVERIFY(uitest::practiseOn(w, core::CourseId::region("straight")));
     auto* list = w.findChild<QListWidget*>("HistoryList");
     QVERIFY(list && list->count() >= 2);
     // Not driving: the list keeps its arrows.
@@ -75,10 +72,7 @@ class DriveKeysTest : public QObject {
   void theHistoryWaitsWhileDriving() {
     ui::MainWindow w(uitest::taught(), {});
     uitest::activate(w);
-    w.setCourse(core::CourseId::region("straight"));
-    w.practice();
-    w.waitIdle();
-    QTRY_VERIFY(!w.busy());
+    QVERIFY(uitest::practiseOn(w, core::CourseId::region("straight")));
     const int shown = w.presenter()->lastShown();
     auto* list = w.findChild<QListWidget*>("HistoryList");
     w.action(ui::Command::Demonstrate)->trigger();

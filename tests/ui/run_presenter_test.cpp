@@ -262,18 +262,12 @@ class RunPresenterTest : public QObject {
     QVERIFY(w.feedbackDock()->applyEnabled());
   }
 
-  // Selecting a segment says what it is for on the run shown: a correction on the latest
-  // practice run, a take-over on an older run with its full trace, nothing on a run that keeps
-  // only its path.
   // Played back from the start (Home), the path is drawn up to the playback's step, and the
   // selected segment stays in sight: its band is the run's own steps.
   void theSelectionStaysInSightAfterHome() {
     ui::MainWindow w(uitest::taught(), {});
     uitest::activate(w);
-    w.setCourse(core::CourseId::region("straight"));
-    w.practice();
-    w.waitIdle();
-    QTRY_VERIFY(!w.busy());
+    QVERIFY(uitest::practiseOn(w, core::CourseId::region("straight")));
     const core::RunRecord* r = w.presenter()->shownRun();
     QVERIFY(r && r->trace.size() > 60);
     w.presenter()->select(40, 59);
@@ -290,6 +284,9 @@ class RunPresenterTest : public QObject {
     QVERIFY(w.worldView()->scene().sel_poses.empty());
   }
 
+  // Selecting a segment says what it is for on the run shown: a correction on the latest
+  // practice run, a take-over on an older run with its full trace, nothing on a run that keeps
+  // only its path.
   void theSelectionMessageSaysWhatTheSegmentIsFor() {
     ui::MainWindow w(sim::Teaching::open(ui::RecentFiles::examplePath().toStdString()), {});
     activate(w);

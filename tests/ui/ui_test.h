@@ -39,6 +39,8 @@ void answerDialog(std::function<bool(QWidget*)> answer, int ms = 200);
 void showAt(scaffold::ui::MainWindow& win, int w, int h);
 // Shows the window and waits until it is exposed and active (keys reach it).
 void activate(scaffold::ui::MainWindow& w);
+// A practice run on course c, waited for (its policies re-derived): true once the window is idle.
+bool practiseOn(scaffold::ui::MainWindow& w, const scaffold::core::CourseId& c);
 // Sends a key press (auto_repeat: as a held key's repeat) and its release to `w`.
 void key(QWidget* w, int qt_key, bool auto_repeat = false);
 

@@ -59,6 +59,13 @@ void activate(scaffold::ui::MainWindow& w) {
   QVERIFY(QTest::qWaitForWindowActive(&w));
 }
 
+bool practiseOn(scaffold::ui::MainWindow& w, const scaffold::core::CourseId& c) {
+  w.setCourse(c);
+  w.practice();
+  w.waitIdle();
+  return QTest::qWaitFor([&w] { return !w.busy(); }, 5000);
+}
+
 void key(QWidget* w, int k, bool auto_repeat) {
   QKeyEvent press(QEvent::KeyPress, k, Qt::NoModifier, QString(), auto_repeat);
   QApplication::sendEvent(w, &press);
