@@ -25,6 +25,25 @@ QString toolTipOf(QComboBox* box, int data) { return box->itemData(box->findData
 class FeedbackDockTest : public QObject {
   Q_OBJECT
  private slots:
+  // In the dock of a 900x600 window (about 245 x 265 px), Suggest feedback is in sight at the
+  // first start, unscrolled: it was below the fold, under the palette's guiding texts.
+  void suggestFeedbackIsInSightInAShortDock() {
+    QAction suggest("Suggest", nullptr);
+    ui::FeedbackDock dock(&suggest);
+    dock.showNoSelection({});
+    dock.resize(245, 265);
+    dock.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&dock));
+    QApplication::processEvents();
+    auto* scroll = dock.findChild<QScrollArea*>();
+    auto* ask = dock.findChild<QPushButton*>("SuggestButton");
+    QVERIFY(scroll && ask);
+    QCOMPARE(scroll->verticalScrollBar()->value(), 0);
+    const QRect at(ask->mapTo(scroll->viewport(), QPoint(0, 0)), ask->size());
+    QVERIFY2(scroll->viewport()->rect().contains(at),
+             qPrintable(QString("button at %1..%2 of %3").arg(at.top()).arg(at.bottom()).arg(scroll->viewport()->height())));
+  }
+
   void startsWithNoCorrectionChosen() {
     QAction suggest("Suggest", nullptr);
     ui::FeedbackDock dock(&suggest);
