@@ -182,7 +182,8 @@ void WorldView::frameSelection() {
   if (seen && !small) return;
   const double m = 2 * kFitMarginPx;
   const double fit = std::min((view_.width - m) / std::max(x1 - x0, 1e-3), (view_.height - m) / std::max(y1 - y0, 1e-3));
-  view_.scale = std::min({small ? std::max(view_.scale, std::min(spanScale(b, kSelectionSpanM), kSelectionPxPerM * devicePixelRatio())) : view_.scale, fit, 2000.0});
+  const double closer = std::min(spanScale(b, kSelectionSpanM), kSelectionPxPerM * devicePixelRatio());
+  view_.scale = std::min({small ? std::max(view_.scale, closer) : view_.scale, fit, 2000.0});
   view_.cx = (x0 + x1) / 2, view_.cy = (y0 + y1) / 2;
   user_moved_ = framed_ = true;  // a view chosen for this segment: a resize keeps it
   redraw();
