@@ -131,10 +131,12 @@ void RunPresenter::show(const core::RunRecord* r, std::optional<int> step) {
   // A region's practice run, short in the whole-track view of a small window, is zoomed in on,
   // so that a segment can be dragged along it. Not a full-track run: one that left the track
   // early was framed into a corner of the view with the robot's camera cut off, and the track
-  // it had yet to drive out of sight. Not a demonstration: it takes no feedback, and after one
-  // is kept the view goes back to where it was.
+  // it had yet to drive out of sight. Not a demonstration of a course: it takes no feedback,
+  // and after one is kept the view goes back to where it was; but a take-over's stretch, a
+  // metre or two, is zoomed in on (it was drawn under the robot's disc).
   if (other) w_.view->bringPathIntoSight();
-  if (other && r->kind == core::RunKind::Practice && !r->course.isFull()) w_.view->framePathIfSmall();
+  const bool stretch = r->kind == core::RunKind::Demo && r->stretch_run >= 0;
+  if (other && ((r->kind == core::RunKind::Practice && !r->course.isFull()) || stretch)) w_.view->framePathIfSmall();
   updatePreview();
   updateSuggestions();
 }

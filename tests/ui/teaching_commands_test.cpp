@@ -423,6 +423,13 @@ class TeachingCommandsTest : public QObject {
     QVERIFY(!w.presenter()->suggestions().empty());
     QVERIFY2(w.statusBar()->currentMessage().endsWith(QString("as run #%1. Run #%2 is shown again.").arg(kept.id).arg(run)),
              qPrintable(w.statusBar()->currentMessage()));
+    // Chosen in the history later, the take-over's short stretch is zoomed in on, whole in sight.
+    w.worldView()->fitView();
+    w.presenter()->show(&kept);
+    const ui::ViewTransform& v = w.worldView()->transform();
+    QVERIFY2(v.scale >= (std::min(v.width, v.height) - 2 * ui::kFitMarginPx) / ui::WorldView::kReviewSpanM - 1e-9,
+             qPrintable(QString::number(v.scale)));
+    for (const auto& s : kept.trace) QVERIFY(w.worldView()->inSight(s.x, s.y));
   }
 
   // Discarded, or cancelled before its first key, a take-over leaves its run as it was: the
