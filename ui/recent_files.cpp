@@ -2,6 +2,7 @@
 
 #include <QDir>
 #include <QFileInfo>
+#include <QLockFile>
 #include <QMenu>
 #include <QSettings>
 #include <QStandardPaths>
@@ -12,10 +13,28 @@ namespace scaffold::ui {
 
 RecentFiles::RecentFiles(QMenu* menu, QObject* parent) : QObject(parent), menu_(menu) { rebuild(); }
 
-QString RecentFiles::recoveryPath() {
-  const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
+QString RecentFiles::claimRecoverySlot(const QString& dir, std::unique_ptr<QLockFile>& held) {
   QDir().mkpath(dir);
-  return dir + "/recovery.json";
+  for (int n = 0; n < 16; ++n) {
+    const QString file = dir + (n == 0 ? QString("/recovery.json") : QString("/recovery-%1.json").arg(n));
+    auto lock = std::make_unique<QLockFile>(file + ".lock");
+    lock->setStaleLockTime(0);  // a lock is stale only when its process is gone, however old
+    if (lock->tryLock(0)) {
+      held = std::move(lock);
+      return file;
+    }
+  }
+  held.reset();  // sixteen windows open: the last slot, unlocked
+  return dir + "/recovery-15.json";
+}
+
+QString RecentFiles::recoveryPath() {
+  static std::unique_ptr<QLockFile> held;
+  static QString path;
+  // Claimed again if the folder changed (the tests' QStandardPaths test mode).
+  const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
+  if (path.isEmpty() || QFileInfo(path).absolutePath() != QDir(dir).absolutePath()) path = claimRecoverySlot(dir, held);
+  return path;
 }
 
 QString RecentFiles::examplePath() {
