@@ -287,9 +287,15 @@ void MainWindow::connectCommands() {
     updateSupportMap();
   });
   on(Command::Shortcuts, [this] { showShortcuts(); });
+  // Beside the window, not modal: a person follows it while teaching. One at a time.
   on(Command::UserGuide, [this] {
-    UserGuide guide(this);
-    guide.exec();
+    auto* guide = findChild<UserGuide*>();
+    if (!guide) {
+      guide = new UserGuide(this);
+      guide->setAttribute(Qt::WA_DeleteOnClose);
+    }
+    guide->show();
+    guide->raise();
   });
   // Undo and redo say what they did (the stack has already moved when these run).
   on(Command::Undo, [this] {

@@ -1,6 +1,7 @@
 #include "ui/user_guide.h"
 
 #include <QDialogButtonBox>
+#include <QPushButton>
 #include <QFileInfo>
 #include <QScreen>
 #include <QTextBlock>
@@ -41,6 +42,13 @@ UserGuide::UserGuide(QWidget* parent) : QDialog(parent) {
   }
   auto* ok = new QDialogButtonBox(QDialogButtonBox::Close, this);
   connect(ok, &QDialogButtonBox::rejected, this, &QDialog::reject);
+  // Back from a linked document (workstation.md) to the guide.
+  QPushButton* back = ok->addButton(tr("Back"), QDialogButtonBox::ActionRole);
+  back->setObjectName("GuideBack");
+  back->setEnabled(false);
+  connect(text_, &QTextBrowser::backwardAvailable, back, &QPushButton::setEnabled);
+  connect(back, &QPushButton::clicked, text_, &QTextBrowser::backward);
+  connect(text_, &QTextBrowser::sourceChanged, this, [this] { QTimer::singleShot(0, this, [this] { fitImages(); }); });
   l->addWidget(text_);
   l->addWidget(ok);
   const QRect screen = parent && parent->screen() ? parent->screen()->availableGeometry() : QRect(0, 0, 900, 600);

@@ -5,6 +5,7 @@
 #include <QFile>
 #include <QImage>
 #include <QMenuBar>
+#include <QPushButton>
 #include <QRegularExpression>
 #include <QScrollBar>
 #include <QTextBlock>
@@ -37,6 +38,14 @@ class UserGuideTest : public QObject {
       QVERIFY2(r.isValid() && !r.value<QImage>().isNull(), qPrintable(name));
     }
     QVERIFY(images >= 3);
+    // A link to another document opens it in the guide; Back returns.
+    auto* back = guide.findChild<QPushButton*>("GuideBack");
+    QVERIFY(back && !back->isEnabled());
+    guide.browser()->setSource(QUrl("workstation.md"), QTextDocument::MarkdownResource);
+    QVERIFY(guide.browser()->toPlainText().contains("Take over here"));
+    QVERIFY(back->isEnabled());
+    back->click();
+    QVERIFY(guide.browser()->toPlainText().contains("Practise live: taking over"));
     // Shown at 820 px, no screenshot is wider than the view: nothing scrolls sideways.
     guide.show();
     QVERIFY(QTest::qWaitForWindowExposed(&guide));
@@ -59,15 +68,19 @@ class UserGuideTest : public QObject {
     for (QAction* m : w.menuBar()->actions())
       if (m->text().remove('&') == "Help" && m->menu()) in_help = m->menu()->actions().contains(a);
     QVERIFY(in_help);
-    // Triggered, the guide opens (a modal dialog), and closes.
-    bool shown = false;
-    uitest::answerDialog([&shown](QWidget* top) {
-      auto* g = qobject_cast<ui::UserGuide*>(top);
-      if (g) shown = !g->browser()->toPlainText().isEmpty(), g->reject();
-      return g != nullptr;
-    }, 2000);
+    // Triggered, the guide opens beside the window, not modal: the window still takes keys and
+    // clicks, so a person follows it while teaching. Triggered again, the same one comes up.
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
     a->trigger();
-    QVERIFY(shown);
+    auto* guide = w.findChild<ui::UserGuide*>();
+    QVERIFY(guide && guide->isVisible() && !guide->isModal());
+    QVERIFY(!guide->browser()->toPlainText().isEmpty());
+    QVERIFY(QApplication::activeModalWidget() == nullptr);
+    a->trigger();
+    QCOMPARE(w.findChildren<ui::UserGuide*>().size(), 1);
+    guide->close();
+    QTRY_VERIFY(w.findChildren<ui::UserGuide*>().isEmpty());
   }
 };
 
