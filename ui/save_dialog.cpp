@@ -4,6 +4,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QSettings>
+#include <QStandardPaths>
 
 namespace scaffold::ui {
 
@@ -23,9 +24,15 @@ QString lastFolder() {
   return !folder.isEmpty() && QFileInfo(folder).isDir() ? folder : QString();
 }
 
+QString startFolder() {
+  if (const QString last = lastFolder(); !last.isEmpty()) return last;
+  const QString documents = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
+  return !documents.isEmpty() && QFileInfo(documents).isDir() ? documents : QDir::homePath();
+}
+
 QString askSaveFileName(QWidget* parent, const QString& title, const QString& start, const QString& filter,
                         const QString& suffix) {
-  const QString folder = lastFolder();
+  const QString folder = startFolder();
   const bool bare = !start.contains('/');  // a name, or nothing
   QFileDialog dialog(parent, title, bare && !folder.isEmpty() ? QDir(folder).filePath(start) : start, filter);
   dialog.setObjectName("SaveDialog");
@@ -36,7 +43,7 @@ QString askSaveFileName(QWidget* parent, const QString& title, const QString& st
 }
 
 QString askOpenFileName(QWidget* parent, const QString& title, const QString& filter) {
-  QFileDialog dialog(parent, title, lastFolder(), filter);
+  QFileDialog dialog(parent, title, startFolder(), filter);
   dialog.setObjectName("OpenDialog");
   dialog.setAcceptMode(QFileDialog::AcceptOpen);
   dialog.setFileMode(QFileDialog::ExistingFile);

@@ -6,6 +6,7 @@
 #include <QFile>
 #include <QFileDialog>
 #include <QLineEdit>
+#include <QStandardPaths>
 #include <QTemporaryDir>
 
 #include "ui_test.h"
@@ -39,6 +40,25 @@ class SaveDialogTest : public QObject {
     typeAndAccept("run3.avi");
     QCOMPARE(scaffold::ui::askSaveFileName(nullptr, "Export video", dir.path(), "Videos (*.mp4 *.avi)", "mp4"),
              QDir(dir.path()).filePath("run3.avi"));
+  }
+
+  // Before any file was chosen, a question starts in the Documents folder (or home), not in the
+  // working directory (the source tree under `make run`).
+  void theFirstQuestionStartsInDocuments() {
+    QVERIFY(scaffold::ui::lastFolder().isEmpty());
+    const QString documents = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
+    const QString expected = QFileInfo(documents).isDir() ? documents : QDir::homePath();
+    QCOMPARE(scaffold::ui::startFolder(), expected);
+    QString started;
+    uitest::answerDialog([&started](QWidget* w) {
+      auto* d = qobject_cast<QFileDialog*>(w);
+      if (!d) return false;
+      started = d->directory().absolutePath();
+      QMetaObject::invokeMethod(d, "reject", Qt::QueuedConnection);
+      return true;
+    });
+    QCOMPARE(scaffold::ui::askSaveFileName(nullptr, "Save session as", "session.json", "Sessions (*.json)", "json"), QString());
+    QCOMPARE(started, QDir(expected).absolutePath());
   }
 
   // The next question starts where the last one chose a file: a save of a bare name and an
