@@ -3,6 +3,8 @@
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPainterPath>
+#include <algorithm>
+#include <cmath>
 
 namespace scaffold::ui {
 
@@ -51,13 +53,23 @@ void SpeedPlot::mouseMoveEvent(QMouseEvent* e) {
   if (anchor_ >= 0 && k >= 0 && (e->buttons() & Qt::LeftButton)) emit rangeSelected(std::min(anchor_, k), std::max(anchor_, k));
 }
 
+// The ω scale: ±1, ±2 or ±5 rad/s, the smallest that holds the run and its preview. At a
+// fixed ±5 a 0.25 rad/s correction's dashed line moved a few pixels from the run's.
+double SpeedPlot::omegaScale() const {
+  double m = 0;
+  for (const auto* s : {&w_, &pw_})
+    for (double w : *s) m = std::max(m, std::abs(w));
+  for (double scale : {1.0, 2.0}) if (m <= scale) return scale;
+  return 5.0;
+}
+
 void SpeedPlot::paintEvent(QPaintEvent*) {
   QPainter p(this);
   p.fillRect(rect(), QColor(252, 252, 250));
   const QRectF r = plotRect();
   const int n = static_cast<int>(v_.size());
   // Two scales over the same height: v's on the left in its curve's colour, ω's on the right in
-  // its own (v from 0 at the bottom to 3.5 m/s at the top; ω from -5 to +5 rad/s, 0 mid-height).
+  // its own (v from 0 at the bottom to 3.5 m/s at the top; ω within ±1, ±2 or ±5 rad/s (omegaScale), 0 mid-height).
   const QRectF left(0, 0, kMarginPx - 3, height()), right(r.right() + 3, 0, kMarginPx - 3, height());
   auto label = [&](const QRectF& side, double y, const QString& t, Qt::Alignment a) {
     p.drawText(QRectF(side.left(), y - 8, side.width(), 16), a | Qt::AlignVCenter, t);
@@ -66,10 +78,11 @@ void SpeedPlot::paintEvent(QPaintEvent*) {
   label(left, r.top() + 4, "3.5", Qt::AlignRight);
   label(left, r.center().y(), "v", Qt::AlignRight);
   label(left, r.bottom() - 4, "0", Qt::AlignRight);
+  const double wmax = omegaScale();
   p.setPen(omegaColour());
-  label(right, r.top() + 4, "+5", Qt::AlignLeft);
+  label(right, r.top() + 4, QString("+%1").arg(wmax), Qt::AlignLeft);
   label(right, r.center().y(), "ω 0", Qt::AlignLeft);
-  label(right, r.bottom() - 4, "−5", Qt::AlignLeft);
+  label(right, r.bottom() - 4, QString("−%1").arg(wmax), Qt::AlignLeft);
   p.setPen(QColor(120, 120, 120));
   if (n < 2) {
     p.drawText(r, Qt::AlignCenter, empty_text_);
@@ -77,7 +90,7 @@ void SpeedPlot::paintEvent(QPaintEvent*) {
   }
   auto X = [&](double i) { return r.left() + r.width() * i / (n - 1); };
   auto Yv = [&](double v) { return r.bottom() - r.height() * std::clamp(v / 3.5, 0.0, 1.0); };
-  auto Yw = [&](double w) { return r.center().y() - r.height() / 2 * std::clamp(w / 5.0, -1.0, 1.0); };
+  auto Yw = [&](double w) { return r.center().y() - r.height() / 2 * std::clamp(w / wmax, -1.0, 1.0); };
   if (sel0_ >= 0 && sel1_ >= sel0_) p.fillRect(QRectF(X(sel0_), r.top(), std::max(2.0, X(sel1_) - X(sel0_)), r.height()), QColor(40, 100, 255, 40));
   p.setPen(QColor(220, 220, 220));
   p.drawLine(QPointF(r.left(), Yw(0)), QPointF(r.right(), Yw(0)));

@@ -26,6 +26,7 @@ class SpeedPlot : public QWidget {
   static QColor vColour();
   static QColor omegaColour();
   static constexpr int kMarginPx = 30;
+  double omegaScale() const;  // rad/s at the plot's top (and, negative, its bottom)
 
  signals:
   // A drag along the plot (the timeline) selects the steps it covers.

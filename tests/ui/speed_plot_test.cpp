@@ -42,6 +42,22 @@ class SpeedPlotTest : public QObject {
     QCOMPARE(pixelsNear(img, ui::SpeedPlot::vColour(), right + 1, plot.width()), 0);
   }
 
+  // The ω scale is the smallest of ±1, ±2, ±5 rad/s that holds the run and its preview, so a
+  // 0.25 rad/s correction's dashed line stands apart from the run's.
+  void theOmegaScaleFitsTheRun() {
+    ui::SpeedPlot plot;
+    QCOMPARE(plot.omegaScale(), 1.0);
+    plot.setSeries(std::vector<double>(100, 1.0), std::vector<double>(100, -0.6));
+    QCOMPARE(plot.omegaScale(), 1.0);
+    plot.setPreview(10, std::vector<double>(20, 1.0), std::vector<double>(20, -1.5));
+    QCOMPARE(plot.omegaScale(), 2.0);
+    plot.setPreview(-1, {}, {});
+    plot.setSeries(std::vector<double>(100, 1.0), std::vector<double>(100, 3.0));
+    QCOMPARE(plot.omegaScale(), 5.0);
+    plot.append(1.0, -7.0);  // beyond the robot's limit: clamped at the edge
+    QCOMPARE(plot.omegaScale(), 5.0);
+  }
+
   // The playback's plot of an older run that keeps only its path: no curves (its speeds are
   // not in the session; drawn, they read as zero), and a line that says why.
   void aPathOnlyRunHasNoCurvesAndSaysWhy() {
