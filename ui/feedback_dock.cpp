@@ -107,6 +107,7 @@ FeedbackDock::FeedbackDock(QAction* suggest, QWidget* parent) : QDockWidget(tr("
   param_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
   op_->view()->installEventFilter(this);  // Return in an open list: eventFilter
   param_->view()->installEventFilter(this);
+  op_->view()->setItemDelegate(new PurposeDelegate(op_->view()));
   param_->view()->setItemDelegate(new PurposeDelegate(param_->view()));
   param_->setMinimumContentsLength(8);
   auto* form = new QFormLayout;
@@ -200,6 +201,9 @@ void FeedbackDock::setAmounts(const core::OperatorAmounts& a) {
   for (const auto& o : core::operatorTable()) {
     op_->addItem(QString("%1  %2").arg(o.id).arg(operatorName(o.id)), o.id);
     op_->setItemData(op_->count() - 1, operatorToolTip(o.id, amounts_), Qt::ToolTipRole);
+    // The open list says what each offers ("7  adjust turn, fractional — a wider or a tighter
+    // turn"): the paper's names alone had a newcomer reading every tooltip.
+    op_->setItemData(op_->count() - 1, operatorPurpose(o.id), kPurposeRole);
   }
   op_->setCurrentIndex(std::max(0, op_->findData(keep)));
   // The open list shows whole names even when the box itself is narrower.

@@ -4,6 +4,7 @@
 #include <QRegularExpression>
 #include <QStringList>
 #include <algorithm>
+#include <iterator>
 #include <map>
 #include <utility>
 
@@ -38,6 +39,22 @@ QString purpose(int op, const std::string& param) {
   };
   const auto it = words.find({op, param});
   return it == words.end() ? QString() : tr(it->second);
+}
+
+// What each operator offers, its parameters' purposes in short, in the parameters' order.
+const char* operatorWords(int op) {
+  static const char* const words[] = {
+      "steer right or left",
+      "slower or faster",
+      "turn less or more, or not at all",
+      "slower or faster, or stop",
+      "turn less or more, growing along the segment",
+      "slow down or speed up along the segment",
+      "slower or faster on the same curve",
+      "a wider or a tighter turn",
+      "widen or tighten the turn along the segment",
+  };
+  return op >= 0 && op < static_cast<int>(std::size(words)) ? words[op] : "";
 }
 }  // namespace
 
@@ -113,6 +130,8 @@ QString datasetText(const core::Learner& l, int j) {
 }
 
 QString operatorName(int op) { return QString::fromStdString(core::operatorTable().at(static_cast<std::size_t>(op)).name); }
+
+QString operatorPurpose(int op) { return tr(operatorWords(op)); }
 
 QString parameterText(int op, int param, const core::OperatorAmounts& amounts) {
   const std::string& name = core::operatorTable().at(static_cast<std::size_t>(op)).params.at(static_cast<std::size_t>(param));

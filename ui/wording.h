@@ -35,6 +35,8 @@ QString fixedText(double x, int decimals);
 // "Adjust turn, fractional" (the paper's name) and its key: "(rot)" rotational speed ω,
 // "(tr)" translational speed v.
 QString operatorName(int op);
+// What the operator offers in plain words: "a wider or a tighter turn"; "" for an unknown one.
+QString operatorPurpose(int op);
 // "tighten: ω × 1.25, v × 0.75 — a tighter turn, and slower"
 QString parameterText(int op, int param, const core::OperatorAmounts& amounts);
 // The tooltip of an operator: its name, the key of (rot)/(tr), and every parameter's text.

@@ -79,7 +79,12 @@ class FeedbackDockTest : public QObject {
       QVERIFY(row >= 0);
       QVERIFY(ops->itemText(row).contains(QString::fromStdString(o.name)));  // the paper's name
       QCOMPARE(toolTipOf(ops, o.id), ui::operatorToolTip(o.id, {}));
+      QVERIFY(!ops->itemData(row, ui::FeedbackDock::kPurposeRole).toString().isEmpty());  // plain words
     }
+    // The open list of corrections says what each offers, the box keeps the paper's name.
+    QCOMPARE(ops->itemData(ops->findData(7), ui::FeedbackDock::kPurposeRole).toString(), QString("a wider or a tighter turn"));
+    QCOMPARE(ops->itemData(ops->findData(0), ui::FeedbackDock::kPurposeRole).toString(), QString("steer right or left"));
+    QCOMPARE(ui::operatorPurpose(9), QString());
     QVERIFY(toolTipOf(ops, 7).contains("tighten: ω × 1.25, v × 0.75 — a tighter turn, and slower"));
     QVERIFY(dock.setOperator(7, "tighten"));
     // The open list says what each parameter asks, in plain words; the box keeps the name.
