@@ -28,6 +28,7 @@ namespace scaffold::ui {
 
 namespace {
 const QColor kMeanSpeedColour(32, 159, 223), kMaxSpeedColour(153, 202, 83);  // the charts' theme's first two
+constexpr int kChartMinWidthPx = 260;
 
 QChartView* makeChart(const QString& title, QWidget* parent) {
   auto* chart = new QChart();
@@ -38,7 +39,7 @@ QChartView* makeChart(const QString& title, QWidget* parent) {
   v->setRenderHint(QPainter::Antialiasing);
   // Below this the title, legend and axes leave no plot; the dock scrolls instead (the value
   // axis thins its ticks to the plot's height, chart_axis.h).
-  v->setMinimumSize(260, 150);
+  v->setMinimumSize(kChartMinWidthPx, 150);
   return v;
 }
 
@@ -106,8 +107,9 @@ EvaluateView::EvaluateView(QWidget* parent) : QWidget(parent) {
   // the evaluation is doing and what came of it goes to the window's status bar (message()),
   // so the dock's layout does not change when an evaluation starts or ends.
   // The table asks for the width of its columns, the charts share what is left: at 1280 px
-  // every column is in sight with charts of about 300 px each; in a narrower dock the table
-  // gives way first (down to its minimum) and scrolls sideways. No section stretches: a
+  // every column is in sight with charts of about 300 px each; in a narrower dock the speed
+  // chart goes first (fitCharts), then the table gives way (down to its minimum) and scrolls
+  // sideways. No section stretches: a
   // stretched last column would make the table ask for the width it already has, and it
   // would keep all it was ever given, the charts squeezed to their minimum.
   table_->setSizeAdjustPolicy(QAbstractScrollArea::AdjustToContents);
@@ -121,6 +123,7 @@ EvaluateView::EvaluateView(QWidget* parent) : QWidget(parent) {
   l->setSpacing(4);
   l->addLayout(top);
   l->addLayout(results, 1);
+  results_ = results;
   task_ = new BackgroundTask(this);
   connect(task_, &BackgroundTask::progress, progress_, &QProgressBar::setValue);
   connect(task_, &BackgroundTask::runningChanged, this, [this](bool on) {
@@ -292,6 +295,23 @@ void EvaluateView::refreshResults() {
           0);
   const QList<QBarSet*> sets = static_cast<QBarSeries*>(speed_->chart()->series().front())->barSets();
   sets[0]->setColor(kMeanSpeedColour), sets[1]->setColor(kMaxSpeedColour);
+  fitCharts();
+}
+
+// The speed chart gives way to the table in a narrow dock: its numbers are in the table's
+// speed columns, which a narrow dock had scrolled out of sight (at 900 px the table showed
+// only up to completion beside two charts of their minimum width).
+void EvaluateView::fitCharts() {
+  const QMargins m = layout()->contentsMargins();
+  const int avail = width() - m.left() - m.right();
+  const int both = table_->sizeHint().width() + 2 * (kChartMinWidthPx + results_->spacing());
+  const bool show = avail >= both;
+  if (speed_->isVisibleTo(this) != show) speed_->setVisible(show);
+}
+
+void EvaluateView::resizeEvent(QResizeEvent* e) {
+  QWidget::resizeEvent(e);
+  fitCharts();
 }
 
 }  // namespace scaffold::ui

@@ -13,6 +13,7 @@
 
 class QChartView;
 class QComboBox;
+class QHBoxLayout;
 class QLabel;
 class QProgressBar;
 class QPushButton;
@@ -63,7 +64,9 @@ class EvaluateView : public QWidget {
   void message(const QString& text);
 
  private:
+  void resizeEvent(QResizeEvent* e) override;
   void chooseTrackTarget();
+  void fitCharts();
   void refreshResults();
   const sim::Teaching* t_ = nullptr;
   bool learner_busy_ = false;
@@ -78,6 +81,7 @@ class EvaluateView : public QWidget {
   void say(const QString& text);
   QTableWidget* table_ = nullptr;
   QChartView *completion_ = nullptr, *speed_ = nullptr;
+  QHBoxLayout* results_ = nullptr;
   BackgroundTask* task_ = nullptr;
 };
 

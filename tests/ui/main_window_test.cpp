@@ -111,9 +111,9 @@ QStringList layoutProblems(QMainWindow& win, bool docks_may_scroll) {
 // The chart texts QtCharts shortened with "..." (or "…") because they did not fit.
 QStringList elidedChartTexts(QWidget* view) {
   QStringList out;
-  for (QChartView* cv : view->findChildren<QChartView*>())
+  for (QChartView* cv : view->findChildren<QChartView*>())  // a chart hidden in a narrow dock is not read
     for (QGraphicsItem* it : cv->scene()->items())
-      if (auto* t = dynamic_cast<QGraphicsTextItem*>(it); t && t->isVisible() && (t->toPlainText().contains("...") || t->toPlainText().contains(QChar(0x2026))))
+      if (auto* t = dynamic_cast<QGraphicsTextItem*>(it); cv->isVisible() && t && t->isVisible() && (t->toPlainText().contains("...") || t->toPlainText().contains(QChar(0x2026))))
         out << t->toPlainText();
   return out;
 }
@@ -373,7 +373,7 @@ class MainWindowTest : public QObject {
         // ticks (a legend below the speed chart once left it a strip with one label).
         if (QString(v) == "evaluate")
           for (QChartView* cv : view->findChildren<QChartView*>())
-            QTRY_VERIFY2(cv->chart()->plotArea().height() >= 60,  // laid out once the dock is in front
+            if (cv->isVisible()) QTRY_VERIFY2(cv->chart()->plotArea().height() >= 60,  // laid out once the dock is in front
                      qPrintable(QString("%1 at %2x%3: plot %4 px tall").arg(cv->chart()->title()).arg(size.width())
                                     .arg(size.height()).arg(cv->chart()->plotArea().height())));
       }
@@ -476,8 +476,11 @@ class MainWindowTest : public QObject {
       if (d->objectName() == "EvaluateDock") {
         auto* table = w.evaluateView()->findChild<QTableWidget*>();
         QVERIFY(table);
-        const int shown = width >= 1280 ? table->columnCount() : 4;
+        // At 900 px the speed chart gives way, so the mean speed is in sight too.
+        const int shown = width >= 1280 ? table->columnCount() : 5;
         if (width >= 1280 && table->horizontalScrollBar()->isVisible()) bad << "the Evaluate table scrolls sideways";
+        const auto charts = w.evaluateView()->findChildren<QChartView*>();
+        if (std::count_if(charts.begin(), charts.end(), [](QChartView* c) { return c->isVisible(); }) != (width >= 1280 ? 2 : 1)) bad << "Evaluate charts";
         for (int c = 0; c < shown; ++c)
           if (table->columnViewportPosition(c) + table->columnWidth(c) > table->viewport()->width())
             bad << QString("Evaluate column %1 out of sight").arg(table->horizontalHeaderItem(c)->text());
