@@ -23,7 +23,7 @@ const std::vector<Shortcut>& shortcutTable() {
        "demonstrate on the chosen course (it starts with your first arrow key)"},
       {std::nullopt, nullptr, nullptr, {}, "Arrow Up / Down", "target speed ±0.1 m/s per press (while demonstrating or after taking over)"},
       {std::nullopt, nullptr, nullptr, {}, "Arrow Left / Right", "target turn rate ±0.25 rad/s per press (while demonstrating or after taking over)"},
-      {std::nullopt, nullptr, nullptr, {}, "Space", "pause: stop the robot until the next arrow key (while demonstrating)"},
+      {std::nullopt, nullptr, nullptr, {}, "Space", "pause: freeze the robot where it is, until Space again or an arrow key (while demonstrating)"},
       {std::nullopt, nullptr, nullptr, {}, "Esc", "end the demonstration or the live practice run"},
       {C::DemonstrateHere, "Teach", "Take over &here", {K(Qt::CTRL | Qt::Key_H)}, nullptr,
        "take over at the selected segment's start (the robot's pose, speed and command there) and demonstrate "

@@ -142,7 +142,7 @@ void TeachingCommands::demoProgress() {
                                           .arg(where)
                                           .arg(sim::EpisodeConfig{}.start_heading_deg, 0, 'f', 0));
     case TeleopLoop::State::Paused:
-      return p_.demo_bar->showDriving(tr("Paused at v = 0 (nothing is recorded): an arrow key drives on, Esc ends.   %1").arg(speeds));
+      return p_.demo_bar->showDriving(tr("Paused (nothing is recorded): Space or an arrow key drives on at the targets, Esc ends.   %1").arg(speeds));
     default:
       return p_.demo_bar->showDriving(tr("Demonstrating on the %1: ↑/↓ speed, ←/→ turn, Space pause, Esc end.   %2").arg(where, speeds));
   }

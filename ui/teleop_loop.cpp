@@ -27,7 +27,6 @@ void TeleopLoop::begin(std::unique_ptr<sim::Episode> e, const core::CourseId& co
   course_ = course;
   seed_ = seed;
   episode_ = std::move(e);
-  pause_after_step_ = false;
   state_ = State::Idle;
 }
 
@@ -95,9 +94,12 @@ bool TeleopLoop::key(int k) {
     case Qt::Key_Left: teleop_.press(sim::Key::Left); break;
     case Qt::Key_Right: teleop_.press(sim::Key::Right); break;
     case Qt::Key_Space:
-      teleop_.press(sim::Key::Space);
-      // One step at the zero target (the stop the person asked for), then the pause.
-      if (state_ == State::Driving) pause_after_step_ = true;
+      // A pause freezes the robot where it is, its targets kept: nothing is stepped or
+      // recorded until Space again or an arrow key. (A pause that first stepped once at a zero
+      // target put a "stop here" step into the data, at the speed the robot still had, and
+      // every step after it, speeding up again from zero, taught slowing down.)
+      if (state_ == State::Driving) setState(State::Paused);
+      else if (state_ == State::Paused) setState(State::Driving);
       emit stateChanged();
       return true;
     case Qt::Key_Escape:
@@ -107,7 +109,6 @@ bool TeleopLoop::key(int k) {
       return true;
     default: return false;
   }
-  pause_after_step_ = false;
   setState(State::Driving);  // the first arrow key starts the episode; any arrow key resumes it
   emit stateChanged();
   return true;
@@ -127,9 +128,6 @@ void TeleopLoop::tick() {
   if (episode_->done()) {
     setState(State::Ended);
     emit finished();
-  } else if (pause_after_step_) {
-    pause_after_step_ = false;
-    setState(State::Paused);
   }
 }
 
@@ -143,7 +141,6 @@ void TeleopLoop::discard() {
   timer_.stop();
   episode_.reset();
   live_.reset();
-  pause_after_step_ = false;
   state_ = State::Idle;
   emit stateChanged();
 }

@@ -2,9 +2,9 @@
 // timer with the Teleop controller's target. One static step of the target per key press,
 // as in the paper (the window passes no auto-repeated presses): Up/Down ±0.1 m/s, Left/Right
 // ±0.25 rad/s. The episode waits for the first arrow key before it starts stepping (so its
-// stopped rule does not end a demonstration nobody has begun); Space brings the target to
-// zero, takes that one step and pauses — paused time is not stepped, not recorded and does
-// not count toward the stopped rule — until the next arrow key; Esc ends it. What is kept
+// stopped rule does not end a demonstration nobody has begun); Space pauses it where it is,
+// its targets kept — paused time is not stepped, not recorded and does not count toward the
+// stopped rule — until Space again or an arrow key (which also changes its target); Esc ends it. What is kept
 // of it is the teaching's business (sim::Teaching::keepDemonstration).
 // Live practice: the same loop with a learned policy driving (sim::LivePractice) from the
 // first tick. T takes control — the arrow keys then steer the teleop target with the same
@@ -79,7 +79,6 @@ class TeleopLoop : public QObject {
   std::optional<core::CourseId> course_;
   std::uint64_t seed_ = 0;
   State state_ = State::Idle;
-  bool pause_after_step_ = false;
   bool held_ = false;
 };
 

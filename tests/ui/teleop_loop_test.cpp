@@ -1,6 +1,6 @@
 // The teleoperation loop of a demonstration: it waits for the first arrow key, one static
-// step of the target per press, Space pauses at v = 0 without recording or counting toward
-// the stopped rule, Esc ends it. Live practice: the policy drives from the first tick, T
+// step of the target per press, Space pauses where the robot is (targets kept) without
+// recording or counting toward the stopped rule, Esc ends it. Live practice: the policy drives from the first tick, T
 // takes over (arrow keys then steer from the robot's command), T hands back, Esc ends.
 #include "ui/teleop_loop.h"
 
@@ -77,20 +77,37 @@ class TeleopLoopTest : public QObject {
     for (int i = 0; i < 5; ++i) loop.key(Qt::Key_Up);
     QTRY_VERIFY(loop.episode()->trace().size() >= 10);
     loop.key(Qt::Key_Space);
-    QTRY_VERIFY(loop.state() == State::Paused);
-    // The stop the person asked for is one recorded step at v = 0; then nothing is stepped.
+    // The pause freezes the robot at once: no step at a zero target goes into the data, and the
+    // targets stay as they were.
+    QVERIFY(loop.state() == State::Paused);
     const std::size_t n = loop.episode()->trace().size();
-    QCOMPARE(loop.episode()->trace().back().a[0], 0.0);
-    QCOMPARE(loop.teleop().target()[0], 0.0);
+    QVERIFY(std::abs(loop.episode()->trace().back().a[0] - 0.5) < 1e-12);
+    QVERIFY(std::abs(loop.teleop().target()[0] - 0.5) < 1e-12);
     QTest::qWait(1500);  // longer than the stopped rule's 1 s
     QCOMPARE(loop.episode()->trace().size(), n);
     QVERIFY(!loop.episode()->done());
     QCOMPARE(finished.count(), 0);
-    // An arrow key drives on.
-    loop.key(Qt::Key_Up);
+    // Space again drives on at the same targets.
+    loop.key(Qt::Key_Space);
     QVERIFY(loop.state() == State::Driving);
     QTRY_VERIFY(loop.episode()->trace().size() > n + 3);
-    QCOMPARE(loop.episode()->trace().back().a[0], 0.1);
+    for (std::size_t i = n; i < loop.episode()->trace().size(); ++i)
+      QVERIFY(std::abs(loop.episode()->trace()[i].a[0] - 0.5) < 1e-12);  // never a zero step
+    // An arrow key while paused drives on and changes the target.
+    loop.key(Qt::Key_Space);
+    QVERIFY(loop.state() == State::Paused);
+    loop.key(Qt::Key_Up);
+    QVERIFY(loop.state() == State::Driving);
+    QVERIFY(std::abs(loop.teleop().target()[0] - 0.6) < 1e-12);
+  }
+
+  void spaceBeforeTheFirstArrowKeyWaits() {
+    ui::TeleopLoop loop;
+    loop.start(arena(), core::CourseId::region("straight"), 7);
+    QVERIFY(loop.key(Qt::Key_Space));
+    QVERIFY(loop.state() == State::Waiting);  // not driving, not paused: ↑ starts it
+    QTest::qWait(100);
+    QVERIFY(loop.episode()->trace().empty());
   }
 
   void escEndsIt() {
