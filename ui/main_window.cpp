@@ -98,9 +98,10 @@ MainWindow::MainWindow(std::unique_ptr<sim::Teaching> t, const QString& path, QW
     resizeDocks({playback_}, {std::clamp(height() * 31 / 100, 150, 260)}, Qt::Vertical);
     resizeDocks({feedback_, history_}, {sideDockWidth(feedback_), sideDockWidth(history_)}, Qt::Horizontal);
   });
-  setTeaching(std::move(t_), path_);
+  const QString opened = path_;  // the example's is not kept (setTeaching)
+  setTeaching(std::move(t_), opened);
   // The first words for a newcomer: where to start, or what the opened session shows.
-  if (!path_.isEmpty() && !t_->history().runs.empty()) showOpened(path_);
+  if (!opened.isEmpty() && !t_->history().runs.empty()) showOpened(opened);
   else if (t_->history().runs.empty())
     statusBar()->showMessage(tr("New here? File > Open example shows a taught robot. Or pick a course and Demonstrate "
                                 "(Ctrl+D). F1 lists the keys."));

@@ -37,8 +37,11 @@ void MainWindow::setTeaching(std::unique_ptr<sim::Teaching> t, const QString& pa
   // refreshes the views, so that comes after they have the new one.
   const std::unique_ptr<sim::Teaching> old = std::move(t_);
   t_ = std::move(t);
-  path_ = path;
-  example_ = recovered_ = false;
+  // The shipped example opens as an untitled copy however it is opened (the command line,
+  // Open, a recent file), so that Save asks for a name and never writes over the example.
+  example_ = RecentFiles::isExample(path);
+  path_ = example_ ? QString() : path;
+  recovered_ = false;
   shown_->setTeaching(t_.get());
   commands_->setTeaching(t_.get());
   eval_->setTeaching(t_.get());

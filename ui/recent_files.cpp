@@ -41,6 +41,12 @@ QString RecentFiles::examplePath() {
   return QString::fromStdString(sim::findResource("resources/sessions/example.json"));
 }
 
+bool RecentFiles::isExample(const QString& path) {
+  if (path.isEmpty()) return false;
+  const QString example = QFileInfo(examplePath()).canonicalFilePath();
+  return !example.isEmpty() && QFileInfo(path).canonicalFilePath() == example;
+}
+
 void RecentFiles::add(const QString& p) {
   QSettings s;
   QStringList r = s.value("recent").toStringList();

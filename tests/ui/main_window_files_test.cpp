@@ -3,6 +3,7 @@
 // folder, and the keyboard coming back to the window after a dialog.
 #include <QComboBox>
 #include <QDir>
+#include <QFileDialog>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QStatusBar>
@@ -165,6 +166,34 @@ class MainWindowFilesTest : public QObject {
     const auto runs = h.runs.size();
     QVERIFY(w.openSession(path));
     QCOMPARE(w.teaching().history().runs.size(), runs);
+  }
+
+  // The example file opened by name (the command line, Open, a recent file) is a copy too:
+  // Save asks for a name, and the example's bytes stay as they were.
+  void theExampleOpenedByNameIsACopy() {
+    const QString example = ui::RecentFiles::examplePath();
+    QVERIFY(!example.isEmpty());
+    QFile f(example);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QByteArray bytes = f.readAll();
+    f.close();
+    ui::MainWindow w(sim::Teaching::open(example.toStdString()), example);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY2(w.windowTitle().contains("example (a copy)"), qPrintable(w.windowTitle()));
+    QVERIFY(w.openSession(example, false));
+    QVERIFY2(w.windowTitle().contains("example (a copy)"), qPrintable(w.windowTitle()));
+    w.applyFeedback({10, 40, false, 1, 1});
+    QTRY_VERIFY(w.isWindowModified());
+    QTimer::singleShot(0, [] {  // Save asks where: the question is cancelled
+      if (auto* d = qobject_cast<QFileDialog*>(QApplication::activeModalWidget())) d->reject();
+    });
+    w.action(ui::Command::Save)->trigger();
+    QVERIFY(w.isWindowModified());  // not saved
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    QCOMPARE(f.readAll(), bytes);
+    QVERIFY(ui::RecentFiles::isExample(QDir(QFileInfo(example).absolutePath()).filePath("./example.json")));
+    QVERIFY(!ui::RecentFiles::isExample(QString::fromStdString(trackPath())) && !ui::RecentFiles::isExample(QString()));
   }
 
   // With no example file beside the binary (a copy of it run from elsewhere), Open example
