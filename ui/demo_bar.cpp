@@ -11,15 +11,23 @@
 namespace scaffold::ui {
 
 namespace {
+// "Keep demonstration (Ctrl+K)"; with a noun, that word for the action's last one ("Keep run").
+QString buttonText(const QAction* a, const QString& noun) {
+  QString t = a->text().remove('&');
+  if (!noun.isEmpty() && t.contains(' ')) t = t.left(t.lastIndexOf(' ') + 1) + noun;
+  return QString("%1 (%2)").arg(t, a->shortcut().toString(QKeySequence::NativeText));
+}
+
 QPushButton* button(QAction* a, QWidget* parent) {
-  auto* b = new QPushButton(QString("%1 (%2)").arg(a->text().remove('&'), a->shortcut().toString(QKeySequence::NativeText)), parent);
+  auto* b = new QPushButton(buttonText(a, {}), parent);
   b->setFocusPolicy(Qt::NoFocus);  // Space or Return must not press it
   QObject::connect(b, &QPushButton::clicked, a, &QAction::trigger);
   return b;
 }
 }  // namespace
 
-DemoBar::DemoBar(QAction* keep, QAction* discard, QWidget* parent) : QFrame(parent) {
+DemoBar::DemoBar(QAction* keep, QAction* discard, QWidget* parent)
+    : QFrame(parent), keep_action_(keep), discard_action_(discard) {
   setObjectName("DemoBar");
   setFrameShape(QFrame::StyledPanel);
   setAutoFillBackground(true);
@@ -74,8 +82,10 @@ void DemoBar::showDriving(const QString& t) {
   show();
 }
 
-void DemoBar::showEnded(const QString& t) {
+void DemoBar::showEnded(const QString& t, const QString& noun) {
   text_->setText(wrapsWhole(t));
+  keep_->setText(buttonText(keep_action_, noun));
+  discard_->setText(buttonText(discard_action_, noun));
   keep_->show();
   discard_->show();
   show();

@@ -16,7 +16,9 @@ class DemoBar : public QFrame {
  public:
   DemoBar(QAction* keep, QAction* discard, QWidget* parent);
   void showDriving(const QString& text);  // the live readout; no buttons
-  void showEnded(const QString& text);    // with Keep and Discard
+  // With Keep and Discard; `noun` names what they keep ("run": "Keep run (Ctrl+K)"), else the
+  // actions' own words ("Keep demonstration").
+  void showEnded(const QString& text, const QString& noun = {});
   void dismiss();                         // hidden
   bool askingToKeep() const;
   QString text() const;  // as given (the label keeps numbers and units whole with joiners)
@@ -29,6 +31,7 @@ class DemoBar : public QFrame {
   QBoxLayout *layout_ = nullptr, *buttons_ = nullptr;
   QLabel* text_ = nullptr;
   QPushButton *keep_ = nullptr, *discard_ = nullptr;
+  QAction *keep_action_ = nullptr, *discard_action_ = nullptr;
 };
 
 }  // namespace scaffold::ui

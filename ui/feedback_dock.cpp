@@ -237,6 +237,7 @@ void FeedbackDock::setPaletteEnabled(bool on) {
   palette_on_ = on;
   op_->setEnabled(on);
   param_->setEnabled(on && operatorId() >= 0);
+  updateEffect();
 }
 
 bool FeedbackDock::setOperator(int op, const std::string& param) {
@@ -280,6 +281,9 @@ std::optional<core::FeedbackItem> FeedbackDock::item(int first, int last) const 
 
 void FeedbackDock::updateEffect() {
   const int op = operatorId();
+  // While the palette is off (a demonstration or a live run is driven) the dock says why in its
+  // first line; an invitation to choose a correction under it had contradicted that.
+  if (!palette_on_) return effect_->clear();
   if (op == kNoChoice) return effect_->setText(tr("Choose what to tell the robot about the segment: credit (it was good) "
                                                   "or an advice-operator (hover an entry for what it does)."));
   if (op < 0) return effect_->setText(tr("Credit: the segment's steps are added to the data as they were driven."));

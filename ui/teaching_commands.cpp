@@ -80,8 +80,9 @@ bool TeachingCommands::demonstrating() const { return pending_ || p_.teleop->act
 bool TeachingCommands::practisingLive() const { return p_.teleop->active() && p_.teleop->practising(); }
 
 QString TeachingCommands::finishFirst() const {
-  return practisingLive() ? tr("Finish the live practice run first (Esc ends it).")
-                          : tr("Finish the demonstration first (keep or discard it).");
+  if (practisingLive()) return tr("Finish the live practice run first (Esc ends it).");
+  return pending_ && p_.teleop->practising() ? tr("Keep or discard the live practice run first.")
+                                             : tr("Finish the demonstration first (keep or discard it).");
 }
 
 void TeachingCommands::demonstrate() {
@@ -192,6 +193,7 @@ void TeachingCommands::finishDemo() {
 
 void TeachingCommands::keepDemo() {
   if (!pending_ || busy()) return;
+  if (p_.teleop->practising()) return recordLive();
   pending_ = false;
   p_.demo_bar->dismiss();
   const int shown_before = p_.shown->lastShown();
@@ -219,6 +221,7 @@ void TeachingCommands::keepDemo() {
 
 void TeachingCommands::discardDemo() {
   if (!pending_) return;
+  if (p_.teleop->practising()) return discardLive();
   pending_ = false;
   p_.teleop->discard();
   p_.demo_bar->dismiss();

@@ -37,8 +37,8 @@ class TeachingCommands : public QObject {
   TeachingCommands(Parts p, QObject* parent);
   void setTeaching(sim::Teaching* t);
   bool busy() const;
-  // A demonstration or a live practice run is being driven, or a demonstration has ended and
-  // waits for Keep or Discard.
+  // A demonstration or a live practice run is being driven, or one has ended and waits for
+  // Keep or Discard.
   bool demonstrating() const;
   bool practisingLive() const;  // a live practice run is being driven
   QString finishFirst() const;   // what to do before another step, while demonstrating()
@@ -56,7 +56,8 @@ class TeachingCommands : public QObject {
   // A live practice run of the chosen course's policy (asking first as practice() does): the
   // policy drives in real time, T takes over and hands back. When it ends it is recorded, its
   // take-over steps added as data (an undoable step, re-derived on the background task), and
-  // shown as the latest practice run.
+  // shown as the latest practice run; a run with steps the person drove first waits for Keep
+  // or Discard (keepDemo, discardDemo), as a demonstration does.
   void practiseLive();
   void applyFeedback(const core::FeedbackItem& item);  // on the latest practice run, which must be shown
   void deleteDemonstration(int id);
@@ -70,6 +71,8 @@ class TeachingCommands : public QObject {
   void demoProgress();
   void finishDemo();
   void finishLive();
+  void recordLive();   // the ended live run recorded, the steps the person drove as data
+  void discardLive();  // neither
   void liveProgress();
   void controlChanged(bool person);
   // On the full track with some primitives empty: asks whether to practise anyway, unless the

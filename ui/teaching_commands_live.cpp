@@ -1,6 +1,8 @@
 // TeachingCommands' live practice run: the policy drives in real time, the person may take
-// over with T; the run is recorded when it ends, the steps the person drove as data.
+// over with T; the run is recorded when it ends, the steps the person drove as data if the
+// person keeps them (Keep / Discard, as a demonstration).
 #include <QMessageBox>
+#include <algorithm>
 #include <numeric>
 
 #include "sim/episode.h"
@@ -77,16 +79,47 @@ void TeachingCommands::controlChanged(bool person) {
 }
 
 void TeachingCommands::finishLive() {
-  const int shown_before = p_.shown->lastShown();
   p_.shown->demoEnded();
-  p_.demo_bar->dismiss();
   if (p_.teleop->episode()->trace().empty()) {
     // Ended before the first step: no run.
+    p_.demo_bar->dismiss();
     p_.teleop->discard();
     p_.shown->endDemo(nullptr);
     emit demoChanged();
     return emit message(tr("Live practice run cancelled before it started."), 4000);
   }
+  // Steps the person drove become data only if the person keeps them, as a demonstration is
+  // kept: a take-over that went wrong (too slow on the keys, off the track) had gone into the
+  // data at once, and Undo took the whole run with it. A run the robot drove alone is
+  // recorded at once, as any practice run.
+  const auto& trace = p_.teleop->episode()->trace();
+  const auto driven = std::count_if(trace.begin(), trace.end(), [](const core::TraceStep& s) { return sim::isTakeoverData(s); });
+  if (driven == 0) return recordLive();
+  pending_ = true;
+  const sim::Metrics m = p_.teleop->episode()->metrics();
+  p_.demo_bar->showEnded(tr("The live practice run %1 (%2% of the course), %3 of it driven by you. Keep the run, with "
+                            "the steps you drove as data? Discard drops both.")
+                             .arg(outcomeText(p_.teleop->episode()->outcome()))
+                             .arg(m.completion, 0, 'f', 0)
+                             .arg(stepsText(static_cast<int>(driven))),
+                         tr("run"));
+  emit demoChanged();
+  emit message(tr("Keep the run with the steps you drove (Ctrl+K), or discard both (Ctrl+Del)."), 0);
+}
+
+void TeachingCommands::discardLive() {
+  pending_ = false;
+  p_.teleop->discard();
+  p_.demo_bar->dismiss();
+  p_.shown->endDemo(nullptr);
+  emit demoChanged();
+  emit message(tr("Live practice run discarded, with the steps you drove."), 4000);
+}
+
+void TeachingCommands::recordLive() {
+  pending_ = false;
+  p_.demo_bar->dismiss();
+  const int shown_before = p_.shown->lastShown();
   const core::PolicyId policy = p_.teleop->policy();
   const core::CourseId c = p_.teleop->course();
   const std::uint64_t seed = p_.teleop->seed();

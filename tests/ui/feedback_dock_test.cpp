@@ -51,6 +51,14 @@ class FeedbackDockTest : public QObject {
     QVERIFY(!dock.item(3, 9).has_value());
     QVERIFY(!dock.applyEnabled());
     QVERIFY(dock.findChild<QComboBox*>("OperatorBox")->currentText().contains("choose"));
+    // The invitation to choose is there only while a correction can be chosen (not while a
+    // demonstration is driven, when the dock's first line says the palette is for practice runs).
+    auto* effect = dock.findChild<QLabel*>("EffectText");
+    QVERIFY(effect->text().startsWith("Choose what to tell the robot"));
+    dock.setPaletteEnabled(false);
+    QCOMPARE(effect->text(), QString());
+    dock.setPaletteEnabled(true);
+    QVERIFY(effect->text().startsWith("Choose what to tell the robot"));
   }
 
   void operatorsArePickedByIdAndName() {

@@ -1,5 +1,7 @@
-// A live practice run through the window: taken over with T, recorded with its take-over steps
-// as data, undone; one nobody took over adds no data.
+// A live practice run through the window: taken over with T, kept (Keep) and recorded with its
+// take-over steps as data, undone; one taken over and discarded leaves nothing; one nobody took
+// over is recorded at once and adds no data.
+#include <QPushButton>
 #include <QStatusBar>
 
 #include "ui/demo_bar.h"
@@ -42,11 +44,21 @@ class TeachingCommandsLiveTest : public QObject {
     const std::size_t back = w.teleop()->episode()->trace().size();
     QTRY_VERIFY(w.teleop()->episode()->trace().size() >= back + 5);
     uitest::key(w.worldView(), Qt::Key_Escape);
+    // Steps the person drove wait for Keep or Discard, as a demonstration: nothing is recorded yet.
+    QTRY_VERIFY(w.commands()->demoPending());
+    QVERIFY2(w.demoBar()->text().contains("driven by you. Keep the run"), qPrintable(w.demoBar()->text()));
+    QStringList buttons;
+    for (auto* b : w.demoBar()->findChildren<QPushButton*>()) buttons << b->text();
+    QVERIFY2(buttons.contains("Keep run (Ctrl+K)") && buttons.contains("Discard run (Ctrl+Del)"), qPrintable(buttons.join(", ")));
+    QVERIFY(w.teaching().history() == before.history);
+    QVERIFY(w.teaching().learner().dataset(1) == before.learner.dataset(1));
+    QVERIFY(w.action(ui::Command::KeepDemo)->isEnabled());
+    w.action(ui::Command::KeepDemo)->trigger();
     QTRY_VERIFY(!w.commands()->demonstrating());
     w.waitIdle();
     QTRY_VERIFY(!w.busy());
 
-    // Recorded as the latest practice run, shown, its driven steps as data.
+    // Kept: recorded as the latest practice run, shown, its driven steps as data.
     const core::RunRecord* r = w.teaching().history().latestPractice();
     QVERIFY(r);
     QCOMPARE(r->id, id);
@@ -89,6 +101,33 @@ class TeachingCommandsLiveTest : public QObject {
     QCOMPARE(w.teaching().learner().dataset(1).size(), was.size() + driven.size() + 5);
     const QString said = w.statusBar()->currentMessage();
     QVERIFY2(said.contains("5 points") && said.endsWith("; the 5 steps you drove are in the data already"), qPrintable(said));
+  }
+
+  // Discarded: neither the run nor the steps the person drove are kept, and there is nothing to undo.
+  void aTakenOverLiveRunCanBeDiscarded() {
+    ui::MainWindow w(uitest::taught(), {});
+    activate(w);
+    w.setCourse(core::CourseId::region("straight"));
+    const sim::TeachingState before = w.teaching().state();
+    const int undo_steps = w.undoStack().count();
+    w.action(ui::Command::PractiseLive)->trigger();
+    QTRY_VERIFY(w.teleop()->episode()->trace().size() >= 10);
+    uitest::key(w.worldView(), Qt::Key_T);
+    uitest::key(w.worldView(), Qt::Key_Down);  // a bad take-over
+    const std::size_t taken = w.teleop()->episode()->trace().size();
+    QTRY_VERIFY(w.teleop()->episode()->trace().size() >= taken + 10);
+    uitest::key(w.worldView(), Qt::Key_Escape);
+    QTRY_VERIFY(w.commands()->demoPending());
+    QVERIFY(!w.action(ui::Command::Practice)->isEnabled());  // first keep or discard
+    w.action(ui::Command::DiscardDemo)->trigger();
+    QVERIFY(!w.commands()->demonstrating());
+    QVERIFY(!w.busy());
+    QVERIFY(w.teaching().history() == before.history);
+    for (int j = 0; j < w.teaching().learner().datasetCount(); ++j)
+      QVERIFY(w.teaching().learner().dataset(j) == before.learner.dataset(j));
+    QCOMPARE(w.undoStack().count(), undo_steps);
+    QVERIFY2(w.statusBar()->currentMessage().startsWith("Live practice run discarded"), qPrintable(w.statusBar()->currentMessage()));
+    QVERIFY(w.action(ui::Command::Practice)->isEnabled());
   }
 
   void aLivePracticeRunNobodyTookOverAddsNoData() {
