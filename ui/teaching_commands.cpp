@@ -309,21 +309,21 @@ void TeachingCommands::applyFeedback(const core::FeedbackItem& item) {
     QMessageBox::warning(p_.window, tr("Feedback"), QString::fromStdString(e.what()));
     return;
   }
-  QStringList parts, names;  // "left 26", and the names alone
+  QStringList parts, names;  // "26 to left", and the names alone
   std::size_t total = 0;
   for (std::size_t j = 0; j < added.size(); ++j)
     if (added[j]) {
       names << datasetText(t_->learner(), static_cast<int>(j));
-      parts << QString("%1 %2").arg(names.back()).arg(added[j]);
+      parts << tr("%1 to %2").arg(added[j]).arg(names.back());
       total += added[j];
     }
   const QString what = itemText(item);
-  // On the full track the points are routed to the selected primitive or its feedback set
+  // On the full track the points go to the selected primitive or its feedback set
   // (docs/teacher.md); short enough for the status bar of a 900 px window with four datasets.
-  // "added to left" for one dataset ("149 points (left 149)" read as 149 left over).
-  const QString verb = r->course == core::CourseId::full() ? tr("routed") : tr("added");
-  // "added to the right dataset": "added to right" read as a direction.
-  const QString where = names.size() == 1 ? tr("%1 to the %2 dataset").arg(verb, names.front()) : tr("%1 (%2)").arg(verb, parts.join(", "));
+  // "to the left dataset" for one ("149 points (left 149)" read as 149 left over; "added to
+  // right" as a direction); "127 to left, 32 to left feedback" for several ("routed (left
+  // 127, …)" said nothing to a newcomer).
+  const QString where = names.size() == 1 ? tr("added to the %1 dataset").arg(names.front()) : tr(": %1").arg(parts.join(", "));
   // The learner adds a point for every step a policy drove; the steps it left out are the ones
   // the person drove (a take-over), in the data already as driven. Said, since the count alone
   // left it unexplained.
@@ -333,7 +333,7 @@ void TeachingCommands::applyFeedback(const core::FeedbackItem& item) {
                                             .arg(stepsText(driven), driven == 1 ? tr("is") : tr("are"));
   rederive(what, std::move(before), r->id, r->id, [what, where, total, skipped] {
     if (total == 0) return tr("%1 added nothing%2.").arg(what, skipped);
-    return tr("%1 applied: %2 points %3%4").arg(what).arg(total).arg(where, skipped);
+    return tr("%1 applied: %2 points%3%4").arg(what).arg(total).arg(where.startsWith(':') ? where : " " + where, skipped);
   });
 }
 

@@ -387,11 +387,11 @@ class RunPresenterTest : public QObject {
     QTRY_VERIFY(!w.busy());
     QCOMPARE(feedbackOnLatest(w), std::size_t{1});
     QVERIFY(w.teaching().history().latestPractice()->feedback[0].item == items[0]);
-    // The message counts the points and says how a full-track run's points were routed.
+    // The message counts the points and says where a full-track run's points went.
     const QString applied = w.statusBar()->currentMessage();
     const int n = items[0].last - items[0].first + 1;
-    QVERIFY2(applied.contains(QString(" applied: %1 points routed (").arg(n)) ||
-                 applied.contains(QRegularExpression(QString(" applied: %1 points routed to [a-z.]+$").arg(n))),
+    QVERIFY2(applied.contains(QRegularExpression(QString(" applied: %1 points: [0-9]+ to [a-z]+").arg(n))) ||
+                 applied.contains(QRegularExpression(QString(" applied: %1 points added to the [a-z ]+ dataset$").arg(n))),
              qPrintable(applied));
     QVERIFY2(applied.size() <= 130, qPrintable(applied));  // the status bar of a 900 px window
     // The choice is spent: the next segment needs a correction of its own.
