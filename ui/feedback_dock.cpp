@@ -284,8 +284,10 @@ void FeedbackDock::updateEffect() {
   // While the palette is off (a demonstration or a live run is driven) the dock says why in its
   // first line; an invitation to choose a correction under it had contradicted that.
   if (!palette_on_) return effect_->clear();
-  if (op == kNoChoice) return effect_->setText(tr("Choose what to tell the robot about the segment: credit (it was good) "
-                                                  "or an advice-operator (hover an entry for what it does)."));
+  // What the choice is, not "choose" again: the line under Apply already asks for one.
+  if (op == kNoChoice)
+    return effect_->setText(tr("Credit says the segment was driven well; an advice-operator changes its actions (hover an "
+                               "entry for what it does)."));
   if (op < 0) return effect_->setText(tr("Credit: the segment's steps are added to the data as they were driven."));
   effect_->setText(parameterText(op, std::max(0, param_->currentData().toInt()), amounts_));
 }

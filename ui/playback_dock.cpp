@@ -110,9 +110,12 @@ void PlaybackDock::setLegend(bool by_selection) {
   // The take-over swatch in the path's own colour (ui::takeoverColour), in both colourings.
   const Rgba c = takeoverColour();
   const QString swatch = QColor::fromRgbF(c.r, c.g, c.b).name();
-  legend_->setText(QString("%1 <span style=\"color:%2; font-weight:bold\">&#9679;</span> %3")
-                       .arg(colours.toHtmlEscaped(), swatch,
-                            tr("pink: you drove (take-over, T).").toHtmlEscaped()));
+  // The halo's swatch as it shows over the view's background (composite, opaque).
+  const Rgba h = composite(givenHalo(), {0.97f, 0.97f, 0.95f, 1});
+  legend_->setText(QString("%1 <span style=\"color:%2; font-weight:bold\">&#9679;</span> %3 "
+                           "<span style=\"color:%4; font-weight:bold\">&#9644;</span> %5")
+                       .arg(colours.toHtmlEscaped(), swatch, tr("pink: you drove (take-over, T).").toHtmlEscaped(),
+                            QColor::fromRgbF(h.r, h.g, h.b).name(), tr("halo: feedback given.").toHtmlEscaped()));
 }
 
 void PlaybackDock::tick() {

@@ -43,8 +43,13 @@ QString RecentFiles::examplePath() {
 
 bool RecentFiles::isExample(const QString& path) {
   if (path.isEmpty()) return false;
+  const QString file = QFileInfo(path).canonicalFilePath();
+  if (file.isEmpty()) return false;
+  // Where the build (and an installed tree) keeps it, even when this binary runs from
+  // elsewhere and examplePath() finds no example: a copied binary had saved over it.
+  if (file.endsWith("/resources/sessions/example.json")) return true;
   const QString example = QFileInfo(examplePath()).canonicalFilePath();
-  return !example.isEmpty() && QFileInfo(path).canonicalFilePath() == example;
+  return !example.isEmpty() && file == example;
 }
 
 void RecentFiles::add(const QString& p) {

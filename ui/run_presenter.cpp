@@ -45,6 +45,7 @@ void RunPresenter::setTeaching(const sim::Teaching* t) {
   w_.feedback->setAmounts(t_->learner().config().operators);
   w_.view->setTrack(&t_->arena().track());
   w_.view->scene().path.clear();
+  w_.view->scene().given.clear();
   w_.view->scene().robot.reset();
   clearSelection();
   w_.feedback->setOperator(FeedbackDock::kNoChoice);  // a correction chosen in the other session
@@ -154,6 +155,7 @@ void RunPresenter::refresh() {
   shown_ = -1;
   w_.playback->setRun(core::RunRecord{});
   w_.view->scene().path.clear();
+  w_.view->scene().given.clear();
   w_.view->scene().robot.reset();
   // The analysis views let go of the run too (after File > New they showed the old session's).
   w_.selection->setRun(&t_->arena().track(), nullptr, t_->learner().primitives());
@@ -222,6 +224,7 @@ void RunPresenter::updatePath() {
   Scene& sc = w_.view->scene();
   if (demo_) return w_.view->redraw();  // the demonstration's own path
   sc.path.clear();
+  sc.given.clear();
   if (!r) return w_.view->redraw();
   const int n_levels = static_cast<int>(t_->learner().config().support.kappas.size());
   const int shown = std::min<int>(w_.playback->step() + 1, static_cast<int>(r->trace.size()));
@@ -370,6 +373,7 @@ void RunPresenter::beginDemo(const core::CourseId& c, bool live) {
   w_.playback->plot()->setEmptyText(tr("v and ω appear here as the robot is driven"));
   Scene& sc = w_.view->scene();
   sc.path.clear();
+  sc.given.clear();
   sc.robot.reset();
   sc.highlight_region = c.region();
   w_.view->setFollowing(true);

@@ -74,6 +74,10 @@ Rgba regionTint(const std::string& name, bool hl) {
 // An opaque near-black edge: the darkest path colour (blue, luminance 0.13) keeps 3:1 on it.
 Outlined selectionBand() { return {{0.03f, 0.03f, 0.08f, 1.0f}, {1.0f, 1.0f, 1.0f, 0.95f}, 16, 8}; }
 
+// A violet, apart from the support colours, the take-over pink, the ghost's cyan and the
+// regions' pastel tints (a light blue had vanished on the right turns' tint).
+Rgba givenHalo() { return {0.55f, 0.2f, 0.85f, 0.55f}; }
+
 Outlined ghostLine() { return {{0.05f, 0.05f, 0.10f, 0.95f}, {0.0f, 0.90f, 1.0f, 1}, 6, 3}; }
 
 Rgba composite(Rgba o, Rgba u) {
@@ -106,6 +110,13 @@ void setRunPath(Scene& sc, const core::RunRecord& r, bool by_sel, int n_primitiv
     sc.robot.reset();
   }
   sc.highlight_region = r.course.region();
+  sc.given.clear();
+  for (const auto& f : r.feedback) {
+    std::vector<sim::Vec2> seg;
+    for (int i = std::max(0, f.item.first); i <= f.item.last && i < n; ++i)
+      seg.push_back({r.trace[static_cast<std::size_t>(i)].x, r.trace[static_cast<std::size_t>(i)].y});
+    if (!seg.empty()) sc.given.push_back(std::move(seg));
+  }
 }
 
 int setSupportMap(Scene& sc, const std::vector<sim::SupportSample>& map, int levels) {
@@ -265,6 +276,7 @@ void SceneRenderer::draw(const Scene& s, const ViewTransform& v) {
     strip(disc, {0.15f, 0.15f, 0.2f, 0.9f}, 1, kTriangleFan);
     nose = {{r.x, r.y}, {r.x + 2 * radius * std::cos(r.theta), r.y + 2 * radius * std::sin(r.theta)}};
   }
+  for (const auto& seg : s.given) strip(seg, givenHalo(), kGivenHaloPx, kLineStrip);
   // Selected segment: a wide dark band with a light core under the path (a single step: a
   // short stretch around it, so that it shows too).
   std::vector<sim::Pose> sel = s.sel_poses;

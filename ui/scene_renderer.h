@@ -48,6 +48,8 @@ Rgba regionTint(const std::string& region, bool highlighted);
 // wide dark band with a light core under the path; the ghost path of a correction a cyan
 // line with a dark edge over everything.
 Outlined selectionBand();
+Rgba givenHalo();  // the feedback-given halo's colour, kGivenHaloPx wide
+constexpr float kGivenHaloPx = 14;
 Outlined ghostLine();
 // Colour `over` (with its alpha) composited over opaque `under`; the WCAG 2 contrast ratio of
 // two opaque colours (1 to 21).
@@ -74,6 +76,9 @@ struct Scene {
   // has not drawn the path yet; empty: the band is path[sel_first..sel_last].
   std::vector<sim::Pose> sel_poses;
   std::vector<sim::Vec2> ghost;            // preview path of corrected actions
+  // The segments the shown run's feedback was given on (its whole positions, however far the
+  // playback is): a halo under the path, so that a correction applied leaves a mark.
+  std::vector<std::vector<sim::Vec2>> given;
   std::vector<PathPoint> support_map;      // centreline coloured by support (a wide band)
   std::optional<sim::Pose> robot;
   double robot_radius = 0.3, fov_deg = 130, range = 5.0;
@@ -93,7 +98,7 @@ struct ViewTransform {
 
 // The F3MRP path of a run (steps 0..upto, all if upto < 0) coloured by support or by the
 // selected policy (stepColour), with the robot at its last shown step; teleoperated runs in
-// grey, take-over steps marked.
+// grey, take-over steps marked; its feedback items' segments in Scene::given.
 void setRunPath(Scene& s, const core::RunRecord& r, bool by_selection, int n_primitives, int n_levels, int upto = -1);
 // The support map drawn as the centreline coloured by support level; returns how many
 // samples are weakly supported (beyond the largest kappa).

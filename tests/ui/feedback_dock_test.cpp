@@ -54,11 +54,11 @@ class FeedbackDockTest : public QObject {
     // The invitation to choose is there only while a correction can be chosen (not while a
     // demonstration is driven, when the dock's first line says the palette is for practice runs).
     auto* effect = dock.findChild<QLabel*>("EffectText");
-    QVERIFY(effect->text().startsWith("Choose what to tell the robot"));
+    QVERIFY(effect->text().startsWith("Credit says the segment was driven well"));
     dock.setPaletteEnabled(false);
     QCOMPARE(effect->text(), QString());
     dock.setPaletteEnabled(true);
-    QVERIFY(effect->text().startsWith("Choose what to tell the robot"));
+    QVERIFY(effect->text().startsWith("Credit says the segment was driven well"));
   }
 
   void operatorsArePickedByIdAndName() {

@@ -7,6 +7,7 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <QStatusBar>
+#include <QTemporaryDir>
 #include <QTimer>
 #include <nlohmann/json.hpp>
 
@@ -194,6 +195,14 @@ class MainWindowFilesTest : public QObject {
     QCOMPARE(f.readAll(), bytes);
     QVERIFY(ui::RecentFiles::isExample(QDir(QFileInfo(example).absolutePath()).filePath("./example.json")));
     QVERIFY(!ui::RecentFiles::isExample(QString::fromStdString(trackPath())) && !ui::RecentFiles::isExample(QString()));
+    // A copy of the build tree's resources elsewhere (a binary run from another folder finds
+    // no example of its own) is the example too; a session of that name elsewhere is not.
+    QTemporaryDir other;
+    QVERIFY(QDir(other.path()).mkpath("resources/sessions") && QDir(other.path()).mkpath("mine"));
+    QVERIFY(QFile::copy(example, other.filePath("resources/sessions/example.json")));
+    QVERIFY(QFile::copy(example, other.filePath("mine/example.json")));
+    QVERIFY(ui::RecentFiles::isExample(other.filePath("resources/sessions/example.json")));
+    QVERIFY(!ui::RecentFiles::isExample(other.filePath("mine/example.json")));
   }
 
   // With no example file beside the binary (a copy of it run from elsewhere), Open example

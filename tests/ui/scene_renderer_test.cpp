@@ -200,6 +200,46 @@ TEST(SceneDrawing, TheSelectionShowsWhereThePathIsNotDrawnYet) {
   }
 }
 
+// A run's feedback leaves a mark: setRunPath gives each item's segment (all of it, however far
+// the playback is), drawn as a light blue halo beside the path there and nowhere else.
+TEST(SceneDrawing, FeedbackGivenLeavesAHaloOnItsSegment) {
+  core::RunRecord run;
+  run.kind = core::RunKind::Practice;
+  for (int i = 0; i < 90; ++i) {
+    core::TraceStep st;
+    st.x = 0.05 * i;
+    run.trace.push_back(st);
+  }
+  core::FeedbackRecord f;
+  f.item = core::FeedbackItem{30, 59, false, 7, 1};
+  run.feedback.push_back(f);
+  ui::Scene s;
+  ui::setRunPath(s, run, false, 3, 3, 10);  // the playback at step 10: the segment not drawn yet
+  ASSERT_EQ(s.given.size(), 1u);
+  ASSERT_EQ(s.given[0].size(), 30u);
+  EXPECT_DOUBLE_EQ(s.given[0].front().x, 1.5);
+  EXPECT_DOUBLE_EQ(s.given[0].back().x, 0.05 * 59);
+  ui::setRunPath(s, run, false, 3, 3);
+  const int w = 400, h = 200;
+  ui::ViewTransform v;
+  v.width = w, v.height = h, v.scale = 60;
+  v.cx = 2.2, v.cy = 0;
+  ui::OffscreenRenderer r(w, h);
+  const cv::Mat img = r.render(s, v);
+  const ui::Rgba halo = ui::composite(ui::givenHalo(), {0.97f, 0.97f, 0.95f, 1});
+  // 5 px beside the path: the halo within the segment (1.5-2.95 m), the background beyond it.
+  for (const double x : {1.7, 2.2, 2.8}) {
+    const auto [px, py] = toPixel(v, x, 5.0 / v.scale);
+    const Rgba c = pixel(img, px, py);
+    EXPECT_LT(std::abs(c.r - halo.r) + std::abs(c.g - halo.g) + std::abs(c.b - halo.b), 0.1) << x << ": " << c.r << "," << c.g << "," << c.b;
+  }
+  for (const double x : {0.8, 3.8}) {
+    const auto [px, py] = toPixel(v, x, 5.0 / v.scale);
+    const Rgba c = pixel(img, px, py);
+    EXPECT_GT(std::abs(c.r - halo.r) + std::abs(c.g - halo.g) + std::abs(c.b - halo.b), 0.5) << x << ": " << c.r << "," << c.g << "," << c.b;
+  }
+}
+
 namespace {
 double rgbDistance(Rgba a, Rgba b) { return std::sqrt(std::pow(a.r - b.r, 2) + std::pow(a.g - b.g, 2) + std::pow(a.b - b.b, 2)); }
 }  // namespace
