@@ -269,6 +269,16 @@ void MainWindow::connectCommands() {
     playback_->stop();
     commands_->practiseLive();
   });
+  // Half-speed driving, a preference of the person's (kept across sessions and starts).
+  QAction* half = action(Command::HalfSpeed);
+  half->setCheckable(true);
+  half->setChecked(QSettings().value("teach/half_speed", false).toBool());
+  teleop_->setHalfSpeed(half->isChecked());
+  connect(half, &QAction::toggled, this, [this](bool on) {
+    teleop_->setHalfSpeed(on);
+    QSettings().setValue("teach/half_speed", on);
+    commands_->refreshBar();
+  });
   on(Command::PlayPause, [this] { playback_->togglePlay(); });
   on(Command::PlaybackStart, [this] { playback_->seek(0); });
   on(Command::PlaybackEnd, [this] { playback_->seek(-1); });

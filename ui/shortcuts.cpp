@@ -34,6 +34,8 @@ const std::vector<Shortcut>& shortcutTable() {
       {C::Practice, "Teach", "&Practice run", {K(Qt::CTRL | Qt::Key_P)}, nullptr, "practice run of the course's policy"},
       {C::PractiseLive, "Teach", "Practise &live", {K(Qt::CTRL | Qt::Key_L)}, nullptr,
        "live practice run of the course's policy, in real time: you may take over"},
+      {C::HalfSpeed, "Teach", "&Half-speed driving", {}, nullptr,
+       "demonstrations, take-overs and live practice runs at half speed: twice the time to react"},
       {std::nullopt, nullptr, nullptr, {}, "T",
        "take over the live practice run (the arrow keys then drive on from the robot's speed); T again hands back"},
       {C::PlayPause, "Teach", "Play / &pause", {K(Qt::Key_K)}, nullptr, "play / pause the shown run"},

@@ -12,8 +12,8 @@ namespace scaffold::ui {
 enum class Command {
   New, Open, OpenExample, Save, SaveAs, ExportVideo, Quit,  // File
   Undo, Redo,                                               // Edit
-  Demonstrate, DemonstrateHere, KeepDemo, DiscardDemo, Practice, PractiseLive, PlayPause, PlaybackStart,  // Teach
-  PlaybackEnd,
+  Demonstrate, DemonstrateHere, KeepDemo, DiscardDemo, Practice, PractiseLive, HalfSpeed, PlayPause,  // Teach
+  PlaybackStart, PlaybackEnd,
   SuggestFeedback, ToggleColouring, FollowRobot, FitView, ZoomIn, ZoomOut, SupportMap,
   ApplyFeedback,                                            // the feedback palette's button
   Shortcuts, UserGuide                                      // Help

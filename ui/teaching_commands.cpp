@@ -118,6 +118,8 @@ void TeachingCommands::demonstrateFrom(const core::RunRecord& run, int first, in
   emit demoChanged();
 }
 
+QString TeachingCommands::halfSpeedText() const { return p_.teleop->halfSpeed() ? tr(" · half speed") : QString(); }
+
 // The bar's readout: the keys, the state, the commanded speeds.
 void TeachingCommands::demoProgress() {
   if (!p_.teleop->active()) return;
@@ -125,7 +127,8 @@ void TeachingCommands::demoProgress() {
   const sim::Episode& e = *p_.teleop->episode();
   const core::Act& a = p_.teleop->teleop().target();
   const QString where = courseText(p_.teleop->course());
-  const QString speeds = tr("target v %1 m/s, ω %2 rad/s · t %3 s").arg(a[0], 0, 'f', 2).arg(a[1], 0, 'f', 2).arg(e.time(), 0, 'f', 1);
+  const QString speeds = tr("target v %1 m/s, ω %2 rad/s · t %3 s").arg(a[0], 0, 'f', 2).arg(a[1], 0, 'f', 2).arg(e.time(), 0, 'f', 1) +
+                         halfSpeedText();
   switch (p_.teleop->state()) {
     case TeleopLoop::State::Waiting:
       if (!take_over_.isEmpty())

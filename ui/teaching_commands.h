@@ -61,6 +61,7 @@ class TeachingCommands : public QObject {
   void practiseLive();
   void applyFeedback(const core::FeedbackItem& item);  // on the latest practice run, which must be shown
   void deleteDemonstration(int id);
+  void refreshBar() { demoProgress(); }  // the driving bar's text again (a setting changed)
 
  signals:
   void message(const QString& text, int timeout_ms);
@@ -74,6 +75,7 @@ class TeachingCommands : public QObject {
   void recordLive();   // the ended live run recorded, the steps the person drove as data
   void discardLive();  // neither
   void liveProgress();
+  QString halfSpeedText() const;  // " · half speed" while the loop runs at half speed, else ""
   void controlChanged(bool person);
   // On the full track with some primitives empty: asks whether to practise anyway, unless the
   // person said not to ask again about those primitives in this session.

@@ -45,7 +45,8 @@ void TeachingCommands::liveProgress() {
   const sim::LivePractice& live = *p_.teleop->livePractice();
   const core::Act& a = live.lastCommand();
   const QString where = courseText(p_.teleop->course());
-  const QString speeds = tr("v %1 m/s, ω %2 rad/s · t %3 s").arg(a[0], 0, 'f', 2).arg(a[1], 0, 'f', 2).arg(e.time(), 0, 'f', 1);
+  const QString speeds =
+      tr("v %1 m/s, ω %2 rad/s · t %3 s").arg(a[0], 0, 'f', 2).arg(a[1], 0, 'f', 2).arg(e.time(), 0, 'f', 1) + halfSpeedText();
   if (live.personDriving()) {
     const core::Act& target = live.teleop().target();
     return p_.demo_bar->showDriving(tr("You are driving (take-over %1): ↑/↓ speed ±0.1 m/s, ←/→ turn ±0.25 rad/s, T hands "
@@ -53,7 +54,8 @@ void TeachingCommands::liveProgress() {
                                         .arg(live.takeovers())
                                         .arg(target[0], 0, 'f', 2)
                                         .arg(target[1], 0, 'f', 2)
-                                        .arg(e.time(), 0, 'f', 1));
+                                        .arg(e.time(), 0, 'f', 1) +
+                                    halfSpeedText());
   }
   const core::PolicyId p = p_.teleop->policy();
   const QString who = p.isScaffold() ? tr("scaffolded") : QString::fromStdString(t_->learner().policyName(p));

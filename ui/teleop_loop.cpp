@@ -5,7 +5,7 @@
 namespace scaffold::ui {
 
 TeleopLoop::TeleopLoop(QObject* parent) : QObject(parent) {
-  timer_.setInterval(33);  // ~30 Hz, the control period
+  timer_.setInterval(kStepMs);
   connect(&timer_, &QTimer::timeout, this, &TeleopLoop::tick);
 }
 

@@ -55,6 +55,11 @@ class TeleopLoop : public QObject {
   // passes for the episode, whatever its state; released, it goes on as it was.
   void hold(bool on);
   bool held() const { return held_; }
+  // Half speed: a step (1/30 s of the world) every 66 ms of the clock instead of 33, for a
+  // person who needs more time to react. The world, its steps and what is recorded are the
+  // same; only the clock between steps is longer.
+  void setHalfSpeed(bool on) { timer_.setInterval(on ? 2 * kStepMs : kStepMs); }
+  bool halfSpeed() const { return timer_.interval() > kStepMs; }
   // The ended episode, handed over; the loop is idle after take() or discard().
   sim::EpisodeResult take();
   void discard();
@@ -72,6 +77,7 @@ class TeleopLoop : public QObject {
   bool practiceKey(int qt_key);
   void begin(std::unique_ptr<sim::Episode> e, const core::CourseId& course, std::uint64_t seed);
   QTimer timer_;
+  static constexpr int kStepMs = 33;  // ~30 Hz, the control period
   std::unique_ptr<sim::Episode> episode_;
   sim::Teleop teleop_;
   std::unique_ptr<sim::LivePractice> live_;  // live practice only

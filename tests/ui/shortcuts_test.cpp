@@ -5,6 +5,8 @@
 #include <QAction>
 #include <QUndoCommand>
 
+#include "ui/teleop_loop.h"
+
 #include "ui_test.h"
 
 using namespace scaffold;
@@ -77,6 +79,24 @@ class ShortcutsTest : public QObject {
         owner[key] = a->text();
       }
     QCOMPARE(w.action(ui::Command::PractiseLive)->shortcut(), QKeySequence(Qt::CTRL | Qt::Key_L));
+  }
+
+  // Half-speed driving is a checkable Teach entry, kept across windows and starts, and the
+  // loop follows it.
+  void halfSpeedIsKept() {
+    {
+      ui::MainWindow w(sim::Teaching::onTrack(uitest::trackPath()), {});
+      QAction* half = w.action(ui::Command::HalfSpeed);
+      QVERIFY(half->isCheckable() && !half->isChecked());
+      QVERIFY(!w.teleop()->halfSpeed());
+      half->setChecked(true);
+      QVERIFY(w.teleop()->halfSpeed());
+    }
+    ui::MainWindow again(sim::Teaching::onTrack(uitest::trackPath()), {});
+    QVERIFY(again.action(ui::Command::HalfSpeed)->isChecked());
+    QVERIFY(again.teleop()->halfSpeed());
+    again.action(ui::Command::HalfSpeed)->setChecked(false);
+    QVERIFY(!again.teleop()->halfSpeed());
   }
 
   void ctrlYRedoes() {

@@ -4,6 +4,8 @@
 // takes over (arrow keys then steer from the robot's command), T hands back, Esc ends.
 #include "ui/teleop_loop.h"
 
+#include <QElapsedTimer>
+
 #include <QSignalSpy>
 
 #include "sim/track.h"
@@ -99,6 +101,26 @@ class TeleopLoopTest : public QObject {
     loop.key(Qt::Key_Up);
     QVERIFY(loop.state() == State::Driving);
     QVERIFY(std::abs(loop.teleop().target()[0] - 0.6) < 1e-12);
+  }
+
+  // Half speed: a world step every 66 ms of the clock, each the same 1/30 s of the world.
+  void halfSpeedStepsTheSameWorldLessOften() {
+    ui::TeleopLoop loop;
+    QVERIFY(!loop.halfSpeed());
+    loop.setHalfSpeed(true);
+    QVERIFY(loop.halfSpeed());
+    loop.start(arena(), core::CourseId::region("straight"), 7);
+    QElapsedTimer clock;
+    loop.key(Qt::Key_Up);
+    clock.start();
+    QTest::qWait(660);
+    const auto steps = static_cast<double>(loop.episode()->trace().size());
+    const double ms = static_cast<double>(clock.elapsed());
+    QVERIFY(steps >= 1);
+    QVERIFY2(steps <= ms / 66 + 2, qPrintable(QString("%1 steps in %2 ms").arg(steps).arg(ms)));  // at most one per 66 ms
+    QCOMPARE(loop.episode()->time(), steps / 30);  // the world's step is unchanged
+    loop.setHalfSpeed(false);
+    QVERIFY(!loop.halfSpeed());
   }
 
   void spaceBeforeTheFirstArrowKeyWaits() {
