@@ -284,7 +284,13 @@ void MainWindow::connectCommands() {
   on(Command::PlaybackEnd, [this] { playback_->seek(-1); });
   on(Command::SuggestFeedback, [this] { shown_->suggest(); });
   on(Command::ToggleColouring, [this] { view_bar_->setColouring(!shown_->bySelection()); });
-  on(Command::FollowRobot, [this] { view_->setFollowEnabled(action(Command::FollowRobot)->isChecked()); });
+  // Following is a preference too: a person who turned it off found it on again after reopening.
+  action(Command::FollowRobot)->setChecked(QSettings().value("view/follow", true).toBool());
+  view_->setFollowEnabled(action(Command::FollowRobot)->isChecked());
+  on(Command::FollowRobot, [this] {
+    view_->setFollowEnabled(action(Command::FollowRobot)->isChecked());
+    QSettings().setValue("view/follow", action(Command::FollowRobot)->isChecked());
+  });
   on(Command::FitView, [this] { view_->endReview(), view_->fitView(); });
   on(Command::ZoomIn, [this] { view_->zoomBy(kZoomStep); });
   on(Command::ZoomOut, [this] { view_->zoomBy(1 / kZoomStep); });

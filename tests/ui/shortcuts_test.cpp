@@ -82,8 +82,8 @@ class ShortcutsTest : public QObject {
   }
 
   // Half-speed driving is a checkable Teach entry, kept across windows and starts, and the
-  // loop follows it.
-  void halfSpeedIsKept() {
+  // loop follows it; so is Follow robot.
+  void halfSpeedAndFollowingAreKept() {
     {
       ui::MainWindow w(sim::Teaching::onTrack(uitest::trackPath()), {});
       QAction* half = w.action(ui::Command::HalfSpeed);
@@ -97,6 +97,11 @@ class ShortcutsTest : public QObject {
     QVERIFY(again.teleop()->halfSpeed());
     again.action(ui::Command::HalfSpeed)->setChecked(false);
     QVERIFY(!again.teleop()->halfSpeed());
+    // Following the robot is kept the same way (on at the first start).
+    QVERIFY(again.action(ui::Command::FollowRobot)->isChecked());
+    again.action(ui::Command::FollowRobot)->trigger();
+    ui::MainWindow third(sim::Teaching::onTrack(uitest::trackPath()), {});
+    QVERIFY(!third.action(ui::Command::FollowRobot)->isChecked());
   }
 
   void ctrlYRedoes() {
