@@ -103,19 +103,20 @@ void PlaybackDock::playFromStart() {
 }
 
 void PlaybackDock::setLegend(bool by_selection) {
-  const QString colours = by_selection ? tr("Path colour = selected policy: dark = primitive (blue left, green straight, "
-                                            "orange right), light = its feedback policy.")
-                                       : tr("Path colour = data support: green within τ(κ=1), yellow within τ(3), orange "
-                                            "within τ(5), red weak (beyond τ(5)).");
-  // The take-over swatch in the path's own colour (ui::takeoverColour), in both colourings.
+  // One line at 900 px: a second one had squeezed the dock's plot under its caption.
+  const QString colours = by_selection ? tr("Path colour = policy: blue left, green straight, orange right (light: "
+                                            "its feedback).")
+                                       : tr("Path colour = data support: green within τ(κ=1), yellow τ(3), orange τ(5), "
+                                            "red beyond (weak).");
+  // The take-over swatch in the path's own colour (ui::takeoverColour), in both colourings;
+  // the halo's as it shows over the view's background (composite, opaque).
   const Rgba c = takeoverColour();
-  const QString swatch = QColor::fromRgbF(c.r, c.g, c.b).name();
-  // The halo's swatch as it shows over the view's background (composite, opaque).
   const Rgba h = composite(givenHalo(), {0.97f, 0.97f, 0.95f, 1});
   legend_->setText(QString("%1 <span style=\"color:%2; font-weight:bold\">&#9679;</span> %3 "
                            "<span style=\"color:%4; font-weight:bold\">&#9644;</span> %5")
-                       .arg(colours.toHtmlEscaped(), swatch, tr("pink: you drove (take-over, T).").toHtmlEscaped(),
-                            QColor::fromRgbF(h.r, h.g, h.b).name(), tr("halo: feedback given.").toHtmlEscaped()));
+                       .arg(colours.toHtmlEscaped(), QColor::fromRgbF(c.r, c.g, c.b).name(),
+                            tr("you drove (take-over).").toHtmlEscaped(), QColor::fromRgbF(h.r, h.g, h.b).name(),
+                            tr("feedback given.").toHtmlEscaped()));
 }
 
 void PlaybackDock::tick() {
