@@ -274,11 +274,8 @@ void MainWindow::connectCommands() {
   half->setCheckable(true);
   half->setChecked(QSettings().value("teach/half_speed", false).toBool());
   teleop_->setHalfSpeed(half->isChecked());
-  connect(half, &QAction::toggled, this, [this](bool on) {
-    teleop_->setHalfSpeed(on);
-    QSettings().setValue("teach/half_speed", on);
-    commands_->refreshBar();
-  });
+  connect(half, &QAction::toggled, this,
+          [this](bool on) { teleop_->setHalfSpeed(on), QSettings().setValue("teach/half_speed", on), commands_->refreshBar(); });
   on(Command::PlayPause, [this] { playback_->togglePlay(); });
   on(Command::PlaybackStart, [this] { playback_->seek(0); });
   on(Command::PlaybackEnd, [this] { playback_->seek(-1); });
@@ -335,7 +332,10 @@ void MainWindow::connectCommands() {
     connect(box, &QDoubleSpinBox::editingFinished, this, [this, box] {
       if (box->hasFocus()) view_->setFocus();
     });
-  connect(view_, &WorldView::teleopKey, teleop_, &TeleopLoop::key);
+  // The driving keys drive; Esc with nothing driven lets go of the selected segment.
+  connect(view_, &WorldView::teleopKey, this, [this](int k) {
+    if (!teleop_->key(k) && k == Qt::Key_Escape && !commands_->demonstrating()) shown_->deselect();
+  });
   connect(commands_, &TeachingCommands::demoChanged, this, &MainWindow::updateActions);
   connect(shown_, &RunPresenter::selectionChanged, this, &MainWindow::updateActions);
   connect(feedback_, &FeedbackDock::applyRequested, this, [this] {

@@ -20,10 +20,15 @@ namespace scaffold::ui {
 
 RunPresenter::RunPresenter(Widgets w, QObject* parent) : QObject(parent), w_(w) {
   connect(w_.view, &WorldView::selectionChanged, this, &RunPresenter::select);
+  // A press off the path lets go of the selected segment (which covers the path and its
+  // feedback halo there), and says how to select one.
   connect(w_.view, &WorldView::pressedOffPath, this, [this] {
-    if (shownRun() && !demo_)
-      emit message(tr("Press on the run's path to select: drag along the coloured line, or double-click a colour stretch (+ or the wheel zooms in)."),
-                   5000);
+    if (!shownRun() || demo_) return;
+    const bool had = first_ >= 0;
+    if (had) select(-1, -1);
+    emit message((had ? tr("Selection cleared. ") : QString()) +
+                     tr("Press on the run's path to select: drag along the coloured line, or double-click a colour stretch (+ or the wheel zooms in)."),
+                 5000);
   });
   connect(w_.playback, &PlaybackDock::rangeSelected, this, &RunPresenter::select);
   connect(w_.playback, &PlaybackDock::stepChanged, this, [this](int k) {
@@ -52,6 +57,12 @@ void RunPresenter::setTeaching(const sim::Teaching* t) {
 }
 
 const core::RunRecord* RunPresenter::shownRun() const { return t_ ? t_->history().find(shown_) : nullptr; }
+
+void RunPresenter::deselect() {
+  if (first_ < 0 || demo_) return;
+  select(-1, -1);
+  emit message(tr("Selection cleared."), 3000);
+}
 
 void RunPresenter::clearSelection() {
   first_ = last_ = -1;

@@ -53,6 +53,8 @@ class RunPresenter : public QObject {
   bool bySelection() const { return by_selection_; }
   // Selects steps first..last of the shown run (as a drag would).
   void select(int first, int last);
+  // The segment let go of (Esc in the world view, a press off the path); the suggestions stay.
+  void deselect();
   std::pair<int, int> selection() const { return {first_, last_}; }
   // The palette's item on the selected segment if Apply may act on it now: a selection on the
   // latest practice run, a chosen correction not yet given on that segment, the window idle.

@@ -3,9 +3,12 @@
 #include <QCheckBox>
 #include <QMessageBox>
 #include <QPushButton>
+#include <cmath>
 #include <numeric>
 
 #include "sim/episode.h"
+#include "sim/teacher.h"
+#include "sim/track.h"
 #include "ui/background_task.h"
 #include "ui/demo_bar.h"
 #include "ui/run_presenter.h"
@@ -120,6 +123,24 @@ void TeachingCommands::demonstrateFrom(const core::RunRecord& run, int first, in
 
 QString TeachingCommands::halfSpeedText() const { return p_.teleop->halfSpeed() ? tr(" · half speed") : QString(); }
 
+// " on its left" after an exit over the left border (the robot's left, along the track).
+QString TeachingCommands::exitSideText() const {
+  if (p_.teleop->episode()->outcome() != core::Outcome::OffTrack) return {};
+  const sim::Pose& p = p_.teleop->episode()->pose();
+  return t_->arena().track().project(p.x, p.y).lateral > 0 ? tr(" on its left") : tr(" on its right");
+}
+
+// Where the robot is against the track's borders, as the teacher judges a near-miss (beyond
+// 0.6 of the free half width): a newcomer at the whole-track zoom could not tell how close the
+// robot was, and steered the wrong way. Left and right are the robot's, along the track.
+QString TeachingCommands::borderText() const {
+  const sim::Track& track = t_->arena().track();
+  const sim::Pose& p = p_.teleop->episode()->pose();
+  const double lateral = track.project(p.x, p.y).lateral;
+  if (std::abs(lateral) <= sim::TeacherConfig{}.border_fraction * track.freeHalfWidth()) return {};
+  return lateral > 0 ? tr(" · ⚠ near the left edge") : tr(" · ⚠ near the right edge");
+}
+
 // The bar's readout: the keys, the state, the commanded speeds.
 void TeachingCommands::demoProgress() {
   if (!p_.teleop->active()) return;
@@ -128,7 +149,7 @@ void TeachingCommands::demoProgress() {
   const core::Act& a = p_.teleop->teleop().target();
   const QString where = courseText(p_.teleop->course());
   const QString speeds = tr("target v %1 m/s, ω %2 rad/s · t %3 s").arg(a[0], 0, 'f', 2).arg(a[1], 0, 'f', 2).arg(e.time(), 0, 'f', 1) +
-                         halfSpeedText();
+                         halfSpeedText() + borderText();
   switch (p_.teleop->state()) {
     case TeleopLoop::State::Waiting:
       if (!take_over_.isEmpty())
@@ -185,7 +206,7 @@ void TeachingCommands::finishDemo() {
   const sim::Metrics m = e.metrics();
   // A take-over drives the selected stretch, not the course: its end is the stretch's.
   const bool stretch = !take_over_.isEmpty();
-  const QString ended = outcomeText(e.outcome(), stretch);
+  const QString ended = outcomeText(e.outcome(), stretch) + exitSideText();
   p_.demo_bar->showEnded(tr("The %1 %2 after %3 (%4 s, %5% of the %6). Keep it in the data?")
                              .arg(demoName(), ended, stepsText(m.steps))
                              .arg(m.time, 0, 'f', 1)

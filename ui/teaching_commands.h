@@ -76,6 +76,8 @@ class TeachingCommands : public QObject {
   void discardLive();  // neither
   void liveProgress();
   QString halfSpeedText() const;  // " · half speed" while the loop runs at half speed, else ""
+  QString exitSideText() const;  // " on its left" / " on its right" after an exit, else ""
+  QString borderText() const;     // " · ⚠ near the left edge" while the driven robot is close to a border
   void controlChanged(bool person);
   // On the full track with some primitives empty: asks whether to practise anyway, unless the
   // person said not to ask again about those primitives in this session.

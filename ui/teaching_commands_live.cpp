@@ -55,7 +55,7 @@ void TeachingCommands::liveProgress() {
                                         .arg(target[0], 0, 'f', 2)
                                         .arg(target[1], 0, 'f', 2)
                                         .arg(e.time(), 0, 'f', 1) +
-                                    halfSpeedText());
+                                    halfSpeedText() + borderText());
   }
   const core::PolicyId p = p_.teleop->policy();
   const QString who = p.isScaffold() ? tr("scaffolded") : QString::fromStdString(t_->learner().policyName(p));
@@ -101,7 +101,7 @@ void TeachingCommands::finishLive() {
   const sim::Metrics m = p_.teleop->episode()->metrics();
   p_.demo_bar->showEnded(tr("The live practice run %1 (%2% of the course), %3 of it driven by you. Keep the run, with "
                             "the steps you drove as data? Discard drops both.")
-                             .arg(outcomeText(p_.teleop->episode()->outcome()))
+                             .arg(outcomeText(p_.teleop->episode()->outcome()) + exitSideText())
                              .arg(m.completion, 0, 'f', 0)
                              .arg(stepsText(static_cast<int>(driven))),
                          tr("run"));

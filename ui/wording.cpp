@@ -16,8 +16,8 @@ QString tr(const char* s) { return QCoreApplication::translate("Wording", s); }
 // What each operator's parameter is for, in plain words; the amounts come from effectText.
 QString purpose(int op, const std::string& param) {
   static const std::map<std::pair<int, std::string>, const char*> words = {
-      {{0, "cw"}, "turn more to the right (clockwise)"},
-      {{0, "ccw"}, "turn more to the left (counter-clockwise)"},
+      {{0, "cw"}, "turn more to the right, clockwise"},
+      {{0, "ccw"}, "turn more to the left, counter-clockwise"},
       {{1, "dec"}, "slower"},
       {{1, "inc"}, "faster"},
       {{2, "dec"}, "turn less"},

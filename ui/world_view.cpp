@@ -59,14 +59,23 @@ void WorldView::setFollowEnabled(bool on) {
   const bool was = following();
   follow_on_ = on;
   if (was && !following()) view_ = before_follow_;
-  if (!was && following()) before_follow_ = view_, follow_scale_ = 0, follow_zoomed_ = false;
+  if (!was && following()) startFollowing();
   redraw();
+}
+
+// A zoom the person chose while following is the following view's from then on, for every
+// demonstration and playback after it: it had been reset at each Keep or Discard, and a
+// newcomer who needed to zoom in to see the borders did so before every demonstration.
+void WorldView::startFollowing() {
+  before_follow_ = view_;
+  follow_scale_ = person_follow_scale_;
+  follow_zoomed_ = person_follow_scale_ > 0;
 }
 
 void WorldView::setFollowing(bool active) {
   const bool was = following();
   following_ = active;
-  if (!was && following()) before_follow_ = view_, follow_scale_ = 0, follow_zoomed_ = false;
+  if (!was && following()) startFollowing();
   if (was && !following()) view_ = before_follow_;
   redraw();
 }
@@ -387,7 +396,7 @@ void WorldView::zoomAt(QPointF pos, double factor) {
   // While following, the zoom is the following view's; the view to go back to is untouched,
   // and still follows the window's size if it did (after a demonstration zoomed while it was
   // driven, the whole track came back drawn at the size the view had with the bar above it).
-  if (following()) follow_scale_ = view_.scale, follow_zoomed_ = true;
+  if (following()) follow_scale_ = person_follow_scale_ = view_.scale, follow_zoomed_ = true;
   else user_moved_ = true, framed_ = false;
   redraw();
 }

@@ -113,6 +113,8 @@ class WorldView : public QWidget {
   std::optional<ViewTransform> before_review_;
   double follow_scale_ = 0;  // pixels per metre while following (the wheel changes it)
   bool follow_zoomed_ = false;  // the user zoomed while following: a resize keeps that scale
+  double person_follow_scale_ = 0;  // the last zoom the user chose while following; 0: none yet
+  void startFollowing();
   bool framed_ = false;  // the view is one the window framed (frameSelection, framePathIfSmall), not the person's
   QPointF last_;
   int anchor_ = -1;

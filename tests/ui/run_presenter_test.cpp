@@ -138,6 +138,27 @@ class RunPresenterTest : public QObject {
     QCOMPARE(feedbackOnLatest(w), std::size_t{0});
   }
 
+  // Esc in the world view, or a press off the path, lets go of the segment (the suggestions
+  // stay listed); with a demonstration driven, Esc ends it and the selection is not touched.
+  void escOrAPressOffThePathLetsTheSegmentGo() {
+    ui::MainWindow w(uitest::taught(), {});
+    activate(w);
+    w.setCourse(core::CourseId::full());
+    w.practice();
+    w.presenter()->suggest();
+    const int listed = w.feedbackDock()->suggestionCount();
+    w.presenter()->select(3, 41);
+    uitest::key(w.worldView(), Qt::Key_Escape);
+    QCOMPARE(w.presenter()->selection(), std::make_pair(-1, -1));
+    QCOMPARE(w.worldView()->scene().sel_first, -1);
+    QCOMPARE(w.feedbackDock()->suggestionCount(), listed);
+    QVERIFY2(w.statusBar()->currentMessage().startsWith("Selection cleared"), qPrintable(w.statusBar()->currentMessage()));
+    w.presenter()->select(3, 41);
+    w.worldView()->fitView();
+    QTest::mouseClick(w.worldView(), Qt::LeftButton, {}, QPoint(2, 2));  // a corner: no step there
+    QCOMPARE(w.presenter()->selection(), std::make_pair(-1, -1));
+  }
+
   // A new practice run is shown whole, so its path can be selected at once; Home and End move
   // the playback to its first and last step; K replays it.
   void aNewPracticeRunIsShownWhole() {

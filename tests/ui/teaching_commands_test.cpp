@@ -200,6 +200,23 @@ class TeachingCommandsTest : public QObject {
     QVERIFY(w.action(ui::Command::Practice)->isEnabled());
   }
 
+  // Driven toward the left border, the bar warns before the robot leaves, and says which side
+  // it left by.
+  void theBarWarnsNearAnEdgeAndNamesTheSideLeft() {
+    ui::MainWindow w(uitest::taught(), {});
+    activate(w);
+    w.setCourse(core::CourseId::region("straight"));
+    w.action(ui::Command::Demonstrate)->trigger();
+    for (int i = 0; i < 8; ++i) uitest::key(w.worldView(), Qt::Key_Up);
+    for (int i = 0; i < 3; ++i) uitest::key(w.worldView(), Qt::Key_Left);  // 0.75 rad/s: a tight left circle
+    bool warned = false;
+    for (int i = 0; i < 1000 && !w.commands()->demoPending(); ++i, QTest::qWait(10))
+      warned = warned || w.demoBar()->text().contains("⚠ near the left edge");
+    QVERIFY(w.commands()->demoPending());
+    QVERIFY(warned);
+    QVERIFY2(w.demoBar()->text().contains("left the track on its left"), qPrintable(w.demoBar()->text()));
+  }
+
   void escBeforeTheFirstKeyCancels() {
     ui::MainWindow w(uitest::taught(), {});
     activate(w);

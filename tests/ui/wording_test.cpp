@@ -72,7 +72,7 @@ class WordingTest : public QObject {
   void anItemInPlainWords() {
     core::FeedbackItem ccw;
     ccw.credit = false, ccw.op = 0, ccw.param = core::parameterIndex(0, "ccw");
-    QCOMPARE(ui::itemPurpose(ccw), QString("turn more to the left (counter-clockwise)"));
+    QCOMPARE(ui::itemPurpose(ccw), QString("turn more to the left, counter-clockwise"));
     core::FeedbackItem credit;
     credit.credit = true;
     QVERIFY(ui::itemPurpose(credit).isEmpty());
@@ -93,7 +93,7 @@ class WordingTest : public QObject {
     QCOMPARE(ui::parameterText(7, core::parameterIndex(7, "tighten"), a),
              QString("tighten: ω × 1.25, v × 0.75 — a tighter turn, and slower"));
     QCOMPARE(ui::parameterText(0, core::parameterIndex(0, "cw"), a),
-             QString("cw: ω \u22120.25 rad/s — turn more to the right (clockwise)"));
+             QString("cw: ω \u22120.25 rad/s — turn more to the right, clockwise"));
     for (const auto& o : core::operatorTable()) {
       const QString tip = ui::operatorToolTip(o.id, a);
       QVERIFY(tip.contains(QString::fromStdString(o.name)));

@@ -87,10 +87,11 @@ class WorldViewTest : public QObject {
     view.resize(600, 400);
     QTRY_COMPARE(view.transform().height, static_cast<int>(400 * view.devicePixelRatio()));
     QCOMPARE(view.transform().scale, fitted.scale);
-    // Following again starts from the default zoom.
+    // Following again (the next demonstration) starts from the zoom the person chose while
+    // following, not the default: it had to be chosen again before every demonstration.
     view.setFollowing(true);
     view.redraw();
-    QCOMPARE(view.transform().scale, scale);
+    QCOMPARE(view.transform().scale, zoomed);
     view.setFollowing(false);
     // Following off (View > Follow robot): a demonstration leaves the view where it is.
     view.setFollowEnabled(false);
