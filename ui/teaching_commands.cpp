@@ -315,8 +315,9 @@ void TeachingCommands::practice() {
                      .arg(outcomeText(r.outcome))
                      .arg(r.completion, 0, 'f', 0)
                      .arg(r.speed_mean, 0, 'f', 2);
+  // The run's outcome first, the phase after it: a long message is cut at its end.
   if (phase_before == 1 && t_->history().phase == 2)
-    text = tr("Now phase 2: full-track feedback goes to each primitive or its feedback dataset. ") + text;
+    text += tr(" Phase 2 from here: feedback goes to each primitive or its feedback set.");
   emit message(text, 0);
 }
 

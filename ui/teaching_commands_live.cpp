@@ -152,8 +152,9 @@ void TeachingCommands::recordLive() {
   else
     text += ".";
   text += tr(" Select a segment to give feedback, or ask for suggestions (Ctrl+T).");
+  // The run's outcome first, the phase after it: a long message is cut at its end.
   if (phase_before == 1 && t_->history().phase == 2)
-    text = tr("Now phase 2: full-track feedback goes to each primitive or its feedback dataset. ") + text;
+    text += tr(" Phase 2 from here: feedback goes to each primitive or its feedback set.");
   if (points == 0) {
     done(tr("Live practice run"), std::move(before), shown_before, r->id);
     return emit message(text, 0);

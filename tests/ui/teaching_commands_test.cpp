@@ -217,6 +217,18 @@ class TeachingCommandsTest : public QObject {
     QVERIFY2(w.demoBar()->text().contains("left the track on its left"), qPrintable(w.demoBar()->text()));
   }
 
+  // The first full-track run's message starts with its outcome; the phase change comes after.
+  void theFirstFullTrackRunSaysItsOutcomeFirst() {
+    ui::MainWindow w(uitest::taught(), {});
+    activate(w);
+    QCOMPARE(w.teaching().history().phase, 1);
+    w.setCourse(core::CourseId::full());
+    w.practice();
+    const QString said = w.statusBar()->currentMessage();
+    QVERIFY2(said.startsWith("Practice run #") && said.endsWith("Phase 2 from here: feedback goes to each primitive or its feedback set."),
+             qPrintable(said));
+  }
+
   void escBeforeTheFirstKeyCancels() {
     ui::MainWindow w(uitest::taught(), {});
     activate(w);
