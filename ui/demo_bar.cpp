@@ -11,15 +11,18 @@
 namespace scaffold::ui {
 
 namespace {
-// "Keep demonstration (Ctrl+K)"; with a noun, that word for the action's last one ("Keep run").
-QString buttonText(const QAction* a, const QString& noun) {
-  QString t = a->text().remove('&');
-  if (!noun.isEmpty() && t.contains(' ')) t = t.left(t.lastIndexOf(' ') + 1) + noun;
-  return QString("%1 (%2)").arg(t, a->shortcut().toString(QKeySequence::NativeText));
+// "&Keep demonstration" with another noun for its last word ("&Keep run"); no noun: as it is.
+QString withNoun(const QString& text, const QString& noun) {
+  return noun.isEmpty() || !text.contains(' ') ? text : text.left(text.lastIndexOf(' ') + 1) + noun;
+}
+
+// "Keep demonstration (Ctrl+K)".
+QString buttonText(const QAction* a) {
+  return QString("%1 (%2)").arg(QString(a->text()).remove('&'), a->shortcut().toString(QKeySequence::NativeText));
 }
 
 QPushButton* button(QAction* a, QWidget* parent) {
-  auto* b = new QPushButton(buttonText(a, {}), parent);
+  auto* b = new QPushButton(buttonText(a), parent);
   b->setFocusPolicy(Qt::NoFocus);  // Space or Return must not press it
   QObject::connect(b, &QPushButton::clicked, a, &QAction::trigger);
   return b;
@@ -27,7 +30,7 @@ QPushButton* button(QAction* a, QWidget* parent) {
 }  // namespace
 
 DemoBar::DemoBar(QAction* keep, QAction* discard, QWidget* parent)
-    : QFrame(parent), keep_action_(keep), discard_action_(discard) {
+    : QFrame(parent), keep_action_(keep), discard_action_(discard), keep_text_(keep->text()), discard_text_(discard->text()) {
   setObjectName("DemoBar");
   setFrameShape(QFrame::StyledPanel);
   setAutoFillBackground(true);
@@ -84,14 +87,21 @@ void DemoBar::showDriving(const QString& t) {
 
 void DemoBar::showEnded(const QString& t, const QString& noun) {
   text_->setText(wrapsWhole(t));
-  keep_->setText(buttonText(keep_action_, noun));
-  discard_->setText(buttonText(discard_action_, noun));
+  // The menu's entries say the same as the buttons ("Keep run" for a live practice run).
+  keep_action_->setText(withNoun(keep_text_, noun));
+  discard_action_->setText(withNoun(discard_text_, noun));
+  keep_->setText(buttonText(keep_action_));
+  discard_->setText(buttonText(discard_action_));
   keep_->show();
   discard_->show();
   show();
 }
 
-void DemoBar::dismiss() { hide(); }
+void DemoBar::dismiss() {
+  keep_action_->setText(keep_text_);
+  discard_action_->setText(discard_text_);
+  hide();
+}
 
 bool DemoBar::askingToKeep() const { return isVisible() && keep_->isVisible(); }
 

@@ -16,8 +16,8 @@ class DemoBar : public QFrame {
  public:
   DemoBar(QAction* keep, QAction* discard, QWidget* parent);
   void showDriving(const QString& text);  // the live readout; no buttons
-  // With Keep and Discard; `noun` names what they keep ("run": "Keep run (Ctrl+K)"), else the
-  // actions' own words ("Keep demonstration").
+  // With Keep and Discard; `noun` names what they keep ("run": "Keep run (Ctrl+K)", in the menu
+  // too), else the actions' own words ("Keep demonstration").
   void showEnded(const QString& text, const QString& noun = {});
   void dismiss();                         // hidden
   bool askingToKeep() const;
@@ -32,6 +32,7 @@ class DemoBar : public QFrame {
   QLabel* text_ = nullptr;
   QPushButton *keep_ = nullptr, *discard_ = nullptr;
   QAction *keep_action_ = nullptr, *discard_action_ = nullptr;
+  QString keep_text_, discard_text_;  // the actions' own words ("&Keep demonstration")
 };
 
 }  // namespace scaffold::ui

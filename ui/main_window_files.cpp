@@ -139,6 +139,14 @@ bool MainWindow::save() {
 }
 
 bool MainWindow::saveSessionTo(const QString& p) {
+  // Never over the shipped example, whatever name the file question was given: a Save As onto
+  // its path had made it the session's file, and every Ctrl+S after wrote over it.
+  if (RecentFiles::isExample(p)) {
+    QMessageBox::warning(this, tr("Save session"),
+                         tr("%1 is the example session Scaffold ships; it is not written over. Save your session under "
+                            "another name.").arg(p));
+    return false;
+  }
   if (busy()) waitIdle();  // the image is made from the learner the worker may be re-deriving
   try {
     core::saveSession(p.toStdString(), t_->image());
@@ -183,7 +191,7 @@ bool MainWindow::confirmDiscard(const QString& going) {
       !driving                      ? QString()
       : commands_->practisingLive()
           ? tr("The live practice run has not ended: if you %1 now, it is lost. To keep it, choose Cancel, then end "
-               "it (Esc): it is recorded as a practice run.").arg(going)
+               "it (Esc) and keep it (Ctrl+K if you drove some of it).").arg(going)
       : commands_->demoPending()
           ? tr("The %1 has ended but has not been kept: if you %2 now, it is lost. To keep it, choose Cancel, "
                "then Keep (Ctrl+K).").arg(name, going)

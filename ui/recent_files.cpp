@@ -6,6 +6,8 @@
 #include <QMenu>
 #include <QSettings>
 #include <QStandardPaths>
+#include <filesystem>
+#include <system_error>
 
 #include "sim/resources.h"
 
@@ -49,7 +51,10 @@ bool RecentFiles::isExample(const QString& path) {
   // elsewhere and examplePath() finds no example: a copied binary had saved over it.
   if (file.endsWith("/resources/sessions/example.json")) return true;
   const QString example = QFileInfo(examplePath()).canonicalFilePath();
-  return !example.isEmpty() && file == example;
+  if (example.isEmpty()) return false;
+  // The same file by another name: a hard link.
+  std::error_code ec;
+  return file == example || std::filesystem::equivalent(file.toStdString(), example.toStdString(), ec);
 }
 
 void RecentFiles::add(const QString& p) {

@@ -24,8 +24,8 @@ class RecentFiles : public QObject {
   static QString claimRecoverySlot(const QString& dir, std::unique_ptr<QLockFile>& held);
   // resources/sessions/example.json where sim/resources.h finds shipped files (the build makes
   // it in build/resources/sessions/); empty if there is none.
-  // Whether `path` names the shipped example session: the file examplePath() finds, or any
-  // resources/sessions/example.json (by canonical path, symbolic links followed).
+  // Whether `path` names the shipped example session: the file examplePath() finds (by any
+  // name: symbolic or hard links), or any resources/sessions/example.json.
   static bool isExample(const QString& path);
   static QString examplePath();
 

@@ -184,6 +184,7 @@ bool TeachingCommands::backToStretch() {
 }
 
 QString TeachingCommands::demoName() const {
+  if (p_.teleop->practising()) return tr("live practice run");
   return take_over_.isEmpty() ? tr("demonstration") : tr("take-over %1").arg(take_over_);
 }
 
@@ -238,8 +239,8 @@ void TeachingCommands::keepDemo() {
   rederive(name.left(1).toUpper() + name.mid(1), std::move(before), shown_before, back ? stretch_.run : kept.id,
            [this, n, name, back, resuggest, id = kept.id, from = stretch_.run] {
              if (resuggest) p_.shown->suggest();
-             return back ? tr("Kept the %1: %2 points, as run #%3. Run #%4 is shown again.").arg(name).arg(n).arg(id).arg(from)
-                         : tr("Kept the %1: %2 points.").arg(name).arg(n);
+             return back ? tr("Kept the %1: %2, as run #%3. Run #%4 is shown again.").arg(name, pointsText(n)).arg(id).arg(from)
+                         : tr("Kept the %1: %2.").arg(name, pointsText(n));
            });
 }
 
@@ -358,7 +359,7 @@ void TeachingCommands::applyFeedback(const core::FeedbackItem& item) {
                                             .arg(stepsText(driven), driven == 1 ? tr("is") : tr("are"));
   rederive(what, std::move(before), r->id, r->id, [what, where, total, skipped] {
     if (total == 0) return tr("%1 added nothing%2.").arg(what, skipped);
-    return tr("%1 applied: %2 points%3%4").arg(what).arg(total).arg(where.startsWith(':') ? where : " " + where, skipped);
+    return tr("%1 applied: %2%3%4").arg(what, pointsText(total), where.startsWith(':') ? where : " " + where, skipped);
   });
 }
 

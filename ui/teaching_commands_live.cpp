@@ -148,7 +148,7 @@ void TeachingCommands::recordLive() {
                      .arg(r->completion, 0, 'f', 0)
                      .arg(r->speed_mean, 0, 'f', 2);
   if (n.takeovers > 0)
-    text += tr(", %1, %2 driven by you: %3 points added.").arg(takeoversText(n.takeovers), stepsText(n.steps)).arg(points);
+    text += tr(", %1, %2 driven by you: %3 added.").arg(takeoversText(n.takeovers), stepsText(n.steps), pointsText(points));
   else
     text += ".";
   text += tr(" Select a segment to give feedback, or ask for suggestions (Ctrl+T).");

@@ -78,6 +78,8 @@ QString sentenceText(const char* what) {
 
 QString stepsText(int n) { return n == 1 ? tr("1 step") : tr("%1 steps").arg(n); }
 
+QString pointsText(std::size_t n) { return n == 1 ? tr("1 point") : tr("%1 points").arg(n); }
+
 QString fixedText(double x, int decimals) {
   QString t = QString::number(x, 'f', decimals);
   const bool zero = std::none_of(t.begin(), t.end(), [](QChar c) { return c >= '1' && c <= '9'; });

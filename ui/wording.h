@@ -15,6 +15,7 @@ QString outcomeText(core::Outcome o, bool stretch = false);  // "reached the fin
 // An error's words as a status-bar sentence: capital first letter, full stop.
 QString sentenceText(const char* what);
 QString stepsText(int n);              // "1 step", "31 steps"
+QString pointsText(std::size_t n);     // "1 point", "31 points"
 QString takeoversText(int n);          // "1 take-over", "2 take-overs"
 QString courseText(const core::CourseId& c);  // "left turn region", "full track"
 // Dataset j of the learner as the window names it: "left" for a primitive, "left feedback"

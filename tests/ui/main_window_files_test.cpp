@@ -10,6 +10,7 @@
 #include <QTemporaryDir>
 #include <QTimer>
 #include <nlohmann/json.hpp>
+#include <unistd.h>
 
 #include "core/session.h"
 #include "ui/camera_panel.h"
@@ -193,6 +194,7 @@ class MainWindowFilesTest : public QObject {
     QVERIFY(w.isWindowModified());  // not saved
     QVERIFY(f.open(QIODevice::ReadOnly));
     QCOMPARE(f.readAll(), bytes);
+    f.close();
     QVERIFY(ui::RecentFiles::isExample(QDir(QFileInfo(example).absolutePath()).filePath("./example.json")));
     QVERIFY(!ui::RecentFiles::isExample(QString::fromStdString(trackPath())) && !ui::RecentFiles::isExample(QString()));
     // A copy of the build tree's resources elsewhere (a binary run from another folder finds
@@ -203,6 +205,28 @@ class MainWindowFilesTest : public QObject {
     QVERIFY(QFile::copy(example, other.filePath("mine/example.json")));
     QVERIFY(ui::RecentFiles::isExample(other.filePath("resources/sessions/example.json")));
     QVERIFY(!ui::RecentFiles::isExample(other.filePath("mine/example.json")));
+    // A hard link to it is the example by another name.
+    const QString hard = QDir(QFileInfo(example).absolutePath()).filePath("hard-link-test.json");
+    QFile::remove(hard);
+    QCOMPARE(::link(QFile::encodeName(example).constData(), QFile::encodeName(hard).constData()), 0);
+    const bool linked = ui::RecentFiles::isExample(hard);
+    QFile::remove(hard);
+    QVERIFY(linked);
+    // Nor is it written when Save As is given its name: the window says so, and keeps the session.
+    QString warned;
+    uitest::answerDialog([&warned](QWidget* top) {
+      auto* box = qobject_cast<QMessageBox*>(top);
+      if (!box) return false;
+      warned = box->text();
+      box->accept();
+      return true;
+    });
+    QVERIFY(!w.saveSessionTo(example));
+    QVERIFY2(warned.contains("is the example session Scaffold ships"), qPrintable(warned));
+    QVERIFY(w.isWindowModified());
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    QCOMPARE(f.readAll(), bytes);
+    f.close();
   }
 
   // With no example file beside the binary (a copy of it run from elsewhere), Open example

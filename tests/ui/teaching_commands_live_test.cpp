@@ -50,11 +50,13 @@ class TeachingCommandsLiveTest : public QObject {
     QStringList buttons;
     for (auto* b : w.demoBar()->findChildren<QPushButton*>()) buttons << b->text();
     QVERIFY2(buttons.contains("Keep run (Ctrl+K)") && buttons.contains("Discard run (Ctrl+Del)"), qPrintable(buttons.join(", ")));
+    QCOMPARE(w.action(ui::Command::KeepDemo)->text(), QString("&Keep run"));  // the menu says the same
     QVERIFY(w.teaching().history() == before.history);
     QVERIFY(w.teaching().learner().dataset(1) == before.learner.dataset(1));
     QVERIFY(w.action(ui::Command::KeepDemo)->isEnabled());
     w.action(ui::Command::KeepDemo)->trigger();
     QTRY_VERIFY(!w.commands()->demonstrating());
+    QCOMPARE(w.action(ui::Command::KeepDemo)->text(), QString("&Keep demonstration"));
     w.waitIdle();
     QTRY_VERIFY(!w.busy());
 

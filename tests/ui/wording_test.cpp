@@ -22,6 +22,9 @@ class WordingTest : public QObject {
     QCOMPARE(ui::stepsText(1), QString("1 step"));
     QCOMPARE(ui::stepsText(0), QString("0 steps"));
     QCOMPARE(ui::stepsText(31), QString("31 steps"));
+    QCOMPARE(ui::pointsText(1), QString("1 point"));
+    QCOMPARE(ui::pointsText(0), QString("0 points"));
+    QCOMPARE(ui::pointsText(178), QString("178 points"));
     QCOMPARE(ui::takeoversText(1), QString("1 take-over"));
     QCOMPARE(ui::takeoversText(2), QString("2 take-overs"));
     QCOMPARE(ui::courseText(core::CourseId::full()), QString("full track"));
