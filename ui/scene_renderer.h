@@ -49,7 +49,7 @@ Rgba regionTint(const std::string& region, bool highlighted);
 // line with a dark edge over everything.
 Outlined selectionBand();
 Rgba givenHalo();  // the feedback-given halo's colour, kGivenHaloPx wide
-constexpr float kGivenHaloPx = 14;
+constexpr float kGivenHaloPx = 22;  // wider than the selection band (16 px), so that it shows around a selected segment
 Outlined ghostLine();
 // Colour `over` (with its alpha) composited over opaque `under`; the WCAG 2 contrast ratio of
 // two opaque colours (1 to 21).

@@ -238,6 +238,12 @@ TEST(SceneDrawing, FeedbackGivenLeavesAHaloOnItsSegment) {
     const Rgba c = pixel(img, px, py);
     EXPECT_GT(std::abs(c.r - halo.r) + std::abs(c.g - halo.g) + std::abs(c.b - halo.b), 0.5) << x << ": " << c.r << "," << c.g << "," << c.b;
   }
+  // The segment selected (as right after Apply): the halo still shows beyond the band's edge.
+  s.sel_first = 30, s.sel_last = 59;
+  const cv::Mat sel = r.render(s, v);
+  const auto [px, py] = toPixel(v, 2.2, 10.0 / v.scale);
+  const Rgba c = pixel(sel, px, py);
+  EXPECT_LT(std::abs(c.r - halo.r) + std::abs(c.g - halo.g) + std::abs(c.b - halo.b), 0.1) << c.r << "," << c.g << "," << c.b;
 }
 
 namespace {
