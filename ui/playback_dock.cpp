@@ -111,7 +111,7 @@ void PlaybackDock::setLegend(bool by_selection) {
   // The take-over swatch in the path's own colour (ui::takeoverColour), in both colourings;
   // the halo's as it shows over the view's background (composite, opaque).
   const Rgba c = takeoverColour();
-  const Rgba h = composite(givenHalo(), {0.97f, 0.97f, 0.95f, 1});
+  const Rgba h = composite(givenHalo(), viewBackground());
   legend_->setText(QString("%1 <span style=\"color:%2; font-weight:bold\">&#9679;</span> %3 "
                            "<span style=\"color:%4; font-weight:bold\">&#9644;</span> %5")
                        .arg(colours.toHtmlEscaped(), QColor::fromRgbF(c.r, c.g, c.b).name(),

@@ -24,10 +24,10 @@ class RecentFiles : public QObject {
   static QString claimRecoverySlot(const QString& dir, std::unique_ptr<QLockFile>& held);
   // resources/sessions/example.json where sim/resources.h finds shipped files (the build makes
   // it in build/resources/sessions/); empty if there is none.
+  static QString examplePath();
   // Whether `path` names the shipped example session: the file examplePath() finds (by any
   // name: symbolic or hard links), or any resources/sessions/example.json.
   static bool isExample(const QString& path);
-  static QString examplePath();
 
  signals:
   void openRequested(const QString& path);

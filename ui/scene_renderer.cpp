@@ -74,6 +74,8 @@ Rgba regionTint(const std::string& name, bool hl) {
 // An opaque near-black edge: the darkest path colour (blue, luminance 0.13) keeps 3:1 on it.
 Outlined selectionBand() { return {{0.03f, 0.03f, 0.08f, 1.0f}, {1.0f, 1.0f, 1.0f, 0.95f}, 16, 8}; }
 
+Rgba viewBackground() { return {0.97f, 0.97f, 0.95f, 1}; }
+
 // A violet, apart from the support colours, the take-over pink, the ghost's cyan and the
 // regions' pastel tints (a light blue had vanished on the right turns' tint).
 Rgba givenHalo() { return {0.55f, 0.2f, 0.85f, 0.55f}; }
@@ -191,7 +193,8 @@ void SceneRenderer::draw(const Scene& s, const ViewTransform& v) {
   if (!gl_) return;
   auto& g = *gl_;
   g.Viewport(0, 0, v.width, v.height);
-  g.ClearColor(0.97f, 0.97f, 0.95f, 1);
+  const Rgba bg = viewBackground();
+  g.ClearColor(bg.r, bg.g, bg.b, bg.a);
   g.ColorMask(1, 1, 1, 1);
   g.Clear(kColorBufferBit);
   // Keep the destination opaque: translucent shapes must not make the frame transparent

@@ -48,6 +48,7 @@ Rgba regionTint(const std::string& region, bool highlighted);
 // wide dark band with a light core under the path; the ghost path of a correction a cyan
 // line with a dark edge over everything.
 Outlined selectionBand();
+Rgba viewBackground();  // the world view's clear colour, opaque (off the track)
 Rgba givenHalo();  // the feedback-given halo's colour, kGivenHaloPx wide
 constexpr float kGivenHaloPx = 22;  // wider than the selection band (16 px), so that it shows around a selected segment
 Outlined ghostLine();

@@ -111,7 +111,7 @@ TEST(SceneDrawing, TheRobotShowsWhenTheWholeTrackIsInView) {
   const cv::Mat img = r.render(s, v);
   int dark = 0;
   for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) dark += ui::contrastRatio(pixel(img, x, y), ui::Rgba{0.97f, 0.97f, 0.95f, 1}) > 4;
+    for (int x = 0; x < w; ++x) dark += ui::contrastRatio(pixel(img, x, y), ui::viewBackground()) > 4;
   // The disc less the white heading line (3 px wide) across its radius.
   const double area = M_PI * ui::kMinRobotPx * ui::kMinRobotPx - 3 * ui::kMinRobotPx;
   EXPECT_GT(dark, 0.8 * area) << "the robot's disc covers " << dark << " pixels";
@@ -226,7 +226,7 @@ TEST(SceneDrawing, FeedbackGivenLeavesAHaloOnItsSegment) {
   v.cx = 2.2, v.cy = 0;
   ui::OffscreenRenderer r(w, h);
   const cv::Mat img = r.render(s, v);
-  const ui::Rgba halo = ui::composite(ui::givenHalo(), {0.97f, 0.97f, 0.95f, 1});
+  const ui::Rgba halo = ui::composite(ui::givenHalo(), ui::viewBackground());
   // 5 px beside the path: the halo within the segment (1.5-2.95 m), the background beyond it.
   for (const double x : {1.7, 2.2, 2.8}) {
     const auto [px, py] = toPixel(v, x, 5.0 / v.scale);
