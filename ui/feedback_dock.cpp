@@ -361,6 +361,8 @@ void FeedbackDock::showSegment(const core::RunRecord& r, int first, int last, co
                         .arg(fixedText(p->corrected_mean[1], 2)));
 }
 
+QString FeedbackDock::suggestionStatus() const { return suggest_status_->isHidden() ? QString() : suggest_status_->text(); }
+
 void FeedbackDock::showSuggestions(const std::vector<SuggestionRow>& rows, const QString& status) {
   suggestions_->clear();
   for (const auto& r : rows) {

@@ -65,6 +65,7 @@ class FeedbackDock : public QDockWidget {
   // The teacher's suggestions (none: `status` says why), or nothing (hidden).
   void showSuggestions(const std::vector<SuggestionRow>& rows, const QString& status);
   void clearSuggestions();
+  QString suggestionStatus() const;  // the line that says why no suggestions are listed
   // The suggestion loaded into the palette is marked in the list (-1: none); unmarked when
   // the person selects a segment of their own.
   void markSuggestion(int index);

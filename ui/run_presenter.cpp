@@ -82,7 +82,7 @@ std::optional<core::FeedbackItem> RunPresenter::applicableItem(QString* why) con
     return std::nullopt;
   };
   if (!t_) return no({});
-  if (demo_) return no(live_ ? tr("Finish the live practice run first.") : tr("Finish the demonstration first."));
+  if (demo_) return no(waitText());
   const core::RunRecord* r = shownRun();
   const core::RunRecord* latest = t_->history().latestPractice();
   if (!latest)  // nothing to correct yet; with no data, a practice run cannot be made either
@@ -263,9 +263,10 @@ void RunPresenter::updatePreview() {
   w_.view->scene().ghost.clear();
   w_.playback->plot()->setPreview(-1, {}, {});
   if (!r || first_ < 0 || last_ >= static_cast<int>(r->trace.size())) {
-    w_.feedback->showNoSelection(live_   ? tr("Live practice: feedback on the run once it has ended.")
-                                 : demo_ ? tr("Demonstrating: the palette is for practice runs.")
-                                         : QString());
+    w_.feedback->showNoSelection(live_ && ended_ ? tr("Live practice: feedback on the run once it is kept.")
+                                 : live_         ? tr("Live practice: feedback on the run once it has ended.")
+                                 : demo_         ? tr("Demonstrating: the palette is for practice runs.")
+                                                 : QString());
     updateApply();
     return w_.view->redraw();
   }
@@ -291,7 +292,7 @@ void RunPresenter::suggest() {
   const core::RunRecord* latest = t_ ? t_->history().latestPractice() : nullptr;
   suggestions_.clear();
   suggestions_run_ = -1;
-  if (demo_) return w_.feedback->showSuggestions({}, live_ ? tr("Finish the live practice run first.") : tr("Finish the demonstration first."));
+  if (demo_) return w_.feedback->showSuggestions({}, waitText());
   if (!latest) return w_.feedback->showSuggestions({}, tr("The teacher comments on practice runs: press Practice run (Ctrl+P) first."));
   if (r != latest)
     return w_.feedback->showSuggestions(
@@ -373,6 +374,7 @@ void RunPresenter::updateSupportMap() {
 void RunPresenter::beginDemo(const core::CourseId& c, bool live) {
   before_demo_ = shown_;
   live_ = live;
+  ended_ = false;
   clearSelection();
   w_.feedback->setOperator(FeedbackDock::kNoChoice);
   w_.feedback->setPaletteEnabled(false);
@@ -414,12 +416,21 @@ void RunPresenter::demoStepped(const sim::Episode& e) {
 
 // Until it is kept or discarded, the view frames what was driven and where the robot stopped.
 void RunPresenter::demoEnded() {
+  ended_ = true;
+  updatePreview();
   w_.view->setFollowing(false);
   w_.view->reviewPath();
 }
 
+QString RunPresenter::waitText() const {
+  if (!demo_) return {};
+  if (live_)
+    return ended_ ? tr("Keep or discard the live practice run first.") : tr("Finish the live practice run first (Esc ends it).");
+  return ended_ ? tr("Keep or discard the demonstration first.") : tr("Finish the demonstration first (Esc ends it).");
+}
+
 void RunPresenter::endDemo(const core::RunRecord* kept) {
-  demo_ = live_ = false;
+  demo_ = live_ = ended_ = false;
   w_.feedback->setPaletteEnabled(true);
   w_.playback->plot()->setEmptyText(tr("no run shown"));
   w_.view->setFollowing(false);

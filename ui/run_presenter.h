@@ -77,6 +77,9 @@ class RunPresenter : public QObject {
   void demoStepped(const sim::Episode& e);
   void demoEnded();
   void endDemo(const core::RunRecord* kept);
+  // While a demonstration or live run is driven or waits for Keep or Discard: what the person
+  // must do before anything else (empty otherwise). The window's one wording of it.
+  QString waitText() const;
 
  signals:
   void message(const QString& text, int timeout_ms);
@@ -96,6 +99,7 @@ class RunPresenter : public QObject {
   int before_demo_ = -1;  // shown before the demonstration began
   int first_ = -1, last_ = -1;
   bool by_selection_ = false, support_on_ = false, busy_ = false, demo_ = false, live_ = false;
+  bool ended_ = false;  // the demonstration or live run has ended and waits for Keep or Discard
   double support_speed_ = 1.0;
   std::vector<sim::Suggestion> suggestions_;
   int suggestions_run_ = -1;  // the run they are for

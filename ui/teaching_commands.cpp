@@ -82,11 +82,7 @@ bool TeachingCommands::demonstrating() const { return pending_ || p_.teleop->act
 
 bool TeachingCommands::practisingLive() const { return p_.teleop->active() && p_.teleop->practising(); }
 
-QString TeachingCommands::finishFirst() const {
-  if (practisingLive()) return tr("Finish the live practice run first (Esc ends it).");
-  return pending_ && p_.teleop->practising() ? tr("Keep or discard the live practice run first.")
-                                             : tr("Finish the demonstration first (keep or discard it).");
-}
+QString TeachingCommands::finishFirst() const { return p_.shown->waitText(); }
 
 void TeachingCommands::demonstrate() {
   if (busy() || demonstrating()) return;

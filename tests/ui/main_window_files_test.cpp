@@ -111,6 +111,8 @@ class MainWindowFilesTest : public QObject {
     QVERIFY2(asked.contains("The demonstration is still being driven: if you quit now, it is lost."), qPrintable(asked));
     QVERIFY2(asked.contains("choose Cancel, end it (Esc), then Keep (Ctrl+K)"), qPrintable(asked));
     QVERIFY(w.isVisible());
+    // Any other command is refused with what to do first: end it, then keep or discard it.
+    QCOMPARE(w.commands()->finishFirst(), QString("Finish the demonstration first (Esc ends it)."));
     for (int i = 0; i < 3; ++i) uitest::key(w.worldView(), Qt::Key_Up);
     QTRY_VERIFY(w.teleop()->episode() && w.teleop()->episode()->trace().size() >= 10);
     uitest::key(w.worldView(), Qt::Key_Escape);
@@ -119,6 +121,7 @@ class MainWindowFilesTest : public QObject {
     QVERIFY2(asked.contains("The demonstration has ended but has not been kept: if you quit now, it is lost."),
              qPrintable(asked));
     QVERIFY2(asked.contains("choose Cancel, then Keep (Ctrl+K)"), qPrintable(asked));
+    QCOMPARE(w.commands()->finishFirst(), QString("Keep or discard the demonstration first."));
     QVERIFY(w.isVisible());
     QVERIFY(w.commands()->demoPending());  // still there to keep
   }

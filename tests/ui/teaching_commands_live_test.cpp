@@ -5,6 +5,7 @@
 #include <QStatusBar>
 
 #include "ui/demo_bar.h"
+#include "ui/feedback_dock.h"
 #include "ui/run_presenter.h"
 #include "ui/teaching_commands.h"
 #include "ui/teleop_loop.h"
@@ -35,6 +36,8 @@ class TeachingCommandsLiveTest : public QObject {
     QTRY_VERIFY(w.teleop()->episode()->trace().size() >= 15);
     uitest::key(w.worldView(), Qt::Key_T);
     QVERIFY2(w.statusBar()->currentMessage().startsWith("You have control"), qPrintable(w.statusBar()->currentMessage()));
+    w.action(ui::Command::SuggestFeedback)->trigger();
+    QCOMPARE(w.feedbackDock()->suggestionStatus(), QString("Finish the live practice run first (Esc ends it)."));
     QVERIFY2(w.demoBar()->text().contains("You are driving"), qPrintable(w.demoBar()->text()));
     uitest::key(w.worldView(), Qt::Key_Up);
     const std::size_t taken = w.teleop()->episode()->trace().size();
@@ -51,6 +54,11 @@ class TeachingCommandsLiveTest : public QObject {
     for (auto* b : w.demoBar()->findChildren<QPushButton*>()) buttons << b->text();
     QVERIFY2(buttons.contains("Keep run (Ctrl+K)") && buttons.contains("Discard run (Ctrl+Del)"), qPrintable(buttons.join(", ")));
     QCOMPARE(w.action(ui::Command::KeepDemo)->text(), QString("&Keep run"));  // the menu says the same
+    // The Feedback dock says the same as the bar: the run has ended and waits (it had said to
+    // finish the run, and that feedback comes once it has ended).
+    w.action(ui::Command::SuggestFeedback)->trigger();
+    QCOMPARE(w.feedbackDock()->suggestionStatus(), QString("Keep or discard the live practice run first."));
+    QCOMPARE(w.feedbackDock()->segmentText(), QString("Live practice: feedback on the run once it is kept."));
     QVERIFY(w.teaching().history() == before.history);
     QVERIFY(w.teaching().learner().dataset(1) == before.learner.dataset(1));
     QVERIFY(w.action(ui::Command::KeepDemo)->isEnabled());
