@@ -12,6 +12,7 @@ nlohmann::json effortJson(const sim::TeacherEffort& e, const sim::EffortModel& m
           {"demonstrations", e.demonstrations},
           {"takeovers", e.takeovers},
           {"labels", e.labels},
+          {"taken_back", e.taken_back},
           {"practice_runs", e.practice_runs},
           {"driven_seconds", e.driven_seconds},
           {"watched_seconds", e.watched_seconds},

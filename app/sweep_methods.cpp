@@ -27,9 +27,9 @@ double numberAt(const json& j, const char* key) {
   return it != j.end() && it->is_number() ? it->get<double>() : 0.0;
 }
 
-const char* kCounts[] = {"key_presses", "feedback_items", "stretches", "demonstrations", "takeovers",
-                         "labels",      "practice_runs",  "driven_seconds", "watched_seconds", "datapoints",
-                         "teacher_seconds"};
+const char* kCounts[] = {"key_presses",    "feedback_items",  "stretches",  "demonstrations",
+                         "takeovers",      "labels",          "taken_back", "practice_runs",
+                         "driven_seconds", "watched_seconds", "datapoints", "teacher_seconds"};
 
 }  // namespace
 

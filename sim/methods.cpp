@@ -56,7 +56,7 @@ char methodLetter(Method m) {
 
 TeacherEffort& TeacherEffort::operator+=(const TeacherEffort& o) {
   key_presses += o.key_presses, feedback_items += o.feedback_items, stretches += o.stretches;
-  demonstrations += o.demonstrations, takeovers += o.takeovers, labels += o.labels;
+  demonstrations += o.demonstrations, takeovers += o.takeovers, labels += o.labels, taken_back += o.taken_back;
   practice_runs += o.practice_runs, driven_seconds += o.driven_seconds, watched_seconds += o.watched_seconds;
   datapoints += o.datapoints;
   return *this;

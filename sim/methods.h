@@ -43,6 +43,7 @@ struct TeacherEffort {
   int demonstrations = 0;       // demonstrations driven (kept or discarded)
   int takeovers = 0;            // practice runs' take-overs (hgdagger)
   int labels = 0;               // action labels given (dagger)
+  int taken_back = 0;           // answers the teacher took back (fps, demo; sim/correction_check.h)
   int practice_runs = 0;
   double driven_seconds = 0;    // the teacher drove: demonstrations and take-overs
   double watched_seconds = 0;   // practice runs watched while the robot drove

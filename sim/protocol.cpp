@@ -4,8 +4,10 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
+#include "sim/correction_check.h"
 #include "sim/policy.h"
 #include "sim/teaching.h"
 
@@ -32,17 +34,18 @@ namespace {
 
 core::CourseId regionOf(int j) { return core::CourseId::region(kPrimitives[static_cast<std::size_t>(j)]); }
 
-// The learner after a given number of phase-2 practice runs, recoverable from the final one:
-// phase 2 only appends points, so the learner back then is every dataset's prefix with the
-// bandwidths it had (set as they were, so that nothing is re-tuned when it is rebuilt).
+// The learner after a given number of phase-2 practice runs: every dataset's points with the
+// bandwidths it had (set as they were, so that nothing is re-tuned when it is rebuilt). The
+// points are copied, not kept as prefix lengths of the final datasets: an answer taken back
+// removes points, and the ones added after it take their places.
 struct Checkpoint {
-  std::vector<std::size_t> sizes;
+  std::vector<core::Dataset> datasets;
   std::vector<core::BandwidthState> bandwidths;
   core::BandwidthState selection;
 };
 Checkpoint checkpointOf(const core::Learner& l) {
   Checkpoint c;
-  for (int j = 0; j < l.datasetCount(); ++j) c.sizes.push_back(l.dataset(j).size()), c.bandwidths.push_back(l.bandwidth(j));
+  for (int j = 0; j < l.datasetCount(); ++j) c.datasets.push_back(l.dataset(j)), c.bandwidths.push_back(l.bandwidth(j));
   c.selection = l.selectionBandwidth();
   return c;
 }
@@ -50,9 +53,7 @@ core::Learner rebuild(const core::Learner& final_learner, const Checkpoint& c) {
   core::Learner l = final_learner;
   for (int j = 0; j < l.datasetCount(); ++j) {
     const auto u = static_cast<std::size_t>(j);
-    core::Dataset d = l.dataset(j);
-    d.points.resize(c.sizes[u]);
-    l.setDataset(j, std::move(d));
+    l.setDataset(j, c.datasets[u]);
     l.setBandwidth(j, c.bandwidths[u]);
   }
   l.setSelectionBandwidth(c.selection);
@@ -129,21 +130,21 @@ class Runner {
   // The answer to a practice run that did not end practice. fps: the teacher's feedback
   // items. demo: for each item, a demonstration of its stretch from where the robot was.
   // dagger: labels of the visited observations. hgdagger: none (its take-overs were the
-  // answer). Adds the cost to `e`.
-  void answer(Teaching& t, Method m, const core::RunRecord& run, const View& view, int j, int i, TeacherEffort& e) {
-    if (m == Method::HgDagger) return;
+  // answer). Adds the cost to `e`. Returns the teacher's items (fps and demo), none otherwise.
+  std::vector<core::FeedbackItem> answer(Teaching& t, Method m, const core::RunRecord& run, const View& view, int j, int i, TeacherEffort& e) {
+    if (m == Method::HgDagger) return {};
     if (m == Method::Dagger) {
       const auto labels = daggerLabels(arena_.track(), cfg_.demonstrator, run.trace, cfg_.label_every);
       e.labels += static_cast<int>(labels.size());
       for (auto x : t.giveLabels(labels)) e.datapoints += x;
-      return;
+      return {};
     }
     const std::vector<core::FeedbackItem> items = teacher_.critique(view);
     if (m == Method::Fps) {
       e.feedback_items += static_cast<int>(items.size());
       for (const auto& item : items)
         for (auto n : t.giveFeedback(item)) e.datapoints += n;
-      return;
+      return items;
     }
     std::vector<Stretch> stretches;  // made first: keeping a demonstration adds to the history
     for (const auto& item : items) stretches.push_back(t.stretchOf(run, item.first, item.last));
@@ -162,11 +163,14 @@ class Runner {
       e.key_presses += hands.keysPressed();
       e.driven_seconds += seconds;  // a discarded demonstration was driven too
     }
+    return items;
   }
 
   // Practice with method m on primitive j's region (phase 1) or, for j < 0, on the full track
   // with the scaffolded policy (phase 2): runs judged by the teacher until it stops; each run
-  // that does not stop it is answered (see answer), then the policies are re-derived. Every
+  // that does not stop it is answered (see answer), then the policies are re-derived. The
+  // teacher's answers (fps, demo) are checked on the run after them and may be taken back
+  // (CorrectionCheck); that run is then not answered. Every
   // method shares these runs' seeds. tape (phase 2): the learner after k practice runs;
   // curve (phase 2): samples with the method's effort so far, `before` being the effort
   // spent before this practice.
@@ -180,6 +184,13 @@ class Runner {
     TeacherEffort& e = dev.effort;
     const std::string label = methodName(m) + (full ? "" : " " + kPrimitives[static_cast<std::size_t>(j)]);
     if (tape) tape->assign(1, checkpointOf(t.learner()));
+    const bool checked = m == Method::Fps || m == Method::Demo;
+    CorrectionCheck check(teacher_.config(), arena_.course(c).length());
+    struct Answer {
+      core::Learner before;              // the learner before the answer
+      int run, first_added, end_added;  // the answered run; the ids of the runs the answer added
+    };
+    std::optional<Answer> last;  // the latest answer, until the run after it has been judged
     for (int i = 0;; ++i) {
       if (curve && i % cfg_.curve_every == 0) sample(t, i, before, e, *curve);
       const std::uint64_t seed = full ? seeds::fullPractice(cfg_.seed, i) : seeds::practice(cfg_.seed, j, i);
@@ -196,9 +207,32 @@ class Runner {
       char buf[200];
       std::snprintf(buf, sizeof buf, "phase %d %-16s run %3d: %-9s %5.1f%% %.2f m/s", full ? 2 : 1, label.c_str(), i + 1,
                     core::outcomeName(run.outcome).c_str(), run.completion, run.speed_mean);
+      // `run` refers into the history, which a take-back or an answer's demonstrations change.
+      const int run_id = run.id;
+      const bool back = checked && check.ran(run.outcome, run.trace.empty() ? 0.0 : run.trace.back().progress);
+      if (back && last) {
+        e.datapoints -= t.learner().totalPoints() - last->before.totalPoints();
+        t.takeBack(std::move(last->before), last->run, last->first_added, last->end_added);
+        ++e.taken_back;
+      }
+      last.reset();
       // DAgger's labels are its definition (every state the learner visited), not a judgement
       // of the run: they are given whenever practice goes on.
-      if (m == Method::Dagger ? !stop : judge.answersLastRun()) answer(t, m, run, view, j, i, e);
+      if (m == Method::Dagger ? !stop : judge.answersLastRun() && !back) {
+        std::optional<core::Learner> before;
+        if (checked) before = t.learner();
+        const int first_added = t.history().next_id;
+        const std::vector<core::FeedbackItem> items = answer(t, m, run, view, j, i, e);
+        if (checked) {
+          const core::RunRecord& answered = *t.history().find(run_id);
+          std::vector<AnsweredSpan> spans;
+          for (const auto& it : items)
+            spans.push_back({answered.trace[static_cast<std::size_t>(it.first)].progress,
+                             answered.trace[static_cast<std::size_t>(it.last)].progress});
+          check.answered(std::move(spans));
+          last = Answer{std::move(*before), run_id, first_added, t.history().next_id};
+        }
+      }
       if (full) t.update();
       else t.update(policy);
       if (tape) tape->push_back(checkpointOf(t.learner()));

@@ -55,6 +55,14 @@ struct TeacherConfig {
   int trend_window = 10;
   double trend_margin = 1.0;
   int patience = 30;
+  // Taking an answer back (sim/correction_check.h): the run after an answered one fails within
+  // [start - before, end + after] m of an answered stretch and more than `margin` of the course
+  // short of where each of the `runs` runs before the answered one got.
+  bool take_back = true;
+  int take_back_runs = 5;
+  double take_back_margin = 0.05;  // fraction of the course length
+  double take_back_before = 1.0;   // m
+  double take_back_after = 3.0;    // m
 };
 
 class Teacher {

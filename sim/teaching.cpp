@@ -253,4 +253,12 @@ std::size_t Teaching::deleteDemonstration(int id) {
   return n;
 }
 
+void Teaching::takeBack(core::Learner before, int run, int first_added, int end_added) {
+  core::RunRecord* r = s_.history.find(run);
+  if (!r) throw std::invalid_argument("takeBack: run #" + std::to_string(run) + " is not in the history");
+  r->feedback.clear();
+  for (int id = first_added; id < end_added; ++id) s_.history.remove(id);
+  s_.learner = std::move(before);
+}
+
 }  // namespace scaffold::sim

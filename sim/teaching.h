@@ -179,6 +179,12 @@ class Teaching {
   // Returns the points removed; std::invalid_argument when `id` is not a demonstration.
   std::size_t deleteDemonstration(int id);
 
+  // Takes back the answer to practice run `run`: the learner as it was before the answer
+  // (`before`, up to date), the run's feedback items removed, and the demonstrations the answer
+  // added (runs with ids in [first_added, end_added)) removed from the history. Runs recorded
+  // since stay. std::invalid_argument when `run` is not in the history.
+  void takeBack(core::Learner before, int run, int first_added, int end_added);
+
   // Re-derives what the changes made stale (Learner::update); all of it, or what `policy` needs.
   void update(const core::TaskControl& control = {}) { s_.learner.update(control); }
   void update(core::PolicyId policy, const core::TaskControl& control = {}) { s_.learner.update(policy, control); }

@@ -254,3 +254,37 @@ TEST(Protocol, EveryMethodIsTheSameForAnyNumberOfThreads) {
     EXPECT_EQ(one.methods[m].curve.back().summary.completion_mean, two.methods[m].curve.back().summary.completion_mean);
   }
 }
+
+// An answer taken back leaves no trace in the data: the learner is as before it, so every
+// point of each arm's final session is still accounted for by the answers its history keeps,
+// and the development's datapoints count only those. A teacher who checks against the one run
+// before and anywhere on the course takes answers back often enough to test it on few runs.
+TEST(Protocol, AnswersTakenBackLeaveNoPointsBehind) {
+  sim::ProtocolConfig c = tiny(2);
+  c.phase1_budget = 6;
+  c.phase2_budget = 10;
+  c.teacher.take_back_runs = 1;
+  c.teacher.take_back_margin = 0;
+  c.teacher.take_back_before = c.teacher.take_back_after = 1e6;  // m: anywhere
+  const sim::ProtocolResult r = sim::runProtocol(test::paperTrack(), c);
+  int fps_back = 0, demo_back = 0;
+  std::size_t fps_counted = 0, demo_counted = 0;
+  for (const auto& [name, d] : r.development) {
+    if (name.starts_with("PF_F.") || name == "SF_F") fps_back += d.effort.taken_back, fps_counted += d.datapoints;
+    if (name.starts_with("PD_F.") || name == "SD_F") demo_back += d.effort.taken_back, demo_counted += d.datapoints;
+  }
+  EXPECT_GT(fps_back, 0);
+  EXPECT_GT(demo_back, 0);
+  std::size_t demo_points = 0, kept_feedback = 0;
+  for (int j = 0; j < 3; ++j) demo_points += r.session.history[static_cast<std::size_t>(j)].trace.size();
+  for (const auto& run : r.session.history)
+    for (const auto& f : run.feedback) kept_feedback += std::accumulate(f.added.begin(), f.added.end(), std::size_t{0});
+  EXPECT_EQ(points(r.session), demo_points + kept_feedback);
+  EXPECT_EQ(kept_feedback, fps_counted);
+  // The baseline: the demonstrations its history keeps are all its data.
+  std::size_t demo_arm = 0;
+  for (const auto& run : r.demo_session.history)
+    if (run.kind == core::RunKind::Demo) demo_arm += run.trace.size();
+  EXPECT_EQ(points(r.demo_session), demo_arm);
+  EXPECT_EQ(demo_arm, demo_points + demo_counted);
+}

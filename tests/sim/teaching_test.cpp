@@ -295,3 +295,32 @@ TEST(Teaching, AStretchDemonstrationIsKeptAndRoutedFromItsStart) {
   // A demonstration is not a practice run: feedback still goes on the practice run.
   EXPECT_EQ(t.history().latestPractice()->id, id);
 }
+
+// Taking an answer back: the learner as before it, the run's feedback gone, the stretch
+// demonstrations the answer added gone from the history; a run recorded since stays.
+TEST(Teaching, TakingAnAnswerBackLeavesTheRunsRecordedSince) {
+  sim::Teaching t(test::paperArena(), taughtState());
+  const int id = t.practise(CourseId::full(), 5).id;
+  const core::Learner before = t.learner();
+  const int first_added = t.history().next_id;
+  t.giveFeedback({10, 39, false, 0, core::parameterIndex(0, "cw")});
+  t.update();  // the stretch's points are routed by the scaffolded policy
+  const sim::Stretch s = t.stretchOf(*t.history().find(id), 40, 89);
+  sim::Demonstrator hands(test::paperArena().track(), s.along, 6);
+  hands.setStartTarget(s.target);
+  ASSERT_NE(t.demonstrateStretch(s, 6, hands), nullptr);
+  const int end_added = t.history().next_id;
+  ASSERT_GT(t.learner().totalPoints(), before.totalPoints() + 30);
+  t.update();
+  const int next = t.practise(CourseId::full(), 7).id;  // the run that showed the answer failed
+  const std::size_t runs = t.history().runs.size();
+  t.takeBack(before, id, first_added, end_added);
+  EXPECT_EQ(t.learner().totalPoints(), before.totalPoints());
+  for (int j = 0; j < before.datasetCount(); ++j) EXPECT_TRUE(t.learner().dataset(j) == before.dataset(j)) << j;
+  EXPECT_TRUE(t.history().find(id)->feedback.empty());
+  EXPECT_EQ(t.history().find(first_added), nullptr);  // the stretch demonstration
+  ASSERT_NE(t.history().find(next), nullptr);
+  EXPECT_EQ(t.history().runs.size(), runs - 1);
+  EXPECT_EQ(t.history().latestPractice()->id, next);  // feedback would go on the latest run
+  EXPECT_THROW(t.takeBack(before, 999999, 0, 0), std::invalid_argument);
+}
