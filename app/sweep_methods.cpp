@@ -154,14 +154,16 @@ std::string methodsSweepMarkdown(const json& sm) {
          "full-track practice run; a method that stopped keeps its final policy and effort):\n\n"
          "![by practice runs](sweep_methods_by_runs.svg)\n![by teacher time](sweep_methods_by_effort.svg)\n";
   o << "\nTeacher effort per method, median over seeds (all phases):\n\n"
-       "| method | keys | feedback items | stretches | demonstrations | take-overs | labels | driven s | watched s |\n"
-       "|---|---|---|---|---|---|---|---|---|\n";
+       "| method | keys | feedback items | stretches | demonstrations | take-overs | labels | answers taken back | driven s | "
+       "watched s |\n"
+       "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& m : sm["methods"]) {
     const json& t = m["teacher"];
     const auto md = [&](const char* k) { return t[k].is_null() ? 0.0 : t[k]["median"].get<double>(); };
-    std::snprintf(buf, sizeof buf, "| %s | %.0f | %.0f | %.0f | %.0f | %.0f | %.0f | %.0f | %.0f |\n",
+    std::snprintf(buf, sizeof buf, "| %s | %.0f | %.0f | %.0f | %.0f | %.0f | %.0f | %.0f | %.0f | %.0f |\n",
                   m["method"].get<std::string>().c_str(), md("key_presses"), md("feedback_items"), md("stretches"),
-                  md("demonstrations"), md("takeovers"), md("labels"), md("driven_seconds"), md("watched_seconds"));
+                  md("demonstrations"), md("takeovers"), md("labels"), md("taken_back"), md("driven_seconds"),
+                  md("watched_seconds"));
     o << buf;
   }
   o << "\n";

@@ -8,7 +8,10 @@ CorrectionCheck::CorrectionCheck(const TeacherConfig& cfg, double course_length)
 
 bool CorrectionCheck::ran(core::Outcome outcome, double reached) {
   bool back = false;
-  if (pending_ && outcome != core::Outcome::Success && reached < pending_->line)
+  // Failing: the robot left the track, stopped or ran out of time (a run a person ended is not
+  // the policy's failure).
+  const bool failed = outcome == core::Outcome::OffTrack || outcome == core::Outcome::Stopped || outcome == core::Outcome::Timeout;
+  if (pending_ && failed && reached < pending_->line)
     for (const AnsweredSpan& s : pending_->spans)
       back = back || (reached >= s.from - cfg_.take_back_before && reached <= s.to + cfg_.take_back_after);
   pending_.reset();

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "core/operators.h"
+#include "sim/correction_check.h"
 
 namespace scaffold::sim {
 
@@ -73,6 +74,23 @@ std::string reasonFor(const Teacher& teacher, const Track& track, const View& vi
   return (turn ? "came close to the " + side(maxlat) + " border of " + bend(k)
                : "drifted toward the " + side(maxlat) + " border of a straight") +
          format(" (%.2f m from it)", gap);
+}
+
+const core::RunRecord* feedbackToTakeBack(const Teacher& teacher, const Course& course, const core::History& h,
+                                          const core::RunRecord& latest) {
+  CorrectionCheck check(teacher.config(), course.length());
+  const core::RunRecord* answered = nullptr;  // the run before, if it was answered
+  for (const core::RunRecord& r : h.runs) {
+    if (r.kind != core::RunKind::Practice || !(r.course == latest.course)) continue;
+    const bool back = check.ran(r.outcome, r.trace.empty() ? 0.0 : r.trace.back().progress);
+    if (&r == &latest) return back ? answered : nullptr;
+    std::vector<AnsweredSpan> spans;
+    for (const core::FeedbackRecord& f : r.feedback)
+      spans.push_back({r.trace[static_cast<std::size_t>(f.item.first)].progress, r.trace[static_cast<std::size_t>(f.item.last)].progress});
+    answered = spans.empty() ? nullptr : &r;
+    check.answered(std::move(spans));
+  }
+  return nullptr;
 }
 
 std::vector<Suggestion> suggestFeedback(const Teacher& teacher, const Track& track, const View& view) {

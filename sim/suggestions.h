@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/history.h"
 #include "sim/teacher.h"
 
 namespace scaffold::sim {
@@ -19,6 +20,12 @@ struct Suggestion {
 
 // `teacher` judges `view` on `track` (the teacher's own track).
 std::vector<Suggestion> suggestFeedback(const Teacher& teacher, const Track& track, const View& view);
+
+// The practice run whose feedback the teacher would take back on seeing `latest`, a practice run
+// on `course` (CorrectionCheck): the history's practice runs on that course up to `latest`, in
+// order, each answered by the feedback recorded on it. Null when it would keep every answer.
+const core::RunRecord* feedbackToTakeBack(const Teacher& teacher, const Course& course, const core::History& h,
+                                          const core::RunRecord& latest);
 
 // The reason for one item on `view`, as suggestFeedback gives it.
 std::string reasonFor(const Teacher& teacher, const Track& track, const View& view, const core::FeedbackItem& item);

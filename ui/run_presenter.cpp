@@ -300,6 +300,15 @@ void RunPresenter::suggest() {
   const sim::Teacher teacher(t_->arena().track());
   suggestions_ = sim::suggestFeedback(teacher, t_->arena().track(), t_->view(*r));
   suggestions_run_ = r->id;
+  // The teacher's own check of the last answer (docs/teacher.md): a run that failed where the
+  // feedback before it was given, and earlier than the runs before that one got.
+  take_back_.clear();
+  if (const core::RunRecord* p = sim::feedbackToTakeBack(teacher, t_->arena().course(r->course), t_->history(), *r))
+    take_back_ = tr("⚠ The feedback on run #%1 may have broken what worked: this run failed where it was given, "
+                    "earlier than each of the %2 runs before #%1 got. A careful teacher takes it back: Undo (Ctrl+Z) "
+                    "this run, then that feedback.")
+                     .arg(p->id)
+                     .arg(teacher.config().take_back_runs);
   updateSuggestions();
   emit message(suggestions_.empty() ? tr("The teacher would give no feedback on run #%1.").arg(r->id)
                                     : tr("%1 for run #%2 in the Feedback dock: click one to load it.")
@@ -316,9 +325,9 @@ void RunPresenter::updateSuggestions() {
     const bool applied = std::any_of(r->feedback.begin(), r->feedback.end(), [&](const auto& f) { return f.item == s.item; });
     rows.push_back({s.item, QString::fromStdString(s.reason), applied});
   }
-  w_.feedback->showSuggestions(
-      rows, rows.empty() ? tr("The scripted teacher would give no feedback on this run.")
-                         : tr("Suggestions for run #%1, most important first:").arg(r->id));
+  const QString status = rows.empty() ? tr("The scripted teacher would give no feedback on this run.")
+                                      : tr("Suggestions for run #%1, most important first:").arg(r->id);
+  w_.feedback->showSuggestions(rows, take_back_.isEmpty() ? status : take_back_ + "\n" + status);
 }
 
 bool RunPresenter::useSuggestion(int i) {

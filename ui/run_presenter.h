@@ -103,6 +103,7 @@ class RunPresenter : public QObject {
   double support_speed_ = 1.0;
   std::vector<sim::Suggestion> suggestions_;
   int suggestions_run_ = -1;  // the run they are for
+  QString take_back_;         // the teacher's advice to take the feedback before it back, if any
   int loaded_ = -1;           // the suggestion last loaded into the palette (-1: none)
 };
 

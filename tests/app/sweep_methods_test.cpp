@@ -8,24 +8,24 @@ using nlohmann::json;
 using namespace scaffold;
 
 namespace {
-json seedResult(double fps_seconds, json fps_first, double dagger_labels) {
-  const auto teacher = [](double s, double labels) {
-    return json{{"key_presses", 10}, {"feedback_items", 3}, {"stretches", 0}, {"demonstrations", 9}, {"takeovers", 0},
-                {"labels", labels}, {"practice_runs", 20}, {"driven_seconds", 60.0}, {"watched_seconds", 300.0},
-                {"datapoints", 1000}, {"teacher_seconds", s}};
+json seedResult(double fps_seconds, json fps_first, double dagger_labels, int taken_back = 0) {
+  const auto teacher = [](double s, double labels, int back) {
+    return json{{"key_presses", 10},       {"feedback_items", 3},     {"stretches", 0},      {"demonstrations", 9},
+                {"takeovers", 0},          {"labels", labels},        {"taken_back", back},  {"practice_runs", 20},
+                {"driven_seconds", 60.0}, {"watched_seconds", 300.0}, {"datapoints", 1000}, {"teacher_seconds", s}};
   };
   return {{"methods",
-           {{{"method", "fps"}, {"final_policy", "SF_F"}, {"teacher", teacher(fps_seconds, 0)}, {"first_90", fps_first}},
-            {{"method", "dagger"}, {"final_policy", "SA_F"}, {"teacher", teacher(500, dagger_labels)},
+           {{{"method", "fps"}, {"final_policy", "SF_F"}, {"teacher", teacher(fps_seconds, 0, taken_back)}, {"first_90", fps_first}},
+            {{"method", "dagger"}, {"final_policy", "SA_F"}, {"teacher", teacher(500, dagger_labels, 0)},
              {"first_90", nullptr}}}}};
 }
 }  // namespace
 
 TEST(SweepMethods, MediansOverSeedsAndTheSeedsThatReached90) {
   const std::vector<std::pair<std::uint64_t, json>> seeds = {
-      {1, seedResult(600, {{"practice_runs", 30}, {"teacher_seconds", 400.0}}, 100)},
-      {2, seedResult(900, nullptr, 300)},
-      {3, seedResult(1200, {{"practice_runs", 50}, {"teacher_seconds", 800.0}}, 200)}};
+      {1, seedResult(600, {{"practice_runs", 30}, {"teacher_seconds", 400.0}}, 100, 2)},
+      {2, seedResult(900, nullptr, 300, 7)},
+      {3, seedResult(1200, {{"practice_runs", 50}, {"teacher_seconds", 800.0}}, 200, 4)}};
   const json policies = {{"SF_F", {{"completion", {{"median", 90.0}, {"min", 80.0}, {"max", 95.0}}},
                                    {"speed", {{"median", 2.0}, {"min", 1.9}, {"max", 2.2}}},
                                    {"success", {{"complete", 120}, {"runs", 150}, {"wilson95", {0.73, 0.86}}}}}}};
@@ -51,5 +51,8 @@ TEST(SweepMethods, MediansOverSeedsAndTheSeedsThatReached90) {
   EXPECT_NE(md.find("| 15.0 [10.0, 20.0] | 2 of 3; 40 [30, 50]; 10.0 [6.7, 13.3] |"), std::string::npos) << md;
   EXPECT_NE(md.find("| dagger | SA_F | – |"), std::string::npos) << md;
   EXPECT_NE(md.find("0 of 3 |"), std::string::npos) << md;
+  // The effort table: keys, items, stretches, demonstrations, take-overs, labels, answers taken
+  // back (median of 2, 7, 4), driven and watched seconds.
+  EXPECT_NE(md.find("| fps | 10 | 3 | 0 | 9 | 0 | 0 | 4 | 60 | 300 |"), std::string::npos) << md;
   EXPECT_EQ(app::methodsSweepMarkdown({{"methods", json::array()}}), "");
 }

@@ -114,3 +114,44 @@ TEST(Suggestions, ANearMissAndThinData) {
 TEST(Suggestions, NothingToSayOnAGoodRun) {
   EXPECT_TRUE(suggest(run(1, 0.1, 90, 3.0, 0.0, core::Outcome::Success, nullptr)).empty());
 }
+
+// The teacher's check of the feedback before a run, read off the history as the window shows
+// it: on the 40 m course (the line is 2 m, 5 %, short of the weakest of the 5 runs before the
+// answered one), five runs that reached 30 m, one answered on the stretch at 10-12 m, then a
+// run that left the track at 11 m: that feedback would be taken back; a failure at 20 m, far
+// from it, or a demonstration or a run on another course in between, say nothing about it.
+TEST(Suggestions, FeedbackThatBrokeWhatWorkedIsNamedForTakingBack) {
+  const sim::Teacher teacher(lTrack());
+  auto practice = [](int id, double reached, core::Outcome o, const core::CourseId& c = core::CourseId::full()) {
+    core::RunRecord r;
+    r.id = id, r.kind = core::RunKind::Practice, r.course = c, r.outcome = o;
+    for (int i = 0; i <= 30; ++i) r.trace.push_back({}), r.trace.back().progress = reached * i / 30;
+    return r;
+  };
+  core::History h;
+  for (int id = 1; id <= 5; ++id) h.runs.push_back(practice(id, 30, core::Outcome::OffTrack));
+  h.runs.push_back(practice(6, 30, core::Outcome::OffTrack));
+  h.runs.back().feedback.push_back({{10, 12, false, 0, 0}, {}});  // steps 10-12: 10-12 m
+  h.runs.push_back(practice(7, 0, core::Outcome::OffTrack));
+  h.runs.push_back(practice(8, 11, core::Outcome::OffTrack));
+  EXPECT_EQ(sim::feedbackToTakeBack(teacher, kCourse, h, h.runs[6]), nullptr);  // run 7: 0 m, far before it
+  const core::RunRecord* back = sim::feedbackToTakeBack(teacher, kCourse, h, h.runs[7]);
+  EXPECT_EQ(back, nullptr);  // run 8 is judged against run 7's answer, and run 7 had none
+  h.runs.erase(h.runs.begin() + 6);  // now run 8 comes right after the answered run 6
+  back = sim::feedbackToTakeBack(teacher, kCourse, h, h.runs[6]);
+  ASSERT_NE(back, nullptr);
+  EXPECT_EQ(back->id, 6);
+  h.runs[6] = practice(8, 20, core::Outcome::OffTrack);
+  EXPECT_EQ(sim::feedbackToTakeBack(teacher, kCourse, h, h.runs[6]), nullptr);
+  h.runs[6] = practice(8, 11, core::Outcome::Aborted);  // ended by the person: not a failure
+  EXPECT_EQ(sim::feedbackToTakeBack(teacher, kCourse, h, h.runs[6]), nullptr);
+  // Runs of other kinds and on other courses are not part of this course's practice.
+  h.runs[6] = practice(8, 11, core::Outcome::OffTrack);
+  core::RunRecord demo = practice(9, 40, core::Outcome::Success);
+  demo.kind = core::RunKind::Demo;
+  h.runs.insert(h.runs.begin() + 6, demo);
+  h.runs.insert(h.runs.begin() + 6, practice(10, 5, core::Outcome::OffTrack, core::CourseId::region("left")));
+  back = sim::feedbackToTakeBack(teacher, kCourse, h, h.runs[8]);
+  ASSERT_NE(back, nullptr);
+  EXPECT_EQ(back->id, 6);
+}

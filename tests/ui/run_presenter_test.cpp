@@ -1,7 +1,8 @@
 // What is shown of a run, and what Apply may act on: a selection belongs to one run (a new
 // practice run, another session or a demonstration clears it); a second Return does nothing
 // until the selection or the correction changes; the teacher's suggestions load into the
-// palette and go through the same Apply and undo.
+// palette and go through the same Apply and undo (which run they are for, and the teacher's
+// advice to take feedback back: run_presenter_suggestions_test.cpp).
 #include "ui/run_presenter.h"
 
 #include <QComboBox>
@@ -470,19 +471,6 @@ class RunPresenterTest : public QObject {
     emit w.worldView()->selectionChanged(a, b);
     QCOMPARE(w.feedbackDock()->operatorId(), own);
     QVERIFY(w.feedbackDock()->applyHint().contains(QString("Return applies it to steps %1–%2").arg(a).arg(b)));
-  }
-
-  void suggestionsAreForTheLatestPracticeRun() {
-    ui::MainWindow w(uitest::taught(), {});
-    activate(w);
-    w.practice();
-    const int first = w.teaching().history().latestPractice()->id;
-    w.practice();
-    QVERIFY(w.showRunId(first));
-    w.presenter()->suggest();
-    QVERIFY(w.presenter()->suggestions().empty());
-    QCOMPARE(w.feedbackDock()->suggestionCount(), 0);
-    QVERIFY(!w.presenter()->useSuggestion(0));
   }
 };
 

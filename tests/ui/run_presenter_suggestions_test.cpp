@@ -1,0 +1,73 @@
+// The teacher's suggestions in the Feedback dock: they are for the latest practice run only,
+// and when that run failed where the feedback before it was given, earlier than the runs before
+// had got, the teacher says to take that feedback back (sim::feedbackToTakeBack).
+#include <QStatusBar>
+
+#include "sim/teaching.h"
+#include "ui/feedback_dock.h"
+#include "ui/run_presenter.h"
+#include "ui_test.h"
+
+using namespace scaffold;
+
+namespace {
+// The practice run `r` as another run: id `id`, cut after step `last` with `outcome`.
+core::RunRecord copyOf(const core::RunRecord& r, int id, std::size_t last, core::Outcome outcome) {
+  core::RunRecord c = r;
+  c.id = id;
+  c.trace.resize(std::min(last + 1, r.trace.size()));
+  c.outcome = outcome;
+  c.feedback.clear();
+  return c;
+}
+}  // namespace
+
+class RunPresenterSuggestionsTest : public QObject {
+  Q_OBJECT
+ private slots:
+  void init() { uitest::freshSettings(); }
+
+  void suggestionsAreForTheLatestPracticeRun() {
+    ui::MainWindow w(uitest::taught(), {});
+    uitest::activate(w);
+    w.practice();
+    const int first = w.teaching().history().latestPractice()->id;
+    w.practice();
+    QVERIFY(w.showRunId(first));
+    w.presenter()->suggest();
+    QVERIFY(w.presenter()->suggestions().empty());
+    QCOMPARE(w.feedbackDock()->suggestionCount(), 0);
+    QVERIFY(!w.presenter()->useSuggestion(0));
+  }
+
+  // Five full-track runs that got as far as one real run, a sixth answered on a stretch a third
+  // of the way, then a seventh that left the track in that stretch: Suggest feedback says to
+  // take the sixth run's feedback back. A seventh that got as far as the others says nothing.
+  void feedbackThatBrokeWhatWorkedIsNamed() {
+    for (const bool broken : {true, false}) {
+      auto t = uitest::taught();
+      const core::RunRecord r = t->practise(core::CourseId::full(), 11);
+      const std::size_t a = r.trace.size() / 3;
+      QVERIFY(r.trace.back().progress - r.trace[a + 15].progress > 4);  // more than 5 % of the 64 m course
+      sim::TeachingState s = t->state();
+      s.history.runs.pop_back();
+      int id = s.history.next_id;
+      for (int i = 0; i < 6; ++i) s.history.runs.push_back(copyOf(r, id++, r.trace.size(), r.outcome));
+      s.history.runs.back().feedback.push_back({{static_cast<int>(a), static_cast<int>(a) + 29, false, 0, 0}, {}});
+      s.history.runs.push_back(copyOf(r, id++, broken ? a + 15 : r.trace.size(), core::Outcome::OffTrack));
+      s.history.next_id = id;
+      t->restore(std::move(s));
+      ui::MainWindow w(std::move(t), {});
+      uitest::activate(w);
+      QCOMPARE(w.presenter()->shownRun()->id, id - 1);
+      w.presenter()->suggest();
+      const QString status = w.feedbackDock()->suggestionStatus();
+      const QString named = QString("The feedback on run #%1 may have broken what worked").arg(id - 2);
+      QVERIFY2(status.contains(named) == broken, qPrintable(status));
+      if (broken) QVERIFY2(status.contains("Undo (Ctrl+Z) this run, then that feedback"), qPrintable(status));
+    }
+  }
+};
+
+static uitest::Register<RunPresenterSuggestionsTest> registered_run_presenter_suggestions("run_presenter_suggestions");
+#include "run_presenter_suggestions_test.moc"
