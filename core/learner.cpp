@@ -174,6 +174,16 @@ std::size_t Learner::removeDemonstration(int demo_id) {
   return n;
 }
 
+std::size_t Learner::removeFeedback(int run) {
+  std::size_t n = 0;
+  for (std::size_t j = 0; j < datasets_.size(); ++j) {
+    const std::size_t k = datasets_[j].removeRun(OriginKind::Credit, run) + datasets_[j].removeRun(OriginKind::Operator, run);
+    if (k > 0) changed(j);
+    n += k;
+  }
+  return n;
+}
+
 bool Learner::stale(PolicyId p) const {
   if (!p.isScaffold()) return stale_.at(static_cast<std::size_t>(p.dataset())) != 0;
   if (selection_stale_) return true;

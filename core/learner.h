@@ -124,6 +124,9 @@ class Learner {
   std::vector<Act> correctedActions(const std::vector<TraceStep>& trace, const FeedbackItem& item) const;
   // Removes the points of demonstration `demo_id` from every dataset; returns how many.
   std::size_t removeDemonstration(int demo_id);
+  // Removes the feedback points (credit and advice-operators) made from practice run `run`
+  // from every dataset; returns how many.
+  std::size_t removeFeedback(int run);
 
   // ---- derived policies ----
   bool stale(PolicyId p) const;  // whether predicting from p needs update() first

@@ -253,6 +253,13 @@ std::size_t Teaching::deleteDemonstration(int id) {
   return n;
 }
 
+std::size_t Teaching::takeBackFeedback(int run) {
+  core::RunRecord* r = s_.history.find(run);
+  if (!r || r->feedback.empty()) throw std::invalid_argument("run " + std::to_string(run) + " has no feedback to take back");
+  r->feedback.clear();
+  return s_.learner.removeFeedback(run);
+}
+
 void Teaching::takeBack(core::Learner before, int run, int first_added, int end_added) {
   core::RunRecord* r = s_.history.find(run);
   if (!r) throw std::invalid_argument("takeBack: run #" + std::to_string(run) + " is not in the history");

@@ -184,6 +184,11 @@ class Teaching {
   // added (runs with ids in [first_added, end_added)) removed from the history. Runs recorded
   // since stay. std::invalid_argument when `run` is not in the history.
   void takeBack(core::Learner before, int run, int first_added, int end_added);
+  // The window's: takes back the feedback given on run `run` in a session whose learner before
+  // it is not kept (an opened one): its points removed from every dataset, its items from the
+  // record; the policies then need re-deriving, which re-tunes as the learner's rules say.
+  // Returns the points removed; std::invalid_argument when the run has no feedback.
+  std::size_t takeBackFeedback(int run);
 
   // Re-derives what the changes made stale (Learner::update); all of it, or what `policy` needs.
   void update(const core::TaskControl& control = {}) { s_.learner.update(control); }

@@ -134,9 +134,21 @@ FeedbackDock::FeedbackDock(QAction* suggest, QWidget* parent) : QDockWidget(tr("
   ask->setObjectName("SuggestButton");
   ask->setToolTip(tr("The scripted teacher's second opinion on the latest practice run: what it would correct, and why"));
   connect(ask, &QPushButton::clicked, suggest, &QAction::trigger);
+  connect(suggest, &QAction::enabledChanged, ask, &QPushButton::setEnabled);  // greyed while a demonstration is on
   auto* ask_row = new QHBoxLayout;
   ask_row->addWidget(ask);
   ask_row->addStretch();
+  warning_ = wrapped(w);
+  warning_->setObjectName("TakeBackWarning");
+  take_back_ = new QPushButton(w);
+  take_back_->setObjectName("TakeBackButton");
+  take_back_->setToolTip(tr("Removes that run's feedback points from the data and re-derives the policies (Undo puts them back)"));
+  connect(take_back_, &QPushButton::clicked, this, &FeedbackDock::takeBackRequested);
+  auto* take_back_row = new QHBoxLayout;
+  take_back_row->addWidget(take_back_);
+  take_back_row->addStretch();
+  warning_->hide();
+  take_back_->hide();
   suggest_status_ = wrapped(w);
   suggestions_ = new QListWidget(w);
   suggestions_->setObjectName("SuggestionList");
@@ -162,6 +174,8 @@ FeedbackDock::FeedbackDock(QAction* suggest, QWidget* parent) : QDockWidget(tr("
   l->addWidget(effect_);
   l->addWidget(preview_);
   l->addWidget(line);
+  l->addWidget(warning_);
+  l->addLayout(take_back_row);
   l->addWidget(suggest_status_);
   l->addWidget(suggestions_);
   l->addWidget(suggest_hint_);
@@ -363,8 +377,15 @@ void FeedbackDock::showSegment(const core::RunRecord& r, int first, int last, co
 
 QString FeedbackDock::suggestionStatus() const { return suggest_status_->isHidden() ? QString() : suggest_status_->text(); }
 
-void FeedbackDock::showSuggestions(const std::vector<SuggestionRow>& rows, const QString& status) {
+QString FeedbackDock::warningText() const { return warning_->isHidden() ? QString() : warning_->text(); }
+
+void FeedbackDock::showSuggestions(const std::vector<SuggestionRow>& rows, const QString& status, const QString& warning,
+                                   const QString& take_back) {
   suggestions_->clear();
+  warning_->setText(warning);
+  warning_->setVisible(!warning.isEmpty());
+  take_back_->setText(take_back);
+  take_back_->setVisible(!warning.isEmpty() && !take_back.isEmpty());
   for (const auto& r : rows) {
     QString reason = r.reason;
     if (!reason.isEmpty()) reason[0] = reason[0].toUpper();
@@ -383,8 +404,10 @@ void FeedbackDock::showSuggestions(const std::vector<SuggestionRow>& rows, const
   suggest_status_->setVisible(!status.isEmpty());
   suggestions_->setVisible(!rows.empty());
   suggest_hint_->setVisible(!rows.empty());
-  // In a short dock, scroll down to them.
-  QWidget* last = rows.empty() ? static_cast<QWidget*>(suggest_status_) : suggest_hint_;
+  // In a short dock, scroll down to them; to the warning and its button first, if any.
+  QWidget* last = !warning.isEmpty() ? (take_back_->isHidden() ? static_cast<QWidget*>(warning_) : take_back_)
+                  : rows.empty()     ? static_cast<QWidget*>(suggest_status_)
+                                     : suggest_hint_;
   QTimer::singleShot(0, this, [this, last] {  // once the layout has placed them
     fitSuggestionList();
     scrollTo(last, 50);
@@ -435,6 +458,8 @@ void FeedbackDock::clearSuggestions() {
   suggestions_->hide();
   suggest_hint_->hide();
   suggest_status_->hide();
+  warning_->hide();
+  take_back_->hide();
 }
 
 int FeedbackDock::suggestionCount() const { return suggestions_->count(); }

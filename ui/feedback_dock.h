@@ -62,8 +62,12 @@ class FeedbackDock : public QDockWidget {
     QString reason;
     bool applied = false;
   };
-  // The teacher's suggestions (none: `status` says why), or nothing (hidden).
-  void showSuggestions(const std::vector<SuggestionRow>& rows, const QString& status);
+  // The teacher's suggestions (none: `status` says why), or nothing (hidden). Above them, the
+  // teacher's `warning` about feedback given before, with a button (`take_back`: its text)
+  // that asks for it to be taken back (takeBackRequested); none when empty.
+  void showSuggestions(const std::vector<SuggestionRow>& rows, const QString& status, const QString& warning = {},
+                       const QString& take_back = {});
+  QString warningText() const;  // empty when no warning is shown
   void clearSuggestions();
   QString suggestionStatus() const;  // the line that says why no suggestions are listed
   // The suggestion loaded into the palette is marked in the list (-1: none); unmarked when
@@ -78,6 +82,7 @@ class FeedbackDock : public QDockWidget {
   void applyRequested();
   void choiceChanged();  // operator or parameter: the preview needs redoing
   void suggestionChosen(int index);
+  void takeBackRequested();
 
  protected:
   void resizeEvent(QResizeEvent* e) override;
@@ -96,7 +101,8 @@ class FeedbackDock : public QDockWidget {
   core::OperatorAmounts amounts_;
   bool palette_on_ = true;
   QLabel *selection_ = nullptr, *effect_ = nullptr, *preview_ = nullptr, *apply_hint_ = nullptr;
-  QLabel *suggest_status_ = nullptr, *suggest_hint_ = nullptr;
+  QLabel *suggest_status_ = nullptr, *suggest_hint_ = nullptr, *warning_ = nullptr;
+  QPushButton* take_back_ = nullptr;
   QComboBox *op_ = nullptr, *param_ = nullptr;
   QPushButton* apply_ = nullptr;
   QHBoxLayout* segment_actions_ = nullptr;

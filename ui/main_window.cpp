@@ -401,7 +401,8 @@ void MainWindow::updateActions() {
   action(Command::DemonstrateHere)->setEnabled(!busy && !demo && shown_->selection().first >= 0);  // a segment to take over at
   // The playback is the demonstration's while one is driven or waits: K had started playing
   // the run shown before under it, and the view stopped following the robot.
-  for (Command c : {Command::PlayPause, Command::PlaybackStart, Command::PlaybackEnd}) action(c)->setEnabled(!demo);
+  for (Command c : {Command::PlayPause, Command::PlaybackStart, Command::PlaybackEnd, Command::SuggestFeedback})
+    action(c)->setEnabled(!demo);
   action(Command::KeepDemo)->setEnabled(pending && !busy);
   action(Command::DiscardDemo)->setEnabled(pending);
   toolbar_->setCourseEnabled(!demo);

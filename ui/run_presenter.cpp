@@ -41,6 +41,9 @@ RunPresenter::RunPresenter(Widgets w, QObject* parent) : QObject(parent), w_(w) 
   });
   connect(w_.feedback, &FeedbackDock::choiceChanged, this, &RunPresenter::updatePreview);
   connect(w_.feedback, &FeedbackDock::suggestionChosen, this, &RunPresenter::useSuggestion);
+  connect(w_.feedback, &FeedbackDock::takeBackRequested, this, [this] {
+    if (take_back_run_ >= 0) emit takeBackRequested(take_back_run_);
+  });
 }
 
 void RunPresenter::setTeaching(const sim::Teaching* t) {
@@ -292,7 +295,8 @@ void RunPresenter::suggest() {
   const core::RunRecord* latest = t_ ? t_->history().latestPractice() : nullptr;
   suggestions_.clear();
   suggestions_run_ = -1;
-  if (demo_) return w_.feedback->showSuggestions({}, waitText());
+  // Greyed while a demonstration is on; Apply's line says what to do first.
+  if (demo_) return w_.feedback->clearSuggestions();
   if (!latest) return w_.feedback->showSuggestions({}, tr("The teacher comments on practice runs: press Practice run (Ctrl+P) first."));
   if (r != latest)
     return w_.feedback->showSuggestions(
@@ -302,19 +306,21 @@ void RunPresenter::suggest() {
   suggestions_run_ = r->id;
   // The teacher's own check of the last answer (docs/teacher.md): a run that failed where the
   // feedback before it was given, and earlier than the runs before that one got.
-  take_back_.clear();
-  if (const core::RunRecord* p = sim::feedbackToTakeBack(teacher, t_->arena().course(r->course), t_->history(), *r))
-    take_back_ = tr("⚠ The feedback on run #%1 may have broken what worked: this run failed where it was given, "
-                    "earlier than each of the %2 runs before #%1 got. A careful teacher takes it back: Undo (Ctrl+Z) "
-                    "this run, then that feedback.")
-                     .arg(p->id)
-                     .arg(teacher.config().take_back_runs);
+  const core::RunRecord* p = sim::feedbackToTakeBack(teacher, t_->arena().course(r->course), t_->history(), *r);
+  take_back_run_ = p ? p->id : -1;
+  take_back_runs_ = teacher.config().take_back_runs;
   updateSuggestions();
   emit message(suggestions_.empty() ? tr("The teacher would give no feedback on run #%1.").arg(r->id)
                                     : tr("%1 for run #%2 in the Feedback dock: click one to load it.")
                                           .arg(suggestions_.size() == 1 ? tr("1 suggestion") : tr("%1 suggestions").arg(suggestions_.size()))
                                           .arg(r->id),
                8000);
+}
+
+void RunPresenter::clearSuggestions() {
+  suggestions_.clear();
+  suggestions_run_ = take_back_run_ = loaded_ = -1;
+  w_.feedback->clearSuggestions();
 }
 
 void RunPresenter::updateSuggestions() {
@@ -327,7 +333,15 @@ void RunPresenter::updateSuggestions() {
   }
   const QString status = rows.empty() ? tr("The scripted teacher would give no feedback on this run.")
                                       : tr("Suggestions for run #%1, most important first:").arg(r->id);
-  w_.feedback->showSuggestions(rows, take_back_.isEmpty() ? status : take_back_ + "\n" + status);
+  const core::RunRecord* p = t_->history().find(take_back_run_);
+  if (!p || p->feedback.empty()) return w_.feedback->showSuggestions(rows, status);  // none, or already taken back
+  w_.feedback->showSuggestions(
+      rows, status,
+      tr("⚠ The feedback on run #%1 may have broken what worked: this run failed where it was given, earlier than "
+         "each of the %2 runs before #%1 got. A careful teacher takes it back.")
+          .arg(p->id)
+          .arg(take_back_runs_),
+      tr("Take back the feedback on #%1").arg(p->id));
 }
 
 bool RunPresenter::useSuggestion(int i) {

@@ -77,6 +77,7 @@ class RunPresenter : public QObject {
   void demoStepped(const sim::Episode& e);
   void demoEnded();
   void endDemo(const core::RunRecord* kept);
+  void clearSuggestions();  // the listed suggestions and the teacher's warning, gone
   // While a demonstration or live run is driven or waits for Keep or Discard: what the person
   // must do before anything else (empty otherwise). The window's one wording of it.
   QString waitText() const;
@@ -84,6 +85,7 @@ class RunPresenter : public QObject {
  signals:
   void message(const QString& text, int timeout_ms);
   void selectionChanged();  // a segment was selected or the selection cleared
+  void takeBackRequested(int run);  // the person asked to take back the feedback on `run`
 
  private:
   void clearSelection();
@@ -103,7 +105,8 @@ class RunPresenter : public QObject {
   double support_speed_ = 1.0;
   std::vector<sim::Suggestion> suggestions_;
   int suggestions_run_ = -1;  // the run they are for
-  QString take_back_;         // the teacher's advice to take the feedback before it back, if any
+  int take_back_run_ = -1;    // the run whose feedback the teacher would take back (-1: none)
+  int take_back_runs_ = 0;    // how many runs before it the teacher compared with
   int loaded_ = -1;           // the suggestion last loaded into the palette (-1: none)
 };
 

@@ -56,6 +56,7 @@ class StepCommand : public QUndoCommand {
 
 TeachingCommands::TeachingCommands(Parts p, QObject* parent) : QObject(parent), p_(p) {
   connect(p_.teleop, &TeleopLoop::finished, this, &TeachingCommands::finishDemo);
+  connect(p_.shown, &RunPresenter::takeBackRequested, this, &TeachingCommands::takeBackFeedback);
   connect(p_.teleop, &TeleopLoop::stepped, this, [this] {
     p_.shown->demoStepped(*p_.teleop->episode());
     demoProgress();
@@ -372,6 +373,25 @@ void TeachingCommands::deleteDemonstration(int id) {
   }
   rederive(tr("Delete demonstration #%1").arg(id), std::move(before), shown_before, -1,
            [id, n] { return tr("Deleted demonstration #%1 (%2 points)").arg(id).arg(n); });
+}
+
+void TeachingCommands::takeBackFeedback(int run) {
+  if (demonstrating()) return emit message(finishFirst(), 4000);
+  if (busy()) return;
+  const int shown_before = p_.shown->lastShown();
+  sim::TeachingState before = t_->state();
+  std::size_t n = 0;
+  try {
+    n = t_->takeBackFeedback(run);
+  } catch (const std::invalid_argument&) {
+    return emit message(tr("Run #%1 has no feedback to take back.").arg(run), 4000);
+  }
+  p_.shown->clearSuggestions();  // they were made with that feedback in the data
+  rederive(tr("Take back the feedback on #%1").arg(run), std::move(before), shown_before, shown_before, [run, n] {
+    return tr("Took back the feedback on run #%1 (%2). Practise again to see whether the policy does better.")
+        .arg(run)
+        .arg(pointsText(n));
+  });
 }
 
 void TeachingCommands::done(const QString& text, sim::TeachingState before, int shown_before, int shown_after) {

@@ -61,6 +61,9 @@ class TeachingCommands : public QObject {
   void practiseLive();
   void applyFeedback(const core::FeedbackItem& item);  // on the latest practice run, which must be shown
   void deleteDemonstration(int id);
+  // Takes back the feedback on practice run `run` (Teaching::takeBackFeedback), one undoable
+  // step with the re-derivation.
+  void takeBackFeedback(int run);
   void refreshBar() { demoProgress(); }  // the driving bar's text again (a setting changed)
 
  signals:

@@ -249,6 +249,24 @@ TEST(Learner, RemovingADemonstrationTouchesOnlyItsPoints) {
   EXPECT_EQ(l.removeDemonstration(7), 0u);
 }
 
+// A practice run's feedback points (credit and operators, origin run 9) go; its neighbours'
+// feedback, demonstrations and other origins of the same run id stay.
+TEST(Learner, RemovingFeedbackTouchesOnlyThatRunsFeedback) {
+  Learner l = clusteredLearner();
+  const std::size_t before1 = l.dataset(1).size(), before4 = l.dataset(4).size();
+  const auto point = [](OriginKind k, int run) { return DataPoint{Obs::Constant(0.05), Act::Zero(), {k, -1, -1, run}}; };
+  l.addPoints(1, {point(OriginKind::Credit, 9), point(OriginKind::Operator, 9), point(OriginKind::Operator, 8)});
+  l.addPoints(4, {point(OriginKind::Operator, 9), point(OriginKind::Demo, 9), point(OriginKind::Label, 9)});
+  l.update();
+  EXPECT_EQ(l.removeFeedback(9), 3u);
+  EXPECT_EQ(l.dataset(1).size(), before1 + 1);
+  EXPECT_EQ(l.dataset(1).points.back().origin.run, 8);
+  EXPECT_EQ(l.dataset(4).size(), before4 + 2);  // the demonstration and the label stay
+  EXPECT_TRUE(l.stale(PolicyId::dataset(1)));
+  EXPECT_FALSE(l.stale(PolicyId::dataset(0)));
+  EXPECT_EQ(l.removeFeedback(9), 0u);
+}
+
 TEST(Learner, PoliciesHaveNamesAndDataOrNot) {
   Learner l({"left", "straight", "right"}, {});
   EXPECT_FALSE(l.hasData(PolicyId::scaffold()));

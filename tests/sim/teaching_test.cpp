@@ -324,3 +324,19 @@ TEST(Teaching, TakingAnAnswerBackLeavesTheRunsRecordedSince) {
   EXPECT_EQ(t.history().latestPractice()->id, next);  // feedback would go on the latest run
   EXPECT_THROW(t.takeBack(before, 999999, 0, 0), std::invalid_argument);
 }
+
+// The window's take-back, on a session whose learner before the feedback is not kept: the
+// run's feedback points leave every dataset (the datasets are as before the feedback) and its
+// items the record; a run without feedback is refused.
+TEST(Teaching, TakingFeedbackBackRemovesItsPoints) {
+  sim::Teaching t(test::paperArena(), taughtState());
+  const int id = t.practise(kStraight, 3).id;
+  const core::Learner before = t.learner();
+  t.giveFeedback({2, 11, false, 1, core::parameterIndex(1, "inc")});
+  t.giveFeedback({12, 20, true, -1, -1});
+  EXPECT_EQ(t.takeBackFeedback(id), 19u);
+  for (int j = 0; j < before.datasetCount(); ++j) EXPECT_TRUE(t.learner().dataset(j) == before.dataset(j)) << j;
+  EXPECT_TRUE(t.history().find(id)->feedback.empty());
+  EXPECT_THROW(t.takeBackFeedback(id), std::invalid_argument);
+  EXPECT_THROW(t.takeBackFeedback(999999), std::invalid_argument);
+}

@@ -1,7 +1,9 @@
 // The teacher's suggestions in the Feedback dock: they are for the latest practice run only,
 // and when that run failed where the feedback before it was given, earlier than the runs before
 // had got, the teacher says to take that feedback back (sim::feedbackToTakeBack).
+#include <QPushButton>
 #include <QStatusBar>
+#include <QUndoStack>
 
 #include "sim/teaching.h"
 #include "ui/feedback_dock.h"
@@ -61,10 +63,28 @@ class RunPresenterSuggestionsTest : public QObject {
       uitest::activate(w);
       QCOMPARE(w.presenter()->shownRun()->id, id - 1);
       w.presenter()->suggest();
-      const QString status = w.feedbackDock()->suggestionStatus();
+      const QString warning = w.feedbackDock()->warningText();
       const QString named = QString("The feedback on run #%1 may have broken what worked").arg(id - 2);
-      QVERIFY2(status.contains(named) == broken, qPrintable(status));
-      if (broken) QVERIFY2(status.contains("Undo (Ctrl+Z) this run, then that feedback"), qPrintable(status));
+      QVERIFY2(warning.contains(named) == broken, qPrintable(warning));
+      if (!broken) continue;
+      // Its button takes the feedback back, as one step Undo can take back too: Undo had been
+      // the advice, and an opened session has nothing to undo.
+      QVERIFY(!w.undoStack().canUndo());
+      auto* button = w.feedbackDock()->findChild<QPushButton*>("TakeBackButton");
+      QVERIFY(button && button->isVisible());
+      QCOMPARE(button->text(), QString("Take back the feedback on #%1").arg(id - 2));
+      button->click();
+      w.waitIdle();
+      QVERIFY(w.teaching().history().find(id - 2)->feedback.empty());
+      QVERIFY(w.teaching().history().find(id - 1));  // the run that showed it stays
+      QVERIFY2(w.statusBar()->currentMessage().startsWith(QString("Took back the feedback on run #%1").arg(id - 2)),
+               qPrintable(w.statusBar()->currentMessage()));
+      QCOMPARE(w.feedbackDock()->warningText(), QString());  // the suggestions made with it are gone
+      w.presenter()->suggest();
+      QCOMPARE(w.feedbackDock()->warningText(), QString());
+      QVERIFY(w.undoStack().canUndo());
+      w.undoStack().undo();
+      QCOMPARE(w.teaching().history().find(id - 2)->feedback.size(), 1u);
     }
   }
 };

@@ -36,8 +36,9 @@ class TeachingCommandsLiveTest : public QObject {
     QTRY_VERIFY(w.teleop()->episode()->trace().size() >= 15);
     uitest::key(w.worldView(), Qt::Key_T);
     QVERIFY2(w.statusBar()->currentMessage().startsWith("You have control"), qPrintable(w.statusBar()->currentMessage()));
-    w.action(ui::Command::SuggestFeedback)->trigger();
-    QCOMPARE(w.feedbackDock()->suggestionStatus(), QString("Finish the live practice run first (Esc ends it)."));
+    // Suggest feedback waits for the run (greyed); Apply's line says what to do first.
+    QVERIFY(!w.action(ui::Command::SuggestFeedback)->isEnabled());
+    QCOMPARE(w.feedbackDock()->applyHint(), QString("Finish the live practice run first (Esc ends it)."));
     QVERIFY2(w.demoBar()->text().contains("You are driving"), qPrintable(w.demoBar()->text()));
     uitest::key(w.worldView(), Qt::Key_Up);
     const std::size_t taken = w.teleop()->episode()->trace().size();
@@ -55,9 +56,10 @@ class TeachingCommandsLiveTest : public QObject {
     QVERIFY2(buttons.contains("Keep run (Ctrl+K)") && buttons.contains("Discard run (Ctrl+Del)"), qPrintable(buttons.join(", ")));
     QCOMPARE(w.action(ui::Command::KeepDemo)->text(), QString("&Keep run"));  // the menu says the same
     // The Feedback dock says the same as the bar: the run has ended and waits (it had said to
-    // finish the run, and that feedback comes once it has ended).
-    w.action(ui::Command::SuggestFeedback)->trigger();
-    QCOMPARE(w.feedbackDock()->suggestionStatus(), QString("Keep or discard the live practice run first."));
+    // finish the run, and that feedback comes once it has ended), once, under Apply.
+    QVERIFY(!w.action(ui::Command::SuggestFeedback)->isEnabled());
+    QCOMPARE(w.feedbackDock()->applyHint(), QString("Keep or discard the live practice run first."));
+    QCOMPARE(w.feedbackDock()->suggestionStatus(), QString());
     QCOMPARE(w.feedbackDock()->segmentText(), QString("Live practice: feedback on the run once it is kept."));
     QVERIFY(w.teaching().history() == before.history);
     QVERIFY(w.teaching().learner().dataset(1) == before.learner.dataset(1));
