@@ -50,8 +50,12 @@ class DriveKeysTest : public QObject {
     QVERIFY(w.worldView()->hasFocus());
     QTRY_VERIFY(w.teleop()->episode() && w.teleop()->episode()->trace().size() >= 3);
     QCOMPARE(w.teleop()->teleop().target()[0], 0.1);
-    // Space on a button does not press it: it pauses the robot.
-    auto* suggest = w.findChild<QPushButton*>("SuggestButton");
+    // Space on a button does not press it: it pauses the robot. (Suggest feedback is greyed
+    // while driving: that it takes no Space is the other half of the point.)
+    QVERIFY(!w.findChild<QPushButton*>("SuggestButton")->isEnabled());
+    QPushButton* suggest = nullptr;  // another button that takes the focus (the Evaluate tab's Clear)
+    for (auto* b : w.findChildren<QPushButton*>())
+      if (b->isVisible() && b->isEnabled() && b->focusPolicy() != Qt::NoFocus) suggest = b;
     QVERIFY(suggest);
     suggest->setFocus();
     QTRY_VERIFY(suggest->hasFocus());
