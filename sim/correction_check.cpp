@@ -10,7 +10,8 @@ bool CorrectionCheck::ran(core::Outcome outcome, double reached) {
   bool back = false;
   // Failing: the robot left the track, stopped or ran out of time (a run a person ended is not
   // the policy's failure).
-  const bool failed = outcome == core::Outcome::OffTrack || outcome == core::Outcome::Stopped || outcome == core::Outcome::Timeout;
+  const bool failed =
+      outcome == core::Outcome::OffTrack || outcome == core::Outcome::Stopped || outcome == core::Outcome::Timeout;
   if (pending_ && failed && reached < pending_->line)
     for (const AnsweredSpan& s : pending_->spans)
       back = back || (reached >= s.from - cfg_.take_back_before && reached <= s.to + cfg_.take_back_after);

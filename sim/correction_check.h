@@ -25,10 +25,11 @@ class CorrectionCheck {
 
   // A practice run ended with `outcome` after `reached` m along the course (its last step).
   // True when the answer to the run before it should be taken back: this run failed (off the
-  // track, stopped or out of time; not ended by a person, Aborted), it ended from take_back_before m ahead of an answered stretch's start to
-  // take_back_after m past its end, and short of where each of the take_back_runs runs before
-  // the answered one got, by more than take_back_margin of the course. Only the run right after
-  // an answer is judged so. Call once per run, before answered().
+  // track, stopped or out of time; not ended by a person, Aborted), it ended from
+  // take_back_before m ahead of an answered stretch's start to take_back_after m past its end,
+  // and short of where each of the take_back_runs runs before the answered one got, by more
+  // than take_back_margin of the course. Only the run right after an answer is judged so. Call
+  // once per run, before answered().
   bool ran(core::Outcome outcome, double reached);
   // The run just given to ran() was answered on these stretches (none: nothing to judge).
   void answered(std::vector<AnsweredSpan> spans);

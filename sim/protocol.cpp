@@ -131,7 +131,8 @@ class Runner {
   // items. demo: for each item, a demonstration of its stretch from where the robot was.
   // dagger: labels of the visited observations. hgdagger: none (its take-overs were the
   // answer). Adds the cost to `e`. Returns the teacher's items (fps and demo), none otherwise.
-  std::vector<core::FeedbackItem> answer(Teaching& t, Method m, const core::RunRecord& run, const View& view, int j, int i, TeacherEffort& e) {
+  std::vector<core::FeedbackItem> answer(Teaching& t, Method m, const core::RunRecord& run, const View& view, int j, int i,
+                                         TeacherEffort& e) {
     if (m == Method::HgDagger) return {};
     if (m == Method::Dagger) {
       const auto labels = daggerLabels(arena_.track(), cfg_.demonstrator, run.trace, cfg_.label_every);
@@ -219,8 +220,8 @@ class Runner {
       // DAgger's labels are its definition (every state the learner visited), not a judgement
       // of the run: they are given whenever practice goes on.
       if (m == Method::Dagger ? !stop : judge.answersLastRun() && !back) {
-        std::optional<core::Learner> before;
-        if (checked) before = t.learner();
+        std::optional<core::Learner> kept;  // the learner before this answer
+        if (checked) kept = t.learner();
         const int first_added = t.history().next_id;
         const std::vector<core::FeedbackItem> items = answer(t, m, run, view, j, i, e);
         if (checked) {
@@ -230,7 +231,7 @@ class Runner {
             spans.push_back({answered.trace[static_cast<std::size_t>(it.first)].progress,
                              answered.trace[static_cast<std::size_t>(it.last)].progress});
           check.answered(std::move(spans));
-          last = Answer{std::move(*before), run_id, first_added, t.history().next_id};
+          last = Answer{std::move(*kept), run_id, first_added, t.history().next_id};
         }
       }
       if (full) t.update();

@@ -86,7 +86,8 @@ const core::RunRecord* feedbackToTakeBack(const Teacher& teacher, const Course& 
     if (&r == &latest) return back ? answered : nullptr;
     std::vector<AnsweredSpan> spans;
     for (const core::FeedbackRecord& f : r.feedback)
-      spans.push_back({r.trace[static_cast<std::size_t>(f.item.first)].progress, r.trace[static_cast<std::size_t>(f.item.last)].progress});
+      spans.push_back({r.trace[static_cast<std::size_t>(f.item.first)].progress,
+                       r.trace[static_cast<std::size_t>(f.item.last)].progress});
     answered = spans.empty() ? nullptr : &r;
     check.answered(std::move(spans));
   }

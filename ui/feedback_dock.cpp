@@ -142,7 +142,8 @@ FeedbackDock::FeedbackDock(QAction* suggest, QWidget* parent) : QDockWidget(tr("
   warning_->setObjectName("TakeBackWarning");
   take_back_ = new QPushButton(w);
   take_back_->setObjectName("TakeBackButton");
-  take_back_->setToolTip(tr("Removes that run's feedback points from the data and re-derives the policies (Undo puts them back)"));
+  take_back_->setToolTip(
+      tr("Removes that run's feedback points from the data and re-derives the policies (Undo puts them back)"));
   connect(take_back_, &QPushButton::clicked, this, &FeedbackDock::takeBackRequested);
   auto* take_back_row = new QHBoxLayout;
   take_back_row->addWidget(take_back_);

@@ -15,7 +15,10 @@ json seedResult(double fps_seconds, json fps_first, double dagger_labels, int ta
                 {"driven_seconds", 60.0}, {"watched_seconds", 300.0}, {"datapoints", 1000}, {"teacher_seconds", s}};
   };
   return {{"methods",
-           {{{"method", "fps"}, {"final_policy", "SF_F"}, {"teacher", teacher(fps_seconds, 0, taken_back)}, {"first_90", fps_first}},
+           {{{"method", "fps"},
+             {"final_policy", "SF_F"},
+             {"teacher", teacher(fps_seconds, 0, taken_back)},
+             {"first_90", fps_first}},
             {{"method", "dagger"}, {"final_policy", "SA_F"}, {"teacher", teacher(500, dagger_labels, 0)},
              {"first_90", nullptr}}}}};
 }
