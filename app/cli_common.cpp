@@ -7,6 +7,8 @@
 #include <cstring>
 #include <iostream>
 
+#include "sim/teacher_settings.h"
+
 namespace scaffold::app {
 
 QString argument(const char* bytes) {
@@ -120,6 +122,9 @@ void addProtocolOptions(QCommandLineParser& p) {
                               "(default 5; older runs keep their path). For `export --format robomimic`.", "N"});
   p.addOption({"methods", "Teaching methods, comma-separated, among fps, demo, dagger, hgdagger (default fps,demo; "
                           "fps and demo always: the paper's comparison). docs/methods.md.", "LIST"});
+  p.addOption({"teacher", "A scripted-teacher setting other than its default, NAME=VALUE (repeatable), e.g. "
+                          "take_back=false; docs/teacher.md lists them and results.json records them all.",
+               "NAME=VALUE"});
 }
 
 void checkPrimitiveRegions(const sim::Track& track, const std::string& path) {
@@ -137,6 +142,14 @@ ProtocolSetup protocolSetup(const QCommandLineParser& p) {
     const std::string k = str(p.value("keep-traces"));
     if (k == "all") s.keep_full_traces = 1'000'000;
     else s.keep_full_traces = static_cast<int>(integerOption(p, "keep-traces", 5, 0, 1'000'000));
+  }
+  for (const QString& kv : p.values("teacher")) {
+    const std::string text = str(kv);
+    const auto eq = text.find('=');
+    const std::string problem = eq == std::string::npos
+                                    ? "\"" + text + "\" is not NAME=VALUE"
+                                    : sim::setTeacherSetting(s.teacher, text.substr(0, eq), text.substr(eq + 1));
+    if (!problem.empty()) throw UsageError("--teacher: " + problem);
   }
   try {
     s.methods = sim::parseMethods(p.isSet("methods") ? str(p.value("methods")) : "fps,demo");
@@ -162,6 +175,7 @@ sim::ProtocolConfig ProtocolSetup::config(std::uint64_t seed, int jobs) const {
   cfg.generalisation = generalisation;
   cfg.methods = methods;
   cfg.keep_full_traces = keep_full_traces;
+  cfg.teacher = teacher;
   return cfg;
 }
 
@@ -242,3 +256,4 @@ std::pair<int, int> sizeOption(const QCommandLineParser& p, int w, int h) {
 }
 
 }  // namespace scaffold::app
+

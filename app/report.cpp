@@ -79,7 +79,7 @@ nlohmann::json resultsJson(const ReportInput& in) {
                      {"completion_std", c.summary.completion_std}, {"speed_mean", c.summary.speed_mean}});
   return {{"seed", in.cfg.seed}, {"track", in.track.name()}, {"quick", in.cfg.quick}, {"policies", pol},
           {"development", dev}, {"learning_curve", curve}, {"methods", methodsJson(in.res, in.cfg.effort)},
-          {"effort_model", effortModelJson(in.cfg.effort)}};
+          {"effort_model", effortModelJson(in.cfg.effort)}, {"teacher_settings", teacherSettingsJson(in.cfg.teacher)}};
 }
 
 std::string orderingText(double demo_final, double feedback_star, double feedback_final) {
@@ -100,8 +100,12 @@ std::string reportMarkdown(const ReportInput& in) {
   if (ec || shown.empty() || shown.rfind("..", 0) == 0) shown = in.track_path;
   o << "Track `" << in.track.name() << "` (" << shown << "), seed " << in.cfg.seed
     << (in.cfg.quick ? ", **quick mode** (few practice runs, " : ", full protocol (")
-    << in.cfg.eval_runs << " evaluation executions per policy). Teacher: the scripted teacher (docs/teacher.md); "
-    << "the paper's teacher was its first author. Figures are as they came out.\n\n";
+    << in.cfg.eval_runs << " evaluation executions per policy). Teacher: the scripted teacher (docs/teacher.md"
+    << [&] {
+         const std::string changed = teacherChangesText(teacherSettingsJson(in.cfg.teacher));
+         return changed.empty() ? std::string() : ", with " + changed;
+       }()
+    << "); the paper's teacher was its first author. Figures are as they came out.\n\n";
   o << "## Table 3: primitive policies on their regions\n\n";
   o << "| policy | completion % (ours) | paper | speed mean m/s (ours) | paper | efficiency s (ours) | paper |\n";
   o << "|---|---|---|---|---|---|---|\n";

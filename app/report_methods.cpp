@@ -20,6 +20,24 @@ nlohmann::json effortJson(const sim::TeacherEffort& e, const sim::EffortModel& m
           {"teacher_seconds", e.seconds(m)}};
 }
 
+nlohmann::json teacherSettingsJson(const sim::TeacherConfig& c) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const sim::TeacherSetting& s : sim::teacherSettings(c)) {
+    if (s.kind == sim::SettingKind::Flag) j[s.name] = s.value != 0;
+    else if (s.kind == sim::SettingKind::Integer) j[s.name] = static_cast<int>(s.value);
+    else j[s.name] = s.value;
+  }
+  return j;
+}
+
+std::string teacherChangesText(const nlohmann::json& settings) {
+  const nlohmann::json defaults = teacherSettingsJson(sim::TeacherConfig{});
+  std::string out;
+  for (const auto& [name, value] : settings.items())
+    if (!defaults.contains(name) || defaults[name] != value) out += (out.empty() ? "" : ", ") + name + " = " + value.dump();
+  return out;
+}
+
 nlohmann::json effortModelJson(const sim::EffortModel& m) {
   return {{"teacher_seconds", "watched_seconds + driven_seconds + per_segment * (feedback_items + stretches) + "
                               "per_demonstration * demonstrations + per_takeover * takeovers + per_label * labels"},

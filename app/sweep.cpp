@@ -15,6 +15,7 @@
 
 #include "app/cli_common.h"
 #include "app/figures.h"
+#include "app/report_methods.h"
 #include "app/sweep_methods.h"
 #include "app/sweep_read.h"
 #include "core/atomic_file.h"
@@ -126,9 +127,16 @@ json sweepSummary(const std::vector<std::pair<std::uint64_t, json>>& seeds) {
     development[name] = {{"seeds", per_seed}, {"practice_runs", spread(runs)}, {"datapoints", spread(points)}};
   }
   const json& first = seeds.front().second;
-  return {{"format", "scaffold-sweep"}, {"version", 1}, {"track", first.value("track", "")},
-          {"quick", first.value("quick", false)}, {"seeds", seed_list}, {"policies", policies},
-          {"development", development}, {"methods", methodsSummary(seeds, policies)}};
+  json out = {{"format", "scaffold-sweep"}, {"version", 1}, {"track", first.value("track", "")},
+              {"quick", first.value("quick", false)}, {"seeds", seed_list}, {"policies", policies},
+              {"development", development}, {"methods", methodsSummary(seeds, policies)}};
+  // The teacher's settings, when every seed recorded the same (null when they differ).
+  if (first.contains("teacher_settings")) {
+    out["teacher_settings"] = first["teacher_settings"];
+    for (const auto& [s, j] : seeds)
+      if (j.value("teacher_settings", json()) != first["teacher_settings"]) out["teacher_settings"] = nullptr;
+  }
+  return out;
 }
 
 namespace {
@@ -197,6 +205,13 @@ std::string sweepMarkdown(const json& sm) {
   o << "# Sweep over seeds\n\nTrack `" << sm["track"].get<std::string>() << "`, "
     << (sm["quick"].get<bool>() ? "quick mode" : "full protocol") << ", " << sm["seeds"].size()
     << (sm["seeds"].size() == 1 ? " seed (" : " seeds (") << seeds << "). Each seed is one whole reproduction (`seed-<N>/report.md`).\n\n";
+  // Which teacher made the seeds (results.json files before the settings were recorded say nothing).
+  if (sm.contains("teacher_settings")) {
+    if (sm["teacher_settings"].is_null()) o << "Teacher: **the seeds' teacher settings differ** (each seed's results.json).\n\n";
+    else if (const std::string c = teacherChangesText(sm["teacher_settings"]); c.empty())
+      o << "Teacher: the scripted teacher with the defaults of docs/teacher.md.\n\n";
+    else o << "Teacher: the scripted teacher of docs/teacher.md with **" << c << "**.\n\n";
+  }
   o << goalsMarkdown(sm);
   o << methodsSweepMarkdown(sm);
   o << "## Policies\n\nCompletion and mean speed: the median over seeds [min, max], and mean ± sd. Success: "

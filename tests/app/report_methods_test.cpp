@@ -65,3 +65,15 @@ TEST(ReportMethods, TheFirstSampleAt90PercentAndTheTable) {
   EXPECT_EQ(csv.substr(0, csv.find('\n')), "method,practice_runs,completion_mean,completion_std,speed_mean,teacher_seconds,datapoints");
   EXPECT_NE(csv.find("\nhgdagger,20,90,0,1.5,200,200\n"), std::string::npos) << csv;
 }
+
+// The teacher's settings as results.json records them, and the ones a run changed, in words.
+TEST(ReportMethods, TeacherSettingsAndWhatWasChanged) {
+  sim::TeacherConfig c;
+  const nlohmann::json d = app::teacherSettingsJson(c);
+  EXPECT_EQ(d["take_back"], true);
+  EXPECT_EQ(d["window"], 30);
+  EXPECT_DOUBLE_EQ(d["good_fraction"].get<double>(), 0.8);
+  EXPECT_EQ(app::teacherChangesText(d), "");
+  c.take_back = false, c.patience = 60;
+  EXPECT_EQ(app::teacherChangesText(app::teacherSettingsJson(c)), "patience = 60, take_back = false");
+}

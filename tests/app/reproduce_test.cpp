@@ -226,6 +226,33 @@ TEST(Reproduce, EvaluateWithTheProtocolSeedGivesTheReportsFigure) {
 TEST(Reproduce, BadArgumentsExitTwo) {
   EXPECT_EQ(run("reproduce --quick --seed x --out " + (base() / "bad").string()), 2);
   EXPECT_EQ(run("reproduce --quick --track /nonexistent.json --out " + (base() / "bad").string()), 2);
+  EXPECT_EQ(run("reproduce --quick --teacher patiense=3 --out " + (base() / "bad").string()), 2);
+  EXPECT_NE(slurp(base() / ("stderr" + std::to_string(::getpid()))).find("no teacher setting \"patiense\""),
+            std::string::npos);
+  EXPECT_EQ(run("reproduce --quick --teacher window=0 --out " + (base() / "bad").string()), 2);
+  EXPECT_FALSE(fs::exists(base() / "bad" / "results.json"));
+}
+
+// results.json says which teacher made it; --teacher changes one setting: with take_back=false
+// no answer is taken back, in any development (the default quick run on seed 1 does take some
+// back, so the check is not vacuous).
+TEST(Reproduce, TeacherSettingsAreRecordedAndSetFromTheCommandLine) {
+  const auto dflt = nlohmann::json::parse(slurp(quick(1, 2) / "results.json"));
+  EXPECT_EQ(dflt["teacher_settings"]["take_back"], true);
+  EXPECT_EQ(dflt["teacher_settings"]["patience"], 30);
+  EXPECT_EQ(dflt["teacher_settings"].size(), 23u);
+  const fs::path out = base() / "no_take_back";
+  ASSERT_EQ(run("reproduce --quick --seed 1 --jobs 2 --teacher take_back=false --out " + out.string()), 0);
+  const auto j = nlohmann::json::parse(slurp(out / "results.json"));
+  EXPECT_EQ(j["teacher_settings"]["take_back"], false);
+  EXPECT_NE(slurp(out / "report.md").find("Teacher: the scripted teacher (docs/teacher.md, with take_back = false)"),
+            std::string::npos);
+  EXPECT_NE(slurp(quick(1, 2) / "report.md").find("Teacher: the scripted teacher (docs/teacher.md); "), std::string::npos);
+  int taken_back = 0, taken_back_default = 0;
+  for (const auto& [name, d] : j["development"].items()) taken_back += d["teacher"]["taken_back"].get<int>();
+  for (const auto& [name, d] : dflt["development"].items()) taken_back_default += d["teacher"]["taken_back"].get<int>();
+  EXPECT_EQ(taken_back, 0);
+  EXPECT_GT(taken_back_default, 0);
 }
 
 // The teacher watches a streak of one policy: a full-track practice run that counts toward it

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "app/figures.h"
+#include "app/report_methods.h"
 #include "app/sweep.h"
 #include "core/atomic_file.h"
 #include "tests/figure_files.h"
@@ -141,6 +142,30 @@ TEST(Sweep, GoalsAreJudgedOverEverySeed) {
                     "than the training track's (radius 2.50 m)"),
             std::string::npos)
       << md;
+}
+
+// sweep.md says which teacher made the seeds: the defaults, the settings changed, or that the
+// seeds' settings differ; nothing for results that did not record them.
+TEST(Sweep, TheTeacherOfTheSeedsIsNamed) {
+  using scaffold::app::sweepMarkdown;
+  using scaffold::app::sweepSummary;
+  auto with = [](nlohmann::json r, const scaffold::sim::TeacherConfig& c) {
+    r["teacher_settings"] = scaffold::app::teacherSettingsJson(c);
+    return r;
+  };
+  scaffold::sim::TeacherConfig changed;
+  changed.take_back = false;
+  const auto r = seedResult(100, 40, 90, 95, 50, 2000);
+  EXPECT_EQ(sweepMarkdown(sweepSummary({{1, r}})).find("Teacher:"), std::string::npos);
+  EXPECT_NE(sweepMarkdown(sweepSummary({{1, with(r, {})}, {2, with(r, {})}}))
+                .find("Teacher: the scripted teacher with the defaults of docs/teacher.md."),
+            std::string::npos);
+  const nlohmann::json sm = sweepSummary({{1, with(r, changed)}, {2, with(r, changed)}});
+  EXPECT_EQ(sm["teacher_settings"]["take_back"], false);
+  EXPECT_NE(sweepMarkdown(sm).find("docs/teacher.md with **take_back = false**"), std::string::npos) << sweepMarkdown(sm);
+  const nlohmann::json mixed = sweepSummary({{1, with(r, changed)}, {2, with(r, {})}});
+  EXPECT_TRUE(mixed["teacher_settings"].is_null());
+  EXPECT_NE(sweepMarkdown(mixed).find("the seeds' teacher settings differ"), std::string::npos);
 }
 
 TEST(Sweep, SuccessCountsBeyondAnIntAreShownWhole) {
