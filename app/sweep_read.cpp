@@ -15,6 +15,7 @@
 #include "core/input_file.h"
 #include "core/input_limits.h"
 #include "core/json_util.h"
+#include "sim/teacher_settings.h"
 
 namespace scaffold::app {
 
@@ -55,6 +56,23 @@ json development(const Node& d) {
   json out = {{"practice_runs", d.at("practice_runs").integer(0, kMaxPracticeRuns)},
               {"datapoints", d.at("datapoints").integer(0, kMaxDatapoints)}};
   if (d.has("stop_reason")) out["stop_reason"] = d.at("stop_reason").string();
+  return out;
+}
+
+// The teacher's settings (results.json's teacher_settings), each of the kind the teacher's table
+// gives it; a name the table lacks is refused.
+json teacherSettings(const Node& t) {
+  t.requireObject();
+  const std::vector<sim::TeacherSetting> known = sim::teacherSettings(sim::TeacherConfig{});
+  json out = json::object();
+  for (const auto& [k, v] : t.raw().items()) {
+    const auto it = std::find_if(known.begin(), known.end(), [&](const sim::TeacherSetting& s) { return s.name == k; });
+    const Node n = t.at(k);
+    if (it == known.end()) n.fail("is not a setting of the scripted teacher (docs/teacher.md)");
+    if (it->kind == sim::SettingKind::Flag) out[k] = n.boolean();
+    else if (it->kind == sim::SettingKind::Integer) out[k] = n.integer(0, 1'000'000'000);
+    else out[k] = n.number(-core::kMaxAbsValue, core::kMaxAbsValue);
+  }
   return out;
 }
 
@@ -118,6 +136,7 @@ json checkSeedResults(const json& results, std::uint64_t seed) {
     out["methods"] = json::array();
     for (std::size_t i = 0, n = ms.arraySize(kMaxMethods); i < n; ++i) out["methods"].push_back(method(ms.at(i)));
   }
+  if (r.has("teacher_settings")) out["teacher_settings"] = teacherSettings(r.at("teacher_settings"));
   return out;
 }
 

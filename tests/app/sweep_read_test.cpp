@@ -76,6 +76,14 @@ TEST(SweepRead, AReproductionsResultsAreRead) {
   EXPECT_EQ(seeds[1].second["policies"]["SF_F"]["complete"], 8);
   EXPECT_EQ(seeds[1].second["development"]["SF_F"]["stop_reason"], "satisfied");
   EXPECT_EQ(seeds[1].second["methods"][0]["teacher"]["teacher_seconds"], 600.0);
+  // The teacher's settings, when recorded, are read by their kinds.
+  json with = minimalResults(1);
+  with["teacher_settings"] = {{"take_back", false}, {"patience", 60}, {"slow_fraction", 0.9}};
+  writeSeedResults(d, "seed-1", with.dump());
+  const auto again = readSeedResults(d.string());
+  EXPECT_EQ(again[0].second["teacher_settings"]["take_back"], false);
+  EXPECT_EQ(again[0].second["teacher_settings"]["patience"], 60);
+  EXPECT_FALSE(again[1].second.contains("teacher_settings"));
 }
 
 TEST(SweepRead, SpecialAndOversizedFilesAreRefusedWithoutBlocking) {
@@ -120,6 +128,11 @@ TEST(SweepRead, WrongShapesExit2NamingTheFileAndThePlace) {
       {[](json& j) { j["policies"]["SF_F"]["complete"] = 50; }, "/policies/SF_F/complete: more complete runs (50) than runs (10)"},
       {[](json& j) { j["policies"]["SF_F"]["runs"] = -5; }, "/policies/SF_F/runs: value -5 is outside [0, 1000000000]"},
       {[](json& j) { j["policies"]["SF_F"]["runs"] = 2.5; }, "/policies/SF_F/runs: expected an integer, found number"},
+      // The teacher's settings: known names, each of its kind.
+      {[](json& j) { j["teacher_settings"] = 3; }, "/teacher_settings: expected an object, found number"},
+      {[](json& j) { j["teacher_settings"] = {{"patiense", 3}}; }, "/teacher_settings/patiense: is not a setting of the scripted teacher"},
+      {[](json& j) { j["teacher_settings"] = {{"take_back", 1}}; }, "/teacher_settings/take_back: expected true or false, found number"},
+      {[](json& j) { j["teacher_settings"] = {{"patience", 2.5}}; }, "/teacher_settings/patience: expected an integer, found number"},
   };
   for (const auto& [edit, problem] : cases) {
     const fs::path d = scratch("shape");
