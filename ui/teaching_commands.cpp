@@ -360,38 +360,40 @@ void TeachingCommands::applyFeedback(const core::FeedbackItem& item) {
   });
 }
 
-void TeachingCommands::deleteDemonstration(int id) {
+void TeachingCommands::removePoints(const std::function<std::size_t()>& remove, const QString& refused,
+                                    const QString& step, bool keep_shown, const std::function<QString(std::size_t)>& said) {
   if (demonstrating()) return emit message(finishFirst(), 4000);
   if (busy()) return;
   const int shown_before = p_.shown->lastShown();
   sim::TeachingState before = t_->state();
   std::size_t n = 0;
   try {
-    n = t_->deleteDemonstration(id);
+    n = remove();
   } catch (const std::invalid_argument&) {
-    return emit message(tr("Select a demonstration in the history."), 4000);
+    return emit message(refused, 4000);
   }
-  rederive(tr("Delete demonstration #%1").arg(id), std::move(before), shown_before, -1,
-           [id, n] { return tr("Deleted demonstration #%1 (%2 points)").arg(id).arg(n); });
+  rederive(step, std::move(before), shown_before, keep_shown ? shown_before : -1, [said, n] { return said(n); });
+}
+
+void TeachingCommands::deleteDemonstration(int id) {
+  removePoints([&] { return t_->deleteDemonstration(id); }, tr("Select a demonstration in the history."),
+               tr("Delete demonstration #%1").arg(id), false,
+               [id](std::size_t n) { return tr("Deleted demonstration #%1 (%2 points)").arg(id).arg(n); });
 }
 
 void TeachingCommands::takeBackFeedback(int run) {
-  if (demonstrating()) return emit message(finishFirst(), 4000);
-  if (busy()) return;
-  const int shown_before = p_.shown->lastShown();
-  sim::TeachingState before = t_->state();
-  std::size_t n = 0;
-  try {
-    n = t_->takeBackFeedback(run);
-  } catch (const std::invalid_argument&) {
-    return emit message(tr("Run #%1 has no feedback to take back.").arg(run), 4000);
-  }
-  p_.shown->clearSuggestions();  // they were made with that feedback in the data
-  rederive(tr("Take back the feedback on #%1").arg(run), std::move(before), shown_before, shown_before, [run, n] {
-    return tr("Took back the feedback on run #%1 (%2). Practise again to see whether the policy does better.")
-        .arg(run)
-        .arg(pointsText(n));
-  });
+  removePoints(
+      [&] {
+        const std::size_t n = t_->takeBackFeedback(run);
+        p_.shown->clearSuggestions();  // they were made with that feedback in the data
+        return n;
+      },
+      tr("Run #%1 has no feedback to take back.").arg(run), tr("Take back the feedback on #%1").arg(run), true,
+      [run](std::size_t n) {
+        return tr("Took back the feedback on run #%1 (%2). Practise again to see whether the policy does better.")
+            .arg(run)
+            .arg(pointsText(n));
+      });
 }
 
 void TeachingCommands::done(const QString& text, sim::TeachingState before, int shown_before, int shown_after) {

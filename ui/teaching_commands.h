@@ -72,6 +72,10 @@ class TeachingCommands : public QObject {
   void demoChanged();  // started, ended, kept or discarded
 
  private:
+  // One undoable step that removes points (`remove` returns how many; its
+  // std::invalid_argument is answered with `refused`), then re-derives; `said`: the message.
+  void removePoints(const std::function<std::size_t()>& remove, const QString& refused, const QString& step,
+                    bool keep_shown, const std::function<QString(std::size_t)>& said);
   void demoProgress();
   void finishDemo();
   void finishLive();

@@ -6,6 +6,11 @@
 #include <QScrollBar>
 #include <QTextLayout>
 
+#include <QStatusBar>
+#include <QUndoStack>
+
+#include "sim/teaching.h"
+#include "ui/teaching_commands.h"
 #include "ui_test.h"
 
 using namespace scaffold;
@@ -176,6 +181,27 @@ class HistoryDockTest : public QObject {
     dock.select(1);
     QVERIFY(del->isEnabled());
     QVERIFY(dock.findChild<QListWidget*>("HistoryList")->wordWrap());
+  }
+
+  // Delete demonstration through the window: its points and its line go, in one step Undo
+  // takes back; a practice run is refused with what to select.
+  void aDemonstrationIsDeletedAsOneUndoableStep() {
+    ui::MainWindow w(uitest::taught(), {});
+    uitest::activate(w);
+    const sim::TeachingState before = w.teaching().state();
+    const core::RunRecord& demo = w.teaching().history().runs.front();
+    const int id = demo.id;
+    const std::size_t points = demo.trace.size();
+    w.commands()->deleteDemonstration(id);
+    w.waitIdle();
+    QCOMPARE(w.teaching().history().find(id), nullptr);
+    QCOMPARE(w.teaching().learner().totalPoints(), before.learner.totalPoints() - points);
+    QCOMPARE(w.statusBar()->currentMessage(), QString("Deleted demonstration #%1 (%2 points)").arg(id).arg(points));
+    w.undoStack().undo();
+    QVERIFY(w.teaching().history() == before.history);
+    QVERIFY(uitest::practiseOn(w, core::CourseId::region("straight")));
+    w.commands()->deleteDemonstration(w.teaching().history().latestPractice()->id);
+    QCOMPARE(w.statusBar()->currentMessage(), QString("Select a demonstration in the history."));
   }
 };
 
