@@ -17,7 +17,7 @@ int cmdReproduce(const QStringList& args) {
   p.addOption({"jobs", "Threads for evaluations (default 1); results are the same for any value.", "J"});
   if (!parseOrHelp(p, args,
                    "Run the paper's protocol (PD_I, PF_F, PD_F, SF_I, SF_F, Feedback*, SD_I, SD_F) with the scripted "
-                   "teacher, evaluate every policy and write results.json, report.md, plots, CSVs and session.json.", {0, {"generalise"}}))
+                   "teacher, evaluate every policy and write results.json, report.md, plots, CSVs and session.json.", {0, {"generalise", "teacher"}}))
     return kExitOk;
   const std::uint64_t seed = seedOption(p, "seed", 1);
   const ProtocolSetup setup = protocolSetup(p);

@@ -40,7 +40,7 @@ int cmdSweep(const QStringList& args) {
   p.addOption({"collect", "Only build sweep.json and sweep.md from the seed-<N>/ folders already in DIR.", "DIR"});
   if (!parseOrHelp(p, args,
                    "Run the paper's protocol for each seed and summarise the results over seeds (median, spread, "
-                   "Wilson intervals); or collect seed folders made elsewhere (GNU parallel, a Slurm array).", {0, {"generalise"}}))
+                   "Wilson intervals); or collect seed folders made elsewhere (GNU parallel, a Slurm array).", {0, {"generalise", "teacher"}}))
     return kExitOk;
   if (p.isSet("collect")) {
     if (p.isSet("seeds") || p.isSet("out")) throw UsageError("--collect takes only the folder");

@@ -60,7 +60,7 @@ json development(const Node& d) {
 }
 
 // The teacher's settings (results.json's teacher_settings), each of the kind the teacher's table
-// gives it; a name the table lacks is refused.
+// gives it and within what --teacher accepts (the same check); a name the table lacks is refused.
 json teacherSettings(const Node& t) {
   t.requireObject();
   const std::vector<sim::TeacherSetting> known = sim::teacherSettings(sim::TeacherConfig{});
@@ -72,6 +72,8 @@ json teacherSettings(const Node& t) {
     if (it->kind == sim::SettingKind::Flag) out[k] = n.boolean();
     else if (it->kind == sim::SettingKind::Integer) out[k] = n.integer(0, 1'000'000'000);
     else out[k] = n.number(-core::kMaxAbsValue, core::kMaxAbsValue);
+    sim::TeacherConfig c;
+    if (const std::string problem = sim::setTeacherSetting(c, k, out[k].dump()); !problem.empty()) n.fail(problem);
   }
   return out;
 }

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <variant>
 
+#include "core/input_limits.h"
+
 namespace scaffold::sim {
 
 namespace {
@@ -14,6 +16,8 @@ struct Entry {
   Field field;
   double min = 0;  // the least value that makes sense (a window of 0 steps would never end)
 };
+constexpr double kMaxNumber = core::kMaxAbsValue;  // what every reader of the tool's files accepts
+constexpr int kMaxInteger = 1'000'000'000;  // runs, steps, items
 const std::vector<Entry>& table() {
   static const std::vector<Entry> t = {
       {"top_speed", &TeacherConfig::top_speed, 0.01},
@@ -45,7 +49,7 @@ const std::vector<Entry>& table() {
 
 std::string minText(double v) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
+  std::snprintf(buf, sizeof buf, v == std::floor(v) ? "%.0f" : "%g", v);
   return buf;
 }
 
@@ -73,14 +77,15 @@ std::string setTeacherSetting(TeacherConfig& c, const std::string& name, const s
     if (auto d = std::get_if<double TeacherConfig::*>(&e.field)) {
       double v = 0;
       const auto r = std::from_chars(b, end, v);
-      if (text.empty() || r.ec != std::errc() || r.ptr != end || !std::isfinite(v) || v < e.min)
-        return name + ": \"" + text + "\" is not a number of " + minText(e.min) + " or more";
-      c.**d = v;
+      if (text.empty() || r.ec != std::errc() || r.ptr != end || !std::isfinite(v) || v < e.min || v > kMaxNumber)
+        return name + ": \"" + text + "\" is not a number from " + minText(e.min) + " to " + minText(kMaxNumber);
+      c.**d = v + 0.0;  // -0 is 0
     } else if (auto i = std::get_if<int TeacherConfig::*>(&e.field)) {
       int v = 0;
       const auto r = std::from_chars(b, end, v);
-      if (text.empty() || r.ec != std::errc() || r.ptr != end || v < e.min)
-        return name + ": \"" + text + "\" is not a whole number of " + minText(e.min) + " or more";
+      if (text.empty() || r.ec != std::errc() || r.ptr != end || v < e.min || v > kMaxInteger)
+        return name + ": \"" + text + "\" is not a whole number from " + minText(e.min) + " to " +
+               std::to_string(kMaxInteger);
       c.**i = v;
     } else {
       if (text != "true" && text != "false") return name + ": \"" + text + "\" is not true or false";

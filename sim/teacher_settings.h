@@ -21,10 +21,11 @@ struct TeacherSetting {
 // Every setting of `c`, in the table's order.
 std::vector<TeacherSetting> teacherSettings(const TeacherConfig& c);
 
-// Sets the setting `name` of `c` from `text`: a number ("0.9", finite), an integer ("10", at
-// least 0) or a flag ("true", "false"). Returns the problem, empty when it was set: an unknown
-// name (the message lists the names), a value of the wrong kind or below the least that makes
-// sense (a window of at least 1 step, speeds above 0).
+// Sets the setting `name` of `c` from `text`: a number ("0.9", at most 1e6), an integer ("10",
+// at most 1e9) or a flag ("true", "false"). Returns the problem, empty when it was set: an
+// unknown name (the message lists the names), a value of the wrong kind, too large, or below the
+// least that makes sense (a window of at least 1 step, speeds above 0). sweep --collect checks
+// the settings a results.json records with it too.
 std::string setTeacherSetting(TeacherConfig& c, const std::string& name, const std::string& text);
 
 }  // namespace scaffold::sim

@@ -242,9 +242,14 @@ TEST(Reproduce, TeacherSettingsAreRecordedAndSetFromTheCommandLine) {
   EXPECT_EQ(dflt["teacher_settings"]["patience"], 30);
   EXPECT_EQ(dflt["teacher_settings"].size(), 23u);
   const fs::path out = base() / "no_take_back";
-  ASSERT_EQ(run("reproduce --quick --seed 1 --jobs 2 --teacher take_back=false --out " + out.string()), 0);
+  // Repeatable; of one name given twice the last wins.
+  ASSERT_EQ(run("reproduce --quick --seed 1 --jobs 2 --teacher take_back=false --teacher patience=31 --teacher "
+                "patience=30 --out " + out.string()),
+            0)
+      << slurp(base() / ("stderr" + std::to_string(::getpid())));
   const auto j = nlohmann::json::parse(slurp(out / "results.json"));
   EXPECT_EQ(j["teacher_settings"]["take_back"], false);
+  EXPECT_EQ(j["teacher_settings"]["patience"], 30);
   EXPECT_NE(slurp(out / "report.md").find("Teacher: the scripted teacher (docs/teacher.md, with take_back = false)"),
             std::string::npos);
   EXPECT_NE(slurp(quick(1, 2) / "report.md").find("Teacher: the scripted teacher (docs/teacher.md); "), std::string::npos);

@@ -133,6 +133,9 @@ TEST(SweepRead, WrongShapesExit2NamingTheFileAndThePlace) {
       {[](json& j) { j["teacher_settings"] = {{"patiense", 3}}; }, "/teacher_settings/patiense: is not a setting of the scripted teacher"},
       {[](json& j) { j["teacher_settings"] = {{"take_back", 1}}; }, "/teacher_settings/take_back: expected true or false, found number"},
       {[](json& j) { j["teacher_settings"] = {{"patience", 2.5}}; }, "/teacher_settings/patience: expected an integer, found number"},
+      // Values --teacher would refuse are refused here too, with its words.
+      {[](json& j) { j["teacher_settings"] = {{"window", 0}}; }, "/teacher_settings/window: window: \"0\" is not a whole number from 1"},
+      {[](json& j) { j["teacher_settings"] = {{"top_speed", -1.0}}; }, "/teacher_settings/top_speed: top_speed: \"-1.0\" is not a number from 0.01"},
   };
   for (const auto& [edit, problem] : cases) {
     const fs::path d = scratch("shape");

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 using namespace scaffold;
 
 namespace {
@@ -25,8 +27,9 @@ TEST(TeacherSettings, EveryDefaultIsListedWithItsKind) {
   EXPECT_EQ(valueOf(c, "patience"), 30);
   EXPECT_EQ(valueOf(c, "take_back"), 1);
   EXPECT_EQ(valueOf(c, "take_back_margin"), 0.05);
-  for (const auto& s : all)
-    if (s.name == "answer_good_runs" || s.name == "take_back") EXPECT_EQ(s.kind, sim::SettingKind::Flag) << s.name;
+  int flags = 0;
+  for (const auto& s : all) flags += s.kind == sim::SettingKind::Flag;
+  EXPECT_EQ(flags, 2);  // answer_good_runs, take_back
 }
 
 TEST(TeacherSettings, SetFromTextOfTheRightKind) {
@@ -39,6 +42,8 @@ TEST(TeacherSettings, SetFromTextOfTheRightKind) {
   EXPECT_EQ(c.slow_fraction, 0.9);
   EXPECT_EQ(sim::setTeacherSetting(c, "take_back_after", "1e1"), "");
   EXPECT_EQ(c.take_back_after, 10.0);
+  EXPECT_EQ(sim::setTeacherSetting(c, "preview", "-0"), "");  // recorded as 0, not -0
+  EXPECT_FALSE(std::signbit(c.preview));
 }
 
 TEST(TeacherSettings, WrongNamesAndValuesAreRefusedWithTheReason) {
@@ -47,13 +52,18 @@ TEST(TeacherSettings, WrongNamesAndValuesAreRefusedWithTheReason) {
   EXPECT_NE(unknown.find("no teacher setting \"patiense\""), std::string::npos) << unknown;
   EXPECT_NE(unknown.find("patience"), std::string::npos) << unknown;  // the names are listed
   EXPECT_EQ(sim::setTeacherSetting(c, "take_back", "1"), "take_back: \"1\" is not true or false");
-  EXPECT_EQ(sim::setTeacherSetting(c, "patience", "2.5"), "patience: \"2.5\" is not a whole number of 1 or more");
-  EXPECT_EQ(sim::setTeacherSetting(c, "window", "0"), "window: \"0\" is not a whole number of 1 or more");
-  EXPECT_EQ(sim::setTeacherSetting(c, "max_items", "-1"), "max_items: \"-1\" is not a whole number of 0 or more");
-  EXPECT_EQ(sim::setTeacherSetting(c, "preview", "inf"), "preview: \"inf\" is not a number of 0 or more");
-  EXPECT_EQ(sim::setTeacherSetting(c, "preview", ""), "preview: \"\" is not a number of 0 or more");
-  EXPECT_EQ(sim::setTeacherSetting(c, "top_speed", "0"), "top_speed: \"0\" is not a number of 0.01 or more");
-  EXPECT_EQ(sim::setTeacherSetting(c, "preview", "1.5 m"), "preview: \"1.5 m\" is not a number of 0 or more");
+  EXPECT_EQ(sim::setTeacherSetting(c, "patience", "2.5"), "patience: \"2.5\" is not a whole number from 1 to 1000000000");
+  EXPECT_EQ(sim::setTeacherSetting(c, "window", "0"), "window: \"0\" is not a whole number from 1 to 1000000000");
+  EXPECT_EQ(sim::setTeacherSetting(c, "max_items", "-1"), "max_items: \"-1\" is not a whole number from 0 to 1000000000");
+  // Beyond an int, and beyond what the readers of the tool's files accept: too large.
+  EXPECT_EQ(sim::setTeacherSetting(c, "patience", "2147483648"),
+            "patience: \"2147483648\" is not a whole number from 1 to 1000000000");
+  EXPECT_EQ(sim::setTeacherSetting(c, "top_speed", "1e300"), "top_speed: \"1e300\" is not a number from 0.01 to 1000000");
+  EXPECT_EQ(sim::setTeacherSetting(c, "top_speed", "1e400"), "top_speed: \"1e400\" is not a number from 0.01 to 1000000");
+  EXPECT_EQ(sim::setTeacherSetting(c, "preview", "inf"), "preview: \"inf\" is not a number from 0 to 1000000");
+  EXPECT_EQ(sim::setTeacherSetting(c, "preview", ""), "preview: \"\" is not a number from 0 to 1000000");
+  EXPECT_EQ(sim::setTeacherSetting(c, "top_speed", "0"), "top_speed: \"0\" is not a number from 0.01 to 1000000");
+  EXPECT_EQ(sim::setTeacherSetting(c, "preview", "1.5 m"), "preview: \"1.5 m\" is not a number from 0 to 1000000");
   // Nothing refused changed anything.
   EXPECT_TRUE(c.take_back);
   EXPECT_EQ(c.patience, 30);
