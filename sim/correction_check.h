@@ -33,6 +33,9 @@ class CorrectionCheck {
   bool ran(core::Outcome outcome, double reached);
   // The run just given to ran() was answered on these stretches (none: nothing to judge).
   void answered(std::vector<AnsweredSpan> spans);
+  // Whether an answer to the run just given to ran() would be judged on the next run (the check
+  // is on and enough runs came before it): if not, nothing need be kept to take it back.
+  bool judgesNext() const { return line_.has_value(); }
 
  private:
   struct Pending {

@@ -220,11 +220,13 @@ class Runner {
       // DAgger's labels are its definition (every state the learner visited), not a judgement
       // of the run: they are given whenever practice goes on.
       if (m == Method::Dagger ? !stop : judge.answersLastRun() && !back) {
-        std::optional<core::Learner> kept;  // the learner before this answer
-        if (checked) kept = t.learner();
+        // The learner before this answer, kept only when the next run will judge it (a copy per run).
+        const bool judged = checked && check.judgesNext();
+        std::optional<core::Learner> kept;
+        if (judged) kept = t.learner();
         const int first_added = t.history().next_id;
         const std::vector<core::FeedbackItem> items = answer(t, m, run, view, j, i, e);
-        if (checked) {
+        if (judged) {
           const core::RunRecord& answered = *t.history().find(run_id);
           std::vector<AnsweredSpan> spans;
           for (const auto& it : items)

@@ -308,7 +308,6 @@ void RunPresenter::suggest() {
   // feedback before it was given, and earlier than the runs before that one got.
   const core::RunRecord* p = sim::feedbackToTakeBack(teacher, t_->arena().course(r->course), t_->history(), *r);
   take_back_run_ = p ? p->id : -1;
-  take_back_runs_ = teacher.config().take_back_runs;
   updateSuggestions();
   emit message(suggestions_.empty() ? tr("The teacher would give no feedback on run #%1.").arg(r->id)
                                     : tr("%1 for run #%2 in the Feedback dock: click one to load it.")
@@ -340,7 +339,7 @@ void RunPresenter::updateSuggestions() {
       tr("⚠ The feedback on run #%1 may have broken what worked: this run failed where it was given, earlier than "
          "each of the %2 runs before #%1 got. A careful teacher takes it back.")
           .arg(p->id)
-          .arg(take_back_runs_),
+          .arg(sim::TeacherConfig{}.take_back_runs),  // the teacher of suggest()
       tr("Take back the feedback on #%1").arg(p->id));
 }
 

@@ -106,7 +106,6 @@ class RunPresenter : public QObject {
   std::vector<sim::Suggestion> suggestions_;
   int suggestions_run_ = -1;  // the run they are for
   int take_back_run_ = -1;    // the run whose feedback the teacher would take back (-1: none)
-  int take_back_runs_ = 0;    // how many runs before it the teacher compared with
   int loaded_ = -1;           // the suggestion last loaded into the palette (-1: none)
 };
 

@@ -65,3 +65,22 @@ TEST(CorrectionCheck, OnlyTheRunRightAfterAnAnswerIsJudgedAndOnlyAfterFiveRuns) 
   off.take_back = false;
   EXPECT_FALSE(answeredAt40(off).ran(Outcome::OffTrack, 42));
 }
+
+// An answer is worth keeping for a take-back only when the next run will judge it: from the
+// run with 5 runs before it on, and never when the teacher does not check.
+TEST(CorrectionCheck, JudgesTheNextRunOnlyWithFiveRunsBefore) {
+  sim::CorrectionCheck c(sim::TeacherConfig{}, kLength);
+  for (int i = 0; i < 5; ++i) {
+    c.ran(Outcome::OffTrack, 50);
+    EXPECT_FALSE(c.judgesNext()) << i;  // 0 to 4 runs before this one
+  }
+  c.ran(Outcome::OffTrack, 50);
+  EXPECT_TRUE(c.judgesNext());
+  c.answered({});
+  EXPECT_FALSE(c.judgesNext());  // until the next run is given
+  sim::TeacherConfig off;
+  off.take_back = false;
+  sim::CorrectionCheck never(off, kLength);
+  for (int i = 0; i < 10; ++i) never.ran(Outcome::OffTrack, 50);
+  EXPECT_FALSE(never.judgesNext());
+}
