@@ -94,9 +94,29 @@ const core::RunRecord* feedbackToTakeBack(const Teacher& teacher, const Course& 
   return nullptr;
 }
 
+std::vector<core::FeedbackItem> joinAdjacent(std::vector<core::FeedbackItem> items) {
+  auto same = [](const core::FeedbackItem& x, const core::FeedbackItem& y) {
+    return x.credit == y.credit && (x.credit || (x.op == y.op && x.param == y.param));
+  };
+  for (bool joined = true; joined;) {
+    joined = false;
+    for (std::size_t i = 0; i < items.size() && !joined; ++i)
+      for (std::size_t j = i + 1; j < items.size() && !joined; ++j) {
+        core::FeedbackItem& x = items[i];
+        const core::FeedbackItem& y = items[j];
+        if (!same(x, y) || (x.last + 1 != y.first && y.last + 1 != x.first)) continue;
+        x.first = std::min(x.first, y.first), x.last = std::max(x.last, y.last);
+        items.erase(items.begin() + static_cast<std::ptrdiff_t>(j));
+        joined = true;
+      }
+  }
+  return items;
+}
+
 std::vector<Suggestion> suggestFeedback(const Teacher& teacher, const Track& track, const View& view) {
   std::vector<Suggestion> out;
-  for (const core::FeedbackItem& it : teacher.critique(view)) out.push_back({it, reasonFor(teacher, track, view, it)});
+  for (const core::FeedbackItem& it : joinAdjacent(teacher.critique(view)))
+    out.push_back({it, reasonFor(teacher, track, view, it)});
   return out;
 }
 

@@ -18,8 +18,16 @@ struct Suggestion {
   std::string reason;  // e.g. "left the track on the outside of a right turn"
 };
 
-// `teacher` judges `view` on `track` (the teacher's own track).
+// `teacher` judges `view` on `track` (the teacher's own track). The teacher's 1-s windows that
+// touch with the same advice are one suggestion (joinAdjacent): a person drags once along the
+// stretch, and two items side by side read as a duplicate. They add the same points as the
+// teacher's items do in the protocol, which gives them as chosen (docs/teacher.md).
 std::vector<Suggestion> suggestFeedback(const Teacher& teacher, const Track& track, const View& view);
+
+// Items side by side (one's last step + 1 is the other's first) with the same advice, or both
+// credit, joined into one segment in the place of the first-listed of them (the teacher lists
+// the most important first), until none touch.
+std::vector<core::FeedbackItem> joinAdjacent(std::vector<core::FeedbackItem> items);
 
 // The practice run whose feedback the teacher would take back on seeing `latest`, a practice run
 // on `course` (CorrectionCheck): the history's practice runs on that course up to `latest`, in

@@ -1,10 +1,13 @@
-// The teacher's second opinion: its items are exactly the critique's, each with the reason a
-// person reads off the view, on a track whose geometry is known exactly.
+// The teacher's second opinion: its items are the critique's (those that touch with the same
+// advice joined), each with the reason a person reads off the view, on a track whose geometry
+// is known exactly.
 #include "sim/suggestions.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+
+#include "core/operators.h"
 
 using namespace scaffold;
 
@@ -25,6 +28,9 @@ const sim::Track& lTrack() {
   return t;
 }
 const sim::Course kCourse{0.0, 40.0, core::CourseId::full()};
+core::FeedbackItem op(int first, int last, int id, const char* param) {
+  return {first, last, false, id, core::parameterIndex(id, param)};
+}
 
 // A run along the centreline from arc length s0 at `ds` m per step, `lateral(s)` m to the left
 // of it, at speed v, turning at omega.
@@ -42,8 +48,8 @@ sim::View run(double s0, double ds, int n, double v, double omega, core::Outcome
 std::vector<sim::Suggestion> suggest(const sim::View& v) {
   const sim::Teacher teacher(lTrack());
   const auto out = sim::suggestFeedback(teacher, lTrack(), v);
-  // The items are the critique's own, in its order.
-  const auto items = teacher.critique(v);
+  // The items are the critique's own, in its order, those that touch with the same advice joined.
+  const auto items = sim::joinAdjacent(teacher.critique(v));
   EXPECT_EQ(out.size(), items.size());
   for (std::size_t i = 0; i < std::min(out.size(), items.size()); ++i) EXPECT_EQ(out[i].item, items[i]);
   return out;
@@ -104,11 +110,32 @@ TEST(Suggestions, ANearMissAndThinData) {
   EXPECT_EQ(out[0].item.first, 0);
   EXPECT_EQ(out[0].item.last, 29);
   EXPECT_EQ(out[0].reason, "drifted toward the right border of a straight (0.06 m from it)");
-  // Well driven where every step shows thin data (support level 3 of 3): credit.
+  // Well driven where every step shows thin data (support level 3 of 3): credit, both windows
+  // as one segment.
   out = suggest(run(1, 0.1, 60, 3.0, 0.0, core::Outcome::Success, nullptr, 3));
-  ASSERT_FALSE(out.empty());
+  ASSERT_EQ(out.size(), 1u);
   EXPECT_TRUE(out[0].item.credit);
-  EXPECT_EQ(out[0].reason, "well driven, but 30 of 30 steps show thin data (orange or red): credit adds them as driven");
+  EXPECT_EQ(out[0].reason, "well driven, but 60 of 60 steps show thin data (orange or red): credit adds them as driven");
+}
+
+TEST(Suggestions, WindowsSideBySideWithTheSameAdviceAreOneSuggestion) {
+  const core::FeedbackItem credit{60, 89, true, -1, -1};
+  // Touching with the same advice: one segment in the first one's place, in any order.
+  EXPECT_EQ(sim::joinAdjacent({op(30, 59, 7, "tighten"), op(0, 29, 7, "tighten")}),
+            (std::vector<core::FeedbackItem>{op(0, 59, 7, "tighten")}));
+  // Three in a chain (the middle one listed last) become one.
+  EXPECT_EQ(sim::joinAdjacent({op(0, 29, 3, "inc"), op(60, 89, 3, "inc"), op(30, 59, 3, "inc")}),
+            (std::vector<core::FeedbackItem>{op(0, 89, 3, "inc")}));
+  EXPECT_EQ(sim::joinAdjacent({core::FeedbackItem{30, 59, true, -1, -1}, credit}),
+            (std::vector<core::FeedbackItem>{core::FeedbackItem{30, 89, true, -1, -1}}));
+  // Other advice, another parameter, credit beside advice, or a gap of one step: kept apart.
+  const std::vector<std::vector<core::FeedbackItem>> apart = {
+      {op(0, 29, 7, "tighten"), op(30, 59, 0, "cw")},
+      {op(0, 29, 7, "tighten"), op(30, 59, 7, "loosen")},
+      {op(30, 59, 3, "inc"), credit},
+      {op(0, 29, 3, "inc"), op(31, 60, 3, "inc")},
+  };
+  for (const auto& items : apart) EXPECT_EQ(sim::joinAdjacent(items), items);
 }
 
 TEST(Suggestions, NothingToSayOnAGoodRun) {
