@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "sim/correction_check.h"
+#include "sim/learner_tape.h"
 #include "sim/policy.h"
 #include "sim/teaching.h"
 
@@ -33,33 +34,6 @@ const PolicyEvaluation* ProtocolResult::evaluation(const std::string& name) cons
 namespace {
 
 core::CourseId regionOf(int j) { return core::CourseId::region(kPrimitives[static_cast<std::size_t>(j)]); }
-
-// The learner after a given number of phase-2 practice runs: every dataset's points with the
-// bandwidths it had (set as they were, so that nothing is re-tuned when it is rebuilt). The
-// points are copied, not kept as prefix lengths of the final datasets: an answer taken back
-// removes points, and the ones added after it take their places.
-struct Checkpoint {
-  std::vector<core::Dataset> datasets;
-  std::vector<core::BandwidthState> bandwidths;
-  core::BandwidthState selection;
-};
-Checkpoint checkpointOf(const core::Learner& l) {
-  Checkpoint c;
-  for (int j = 0; j < l.datasetCount(); ++j) c.datasets.push_back(l.dataset(j)), c.bandwidths.push_back(l.bandwidth(j));
-  c.selection = l.selectionBandwidth();
-  return c;
-}
-core::Learner rebuild(const core::Learner& final_learner, const Checkpoint& c) {
-  core::Learner l = final_learner;
-  for (int j = 0; j < l.datasetCount(); ++j) {
-    const auto u = static_cast<std::size_t>(j);
-    l.setDataset(j, c.datasets[u]);
-    l.setBandwidth(j, c.bandwidths[u]);
-  }
-  l.setSelectionBandwidth(c.selection);
-  l.update();
-  return l;
-}
 
 class Runner {
  public:
@@ -175,7 +149,7 @@ class Runner {
   // method shares these runs' seeds. tape (phase 2): the learner after k practice runs;
   // curve (phase 2): samples with the method's effort so far, `before` being the effort
   // spent before this practice.
-  Development practice(Teaching& t, Method m, int j, std::vector<Checkpoint>* tape, std::vector<CurvePoint>* curve,
+  Development practice(Teaching& t, Method m, int j, LearnerTape* tape, std::vector<CurvePoint>* curve,
                        const TeacherEffort& before) {
     const bool full = j < 0;
     const core::CourseId c = full ? core::CourseId::full() : regionOf(j);
@@ -184,7 +158,7 @@ class Runner {
     Development dev;
     TeacherEffort& e = dev.effort;
     const std::string label = methodName(m) + (full ? "" : " " + kPrimitives[static_cast<std::size_t>(j)]);
-    if (tape) tape->assign(1, checkpointOf(t.learner()));
+    if (tape) *tape = LearnerTape{}, tape->record(t.learner());
     const bool checked = m == Method::Fps || m == Method::Demo;
     CorrectionCheck check(teacher_.config(), arena_.course(c).length());
     struct Answer {
@@ -238,7 +212,7 @@ class Runner {
       }
       if (full) t.update();
       else t.update(policy);
-      if (tape) tape->push_back(checkpointOf(t.learner()));
+      if (tape) tape->record(t.learner());
       say(buf);
       if (stop) break;
     }
@@ -311,7 +285,7 @@ class Runner {
   // phase 2; its developments and curve into res. Returns the teaching at its end, and sets
   // the learners after phase 1 (sfi) and the phase-2 tape for the STAR policies.
   std::unique_ptr<Teaching> teach(Method m, const TeachingState& pdi, const TeacherEffort& pdi_effort, ProtocolResult& res,
-                                  core::Learner& after_phase1, std::vector<Checkpoint>& tape) {
+                                  core::Learner& after_phase1, LearnerTape& tape) {
     const auto N = static_cast<int>(kPrimitives.size());
     const char L = methodLetter(m);
     auto t = std::make_unique<Teaching>(arena_, pdi);
@@ -347,7 +321,7 @@ class Runner {
 
     // Each method: phase 1, the selection over the primitives' datasets, phase 2.
     std::map<Method, core::Learner> phase1;
-    std::map<Method, std::vector<Checkpoint>> tapes;
+    std::map<Method, LearnerTape> tapes;
     std::map<Method, std::unique_ptr<Teaching>> arms;
     for (Method m : cfg_.methods) {
       core::Learner l = pdi;
@@ -360,8 +334,8 @@ class Runner {
     // Both paper arms after the same number of practice runs n*.
     const core::Learner &sfi = phase1.at(Method::Fps), &sdi = phase1.at(Method::Demo);  // also PF_F and PD_F
     const int n_star = std::min(res.development["SD_F"].practice_runs, res.development["SF_F"].practice_runs);
-    const core::Learner star = rebuild(fps.learner(), tapes.at(Method::Fps)[static_cast<std::size_t>(n_star)]);
-    const core::Learner sd_star = rebuild(md.learner(), tapes.at(Method::Demo)[static_cast<std::size_t>(n_star)]);
+    const core::Learner star = tapes.at(Method::Fps).rebuild(fps.learner(), static_cast<std::size_t>(n_star));
+    const core::Learner sd_star = tapes.at(Method::Demo).rebuild(md.learner(), static_cast<std::size_t>(n_star));
     res.development["SF_STAR"] = {n_star, star.totalPoints() - sfi.totalPoints(), "", {}};
     res.development["SD_STAR"] = {n_star, sd_star.totalPoints() - sdi.totalPoints(), "", {}};
 
