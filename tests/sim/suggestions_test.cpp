@@ -8,29 +8,14 @@
 #include <cmath>
 
 #include "core/operators.h"
+#include "test_util.h"
 
 using namespace scaffold;
+using test::lTrack;
+using test::op;
 
 namespace {
-// 20 m straight along +x, a left arc of radius 3 m, 20 m straight (as in teacher_test).
-const sim::Track& lTrack() {
-  static const sim::Track t = sim::Track::fromJson(
-      {{"format", "scaffold-track"},
-       {"version", 1},
-       {"name", "L"},
-       {"width", 1.5},
-       {"robot_radius", 0.3},
-       {"start", {{"x", 0.0}, {"y", 0.0}, {"heading_deg", 0.0}}},
-       {"segments",
-        {{{"type", "straight"}, {"length", 20.0}}, {{"type", "arc"}, {"radius", 3.0}, {"angle_deg", 90}},
-         {{"type", "straight"}, {"length", 20.0}}}}},
-      "L.json");
-  return t;
-}
 const sim::Course kCourse{0.0, 40.0, core::CourseId::full()};
-core::FeedbackItem op(int first, int last, int id, const char* param) {
-  return {first, last, false, id, core::parameterIndex(id, param)};
-}
 
 // A run along the centreline from arc length s0 at `ds` m per step, `lateral(s)` m to the left
 // of it, at speed v, turning at omega.

@@ -7,25 +7,13 @@
 #include <numbers>
 
 #include "core/operators.h"
+#include "test_util.h"
 
 using namespace scaffold;
+using test::lTrack;
+using test::op;
 
 namespace {
-// 20 m straight along +x, a left arc of radius 3 m (curvature 1/3 1/m), 20 m straight.
-const sim::Track& lTrack() {
-  static const sim::Track t = sim::Track::fromJson(
-      {{"format", "scaffold-track"},
-       {"version", 1},
-       {"name", "L"},
-       {"width", 1.5},
-       {"robot_radius", 0.3},
-       {"start", {{"x", 0.0}, {"y", 0.0}, {"heading_deg", 0.0}}},
-       {"segments",
-        {{{"type", "straight"}, {"length", 20.0}}, {{"type", "arc"}, {"radius", 3.0}, {"angle_deg", 90}},
-         {{"type", "straight"}, {"length", 20.0}}}}},
-      "L.json");
-  return t;
-}
 const sim::Course kFirstStraight{0.0, 10.0, core::CourseId::full()};
 
 // A view of a run along the first straight: step i at x = spacing * i, y = lateral(i).
@@ -33,9 +21,6 @@ sim::View straightRun(int n, double spacing, double v, core::Outcome outcome, do
   sim::View view{{}, outcome, kFirstStraight};
   for (int i = 0; i < n; ++i) view.steps.push_back({spacing * i, lateral ? lateral(i) : 0.0, 0.0, v, 0.0, 0});
   return view;
-}
-core::FeedbackItem op(int first, int last, int id, const char* param) {
-  return {first, last, false, id, core::parameterIndex(id, param)};
 }
 }  // namespace
 

@@ -2,6 +2,7 @@
 #pragma once
 #include <string>
 
+#include "core/operators.h"
 #include "sim/episode.h"
 #include "sim/teaching.h"
 #include "sim/track.h"
@@ -34,5 +35,25 @@ inline std::string trackError(const nlohmann::json& j) {
     return e.what();
   }
   return "";
+}
+// 20 m straight along +x, a left arc of radius 3 m (curvature 1/3 1/m), 20 m straight: the
+// teacher's test track, whose offsets, curvatures and good speeds can be worked out by hand.
+inline const sim::Track& lTrack() {
+  static const sim::Track t = sim::Track::fromJson(
+      {{"format", "scaffold-track"},
+       {"version", 1},
+       {"name", "L"},
+       {"width", 1.5},
+       {"robot_radius", 0.3},
+       {"start", {{"x", 0.0}, {"y", 0.0}, {"heading_deg", 0.0}}},
+       {"segments",
+        {{{"type", "straight"}, {"length", 20.0}}, {{"type", "arc"}, {"radius", 3.0}, {"angle_deg", 90}},
+         {{"type", "straight"}, {"length", 20.0}}}}},
+      "L.json");
+  return t;
+}
+// An advice-operator feedback item on steps first..last.
+inline core::FeedbackItem op(int first, int last, int id, const char* param) {
+  return {first, last, false, id, core::parameterIndex(id, param)};
 }
 }  // namespace scaffold::test
