@@ -300,6 +300,10 @@ void writeSweepSummary(const std::string& dir, const std::vector<std::uint64_t>*
   const auto rank = [](const std::string& n) { return n == "sweep.json" ? 2 : n == "sweep.md" ? 1 : 0; };
   std::sort(names.begin(), names.end(), [&](const auto& a, const auto& b) { return std::pair(rank(a), a) < std::pair(rank(b), b); });
   // Where each goes (through symbolic links, as a single save), refused before anything moves.
+  // Never onto a file the summary was read from (a link named sweep.json to a seed's
+  // results.json, or a hard link to it, had replaced that seed's results).
+  std::vector<std::string> inputs;
+  for (const auto& sr : seeds) inputs.push_back((fs::path(dir) / ("seed-" + std::to_string(sr.first)) / "results.json").string());
   std::vector<std::string> targets;
   struct stat staging {};
   if (::stat(staged.path().c_str(), &staging) != 0)
@@ -307,6 +311,13 @@ void writeSweepSummary(const std::string& dir, const std::vector<std::uint64_t>*
   for (const auto& n : names) {
     const std::string asked = (fs::path(dir) / n).string();
     targets.push_back(core::resolveSaveTarget(asked));
+    struct stat out {};
+    if (::stat(targets.back().c_str(), &out) == 0)
+      for (const std::string& in : inputs) {
+        struct stat st {};
+        if (::stat(in.c_str(), &st) == 0 && st.st_dev == out.st_dev && st.st_ino == out.st_ino)
+          throw core::WriteError(asked + ": is the input " + in + "; refusing to replace a file the summary is read from; nothing was replaced");
+      }
     // A rename cannot cross file systems: a link to a file elsewhere (or into a missing
     // folder) is refused here, before any of the summary's files is replaced.
     const fs::path t(targets.back());

@@ -95,7 +95,7 @@ MainWindow::MainWindow(std::unique_ptr<sim::Teaching> t, const QString& path, QW
     if (restoreState(state, kLayoutVersion)) return;
     // First start: most of the window for the world view, docks in proportion to the window
     // so that a small one keeps a usable view.
-    resizeDocks({playback_}, {std::clamp(height() * 31 / 100, 150, 260)}, Qt::Vertical);
+    resizeDocks({playback_}, {bottomDockHeight()}, Qt::Vertical);
     resizeDocks({feedback_, history_}, {sideDockWidth(feedback_), sideDockWidth(history_)}, Qt::Horizontal);
   });
   const QString opened = path_;  // the example's is not kept (setTeaching)
@@ -429,39 +429,6 @@ void MainWindow::showShortcuts() {
   const QRect screen = this->screen() ? this->screen()->availableGeometry() : QRect(0, 0, 900, 600);
   d.resize(std::min(640, screen.width() - 40), std::min(620, screen.height() - 60));
   d.exec();
-}
-
-void MainWindow::resizeEvent(QResizeEvent* e) {  // and when the counter's width changes (below)
-  QMainWindow::resizeEvent(e);
-  updateToolbarRows();
-  // A smaller window squeezes the side docks, and a larger one gives the room back to the
-  // world view only: a Feedback dock left 60 px wide cuts off its buttons. Growing, a side
-  // dock narrower than the first start would make it at this width gets that width back.
-  if (e->oldSize().isValid() && e->size().width() > e->oldSize().width())
-    QTimer::singleShot(0, this, [this] {
-      QList<QDockWidget*> docks;
-      QList<int> widths;
-      for (QDockWidget* d : {static_cast<QDockWidget*>(feedback_), static_cast<QDockWidget*>(history_)})
-        if (d->isVisible() && !d->isFloating() && d->width() < sideDockWidth(d)) {
-          docks.push_back(d);
-          widths.push_back(sideDockWidth(d));
-        }
-      if (!docks.isEmpty()) resizeDocks(docks, widths, Qt::Horizontal);
-    });
-}
-
-int MainWindow::sideDockWidth(const QDockWidget* d) const {
-  return d == feedback_ ? std::clamp(width() * 27 / 100, 240, 380) : std::clamp(width() * 17 / 100, 150, 260);
-}
-
-// One row of toolbars when both fit in the window's width, two when not (nothing hidden
-// behind an extension button).
-void MainWindow::updateToolbarRows() {
-  if (!toolbar_ || !view_bar_) return;
-  const bool fits = toolbar_->sizeHint().width() + view_bar_->sizeHint().width() + 8 <= width();
-  const bool split = toolBarBreak(view_bar_);
-  if (fits && split) removeToolBarBreak(view_bar_);
-  if (!fits && !split) insertToolBarBreak(view_bar_);
 }
 
 void MainWindow::practice() { commands_->practice(); }

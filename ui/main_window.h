@@ -115,6 +115,7 @@ class MainWindow : public QMainWindow {
   void updateActions();  // what can be done now: busy, demonstrating, a demonstration to keep
   void updateToolbarRows();
   int sideDockWidth(const QDockWidget* d) const;  // the Feedback or Run history dock's width at first start
+  int bottomDockHeight() const;                    // the bottom docks' height at first start
   void showShortcuts();
   void autosave();
 

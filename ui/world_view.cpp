@@ -208,8 +208,9 @@ void WorldView::endReview(bool keep_in_sight) {
   redraw();
 }
 
-void WorldView::resizeEvent(QResizeEvent*) {
+void WorldView::resizeEvent(QResizeEvent* e) {
   if (canvas_) canvas_->setGeometry(rect());
+  const double old_w = view_.width, old_h = view_.height;
   view_.width = static_cast<int>(width() * devicePixelRatio()), view_.height = static_cast<int>(height() * devicePixelRatio());
   // The following view's default zoom depends on the size; a zoom the user chose stays (the bar
   // above the view changing height when the first key starts a demonstration had undone it).
@@ -218,6 +219,14 @@ void WorldView::resizeEvent(QResizeEvent*) {
     if (!follow_zoomed_) follow_scale_ = 0;
   }
   if (!fitted_ || !user_moved_) return fitView();  // follow the window until the user pans or zooms
+  if (framed_ && !following() && !before_review_ && old_w > 0 && old_h > 0 && e->oldSize().isValid()) {
+    // A view the window framed (a run, a segment) shows no less when the view shrinks; a zoom
+    // the person chose stays as it is, and a growing view keeps the zoom (no jumps when the
+    // bar above the view changes height).
+    const double k = std::min({1.0, view_.width / old_w, view_.height / old_h});
+    if (k < 1) view_.scale *= k, redraw();
+    return;
+  }
   if (before_review_ && !following()) {
     // Reviewing a run just driven in a view the user had zoomed: framed again at the new size
     // (the bar above the view grows to two lines when a demonstration ends, and the robot at

@@ -240,3 +240,30 @@ TEST(Sweep, ALinkToAnotherFileSystemIsRefusedBeforeAnythingMoves) {
   EXPECT_EQ(slurp(elsewhere), "previous");
   fs::remove(elsewhere);
 }
+
+// A summary file that leads to one of the seeds' results (a symbolic or a hard link) is refused
+// before anything moves: it had replaced that seed's results.json with the summary.
+TEST(Sweep, ASummaryFileThatIsASeedsResultsIsRefused) {
+  for (const bool hard : {false, true}) {
+    const fs::path d = base() / (hard ? "input_hard" : "input_link");
+    fs::remove_all(d);
+    fs::create_directories(d / "seed-1");
+    fs::create_directories(d / "seed-2");
+    const std::string r1 = seedResult(100, 40, 90, 95, 50, 2000).dump(), r2 = seedResult(90, 35, 80, 90, 60, 2500).dump();
+    std::ofstream(d / "seed-1" / "results.json") << r1;
+    std::ofstream(d / "seed-2" / "results.json") << r2;
+    std::ofstream(d / "sweep.md") << "previous";
+    if (hard) fs::create_hard_link(d / "seed-2" / "results.json", d / "sweep.json");
+    else fs::create_symlink("seed-2/results.json", d / "sweep.json");
+    try {
+      scaffold::app::writeSweepSummary(d.string());
+      ADD_FAILURE() << "not refused";
+    } catch (const scaffold::core::WriteError& e) {
+      EXPECT_NE(std::string(e.what()).find("is the input " + (d / "seed-2" / "results.json").string()), std::string::npos)
+          << e.what();
+    }
+    EXPECT_EQ(slurp(d / "seed-1" / "results.json"), r1);
+    EXPECT_EQ(slurp(d / "seed-2" / "results.json"), r2);
+    EXPECT_EQ(slurp(d / "sweep.md"), "previous");
+  }
+}

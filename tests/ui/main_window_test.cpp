@@ -196,21 +196,6 @@ class MainWindowTest : public QObject {
     QVERIFY(w.isWindowModified());
   }
 
-  // Made small and then large again, the window gives the Feedback dock back a usable width
-  // (Qt squeezes side docks and gives the regained room to the central widget only).
-  void sideDocksRegainTheirWidthWhenTheWindowGrowsAgain() {
-    ui::MainWindow w(taught(), {});
-    uitest::showAt(w, 900, 600);
-    const int start = w.feedbackDock()->width();
-    QVERIFY2(start >= 240, qPrintable(QString::number(start)));
-    w.resize(400, 300);
-    QTest::qWait(100);
-    QVERIFY(w.feedbackDock()->width() < 200);  // squeezed
-    w.resize(900, 600);
-    QTRY_VERIFY2(w.feedbackDock()->width() >= 240, qPrintable(QString::number(w.feedbackDock()->width())));
-    QTRY_VERIFY(w.findChild<QDockWidget*>("HistoryDock")->width() >= 150);
-  }
-
   // A take-over's Keep / Discard bar fits the world view's column as it is: the side docks,
   // widened by the person, keep their widths while it asks and after it has gone.
   void theTakeOverBarLeavesTheSideDocksTheirWidth() {

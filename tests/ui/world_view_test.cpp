@@ -298,6 +298,44 @@ class WorldViewTest : public QObject {
     QCOMPARE(view.transform().cx, whole.cx);
   }
 
+  // A view the window framed shows no less when the view shrinks (the window made smaller:
+  // the framed stretch had been cut at the view's edge); growing, it keeps its zoom; a zoom the
+  // person chose stays as it is.
+  void aFramedViewShowsNoLessWhenTheViewShrinks() {
+    const sim::Track track = sim::Track::load(uitest::trackPath());
+    ui::WorldView view;
+    QVERIFY(showFitted(view, track));
+    view.resize(490, 265);
+    QTRY_COMPARE(view.transform().width, static_cast<int>(490 * view.devicePixelRatio()));
+    for (const auto& t : track.samples())
+      view.scene().path.push_back({static_cast<float>(t.p.x), static_cast<float>(t.p.y), 0.f, {}, false});
+    const int first = static_cast<int>(view.scene().path.size()) / 3, last = first + 40;  // about 4 m
+    view.setSelection(first, last);
+    view.frameSelection();
+    const double framed = view.transform().scale;
+    const auto seen = [&](ui::WorldView& v) {
+      for (int i = first; i <= last; ++i) {
+        const auto& p = v.scene().path[static_cast<std::size_t>(i)];
+        if (!v.inSight(p.x, p.y, ui::kFitMarginPx * 0.5)) return false;
+      }
+      return true;
+    };
+    QVERIFY(seen(view));
+    view.resize(245, 200);
+    QTRY_COMPARE(view.transform().width, static_cast<int>(245 * view.devicePixelRatio()));
+    QVERIFY(seen(view));
+    QCOMPARE(view.transform().scale, framed * std::min(245.0 / 490, 200.0 / 265));
+    const double smaller = view.transform().scale;
+    view.resize(490, 265);
+    QTRY_COMPARE(view.transform().width, static_cast<int>(490 * view.devicePixelRatio()));
+    QCOMPARE(view.transform().scale, smaller);
+    view.zoomBy(1.25);  // the person's zoom from here on
+    const double chosen = view.transform().scale;
+    view.resize(245, 200);
+    QTRY_COMPARE(view.transform().width, static_cast<int>(245 * view.devicePixelRatio()));
+    QCOMPARE(view.transform().scale, chosen);
+  }
+
   void zoomKeepsTheCentreAndStaysWithinLimits() {
     const sim::Track track = sim::Track::load(uitest::trackPath());
     ui::WorldView view;
