@@ -4,6 +4,7 @@
 #include <QFileInfo>
 #include <QRegularExpression>
 #include <algorithm>
+#include <set>
 #include <cstring>
 #include <iostream>
 
@@ -119,7 +120,7 @@ void addProtocolOptions(QCommandLineParser& p) {
   p.addOption({"generalise", "Also evaluate the final SF_F on this track (repeatable; default: resources/tracks/tight.json "
                              "and shuffle.json; \"none\" for none).", "FILE"});
   p.addOption({"keep-traces", "Runs whose full trace (observations, actions) the sessions keep: a number, or \"all\" "
-                              "(default 5; older runs keep their path). For `export --format robomimic`.", "N"});
+                              "(default 5, at least 1: feedback is given on the latest run's trace; older runs keep their path). For `export --format robomimic`.", "N"});
   p.addOption({"methods", "Teaching methods, comma-separated, among fps, demo, dagger, hgdagger (default fps,demo; "
                           "fps and demo always: the paper's comparison). docs/methods.md.", "LIST"});
   p.addOption({"teacher", "A scripted-teacher setting other than its default, NAME=VALUE (repeatable), e.g. "
@@ -141,11 +142,14 @@ ProtocolSetup protocolSetup(const QCommandLineParser& p) {
   if (p.isSet("keep-traces")) {
     const std::string k = str(p.value("keep-traces"));
     if (k == "all") s.keep_full_traces = 1'000'000;
-    else s.keep_full_traces = static_cast<int>(integerOption(p, "keep-traces", 5, 0, 1'000'000));
+    else s.keep_full_traces = static_cast<int>(integerOption(p, "keep-traces", 5, 1, 1'000'000));
   }
+  std::set<std::string> named;  // one value per setting: a second would override the first silently
   for (const QString& kv : p.values("teacher")) {
     const std::string text = str(kv);
     const auto eq = text.find('=');
+    if (eq != std::string::npos && !named.insert(text.substr(0, eq)).second)
+      throw UsageError("--teacher: " + text.substr(0, eq) + " is given more than once; give each setting once");
     const std::string problem = eq == std::string::npos
                                     ? "\"" + text + "\" is not NAME=VALUE"
                                     : sim::setTeacherSetting(s.teacher, text.substr(0, eq), text.substr(eq + 1));

@@ -65,7 +65,7 @@ LearnerConfig readSessionSettings(const Node& n, int& keep_full) {
            " candidate bandwidths, more than the limit of " + std::to_string(L::kMaxCandidates) +
            " (which keeps re-tuning at load within seconds)");
   c.retune_growth = n.numberOr("retune_growth", c.retune_growth, 0, 1e6);
-  keep_full = static_cast<int>(n.integerOr("keep_full_traces", keep_full, 0, 1'000'000));
+  keep_full = static_cast<int>(n.integerOr("keep_full_traces", keep_full, 1, 1'000'000));  // feedback needs the latest run's
   if (n.has("limits")) {
     const Node l = n.at("limits");
     l.requireObject();

@@ -95,3 +95,27 @@ TEST(CliCommon, ASeedListedTwiceIsRefusedNamingTheOption) {
     EXPECT_EQ(std::string(e.what()), "--runs: 1 is given more than once");
   }
 }
+
+// The protocol's options: a value that would make the protocol fail later is refused up front
+// (--keep-traces 0 left no trace to give feedback on, an internal error after the
+// demonstrations), and a teacher setting given twice is refused, not decided by the last one.
+TEST(CliCommon, ProtocolOptionsThatCannotWorkAreRefusedUpFront) {
+  const auto setupError = [](const QStringList& args) -> std::string {
+    QCommandLineParser p;
+    app::addProtocolOptions(p);
+    if (!app::parseOrHelp(p, QStringList{"scaffold test"} + args, "A test command.", {0, {"generalise", "teacher"}}))
+      return "help";
+    try {
+      app::protocolSetup(p);
+    } catch (const app::UsageError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_EQ(setupError({"--keep-traces", "0", "--generalise", "none"}),
+            "--keep-traces must be an integer in [1, 1000000], got \"0\"");
+  EXPECT_EQ(setupError({"--keep-traces", "1", "--generalise", "none"}), "");
+  EXPECT_EQ(setupError({"--teacher", "lateral_accel=3", "--teacher", "lateral_accel=4", "--generalise", "none"}),
+            "--teacher: lateral_accel is given more than once; give each setting once");
+  EXPECT_EQ(setupError({"--teacher", "lateral_accel=3", "--teacher", "window=20", "--generalise", "none"}), "");
+}

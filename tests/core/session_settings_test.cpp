@@ -35,6 +35,12 @@ TEST(SessionSettings, TuningSettingsBeyondTheirLimitsAreRefusedNamingTheSetting)
   j = goodSession();
   j["settings"]["k_select"] = 17;
   EXPECT_EQ(sessionError(j), "/settings/k_select: value 17 is outside [1, 16]");
+  // At least the latest run keeps its full trace: feedback is given on it.
+  j = goodSession();
+  j["settings"]["keep_full_traces"] = 0;
+  EXPECT_EQ(sessionError(j), "/settings/keep_full_traces: value 0 is outside [1, 1000000]");
+  j["settings"]["keep_full_traces"] = 1;
+  EXPECT_EQ(sessionError(j), "");
 }
 
 TEST(SessionSettings, InverseBandwidthsStayInTheSharedRange) {
