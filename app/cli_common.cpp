@@ -169,6 +169,9 @@ ProtocolSetup protocolSetup(const QCommandLineParser& p) {
            QString::fromStdString(resourcePath("resources/tracks/shuffle.json"))};
   for (const QString& g : gen)
     if (g != "none") s.generalisation.push_back(loadTrackOrThrow(str(g)));
+  if (s.generalisation.size() > kMaxGeneralisationTracks)
+    throw UsageError("--generalise: " + std::to_string(s.generalisation.size()) + " tracks, more than " +
+                     std::to_string(kMaxGeneralisationTracks) + " (each is evaluated on every seed and drawn in the report)");
   return s;
 }
 

@@ -25,6 +25,8 @@ class UsageError : public std::runtime_error {
 
 constexpr int kExitOk = 0;
 constexpr int kExitBadInput = 2;
+// Tracks `reproduce` and `sweep` evaluate the final policy on (--generalise), at most.
+constexpr std::size_t kMaxGeneralisationTracks = 32;
 
 // What a command accepts beyond its options: how many positional arguments at most (the
 // command checks the exact number itself), and which options may be given more than once.

@@ -33,7 +33,11 @@ constexpr long long kMaxPracticeRuns = 100'000;
 constexpr long long kMaxDatapoints = 1'000'000'000;
 constexpr double kMaxSeconds = 1e12;  // teacher time, s
 constexpr double kMaxCount = 1e12;    // any count of teacher effort
-constexpr std::size_t kMaxMethods = 1000, kMaxCurveSamples = 100'000;
+constexpr std::size_t kMaxMethods = 16, kMaxCurveSamples = 100'000;
+// A reproduction writes 15 policies, one more per generalisation track (at most
+// kMaxGeneralisationTracks) and per extra method; each becomes a column of the summary's
+// figure, whose drawing grows faster than the number of columns (5,000 took a minute).
+constexpr std::size_t kMaxPolicies = 15 + kMaxGeneralisationTracks + kMaxMethods;
 
 json policy(const Node& p) {
   p.requireObject();
@@ -127,6 +131,9 @@ json checkSeedResults(const json& results, std::uint64_t seed) {
   out["quick"] = r.has("quick") ? r.at("quick").boolean() : false;
   const Node pols = r.at("policies");
   pols.requireObject();
+  if (pols.raw().size() > kMaxPolicies)
+    pols.fail(std::to_string(pols.raw().size()) + " policies, more than a reproduction writes (at most " +
+              std::to_string(kMaxPolicies) + ")");
   out["policies"] = json::object();
   for (const auto& [k, v] : pols.raw().items()) out["policies"][k] = policy(pols.at(k));
   const Node devs = r.at("development");

@@ -118,4 +118,11 @@ TEST(CliCommon, ProtocolOptionsThatCannotWorkAreRefusedUpFront) {
   EXPECT_EQ(setupError({"--teacher", "lateral_accel=3", "--teacher", "lateral_accel=4", "--generalise", "none"}),
             "--teacher: lateral_accel is given more than once; give each setting once");
   EXPECT_EQ(setupError({"--teacher", "lateral_accel=3", "--teacher", "window=20", "--generalise", "none"}), "");
+  // At most 32 generalisation tracks: each is a policy of every seed's results.
+  const QString track = QString(SCAFFOLD_SOURCE_DIR) + "/resources/tracks/shuffle.json";
+  QStringList many;
+  for (int i = 0; i < 33; ++i) many << "--generalise" << track;
+  EXPECT_EQ(setupError(many), "--generalise: 33 tracks, more than 32 (each is evaluated on every seed and drawn in the report)");
+  many.erase(many.end() - 2, many.end());
+  EXPECT_EQ(setupError(many), "");
 }

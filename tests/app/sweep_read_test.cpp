@@ -123,6 +123,16 @@ TEST(SweepRead, WrongShapesExit2NamingTheFileAndThePlace) {
       {[](json& j) { j["policies"]["SF_F"]["speed_mean"] = "fast"; }, "/policies/SF_F/speed_mean: expected a number"},
       {[](json& j) { j["policies"]["SF_F"]["completion_mean"] = 250; }, "/policies/SF_F/completion_mean: value 250 is outside [0, 100]"},
       {[](json& j) { j["policies"] = json::array(); }, "/policies: expected an object, found array"},
+      // More policies than a reproduction writes: the summary's figure took minutes to draw 5,000.
+      {[](json& j) {
+         for (int i = 0; j["policies"].size() < 64; ++i) j["policies"]["SF_F@t" + std::to_string(i)] = j["policies"]["SF_F"];
+       },
+       "/policies: 64 policies, more than a reproduction writes (at most 63)"},
+      {[](json& j) {
+         j["methods"] = json::array();
+         for (int i = 0; i < 17; ++i) j["methods"].push_back(json::object());
+       },
+       "/methods: array has 17 elements, more than the limit of 16"},
       {[](json& j) { j["seed"] = 2; }, "/seed: the results of seed 2 in the folder of seed 1"},
       // Counts: integers, 0 <= complete <= runs.
       {[](json& j) { j["policies"]["SF_F"]["complete"] = 50; }, "/policies/SF_F/complete: more complete runs (50) than runs (10)"},
