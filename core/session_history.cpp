@@ -263,8 +263,10 @@ class RunEntry final : public JsonHandler {
       for (auto& st : rr.trace) st.z.setZero(), st.a.setZero();
     RunFacts f;
     f.max_selected = trace_.maxSelected(), f.max_level = trace_.maxLevel();
+    if (rr.trace.empty() && !rr.feedback.empty())  // read as valid, it failed only on export
+      throw LoadError(r.pointer() + "/feedback", "feedback on a run with no steps");
     for (const auto& fb : rr.feedback) {
-      if (fb.item.last >= static_cast<int>(rr.trace.size()) && !rr.trace.empty())
+      if (fb.item.last >= static_cast<int>(rr.trace.size()))
         throw LoadError(r.pointer() + "/feedback", "a segment ends past the run's last step");
       f.max_added = std::max(f.max_added, fb.added.size());
     }

@@ -27,6 +27,19 @@ TEST(SessionHistory, TraceColumnsMustAgree) {
   EXPECT_EQ(sessionError(j), "/history/0/trace/z/1: expected 6 numbers");
 }
 
+// Feedback must lie on the run's steps; a run with no steps has none (such a file was read as
+// valid and failed only when exported, with no place named).
+TEST(SessionHistory, FeedbackLiesOnTheRunsSteps) {
+  json j = goodSession();
+  j["history"][0]["feedback"][0]["last"] = 3;
+  EXPECT_EQ(sessionError(j), "/history/0/feedback: a segment ends past the run's last step");
+  j = goodSession();
+  for (auto& [name, column] : j["history"][0]["trace"].items()) column = json::array();
+  EXPECT_EQ(sessionError(j), "/history/0/feedback: feedback on a run with no steps");
+  j["history"][0]["feedback"] = json::array();
+  EXPECT_EQ(sessionError(j), "");
+}
+
 TEST(SessionHistory, LinearTimeForAMillionRunObjects) {
   std::string text = goodSession().dump();
   std::string runs = "\"history\":[";
