@@ -35,7 +35,7 @@ int cmdReproduce(const QStringList& args) {
     std::fprintf(stderr, "[%6.1f s] %s\n", t, m.c_str());
   });
   ReportInput in{track, track_path, cfg, res};
-  writeOutputs(in, folder.path());
+  writeStagedOutputs(in, folder);
   folder.commit();
   const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::fprintf(stderr, "[%6.1f s] wrote %s/results.json, report.md, plots, CSVs and session.json\n", t, out.c_str());

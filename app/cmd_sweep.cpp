@@ -25,7 +25,7 @@ void runSeed(const sim::Track& track, const std::string& track_path, sim::Protoc
              const std::function<void(const std::string&)>& say) {
   core::StagedFolder folder((dir / ("seed-" + std::to_string(cfg.seed))).string(), outputNames());
   const sim::ProtocolResult res = sim::runProtocol(track, cfg, say);
-  writeOutputs(ReportInput{track, track_path, cfg, res}, folder.path());
+  writeStagedOutputs(ReportInput{track, track_path, cfg, res}, folder);
   folder.commit();
 }
 

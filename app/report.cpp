@@ -7,6 +7,7 @@
 #include "app/report_figures.h"
 #include "app/report_methods.h"
 #include "core/atomic_file.h"
+#include "core/atomic_folder.h"
 
 namespace scaffold::app {
 
@@ -243,6 +244,18 @@ const std::vector<std::string>& outputNames() {
     return n;
   }();
   return names;
+}
+
+void writeStagedOutputs(const ReportInput& in, const core::StagedFolder& folder) {
+  try {
+    writeOutputs(in, folder.path());
+  } catch (const core::WriteError& e) {
+    // Named where the person asked for it, not in the hidden staging folder, which is removed
+    // on the way out (a full disk read ".rep.scaffold-tmp-E2RRr4/session.json: ...").
+    std::string m = e.what();
+    if (m.rfind(folder.path() + "/", 0) == 0) m = folder.target() + m.substr(folder.path().size());
+    throw core::WriteError(m);
+  }
 }
 
 void writeOutputs(const ReportInput& in, const std::string& dir) {

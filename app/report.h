@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/atomic_folder.h"
 #include "sim/protocol.h"
 
 namespace scaffold::app {
@@ -22,6 +23,8 @@ std::string reportMarkdown(const ReportInput& in);
 // completion (%): "holds", "holds but for a tie: ..." (Feedback* = Feedback Final) or "does not hold".
 std::string orderingText(double demo_final, double feedback_star, double feedback_final);
 void writeOutputs(const ReportInput& in, const std::string& dir);
+// writeOutputs into the folder's staging place; a failure names the file in the target folder.
+void writeStagedOutputs(const ReportInput& in, const core::StagedFolder& folder);
 // Every file writeOutputs may write (the figures only in a build that draws them, fig3 only
 // when there are selection runs): an earlier reproduction's folder holds nothing else and may
 // be replaced whole.

@@ -50,7 +50,7 @@ json policy(const Node& p) {
     c.fail("more complete runs (" + std::to_string(complete) + ") than runs (" + std::to_string(runs) + ")");
   out["complete"] = complete;
   out["runs"] = runs;
-  if (p.has("course")) out["course"] = p.at("course").string();
+  if (p.has("course")) out["course"] = p.at("course").label();
   if (p.has("max_curvature")) out["max_curvature"] = p.at("max_curvature").number(0, core::kMaxAbsValue);  // 1/m
   return out;
 }
@@ -59,7 +59,7 @@ json development(const Node& d) {
   d.requireObject();
   json out = {{"practice_runs", d.at("practice_runs").integer(0, kMaxPracticeRuns)},
               {"datapoints", d.at("datapoints").integer(0, kMaxDatapoints)}};
-  if (d.has("stop_reason")) out["stop_reason"] = d.at("stop_reason").string();
+  if (d.has("stop_reason")) out["stop_reason"] = d.at("stop_reason").label(true);  // "" where nothing was practised
   return out;
 }
 
@@ -84,8 +84,8 @@ json teacherSettings(const Node& t) {
 
 json method(const Node& m) {
   m.requireObject();
-  json out = {{"method", m.at("method").string()}};
-  if (m.has("final_policy")) out["final_policy"] = m.at("final_policy").string();
+  json out = {{"method", m.at("method").label()}};
+  if (m.has("final_policy")) out["final_policy"] = m.at("final_policy").label();
   const Node t = m.at("teacher");
   t.requireObject();
   json teacher = json::object();
@@ -127,7 +127,7 @@ json checkSeedResults(const json& results, std::uint64_t seed) {
     if (s.unsignedInteger() != seed) s.fail("the results of seed " + s.raw().dump() + " in the folder of seed " + std::to_string(seed));
   }
   json out = json::object();
-  out["track"] = r.has("track") ? r.at("track").string() : std::string();
+  out["track"] = r.has("track") ? r.at("track").label(true) : std::string();
   out["quick"] = r.has("quick") ? r.at("quick").boolean() : false;
   const Node pols = r.at("policies");
   pols.requireObject();
@@ -135,11 +135,23 @@ json checkSeedResults(const json& results, std::uint64_t seed) {
     pols.fail(std::to_string(pols.raw().size()) + " policies, more than a reproduction writes (at most " +
               std::to_string(kMaxPolicies) + ")");
   out["policies"] = json::object();
-  for (const auto& [k, v] : pols.raw().items()) out["policies"][k] = policy(pols.at(k));
+  for (const auto& [k, v] : pols.raw().items()) {
+    if (const std::string problem = core::labelProblem(k); !problem.empty())
+      pols.fail("the policy's name " + core::quoteForMessage(k) + " " + problem);
+    out["policies"][k] = policy(pols.at(k));
+  }
   const Node devs = r.at("development");
   devs.requireObject();
   out["development"] = json::object();
-  for (const auto& [k, v] : devs.raw().items()) out["development"][k] = development(devs.at(k));
+  for (const auto& [k, v] : devs.raw().items()) {
+    if (const std::string problem = core::labelProblem(k); !problem.empty())
+      devs.fail("the policy's name " + core::quoteForMessage(k) + " " + problem);
+    out["development"][k] = development(devs.at(k));
+  }
+  // Every summary reads the final FPS policy: a seed without it was left out of the goals
+  // silently while the heading counted it.
+  static_cast<void>(pols.at("SF_F"));
+  static_cast<void>(devs.at("SF_F"));
   if (r.has("methods")) {
     const Node ms = r.at("methods");
     out["methods"] = json::array();

@@ -143,6 +143,23 @@ std::string Node::string() const {
   return j_->get<std::string>();
 }
 
+std::string labelProblem(std::string_view text) {
+  if (text.empty()) return "is empty";
+  if (text.size() > kMaxLabelBytes) return "is longer than " + std::to_string(kMaxLabelBytes) + " bytes";
+  for (const unsigned char c : text)
+    if (c < 0x20 || c == 0x7f || c == '|' || c == '`')
+      return "holds " + std::string(c == '|' ? "\"|\"" : c == '`' ? "\"`\"" : "a control character") +
+             " (a name is printed in the reports' tables: one line, without | or `)";
+  return "";
+}
+
+std::string Node::label(bool may_be_empty) const {
+  std::string s = string();
+  if (s.empty() && may_be_empty) return s;
+  if (const std::string problem = labelProblem(s); !problem.empty()) fail(quoteForMessage(s) + " " + problem);
+  return s;
+}
+
 bool Node::boolean() const {
   if (!j_->is_boolean()) fail(std::string("expected true or false, found ") + typeName(*j_));
   return j_->get<bool>();

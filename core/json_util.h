@@ -51,6 +51,11 @@ json parseJsonFile(const std::string& path, std::size_t max_bytes, std::size_t m
 // (a NUL would cut the message), at most max_chars characters kept ("..." marks the cut).
 std::string quoteForMessage(std::string_view text, std::size_t max_chars = 60);
 
+// A name the reports print in Markdown tables and headings (a track's, a policy's, a method's):
+// "" when it is one line of at most kMaxLabelBytes bytes without | or `, else what is wrong.
+constexpr std::size_t kMaxLabelBytes = 200;
+std::string labelProblem(std::string_view text);
+
 // A JSON value with the pointer it was found at.
 class Node {
  public:
@@ -89,6 +94,7 @@ class Node {
   long long integer(long long lo, long long hi) const;
   unsigned long long unsignedInteger() const;  // any value of 0..2^64-1
   std::string string() const;
+  std::string label(bool may_be_empty = false) const;  // a string that passes labelProblem
   bool boolean() const;
 
   double numberOr(const std::string& key, double def, double lo = -1e300, double hi = 1e300) const;

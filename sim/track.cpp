@@ -80,7 +80,7 @@ Track Track::fromJson(const nlohmann::json& root, const std::string& source, con
              "; this program reads version 1): update Scaffold to open it");
     if (!positive) v.fail("unknown track format version " + v.raw().dump());
     t.json_ = root;
-    t.name_ = n.stringOr("name", "track");
+    t.name_ = n.has("name") ? n.at("name").label() : "track";
     t.width_ = n.at("width").number(0.1, 100);
     t.robot_radius_ = n.at("robot_radius").number(0, 50);
     if (!(t.width_ > 2 * t.robot_radius_))

@@ -242,9 +242,8 @@ TEST(Reproduce, TeacherSettingsAreRecordedAndSetFromTheCommandLine) {
   EXPECT_EQ(dflt["teacher_settings"]["patience"], 30);
   EXPECT_EQ(dflt["teacher_settings"].size(), 23u);
   const fs::path out = base() / "no_take_back";
-  // Repeatable; of one name given twice the last wins.
-  ASSERT_EQ(run("reproduce --quick --seed 1 --jobs 2 --teacher take_back=false --teacher patience=31 --teacher "
-                "patience=30 --out " + out.string()),
+  // Repeatable, each name once (a name given twice is refused: tests/app/cli_common_test.cpp).
+  ASSERT_EQ(run("reproduce --quick --seed 1 --jobs 2 --teacher take_back=false --teacher patience=30 --out " + out.string()),
             0)
       << slurp(base() / ("stderr" + std::to_string(::getpid())));
   const auto j = nlohmann::json::parse(slurp(out / "results.json"));

@@ -123,6 +123,16 @@ TEST(SweepRead, WrongShapesExit2NamingTheFileAndThePlace) {
       {[](json& j) { j["policies"]["SF_F"]["speed_mean"] = "fast"; }, "/policies/SF_F/speed_mean: expected a number"},
       {[](json& j) { j["policies"]["SF_F"]["completion_mean"] = 250; }, "/policies/SF_F/completion_mean: value 250 is outside [0, 100]"},
       {[](json& j) { j["policies"] = json::array(); }, "/policies: expected an object, found array"},
+      // Names are printed in sweep.md's tables: one line, without | or ` (a policy named
+      // "SF_F@x|y\n# evil" had broken the tables and added a heading).
+      {[](json& j) { j["policies"]["SF_F@x|y\n# evil"] = j["policies"]["SF_F"]; },
+       "/policies: the policy's name \"SF_F@x|y\\n# evil\" holds \"|\""},
+      {[](json& j) { j["methods"][0]["method"] = "fps\n# x"; }, "/methods/0/method: \"fps\\n# x\" holds a control character"},
+      {[](json& j) { j["track"] = "a`b"; }, "/track: \"a`b\" holds \"`\""},
+      // The final FPS policy is read from every seed: a seed without it had been left out of the
+      // goals while sweep.md's heading counted it.
+      {[](json& j) { j["policies"].erase("SF_F"); }, "/policies: missing required field \"SF_F\""},
+      {[](json& j) { j["development"].erase("SF_F"); }, "/development: missing required field \"SF_F\""},
       // More policies than a reproduction writes: the summary's figure took minutes to draw 5,000.
       {[](json& j) {
          for (int i = 0; j["policies"].size() < 64; ++i) j["policies"]["SF_F@t" + std::to_string(i)] = j["policies"]["SF_F"];

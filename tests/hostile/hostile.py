@@ -351,7 +351,9 @@ def full_disk(session, csv):
             filler = fill(mnt)
             os.truncate(filler, max(0, os.path.getsize(filler) - 100 * 1024))
             keep = {"filler", fname} if fname != "rep" else {"filler"}
-            expect("full disk", name, cmd + [p], protect=protect, timeout=300,
+            # A report folder's message names the file in the folder asked for, not in the hidden
+            # staging folder it was being written into.
+            expect("full disk", name, cmd + [p], protect=protect, timeout=300, words=p + "/" if fname == "rep" else None,
                    check=lambda: "left behind: " + str(leftovers(mnt, keep)) if leftovers(mnt, keep) else None)
             os.remove(filler)
             if os.path.isfile(p):

@@ -81,6 +81,17 @@ TEST(Track, BadFilesAreRejectedWithFileAndPlace) {
   j = good;
   j["segments"][2]["type"] = "spiral";
   EXPECT_EQ(test::trackError(j), "bad.json: /segments/2/type: unknown segment type \"spiral\" (expected \"straight\" or \"arc\")");
+  // The name is printed in the reports' tables (SF_F@name): one line without | or `.
+  j = good;
+  j["name"] = "a|b";
+  EXPECT_EQ(test::trackError(j),
+            "bad.json: /name: \"a|b\" holds \"|\" (a name is printed in the reports' tables: one line, without | or `)");
+  j["name"] = "two\nlines";
+  EXPECT_NE(test::trackError(j).find("holds a control character"), std::string::npos) << test::trackError(j);
+  j["name"] = "";
+  EXPECT_EQ(test::trackError(j), "bad.json: /name: \"\" is empty");
+  j["name"] = "Paper (Fig. 2) – ours";
+  EXPECT_EQ(test::trackError(j), "");
   j = good;
   j["segments"][1].erase("radius");
   EXPECT_EQ(test::trackError(j), "bad.json: /segments/1: missing required field \"radius\"");
