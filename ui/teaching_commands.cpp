@@ -19,6 +19,10 @@
 namespace scaffold::ui {
 
 namespace {
+constexpr double kTakeOverSeconds = 3.0;  // s: the least a person's take-over of a stretch lasts
+}  // namespace
+
+namespace {
 // A step with the states before and after it, and the run shown on each side of it: undo and
 // redo show that run again (selected in the history, drawn, ready for feedback), as right
 // before or right after the step; without it the views would stay on whatever run still
@@ -107,6 +111,12 @@ void TeachingCommands::demonstrateFrom(const core::RunRecord& run, int first, in
   } catch (const std::exception& e) {
     return emit message(QString::fromStdString(e.what()), 5000);
   }
+  // A person needs time to take the keys: a stretch shorter than kTakeOverSeconds at the
+  // speed the robot had there is driven that far along the course (the teacher's suggestions are
+  // 1 s, and a newcomer's take-over of one ended before the keys did anything).
+  const sim::Course course = t_->arena().course(run.course);
+  const double reach = s.along.s_start + kTakeOverSeconds * std::max(1.0, s.start.velocity[0]);  // m
+  if (s.along.s_end < reach) s.along.s_end = std::max(s.along.s_end, std::min(course.s_end, reach));
   take_over_ = tr("at step %1 of run #%2").arg(first).arg(run.id);
   stretch_ = s;
   had_suggestions_ = p_.shown->shownRun() == &run && !p_.shown->suggestions().empty();
@@ -150,10 +160,11 @@ void TeachingCommands::demoProgress() {
   switch (p_.teleop->state()) {
     case TeleopLoop::State::Waiting:
       if (!take_over_.isEmpty())
-        return p_.demo_bar->showDriving(tr("Ready to take over %1 on the %2, where the robot drove at v %3 m/s, ω %4 rad/s: "
-                                           "the first arrow key drives on from there (each press ±0.1 m/s or ±0.25 rad/s), "
-                                           "Space pauses, Esc ends.")
+        return p_.demo_bar->showDriving(tr("Ready to take over %1 on the %2 for the next %3 m, where the robot drove at v %4 "
+                                           "m/s, ω %5 rad/s: the first arrow key drives on from there (each press ±0.1 m/s or "
+                                           "±0.25 rad/s), Space pauses, Esc ends.")
                                             .arg(take_over_, where)
+                                            .arg(stretch_.along.s_end - stretch_.along.s_start, 0, 'f', 1)
                                             .arg(a[0], 0, 'f', 2)
                                             .arg(a[1], 0, 'f', 2));
       // Every run starts a little off the centre line and askew (EpisodeConfig's start

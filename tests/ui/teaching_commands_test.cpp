@@ -157,9 +157,11 @@ class TeachingCommandsTest : public QObject {
     QCOMPARE(e->pose().x, at.x);
     QCOMPARE(e->pose().theta, at.theta);
     QCOMPARE(e->observation()[0], at.z[0]);  // its measured velocity
+    // The 1 s selected is driven for at least 3 s at the speed there: time to take the keys.
+    QVERIFY2(e->course().s_end - e->course().s_start >= 3.0 * std::max(1.0, at.z[0]) - 1e-9, qPrintable(QString::number(e->course().s_end - e->course().s_start)));
     QCOMPARE(w.teleop()->teleop().target()[0], at.a[0]);
     QCOMPARE(w.teleop()->teleop().target()[1], at.a[1]);
-    QVERIFY2(w.demoBar()->text().contains(QString("Ready to take over at step 12 of run #%1").arg(run->id)),
+    QVERIFY2(w.demoBar()->text().contains(QString("Ready to take over at step 12 of run #%1 on the straight region for the next ").arg(run->id)),
              qPrintable(w.demoBar()->text()));
     // The status bar's words from before ("Select a segment ...") are gone: the bar says what to do.
     QVERIFY2(w.statusBar()->currentMessage().isEmpty(), qPrintable(w.statusBar()->currentMessage()));
