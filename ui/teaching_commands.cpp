@@ -224,6 +224,22 @@ void TeachingCommands::finishDemo() {
   emit demoChanged();
 }
 
+// Where points went: on the full track to the selected primitive or its feedback set
+// (docs/teacher.md); short enough for the status bar of a 900 px window with four datasets.
+// "added to the left dataset" for one ("149 points (left 149)" read as 149 left over; "added to
+// right" as a direction); ": 127 to left, 32 to left feedback" for several ("routed (left
+// 127, …)" said nothing to a newcomer). A kept full-track demonstration said only its total.
+QString TeachingCommands::whereText(const core::RouteCounts& added) const {
+  QStringList parts, names;  // "26 to left", and the names alone
+  for (std::size_t j = 0; j < added.size(); ++j)
+    if (added[j]) {
+      names << datasetText(t_->learner(), static_cast<int>(j));
+      parts << tr("%1 to %2").arg(added[j]).arg(names.back());
+    }
+  if (names.isEmpty()) return {};
+  return names.size() == 1 ? tr("added to the %1 dataset").arg(names.front()) : tr(": %1").arg(parts.join(", "));
+}
+
 void TeachingCommands::keepDemo() {
   if (!pending_ || busy()) return;
   if (p_.teleop->practising()) return recordLive();
@@ -237,6 +253,10 @@ void TeachingCommands::keepDemo() {
   const core::RunRecord& kept =
       t_->keepDemonstration(c, seed, p_.teleop->take(), &added, stretch_.run >= 0 ? &stretch_ : nullptr);
   const std::size_t n = std::accumulate(added.begin(), added.end(), std::size_t{0});
+  const QString where = whereText(added);
+  const QString points = where.isEmpty()          ? pointsText(n)
+                         : where.startsWith(':') ? tr("%1 (%2)").arg(pointsText(n), where.mid(2))
+                                                 : pointsText(n) + " " + where;
   // A take-over corrects the run it was taken from: that run is shown again (with its
   // suggestions, if they were listed), to go on correcting it; the take-over is in the history.
   const core::RunRecord* from = stretch_.run >= 0 ? t_->history().find(stretch_.run) : nullptr;
@@ -245,10 +265,10 @@ void TeachingCommands::keepDemo() {
   emit demoChanged();
   const QString name = demoName();
   rederive(name.left(1).toUpper() + name.mid(1), std::move(before), shown_before, back ? stretch_.run : kept.id,
-           [this, n, name, back, resuggest, id = kept.id, from = stretch_.run] {
+           [this, points, name, back, resuggest, id = kept.id, from = stretch_.run] {
              if (resuggest) p_.shown->suggest();
-             return back ? tr("Kept the %1: %2, as run #%3. Run #%4 is shown again.").arg(name, pointsText(n)).arg(id).arg(from)
-                         : tr("Kept the %1: %2.").arg(name, pointsText(n));
+             return back ? tr("Kept the %1: %2, as run #%3. Run #%4 is shown again.").arg(name, points).arg(id).arg(from)
+                         : tr("Kept the %1: %2.").arg(name, points);
            });
 }
 
@@ -343,21 +363,9 @@ void TeachingCommands::applyFeedback(const core::FeedbackItem& item) {
     QMessageBox::warning(p_.window, tr("Feedback"), QString::fromStdString(e.what()));
     return;
   }
-  QStringList parts, names;  // "26 to left", and the names alone
-  std::size_t total = 0;
-  for (std::size_t j = 0; j < added.size(); ++j)
-    if (added[j]) {
-      names << datasetText(t_->learner(), static_cast<int>(j));
-      parts << tr("%1 to %2").arg(added[j]).arg(names.back());
-      total += added[j];
-    }
+  const std::size_t total = std::accumulate(added.begin(), added.end(), std::size_t{0});
   const QString what = itemText(item);
-  // On the full track the points go to the selected primitive or its feedback set
-  // (docs/teacher.md); short enough for the status bar of a 900 px window with four datasets.
-  // "to the left dataset" for one ("149 points (left 149)" read as 149 left over; "added to
-  // right" as a direction); "127 to left, 32 to left feedback" for several ("routed (left
-  // 127, …)" said nothing to a newcomer).
-  const QString where = names.size() == 1 ? tr("added to the %1 dataset").arg(names.front()) : tr(": %1").arg(parts.join(", "));
+  const QString where = whereText(added);
   // The learner adds a point for every step a policy drove; the steps it left out are the ones
   // the person drove (a take-over), in the data already as driven. Said, since the count alone
   // left it unexplained.

@@ -82,6 +82,7 @@ class TeachingCommands : public QObject {
   void recordLive();   // the ended live run recorded, the steps the person drove as data
   void discardLive();  // neither
   void liveProgress();
+  QString whereText(const core::RouteCounts& added) const;  // "added to the left dataset", ": 57 to straight, 4 to left"
   QString halfSpeedText() const;  // " · half speed" while the loop runs at half speed, else ""
   QString exitSideText() const;  // " on its left" / " on its right" after an exit, else ""
   QString borderText() const;     // " · ⚠ near the left edge" while the driven robot is close to a border

@@ -177,7 +177,9 @@ class TeachingCommandsTest : public QObject {
     w.action(ui::Command::KeepDemo)->trigger();
     w.waitIdle();
     QTRY_VERIFY(!w.busy());
-    QVERIFY2(w.statusBar()->currentMessage().startsWith("Kept the " + took), qPrintable(w.statusBar()->currentMessage()));
+    QVERIFY2(w.statusBar()->currentMessage().startsWith("Kept the " + took) &&  // and where its points went
+                 w.statusBar()->currentMessage().contains("points added to the straight dataset"),
+             qPrintable(w.statusBar()->currentMessage()));
     const core::RunRecord& kept = w.teaching().history().runs.back();
     QVERIFY(kept.kind == core::RunKind::Demo);
     QVERIFY(kept.course == core::CourseId::region("straight"));
