@@ -381,6 +381,18 @@ void MainWindow::setCourse(const core::CourseId& c) { toolbar_->setCourse(c); }
 
 void MainWindow::highlightCourse() {
   view_->scene().highlight_region = toolbar_->course().region();  // "" for the full track: none
+  // The course chosen comes into sight: a view zoomed on another run had hidden where a
+  // newcomer was about to demonstrate.
+  const sim::Track& track = t_->arena().track();
+  const sim::Region* r = track.region(view_->scene().highlight_region);
+  if (r && !commands_->demonstrating()) {
+    bool seen = true;
+    for (double s = r->from; s <= r->to + 1e-9 && seen; s += std::max(0.5, (r->to - r->from) / 8)) {
+      const sim::Pose p = track.poseAt(std::min(s, r->to));
+      seen = view_->inSight(p.x, p.y);
+    }
+    if (!seen) view_->fitView();
+  }
   view_->redraw();
 }
 

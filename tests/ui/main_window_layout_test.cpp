@@ -1,9 +1,11 @@
-// The window's docks as its size changes (ui/main_window_layout.cpp): Qt gives a change of the
-// window's size to the central world view alone, so the window shares it out itself.
+// The window's layout: the docks as its size changes (ui/main_window_layout.cpp; Qt gives a
+// change of the window's size to the central world view alone, so the window shares it out
+// itself), and the world view of the course chosen.
 #include <QDockWidget>
 #include <QTest>
 
 #include "ui/feedback_dock.h"
+#include "sim/teaching.h"
 #include "ui/world_view.h"
 #include "ui_test.h"
 
@@ -53,6 +55,28 @@ class MainWindowLayoutTest : public QObject {
     w.resize(900, 600);
     QTRY_VERIFY2(history->width() <= widened * 900 / 1280 + 5, qPrintable(QString::number(history->width())));
     QVERIFY2(history->width() >= 240, qPrintable(QString::number(history->width())));  // the first start's: 153
+  }
+
+  // Choosing a course brings it into sight when the view was zoomed elsewhere; one in sight
+  // leaves the view as it is.
+  void theChosenCourseComesIntoSight() {
+    ui::MainWindow w(uitest::taught(), {});
+    uitest::showAt(w, 1280, 800);
+    ui::WorldView* view = w.worldView();
+    const sim::Track& track = w.teaching().arena().track();
+    const sim::Region* right = track.region("right");
+    QVERIFY(right);
+    const sim::Pose end = track.poseAt(right->to);
+    w.setCourse(core::CourseId::full());
+    for (int i = 0; i < 12; ++i) view->zoomBy(1.25);  // close in on the centre of the track
+    QVERIFY(!view->inSight(end.x, end.y));
+    w.setCourse(core::CourseId::region("right"));
+    QVERIFY(view->inSight(end.x, end.y));
+    // The whole track is in sight now: choosing another region moves nothing.
+    const ui::ViewTransform fitted = view->transform();
+    w.setCourse(core::CourseId::region("left"));
+    QCOMPARE(view->transform().scale, fitted.scale);
+    QCOMPARE(view->transform().cx, fitted.cx);
   }
 };
 
