@@ -35,15 +35,18 @@ void MainWindow::resizeEvent(QResizeEvent* e) {  // and when the counter's width
         docks.push_back(d), widths.push_back(std::max(first, w * now.width() / was.width()));
     }
     if (!docks.isEmpty()) resizeDocks(docks, widths, Qt::Horizontal);
-    if (now.height() >= was.height()) return;
-    // The bottom docks share one place (tabs): the one shown sets its height.
+    if (now.height() == was.height()) return;
+    // The bottom docks share one place (tabs): the one shown sets its height, by the same rule
+    // (growing, Qt gives the request only part of the room: 222 of 248 px at 1280 x 800).
     for (QDockWidget* d : {static_cast<QDockWidget*>(playback_), eval_dock_, curve_dock_, sel_dock_,
                            static_cast<QDockWidget*>(datasets_), camera_dock_}) {
       if (!d || !d->isVisible() || d->isFloating() || dockWidgetArea(d) != Qt::BottomDockWidgetArea ||
           d->visibleRegion().isEmpty())
         continue;
       const int first = bottomDockHeight(), h = d->height();
-      if (h > first) resizeDocks({d}, {std::max(first, h * now.height() / was.height())}, Qt::Vertical);
+      if (now.height() > was.height() && h < first) resizeDocks({d}, {first}, Qt::Vertical);
+      else if (now.height() < was.height() && h > first)
+        resizeDocks({d}, {std::max(first, h * now.height() / was.height())}, Qt::Vertical);
       break;
     }
   });

@@ -47,6 +47,13 @@ class MainWindowLayoutTest : public QObject {
     auto* playback = w.findChild<QDockWidget*>("PlaybackDock");
     QTRY_VERIFY2(playback->height() <= 200, qPrintable(QString::number(playback->height())));
     QVERIFY2(w.worldView()->width() >= 450, qPrintable(QString::number(w.worldView()->width())));
+    // Grown again, the side docks get a first start's widths back, and the bottom ones grow.
+    const int low = playback->height();
+    w.resize(1280, 800);
+    QTRY_VERIFY2(playback->height() > low + 10, qPrintable(QString::number(playback->height())));
+    QTRY_VERIFY2(w.feedbackDock()->width() >= 330, qPrintable(QString::number(w.feedbackDock()->width())));
+    w.resize(900, 600);
+    QTRY_VERIFY(w.feedbackDock()->width() <= 250);
     // A dock the person widened keeps its share of the window, not the first start's width.
     w.resize(1280, 800);
     w.resizeDocks({history}, {400}, Qt::Horizontal);
