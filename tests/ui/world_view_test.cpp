@@ -23,6 +23,16 @@ bool showFitted(ui::WorldView& view, const sim::Track& track) {
   view.fitView();
   return true;
 }
+// Fitted at 490 x 265 (the world view of a 900 x 600 window), the track's centreline as the
+// shown path, one point per track sample.
+bool showCentreline(ui::WorldView& view, const sim::Track& track) {
+  if (!showFitted(view, track)) return false;
+  view.resize(490, 265);
+  if (!QTest::qWaitFor([&] { return view.transform().width == static_cast<int>(490 * view.devicePixelRatio()); })) return false;
+  for (const auto& t : track.samples())
+    view.scene().path.push_back({static_cast<float>(t.p.x), static_cast<float>(t.p.y), 0.f, {}, false});
+  return true;
+}
 // Fitted, then about 11 times closer, on the track's middle.
 bool showZoomedIn(ui::WorldView& view, const sim::Track& track) {
   if (!showFitted(view, track)) return false;
@@ -228,11 +238,7 @@ class WorldViewTest : public QObject {
   void aSmallSelectionIsFramed() {
     const sim::Track track = sim::Track::load(uitest::trackPath());
     ui::WorldView view;
-    QVERIFY(showFitted(view, track));
-    view.resize(490, 265);
-    QTRY_COMPARE(view.transform().width, static_cast<int>(490 * view.devicePixelRatio()));
-    for (const auto& t : track.samples())
-      view.scene().path.push_back({static_cast<float>(t.p.x), static_cast<float>(t.p.y), 0.f, {}, false});
+    QVERIFY(showCentreline(view, track));
     const int n = static_cast<int>(view.scene().path.size());
     const int first = n / 3;  // about 1 m of the track, a third of the way along
     int last = first;
@@ -304,11 +310,7 @@ class WorldViewTest : public QObject {
   void aFramedViewShowsNoLessWhenTheViewShrinks() {
     const sim::Track track = sim::Track::load(uitest::trackPath());
     ui::WorldView view;
-    QVERIFY(showFitted(view, track));
-    view.resize(490, 265);
-    QTRY_COMPARE(view.transform().width, static_cast<int>(490 * view.devicePixelRatio()));
-    for (const auto& t : track.samples())
-      view.scene().path.push_back({static_cast<float>(t.p.x), static_cast<float>(t.p.y), 0.f, {}, false});
+    QVERIFY(showCentreline(view, track));
     const int first = static_cast<int>(view.scene().path.size()) / 3, last = first + 40;  // about 4 m
     view.setSelection(first, last);
     view.frameSelection();
