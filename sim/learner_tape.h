@@ -5,8 +5,9 @@
 // with the bandwidths. Practice mostly appends points, so a run's datasets are a prefix of the
 // latest copy. When a record finds a dataset changed inside that prefix (an answer taken back
 // removes points, and later points take their places), the runs recorded before whose prefix
-// reached past the change keep the points they lose as a tail of their own. The full copy per
-// run that this replaces grew with runs times points (about 300 MB at seed 3's 80 + 131 runs).
+// reached past the change keep the points they lose as a tail of their own. A full copy per run
+// grows with runs times points: seed 3 (80 FPS and 131 baseline runs) peaked at 307 MB with
+// copies and at 148 MB with this (docs/performance.md).
 #pragma once
 #include <cstddef>
 #include <vector>
