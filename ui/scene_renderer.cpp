@@ -276,7 +276,9 @@ void SceneRenderer::draw(const Scene& s, const ViewTransform& v) {
       const double a = 2 * std::numbers::pi * k / 24;
       disc.push_back({r.x + radius * std::cos(a), r.y + radius * std::sin(a)});
     }
-    strip(disc, {0.15f, 0.15f, 0.2f, 0.9f}, 1, kTriangleFan);
+    // Faint while a segment is selected: at a run's end the disc had hidden the segment's end
+    // and its corrected path, the very stretch a person is judging.
+    strip(disc, {0.15f, 0.15f, 0.2f, s.sel_first >= 0 ? 0.35f : 0.9f}, 1, kTriangleFan);
     nose = {{r.x, r.y}, {r.x + 2 * radius * std::cos(r.theta), r.y + 2 * radius * std::sin(r.theta)}};
   }
   for (const auto& seg : s.given) strip(seg, givenHalo(), kGivenHaloPx, kLineStrip);

@@ -117,6 +117,25 @@ TEST(SceneDrawing, TheRobotShowsWhenTheWholeTrackIsInView) {
   EXPECT_GT(dark, 0.8 * area) << "the robot's disc covers " << dark << " pixels";
 }
 
+// While a segment is selected the robot's disc is faint, so that what lies under it (the
+// segment's end, its corrected path at a run's end) shows through; without one it is dark.
+TEST(SceneDrawing, TheRobotIsFaintWhileASegmentIsSelected) {
+  const int w = 200, h = 200;
+  ui::OffscreenRenderer r(w, h);
+  ui::ViewTransform v;
+  v.width = w, v.height = h, v.scale = 100;
+  ui::Scene s;
+  s.robot = sim::Pose{0.0, 0.0, M_PI / 2};  // heading up: the white heading line is off the probe
+  s.fov_deg = 1;
+  const auto [x, y] = toPixel(v, 0.15, 0.0);  // inside the 0.3 m disc, right of its centre
+  const Rgba dark = pixel(r.render(s, v), x, y);
+  EXPECT_GT(ui::contrastRatio(dark, ui::viewBackground()), 8.0f);
+  for (int i = 0; i < 30; ++i) s.path.push_back({2.0f + 0.01f * static_cast<float>(i), 2.0f, 0.f, ui::supportColour(0, 3), false});
+  s.sel_first = 0, s.sel_last = 29;  // elsewhere in the view
+  const Rgba faint = pixel(r.render(s, v), x, y);
+  EXPECT_LT(ui::contrastRatio(faint, ui::viewBackground()), 3.0f) << faint.r << "," << faint.g << "," << faint.b;
+}
+
 TEST(SceneDrawing, TheSelectedSegmentStandsOutOnTheLeftRegionsTint) {
   // A path along the centreline of the left region (tinted, highlighted as the practised one),
   // its middle third selected.
