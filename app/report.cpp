@@ -247,15 +247,8 @@ const std::vector<std::string>& outputNames() {
 }
 
 void writeStagedOutputs(const ReportInput& in, const core::StagedFolder& folder) {
-  try {
-    writeOutputs(in, folder.path());
-  } catch (const core::WriteError& e) {
-    // Named where the person asked for it, not in the hidden staging folder, which is removed
-    // on the way out (a full disk read ".rep.scaffold-tmp-E2RRr4/session.json: ...").
-    std::string m = e.what();
-    if (m.rfind(folder.path() + "/", 0) == 0) m = folder.target() + m.substr(folder.path().size());
-    throw core::WriteError(m);
-  }
+  // A failure is named in the folder asked for (a full disk read ".rep.scaffold-tmp-E2RRr4/...").
+  folder.writeInto([&] { writeOutputs(in, folder.path()); });
 }
 
 void writeOutputs(const ReportInput& in, const std::string& dir) {

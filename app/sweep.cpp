@@ -271,27 +271,30 @@ void writeSweepSummary(const std::string& dir, const std::vector<std::uint64_t>*
   // which need no space, put them in place: the figures, sweep.md, and sweep.json last.
   core::StagedFolder staged((fs::path(dir) / "sweep-summary").string());
   const auto path = [&](const char* f) { return staged.file(f); };
-  core::writeFileAtomic(path("sweep.json"), sm.dump(2) + "\n");
-  core::writeFileAtomic(path("sweep.md"), sweepMarkdown(sm));
-  if (figures::FigureWriter* w = figures::writer()) {
-    writeMethodsFigures(sm, staged.path());
-    figures::StripChart c;
-    // Which dot is which seed: the seeds in the sweep's order, left to right in every column.
-    const json& sl = sm["seeds"];
-    const std::string first = sl.empty() ? "" : std::to_string(sl.front().get<std::uint64_t>());
-    const std::string last = sl.empty() ? "" : std::to_string(sl.back().get<std::uint64_t>());
-    c.title = sl.size() < 2 ? "Completion per seed (the bar at the median)"
-                            : "Completion per seed (seeds " + first + " to " + last +
-                                  " from left to right in each column; the bar at the median)";
-    c.y.title = "completion (%)";
-    c.y.percent = true;
-    for (const auto& [name, p] : sm["policies"].items()) {
-      figures::Strip g{name, {}};
-      for (const auto& s : p["seeds"]) g.values.push_back(s["completion"].get<double>());
-      c.groups.push_back(g);
+  // A failure names the file in dir, where it goes, not in the hidden staging folder.
+  staged.writeInto([&] {
+    core::writeFileAtomic(path("sweep.json"), sm.dump(2) + "\n");
+    core::writeFileAtomic(path("sweep.md"), sweepMarkdown(sm));
+    if (figures::FigureWriter* w = figures::writer()) {
+      writeMethodsFigures(sm, staged.path());
+      figures::StripChart c;
+      // Which dot is which seed: the seeds in the sweep's order, left to right in every column.
+      const json& sl = sm["seeds"];
+      const std::string first = sl.empty() ? "" : std::to_string(sl.front().get<std::uint64_t>());
+      const std::string last = sl.empty() ? "" : std::to_string(sl.back().get<std::uint64_t>());
+      c.title = sl.size() < 2 ? "Completion per seed (the bar at the median)"
+                              : "Completion per seed (seeds " + first + " to " + last +
+                                    " from left to right in each column; the bar at the median)";
+      c.y.title = "completion (%)";
+      c.y.percent = true;
+      for (const auto& [name, p] : sm["policies"].items()) {
+        figures::Strip g{name, {}};
+        for (const auto& s : p["seeds"]) g.values.push_back(s["completion"].get<double>());
+        c.groups.push_back(g);
+      }
+      w->strips(c, path("sweep_spread"), {1100, 560});
     }
-    w->strips(c, path("sweep_spread"), {1100, 560});
-  }
+  }, dir);
   std::vector<std::string> names;
   std::error_code ec;
   for (fs::directory_iterator it(staged.path(), ec), end; !ec && it != end; it.increment(ec))

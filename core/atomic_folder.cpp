@@ -119,6 +119,16 @@ StagedFolder::~StagedFolder() {
 
 std::string StagedFolder::file(const std::string& name) const { return (fs::path(staging_) / name).string(); }
 
+void StagedFolder::writeInto(const std::function<void()>& write, const std::string& shown) const {
+  try {
+    write();
+  } catch (const WriteError& e) {
+    std::string m = e.what();
+    if (m.rfind(staging_ + "/", 0) != 0) throw;
+    throw WriteError((shown.empty() ? target_ : shown) + m.substr(staging_.size()));
+  }
+}
+
 void StagedFolder::checkReplaceable(const std::vector<std::string>& also) const {
   struct stat st {};
   if (::stat(target_.c_str(), &st) != 0) return;  // absent: nothing to replace

@@ -17,6 +17,7 @@
 // device is refused. Staging folders of runs that were killed are removed by the next
 // StagedFolder for the same target (each live one holds its folder locked, as AtomicFile does).
 #pragma once
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,10 @@ class StagedFolder {
   const std::string& target() const { return target_; }  // after following links
   const std::string& path() const { return staging_; }   // where to write now
   std::string file(const std::string& name) const;       // path() / name
+  // Runs `write`, which writes into path(). A WriteError that names a file there is thrown
+  // again naming it in `shown` (default: the target), where the person looks for it: the
+  // hidden staging folder is removed on the way out.
+  void writeInto(const std::function<void()>& write, const std::string& shown = {}) const;
   // Flushes the staged folder to disk and puts it in the target's place.
   void commit();
 

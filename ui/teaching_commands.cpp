@@ -20,9 +20,7 @@ namespace scaffold::ui {
 
 namespace {
 constexpr double kTakeOverSeconds = 3.0;  // s: the least a person's take-over of a stretch lasts
-}  // namespace
 
-namespace {
 // A step with the states before and after it, and the run shown on each side of it: undo and
 // redo show that run again (selected in the history, drawn, ready for feedback), as right
 // before or right after the step; without it the views would stay on whatever run still

@@ -265,3 +265,27 @@ TEST(StagedFolder, ConcurrentRunsForOneTargetAllSucceed) {
   EXPECT_EQ(names(d), (std::vector<std::string>{"rep"}));
   fs::remove_all(d);
 }
+
+// A write error that names a file in the hidden staging folder is told as the file's place in
+// the target folder, or where the caller says it goes; other errors pass unchanged. A full disk
+// had named ".rep.scaffold-tmp-E2RRr4/session.json", a folder that no longer exists.
+TEST(StagedFolder, WriteErrorsNameWhereTheFileGoes) {
+  const fs::path d = testDir("named");
+  StagedFolder out((d / "rep").string());
+  const auto message = [&](const std::string& thrown, const std::string& shown) {
+    try {
+      out.writeInto([&] { throw WriteError(thrown); }, shown);
+    } catch (const WriteError& e) {
+      return std::string(e.what());
+    }
+    return std::string("not thrown");
+  };
+  EXPECT_EQ(message(out.file("session.json") + ": cannot write: No space left on device", ""),
+            out.target() + "/session.json: cannot write: No space left on device");
+  EXPECT_EQ(message(out.file("sweep.json") + ": cannot write", d.string()), d.string() + "/sweep.json: cannot write");
+  EXPECT_EQ(message("/elsewhere/x.json: cannot write", ""), "/elsewhere/x.json: cannot write");
+  out.writeInto([&] { writeFileAtomic(out.file("a.txt"), "written"); });  // no error: nothing changes
+  out.commit();
+  EXPECT_EQ(slurp(d / "rep" / "a.txt"), "written");
+  fs::remove_all(d);
+}
