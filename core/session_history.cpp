@@ -256,6 +256,11 @@ class RunEntry final : public JsonHandler {
       const ActionMode m = rr.kind == RunKind::Demo ? ActionMode::Teleop : ActionMode::Robot;
       for (auto& st : rr.trace) st.mode = m;
     }
+    // Time runs forward: a step at or before the one before it has no duration, and every
+    // reader that differences t (speeds, the video's clock, exports' dt) would divide by it.
+    for (std::size_t i = 1; i < rr.trace.size(); ++i)
+      if (!(rr.trace[i].t > rr.trace[i - 1].t))
+        throw LoadError(tp + "/t/" + std::to_string(i), "a step's time is not after the step before it's");
     for (const auto& st : rr.trace)
       if (rr.kind == RunKind::Demo && st.mode != ActionMode::Teleop)
         throw LoadError(tp + "/mode", "a demonstration's steps are all teleoperated (-1)");

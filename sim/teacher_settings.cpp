@@ -11,21 +11,24 @@ namespace scaffold::sim {
 
 namespace {
 using Field = std::variant<double TeacherConfig::*, int TeacherConfig::*, bool TeacherConfig::*>;
+constexpr double kMaxNumber = core::kMaxAbsValue;  // what every reader of the tool's files accepts
+constexpr int kMaxInteger = 1'000'000'000;  // runs, steps, items
 struct Entry {
   const char* name;
   Field field;
   double min = 0;  // the least value that makes sense (a window of 0 steps would never end)
+  // The most that makes sense: a fraction of the good speed, the free half width or the
+  // course is at most 1 (above it a rule could never fire, or always would).
+  double max = kMaxNumber;
 };
-constexpr double kMaxNumber = core::kMaxAbsValue;  // what every reader of the tool's files accepts
-constexpr int kMaxInteger = 1'000'000'000;  // runs, steps, items
 const std::vector<Entry>& table() {
   static const std::vector<Entry> t = {
       {"top_speed", &TeacherConfig::top_speed, 0.01},
       {"lateral_accel", &TeacherConfig::lateral_accel, 0.01},
       {"preview", &TeacherConfig::preview},
-      {"slow_fraction", &TeacherConfig::slow_fraction},
-      {"fast_fraction", &TeacherConfig::fast_fraction},
-      {"border_fraction", &TeacherConfig::border_fraction},
+      {"slow_fraction", &TeacherConfig::slow_fraction, 0, 1},
+      {"fast_fraction", &TeacherConfig::fast_fraction, 1},
+      {"border_fraction", &TeacherConfig::border_fraction, 0, 1},
       {"heading_lookahead", &TeacherConfig::heading_lookahead},
       {"turn_curvature", &TeacherConfig::turn_curvature},
       {"window", &TeacherConfig::window, 1},
@@ -33,14 +36,14 @@ const std::vector<Entry>& table() {
       {"max_items", &TeacherConfig::max_items},
       {"weak_level", &TeacherConfig::weak_level},
       {"satisfied_runs", &TeacherConfig::satisfied_runs, 1},
-      {"good_fraction", &TeacherConfig::good_fraction},
+      {"good_fraction", &TeacherConfig::good_fraction, 0, 1},
       {"answer_good_runs", &TeacherConfig::answer_good_runs},
       {"trend_window", &TeacherConfig::trend_window, 1},
       {"trend_margin", &TeacherConfig::trend_margin},
       {"patience", &TeacherConfig::patience, 1},
       {"take_back", &TeacherConfig::take_back},
       {"take_back_runs", &TeacherConfig::take_back_runs},
-      {"take_back_margin", &TeacherConfig::take_back_margin},
+      {"take_back_margin", &TeacherConfig::take_back_margin, 0, 1},
       {"take_back_before", &TeacherConfig::take_back_before},
       {"take_back_after", &TeacherConfig::take_back_after},
   };
@@ -77,8 +80,8 @@ std::string setTeacherSetting(TeacherConfig& c, const std::string& name, const s
     if (auto d = std::get_if<double TeacherConfig::*>(&e.field)) {
       double v = 0;
       const auto r = std::from_chars(b, end, v);
-      if (text.empty() || r.ec != std::errc() || r.ptr != end || !std::isfinite(v) || v < e.min || v > kMaxNumber)
-        return name + ": \"" + text + "\" is not a number from " + minText(e.min) + " to " + minText(kMaxNumber);
+      if (text.empty() || r.ec != std::errc() || r.ptr != end || !std::isfinite(v) || v < e.min || v > e.max)
+        return name + ": \"" + text + "\" is not a number from " + minText(e.min) + " to " + minText(e.max);
       c.**d = v + 0.0;  // -0 is 0
     } else if (auto i = std::get_if<int TeacherConfig::*>(&e.field)) {
       int v = 0;

@@ -390,16 +390,18 @@ void FeedbackDock::showSuggestions(const std::vector<SuggestionRow>& rows, const
   for (const auto& r : rows) {
     QString reason = r.reason;
     if (!reason.isEmpty()) reason[0] = reason[0].toUpper();
-    // The paper's operator name, and what it asks in plain words ("turn more to the left").
-    const QString plain = itemPurpose(r.item);
+    // What it asks in plain words ("A tighter turn, and slower") first, then the paper's
+    // operator, by which the operator list names it.
+    QString plain = itemPurpose(r.item);
+    if (!plain.isEmpty()) plain[0] = plain[0].toUpper();
     // The step range is not broken at its dash (no-break space, word joiner).
     const QString text = QString("%1%2\n→ %3, steps\u00a0%4–\u2060%5")
                              .arg(r.applied ? tr("✓ applied: ") : QString(), reason,
-                                  plain.isEmpty() ? itemText(r.item) : itemText(r.item) + " (" + plain + ")")
+                                  plain.isEmpty() ? itemText(r.item) : plain + " (" + itemText(r.item) + ")")
                              .arg(r.item.first)
                              .arg(r.item.last);
     auto* it = new QListWidgetItem(text, suggestions_);
-    if (!r.item.credit) it->setToolTip(parameterText(r.item.op, r.item.param, amounts_));
+    if (!r.item.credit) it->setToolTip(itemText(r.item) + "\n" + parameterText(r.item.op, r.item.param, amounts_));
   }
   suggest_status_->setText(status);
   suggest_status_->setVisible(!status.isEmpty());

@@ -40,6 +40,18 @@ TEST(SessionHistory, FeedbackLiesOnTheRunsSteps) {
   EXPECT_EQ(sessionError(j), "");
 }
 
+// A run's time goes forward step by step: a file whose t went back (or stood still) was read
+// as valid, and its exports held negative or zero time steps.
+TEST(SessionHistory, TimeGoesForwardStepByStep) {
+  json j = goodSession();
+  j["history"][0]["trace"]["t"][2] = 0.0;
+  EXPECT_EQ(sessionError(j), "/history/0/trace/t/2: a step's time is not after the step before it's");
+  j["history"][0]["trace"]["t"][2] = 1 / 30.0;  // the same time as step 1
+  EXPECT_EQ(sessionError(j), "/history/0/trace/t/2: a step's time is not after the step before it's");
+  j["history"][0]["trace"]["t"][2] = 0.05;
+  EXPECT_EQ(sessionError(j), "");
+}
+
 TEST(SessionHistory, LinearTimeForAMillionRunObjects) {
   std::string text = goodSession().dump();
   std::string runs = "\"history\":[";

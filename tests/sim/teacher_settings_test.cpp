@@ -64,6 +64,15 @@ TEST(TeacherSettings, WrongNamesAndValuesAreRefusedWithTheReason) {
   EXPECT_EQ(sim::setTeacherSetting(c, "preview", ""), "preview: \"\" is not a number from 0 to 1000000");
   EXPECT_EQ(sim::setTeacherSetting(c, "top_speed", "0"), "top_speed: \"0\" is not a number from 0.01 to 1000000");
   EXPECT_EQ(sim::setTeacherSetting(c, "preview", "1.5 m"), "preview: \"1.5 m\" is not a number from 0 to 1000000");
+  // A fraction of the good speed, the free half width or the course is at most 1, and "too
+  // fast" is above the good speed.
+  EXPECT_EQ(sim::setTeacherSetting(c, "slow_fraction", "1.5"), "slow_fraction: \"1.5\" is not a number from 0 to 1");
+  EXPECT_EQ(sim::setTeacherSetting(c, "border_fraction", "2"), "border_fraction: \"2\" is not a number from 0 to 1");
+  EXPECT_EQ(sim::setTeacherSetting(c, "good_fraction", "1.01"), "good_fraction: \"1.01\" is not a number from 0 to 1");
+  EXPECT_EQ(sim::setTeacherSetting(c, "take_back_margin", "3"), "take_back_margin: \"3\" is not a number from 0 to 1");
+  EXPECT_EQ(sim::setTeacherSetting(c, "fast_fraction", "0.9"), "fast_fraction: \"0.9\" is not a number from 1 to 1000000");
+  EXPECT_EQ(sim::setTeacherSetting(c, "slow_fraction", "1"), "");  // the ends themselves are allowed
+  EXPECT_EQ(sim::setTeacherSetting(c, "fast_fraction", "1"), "");
   // Nothing refused changed anything.
   EXPECT_TRUE(c.take_back);
   EXPECT_EQ(c.patience, 30);

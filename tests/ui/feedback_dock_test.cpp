@@ -288,6 +288,26 @@ class FeedbackDockTest : public QObject {
     }
   }
 
+  // A suggestion says what it asks in plain words first; the paper's operator, by which the
+  // operator list names it, follows in brackets ("7 Adjust turn, …" first had read as jargon
+  // to a newcomer). Its tooltip names the operator and the amounts.
+  void aSuggestionSaysWhatItAsksFirst() {
+    QAction suggest("Suggest", nullptr);
+    ui::FeedbackDock dock(&suggest);
+    std::vector<ui::FeedbackDock::SuggestionRow> rows;
+    rows.push_back({core::FeedbackItem{716, 746, false, 7, 1}, "left the track on the outside of a right turn", false});
+    rows.push_back({core::FeedbackItem{200, 229, true, -1, -1}, "drove well on thin data", true});
+    dock.showSuggestions(rows, "Suggestions for run #28, most important first:");
+    auto* list = dock.findChild<QListWidget*>("SuggestionList");
+    QCOMPARE(list->count(), 2);
+    QCOMPARE(list->item(0)->text(), QString("Left the track on the outside of a right turn\n→ A tighter turn, and slower "
+                                            "(7 Adjust turn, fractional: tighten), steps\u00a0716–\u2060746"));
+    QCOMPARE(list->item(1)->text(), QString("✓ applied: Drove well on thin data\n→ Credit, steps\u00a0200–\u2060229"));
+    QVERIFY2(list->item(0)->toolTip().startsWith("7 Adjust turn, fractional: tighten\ntighten: "),
+             qPrintable(list->item(0)->toolTip()));
+    QVERIFY(list->item(1)->toolTip().isEmpty());
+  }
+
   // Return in the open operator list picks the entry and closes the list; only the next
   // Return applies.
   void returnInTheOpenListPicksWithoutApplying() {
