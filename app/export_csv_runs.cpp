@@ -17,7 +17,8 @@ std::string field(const std::string& s) {
 
 std::vector<std::string> csvRunsHeader() {
   return {"run_id", "kind", "course", "policy", "step", "t", "x", "y", "theta", "z0", "z1", "z2", "z3", "z4", "z5",
-          "v", "omega", "action_mode", "feedback_operator", "credit", "corrected_v", "corrected_omega"};
+          "v", "omega", "action_mode", "feedback_operator", "credit", "corrected_v", "corrected_omega", "stretch_run",
+          "stretch_step"};
 }
 
 std::string csvRuns(const core::Session& s) {
@@ -37,7 +38,8 @@ std::string csvRuns(const core::Session& s) {
       os << run << i << "," << st.t << "," << st.x << "," << st.y << "," << st.theta;
       for (int k = 0; k < core::kObsDim; ++k) os << "," << st.z[k];
       os << "," << st.a[0] << "," << st.a[1] << "," << static_cast<int>(st.mode) << "," << fb[i].op << ","
-         << (fb[i].credit ? 1 : 0) << "," << fb[i].corrected[0] << "," << fb[i].corrected[1] << "\n";
+         << (fb[i].credit ? 1 : 0) << "," << fb[i].corrected[0] << "," << fb[i].corrected[1] << "," << r.stretch_run
+         << "," << r.stretch_step << "\n";
     }
   }
   return os.str();

@@ -177,7 +177,8 @@ void writeDemo(hid_t data, const std::string& key, const core::RunRecord& r, con
   }
   if (n > 0) {
     dones[n - 1] = 1;
-    if (r.outcome == core::Outcome::Success) rewards[n - 1] = 1.0;
+    // Reaching the finish line: a stretch's demonstration that got to its stretch's end did not.
+    if (r.outcome == core::Outcome::Success && r.stretch_run < 0) rewards[n - 1] = 1.0;
   }
   Id g = group(data, key, p);
   attr(g, "num_samples", static_cast<std::int64_t>(n));
@@ -189,6 +190,8 @@ void writeDemo(hid_t data, const std::string& key, const core::RunRecord& r, con
   attr(g, "seed", static_cast<std::uint64_t>(r.seed));
   attr(g, "phase", static_cast<std::int64_t>(r.phase));
   attr(g, "completion", r.completion);
+  attr(g, "stretch_run", static_cast<std::int64_t>(r.stretch_run));  // -1: not a stretch's demonstration
+  attr(g, "stretch_step", static_cast<std::int64_t>(r.stretch_step));
   f64(g, "actions", actions, n, 2, p);
   {
     Id obs = group(g, "obs", p);
@@ -235,17 +238,24 @@ void writeLearnerData(hid_t file, const core::Session& s, const Props& p) {
   }
 }
 
-void writeMasks(hid_t file, const std::map<core::CourseId, std::vector<std::string>>& by_course,
-                const std::vector<std::string>& demos, const std::vector<std::string>& practice, const Props& p) {
+// The demo keys by kind: whole demonstrations (from a course's start), demonstrations of a
+// stretch of another run (take-overs, the baseline's answers), practice runs.
+struct KindMasks {
+  std::vector<std::string> demonstrations, stretches, practice;
+};
+
+void writeMasks(hid_t file, const std::map<core::CourseId, std::vector<std::string>>& by_course, const KindMasks& kinds,
+                const Props& p) {
   Id mask = group(file, "mask", p);
   for (const auto& [course, keys] : by_course) {
     checkName(course.name(), "course");
-    if (course.name() == "demonstrations" || course.name() == "practice")
+    if (course.name() == "demonstrations" || course.name() == "stretches" || course.name() == "practice")
       throw HdfError{"a region named \"" + course.name() + "\" would clash with mask/" + course.name()};
     stringList(mask, course.name(), keys, p);
   }
-  stringList(mask, "demonstrations", demos, p);
-  stringList(mask, "practice", practice, p);
+  stringList(mask, "demonstrations", kinds.demonstrations, p);
+  stringList(mask, "stretches", kinds.stretches, p);
+  stringList(mask, "practice", kinds.practice, p);
 }
 
 // The file is built in memory (HDF5's core driver, no backing store) and handed over as its
@@ -261,7 +271,7 @@ RobomimicSummary buildImage(const core::Session& s, std::vector<char>& image) {
     const Props p;
     const core::Learner learner(s.primitives, s.config);  // operator amounts and limits only
     std::map<core::CourseId, std::vector<std::string>> by_course;
-    std::vector<std::string> demos, practice;
+    KindMasks kinds;
     {
       Id data = group(file, "data", p);
       for (const core::RunRecord& r : s.history) {
@@ -273,15 +283,18 @@ RobomimicSummary buildImage(const core::Session& s, std::vector<char>& image) {
         writeDemo(data, key, r, learner, p);
         sum.steps += r.trace.size();
         by_course[r.course].push_back(key);
-        (r.kind == core::RunKind::Demo ? demos : practice).push_back(key);
+        (r.kind != core::RunKind::Demo ? kinds.practice
+         : r.stretch_run >= 0          ? kinds.stretches
+                                       : kinds.demonstrations)
+            .push_back(key);
       }
       attr(data, "total", static_cast<std::int64_t>(sum.steps));
       attr(data, "env_args", robomimicEnvArgs(s));
       attr(data, "runs_without_full_trace", std::vector<std::int64_t>(sum.left_out.begin(), sum.left_out.end()));
       attr(data, "scaffold_format", std::string("scaffold-robomimic"));
-      attr(data, "scaffold_format_version", static_cast<std::int64_t>(1));
+      attr(data, "scaffold_format_version", static_cast<std::int64_t>(2));
     }
-    writeMasks(file, by_course, demos, practice, p);
+    writeMasks(file, by_course, kinds, p);
     writeLearnerData(file, s, p);
   }
   check(H5Fflush(file, H5F_SCOPE_GLOBAL), "write the HDF5 file");

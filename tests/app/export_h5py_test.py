@@ -77,6 +77,14 @@ def check_session(binary, work, example_args, has_left_out):
     ]
     edited["trace"]["mode"][12] = 1
     edited["trace"]["mode"][13] = 1
+    # A demonstration that reached its end made a stretch's demonstration (of the edited run,
+    # from step 3), as a take-over or the baseline's answer is: it did not reach the finish line.
+    # (The session with left-out runs keeps no demonstration's full trace.)
+    stretch = next((r for r in s["history"] if r["kind"] == "demo" and r["full_trace"] and r["outcome"] == "success"),
+                   None)
+    expect((stretch is None) == has_left_out, "a demonstration with its full trace to make a stretch's")
+    if stretch:
+        stretch["stretch"] = {"run": edited["id"], "step": 3}
     session = os.path.join(work, "s.json")
     with open(session, "w") as f:
         json.dump(s, f)
@@ -98,6 +106,8 @@ def check_session(binary, work, example_args, has_left_out):
     with h5py.File(h5, "r") as f:
         data = f["data"]
         expect(list(data.attrs["runs_without_full_trace"]) == left_out, "runs_without_full_trace lists the left-out runs")
+        expect(data.attrs["scaffold_format"] == "scaffold-robomimic" and int(data.attrs["scaffold_format_version"]) == 2,
+               "the format and its version")
         expect(int(data.attrs["total"]) == sum(len(r["trace"]["x"]) for r in full), "total is the sum of the steps")
         env_args = json.loads(data.attrs["env_args"])
         kw = env_args["env_kwargs"]
@@ -107,7 +117,7 @@ def check_session(binary, work, example_args, has_left_out):
         expect(sorted(data.keys(), key=lambda k: int(k[5:])) == ["demo_%d" % k for k in range(len(full))],
                "one demo per full-trace run")
 
-        by_course, demos, practice = {}, [], []
+        by_course, demos, stretches, practice = {}, [], [], []
         for k, r in enumerate(full):
             key = "demo_%d" % k
             g = data[key]
@@ -115,7 +125,10 @@ def check_session(binary, work, example_args, has_left_out):
             n = len(tr["x"])
             course = r["region"] or "full"
             by_course.setdefault(course, []).append(key)
-            (demos if r["kind"] == "demo" else practice).append(key)
+            (practice if r["kind"] != "demo" else stretches if "stretch" in r else demos).append(key)
+            st = r.get("stretch", {"run": -1, "step": -1})
+            expect(int(g.attrs["stretch_run"]) == st["run"] and int(g.attrs["stretch_step"]) == st["step"],
+                   key + " stretch_run and stretch_step")
             expect(int(g.attrs["num_samples"]) == n, key + " num_samples")
             expect(int(g.attrs["run_id"]) == r["id"] and g.attrs["kind"] == r["kind"], key + " run id and kind")
             expect(g.attrs["course"] == course and g.attrs["policy"] == r["policy"], key + " course and policy")
@@ -127,7 +140,7 @@ def check_session(binary, work, example_args, has_left_out):
             expect(np.array_equal(g["obs/pose"][()], pose), key + " obs/pose equals x, y, theta")
             expect(int(g["obs/pose"].attrs["analysis_only"]) == 1, key + " obs/pose marked analysis only")
             rewards = np.zeros(n)
-            rewards[-1] = 1.0 if r["outcome"] == "success" else 0.0
+            rewards[-1] = 1.0 if r["outcome"] == "success" and "stretch" not in r else 0.0
             dones = np.zeros(n, dtype=np.int64)
             dones[-1] = 1
             expect(np.array_equal(g["rewards"][()], rewards), key + " rewards")
@@ -162,8 +175,14 @@ def check_session(binary, work, example_args, has_left_out):
         for course, keys in by_course.items():
             expect([k.decode() for k in mask[course][()]] == keys, "mask/" + course)
         expect([k.decode() for k in mask["demonstrations"][()]] == demos, "mask/demonstrations")
+        expect([k.decode() for k in mask["stretches"][()]] == stretches and len(stretches) == (1 if stretch else 0),
+               "mask/stretches")
         expect([k.decode() for k in mask["practice"][()]] == practice, "mask/practice")
-        expect(sorted(mask.keys()) == sorted(list(by_course) + ["demonstrations", "practice"]), "no other masks")
+        expect(sorted(mask.keys()) == sorted(list(by_course) + ["demonstrations", "stretches", "practice"]),
+               "no other masks")
+        if stretch:
+            g = data[key_of(full, stretch, data)]
+            expect(g["rewards"][-1] == 0.0 and g.attrs["outcome"] == "success", "a stretch's success is no reward")
 
         expect(sorted(f["datasets"].keys()) == sorted(d["name"] for d in s["datasets"]), "2N learner datasets")
         expect(list(f["datasets"].attrs["selection_inv_bandwidth"]) == s["selection_bandwidth"]["inv_bandwidth"],
@@ -183,7 +202,8 @@ def check_session(binary, work, example_args, has_left_out):
         # csv-runs: the same steps, one row each.
         with open(runs_csv, newline="") as c:
             rows = list(csv.reader(c))
-        expect(rows[0][0:5] == ["run_id", "kind", "course", "policy", "step"] and len(rows[0]) == 22, "csv-runs header")
+        expect(rows[0][0:5] == ["run_id", "kind", "course", "policy", "step"] and len(rows[0]) == 24, "csv-runs header")
+        expect(rows[0][22:] == ["stretch_run", "stretch_step"], "csv-runs header's stretch columns")
         expect(len(rows) - 1 == int(data.attrs["total"]), "csv-runs: one row per step")
         i = 1
         for k, r in enumerate(full):
@@ -199,6 +219,8 @@ def check_session(binary, work, example_args, has_left_out):
             expect(np.array_equal(num[:, 12], g["action_mode"][()]), "csv-runs action_mode")
             expect(np.array_equal(num[:, 13], g["feedback_operator"][()]), "csv-runs feedback_operator")
             expect(np.array_equal(num[:, 15:17], g["actions_corrected"][()]), "csv-runs corrected")
+            expect(np.all(num[:, 17] == g.attrs["stretch_run"]) and np.all(num[:, 18] == g.attrs["stretch_step"]),
+                   "csv-runs stretch columns")
 
 
 

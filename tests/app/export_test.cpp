@@ -76,7 +76,7 @@ TEST(Export, CsvRunsHasOneRowPerStepOfEveryFullTraceRun) {
   std::getline(in, line);
   EXPECT_EQ(line,
             "run_id,kind,course,policy,step,t,x,y,theta,z0,z1,z2,z3,z4,z5,v,omega,action_mode,feedback_operator,credit,"
-            "corrected_v,corrected_omega");
+            "corrected_v,corrected_omega,stretch_run,stretch_step");
   std::size_t full = 0, rows = 0;
   for (const core::RunRecord& run : s.history) {
     if (!run.full_trace) continue;
@@ -84,7 +84,7 @@ TEST(Export, CsvRunsHasOneRowPerStepOfEveryFullTraceRun) {
     for (std::size_t i = 0; i < run.trace.size(); ++i, ++rows) {
       ASSERT_TRUE(std::getline(in, line)) << "row " << rows;
       const std::vector<std::string> f = split(line);
-      ASSERT_EQ(f.size(), 22u) << line;
+      ASSERT_EQ(f.size(), 24u) << line;
       const core::TraceStep& st = run.trace[i];
       EXPECT_EQ(std::stoi(f[0]), run.id);
       EXPECT_EQ(f[1], core::runKindName(run.kind));
@@ -99,6 +99,8 @@ TEST(Export, CsvRunsHasOneRowPerStepOfEveryFullTraceRun) {
       if (run.kind == core::RunKind::Demo) {
         EXPECT_EQ(f[18], "-1");  // teleoperated: no feedback
       }
+      EXPECT_EQ(std::stoi(f[22]), run.stretch_run);
+      EXPECT_EQ(std::stoi(f[23]), run.stretch_step);
     }
   }
   EXPECT_FALSE(std::getline(in, line)) << "rows beyond the full-trace runs' steps: " << line;
