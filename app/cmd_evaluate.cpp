@@ -89,8 +89,10 @@ int cmdEvaluate(const QStringList& args) {
   std::printf("  speed mean      %6.2f +/- %5.2f m/s\n", sum.speed_mean, sum.speed_mean_std);
   std::printf("  speed max       %6.2f +/- %5.2f m/s\n", sum.speed_max, sum.speed_max_std);
   std::printf("  rot. speed max  %6.2f +/- %5.2f rad/s\n", sum.rot_max, sum.rot_max_std);
-  if (sum.efficiency_mean)
+  if (sum.efficiency_std)
     std::printf("  efficiency      %6.2f +/- %5.2f s\n", *sum.efficiency_mean, *sum.efficiency_std);
+  else if (sum.efficiency_mean)
+    std::printf("  efficiency      %6.2f s (one complete run: no spread)\n", *sum.efficiency_mean);
   else
     std::printf("  efficiency      n/a (no complete run)\n");
   std::printf("  %lld steps, %.1f s simulated in %.2f s\n", sum.steps, sum.sim_seconds, wall);

@@ -52,6 +52,11 @@ std::string pm(double m, double s, int prec = 1) {
   std::snprintf(buf, sizeof buf, "%.*f ± %.*f", prec, m, prec, s);
   return buf;
 }
+std::string pm(double m) {  // a mean without a spread (one value)
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f", m);
+  return buf;
+}
 
 
 }  // namespace
@@ -119,7 +124,9 @@ std::string reportMarkdown(const ReportInput& in) {
       const auto& s = e->summary;
       o << "| " << pp.name << " (" << key << ") | " << pm(s.completion_mean, s.completion_std) << " | "
         << pm(pp.comp, pp.comp_sd) << " | " << pm(s.speed_mean, s.speed_mean_std) << " | " << pm(pp.speed, pp.speed_sd)
-        << " | " << (s.efficiency_mean ? pm(*s.efficiency_mean, *s.efficiency_std) : "–") << " | "
+        << " | " << (!s.efficiency_mean  ? std::string("–")
+                   : s.efficiency_std ? pm(*s.efficiency_mean, *s.efficiency_std)
+                                      : pm(*s.efficiency_mean) + " (1 run)") << " | "
         << (pp.eff >= 0 ? pm(pp.eff, pp.eff_sd) : "–") << " |\n";
     }
   o << "\n## Table 4: practice runs and new datapoints, primitives\n\n";

@@ -63,7 +63,7 @@ json spread(const std::vector<double>& v) {
           {"min", *std::min_element(v.begin(), v.end())},
           {"max", *std::max_element(v.begin(), v.end())},
           {"mean", ms.mean},
-          {"sd", ms.std}};
+          {"sd", v.size() >= 2 ? json(ms.std) : json(nullptr)}};  // a sample sd needs two seeds
 }
 
 double num(const json& j, const char* key) {
@@ -221,9 +221,12 @@ std::string sweepMarkdown(const json& sm) {
   char buf[512];
   for (const auto& [name, p] : sm["policies"].items()) {
     const json &c = p["completion"], &v = p["speed"], &s = p["success"];
-    std::snprintf(buf, sizeof buf, "| %s | %s | %.1f [%.1f, %.1f] | %.1f ± %.1f | %.2f [%.2f, %.2f] | %lld/%lld | %.1f–%.1f %% |\n",
+    char mean[64];
+    if (c["sd"].is_null()) std::snprintf(mean, sizeof mean, "%.1f (one seed)", c["mean"].get<double>());
+    else std::snprintf(mean, sizeof mean, "%.1f ± %.1f", c["mean"].get<double>(), c["sd"].get<double>());
+    std::snprintf(buf, sizeof buf, "| %s | %s | %.1f [%.1f, %.1f] | %s | %.2f [%.2f, %.2f] | %lld/%lld | %.1f–%.1f %% |\n",
                   name.c_str(), p["course"].get<std::string>().c_str(), c["median"].get<double>(), c["min"].get<double>(),
-                  c["max"].get<double>(), c["mean"].get<double>(), c["sd"].get<double>(), v["median"].get<double>(),
+                  c["max"].get<double>(), mean, v["median"].get<double>(),
                   v["min"].get<double>(), v["max"].get<double>(), s["complete"].get<long long>(), s["runs"].get<long long>(),
                   100 * s["wilson95"][0].get<double>(), 100 * s["wilson95"][1].get<double>());
     o << buf;

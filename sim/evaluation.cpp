@@ -29,7 +29,8 @@ Summary summarize(const std::vector<RunResult>& runs) {
   s.rot_max = w.mean, s.rot_max_std = w.std;
   if (!eff.empty()) {
     const auto e = core::meanStd(eff);
-    s.efficiency_mean = e.mean, s.efficiency_std = e.std;
+    s.efficiency_mean = e.mean;
+    if (eff.size() >= 2) s.efficiency_std = e.std;  // a sample sd needs two: none is not 0
   }
   return s;
 }

@@ -26,7 +26,8 @@ struct Summary {
   double speed_mean = 0, speed_mean_std = 0;   // per-run mean translational speed
   double speed_max = 0, speed_max_std = 0;     // per-run max translational speed
   double rot_max = 0, rot_max_std = 0;         // per-run max |omega|
-  std::optional<double> efficiency_mean, efficiency_std;  // time of complete runs
+  // Time of complete runs: the mean when at least one completed, the sd when two did.
+  std::optional<double> efficiency_mean, efficiency_std;
   long long steps = 0;
   double sim_seconds = 0;
 };

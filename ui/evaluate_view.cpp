@@ -258,7 +258,9 @@ void EvaluateView::refreshResults() {
                                pm(s.speed_mean, s.speed_mean_std, 2),
                                pm(s.speed_max, s.speed_max_std, 2),
                                pm(s.rot_max, s.rot_max_std, 2),
-                               s.efficiency_mean ? pm(*s.efficiency_mean, *s.efficiency_std, 1) : QString("—")};
+                               !s.efficiency_mean ? QString("—")
+                               : s.efficiency_std ? pm(*s.efficiency_mean, *s.efficiency_std, 1)
+                                                  : tr("%1 (1 run)").arg(*s.efficiency_mean, 0, 'f', 1)};
     for (int c = 0; c < cells.size(); ++c) table_->setItem(r, c, new QTableWidgetItem(cells[c]));
   }
   // Bar charts across the evaluations, one category per row (numbered as in the table).

@@ -128,6 +128,16 @@ TEST(Sweep, GoalsAreJudgedOverEverySeed) {
   EXPECT_NE(scaffold::app::sweepMarkdown(scaffold::app::sweepSummary({{7, seedResult(100, 40, 90, 95, 50, 2000)}}))
                 .find("full protocol, 1 seed (7)."),
             std::string::npos);  // it said "1 seeds"
+  // The sd over seeds: sample sd (n − 1) of 100, 96, 98 is 2; over one seed there is none
+  // (it was written as 0).
+  EXPECT_DOUBLE_EQ(sm["policies"]["SF_F"]["completion"]["sd"].get<double>(), 2.0);
+  EXPECT_NE(md.find("| SF_F | full | 98.0 [96.0, 100.0] | 98.0 ± 2.0 |"), std::string::npos) << md;
+  const nlohmann::json one = scaffold::app::sweepSummary({{7, seedResult(100, 40, 90, 95, 50, 2000)}});
+  EXPECT_TRUE(one["policies"]["SF_F"]["completion"]["sd"].is_null());
+  EXPECT_TRUE(one["development"]["SF_F"]["datapoints"]["sd"].is_null());
+  EXPECT_NE(scaffold::app::sweepMarkdown(one).find("| SF_F | full | 100.0 [100.0, 100.0] | 100.0 (one seed) |"),
+            std::string::npos)
+      << scaffold::app::sweepMarkdown(one);
   EXPECT_NE(md.find("- met: SF_F completion median 98.0 % (goal >= 97.5 %)"), std::string::npos) << md;
   EXPECT_NE(md.find("- met: SF_F completion on every seed >= 90 % (lowest 96.0 %)"), std::string::npos);
   EXPECT_NE(md.find("- **not met**: SF_F mean speed median 2.00 m/s"), std::string::npos);

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "sim/demonstrator.h"
 #include "test_util.h"
 
@@ -43,7 +45,14 @@ TEST(Evaluation, SummaryStatistics) {
   EXPECT_NEAR(s.speed_mean_std, 1.0, 1e-12);
   ASSERT_TRUE(s.efficiency_mean.has_value());
   EXPECT_NEAR(*s.efficiency_mean, 11.0, 1e-12);
+  ASSERT_TRUE(s.efficiency_std.has_value());
+  EXPECT_NEAR(*s.efficiency_std, std::sqrt(2.0), 1e-12);  // times 10 and 12: sd (n − 1) = √2
   EXPECT_EQ(s.complete, 2);
+  // One complete run has a mean time but no spread (it was reported as 0).
+  const sim::Summary one = sim::summarize({runs[0], runs[1]});
+  ASSERT_TRUE(one.efficiency_mean.has_value());
+  EXPECT_EQ(*one.efficiency_mean, 10.0);
+  EXPECT_FALSE(one.efficiency_std.has_value());
   runs.erase(runs.begin());
   runs.erase(runs.begin() + 1);
   EXPECT_FALSE(sim::summarize(runs).efficiency_mean.has_value());
