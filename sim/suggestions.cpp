@@ -64,7 +64,7 @@ std::string reasonFor(const Teacher& teacher, const Track& track, const View& vi
   if (at_end && view.outcome == core::Outcome::Stopped) return "the robot stopped here";
   if (at_end && view.outcome == core::Outcome::Timeout) return "the run ran out of time here";
   if (it.credit)
-    return format("well driven, but %.0f of %.0f steps show thin data (orange or red): credit adds them as driven",
+    return format("no fault here, but %.0f of %.0f steps show thin data (orange or red): credit adds them as driven",
                   weak, len);
   if (changesSpeed(it, "inc"))
     return format("slower than a good speed here: %.1f m/s where %.1f m/s would do", vm, vg) + " on " + bend(k);
@@ -73,7 +73,7 @@ std::string reasonFor(const Teacher& teacher, const Track& track, const View& vi
   const double gap = std::max(0.0, track.freeHalfWidth() - std::abs(maxlat));
   return (turn ? "came close to the " + side(maxlat) + " border of " + bend(k)
                : "drifted toward the " + side(maxlat) + " border of a straight") +
-         format(" (%.2f m from it)", gap);
+         format(" (the robot's edge %.2f m from it)", gap);  // the path's dots are its centre
 }
 
 const core::RunRecord* feedbackToTakeBack(const Teacher& teacher, const Course& course, const core::History& h,

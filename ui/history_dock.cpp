@@ -3,6 +3,7 @@
 #include <QListWidget>
 #include <QPushButton>
 #include <QRegularExpression>
+#include <QResizeEvent>
 #include <QTimer>
 #include <QVBoxLayout>
 
@@ -27,6 +28,7 @@ HistoryDock::HistoryDock(QWidget* parent) : QDockWidget(tr("Run history"), paren
   l->addWidget(list_);
   l->addWidget(del_);
   setWidget(w);
+  list_->viewport()->installEventFilter(this);
   connect(list_, &QListWidget::currentRowChanged, this, [this](int row) {
     updateDelete();
     if (row >= 0) emit runChosen(currentId());
@@ -71,10 +73,7 @@ void HistoryDock::refresh(const core::History& h, int shown_id) {
     const bool in_sight = cur && list_->viewport()->rect().intersects(list_->visualItemRect(cur));
     for (int i = 0; i < list_->count(); ++i) list_->item(i)->setText(wrapsWhole(describe(h.runs[static_cast<std::size_t>(i)])));
     if (currentId() != shown_id) select(shown_id);
-    if (in_sight && list_->currentItem() == cur)
-      QTimer::singleShot(0, list_, [l = list_] {
-        if (l->currentItem()) l->scrollToItem(l->currentItem(), QAbstractItemView::EnsureVisible);
-      });
+    if (in_sight && list_->currentItem() == cur) showCurrentLater();
     return updateDelete();
   }
   list_->clear();
@@ -87,6 +86,28 @@ void HistoryDock::refresh(const core::History& h, int shown_id) {
   updateDelete();
 }
 
+// A window made smaller keeps the shown run's line in sight if it was (the list had stayed
+// scrolled to its top rows, the shown run below them); one scrolled away from it stays.
+bool HistoryDock::eventFilter(QObject* o, QEvent* e) {
+  if (o == list_->viewport() && e->type() == QEvent::Resize && list_->currentItem()) {
+    const QSize old = static_cast<QResizeEvent*>(e)->oldSize();
+    if (old.isValid() && QRect(QPoint(0, 0), old).intersects(list_->visualItemRect(list_->currentItem())))
+      showCurrentLater();
+  }
+  return QDockWidget::eventFilter(o, e);
+}
+
+void HistoryDock::showCurrentLater() {
+  QTimer::singleShot(0, list_, [l = list_] {
+    if (l->currentItem()) l->scrollToItem(l->currentItem(), QAbstractItemView::EnsureVisible);
+  });
+}
+
+void HistoryDock::setDeleteAllowed(bool allowed) {
+  delete_allowed_ = allowed;
+  updateDelete();
+}
+
 void HistoryDock::select(int id) {
   const QSignalBlocker block(list_);
   for (int i = 0; i < list_->count(); ++i)
@@ -96,7 +117,7 @@ void HistoryDock::select(int id) {
 
 void HistoryDock::updateDelete() {
   const QListWidgetItem* it = list_->currentItem();
-  del_->setEnabled(it && it->data(Qt::UserRole + 1).toBool());
+  del_->setEnabled(delete_allowed_ && it && it->data(Qt::UserRole + 1).toBool());
 }
 
 int HistoryDock::currentId() const {

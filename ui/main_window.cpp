@@ -418,6 +418,7 @@ void MainWindow::updateActions() {
   action(Command::KeepDemo)->setEnabled(pending && !busy);
   action(Command::DiscardDemo)->setEnabled(pending);
   toolbar_->setCourseEnabled(!demo);
+  history_->setDeleteAllowed(!busy && !demo);
   if (busy || demo) {
     action(Command::Undo)->setEnabled(false);
     action(Command::Redo)->setEnabled(false);

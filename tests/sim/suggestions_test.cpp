@@ -94,13 +94,13 @@ TEST(Suggestions, ANearMissAndThinData) {
   ASSERT_FALSE(out.empty());
   EXPECT_EQ(out[0].item.first, 0);
   EXPECT_EQ(out[0].item.last, 29);
-  EXPECT_EQ(out[0].reason, "drifted toward the right border of a straight (0.06 m from it)");
+  EXPECT_EQ(out[0].reason, "drifted toward the right border of a straight (the robot's edge 0.06 m from it)");
   // Well driven where every step shows thin data (support level 3 of 3): credit, both windows
   // as one segment.
   out = suggest(run(1, 0.1, 60, 3.0, 0.0, core::Outcome::Success, nullptr, 3));
   ASSERT_EQ(out.size(), 1u);
   EXPECT_TRUE(out[0].item.credit);
-  EXPECT_EQ(out[0].reason, "well driven, but 60 of 60 steps show thin data (orange or red): credit adds them as driven");
+  EXPECT_EQ(out[0].reason, "no fault here, but 60 of 60 steps show thin data (orange or red): credit adds them as driven");
 }
 
 TEST(Suggestions, WindowsSideBySideWithTheSameAdviceAreOneSuggestion) {

@@ -270,7 +270,7 @@ class FeedbackDockTest : public QObject {
     std::vector<ui::FeedbackDock::SuggestionRow> rows;
     rows.push_back({core::FeedbackItem{716, 746, false, 7, 0}, "left the track on the outside of a right turn", false});
     rows.push_back({core::FeedbackItem{510, 539, false, 7, 0},
-                    "came close to the outside border of a left turn (0.11 m from it)", false});
+                    "came close to the outside border of a left turn (the robot's edge 0.11 m from it)", false});
     dock.showSuggestions(rows, "Suggestions for run #28, most important first:");
     auto* list = dock.findChild<QListWidget*>("SuggestionList");
     QTRY_VERIFY(list->isVisible());

@@ -117,6 +117,49 @@ class HistoryDockTest : public QObject {
     QVERIFY(list->visualItemRect(list->item(40)).bottom() <= list->viewport()->height());
   }
 
+  // A session opened in a large window and the window made small (900×600): the shown run,
+  // the last, stays in sight (the list had stayed at its earlier rows); one the person had
+  // scrolled away from stays out of sight. Nothing is deleted while a demonstration is driven.
+  void theShownRunStaysInSightWhenTheDockShrinks() {
+    core::History h;
+    for (int i = 1; i <= 40; ++i) {
+      core::RunRecord r;
+      r.id = i, r.kind = i <= 3 ? core::RunKind::Demo : core::RunKind::Practice, r.course = core::CourseId::full();
+      r.outcome = core::Outcome::OffTrack, r.completion = 36, r.speed_mean = 0.93;  // lines that wrap when narrow
+      r.feedback.resize(2);
+      h.runs.push_back(r);
+    }
+    ui::HistoryDock dock;
+    dock.resize(260, 700);
+    dock.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&dock));
+    dock.refresh(h, 40);
+    auto* list = dock.findChild<QListWidget*>();
+    const auto inSight = [&](int row) { return list->viewport()->rect().intersects(list->visualItemRect(list->item(row))); };
+    QTRY_VERIFY(inSight(39));
+    QTest::qWait(50);  // whatever the refresh scheduled has run
+    dock.resize(150, 300);  // narrower and shorter: every line wraps to more rows
+    QTest::qWait(50);
+    QVERIFY(inSight(39));
+    list->scrollToItem(list->item(0), QAbstractItemView::PositionAtTop);  // the person looks at the first runs
+    QApplication::processEvents();
+    QVERIFY(!inSight(39));
+    dock.resize(140, 280);
+    QTest::qWait(50);
+    QVERIFY(inSight(0));
+    QVERIFY(!inSight(39));
+
+    auto* del = dock.findChild<QPushButton*>("DeleteDemo");
+    dock.select(2);
+    QVERIFY(del->isEnabled());  // a demonstration chosen
+    dock.setDeleteAllowed(false);
+    QVERIFY(!del->isEnabled());
+    dock.select(1);
+    QVERIFY(!del->isEnabled());
+    dock.setDeleteAllowed(true);
+    QVERIFY(del->isEnabled());
+  }
+
   // The shown run at the list's bottom, in sight, grows by a line when it gets feedback: the
   // list scrolls so that its new last line is in sight (it was left below the edge).
   void theShownRunStaysWholeInSightWhenItsLineGrows() {
