@@ -236,10 +236,13 @@ void FeedbackDock::operatorChanged() {
     const auto& params = core::operatorTable()[static_cast<std::size_t>(op)].params;
     // The open list says what each asks in plain words ("inc — faster"): "dec / inc" alone
     // had sent a newcomer to the tooltips to find "faster". The box keeps the paper's name.
+    // No parameter until one is chosen: a first one filled in (with Apply enabled) let a
+    // reflex Return apply "loosen" to a person who had only picked the operator.
+    param_->addItem(tr("— choose —"), kNoChoice);
     for (int k = 0; k < static_cast<int>(params.size()); ++k) {
       param_->addItem(QString::fromStdString(params[static_cast<std::size_t>(k)]), k);
-      param_->setItemData(k, parameterText(op, k, amounts_), Qt::ToolTipRole);
-      param_->setItemData(k, itemPurpose(core::FeedbackItem{0, 0, false, op, k}), kPurposeRole);
+      param_->setItemData(k + 1, parameterText(op, k, amounts_), Qt::ToolTipRole);
+      param_->setItemData(k + 1, itemPurpose(core::FeedbackItem{0, 0, false, op, k}), kPurposeRole);
     }
     param_->view()->setMinimumWidth(param_->view()->sizeHintForColumn(0) + 24);
   }
@@ -258,7 +261,7 @@ void FeedbackDock::setPaletteEnabled(bool on) {
 bool FeedbackDock::setOperator(int op, const std::string& param) {
   const int row = op_->findData(op);
   if (row < 0) return false;
-  int p = 0;
+  int p = kNoChoice;
   if (!param.empty()) {
     p = op >= 0 ? core::parameterIndex(op, param) : -1;
     if (p < 0) return false;
@@ -291,7 +294,9 @@ std::optional<core::FeedbackItem> FeedbackDock::item(int first, int last) const 
   const int op = operatorId();
   if (op == kNoChoice) return std::nullopt;
   if (op < 0) return core::FeedbackItem{first, last, true, -1, -1};
-  return core::FeedbackItem{first, last, false, op, param_->currentData().toInt()};
+  const int param = param_->currentIndex() < 0 ? kNoChoice : param_->currentData().toInt();
+  if (param == kNoChoice) return std::nullopt;
+  return core::FeedbackItem{first, last, false, op, param};
 }
 
 void FeedbackDock::updateEffect() {
@@ -304,7 +309,9 @@ void FeedbackDock::updateEffect() {
     return effect_->setText(tr("Credit says the segment was driven well; an advice-operator changes its actions (hover an "
                                "entry for what it does)."));
   if (op < 0) return effect_->setText(tr("Credit: the segment's steps are added to the data as they were driven."));
-  effect_->setText(parameterText(op, std::max(0, param_->currentData().toInt()), amounts_));
+  const int param = param_->currentIndex() < 0 ? kNoChoice : param_->currentData().toInt();
+  if (param == kNoChoice) return effect_->setText(tr("%1: %2. Choose a parameter.").arg(operatorName(op), operatorPurpose(op)));
+  effect_->setText(parameterText(op, param, amounts_));
 }
 
 void FeedbackDock::setApply(bool enabled, const QString& hint) {

@@ -34,14 +34,15 @@ class FeedbackDock : public QDockWidget {
   FeedbackDock(QAction* suggest, QWidget* parent = nullptr);
   // The session's operator amounts: the tooltips and the effect line say them.
   void setAmounts(const core::OperatorAmounts& amounts);
-  // Chooses credit (-1), an operator by id (with a parameter by name; empty: the first) or no
-  // choice (kNoChoice); false for an unknown id or name.
+  // Chooses credit (-1), an operator by id (with a parameter by name; empty: none yet, the
+  // person chooses it) or no choice (kNoChoice); false for an unknown id or name.
   bool setOperator(int op, const std::string& param = {});
   // Off while a demonstration or live run is driven: the palette is for practice runs, and a
   // correction chosen then would wait for the next segment.
   void setPaletteEnabled(bool on);
   int operatorId() const;
-  // The chosen correction on steps first..last; none before a choice is made.
+  // The chosen correction on steps first..last; none before a choice is made (an operator's
+  // parameter included).
   std::optional<core::FeedbackItem> item(int first, int last) const;
   // Apply's state, and the line under it saying what Return does or why it does nothing.
   void setApply(bool enabled, const QString& hint);

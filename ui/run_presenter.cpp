@@ -95,7 +95,9 @@ std::optional<core::FeedbackItem> RunPresenter::applicableItem(QString* why) con
   if (r != latest) return no(tr("Feedback goes on the latest practice run (#%1): choose it in the history.").arg(latest->id));
   if (first_ < 0) return no(tr("Select a segment of the path first (drag along it)."));
   const auto item = w_.feedback->item(first_, last_);
-  if (!item) return no(tr("Choose credit or an operator for the segment."));
+  if (!item)
+    return no(w_.feedback->operatorId() >= 0 ? tr("Choose the operator's parameter.")
+                                             : tr("Choose credit or an operator for the segment."));
   for (const auto& f : r->feedback)
     if (f.item == *item)
       return no(tr("Applied to this segment. Select another segment, or choose another correction, to give more."));

@@ -66,8 +66,16 @@ class FeedbackDockTest : public QObject {
     ui::FeedbackDock dock(&suggest);
     QVERIFY(dock.setOperator(8, "tighten"));
     QVERIFY(*dock.item(3, 9) == (core::FeedbackItem{3, 9, false, 8, core::parameterIndex(8, "tighten")}));
-    QVERIFY(dock.setOperator(3));  // the first parameter
-    QVERIFY(*dock.item(0, 1) == (core::FeedbackItem{0, 1, false, 3, 0}));
+    // An operator without a parameter is no correction yet: none is filled in for the person.
+    QVERIFY(dock.setOperator(3));
+    QVERIFY(!dock.item(0, 1).has_value());
+    auto* params = dock.findChild<QComboBox*>("ParameterBox");
+    QCOMPARE(params->currentText(), QString("— choose —"));
+    QCOMPARE(dock.findChild<QLabel*>("EffectText")->text(),
+             QString("Modify speed, fractional (tr): slower or faster, or stop. Choose a parameter."));
+    params->setCurrentIndex(params->findData(1));
+    QVERIFY(*dock.item(0, 1) == (core::FeedbackItem{0, 1, false, 3, 1}));
+    QVERIFY(dock.findChild<QLabel*>("EffectText")->text().startsWith("inc: "));
     QVERIFY(dock.setOperator(-1));
     QVERIFY(dock.item(0, 1)->credit);
     QVERIFY(!dock.setOperator(9));

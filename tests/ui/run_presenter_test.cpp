@@ -467,7 +467,7 @@ class RunPresenterTest : public QObject {
     clickFirst();
     QCOMPARE(w.presenter()->selection(), std::make_pair(s.first, s.last));
     const int own = s.credit ? 0 : -1;
-    QVERIFY(w.feedbackDock()->setOperator(own));
+    QVERIFY(w.feedbackDock()->setOperator(own, own == 0 ? "cw" : ""));
     emit w.worldView()->selectionChanged(a, b);
     QCOMPARE(w.feedbackDock()->operatorId(), own);
     QVERIFY(w.feedbackDock()->applyHint().contains(QString("Return applies it to steps %1–%2").arg(a).arg(b)));
