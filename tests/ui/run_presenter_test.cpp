@@ -116,8 +116,13 @@ class RunPresenterTest : public QObject {
     w.setCourse(core::CourseId::region("left"));
     w.practice();
     QVERIFY(!w.action(ui::Command::DemonstrateHere)->isEnabled());  // nothing to take over at yet
-    w.feedbackDock()->setOperator(7, "tighten");
+    // An operator alone is not yet a correction: Return does nothing and the line says why.
+    w.feedbackDock()->setOperator(7);
     w.presenter()->select(3, 41);
+    QVERIFY(!w.presenter()->applicableItem().has_value());
+    QVERIFY(!w.feedbackDock()->applyEnabled());
+    QCOMPARE(w.feedbackDock()->applyHint(), QString("Choose the operator's parameter."));
+    w.feedbackDock()->setOperator(7, "tighten");
     QVERIFY(w.presenter()->applicableItem().has_value());
     QVERIFY(w.action(ui::Command::DemonstrateHere)->isEnabled());
     w.practice();
