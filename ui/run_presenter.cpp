@@ -228,8 +228,12 @@ void RunPresenter::select(int first, int last) {
                          : latest ? tr(": Take over here (Ctrl+H) demonstrates it; feedback goes on the latest practice run "
                                        "(#%1).").arg(latest->id)
                                   : tr(": Take over here (Ctrl+H) demonstrates it.");
-    emit message((first == last ? tr("Step %1 selected").arg(first) : tr("Steps %1–%2 selected").arg(first).arg(last)) +
-                     tr(" (%1 s)").arg((last - first + 1) * sim::WorldConfig{}.dt, 0, 'f', 1) + next,
+    // One step: when it was, since the run's start ("0.0 s" long had said nothing); a stretch:
+    // how long it lasts.
+    const double dt = sim::WorldConfig{}.dt;
+    emit message((first == last ? tr("Step %1 selected (at %2 s)").arg(first).arg(first * dt, 0, 'f', 1)
+                                : tr("Steps %1–%2 selected (%3 s)").arg(first).arg(last).arg((last - first + 1) * dt, 0, 'f', 1)) +
+                     next,
                  8000);  // not kept: it would outlive the selection (another run shown)
   }
   emit selectionChanged();

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/world.h"
+
 namespace scaffold::ui {
 
 SpeedPlot::SpeedPlot(QWidget* parent) : QWidget(parent), empty_text_(tr("no run shown")) { setMinimumHeight(110); }
@@ -63,6 +65,12 @@ double SpeedPlot::omegaScale() const {
   return 5.0;
 }
 
+double SpeedPlot::timeTick(double seconds, double width_px) {
+  for (double tick : {0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 30.0})
+    if (seconds <= 0 || width_px * tick / seconds >= 50) return tick;
+  return 60.0;
+}
+
 void SpeedPlot::paintEvent(QPaintEvent*) {
   QPainter p(this);
   p.fillRect(rect(), QColor(252, 252, 250));
@@ -94,6 +102,20 @@ void SpeedPlot::paintEvent(QPaintEvent*) {
   if (sel0_ >= 0 && sel1_ >= sel0_) p.fillRect(QRectF(X(sel0_), r.top(), std::max(2.0, X(sel1_) - X(sel0_)), r.height()), QColor(40, 100, 255, 40));
   p.setPen(QColor(220, 220, 220));
   p.drawLine(QPointF(r.left(), Yw(0)), QPointF(r.right(), Yw(0)));
+  // The time since the run's start (s), so a moment can be read off: the curves fill the
+  // width whether the run lasted 1 s or 30 s.
+  const double dt = sim::WorldConfig{}.dt, span = (n - 1) * dt, tick = timeTick(span, r.width());
+  QFont small = p.font();
+  small.setPointSizeF(small.pointSizeF() * 0.85);
+  p.setFont(small);
+  for (int k = 1; k * tick <= span; ++k) {
+    const double x = X(k * tick / dt);
+    p.setPen(QColor(232, 232, 232));
+    p.drawLine(QPointF(x, r.top()), QPointF(x, r.bottom()));
+    p.setPen(QColor(150, 150, 150));
+    p.drawText(QPointF(x + 2, r.top() + 10), QString::number(k * tick) + " s");
+  }
+  p.setFont(font());
   auto curve = [&](const std::vector<double>& s, int off, auto Y, QColor c, Qt::PenStyle st) {
     if (s.empty()) return;
     QPainterPath path;

@@ -27,6 +27,9 @@ class SpeedPlot : public QWidget {
   static QColor omegaColour();
   static constexpr int kMarginPx = 30;
   double omegaScale() const;  // rad/s at the plot's top (and, negative, its bottom)
+  // s between the time grid's lines: 0.5, 1, 2, 5, 10, 20, 30 or 60, the smallest that puts
+  // them at least 50 px apart when `seconds` fill `width_px`.
+  static double timeTick(double seconds, double width_px);
 
  signals:
   // A drag along the plot (the timeline) selects the steps it covers.

@@ -118,7 +118,10 @@ class RunPresenterTest : public QObject {
     QVERIFY(!w.action(ui::Command::DemonstrateHere)->isEnabled());  // nothing to take over at yet
     // An operator alone is not yet a correction: Return does nothing and the line says why.
     w.feedbackDock()->setOperator(7);
-    w.presenter()->select(3, 41);
+    w.presenter()->select(90, 90);  // one step: when it was
+    QVERIFY2(w.statusBar()->currentMessage().startsWith("Step 90 selected (at 3.0 s)"), qPrintable(w.statusBar()->currentMessage()));
+    w.presenter()->select(3, 41);  // a stretch: how long
+    QVERIFY2(w.statusBar()->currentMessage().startsWith("Steps 3–41 selected (1.3 s)"), qPrintable(w.statusBar()->currentMessage()));
     QVERIFY(!w.presenter()->applicableItem().has_value());
     QVERIFY(!w.feedbackDock()->applyEnabled());
     QCOMPARE(w.feedbackDock()->applyHint(), QString("Choose the operator's parameter."));

@@ -2,6 +2,8 @@
 // left, ω on the right), so the two scales over one height cannot be confused.
 #include "ui/speed_plot.h"
 
+#include <cmath>
+
 #include "core/history.h"
 #include "ui/playback_dock.h"
 
@@ -40,6 +42,29 @@ class SpeedPlotTest : public QObject {
     QCOMPARE(pixelsNear(img, ui::SpeedPlot::omegaColour(), 0, left - 1), 0);
     QVERIFY(pixelsNear(img, ui::SpeedPlot::omegaColour(), right + 1, plot.width()) > 20);
     QCOMPARE(pixelsNear(img, ui::SpeedPlot::vColour(), right + 1, plot.width()), 0);
+  }
+
+  // A time grid: the curves fill the width whatever the run's length, so seconds are marked
+  // (a newcomer could not tell when they had steered). Lines at least 50 px apart.
+  void secondsAreMarkedAlongTheRun() {
+    QCOMPARE(ui::SpeedPlot::timeTick(1.4, 400), 0.5);   // 0.5 s = 143 px
+    QCOMPARE(ui::SpeedPlot::timeTick(9.6, 400), 2.0);   // 1 s would be 42 px
+    QCOMPARE(ui::SpeedPlot::timeTick(30, 400), 5.0);    // 2 s would be 27 px
+    QCOMPARE(ui::SpeedPlot::timeTick(300, 400), 60.0);  // 30 s would be 40 px
+    ui::SpeedPlot plot;
+    plot.resize(480, 140);
+    plot.setSeries(std::vector<double>(301, 1.0), std::vector<double>(301, 0.5));  // 10 s at 30 Hz
+    const QImage img = plot.grab().toImage();
+    const QRectF r = plot.plotRect();
+    QCOMPARE(ui::SpeedPlot::timeTick(10, r.width()), 2.0);
+    const int y = static_cast<int>(r.bottom()) - 3;  // below both curves
+    for (int k = 1; k <= 5; ++k) {
+      const int x = static_cast<int>(std::lround(r.left() + r.width() * k / 5.0));
+      bool line = false;
+      for (int dx = -1; dx <= 1; ++dx) line = line || img.pixelColor(x + dx, y) == QColor(232, 232, 232);
+      QVERIFY2(line, qPrintable(QString("no grid line at %1 s (x %2)").arg(2 * k).arg(x)));
+    }
+    QCOMPARE(img.pixelColor(static_cast<int>(r.left() + r.width() * 0.1), y), QColor(252, 252, 250));  // none at 1 s
   }
 
   // The ω scale is the smallest of ±1, ±2, ±5 rad/s that holds the run and its preview, so a
