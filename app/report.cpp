@@ -267,7 +267,7 @@ void writeOutputs(const ReportInput& in, const std::string& dir) {
   // Every evaluation run.
   std::ostringstream csv;
   csv << "policy,course,run,seed,outcome,completion,speed_mean,speed_max,rot_max,time,steps\n";
-  csv.precision(10);
+  csv.precision(17);  // every value reads back exactly: results.json's means are these rows' means
   for (const auto& e : r.evaluations)
     for (const auto& run : e.runs)
       csv << e.name << "," << e.course << "," << run.index << "," << run.seed << "," << core::outcomeName(run.outcome) << ","

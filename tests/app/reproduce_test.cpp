@@ -98,8 +98,21 @@ TEST(Reproduce, WritesEveryFileWithTheSchema) {
   std::istringstream csv(slurp(out / "evaluations.csv"));
   std::string line;
   int rows = -1;
-  while (std::getline(csv, line)) ++rows;
+  double speed_sum = 0;  // SF_F's speed_mean column, summed in the rows' order as the mean is
+  int speed_rows = 0;
+  while (std::getline(csv, line)) {
+    ++rows;
+    if (line.rfind("SF_F,", 0) != 0) continue;
+    std::istringstream fields(line);
+    std::string f;
+    for (int c = 0; c <= 6 && std::getline(fields, f, ','); ++c) {}
+    speed_sum += std::strtod(f.c_str(), nullptr), ++speed_rows;
+  }
   EXPECT_EQ(rows, 170);
+  // The rows hold every digit: results.json's mean is theirs exactly (10 digits had left it
+  // 1e-9 off).
+  ASSERT_EQ(speed_rows, 10);
+  EXPECT_EQ(speed_sum / speed_rows, j["policies"]["SF_F"]["speed_mean"].get<double>());
   // The report puts the paper's figures beside ours.
   const std::string report = slurp(out / "report.md");
   EXPECT_NE(report.find("Table 5"), std::string::npos);
