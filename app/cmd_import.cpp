@@ -15,6 +15,23 @@ namespace scaffold::app {
 
 namespace {
 constexpr std::size_t kMaxCsvFileBytes = std::size_t(1) << 30;
+
+// Target actions the robot cannot take are kept (data from another robot or a rescaled one
+// is the importer's to judge), but said: the policy predicts them and every execution clamps
+// them to the limits, so what it learned is not what it drives.
+void noteActionsBeyondLimits(const core::Dataset& d, const std::string& file, const core::Limits& lim) {
+  std::size_t beyond = 0, first = 0;
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    const core::Act& a = d.points[i].a;
+    if (a[0] >= lim.v_min && a[0] <= lim.v_max && a[1] >= lim.omega_min && a[1] <= lim.omega_max) continue;
+    if (beyond++ == 0) first = i;
+  }
+  if (beyond == 0) return;
+  std::cerr << "note: " << file << ": " << beyond << (beyond == 1 ? " row asks" : " rows ask")
+            << " for target actions beyond the robot's limits (target_v " << lim.v_min << " to " << lim.v_max
+            << " m/s, target_omega " << lim.omega_min << " to " << lim.omega_max << " rad/s), the first its data row "
+            << first + 1 << ": kept as given; the robot's actions are clamped to the limits when it drives\n";
+}
 }  // namespace
 
 int cmdImport(const QStringList& args) {
@@ -72,6 +89,7 @@ int cmdImport(const QStringList& args) {
       // A header alone, or nothing: said (an exported empty feedback dataset is one), and an
       // import in which every file is so is refused: it makes no session to teach from.
       if (d.empty()) empty.push_back(file);
+      noteActionsBeyondLimits(d, file, defaults.config.limits);
       total_points += d.size();
       if (total_points > limits.max_points)
         throw UsageError(file + ": the session would hold " + std::to_string(total_points) +
