@@ -23,6 +23,7 @@
 #include "ui/background_task.h"
 #include "ui/chart_axis.h"
 #include "ui/save_dialog.h"
+#include "ui/wording.h"
 
 namespace scaffold::ui {
 
@@ -210,6 +211,9 @@ bool EvaluateView::start(int i, int runs, std::uint64_t seed) {
     return false;
   }
   const QString label = QString("%1 (N=%2, seed %3)").arg(tg.label).arg(runs).arg(seed);
+  // A scaffolded policy with an empty primitive fails where that one is needed: said with the
+  // result (practice asks first; an evaluation only measures).
+  const QString empty_note = tg.policy.isScaffold() ? emptyPrimitivesNote(emptyPrimitives(*learner)) : QString();
   auto out = std::make_shared<std::vector<sim::RunResult>>();
   progress_->setRange(0, runs);
   progress_->setValue(0);
@@ -221,7 +225,7 @@ bool EvaluateView::start(int i, int runs, std::uint64_t seed) {
         *out = sim::evaluatePolicy(*track, *learner, tg.policy, sim::courseFor(*track, tg.course), runs, seed, jobs, episode,
                                    nullptr, {c.done, c.cancel});
       },
-      [this, label, out](BackgroundTask::Result r, const QString& error) {
+      [this, label, out, empty_note](BackgroundTask::Result r, const QString& error) {
         if (r == BackgroundTask::Result::Done) {
           rows_.push_back({label, sim::summarize(*out)});
           const sim::Summary& m = rows_.back().summary;
@@ -230,7 +234,8 @@ bool EvaluateView::start(int i, int runs, std::uint64_t seed) {
                   .arg(out->size())
                   .arg(m.complete)
                   .arg(m.completion_mean, 0, 'f', 1)
-                  .arg(m.speed_mean, 0, 'f', 2));
+                  .arg(m.speed_mean, 0, 'f', 2) +
+              empty_note);
           refreshResults();
         } else {
           say(r == BackgroundTask::Result::Cancelled ? tr("Cancelled: no results recorded.") : error);

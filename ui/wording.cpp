@@ -125,6 +125,20 @@ QString emptyPrimitivesText(const QStringList& empty) {
          missing;
 }
 
+QStringList emptyPrimitives(const core::Learner& l) {
+  QStringList empty;
+  for (int j = 0; j < l.primitiveCount(); ++j)
+    if (!l.hasData(core::PolicyId::dataset(j))) empty << QString::fromStdString(l.dataset(j).name);
+  return empty;
+}
+
+QString emptyPrimitivesNote(const QStringList& empty) {
+  if (empty.isEmpty()) return {};
+  const QString names = empty.size() == 1 ? empty.front() : empty.mid(0, empty.size() - 1).join(", ") + tr(" and ") + empty.back();
+  return empty.size() == 1 ? tr(" The %1 primitive has no data yet: the scaffolded policy could never choose it.").arg(names)
+                           : tr(" The %1 primitives have no data yet: the scaffolded policy could never choose them.").arg(names);
+}
+
 QString datasetText(const core::Learner& l, int j) {
   const int n = l.primitiveCount();  // datasets 0..n-1 the primitives, n..2n-1 their feedback sets
   if (j < n) return QString::fromStdString(l.dataset(j).name);

@@ -1,0 +1,53 @@
+// The Evaluate tab: an evaluation of the scaffolded policy says when a primitive has no data
+// (it can never be chosen, so the policy fails where that one is needed).
+#include "ui/evaluate_view.h"
+
+#include <QSignalSpy>
+#include <QTest>
+
+#include "sim/teaching.h"
+#include "ui/wording.h"
+#include "ui_test.h"
+
+using namespace scaffold;
+
+class EvaluateViewTest : public QObject {
+  Q_OBJECT
+ private slots:
+  void anEmptyPrimitiveIsSaidWithTheResult() {
+    const auto t = uitest::taught({"left", "straight"});  // right: no demonstration
+    ui::EvaluateView ev;
+    ev.setTeaching(t.get());
+    QSignalSpy said(&ev, &ui::EvaluateView::message);
+    int scaffold = -1, left = -1;
+    for (int i = 0; i < static_cast<int>(ev.targets().size()); ++i) {
+      if (ev.targets()[i].policy.isScaffold() && ev.targets()[i].course.isFull() && ev.targets()[i].track_file.isEmpty()) scaffold = i;
+      if (ev.targets()[i].policy == core::PolicyId::dataset(0)) left = i;
+    }
+    QVERIFY(scaffold >= 0 && left >= 0);
+    QVERIFY(ev.start(scaffold, 2, 1));
+    ev.waitIdle();
+    QTRY_VERIFY(!ev.running());
+    QTRY_VERIFY(!said.isEmpty() && said.last().at(0).toString().contains("executions done"));
+    QVERIFY2(said.last().at(0).toString().endsWith(
+                 " The right primitive has no data yet: the scaffolded policy could never choose it."),
+             qPrintable(said.last().at(0).toString()));
+    // A primitive's own evaluation does not depend on the others: no such word.
+    QVERIFY(ev.start(left, 2, 1));
+    ev.waitIdle();
+    QTRY_VERIFY(!ev.running());
+    QTRY_VERIFY(said.last().at(0).toString().contains("executions done"));
+    QVERIFY(!said.last().at(0).toString().contains("no data yet"));
+  }
+
+  void theNoteNamesEveryEmptyPrimitive() {
+    QCOMPARE(ui::emptyPrimitivesNote({}), QString());
+    QCOMPARE(ui::emptyPrimitivesNote({"left", "right"}),
+             QString(" The left and right primitives have no data yet: the scaffolded policy could never choose them."));
+    const auto t = uitest::taught({"straight"});
+    QCOMPARE(ui::emptyPrimitives(t->learner()), (QStringList{"left", "right"}));
+  }
+};
+
+static uitest::Register<EvaluateViewTest> registered_evaluate_view("evaluate_view");
+#include "evaluate_view_test.moc"
