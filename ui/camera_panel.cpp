@@ -6,6 +6,8 @@
 #include <QPainter>
 #include <QResizeEvent>
 
+#include "sim/world.h"
+
 namespace scaffold::ui {
 
 // The camera image as large as fits in the widget, keeping its aspect (320 x 120); or a message.
@@ -119,7 +121,9 @@ void CameraPanel::showFrame(const sim::CameraFrame& frame, const sim::EdgeFit& f
   values_->setText(tr("<b>step %1</b> (t = %2 s) &nbsp; border pixels %3, fit on %4 points%5<br>"
                       "<table><tr><td>v</td><td>%6 m/s</td><td>&nbsp;&nbsp;a</td><td>%8 1/m²</td><td>&nbsp;&nbsp;c</td><td>%10</td></tr>"
                       "<tr><td>ω</td><td>%7 rad/s</td><td>&nbsp;&nbsp;b</td><td>%9 1/m</td><td>&nbsp;&nbsp;d</td><td>%11 m</td></tr></table>"
-                      "<small>right edge y = a x³ + b x² + c x + d in the robot frame (x forward, y left); "
+                      "<small>v, ω: the measured velocity, with the actuation noise (sd %12 m/s, %13 rad/s: a "
+                      "robot creeping forward can read below 0); "
+                      "right edge y = a x³ + b x² + c x + d in the robot frame (x forward, y left); "
                       "cyan: fitted right edge, magenta: left edge at + track width</small>")
                        .arg(k)
                        .arg(time, 0, 'f', 2)
@@ -131,7 +135,9 @@ void CameraPanel::showFrame(const sim::CameraFrame& frame, const sim::EdgeFit& f
                        .arg(z[2], 0, 'g', 4)
                        .arg(z[3], 0, 'g', 4)
                        .arg(z[4], 0, 'g', 4)
-                       .arg(z[5], 0, 'g', 4));
+                       .arg(z[5], 0, 'g', 4)
+                       .arg(sim::WorldConfig{}.noise_v_sd)
+                       .arg(sim::WorldConfig{}.noise_omega_sd));
 }
 
 }  // namespace scaffold::ui
