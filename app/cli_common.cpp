@@ -147,12 +147,14 @@ ProtocolSetup protocolSetup(const QCommandLineParser& p) {
   std::set<std::string> named;  // one value per setting: a second would override the first silently
   for (const QString& kv : p.values("teacher")) {
     const std::string text = str(kv);
-    const auto eq = text.find('=');
-    if (eq != std::string::npos && !named.insert(text.substr(0, eq)).second)
-      throw UsageError("--teacher: " + text.substr(0, eq) + " is given more than once; give each setting once");
-    const std::string problem = eq == std::string::npos
-                                    ? "\"" + text + "\" is not NAME=VALUE"
-                                    : sim::setTeacherSetting(s.teacher, text.substr(0, eq), text.substr(eq + 1));
+    const qsizetype eq = kv.indexOf('=');
+    // Spaces around the name and the value are not part of them ("patience = 60"), as --seed
+    // and --runs read theirs.
+    const std::string name = str(kv.left(eq).trimmed()), value = str(kv.mid(eq + 1).trimmed());
+    if (eq >= 0 && !named.insert(name).second)
+      throw UsageError("--teacher: " + name + " is given more than once; give each setting once");
+    const std::string problem =
+        eq < 0 ? "\"" + text + "\" is not NAME=VALUE" : sim::setTeacherSetting(s.teacher, name, value);
     if (!problem.empty()) throw UsageError("--teacher: " + problem);
   }
   try {

@@ -145,8 +145,8 @@ std::vector<core::FeedbackItem> Teacher::critique(const View& v) const {
       // the run reaches the finish: first get it round, then make it fast.
       const bool turn = std::abs(meanCurv(a, b)) >= straight;
       cands.push_back({1.0 + (1.0 - vmean / vgood), turn ? op(a, b, 6, "inc") : op(a, b, 3, "inc")});
-    } else if (weak > len / 2) {
-      // Well driven where the colours show thin data: credit.
+    } else if (weak > len / 2 && vmean >= cfg_.standing_speed) {
+      // Well driven where the colours show thin data: credit. Not standing still at the start.
       cands.push_back({0.5 + static_cast<double>(weak) / len, FeedbackItem{a, b, true, -1, -1}});
     }
   }

@@ -43,6 +43,9 @@ struct TeacherConfig {
   int failure_lookback = 30;     // steps before an off-track exit that get the correction
   int max_items = 2;             // feedback items per practice run
   int weak_level = 2;            // support colours at or beyond this are "thin data" worth credit
+  // m/s: a window whose mean commanded speed is below this is the robot standing (the
+  // episode's stop speed), not driving well: it gets no credit, which would teach it to stand.
+  double standing_speed = 0.05;
   // Stopping: satisfied after `satisfied_runs` complete runs in a row at >= `good_fraction`
   // of the good speed; or when the mean rank of the last `trend_window` runs has not improved
   // by `trend_margin` for `patience` runs (a person judges the trend, not single runs); or

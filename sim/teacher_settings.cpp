@@ -35,6 +35,7 @@ const std::vector<Entry>& table() {
       {"failure_lookback", &TeacherConfig::failure_lookback},
       {"max_items", &TeacherConfig::max_items},
       {"weak_level", &TeacherConfig::weak_level},
+      {"standing_speed", &TeacherConfig::standing_speed},
       {"satisfied_runs", &TeacherConfig::satisfied_runs, 1},
       {"good_fraction", &TeacherConfig::good_fraction, 0, 1},
       {"answer_good_runs", &TeacherConfig::answer_good_runs},

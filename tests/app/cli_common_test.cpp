@@ -118,6 +118,17 @@ TEST(CliCommon, ProtocolOptionsThatCannotWorkAreRefusedUpFront) {
   EXPECT_EQ(setupError({"--teacher", "lateral_accel=3", "--teacher", "lateral_accel=4", "--generalise", "none"}),
             "--teacher: lateral_accel is given more than once; give each setting once");
   EXPECT_EQ(setupError({"--teacher", "lateral_accel=3", "--teacher", "window=20", "--generalise", "none"}), "");
+  // Spaces around a name or value are not part of it: read as --seed reads its value, and a
+  // name given twice is the same name with or without them.
+  EXPECT_EQ(setupError({"--teacher", "lateral_accel=3", "--teacher", " lateral_accel =4", "--generalise", "none"}),
+            "--teacher: lateral_accel is given more than once; give each setting once");
+  {
+    QCommandLineParser p;
+    app::addProtocolOptions(p);
+    ASSERT_TRUE(app::parseOrHelp(p, {"scaffold test", "--teacher", " patience = 60 ", "--generalise", "none"}, "A test.",
+                                 {0, {"generalise", "teacher"}}));
+    EXPECT_EQ(app::protocolSetup(p).teacher.patience, 60);
+  }
   // At most 32 generalisation tracks: each is a policy of every seed's results.
   const QString track = QString(SCAFFOLD_SOURCE_DIR) + "/resources/tracks/shuffle.json";
   QStringList many;

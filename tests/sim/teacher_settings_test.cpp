@@ -20,7 +20,7 @@ double valueOf(const sim::TeacherConfig& c, const std::string& name) {
 TEST(TeacherSettings, EveryDefaultIsListedWithItsKind) {
   const sim::TeacherConfig c;
   const auto all = sim::teacherSettings(c);
-  ASSERT_EQ(all.size(), 23u);  // every field of TeacherConfig
+  ASSERT_EQ(all.size(), 24u);  // every field of TeacherConfig
   EXPECT_EQ(all.front().name, "top_speed");
   EXPECT_EQ(all.front().kind, sim::SettingKind::Number);
   EXPECT_EQ(valueOf(c, "top_speed"), 3.0);

@@ -48,6 +48,26 @@ TEST(Teacher, GoodSpeedIsTopSpeedOnStraightsAndTheLateralAccelerationLimitInTurn
   EXPECT_DOUBLE_EQ(t.courseGoodSpeed(kFirstStraight), 3.0);
 }
 
+// Credit goes where the robot drove on thin data, not where it stood: a run that waits a second
+// at the start (commanded v 0) and then drives, every step thin, off the track at its end. The
+// first window used to get the credit (the earlier of two equal candidates), teaching the
+// robot to stand; now the second, driven one does.
+TEST(Teacher, NoCreditForStandingStill) {
+  const sim::Teacher t(lTrack());
+  sim::View view{{}, core::Outcome::OffTrack, kFirstStraight};
+  for (int i = 0; i < 120; ++i) {
+    const bool standing = i < 30;
+    view.steps.push_back({standing ? 0.0 : 0.05 * (i - 29), 0.0, 0.0, standing ? 0.0 : 1.5, 0.0, 3});
+  }
+  const auto items = t.critique(view);
+  ASSERT_EQ(items.size(), 2u);  // the exit's correction, then the credit
+  // good_until: the exit's window starts at 89, minus one window before it: 58.
+  EXPECT_EQ(items[1], (core::FeedbackItem{30, 58, true, -1, -1}));
+  sim::TeacherConfig cfg;
+  cfg.standing_speed = 0;  // the rule off: the standing window is credited
+  EXPECT_EQ(sim::Teacher(lTrack(), cfg).critique(view)[1], (core::FeedbackItem{0, 29, true, -1, -1}));
+}
+
 TEST(Teacher, AStoppedRunGetsFasterAtItsEnd) {
   const sim::Teacher t(lTrack());
   const auto items = t.critique(straightRun(100, 0.05, 0.0, core::Outcome::Stopped));
