@@ -127,8 +127,12 @@ QString emptyPrimitivesText(const QStringList& empty) {
 
 QStringList emptyPrimitives(const core::Learner& l) {
   QStringList empty;
-  for (int j = 0; j < l.primitiveCount(); ++j)
-    if (!l.hasData(core::PolicyId::dataset(j))) empty << QString::fromStdString(l.dataset(j).name);
+  // Selection chooses among all 2N datasets: a primitive whose feedback set holds points can
+  // still be chosen (its demonstrations deleted after feedback).
+  const int n = l.primitiveCount();
+  for (int j = 0; j < n; ++j)
+    if (!l.hasData(core::PolicyId::dataset(j)) && !l.hasData(core::PolicyId::dataset(j + n)))
+      empty << QString::fromStdString(l.dataset(j).name);
   return empty;
 }
 

@@ -24,8 +24,9 @@ QString datasetText(const core::Learner& l, int j);
 // The question before a full-track practice run while primitives (their window names, in
 // order) have no data: one primitive in the singular, several in the plural ("straight and right").
 QString emptyPrimitivesText(const QStringList& empty);
-// The names of the primitives without data ("right"), which the scaffolded policy can never
-// select; and the phrase after an evaluation of it ("" when none is empty).
+// The names of the primitives without data in their dataset or their feedback set ("right"),
+// which the scaffolded policy can never select; and the phrase after an evaluation of it (""
+// when none is empty).
 QStringList emptyPrimitives(const core::Learner& l);
 QString emptyPrimitivesNote(const QStringList& empty);
 // Text as a label wraps it: a number stays with the word after it ("· 1" and "feedback item"

@@ -99,8 +99,6 @@ TEST(Export, CsvRunsHasOneRowPerStepOfEveryFullTraceRun) {
       if (run.kind == core::RunKind::Demo) {
         EXPECT_EQ(f[18], "-1");  // teleoperated: no feedback
       }
-      EXPECT_EQ(std::stoi(f[22]), run.stretch_run);
-      EXPECT_EQ(std::stoi(f[23]), run.stretch_step);
     }
   }
   EXPECT_FALSE(std::getline(in, line)) << "rows beyond the full-trace runs' steps: " << line;
@@ -111,6 +109,45 @@ TEST(Export, CsvRunsHasOneRowPerStepOfEveryFullTraceRun) {
                        " runs keep only their path and were left out"),
             std::string::npos)
       << r.err;
+}
+
+// A stretch's demonstration (a take-over, the baseline's answer) names the run and step it took
+// over at in its rows; every other run has -1, -1. The session: the example's, with the latest
+// full-trace practice run driven again as a take-over of itself from step 7.
+TEST(Export, CsvRunsNamesAStretchsRunAndStep) {
+  core::Session s = core::loadSession(exportSession().string());
+  const core::RunRecord* from = nullptr;
+  for (const core::RunRecord& r : s.history)
+    if (r.full_trace && r.kind == core::RunKind::Practice) from = &r;
+  ASSERT_NE(from, nullptr);
+  core::RunRecord took = *from;
+  took.id = s.next_id++, took.kind = core::RunKind::Demo, took.stretch_run = from->id, took.stretch_step = 7;
+  took.feedback.clear();
+  for (auto& st : took.trace) st.mode = core::ActionMode::Teleop;
+  s.history.push_back(took);
+  const fs::path session = exportDir() / "stretch.json", out = exportDir() / "stretch.csv";
+  core::saveSession(session.string(), s);
+  const Result r = exportRun("export " + session.string() + " --format csv-runs --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::istringstream in(slurp(out));
+  std::string line;
+  std::getline(in, line);
+  std::size_t stretch_rows = 0, other_rows = 0;
+  while (std::getline(in, line)) {
+    const std::vector<std::string> f = split(line);
+    ASSERT_EQ(f.size(), 24u) << line;
+    if (std::stoi(f[0]) == took.id) {
+      EXPECT_EQ(f[22], std::to_string(from->id));
+      EXPECT_EQ(f[23], "7");
+      ++stretch_rows;
+    } else {
+      EXPECT_EQ(f[22], "-1");
+      EXPECT_EQ(f[23], "-1");
+      ++other_rows;
+    }
+  }
+  EXPECT_EQ(stretch_rows, took.trace.size());
+  EXPECT_GT(other_rows, 0u);
 }
 
 TEST(Export, RobomimicIsTheSameBytesEachTimeAndLeavesNoTemporary) {

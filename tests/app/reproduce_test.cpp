@@ -18,6 +18,7 @@
 #include "sim/episode.h"
 #include "sim/protocol.h"
 #include "sim/teacher.h"
+#include "sim/teacher_settings.h"
 #include "sim/track.h"
 #include "tests/figure_files.h"
 #include "tests/test_files.h"
@@ -253,7 +254,7 @@ TEST(Reproduce, TeacherSettingsAreRecordedAndSetFromTheCommandLine) {
   const auto dflt = nlohmann::json::parse(slurp(quick(1, 2) / "results.json"));
   EXPECT_EQ(dflt["teacher_settings"]["take_back"], true);
   EXPECT_EQ(dflt["teacher_settings"]["patience"], 30);
-  EXPECT_EQ(dflt["teacher_settings"].size(), 23u);
+  EXPECT_EQ(dflt["teacher_settings"].size(), sim::teacherSettings({}).size());  // every setting
   const fs::path out = base() / "no_take_back";
   // Repeatable, each name once (a name given twice is refused: tests/app/cli_common_test.cpp).
   ASSERT_EQ(run("reproduce --quick --seed 1 --jobs 2 --teacher take_back=false --teacher patience=30 --out " + out.string()),

@@ -46,6 +46,13 @@ class EvaluateViewTest : public QObject {
              QString(" The left and right primitives have no data yet: the scaffolded policy could never choose them."));
     const auto t = uitest::taught({"straight"});
     QCOMPARE(ui::emptyPrimitives(t->learner()), (QStringList{"left", "right"}));
+    // Selection chooses among the 2N datasets: a primitive whose feedback set has points (its
+    // demonstrations deleted after feedback) can be chosen, so it is not named.
+    core::Learner l = t->learner();
+    core::Dataset fb = l.dataset(5);  // right.feedback
+    fb.points.push_back({core::Obs::Zero(), core::Act(1, 0), {core::OriginKind::Operator, 7, 1, 1}});
+    l.setDataset(5, fb);
+    QCOMPARE(ui::emptyPrimitives(l), (QStringList{"left"}));
   }
 };
 
