@@ -210,7 +210,11 @@ bool EvaluateView::start(int i, int runs, std::uint64_t seed) {
     say(QString::fromStdString(e.what()));
     return false;
   }
-  const QString label = QString("%1 (N=%2, seed %3)").arg(tg.label).arg(runs).arg(seed);
+  // When in the teaching it was taken (after the latest run), so rows before and after feedback
+  // can be told apart: "scaffolded policy after run #13 (N=20, seed 1)".
+  const core::History& h = t_->history();
+  const QString when = h.runs.empty() ? QString() : tr(" after run #%1").arg(h.runs.back().id);
+  const QString label = QString("%1%2 (N=%3, seed %4)").arg(tg.label, when).arg(runs).arg(seed);
   // A scaffolded policy with an empty primitive fails where that one is needed: said with the
   // result (practice asks first; an evaluation only measures).
   const QString empty_note = tg.policy.isScaffold() ? emptyPrimitivesNote(emptyPrimitives(*learner)) : QString();

@@ -112,8 +112,11 @@ void SpeedPlot::paintEvent(QPaintEvent*) {
     const double x = X(k * tick / dt);
     p.setPen(QColor(232, 232, 232));
     p.drawLine(QPointF(x, r.top()), QPointF(x, r.bottom()));
+    // A label that would run past the plot's edge into the ω scale ("+1") is left out.
+    const QString text = QString::number(k * tick) + " s";
+    if (x + 2 + p.fontMetrics().horizontalAdvance(text) > r.right() - 2) continue;
     p.setPen(QColor(150, 150, 150));
-    p.drawText(QPointF(x + 2, r.top() + 10), QString::number(k * tick) + " s");
+    p.drawText(QPointF(x + 2, r.top() + 10), text);
   }
   p.setFont(font());
   auto curve = [&](const std::vector<double>& s, int off, auto Y, QColor c, Qt::PenStyle st) {

@@ -32,6 +32,8 @@ class EvaluateViewTest : public QObject {
     QVERIFY2(said.last().at(0).toString().endsWith(
                  " The right primitive has no data yet: the scaffolded policy could never choose it."),
              qPrintable(said.last().at(0).toString()));
+    // The row says when in the teaching it was taken: after the latest run.
+    QCOMPARE(ev.rows().back().label, QString("scaffolded policy on the full track after run #%1 (N=2, seed 1)").arg(t->history().runs.back().id));
     // A primitive's own evaluation does not depend on the others: no such word.
     QVERIFY(ev.start(left, 2, 1));
     ev.waitIdle();

@@ -65,6 +65,18 @@ class SpeedPlotTest : public QObject {
       QVERIFY2(line, qPrintable(QString("no grid line at %1 s (x %2)").arg(2 * k).arg(x)));
     }
     QCOMPARE(img.pixelColor(static_cast<int>(r.left() + r.width() * 0.1), y), QColor(252, 252, 250));  // none at 1 s
+    // 8.1 s (a line a second): the line at 8 s is 5 px from the plot's right edge, too close
+    // for "8 s" to fit; its label is left out rather than drawn over the ω scale's "+1".
+    plot.setSeries(std::vector<double>(244, 1.0), std::vector<double>(244, 0.5));
+    QCOMPARE(ui::SpeedPlot::timeTick(243 / 30.0, r.width()), 1.0);
+    const QImage short_run = plot.grab().toImage();
+    int grey = 0;  // the labels' grey (150, 150, 150), antialiased, right of the plot's edge
+    for (int px = static_cast<int>(r.right()) + 1; px < plot.width(); ++px)
+      for (int py = 0; py < static_cast<int>(r.top()) + 14; ++py) {
+        const QColor c = short_run.pixelColor(px, py);
+        grey += std::abs(c.red() - c.green()) < 12 && std::abs(c.green() - c.blue()) < 12 && c.red() < 215;
+      }
+    QCOMPARE(grey, 0);
   }
 
   // The ω scale is the smallest of ±1, ±2, ±5 rad/s that holds the run and its preview, so a
