@@ -19,7 +19,10 @@
 #include <QThread>
 #include <QValueAxis>
 #include <QVBoxLayout>
+#include <optional>
+#include <sstream>
 
+#include "core/atomic_file.h"
 #include "ui/background_task.h"
 #include "ui/chart_axis.h"
 #include "ui/save_dialog.h"
@@ -65,6 +68,9 @@ EvaluateView::EvaluateView(QWidget* parent) : QWidget(parent) {
   stop_->setEnabled(false);
   auto* other = new QPushButton(tr("Other track..."), this);
   auto* clear = new QPushButton(tr("Clear"), this);
+  save_ = new QPushButton(tr("Save results..."), this);
+  save_->setObjectName("SaveEvaluations");
+  save_->setToolTip(tr("The table as CSV: the results are not saved with the session"));
   top->addWidget(target_, 1);
   top->addWidget(other);
   top->addWidget(runs_);
@@ -72,6 +78,7 @@ EvaluateView::EvaluateView(QWidget* parent) : QWidget(parent) {
   top->addWidget(run_);
   top->addWidget(stop_);
   top->addWidget(clear);
+  top->addWidget(save_);
   progress_ = new QProgressBar(this);
   top->addWidget(progress_);
   table_ = new QTableWidget(this);
@@ -137,6 +144,10 @@ EvaluateView::EvaluateView(QWidget* parent) : QWidget(parent) {
   connect(stop_, &QPushButton::clicked, this, [this] { cancel(); });
   connect(other, &QPushButton::clicked, this, [this] { chooseTrackTarget(); });
   connect(clear, &QPushButton::clicked, this, [this] { clearResults(); });
+  connect(save_, &QPushButton::clicked, this, [this] {
+    const QString p = askSaveFileName(this, tr("Save evaluation results"), "evaluations.csv", tr("CSV (*.csv)"), "csv");
+    if (!p.isEmpty() && !saveResults(p)) QMessageBox::warning(this, tr("Save evaluation results"), status_);
+  });
   refreshResults();
 }
 
@@ -256,7 +267,43 @@ void EvaluateView::clearResults() {
   refreshResults();
 }
 
+std::string EvaluateView::resultsCsv(const std::vector<Row>& rows) {
+  std::ostringstream o;
+  o.precision(17);
+  o << "label,runs,complete,completion_mean,completion_std,speed_mean,speed_mean_std,speed_max,speed_max_std,rot_max,"
+       "rot_max_std,efficiency_mean,efficiency_std\n";
+  const auto opt = [&](const std::optional<double>& x) {
+    if (x) o << *x;
+  };
+  for (const Row& r : rows) {
+    std::string label = r.label.toStdString();  // quoted (RFC 4180): a track's file name may hold a comma
+    std::string q = "\"";
+    for (char c : label) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+    const sim::Summary& s = r.summary;
+    o << q << "\"," << s.runs << "," << s.complete << "," << s.completion_mean << "," << s.completion_std << ","
+      << s.speed_mean << "," << s.speed_mean_std << "," << s.speed_max << "," << s.speed_max_std << "," << s.rot_max << ","
+      << s.rot_max_std << ",";
+    opt(s.efficiency_mean);
+    o << ",";
+    opt(s.efficiency_std);
+    o << "\n";
+  }
+  return o.str();
+}
+
+bool EvaluateView::saveResults(const QString& path) {
+  try {
+    core::writeFileAtomic(path.toStdString(), resultsCsv(rows_));
+  } catch (const std::exception& e) {
+    say(QString::fromStdString(e.what()));
+    return false;
+  }
+  say(tr("Saved %1 evaluation results to %2").arg(rows_.size()).arg(path));
+  return true;
+}
+
 void EvaluateView::refreshResults() {
+  save_->setEnabled(!rows_.empty());
   table_->setRowCount(static_cast<int>(rows_.size()));
   for (int r = 0; r < static_cast<int>(rows_.size()); ++r) {
     const auto& s = rows_[static_cast<std::size_t>(r)].summary;

@@ -57,6 +57,11 @@ class EvaluateView : public QWidget {
   };
   const std::vector<Row>& rows() const { return rows_; }
   void clearResults();
+  // The results are not part of the session: they are saved on their own, one CSV row per
+  // table row (resultsCsv: every figure the table shows, with 17 significant digits).
+  // saveResults writes it atomically; false (the reason said) if it could not.
+  static std::string resultsCsv(const std::vector<Row>& rows);
+  bool saveResults(const QString& path);
 
  signals:
   void evaluationFinished();
@@ -74,7 +79,7 @@ class EvaluateView : public QWidget {
   std::vector<Row> rows_;
   QComboBox* target_ = nullptr;
   QSpinBox *runs_ = nullptr, *seed_ = nullptr;
-  QPushButton *run_ = nullptr, *stop_ = nullptr;
+  QPushButton *run_ = nullptr, *stop_ = nullptr, *save_ = nullptr;
   QProgressBar* progress_ = nullptr;
   QString status_;  // the last message
   static constexpr int kNameColumnPx = 120;

@@ -2,8 +2,14 @@
 // (it can never be chosen, so the policy fails where that one is needed).
 #include "ui/evaluate_view.h"
 
+#include <QCoreApplication>
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QTest>
+#include <sstream>
 
 #include "sim/teaching.h"
 #include "ui/wording.h"
@@ -40,6 +46,52 @@ class EvaluateViewTest : public QObject {
     QTRY_VERIFY(!ev.running());
     QTRY_VERIFY(said.last().at(0).toString().contains("executions done"));
     QVERIFY(!said.last().at(0).toString().contains("no data yet"));
+  }
+
+  // The results are not part of the session (a class lost its before/after numbers on reopening):
+  // Save results writes the table as CSV, every figure to the last digit, atomically; a place
+  // that is not a file is refused with the reason, and nothing is written.
+  void theResultsAreSavedAsCsv() {
+    const auto t = uitest::taught();
+    ui::EvaluateView ev;
+    ev.setTeaching(t.get());
+    auto* save = ev.findChild<QPushButton*>("SaveEvaluations");
+    QVERIFY(save && !save->isEnabled());  // nothing to save yet
+    QVERIFY(ev.start(0, 3, 2));
+    ev.waitIdle();
+    QTRY_VERIFY(!ev.running() && ev.rows().size() == 1);
+    QVERIFY(save->isEnabled());
+    const std::string csv = ui::EvaluateView::resultsCsv(ev.rows());
+    std::istringstream in(csv);
+    std::string header, row, extra;
+    std::getline(in, header);
+    std::getline(in, row);
+    QVERIFY(!std::getline(in, extra));
+    QCOMPARE(QString::fromStdString(header),
+             QString("label,runs,complete,completion_mean,completion_std,speed_mean,speed_mean_std,speed_max,"
+                     "speed_max_std,rot_max,rot_max_std,efficiency_mean,efficiency_std"));
+    const QString label = "\"" + ev.rows()[0].label + "\",";
+    QVERIFY2(QString::fromStdString(row).startsWith(label), row.c_str());
+    const QStringList f = QString::fromStdString(row).mid(label.size()).split(',');
+    QCOMPARE(f.size(), 12);
+    const sim::Summary& s = ev.rows()[0].summary;
+    QCOMPARE(f[0].toInt(), 3);
+    QCOMPARE(f[1].toInt(), s.complete);
+    QCOMPARE(f[2].toDouble(), s.completion_mean);  // 17 digits: the same double
+    QCOMPARE(f[5].toDouble(), s.speed_mean_std);
+    QCOMPARE(f[10].isEmpty(), !s.efficiency_mean.has_value());
+    const QString dir = QDir::temp().filePath(QString("scaffold_eval_csv_%1").arg(QCoreApplication::applicationPid()));
+    QDir(dir).removeRecursively();
+    QVERIFY(QDir().mkpath(dir + "/a_folder"));
+    QVERIFY(ev.saveResults(dir + "/e.csv"));
+    QFile file(dir + "/e.csv");
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    QCOMPARE(file.readAll().toStdString(), csv);
+    QVERIFY(!ev.saveResults(dir + "/a_folder"));
+    QVERIFY(QFileInfo(dir + "/a_folder").isDir());
+    ev.clearResults();
+    QVERIFY(!save->isEnabled());
+    QDir(dir).removeRecursively();
   }
 
   void theNoteNamesEveryEmptyPrimitive() {
