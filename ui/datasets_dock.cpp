@@ -23,6 +23,16 @@ DatasetsDock::DatasetsDock(QWidget* parent) : QDockWidget(tr("Datasets"), parent
   table_ = new QTableWidget(w);
   table_->setColumnCount(7);
   table_->setHorizontalHeaderLabels({tr("dataset"), tr("points"), tr("demo"), tr("credit"), tr("operators"), tr("τ(1)"), tr("τ(5)")});
+  // What the numbers mean, on the headers: a newcomer could not read τ = 19 against 0.8.
+  table_->horizontalHeaderItem(2)->setToolTip(
+      tr("Points a person drove: demonstrations, take-overs (Take over here, T in live practice) and DAgger's labels; "
+         "hover a cell for the split"));
+  const QString tau =
+      tr("The support threshold τ(κ): a step whose data is within τ(1) shows green, beyond τ(5) red (weakly "
+         "supported). It is measured in the dataset's own kernel units, set by its tuned bandwidths, so it is not "
+         "comparable between datasets: narrow kernels give a large τ.");
+  table_->horizontalHeaderItem(5)->setToolTip(tau);
+  table_->horizontalHeaderItem(6)->setToolTip(tau);
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   // Rows one line of text tall (Qt's default leaves about a third more), no row numbers (the
   // names say which dataset a row is), and the table as wide as its columns.

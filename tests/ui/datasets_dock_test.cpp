@@ -42,6 +42,9 @@ class DatasetsDockTest : public QObject {
     QVERIFY(!table->horizontalScrollBar()->isVisible());
     // Rows are one line of text tall, not Qt's default.
     QVERIFY(last.height() <= table->fontMetrics().height() + 8);
+    // The headers say what their numbers mean: τ is in each dataset's own units.
+    for (int c : {5, 6}) QVERIFY(table->horizontalHeaderItem(c)->toolTip().contains("not comparable between datasets"));
+    QVERIFY(table->horizontalHeaderItem(2)->toolTip().contains("take-overs"));
   }
 };
 
