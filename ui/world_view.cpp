@@ -6,6 +6,7 @@
 #include <QOpenGLContext>
 #include <QOpenGLWidget>
 #include <QPainter>
+#include <QTimer>
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
@@ -136,8 +137,24 @@ void WorldView::frameReview() {
 
 bool WorldView::inSight(double x, double y, double margin_px) const { return inSightOf(view_, x, y, margin_px); }
 
+void WorldView::showEvent(QShowEvent* e) {
+  QWidget::showEvent(e);
+  if (!sight_when_shown_ && !frame_when_shown_) return;
+  // Once the window's layout has given the view its size (the docks settle after the show).
+  QTimer::singleShot(0, this, [this] {
+    const bool frame = frame_when_shown_;
+    sight_when_shown_ = frame_when_shown_ = false;
+    bringPathIntoSight();
+    if (frame) framePathIfSmall();
+  });
+}
+
 void WorldView::bringPathIntoSight() {
   if (following()) return;  // the robot is being followed: it is in sight
+  if (!isVisible()) {
+    sight_when_shown_ = true;
+    return;
+  }
   const auto b = pathBounds();
   if (!b) return;
   // In sight with a margin (the robot's disc and cone, the dots inside): the view stays.
@@ -162,6 +179,10 @@ double WorldView::spanScale(const std::array<double, 4>& b, double span_m) const
 
 void WorldView::framePathIfSmall() {
   if (following()) return;
+  if (!isVisible()) {
+    frame_when_shown_ = true;
+    return;
+  }
   const auto b = pathBounds();
   if (!b) return;
   const auto [x0, y0, x1, y1] = *b;

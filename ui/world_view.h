@@ -88,6 +88,7 @@ class WorldView : public QWidget {
  protected:
   void paintEvent(QPaintEvent* e) override;
   void resizeEvent(QResizeEvent* e) override;
+  void showEvent(QShowEvent* e) override;
   void mousePressEvent(QMouseEvent* e) override;
   void mouseMoveEvent(QMouseEvent* e) override;
   void mouseReleaseEvent(QMouseEvent* e) override;
@@ -116,6 +117,10 @@ class WorldView : public QWidget {
   double person_follow_scale_ = 0;  // the last zoom the user chose while following; 0: none yet
   void startFollowing();
   bool framed_ = false;  // the view is one the window framed (frameSelection, framePathIfSmall), not the person's
+  // Asked for before the view was shown (a session opened with a region's run shown): done once
+  // it has its size. Framed at the size before the window's layout, the view kept that zoom as
+  // it grew, centred on the run, and the track was cut off.
+  bool sight_when_shown_ = false, frame_when_shown_ = false;
   QPointF last_;
   int anchor_ = -1;
 };

@@ -232,6 +232,28 @@ class WorldViewTest : public QObject {
     QCOMPARE(view.transform().scale, whole);
   }
 
+  // Asked for before the view is shown (a session opened with a region's run shown), the
+  // framing waits for the view's size: done at the size before the window's layout, its zoom
+  // was kept as the view grew, centred on the run, and the track's end was cut off.
+  void framingAskedBeforeTheViewIsShownWaitsForItsSize() {
+    const sim::Track track = sim::Track::load(uitest::trackPath());
+    ui::WorldView view;
+    view.resize(100, 60);  // as laid out before the window is shown
+    view.setTrack(&track);
+    for (const auto& t : track.samples())
+      if (t.s <= 4.0) view.scene().path.push_back({static_cast<float>(t.p.x), static_cast<float>(t.p.y), 0.f, {}, false});
+    view.bringPathIntoSight();
+    view.framePathIfSmall();
+    view.resize(490, 265);
+    view.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&view));
+    QTRY_COMPARE(view.transform().width, static_cast<int>(490 * view.devicePixelRatio()));
+    // Framed at 490 x 265 as aShortPathIsZoomedInOn frames it there: 6 m across the height.
+    const ui::ViewTransform framed = view.transform();
+    QTRY_COMPARE(view.transform().scale, (framed.height - 2 * ui::kFitMarginPx) / ui::WorldView::kReviewSpanM);
+    for (const auto& p : view.scene().path) QVERIFY(view.inSight(p.x, p.y, ui::kFitMarginPx - 1e-6));
+  }
+
   // A loaded suggestion's 1 s segment in the whole-track view of a 900x600 window is a few
   // pixels long: framed, it is at least 3 m across the view, its ghost in sight too. A
   // segment already large in sight leaves the view as it is.
