@@ -4,6 +4,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLabel>
+#include <QSettings>
 
 #include "ui/wording.h"
 
@@ -93,11 +94,15 @@ ViewToolbar::ViewToolbar(QAction* follow, QAction* support, QWidget* parent) : Q
   support_speed_->setObjectName("SupportSpeed");
   support_speed_->setRange(0.1, 3.0);
   support_speed_->setSingleStep(0.1);
-  support_speed_->setValue(1.0);
+  // The speed a person chose stays for the next start, as the view's other choices do.
+  support_speed_->setValue(QSettings().value("view/support_speed", 1.0).toDouble());
   support_speed_->setSuffix(tr(" m/s"));
   addWidget(support_speed_);
   connect(colouring_, &QComboBox::currentIndexChanged, this, [this] { emit colouringChanged(colouring_->currentData().toBool()); });
-  connect(support_speed_, &QDoubleSpinBox::valueChanged, this, &ViewToolbar::supportSpeedChanged);
+  connect(support_speed_, &QDoubleSpinBox::valueChanged, this, [this](double v) {
+    QSettings().setValue("view/support_speed", v);
+    emit supportSpeedChanged(v);
+  });
 }
 
 void ViewToolbar::setColouring(bool by_selection) { colouring_->setCurrentIndex(colouring_->findData(by_selection)); }

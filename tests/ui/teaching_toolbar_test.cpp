@@ -152,6 +152,10 @@ class TeachingToolbarTest : public QObject {
     QCOMPARE(box->value(), 0.63);
     QTRY_VERIFY(w.worldView()->hasFocus());
     QTRY_VERIFY2(w.statusBar()->currentMessage().startsWith("Support map at 0.63 m/s"), qPrintable(w.statusBar()->currentMessage()));
+    // The next window (the next start) keeps the speed chosen, as it keeps the other view
+    // choices (it went back to 1.00 m/s).
+    ui::MainWindow next(uitest::taught(), {});
+    QCOMPARE(next.findChild<QDoubleSpinBox*>("SupportSpeed")->value(), 0.63);
   }
 };
 
