@@ -53,6 +53,7 @@ QString pm(double m, double s, int prec) { return QString("%1 ± %2").arg(m, 0, 
 EvaluateView::EvaluateView(QWidget* parent) : QWidget(parent) {
   auto* top = new QHBoxLayout;
   target_ = new QComboBox(this);
+  target_->setObjectName("EvaluateTarget");
   target_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
   target_->setMinimumContentsLength(16);
   runs_ = new QSpinBox(this);
@@ -199,6 +200,12 @@ int EvaluateView::addTrackTarget(const QString& p) {
   target_->addItem(targets_.back().label);
   target_->setCurrentIndex(target_->count() - 1);
   return static_cast<int>(targets_.size()) - 1;
+}
+
+void EvaluateView::chooseCourse(const core::CourseId& c) {
+  for (int i = 0; i < static_cast<int>(targets_.size()); ++i)
+    if (targets_[static_cast<std::size_t>(i)].track_file.isEmpty() && targets_[static_cast<std::size_t>(i)].course == c)
+      return target_->setCurrentIndex(i);
 }
 
 bool EvaluateView::start(int i, int runs, std::uint64_t seed) {

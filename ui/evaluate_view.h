@@ -30,6 +30,9 @@ class EvaluateView : public QWidget {
   explicit EvaluateView(QWidget* parent = nullptr);
   ~EvaluateView() override;
   void setTeaching(const sim::Teaching* t);  // refreshes the policy list (results stay until clearResults)
+  // Picks the policy the teaching toolbar's course is taught with: the region's primitive, or
+  // the scaffolded policy for the full track (a person who chose a course evaluates it).
+  void chooseCourse(const core::CourseId& c);
   // While the window re-derives the learner no evaluation starts (it would copy a learner
   // that is being changed).
   void setLearnerBusy(bool busy) { learner_busy_ = busy; }

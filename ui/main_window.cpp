@@ -178,6 +178,7 @@ void MainWindow::buildActions() {
   // The course chosen is tinted on the track: where the next demonstration or practice run
   // goes (a newcomer could not tell where "left turn region" was until one started).
   connect(toolbar_, &TeachingToolbar::courseChanged, this, &MainWindow::highlightCourse);
+  connect(toolbar_, &TeachingToolbar::courseChanged, this, [this] { eval_->chooseCourse(toolbar_->course()); });
   // A longer count widens the teaching toolbar: look again at whether one row holds both,
   // once the label's new size has reached the toolbar's layout.
   connect(toolbar_, &TeachingToolbar::counterChanged, this,

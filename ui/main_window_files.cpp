@@ -56,6 +56,8 @@ void MainWindow::setTeaching(std::unique_ptr<sim::Teaching> t, const QString& pa
   if (const core::RunRecord* r = t_->history().latestPractice()) toolbar_->setCourse(r->course);
   else if (!t_->learner().primitives().empty()) toolbar_->setCourse(core::CourseId::region(t_->learner().primitives().front()));
   if (!t_->history().latestPractice()) highlightCourse();  // no run to show: where teaching starts
+  // The course being taught is the one evaluated (a course set unchanged gave no signal).
+  eval_->chooseCourse(toolbar_->course());
   if (const std::string note = t_->learner().budgetNote(); !note.empty()) {
     // Said once the window is up, without blocking: the session is usable meanwhile.
     const QString text = (path.isEmpty() ? tr("This session") : QFileInfo(path).fileName()) + ": " +

@@ -2,6 +2,7 @@
 // (it can never be chosen, so the policy fails where that one is needed).
 #include "ui/evaluate_view.h"
 
+#include <QComboBox>
 #include <QCoreApplication>
 #include <QDir>
 #include <QFile>
@@ -12,6 +13,7 @@
 #include <sstream>
 
 #include "sim/teaching.h"
+#include "ui/main_window.h"
 #include "ui/wording.h"
 #include "ui_test.h"
 
@@ -92,6 +94,20 @@ class EvaluateViewTest : public QObject {
     ev.clearResults();
     QVERIFY(!save->isEnabled());
     QDir(dir).removeRecursively();
+  }
+
+  // Choosing a course in the teaching toolbar picks its policy in Evaluate (it stayed at the
+  // scaffolded policy with the left turn region chosen).
+  void theToolbarsCourseIsTheOneEvaluated() {
+    ui::MainWindow w(uitest::taught(), {});
+    auto* target = w.evaluateView()->findChild<QComboBox*>("EvaluateTarget");
+    QVERIFY(target);
+    // A new session starts on the first region: its primitive is the one evaluated.
+    QCOMPARE(target->currentText(), QString("left primitive on its region"));
+    w.setCourse(core::CourseId::region("right"));
+    QCOMPARE(target->currentText(), QString("right primitive on its region"));
+    w.setCourse(core::CourseId::full());
+    QCOMPARE(target->currentText(), QString("scaffolded policy on the full track"));
   }
 
   void theNoteNamesEveryEmptyPrimitive() {
