@@ -229,7 +229,7 @@ bool EvaluateView::start(int i, int runs, std::uint64_t seed) {
     return false;
   }
   // When in the teaching it was taken (after the latest run), so rows before and after feedback
-  // can be told apart: "scaffolded policy after run #13 (N=20, seed 1)".
+  // can be told apart: "scaffolded policy on the full track after run #13 (N=20, seed 1)".
   const core::History& h = t_->history();
   const QString when = h.runs.empty() ? QString() : tr(" after run #%1").arg(h.runs.back().id);
   const QString label = QString("%1%2 (N=%3, seed %4)").arg(tg.label, when).arg(runs).arg(seed);
