@@ -3,17 +3,9 @@
 #include <sstream>
 
 #include "app/export_feedback.h"
+#include "core/csv.h"
 
 namespace scaffold::app {
-
-namespace {
-std::string field(const std::string& s) {
-  if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
-}  // namespace
 
 std::vector<std::string> csvRunsHeader() {
   return {"run_id", "kind", "course", "policy", "step", "t", "x", "y", "theta", "z0", "z1", "z2", "z3", "z4", "z5",
@@ -31,8 +23,8 @@ std::string csvRuns(const core::Session& s) {
   for (const core::RunRecord& r : s.history) {
     if (!r.full_trace) continue;
     const std::vector<StepFeedback> fb = stepFeedback(learner, r);
-    const std::string run = std::to_string(r.id) + "," + field(core::runKindName(r.kind)) + "," +
-                            field(r.course.name()) + "," + field(r.policy) + ",";
+    const std::string run = std::to_string(r.id) + "," + core::csvField(core::runKindName(r.kind)) + "," +
+                            core::csvField(r.course.name()) + "," + core::csvField(r.policy) + ",";
     for (std::size_t i = 0; i < r.trace.size(); ++i) {
       const core::TraceStep& st = r.trace[i];
       os << run << i << "," << st.t << "," << st.x << "," << st.y << "," << st.theta;

@@ -155,4 +155,11 @@ std::string datasetToCsv(const Dataset& d) {
   return os.str();
 }
 
+std::string csvField(const std::string& s) {
+  if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
 }  // namespace scaffold::core

@@ -46,4 +46,8 @@ Dataset readDatasetCsv(std::istream& in, const std::string& source, const std::s
                        std::size_t max_rows = 2'000'000);
 std::string datasetToCsv(const Dataset& d);
 
+// A text field as RFC 4180 writes it: as it is, or in double quotes (quotes doubled) when it
+// holds a comma, a quote or a line break.
+std::string csvField(const std::string& s);
+
 }  // namespace scaffold::core

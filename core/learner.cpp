@@ -60,6 +60,10 @@ std::size_t Learner::totalPoints() const {
 
 bool Learner::hasData(PolicyId p) const { return p.isScaffold() ? totalPoints() > 0 : !dataset(p.dataset()).empty(); }
 
+bool Learner::selectable(int primitive) const {
+  return !dataset(primitive).empty() || !dataset(primitive + primitiveCount()).empty();
+}
+
 void Learner::changed(std::size_t j) {
   stale_.at(j) = 1;
   selection_stale_ = true;

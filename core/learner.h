@@ -95,6 +95,9 @@ class Learner {
   std::size_t totalPoints() const;
   // A dataset policy has data when its dataset has points; the scaffolded policy when any has.
   bool hasData(PolicyId p) const;
+  // Whether the scaffolded policy can select primitive j: selection chooses among all 2N
+  // datasets, so its own dataset or its feedback set has points.
+  bool selectable(int primitive) const;
 
   // ---- data (each change makes the policies that depend on it stale) ----
   void setDataset(int j, Dataset d);  // keeps the slot's name

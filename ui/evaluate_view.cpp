@@ -23,6 +23,7 @@
 #include <sstream>
 
 #include "core/atomic_file.h"
+#include "core/csv.h"
 #include "ui/background_task.h"
 #include "ui/chart_axis.h"
 #include "ui/save_dialog.h"
@@ -283,11 +284,9 @@ std::string EvaluateView::resultsCsv(const std::vector<Row>& rows) {
     if (x) o << *x;
   };
   for (const Row& r : rows) {
-    std::string label = r.label.toStdString();  // quoted (RFC 4180): a track's file name may hold a comma
-    std::string q = "\"";
-    for (char c : label) q += c == '"' ? std::string("\"\"") : std::string(1, c);
     const sim::Summary& s = r.summary;
-    o << q << "\"," << s.runs << "," << s.complete << "," << s.completion_mean << "," << s.completion_std << ","
+    // Quoted where needed (a track's file name may hold a comma).
+    o << core::csvField(r.label.toStdString()) << "," << s.runs << "," << s.complete << "," << s.completion_mean << "," << s.completion_std << ","
       << s.speed_mean << "," << s.speed_mean_std << "," << s.speed_max << "," << s.speed_max_std << "," << s.rot_max << ","
       << s.rot_max_std << ",";
     opt(s.efficiency_mean);

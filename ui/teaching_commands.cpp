@@ -290,8 +290,7 @@ bool TeachingCommands::confirmCourse(const core::CourseId& c) {
   std::set<int> empty_ids;
   bool news = false;  // an empty primitive the person has not said to stop asking about
   for (int j = 0; j < l.primitiveCount(); ++j) {
-    // Selection chooses among all 2N datasets: a primitive with feedback points can be chosen.
-    if (l.hasData(core::PolicyId::dataset(j)) || l.hasData(core::PolicyId::dataset(j + l.primitiveCount()))) {
+    if (l.selectable(j)) {
       unasked_.erase(j);  // it got data: should it become empty again, that is worth asking about
       continue;
     }

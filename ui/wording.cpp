@@ -41,6 +41,11 @@ QString purpose(int op, const std::string& param) {
   return it == words.end() ? QString() : tr(it->second);
 }
 
+// "left", "left and right", "left, straight and right".
+QString namesText(const QStringList& names) {
+  return names.size() <= 1 ? names.value(0) : names.mid(0, names.size() - 1).join(", ") + tr(" and ") + names.back();
+}
+
 // What each operator offers, its parameters' purposes in short, in the parameters' order.
 const char* operatorWords(int op) {
   static const char* const words[] = {
@@ -112,7 +117,7 @@ QString wrapsWhole(QString text) {
 }
 
 QString emptyPrimitivesText(const QStringList& empty) {
-  const QString names = empty.size() == 1 ? empty.front() : empty.mid(0, empty.size() - 1).join(", ") + tr(" and ") + empty.back();
+  const QString names = namesText(empty);
   const QString missing =
       empty.size() == 1
           ? tr("The %1 primitive has no demonstrations yet, so it can never be chosen, and the run will likely fail "
@@ -127,18 +132,14 @@ QString emptyPrimitivesText(const QStringList& empty) {
 
 QStringList emptyPrimitives(const core::Learner& l) {
   QStringList empty;
-  // Selection chooses among all 2N datasets: a primitive whose feedback set holds points can
-  // still be chosen (its demonstrations deleted after feedback).
-  const int n = l.primitiveCount();
-  for (int j = 0; j < n; ++j)
-    if (!l.hasData(core::PolicyId::dataset(j)) && !l.hasData(core::PolicyId::dataset(j + n)))
-      empty << QString::fromStdString(l.dataset(j).name);
+  for (int j = 0; j < l.primitiveCount(); ++j)
+    if (!l.selectable(j)) empty << QString::fromStdString(l.dataset(j).name);
   return empty;
 }
 
 QString emptyPrimitivesNote(const QStringList& empty) {
   if (empty.isEmpty()) return {};
-  const QString names = empty.size() == 1 ? empty.front() : empty.mid(0, empty.size() - 1).join(", ") + tr(" and ") + empty.back();
+  const QString names = namesText(empty);
   return empty.size() == 1 ? tr(" The %1 primitive has no data yet: the scaffolded policy could never choose it.").arg(names)
                            : tr(" The %1 primitives have no data yet: the scaffolded policy could never choose them.").arg(names);
 }

@@ -48,6 +48,17 @@ TEST(Csv, RejectsBadInputNamingFileAndLine) {
   EXPECT_EQ(error("1,2,3,4,5,6,7,8\nomega,v,a,b,c,d,target_v,target_omega\n"), "data.csv:2: column 1: \"omega\" is not a number");
 }
 
+// RFC 4180: a field is quoted only when it holds a comma, a quote or a line break, its quotes
+// doubled.
+TEST(Csv, TextFieldsAreQuotedOnlyWhenTheyNeedIt) {
+  EXPECT_EQ(csvField("left"), "left");
+  EXPECT_EQ(csvField(""), "");
+  EXPECT_EQ(csvField("a,b"), "\"a,b\"");
+  EXPECT_EQ(csvField("say \"hi\""), "\"say \"\"hi\"\"\"");
+  EXPECT_EQ(csvField("two\nlines"), "\"two\nlines\"");
+  EXPECT_EQ(csvField("cr\r"), "\"cr\r\"");
+}
+
 TEST(Csv, ExportReadsBackExactly) {
   Dataset d;
   DataPoint p;

@@ -47,6 +47,19 @@ TEST(Learner, NamesAndIndices) {
   EXPECT_EQ(l.indexOf("nope"), -1);
 }
 
+// The scaffolded policy can select a primitive whose own dataset or whose feedback set has
+// points (selection chooses among all 2N), not one with neither.
+TEST(Learner, APrimitiveIsSelectableWithDataInEitherOfItsDatasets) {
+  Learner l({"left", "straight", "right"}, {});
+  Dataset d;
+  d.points.push_back({Obs::Zero(), Act(1, 0), {}});
+  l.setDataset(0, d);  // left's own
+  l.setDataset(5, d);  // right.feedback
+  EXPECT_TRUE(l.selectable(0));
+  EXPECT_FALSE(l.selectable(1));
+  EXPECT_TRUE(l.selectable(2));
+}
+
 TEST(Learner, ScaffoldSelectsTheClusterAndPredictsItsAction) {
   const Learner l = clusteredLearner();
   for (int c = 0; c < 3; ++c) {

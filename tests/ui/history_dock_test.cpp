@@ -245,6 +245,24 @@ class HistoryDockTest : public QObject {
     QVERIFY(uitest::practiseOn(w, core::CourseId::region("straight")));
     w.commands()->deleteDemonstration(w.teaching().history().latestPractice()->id);
     QCOMPARE(w.statusBar()->currentMessage(), QString("Select a demonstration in the history."));
+    // While a demonstration is driven, and until it is kept or discarded, the button is off
+    // (it had looked enabled and only said "finish first").
+    auto* del = w.findChild<QPushButton*>("DeleteDemo");
+    QVERIFY(w.showRunId(id, 0));
+    QVERIFY(del->isEnabled());
+    w.action(ui::Command::Demonstrate)->trigger();
+    QVERIFY(w.commands()->demonstrating());
+    QVERIFY(!del->isEnabled());
+    QTest::keyClick(w.worldView(), Qt::Key_Up);  // driven a few steps
+    QTRY_VERIFY(w.teleop()->episode() && w.teleop()->episode()->trace().size() >= 3);
+    QVERIFY(!del->isEnabled());
+    QTest::keyClick(w.worldView(), Qt::Key_Escape);  // ended: it waits to be kept or discarded
+    QTRY_VERIFY(w.commands()->demoPending());
+    QVERIFY(!del->isEnabled());
+    w.action(ui::Command::DiscardDemo)->trigger();
+    QTRY_VERIFY(!w.commands()->demonstrating());
+    QVERIFY(w.showRunId(id, 0));
+    QVERIFY(del->isEnabled());
   }
 };
 
