@@ -55,6 +55,9 @@ int cmdInspect(const QStringList& args) {
                                {"strong_kappa", sup.strong_kappa}, {"thresholds", th}}}});
   }
   out["datasets"] = ds;
+  nlohmann::json evals = nlohmann::json::array();
+  for (const auto& e : s.evaluations) evals.push_back(core::evaluationJson(e));
+  out["evaluations"] = evals;
   if (p.isSet("json")) {
     std::cout << out.dump(2) << "\n";
     return kExitOk;
@@ -85,6 +88,13 @@ int cmdInspect(const QStringList& args) {
     add("taken over", b.intervention);
     std::printf("%-20s %s\n", l.dataset(j).name.c_str(), o.empty() ? "(empty)" : o.c_str());
   }
+  // The evaluations taken in the window (its Evaluate table), in order.
+  if (!s.evaluations.empty())
+    std::printf("\n%zu evaluation%s: complete/N, completion %% mean, speed m/s mean\n", s.evaluations.size(),
+                s.evaluations.size() == 1 ? "" : "s");
+  for (const auto& e : s.evaluations)
+    std::printf("%d/%d %6.1f %5.2f  %s\n", e.summary.complete, e.summary.runs, e.summary.completion_mean,
+                e.summary.speed_mean, e.label.c_str());
   return kExitOk;
 }
 

@@ -12,7 +12,7 @@ bool Session::operator==(const Session& o) const {
   return track == o.track && track_file == o.track_file && config == o.config &&
          keep_full_traces == o.keep_full_traces && primitives == o.primitives && datasets == o.datasets &&
          bandwidths == o.bandwidths && selection == o.selection && history == o.history && phase == o.phase &&
-         next_id == o.next_id;
+         next_id == o.next_id && evaluations == o.evaluations;
 }
 
 Session sessionImage(const Learner& l, const History& h, const nlohmann::json& track, const std::string& track_file) {
@@ -150,17 +150,22 @@ json sessionJson(const Session& s, bool bulk) {
                     {"trace", bulk ? traceJson(r) : json(bulkToken() + "T" + std::to_string(i))}});
     if (r.stretch_run >= 0) hist.back()["stretch"] = {{"run", r.stretch_run}, {"step", r.stretch_step}};
   }
-  return {{"format", "scaffold-session"},
-          {"version", kSessionVersion},
-          {"track_file", s.track_file},
-          {"track", s.track},
-          {"settings", configJson(s.config, s.keep_full_traces)},
-          {"primitives", s.primitives},
-          {"phase", s.phase},
-          {"next_id", s.next_id},
-          {"selection_bandwidth", bandwidthJson(s.selection)},
-          {"datasets", ds},
-          {"history", hist}};
+  json evals = json::array();
+  for (const auto& e : s.evaluations) evals.push_back(evaluationJson(e));
+  json out = {{"format", "scaffold-session"},
+              {"version", kSessionVersion},
+              {"track_file", s.track_file},
+              {"track", s.track},
+              {"settings", configJson(s.config, s.keep_full_traces)},
+              {"primitives", s.primitives},
+              {"phase", s.phase},
+              {"next_id", s.next_id},
+              {"selection_bandwidth", bandwidthJson(s.selection)},
+              {"datasets", ds},
+              {"history", hist}};
+  // Only when there are some: a session without evaluations keeps the bytes it always had.
+  if (!s.evaluations.empty()) out["evaluations"] = std::move(evals);
+  return out;
 }
 
 // Text in exactly the layout json::dump(1) gives (an array: "[\n", each element on its own

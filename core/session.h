@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/evaluation_record.h"
 #include "core/history.h"
 #include "core/json_util.h"
 #include "core/learner.h"
@@ -45,6 +46,7 @@ struct Session {
   std::vector<RunRecord> history;
   int phase = 1;
   int next_id = 1;
+  std::vector<EvaluationRecord> evaluations;  // the Evaluate table's rows, in order
   bool operator==(const Session& o) const;
 };
 

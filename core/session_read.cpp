@@ -144,7 +144,8 @@ class Root final : public JsonHandler {
         dataset_(s_, lim, budget_),
         datasets_(dataset_),
         history_(s_.history, facts_, lim, budget_),
-        dom_(kSmallElements, kSmallValues) {
+        dom_(kSmallElements, kSmallValues),
+        evaluations_dom_(kMaxEvaluations, kMaxEvaluations * 32) {
     budget_.memory_limit = 2 * input_bytes + (std::size_t(48) << 20);
   }
   Session take() { return std::move(s_); }
@@ -158,6 +159,7 @@ class Root final : public JsonHandler {
   JsonHandler& member(JsonReader&, const std::string& key) override {
     if (key == "datasets") return seen_datasets_ = true, datasets_;
     if (key == "history") return seen_history_ = true, history_;
+    if (key == "evaluations") return seen_evaluations_ = true, evaluations_dom_.into(evaluations_);
     static const std::set<std::string> kSmall = {"format", "version", "track_file", "track", "settings", "primitives",
                                                  "phase", "next_id", "selection_bandwidth"};
     if (kSmall.count(key)) return dom_.into(meta_[key]);
@@ -180,8 +182,10 @@ class Root final : public JsonHandler {
   Datasets datasets_;
   HistoryReader history_;
   JsonDomHandler dom_;
+  JsonDomHandler evaluations_dom_;  // its own bounds: a class's rows need not fit the small members'
   json meta_ = json::object();
-  bool seen_datasets_ = false, seen_history_ = false, finished_ = false;
+  json evaluations_;
+  bool seen_datasets_ = false, seen_history_ = false, seen_evaluations_ = false, finished_ = false;
 };
 
 void checkFormatAndVersion(const Node& n) {
@@ -271,6 +275,17 @@ void Root::finish() {
     n.at("next_id").fail("next_id " + std::to_string(next_id) + " is not above the largest id in use (" +
                          std::to_string(max_id) + ")");
   s.next_id = static_cast<int>(next_id);
+  if (seen_evaluations_) {
+    const Node ev(evaluations_, "/evaluations");
+    const std::size_t ne = ev.arraySize(kMaxEvaluations);
+    for (std::size_t i = 0; i < ne; ++i) {
+      s.evaluations.push_back(readEvaluation(ev.at(i)));
+      // Taken after a run the session had (it may since have been deleted).
+      if (s.evaluations.back().after_run >= next_id)
+        ev.at(i).at("after_run").fail("run " + std::to_string(s.evaluations.back().after_run) +
+                                      " is not below next_id (" + std::to_string(next_id) + "): no such run was made");
+    }
+  }
 }
 
 // Finds "format" and "version" anywhere among the root's members, skipping the rest: when a

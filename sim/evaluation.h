@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/evaluation_record.h"
 #include "core/learner.h"
 #include "sim/episode.h"
 
@@ -20,17 +21,7 @@ struct RunResult {
   Metrics metrics;
 };
 
-struct Summary {
-  int runs = 0, complete = 0;
-  double completion_mean = 0, completion_std = 0;
-  double speed_mean = 0, speed_mean_std = 0;   // per-run mean translational speed
-  double speed_max = 0, speed_max_std = 0;     // per-run max translational speed
-  double rot_max = 0, rot_max_std = 0;         // per-run max |omega|
-  // Time of complete runs: the mean when at least one completed, the sd when two did.
-  std::optional<double> efficiency_mean, efficiency_std;
-  long long steps = 0;
-  double sim_seconds = 0;
-};
+using Summary = core::EvalSummary;  // the paper's metrics over N executions
 Summary summarize(const std::vector<RunResult>& runs);
 
 // For a caller that shows progress and can cancel (the workstation): `done` counts finished

@@ -95,11 +95,14 @@ std::unique_ptr<Teaching> Teaching::fromSession(const core::Session& s, const st
   l.update();
   auto t = std::make_unique<Teaching>(*arena, TeachingState{std::move(l), core::historyOf(s)});
   t->own_arena_ = std::move(arena);
+  t->evaluations_ = s.evaluations;
   return t;
 }
 
 core::Session Teaching::image() const {
-  return core::sessionImage(s_.learner, s_.history, arena_->track().json(), arena_->trackFile());
+  core::Session s = core::sessionImage(s_.learner, s_.history, arena_->track().json(), arena_->trackFile());
+  s.evaluations = evaluations_;
+  return s;
 }
 
 core::PolicyId Teaching::policyFor(const core::CourseId& c) const {

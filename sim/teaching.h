@@ -124,8 +124,13 @@ class Teaching {
   const TeachingState& state() const { return s_; }
   void restore(TeachingState s) { s_ = std::move(s); }
   void setPhase(int phase) { s_.history.phase = phase; }
-  // The session file image, made now from the learner and the history.
+  // The session file image, made now from the learner, the history and the evaluations.
   core::Session image() const;
+  // Evaluations taken in this session (the window's Evaluate table), saved with it. They are
+  // measurements, not teaching: undoing teaching leaves them.
+  const std::vector<core::EvaluationRecord>& evaluations() const { return evaluations_; }
+  void addEvaluation(core::EvaluationRecord e) { evaluations_.push_back(std::move(e)); }
+  void clearEvaluations() { evaluations_.clear(); }
 
   // The course's own policy: its region's primitive (std::invalid_argument when the learner
   // has no primitive of that name), the scaffolded policy on the full track.
@@ -204,6 +209,7 @@ class Teaching {
   const Arena* arena_;
   TeachingState s_;
   std::uint64_t draws_ = 0;  // runs started in the window, not undone with the state
+  std::vector<core::EvaluationRecord> evaluations_;
 };
 
 }  // namespace scaffold::sim

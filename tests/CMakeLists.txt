@@ -32,7 +32,7 @@ scaffold_test(core_tests unit
   core/lwl_test.cpp core/lwl_kernel_test.cpp core/support_test.cpp core/tuning_test.cpp core/operators_test.cpp
   core/selection_test.cpp core/learner_test.cpp core/history_test.cpp core/trace_test.cpp core/session_test.cpp core/csv_test.cpp
   core/atomic_file_test.cpp core/json_util_test.cpp core/stats_test.cpp core/dataset_test.cpp
-  core/session_read_test.cpp core/session_history_test.cpp core/session_settings_test.cpp core/json_stream_test.cpp core/json_lexer_test.cpp core/input_file_test.cpp core/atomic_folder_test.cpp core/parallel_test.cpp core/sorted_rows_test.cpp)
+  core/session_read_test.cpp core/session_history_test.cpp core/session_settings_test.cpp core/json_stream_test.cpp core/json_lexer_test.cpp core/input_file_test.cpp core/atomic_folder_test.cpp core/parallel_test.cpp core/sorted_rows_test.cpp core/evaluation_record_test.cpp)
 scaffold_test(sim_tests unit
   sim/track_test.cpp sim/world_test.cpp sim/camera_test.cpp sim/features_test.cpp
   sim/teleop_test.cpp sim/episode_test.cpp sim/policy_test.cpp sim/evaluation_test.cpp

@@ -159,8 +159,9 @@ bool EvaluateView::running() const { return task_->running(); }
 
 void EvaluateView::cancel() { task_->cancel(); }
 
-void EvaluateView::setTeaching(const sim::Teaching* t) {
+void EvaluateView::setTeaching(sim::Teaching* t) {
   t_ = t;
+  ++generation_;
   std::vector<Target> keep;
   for (const auto& x : targets_)
     if (!x.track_file.isEmpty()) keep.push_back(x);
@@ -177,6 +178,12 @@ void EvaluateView::setTeaching(const sim::Teaching* t) {
   target_->clear();
   for (const auto& x : targets_) target_->addItem(x.label);
   target_->setCurrentIndex(static_cast<int>(prims.size()));
+  refreshResults();
+}
+
+const std::vector<EvaluateView::Row>& EvaluateView::rows() const {
+  static const std::vector<Row> none;
+  return t_ ? t_->evaluations() : none;
 }
 
 void EvaluateView::chooseTrackTarget() {
@@ -232,8 +239,16 @@ bool EvaluateView::start(int i, int runs, std::uint64_t seed) {
   // When in the teaching it was taken (after the latest run), so rows before and after feedback
   // can be told apart: "scaffolded policy on the full track after run #13 (N=20, seed 1)".
   const core::History& h = t_->history();
-  const QString when = h.runs.empty() ? QString() : tr(" after run #%1").arg(h.runs.back().id);
+  const int after_run = h.runs.empty() ? 0 : h.runs.back().id;
+  const QString when = after_run ? tr(" after run #%1").arg(after_run) : QString();
   const QString label = QString("%1%2 (N=%3, seed %4)").arg(tg.label, when).arg(runs).arg(seed);
+  Row row;
+  row.label = label.toStdString();
+  row.policy = learner->policyName(tg.policy);
+  row.region = tg.course.region();
+  row.track_file = tg.track_file.toStdString();
+  row.after_run = after_run;
+  row.seed = seed;
   // A scaffolded policy with an empty primitive fails where that one is needed: said with the
   // result (practice asks first; an evaluation only measures).
   const QString empty_note = tg.policy.isScaffold() ? emptyPrimitivesNote(emptyPrimitives(*learner)) : QString();
@@ -248,10 +263,14 @@ bool EvaluateView::start(int i, int runs, std::uint64_t seed) {
         *out = sim::evaluatePolicy(*track, *learner, tg.policy, sim::courseFor(*track, tg.course), runs, seed, jobs, episode,
                                    nullptr, {c.done, c.cancel});
       },
-      [this, label, out, empty_note](BackgroundTask::Result r, const QString& error) {
-        if (r == BackgroundTask::Result::Done) {
-          rows_.push_back({label, sim::summarize(*out)});
-          const sim::Summary& m = rows_.back().summary;
+      [this, label, row, out, empty_note, generation = generation_](BackgroundTask::Result r,
+                                                                    const QString& error) mutable {
+        if (r == BackgroundTask::Result::Done && generation != generation_) {
+          say(tr("%1: the session it measured was closed, so the result is not kept.").arg(label));
+        } else if (r == BackgroundTask::Result::Done) {
+          row.summary = sim::summarize(*out);
+          t_->addEvaluation(row);
+          const sim::Summary& m = row.summary;
           say(tr("%1: %2 executions done: %3 complete, completion %4 %, mean speed %5 m/s.")
                   .arg(label)
                   .arg(out->size())
@@ -260,6 +279,7 @@ bool EvaluateView::start(int i, int runs, std::uint64_t seed) {
                   .arg(m.speed_mean, 0, 'f', 2) +
               empty_note);
           refreshResults();
+          emit resultsChanged();
         } else {
           say(r == BackgroundTask::Result::Cancelled ? tr("Cancelled: no results recorded.") : error);
         }
@@ -271,8 +291,10 @@ bool EvaluateView::start(int i, int runs, std::uint64_t seed) {
 void EvaluateView::waitIdle() { task_->wait(); }
 
 void EvaluateView::clearResults() {
-  rows_.clear();
+  if (!t_ || t_->evaluations().empty()) return;
+  t_->clearEvaluations();
   refreshResults();
+  emit resultsChanged();
 }
 
 std::string EvaluateView::resultsCsv(const std::vector<Row>& rows) {
@@ -286,7 +308,7 @@ std::string EvaluateView::resultsCsv(const std::vector<Row>& rows) {
   for (const Row& r : rows) {
     const sim::Summary& s = r.summary;
     // Quoted where needed (a track's file name may hold a comma).
-    o << core::csvField(r.label.toStdString()) << "," << s.runs << "," << s.complete << "," << s.completion_mean << "," << s.completion_std << ","
+    o << core::csvField(r.label) << "," << s.runs << "," << s.complete << "," << s.completion_mean << "," << s.completion_std << ","
       << s.speed_mean << "," << s.speed_mean_std << "," << s.speed_max << "," << s.speed_max_std << "," << s.rot_max << ","
       << s.rot_max_std << ",";
     opt(s.efficiency_mean);
@@ -299,21 +321,22 @@ std::string EvaluateView::resultsCsv(const std::vector<Row>& rows) {
 
 bool EvaluateView::saveResults(const QString& path) {
   try {
-    core::writeFileAtomic(path.toStdString(), resultsCsv(rows_));
+    core::writeFileAtomic(path.toStdString(), resultsCsv(rows()));
   } catch (const std::exception& e) {
     say(QString::fromStdString(e.what()));
     return false;
   }
-  say(tr("Saved %1 evaluation results to %2").arg(rows_.size()).arg(path));
+  say(tr("Saved %1 evaluation results to %2").arg(rows().size()).arg(path));
   return true;
 }
 
 void EvaluateView::refreshResults() {
-  save_->setEnabled(!rows_.empty());
-  table_->setRowCount(static_cast<int>(rows_.size()));
-  for (int r = 0; r < static_cast<int>(rows_.size()); ++r) {
-    const auto& s = rows_[static_cast<std::size_t>(r)].summary;
-    const QStringList cells = {rows_[static_cast<std::size_t>(r)].label,
+  const std::vector<Row>& all = rows();
+  save_->setEnabled(!all.empty());
+  table_->setRowCount(static_cast<int>(all.size()));
+  for (int r = 0; r < static_cast<int>(all.size()); ++r) {
+    const auto& s = all[static_cast<std::size_t>(r)].summary;
+    const QStringList cells = {QString::fromStdString(all[static_cast<std::size_t>(r)].label),
                                QString::number(s.runs),
                                QString("%1%").arg(s.runs ? 100.0 * s.complete / s.runs : 0.0, 0, 'f', 1),
                                pm(s.completion_mean, s.completion_std, 1),
@@ -327,7 +350,7 @@ void EvaluateView::refreshResults() {
   }
   // Bar charts across the evaluations, one category per row (numbered as in the table).
   QStringList cats;
-  for (int r = 0; r < static_cast<int>(rows_.size()); ++r) cats << QString::number(r + 1);
+  for (int r = 0; r < static_cast<int>(all.size()); ++r) cats << QString::number(r + 1);
   auto rebuild = [&](QChartView* view, const std::vector<std::pair<QString, std::function<double(const sim::Summary&)>>>& sets,
                      double ymax) {
     QChart* ch = view->chart();
@@ -337,7 +360,7 @@ void EvaluateView::refreshResults() {
     double top = ymax;
     for (const auto& [name, value] : sets) {
       auto* set = new QBarSet(name);
-      for (const auto& row : rows_) {
+      for (const auto& row : all) {
         *set << value(row.summary);
         top = std::max(top, value(row.summary));
       }

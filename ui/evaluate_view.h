@@ -2,7 +2,8 @@
 // scaffolded policy on the full track, or on another track file — on worker threads with a
 // cancelable progress bar; a table of the paper's metrics per evaluation, and bar charts of
 // completion and speeds across the evaluations (like the paper's Figs. 4, 5, 7 and 8).
-// Evaluations run on a copy of the learner, so teaching can go on meanwhile.
+// Evaluations run on a copy of the learner, so teaching can go on meanwhile. The table's rows
+// are the teaching's evaluations (sim::Teaching::evaluations), saved with the session.
 #pragma once
 #include <QWidget>
 #include <memory>
@@ -29,7 +30,9 @@ class EvaluateView : public QWidget {
  public:
   explicit EvaluateView(QWidget* parent = nullptr);
   ~EvaluateView() override;
-  void setTeaching(const sim::Teaching* t);  // refreshes the policy list (results stay until clearResults)
+  // Refreshes the policy list and shows t's evaluations; a result that arrives for the
+  // teaching before is dropped.
+  void setTeaching(sim::Teaching* t);
   // Picks the policy the teaching toolbar's course is taught with: the region's primitive, or
   // the scaffolded policy for the full track (a person who chose a course evaluates it).
   void chooseCourse(const core::CourseId& c);
@@ -54,20 +57,19 @@ class EvaluateView : public QWidget {
   void cancel();
   void waitIdle();
 
-  struct Row {
-    QString label;
-    sim::Summary summary;
-  };
-  const std::vector<Row>& rows() const { return rows_; }
+  using Row = core::EvaluationRecord;
+  const std::vector<Row>& rows() const;
   void clearResults();
-  // The results are not part of the session: they are saved on their own, one CSV row per
-  // table row (resultsCsv: every figure the table shows, with 17 significant digits).
-  // saveResults writes it atomically; false (the reason said) if it could not.
+  // The results as CSV for other tools, one row per table row (resultsCsv: every figure the
+  // table shows, with 17 significant digits). saveResults writes it atomically; false (the
+  // reason said) if it could not.
   static std::string resultsCsv(const std::vector<Row>& rows);
   bool saveResults(const QString& path);
 
  signals:
   void evaluationFinished();
+  // A row was added or the rows cleared: the session has changed.
+  void resultsChanged();
   // What the view is doing or what came of it (for the window's status bar).
   void message(const QString& text);
 
@@ -76,10 +78,10 @@ class EvaluateView : public QWidget {
   void chooseTrackTarget();
   void fitCharts();
   void refreshResults();
-  const sim::Teaching* t_ = nullptr;
+  sim::Teaching* t_ = nullptr;
+  int generation_ = 0;  // counts setTeaching: a result is kept only by the teaching it measured
   bool learner_busy_ = false;
   std::vector<Target> targets_;
-  std::vector<Row> rows_;
   QComboBox* target_ = nullptr;
   QSpinBox *runs_ = nullptr, *seed_ = nullptr;
   QPushButton *run_ = nullptr, *stop_ = nullptr, *save_ = nullptr;

@@ -351,6 +351,10 @@ void MainWindow::connectCommands() {
   auto show = [this](const QString& m, int ms) { statusBar()->showMessage(m, ms); };
   connect(datasets_, &DatasetsDock::message, this, [show](const QString& m) { show(m, 4000); });
   connect(eval_, &EvaluateView::message, this, [show](const QString& m) { show(m, 10000); });
+  connect(eval_, &EvaluateView::resultsChanged, this, [this] {
+    evaluations_changed_ = true;
+    updateTitle();
+  });
   connect(shown_, &RunPresenter::message, this, show);
   connect(commands_, &TeachingCommands::message, this, show);
   connect(commands_, &TeachingCommands::restored, this, &MainWindow::refreshAll);

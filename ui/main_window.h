@@ -41,8 +41,13 @@ class MainWindow : public QMainWindow {
   MainWindow(std::unique_ptr<sim::Teaching> t, const QString& session_path, QWidget* parent = nullptr);
   ~MainWindow() override;
   // The session shown was recovered from the autosave after a crash: it is unsaved work (the
-  // title has "*", Quit and New ask) until it is saved, and the status bar says so.
+  // title has "*", Quit and New ask) until it is saved, and the status bar says so. The
+  // recovery file is written again at once, so a second crash does not lose it.
   void markRecovered();
+  // What the 60 s timer does: unsaved work is written to recoveryPath(); with none (saved, or
+  // undone back to what the file holds) the recovery file goes, so it never offers back a
+  // state that is not the window's.
+  void autosave();
 
   sim::Teaching& teaching() { return *t_; }
   QUndoStack& undoStack() { return undo_; }
@@ -117,13 +122,16 @@ class MainWindow : public QMainWindow {
   int sideDockWidth(const QDockWidget* d) const;  // the Feedback or Run history dock's width at first start
   int bottomDockHeight() const;                    // the bottom docks' height at first start
   void showShortcuts();
-  void autosave();
 
   std::unique_ptr<sim::Teaching> t_;
   QString path_;
   bool example_ = false;  // an untitled copy of the example session
   bool recovered_ = false;  // the autosave of a session that was not closed cleanly
   QUndoStack undo_;
+  // Evaluations are saved with the session but are not teaching, so not on the undo stack:
+  // one added or cleared since the last save is unsaved work of its own.
+  bool evaluations_changed_ = false;
+  bool unsaved() const { return !undo_.isClean() || evaluations_changed_; }
   std::map<Command, QAction*> actions_;
   WorldView* view_ = nullptr;
   FeedbackDock* feedback_ = nullptr;

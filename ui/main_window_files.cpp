@@ -37,6 +37,11 @@ void MainWindow::setTeaching(std::unique_ptr<sim::Teaching> t, const QString& pa
   // refreshes the views, so that comes after they have the new one.
   const std::unique_ptr<sim::Teaching> old = std::move(t_);
   t_ = std::move(t);
+  // The session before was saved or discarded (confirmDiscard asked): its autosave is no
+  // longer work to recover, and offering it after a crash would bring back what was thrown
+  // away instead of the session then open. (At the window's start there is no session before,
+  // and a recovery file a person declined stays until the next autosave.)
+  if (old) QFile::remove(recoveryPath());
   // The shipped example opens as an untitled copy however it is opened (the command line,
   // Open, a recent file), so that Save asks for a name and never writes over the example.
   example_ = RecentFiles::isExample(path);
@@ -46,7 +51,7 @@ void MainWindow::setTeaching(std::unique_ptr<sim::Teaching> t, const QString& pa
   commands_->setTeaching(t_.get());
   eval_->setTeaching(t_.get());
   undo_.clear();
-  eval_->clearResults();  // the previous session's evaluations are not this one's
+  evaluations_changed_ = false;
   if (!path.isEmpty()) recent_->add(path);
   statusBar()->clearMessage();  // words about the session before (a take-over, a run) no longer hold
   refreshAll();
@@ -154,6 +159,7 @@ bool MainWindow::saveSessionTo(const QString& p) {
     core::saveSession(p.toStdString(), t_->image());
     path_ = p;
     undo_.setClean();
+    evaluations_changed_ = false;
     recent_->add(p);
     updateTitle();
     QFile::remove(recoveryPath());
@@ -169,6 +175,7 @@ void MainWindow::markRecovered() {
   recovered_ = true;
   undo_.resetClean();  // nothing on the stack, but not what any file holds
   updateTitle();
+  autosave();
   statusBar()->showMessage(tr("Recovered the session autosaved before Scaffold last closed without saving. It is not "
                               "saved yet: Save (Ctrl+S) keeps it."),
                            0);
@@ -180,14 +187,14 @@ void MainWindow::updateTitle() {
                        : recovered_       ? tr("recovered session")
                                           : tr("untitled");
   setWindowTitle(tr("Scaffold — %1 [*]").arg(name));
-  setWindowModified(!undo_.isClean());
+  setWindowModified(unsaved());
 }
 
 bool MainWindow::confirmDiscard(const QString& going) {
   // A demonstration or live practice run being driven, or a demonstration not yet kept, is not
   // in the session: saving cannot keep it, so it is named on its own, with what keeps it.
   const bool driving = commands_->demonstrating();
-  if (undo_.isClean() && !driving) return true;
+  if (!unsaved() && !driving) return true;
   const QString name = commands_->demoName();
   const QString what =
       !driving                      ? QString()
@@ -199,7 +206,7 @@ bool MainWindow::confirmDiscard(const QString& going) {
                "then Keep (Ctrl+K).").arg(name, going)
           : tr("The %1 is still being driven: if you %2 now, it is lost. To keep it, choose Cancel, end it (Esc), "
                "then Keep (Ctrl+K).").arg(name, going);
-  if (undo_.isClean()) {
+  if (!unsaved()) {
     const auto b = QMessageBox::question(this, tr("Unsaved work"), what, QMessageBox::Discard | QMessageBox::Cancel,
                                          QMessageBox::Cancel);
     return b == QMessageBox::Discard;
@@ -235,7 +242,11 @@ void MainWindow::closeEvent(QCloseEvent* e) {
 }
 
 void MainWindow::autosave() {
-  if (undo_.isClean() || busy()) return;
+  if (busy()) return;
+  if (!unsaved()) {
+    QFile::remove(recoveryPath());
+    return;
+  }
   try {
     core::saveSession(recoveryPath().toStdString(), t_->image());
   } catch (const std::exception& e) {

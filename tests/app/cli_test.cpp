@@ -93,6 +93,28 @@ TEST(Cli, ImportThenInspect) {
   EXPECT_NE(text.out.find("left.feedback        (empty)\n"), std::string::npos) << text.out;
 }
 
+// The window's evaluations, saved with a session, are listed by inspect (JSON: as saved).
+TEST(Cli, InspectListsTheEvaluations) {
+  core::Session s = core::loadSession(session().string());
+  EXPECT_TRUE(nlohmann::json::parse(run("inspect " + session().string() + " --json").out)["evaluations"].empty());
+  core::EvaluationRecord e;
+  e.label = "left primitive on its region (N=4, seed 2)";
+  e.policy = "left", e.region = "left", e.seed = 2;
+  e.summary.runs = 4, e.summary.complete = 3, e.summary.completion_mean = 87.5, e.summary.speed_mean = 0.875;
+  e.summary.efficiency_mean = 6.5, e.summary.efficiency_std = 0.25;
+  s.evaluations = {e};
+  const fs::path with = dir() / "with_evaluations.json";
+  core::saveSession(with.string(), s);
+  const Result j = run("inspect " + with.string() + " --json");
+  ASSERT_EQ(j.code, 0) << j.err;
+  EXPECT_EQ(nlohmann::json::parse(j.out)["evaluations"], nlohmann::json::array({core::evaluationJson(e)}));
+  const Result text = run("inspect " + with.string());
+  EXPECT_NE(text.out.find("\n1 evaluation: complete/N, completion % mean, speed m/s mean\n3/4   87.5  0.88  left "
+                          "primitive on its region (N=4, seed 2)\n"),
+            std::string::npos)
+      << text.out;
+}
+
 TEST(Cli, PredictWritesOneRowPerQuery) {
   const std::string queries = "v,omega,a,b,c,d\n1.0,0.2,0,0.15,0,-0.75\n0.5,-0.3,0,-0.2,0.1,-0.7\n1e6,0,0,0,0,0\n";
   const Result r = run("predict " + session().string() + " --policy scaffold", queries);

@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "sim/demonstrator.h"
+#include "sim/evaluation.h"
 #include "sim/policy.h"
 #include "test_util.h"
 
@@ -227,7 +228,14 @@ TEST(Teaching, TheSessionImageRoundTrips) {
   t.practise(CourseId::full(), 21);
   t.giveFeedback({5, 25, false, 3, core::parameterIndex(3, "inc")});
   t.update();
+  core::EvaluationRecord eval;
+  eval.label = "scaffolded policy on the full track after run #3 (N=2, seed 1)";
+  eval.policy = "scaffold", eval.after_run = t.history().runs.back().id, eval.seed = 1;
+  eval.summary = sim::summarize(sim::evaluatePolicy(t.arena().track(), t.learner(), PolicyId::scaffold(),
+                                                    t.arena().course(CourseId::full()), 2, 1, 1));
+  t.addEvaluation(eval);
   const core::Session image = t.image();
+  EXPECT_EQ(image.evaluations, std::vector<core::EvaluationRecord>{eval});
   EXPECT_EQ(image.history, t.history().runs);
   EXPECT_EQ(image.phase, 2);
   EXPECT_EQ(image.next_id, t.history().next_id);
@@ -237,6 +245,7 @@ TEST(Teaching, TheSessionImageRoundTrips) {
   const auto back = sim::Teaching::open(path);
   std::filesystem::remove(path);
   EXPECT_EQ(back->history(), t.history());
+  EXPECT_EQ(back->evaluations(), t.evaluations());
   EXPECT_FALSE(back->learner().stale(PolicyId::scaffold()));  // derived on opening
   for (int j = 0; j < 6; ++j) EXPECT_EQ(back->learner().bandwidth(j), t.learner().bandwidth(j));
   const core::Obs z = core::Obs::Constant(0.3);

@@ -41,7 +41,7 @@ class EvaluateViewTest : public QObject {
                  " The right primitive has no data yet: the scaffolded policy could never choose it."),
              qPrintable(said.last().at(0).toString()));
     // The row says when in the teaching it was taken: after the latest run.
-    QCOMPARE(ev.rows().back().label, QString("scaffolded policy on the full track after run #%1 (N=2, seed 1)").arg(t->history().runs.back().id));
+    QCOMPARE(QString::fromStdString(ev.rows().back().label), QString("scaffolded policy on the full track after run #%1 (N=2, seed 1)").arg(t->history().runs.back().id));
     // A primitive's own evaluation does not depend on the others: no such word.
     QVERIFY(ev.start(left, 2, 1));
     ev.waitIdle();
@@ -50,8 +50,7 @@ class EvaluateViewTest : public QObject {
     QVERIFY(!said.last().at(0).toString().contains("no data yet"));
   }
 
-  // The results are not part of the session (a class lost its before/after numbers on reopening):
-  // Save results writes the table as CSV, every figure to the last digit, atomically; a place
+  // Save results writes the table as CSV for other tools, every figure to the last digit, atomically; a place
   // that is not a file is refused with the reason, and nothing is written.
   void theResultsAreSavedAsCsv() {
     const auto t = uitest::taught();
@@ -72,7 +71,7 @@ class EvaluateViewTest : public QObject {
     QCOMPARE(QString::fromStdString(header),
              QString("label,runs,complete,completion_mean,completion_std,speed_mean,speed_mean_std,speed_max,"
                      "speed_max_std,rot_max,rot_max_std,efficiency_mean,efficiency_std"));
-    const QString label = "\"" + ev.rows()[0].label + "\",";
+    const QString label = "\"" + QString::fromStdString(ev.rows()[0].label) + "\",";
     QVERIFY2(QString::fromStdString(row).startsWith(label), row.c_str());
     const QStringList f = QString::fromStdString(row).mid(label.size()).split(',');
     QCOMPARE(f.size(), 12);

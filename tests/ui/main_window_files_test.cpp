@@ -6,6 +6,7 @@
 #include <QFileDialog>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QSignalSpy>
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTimer>
@@ -148,6 +149,85 @@ class MainWindowFilesTest : public QObject {
     QVERIFY(!w.isWindowModified());
     QVERIFY(!QFile::exists(rec));
     QVERIFY(w.windowTitle().contains("scaffold_ui_recovered.json"));
+  }
+
+  // The recovery file holds the window's unsaved work and nothing else: undone back to what
+  // was saved, it goes; another session opened (the old one discarded), it goes. A newcomer
+  // who discarded a session and then crashed was offered the discarded one back.
+  void theRecoveryFileIsOnlyTheUnsavedWorkOfTheSessionOpen() {
+    ui::MainWindow w(taught(), {});
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    const QString rec = ui::MainWindow::recoveryPath();
+    QFile::remove(rec);
+    w.setCourse(core::CourseId::region("straight"));
+    w.practice();
+    QTRY_VERIFY(!w.busy());
+    w.autosave();
+    QVERIFY(QFile::exists(rec));
+    QCOMPARE(core::loadSession(rec.toStdString()).history, w.teaching().history().runs);
+    w.undoStack().undo();  // back to the session as it came
+    QVERIFY(!w.isWindowModified());
+    w.autosave();
+    QVERIFY(!QFile::exists(rec));
+    w.undoStack().redo();
+    w.autosave();
+    QVERIFY(QFile::exists(rec));
+    auto other = taught();
+    const QString path = QDir::temp().filePath(QString("scaffold_ui_rec_other_%1.json").arg(::getpid()));
+    core::saveSession(path.toStdString(), other->image());
+    QVERIFY(w.openSession(path));  // the practised session is discarded
+    QVERIFY(!QFile::exists(rec));
+    QFile::remove(path);
+  }
+
+  // Evaluations are saved with the session: one taken is unsaved work (the title's "*", Quit
+  // asks), undoing teaching leaves it, and the saved session reopens with the same rows. A
+  // result that arrives after another session was opened is not that session's.
+  void evaluationsAreKeptWithTheSession() {
+    ui::MainWindow w(taught(), {});
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.setCourse(core::CourseId::region("straight"));
+    w.practice();
+    QTRY_VERIFY(!w.busy());
+    QVERIFY(w.undoStack().canUndo());
+    const QString path = QDir::temp().filePath(QString("scaffold_ui_evals_%1.json").arg(::getpid()));
+    QVERIFY(w.saveSessionTo(path));
+    QVERIFY(!w.isWindowModified());
+    QVERIFY(w.evaluateView()->start(0, 2, 1));
+    w.evaluateView()->waitIdle();
+    QTRY_COMPARE(w.evaluateView()->rows().size(), std::size_t{1});
+    QVERIFY(w.isWindowModified());
+    const QString asked = questionOnClose(w);
+    QVERIFY2(asked.contains("unsaved changes"), qPrintable(asked));
+    w.undoStack().undo();  // the practice run goes; the measurement stays
+    QCOMPARE(w.evaluateView()->rows().size(), std::size_t{1});
+    w.undoStack().redo();
+    const core::EvaluationRecord taken = w.evaluateView()->rows()[0];
+    QCOMPARE(taken.policy, std::string("left"));
+    QCOMPARE(taken.after_run, w.teaching().history().runs.back().id);
+    QVERIFY(w.saveSessionTo(path));
+    QVERIFY(!w.isWindowModified());
+    QCOMPARE(core::loadSession(path.toStdString()).evaluations, w.teaching().evaluations());
+    QVERIFY(w.openSession(path));
+    QCOMPARE(w.evaluateView()->rows().size(), std::size_t{1});
+    QVERIFY(w.evaluateView()->rows()[0] == taken);
+    QVERIFY(!w.isWindowModified());
+    w.evaluateView()->clearResults();
+    QVERIFY(w.isWindowModified());  // clearing them is a change to save, too
+    QVERIFY(w.saveSessionTo(path));
+    QVERIFY(core::loadSession(path.toStdString()).evaluations.empty());
+    // Another session opened while an evaluation runs: the result is dropped, with a word.
+    QSignalSpy said(w.evaluateView(), &ui::EvaluateView::message);
+    QVERIFY(w.evaluateView()->start(0, 20, 1));
+    QVERIFY(w.openSession(path));
+    w.evaluateView()->waitIdle();
+    QTRY_VERIFY(!w.evaluateView()->running());
+    QTRY_VERIFY(!said.isEmpty() && said.last().at(0).toString().contains("the session it measured was closed"));
+    QCOMPARE(w.evaluateView()->rows().size(), std::size_t{0});
+    QVERIFY(!w.isWindowModified());
+    QFile::remove(path);
   }
 
   // File > Open example: a taught session as an untitled copy; saving asks for a new name,

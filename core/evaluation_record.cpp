@@ -1,0 +1,83 @@
+#include "core/evaluation_record.h"
+
+namespace scaffold::core {
+
+namespace {
+
+json optional(const std::optional<double>& x) { return x ? json(*x) : json(nullptr); }
+
+// Null or a number in [0, 1e6] (s).
+std::optional<double> readOptional(const Node& n, const std::string& key) {
+  if (!n.has(key) || n.at(key).raw().is_null()) return std::nullopt;
+  return n.at(key).number(0, 1e6);
+}
+
+}  // namespace
+
+json evaluationJson(const EvaluationRecord& e) {
+  const EvalSummary& s = e.summary;
+  return {{"label", e.label},
+          {"policy", e.policy},
+          {"region", e.region},
+          {"track_file", e.track_file},
+          {"after_run", e.after_run},
+          {"seed", e.seed},
+          {"runs", s.runs},
+          {"complete", s.complete},
+          {"completion_mean", s.completion_mean},
+          {"completion_std", s.completion_std},
+          {"speed_mean", s.speed_mean},
+          {"speed_mean_std", s.speed_mean_std},
+          {"speed_max", s.speed_max},
+          {"speed_max_std", s.speed_max_std},
+          {"rot_max", s.rot_max},
+          {"rot_max_std", s.rot_max_std},
+          {"efficiency_mean", optional(s.efficiency_mean)},
+          {"efficiency_std", optional(s.efficiency_std)},
+          {"steps", s.steps},
+          {"sim_seconds", s.sim_seconds}};
+}
+
+EvaluationRecord readEvaluation(const Node& n) {
+  n.requireObject();
+  EvaluationRecord e;
+  const auto text = [&](const char* key, bool required) {
+    if (!required && !n.has(key)) return std::string();
+    const Node v = n.at(key);
+    std::string s = v.string();
+    if (s.size() > 4096) v.fail("is longer than 4096 bytes");
+    return s;
+  };
+  e.label = text("label", true);
+  e.policy = text("policy", true);
+  if (e.policy.empty()) n.at("policy").fail("names no policy");
+  e.region = text("region", false);
+  e.track_file = text("track_file", false);
+  e.after_run = static_cast<int>(n.integerOr("after_run", 0, 0, 1'000'000'000));
+  e.seed = n.at("seed").unsignedInteger();
+  EvalSummary& s = e.summary;
+  s.runs = static_cast<int>(n.at("runs").integer(1, 1'000'000));
+  s.complete = static_cast<int>(n.at("complete").integer(0, s.runs));
+  s.completion_mean = n.at("completion_mean").number(0, 100);
+  s.completion_std = n.at("completion_std").number(0, 100);
+  // Speeds are measured (noisy about 0 at rest): any finite value a robot could reach.
+  s.speed_mean = n.at("speed_mean").number(-1e6, 1e6);
+  s.speed_mean_std = n.at("speed_mean_std").number(0, 1e6);
+  s.speed_max = n.at("speed_max").number(-1e6, 1e6);
+  s.speed_max_std = n.at("speed_max_std").number(0, 1e6);
+  s.rot_max = n.at("rot_max").number(0, 1e6);
+  s.rot_max_std = n.at("rot_max_std").number(0, 1e6);
+  s.efficiency_mean = readOptional(n, "efficiency_mean");
+  s.efficiency_std = readOptional(n, "efficiency_std");
+  if (s.efficiency_mean.has_value() != (s.complete > 0))
+    n.at(n.has("efficiency_mean") ? "efficiency_mean" : "complete")
+        .fail(s.complete > 0 ? "a time of the complete runs is needed when some completed"
+                             : "no run completed, so there is no time of complete runs");
+  if (s.efficiency_std && s.complete < 2)
+    n.at("efficiency_std").fail("a spread of the complete runs' time needs two of them (null otherwise)");
+  s.steps = n.integerOr("steps", 0, 0, 1'000'000'000'000LL);
+  s.sim_seconds = n.numberOr("sim_seconds", 0, 0, 1e12);
+  return e;
+}
+
+}  // namespace scaffold::core
