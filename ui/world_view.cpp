@@ -296,8 +296,13 @@ void WorldView::fitView() {
 void WorldView::setSelection(int first, int last) {
   scene_.sel_first = first, scene_.sel_last = last;
   scene_.sel_poses.clear();  // the band is the path's steps, until the presenter gives the run's
-  if (first < 0) anchor_ = -1;
+  if (first < 0 || first != own_first_ || last != own_last_) anchor_ = -1;
   redraw();
+}
+
+void WorldView::emitSelection() {
+  own_first_ = scene_.sel_first, own_last_ = scene_.sel_last;
+  emit selectionChanged(scene_.sel_first, scene_.sel_last);
 }
 
 int WorldView::stepAt(QPointF pos, double max_px) const {
@@ -359,14 +364,17 @@ void WorldView::mousePressEvent(QMouseEvent* e) {
     if (!scene_.path.empty()) emit pressedOffPath();
     return;
   }
-  if ((e->modifiers() & Qt::ShiftModifier) && anchor_ >= 0) {
-    setSelection(std::min(anchor_, k), std::max(anchor_, k));
-  } else {
-    anchor_ = k;
-    setSelection(k, k);
-    selecting_ = true;
-  }
-  emit selectionChanged(scene_.sel_first, scene_.sel_last);
+  const bool shift = e->modifiers() & Qt::ShiftModifier;
+  // Shift+click on a selection made elsewhere keeps the end away from the click: a suggestion's
+  // segment is extended back to where the fault began (the guide's advice before Take over),
+  // not replaced by the step clicked.
+  if (shift && anchor_ < 0 && scene_.sel_first >= 0) anchor_ = k > scene_.sel_last ? scene_.sel_first : scene_.sel_last;
+  const int anchor = shift && anchor_ >= 0 ? anchor_ : k;
+  own_first_ = std::min(anchor, k), own_last_ = std::max(anchor, k);
+  setSelection(own_first_, own_last_);
+  anchor_ = anchor;
+  selecting_ = !shift || anchor == k;
+  emitSelection();
 }
 
 void WorldView::mouseMoveEvent(QMouseEvent* e) {
@@ -383,8 +391,9 @@ void WorldView::mouseMoveEvent(QMouseEvent* e) {
     const int end = scene_.sel_first == anchor_ ? scene_.sel_last : scene_.sel_first;
     const int k = dragStepAt(e->position(), 40, end);
     if (k >= 0) {
-      setSelection(std::min(anchor_, k), std::max(anchor_, k));
-      emit selectionChanged(scene_.sel_first, scene_.sel_last);
+      own_first_ = std::min(anchor_, k), own_last_ = std::max(anchor_, k);
+      setSelection(own_first_, own_last_);
+      emitSelection();
     }
   }
 }
@@ -411,9 +420,10 @@ void WorldView::mouseDoubleClickEvent(QMouseEvent* e) {
     return end;
   };
   const int a = extend(k, -1), b = extend(k, +1);
-  anchor_ = a;
+  own_first_ = a, own_last_ = b;
   setSelection(a, b);
-  emit selectionChanged(a, b);
+  anchor_ = a;
+  emitSelection();
 }
 
 void WorldView::zoomAt(QPointF pos, double factor) {

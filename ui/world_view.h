@@ -30,7 +30,8 @@ class WorldView : public QWidget {
   void redraw();
   void setTrack(const sim::Track* t);
   Scene& scene() { return scene_; }
-  // Shows steps first..last as selected (-1: none; that also forgets the shift-click anchor).
+  // Shows steps first..last as selected (-1: none). A selection other than the one the view
+  // itself last made forgets the shift-click anchor: Shift+click then extends it from its far end.
   void setSelection(int first, int last);
   void fitView();
   // Zooms by `factor` (> 1: in) about the view's centre, within the wheel's limits.
@@ -123,6 +124,10 @@ class WorldView : public QWidget {
   bool sight_when_shown_ = false, frame_when_shown_ = false;
   QPointF last_;
   int anchor_ = -1;
+  // The selection the view last made itself (and signalled): one set from outside that is not
+  // this echo (a suggestion loaded) has no anchor of the view's.
+  int own_first_ = -1, own_last_ = -1;
+  void emitSelection();
 };
 
 }  // namespace scaffold::ui

@@ -411,6 +411,44 @@ class WorldViewTest : public QObject {
     send(QEvent::MouseButtonRelease, at(3.05, 0.3), Qt::NoButton);
   }
 
+  // Shift+click on a selection made elsewhere (a suggestion loaded from the list) extends it
+  // from its far end, so that a take-over can start where the fault began; an anchor of an
+  // earlier selection of the view's own is not used for it. Without one, a plain step.
+  void aShiftClickExtendsASelectionMadeElsewhere() {
+    ui::WorldView view;
+    view.resize(600, 400);
+    view.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&view));
+    for (int i = 0; i < 100; ++i) view.scene().path.push_back({0.05f * static_cast<float>(i), 0.0f, 0.0f, {}, false});
+    view.redraw();
+    const ui::ViewTransform t = view.transform();
+    const double dpr = view.devicePixelRatio();
+    auto click = [&](int step, Qt::KeyboardModifiers mods) {
+      const QPointF p(((0.05 * step - t.cx) * t.scale + t.width / 2.0) / dpr, (t.cy * t.scale + t.height / 2.0) / dpr);
+      QMouseEvent press(QEvent::MouseButtonPress, p, view.mapToGlobal(p), Qt::LeftButton, Qt::LeftButton, mods);
+      QApplication::sendEvent(&view, &press);
+      QMouseEvent release(QEvent::MouseButtonRelease, p, view.mapToGlobal(p), Qt::LeftButton, Qt::NoButton, mods);
+      QApplication::sendEvent(&view, &release);
+    };
+    QSignalSpy sel(&view, &ui::WorldView::selectionChanged);
+    click(20, Qt::NoModifier);  // the view's own selection, anchored at 20
+    view.setSelection(60, 80);  // then a suggestion's segment
+    click(40, Qt::ShiftModifier);
+    QCOMPARE(sel.last().at(0).toInt(), 40);
+    QCOMPARE(sel.last().at(1).toInt(), 80);
+    click(90, Qt::ShiftModifier);  // the anchor is now the view's: 80
+    QCOMPARE(sel.last().at(0).toInt(), 80);
+    QCOMPARE(sel.last().at(1).toInt(), 90);
+    view.setSelection(60, 80);
+    click(95, Qt::ShiftModifier);  // beyond the end: from the start
+    QCOMPARE(sel.last().at(0).toInt(), 60);
+    QCOMPARE(sel.last().at(1).toInt(), 95);
+    view.setSelection(-1, -1);
+    click(30, Qt::ShiftModifier);
+    QCOMPARE(sel.last().at(0).toInt(), 30);
+    QCOMPARE(sel.last().at(1).toInt(), 30);
+  }
+
   // A double-click takes the stretch of its colour across short interruptions (the support
   // colour flickers from step to step), and stops at a longer one.
   void aDoubleClickTakesTheColourStretchAcrossFlicker() {
