@@ -1,11 +1,13 @@
 #include "app/cli_common.h"
 
+#include <filesystem>
 #include <QCoreApplication>
 #include <QFileInfo>
 #include <QRegularExpression>
 #include <algorithm>
 #include <set>
 #include <cstring>
+#include <filesystem>
 #include <iostream>
 
 #include "sim/teacher_settings.h"
@@ -169,11 +171,22 @@ ProtocolSetup protocolSetup(const QCommandLineParser& p) {
   if (gen.isEmpty())
     gen = {QString::fromStdString(resourcePath("resources/tracks/tight.json")),
            QString::fromStdString(resourcePath("resources/tracks/shuffle.json"))};
-  for (const QString& g : gen)
-    if (g != "none") s.generalisation.push_back(loadTrackOrThrow(str(g)));
-  if (s.generalisation.size() > kMaxGeneralisationTracks)
-    throw UsageError("--generalise: " + std::to_string(s.generalisation.size()) + " tracks, more than " +
+  if (static_cast<std::size_t>(gen.size()) > kMaxGeneralisationTracks)
+    throw UsageError("--generalise: " + std::to_string(gen.size()) + " tracks, more than " +
                      std::to_string(kMaxGeneralisationTracks) + " (each is evaluated on every seed and drawn in the report)");
+  s.input_files = {s.track_path};
+  if (gen.size() > 1 && gen.contains("none"))
+    throw UsageError("--generalise: none and a track together; give none alone (no generalisation), or the tracks");
+  for (const QString& g : gen) {
+    if (g == "none") continue;
+    const std::string path = str(g);
+    // The same track twice (by any name) would be evaluated twice and reported once.
+    for (std::size_t i = 1; i < s.input_files.size(); ++i)
+      if (std::error_code ec; std::filesystem::equivalent(s.input_files[i], path, ec))
+        throw UsageError("--generalise: " + path + " is given twice (as " + s.input_files[i] + "); give each track once");
+    s.generalisation.push_back(loadTrackOrThrow(path));
+    s.input_files.push_back(path);
+  }
   return s;
 }
 

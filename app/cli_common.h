@@ -58,6 +58,7 @@ struct ProtocolSetup {
   std::string track_path;
   std::unique_ptr<sim::Track> track;
   std::vector<sim::Track> generalisation;
+  std::vector<std::string> input_files;  // the track and the generalisation tracks, as given
   bool quick = false;
   std::vector<sim::Method> methods;
   int keep_full_traces = 5;

@@ -27,6 +27,7 @@ int cmdReproduce(const QStringList& args) {
   // Written beside the target and put in its place at the end (core/atomic_folder.h): the
   // folder is complete or absent; checked now, so a folder holding other files is refused
   // before the hour of work.
+  core::refuseInputsInside(out, setup.input_files);
   core::StagedFolder folder(out, outputNames());
   const sim::ProtocolConfig cfg = setup.config(seed, static_cast<int>(integerOption(p, "jobs", 1, 1, 256)));
   const auto t0 = std::chrono::steady_clock::now();

@@ -1,5 +1,6 @@
 // scaffold soak: many full-track practice runs with the scripted teacher's feedback, with
 // resident memory and time per practice run recorded (docs/reliability.md).
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -40,8 +41,16 @@ int cmdSoak(const QStringList& args) {
   // Both outputs are checked before the runs, and both are written before either replaces
   // anything, so a full disk leaves both files as they were.
   const std::string out = p.isSet("out") ? str(p.value("out")) : "soak.csv";
-  core::checkSaveTarget(out);
-  if (p.isSet("session")) core::checkSaveTarget(str(p.value("session")));
+  const std::string out_target = core::checkSaveTarget(out);
+  if (p.isSet("session")) {
+    const std::string session = str(p.value("session"));
+    const std::string target = core::checkSaveTarget(session);
+    std::error_code ec;
+    if (std::filesystem::weakly_canonical(target, ec) == std::filesystem::weakly_canonical(out_target, ec) ||
+        std::filesystem::equivalent(target, out_target, ec))
+      throw UsageError("--session: " + session + " is the file --out writes (" + out +
+                       "); the second save would replace the first: give two files");
+  }
   std::ostringstream csv;
   csv << "run,seconds,rss_kb,peak_rss_kb,datapoints,history_steps,explained_kb\n";
   // Memory the data itself needs: each dataset point lives in the dataset, the regression

@@ -56,6 +56,7 @@ int cmdSweep(const QStringList& args) {
   const sim::Track& track = *setup.track;
   const std::string& track_path = setup.track_path;
   const int jobs = static_cast<int>(integerOption(p, "jobs", 1, 1, 256));  // before anything is made
+  core::refuseInputsInside(out, setup.input_files);  // seed folders and the summary are replaced
   std::error_code ec;
   fs::create_directories(out, ec);
   if (ec) throw UsageError(out + ": cannot create folder: " + ec.message());

@@ -1,4 +1,5 @@
 // scaffold video: a run played back at real time as an .mp4 or .avi, headless (OSMesa).
+#include <filesystem>
 #include <iostream>
 
 #include "app/cli_common.h"
@@ -19,8 +20,11 @@ int cmdVideo(const QStringList& args) {
     return kExitOk;
   if (p.positionalArguments().size() != 1) throw UsageError("give one SESSION file");
   const std::string out = required(p, "out");
-  const QString ext = QString::fromStdString(out).section('.', -1).toLower();
-  if (ext != "mp4" && ext != "avi") throw UsageError("--out must end in .mp4 or .avi, got \"" + out + "\"");
+  // As the encoder is chosen (ui/video.cpp): by the file name's extension, so ".mp4" alone is a
+  // name without one.
+  const QString ext = QString::fromStdString(std::filesystem::path(out).extension().string()).toLower();
+  if (ext != ".mp4" && ext != ".avi")
+    throw UsageError("--out must be a file name ending in .mp4 or .avi, got \"" + out + "\"");
   core::checkSaveTarget(out, {str(p.positionalArguments()[0])});
   const core::Session s = loadSessionOrThrow(str(p.positionalArguments()[0]));
   const sim::Track track = trackOf(s, str(p.positionalArguments()[0]));
@@ -31,6 +35,7 @@ int cmdVideo(const QStringList& args) {
   opt.by_selection = colour == "selection";
   const core::RunRecord* run = runOption(p, s);
   if (!run) throw UsageError("the session has no run with a path");
+  if (run->trace.empty()) throw UsageError("run " + std::to_string(run->id) + " has no steps (its trace is empty): no path to play");
   const int frames = ui::writeRunVideo(out, s, track, *run, opt);
   std::cerr << "wrote " << out << ": run " << run->id << ", " << frames << " frames at " << opt.fps << " fps ("
             << frames / opt.fps << " s)\n";

@@ -117,7 +117,10 @@ int screenshot(const QStringList& args) {
   const core::RunRecord* run = runOption(p, s);
   const int steps = run ? static_cast<int>(run->trace.size()) : 0;
   const int step = static_cast<int>(integerOption(p, "step", view == "camera" ? steps / 2 : steps - 1, -1, 100'000'000));
-  if (run && step >= steps) throw UsageError("--step must be below the run's " + std::to_string(steps) + " steps");
+  if (run && step >= steps)
+    throw UsageError(steps == 0 ? "run " + std::to_string(run->id) + " has no steps (its trace is empty): the " +
+                                      str(view) + " view has none to show"
+                                : "--step must be below the run's " + std::to_string(steps) + " steps");
   const int runs = static_cast<int>(integerOption(p, "runs", 10, 1, 100'000));
   double speed = 0;
   if (p.isSet("support-map")) {
@@ -126,8 +129,9 @@ int screenshot(const QStringList& args) {
     if (!ok || !(speed >= 0.1 && speed <= 3.0)) throw UsageError("--support-map must be a speed in 0.1..3 m/s");
   }
 
-  // The output is checked before the window is built (a FIFO or device is refused now).
-  core::resolveSaveTarget(out);
+  // The output is checked before the window is built: a FIFO or device, or the session itself
+  // (by any name), is refused now.
+  core::checkSaveTarget(out, {path});
   ui::MainWindow win(sim::Teaching::open(path), QString::fromStdString(path));
   win.resize(w, h);
   if (run) win.showRunId(run->id, step);

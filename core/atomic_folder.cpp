@@ -83,6 +83,22 @@ void syncDir(const std::string& dir) {
 }
 }  // namespace
 
+void refuseInputsInside(const std::string& folder, const std::vector<std::string>& inputs) {
+  std::error_code ec;
+  fs::path dir = fs::weakly_canonical(fs::absolute(folder, ec), ec);
+  if (ec) return;  // the folder's own check says what is wrong with it
+  if (!dir.has_filename()) dir = dir.parent_path();  // "out/" is "out"
+  for (const std::string& in : inputs) {
+    const fs::path file = fs::weakly_canonical(fs::absolute(in, ec), ec);
+    if (ec) continue;
+    // Inside: the folder's components are a proper prefix of the file's.
+    const auto [d, f] = std::mismatch(dir.begin(), dir.end(), file.begin(), file.end());
+    if (d == dir.end() && f != file.end())
+      throw WriteError(folder + ": holds the input " + in + ", and the output folder is replaced whole, which would " +
+                       "delete it; move the input elsewhere or choose another output folder; nothing was written");
+  }
+}
+
 StagedFolder::StagedFolder(const std::string& target, std::vector<std::string> replaceable)
     : path_(target), replaceable_(std::move(replaceable)) {
   target_ = resolveFolder(target);

@@ -23,6 +23,11 @@
 
 namespace scaffold::core {
 
+// WriteError when one of `inputs` (files the command reads) lies inside `folder`, by any path
+// (links followed, "." and ".." resolved): the folder is replaced whole, which would delete the
+// input, or write an output over it under its name.
+void refuseInputsInside(const std::string& folder, const std::vector<std::string>& inputs);
+
 class StagedFolder {
  public:
   // Creates the target's parent folders if needed. Throws WriteError.

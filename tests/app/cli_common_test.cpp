@@ -134,6 +134,11 @@ TEST(CliCommon, ProtocolOptionsThatCannotWorkAreRefusedUpFront) {
   QStringList many;
   for (int i = 0; i < 33; ++i) many << "--generalise" << track;
   EXPECT_EQ(setupError(many), "--generalise: 33 tracks, more than 32 (each is evaluated on every seed and drawn in the report)");
-  many.erase(many.end() - 2, many.end());
-  EXPECT_EQ(setupError(many), "");
+  // Each track once, by any name: the same one twice was evaluated twice and reported once.
+  EXPECT_EQ(setupError({"--generalise", track, "--generalise", QString(SCAFFOLD_SOURCE_DIR) + "/resources/tracks/../tracks/shuffle.json"}),
+            "--generalise: " + std::string(SCAFFOLD_SOURCE_DIR) + "/resources/tracks/../tracks/shuffle.json is given twice (as " +
+                track.toStdString() + "); give each track once");
+  EXPECT_EQ(setupError({"--generalise", "none", "--generalise", track}),
+            "--generalise: none and a track together; give none alone (no generalisation), or the tracks");
+  EXPECT_EQ(setupError({"--generalise", track, "--generalise", QString(SCAFFOLD_SOURCE_DIR) + "/resources/tracks/tight.json"}), "");
 }

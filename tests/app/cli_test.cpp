@@ -502,6 +502,24 @@ TEST(Cli, OutputsAreCheckedBeforeTheWork) {
   r = run("export " + session().string() + " --dataset left --out \"\"");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("the output's path is empty"), std::string::npos) << r.err;
+  // Two outputs of one command that are one file: the second save would replace the first.
+  r = run("soak --runs 1 --out " + csv.string() + " --session " + (dir() / "." / "soak_kept.csv").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("is the file --out writes"), std::string::npos) << r.err;
+  EXPECT_EQ(slurp(csv), "the old one");
+  // An input inside the output folder, which is replaced whole: refused before the run.
+  const fs::path rep = dir() / "rep_with_input";
+  fs::create_directories(rep);
+  fs::copy_file(trackFile(), rep / "report.md", fs::copy_options::overwrite_existing);
+  const std::string track = slurp(rep / "report.md");
+  for (const std::string& cmd : {"reproduce --quick --generalise none --out " + rep.string() + " --track ",
+                                 "sweep --quick --seeds 1 --generalise none --out " + rep.string() + " --track "}) {
+    r = run(cmd + (rep / "report.md").string());
+    EXPECT_EQ(r.code, 2) << cmd;
+    EXPECT_NE(r.err.find("holds the input " + (rep / "report.md").string()), std::string::npos) << r.err;
+    EXPECT_TRUE(oneLine(r)) << r.err;
+    EXPECT_EQ(slurp(rep / "report.md"), track);
+  }
 }
 
 // A track without the primitives' regions is bad input naming the track file (exit 2), not an

@@ -182,6 +182,37 @@ TEST(Screenshot, BadArguments) {
   EXPECT_EQ(run("screenshot " + fixedSession().string() + out + " --view nowhere"), 2);
   EXPECT_EQ(run("screenshot " + fixedSession().string() + out + " --run 42"), 2);
   EXPECT_EQ(run("screenshot " + (dir() / "missing.json").string() + out), 2);
+  // The session itself as the output, by its name or through a link: refused, and kept.
+  const fs::path copy = dir() / "shot_session.json", link = dir() / "shot_session.png";
+  fs::copy_file(fixedSession(), copy, fs::copy_options::overwrite_existing);
+  fs::remove(link);
+  fs::create_symlink(copy.filename(), link);
+  const auto bytes = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string before = bytes(copy);
+  EXPECT_EQ(run("screenshot " + copy.string() + " --out " + copy.string() + " --view camera"), 2);
+  EXPECT_EQ(run("screenshot " + copy.string() + " --out " + link.string()), 2);
+  EXPECT_EQ(bytes(copy), before);
+}
+
+// A video's name is chosen by its extension, as the encoder is: ".mp4" alone has none (it was
+// an internal error, exit 1); a run with no steps has no path to play (also exit 1).
+TEST(Video, BadNamesAndEmptyRunsAreBadInput) {
+  EXPECT_EQ(run("video " + fixedSession().string() + " --out " + (dir() / ".mp4").string()), 2);
+  EXPECT_EQ(run("video " + fixedSession().string() + " --out " + (dir() / "x.MP4.txt").string()), 2);
+  core::Session s = core::loadSession(fixedSession().string());
+  s.history.back().trace.clear();
+  const fs::path empty = dir() / "empty_run.json";
+  core::saveSession(empty.string(), s);
+  EXPECT_EQ(run("video " + empty.string() + " --run " + std::to_string(s.history.back().id) + " --out " +
+                (dir() / "e.avi").string()),
+            2);
+  EXPECT_EQ(run("screenshot " + empty.string() + " --run " + std::to_string(s.history.back().id) + " --view camera --out " +
+                (dir() / "e.png").string()),
+            2);
+  EXPECT_FALSE(fs::exists(dir() / "e.avi"));
 }
 
 TEST(Video, RunAtRealTimeReadsBack) {

@@ -289,3 +289,37 @@ TEST(StagedFolder, WriteErrorsNameWhereTheFileGoes) {
   EXPECT_EQ(slurp(d / "rep" / "a.txt"), "written");
   fs::remove_all(d);
 }
+
+// An input inside the output folder, by any path, is refused before anything is written: the
+// folder is replaced whole (a reproduction's track saved as out/report.md was replaced by the
+// report). One beside the folder, or in a folder whose name only starts like it, is not.
+TEST(StagedFolder, AnInputInsideTheFolderIsRefused) {
+  const fs::path d = testDir("inputs");
+  fs::create_directories(d / "out" / "sub");
+  std::ofstream(d / "out" / "report.md") << "the track";
+  std::ofstream(d / "out" / "sub" / "t.json") << "{}";
+  std::ofstream(d / "outside.json") << "{}";
+  fs::create_directories(d / "out2");
+  std::ofstream(d / "out2" / "t.json") << "{}";
+  fs::create_symlink(d / "out", d / "link");
+  const std::string out = (d / "out").string();
+  const auto refusal = [&](const std::string& folder, const std::string& input) -> std::string {
+    try {
+      refuseInputsInside(folder, {(d / "outside.json").string(), input});
+    } catch (const WriteError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  const std::string in = (d / "out" / "report.md").string();
+  EXPECT_EQ(refusal(out, in), out + ": holds the input " + in + ", and the output folder is replaced whole, which would "
+                                    "delete it; move the input elsewhere or choose another output folder; nothing was written");
+  EXPECT_NE(refusal(out + "/", (d / "out" / "sub" / ".." / "sub" / "t.json").string()), "");
+  EXPECT_NE(refusal((d / "link").string(), in), "");  // the folder through a link
+  EXPECT_NE(refusal(out, (d / "link" / "report.md").string()), "");  // the input through one
+  EXPECT_NE(refusal(out, (d / "out" / "new.json").string()), "");  // not there yet: still inside
+  EXPECT_EQ(refusal(out, (d / "out2" / "t.json").string()), "");
+  EXPECT_EQ(refusal(out, out), "");  // the folder itself is not a file in it
+  EXPECT_EQ(slurp(d / "out" / "report.md"), "the track");
+  fs::remove_all(d);
+}
