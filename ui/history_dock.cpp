@@ -1,5 +1,6 @@
 #include "ui/history_dock.h"
 
+#include <QKeyEvent>
 #include <QListWidget>
 #include <QPushButton>
 #include <QRegularExpression>
@@ -29,6 +30,7 @@ HistoryDock::HistoryDock(QWidget* parent) : QDockWidget(tr("Run history"), paren
   l->addWidget(del_);
   setWidget(w);
   list_->viewport()->installEventFilter(this);
+  list_->installEventFilter(this);  // its own Home and End (eventFilter)
   connect(list_, &QListWidget::currentRowChanged, this, [this](int row) {
     updateDelete();
     if (row >= 0) emit runChosen(currentId());
@@ -89,6 +91,16 @@ void HistoryDock::refresh(const core::History& h, int shown_id) {
 // A window made smaller keeps the shown run's line in sight if it was (the list had stayed
 // scrolled to its top rows, the shown run below them); one scrolled away from it stays.
 bool HistoryDock::eventFilter(QObject* o, QEvent* e) {
+  // Home and End in the focused list go to its first and last run, as in any list, not to the
+  // window's shortcuts (the playback's first and last step): a person pressing Home here saw the
+  // shown run lose its path instead of the list going to its top.
+  if (o == list_ && e->type() == QEvent::ShortcutOverride) {
+    const auto* k = static_cast<QKeyEvent*>(e);
+    if ((k->key() == Qt::Key_Home || k->key() == Qt::Key_End) && !(k->modifiers() & ~Qt::KeypadModifier)) {
+      e->accept();
+      return true;
+    }
+  }
   if (o == list_->viewport() && e->type() == QEvent::Resize && list_->currentItem()) {
     const QSize old = static_cast<QResizeEvent*>(e)->oldSize();
     if (old.isValid() && QRect(QPoint(0, 0), old).intersects(list_->visualItemRect(list_->currentItem())))

@@ -10,6 +10,8 @@
 #include <QUndoStack>
 
 #include "sim/teaching.h"
+#include "ui/playback_dock.h"
+#include "ui/run_presenter.h"
 #include "ui/teaching_commands.h"
 #include "ui_test.h"
 
@@ -263,6 +265,32 @@ class HistoryDockTest : public QObject {
     QTRY_VERIFY(!w.commands()->demonstrating());
     QVERIFY(w.showRunId(id, 0));
     QVERIFY(del->isEnabled());
+  }
+
+  // Home and End in the focused list go to its first and last line, not to the playback's
+  // first and last step (the window's shortcuts elsewhere).
+  void homeAndEndInTheListMoveTheList() {
+    ui::MainWindow w(uitest::taught(), {});
+    uitest::activate(w);
+    QVERIFY(uitest::practiseOn(w, core::CourseId::region("straight")));
+    auto* list = w.findChild<QListWidget*>("HistoryList");
+    auto* playback = w.findChild<ui::PlaybackDock*>();
+    QVERIFY(list && playback);
+    const int last = list->count() - 1;
+    QVERIFY(last >= 2);
+    list->setCurrentRow(1);
+    list->setFocus();
+    QTRY_VERIFY(list->hasFocus());
+    QTest::keyClick(list, Qt::Key_Home);
+    QCOMPARE(list->currentRow(), 0);
+    QCOMPARE(playback->step(), static_cast<int>(w.presenter()->shownRun()->trace.size()) - 1);  // the whole run
+    QTest::keyClick(list, Qt::Key_End);
+    QCOMPARE(list->currentRow(), last);
+    // Elsewhere Home is still the playback's.
+    w.worldView()->setFocus();
+    QTRY_VERIFY(w.worldView()->hasFocus());
+    QTest::keyClick(w.worldView(), Qt::Key_Home);
+    QTRY_COMPARE(playback->step(), 0);
   }
 };
 
