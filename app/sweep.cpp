@@ -59,11 +59,23 @@ namespace {
 
 json spread(const std::vector<double>& v) {
   const auto ms = core::meanStd(v);
+  // The seeds as the sample: runs of one seed share its teaching, so this, not a pooled
+  // interval over runs, is the uncertainty of a method's mean.
+  const auto ci = core::meanInterval95(v);
   return {{"median", core::median(v)},
           {"min", *std::min_element(v.begin(), v.end())},
           {"max", *std::max_element(v.begin(), v.end())},
           {"mean", ms.mean},
-          {"sd", v.size() >= 2 ? json(ms.std) : json(nullptr)}};  // a sample sd needs two seeds
+          {"sd", v.size() >= 2 ? json(ms.std) : json(nullptr)},  // a sample sd needs two seeds
+          {"ci95", ci ? json::array({ci->lo, ci->hi}) : json(nullptr)}};
+}
+
+// Completion's spread, its interval held within 0–100 % (a mean of percentages of the course
+// can be neither below nor above them).
+json completionSpread(const std::vector<double>& v) {
+  json s = spread(v);
+  if (s["ci95"].is_array()) s["ci95"] = {std::max(0.0, s["ci95"][0].get<double>()), std::min(100.0, s["ci95"][1].get<double>())};
+  return s;
 }
 
 double num(const json& j, const char* key) {
@@ -106,7 +118,7 @@ json sweepSummary(const std::vector<std::pair<std::uint64_t, json>>& seeds) {
     policies[name] = {{"course", course},
                       {"max_curvature", kmax},
                       {"seeds", per_seed},
-                      {"completion", spread(comp)},
+                      {"completion", completionSpread(comp)},
                       {"speed", spread(speed)},
                       {"success", {{"complete", complete}, {"runs", runs},
                                    {"rate", runs ? static_cast<double>(complete) / static_cast<double>(runs) : 0.0},
@@ -214,15 +226,20 @@ std::string sweepMarkdown(const json& sm) {
   }
   o << goalsMarkdown(sm);
   o << methodsSweepMarkdown(sm);
-  o << "## Policies\n\nCompletion and mean speed: the median over seeds [min, max], and mean ± sd. Success: "
-       "complete runs over every evaluation run of every seed, with the Wilson 95 % interval.\n\n";
-  o << "| policy | course | completion % median [min, max] | mean ± sd | speed m/s median [min, max] | success | Wilson 95 % |\n";
+  o << "## Policies\n\nCompletion and mean speed: the median over seeds [min, max], and mean ± sd with the 95 % "
+       "interval of the mean over seeds (Student's t: the seeds are the sample). Success: complete runs over every "
+       "evaluation run of every seed, with the Wilson 95 % interval, which takes the runs as independent; they are "
+       "not (a seed's runs share its teaching), so for how reliably a method teaches read the spread over seeds.\n\n";
+  o << "| policy | course | completion % median [min, max] | mean ± sd [95 % CI] | speed m/s median [min, max] | success | Wilson 95 % |\n";
   o << "|---|---|---|---|---|---|---|\n";
   char buf[512];
   for (const auto& [name, p] : sm["policies"].items()) {
     const json &c = p["completion"], &v = p["speed"], &s = p["success"];
     char mean[64];
     if (c["sd"].is_null()) std::snprintf(mean, sizeof mean, "%.1f (one seed)", c["mean"].get<double>());
+    else if (c["ci95"].is_array())
+      std::snprintf(mean, sizeof mean, "%.1f ± %.1f [%.1f, %.1f]", c["mean"].get<double>(), c["sd"].get<double>(),
+                    c["ci95"][0].get<double>(), c["ci95"][1].get<double>());
     else std::snprintf(mean, sizeof mean, "%.1f ± %.1f", c["mean"].get<double>(), c["sd"].get<double>());
     std::snprintf(buf, sizeof buf, "| %s | %s | %.1f [%.1f, %.1f] | %s | %.2f [%.2f, %.2f] | %lld/%lld | %.1f–%.1f %% |\n",
                   name.c_str(), p["course"].get<std::string>().c_str(), c["median"].get<double>(), c["min"].get<double>(),

@@ -1,5 +1,6 @@
 // Integration test of `scaffold sweep`: the in-process sweep, the same seeds run by GNU parallel
 // and collected, and the Slurm array script's body run locally give the same bytes.
+#include <cmath>
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -131,9 +132,14 @@ TEST(Sweep, GoalsAreJudgedOverEverySeed) {
   // The sd over seeds: sample sd (n − 1) of 100, 96, 98 is 2; over one seed there is none
   // (it was written as 0).
   EXPECT_DOUBLE_EQ(sm["policies"]["SF_F"]["completion"]["sd"].get<double>(), 2.0);
-  EXPECT_NE(md.find("| SF_F | full | 98.0 [96.0, 100.0] | 98.0 ± 2.0 |"), std::string::npos) << md;
+  // The mean's 95 % interval over the seeds: 98 ± t(0.975, 2) · 2 / √3, t = 4.302652730
+  // (published tables): [93.03172, 102.96828], held within 100 %.
+  EXPECT_NEAR(sm["policies"]["SF_F"]["completion"]["ci95"][0].get<double>(), 98 - 4.302652730 * 2 / std::sqrt(3.0), 1e-7);
+  EXPECT_EQ(sm["policies"]["SF_F"]["completion"]["ci95"][1].get<double>(), 100.0);
+  EXPECT_NE(md.find("| SF_F | full | 98.0 [96.0, 100.0] | 98.0 ± 2.0 [93.0, 100.0] |"), std::string::npos) << md;
   const nlohmann::json one = scaffold::app::sweepSummary({{7, seedResult(100, 40, 90, 95, 50, 2000)}});
   EXPECT_TRUE(one["policies"]["SF_F"]["completion"]["sd"].is_null());
+  EXPECT_TRUE(one["policies"]["SF_F"]["completion"]["ci95"].is_null());
   EXPECT_TRUE(one["development"]["SF_F"]["datapoints"]["sd"].is_null());
   EXPECT_NE(scaffold::app::sweepMarkdown(one).find("| SF_F | full | 100.0 [100.0, 100.0] | 100.0 (one seed) |"),
             std::string::npos)

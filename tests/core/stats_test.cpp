@@ -35,3 +35,26 @@ TEST(Stats, WilsonIntervalMatchesPublishedValues) {
   EXPECT_NEAR(d.hi, 0.1718, 5e-5);
   EXPECT_DOUBLE_EQ(wilson(0, 0).hi, 1);
 }
+
+// Student's t quantiles against published tables (e.g. NIST/SEMATECH e-Handbook, Table of
+// the t distribution).
+TEST(Stats, StudentTQuantilesMatchPublishedValues) {
+  EXPECT_NEAR(studentT(0.975, 1), 12.706204736, 1e-8);
+  EXPECT_NEAR(studentT(0.975, 2), 4.302652730, 1e-8);
+  EXPECT_NEAR(studentT(0.975, 9), 2.262157163, 1e-8);
+  EXPECT_NEAR(studentT(0.975, 30), 2.042272456, 1e-8);
+  EXPECT_NEAR(studentT(0.995, 9), 3.249835542, 1e-8);
+  EXPECT_NEAR(studentT(0.975, 120), 1.979930405, 1e-8);
+  EXPECT_NEAR(studentT(0.025, 9), -2.262157163, 1e-8);
+  EXPECT_EQ(studentT(0.5, 4), 0.0);
+}
+
+// The mean's interval over seeds: mean ± t(0.975, n-1) sd / sqrt(n); none for one value.
+TEST(Stats, MeanIntervalOverSeeds) {
+  EXPECT_FALSE(meanInterval95({97.5}).has_value());
+  // {90, 95, 100}: mean 95, sd 5, t(0.975, 2) = 4.302652730 → half width 12.42069...
+  const auto ci = meanInterval95({90, 95, 100});
+  ASSERT_TRUE(ci.has_value());
+  EXPECT_NEAR(ci->lo, 95 - 4.302652730 * 5 / std::sqrt(3.0), 1e-7);
+  EXPECT_NEAR(ci->hi, 95 + 4.302652730 * 5 / std::sqrt(3.0), 1e-7);
+}
