@@ -5,6 +5,7 @@
 
 #include "app/cli_common.h"
 #include "app/export_csv_runs.h"
+#include "app/export_feedback_csv.h"
 #include "app/export_robomimic.h"
 #include "core/atomic_file.h"
 #include "core/csv.h"
@@ -23,7 +24,8 @@ int cmdExport(const QStringList& args) {
   p.addPositionalArgument("session", "Session file.");
   p.addOption({"format",
                "csv (one dataset: v,omega,a,b,c,d,target_v,target_omega; the default), csv-runs (one row per step "
-               "of every run with a full trace) or robomimic (HDF5, docs/export.md).",
+               "of every run with a full trace), feedback (one row per feedback item: where, what, points, whether "
+               "it was a suggestion, when) or robomimic (HDF5, docs/export.md).",
                "FORMAT"});
   p.addOption({"dataset", "Dataset name (--format csv).", "NAME"});
   p.addOption({"out", "File to write (default for the CSV formats: stdout; required for robomimic).", "FILE"});
@@ -33,8 +35,8 @@ int cmdExport(const QStringList& args) {
     return kExitOk;
   if (p.positionalArguments().size() != 1) throw UsageError("give one SESSION file");
   const std::string format = p.isSet("format") ? str(p.value("format")) : "csv";
-  if (format != "csv" && format != "csv-runs" && format != "robomimic")
-    throw UsageError("unknown --format \"" + format + "\": use csv, csv-runs or robomimic");
+  if (format != "csv" && format != "csv-runs" && format != "feedback" && format != "robomimic")
+    throw UsageError("unknown --format \"" + format + "\": use csv, csv-runs, feedback or robomimic");
   if (format != "csv" && p.isSet("dataset"))
     throw UsageError("--dataset is for --format csv; --format " + format + " writes every run");
   const std::string out = format == "robomimic" ? required(p, "out") : "";
@@ -46,6 +48,8 @@ int cmdExport(const QStringList& args) {
     const core::Learner l(s.primitives, s.config);  // names only; no derivation needed
     const int j = datasetIndexOrThrow(l, name);
     writeOut(p, core::datasetToCsv(s.datasets.at(static_cast<std::size_t>(j))));
+  } else if (format == "feedback") {
+    writeOut(p, feedbackCsv(s));
   } else if (format == "csv-runs") {
     std::string text;
     try {

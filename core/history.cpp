@@ -1,5 +1,7 @@
 #include "core/history.h"
 
+#include <string>
+
 #include <stdexcept>
 
 namespace scaffold::core {
@@ -21,11 +23,29 @@ CourseId CourseId::region(std::string name) {
 
 CourseId CourseId::parse(const std::string& s) { return s.empty() || s == "full" ? full() : region(s); }
 
+std::string utcTimeProblem(const std::string& t) {
+  // Digits where the pattern has 9, the rest as written; then an optional fraction and Z.
+  static const std::string pattern = "9999-99-99T99:99:99";
+  bool ok = t.size() > pattern.size() && t.size() <= pattern.size() + 11 && t.back() == 'Z';
+  for (std::size_t i = 0; ok && i < pattern.size(); ++i)
+    ok = pattern[i] == '9' ? (t[i] >= '0' && t[i] <= '9') : t[i] == pattern[i];
+  if (ok && t.size() > pattern.size() + 1) {
+    ok = t[pattern.size()] == '.' && t.size() > pattern.size() + 2;
+    for (std::size_t i = pattern.size() + 1; ok && i + 1 < t.size(); ++i) ok = t[i] >= '0' && t[i] <= '9';
+  }
+  if (!ok) return "is not a UTC time such as \"2026-12-24T16:40:05.123Z\"";
+  const int month = std::stoi(t.substr(5, 2)), day = std::stoi(t.substr(8, 2)), hour = std::stoi(t.substr(11, 2)),
+            minute = std::stoi(t.substr(14, 2)), second = std::stoi(t.substr(17, 2));
+  if (month < 1 || month > 12 || day < 1 || day > 31 || hour > 23 || minute > 59 || second > 60)
+    return "is not a valid date and time";
+  return "";
+}
+
 bool RunRecord::operator==(const RunRecord& o) const {
   if (!(id == o.id && kind == o.kind && phase == o.phase && policy == o.policy && course == o.course &&
         seed == o.seed && outcome == o.outcome && completion == o.completion && duration == o.duration &&
         speed_mean == o.speed_mean && feedback == o.feedback && full_trace == o.full_trace &&
-        stretch_run == o.stretch_run && stretch_step == o.stretch_step &&
+        stretch_run == o.stretch_run && stretch_step == o.stretch_step && recorded_at == o.recorded_at &&
         trace.size() == o.trace.size()))
     return false;
   for (std::size_t i = 0; i < trace.size(); ++i) {

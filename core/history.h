@@ -39,8 +39,17 @@ class CourseId {
 struct FeedbackRecord {
   FeedbackItem item;
   RouteCounts added;  // points added per dataset index
+  // For studies of teaching: the item was a suggestion of the scripted teacher's, applied as
+  // suggested; and when it was given (UTC, ISO 8601, e.g. "2026-12-24T16:40:05.123Z"; empty
+  // when not recorded: the protocol's teacher gives its items at no wall-clock time).
+  bool suggested = false;
+  std::string given_at;
   bool operator==(const FeedbackRecord&) const = default;
 };
+
+// "" when `text` is a UTC time as the window records it (YYYY-MM-DDTHH:MM:SS, optional
+// fraction of a second, then Z), else what is wrong.
+std::string utcTimeProblem(const std::string& text);
 
 struct RunRecord {
   int id = 0;
@@ -60,6 +69,7 @@ struct RunRecord {
   // took over at; -1 for a demonstration of a whole course and for practice runs. The run may
   // since have been deleted from the history.
   int stretch_run = -1, stretch_step = -1;
+  std::string recorded_at;  // when it was added to the history (UTC, as given_at); empty: not recorded
   bool operator==(const RunRecord& o) const;
 };
 

@@ -139,9 +139,13 @@ json sessionJson(const Session& s, bool bulk) {
   for (std::size_t i = 0; i < s.history.size(); ++i) {
     const RunRecord& r = s.history[i];
     json fb = json::array();
-    for (const auto& f : r.feedback)
+    for (const auto& f : r.feedback) {
       fb.push_back({{"first", f.item.first}, {"last", f.item.last}, {"credit", f.item.credit}, {"op", f.item.op},
                     {"param", f.item.param}, {"added", f.added}});
+      // Written only when recorded: a session made without them keeps its bytes.
+      if (f.suggested) fb.back()["suggested"] = true;
+      if (!f.given_at.empty()) fb.back()["given_at"] = f.given_at;
+    }
     hist.push_back({{"id", r.id}, {"kind", runKindName(r.kind)}, {"phase", r.phase}, {"policy", r.policy},
                     {"region", r.course.region()},
                     {"seed", r.seed}, {"outcome", outcomeName(r.outcome)}, {"completion", r.completion},
@@ -149,6 +153,7 @@ json sessionJson(const Session& s, bool bulk) {
                     {"feedback", fb},
                     {"trace", bulk ? traceJson(r) : json(bulkToken() + "T" + std::to_string(i))}});
     if (r.stretch_run >= 0) hist.back()["stretch"] = {{"run", r.stretch_run}, {"step", r.stretch_step}};
+    if (!r.recorded_at.empty()) hist.back()["recorded_at"] = r.recorded_at;
   }
   json evals = json::array();
   for (const auto& e : s.evaluations) evals.push_back(evaluationJson(e));

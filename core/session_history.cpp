@@ -157,6 +157,12 @@ class Trace final : public JsonHandler {
 
 // ---- runs ----------------------------------------------------------------------------
 
+std::string utcTime(const Node& n) {
+  std::string t = n.string();
+  if (const std::string problem = utcTimeProblem(t); !problem.empty()) n.fail(quoteForMessage(t.substr(0, 40)) + " " + problem);
+  return t;
+}
+
 class FeedbackEntry final : public JsonHandler {
  public:
   explicit FeedbackEntry(LoadTally& b) : budget_(b), dom_(kSmallElements, 1000) {}
@@ -177,6 +183,8 @@ class FeedbackEntry final : public JsonHandler {
     const Node added = f.at("added");
     const std::size_t na = added.arraySize(kMaxSessionDatasets);
     for (std::size_t q = 0; q < na; ++q) rec.added.push_back(static_cast<std::size_t>(added.at(q).integer(0, 1'000'000'000)));
+    rec.suggested = f.booleanOr("suggested", false);
+    if (f.has("given_at")) rec.given_at = utcTime(f.at("given_at"));
     budget_.take(r, sizeof(FeedbackRecord) + na * sizeof(std::size_t));
     out_->push_back(std::move(rec));
   }
@@ -222,7 +230,8 @@ class RunEntry final : public JsonHandler {
       return feedback_;
     }
     static const std::set<std::string> kScalars = {"id", "kind", "phase", "policy", "region", "seed", "outcome",
-                                                   "completion", "duration", "speed_mean", "full_trace", "stretch"};
+                                                   "completion", "duration", "speed_mean", "full_trace", "stretch",
+                                                   "recorded_at"};
     if (kScalars.count(key)) return dom_.into(meta_[key]);
     return skipHandler();
   }
@@ -240,6 +249,7 @@ class RunEntry final : public JsonHandler {
     rr.duration = h.at("duration").number(0);
     rr.speed_mean = h.at("speed_mean").number(0);
     rr.full_trace = h.booleanOr("full_trace", true);
+    if (h.has("recorded_at")) rr.recorded_at = utcTime(h.at("recorded_at"));
     if (h.has("stretch")) {
       const Node st = h.at("stretch");
       if (rr.kind != RunKind::Demo) st.fail("only a demonstration takes over a stretch of a run");

@@ -119,6 +119,7 @@ core::RunRecord& Teaching::record(int id, core::RunKind kind, core::PolicyId pol
   rec.id = id, rec.kind = kind, rec.phase = policy.isScaffold() ? 2 : 1, rec.policy = s_.learner.policyName(policy);
   rec.course = c, rec.seed = seed, rec.outcome = r.outcome, rec.completion = r.metrics.completion;
   rec.duration = r.metrics.time, rec.speed_mean = r.metrics.speed_mean, rec.trace = r.trace;
+  rec.recorded_at = now();
   return s_.history.add(std::move(rec));
 }
 
@@ -213,11 +214,11 @@ const core::RunRecord& Teaching::recordPractice(core::PolicyId policy, const cor
 
 View Teaching::view(const core::RunRecord& run) const { return viewOf(run.trace, run.outcome, arena_->course(run.course)); }
 
-core::RouteCounts Teaching::giveFeedback(const core::FeedbackItem& item) {
+core::RouteCounts Teaching::giveFeedback(const core::FeedbackItem& item, bool suggested) {
   core::RunRecord* r = s_.history.latestPractice();
   if (!r) throw std::runtime_error("no practice run to give feedback on");
   const core::RouteCounts added = s_.learner.applyFeedback(r->trace, item, r->phase, r->id);
-  r->feedback.push_back({item, added});
+  r->feedback.push_back({item, added, suggested, now()});
   return added;
 }
 

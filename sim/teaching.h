@@ -7,6 +7,7 @@
 //   demonstration or feedback -> the learner routes the new points (core) -> update()
 //   re-derives the stale policies, explicitly, once per answered run.
 #pragma once
+#include <functional>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -126,6 +127,10 @@ class Teaching {
   void setPhase(int phase) { s_.history.phase = phase; }
   // The session file image, made now from the learner, the history and the evaluations.
   core::Session image() const;
+  // The wall clock that stamps runs (recorded_at) and feedback (given_at), as UTC text
+  // (core::utcTimeProblem's form). Unset, nothing is stamped: the protocol's sessions are the
+  // same bytes for a seed. The window sets it, so a study can tell when each thing was done.
+  void setClock(std::function<std::string()> clock) { clock_ = std::move(clock); }
   // Evaluations taken in this session (the window's Evaluate table), saved with it. They are
   // measurements, not teaching: undoing teaching leaves them.
   const std::vector<core::EvaluationRecord>& evaluations() const { return evaluations_; }
@@ -174,7 +179,9 @@ class Teaching {
   // One feedback item on the latest practice run (the one with a full trace): its points are
   // routed into the learner (phase of the run) and the item recorded with the run. Throws
   // std::runtime_error without such a run, std::invalid_argument for a bad item.
-  core::RouteCounts giveFeedback(const core::FeedbackItem& item);
+  // `suggested`: the item is the scripted teacher's suggestion, applied as suggested (recorded
+  // with it for studies of teaching).
+  core::RouteCounts giveFeedback(const core::FeedbackItem& item, bool suggested = false);
   // Action labels (step index, action) on the latest practice run (DAgger): placed as a
   // demonstration's steps are, origin Label with the run's id. Throws as giveFeedback does.
   core::RouteCounts giveLabels(const std::vector<std::pair<int, core::Act>>& labels);
@@ -210,6 +217,8 @@ class Teaching {
   TeachingState s_;
   std::uint64_t draws_ = 0;  // runs started in the window, not undone with the state
   std::vector<core::EvaluationRecord> evaluations_;
+  std::function<std::string()> clock_;
+  std::string now() const { return clock_ ? clock_() : std::string(); }
 };
 
 }  // namespace scaffold::sim

@@ -48,7 +48,7 @@ scaffold_test(sweep_tests integration app/sweep_test.cpp app/sweep_read_test.cpp
 add_dependencies(sweep_tests scaffold)
 target_link_libraries(sweep_tests PRIVATE scaffold_cli)
 target_link_libraries(reproduce_tests PRIVATE Qt6::Core)  # QXmlStreamReader: the SVGs
-scaffold_test(app_unit_tests unit app/figures_test.cpp app/cli_common_test.cpp app/report_test.cpp)
+scaffold_test(app_unit_tests unit app/figures_test.cpp app/cli_common_test.cpp app/report_test.cpp app/export_feedback_csv_test.cpp)
 target_link_libraries(app_unit_tests PRIVATE scaffold_cli)
 add_dependencies(render_tests scaffold)
 add_dependencies(reproduce_tests scaffold)

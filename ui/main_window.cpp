@@ -343,7 +343,7 @@ void MainWindow::connectCommands() {
     QString why;
     const auto item = shown_->applicableItem(&why);
     if (!item) return statusBar()->showMessage(why, 5000);
-    commands_->applyFeedback(*item);
+    commands_->applyFeedback(*item, shown_->isLoadedSuggestion(*item));
     // Applied: the choice is spent, so a reflex Return on the next segment applies nothing
     // until a correction is chosen for it.
     feedback_->setOperator(FeedbackDock::kNoChoice);

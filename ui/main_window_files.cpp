@@ -2,6 +2,7 @@
 // autosave and video export (the rest of MainWindow is in main_window.cpp).
 #include <QApplication>
 #include <QCloseEvent>
+#include <QDateTime>
 #include <QFile>
 #include <QFileInfo>
 #include <QMessageBox>
@@ -37,6 +38,8 @@ void MainWindow::setTeaching(std::unique_ptr<sim::Teaching> t, const QString& pa
   // refreshes the views, so that comes after they have the new one.
   const std::unique_ptr<sim::Teaching> old = std::move(t_);
   t_ = std::move(t);
+  // Runs and feedback given here carry the time they were given (UTC), for studies of teaching.
+  t_->setClock([] { return QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs).toStdString(); });
   // The session before was saved or discarded (confirmDiscard asked): its autosave is no
   // longer work to recover, and offering it after a crash would bring back what was thrown
   // away instead of the session then open. (At the window's start there is no session before,

@@ -66,6 +66,11 @@ class RunPresenter : public QObject {
   void suggest();
   const std::vector<sim::Suggestion>& suggestions() const { return suggestions_; }
   bool useSuggestion(int index);
+  // Whether `item` is the suggestion last loaded, unchanged (its segment and correction).
+  bool isLoadedSuggestion(const core::FeedbackItem& item) const {
+    return loaded_ >= 0 && loaded_ < static_cast<int>(suggestions_.size()) &&
+           suggestions_[static_cast<std::size_t>(loaded_)].item == item;
+  }
   // The support map of the scaffolded policy at `speed` m/s (off: none); its summary is emitted.
   void setSupportMap(bool on, double speed);
   // A live demonstration on course c: the shown run and its selection cleared, the view

@@ -348,7 +348,7 @@ void TeachingCommands::practice() {
   emit message(text, 0);
 }
 
-void TeachingCommands::applyFeedback(const core::FeedbackItem& item) {
+void TeachingCommands::applyFeedback(const core::FeedbackItem& item, bool suggested) {
   if (busy() || demonstrating()) return;
   const core::RunRecord* r = t_->history().latestPractice();
   if (!r || r != p_.shown->shownRun())
@@ -356,7 +356,7 @@ void TeachingCommands::applyFeedback(const core::FeedbackItem& item) {
   sim::TeachingState before = t_->state();
   core::RouteCounts added;
   try {
-    added = t_->giveFeedback(item);
+    added = t_->giveFeedback(item, suggested);
   } catch (const std::exception& e) {
     QMessageBox::warning(p_.window, tr("Feedback"), QString::fromStdString(e.what()));
     return;

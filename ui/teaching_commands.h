@@ -59,7 +59,9 @@ class TeachingCommands : public QObject {
   // shown as the latest practice run; a run with steps the person drove first waits for Keep
   // or Discard (keepDemo, discardDemo), as a demonstration does.
   void practiseLive();
-  void applyFeedback(const core::FeedbackItem& item);  // on the latest practice run, which must be shown
+  // On the latest practice run, which must be shown; `suggested`: the teacher's suggestion,
+  // applied as suggested (recorded with the item).
+  void applyFeedback(const core::FeedbackItem& item, bool suggested = false);
   void deleteDemonstration(int id);
   // Takes back the feedback on practice run `run` (Teaching::takeBackFeedback), one undoable
   // step with the re-derivation.

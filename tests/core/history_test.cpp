@@ -76,3 +76,14 @@ TEST(History, FindsRunsAndTheLatestPracticeRun) {
   EXPECT_FALSE(h.remove(2));
   EXPECT_EQ(h.runs.size(), 2u);
 }
+
+TEST(History, UtcTimesAreTheWindowsForm) {
+  EXPECT_EQ(utcTimeProblem("2026-12-24T16:40:05Z"), "");
+  EXPECT_EQ(utcTimeProblem("2026-12-24T16:40:05.123Z"), "");
+  EXPECT_EQ(utcTimeProblem("2026-12-24T16:40:05.123456789Z"), "");
+  for (const std::string bad : {"", "2026-12-24T16:40:05", "2026-12-24 16:40:05Z", "2026-12-24T16:40:05.Z",
+                                "2026-12-24T16:40:05+01:00", "2026-12-24T16:40:05.1234567890Z", "x026-12-24T16:40:05Z"})
+    EXPECT_EQ(utcTimeProblem(bad), "is not a UTC time such as \"2026-12-24T16:40:05.123Z\"") << bad;
+  EXPECT_EQ(utcTimeProblem("2026-00-24T16:40:05Z"), "is not a valid date and time");
+  EXPECT_EQ(utcTimeProblem("2026-12-24T24:00:00Z"), "is not a valid date and time");
+}

@@ -177,3 +177,28 @@ TEST(SessionHistory, LabelAndInterventionPointsNameTheirRun) {
   j["datasets"][1]["points"][1][8] = 5;
   EXPECT_NE(sessionError(j).find("/datasets/1/points/1/8"), std::string::npos) << sessionError(j);
 }
+
+// For studies of teaching: whether an item was a suggestion taken as suggested, when it was
+// given and when a run was recorded (UTC) round-trip; a time in another form is refused with
+// its pointer; a session without them keeps its bytes (no such members are written).
+TEST(SessionHistory, SuggestionsAndWallClockTimesRoundTrip) {
+  Session s = sessionFromJson(goodSession());
+  EXPECT_EQ(sessionToText(s).find("given_at"), std::string::npos);
+  EXPECT_EQ(sessionToText(s).find("suggested"), std::string::npos);
+  s.history[0].recorded_at = "2026-12-24T16:40:00Z";
+  s.history[0].feedback[0].suggested = true;
+  s.history[0].feedback[0].given_at = "2026-12-24T16:40:05.123Z";
+  const Session back = sessionFromText(sessionToText(s));
+  EXPECT_EQ(back.history, s.history);
+  EXPECT_TRUE(back.history[0].feedback[0].suggested);
+  json j = sessionToJson(s);
+  j["history"][0]["feedback"][0]["given_at"] = "24/12/2026 16:40";
+  EXPECT_EQ(sessionError(j), "/history/0/feedback/0/given_at: \"24/12/2026 16:40\" is not a UTC time such as "
+                             "\"2026-12-24T16:40:05.123Z\"");
+  j = sessionToJson(s);
+  j["history"][0]["recorded_at"] = "2026-13-24T16:40:00Z";
+  EXPECT_EQ(sessionError(j), "/history/0/recorded_at: \"2026-13-24T16:40:00Z\" is not a valid date and time");
+  j = sessionToJson(s);
+  j["history"][0]["feedback"][0]["suggested"] = "yes";
+  EXPECT_EQ(sessionError(j), "/history/0/feedback/0/suggested: expected true or false, found string");
+}

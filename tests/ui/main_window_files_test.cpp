@@ -192,6 +192,8 @@ class MainWindowFilesTest : public QObject {
     w.practice();
     QTRY_VERIFY(!w.busy());
     QVERIFY(w.undoStack().canUndo());
+    // A run made in the window carries when it was recorded (UTC), for studies of teaching.
+    QCOMPARE(core::utcTimeProblem(w.teaching().history().runs.back().recorded_at), std::string());
     const QString path = QDir::temp().filePath(QString("scaffold_ui_evals_%1.json").arg(::getpid()));
     QVERIFY(w.saveSessionTo(path));
     QVERIFY(!w.isWindowModified());

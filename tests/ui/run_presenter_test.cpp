@@ -417,6 +417,9 @@ class RunPresenterTest : public QObject {
     QTRY_VERIFY(!w.busy());
     QCOMPARE(feedbackOnLatest(w), std::size_t{1});
     QVERIFY(w.teaching().history().latestPractice()->feedback[0].item == items[0]);
+    // Recorded as the teacher's suggestion, taken as suggested, with the time it was given.
+    QVERIFY(w.teaching().history().latestPractice()->feedback[0].suggested);
+    QCOMPARE(core::utcTimeProblem(w.teaching().history().latestPractice()->feedback[0].given_at), std::string());
     // The message counts the points and says where a full-track run's points went.
     const QString applied = w.statusBar()->currentMessage();
     const int n = items[0].last - items[0].first + 1;
@@ -432,9 +435,15 @@ class RunPresenterTest : public QObject {
     QApplication::processEvents();
     QVERIFY(w.statusBar()->currentMessage().contains("already applied"));
     QVERIFY(!w.feedbackDock()->applyEnabled());
-    // Edited: the same segment with another correction is a new item.
+    // Edited: the same segment with another correction is a new item, and the person's own.
     w.feedbackDock()->setOperator(-1);
     QVERIFY(w.feedbackDock()->applyEnabled());
+    pressReturn(w);
+    w.waitIdle();
+    QTRY_VERIFY(!w.busy());
+    QCOMPARE(feedbackOnLatest(w), std::size_t{2});
+    QVERIFY(!w.teaching().history().latestPractice()->feedback[1].suggested);
+    w.undoStack().undo();
     w.undoStack().undo();
     QCOMPARE(feedbackOnLatest(w), std::size_t{0});
   }
