@@ -1,4 +1,6 @@
 // scaffold sweep: the reproduction for many seeds, and the summary over them.
+#include <sys/stat.h>
+
 #include <atomic>
 #include <chrono>
 #include <filesystem>
@@ -10,6 +12,7 @@
 #include "app/report.h"
 #include "app/sweep.h"
 #include "core/atomic_folder.h"
+#include "core/input_file.h"
 #include "sim/protocol.h"
 
 namespace scaffold::app {
@@ -56,8 +59,12 @@ int cmdSweep(const QStringList& args) {
   const sim::Track& track = *setup.track;
   const std::string& track_path = setup.track_path;
   const int jobs = static_cast<int>(integerOption(p, "jobs", 1, 1, 256));  // before anything is made
+  if (out.empty()) throw UsageError("--out: the output folder's path is empty");
   core::refuseInputsInside(out, setup.input_files);  // seed folders and the summary are replaced
   std::error_code ec;
+  // Something else at the name is said as it is ("Not a directory" named no file type).
+  if (struct stat st {}; ::stat(out.c_str(), &st) == 0 && !S_ISDIR(st.st_mode))
+    throw UsageError(out + ": is " + (S_ISREG(st.st_mode) ? std::string("a file") : core::describeFileType(st.st_mode)) + ", not a folder");
   fs::create_directories(out, ec);
   if (ec) throw UsageError(out + ": cannot create folder: " + ec.message());
   // Every seed's folder is checked before any seed runs: one holding something else than a

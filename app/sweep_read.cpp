@@ -44,6 +44,8 @@ json policy(const Node& p) {
   json out = {{"completion_mean", p.at("completion_mean").number(0, 100)},
               {"speed_mean", p.at("speed_mean").number(-core::kMaxAbsValue, core::kMaxAbsValue)}};
   const long long runs = p.at("runs").integer(0, kMaxRuns);
+  // Means of no runs are no figures: a policy evaluated on none has none to summarise.
+  if (runs == 0) p.at("runs").fail("no evaluation runs, so its completion and speed are not figures");
   const Node c = p.at("complete");
   const long long complete = c.integer(0, kMaxRuns);
   if (complete > runs)
@@ -155,7 +157,13 @@ json checkSeedResults(const json& results, std::uint64_t seed) {
   if (r.has("methods")) {
     const Node ms = r.at("methods");
     out["methods"] = json::array();
-    for (std::size_t i = 0, n = ms.arraySize(kMaxMethods); i < n; ++i) out["methods"].push_back(method(ms.at(i)));
+    for (std::size_t i = 0, n = ms.arraySize(kMaxMethods); i < n; ++i) {
+      json m = method(ms.at(i));
+      for (const json& before : out["methods"])
+        if (before["method"] == m["method"])  // counted twice in the summary's "of N seeds"
+          ms.at(i).at("method").fail("method " + m["method"].dump() + " is listed twice");
+      out["methods"].push_back(std::move(m));
+    }
   }
   if (r.has("teacher_settings")) out["teacher_settings"] = teacherSettings(r.at("teacher_settings"));
   return out;

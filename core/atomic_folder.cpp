@@ -84,6 +84,7 @@ void syncDir(const std::string& dir) {
 }  // namespace
 
 void refuseInputsInside(const std::string& folder, const std::vector<std::string>& inputs) {
+  if (folder.empty()) return;  // no folder: the folder's own check says so
   std::error_code ec;
   fs::path dir = fs::weakly_canonical(fs::absolute(folder, ec), ec);
   if (ec) return;  // the folder's own check says what is wrong with it
@@ -102,6 +103,12 @@ void refuseInputsInside(const std::string& folder, const std::vector<std::string
 StagedFolder::StagedFolder(const std::string& target, std::vector<std::string> replaceable)
     : path_(target), replaceable_(std::move(replaceable)) {
   target_ = resolveFolder(target);
+  // A mount point cannot be renamed over: said now, not after the whole run.
+  struct stat here {}, parent {};
+  if (::stat(target_.c_str(), &here) == 0 && ::stat(parentFolderOf(target_).c_str(), &parent) == 0 &&
+      here.st_dev != parent.st_dev)
+    throw WriteError(target + ": is a mount point, and the output folder is put in place by a rename, which cannot "
+                     "replace one; give a folder inside it");
   std::error_code ec;
   fs::create_directories(parentFolderOf(target_), ec);
   if (ec) throw WriteError(target + ": cannot create the folder " + parentFolderOf(target_) + ": " + ec.message());

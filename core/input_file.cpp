@@ -69,6 +69,7 @@ LimitedFdBuf::int_type LimitedFdBuf::underflow() {
 
 InputFile::InputFile(const std::string& path, std::size_t max_bytes) : path_(path), max_(max_bytes), stream_(nullptr) {
   struct stat st {};
+  if (path.empty()) throw InputError("the input's path is empty (an option given as \"\", or an empty variable)");
   if (::stat(path.c_str(), &st) != 0) throw InputError(path + ": cannot open file: " + std::strerror(errno));
   auto refuseType = [&](unsigned mode) {
     const std::string what = describeFileType(mode);

@@ -123,6 +123,11 @@ Track Track::fromJson(const nlohmann::json& root, const std::string& source, con
       if (r.raw().size() > 1000) r.fail("too many regions");
       for (auto it = r.raw().begin(); it != r.raw().end(); ++it) {
         const Node g = r.at(it.key());
+        // A region's name is printed (reports, the window) and chosen by name (--region):
+        // one line without | or `, and not "full", which names the whole track.
+        if (const std::string problem = core::labelProblem(it.key()); !problem.empty())
+          g.fail("the region's name " + core::quoteForMessage(it.key()) + " " + problem);
+        if (it.key() == "full") g.fail("a region may not be named \"full\": that names the whole track");
         Region reg{g.at("from").number(0, t.length_), g.at("to").number(0, t.length_)};
         if (!(reg.to > reg.from + 0.5)) g.at("to").fail("region must end at least 0.5 m after it starts");
         t.regions_[it.key()] = reg;

@@ -148,6 +148,11 @@ TEST(SweepRead, WrongShapesExit2NamingTheFileAndThePlace) {
       {[](json& j) { j["policies"]["SF_F"]["complete"] = 50; }, "/policies/SF_F/complete: more complete runs (50) than runs (10)"},
       {[](json& j) { j["policies"]["SF_F"]["runs"] = -5; }, "/policies/SF_F/runs: value -5 is outside [0, 1000000000]"},
       {[](json& j) { j["policies"]["SF_F"]["runs"] = 2.5; }, "/policies/SF_F/runs: expected an integer, found number"},
+      // A policy evaluated on no runs has no figures (it was summarised as 100 % complete), and
+      // a method listed twice was counted twice ("first ≥ 90 %: 2 of 2" over one seed).
+      {[](json& j) { j["policies"]["SF_F"]["runs"] = 0, j["policies"]["SF_F"]["complete"] = 0; },
+       "/policies/SF_F/runs: no evaluation runs, so its completion and speed are not figures"},
+      {[](json& j) { j["methods"].push_back(j["methods"][0]); }, "/methods/1/method: method \"fps\" is listed twice"},
       // The teacher's settings: known names, each of its kind.
       {[](json& j) { j["teacher_settings"] = 3; }, "/teacher_settings: expected an object, found number"},
       {[](json& j) { j["teacher_settings"] = {{"patiense", 3}}; }, "/teacher_settings/patiense: is not a setting of the scripted teacher"},

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
+#include <sys/mount.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -320,6 +321,25 @@ TEST(StagedFolder, AnInputInsideTheFolderIsRefused) {
   EXPECT_NE(refusal(out, (d / "out" / "new.json").string()), "");  // not there yet: still inside
   EXPECT_EQ(refusal(out, (d / "out2" / "t.json").string()), "");
   EXPECT_EQ(refusal(out, out), "");  // the folder itself is not a file in it
+  EXPECT_EQ(refusal("", in), "");  // no folder named (its own check refuses that), not the working folder
   EXPECT_EQ(slurp(d / "out" / "report.md"), "the track");
+  fs::remove_all(d);
+}
+
+// A mount point cannot be renamed over: refused when the folder is made, not at the commit after
+// the whole run (a reproduction onto an empty tmpfs failed at its end with EBUSY).
+TEST(StagedFolder, AMountPointIsRefusedUpFront) {
+  const fs::path d = testDir("mount");
+  fs::create_directories(d / "mnt");
+  if (::mount("tmpfs", (d / "mnt").c_str(), "tmpfs", 0, "size=64k") != 0) GTEST_SKIP() << "cannot mount a tmpfs here (not root)";
+  std::string what;
+  try {
+    StagedFolder f((d / "mnt").string(), {"a.txt"});
+  } catch (const WriteError& e) {
+    what = e.what();
+  }
+  ::umount((d / "mnt").c_str());
+  EXPECT_EQ(what, (d / "mnt").string() + ": is a mount point, and the output folder is put in place by a rename, which "
+                                           "cannot replace one; give a folder inside it");
   fs::remove_all(d);
 }

@@ -56,6 +56,8 @@ TEST(InputFile, RefusesDevicesAndFoldersWithTheRightWords) {
   EXPECT_EQ(openError("/dev/null"), "/dev/null: is a character device, not a regular file");
   EXPECT_EQ(openError(dir().string()), dir().string() + ": is a folder, not a file");
   EXPECT_EQ(openError((dir() / "missing").string()), (dir() / "missing").string() + ": cannot open file: No such file or directory");
+  // An empty path named nothing (": cannot open file: ...").
+  EXPECT_EQ(openError(""), "the input's path is empty (an option given as \"\", or an empty variable)");
 }
 
 TEST(InputFile, RefusesAFileOverTheLimitBeforeReading) {

@@ -105,6 +105,17 @@ TEST(Track, BadFilesAreRejectedWithFileAndPlace) {
   j = good;
   j["regions"]["left"]["to"] = 5.0;
   EXPECT_NE(test::trackError(j).find("/regions/left/to: region must end"), std::string::npos);
+  // Region names are printed and chosen by name: one line without | or `, and not "full".
+  j = good;
+  j["regions"]["a|b"] = j["regions"]["left"];
+  EXPECT_EQ(test::trackError(j), "bad.json: /regions/a|b: the region's name \"a|b\" holds \"|\" (a name is printed in "
+                                 "the reports' tables: one line, without | or `)");
+  j = good;
+  j["regions"]["full"] = j["regions"]["left"];
+  EXPECT_EQ(test::trackError(j), "bad.json: /regions/full: a region may not be named \"full\": that names the whole track");
+  j = good;
+  j["regions"][""] = j["regions"]["left"];
+  EXPECT_EQ(test::trackError(j), "bad.json: /regions/: the region's name \"\" is empty");
   // A course that comes back onto its own first straight.
   j = good;
   j["segments"] = nlohmann::json::array({{{"type", "straight"}, {"length", 10.0}},
