@@ -86,20 +86,28 @@ void LearningCurveView::setHistory(const std::vector<core::RunRecord>& history) 
     x->setTickInterval(std::max(1.0, niceStep(x->max() - x->min(), 8)));
     ch->addAxis(x, Qt::AlignBottom);
     ch->addAxis(y, Qt::AlignLeft);
+    // A dot per run while they can be told apart; beyond kMaxDots (more runs than the chart has
+    // pixels across) the lines alone: QtCharts draws each marker as an item of its own, and a
+    // 60,000-run session took seconds to show, 100,000 most of a minute.
+    const bool with_dots = points_ <= kMaxDots;
     for (const auto& [course, lines] : data) {
       auto* dots = new QScatterSeries;
       dots->setColor(courseColour(course));
       dots->setMarkerSize(6);
+      QList<QPointF> all;
       for (std::size_t i = 0; i < lines.size(); ++i) {
         auto* line = new QLineSeries;
         line->setName(course.isFull() ? tr("full track") : QString::fromStdString(course.region()));
         line->setColor(courseColour(course));
-        for (const auto& p : lines[i]) line->append(p), dots->append(p);
+        const QList<QPointF> pts(lines[i].begin(), lines[i].end());
+        line->replace(pts);  // one update, not one per point
+        if (with_dots) all += pts;
         ch->addSeries(line);
         line->attachAxis(x), line->attachAxis(y);
         // One legend entry per course: its first line's.
         if (i > 0 && !ch->legend()->markers(line).isEmpty()) ch->legend()->markers(line).front()->setVisible(false);
       }
+      dots->replace(all);
       ch->addSeries(dots);
       dots->attachAxis(x), dots->attachAxis(y);
       if (!ch->legend()->markers(dots).isEmpty()) ch->legend()->markers(dots).front()->setVisible(false);

@@ -16,6 +16,7 @@ class LearningCurveView : public QWidget {
   explicit LearningCurveView(QWidget* parent = nullptr);
   void setHistory(const std::vector<core::RunRecord>& history);
   int pointCount() const { return points_; }  // practice runs plotted
+  static constexpr int kMaxDots = 2000;        // beyond this many runs, the lines without a dot each
   int lastRun() const { return last_id_; }     // the highest history number plotted (0: none)
 
  private:

@@ -47,6 +47,32 @@ class LearningCurveViewTest : public QObject {
     }
   }
 
+  // A dot per run up to kMaxDots runs; beyond, the lines alone, every run still on them (a
+  // 60,000-run session spent seconds drawing the dots, which could no longer be told apart).
+  void manyRunsAreDrawnAsLinesWithoutDots() {
+    ui::LearningCurveView view;
+    std::vector<core::RunRecord> runs;
+    const auto dotsAndPoints = [&] {
+      view.setHistory(runs);
+      qsizetype dots = 0, points = 0;
+      for (QChartView* cv : view.findChildren<QChartView*>())
+        for (QAbstractSeries* se : cv->chart()->series()) {
+          if (auto* d = qobject_cast<QScatterSeries*>(se)) dots += d->count();
+          else if (auto* l = qobject_cast<QLineSeries*>(se)) points += l->count();
+        }
+      return std::make_pair(dots, points);
+    };
+    for (int i = 0; i < ui::LearningCurveView::kMaxDots; ++i) {
+      core::RunRecord r;
+      r.id = i + 1, r.kind = core::RunKind::Practice, r.course = core::CourseId::full(), r.completion = i % 100;
+      runs.push_back(r);
+    }
+    QCOMPARE(dotsAndPoints(), std::make_pair(qsizetype{2} * ui::LearningCurveView::kMaxDots, qsizetype{2} * ui::LearningCurveView::kMaxDots));
+    runs.push_back(runs.back());
+    runs.back().id += 1;
+    QCOMPARE(dotsAndPoints(), std::make_pair(qsizetype{0}, qsizetype{2} * (ui::LearningCurveView::kMaxDots + 1)));
+  }
+
   void pointsSitAtTheirHistoryNumbersAndACourseTakenUpAgainStartsANewLine() {
     ui::LearningCurveView view;
     view.resize(700, 220);
