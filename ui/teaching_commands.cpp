@@ -214,11 +214,17 @@ void TeachingCommands::finishDemo() {
   // A take-over drives the selected stretch, not the course: its end is the stretch's.
   const bool stretch = !take_over_.isEmpty();
   const QString ended = outcomeText(e.outcome(), stretch) + exitSideText();
-  p_.demo_bar->showEnded(tr("The %1 %2 after %3 (%4 s, %5% of the %6). Keep it in the data?")
+  // One that left the track teaches leaving it, too: said, since Keep is as near as Discard
+  // (a newcomer kept one), and the scripted teacher discards such a demonstration.
+  const QString question = e.outcome() == core::Outcome::OffTrack
+                               ? tr("Kept, it teaches the robot to leave the track as well: discarding it is usual. "
+                                    "Keep it anyway?")
+                               : tr("Keep it in the data?");
+  p_.demo_bar->showEnded(tr("The %1 %2 after %3 (%4 s, %5% of the %6). %7")
                              .arg(demoName(), ended, stepsText(m.steps))
                              .arg(m.time, 0, 'f', 1)
                              .arg(m.completion, 0, 'f', 0)
-                             .arg(stretch ? tr("stretch") : tr("course")));
+                             .arg(stretch ? tr("stretch") : tr("course"), question));
   emit demoChanged();
 }
 

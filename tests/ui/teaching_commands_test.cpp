@@ -219,6 +219,10 @@ class TeachingCommandsTest : public QObject {
     QVERIFY(w.commands()->demoPending());
     QVERIFY(warned);
     QVERIFY2(w.demoBar()->text().contains("left the track on its left"), qPrintable(w.demoBar()->text()));
+    // Kept, it would teach leaving the track: the question says so (a newcomer kept one).
+    QVERIFY2(w.demoBar()->text().endsWith("Kept, it teaches the robot to leave the track as well: discarding it is "
+                                          "usual. Keep it anyway?"),
+             qPrintable(w.demoBar()->text()));
   }
 
   // The first full-track run's message starts with its outcome; the phase change comes after.
