@@ -74,6 +74,11 @@ void DatasetsDock::refresh(const core::Learner& l) {
     for (std::size_t k = 0; k < b.op.size(); ++k)
       if (b.op[k]) tip << tr("operator %1: %2").arg(k).arg(b.op[k]);
     table_->item(j, 4)->setToolTip(tip.join("\n"));
+    // A feedback set stays empty through phase 1, which a newcomer read as feedback lost.
+    if (j >= l.primitiveCount())
+      table_->item(j, 0)->setToolTip(
+          tr("Feedback on a primitive's own region (phase 1) goes into the primitive's dataset, above. This set fills "
+             "in phase 2: full-track feedback where the scaffolded policy's prediction was not strongly supported."));
     table_->item(j, 2)->setToolTip(tr("demonstrated: %1\ndriven after taking over a practice run: %2\nlabelled (DAgger): %3")
                                        .arg(b.demo)
                                        .arg(b.intervention)

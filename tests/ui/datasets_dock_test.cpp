@@ -45,6 +45,9 @@ class DatasetsDockTest : public QObject {
     // The headers say what their numbers mean: τ is in each dataset's own units.
     for (int c : {5, 6}) QVERIFY(table->horizontalHeaderItem(c)->toolTip().contains("not comparable between datasets"));
     QVERIFY(table->horizontalHeaderItem(2)->toolTip().contains("take-overs"));
+    // A feedback set says why it is empty in phase 1 (feedback there goes to the primitive's).
+    for (int j = 0; j < l.datasetCount(); ++j)
+      QCOMPARE(table->item(j, 0)->toolTip().contains("phase 1) goes into the primitive's dataset"), j >= l.primitiveCount());
   }
 };
 
