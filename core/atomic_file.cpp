@@ -103,7 +103,8 @@ std::string temporaryTemplate(const std::string& target, const std::string& tag,
   return (fs::path(parentFolderOf(target)) / ("." + base + tag + "XXXXXX" + suffix)).string();
 }
 
-void removeStaleTemporaries(const std::string& target, const std::string& tag, const std::string& suffix, bool folders) {
+void removeStaleTemporaries(const std::string& target, const std::string& tag, const std::string& suffix, bool folders,
+                            const std::function<bool(const std::string&)>& removable) {
   const std::string tmpl = baseOf(temporaryTemplate(target, tag, suffix));
   const std::string prefix = tmpl.substr(0, tmpl.size() - 6 - suffix.size());
   const std::string dir = parentFolderOf(target);
@@ -137,7 +138,7 @@ void removeStaleTemporaries(const std::string& target, const std::string& tag, c
     const bool kind_ok = ::fstat(fd, &st) == 0 && (folders ? S_ISDIR(st.st_mode) : S_ISREG(st.st_mode)) &&
                          st.st_uid == ::geteuid();
     // A live save holds its temporary locked; a killed one's lock went with its process.
-    if (kind_ok && ::flock(fd, LOCK_EX | LOCK_NB) == 0) {
+    if (kind_ok && ::flock(fd, LOCK_EX | LOCK_NB) == 0 && (!removable || removable(p))) {
       std::error_code ec;
       if (folders) fs::remove_all(p, ec);
       else ::unlink(p.c_str());

@@ -16,6 +16,7 @@
 // tag, six characters, the save's suffix): a person's ".NAME.scaffold-tmp-backup.txt" is kept.
 #pragma once
 #include <stdexcept>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -54,9 +55,10 @@ std::string temporaryTemplate(const std::string& target, const std::string& pref
 std::string checkSaveTarget(const std::string& path, const std::vector<std::string>& inputs = {});
 
 // Removes the temporaries (files, or folders when `folders`) of earlier saves of `target`
-// with this tag and suffix that no live save holds locked and the saving user owns.
+// with this tag and suffix that no live save holds locked and the saving user owns, and, when
+// `removable` is given, for which it says yes (given the temporary's path).
 void removeStaleTemporaries(const std::string& target, const std::string& prefix_tag, const std::string& suffix,
-                            bool folders);
+                            bool folders, const std::function<bool(const std::string&)>& removable = {});
 
 // Whether `path` is still the file or folder open as `fd` (not removed or replaced).
 bool stillAt(int fd, const std::string& path);

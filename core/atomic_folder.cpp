@@ -113,8 +113,19 @@ StagedFolder::StagedFolder(const std::string& target, std::vector<std::string> r
   fs::create_directories(parentFolderOf(target_), ec);
   if (ec) throw WriteError(target + ": cannot create the folder " + parentFolderOf(target_) + ": " + ec.message());
   if (!replaceable_.empty()) checkReplaceable({});
-  removeStaleTemporaries(target_, kTemporaryTag, "", true);
-  removeStaleTemporaries(target_, kAsideTag, "", true);
+  // A killed run's staging folder (or the output it set aside) holds outputs and the
+  // temporaries of outputs being written, nothing else: a folder that only looks like one by
+  // its name is a person's, and stays.
+  const auto onlyOutputs = [this](const std::string& dir) {
+    if (replaceable_.empty()) return true;
+    for (const std::string& e : entries(dir))
+      if (std::find(replaceable_.begin(), replaceable_.end(), e) == replaceable_.end() &&
+          !(e.front() == '.' && e.find(kTemporaryTag) != std::string::npos))
+        return false;
+    return true;
+  };
+  removeStaleTemporaries(target_, kTemporaryTag, "", true, onlyOutputs);
+  removeStaleTemporaries(target_, kAsideTag, "", true, onlyOutputs);
   // As for a file's temporary: once locked, the new staging folder must still be at its name
   // (another run for the same target may have removed it between mkdtemp and flock).
   for (int attempt = 0;; ++attempt) {

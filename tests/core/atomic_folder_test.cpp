@@ -343,3 +343,19 @@ TEST(StagedFolder, AMountPointIsRefusedUpFront) {
                                            "cannot replace one; give a folder inside it");
   fs::remove_all(d);
 }
+
+// A folder that only looks like a killed run's staging folder by its name (it holds a file no
+// output has) is a person's, and stays; one holding outputs and their temporaries goes.
+TEST(StagedFolder, AFolderNamedLikeAStagingFolderIsKeptUnlessItHoldsOutputs) {
+  const fs::path d = testDir("lookalike");
+  const fs::path mine = d / ".out.scaffold-tmp-EEEEEE", left = d / ".out.scaffold-tmp-FFFFFF";
+  fs::create_directories(mine);
+  std::ofstream(mine / "mine.txt") << "mine";
+  fs::create_directories(left);
+  std::ofstream(left / "a.txt") << "half";
+  std::ofstream(left / ".b.txt.scaffold-tmp-GGGGGG") << "partial";
+  writeRun((d / "out").string(), "run");
+  EXPECT_EQ(slurp(mine / "mine.txt"), "mine");
+  EXPECT_FALSE(fs::exists(left));
+  fs::remove_all(d);
+}
