@@ -3,6 +3,10 @@
 #include <QBuffer>
 #include <QFileInfo>
 #include <QMessageBox>
+#include <QFile>
+#include <QLocale>
+#include <QDateTime>
+#include <QSettings>
 #include <cstdlib>
 #include <iostream>
 
@@ -55,18 +59,36 @@ int runWorkstation(int argc, char** argv) {
     std::cerr << "scaffold: " << e.what() << "\n";
     return kExitBadInput;
   }
-  // A recovery file left by a crash: offer it.
+  // A recovery file left by a crash: offer it, saying whose work it is and from when. Declined
+  // or unreadable, it is set aside (not asked about again, not lost).
   const QString rec = ui::MainWindow::recoveryPath();
   bool recovered = false;
-  if (QFileInfo::exists(rec) &&
-      QMessageBox::question(nullptr, "Scaffold", "Scaffold did not close cleanly last time. Recover the unsaved session?") ==
-          QMessageBox::Yes) {
-    try {
-      t = sim::Teaching::open(rec.toStdString());
-      path.clear();
-      recovered = true;
-    } catch (const std::exception& e) {
-      QMessageBox::warning(nullptr, "Scaffold", QString("The recovery file cannot be read: %1").arg(e.what()));
+  if (QFileInfo::exists(rec)) {
+    const QSettings settings;
+    const QString of = settings.value("recovery/path").toString();
+    const QDateTime when = settings.value("recovery/time").toDateTime();
+    const QString what = of.isEmpty() ? QString("an untitled session") : QFileInfo(of).fileName();
+    const QString at = when.isValid() ? QString(", autosaved %1").arg(QLocale().toString(when, QLocale::ShortFormat)) : QString();
+    const auto aside = [&rec](const char* why) {
+      const QString to = QFileInfo(rec).path() + "/recovery." + why + ".json";
+      QFile::remove(to);
+      QFile::rename(rec, to);
+      return to;
+    };
+    if (QMessageBox::question(nullptr, "Scaffold",
+                              QString("Scaffold did not close cleanly last time. Recover the unsaved changes to %1%2?")
+                                  .arg(what, at)) == QMessageBox::Yes) {
+      try {
+        t = sim::Teaching::open(rec.toStdString());
+        path = of;  // Save goes back to the file it was the work of
+        recovered = true;
+      } catch (const std::exception& e) {
+        const QString to = aside("unreadable");
+        QMessageBox::warning(nullptr, "Scaffold", QString("The recovery file cannot be read: %1\n\nIt was kept as %2.")
+                                                      .arg(e.what(), to));
+      }
+    } else {
+      aside("declined");
     }
   }
   ui::MainWindow w(std::move(t), path);

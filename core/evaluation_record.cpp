@@ -45,13 +45,18 @@ EvaluationRecord readEvaluation(const Node& n) {
     if (!required && !n.has(key)) return std::string();
     const Node v = n.at(key);
     std::string s = v.string();
-    if (s.size() > 4096) v.fail("is longer than 4096 bytes");
+    if (s.size() > kMaxEvaluationText) v.fail("is longer than " + std::to_string(kMaxEvaluationText) + " bytes");
+    // Printed on a line of its own (inspect, the Evaluate table); a path may hold anything.
+    if (std::string(key) != "track_file")
+      for (const unsigned char c : s)
+        if (c < 0x20 || c == 0x7f) v.fail("holds a control character");
     return s;
   };
   e.label = text("label", true);
   e.policy = text("policy", true);
   if (e.policy.empty()) n.at("policy").fail("names no policy");
   e.region = text("region", false);
+  if (e.region == "full") n.at("region").fail("\"full\" names the whole track: leave it empty");
   e.track_file = text("track_file", false);
   e.after_run = static_cast<int>(n.integerOr("after_run", 0, 0, 1'000'000'000));
   e.seed = n.at("seed").unsignedInteger();

@@ -36,8 +36,10 @@ struct EvaluationRecord {
   bool operator==(const EvaluationRecord&) const = default;
 };
 
-// At most this many evaluations in a session (a class's session holds tens).
+// At most this many evaluations in a session (a class's session holds tens), and this many
+// bytes in each text (label, policy, region, track file).
 constexpr std::size_t kMaxEvaluations = 5'000;
+constexpr std::size_t kMaxEvaluationText = 4096;
 
 json evaluationJson(const EvaluationRecord& e);
 // Validates as it reads: a LoadError at the offending member's pointer.

@@ -284,7 +284,17 @@ std::string sessionToText(const Session& s) {
   return out;
 }
 
-void saveSession(const std::string& path, const Session& s) { writeFileAtomic(path, sessionToText(s)); }
+void saveSession(const std::string& path, const Session& s) {
+  const std::string text = sessionToText(s);
+  // What is written must open again: read back before anything is replaced, so that a session
+  // the loader would refuse (a writer and reader that disagree) never takes a good file's place.
+  try {
+    sessionFromText(text);
+  } catch (const LoadError& e) {
+    throw WriteError(path + ": the session would not open again (" + e.what() + "); nothing was replaced");
+  }
+  writeFileAtomic(path, text);
+}
 
 json settingsJson(const LearnerConfig& c, int keep_full_traces) { return configJson(c, keep_full_traces); }
 

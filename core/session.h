@@ -69,6 +69,8 @@ Session sessionFromJson(const json& j, const SessionLimits& lim = {});  // the s
 // Also refuses what is not a regular file (core/input_file.h). Throws std::runtime_error
 // "FILE: /pointer: problem" (InputError for the file itself).
 Session loadSession(const std::string& path, const SessionLimits& lim = {});
+// Atomic; the text is read back first, and a session that would not open again is refused
+// (WriteError naming the problem) with nothing replaced.
 void saveSession(const std::string& path, const Session& s);
 
 }  // namespace scaffold::core

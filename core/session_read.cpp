@@ -278,13 +278,9 @@ void Root::finish() {
   if (seen_evaluations_) {
     const Node ev(evaluations_, "/evaluations");
     const std::size_t ne = ev.arraySize(kMaxEvaluations);
-    for (std::size_t i = 0; i < ne; ++i) {
-      s.evaluations.push_back(readEvaluation(ev.at(i)));
-      // Taken after a run the session had (it may since have been deleted).
-      if (s.evaluations.back().after_run >= next_id)
-        ev.at(i).at("after_run").fail("run " + std::to_string(s.evaluations.back().after_run) +
-                                      " is not below next_id (" + std::to_string(next_id) + "): no such run was made");
-    }
+    // after_run is not checked against the history: the run may since have been deleted, or
+    // undone (undo takes next_id back with it, so a later run can have the same id).
+    for (std::size_t i = 0; i < ne; ++i) s.evaluations.push_back(readEvaluation(ev.at(i)));
   }
 }
 

@@ -131,6 +131,10 @@ class MainWindow : public QMainWindow {
   // Evaluations are saved with the session but are not teaching, so not on the undo stack:
   // one added or cleared since the last save is unsaved work of its own.
   bool evaluations_changed_ = false;
+  // The recovery file is this window's: removed when its work is saved, undone or discarded,
+  // and only then (one the window could not read at its start, or a person declined, stays).
+  bool wrote_recovery_ = false;
+  void removeRecovery();
   bool unsaved() const { return !undo_.isClean() || evaluations_changed_; }
   std::map<Command, QAction*> actions_;
   WorldView* view_ = nullptr;

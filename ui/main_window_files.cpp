@@ -42,9 +42,8 @@ void MainWindow::setTeaching(std::unique_ptr<sim::Teaching> t, const QString& pa
   t_->setClock([] { return QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs).toStdString(); });
   // The session before was saved or discarded (confirmDiscard asked): its autosave is no
   // longer work to recover, and offering it after a crash would bring back what was thrown
-  // away instead of the session then open. (At the window's start there is no session before,
-  // and a recovery file a person declined stays until the next autosave.)
-  if (old) QFile::remove(recoveryPath());
+  // away instead of the session then open.
+  removeRecovery();
   // The shipped example opens as an untitled copy however it is opened (the command line,
   // Open, a recent file), so that Save asks for a name and never writes over the example.
   example_ = RecentFiles::isExample(path);
@@ -163,9 +162,10 @@ bool MainWindow::saveSessionTo(const QString& p) {
     path_ = p;
     undo_.setClean();
     evaluations_changed_ = false;
+    recovered_ = false;  // saved: the file's own work now
     recent_->add(p);
     updateTitle();
-    QFile::remove(recoveryPath());
+    removeRecovery();
     statusBar()->showMessage(tr("Saved %1").arg(p), 4000);
     return true;
   } catch (const std::exception& e) {
@@ -185,7 +185,7 @@ void MainWindow::markRecovered() {
 }
 
 void MainWindow::updateTitle() {
-  const QString name = !path_.isEmpty() ? QFileInfo(path_).fileName()
+  const QString name = !path_.isEmpty() ? (recovered_ ? tr("%1 (recovered)") : QString("%1")).arg(QFileInfo(path_).fileName())
                        : example_         ? tr("example (a copy)")
                        : recovered_       ? tr("recovered session")
                                           : tr("untitled");
@@ -240,18 +240,25 @@ void MainWindow::closeEvent(QCloseEvent* e) {
   QSettings s;
   s.setValue(layoutKey("geometry"), saveGeometry());
   s.setValue(layoutKey("state"), saveState(kLayoutVersion));
-  QFile::remove(recoveryPath());
+  removeRecovery();
   e->accept();
+}
+
+void MainWindow::removeRecovery() {
+  if (wrote_recovery_) QFile::remove(recoveryPath());
+  wrote_recovery_ = false;
 }
 
 void MainWindow::autosave() {
   if (busy()) return;
-  if (!unsaved()) {
-    QFile::remove(recoveryPath());
-    return;
-  }
+  if (!unsaved()) return removeRecovery();
   try {
+    // Which file it is the work of, and when, for the question after a crash.
+    QSettings settings;
+    settings.setValue("recovery/path", path_);
+    settings.setValue("recovery/time", QDateTime::currentDateTime());
     core::saveSession(recoveryPath().toStdString(), t_->image());
+    wrote_recovery_ = true;
   } catch (const std::exception& e) {
     statusBar()->showMessage(tr("Autosave failed: %1").arg(QString::fromStdString(e.what())), 5000);
   }

@@ -87,10 +87,16 @@ TEST(EvaluationRecord, InconsistentFiguresAreRefusedWithTheirPointer) {
   bad = e;
   bad["policy"] = "";
   EXPECT_EQ(sessionError(sessionWith(bad)), "/evaluations/0/policy: names no policy");
+  // Taken after a run that was undone since (undo takes next_id back): still read. A session
+  // saved after evaluating and undoing the run had been refused on opening.
   bad = e;
-  bad["after_run"] = 3;  // the sample's next_id is 3: run 3 was never made
-  EXPECT_EQ(sessionError(sessionWith(bad)),
-            "/evaluations/0/after_run: run 3 is not below next_id (3): no such run was made");
+  bad["after_run"] = 3;  // the sample's next_id is 3
+  EXPECT_EQ(sessionError(sessionWith(bad)), "");
+  bad["label"] = "two\nlines";
+  EXPECT_EQ(sessionError(sessionWith(bad)), "/evaluations/0/label: holds a control character");
+  bad = e;
+  bad["region"] = "full";
+  EXPECT_EQ(sessionError(sessionWith(bad)), "/evaluations/0/region: \"full\" names the whole track: leave it empty");
   bad = e;
   bad["runs"] = "4";
   EXPECT_EQ(sessionError(sessionWith(bad)), "/evaluations/0/runs: expected an integer, found string");

@@ -1,5 +1,7 @@
 #include "core/session.h"
 
+#include "core/atomic_file.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -62,6 +64,29 @@ TEST(Session, SaveLoadRoundTripIsEqual) {
   const Session back = loadSession(path);
   EXPECT_TRUE(back == s);
   EXPECT_EQ(sessionToText(back), sessionToText(s));
+  fs::remove(path);
+}
+
+// A session the loader would refuse is not written: the file it would replace stays. (An
+// evaluation taken after a run that was then undone had made a session that saved, replaced
+// the good file, and did not open.)
+TEST(Session, ASessionThatWouldNotOpenAgainIsNotSaved) {
+  Session s = sample();
+  const std::string path = tempPath("unopenable.json");
+  saveSession(path, s);
+  const std::string before = sessionToText(loadSession(path));
+  EvaluationRecord e;
+  e.label = "x", e.policy = "scaffold";
+  e.summary.runs = 2, e.summary.complete = 3;  // more complete than runs: the loader refuses it
+  s.evaluations = {e};
+  try {
+    saveSession(path, s);
+    ADD_FAILURE() << "saved";
+  } catch (const WriteError& err) {
+    EXPECT_EQ(std::string(err.what()), path + ": the session would not open again (/evaluations/0/complete: value 3 is "
+                                              "outside [0, 2]); nothing was replaced");
+  }
+  EXPECT_EQ(sessionToText(loadSession(path)), before);
   fs::remove(path);
 }
 

@@ -149,6 +149,18 @@ class MainWindowFilesTest : public QObject {
     QVERIFY(!w.isWindowModified());
     QVERIFY(!QFile::exists(rec));
     QVERIFY(w.windowTitle().contains("scaffold_ui_recovered.json"));
+    QVERIFY(!w.windowTitle().contains("(recovered)"));
+    // Recovered work of a saved file keeps the file's name (Save goes back to it), said as
+    // recovered: a newcomer's Ctrl+S after a crash had asked for a new name and left the file
+    // behind.
+    ui::MainWindow w2(taught(), path);
+    w2.markRecovered();
+    QVERIFY2(w2.windowTitle().contains("scaffold_ui_recovered.json (recovered)"), qPrintable(w2.windowTitle()));
+    QVERIFY(w2.isWindowModified());
+    w2.action(ui::Command::Save)->trigger();  // to the file, no question asked
+    QVERIFY(!w2.isWindowModified());
+    QVERIFY(!w2.windowTitle().contains("(recovered)"));
+    QFile::remove(path);
   }
 
   // The recovery file holds the window's unsaved work and nothing else: undone back to what
@@ -178,6 +190,14 @@ class MainWindowFilesTest : public QObject {
     core::saveSession(path.toStdString(), other->image());
     QVERIFY(w.openSession(path));  // the practised session is discarded
     QVERIFY(!QFile::exists(rec));
+    // A recovery file this window did not write (one it could not read at its start, or one a
+    // person declined) is not its to remove.
+    core::saveSession(rec.toStdString(), other->image());
+    w.autosave();
+    QVERIFY(QFile::exists(rec));
+    QVERIFY(w.openSession(path));
+    QVERIFY(QFile::exists(rec));
+    QFile::remove(rec);
     QFile::remove(path);
   }
 
