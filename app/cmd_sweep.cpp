@@ -60,7 +60,17 @@ int cmdSweep(const QStringList& args) {
   const std::string& track_path = setup.track_path;
   const int jobs = static_cast<int>(integerOption(p, "jobs", 1, 1, 256));  // before anything is made
   if (out.empty()) throw UsageError("--out: the output folder's path is empty");
-  core::refuseInputsInside(out, setup.input_files);  // seed folders and the summary are replaced
+  // What the sweep replaces: each seed's folder whole, and the summary's files (sweep.json,
+  // sweep.md and the figures, all named sweep*) beside them. An input there would be lost.
+  for (const std::uint64_t seed : seeds)
+    core::refuseInputsInside((fs::path(out) / ("seed-" + std::to_string(seed))).string(), setup.input_files);
+  for (const std::string& in : setup.input_files) {
+    std::error_code e1, e2;
+    const fs::path f = fs::weakly_canonical(fs::absolute(in, e1), e1), d = fs::weakly_canonical(fs::absolute(out, e2), e2);
+    if (!e1 && !e2 && f.parent_path() == d && f.filename().string().rfind("sweep", 0) == 0)
+      throw UsageError(in + ": is an input inside " + out + " under a name the sweep's summary uses (sweep*); move it "
+                       "elsewhere or choose another output folder");
+  }
   std::error_code ec;
   // Something else at the name is said as it is ("Not a directory" named no file type).
   if (struct stat st {}; ::stat(out.c_str(), &st) == 0 && !S_ISDIR(st.st_mode))

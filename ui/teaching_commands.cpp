@@ -217,8 +217,8 @@ void TeachingCommands::finishDemo() {
   // One that left the track teaches leaving it, too: said, since Keep is as near as Discard
   // (a newcomer kept one), and the scripted teacher discards such a demonstration.
   const QString question = e.outcome() == core::Outcome::OffTrack
-                               ? tr("Kept, it teaches the robot to leave the track as well: discarding it is usual. "
-                                    "Keep it anyway?")
+                               ? tr("If kept, it teaches the robot to leave the track as well: discarding it is "
+                                    "usual. Keep it anyway?")
                                : tr("Keep it in the data?");
   p_.demo_bar->showEnded(tr("The %1 %2 after %3 (%4 s, %5% of the %6). %7")
                              .arg(demoName(), ended, stepsText(m.steps))

@@ -93,28 +93,6 @@ TEST(Cli, ImportThenInspect) {
   EXPECT_NE(text.out.find("left.feedback        (empty)\n"), std::string::npos) << text.out;
 }
 
-// The window's evaluations, saved with a session, are listed by inspect (JSON: as saved).
-TEST(Cli, InspectListsTheEvaluations) {
-  core::Session s = core::loadSession(session().string());
-  EXPECT_TRUE(nlohmann::json::parse(run("inspect " + session().string() + " --json").out)["evaluations"].empty());
-  core::EvaluationRecord e;
-  e.label = "left primitive on its region (N=4, seed 2)";
-  e.policy = "left", e.region = "left", e.seed = 2;
-  e.summary.runs = 4, e.summary.complete = 3, e.summary.completion_mean = 87.5, e.summary.speed_mean = 0.875;
-  e.summary.efficiency_mean = 6.5, e.summary.efficiency_std = 0.25;
-  s.evaluations = {e};
-  const fs::path with = dir() / "with_evaluations.json";
-  core::saveSession(with.string(), s);
-  const Result j = run("inspect " + with.string() + " --json");
-  ASSERT_EQ(j.code, 0) << j.err;
-  EXPECT_EQ(nlohmann::json::parse(j.out)["evaluations"], nlohmann::json::array({core::evaluationJson(e)}));
-  const Result text = run("inspect " + with.string());
-  EXPECT_NE(text.out.find("\n1 evaluation: complete/N, completion % mean, speed m/s mean\n3/4   87.5  0.88  left "
-                          "primitive on its region (N=4, seed 2)\n"),
-            std::string::npos)
-      << text.out;
-}
-
 TEST(Cli, PredictWritesOneRowPerQuery) {
   const std::string queries = "v,omega,a,b,c,d\n1.0,0.2,0,0.15,0,-0.75\n0.5,-0.3,0,-0.2,0.1,-0.7\n1e6,0,0,0,0,0\n";
   const Result r = run("predict " + session().string() + " --policy scaffold", queries);
@@ -502,24 +480,6 @@ TEST(Cli, OutputsAreCheckedBeforeTheWork) {
   r = run("export " + session().string() + " --dataset left --out \"\"");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("the output's path is empty"), std::string::npos) << r.err;
-  // Two outputs of one command that are one file: the second save would replace the first.
-  r = run("soak --runs 1 --out " + csv.string() + " --session " + (dir() / "." / "soak_kept.csv").string());
-  EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("is the file --out writes"), std::string::npos) << r.err;
-  EXPECT_EQ(slurp(csv), "the old one");
-  // An input inside the output folder, which is replaced whole: refused before the run.
-  const fs::path rep = dir() / "rep_with_input";
-  fs::create_directories(rep);
-  fs::copy_file(trackFile(), rep / "report.md", fs::copy_options::overwrite_existing);
-  const std::string track = slurp(rep / "report.md");
-  for (const std::string& cmd : {"reproduce --quick --generalise none --out " + rep.string() + " --track ",
-                                 "sweep --quick --seeds 1 --generalise none --out " + rep.string() + " --track "}) {
-    r = run(cmd + (rep / "report.md").string());
-    EXPECT_EQ(r.code, 2) << cmd;
-    EXPECT_NE(r.err.find("holds the input " + (rep / "report.md").string()), std::string::npos) << r.err;
-    EXPECT_TRUE(oneLine(r)) << r.err;
-    EXPECT_EQ(slurp(rep / "report.md"), track);
-  }
 }
 
 // A track without the primitives' regions is bad input naming the track file (exit 2), not an

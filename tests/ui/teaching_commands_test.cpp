@@ -12,7 +12,6 @@
 #include <QStatusBar>
 #include <QTemporaryDir>
 
-#include "ui/camera_panel.h"
 #include "ui/demo_bar.h"
 #include "ui/feedback_dock.h"
 #include "ui/run_presenter.h"
@@ -220,9 +219,7 @@ class TeachingCommandsTest : public QObject {
     QVERIFY(warned);
     QVERIFY2(w.demoBar()->text().contains("left the track on its left"), qPrintable(w.demoBar()->text()));
     // Kept, it would teach leaving the track: the question says so (a newcomer kept one).
-    QVERIFY2(w.demoBar()->text().endsWith("Kept, it teaches the robot to leave the track as well: discarding it is "
-                                          "usual. Keep it anyway?"),
-             qPrintable(w.demoBar()->text()));
+    QVERIFY2(w.demoBar()->text().endsWith("discarding it is usual. Keep it anyway?"), qPrintable(w.demoBar()->text()));
   }
 
   // The first full-track run's message starts with its outcome; the phase change comes after.
