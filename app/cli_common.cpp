@@ -1,6 +1,5 @@
 #include "app/cli_common.h"
 
-#include <filesystem>
 #include <QCoreApplication>
 #include <QFileInfo>
 #include <QRegularExpression>

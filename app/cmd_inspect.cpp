@@ -55,6 +55,21 @@ int cmdInspect(const QStringList& args) {
                                {"strong_kappa", sup.strong_kappa}, {"thresholds", th}}}});
   }
   out["datasets"] = ds;
+  // The feedback given: how much, how much of it the teacher's suggestions taken as suggested,
+  // and when (the window's UTC stamps; none in sessions of the scripted teacher).
+  std::size_t items = 0, runs_with = 0, suggested = 0;
+  std::string first_at, last_at;
+  for (const auto& r : s.history) {
+    runs_with += !r.feedback.empty();
+    for (const auto& f : r.feedback) {
+      ++items, suggested += f.suggested;
+      if (!f.given_at.empty() && (first_at.empty() || f.given_at < first_at)) first_at = f.given_at;
+      if (!f.given_at.empty() && f.given_at > last_at) last_at = f.given_at;
+    }
+  }
+  out["feedback"] = {{"items", items}, {"runs", runs_with}, {"suggested", suggested},
+                     {"first_given_at", first_at.empty() ? nlohmann::json(nullptr) : nlohmann::json(first_at)},
+                     {"last_given_at", last_at.empty() ? nlohmann::json(nullptr) : nlohmann::json(last_at)}};
   nlohmann::json evals = nlohmann::json::array();
   for (const auto& e : s.evaluations) evals.push_back(core::evaluationJson(e));
   out["evaluations"] = evals;
@@ -88,6 +103,10 @@ int cmdInspect(const QStringList& args) {
     add("taken over", b.intervention);
     std::printf("%-20s %s\n", l.dataset(j).name.c_str(), o.empty() ? "(empty)" : o.c_str());
   }
+  std::printf("\nfeedback: %zu item%s on %zu run%s, %zu of them the teacher's suggestions taken as suggested", items,
+              items == 1 ? "" : "s", runs_with, runs_with == 1 ? "" : "s", suggested);
+  if (!first_at.empty()) std::printf("; given from %s to %s (UTC)", first_at.c_str(), last_at.c_str());
+  std::printf("\n(export --format feedback lists every item)\n");
   // The evaluations taken in the window (its Evaluate table), in order.
   if (!s.evaluations.empty())
     std::printf("\n%zu evaluation%s: complete/N, completion %% mean, speed m/s mean\n", s.evaluations.size(),

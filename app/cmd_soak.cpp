@@ -45,9 +45,9 @@ int cmdSoak(const QStringList& args) {
   if (p.isSet("session")) {
     const std::string session = str(p.value("session"));
     const std::string target = core::checkSaveTarget(session);
-    std::error_code ec;
-    if (std::filesystem::weakly_canonical(target, ec) == std::filesystem::weakly_canonical(out_target, ec) ||
-        std::filesystem::equivalent(target, out_target, ec))
+    std::error_code e1, e2, e3;
+    const auto a = std::filesystem::weakly_canonical(target, e1), b = std::filesystem::weakly_canonical(out_target, e2);
+    if ((!e1 && !e2 && a == b) || std::filesystem::equivalent(target, out_target, e3))
       throw UsageError("--session: " + session + " is the file --out writes (" + out +
                        "); the second save would replace the first: give two files");
   }

@@ -65,12 +65,13 @@ int runWorkstation(int argc, char** argv) {
   bool recovered = false;
   if (QFileInfo::exists(rec)) {
     const QSettings settings;
-    const QString of = settings.value("recovery/path").toString();
-    const QDateTime when = settings.value("recovery/time").toDateTime();
+    const QString key = ui::MainWindow::recoverySettingsKey(rec);
+    const QString of = settings.value(key + "/path").toString();
+    const QDateTime when = settings.value(key + "/time").toDateTime();
     const QString what = of.isEmpty() ? QString("an untitled session") : QFileInfo(of).fileName();
     const QString at = when.isValid() ? QString(", autosaved %1").arg(QLocale().toString(when, QLocale::ShortFormat)) : QString();
     const auto aside = [&rec](const char* why) {
-      const QString to = QFileInfo(rec).path() + "/recovery." + why + ".json";
+      const QString to = QFileInfo(rec).path() + "/" + QFileInfo(rec).completeBaseName() + "." + why + ".json";
       QFile::remove(to);
       QFile::rename(rec, to);
       return to;

@@ -145,7 +145,14 @@ EvaluateView::EvaluateView(QWidget* parent) : QWidget(parent) {
           [this] { start(target_->currentIndex(), runs_->value(), static_cast<std::uint64_t>(seed_->value())); });
   connect(stop_, &QPushButton::clicked, this, [this] { cancel(); });
   connect(other, &QPushButton::clicked, this, [this] { chooseTrackTarget(); });
-  connect(clear, &QPushButton::clicked, this, [this] { clearResults(); });
+  // The rows are saved with the session, and clearing them has no undo: asked first.
+  connect(clear, &QPushButton::clicked, this, [this] {
+    if (rows().empty()) return;
+    if (QMessageBox::question(this, tr("Clear the evaluation results"),
+                              tr("Clear all %1 evaluation results? They are part of the session (saved with it), and "
+                                 "clearing cannot be undone.").arg(rows().size())) == QMessageBox::Yes)
+      clearResults();
+  });
   connect(save_, &QPushButton::clicked, this, [this] {
     const QString p = askSaveFileName(this, tr("Save evaluation results"), "evaluations.csv", tr("CSV (*.csv)"), "csv");
     if (!p.isEmpty() && !saveResults(p)) QMessageBox::warning(this, tr("Save evaluation results"), status_);
@@ -223,6 +230,11 @@ bool EvaluateView::start(int i, int runs, std::uint64_t seed) {
     say(tr("The policies are being re-derived: evaluate when that is done."));
     return false;
   }
+  if (rows().size() >= core::kMaxEvaluations) {
+    say(tr("The session holds %1 evaluation results, as many as it can keep: clear them (Save results... keeps a CSV "
+           "first) to evaluate again.").arg(rows().size()));
+    return false;
+  }
   if (!t_->learner().hasData(tg.policy)) {
     say(tr("%1: no data yet, nothing to evaluate.").arg(tg.label));
     return false;
@@ -243,7 +255,12 @@ bool EvaluateView::start(int i, int runs, std::uint64_t seed) {
   const QString when = after_run ? tr(" after run #%1").arg(after_run) : QString();
   const QString label = QString("%1%2 (N=%3, seed %4)").arg(tg.label, when).arg(runs).arg(seed);
   Row row;
-  row.label = label.toStdString();
+  // One line, as the session keeps it (a track's file name may hold a line break); a file
+  // name is at most 255 bytes, so the label stays far within kMaxEvaluationText.
+  QString line = label;
+  for (QChar& c : line)
+    if (c.category() == QChar::Other_Control) c = ' ';
+  row.label = line.toStdString();
   row.policy = learner->policyName(tg.policy);
   row.region = tg.course.region();
   row.track_file = tg.track_file.toStdString();
@@ -279,6 +296,7 @@ bool EvaluateView::start(int i, int runs, std::uint64_t seed) {
                   .arg(m.speed_mean, 0, 'f', 2) +
               empty_note);
           refreshResults();
+          table_->scrollToBottom();  // the new row in sight
           emit resultsChanged();
         } else {
           say(r == BackgroundTask::Result::Cancelled ? tr("Cancelled: no results recorded.") : error);

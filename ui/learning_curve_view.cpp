@@ -101,7 +101,8 @@ void LearningCurveView::setHistory(const std::vector<core::RunRecord>& history) 
         line->setColor(courseColour(course));
         const QList<QPointF> pts(lines[i].begin(), lines[i].end());
         line->replace(pts);  // one update, not one per point
-        if (with_dots) all += pts;
+        // A line of one run draws nothing: its dot shows it, however many runs there are.
+        if (with_dots || pts.size() == 1) all += pts;
         ch->addSeries(line);
         line->attachAxis(x), line->attachAxis(y);
         // One legend entry per course: its first line's.

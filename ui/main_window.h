@@ -4,6 +4,7 @@
 // does is sim::Teaching's; the window calls it, re-derives on a background task (the window
 // stays responsive and the step can be cancelled) and makes each step undoable.
 #pragma once
+#include <QFileInfo>
 #include <QMainWindow>
 #include <QUndoStack>
 #include <map>
@@ -48,6 +49,11 @@ class MainWindow : public QMainWindow {
   // undone back to what the file holds) the recovery file goes, so it never offers back a
   // state that is not the window's.
   void autosave();
+  // Where the settings say whose work a recovery file holds and when it was written
+  // ("recovery/recovery-1" + "/path", "/time"): each window's file has its own.
+  static QString recoverySettingsKey(const QString& recovery_file) {
+    return "recovery/" + QFileInfo(recovery_file).completeBaseName();
+  }
 
   sim::Teaching& teaching() { return *t_; }
   QUndoStack& undoStack() { return undo_; }

@@ -255,8 +255,9 @@ void MainWindow::autosave() {
   try {
     // Which file it is the work of, and when, for the question after a crash.
     QSettings settings;
-    settings.setValue("recovery/path", path_);
-    settings.setValue("recovery/time", QDateTime::currentDateTime());
+    const QString key = recoverySettingsKey(recoveryPath());
+    settings.setValue(key + "/path", path_);
+    settings.setValue(key + "/time", QDateTime::currentDateTime());
     core::saveSession(recoveryPath().toStdString(), t_->image());
     wrote_recovery_ = true;
   } catch (const std::exception& e) {

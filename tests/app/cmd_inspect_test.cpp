@@ -49,3 +49,32 @@ TEST(Inspect, ListsTheEvaluations) {
             std::string::npos)
       << text.out;
 }
+
+// How much feedback was given, how much of it suggestions taken as suggested, and when.
+TEST(Inspect, SummarisesTheFeedback) {
+  core::Session s = core::loadSession(exampleSession().string());
+  std::size_t items = 0, runs = 0;
+  for (const auto& r : s.history) items += r.feedback.size(), runs += !r.feedback.empty();
+  ASSERT_GT(items, 2u);
+  auto j = nlohmann::json::parse(inspectRun("inspect " + exampleSession().string() + " --json").out)["feedback"];
+  EXPECT_EQ(j, (nlohmann::json{{"items", items}, {"runs", runs}, {"suggested", 0}, {"first_given_at", nullptr},
+                               {"last_given_at", nullptr}}));
+  for (auto& r : s.history)
+    for (auto& f : r.feedback) f.given_at = "2026-12-24T16:40:0" + std::to_string(items-- % 10) + "Z";
+  for (auto& r : s.history)  // the first run with feedback: one item taken as suggested
+    if (!r.feedback.empty()) {
+      r.feedback.front().suggested = true;
+      break;
+    }
+  const fs::path with = inspectDir() / "with_times.json";
+  core::saveSession(with.string(), s);
+  j = nlohmann::json::parse(inspectRun("inspect " + with.string() + " --json").out)["feedback"];
+  EXPECT_EQ(j["suggested"], 1);
+  EXPECT_EQ(j["first_given_at"], "2026-12-24T16:40:00Z");
+  EXPECT_EQ(j["last_given_at"], "2026-12-24T16:40:09Z");
+  const std::string text = inspectRun("inspect " + with.string()).out;
+  EXPECT_NE(text.find("of them the teacher's suggestions taken as suggested; given from 2026-12-24T16:40:00Z to "
+                      "2026-12-24T16:40:09Z (UTC)\n"),
+            std::string::npos)
+      << text;
+}

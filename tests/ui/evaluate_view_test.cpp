@@ -7,6 +7,7 @@
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTest>
@@ -93,6 +94,40 @@ class EvaluateViewTest : public QObject {
     ev.clearResults();
     QVERIFY(!save->isEnabled());
     QDir(dir).removeRecursively();
+  }
+
+  // Clear asks first (the rows are saved with the session and clearing has no undo); a session
+  // holding as many rows as it can keep takes no more, and says so.
+  void clearAsksAndTheRowsAreBounded() {
+    const auto t = uitest::taught();
+    ui::EvaluateView ev;
+    ev.setTeaching(t.get());
+    core::EvaluationRecord e;
+    e.label = "x", e.policy = "left", e.summary.runs = 1;
+    t->addEvaluation(e);
+    ev.setTeaching(t.get());
+    QPushButton* clear = nullptr;
+    for (auto* b : ev.findChildren<QPushButton*>())
+      if (b->text() == "Clear") clear = b;
+    QVERIFY(clear);
+    for (const auto answer : {QMessageBox::No, QMessageBox::Yes}) {
+      QString asked;
+      uitest::answerDialog([&](QWidget* top) {
+        auto* box = qobject_cast<QMessageBox*>(top);
+        if (!box) return false;
+        asked = box->text();
+        box->button(answer)->click();
+        return true;
+      });
+      clear->click();
+      QVERIFY2(asked.startsWith("Clear all 1 evaluation results?"), qPrintable(asked));
+      QCOMPARE(ev.rows().size(), answer == QMessageBox::No ? std::size_t{1} : std::size_t{0});
+    }
+    for (std::size_t i = 0; i < core::kMaxEvaluations; ++i) t->addEvaluation(e);
+    QSignalSpy said(&ev, &ui::EvaluateView::message);
+    QVERIFY(!ev.start(0, 2, 1));
+    QVERIFY(said.last().at(0).toString().contains("as many as it can keep"));
+    QCOMPARE(ev.rows().size(), core::kMaxEvaluations);
   }
 
   // Choosing a course in the teaching toolbar picks its policy in Evaluate (it stayed at the

@@ -71,6 +71,10 @@ class LearningCurveViewTest : public QObject {
     runs.push_back(runs.back());
     runs.back().id += 1;
     QCOMPARE(dotsAndPoints(), std::make_pair(qsizetype{0}, qsizetype{2} * (ui::LearningCurveView::kMaxDots + 1)));
+    // A course's line of one run draws nothing: its dot stays, however many runs there are.
+    runs.push_back(runs.back());
+    runs.back().id += 1, runs.back().course = core::CourseId::region("left");
+    QCOMPARE(dotsAndPoints(), std::make_pair(qsizetype{2}, qsizetype{2} * (ui::LearningCurveView::kMaxDots + 2)));
   }
 
   void pointsSitAtTheirHistoryNumbersAndACourseTakenUpAgainStartsANewLine() {
