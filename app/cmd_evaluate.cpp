@@ -10,22 +10,6 @@
 
 namespace scaffold::app {
 
-nlohmann::json summaryJson(const sim::Summary& s) {
-  auto opt = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
-  return {{"runs", s.runs},
-          {"complete", s.complete},
-          {"completion_mean", s.completion_mean},
-          {"completion_std", s.completion_std},
-          {"speed_mean", s.speed_mean},
-          {"speed_mean_std", s.speed_mean_std},
-          {"speed_max", s.speed_max},
-          {"speed_max_std", s.speed_max_std},
-          {"rot_max", s.rot_max},
-          {"rot_max_std", s.rot_max_std},
-          {"efficiency_mean", opt(s.efficiency_mean)},
-          {"efficiency_std", opt(s.efficiency_std)}};
-}
-
 int cmdEvaluate(const QStringList& args) {
   QCommandLineParser p;
   p.addPositionalArgument("session", "Session file.");
@@ -76,7 +60,7 @@ int cmdEvaluate(const QStringList& args) {
                    sum.speed_max_std, sum.rot_max, sum.rot_max_std})
     if (!std::isfinite(v)) throw std::runtime_error("an evaluation metric is not finite");  // never printed
   if (p.isSet("json")) {
-    nlohmann::json out = summaryJson(sum);
+    nlohmann::json out = core::evalSummaryJson(sum);
     out["policy"] = l.policyName(policy), out["track"] = track.name(), out["region"] = where.name();
     out["seed"] = seed, out["steps"] = sum.steps, out["sim_seconds"] = sum.sim_seconds, out["wall_seconds"] = wall;
     std::cout << out.dump(2) << "\n";

@@ -14,15 +14,8 @@ std::optional<double> readOptional(const Node& n, const std::string& key) {
 
 }  // namespace
 
-json evaluationJson(const EvaluationRecord& e) {
-  const EvalSummary& s = e.summary;
-  return {{"label", e.label},
-          {"policy", e.policy},
-          {"region", e.region},
-          {"track_file", e.track_file},
-          {"after_run", e.after_run},
-          {"seed", e.seed},
-          {"runs", s.runs},
+json evalSummaryJson(const EvalSummary& s) {
+  return {{"runs", s.runs},
           {"complete", s.complete},
           {"completion_mean", s.completion_mean},
           {"completion_std", s.completion_std},
@@ -33,9 +26,20 @@ json evaluationJson(const EvaluationRecord& e) {
           {"rot_max", s.rot_max},
           {"rot_max_std", s.rot_max_std},
           {"efficiency_mean", optional(s.efficiency_mean)},
-          {"efficiency_std", optional(s.efficiency_std)},
-          {"steps", s.steps},
-          {"sim_seconds", s.sim_seconds}};
+          {"efficiency_std", optional(s.efficiency_std)}};
+}
+
+json evaluationJson(const EvaluationRecord& e) {
+  json j = evalSummaryJson(e.summary);
+  j.update({{"label", e.label},
+            {"policy", e.policy},
+            {"region", e.region},
+            {"track_file", e.track_file},
+            {"after_run", e.after_run},
+            {"seed", e.seed},
+            {"steps", e.summary.steps},
+            {"sim_seconds", e.summary.sim_seconds}});
+  return j;
 }
 
 EvaluationRecord readEvaluation(const Node& n) {

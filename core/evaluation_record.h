@@ -41,6 +41,9 @@ struct EvaluationRecord {
 constexpr std::size_t kMaxEvaluations = 5'000;
 constexpr std::size_t kMaxEvaluationText = 4096;
 
+// The paper's metrics as `scaffold evaluate --json` and a session's evaluations write them
+// (efficiency null where no run, its sd null where one run, completed).
+json evalSummaryJson(const EvalSummary& s);
 json evaluationJson(const EvaluationRecord& e);
 // Validates as it reads: a LoadError at the offending member's pointer.
 EvaluationRecord readEvaluation(const Node& n);
