@@ -50,8 +50,10 @@ EvaluationRecord readEvaluation(const Node& n) {
     const Node v = n.at(key);
     std::string s = v.string();
     if (s.size() > kMaxEvaluationText) v.fail("is longer than " + std::to_string(kMaxEvaluationText) + " bytes");
-    // Printed on a line of its own (inspect, the Evaluate table); a path may hold anything.
-    if (std::string(key) != "track_file")
+    // The label is printed on a line of its own (inspect, the Evaluate table). The other texts
+    // are names and a path as the session holds them elsewhere (a primitive's name is checked
+    // where the primitives are read), so a session that opened saves again with its rows.
+    if (std::string(key) == "label")
       for (const unsigned char c : s)
         if (c < 0x20 || c == 0x7f) v.fail("holds a control character");
     return s;
