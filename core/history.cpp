@@ -1,8 +1,7 @@
 #include "core/history.h"
 
-#include <string>
-
 #include <stdexcept>
+#include <string>
 
 namespace scaffold::core {
 
