@@ -134,10 +134,16 @@ int screenshot(const QStringList& args) {
   static const std::map<QString, std::pair<int, int>> sizes = {
       {"main", {1600, 1000}}, {"evaluate", {1400, 820}}, {"camera", {700, 380}}, {"selection", {1400, 440}}, {"learning", {1200, 680}}};
   if (!sizes.count(view)) throw UsageError("--view must be main, evaluate, camera, selection or learning");
+  // An option the view does not use would be dropped without a word: refused instead.
+  if (p.isSet("runs") && view != "evaluate") throw UsageError("--runs is for --view evaluate (executions per policy)");
+  if (p.isSet("support-map") && view != "main") throw UsageError("--support-map is for --view main (the world view)");
+  if ((p.isSet("run") || p.isSet("step")) && (view == "evaluate" || view == "learning"))
+    throw UsageError("--run and --step are for the main, camera and selection views, not --view " + str(view));
   const auto [w, h] = sizeOption(p, sizes.at(view).first, sizes.at(view).second);
   const std::string path = str(p.positionalArguments()[0]);
   const core::Session s = loadSessionOrThrow(path);  // clear one-line error before any window
   const core::RunRecord* run = runOption(p, s);
+  if (!run && p.isSet("step")) throw UsageError("--step needs a run with a path, and the session has none");
   const int steps = run ? static_cast<int>(run->trace.size()) : 0;
   const int step = static_cast<int>(integerOption(p, "step", view == "camera" ? steps / 2 : steps - 1, -1, 100'000'000));
   if (run && step >= steps)

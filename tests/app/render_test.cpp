@@ -182,6 +182,11 @@ TEST(Screenshot, BadArguments) {
   EXPECT_EQ(run("screenshot " + fixedSession().string() + out + " --view nowhere"), 2);
   EXPECT_EQ(run("screenshot " + fixedSession().string() + out + " --run 42"), 2);
   EXPECT_EQ(run("screenshot " + (dir() / "missing.json").string() + out), 2);
+  // Options the view does not use (they were dropped without a word).
+  EXPECT_EQ(run("screenshot " + fixedSession().string() + out + " --view camera --runs 3"), 2);
+  EXPECT_EQ(run("screenshot " + fixedSession().string() + out + " --view camera --support-map 1.0"), 2);
+  EXPECT_EQ(run("screenshot " + fixedSession().string() + out + " --view learning --step 3"), 2);
+  EXPECT_FALSE(fs::exists(dir() / "x.png"));
   // The session itself as the output, by its name or through a link: refused, and kept.
   const fs::path copy = dir() / "shot_session.json", link = dir() / "shot_session.png";
   fs::copy_file(fixedSession(), copy, fs::copy_options::overwrite_existing);
