@@ -13,8 +13,6 @@ namespace scaffold::app {
 
 namespace {
 
-nlohmann::json opt(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
-
 // The paper's figures (Tables 3-6).
 struct PaperPrim {
   const char* name;
@@ -64,16 +62,9 @@ std::string pm(double m) {  // a mean without a spread (one value)
 nlohmann::json resultsJson(const ReportInput& in) {
   nlohmann::json pol = nlohmann::json::object();
   for (const auto& e : in.res.evaluations) {
-    const auto& s = e.summary;
-    pol[e.name] = {{"completion_mean", s.completion_mean}, {"completion_std", s.completion_std},
-                   {"speed_mean", s.speed_mean},           {"speed_mean_std", s.speed_mean_std},
-                   {"speed_max", s.speed_max},             {"speed_max_std", s.speed_max_std},
-                   {"rot_max", s.rot_max},                 {"rot_max_std", s.rot_max_std},
-                   {"efficiency_mean", opt(s.efficiency_mean)}, {"efficiency_std", opt(s.efficiency_std)},
-                   {"runs", s.runs},                       {"complete", s.complete},
-                   {"course", e.course},
-                   {"track", e.track},
-                   {"max_curvature", e.max_curvature}};
+    nlohmann::json p = core::evalSummaryJson(e.summary);
+    p.update({{"course", e.course}, {"track", e.track}, {"max_curvature", e.max_curvature}});
+    pol[e.name] = std::move(p);
   }
   nlohmann::json dev = nlohmann::json::object();
   for (const auto& [name, d] : in.res.development)
