@@ -13,6 +13,7 @@
 #include "app/cli_common.h"
 #include "core/atomic_file.h"
 #include "ui/main_window.h"
+#include "ui/study_recorder.h"
 #include "ui/media.h"
 
 namespace scaffold::app {
@@ -44,8 +45,25 @@ int runWorkstation(int argc, char** argv) {
   qInstallMessageHandler(previous_handler);
   QApplication::setApplicationName("scaffold");
   QApplication::setOrganizationName("Scaffold");
-  QString session;
-  if (argc >= 2) session = argument(argv[1]);
+  // scaffold [--study-log LOG.jsonl] [SESSION.json] (Qt has taken its own options out of argv).
+  QString session, study_log;
+  bool study = false;
+  for (int i = 1; i < argc; ++i) {
+    const QString a = argument(argv[i]);
+    if (a == "--study-log" || a.startsWith("--study-log=")) {
+      if (study) return std::cerr << "scaffold: --study-log is given twice\n", kExitBadInput;
+      study = true;
+      if (a != "--study-log") study_log = a.mid(12);
+      else if (++i < argc) study_log = argument(argv[i]);
+      else return std::cerr << "scaffold: --study-log needs a file (LOG.jsonl)\n", kExitBadInput;
+    } else if (a.startsWith("-")) {
+      return std::cerr << "scaffold: unknown option " << a.toStdString() << " (see scaffold --help)\n", kExitBadInput;
+    } else if (!session.isEmpty()) {
+      return std::cerr << "scaffold: give one session file\n", kExitBadInput;
+    } else {
+      session = a;
+    }
+  }
   std::unique_ptr<sim::Teaching> t;
   QString path;
   try {
@@ -92,7 +110,18 @@ int runWorkstation(int argc, char** argv) {
       aside("declined");
     }
   }
+  // The log is opened before the window: a log that cannot be written is said, and nothing starts.
+  std::unique_ptr<core::StudyLog> log;
+  if (study) {
+    try {
+      log = ui::StudyRecorder::open(study_log, {{"session", str(path)}, {"recovered", recovered}});
+    } catch (const core::WriteError& e) {
+      std::cerr << "scaffold: " << e.what() << "\n";
+      return kExitBadInput;
+    }
+  }
   ui::MainWindow w(std::move(t), path);
+  if (log) w.setStudyLog(std::move(log));
   if (recovered) w.markRecovered();
   w.show();
   return app.exec();

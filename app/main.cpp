@@ -37,6 +37,8 @@ const std::map<std::string, std::pair<int (*)(const QStringList&), const char*>>
 
 void usage(std::ostream& os) {
   os << "Usage: scaffold [SESSION.json]       the teaching workstation (needs a display)\n"
+        "       scaffold --study-log LOG.jsonl [SESSION.json]\n"
+        "                                     the same, noting what is done in it to LOG (docs/workstation.md)\n"
         "       scaffold COMMAND [options]     headless (scaffold COMMAND --help for each)\n\nCommands:\n";
   for (const auto& [name, c] : commands()) os << "  " << name << std::string(12 - name.size(), ' ') << c.second << "\n";
 }
@@ -46,8 +48,9 @@ int main(int argc, char** argv) {
   // No subcommand, or a session file: the workstation (needs a display). Everything else is
   // headless, on QCoreApplication, and never touches GUI code.
   if (argc >= 2 && !std::strcmp(argv[1], "screenshot")) return runScreenshot(argc, argv);
-  if (argc < 2 || (commands().find(argv[1]) == commands().end() && std::strlen(argv[1]) > 5 &&
-                   !std::strcmp(argv[1] + std::strlen(argv[1]) - 5, ".json")))
+  if (argc < 2 || !std::strncmp(argv[1], "--study-log", 11) ||
+      (commands().find(argv[1]) == commands().end() && std::strlen(argv[1]) > 5 &&
+       !std::strcmp(argv[1] + std::strlen(argv[1]) - 5, ".json")))
     return runWorkstation(argc, argv);
   // reproduce and sweep draw the report's figures (QtCharts, in a build with the UI).
   const bool figures = !std::strcmp(argv[1], "reproduce") || !std::strcmp(argv[1], "sweep");

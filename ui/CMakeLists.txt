@@ -24,7 +24,7 @@ endif()
 
 # The Qt6 Widgets workstation.
 set(CMAKE_AUTOMOC ON)
-add_library(scaffold_ui STATIC main_window.cpp main_window_files.cpp main_window_layout.cpp teaching_commands.cpp teaching_commands_live.cpp run_presenter.cpp teaching_toolbar.cpp status_line.cpp
+add_library(scaffold_ui STATIC main_window.cpp main_window_files.cpp main_window_layout.cpp teaching_commands.cpp teaching_commands_live.cpp run_presenter.cpp teaching_toolbar.cpp status_line.cpp study_recorder.cpp
   feedback_dock.cpp playback_dock.cpp datasets_dock.cpp history_dock.cpp analysis_dock.cpp
   background_task.cpp shortcuts.cpp teleop_loop.cpp recent_files.cpp video_export.cpp
   world_view.cpp speed_plot.cpp evaluate_view.cpp learning_curve_view.cpp selection_view.cpp camera_panel.cpp

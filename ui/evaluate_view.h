@@ -67,7 +67,8 @@ class EvaluateView : public QWidget {
   bool saveResults(const QString& path);
 
  signals:
-  void evaluationFinished();
+  void evaluationStarted(const QString& label);  // the row's label, as the table will show it
+  void evaluationFinished();  // done (a row added), cancelled or failed
   // A row was added or the rows cleared: the session has changed.
   void resultsChanged();
   // What the view is doing or what came of it (for the window's status bar).

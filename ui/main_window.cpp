@@ -35,6 +35,7 @@
 #include "ui/recent_files.h"
 #include "ui/run_presenter.h"
 #include "ui/selection_view.h"
+#include "ui/study_recorder.h"
 #include "ui/teaching_commands.h"
 #include "ui/teaching_toolbar.h"
 #include "ui/teleop_loop.h"
@@ -108,7 +109,11 @@ MainWindow::MainWindow(std::unique_ptr<sim::Teaching> t, const QString& path, QW
 }
 
 // Clearing the undo stack on destruction emits its signals: nothing of the window may react then.
-MainWindow::~MainWindow() { waitIdle(), undo_.disconnect(this); }
+MainWindow::~MainWindow() {
+  waitIdle();
+  undo_.disconnect(this);
+  delete study_;  // its last line reads the views, which go with the window
+}
 
 void MainWindow::waitIdle() { task_->wait(); }
 

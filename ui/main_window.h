@@ -10,6 +10,7 @@
 #include <map>
 #include <memory>
 
+#include "core/study_log.h"
 #include "sim/teaching.h"
 #include "ui/shortcuts.h"
 
@@ -30,6 +31,7 @@ class PlaybackDock;
 class RecentFiles;
 class RunPresenter;
 class SelectionView;
+class StudyRecorder;
 class TeachingCommands;
 class TeachingToolbar;
 class TeleopLoop;
@@ -68,6 +70,11 @@ class MainWindow : public QMainWindow {
   LearningCurveView* learningCurveView() { return curve_; }
   SelectionView* selectionView() { return selview_; }
   CameraPanel* cameraPanel() { return camera_; }
+  HistoryDock* historyDock() { return history_; }
+  // From now on what the person does is noted in `log` (a permanent line in the status bar
+  // says so); a log that stops (a full disk) is said once, and teaching goes on.
+  void setStudyLog(std::unique_ptr<core::StudyLog> log);
+  StudyRecorder* studyRecorder() { return study_; }
   // The dock holding a view ("evaluate", "learning", "selection", "camera"), or nullptr.
   QDockWidget* dock(const QString& view) const;
   QAction* action(Command c) const { return actions_.at(c); }
@@ -161,6 +168,8 @@ class MainWindow : public QMainWindow {
   TeleopLoop* teleop_ = nullptr;
   RecentFiles* recent_ = nullptr;
   RunPresenter* shown_ = nullptr;
+  StudyRecorder* study_ = nullptr;  // none: no study log
+  void study(const std::string& event, const core::StudyLog::Fields& fields = core::StudyLog::Fields::object());
 };
 
 }  // namespace scaffold::ui

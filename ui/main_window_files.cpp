@@ -5,6 +5,7 @@
 #include <QDateTime>
 #include <QFile>
 #include <QFileInfo>
+#include <QLabel>
 #include <QMessageBox>
 #include <QScreen>
 #include <QSettings>
@@ -22,6 +23,7 @@
 #include "ui/playback_dock.h"
 #include "ui/recent_files.h"
 #include "ui/run_presenter.h"
+#include "ui/study_recorder.h"
 #include "ui/teaching_commands.h"
 #include "ui/teaching_toolbar.h"
 #include "ui/teleop_loop.h"
@@ -39,7 +41,7 @@ void MainWindow::setTeaching(std::unique_ptr<sim::Teaching> t, const QString& pa
   const std::unique_ptr<sim::Teaching> old = std::move(t_);
   t_ = std::move(t);
   // Runs and feedback given here carry the time they were given (UTC), for studies of teaching.
-  t_->setClock([] { return QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs).toStdString(); });
+  t_->setClock(utcNow);
   // The session before was saved or discarded (confirmDiscard asked): its autosave is no
   // longer work to recover, and offering it after a crash would bring back what was thrown
   // away instead of the session then open.
@@ -63,6 +65,9 @@ void MainWindow::setTeaching(std::unique_ptr<sim::Teaching> t, const QString& pa
   if (const core::RunRecord* r = t_->history().latestPractice()) toolbar_->setCourse(r->course);
   else if (!t_->learner().primitives().empty()) toolbar_->setCourse(core::CourseId::region(t_->learner().primitives().front()));
   if (!t_->history().latestPractice()) highlightCourse();  // no run to show: where teaching starts
+  study("session_shown", {{"file", path_.toStdString()},
+                          {"example", example_},
+                          {"runs", static_cast<long long>(t_->history().runs.size())}});
   // The course being taught is the one evaluated (a course set unchanged gave no signal).
   eval_->chooseCourse(toolbar_->course());
   if (const std::string note = t_->learner().budgetNote(); !note.empty()) {
@@ -166,6 +171,8 @@ bool MainWindow::saveSessionTo(const QString& p) {
     recent_->add(p);
     updateTitle();
     removeRecovery();
+    study("session_saved", {{"file", p.toStdString()}});
+    if (study_) study_->sync();
     statusBar()->showMessage(tr("Saved %1").arg(p), 4000);
     return true;
   } catch (const std::exception& e) {
@@ -241,7 +248,34 @@ void MainWindow::closeEvent(QCloseEvent* e) {
   s.setValue(layoutKey("geometry"), saveGeometry());
   s.setValue(layoutKey("state"), saveState(kLayoutVersion));
   removeRecovery();
+  study("window_closed", {{"unsaved_discarded", unsaved()}});
   e->accept();
+}
+
+void MainWindow::study(const std::string& event, const core::StudyLog::Fields& fields) {
+  if (study_) study_->note(event, fields);
+}
+
+void MainWindow::setStudyLog(std::unique_ptr<core::StudyLog> log) {
+  delete study_;
+  study_ = new StudyRecorder(std::move(log), this);
+  study_->watch(*this);
+  commands_->setNote([this](const std::string& e, const core::StudyLog::Fields& f) { study(e, f); });
+  // Said for as long as it records: a participant knows, and a researcher sees it is on.
+  auto* line = new QLabel(tr("● Study log: %1").arg(QFileInfo(QString::fromStdString(study_->log().path())).fileName()), this);
+  line->setObjectName("StudyLogLine");
+  line->setToolTip(tr("What is done in this window is written to %1 (docs/workstation.md, \"Study logs\").")
+                       .arg(QString::fromStdString(study_->log().path())));
+  statusBar()->addPermanentWidget(line);
+  connect(study_, &StudyRecorder::stopped, this, [this, line](const QString& problem) {
+    line->setText(tr("⚠ Study log stopped"));
+    line->setToolTip(problem);
+    // After the event that failed has finished (a dialog inside a key press would hold it).
+    QTimer::singleShot(0, this, [this, problem] {
+      QMessageBox::warning(this, tr("Study log"), tr("%1\n\nTeaching goes on; nothing of the session is lost, but no more "
+                                                     "events are written to the log.").arg(problem));
+    });
+  });
 }
 
 void MainWindow::removeRecovery() {

@@ -25,7 +25,7 @@ RunPresenter::RunPresenter(Widgets w, QObject* parent) : QObject(parent), w_(w) 
   connect(w_.view, &WorldView::pressedOffPath, this, [this] {
     if (!shownRun() || demo_) return;
     const bool had = first_ >= 0;
-    if (had) select(-1, -1);
+    if (had) select(-1, -1), emit selectionLetGo();
     emit message((had ? tr("Selection cleared. ") : QString()) +
                      tr("Press on the run's path to select: drag along the coloured line, or double-click a colour stretch (+ or the wheel zooms in)."),
                  5000);
@@ -64,6 +64,7 @@ const core::RunRecord* RunPresenter::shownRun() const { return t_ ? t_->history(
 void RunPresenter::deselect() {
   if (first_ < 0 || demo_) return;
   select(-1, -1);
+  emit selectionLetGo();
   emit message(tr("Selection cleared."), 3000);
 }
 

@@ -90,6 +90,7 @@ class RunPresenter : public QObject {
  signals:
   void message(const QString& text, int timeout_ms);
   void selectionChanged();  // a segment was selected or the selection cleared
+  void selectionLetGo();    // the person let go of the segment (Esc, a press off the path)
   void takeBackRequested(int run);  // the person asked to take back the feedback on `run`
 
  private:

@@ -94,6 +94,7 @@ void TeachingCommands::demonstrate() {
   stretch_ = {};
   emit message({}, 0);  // the bar above the view says what to do now; older words no longer hold
   p_.teleop->start(t_->arena(), c, t_->nextSeed(core::RunKind::Demo));
+  note("demonstration_started", {{"course", c.name()}});
   p_.shown->beginDemo(c);
   p_.shown->demoStepped(*p_.teleop->episode());  // the robot at its start, before the first step
   demoProgress();
@@ -120,6 +121,7 @@ void TeachingCommands::demonstrateFrom(const core::RunRecord& run, int first, in
   had_suggestions_ = p_.shown->shownRun() == &run && !p_.shown->suggestions().empty();
   emit message({}, 0);
   p_.teleop->start(t_->arena(), s, t_->nextSeed(core::RunKind::Demo));
+  note("take_over_started", {{"run", run.id}, {"first", first}, {"last", last}, {"course", run.course.name()}});
   p_.shown->beginDemo(s.course);
   p_.shown->demoStepped(*p_.teleop->episode());
   demoProgress();
@@ -200,6 +202,7 @@ void TeachingCommands::finishDemo() {
   p_.shown->demoEnded();
   if (e.trace().empty()) {
     // Ended before the first step: nothing to keep.
+    note("demonstration_ended", {{"steps", 0}, {"outcome", "cancelled"}});
     p_.teleop->discard();
     p_.demo_bar->dismiss();
     p_.shown->endDemo(nullptr);
@@ -211,6 +214,7 @@ void TeachingCommands::finishDemo() {
   }
   pending_ = true;
   const sim::Metrics m = e.metrics();
+  note("demonstration_ended", {{"steps", m.steps}, {"outcome", core::outcomeName(e.outcome())}, {"completion", m.completion}});
   // A take-over drives the selected stretch, not the course: its end is the stretch's.
   const bool stretch = !take_over_.isEmpty();
   const QString ended = outcomeText(e.outcome(), stretch) + exitSideText();
@@ -257,6 +261,7 @@ void TeachingCommands::keepDemo() {
   const core::RunRecord& kept =
       t_->keepDemonstration(c, seed, p_.teleop->take(), &added, stretch_.run >= 0 ? &stretch_ : nullptr);
   const std::size_t n = std::accumulate(added.begin(), added.end(), std::size_t{0});
+  note("demonstration_kept", {{"run", kept.id}, {"points", n}, {"added", added}});
   const QString where = whereText(added);
   const QString points = where.isEmpty()          ? pointsText(n)
                          : where.startsWith(':') ? tr("%1 (%2)").arg(pointsText(n), where.mid(2))
@@ -280,6 +285,7 @@ void TeachingCommands::discardDemo() {
   if (!pending_) return;
   if (p_.teleop->practising()) return discardLive();
   pending_ = false;
+  note("demonstration_discarded", {{"steps", p_.teleop->episode()->stepIndex()}});
   p_.teleop->discard();
   p_.demo_bar->dismiss();
   p_.shown->endDemo(nullptr);
@@ -339,6 +345,13 @@ void TeachingCommands::practice() {
     return emit message(sentenceText(e.what()), 8000);  // e.g. a primitive with no data: say what to do
   }
   const core::RunRecord& r = t_->history().runs.back();
+  note("practice_run", {{"run", r.id},
+                        {"course", r.course.name()},
+                        {"policy", r.policy},
+                        {"outcome", core::outcomeName(r.outcome)},
+                        {"completion", r.completion},
+                        {"speed_mean", r.speed_mean},
+                        {"steps", r.trace.size()}});
   done(tr("Practice run"), std::move(before), shown_before, r.id);
   // Shown whole at once, so that its path can be selected and corrected right away; K replays it.
   p_.shown->show(&r);
@@ -368,6 +381,12 @@ void TeachingCommands::applyFeedback(const core::FeedbackItem& item, bool sugges
     return;
   }
   const std::size_t total = std::accumulate(added.begin(), added.end(), std::size_t{0});
+  core::StudyLog::Fields given = feedbackFields(item);
+  given["run"] = r->id;
+  given["suggested"] = suggested;
+  given["points"] = total;
+  given["added"] = added;
+  note("feedback", given);
   const QString what = itemText(item);
   const QString where = whereText(added);
   // The learner adds a point for every step a policy drove; the steps it left out are the ones
@@ -399,7 +418,12 @@ void TeachingCommands::removePoints(const std::function<std::size_t()>& remove, 
 }
 
 void TeachingCommands::deleteDemonstration(int id) {
-  removePoints([&] { return t_->deleteDemonstration(id); }, tr("Select a demonstration in the history."),
+  removePoints(
+      [&] {
+        const std::size_t n = t_->deleteDemonstration(id);
+        note("demonstration_deleted", {{"run", id}, {"points", n}});
+        return n;
+      }, tr("Select a demonstration in the history."),
                tr("Delete demonstration #%1").arg(id), false,
                [id](std::size_t n) { return tr("Deleted demonstration #%1 (%2 points)").arg(id).arg(n); });
 }
@@ -408,6 +432,7 @@ void TeachingCommands::takeBackFeedback(int run) {
   removePoints(
       [&] {
         const std::size_t n = t_->takeBackFeedback(run);
+        note("feedback_taken_back", {{"run", run}, {"points", n}});
         p_.shown->clearSuggestions();  // they were made with that feedback in the data
         return n;
       },
@@ -421,6 +446,7 @@ void TeachingCommands::takeBackFeedback(int run) {
 
 void TeachingCommands::done(const QString& text, sim::TeachingState before, int shown_before, int shown_after) {
   p_.undo->push(new StepCommand(*t_, *p_.shown, text, std::move(before), t_->state(), {shown_before, shown_after}));
+  note("step_done", {{"step", text.toStdString()}});
 }
 
 void TeachingCommands::rederive(const QString& text, sim::TeachingState before, int shown_before, int shown_after,
@@ -434,6 +460,8 @@ void TeachingCommands::rederive(const QString& text, sim::TeachingState before, 
                      return emit this->message(message(), 6000);
                    }
                    t->restore(std::move(before));
+                   note(r == BackgroundTask::Result::Cancelled ? "step_cancelled" : "step_failed",
+                        {{"step", text.toStdString()}, {"error", error.toStdString()}});
                    emit restored();
                    emit this->message(r == BackgroundTask::Result::Cancelled
                                           ? tr("Cancelled: the session is as it was before.")

@@ -11,6 +11,7 @@
 #include <set>
 
 #include "sim/teaching.h"
+#include "ui/study_recorder.h"
 
 class QWidget;
 
@@ -66,7 +67,9 @@ class TeachingCommands : public QObject {
   // Takes back the feedback on practice run `run` (Teaching::takeBackFeedback), one undoable
   // step with the re-derivation.
   void takeBackFeedback(int run);
-  void refreshBar() { demoProgress(); }  // the driving bar's text again (a setting changed)
+  void refreshBar() { demoProgress(); }
+  // Where the commands note what the person did, for a study log (empty: nowhere).
+  void setNote(StudyNote n) { note_ = std::move(n); }  // the driving bar's text again (a setting changed)
 
  signals:
   void message(const QString& text, int timeout_ms);
@@ -100,7 +103,11 @@ class TeachingCommands : public QObject {
   // The step's policies are re-derived on the background task; message() when done.
   void rederive(const QString& text, sim::TeachingState before, int shown_before, int shown_after,
                 std::function<QString()> message);
+  void note(const std::string& event, const core::StudyLog::Fields& fields = core::StudyLog::Fields::object()) const {
+    if (note_) note_(event, fields);
+  }
   Parts p_;
+  StudyNote note_;
   sim::Teaching* t_ = nullptr;
   bool pending_ = false;
   // Empty primitives the person chose to practise without, "don't ask again" ticked: not asked

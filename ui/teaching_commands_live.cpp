@@ -33,6 +33,7 @@ void TeachingCommands::practiseLive() {
   take_over_.clear();
   stretch_ = {};
   p_.teleop->startPractice(t_->arena(), t_->learner(), policy, c, t_->nextSeed(core::RunKind::Practice));
+  note("live_practice_started", {{"course", c.name()}, {"policy", t_->learner().policyName(policy)}});
   p_.shown->beginDemo(c, true);
   p_.shown->demoStepped(*p_.teleop->episode());  // the robot at its start, before the first step
   demoProgress();
@@ -67,6 +68,7 @@ void TeachingCommands::liveProgress() {
 void TeachingCommands::controlChanged(bool person) {
   const sim::LivePractice& live = *p_.teleop->livePractice();
   const int step = p_.teleop->episode()->stepIndex();
+  note(person ? "control_taken" : "control_handed_back", {{"step", step}});
   if (person) {
     const core::Act& a = live.teleop().target();
     return emit message(tr("You have control (take-over %1, at step %2): driving on at v %3 m/s, ω %4 rad/s. T hands back.")
@@ -82,6 +84,11 @@ void TeachingCommands::controlChanged(bool person) {
 
 void TeachingCommands::finishLive() {
   p_.shown->demoEnded();
+  const sim::Metrics m = p_.teleop->episode()->metrics();
+  note("live_practice_ended", {{"steps", m.steps},
+                               {"outcome", p_.teleop->episode()->trace().empty() ? std::string("cancelled")
+                                                                                 : core::outcomeName(p_.teleop->episode()->outcome())},
+                               {"completion", m.completion}});
   if (p_.teleop->episode()->trace().empty()) {
     // Ended before the first step: no run.
     p_.demo_bar->dismiss();
@@ -98,7 +105,6 @@ void TeachingCommands::finishLive() {
   const auto driven = std::count_if(trace.begin(), trace.end(), [](const core::TraceStep& s) { return sim::isTakeoverData(s); });
   if (driven == 0) return recordLive();
   pending_ = true;
-  const sim::Metrics m = p_.teleop->episode()->metrics();
   p_.demo_bar->showEnded(tr("The live practice run %1 (%2% of the course), %3 of it driven by you. Keep the run, with "
                             "the steps you drove as data? Discard drops both.")
                              .arg(outcomeText(p_.teleop->episode()->outcome()) + exitSideText())
@@ -111,6 +117,7 @@ void TeachingCommands::finishLive() {
 
 void TeachingCommands::discardLive() {
   pending_ = false;
+  note("live_practice_discarded", {{"steps", p_.teleop->episode()->stepIndex()}});
   p_.teleop->discard();
   p_.demo_bar->dismiss();
   p_.shown->endDemo(nullptr);
@@ -142,6 +149,11 @@ void TeachingCommands::recordLive() {
   emit demoChanged();
   const sim::TakeoverCount n = sim::countTakeovers(r->trace);
   const std::size_t points = std::accumulate(added.begin(), added.end(), std::size_t{0});
+  note("live_practice_recorded", {{"run", r->id},
+                                  {"outcome", core::outcomeName(r->outcome)},
+                                  {"completion", r->completion},
+                                  {"points", points},
+                                  {"added", added}});
   QString text = tr("Live practice run #%1 %2 (%3% of the course at %4 m/s)")
                      .arg(r->id)
                      .arg(outcomeText(r->outcome))

@@ -1,6 +1,7 @@
 #include "ui/teleop_loop.h"
 
 #include "sim/policy.h"
+#include "ui/drive_keys.h"
 
 namespace scaffold::ui {
 
@@ -87,6 +88,7 @@ bool TeleopLoop::practiceKey(int k) {
 
 bool TeleopLoop::key(int k) {
   if (!active()) return false;
+  if (DriveKeys::isDrivingKey(k) && (live_ || k != Qt::Key_T)) emit keyPressed(k);
   if (live_) return practiceKey(k);
   switch (k) {
     case Qt::Key_Up: teleop_.press(sim::Key::Up); break;

@@ -70,6 +70,9 @@ class TeleopLoop : public QObject {
   void finished();      // the episode ended: success, off track, stopped, or Esc
   void controlChanged(bool person);  // live practice: T took control (true) or handed it back
   void keyIgnored();                 // live practice: an arrow key while the policy drives
+  // A key the loop takes, before it acts on it (so it comes before what the key ends or
+  // starts): the arrows, Space and Esc; in a live practice run T as well.
+  void keyPressed(int qt_key);
 
  private:
   void tick();

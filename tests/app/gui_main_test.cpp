@@ -1,0 +1,74 @@
+// The workstation's command line (app/gui_main.cpp): `scaffold [--study-log LOG] [SESSION]`.
+// A study log that cannot be written is refused before any window opens (exit 2, the file and
+// the problem, nothing written); one that can is opened with the session it was started on.
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "tests/test_files.h"
+
+namespace fs = std::filesystem;
+
+#ifdef SCAFFOLD_HAS_UI
+namespace {
+const fs::path& guiDir() {
+  static const fs::path d = testfiles::freshDir("scaffold_gui_main_test");
+  return d;
+}
+// The workstation on Qt's offscreen platform, ended after `seconds` if it has not ended itself
+// (exit 124): a refused command line ends at once.
+testfiles::Result workstation(const std::string& args, int seconds = 20) {
+  return testfiles::run("env QT_QPA_PLATFORM=offscreen HOME=" + guiDir().string() + " timeout " +
+                            std::to_string(seconds) + " " + SCAFFOLD_BINARY,
+                        guiDir(), args);
+}
+// The example session the build makes beside the binary's folder.
+std::string builtExampleSession() {
+  return (fs::path(SCAFFOLD_BINARY).parent_path().parent_path() / "resources/sessions/example.json").string();
+}
+}  // namespace
+
+TEST(GuiMain, AStudyLogThatCannotBeWrittenIsRefusedBeforeAnyWindow) {
+  const fs::path fifo = guiDir() / "log.fifo";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const fs::path session = guiDir() / "session.json";
+  const std::string bytes = testfiles::slurp(builtExampleSession());
+  ASSERT_GT(bytes.size(), 1000u);
+  std::ofstream(session) << bytes;
+  struct Case {
+    std::string args, said;
+  };
+  for (const Case& c : std::vector<Case>{
+           {"--study-log " + fifo.string(), fifo.string() + ": is a FIFO (named pipe), not a regular file"},
+           {"--study-log " + session.string(), session.string() + ": is not a Scaffold study log"},
+           {"--study-log " + guiDir().string(), guiDir().string() + ": is a folder, not a regular file"},
+           {"--study-log", "--study-log needs a file"},
+           {"--study-log=a.jsonl --study-log b.jsonl", "--study-log is given twice"},
+           {"--study-log a.jsonl --log b", "unknown option --log"},
+           {"--study-log a.jsonl one.json two.json", "give one session file"}}) {
+    const testfiles::Result r = workstation(c.args);
+    EXPECT_EQ(r.code, 2) << c.args << ": " << r.err;
+    EXPECT_NE(r.err.find("scaffold: " + c.said), std::string::npos) << c.args << ": " << r.err;
+  }
+  EXPECT_EQ(testfiles::slurp(session), bytes);
+  EXPECT_FALSE(fs::exists(guiDir() / "a.jsonl"));
+}
+
+TEST(GuiMain, AStudyLogIsOpenedWithTheSessionItWasStartedOn) {
+  const fs::path log = guiDir() / "study.jsonl";
+  const std::string session = builtExampleSession();
+  const testfiles::Result r = workstation("--study-log=" + log.string() + " " + session, 6);
+  EXPECT_EQ(r.code, 124) << r.err;  // ran until ended from outside
+  std::ifstream in(log);
+  std::string first;
+  ASSERT_TRUE(std::getline(in, first));
+  const nlohmann::json j = nlohmann::json::parse(first);
+  EXPECT_EQ(j.at("event"), "log_opened");
+  EXPECT_EQ(j.at("format"), "scaffold-study-log");
+  EXPECT_EQ(j.at("session"), session);
+  EXPECT_EQ(j.at("recovered"), false);
+}
+#endif

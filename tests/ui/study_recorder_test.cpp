@@ -1,0 +1,178 @@
+// The window's study log (ui/study_recorder.cpp): what a person does, in order, with the
+// driving keys, undo and redo; a drag's segment noted once; a log that stops is said and
+// teaching goes on.
+#include <QFile>
+#include <QLabel>
+#include <QMessageBox>
+#include <QStatusBar>
+#include <QTemporaryDir>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sys/mount.h>
+#include <unistd.h>
+
+#include "core/history.h"
+#include "ui/run_presenter.h"
+#include "ui/study_recorder.h"
+#include "ui/teaching_commands.h"
+#include "ui/teleop_loop.h"
+#include "ui/world_view.h"
+#include "ui_test.h"
+
+using namespace scaffold;
+
+namespace {
+std::vector<nlohmann::json> logLines(const QString& path) {
+  std::vector<nlohmann::json> out;
+  std::ifstream in(path.toStdString());
+  for (std::string l; std::getline(in, l);) out.push_back(nlohmann::json::parse(l));
+  return out;
+}
+
+// The line has member `k` equal to `v` (nlohmann's == ; QCOMPARE cannot print a json).
+#define EXPECT_MEMBER(line, k, v) QVERIFY2((line).at(k) == (v), qPrintable(QString::fromStdString((line).dump())))
+
+QStringList eventNames(const std::vector<nlohmann::json>& lines) {
+  QStringList out;
+  for (const auto& l : lines) out << QString::fromStdString(l.at("event").get<std::string>());
+  return out;
+}
+}  // namespace
+
+class StudyRecorderTest : public QObject {
+  Q_OBJECT
+ private slots:
+  void init() { uitest::freshSettings(); }
+
+  void whatIsDoneIsNotedInOrder() {
+    QTemporaryDir dir;
+    const QString log = dir.filePath("study.jsonl");
+    {
+      ui::MainWindow w(uitest::taught(), {});
+      w.setStudyLog(ui::StudyRecorder::open(log, {{"participant", "P1"}}));
+      uitest::activate(w);
+      auto* line = w.findChild<QLabel*>("StudyLogLine");
+      QVERIFY(line);
+      QCOMPARE(line->text(), QString("● Study log: study.jsonl"));
+      w.setCourse(core::CourseId::region("straight"));
+      w.action(ui::Command::Demonstrate)->trigger();
+      uitest::key(w.worldView(), Qt::Key_Up);
+      QTRY_VERIFY(w.teleop()->episode()->trace().size() >= 10);
+      uitest::key(w.worldView(), Qt::Key_Escape);
+      QTRY_VERIFY(w.commands()->demoPending());
+      w.action(ui::Command::KeepDemo)->trigger();
+      w.waitIdle();
+      QTRY_VERIFY(!w.busy());
+      QVERIFY(uitest::practiseOn(w, core::CourseId::region("straight")));
+      w.applyFeedback(core::FeedbackItem{0, 9, true, -1, -1});
+      w.waitIdle();
+      QTRY_VERIFY(!w.busy());
+      w.action(ui::Command::Undo)->trigger();
+      w.action(ui::Command::Redo)->trigger();
+      QVERIFY(w.saveSessionTo(dir.filePath("s.json")));
+    }
+    const auto lines = logLines(log);
+    QCOMPARE(eventNames(lines), QStringList({"log_opened", "course_chosen", "demonstration_started", "key", "key",
+                                             "demonstration_ended", "demonstration_kept", "step_done", "practice_run",
+                                             "step_done", "feedback", "step_done", "undo", "redo", "session_saved",
+                                             "log_closed"}));
+    EXPECT_MEMBER(lines[0], "participant", "P1");
+    EXPECT_MEMBER(lines[0], "format", "scaffold-study-log");
+    EXPECT_MEMBER(lines[1], "course", "straight");
+    // The first key starts the demonstration; Esc comes before the end it makes.
+    EXPECT_MEMBER(lines[3], "key", "Up");
+    EXPECT_MEMBER(lines[3], "state", "waiting");
+    EXPECT_MEMBER(lines[3], "step", 0);
+    EXPECT_MEMBER(lines[4], "key", "Escape");
+    QVERIFY(lines[4].at("step").get<int>() >= 10);
+    EXPECT_MEMBER(lines[5], "steps", lines[4].at("step"));
+    EXPECT_MEMBER(lines[6], "points", lines[5].at("steps"));
+    EXPECT_MEMBER(lines[7], "step", "Demonstration");
+    const int run = lines[8].at("run").get<int>();
+    EXPECT_MEMBER(lines[8], "course", "straight");
+    EXPECT_MEMBER(lines[10], "run", run);
+    EXPECT_MEMBER(lines[10], "credit", true);
+    EXPECT_MEMBER(lines[10], "first", 0);
+    EXPECT_MEMBER(lines[10], "last", 9);
+    EXPECT_MEMBER(lines[10], "suggested", false);
+    EXPECT_MEMBER(lines[12], "step", lines[11].at("step"));  // the feedback step undone ...
+    EXPECT_MEMBER(lines[13], "step", lines[11].at("step"));  // ... and redone
+    EXPECT_MEMBER(lines[14], "file", dir.filePath("s.json").toStdString());
+    EXPECT_MEMBER(lines[15], "events", 16);
+    double t = 0;
+    for (const auto& l : lines) {
+      QCOMPARE(QString::fromStdString(core::utcTimeProblem(l.at("at").get<std::string>())), QString());
+      QVERIFY(l.at("t").get<double>() >= t);
+      t = l.at("t").get<double>();
+    }
+  }
+
+  // A drag selects a segment at every mouse move: it is noted once it holds still, and a
+  // pending one is noted before anything else; letting go of one is noted, a segment gone
+  // because another run is shown (here by Undo) is not.
+  void aDraggedSegmentIsNotedOnce() {
+    QTemporaryDir dir;
+    const QString log = dir.filePath("study.jsonl");
+    {
+      ui::MainWindow w(uitest::taught(), {});
+      w.setStudyLog(ui::StudyRecorder::open(log, {}));
+      uitest::activate(w);
+      QVERIFY(uitest::practiseOn(w, core::CourseId::region("straight")));
+      for (int last = 5; last <= 40; last += 5) w.presenter()->select(2, last);
+      QTest::qWait(600);
+      w.presenter()->deselect();  // Esc in the world view
+      w.presenter()->select(3, 12);
+      w.presenter()->select(3, 14);
+      w.action(ui::Command::Undo)->trigger();  // before the timer: the segment comes first
+    }
+    const auto lines = logLines(log);
+    QStringList names = eventNames(lines);
+    QCOMPARE(names.mid(names.indexOf("practice_run")),
+             QStringList({"practice_run", "step_done", "segment_selected", "segment_cleared", "segment_selected", "undo",
+                          "log_closed"}));
+    const int i = static_cast<int>(names.indexOf("segment_selected"));
+    EXPECT_MEMBER(lines[i], "first", 2);
+    EXPECT_MEMBER(lines[i], "last", 40);
+    EXPECT_MEMBER(lines[i + 2], "first", 3);
+    EXPECT_MEMBER(lines[i + 2], "last", 14);  // the undo that let go of it came after
+  }
+
+  // A full disk (a tmpfs; root only): the line says so, a warning once, teaching goes on.
+  void aLogThatStopsIsSaidOnce() {
+    QTemporaryDir dir;
+    const QByteArray mount = dir.filePath("small").toLocal8Bit();
+    QVERIFY(QDir().mkpath(dir.filePath("small")));
+    if (::geteuid() != 0 || ::mount("tmpfs", mount.constData(), "tmpfs", 0, "size=4k") != 0)
+      QSKIP("cannot mount a tmpfs");
+    {
+      ui::MainWindow w(uitest::taught(), {});
+      w.setStudyLog(ui::StudyRecorder::open(dir.filePath("small/study.jsonl"), {}));
+      uitest::activate(w);
+      int warnings = 0;
+      QString said;
+      uitest::answerDialog(
+          [&](QWidget* top) {
+            auto* box = qobject_cast<QMessageBox*>(top);
+            if (!box) return false;
+            ++warnings;
+            said = box->text();
+            box->accept();
+            return true;
+          },
+          5000);
+      // Each course chosen is a line; a 4 KiB disk is full after some tens of them.
+      for (int i = 0; i < 200; ++i)
+        w.setCourse(i % 2 ? core::CourseId::region("straight") : core::CourseId::region("left"));
+      QTRY_COMPARE(warnings, 1);
+      QVERIFY2(said.contains("No space left on device") && said.contains("Teaching goes on"), qPrintable(said));
+      QCOMPARE(w.findChild<QLabel*>("StudyLogLine")->text(), QString("⚠ Study log stopped"));
+      QVERIFY(uitest::practiseOn(w, core::CourseId::region("straight")));  // teaching goes on
+      QTest::qWait(100);
+      QCOMPARE(warnings, 1);
+    }
+    ::umount(mount.constData());
+  }
+};
+
+static uitest::Register<StudyRecorderTest> reg("study_recorder");
+#include "study_recorder_test.moc"
