@@ -167,11 +167,11 @@ std::string goalsMarkdown(const json& sm) {
   line(c["min"].get<double>() >= 90, buf);
   std::snprintf(buf, sizeof buf, "SF_F mean speed median %.2f m/s (goal >= 2.3)", v["median"].get<double>());
   line(v["median"].get<double>() >= 2.3, buf);
-  std::snprintf(buf, sizeof buf, "phase-2 practice runs <= 159 on every seed (most %.0f; median %.0f, beyond the paper <= 100)",
-                d["practice_runs"]["max"].get<double>(), d["practice_runs"]["median"].get<double>());
+  std::snprintf(buf, sizeof buf, "phase-2 practice runs <= 159 on every seed (most %.0f; median %s, beyond the paper <= 100)",
+                d["practice_runs"]["max"].get<double>(), countText(d["practice_runs"]["median"].get<double>()).c_str());
   line(d["practice_runs"]["max"].get<double>() <= 159, buf);
-  std::snprintf(buf, sizeof buf, "phase-2 datapoints <= 4,503 on every seed (most %.0f; median %.0f, beyond the paper <= 3,000)",
-                d["datapoints"]["max"].get<double>(), d["datapoints"]["median"].get<double>());
+  std::snprintf(buf, sizeof buf, "phase-2 datapoints <= 4,503 on every seed (most %.0f; median %s, beyond the paper <= 3,000)",
+                d["datapoints"]["max"].get<double>(), countText(d["datapoints"]["median"].get<double>()).c_str());
   line(d["datapoints"]["max"].get<double>() <= 4503, buf);
   // Per seed: the baseline below FPS, finally and at equal practice.
   for (const auto& [fb, md] : {std::pair<const char*, const char*>{"SF_F", "SD_F"}, {"SF_STAR", "SD_STAR"}}) {
@@ -257,9 +257,9 @@ std::string sweepMarkdown(const json& sm) {
     std::string rs;
     for (const auto& [r, n] : reasons) rs += (rs.empty() ? "" : ", ") + r + " " + std::to_string(n);
     const json &r = d["practice_runs"], &p = d["datapoints"];
-    std::snprintf(buf, sizeof buf, "| %s | %.0f [%.0f, %.0f] | %.0f [%.0f, %.0f] | %s |\n", name.c_str(),
-                  r["median"].get<double>(), r["min"].get<double>(), r["max"].get<double>(), p["median"].get<double>(),
-                  p["min"].get<double>(), p["max"].get<double>(), rs.c_str());
+    std::snprintf(buf, sizeof buf, "| %s | %s [%.0f, %.0f] | %s [%.0f, %.0f] | %s |\n", name.c_str(),
+                  countText(r["median"].get<double>()).c_str(), r["min"].get<double>(), r["max"].get<double>(),
+                  countText(p["median"].get<double>()).c_str(), p["min"].get<double>(), p["max"].get<double>(), rs.c_str());
     o << buf;
   }
   o << "\n## Per seed\n\n| policy |";

@@ -120,8 +120,7 @@ std::string methodsSweepMarkdown(const json& sm) {
   const auto count = [](const json& s) {
     char b[80];
     if (s.is_null()) return std::string("–");
-    const double m = s["median"].get<double>();
-    std::snprintf(b, sizeof b, m == std::floor(m) ? "%.0f [%.0f, %.0f]" : "%.1f [%.0f, %.0f]", m, s["min"].get<double>(),
+    std::snprintf(b, sizeof b, "%s [%.0f, %.0f]", countText(s["median"].get<double>()).c_str(), s["min"].get<double>(),
                   s["max"].get<double>());
     return std::string(b);
   };
@@ -160,10 +159,10 @@ std::string methodsSweepMarkdown(const json& sm) {
   for (const auto& m : sm["methods"]) {
     const json& t = m["teacher"];
     const auto md = [&](const char* k) { return t[k].is_null() ? 0.0 : t[k]["median"].get<double>(); };
-    std::snprintf(buf, sizeof buf, "| %s | %.0f | %.0f | %.0f | %.0f | %.0f | %.0f | %.0f | %.0f | %.0f |\n",
-                  m["method"].get<std::string>().c_str(), md("key_presses"), md("feedback_items"), md("stretches"),
-                  md("demonstrations"), md("takeovers"), md("labels"), md("taken_back"), md("driven_seconds"),
-                  md("watched_seconds"));
+    o << "| " << m["method"].get<std::string>();
+    for (const char* k : {"key_presses", "feedback_items", "stretches", "demonstrations", "takeovers", "labels", "taken_back"})
+      o << " | " << countText(md(k));
+    std::snprintf(buf, sizeof buf, " | %.0f | %.0f |\n", md("driven_seconds"), md("watched_seconds"));  // seconds: whole
     o << buf;
   }
   o << "\n";
@@ -190,6 +189,12 @@ void writeMethodsFigures(const json& sm, const std::string& dir) {
     }
     w->line(c, (std::filesystem::path(dir) / (effort ? "sweep_methods_by_effort" : "sweep_methods_by_runs")).string(), {});
   }
+}
+
+std::string countText(double m) {
+  char b[40];
+  std::snprintf(b, sizeof b, m == std::floor(m) ? "%.0f" : "%.1f", m);
+  return b;
 }
 
 }  // namespace scaffold::app

@@ -59,3 +59,12 @@ TEST(SweepMethods, MediansOverSeedsAndTheSeedsThatReached90) {
   EXPECT_NE(md.find("| fps | 10 | 3 | 0 | 9 | 0 | 0 | 4 | 60 | 300 |"), std::string::npos) << md;
   EXPECT_EQ(app::methodsSweepMarkdown({{"methods", json::array()}}), "");
 }
+
+// Medians of counts keep their .5: "%.0f" printed SD_STAR's 61.5 runs as 62 (and 64.5 as 64).
+TEST(SweepMethods, CountMediansKeepTheirHalf) {
+  EXPECT_EQ(app::countText(66), "66");
+  EXPECT_EQ(app::countText(61.5), "61.5");
+  EXPECT_EQ(app::countText(64.5), "64.5");
+  EXPECT_EQ(app::countText(3195), "3195");
+  EXPECT_EQ(app::countText(0), "0");
+}
