@@ -6,6 +6,7 @@ target_sources(scaffold_cli PRIVATE cmd_example.cpp)
 target_link_libraries(scaffold_cli PUBLIC scaffold_sim scaffold_headless Qt6::Core PRIVATE hdf5::hdf5)
 if(SCAFFOLD_BUILD_UI)
   add_executable(scaffold main.cpp gui_main.cpp)
+  target_compile_definitions(scaffold PRIVATE SCAFFOLD_VERSION="${PROJECT_VERSION}")  # in the study log
   target_link_libraries(scaffold PRIVATE scaffold_cli scaffold_ui)
 else()
   add_executable(scaffold main.cpp gui_stub.cpp)

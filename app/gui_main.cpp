@@ -56,6 +56,11 @@ int runWorkstation(int argc, char** argv) {
       if (a != "--study-log") study_log = a.mid(12);
       else if (++i < argc) study_log = argument(argv[i]);
       else return std::cerr << "scaffold: --study-log needs a file (LOG.jsonl)\n", kExitBadInput;
+      // "--study-log --help" meant the help, not a log named --help (./--help names one).
+      if (study_log.startsWith("--"))
+        return std::cerr << "scaffold: --study-log needs a file (LOG.jsonl), not the option " << study_log.toStdString()
+                         << "\n",
+               kExitBadInput;
     } else if (a.startsWith("-")) {
       return std::cerr << "scaffold: unknown option " << a.toStdString() << " (see scaffold --help)\n", kExitBadInput;
     } else if (!session.isEmpty()) {
@@ -76,6 +81,17 @@ int runWorkstation(int argc, char** argv) {
   } catch (const std::exception& e) {
     std::cerr << "scaffold: " << e.what() << "\n";
     return kExitBadInput;
+  }
+  // The log is opened before any window or question: one that cannot be written is said, and
+  // nothing starts (a recovery question answered first would have been lost).
+  std::unique_ptr<core::StudyLog> log;
+  if (study) {
+    try {
+      log = ui::StudyRecorder::open(str(study_log), {{"session", str(session)}, {"scaffold", SCAFFOLD_VERSION}});
+    } catch (const core::WriteError& e) {
+      std::cerr << "scaffold: " << e.what() << "\n";
+      return kExitBadInput;
+    }
   }
   // A recovery file left by a crash: offer it, saying whose work it is and from when. Declined
   // or unreadable, it is set aside (not asked about again, not lost).
@@ -108,16 +124,6 @@ int runWorkstation(int argc, char** argv) {
       }
     } else {
       aside("declined");
-    }
-  }
-  // The log is opened before the window: a log that cannot be written is said, and nothing starts.
-  std::unique_ptr<core::StudyLog> log;
-  if (study) {
-    try {
-      log = ui::StudyRecorder::open(study_log, {{"session", str(path)}, {"recovered", recovered}});
-    } catch (const core::WriteError& e) {
-      std::cerr << "scaffold: " << e.what() << "\n";
-      return kExitBadInput;
     }
   }
   ui::MainWindow w(std::move(t), path);

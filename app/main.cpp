@@ -2,6 +2,7 @@
 #include <QCoreApplication>
 #include <cerrno>
 #include <cstdio>
+#include <csignal>
 #include <cstring>
 #include <iostream>
 #include <map>
@@ -45,6 +46,9 @@ void usage(std::ostream& os) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A file-size limit (ulimit -f) makes a write fail with EFBIG, which every save and the study
+  // log handle as they do a full disk, instead of killing the process with its work unsaved.
+  std::signal(SIGXFSZ, SIG_IGN);
   // No subcommand, or a session file: the workstation (needs a display). Everything else is
   // headless, on QCoreApplication, and never touches GUI code.
   if (argc >= 2 && !std::strcmp(argv[1], "screenshot")) return runScreenshot(argc, argv);

@@ -10,6 +10,8 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <map>
+#include <mutex>
 #include <vector>
 
 #include "core/input_file.h"
@@ -147,8 +149,46 @@ void removeStaleTemporaries(const std::string& target, const std::string& tag, c
   }
 }
 
+namespace {
+struct Protected {
+  std::mutex m;
+  std::map<std::pair<dev_t, ino_t>, std::string> files;  // what each is, for the message
+};
+Protected& protectedFiles() {
+  static Protected p;
+  return p;
+}
+// What `target` is if a save must not replace it; "" otherwise (or if it does not exist).
+std::string protectedAs(const std::string& target) {
+  struct stat st {};
+  if (::stat(target.c_str(), &st) != 0) return "";
+  Protected& p = protectedFiles();
+  const std::lock_guard<std::mutex> lock(p.m);
+  const auto it = p.files.find({st.st_dev, st.st_ino});
+  return it == p.files.end() ? "" : it->second;
+}
+}  // namespace
+
+void protectOpenFile(int fd, const std::string& what) {
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) return;
+  Protected& p = protectedFiles();
+  const std::lock_guard<std::mutex> lock(p.m);
+  p.files[{st.st_dev, st.st_ino}] = what;
+}
+
+void unprotectOpenFile(int fd) {
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) return;
+  Protected& p = protectedFiles();
+  const std::lock_guard<std::mutex> lock(p.m);
+  p.files.erase({st.st_dev, st.st_ino});
+}
+
 AtomicFile::AtomicFile(const std::string& path, const std::string& suffix) : path_(path) {
   target_ = resolveSaveTarget(path);
+  if (const std::string what = protectedAs(target_); !what.empty())
+    throw WriteError(path + ": is " + what + "; it is not replaced");
   removeStaleTemporaries(target_, kTemporaryTag, suffix, false);
   // Between mkstemps and flock another save of the same target may take the new temporary for
   // a killed save's and remove it: once locked, it must still be the file at its name.
@@ -198,6 +238,8 @@ void AtomicFile::commit() {
     (void)!::fchown(fd_, old.st_uid, old.st_gid);  // allowed for root; otherwise the saver owns it
   // Checked again just before the rename: the target may have become a FIFO or link meanwhile.
   if (resolveSaveTarget(target_) != target_) throw WriteError(path_ + ": the file became a symbolic link during the save");
+  if (const std::string what = protectedAs(target_); !what.empty())
+    throw WriteError(path_ + ": is " + what + "; it is not replaced");
   if (::rename(tmp_.c_str(), target_.c_str()) != 0) fail("cannot replace the file", errno);
   committed_ = true;
   ::close(fd_);

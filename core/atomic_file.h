@@ -63,6 +63,12 @@ void removeStaleTemporaries(const std::string& target, const std::string& prefix
 // Whether `path` is still the file or folder open as `fd` (not removed or replaced).
 bool stillAt(int fd, const std::string& path);
 
+// A file this process keeps open and appends to (the window's study log) that no save of the
+// process may replace, by any name or link, while it is open: registered by its device and
+// inode; AtomicFile refuses it as a target ("PATH: is WHAT; it is not replaced").
+void protectOpenFile(int fd, const std::string& what);
+void unprotectOpenFile(int fd);
+
 // The process's umask, read without changing it (umask(2) can only set it, which would race
 // with other threads creating files): Linux reports it in /proc/self/status.
 unsigned processUmask();

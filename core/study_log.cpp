@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
+#include <vector>
 
 #include "core/atomic_file.h"
 #include "core/input_file.h"
@@ -40,6 +41,20 @@ std::string firstLineProblem(int fd, off_t size) {
            std::to_string(kStudyLogVersion) + "); nothing was written to it";
   return "";
 }
+
+// The file the descriptor is open on, by its name now (links followed); "" if unknown.
+std::string openFileName(int fd) {
+  std::string buf(4096, '\0');
+  const ssize_t n = ::readlink(("/proc/self/fd/" + std::to_string(fd)).c_str(), buf.data(), buf.size());
+  return n > 0 ? buf.substr(0, static_cast<std::size_t>(n)) : std::string();
+}
+
+bool sameFile(int fd, const std::string& path) {
+  struct stat a {}, b {};
+  return ::fstat(fd, &a) == 0 && ::stat(path.c_str(), &b) == 0 && a.st_dev == b.st_dev && a.st_ino == b.st_ino;
+}
+
+constexpr const char* kWhat = "the study log this window is writing";
 }  // namespace
 
 StudyLog::StudyLog(const std::string& path, Clocks clocks, const Fields& opened)
@@ -67,6 +82,11 @@ StudyLog::StudyLog(const std::string& path, Clocks clocks, const Fields& opened)
                                                                  "written by one window at a time")
                                                    : ": cannot lock the study log: " + std::string(std::strerror(errno)))));
   std::string line_break;  // ends a line a power cut left unfinished
+  char byte = 0;
+  // A file that says it is empty but is not (/proc's files) is no log either.
+  if (st.st_size == 0 && ::pread(fd_, &byte, 1, 0) == 1)
+    refuse(WriteError(path + ": is not a Scaffold study log (it reads as more than its size, 0 bytes: a system "
+                      "file); nothing was written to it"));
   if (st.st_size > 0) {
     if (const std::string p = firstLineProblem(fd_, st.st_size); !p.empty()) refuse(WriteError(path + ": " + p));
     char last = '\n';
@@ -78,15 +98,63 @@ StudyLog::StudyLog(const std::string& path, Clocks clocks, const Fields& opened)
   for (const auto& [k, v] : opened.items()) fields[k] = v;
   if (!line_break.empty() && !append(line_break)) refuse(WriteError(problem_));
   if (!write("log_opened", fields, 0.0)) {
-    if (!existed) ::unlink(path.c_str());  // the file this opening made, empty again
+    // The file this opening made, empty again: by its own name (the path may be a link to it).
+    if (!existed) ::unlink(openFileName(fd_).c_str());
     refuse(WriteError(problem_));
   }
+  protectOpenFile(fd_, kWhat);
 }
 
 StudyLog::~StudyLog() {
   if (fd_ < 0) return;
+  unprotectOpenFile(fd_);
   ::fdatasync(fd_);
   ::close(fd_);
+}
+
+// The log's path no longer names the file being written (removed, or another file put in its
+// place): what the log holds is copied to a new file, at the path if it is free, else beside
+// it as PATH.N (the first free N from 1), and the log goes on there; notice() says so.
+bool StudyLog::relocate() {
+  const std::string before = path_;
+  std::string to = path_;
+  int fd = -1;
+  for (int n = 0; fd < 0 && n < 100; ++n) {
+    to = n == 0 ? path_ : path_ + "." + std::to_string(n);
+    fd = ::open(to.c_str(), O_RDWR | O_APPEND | O_CREAT | O_EXCL | O_CLOEXEC | O_NOCTTY, 0644);
+    if (fd < 0 && errno != EEXIST) break;
+  }
+  const auto fail = [&](int err) {
+    if (fd >= 0) ::close(fd), ::unlink(to.c_str());
+    problem_ = before + ": the study log was removed or replaced while the window ran, and what it held cannot be "
+               "kept in a new file: " + std::strerror(err) + " (it stopped; the lines are in the removed file until "
+               "the window closes)";
+    return false;
+  };
+  if (fd < 0) return fail(errno);
+  std::vector<char> buf(1 << 16);
+  for (off_t at = 0;;) {
+    const ssize_t n = ::pread(fd_, buf.data(), buf.size(), at);
+    if (n < 0) return fail(errno);
+    if (n == 0) break;
+    for (ssize_t done = 0; done < n;) {
+      const ssize_t w = ::write(fd, buf.data() + done, static_cast<std::size_t>(n - done));
+      if (w < 0 && errno == EINTR) continue;
+      if (w <= 0) return fail(w < 0 ? errno : ENOSPC);
+      done += w;
+    }
+    at += n;
+  }
+  if (::fdatasync(fd) != 0) return fail(errno);
+  ::flock(fd, LOCK_EX | LOCK_NB);
+  unprotectOpenFile(fd_);
+  ::close(fd_);
+  fd_ = fd;
+  protectOpenFile(fd_, kWhat);
+  path_ = to;
+  notice_ = before + " was removed or replaced while the window ran: what the study log held is in " + to +
+            ", and it goes on there";
+  return true;
 }
 
 bool StudyLog::append(const std::string& line) {
@@ -97,9 +165,8 @@ bool StudyLog::append(const std::string& line) {
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) {
       const int err = n < 0 ? errno : ENOSPC;
-      if (before >= 0 && ::ftruncate(fd_, before) != 0) {
-        // The part written stays; the next opening ends it with a line break.
-      }
+      // Back to the last whole line; should even that fail, the next opening ends the part.
+      if (before >= 0) (void)!::ftruncate(fd_, before);
       problem_ = path_ + ": the study log stopped before its event " + std::to_string(events_ + 1) +
                  ": cannot write: " + std::strerror(err) + " (the lines before it are kept)";
       return false;
@@ -111,6 +178,7 @@ bool StudyLog::append(const std::string& line) {
 
 bool StudyLog::record(const std::string& event, const Fields& fields) {
   if (stopped() || fd_ < 0) return false;
+  if (!sameFile(fd_, path_) && !relocate()) return false;
   return write(event, fields, clocks_.seconds ? clocks_.seconds() - start_ : 0.0);
 }
 

@@ -19,11 +19,15 @@
 //   it holds; problem() says why. A line left unfinished by a power cut is ended with a line
 //   break at the next opening, so it stands alone: readers skip a line that does not parse.
 // - One window at a time: the log is locked (flock) while open; a second opening is refused.
+//   No save of the process replaces it meanwhile (core::protectOpenFile): a Save As onto the
+//   log is refused. A log removed or replaced from outside while open is copied to a new file
+//   at its path (or beside it, PATH.1) at the next event, and goes on there.
 // - sync() flushes to disk (fdatasync); the window calls it after each save and at the end.
 #pragma once
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 
 namespace scaffold::core {
 
@@ -52,8 +56,12 @@ class StudyLog {
   const std::string& path() const { return path_; }
   long long events() const { return events_; }  // lines written by this opening, log_opened included
   void sync();
+  // Said once, when the path stopped naming the log (removed or replaced while open): where
+  // the log went on. Empty otherwise; reading it empties it.
+  std::string takeNotice() { return std::exchange(notice_, {}); }
 
  private:
+  bool relocate();
   bool write(const std::string& event, const Fields& fields, double t);  // t: seconds since the opening
   bool append(const std::string& line);
   std::string path_;
@@ -61,7 +69,7 @@ class StudyLog {
   double start_ = 0;
   int fd_ = -1;
   long long events_ = 0;
-  std::string problem_;
+  std::string problem_, notice_;
 };
 
 }  // namespace scaffold::core

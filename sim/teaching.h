@@ -124,6 +124,14 @@ class Teaching {
   const core::History& history() const { return s_.history; }
   const TeachingState& state() const { return s_; }
   void restore(TeachingState s) { s_ = std::move(s); }
+  // The same, but ids never go back: next_id stays at the highest yet, so one id names one run
+  // for as long as the session is taught (the window's undo and redo; a study log joins on
+  // the ids). restore() keeps the protocol's sessions as they were, byte for byte.
+  void restoreKeepingIds(TeachingState s) {
+    const int next = s_.history.next_id;
+    s_ = std::move(s);
+    s_.history.next_id = std::max(next, s_.history.next_id);
+  }
   void setPhase(int phase) { s_.history.phase = phase; }
   // The session file image, made now from the learner, the history and the evaluations.
   core::Session image() const;

@@ -303,7 +303,7 @@ bool EvaluateView::start(int i, int runs, std::uint64_t seed) {
         }
         emit evaluationFinished();
       });
-  emit evaluationStarted(QString::fromStdString(row.label));
+  emit evaluationStarted(row, runs);
   return true;
 }
 

@@ -67,7 +67,8 @@ class EvaluateView : public QWidget {
   bool saveResults(const QString& path);
 
  signals:
-  void evaluationStarted(const QString& label);  // the row's label, as the table will show it
+  // The row it will add (its summary still empty) and its executions.
+  void evaluationStarted(const core::EvaluationRecord& row, int runs);
   void evaluationFinished();  // done (a row added), cancelled or failed
   // A row was added or the rows cleared: the session has changed.
   void resultsChanged();

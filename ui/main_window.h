@@ -170,6 +170,7 @@ class MainWindow : public QMainWindow {
   RunPresenter* shown_ = nullptr;
   StudyRecorder* study_ = nullptr;  // none: no study log
   void study(const std::string& event, const core::StudyLog::Fields& fields = core::StudyLog::Fields::object());
+  void noteSessionShown();
 };
 
 }  // namespace scaffold::ui

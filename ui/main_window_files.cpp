@@ -65,9 +65,7 @@ void MainWindow::setTeaching(std::unique_ptr<sim::Teaching> t, const QString& pa
   if (const core::RunRecord* r = t_->history().latestPractice()) toolbar_->setCourse(r->course);
   else if (!t_->learner().primitives().empty()) toolbar_->setCourse(core::CourseId::region(t_->learner().primitives().front()));
   if (!t_->history().latestPractice()) highlightCourse();  // no run to show: where teaching starts
-  study("session_shown", {{"file", path_.toStdString()},
-                          {"example", example_},
-                          {"runs", static_cast<long long>(t_->history().runs.size())}});
+  noteSessionShown();
   // The course being taught is the one evaluated (a course set unchanged gave no signal).
   eval_->chooseCourse(toolbar_->course());
   if (const std::string note = t_->learner().budgetNote(); !note.empty()) {
@@ -183,6 +181,7 @@ bool MainWindow::saveSessionTo(const QString& p) {
 
 void MainWindow::markRecovered() {
   recovered_ = true;
+  study("session_recovered", {{"file", path_.toStdString()}});
   undo_.resetClean();  // nothing on the stack, but not what any file holds
   updateTitle();
   autosave();
@@ -248,8 +247,17 @@ void MainWindow::closeEvent(QCloseEvent* e) {
   s.setValue(layoutKey("geometry"), saveGeometry());
   s.setValue(layoutKey("state"), saveState(kLayoutVersion));
   removeRecovery();
-  study("window_closed", {{"unsaved_discarded", unsaved()}});
+  // A demonstration or live run being driven, or waiting for Keep, goes with the window.
+  study("window_closed", {{"unsaved_discarded", unsaved()}, {"demonstration_dropped", commands_->demonstrating()}});
   e->accept();
+}
+
+void MainWindow::noteSessionShown() {
+  study("session_shown", {{"file", path_.toStdString()},
+                          {"example", example_},
+                          {"runs", static_cast<long long>(t_->history().runs.size())},
+                          {"next_run", t_->history().next_id},
+                          {"course", toolbar_->course().name()}});
 }
 
 void MainWindow::study(const std::string& event, const core::StudyLog::Fields& fields) {
@@ -261,12 +269,17 @@ void MainWindow::setStudyLog(std::unique_ptr<core::StudyLog> log) {
   study_ = new StudyRecorder(std::move(log), this);
   study_->watch(*this);
   commands_->setNote([this](const std::string& e, const core::StudyLog::Fields& f) { study(e, f); });
+  noteSessionShown();  // where the log starts: the session and course on screen
   // Said for as long as it records: a participant knows, and a researcher sees it is on.
   auto* line = new QLabel(tr("● Study log: %1").arg(QFileInfo(QString::fromStdString(study_->log().path())).fileName()), this);
   line->setObjectName("StudyLogLine");
   line->setToolTip(tr("What is done in this window is written to %1 (docs/workstation.md, \"Study logs\").")
                        .arg(QString::fromStdString(study_->log().path())));
   statusBar()->addPermanentWidget(line);
+  connect(study_, &StudyRecorder::moved, this, [this, line](const QString& notice) {
+    line->setText(tr("● Study log: %1").arg(QFileInfo(QString::fromStdString(study_->log().path())).fileName()));
+    QTimer::singleShot(0, this, [this, notice] { QMessageBox::warning(this, tr("Study log"), notice + "."); });
+  });
   connect(study_, &StudyRecorder::stopped, this, [this, line](const QString& problem) {
     line->setText(tr("⚠ Study log stopped"));
     line->setToolTip(problem);

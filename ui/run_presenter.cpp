@@ -316,6 +316,7 @@ void RunPresenter::suggest() {
   const core::RunRecord* p = sim::feedbackToTakeBack(teacher, t_->arena().course(r->course), t_->history(), *r);
   take_back_run_ = p ? p->id : -1;
   updateSuggestions();
+  emit suggestionsShown();
   emit message(suggestions_.empty() ? tr("The teacher would give no feedback on run #%1.").arg(r->id)
                                     : tr("%1 for run #%2 in the Feedback dock: click one to load it.")
                                           .arg(suggestions_.size() == 1 ? tr("1 suggestion") : tr("%1 suggestions").arg(suggestions_.size()))

@@ -67,6 +67,8 @@ class RunPresenter : public QObject {
   const std::vector<sim::Suggestion>& suggestions() const { return suggestions_; }
   bool useSuggestion(int index);
   // Whether `item` is the suggestion last loaded, unchanged (its segment and correction).
+  int loadedSuggestion() const { return loaded_; }  // its index in suggestions(); -1: none
+  int takeBackRun() const { return take_back_run_; }  // the run the teacher would take back feedback on; -1: none
   bool isLoadedSuggestion(const core::FeedbackItem& item) const {
     return loaded_ >= 0 && loaded_ < static_cast<int>(suggestions_.size()) &&
            suggestions_[static_cast<std::size_t>(loaded_)].item == item;
@@ -91,6 +93,7 @@ class RunPresenter : public QObject {
   void message(const QString& text, int timeout_ms);
   void selectionChanged();  // a segment was selected or the selection cleared
   void selectionLetGo();    // the person let go of the segment (Esc, a press off the path)
+  void suggestionsShown();  // the teacher's suggestions for the shown run were listed (perhaps none)
   void takeBackRequested(int run);  // the person asked to take back the feedback on `run`
 
  private:

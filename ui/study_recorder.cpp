@@ -27,11 +27,11 @@ Fields feedbackFields(const core::FeedbackItem& item) {
 
 std::string utcNow() { return QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs).toStdString(); }
 
-std::unique_ptr<core::StudyLog> StudyRecorder::open(const QString& path, const Fields& opened) {
+std::unique_ptr<core::StudyLog> StudyRecorder::open(const std::string& path, const Fields& opened) {
   auto clock = std::make_shared<QElapsedTimer>();
   clock->start();
   return std::make_unique<core::StudyLog>(
-      path.toStdString(),
+      path,
       core::StudyLog::Clocks{utcNow, [clock] { return static_cast<double>(clock->nsecsElapsed()) * 1e-9; }}, opened);
 }
 
@@ -46,6 +46,11 @@ StudyRecorder::~StudyRecorder() {
   noteSelection();
   log_->record("log_closed", {{"events", log_->events() + 1}});
   log_->sync();
+}
+
+long long StudyRecorder::stepNo(const QUndoCommand* c) const {
+  const auto it = step_no_.find(c);
+  return it == step_no_.end() ? 0 : it->second;
 }
 
 std::string StudyRecorder::keyName(int k) {
@@ -63,9 +68,17 @@ std::string StudyRecorder::keyName(int k) {
 
 void StudyRecorder::note(const std::string& event, const Fields& fields) {
   noteSelection();  // a segment still settling came first
+  Fields f = fields;
+  // Steps are numbered as they are done, so an undo or redo says which step it was (their
+  // texts repeat: "Practice run"). A step_done is noted just after its push.
+  if (w_ && event == "step_done") {
+    f["step_no"] = ++steps_;
+    if (const QUndoCommand* c = w_->undoStack().command(w_->undoStack().index() - 1)) step_no_[c] = steps_;
+  }
   const bool was = log_->stopped();
-  log_->record(event, fields);
+  log_->record(event, f);
   if (!was && log_->stopped()) emit stopped(QString::fromStdString(log_->problem()));
+  if (const std::string n = log_->takeNotice(); !n.empty()) emit moved(QString::fromStdString(n));
 }
 
 void StudyRecorder::noteSelection() {
@@ -85,16 +98,20 @@ void StudyRecorder::watch(MainWindow& w) {
   // The Undo and Redo actions run after the stack has moved: the step undone is the one at
   // the index, the step redone the one before it.
   connect(w.action(Command::Undo), &QAction::triggered, this, [this, &undo] {
-    if (const QUndoCommand* c = undo.command(undo.index())) note("undo", {{"step", c->text().toStdString()}});
+    if (const QUndoCommand* c = undo.command(undo.index())) note("undo", {{"step", c->text().toStdString()}, {"step_no", stepNo(c)}});
   });
   connect(w.action(Command::Redo), &QAction::triggered, this, [this, &undo] {
-    if (const QUndoCommand* c = undo.command(undo.index() - 1)) note("redo", {{"step", c->text().toStdString()}});
+    if (const QUndoCommand* c = undo.command(undo.index() - 1)) note("redo", {{"step", c->text().toStdString()}, {"step_no", stepNo(c)}});
   });
   TeleopLoop* teleop = w.teleop();
   connect(teleop, &TeleopLoop::keyPressed, this, [this, teleop](int k) {
     Fields f = {{"key", keyName(k)}, {"step", teleop->episode() ? teleop->episode()->stepIndex() : 0}};
-    if (const sim::LivePractice* live = teleop->livePractice()) f["control"] = live->personDriving() ? "person" : "policy";
-    else f["state"] = teleop->state() == TeleopLoop::State::Waiting ? "waiting"
+    if (const sim::LivePractice* live = teleop->livePractice()) {
+      f["control"] = live->personDriving() ? "person" : "policy";
+      // While the policy drives an arrow does nothing, and Space never does in a live run.
+      const bool acts = k == Qt::Key_T || k == Qt::Key_Escape || (k != Qt::Key_Space && live->personDriving());
+      if (!acts) f["ignored"] = true;
+    } else f["state"] = teleop->state() == TeleopLoop::State::Waiting ? "waiting"
                       : teleop->state() == TeleopLoop::State::Paused ? "paused" : "driving";
     note("key", f);
   });
@@ -117,6 +134,19 @@ void StudyRecorder::watch(MainWindow& w) {
     const core::RunRecord* r = w_->presenter()->shownRun();
     note("suggestions_asked", {{"run", r ? r->id : -1}});
   });
+  // What the person was shown: each suggestion as suggestion_chosen names it, by index.
+  connect(w.presenter(), &RunPresenter::suggestionsShown, this, [this] {
+    const RunPresenter* shown = w_->presenter();
+    Fields list = Fields::array();
+    for (const sim::Suggestion& s : shown->suggestions()) {
+      Fields one = feedbackFields(s.item);
+      one["reason"] = s.reason;
+      list.push_back(one);
+    }
+    note("suggestions_shown",
+         {{"run", shown->shownRun() ? shown->shownRun()->id : -1}, {"suggestions", list}, {"take_back_run", shown->takeBackRun()}});
+  });
+  connect(w.action(Command::HalfSpeed), &QAction::toggled, this, [this](bool on) { note("half_speed", {{"on", on}}); });
   connect(w.feedbackDock(), &FeedbackDock::suggestionChosen, this, [this](int i) {
     // The segment it selected is the suggestion's: noted with it, not on its own.
     settle_.stop();
@@ -124,7 +154,8 @@ void StudyRecorder::watch(MainWindow& w) {
     noted_run_ = pending_run_;
     pending_ = {-1, -1};
     const auto& all = w_->presenter()->suggestions();
-    Fields f = {{"index", i}};
+    const core::RunRecord* r = w_->presenter()->shownRun();
+    Fields f = {{"run", r ? r->id : -1}, {"index", i}};
     if (i >= 0 && i < static_cast<int>(all.size())) {
       const sim::Suggestion& chosen = all[static_cast<std::size_t>(i)];
       const Fields item = feedbackFields(chosen.item);  // lives through the loop
@@ -136,9 +167,15 @@ void StudyRecorder::watch(MainWindow& w) {
   connect(w.toolbar(), &TeachingToolbar::courseChanged, this,
           [this] { note("course_chosen", {{"course", w_->toolbar()->course().name()}}); });
   EvaluateView* eval = w.evaluateView();
-  connect(eval, &EvaluateView::evaluationStarted, this, [this, eval](const QString& label) {
+  connect(eval, &EvaluateView::evaluationStarted, this, [this, eval](const core::EvaluationRecord& row, int runs) {
     rows_at_start_ = eval->rows().size();
-    note("evaluation_started", {{"label", label.toStdString()}});
+    note("evaluation_started", {{"label", row.label},
+                                {"policy", row.policy},
+                                {"course", row.region.empty() ? std::string("full") : row.region},
+                                {"track_file", row.track_file},
+                                {"runs", runs},
+                                {"seed", row.seed},
+                                {"after_run", row.after_run}});
   });
   connect(eval, &EvaluateView::evaluationFinished, this, [this, eval] {
     if (eval->rows().size() <= rows_at_start_) return note("evaluation_ended", {{"result", "none"}});

@@ -8,11 +8,14 @@
 #include <QString>
 #include <QTimer>
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 
 #include "core/study_log.h"
 #include "core/trace.h"
+
+class QUndoCommand;
 
 namespace scaffold::ui {
 
@@ -32,7 +35,8 @@ class StudyRecorder : public QObject {
   Q_OBJECT
  public:
   // Opens the log at `path` with the window's clocks; throws core::WriteError as StudyLog does.
-  static std::unique_ptr<core::StudyLog> open(const QString& path, const core::StudyLog::Fields& opened);
+  // `path` as the command line's bytes (a name need not be UTF-8).
+  static std::unique_ptr<core::StudyLog> open(const std::string& path, const core::StudyLog::Fields& opened);
   StudyRecorder(std::unique_ptr<core::StudyLog> log, QObject* parent);
   ~StudyRecorder() override;  // notes log_closed and flushes the log to disk
   // Connects to the window's parts (after they are built).
@@ -44,9 +48,11 @@ class StudyRecorder : public QObject {
 
  signals:
   void stopped(const QString& problem);  // once, when a write failed and the log stopped
+  void moved(const QString& notice);     // the log's file was removed or replaced and it goes on elsewhere
 
  private:
   void noteSelection();
+  long long stepNo(const QUndoCommand* c) const;  // 0: a step done before the log (none yet)
   std::unique_ptr<core::StudyLog> log_;
   MainWindow* w_ = nullptr;
   // A drag selects a new segment at every mouse move: the segment is noted once it has held
@@ -55,7 +61,9 @@ class StudyRecorder : public QObject {
   static constexpr int kSettleMs = 400;
   std::pair<int, int> pending_{-1, -1}, noted_{-1, -1};  // the segment settling, and the one last noted
   int pending_run_ = -1, noted_run_ = -1;
-  std::size_t rows_at_start_ = 0;  // the Evaluate table's rows when the evaluation started
+  std::size_t rows_at_start_ = 0;
+  long long steps_ = 0;                              // step_done lines so far
+  std::map<const QUndoCommand*, long long> step_no_;  // the stack's steps by their step_no  // the Evaluate table's rows when the evaluation started
 };
 
 }  // namespace scaffold::ui

@@ -34,12 +34,12 @@ class StepCommand : public QUndoCommand {
               Shown shown)
       : QUndoCommand(text), t_(t), p_(p), before_(std::move(before)), after_(std::move(after)), shown_(shown) {}
   void undo() override {
-    t_.restore(before_);
+    t_.restoreKeepingIds(before_);
     show(shown_.before);
   }
   void redo() override {
     if (first_) return void(first_ = false);  // already applied (and shown) when pushed
-    t_.restore(after_);
+    t_.restoreKeepingIds(after_);
     show(shown_.after);
   }
 
@@ -94,7 +94,7 @@ void TeachingCommands::demonstrate() {
   stretch_ = {};
   emit message({}, 0);  // the bar above the view says what to do now; older words no longer hold
   p_.teleop->start(t_->arena(), c, t_->nextSeed(core::RunKind::Demo));
-  note("demonstration_started", {{"course", c.name()}});
+  note("demonstration_started", {{"course", c.name()}, {"half_speed", p_.teleop->halfSpeed()}});
   p_.shown->beginDemo(c);
   p_.shown->demoStepped(*p_.teleop->episode());  // the robot at its start, before the first step
   demoProgress();
@@ -121,7 +121,11 @@ void TeachingCommands::demonstrateFrom(const core::RunRecord& run, int first, in
   had_suggestions_ = p_.shown->shownRun() == &run && !p_.shown->suggestions().empty();
   emit message({}, 0);
   p_.teleop->start(t_->arena(), s, t_->nextSeed(core::RunKind::Demo));
-  note("take_over_started", {{"run", run.id}, {"first", first}, {"last", last}, {"course", run.course.name()}});
+  note("take_over_started", {{"run", run.id},
+                             {"first", first},
+                             {"last", last},
+                             {"course", run.course.name()},
+                             {"half_speed", p_.teleop->halfSpeed()}});
   p_.shown->beginDemo(s.course);
   p_.shown->demoStepped(*p_.teleop->episode());
   demoProgress();
@@ -202,7 +206,7 @@ void TeachingCommands::finishDemo() {
   p_.shown->demoEnded();
   if (e.trace().empty()) {
     // Ended before the first step: nothing to keep.
-    note("demonstration_ended", {{"steps", 0}, {"outcome", "cancelled"}});
+    note("demonstration_ended", {{"take_over", !take_over_.isEmpty()}, {"steps", 0}, {"outcome", "cancelled"}});
     p_.teleop->discard();
     p_.demo_bar->dismiss();
     p_.shown->endDemo(nullptr);
@@ -214,7 +218,11 @@ void TeachingCommands::finishDemo() {
   }
   pending_ = true;
   const sim::Metrics m = e.metrics();
-  note("demonstration_ended", {{"steps", m.steps}, {"outcome", core::outcomeName(e.outcome())}, {"completion", m.completion}});
+  // A take-over's completion is of its stretch, as its bar says.
+  note("demonstration_ended", {{"take_over", !take_over_.isEmpty()},
+                               {"steps", m.steps},
+                               {"outcome", core::outcomeName(e.outcome())},
+                               {"completion", m.completion}});
   // A take-over drives the selected stretch, not the course: its end is the stretch's.
   const bool stretch = !take_over_.isEmpty();
   const QString ended = outcomeText(e.outcome(), stretch) + exitSideText();
@@ -261,7 +269,8 @@ void TeachingCommands::keepDemo() {
   const core::RunRecord& kept =
       t_->keepDemonstration(c, seed, p_.teleop->take(), &added, stretch_.run >= 0 ? &stretch_ : nullptr);
   const std::size_t n = std::accumulate(added.begin(), added.end(), std::size_t{0});
-  note("demonstration_kept", {{"run", kept.id}, {"points", n}, {"added", added}});
+  note("demonstration_kept",
+       {{"take_over", stretch_.run >= 0}, {"run", kept.id}, {"course", c.name()}, {"points", n}, {"added", added}});
   const QString where = whereText(added);
   const QString points = where.isEmpty()          ? pointsText(n)
                          : where.startsWith(':') ? tr("%1 (%2)").arg(pointsText(n), where.mid(2))
@@ -285,7 +294,7 @@ void TeachingCommands::discardDemo() {
   if (!pending_) return;
   if (p_.teleop->practising()) return discardLive();
   pending_ = false;
-  note("demonstration_discarded", {{"steps", p_.teleop->episode()->stepIndex()}});
+  note("demonstration_discarded", {{"take_over", !take_over_.isEmpty()}, {"steps", p_.teleop->episode()->stepIndex()}});
   p_.teleop->discard();
   p_.demo_bar->dismiss();
   p_.shown->endDemo(nullptr);
@@ -384,6 +393,7 @@ void TeachingCommands::applyFeedback(const core::FeedbackItem& item, bool sugges
   core::StudyLog::Fields given = feedbackFields(item);
   given["run"] = r->id;
   given["suggested"] = suggested;
+  if (suggested) given["suggestion"] = p_.shown->loadedSuggestion();  // its index in the list
   given["points"] = total;
   given["added"] = added;
   note("feedback", given);
@@ -459,7 +469,7 @@ void TeachingCommands::rederive(const QString& text, sim::TeachingState before, 
                      done(text, std::move(before), shown_before, shown_after);
                      return emit this->message(message(), 6000);
                    }
-                   t->restore(std::move(before));
+                   t->restoreKeepingIds(std::move(before));
                    note(r == BackgroundTask::Result::Cancelled ? "step_cancelled" : "step_failed",
                         {{"step", text.toStdString()}, {"error", error.toStdString()}});
                    emit restored();

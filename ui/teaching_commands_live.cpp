@@ -33,7 +33,8 @@ void TeachingCommands::practiseLive() {
   take_over_.clear();
   stretch_ = {};
   p_.teleop->startPractice(t_->arena(), t_->learner(), policy, c, t_->nextSeed(core::RunKind::Practice));
-  note("live_practice_started", {{"course", c.name()}, {"policy", t_->learner().policyName(policy)}});
+  note("live_practice_started",
+       {{"course", c.name()}, {"policy", t_->learner().policyName(policy)}, {"half_speed", p_.teleop->halfSpeed()}});
   p_.shown->beginDemo(c, true);
   p_.shown->demoStepped(*p_.teleop->episode());  // the robot at its start, before the first step
   demoProgress();
@@ -139,7 +140,7 @@ void TeachingCommands::recordLive() {
   try {
     r = &t_->recordPractice(policy, c, seed, p_.teleop->take(), &added);
   } catch (const std::exception& e) {
-    t_->restore(std::move(before));
+    t_->restoreKeepingIds(std::move(before));
     p_.shown->endDemo(nullptr);
     emit demoChanged();
     QMessageBox::warning(p_.window, tr("Live practice run"), QString::fromStdString(e.what()));
@@ -152,6 +153,8 @@ void TeachingCommands::recordLive() {
   note("live_practice_recorded", {{"run", r->id},
                                   {"outcome", core::outcomeName(r->outcome)},
                                   {"completion", r->completion},
+                                  {"takeovers", n.takeovers},
+                                  {"steps_driven", n.steps},
                                   {"points", points},
                                   {"added", added}});
   QString text = tr("Live practice run #%1 %2 (%3% of the course at %4 m/s)")

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -48,6 +49,7 @@ TEST(GuiMain, AStudyLogThatCannotBeWrittenIsRefusedBeforeAnyWindow) {
            {"--study-log", "--study-log needs a file"},
            {"--study-log=a.jsonl --study-log b.jsonl", "--study-log is given twice"},
            {"--study-log a.jsonl --log b", "unknown option --log"},
+           {"--study-log --help", "--study-log needs a file (LOG.jsonl), not the option --help"},
            {"--study-log a.jsonl one.json two.json", "give one session file"}}) {
     const testfiles::Result r = workstation(c.args);
     EXPECT_EQ(r.code, 2) << c.args << ": " << r.err;
@@ -69,6 +71,35 @@ TEST(GuiMain, AStudyLogIsOpenedWithTheSessionItWasStartedOn) {
   EXPECT_EQ(j.at("event"), "log_opened");
   EXPECT_EQ(j.at("format"), "scaffold-study-log");
   EXPECT_EQ(j.at("session"), session);
-  EXPECT_EQ(j.at("recovered"), false);
+  EXPECT_EQ(j.at("scaffold").get<std::string>().empty(), false);
+}
+// Names that are not UTF-8 are the files they name: two participants' logs were one file.
+TEST(GuiMain, StudyLogNamesThatAreNotUtf8AreTheirOwnFiles) {
+  const fs::path d = guiDir() / "bytes";
+  fs::create_directories(d);
+  for (const char* name : {"P\xe9.jsonl", "P\xe8.jsonl"}) {
+    const testfiles::Result r = workstation("--study-log " + (d / name).string(), 4);
+    EXPECT_EQ(r.code, 124) << r.err;
+  }
+  std::vector<std::string> made;
+  for (const auto& e : fs::directory_iterator(d)) made.push_back(e.path().filename().string());
+  std::sort(made.begin(), made.end());
+  EXPECT_EQ(made, (std::vector<std::string>{"P\xe8.jsonl", "P\xe9.jsonl"}));
+}
+
+// A file-size limit made the first write kill the workstation (SIGXFSZ, exit 153) and cut a
+// line: now the write fails as on a full disk, said, and the log keeps its whole lines.
+TEST(GuiMain, AFileSizeLimitIsAnErrorNotAKill) {
+  const fs::path log = guiDir() / "limited.jsonl";
+  const std::string line = "{\"event\":\"log_opened\",\"format\":\"scaffold-study-log\",\"version\":1,\"pad\":\"" +
+                           std::string(990, 'x') + "\"}\n";
+  std::ofstream(log) << line;
+  const testfiles::Result r = testfiles::run("bash -c 'ulimit -f 1; exec env QT_QPA_PLATFORM=offscreen HOME=" +
+                                                 guiDir().string() + " timeout 20 " + SCAFFOLD_BINARY + " \"$@\"' _",
+                                             guiDir(), "--study-log " + log.string());
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find(log.string() + ": the study log stopped before its event 1: cannot write: File too large"),
+            std::string::npos) << r.err;
+  EXPECT_EQ(testfiles::slurp(log), line);
 }
 #endif

@@ -157,3 +157,81 @@ TEST(StudyLog, AFullDiskStopsTheLogAtTheLastWholeLine) {
   }
   ::umount(d.c_str());
 }
+
+// A save of the window (Save As, Save results...) onto the open log, by any name, would have
+// replaced every line of it: refused while the log is open, and the log goes on.
+TEST(StudyLog, NoSaveReplacesTheOpenLog) {
+  const fs::path d = freshDir("study_log_save");
+  const fs::path p = d / "log.jsonl";
+  fs::create_symlink(p, d / "link.json");
+  double now = 0;
+  {
+    StudyLog log(p.string(), fixedClocks(&now));
+    for (const fs::path& to : {p, d / "link.json", d / "." / "log.jsonl"}) {
+      try {
+        writeFileAtomic(to.string(), "{\"a session\": 1}");
+        ADD_FAILURE() << to << " was replaced";
+      } catch (const WriteError& e) {
+        EXPECT_NE(std::string(e.what()).find("is the study log this window is writing; it is not replaced"),
+                  std::string::npos) << e.what();
+      }
+    }
+    EXPECT_TRUE(log.record("after"));
+    EXPECT_EQ(lines(p).size(), 2u);
+  }
+  writeFileAtomic(p.string(), "closed: any save may replace it");
+  EXPECT_EQ(slurp(p), "closed: any save may replace it");
+}
+
+// Removed while open: the log is written again at its path, whole; replaced by another file:
+// that file is kept, and the log goes on beside it.
+TEST(StudyLog, ALogRemovedOrReplacedWhileOpenGoesOnInANewFile) {
+  const fs::path d = freshDir("study_log_moved");
+  const fs::path p = d / "log.jsonl";
+  double now = 0;
+  StudyLog log(p.string(), fixedClocks(&now));
+  log.record("a");
+  fs::remove(p);
+  EXPECT_TRUE(log.record("b"));
+  EXPECT_NE(log.takeNotice().find("what the study log held is in " + p.string()), std::string::npos);
+  EXPECT_EQ(log.takeNotice(), "");
+  auto names = [](const fs::path& f) {
+    std::vector<std::string> out;
+    for (const auto& j : lines(f)) out.push_back(j.at("event"));
+    return out;
+  };
+  EXPECT_EQ(names(p), (std::vector<std::string>{"log_opened", "a", "b"}));
+  { std::ofstream(d / "other") << "someone's file\n"; }
+  fs::rename(d / "other", p);
+  EXPECT_TRUE(log.record("c"));
+  EXPECT_EQ(log.path(), p.string() + ".1");
+  EXPECT_NE(log.takeNotice().find("is in " + p.string() + ".1"), std::string::npos);
+  EXPECT_EQ(slurp(p), "someone's file\n");
+  EXPECT_EQ(names(p.string() + ".1"), (std::vector<std::string>{"log_opened", "a", "b", "c"}));
+}
+
+TEST(StudyLog, RefusesASystemFileThatReadsBeyondItsSize) {
+  double now = 0;
+  try {
+    StudyLog log("/proc/self/comm", fixedClocks(&now));
+    ADD_FAILURE() << "opened";
+  } catch (const WriteError& e) {
+    EXPECT_NE(std::string(e.what()).find("is not a Scaffold study log"), std::string::npos) << e.what();
+  }
+}
+
+// A link to a log not made yet, on a full disk: the opening fails, and removes the file it
+// made, not the person's link.
+TEST(StudyLog, AFailedFirstOpeningKeepsTheLinkToIt) {
+  const fs::path d = freshDir("study_log_link_full");
+  fs::create_directories(d / "small");
+  if (::geteuid() != 0 || ::mount("tmpfs", (d / "small").c_str(), "tmpfs", 0, "size=8k") != 0)
+    GTEST_SKIP() << "cannot mount a tmpfs";
+  { std::ofstream(d / "small" / "fill") << std::string(8192, 'x'); }
+  fs::create_symlink(d / "small" / "target.jsonl", d / "link.jsonl");
+  double now = 0;
+  EXPECT_THROW(StudyLog((d / "link.jsonl").string(), fixedClocks(&now)), WriteError);
+  EXPECT_TRUE(fs::is_symlink(d / "link.jsonl"));
+  EXPECT_FALSE(fs::exists(d / "small" / "target.jsonl"));
+  ::umount((d / "small").c_str());
+}

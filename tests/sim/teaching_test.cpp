@@ -223,6 +223,23 @@ TEST(Teaching, RestoreBringsBackLearnerAndHistory) {
   EXPECT_EQ(t.learner().scaffold(core::Obs::Constant(0.2)).a, before.learner.scaffold(core::Obs::Constant(0.2)).a);
 }
 
+// The window's undo: the state before comes back but ids do not go back, so the next run's id
+// is new (restore() took next_id back, and an undone run's id was handed out again).
+TEST(Teaching, RestoringKeepingIdsNeverHandsAnIdOutTwice) {
+  sim::Teaching t(test::paperArena(), taughtState());
+  const sim::TeachingState before = t.state();
+  const int undone = t.practise(kLeft, 5).id;
+  t.restoreKeepingIds(before);
+  EXPECT_EQ(t.history().runs, before.history.runs);
+  EXPECT_EQ(t.history().next_id, undone + 1);
+  EXPECT_EQ(t.practise(kLeft, 6).id, undone + 1);
+  // An older state with a higher next_id (a redo after undoing twice) keeps that one.
+  sim::TeachingState later = t.state();
+  t.restoreKeepingIds(before);
+  t.restoreKeepingIds(later);
+  EXPECT_EQ(t.history(), later.history);
+}
+
 TEST(Teaching, TheSessionImageRoundTrips) {
   sim::Teaching t(test::paperArena(), taughtState());
   t.practise(CourseId::full(), 21);

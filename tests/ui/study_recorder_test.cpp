@@ -49,7 +49,7 @@ class StudyRecorderTest : public QObject {
     const QString log = dir.filePath("study.jsonl");
     {
       ui::MainWindow w(uitest::taught(), {});
-      w.setStudyLog(ui::StudyRecorder::open(log, {{"participant", "P1"}}));
+      w.setStudyLog(ui::StudyRecorder::open(log.toStdString(), {{"participant", "P1"}}));
       uitest::activate(w);
       auto* line = w.findChild<QLabel*>("StudyLogLine");
       QVERIFY(line);
@@ -69,36 +69,52 @@ class StudyRecorderTest : public QObject {
       QTRY_VERIFY(!w.busy());
       w.action(ui::Command::Undo)->trigger();
       w.action(ui::Command::Redo)->trigger();
+      w.action(ui::Command::Undo)->trigger();  // the feedback
+      w.action(ui::Command::Undo)->trigger();  // the practice run
+      QVERIFY(uitest::practiseOn(w, core::CourseId::region("straight")));
       QVERIFY(w.saveSessionTo(dir.filePath("s.json")));
     }
     const auto lines = logLines(log);
-    QCOMPARE(eventNames(lines), QStringList({"log_opened", "course_chosen", "demonstration_started", "key", "key",
-                                             "demonstration_ended", "demonstration_kept", "step_done", "practice_run",
-                                             "step_done", "feedback", "step_done", "undo", "redo", "session_saved",
-                                             "log_closed"}));
+    QCOMPARE(eventNames(lines),
+             QStringList({"log_opened", "session_shown", "course_chosen", "demonstration_started", "key", "key",
+                          "demonstration_ended", "demonstration_kept", "step_done", "practice_run", "step_done", "feedback",
+                          "step_done", "undo", "redo", "undo", "undo", "practice_run", "step_done", "session_saved",
+                          "log_closed"}));
     EXPECT_MEMBER(lines[0], "participant", "P1");
     EXPECT_MEMBER(lines[0], "format", "scaffold-study-log");
-    EXPECT_MEMBER(lines[1], "course", "straight");
+    EXPECT_MEMBER(lines[1], "file", "");
+    EXPECT_MEMBER(lines[2], "course", "straight");
     // The first key starts the demonstration; Esc comes before the end it makes.
-    EXPECT_MEMBER(lines[3], "key", "Up");
-    EXPECT_MEMBER(lines[3], "state", "waiting");
-    EXPECT_MEMBER(lines[3], "step", 0);
-    EXPECT_MEMBER(lines[4], "key", "Escape");
-    QVERIFY(lines[4].at("step").get<int>() >= 10);
-    EXPECT_MEMBER(lines[5], "steps", lines[4].at("step"));
-    EXPECT_MEMBER(lines[6], "points", lines[5].at("steps"));
-    EXPECT_MEMBER(lines[7], "step", "Demonstration");
-    const int run = lines[8].at("run").get<int>();
-    EXPECT_MEMBER(lines[8], "course", "straight");
-    EXPECT_MEMBER(lines[10], "run", run);
-    EXPECT_MEMBER(lines[10], "credit", true);
-    EXPECT_MEMBER(lines[10], "first", 0);
-    EXPECT_MEMBER(lines[10], "last", 9);
-    EXPECT_MEMBER(lines[10], "suggested", false);
-    EXPECT_MEMBER(lines[12], "step", lines[11].at("step"));  // the feedback step undone ...
-    EXPECT_MEMBER(lines[13], "step", lines[11].at("step"));  // ... and redone
-    EXPECT_MEMBER(lines[14], "file", dir.filePath("s.json").toStdString());
-    EXPECT_MEMBER(lines[15], "events", 16);
+    EXPECT_MEMBER(lines[4], "key", "Up");
+    EXPECT_MEMBER(lines[4], "state", "waiting");
+    EXPECT_MEMBER(lines[4], "step", 0);
+    EXPECT_MEMBER(lines[5], "key", "Escape");
+    QVERIFY(lines[5].at("step").get<int>() >= 10);
+    EXPECT_MEMBER(lines[6], "steps", lines[5].at("step"));
+    EXPECT_MEMBER(lines[6], "take_over", false);
+    EXPECT_MEMBER(lines[7], "points", lines[6].at("steps"));
+    EXPECT_MEMBER(lines[7], "course", "straight");
+    EXPECT_MEMBER(lines[8], "step", "Demonstration");
+    EXPECT_MEMBER(lines[8], "step_no", 1);
+    const nlohmann::json run = lines[9].at("run");
+    EXPECT_MEMBER(lines[9], "course", "straight");
+    EXPECT_MEMBER(lines[10], "step_no", 2);
+    EXPECT_MEMBER(lines[11], "run", run);
+    EXPECT_MEMBER(lines[11], "credit", true);
+    EXPECT_MEMBER(lines[11], "first", 0);
+    EXPECT_MEMBER(lines[11], "last", 9);
+    EXPECT_MEMBER(lines[11], "suggested", false);
+    EXPECT_MEMBER(lines[12], "step_no", 3);
+    // Undo and redo name the step by its number: the feedback, again, then the practice run.
+    for (int i : {13, 14, 15}) EXPECT_MEMBER(lines[i], "step_no", 3);
+    EXPECT_MEMBER(lines[13], "step", lines[12].at("step"));
+    EXPECT_MEMBER(lines[16], "step_no", 2);
+    EXPECT_MEMBER(lines[16], "step", "Practice run");
+    // The run undone keeps its id: the next run has another, so the log's ids name one run each.
+    QVERIFY2(lines[17].at("run") != run, qPrintable(QString::fromStdString(lines[17].dump())));
+    EXPECT_MEMBER(lines[18], "step_no", 4);
+    EXPECT_MEMBER(lines[19], "file", dir.filePath("s.json").toStdString());
+    EXPECT_MEMBER(lines[20], "events", 21);
     double t = 0;
     for (const auto& l : lines) {
       QCOMPARE(QString::fromStdString(core::utcTimeProblem(l.at("at").get<std::string>())), QString());
@@ -115,7 +131,7 @@ class StudyRecorderTest : public QObject {
     const QString log = dir.filePath("study.jsonl");
     {
       ui::MainWindow w(uitest::taught(), {});
-      w.setStudyLog(ui::StudyRecorder::open(log, {}));
+      w.setStudyLog(ui::StudyRecorder::open(log.toStdString(), {}));
       uitest::activate(w);
       QVERIFY(uitest::practiseOn(w, core::CourseId::region("straight")));
       for (int last = 5; last <= 40; last += 5) w.presenter()->select(2, last);
@@ -137,6 +153,29 @@ class StudyRecorderTest : public QObject {
     EXPECT_MEMBER(lines[i + 2], "last", 14);  // the undo that let go of it came after
   }
 
+  // Save As onto the open log would have replaced every line of it: refused, and it goes on.
+  void noSaveReplacesTheOpenLog() {
+    QTemporaryDir dir;
+    const QString log = dir.filePath("study.jsonl");
+    {
+      ui::MainWindow w(uitest::taught(), {});
+      w.setStudyLog(ui::StudyRecorder::open(log.toStdString(), {}));
+      uitest::activate(w);
+      QString said;
+      uitest::answerDialog([&](QWidget* top) {
+        auto* box = qobject_cast<QMessageBox*>(top);
+        if (!box) return false;
+        said = box->text();
+        box->accept();
+        return true;
+      });
+      QVERIFY(!w.saveSessionTo(log));
+      QVERIFY2(said.contains("is the study log this window is writing; it is not replaced"), qPrintable(said));
+      w.setCourse(core::CourseId::region("right"));
+    }
+    QCOMPARE(eventNames(logLines(log)), QStringList({"log_opened", "session_shown", "course_chosen", "log_closed"}));
+  }
+
   // A full disk (a tmpfs; root only): the line says so, a warning once, teaching goes on.
   void aLogThatStopsIsSaidOnce() {
     QTemporaryDir dir;
@@ -146,7 +185,7 @@ class StudyRecorderTest : public QObject {
       QSKIP("cannot mount a tmpfs");
     {
       ui::MainWindow w(uitest::taught(), {});
-      w.setStudyLog(ui::StudyRecorder::open(dir.filePath("small/study.jsonl"), {}));
+      w.setStudyLog(ui::StudyRecorder::open(dir.filePath("small/study.jsonl").toStdString(), {}));
       uitest::activate(w);
       int warnings = 0;
       QString said;

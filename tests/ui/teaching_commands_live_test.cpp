@@ -96,11 +96,12 @@ class TeachingCommandsLiveTest : public QObject {
     QVERIFY2(w.statusBar()->currentMessage().contains("1 take-over"), qPrintable(w.statusBar()->currentMessage()));
     QVERIFY(w.action(ui::Command::Undo)->isEnabled());
 
-    // Undone: the datasets and the history exactly as before the run.
+    // Undone: the datasets and the runs exactly as before the run; its id is not handed out again.
     w.undoStack().undo();
     for (int j = 0; j < w.teaching().learner().datasetCount(); ++j)
       QVERIFY(w.teaching().learner().dataset(j) == before.learner.dataset(j));
-    QVERIFY(w.teaching().history() == before.history);
+    QVERIFY(w.teaching().history().runs == before.history.runs);
+    QCOMPARE(w.teaching().history().next_id, id + 1);
     w.undoStack().redo();
     QCOMPARE(w.teaching().learner().dataset(1).size(), was.size() + driven.size());
     QCOMPARE(w.teaching().history().runs.back().id, id);
@@ -161,7 +162,7 @@ class TeachingCommandsLiveTest : public QObject {
     QVERIFY(std::all_of(r.trace.begin(), r.trace.end(), [](const auto& s) { return s.mode == core::ActionMode::Robot; }));
     QCOMPARE(w.undoStack().count(), 1);
     w.undoStack().undo();
-    QVERIFY(w.teaching().history() == before.history);
+    QVERIFY(w.teaching().history().runs == before.history.runs);
   }
 };
 
