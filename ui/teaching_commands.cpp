@@ -173,11 +173,16 @@ void TeachingCommands::demoProgress() {
                                             .arg(a[1], 0, 'f', 2));
       // Every run starts a little off the centre line and askew (EpisodeConfig's start
       // spread), and a newcomer who drives straight ahead leaves the track without knowing why.
+      // A pilot participant left the track in 4 of 5 demonstrations at full speed and never
+      // found Half-speed driving in the Teach menu: the bar names it until it is on.
       return p_.demo_bar->showDriving(tr("Ready to demonstrate on the %1: press ↑ to start (each press +0.1 m/s), ←/→ "
                                          "turn (±0.25 rad/s per press), Space pauses, Esc ends. Like every run, it starts "
-                                         "up to %2° askew and off the centre line: steer it back first.")
+                                         "up to %2° askew and off the centre line: steer it back first.%3")
                                           .arg(where)
-                                          .arg(sim::EpisodeConfig{}.start_heading_deg, 0, 'f', 0));
+                                          .arg(sim::EpisodeConfig{}.start_heading_deg, 0, 'f', 0)
+                                          .arg(p_.teleop->halfSpeed() ? QString()
+                                                                      : tr(" Too fast to steer? Teach > Half-speed driving "
+                                                                           "gives twice the time.")));
     case TeleopLoop::State::Paused:
       return p_.demo_bar->showDriving(tr("Paused (nothing is recorded): Space or an arrow key drives on at the targets, Esc ends.   %1").arg(speeds));
     default:

@@ -85,7 +85,7 @@ class TeachingCommandsTest : public QObject {
     w.action(ui::Command::Demonstrate)->trigger();
     QVERIFY(w.commands()->demonstrating());
     QVERIFY(w.demoBar()->isVisible());
-    QVERIFY2(w.demoBar()->text().contains("press ↑ to start") && w.demoBar()->text().contains("up to 10° askew"), qPrintable(w.demoBar()->text()));
+    QVERIFY2(w.demoBar()->text().contains("press ↑ to start") && w.demoBar()->text().contains("up to 10° askew") && w.demoBar()->text().contains("Teach > Half-speed driving"), qPrintable(w.demoBar()->text()));
     QVERIFY(w.worldView()->hasFocus());  // the arrow keys go to the demonstration
     QVERIFY(!w.action(ui::Command::Practice)->isEnabled());
     drive(w, 18);
