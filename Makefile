@@ -54,7 +54,7 @@ fuzz-build: deps
 
 # Each fuzz target for FUZZ_SECONDS (default 300), starting from the seed corpus in tests/fuzz.
 fuzz: fuzz-build
-	@for t in session track csv; do \
+	@for t in session track csv study; do \
 	  mkdir -p build-fuzz/corpus-$$t && cp -n tests/fuzz/corpus/$$t/* build-fuzz/corpus-$$t/; \
 	  echo "fuzzing $$t for $(FUZZ_SECONDS) s"; \
 	  build-fuzz/$${t}_fuzz -max_total_time=$(FUZZ_SECONDS) -max_len=20000 -rss_limit_mb=2048 -timeout=2 \

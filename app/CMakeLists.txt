@@ -1,4 +1,4 @@
-add_library(scaffold_cli STATIC cli_common.cpp cmd_import.cpp cmd_inspect.cpp cmd_predict.cpp cmd_export.cpp
+add_library(scaffold_cli STATIC cli_common.cpp cmd_import.cpp cmd_inspect.cpp cmd_study_summary.cpp cmd_predict.cpp cmd_export.cpp
   export_feedback.cpp export_robomimic.cpp export_csv_runs.cpp export_feedback_csv.cpp cmd_evaluate.cpp cmd_reproduce.cpp cmd_soak.cpp
   cmd_render.cpp cmd_video.cpp cmd_reference.cpp cmd_sweep.cpp sweep.cpp sweep_read.cpp sweep_methods.cpp cmd_clone.cpp report.cpp
   report_methods.cpp report_figures.cpp figures.cpp)

@@ -100,6 +100,7 @@ int cmdVideo(const QStringList& args);
 int cmdReference(const QStringList& args);
 int cmdSweep(const QStringList& args);
 int cmdClone(const QStringList& args);
+int cmdStudySummary(const QStringList& args);
 int runScreenshot(int argc, char** argv);  // app/gui_main.cpp (offscreen Qt + OSMesa)
 // The application object of a headless command (app/gui_main.cpp, app/gui_stub.cpp). One that
 // writes figures gets, in a build with the UI, a QApplication on Qt's offscreen platform (no

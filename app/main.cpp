@@ -32,6 +32,7 @@ const std::map<std::string, std::pair<int (*)(const QStringList&), const char*>>
       {"clone", {cmdClone, "clone the reference controller with the learner: completion over the number of runs"}},
       {"example", {cmdExample, "make the example session (resources/sessions/example.json) with the scripted teacher"}},
       {"soak", {cmdSoak, "many full-track practice runs, recording memory and time per run"}},
+      {"study-summary", {cmdStudySummary, "one CSV row per study log (scaffold --study-log): time, demonstrations, feedback, undos"}},
   };
   return c;
 }
@@ -41,7 +42,7 @@ void usage(std::ostream& os) {
         "       scaffold --study-log LOG.jsonl [SESSION.json]\n"
         "                                     the same, noting what is done in it to LOG (docs/workstation.md)\n"
         "       scaffold COMMAND [options]     headless (scaffold COMMAND --help for each)\n\nCommands:\n";
-  for (const auto& [name, c] : commands()) os << "  " << name << std::string(12 - name.size(), ' ') << c.second << "\n";
+  for (const auto& [name, c] : commands()) os << "  " << name << std::string(name.size() < 15 ? 15 - name.size() : 1, ' ') << c.second << "\n";
 }
 }  // namespace
 

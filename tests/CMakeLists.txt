@@ -32,7 +32,7 @@ scaffold_test(core_tests unit
   core/lwl_test.cpp core/lwl_kernel_test.cpp core/support_test.cpp core/tuning_test.cpp core/operators_test.cpp
   core/selection_test.cpp core/learner_test.cpp core/history_test.cpp core/trace_test.cpp core/session_test.cpp core/csv_test.cpp
   core/atomic_file_test.cpp core/json_util_test.cpp core/stats_test.cpp core/dataset_test.cpp
-  core/session_read_test.cpp core/session_history_test.cpp core/session_settings_test.cpp core/json_stream_test.cpp core/json_lexer_test.cpp core/input_file_test.cpp core/atomic_folder_test.cpp core/parallel_test.cpp core/sorted_rows_test.cpp core/evaluation_record_test.cpp core/study_log_test.cpp)
+  core/session_read_test.cpp core/session_history_test.cpp core/session_settings_test.cpp core/json_stream_test.cpp core/json_lexer_test.cpp core/input_file_test.cpp core/atomic_folder_test.cpp core/parallel_test.cpp core/sorted_rows_test.cpp core/evaluation_record_test.cpp core/study_log_test.cpp core/study_summary_test.cpp)
 scaffold_test(sim_tests unit
   sim/track_test.cpp sim/world_test.cpp sim/camera_test.cpp sim/features_test.cpp
   sim/teleop_test.cpp sim/episode_test.cpp sim/policy_test.cpp sim/evaluation_test.cpp
@@ -41,7 +41,7 @@ scaffold_test(sim_tests unit
   sim/suggestions_test.cpp sim/example_test.cpp sim/live_practice_test.cpp sim/resources_test.cpp)
 # Closed-loop learning checks, minutes in a sanitizer build: Release only (make test excludes them there).
 scaffold_test(learning_tests integration sim/cloning_test.cpp)
-scaffold_test(cli_tests integration app/cli_test.cpp app/cmd_import_test.cpp app/cmd_inspect_test.cpp app/cli_outputs_test.cpp app/export_test.cpp app/gui_main_test.cpp)
+scaffold_test(cli_tests integration app/cli_test.cpp app/cmd_import_test.cpp app/cmd_inspect_test.cpp app/cli_outputs_test.cpp app/export_test.cpp app/gui_main_test.cpp app/cmd_study_summary_test.cpp)
 scaffold_test(reproduce_tests integration app/reproduce_test.cpp)
 scaffold_test(render_tests integration app/render_test.cpp)
 scaffold_test(sweep_tests integration app/sweep_test.cpp app/sweep_read_test.cpp app/sweep_methods_test.cpp app/report_methods_test.cpp)
