@@ -18,7 +18,7 @@ nlohmann::json methodsSummary(const std::vector<std::pair<std::uint64_t, nlohman
 std::string methodsSweepMarkdown(const nlohmann::json& summary);
 
 // A median of counts (runs, points, keys) as the sweep's tables print it: whole ("66"), or
-// with its .5 when it has one ("61.5"); printf's "%.0f" made 61.5 "62" and 64.5 "64".
+// with its .5 when it has one ("61.5"); printf's "%.0f" would round 61.5 to "62", 64.5 to "64".
 std::string countText(double median);
 // sweep_methods_by_runs and sweep_methods_by_effort (.png, .svg) into dir, from the summary's
 // median curves, when this build draws figures and the sweep has methods.

@@ -278,8 +278,9 @@ void Root::finish() {
   if (seen_evaluations_) {
     const Node ev(evaluations_, "/evaluations");
     const std::size_t ne = ev.arraySize(kMaxEvaluations);
-    // after_run is not checked against the history: the run may since have been deleted, or
-    // undone (undo takes next_id back with it, so a later run can have the same id).
+    // after_run is not checked against the history: the run may since have been deleted or
+    // undone, and a session saved before that undo keeps the lower next_id, so a run of a later
+    // opening can carry the same id.
     for (std::size_t i = 0; i < ne; ++i) s.evaluations.push_back(readEvaluation(ev.at(i)));
   }
 }

@@ -49,9 +49,13 @@ std::string openFileName(int fd) {
   return n > 0 ? buf.substr(0, static_cast<std::size_t>(n)) : std::string();
 }
 
-bool sameFile(int fd, const std::string& path) {
+// Whether the path no longer names the open file: gone, or another file there. A stat that
+// fails otherwise (EACCES, EIO) says nothing of the kind.
+bool movedAway(int fd, const std::string& path) {
   struct stat a {}, b {};
-  return ::fstat(fd, &a) == 0 && ::stat(path.c_str(), &b) == 0 && a.st_dev == b.st_dev && a.st_ino == b.st_ino;
+  if (::fstat(fd, &a) != 0) return false;
+  if (::stat(path.c_str(), &b) != 0) return errno == ENOENT;
+  return a.st_dev != b.st_dev || a.st_ino != b.st_ino;
 }
 
 constexpr const char* kWhat = "the study log this window is writing";
@@ -60,15 +64,21 @@ constexpr const char* kWhat = "the study log this window is writing";
 StudyLog::StudyLog(const std::string& path, Clocks clocks, const Fields& opened)
     : path_(path), clocks_(std::move(clocks)) {
   if (path.empty()) throw WriteError("the study log's path is empty");
+  for (const char* own : {"event", "at", "t", "format", "version"})
+    if (opened.contains(own)) throw std::logic_error(std::string("study log field \"") + own + "\" is the opening's own");
   struct stat st {};
-  const bool existed = ::stat(path.c_str(), &st) == 0;
+  const bool there = ::stat(path.c_str(), &st) == 0;
   const auto notRegular = [&path](unsigned mode) {
     return WriteError(path + ": is " + describeFileType(mode) + ", not a regular file; a study log is only appended "
                       "to a regular file");
   };
-  if (existed && !S_ISREG(st.st_mode)) throw notRegular(st.st_mode);
+  if (there && !S_ISREG(st.st_mode)) throw notRegular(st.st_mode);
   // Non-blocking: a FIFO swapped in after the check must not hold the open (it is refused below).
-  fd_ = ::open(path.c_str(), O_RDWR | O_APPEND | O_CREAT | O_NONBLOCK | O_CLOEXEC | O_NOCTTY, 0644);
+  // Made by this opening (O_EXCL) or there already: only a file it made is removed on failure.
+  constexpr int kFlags = O_RDWR | O_APPEND | O_NONBLOCK | O_CLOEXEC | O_NOCTTY;
+  fd_ = ::open(path.c_str(), kFlags | O_CREAT | O_EXCL, 0644);
+  const bool made = fd_ >= 0;
+  if (!made && errno == EEXIST) fd_ = ::open(path.c_str(), kFlags);
   if (fd_ < 0) throw WriteError(path + ": cannot open the study log: " + std::strerror(errno));
   const auto refuse = [this](const WriteError& e) {
     ::close(fd_);
@@ -99,7 +109,7 @@ StudyLog::StudyLog(const std::string& path, Clocks clocks, const Fields& opened)
   if (!line_break.empty() && !append(line_break)) refuse(WriteError(problem_));
   if (!write("log_opened", fields, 0.0)) {
     // The file this opening made, empty again: by its own name (the path may be a link to it).
-    if (!existed) ::unlink(openFileName(fd_).c_str());
+    if (made) ::unlink(openFileName(fd_).c_str());
     refuse(WriteError(problem_));
   }
   protectOpenFile(fd_, kWhat);
@@ -132,6 +142,8 @@ bool StudyLog::relocate() {
     return false;
   };
   if (fd < 0) return fail(errno);
+  // Locked before anything is in it: another window finds it taken, not empty.
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) return fail(errno);
   std::vector<char> buf(1 << 16);
   for (off_t at = 0;;) {
     const ssize_t n = ::pread(fd_, buf.data(), buf.size(), at);
@@ -146,7 +158,6 @@ bool StudyLog::relocate() {
     at += n;
   }
   if (::fdatasync(fd) != 0) return fail(errno);
-  ::flock(fd, LOCK_EX | LOCK_NB);
   unprotectOpenFile(fd_);
   ::close(fd_);
   fd_ = fd;
@@ -178,7 +189,7 @@ bool StudyLog::append(const std::string& line) {
 
 bool StudyLog::record(const std::string& event, const Fields& fields) {
   if (stopped() || fd_ < 0) return false;
-  if (!sameFile(fd_, path_) && !relocate()) return false;
+  if (movedAway(fd_, path_) && !relocate()) return false;
   return write(event, fields, clocks_.seconds ? clocks_.seconds() - start_ : 0.0);
 }
 
@@ -197,8 +208,12 @@ bool StudyLog::write(const std::string& event, const Fields& fields, double t) {
   return true;
 }
 
-void StudyLog::sync() {
-  if (fd_ >= 0) ::fdatasync(fd_);
+bool StudyLog::sync() {
+  if (fd_ < 0 || stopped()) return false;
+  if (::fdatasync(fd_) == 0) return true;
+  problem_ = path_ + ": the study log could not be flushed to disk: " + std::strerror(errno) +
+             " (it stopped; what it holds may not all be on the disk)";
+  return false;
 }
 
 }  // namespace scaffold::core

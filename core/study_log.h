@@ -34,6 +34,10 @@ namespace scaffold::core {
 inline constexpr const char* kStudyLogFormat = "scaffold-study-log";
 inline constexpr int kStudyLogVersion = 1;
 
+class StudyLog;
+// What a part of the window calls to note an event (its members, in order); empty: no log.
+using StudyNote = std::function<void(const std::string& event, const nlohmann::ordered_json& fields)>;
+
 class StudyLog {
  public:
   using Fields = nlohmann::ordered_json;  // an object: the event's own members, in order
@@ -55,7 +59,8 @@ class StudyLog {
   const std::string& problem() const { return problem_; }
   const std::string& path() const { return path_; }
   long long events() const { return events_; }  // lines written by this opening, log_opened included
-  void sync();
+  // fdatasync; a failure stops the log (problem() says so). false when stopped.
+  bool sync();
   // Said once, when the path stopped naming the log (removed or replaced while open): where
   // the log went on. Empty otherwise; reading it empties it.
   std::string takeNotice() { return std::exchange(notice_, {}); }

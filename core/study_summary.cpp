@@ -34,7 +34,7 @@ const std::vector<Counted>& countedEvents() {
       {"practice_runs", "practice_run"},
       {"live_practice_runs", "live_practice_started"},
       {"live_take_overs", "control_taken"},
-      {"suggestions_asked", "suggestions_asked"},
+      {"suggestions_asked", "suggestions_shown", "asked"},
       {"suggestions_chosen", "suggestion_chosen"},
       {"feedback_items", "feedback"},
       {"feedback_suggested", "feedback", "suggested"},

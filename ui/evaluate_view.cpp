@@ -301,7 +301,7 @@ bool EvaluateView::start(int i, int runs, std::uint64_t seed) {
         } else {
           say(r == BackgroundTask::Result::Cancelled ? tr("Cancelled: no results recorded.") : error);
         }
-        emit evaluationFinished();
+        emit evaluationFinished(r == BackgroundTask::Result::Done && generation == generation_);
       });
   emit evaluationStarted(row, runs);
   return true;

@@ -69,7 +69,7 @@ class EvaluateView : public QWidget {
  signals:
   // The row it will add (its summary still empty) and its executions.
   void evaluationStarted(const core::EvaluationRecord& row, int runs);
-  void evaluationFinished();  // done (a row added), cancelled or failed
+  void evaluationFinished(bool added);  // done (with a row added to this session's), cancelled or failed
   // A row was added or the rows cleared: the session has changed.
   void resultsChanged();
   // What the view is doing or what came of it (for the window's status bar).

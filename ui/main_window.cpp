@@ -112,7 +112,10 @@ MainWindow::MainWindow(std::unique_ptr<sim::Teaching> t, const QString& path, QW
 MainWindow::~MainWindow() {
   waitIdle();
   undo_.disconnect(this);
-  delete study_;  // its last line reads the views, which go with the window
+  // Its last lines before the views and the commands that note through it go.
+  commands_->setNote({});
+  delete study_;
+  study_ = nullptr;
 }
 
 void MainWindow::waitIdle() { task_->wait(); }
@@ -285,7 +288,7 @@ void MainWindow::connectCommands() {
   on(Command::PlayPause, [this] { playback_->togglePlay(); });
   on(Command::PlaybackStart, [this] { playback_->seek(0); });
   on(Command::PlaybackEnd, [this] { playback_->seek(-1); });
-  on(Command::SuggestFeedback, [this] { shown_->suggest(); });
+  on(Command::SuggestFeedback, [this] { shown_->suggest(true); });
   on(Command::ToggleColouring, [this] { view_bar_->setColouring(!shown_->bySelection()); });
   // Following is a preference too: a person who turned it off found it on again after reopening.
   action(Command::FollowRobot)->setChecked(QSettings().value("view/follow", true).toBool());

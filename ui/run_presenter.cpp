@@ -297,7 +297,7 @@ void RunPresenter::updatePreview() {
   w_.view->redraw();
 }
 
-void RunPresenter::suggest() {
+void RunPresenter::makeSuggestions() {
   const core::RunRecord* r = shownRun();
   const core::RunRecord* latest = t_ ? t_->history().latestPractice() : nullptr;
   suggestions_.clear();
@@ -316,7 +316,6 @@ void RunPresenter::suggest() {
   const core::RunRecord* p = sim::feedbackToTakeBack(teacher, t_->arena().course(r->course), t_->history(), *r);
   take_back_run_ = p ? p->id : -1;
   updateSuggestions();
-  emit suggestionsShown();
   emit message(suggestions_.empty() ? tr("The teacher would give no feedback on run #%1.").arg(r->id)
                                     : tr("%1 for run #%2 in the Feedback dock: click one to load it.")
                                           .arg(suggestions_.size() == 1 ? tr("1 suggestion") : tr("%1 suggestions").arg(suggestions_.size()))

@@ -62,13 +62,17 @@ class RunPresenter : public QObject {
   std::optional<core::FeedbackItem> applicableItem(QString* why = nullptr) const;
   void setBusy(bool busy);
   // The scripted teacher's critique of the shown run, listed in the palette; choosing one
-  // loads its segment and correction (useSuggestion).
-  void suggest();
+  // loads its segment and correction (useSuggestion). `asked`: the person asked for it (Suggest
+  // feedback), not listed again by the window; said with suggestionsShown.
+  void suggest(bool asked = false) {
+    makeSuggestions();
+    emit suggestionsShown(asked);
+  }
   const std::vector<sim::Suggestion>& suggestions() const { return suggestions_; }
   bool useSuggestion(int index);
+  int loadedSuggestion() const { return loaded_; }    // its index in suggestions(); -1: none
+  int takeBackRun() const { return take_back_run_; }  // whose feedback the teacher would take back; -1: none
   // Whether `item` is the suggestion last loaded, unchanged (its segment and correction).
-  int loadedSuggestion() const { return loaded_; }  // its index in suggestions(); -1: none
-  int takeBackRun() const { return take_back_run_; }  // the run the teacher would take back feedback on; -1: none
   bool isLoadedSuggestion(const core::FeedbackItem& item) const {
     return loaded_ >= 0 && loaded_ < static_cast<int>(suggestions_.size()) &&
            suggestions_[static_cast<std::size_t>(loaded_)].item == item;
@@ -93,11 +97,12 @@ class RunPresenter : public QObject {
   void message(const QString& text, int timeout_ms);
   void selectionChanged();  // a segment was selected or the selection cleared
   void selectionLetGo();    // the person let go of the segment (Esc, a press off the path)
-  void suggestionsShown();  // the teacher's suggestions for the shown run were listed (perhaps none)
+  void suggestionsShown(bool asked);  // suggest() listed the suggestions, or why there are none
   void takeBackRequested(int run);  // the person asked to take back the feedback on `run`
 
  private:
   void clearSelection();
+  void makeSuggestions();
   void updatePath();
   void setBand();
   void updatePreview();

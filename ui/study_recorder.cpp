@@ -44,8 +44,21 @@ StudyRecorder::StudyRecorder(std::unique_ptr<core::StudyLog> log, QObject* paren
 
 StudyRecorder::~StudyRecorder() {
   noteSelection();
-  log_->record("log_closed", {{"events", log_->events() + 1}});
+  record("log_closed", {{"events", log_->events() + 1}});
   log_->sync();
+}
+
+void StudyRecorder::sync() {
+  const bool was = log_->stopped();
+  if (!log_->sync() && !was && log_->stopped()) emit stopped(QString::fromStdString(log_->problem()));
+}
+
+// Every line goes through here: a log that stops, or goes on in another file, is said once.
+void StudyRecorder::record(const std::string& event, const Fields& fields) {
+  const bool was = log_->stopped();
+  log_->record(event, fields);
+  if (!was && log_->stopped()) emit stopped(QString::fromStdString(log_->problem()));
+  if (const std::string n = log_->takeNotice(); !n.empty()) emit moved(QString::fromStdString(n));
 }
 
 long long StudyRecorder::stepNo(const QUndoCommand* c) const {
@@ -75,10 +88,7 @@ void StudyRecorder::note(const std::string& event, const Fields& fields) {
     f["step_no"] = ++steps_;
     if (const QUndoCommand* c = w_->undoStack().command(w_->undoStack().index() - 1)) step_no_[c] = steps_;
   }
-  const bool was = log_->stopped();
-  log_->record(event, f);
-  if (!was && log_->stopped()) emit stopped(QString::fromStdString(log_->problem()));
-  if (const std::string n = log_->takeNotice(); !n.empty()) emit moved(QString::fromStdString(n));
+  record(event, f);
 }
 
 void StudyRecorder::noteSelection() {
@@ -87,9 +97,7 @@ void StudyRecorder::noteSelection() {
   noted_ = pending_;
   noted_run_ = pending_run_;
   pending_ = {-1, -1};
-  const bool was = log_->stopped();
-  log_->record("segment_selected", {{"run", noted_run_}, {"first", noted_.first}, {"last", noted_.second}});
-  if (!was && log_->stopped()) emit stopped(QString::fromStdString(log_->problem()));
+  record("segment_selected", {{"run", noted_run_}, {"first", noted_.first}, {"last", noted_.second}});
 }
 
 void StudyRecorder::watch(MainWindow& w) {
@@ -119,7 +127,11 @@ void StudyRecorder::watch(MainWindow& w) {
   // gone because another run is shown (practice, undo, the history) is not a choice of theirs.
   connect(w.presenter(), &RunPresenter::selectionChanged, this, [this] {
     const RunPresenter* shown = w_->presenter();
-    if (shown->selection().first < 0) return noteSelection();  // what was pending came first
+    if (shown->selection().first < 0) {
+      noteSelection();  // what was pending came first
+      noted_ = {-1, -1};  // the same segment selected again is a choice again
+      return;
+    }
     pending_ = shown->selection();
     pending_run_ = shown->shownRun() ? shown->shownRun()->id : -1;
     settle_.start();
@@ -130,12 +142,9 @@ void StudyRecorder::watch(MainWindow& w) {
     noted_ = {-1, -1};
   });
   connect(w.historyDock(), &HistoryDock::runChosen, this, [this](int id) { note("run_shown", {{"run", id}}); });
-  connect(w.action(Command::SuggestFeedback), &QAction::triggered, this, [this] {
-    const core::RunRecord* r = w_->presenter()->shownRun();
-    note("suggestions_asked", {{"run", r ? r->id : -1}});
-  });
-  // What the person was shown: each suggestion as suggestion_chosen names it, by index.
-  connect(w.presenter(), &RunPresenter::suggestionsShown, this, [this] {
+  // What the person was shown, asked for or listed again: each suggestion as suggestion_chosen
+  // names it, by index; with none, why (the dock's line).
+  connect(w.presenter(), &RunPresenter::suggestionsShown, this, [this](bool asked) {
     const RunPresenter* shown = w_->presenter();
     Fields list = Fields::array();
     for (const sim::Suggestion& s : shown->suggestions()) {
@@ -143,8 +152,11 @@ void StudyRecorder::watch(MainWindow& w) {
       one["reason"] = s.reason;
       list.push_back(one);
     }
-    note("suggestions_shown",
-         {{"run", shown->shownRun() ? shown->shownRun()->id : -1}, {"suggestions", list}, {"take_back_run", shown->takeBackRun()}});
+    note("suggestions_shown", {{"run", shown->shownRun() ? shown->shownRun()->id : -1},
+                               {"asked", asked},
+                               {"suggestions", list},
+                               {"take_back_run", shown->takeBackRun()},
+                               {"status", w_->feedbackDock()->suggestionStatus().toStdString()}});
   });
   connect(w.action(Command::HalfSpeed), &QAction::toggled, this, [this](bool on) { note("half_speed", {{"on", on}}); });
   connect(w.feedbackDock(), &FeedbackDock::suggestionChosen, this, [this](int i) {
@@ -164,11 +176,10 @@ void StudyRecorder::watch(MainWindow& w) {
     }
     note("suggestion_chosen", f);
   });
-  connect(w.toolbar(), &TeachingToolbar::courseChanged, this,
+  connect(w.toolbar(), &TeachingToolbar::coursePicked, this,
           [this] { note("course_chosen", {{"course", w_->toolbar()->course().name()}}); });
   EvaluateView* eval = w.evaluateView();
-  connect(eval, &EvaluateView::evaluationStarted, this, [this, eval](const core::EvaluationRecord& row, int runs) {
-    rows_at_start_ = eval->rows().size();
+  connect(eval, &EvaluateView::evaluationStarted, this, [this](const core::EvaluationRecord& row, int runs) {
     note("evaluation_started", {{"label", row.label},
                                 {"policy", row.policy},
                                 {"course", row.region.empty() ? std::string("full") : row.region},
@@ -177,8 +188,8 @@ void StudyRecorder::watch(MainWindow& w) {
                                 {"seed", row.seed},
                                 {"after_run", row.after_run}});
   });
-  connect(eval, &EvaluateView::evaluationFinished, this, [this, eval] {
-    if (eval->rows().size() <= rows_at_start_) return note("evaluation_ended", {{"result", "none"}});
+  connect(eval, &EvaluateView::evaluationFinished, this, [this, eval](bool added) {
+    if (!added) return note("evaluation_ended", {{"result", "none"}});
     const core::EvaluationRecord& row = eval->rows().back();
     note("evaluation_ended", {{"result", "row"}, {"label", row.label}, {"summary", Fields(core::evalSummaryJson(row.summary))}});
   });

@@ -22,7 +22,7 @@ namespace scaffold::ui {
 class MainWindow;
 
 // What a part of the window calls to note an event; empty (no log) notes nothing.
-using StudyNote = std::function<void(const std::string& event, const core::StudyLog::Fields& fields)>;
+using StudyNote = core::StudyNote;
 
 // A feedback item's members as the session file names them (first, last, credit, op,
 // param), and its words as the window shows them (text).
@@ -42,7 +42,7 @@ class StudyRecorder : public QObject {
   // Connects to the window's parts (after they are built).
   void watch(MainWindow& w);
   void note(const std::string& event, const core::StudyLog::Fields& fields = core::StudyLog::Fields::object());
-  void sync() { log_->sync(); }
+  void sync();  // to disk; a failure stops the log, said as a failed write is
   const core::StudyLog& log() const { return *log_; }
   static std::string keyName(int qt_key);  // "Up", "Space", "Escape", "T", ...
 
@@ -52,6 +52,7 @@ class StudyRecorder : public QObject {
 
  private:
   void noteSelection();
+  void record(const std::string& event, const core::StudyLog::Fields& fields);
   long long stepNo(const QUndoCommand* c) const;  // 0: a step done before the log (none yet)
   std::unique_ptr<core::StudyLog> log_;
   MainWindow* w_ = nullptr;
@@ -61,9 +62,8 @@ class StudyRecorder : public QObject {
   static constexpr int kSettleMs = 400;
   std::pair<int, int> pending_{-1, -1}, noted_{-1, -1};  // the segment settling, and the one last noted
   int pending_run_ = -1, noted_run_ = -1;
-  std::size_t rows_at_start_ = 0;
-  long long steps_ = 0;                              // step_done lines so far
-  std::map<const QUndoCommand*, long long> step_no_;  // the stack's steps by their step_no  // the Evaluate table's rows when the evaluation started
+  long long steps_ = 0;                               // step_done lines so far
+  std::map<const QUndoCommand*, long long> step_no_;  // the stack's steps by their step_no
 };
 
 }  // namespace scaffold::ui

@@ -275,7 +275,7 @@ void TeachingCommands::keepDemo() {
       t_->keepDemonstration(c, seed, p_.teleop->take(), &added, stretch_.run >= 0 ? &stretch_ : nullptr);
   const std::size_t n = std::accumulate(added.begin(), added.end(), std::size_t{0});
   note("demonstration_kept",
-       {{"take_over", stretch_.run >= 0}, {"run", kept.id}, {"course", c.name()}, {"points", n}, {"added", added}});
+       {{"take_over", !take_over_.isEmpty()}, {"run", kept.id}, {"course", c.name()}, {"points", n}, {"added", added}});
   const QString where = whereText(added);
   const QString points = where.isEmpty()          ? pointsText(n)
                          : where.startsWith(':') ? tr("%1 (%2)").arg(pointsText(n), where.mid(2))

@@ -11,7 +11,7 @@
 #include <set>
 
 #include "sim/teaching.h"
-#include "ui/study_recorder.h"
+#include "core/study_log.h"
 
 class QWidget;
 
@@ -67,9 +67,9 @@ class TeachingCommands : public QObject {
   // Takes back the feedback on practice run `run` (Teaching::takeBackFeedback), one undoable
   // step with the re-derivation.
   void takeBackFeedback(int run);
-  void refreshBar() { demoProgress(); }
+  void refreshBar() { demoProgress(); }  // the driving bar's text again (a setting changed)
   // Where the commands note what the person did, for a study log (empty: nowhere).
-  void setNote(StudyNote n) { note_ = std::move(n); }  // the driving bar's text again (a setting changed)
+  void setNote(core::StudyNote n) { note_ = std::move(n); }
 
  signals:
   void message(const QString& text, int timeout_ms);
@@ -107,7 +107,7 @@ class TeachingCommands : public QObject {
     if (note_) note_(event, fields);
   }
   Parts p_;
-  StudyNote note_;
+  core::StudyNote note_;
   sim::Teaching* t_ = nullptr;
   bool pending_ = false;
   // Empty primitives the person chose to practise without, "don't ask again" ticked: not asked

@@ -35,6 +35,7 @@ TeachingToolbar::TeachingToolbar(const QList<QAction*>& actions, QWidget* parent
     updateCounter();
     emit courseChanged();
   });
+  connect(course_, &QComboBox::activated, this, &TeachingToolbar::coursePicked);
   updateCounter();
 }
 

@@ -32,6 +32,7 @@ class TeachingToolbar : public QToolBar {
 
  signals:
   void courseChanged();
+  void coursePicked();  // the person chose a course in the box (not the window setting it)
   void counterChanged();  // its text, and so the toolbar's width, changed
 
  private:

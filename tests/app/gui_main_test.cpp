@@ -73,6 +73,22 @@ TEST(GuiMain, AStudyLogIsOpenedWithTheSessionItWasStartedOn) {
   EXPECT_EQ(j.at("session"), session);
   EXPECT_EQ(j.at("scaffold").get<std::string>().empty(), false);
 }
+// A log that cannot be written stops the start before the question about a recovery file: the
+// question came first, and its answer (No set the file aside) was lost with the refusal.
+TEST(GuiMain, ARefusedStudyLogAsksNothingAndLeavesTheRecoveryFile) {
+  const fs::path data = guiDir() / ".local/share/Scaffold/scaffold";
+  fs::create_directories(data);
+  const fs::path rec = data / "recovery.json";
+  fs::copy_file(builtExampleSession(), rec, fs::copy_options::overwrite_existing);
+  const fs::path fifo = guiDir() / "log2.fifo";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const testfiles::Result r = workstation("--study-log " + fifo.string(), 10);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_TRUE(fs::exists(rec));
+  EXPECT_FALSE(fs::exists(data / "recovery.declined.json"));
+  fs::remove(rec);
+}
+
 // Names that are not UTF-8 are the files they name: two participants' logs were one file.
 TEST(GuiMain, StudyLogNamesThatAreNotUtf8AreTheirOwnFiles) {
   const fs::path d = guiDir() / "bytes";

@@ -224,7 +224,7 @@ TEST(Teaching, RestoreBringsBackLearnerAndHistory) {
 }
 
 // The window's undo: the state before comes back but ids do not go back, so the next run's id
-// is new (restore() took next_id back, and an undone run's id was handed out again).
+// is new; restore() would take next_id back and hand an undone run's id out again.
 TEST(Teaching, RestoringKeepingIdsNeverHandsAnIdOutTwice) {
   sim::Teaching t(test::paperArena(), taughtState());
   const sim::TeachingState before = t.state();
@@ -233,11 +233,10 @@ TEST(Teaching, RestoringKeepingIdsNeverHandsAnIdOutTwice) {
   EXPECT_EQ(t.history().runs, before.history.runs);
   EXPECT_EQ(t.history().next_id, undone + 1);
   EXPECT_EQ(t.practise(kLeft, 6).id, undone + 1);
-  // An older state with a higher next_id (a redo after undoing twice) keeps that one.
-  sim::TeachingState later = t.state();
+  // Undoing both runs: the state of before, and the next id still beyond both.
   t.restoreKeepingIds(before);
-  t.restoreKeepingIds(later);
-  EXPECT_EQ(t.history(), later.history);
+  EXPECT_EQ(t.history().runs, before.history.runs);
+  EXPECT_EQ(t.history().next_id, undone + 2);
 }
 
 TEST(Teaching, TheSessionImageRoundTrips) {

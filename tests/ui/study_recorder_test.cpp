@@ -1,6 +1,7 @@
 // The window's study log (ui/study_recorder.cpp): what a person does, in order, with the
 // driving keys, undo and redo; a drag's segment noted once; a log that stops is said and
 // teaching goes on.
+#include <QComboBox>
 #include <QFile>
 #include <QLabel>
 #include <QMessageBox>
@@ -12,9 +13,11 @@
 #include <unistd.h>
 
 #include "core/history.h"
+#include "ui/feedback_dock.h"
 #include "ui/run_presenter.h"
 #include "ui/study_recorder.h"
 #include "ui/teaching_commands.h"
+#include "ui/teaching_toolbar.h"
 #include "ui/teleop_loop.h"
 #include "ui/world_view.h"
 #include "ui_test.h"
@@ -31,6 +34,14 @@ std::vector<nlohmann::json> logLines(const QString& path) {
 
 // The line has member `k` equal to `v` (nlohmann's == ; QCOMPARE cannot print a json).
 #define EXPECT_MEMBER(line, k, v) QVERIFY2((line).at(k) == (v), qPrintable(QString::fromStdString((line).dump())))
+
+// The person picks course `name` in the toolbar's box (as a click on an entry does).
+void pickCourse(ui::MainWindow& w, const char* name) {
+  auto* box = w.toolbar()->findChild<QComboBox*>();
+  const int i = box->findData(QString(name));
+  box->setCurrentIndex(i);
+  emit box->activated(i);
+}
 
 QStringList eventNames(const std::vector<nlohmann::json>& lines) {
   QStringList out;
@@ -54,7 +65,8 @@ class StudyRecorderTest : public QObject {
       auto* line = w.findChild<QLabel*>("StudyLogLine");
       QVERIFY(line);
       QCOMPARE(line->text(), QString("● Study log: study.jsonl"));
-      w.setCourse(core::CourseId::region("straight"));
+      w.setCourse(core::CourseId::region("right"));  // the window's own choice: not the person's
+      pickCourse(w, "straight");
       w.action(ui::Command::Demonstrate)->trigger();
       uitest::key(w.worldView(), Qt::Key_Up);
       QTRY_VERIFY(w.teleop()->episode()->trace().size() >= 10);
@@ -83,6 +95,7 @@ class StudyRecorderTest : public QObject {
     EXPECT_MEMBER(lines[0], "participant", "P1");
     EXPECT_MEMBER(lines[0], "format", "scaffold-study-log");
     EXPECT_MEMBER(lines[1], "file", "");
+    EXPECT_MEMBER(lines[1], "course", "left");  // where a new session starts
     EXPECT_MEMBER(lines[2], "course", "straight");
     // The first key starts the demonstration; Esc comes before the end it makes.
     EXPECT_MEMBER(lines[4], "key", "Up");
@@ -153,6 +166,48 @@ class StudyRecorderTest : public QObject {
     EXPECT_MEMBER(lines[i + 2], "last", 14);  // the undo that let go of it came after
   }
 
+  // The suggestions as shown, which one was loaded, and the item applied from it; then listed
+  // again by the window (not asked), and Half-speed driving turned on.
+  void suggestionsAreNotedAsShownAndChosen() {
+    QTemporaryDir dir;
+    const QString log = dir.filePath("study.jsonl");
+    std::size_t shown = 0;
+    {
+      ui::MainWindow w(uitest::taught(), {});
+      w.setStudyLog(ui::StudyRecorder::open(log.toStdString(), {}));
+      uitest::activate(w);
+      QVERIFY(uitest::practiseOn(w, core::CourseId::region("left")));
+      w.action(ui::Command::SuggestFeedback)->trigger();
+      shown = w.presenter()->suggestions().size();
+      QVERIFY(shown > 0);
+      emit w.feedbackDock()->suggestionChosen(0);
+      emit w.feedbackDock()->applyRequested();
+      w.waitIdle();
+      QTRY_VERIFY(!w.busy());
+      w.presenter()->suggest();
+      w.action(ui::Command::HalfSpeed)->toggle();
+    }
+    const auto lines = logLines(log);
+    QStringList names = eventNames(lines);
+    names = names.mid(names.indexOf("practice_run"));
+    QCOMPARE(names, QStringList({"practice_run", "step_done", "suggestions_shown", "suggestion_chosen", "feedback",
+                                 "step_done", "suggestions_shown", "half_speed", "log_closed"}));
+    const int i = static_cast<int>(eventNames(lines).indexOf("suggestions_shown"));
+    const nlohmann::json& listed = lines[i];
+    EXPECT_MEMBER(listed, "asked", true);
+    QCOMPARE(listed.at("suggestions").size(), shown);
+    const nlohmann::json& first = listed.at("suggestions")[0];
+    EXPECT_MEMBER(lines[i + 1], "index", 0);
+    EXPECT_MEMBER(lines[i + 1], "first", first.at("first"));
+    EXPECT_MEMBER(lines[i + 1], "run", listed.at("run"));
+    EXPECT_MEMBER(lines[i + 2], "suggested", true);
+    EXPECT_MEMBER(lines[i + 2], "suggestion", 0);
+    EXPECT_MEMBER(lines[i + 2], "first", first.at("first"));
+    EXPECT_MEMBER(lines[i + 2], "op", first.at("op"));
+    EXPECT_MEMBER(lines[i + 4], "asked", false);
+    EXPECT_MEMBER(lines[i + 5], "on", true);  // fresh settings: it was off
+  }
+
   // Save As onto the open log would have replaced every line of it: refused, and it goes on.
   void noSaveReplacesTheOpenLog() {
     QTemporaryDir dir;
@@ -171,7 +226,7 @@ class StudyRecorderTest : public QObject {
       });
       QVERIFY(!w.saveSessionTo(log));
       QVERIFY2(said.contains("is the study log this window is writing; it is not replaced"), qPrintable(said));
-      w.setCourse(core::CourseId::region("right"));
+      pickCourse(w, "right");
     }
     QCOMPARE(eventNames(logLines(log)), QStringList({"log_opened", "session_shown", "course_chosen", "log_closed"}));
   }
@@ -200,8 +255,7 @@ class StudyRecorderTest : public QObject {
           },
           5000);
       // Each course chosen is a line; a 4 KiB disk is full after some tens of them.
-      for (int i = 0; i < 200; ++i)
-        w.setCourse(i % 2 ? core::CourseId::region("straight") : core::CourseId::region("left"));
+      for (int i = 0; i < 200; ++i) pickCourse(w, i % 2 ? "straight" : "left");
       QTRY_COMPARE(warnings, 1);
       QVERIFY2(said.contains("No space left on device") && said.contains("Teaching goes on"), qPrintable(said));
       QCOMPARE(w.findChild<QLabel*>("StudyLogLine")->text(), QString("⚠ Study log stopped"));

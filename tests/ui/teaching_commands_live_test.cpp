@@ -100,8 +100,9 @@ class TeachingCommandsLiveTest : public QObject {
     w.undoStack().undo();
     for (int j = 0; j < w.teaching().learner().datasetCount(); ++j)
       QVERIFY(w.teaching().learner().dataset(j) == before.learner.dataset(j));
-    QVERIFY(w.teaching().history().runs == before.history.runs);
-    QCOMPARE(w.teaching().history().next_id, id + 1);
+    core::History expected = before.history;
+    expected.next_id = id + 1;  // the undone run's id is not handed out again
+    QVERIFY(w.teaching().history() == expected);
     w.undoStack().redo();
     QCOMPARE(w.teaching().learner().dataset(1).size(), was.size() + driven.size());
     QCOMPARE(w.teaching().history().runs.back().id, id);
@@ -162,7 +163,9 @@ class TeachingCommandsLiveTest : public QObject {
     QVERIFY(std::all_of(r.trace.begin(), r.trace.end(), [](const auto& s) { return s.mode == core::ActionMode::Robot; }));
     QCOMPARE(w.undoStack().count(), 1);
     w.undoStack().undo();
-    QVERIFY(w.teaching().history().runs == before.history.runs);
+    core::History expected = before.history;
+    expected.next_id = before.history.next_id + 1;  // the undone run's id is not handed out again
+    QVERIFY(w.teaching().history() == expected);
   }
 };
 
