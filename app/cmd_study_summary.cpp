@@ -1,5 +1,8 @@
 // scaffold study-summary: one CSV row per study log (docs/workstation.md, "Study logs").
+#include <sys/stat.h>
+
 #include <iostream>
+#include <set>
 
 #include "app/cli_common.h"
 #include "core/atomic_file.h"
@@ -30,8 +33,12 @@ int cmdStudySummary(const QStringList& args) {
   // Before reading: an --out that is one of the logs would replace it.
   if (p.isSet("out")) core::checkSaveTarget(required(p, "out"), inputs);
   std::vector<core::StudySummary> rows;
+  std::set<std::pair<dev_t, ino_t>> seen;  // one log given twice (or by a link) would be two rows
   for (const std::string& path : inputs) {
     core::InputFile in(path, kMaxStudyLogBytes);
+    struct stat st {};
+    if (::stat(path.c_str(), &st) == 0 && !seen.insert({st.st_dev, st.st_ino}).second)
+      throw UsageError(path + ": is a log given already (by this or another name); each log is one row");
     try {
       rows.push_back(core::summarizeStudyLog(in.stream(), path));
     } catch (const core::LoadError& e) {

@@ -8,10 +8,12 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <chrono>
 #include <cstring>
 #include <filesystem>
 #include <map>
 #include <mutex>
+#include <thread>
 #include <vector>
 
 #include "core/input_file.h"
@@ -158,14 +160,32 @@ Protected& protectedFiles() {
   static Protected p;
   return p;
 }
-// What `target` is if a save must not replace it; "" otherwise (or if it does not exist).
+// What `target` is if a save must not replace it; "" otherwise (or if it does not exist). A
+// file another process holds locked (flock: a study log another window is writing) is not
+// replaced either: the rename would leave its writer appending to a removed file.
 std::string protectedAs(const std::string& target) {
   struct stat st {};
   if (::stat(target.c_str(), &st) != 0) return "";
-  Protected& p = protectedFiles();
-  const std::lock_guard<std::mutex> lock(p.m);
-  const auto it = p.files.find({st.st_dev, st.st_ino});
-  return it == p.files.end() ? "" : it->second;
+  {
+    Protected& p = protectedFiles();
+    const std::lock_guard<std::mutex> lock(p.m);
+    const auto it = p.files.find({st.st_dev, st.st_ino});
+    if (it != p.files.end()) return it->second;
+  }
+  if (!S_ISREG(st.st_mode)) return "";
+  const int fd = ::open(target.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
+  if (fd < 0) return "";
+  // Another save's temporary, just renamed into place, is locked until that save closes it
+  // (microseconds); a study log stays locked while its window runs.
+  bool held = true;
+  for (int i = 0; held && i < 20; ++i) {
+    held = ::flock(fd, LOCK_SH | LOCK_NB) != 0 && errno == EWOULDBLOCK;
+    if (held) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ::close(fd);
+  return held ? "locked by another process (a study log another Scaffold window is writing, or another program's "
+                "file)"
+              : "";
 }
 }  // namespace
 

@@ -127,6 +127,9 @@ StudyLog::~StudyLog() {
 // it as PATH.N (the first free N from 1), and the log goes on there; notice() says so.
 bool StudyLog::relocate() {
   const std::string before = path_;
+  // Moved rather than removed: its earlier lines stay there too, which the notice says.
+  std::string moved_to = openFileName(fd_);
+  if (moved_to.size() >= 10 && moved_to.compare(moved_to.size() - 10, 10, " (deleted)") == 0) moved_to.clear();
   std::string to = path_;
   int fd = -1;
   for (int n = 0; fd < 0 && n < 100; ++n) {
@@ -164,7 +167,8 @@ bool StudyLog::relocate() {
   protectOpenFile(fd_, kWhat);
   path_ = to;
   notice_ = before + " was removed or replaced while the window ran: what the study log held is in " + to +
-            ", and it goes on there";
+            ", and it goes on there" +
+            (moved_to.empty() ? std::string() : " (" + moved_to + " still holds its lines up to now: a copy, not the log)");
   return true;
 }
 

@@ -49,6 +49,13 @@ const std::vector<Counted>& countedEvents() {
   return c;
 }
 
+// The events noted when a teaching step is asked for, before its policies are re-derived: a
+// step then cancelled or failed left the session as it was, so they are not counted.
+bool makesAStep(const std::string& event) {
+  return event == "feedback" || event == "demonstration_kept" || event == "feedback_taken_back" ||
+         event == "demonstration_deleted" || event == "live_practice_recorded";
+}
+
 bool flag(const json& line, const char* member) {
   const auto it = line.find(member);
   return it != line.end() && it->is_boolean() && it->get<bool>();
@@ -70,6 +77,7 @@ StudySummary summarizeStudyLog(std::istream& in, const std::string& log) {
   s.log = log;
   for (const Counted& e : countedEvents()) s.counts[e.column] = 0;
   double opening_t = 0, demo_start = -1;
+  std::vector<std::string> step_columns;  // counted for the step asked for and not yet done
   std::string text;
   for (long long n = 1; std::getline(in, text); ++n) {
     json line;
@@ -109,7 +117,14 @@ StudySummary summarizeStudyLog(std::istream& in, const std::string& log) {
       demo_start = -1;
     }
     for (const Counted& e : countedEvents())
-      if (event == e.event && (!e.member || flag(line, e.member) != e.is_false)) ++s.counts[e.column];
+      if (event == e.event && (!e.member || flag(line, e.member) != e.is_false)) {
+        ++s.counts[e.column];
+        if (makesAStep(event)) step_columns.push_back(e.column);
+      }
+    if (event == "step_cancelled" || event == "step_failed")
+      for (const std::string& c : step_columns) --s.counts[c];
+    if (event == "step_done" || event == "step_cancelled" || event == "step_failed" || event == "log_opened")
+      step_columns.clear();
   }
   s.window_seconds += opening_t;
   if (s.counts["openings"] == 0) throw LoadError("", "the file is empty: not a Scaffold study log");

@@ -171,6 +171,8 @@ class MainWindow : public QMainWindow {
   StudyRecorder* study_ = nullptr;  // none: no study log
   void study(const std::string& event, const core::StudyLog::Fields& fields = core::StudyLog::Fields::object());
   void noteSessionShown();
+  void warnAboutStudyLog(const QString& text);  // a dialog now, or once no run is being driven
+  QString study_warning_;                       // held back while a run is driven
 };
 
 }  // namespace scaffold::ui

@@ -278,17 +278,29 @@ void MainWindow::setStudyLog(std::unique_ptr<core::StudyLog> log) {
   statusBar()->addPermanentWidget(line);
   connect(study_, &StudyRecorder::moved, this, [this, line](const QString& notice) {
     line->setText(tr("● Study log: %1").arg(QFileInfo(QString::fromStdString(study_->log().path())).fileName()));
-    QTimer::singleShot(0, this, [this, notice] { QMessageBox::warning(this, tr("Study log"), notice + "."); });
+    warnAboutStudyLog(notice + ".");
   });
   connect(study_, &StudyRecorder::stopped, this, [this, line](const QString& problem) {
     line->setText(tr("⚠ Study log stopped"));
     line->setToolTip(problem);
-    // After the event that failed has finished (a dialog inside a key press would hold it).
-    QTimer::singleShot(0, this, [this, problem] {
-      QMessageBox::warning(this, tr("Study log"), tr("%1\n\nTeaching goes on; nothing of the session is lost, but no more "
-                                                     "events are written to the log.").arg(problem));
-    });
+    warnAboutStudyLog(tr("%1\n\nTeaching goes on; nothing of the session is lost, but no more events are written to "
+                         "the log.").arg(problem));
   });
+  // Held back while a run is driven: a dialog then took the driving keys (and its time counted
+  // as demonstrating); said once the demonstration or live run has been kept or discarded.
+  connect(commands_, &TeachingCommands::demoChanged, this, [this] {
+    if (commands_->demonstrating() || study_warning_.isEmpty()) return;
+    warnAboutStudyLog(std::exchange(study_warning_, {}));
+  });
+}
+
+void MainWindow::warnAboutStudyLog(const QString& text) {
+  if (commands_->demonstrating()) {
+    study_warning_ += (study_warning_.isEmpty() ? "" : "\n\n") + text;
+    return;
+  }
+  // After the event that failed has finished (a dialog inside a key press would hold it).
+  QTimer::singleShot(0, this, [this, text] { QMessageBox::warning(this, tr("Study log"), text); });
 }
 
 void MainWindow::removeRecovery() {

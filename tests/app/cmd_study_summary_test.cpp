@@ -50,3 +50,14 @@ TEST(CmdStudySummary, OneRowPerLogAndNothingReplaced) {
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("give one or more LOG.jsonl files"), std::string::npos) << r.err;
 }
+
+// One log given twice (here by a link) would be two rows of one participant.
+TEST(CmdStudySummary, ALogGivenTwiceIsRefused) {
+  const fs::path a = summaryDir() / "twice.jsonl";
+  std::ofstream(a) << "{\"event\":\"log_opened\",\"at\":\"x\",\"t\":0,\"format\":\"scaffold-study-log\",\"version\":1}\n";
+  fs::create_symlink(a, summaryDir() / "twice-link.jsonl");
+  const testfiles::Result r = summaryRun(a.string() + " " + (summaryDir() / "twice-link.jsonl").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("twice-link.jsonl: is a log given already"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out, "");
+}

@@ -1,6 +1,8 @@
 #include "core/study_log.h"
 
 #include <gtest/gtest.h>
+#include <fcntl.h>
+#include <sys/file.h>
 #include <sys/mount.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -234,4 +236,36 @@ TEST(StudyLog, AFailedFirstOpeningKeepsTheLinkToIt) {
   EXPECT_TRUE(fs::is_symlink(d / "link.jsonl"));
   EXPECT_FALSE(fs::exists(d / "small" / "target.jsonl"));
   ::umount((d / "small").c_str());
+}
+
+// Another process's save onto a log a window is writing would leave the window appending to a
+// removed file: a file another open holds locked (flock) is not replaced.
+TEST(StudyLog, ALogLockedElsewhereIsNotReplaced) {
+  const fs::path p = freshDir("study_log_locked") / "log.jsonl";
+  { std::ofstream(p) << "held\n"; }
+  const int fd = ::open(p.c_str(), O_RDONLY);  // another open file description: as another process
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(::flock(fd, LOCK_EX), 0);
+  try {
+    writeFileAtomic(p.string(), "replaced");
+    ADD_FAILURE() << "replaced";
+  } catch (const WriteError& e) {
+    EXPECT_NE(std::string(e.what()).find("locked by another process"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(slurp(p), "held\n");
+  ::close(fd);
+  writeFileAtomic(p.string(), "replaced");
+  EXPECT_EQ(slurp(p), "replaced");
+}
+
+// Moved away while open: the log goes on at its path, and the notice names the copy left.
+TEST(StudyLog, AMovedLogNamesTheCopyLeftBehind) {
+  const fs::path d = freshDir("study_log_mv");
+  const fs::path p = d / "log.jsonl";
+  double now = 0;
+  StudyLog log(p.string(), fixedClocks(&now));
+  fs::rename(p, d / "moved.jsonl");
+  EXPECT_TRUE(log.record("a"));
+  EXPECT_NE(log.takeNotice().find((d / "moved.jsonl").string() + " still holds its lines up to now"), std::string::npos);
+  EXPECT_EQ(lines(p).size(), 2u);
 }

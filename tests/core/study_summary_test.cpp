@@ -81,3 +81,18 @@ TEST(StudySummary, RefusesWhatIsNotAStudyLog) {
     }
   }
 }
+
+// A step cancelled (Esc while its policies were re-derived) left the session as it was: its
+// feedback is not counted. One done is.
+TEST(StudySummary, ACancelledStepIsNotCounted) {
+  const StudySummary s = summary(line("log_opened", 0, kOpened) + line("feedback", 1, ",\"suggested\":true") +
+                                 line("key", 1.5) + line("step_cancelled", 2) + line("feedback", 3, ",\"suggested\":true") +
+                                 line("step_done", 4) + line("demonstration_kept", 5, ",\"take_over\":true") +
+                                 line("step_failed", 6));
+  EXPECT_EQ(s.counts.at("feedback_items"), 1);
+  EXPECT_EQ(s.counts.at("feedback_suggested"), 1);
+  EXPECT_EQ(s.counts.at("take_overs_kept"), 0);
+  EXPECT_EQ(s.counts.at("keys"), 1);  // not a step's
+  EXPECT_EQ(s.counts.at("steps_done"), 1);
+  EXPECT_EQ(s.counts.at("steps_cancelled"), 1);
+}

@@ -208,6 +208,41 @@ class StudyRecorderTest : public QObject {
     EXPECT_MEMBER(lines[i + 5], "on", true);  // fresh settings: it was off
   }
 
+  // The log removed while a demonstration is driven: it goes on at its path, and the warning
+  // waits until the demonstration is discarded (a dialog had taken the driving keys).
+  void aWarningWaitsUntilNoRunIsDriven() {
+    QTemporaryDir dir;
+    const QString log = dir.filePath("study.jsonl");
+    ui::MainWindow w(uitest::taught(), {});
+    w.setStudyLog(ui::StudyRecorder::open(log.toStdString(), {}));
+    uitest::activate(w);
+    w.action(ui::Command::Demonstrate)->trigger();
+    QVERIFY(QFile::remove(log));
+    uitest::key(w.worldView(), Qt::Key_Up);
+    QTRY_VERIFY(w.teleop()->episode()->trace().size() >= 5);
+    QTest::qWait(100);
+    QVERIFY(!QApplication::activeModalWidget());  // nothing over the track while it is driven
+    QVERIFY(QFile::exists(log));                  // written again at its path
+    uitest::key(w.worldView(), Qt::Key_Escape);
+    QTRY_VERIFY(w.commands()->demoPending());
+    QTest::qWait(100);
+    QVERIFY(!QApplication::activeModalWidget());  // Keep or Discard first
+    QString said;
+    uitest::answerDialog(
+        [&](QWidget* top) {
+          auto* box = qobject_cast<QMessageBox*>(top);
+          if (!box) return false;
+          said = box->text();
+          box->accept();
+          return true;
+        },
+        3000);
+    w.action(ui::Command::DiscardDemo)->trigger();
+    QTRY_VERIFY(!said.isEmpty());
+    QVERIFY2(said.contains("what the study log held is in " + log), qPrintable(said));
+    QCOMPARE(eventNames(logLines(log)).mid(0, 4), QStringList({"log_opened", "session_shown", "demonstration_started", "key"}));
+  }
+
   // Save As onto the open log would have replaced every line of it: refused, and it goes on.
   void noSaveReplacesTheOpenLog() {
     QTemporaryDir dir;
