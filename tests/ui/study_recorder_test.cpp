@@ -35,6 +35,20 @@ std::vector<nlohmann::json> logLines(const QString& path) {
 // The line has member `k` equal to `v` (nlohmann's == ; QCOMPARE cannot print a json).
 #define EXPECT_MEMBER(line, k, v) QVERIFY2((line).at(k) == (v), qPrintable(QString::fromStdString((line).dump())))
 
+// Accepts the next message box within `ms`, keeping its text in `said` (and counting it).
+void acceptNextBox(QString* said, int* count = nullptr, int ms = 200) {
+  uitest::answerDialog(
+      [said, count](QWidget* top) {
+        auto* box = qobject_cast<QMessageBox*>(top);
+        if (!box) return false;
+        *said = box->text();
+        if (count) ++*count;
+        box->accept();
+        return true;
+      },
+      ms);
+}
+
 // The person picks course `name` in the toolbar's box (as a click on an entry does).
 void pickCourse(ui::MainWindow& w, const char* name) {
   auto* box = w.toolbar()->findChild<QComboBox*>();
@@ -228,15 +242,7 @@ class StudyRecorderTest : public QObject {
     QTest::qWait(100);
     QVERIFY(!QApplication::activeModalWidget());  // Keep or Discard first
     QString said;
-    uitest::answerDialog(
-        [&](QWidget* top) {
-          auto* box = qobject_cast<QMessageBox*>(top);
-          if (!box) return false;
-          said = box->text();
-          box->accept();
-          return true;
-        },
-        3000);
+    acceptNextBox(&said, nullptr, 3000);
     w.action(ui::Command::DiscardDemo)->trigger();
     QTRY_VERIFY(!said.isEmpty());
     QVERIFY2(said.contains("what the study log held is in " + log), qPrintable(said));
@@ -252,13 +258,7 @@ class StudyRecorderTest : public QObject {
       w.setStudyLog(ui::StudyRecorder::open(log.toStdString(), {}));
       uitest::activate(w);
       QString said;
-      uitest::answerDialog([&](QWidget* top) {
-        auto* box = qobject_cast<QMessageBox*>(top);
-        if (!box) return false;
-        said = box->text();
-        box->accept();
-        return true;
-      });
+      acceptNextBox(&said);
       QVERIFY(!w.saveSessionTo(log));
       QVERIFY2(said.contains("is the study log this window is writing; it is not replaced"), qPrintable(said));
       pickCourse(w, "right");
@@ -279,16 +279,7 @@ class StudyRecorderTest : public QObject {
       uitest::activate(w);
       int warnings = 0;
       QString said;
-      uitest::answerDialog(
-          [&](QWidget* top) {
-            auto* box = qobject_cast<QMessageBox*>(top);
-            if (!box) return false;
-            ++warnings;
-            said = box->text();
-            box->accept();
-            return true;
-          },
-          5000);
+      acceptNextBox(&said, &warnings, 5000);
       // Each course chosen is a line; a 4 KiB disk is full after some tens of them.
       for (int i = 0; i < 200; ++i) pickCourse(w, i % 2 ? "straight" : "left");
       QTRY_COMPARE(warnings, 1);
