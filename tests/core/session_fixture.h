@@ -27,7 +27,7 @@ inline core::json goodSession() {
     st.x = i, st.t = i / 30.0, st.selected = 0;
     r.trace.push_back(st);
   }
-  r.feedback.push_back({{0, 2, false, 7, 1}, {0, 0, 0, 1, 0, 0}});
+  r.feedback.push_back({{0, 2, false, 7, 1}, {0, 0, 0, 1, 0, 0}, false, ""});
   s.history.push_back(r);
   s.next_id = 3;
   return sessionToJson(s);

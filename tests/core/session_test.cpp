@@ -40,7 +40,7 @@ Session sample() {
     st.selected = i % 6, st.nn_distance = 0.01 * i, st.strong = i % 2, st.support_level = i % 4, st.progress = i;
     r.trace.push_back(st);
   }
-  r.feedback.push_back({{1, 3, false, 7, 1}, {0, 2, 0, 1, 0, 0}});
+  r.feedback.push_back({{1, 3, false, 7, 1}, {0, 2, 0, 1, 0, 0}, false, ""});
   h.add(r);
   return sessionImage(l, h, {{"format", "scaffold-track"}, {"name", "t"}}, "t.json");
 }

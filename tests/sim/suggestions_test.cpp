@@ -143,7 +143,7 @@ TEST(Suggestions, FeedbackThatBrokeWhatWorkedIsNamedForTakingBack) {
   core::History h;
   for (int id = 1; id <= 5; ++id) h.runs.push_back(practice(id, 30, core::Outcome::OffTrack));
   h.runs.push_back(practice(6, 30, core::Outcome::OffTrack));
-  h.runs.back().feedback.push_back({{10, 12, false, 0, 0}, {}});  // steps 10-12: 10-12 m
+  h.runs.back().feedback.push_back({{10, 12, false, 0, 0}, {}, false, ""});  // steps 10-12: 10-12 m
   h.runs.push_back(practice(7, 0, core::Outcome::OffTrack));
   h.runs.push_back(practice(8, 11, core::Outcome::OffTrack));
   EXPECT_EQ(sim::feedbackToTakeBack(teacher, kCourse, h, h.runs[6]), nullptr);  // run 7: 0 m, far before it

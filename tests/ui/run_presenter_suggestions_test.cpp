@@ -55,7 +55,7 @@ class RunPresenterSuggestionsTest : public QObject {
       s.history.runs.pop_back();
       int id = s.history.next_id;
       for (int i = 0; i < 6; ++i) s.history.runs.push_back(copyOf(r, id++, r.trace.size(), r.outcome));
-      s.history.runs.back().feedback.push_back({{static_cast<int>(a), static_cast<int>(a) + 29, false, 0, 0}, {}});
+      s.history.runs.back().feedback.push_back({{static_cast<int>(a), static_cast<int>(a) + 29, false, 0, 0}, {}, false, ""});
       s.history.runs.push_back(copyOf(r, id++, broken ? a + 15 : r.trace.size(), core::Outcome::OffTrack));
       s.history.next_id = id;
       t->restore(std::move(s));
