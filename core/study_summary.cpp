@@ -12,6 +12,8 @@ namespace scaffold::core {
 namespace {
 // A log's lines are flat objects with short arrays (a suggestion list, points per dataset).
 constexpr int kMaxLineDepth = 8;
+// More 30 Hz steps than one run can have (a day of driving): a line claiming more is not counted.
+constexpr long long kMaxSteps = 30LL * 86'400;
 
 // Which event each column counts, and when only with a member's value.
 struct Counted {
@@ -53,7 +55,12 @@ const std::vector<Counted>& countedEvents() {
 // step then cancelled or failed left the session as it was, so they are not counted.
 bool makesAStep(const std::string& event) {
   return event == "feedback" || event == "demonstration_kept" || event == "feedback_taken_back" ||
-         event == "demonstration_deleted" || event == "live_practice_recorded";
+         event == "demonstration_deleted" || event == "live_practice_recorded" || event == "practice_run";
+}
+
+long long stepNo(const json& line) {
+  const auto it = line.find("step_no");
+  return it != line.end() && it->is_number_integer() ? it->get<long long>() : 0;
 }
 
 bool flag(const json& line, const char* member) {
@@ -66,6 +73,7 @@ const std::vector<std::string>& studySummaryColumns() {
   static const std::vector<std::string> cols = [] {
     std::vector<std::string> c;
     for (const Counted& e : countedEvents()) c.push_back(e.column);
+    c.push_back("demonstration_steps");
     c.push_back("unreadable_lines");
     return c;
   }();
@@ -76,8 +84,16 @@ StudySummary summarizeStudyLog(std::istream& in, const std::string& log) {
   StudySummary s;
   s.log = log;
   for (const Counted& e : countedEvents()) s.counts[e.column] = 0;
+  s.counts["demonstration_steps"] = 0;
   double opening_t = 0, demo_start = -1;
   std::vector<std::string> step_columns;  // counted for the step asked for and not yet done
+  // The columns each step of this opening counted, by step_no: an undo takes them back, a redo
+  // counts them again, so the counts are of what the session holds.
+  struct Step {
+    std::vector<std::string> columns;
+    bool applied = true;  // an undo takes back only a step that is applied, a redo only one undone
+  };
+  std::map<long long, Step> steps;
   std::string text;
   for (long long n = 1; std::getline(in, text); ++n) {
     json line;
@@ -90,7 +106,7 @@ StudySummary summarizeStudyLog(std::istream& in, const std::string& log) {
     }
     const std::string event = ok ? line["event"].get<std::string>() : std::string();
     if (n == 1) {
-      const bool ours = ok && event == "log_opened" && line.value("format", std::string()) == kStudyLogFormat;
+      const bool ours = ok && event == "log_opened" && line.value("format", json()) == kStudyLogFormat;
       if (!ours) throw LoadError("", "line 1: not a Scaffold study log (its first line is not a log_opened line of one)");
       const json v = line.value("version", json());
       if (!v.is_number_integer() || v.get<long long>() < 1 || v.get<long long>() > kStudyLogVersion)
@@ -123,6 +139,19 @@ StudySummary summarizeStudyLog(std::istream& in, const std::string& log) {
       }
     if (event == "step_cancelled" || event == "step_failed")
       for (const std::string& c : step_columns) --s.counts[c];
+    if (event == "step_done" && stepNo(line) > 0) steps[stepNo(line)] = {step_columns, true};
+    if (event == "undo" || event == "redo")
+      if (const auto it = steps.find(stepNo(line)); it != steps.end() && it->second.applied == (event == "undo")) {
+        it->second.applied = event == "redo";
+        for (const std::string& c : it->second.columns) s.counts[c] += event == "undo" ? -1 : 1;
+      }
+    if (event == "demonstration_ended") {
+      // A count of 30 Hz steps as the window writes it; anything else (a hand-edited line) adds none.
+      const auto it = line.find("steps");
+      if (it != line.end() && it->is_number_integer() && it->get<long long>() >= 0 && it->get<long long>() <= kMaxSteps)
+        s.counts["demonstration_steps"] += it->get<long long>();
+    }
+    if (event == "log_opened") steps.clear();  // step numbers start again
     if (event == "step_done" || event == "step_cancelled" || event == "step_failed" || event == "log_opened")
       step_columns.clear();
   }

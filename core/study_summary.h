@@ -14,7 +14,7 @@ struct StudySummary {
   std::string log;  // as named on the command line
   std::string first_at, last_at;  // UTC wall time of the first and last line
   double window_seconds = 0;         // summed over openings: each opening's last t
-  double demonstration_seconds = 0;  // from each start (demonstration or take-over) to its end
+  double demonstration_seconds = 0;  // wall time from each start (demonstration or take-over) to its end
   long long unreadable_lines = 0;    // lines that are not one JSON object with event, at and t
   // Counts by the column names of studySummaryColumns() (openings, demonstrations, ...).
   std::map<std::string, long long> counts;

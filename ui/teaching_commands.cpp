@@ -180,7 +180,7 @@ void TeachingCommands::demoProgress() {
                                          "up to %2° askew and off the centre line: steer it back first.%3")
                                           .arg(where)
                                           .arg(sim::EpisodeConfig{}.start_heading_deg, 0, 'f', 0)
-                                          .arg(p_.teleop->halfSpeed() ? QString()
+                                          .arg(p_.teleop->halfSpeed() ? tr(" Half-speed driving is on.")
                                                                       : tr(" Too fast to steer? Teach > Half-speed driving "
                                                                            "gives twice the time.")));
     case TeleopLoop::State::Paused:

@@ -61,17 +61,18 @@ TEST(StudySummary, CountsWhatTheLogSays) {
             "log,first_at,last_at,window_seconds,demonstration_seconds,openings,demonstrations,demonstrations_kept,"
             "demonstrations_discarded,take_overs,take_overs_kept,take_overs_discarded,keys,keys_ignored,practice_runs,"
             "live_practice_runs,live_take_overs,suggestions_asked,suggestions_chosen,feedback_items,feedback_suggested,"
-            "feedback_taken_back,steps_done,steps_cancelled,undos,redos,evaluations,saves,unreadable_lines");
+            "feedback_taken_back,steps_done,steps_cancelled,undos,redos,evaluations,saves,demonstration_steps,unreadable_lines");
   EXPECT_EQ(csv.substr(csv.find('\n') + 1),
             "P01.jsonl,2026-12-24T10:00:00.000Z,2026-12-24T10:00:04.000Z,14.400,7.000,2,2,1,1,1,1,0,2,1,1,0,0,0,0,2,1,0,1,0,1,"
-            "1,0,1,1\n");
+            "1,0,1,0,1\n");
 }
 
 TEST(StudySummary, RefusesWhatIsNotAStudyLog) {
   for (const std::string& text : {std::string(""), std::string("{\"version\": 2, \"learner\": {}}\n"),
                                   line("key", 1) + line("log_opened", 0, kOpened),
                                   line("log_opened", 0, ",\"format\":\"scaffold-study-log\",\"version\":9"),
-                                  std::string(100000, '[') + "\n"}) {
+                                  std::string(100000, '[') + "\n",
+                                  line("log_opened", 0, ",\"format\":7,\"version\":1")}) {
     try {
       summary(text);
       ADD_FAILURE() << text.substr(0, 60) << " was read";
@@ -95,4 +96,38 @@ TEST(StudySummary, ACancelledStepIsNotCounted) {
   EXPECT_EQ(s.counts.at("keys"), 1);  // not a step's
   EXPECT_EQ(s.counts.at("steps_done"), 1);
   EXPECT_EQ(s.counts.at("steps_cancelled"), 1);
+}
+
+// The counts of steps are of what the session holds: feedback undone is taken back, redone
+// counted again; a practice run undone likewise. Demonstration steps are the simulated 30 Hz
+// steps driven (not the wall time, which half speed doubles).
+TEST(StudySummary, UndoneStepsAreTakenBackAndRedoneCountedAgain) {
+  const std::string step1 = ",\"step\":\"Practice run\",\"step_no\":1", step2 = ",\"step\":\"Credit\",\"step_no\":2";
+  const StudySummary s = summary(
+      line("log_opened", 0, kOpened) + line("demonstration_started", 1) + line("demonstration_ended", 9, ",\"steps\":120") +
+      line("practice_run", 10) + line("step_done", 10, step1) + line("feedback", 11, ",\"suggested\":true") +
+      line("step_done", 11, step2) + line("undo", 12, step2) + line("undo", 13, step1) + line("redo", 14, step1));
+  EXPECT_EQ(s.counts.at("practice_runs"), 1);   // undone, then redone
+  EXPECT_EQ(s.counts.at("feedback_items"), 0);  // undone
+  EXPECT_EQ(s.counts.at("feedback_suggested"), 0);
+  EXPECT_EQ(s.counts.at("undos"), 2);
+  EXPECT_EQ(s.counts.at("redos"), 1);
+  EXPECT_EQ(s.counts.at("demonstration_steps"), 120);
+  EXPECT_DOUBLE_EQ(s.demonstration_seconds, 8);
+}
+
+// A log that undoes one step again and again (hand-made or corrupt) takes it back once.
+// Members of the wrong type (a hand-edited or corrupt line) count for nothing; they threw.
+TEST(StudySummary, MembersOfTheWrongTypeCountForNothing) {
+  const StudySummary s = summary(line("log_opened", 0, kOpened) + line("demonstration_ended", 1, ",\"steps\":\"many\"") +
+                                 line("demonstration_ended", 2, ",\"steps\":-5") + line("key", 3, ",\"ignored\":\"yes\""));
+  EXPECT_EQ(s.counts.at("demonstration_steps"), 0);
+  EXPECT_EQ(s.counts.at("keys"), 1);
+}
+
+TEST(StudySummary, AStepIsTakenBackOnceHoweverOftenUndone) {
+  const std::string no = ",\"step_no\":1";
+  const StudySummary s = summary(line("log_opened", 0, kOpened) + line("feedback", 1) + line("step_done", 2, no) +
+                                 line("undo", 3, no) + line("undo", 4, no) + line("redo", 5, no) + line("redo", 6, no));
+  EXPECT_EQ(s.counts.at("feedback_items"), 1);
 }
