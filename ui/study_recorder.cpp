@@ -21,8 +21,8 @@ namespace scaffold::ui {
 using Fields = core::StudyLog::Fields;
 
 Fields feedbackFields(const core::FeedbackItem& item) {
-  return {{"first", item.first}, {"last", item.last},           {"credit", item.credit},
-          {"op", item.op},       {"param", item.param},         {"text", itemText(item).toStdString()}};
+  return {{"first", item.first}, {"last", item.last}, {"credit", item.credit},
+          {"op", item.op},       {"param", item.param}, {"text", itemText(item).toStdString()}};
 }
 
 std::string utcNow() { return QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs).toStdString(); }

@@ -173,8 +173,8 @@ void TeachingCommands::demoProgress() {
                                             .arg(a[1], 0, 'f', 2));
       // Every run starts a little off the centre line and askew (EpisodeConfig's start
       // spread), and a newcomer who drives straight ahead leaves the track without knowing why.
-      // A pilot participant left the track in 4 of 5 demonstrations at full speed and never
-      // found Half-speed driving in the Teach menu: the bar names it until it is on.
+      // A person who keeps leaving the track at full speed may not look in the Teach menu for
+      // Half-speed driving: the bar names it, and says when it is on.
       return p_.demo_bar->showDriving(tr("Ready to demonstrate on the %1: press ↑ to start (each press +0.1 m/s), ←/→ "
                                          "turn (±0.25 rad/s per press), Space pauses, Esc ends. Like every run, it starts "
                                          "up to %2° askew and off the centre line: steer it back first.%3")
@@ -438,9 +438,9 @@ void TeachingCommands::deleteDemonstration(int id) {
         const std::size_t n = t_->deleteDemonstration(id);
         note("demonstration_deleted", {{"run", id}, {"points", n}});
         return n;
-      }, tr("Select a demonstration in the history."),
-               tr("Delete demonstration #%1").arg(id), false,
-               [id](std::size_t n) { return tr("Deleted demonstration #%1 (%2 points)").arg(id).arg(n); });
+      },
+      tr("Select a demonstration in the history."), tr("Delete demonstration #%1").arg(id), false,
+      [id](std::size_t n) { return tr("Deleted demonstration #%1 (%2 points)").arg(id).arg(n); });
 }
 
 void TeachingCommands::takeBackFeedback(int run) {
