@@ -10,6 +10,7 @@
 #include "core/csv.h"
 #include "core/input_file.h"
 #include "core/input_limits.h"
+#include "core/json_util.h"
 
 namespace scaffold::app {
 
@@ -27,7 +28,7 @@ void noteActionsBeyondLimits(const core::Dataset& d, const std::string& file, co
     if (beyond++ == 0) first = i;
   }
   if (beyond == 0) return;
-  std::cerr << "note: " << file << ": " << beyond << (beyond == 1 ? " row asks" : " rows ask")
+  std::cerr << "note: " << core::lineForTerminal(file) << ": " << beyond << (beyond == 1 ? " row asks" : " rows ask")
             << " for target actions beyond the robot's limits (target_v " << lim.v_min << " to " << lim.v_max
             << " m/s, target_omega " << lim.omega_min << " to " << lim.omega_max << " rad/s), the first its data row "
             << first + 1 << ": kept as given; the robot's actions are clamped to the limits when it drives\n";

@@ -3,6 +3,7 @@
 
 #include "app/cli_common.h"
 #include "core/atomic_file.h"
+#include "core/json_util.h"
 #include "ui/media.h"
 #include "ui/osmesa_render.h"
 
@@ -43,7 +44,7 @@ int cmdRender(const QStringList& args) {
     ui::OffscreenRenderer r(w, h);
     img = r.render(scene, ui::ViewTransform::fit(track, w, h));
   } catch (const std::exception& e) {
-    std::cerr << "scaffold render: internal error: " << e.what() << "\n";
+    std::cerr << "scaffold render: internal error: " << core::lineForTerminal(e.what()) << "\n";
     return 1;
   }
   writePng(out, img);  // atomic; a full disk is a WriteError (exit 2)

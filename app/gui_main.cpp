@@ -12,6 +12,7 @@
 
 #include "app/cli_common.h"
 #include "core/atomic_file.h"
+#include "core/json_util.h"
 #include "ui/main_window.h"
 #include "ui/study_recorder.h"
 #include "ui/media.h"
@@ -58,11 +59,11 @@ int runWorkstation(int argc, char** argv) {
       else return std::cerr << "scaffold: --study-log needs a file (LOG.jsonl)\n", kExitBadInput;
       // "--study-log --help" meant the help, not a log named --help (./--help names one).
       if (study_log.startsWith("--"))
-        return std::cerr << "scaffold: --study-log needs a file (LOG.jsonl), not the option " << study_log.toStdString()
+        return std::cerr << "scaffold: --study-log needs a file (LOG.jsonl), not the option " << core::quoteForMessage(str(study_log), 200)
                          << "\n",
                kExitBadInput;
     } else if (a.startsWith("-")) {
-      return std::cerr << "scaffold: unknown option " << a.toStdString() << " (see scaffold --help)\n", kExitBadInput;
+      return std::cerr << "scaffold: unknown option " << core::quoteForMessage(str(a), 200) << " (see scaffold --help)\n", kExitBadInput;
     } else if (!session.isEmpty()) {
       return std::cerr << "scaffold: give one session file\n", kExitBadInput;
     } else {
@@ -79,7 +80,7 @@ int runWorkstation(int argc, char** argv) {
       t = sim::Teaching::onTrack(defaultTrackPath());
     }
   } catch (const std::exception& e) {
-    std::cerr << "scaffold: " << e.what() << "\n";
+    std::cerr << "scaffold: " << core::lineForTerminal(e.what()) << "\n";
     return kExitBadInput;
   }
   // The log is opened before any window or question: one that cannot be written is said, and
@@ -89,7 +90,7 @@ int runWorkstation(int argc, char** argv) {
     try {
       log = ui::StudyRecorder::open(str(study_log), {{"session", str(session)}, {"scaffold", SCAFFOLD_VERSION}});
     } catch (const core::WriteError& e) {
-      std::cerr << "scaffold: " << e.what() << "\n";
+      std::cerr << "scaffold: " << core::lineForTerminal(e.what()) << "\n";
       return kExitBadInput;
     }
   }
@@ -269,16 +270,16 @@ int runScreenshot(int argc, char** argv) {
   try {
     return screenshot(args);
   } catch (const UsageError& e) {
-    std::cerr << "scaffold screenshot: " << e.what() << "\n";
+    std::cerr << "scaffold screenshot: " << core::lineForTerminal(e.what()) << "\n";
     return kExitBadInput;
   } catch (const core::WriteError& e) {
-    std::cerr << "scaffold screenshot: " << e.what() << "\n";
+    std::cerr << "scaffold screenshot: " << core::lineForTerminal(e.what()) << "\n";
     return kExitBadInput;
   } catch (const ui::media::ModuleMissing& e) {  // the installation, not the input
-    std::cerr << "scaffold screenshot: " << e.what() << "\n";
+    std::cerr << "scaffold screenshot: " << core::lineForTerminal(e.what()) << "\n";
     return 1;
   } catch (const std::exception& e) {
-    std::cerr << "scaffold screenshot: internal error: " << e.what() << "\n";
+    std::cerr << "scaffold screenshot: internal error: " << core::lineForTerminal(e.what()) << "\n";
     return 1;
   }
 }

@@ -11,6 +11,7 @@
 #include "core/atomic_file.h"
 #include "core/csv.h"
 #include "core/input_file.h"
+#include "core/json_util.h"
 #include "ui/media.h"
 
 using namespace scaffold::app;
@@ -74,7 +75,7 @@ int main(int argc, char** argv) {
   const std::string cmd = argv[1];
   const auto it = commands().find(cmd);
   if (it == commands().end()) {
-    std::cerr << "scaffold: unknown command \"" << cmd << "\"\n";
+    std::cerr << "scaffold: unknown command " << scaffold::core::quoteForMessage(cmd) << "\n";
     usage(std::cerr);
     return kExitBadInput;
   }
@@ -96,22 +97,22 @@ int main(int argc, char** argv) {
     }
     return rc;
   } catch (const UsageError& e) {
-    std::cerr << "scaffold " << cmd << ": " << e.what() << "\n";
+    std::cerr << "scaffold " << cmd << ": " << scaffold::core::lineForTerminal(e.what()) << "\n";
     return kExitBadInput;
   } catch (const scaffold::core::WriteError& e) {  // an output that cannot be written
-    std::cerr << "scaffold " << cmd << ": " << e.what() << "\n";
+    std::cerr << "scaffold " << cmd << ": " << scaffold::core::lineForTerminal(e.what()) << "\n";
     return kExitBadInput;
   } catch (const scaffold::core::InputError& e) {
-    std::cerr << "scaffold " << cmd << ": " << e.what() << "\n";
+    std::cerr << "scaffold " << cmd << ": " << scaffold::core::lineForTerminal(e.what()) << "\n";
     return kExitBadInput;
   } catch (const scaffold::core::CsvError& e) {
-    std::cerr << "scaffold " << cmd << ": " << e.what() << "\n";
+    std::cerr << "scaffold " << cmd << ": " << scaffold::core::lineForTerminal(e.what()) << "\n";
     return kExitBadInput;
   } catch (const scaffold::ui::media::ModuleMissing& e) {  // the installation, not the input
-    std::cerr << "scaffold " << cmd << ": " << e.what() << "\n";
+    std::cerr << "scaffold " << cmd << ": " << scaffold::core::lineForTerminal(e.what()) << "\n";
     return 1;
   } catch (const std::exception& e) {
-    std::cerr << "scaffold " << cmd << ": internal error: " << e.what() << "\n";
+    std::cerr << "scaffold " << cmd << ": internal error: " << scaffold::core::lineForTerminal(e.what()) << "\n";
     return 1;
   }
 }

@@ -46,8 +46,10 @@ json parseJsonFile(const std::string& path, std::size_t max_bytes, std::size_t m
   return out;
 }
 
-std::string quoteForMessage(std::string_view t, std::size_t max_chars) {
-  std::string out = "\"";
+// Appends t with control characters (C0, DEL, C1), a byte-order mark and bytes that are not
+// UTF-8 escaped, at most max_chars characters ("..." marks the cut); `quoted` also escapes
+// '"' and '\\', for text put between quotes.
+static void appendEscaped(std::string& out, std::string_view t, std::size_t max_chars, bool quoted) {
   std::size_t chars = 0, i = 0;
   while (i < t.size()) {
     if (chars == max_chars) {
@@ -66,6 +68,11 @@ std::string quoteForMessage(std::string_view t, std::size_t max_chars) {
     if (len == 3 && t.substr(i, 3) == "\xEF\xBB\xBF") {  // a byte-order mark: invisible otherwise
       out += "\\uFEFF";
       i += 3;
+    } else if (len == 2 && c == 0xC2 && static_cast<unsigned char>(t[i + 1]) < 0xA0) {
+      // U+0080..U+009F, the C1 controls: some terminals act on them (CSI is U+009B).
+      std::snprintf(buf, sizeof buf, "\\u%04X", static_cast<unsigned char>(t[i + 1]));
+      out += buf;
+      i += 2;
     } else if (len == 0 || c < 0x20 || c == 0x7f) {
       if (c == '\n') out += "\\n";
       else if (c == '\t') out += "\\t";
@@ -73,13 +80,24 @@ std::string quoteForMessage(std::string_view t, std::size_t max_chars) {
       else std::snprintf(buf, sizeof buf, "\\x%02X", c), out += buf;
       ++i;
     } else {
-      if (c == '"' || c == '\\') out += '\\';
+      if (quoted && (c == '"' || c == '\\')) out += '\\';
       out.append(t.substr(i, len));
       i += len;
     }
     ++chars;
   }
+}
+
+std::string quoteForMessage(std::string_view t, std::size_t max_chars) {
+  std::string out = "\"";
+  appendEscaped(out, t, max_chars, true);
   return out + "\"";
+}
+
+std::string lineForTerminal(std::string_view t) {
+  std::string out;
+  appendEscaped(out, t, std::string_view::npos, false);
+  return out;
 }
 
 static const char* typeName(const json& j) { return j.type_name(); }

@@ -50,6 +50,9 @@ json parseJsonFile(const std::string& path, std::size_t max_bytes, std::size_t m
 // User text quoted for a message: control characters and bytes that are not UTF-8 escaped
 // (a NUL would cut the message), at most max_chars characters kept ("..." marks the cut).
 std::string quoteForMessage(std::string_view text, std::size_t max_chars = 60);
+// A message as one line for a terminal, escaped as quoteForMessage does but not quoted or cut:
+// a file name with a line break or an escape sequence cannot forge lines or colours.
+std::string lineForTerminal(std::string_view text);
 
 // A name the reports print in Markdown tables and headings (a track's, a policy's, a method's):
 // "" when it is one line of at most kMaxLabelBytes bytes without | or `, else what is wrong.

@@ -41,7 +41,7 @@ scaffold_test(sim_tests unit
   sim/suggestions_test.cpp sim/example_test.cpp sim/live_practice_test.cpp sim/resources_test.cpp)
 # Closed-loop learning checks, minutes in a sanitizer build: Release only (make test excludes them there).
 scaffold_test(learning_tests integration sim/cloning_test.cpp)
-scaffold_test(cli_tests integration app/cli_test.cpp app/cmd_import_test.cpp app/cmd_inspect_test.cpp app/cli_outputs_test.cpp app/export_test.cpp app/gui_main_test.cpp app/cmd_study_summary_test.cpp)
+scaffold_test(cli_tests integration app/cli_test.cpp app/cmd_import_test.cpp app/cmd_inspect_test.cpp app/cli_outputs_test.cpp app/export_test.cpp app/gui_main_test.cpp app/cmd_study_summary_test.cpp app/main_test.cpp)
 scaffold_test(reproduce_tests integration app/reproduce_test.cpp)
 scaffold_test(render_tests integration app/render_test.cpp)
 scaffold_test(sweep_tests integration app/sweep_test.cpp app/sweep_read_test.cpp app/sweep_methods_test.cpp app/report_methods_test.cpp)

@@ -48,8 +48,8 @@ TEST(GuiMain, AStudyLogThatCannotBeWrittenIsRefusedBeforeAnyWindow) {
            {"--study-log " + guiDir().string(), guiDir().string() + ": is a folder, not a regular file"},
            {"--study-log", "--study-log needs a file"},
            {"--study-log=a.jsonl --study-log b.jsonl", "--study-log is given twice"},
-           {"--study-log a.jsonl --log b", "unknown option --log"},
-           {"--study-log --help", "--study-log needs a file (LOG.jsonl), not the option --help"},
+           {"--study-log a.jsonl --log b", "unknown option \"--log\""},
+           {"--study-log --help", "--study-log needs a file (LOG.jsonl), not the option \"--help\""},
            {"--study-log a.jsonl one.json two.json", "give one session file"}}) {
     const testfiles::Result r = workstation(c.args);
     EXPECT_EQ(r.code, 2) << c.args << ": " << r.err;

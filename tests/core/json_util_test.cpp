@@ -39,3 +39,13 @@ TEST(JsonUtil, NumberOverflowIsAReportedError) {
     EXPECT_NE(std::string(e.what()).find("number overflow"), std::string::npos) << e.what();
   }
 }
+
+TEST(JsonUtil, MessagesEscapeWhatATerminalWouldActOn) {
+  // C0 controls, DEL, the C1 controls (U+009B is a CSI), a byte-order mark and bytes that are
+  // not UTF-8; other text, quotes and backslashes kept as they are.
+  EXPECT_EQ(lineForTerminal("a\nb\tc\x1b[0m\x7f \xc2\x9b" "1m \xef\xbb\xbf\xff \"q\" \\ caf\xc3\xa9 \xc2\xa0"),
+            "a\\nb\\tc\\x1B[0m\\x7F \\u009B1m \\uFEFF\\xFF \"q\" \\ caf\xc3\xa9 \xc2\xa0");
+  EXPECT_EQ(lineForTerminal(std::string(1000, 'x')).size(), 1000u);  // not cut
+  EXPECT_EQ(quoteForMessage("say \"\xc2\x85" "\"", 60), "\"say \\\"\\u0085\\\"\"");
+  EXPECT_EQ(quoteForMessage("abcdef", 3), "\"abc...\"");
+}
