@@ -15,6 +15,13 @@ nlohmann::json vecJson(const core::InvBandwidth& s) {
   for (int k = 0; k < core::kObsDim; ++k) a.push_back(s[k]);
   return a;
 }
+// A support value in its 9-character column: 4 decimals while that fits, else 3 significant
+// digits with an exponent (fixed bandwidths of 1e100 give distances of 1e50, 50 digits long).
+std::string supportColumn(double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, std::fabs(x) < 1e4 ? "%9.4f" : "%9.3g", x);
+  return buf;
+}
 }  // namespace
 
 int cmdInspect(const QStringList& args) {
@@ -83,9 +90,9 @@ int cmdInspect(const QStringList& args) {
   for (int j = 0; j < l.datasetCount(); ++j) {
     const auto& sup = l.support(j);
     const auto& bw = l.bandwidth(j).s;
-    std::printf("%-20s %7zu %9.4f %9.4f %9.4f  %.3g %.3g %.3g %.3g %.3g %.3g\n", l.dataset(j).name.c_str(),
-                l.dataset(j).size(), sup.mu, sup.sigma, sup.threshold(sup.strong_kappa), bw[0], bw[1], bw[2], bw[3],
-                bw[4], bw[5]);
+    std::printf("%-20s %7zu %s %s %s  %.3g %.3g %.3g %.3g %.3g %.3g\n", l.dataset(j).name.c_str(), l.dataset(j).size(),
+                supportColumn(sup.mu).c_str(), supportColumn(sup.sigma).c_str(),
+                supportColumn(sup.threshold(sup.strong_kappa)).c_str(), bw[0], bw[1], bw[2], bw[3], bw[4], bw[5]);
   }
   // Where each dataset's points came from: demonstrations, credit, each advice-operator (by
   // id, as the Feedback dock lists them), DAgger's labels, take-overs.

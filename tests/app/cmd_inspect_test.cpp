@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "core/session.h"
@@ -77,4 +78,24 @@ TEST(Inspect, SummarisesTheFeedback) {
                       "2026-12-24T16:40:09Z (UTC)\n"),
             std::string::npos)
       << text;
+}
+
+// Support values keep their column whatever their size: fixed inverse bandwidths of 1e100 make
+// distances of about 1e50, which "%.4f" printed as 50-digit numbers.
+TEST(Inspect, HugeSupportValuesKeepTheirColumn) {
+  const fs::path csv = inspectDir() / "far.csv";
+  std::ofstream(csv) << "v,omega,a,b,c,d,target_v,target_omega\n1,0,0,0,0,0,1,0\n2,0,1,0,0,0,1,0\n3,0,5,0,0,0,1,0\n";
+  const fs::path out = inspectDir() / "far.json";
+  ASSERT_EQ(inspectRun("import --dataset left=" + csv.string() + " --inv-bandwidth 1e100,1e100,1e100,1e100,1e100,1e100" +
+                       " --out " + out.string())
+                .code,
+            0);
+  const testfiles::Result r = inspectRun("inspect " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::size_t at = r.out.find("\nleft ");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  const std::string line = r.out.substr(at + 1, r.out.find('\n', at + 1) - at - 1);
+  // Name (20), points (8), then three 10-character columns and the bandwidths.
+  EXPECT_EQ(line.substr(28, 32), "  2.28e+50  4.34e+49  4.45e+50  ") << line;
+  EXPECT_EQ(line.substr(60), "1e+100 1e+100 1e+100 1e+100 1e+100 1e+100") << line;
 }
