@@ -115,13 +115,23 @@ std::uint64_t seedOption(const QCommandLineParser& p, const QString& name, std::
   return v;
 }
 
+void addKeepTracesOption(QCommandLineParser& p) {
+  p.addOption({"keep-traces", "Runs whose full trace (observations, actions) the sessions keep: a number, or \"all\" "
+                              "(default 5, at least 1: feedback is given on the latest run's trace; older runs keep their path). For `export --format robomimic`.", "N"});
+}
+
+std::optional<int> keepTracesOption(const QCommandLineParser& p) {
+  if (!p.isSet("keep-traces")) return std::nullopt;
+  if (str(p.value("keep-traces")) == "all") return 1'000'000;  // the session format's limit
+  return static_cast<int>(integerOption(p, "keep-traces", 5, 1, 1'000'000));
+}
+
 void addProtocolOptions(QCommandLineParser& p) {
   p.addOption({"quick", "Fewer practice runs and 10 evaluation executions (for tests)."});
   p.addOption({"track", "Track file (default: the paper track).", "FILE"});
   p.addOption({"generalise", "Also evaluate the final SF_F on this track (repeatable; default: resources/tracks/tight.json "
                              "and shuffle.json; \"none\" for none).", "FILE"});
-  p.addOption({"keep-traces", "Runs whose full trace (observations, actions) the sessions keep: a number, or \"all\" "
-                              "(default 5, at least 1: feedback is given on the latest run's trace; older runs keep their path). For `export --format robomimic`.", "N"});
+  addKeepTracesOption(p);
   p.addOption({"methods", "Teaching methods, comma-separated, among fps, demo, dagger, hgdagger (default fps,demo; "
                           "fps and demo always: the paper's comparison). docs/methods.md.", "LIST"});
   p.addOption({"teacher", "A scripted-teacher setting other than its default, NAME=VALUE (repeatable), e.g. "
@@ -140,11 +150,7 @@ ProtocolSetup protocolSetup(const QCommandLineParser& p) {
   s.track = std::make_unique<sim::Track>(loadTrackOrThrow(s.track_path));
   checkPrimitiveRegions(*s.track, s.track_path);
   s.quick = p.isSet("quick");
-  if (p.isSet("keep-traces")) {
-    const std::string k = str(p.value("keep-traces"));
-    if (k == "all") s.keep_full_traces = 1'000'000;
-    else s.keep_full_traces = static_cast<int>(integerOption(p, "keep-traces", 5, 1, 1'000'000));
-  }
+  if (const auto k = keepTracesOption(p)) s.keep_full_traces = *k;
   std::set<std::string> named;  // one value per setting: a second would override the first silently
   for (const QString& kv : p.values("teacher")) {
     const std::string text = str(kv);

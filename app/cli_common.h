@@ -5,6 +5,7 @@
 #include <QCommandLineParser>
 #include <QCoreApplication>
 #include <QStringList>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -46,6 +47,10 @@ QString argument(const char* bytes);
 std::string str(const QString& s);
 std::string required(const QCommandLineParser& p, const QString& name);
 long long integerOption(const QCommandLineParser& p, const QString& name, long long def, long long lo, long long hi);
+// --keep-traces N|all: how many runs' full traces a made session keeps (all: the format's limit,
+// 1,000,000); nullopt when not given.
+void addKeepTracesOption(QCommandLineParser& p);
+std::optional<int> keepTracesOption(const QCommandLineParser& p);
 std::uint64_t seedOption(const QCommandLineParser& p, const QString& name, std::uint64_t def);
 
 // Files under resources/, found wherever the command is started from (sim/resources.h).

@@ -17,6 +17,7 @@ int cmdExample(const QStringList& args) {
   p.addOption({"demos", "Demonstrations per primitive (default 3).", "N"});
   p.addOption({"region-runs", "Practice runs with feedback per region (default 4).", "N"});
   p.addOption({"full-runs", "Full-track practice runs with feedback (default 6).", "N"});
+  addKeepTracesOption(p);
   if (!parseOrHelp(p, args,
                    "Make the example session: the scripted teacher demonstrates each primitive, practises on each "
                    "region and on the full track with its feedback, and leaves one last full-track practice run for "
@@ -29,6 +30,7 @@ int cmdExample(const QStringList& args) {
   cfg.demos = static_cast<int>(integerOption(p, "demos", cfg.demos, 1, 100));
   cfg.region_runs = static_cast<int>(integerOption(p, "region-runs", cfg.region_runs, 0, 1000));
   cfg.full_runs = static_cast<int>(integerOption(p, "full-runs", cfg.full_runs, 0, 1000));
+  if (const auto k = keepTracesOption(p)) cfg.keep_full_traces = *k;
   // The session names its track file as given (a relative name keeps the file free of this
   // machine's paths); the track itself is embedded in the session.
   const std::string track_file = p.isSet("track") ? str(p.value("track")) : std::string(sim::kDefaultTrackFile);

@@ -63,13 +63,14 @@ int cmdExport(const QStringList& args) {
     if (without > 0)
       std::cerr << "note: " << without << " of " << s.history.size()
                 << " runs keep only their path and were left out (a session keeps the full trace of its latest runs; "
-                   "`reproduce` and `sweep` keep more with --keep-traces)\n";
+                   "`example`, `reproduce` and `sweep` keep more with --keep-traces)\n";
   } else {
     const RobomimicSummary sum = writeRobomimic(out, s);
     std::cerr << "wrote " << out << ": " << sum.demos << " demos, " << sum.steps << " steps";
     if (!sum.left_out.empty())
       std::cerr << "; " << sum.left_out.size()
-                << " runs keep only their path and were left out (data attribute runs_without_full_trace)";
+                << " runs keep only their path and were left out (data attribute runs_without_full_trace; `example`, "
+                   "`reproduce` and `sweep` keep more with --keep-traces)";
     std::cerr << "\n";
   }
   return kExitOk;

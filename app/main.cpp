@@ -31,7 +31,7 @@ const std::map<std::string, std::pair<int (*)(const QStringList&), const char*>>
       {"reference", {cmdReference, "drive a track with the reference pursuit controller and write its runs as CSV"}},
       {"sweep", {cmdSweep, "run the protocol for many seeds and summarise over them (or --collect seed folders)"}},
       {"clone", {cmdClone, "clone the reference controller with the learner: completion over the number of runs"}},
-      {"example", {cmdExample, "make the example session (resources/sessions/example.json) with the scripted teacher"}},
+      {"example", {cmdExample, "make the example session (File > Open example in the workstation)"}},
       {"soak", {cmdSoak, "many full-track practice runs, recording memory and time per run"}},
       {"study-summary", {cmdStudySummary, "one CSV row per study log (scaffold --study-log): time, demonstrations, feedback, undos"}},
   };

@@ -11,7 +11,9 @@ core::Session teachExample(const Track& track, const std::string& track_file, co
   const Arena arena(track, EpisodeConfig{}, track_file);
   const Teacher teacher(arena.track(), cfg.teacher);
   const core::Session defaults;  // the default primitives and learner settings, as a new session has
-  Teaching t(arena, {core::Learner(defaults.primitives, defaults.config), {}});
+  core::History h;
+  h.keep_full_traces = cfg.keep_full_traces;
+  Teaching t(arena, {core::Learner(defaults.primitives, defaults.config), std::move(h)});
   const auto say = [&](const core::RunRecord& r, std::size_t items) {
     if (!progress) return;
     char buf[160];

@@ -20,6 +20,7 @@ struct ExampleConfig {
   int demos = 3;          // demonstrations per primitive, on its region (the paper's PD_I)
   int region_runs = 4;    // practice runs with feedback per primitive, on its region
   int full_runs = 6;      // full-track practice runs with feedback
+  int keep_full_traces = 5;  // runs whose full trace the session keeps (core::History)
   TeacherConfig teacher;
   DemonstratorConfig demonstrator;
 };

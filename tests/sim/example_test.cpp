@@ -96,3 +96,28 @@ TEST(Example, TheDefaultExampleHasItsShapeAndOpens) {
   core::saveSession(path, s);
   EXPECT_NO_THROW(sim::Teaching::open(path));
 }
+
+// A session made to be exported whole keeps every run's full trace, the demonstrations'
+// included; by default only the newest 5 runs keep theirs.
+TEST(Example, KeepsAsManyFullTracesAsAsked) {
+  sim::ExampleConfig c;
+  c.demos = 1, c.region_runs = 1, c.full_runs = 1;  // 3 + 3 + 2 runs
+  const auto withTrace = [](const core::Session& s) {
+    return std::count_if(s.history.begin(), s.history.end(), [](const core::RunRecord& r) { return r.full_trace; });
+  };
+  const core::Session fewer = sim::teachExample(paper(), "resources/tracks/paper.json", c);
+  ASSERT_EQ(fewer.history.size(), 8u);
+  EXPECT_EQ(withTrace(fewer), 5);
+  EXPECT_FALSE(fewer.history.front().full_trace);  // a demonstration
+  c.keep_full_traces = 1'000'000;
+  const core::Session all = sim::teachExample(paper(), "resources/tracks/paper.json", c);
+  EXPECT_EQ(withTrace(all), 8);
+  EXPECT_EQ(all.keep_full_traces, 1'000'000);  // the session's setting, as reproduce writes it
+  // The same teaching: only the traces kept differ.
+  ASSERT_EQ(all.history.size(), fewer.history.size());
+  for (std::size_t i = 0; i < all.history.size(); ++i) {
+    EXPECT_EQ(all.history[i].id, fewer.history[i].id);
+    EXPECT_EQ(all.history[i].completion, fewer.history[i].completion);
+  }
+  EXPECT_EQ(all.datasets, fewer.datasets);
+}
