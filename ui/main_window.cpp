@@ -244,7 +244,9 @@ void MainWindow::connectCommands() {
   });
   on(Command::Save, [this] { save(); });
   on(Command::SaveAs, [this] {
-    const QString p = askSaveFileName(this, tr("Save session as"), path_, tr("Sessions (*.json)"), "json");
+    // An untitled session is offered the name Save offers it.
+    const QString p = askSaveFileName(this, tr("Save session as"), path_.isEmpty() ? kUntitledName : path_,
+                                      tr("Sessions (*.json)"), "json");
     if (!p.isEmpty()) saveSessionTo(p);
   });
   on(Command::ExportVideo, [this] {

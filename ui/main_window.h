@@ -116,6 +116,7 @@ class MainWindow : public QMainWindow {
   // camera beside playback).
   static constexpr int kLayoutVersion = 4;
   static constexpr double kZoomStep = 1.25;  // one Zoom in / Zoom out
+  static constexpr const char* kUntitledName = "session.json";  // what Save and Save As offer a new session
   void showOpened(const QString& path);  // the status bar's words on what an opened session shows
   QString layoutKey(const char* what) const;  // QSettings key of the saved layout for this screen size
   void buildActions();

@@ -146,7 +146,7 @@ bool MainWindow::openExample(const QString& p) {
 
 bool MainWindow::save() {
   if (!path_.isEmpty()) return saveSessionTo(path_);
-  const QString p = askSaveFileName(this, tr("Save session"), "session.json", tr("Sessions (*.json)"), "json");
+  const QString p = askSaveFileName(this, tr("Save session"), kUntitledName, tr("Sessions (*.json)"), "json");
   return !p.isEmpty() && saveSessionTo(p);
 }
 

@@ -4,6 +4,7 @@
 #include <QComboBox>
 #include <QDir>
 #include <QFileDialog>
+#include <QLineEdit>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -394,6 +395,24 @@ class MainWindowFilesTest : public QObject {
   // With no window manager to give it back (as here, under Xvfb), the keyboard focus went
   // nowhere when a modal dialog closed, so the next keys (arrows, Ctrl+P) did nothing. The
   // window takes it back when a dialog stops blocking it.
+  // An untitled session is offered the same file name by Save and by Save As (Save As had
+  // offered none).
+  void saveAndSaveAsOfferTheSameNameToANewSession() {
+    ui::MainWindow w(sim::Teaching::onTrack(trackPath()), {});
+    for (const ui::Command c : {ui::Command::Save, ui::Command::SaveAs}) {
+      QString offered = "(no question)";
+      uitest::answerDialog([&offered](QWidget* d) {
+        auto* f = qobject_cast<QFileDialog*>(d);
+        if (!f) return false;
+        if (auto* edit = f->findChild<QLineEdit*>("fileNameEdit")) offered = edit->text();
+        QMetaObject::invokeMethod(f, "reject", Qt::QueuedConnection);
+        return true;
+      });
+      w.action(c)->trigger();
+      QCOMPARE(offered, QString("session.json"));
+    }
+  }
+
   void theWindowHasTheKeysAgainAfterADialog() {
     ui::MainWindow w(sim::Teaching::onTrack(trackPath()), {});
     w.show();
