@@ -140,7 +140,12 @@ void SpeedPlot::paintEvent(QPaintEvent*) {
     p.drawLine(QPointF(X(cursor_), r.top()), QPointF(X(cursor_), r.bottom()));
   }
   p.setPen(QColor(90, 90, 90));
-  p.drawText(QPointF(r.left(), r.bottom() + 13), tr("blue: v (m/s, left scale)   orange: ω (rad/s, right scale)   dashed: corrected"));
+  p.drawText(QPointF(r.left(), r.bottom() + 13), legend());
+}
+
+QString SpeedPlot::legend() const {
+  const QString colours = tr("blue: v (m/s, left scale)   orange: ω (rad/s, right scale)");
+  return pfirst_ >= 0 && !pv_.empty() ? colours + tr("   dashed: corrected") : colours;
 }
 
 }  // namespace scaffold::ui

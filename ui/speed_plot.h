@@ -30,6 +30,9 @@ class SpeedPlot : public QWidget {
   // s between the time grid's lines: 0.5, 1, 2, 5, 10, 20, 30 or 60, the smallest that puts
   // them at least 50 px apart when `seconds` fill `width_px`.
   static double timeTick(double seconds, double width_px);
+  // The line under the plot: the curves' colours, and "dashed: corrected" while a feedback
+  // preview is drawn (a demonstration has nothing corrected).
+  QString legend() const;
 
  signals:
   // A drag along the plot (the timeline) selects the steps it covers.

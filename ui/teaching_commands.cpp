@@ -159,7 +159,7 @@ void TeachingCommands::demoProgress() {
   const sim::Episode& e = *p_.teleop->episode();
   const core::Act& a = p_.teleop->teleop().target();
   const QString where = courseText(p_.teleop->course());
-  const QString speeds = tr("target v %1 m/s, ω %2 rad/s · t %3 s").arg(a[0], 0, 'f', 2).arg(a[1], 0, 'f', 2).arg(e.time(), 0, 'f', 1) +
+  const QString speeds = tr("target v %1 m/s, ω %2 rad/s · t %3 s").arg(fixedText(a[0], 2)).arg(fixedText(a[1], 2)).arg(e.time(), 0, 'f', 1) +
                          halfSpeedText() + borderText();
   switch (p_.teleop->state()) {
     case TeleopLoop::State::Waiting:
@@ -169,8 +169,8 @@ void TeachingCommands::demoProgress() {
                                            "±0.25 rad/s), Space pauses, Esc ends.")
                                             .arg(take_over_, where)
                                             .arg(stretch_.along.s_end - stretch_.along.s_start, 0, 'f', 1)
-                                            .arg(a[0], 0, 'f', 2)
-                                            .arg(a[1], 0, 'f', 2));
+                                            .arg(fixedText(a[0], 2))
+                                            .arg(fixedText(a[1], 2)));
       // Every run starts a little off the centre line and askew (EpisodeConfig's start
       // spread), and a newcomer who drives straight ahead leaves the track without knowing why.
       // A person who keeps leaving the track at full speed may not look in the Teach menu for

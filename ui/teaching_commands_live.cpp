@@ -48,14 +48,14 @@ void TeachingCommands::liveProgress() {
   const core::Act& a = live.lastCommand();
   const QString where = courseText(p_.teleop->course());
   const QString speeds =
-      tr("v %1 m/s, ω %2 rad/s · t %3 s").arg(a[0], 0, 'f', 2).arg(a[1], 0, 'f', 2).arg(e.time(), 0, 'f', 1) + halfSpeedText();
+      tr("v %1 m/s, ω %2 rad/s · t %3 s").arg(fixedText(a[0], 2)).arg(fixedText(a[1], 2)).arg(e.time(), 0, 'f', 1) + halfSpeedText();
   if (live.personDriving()) {
     const core::Act& target = live.teleop().target();
     return p_.demo_bar->showDriving(tr("You are driving (take-over %1): ↑/↓ speed ±0.1 m/s, ←/→ turn ±0.25 rad/s, T hands "
                                        "back to the robot, Esc ends.   target v %2 m/s, ω %3 rad/s · t %4 s")
                                         .arg(live.takeovers())
-                                        .arg(target[0], 0, 'f', 2)
-                                        .arg(target[1], 0, 'f', 2)
+                                        .arg(fixedText(target[0], 2))
+                                        .arg(fixedText(target[1], 2))
                                         .arg(e.time(), 0, 'f', 1) +
                                     halfSpeedText() + borderText());
   }
@@ -75,8 +75,8 @@ void TeachingCommands::controlChanged(bool person) {
     return emit message(tr("You have control (take-over %1, at step %2): driving on at v %3 m/s, ω %4 rad/s. T hands back.")
                             .arg(live.takeovers())
                             .arg(step)
-                            .arg(a[0], 0, 'f', 2)
-                            .arg(a[1], 0, 'f', 2),
+                            .arg(fixedText(a[0], 2))
+                            .arg(fixedText(a[1], 2)),
                         0);
   }
   emit message(tr("Handed back to the robot at step %1 (%2 driven by you so far).").arg(step).arg(stepsText(live.interventionSteps())),

@@ -89,6 +89,8 @@ QString fixedText(double x, int decimals) {
   QString t = QString::number(x, 'f', decimals);
   const bool zero = std::none_of(t.begin(), t.end(), [](QChar c) { return c >= '1' && c <= '9'; });
   if (zero && t.startsWith('-')) t.remove(0, 1);
+  // The minus sign, as the operators' effects write theirs ("ω −0.25 rad/s"), not a hyphen.
+  if (t.startsWith('-')) t[0] = QChar(0x2212);
   return t;
 }
 
@@ -107,7 +109,8 @@ QString wrapsWhole(QString text) {
   static const QRegularExpression number_space("(\\d) ");
   text.replace(number_space, QString("\\1") + QChar(0x00A0));
   // A one-letter name with its value: "t 2.1 s" ("· t" had ended a line, "2.1 s" begun the next).
-  static const QRegularExpression letter_number("(^|[\\s(·])(\\w) (?=[-+]?\\d)");
+  static const QRegularExpression letter_number("(^|[\\s(·])(\\w) (?=[-+\u2212]?\\d)",
+                                                QRegularExpression::UseUnicodePropertiesOption);  // ω is a letter too
   text.replace(letter_number, QString("\\1\\2") + QChar(0x00A0));
   // A key with the word it does: "Esc ends", "T hands back", "←/→ turn" ("Esc" had ended a line).
   static const QRegularExpression key_word("(^|[\\s(,])(Esc|Space|T|↑/↓|←/→|↑|↓|←|→) (?=\\w)");

@@ -34,8 +34,8 @@ QString emptyPrimitivesNote(const QStringList& empty);
 // spaces after numbers, a one-letter name and a key name, a word joiner after a unit's slash
 // (m/s, rad/s).
 QString wrapsWhole(QString text);
-// x with `decimals` digits after the point; a value that shows as zero has no minus sign
-// ("0.00", not "-0.00", for -0.001).
+// x with `decimals` digits after the point, a negative one with the minus sign U+2212
+// ("−0.25"); a value that shows as zero has none ("0.00", not "−0.00", for -0.001).
 QString fixedText(double x, int decimals);
 
 // "Adjust turn, fractional" (the paper's name) and its key: "(rot)" rotational speed ω,

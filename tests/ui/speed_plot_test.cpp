@@ -111,6 +111,18 @@ class SpeedPlotTest : public QObject {
     QCOMPARE(dock.plot()->emptyText(), QString("run #12 keeps only its path: its speeds are not in the session"));
     QCOMPARE(dock.lastStep(), 39);  // the timeline still plays the path
   }
+
+  // "dashed: corrected" only while a correction's preview is drawn: a demonstration as it is
+  // driven has nothing corrected, and a newcomer looked for the dashed line.
+  void theLegendNamesTheDashedLineOnlyWithAPreview() {
+    ui::SpeedPlot plot;
+    plot.setSeries({1.0, 1.1, 1.2}, {0.0, 0.1, 0.2});
+    QCOMPARE(plot.legend(), QString("blue: v (m/s, left scale)   orange: ω (rad/s, right scale)"));
+    plot.setPreview(1, {1.3, 1.4}, {0.2, 0.3});
+    QVERIFY(plot.legend().endsWith("   dashed: corrected"));
+    plot.setPreview(-1, {}, {});
+    QVERIFY(!plot.legend().contains("dashed"));
+  }
 };
 
 static uitest::Register<SpeedPlotTest> registered_speed_plot("speed_plot");

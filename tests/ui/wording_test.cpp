@@ -60,11 +60,14 @@ class WordingTest : public QObject {
   void numbersAndUnitsWrapWhole() {
     const QString nb(QChar(0x00A0)), wj(QChar(0x2060));
     QCOMPARE(ui::wrapsWhole("each press +0.1 m/s, ω 0.00 rad/s · 2 feedback items"),
-             "each press +0.1" + nb + "m/" + wj + "s, ω 0.00" + nb + "rad/" + wj + "s · 2" + nb + "feedback items");
+             "each press +0.1" + nb + "m/" + wj + "s, ω" + nb + "0.00" + nb + "rad/" + wj + "s · 2" + nb + "feedback items");
     QCOMPARE(ui::wrapsWhole("no units here"), QString("no units here"));
     // A one-letter name keeps its value: "· t 2.1 s", "v -0.5 m/s"; a word before a number does not.
     QCOMPARE(ui::wrapsWhole("rad/s · t 2.1 s"), "rad/" + wj + "s · t" + nb + "2.1" + nb + "s");
     QCOMPARE(ui::wrapsWhole("at v -0.5 m/s"), "at v" + nb + "-0.5" + nb + "m/" + wj + "s");
+    // ω is a one-letter name too (the demonstration bar had put "ω" at a line's end and
+    // "−0.25" at the next one's start), with the minus sign fixedText writes.
+    QCOMPARE(ui::wrapsWhole("target ω \u22120.25 rad/s"), "target ω" + nb + "\u22120.25" + nb + "rad/" + wj + "s");
     QCOMPARE(ui::wrapsWhole("take-over 2"), QString("take-over 2"));
     // A key stays with what it does.
     QCOMPARE(ui::wrapsWhole("Space pauses, Esc ends, T hands back, ←/→ turn"),
@@ -84,9 +87,9 @@ class WordingTest : public QObject {
   void numbersThatShowAsZeroHaveNoSign() {
     QCOMPARE(ui::fixedText(-0.001, 2), QString("0.00"));
     QCOMPARE(ui::fixedText(-0.0, 2), QString("0.00"));
-    QCOMPARE(ui::fixedText(-0.006, 2), QString("-0.01"));
+    QCOMPARE(ui::fixedText(-0.006, 2), QString("\u22120.01"));  // the minus sign, as the operators' effects
     QCOMPARE(ui::fixedText(1.234, 2), QString("1.23"));
-    QCOMPARE(ui::fixedText(-10.0, 1), QString("-10.0"));
+    QCOMPARE(ui::fixedText(-10.0, 1), QString("\u221210.0"));
   }
 
   // Every operator: the paper's name, and what each parameter does to v and ω with the amounts.
