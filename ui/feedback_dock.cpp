@@ -407,7 +407,7 @@ void FeedbackDock::showSuggestions(const std::vector<SuggestionRow>& rows, const
                                   plain.isEmpty() ? itemText(r.item) : plain + " (" + itemText(r.item) + ")")
                              .arg(r.item.first)
                              .arg(r.item.last);
-    auto* it = new QListWidgetItem(text, suggestions_);
+    auto* it = new QListWidgetItem(r.overlap.isEmpty() ? text : text + "\n" + r.overlap, suggestions_);
     if (!r.item.credit) it->setToolTip(itemText(r.item) + "\n" + parameterText(r.item.op, r.item.param, amounts_));
   }
   suggest_status_->setText(status);

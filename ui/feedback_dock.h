@@ -62,6 +62,7 @@ class FeedbackDock : public QDockWidget {
     core::FeedbackItem item;
     QString reason;
     bool applied = false;
+    QString overlap;  // the feedback already given on steps it shares ("" for none)
   };
   // The teacher's suggestions (none: `status` says why), or nothing (hidden). Above them, the
   // teacher's `warning` about feedback given before, with a button (`take_back`: its text)

@@ -335,7 +335,17 @@ void RunPresenter::updateSuggestions() {
   std::vector<FeedbackDock::SuggestionRow> rows;
   for (const auto& s : suggestions_) {
     const bool applied = std::any_of(r->feedback.begin(), r->feedback.end(), [&](const auto& f) { return f.item == s.item; });
-    rows.push_back({s.item, QString::fromStdString(s.reason), applied});
+    // The teacher judges the run as driven, not the feedback on it: a suggestion on steps the
+    // person has answered already says so (a credit suggested over a credit just given read
+    // as if the teacher had not seen it).
+    QString overlap;
+    if (!applied)
+      for (const auto& f : r->feedback)
+        if (f.item.first <= s.item.last && s.item.first <= f.item.last) {
+          overlap = tr("(steps\u00a0%1–\u2060%2 already have: %3)").arg(f.item.first).arg(f.item.last).arg(itemText(f.item));
+          break;
+        }
+    rows.push_back({s.item, QString::fromStdString(s.reason), applied, overlap});
   }
   const QString status = rows.empty() ? tr("The scripted teacher would give no feedback on this run.")
                                       : tr("Suggestions for run #%1, most important first:").arg(r->id);

@@ -276,9 +276,9 @@ class FeedbackDockTest : public QObject {
     dock.show();
     QVERIFY(QTest::qWaitForWindowExposed(&dock));
     std::vector<ui::FeedbackDock::SuggestionRow> rows;
-    rows.push_back({core::FeedbackItem{716, 746, false, 7, 0}, "left the track on the outside of a right turn", false});
+    rows.push_back({core::FeedbackItem{716, 746, false, 7, 0}, "left the track on the outside of a right turn", false, {}});
     rows.push_back({core::FeedbackItem{510, 539, false, 7, 0},
-                    "came close to the outside border of a left turn (the robot's edge 0.11 m from it)", false});
+                    "came close to the outside border of a left turn (the robot's edge 0.11 m from it)", false, {}});
     dock.showSuggestions(rows, "Suggestions for run #28, most important first:");
     auto* list = dock.findChild<QListWidget*>("SuggestionList");
     QTRY_VERIFY(list->isVisible());
@@ -303,8 +303,8 @@ class FeedbackDockTest : public QObject {
     QAction suggest("Suggest", nullptr);
     ui::FeedbackDock dock(&suggest);
     std::vector<ui::FeedbackDock::SuggestionRow> rows;
-    rows.push_back({core::FeedbackItem{716, 746, false, 7, 1}, "left the track on the outside of a right turn", false});
-    rows.push_back({core::FeedbackItem{200, 229, true, -1, -1}, "drove well on thin data", true});
+    rows.push_back({core::FeedbackItem{716, 746, false, 7, 1}, "left the track on the outside of a right turn", false, {}});
+    rows.push_back({core::FeedbackItem{200, 229, true, -1, -1}, "drove well on thin data", true, {}});
     dock.showSuggestions(rows, "Suggestions for run #28, most important first:");
     auto* list = dock.findChild<QListWidget*>("SuggestionList");
     QCOMPARE(list->count(), 2);

@@ -1,13 +1,16 @@
 // The teacher's suggestions in the Feedback dock: they are for the latest practice run only,
 // and when that run failed where the feedback before it was given, earlier than the runs before
 // had got, the teacher says to take that feedback back (sim::feedbackToTakeBack).
+#include <QListWidget>
 #include <QPushButton>
 #include <QStatusBar>
 #include <QUndoStack>
 
+#include "sim/suggestions.h"
 #include "sim/teaching.h"
 #include "ui/feedback_dock.h"
 #include "ui/run_presenter.h"
+#include "ui/wording.h"
 #include "ui_test.h"
 
 using namespace scaffold;
@@ -85,6 +88,38 @@ class RunPresenterSuggestionsTest : public QObject {
       QVERIFY(w.undoStack().canUndo());
       w.undoStack().undo();
       QCOMPARE(w.teaching().history().find(id - 2)->feedback.size(), 1u);
+    }
+  }
+
+  // A suggestion on steps that already have feedback the person gave says what they have; one
+  // on other steps, and one applied as suggested (marked applied), say nothing of it.
+  void aSuggestionOnAnsweredStepsSaysWhatTheyHave() {
+    auto t = uitest::taught();
+    t->practise(core::CourseId::full(), 11);
+    sim::TeachingState s = t->state();
+    core::RunRecord& run = s.history.runs.back();
+    const sim::Teacher teacher(t->arena().track());
+    // What the window suggests: the teacher's critique of the run as driven.
+    const std::vector<sim::Suggestion> said = sim::suggestFeedback(teacher, t->arena().track(), t->view(run));
+    QVERIFY(!said.empty());
+    const core::FeedbackItem first = said.front().item;
+    // Credit, or an advice-operator, on the first suggestion's first steps: not the suggestion.
+    core::FeedbackItem given = first;
+    given.last = std::min(first.last, first.first + 3);
+    given.credit = !first.credit, given.op = first.credit ? 0 : -1, given.param = first.credit ? 0 : -1;
+    run.feedback.push_back({given, {}, false, ""});
+    t->restore(std::move(s));
+    ui::MainWindow w(std::move(t), {});
+    uitest::activate(w);
+    w.presenter()->suggest();
+    auto* list = w.feedbackDock()->findChild<QListWidget*>("SuggestionList");
+    QVERIFY(list && list->count() == static_cast<int>(said.size()));
+    const QString expected = QString("(steps\u00a0%1–\u2060%2 already have: %3)").arg(given.first).arg(given.last).arg(ui::itemText(given));
+    QVERIFY2(list->item(0)->text().endsWith("\n" + expected), qPrintable(list->item(0)->text()));
+    for (int i = 1; i < list->count(); ++i) {
+      const core::FeedbackItem& o = said[static_cast<std::size_t>(i)].item;
+      const bool shares = o.first <= given.last && given.first <= o.last;
+      QCOMPARE(list->item(i)->text().contains("already have"), shares);
     }
   }
 };
