@@ -9,11 +9,13 @@
 #include <QSettings>
 #include <cstdlib>
 #include <iostream>
+#include <utility>
 
 #include "app/cli_common.h"
 #include "core/atomic_file.h"
 #include "core/json_util.h"
 #include "ui/main_window.h"
+#include "ui/signal_watch.h"
 #include "ui/study_recorder.h"
 #include "ui/media.h"
 
@@ -130,6 +132,15 @@ int runWorkstation(int argc, char** argv) {
   ui::MainWindow w(std::move(t), path);
   if (log) w.setStudyLog(std::move(log));
   if (recovered) w.markRecovered();
+  // A logout, a shutdown or a closed terminal: the work is kept for recovery and the study log
+  // closed before the process ends, with the status a shell gives a signal's end (128 + N).
+  ui::SignalWatch watch;
+  // Once: `timeout` and a process group's kill deliver one signal twice.
+  QObject::connect(&watch, &ui::SignalWatch::received, &w, [&w, ended = false](int signo) mutable {
+    if (std::exchange(ended, true)) return;
+    w.endFromOutside(ui::SignalWatch::name(signo));
+    QApplication::exit(128 + signo);
+  });
   w.show();
   return app.exec();
 }

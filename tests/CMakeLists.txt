@@ -68,7 +68,7 @@ set(CMAKE_AUTOMOC ON)
 # One binary holds every test class; ctest runs each class as its own test (ui_tests NAME).
 set(SCAFFOLD_UI_TESTS main_window main_window_files main_window_layout feedback_dock run_presenter run_presenter_suggestions teaching_commands teleop_loop world_view shortcuts
   background_task demo_bar
-  history_dock wording speed_plot evaluate_view save_dialog teaching_toolbar status_line datasets_dock learning_curve_view drive_keys user_guide teaching_commands_live recent_files playback_dock study_recorder)
+  history_dock wording speed_plot evaluate_view save_dialog teaching_toolbar status_line datasets_dock learning_curve_view drive_keys user_guide teaching_commands_live recent_files playback_dock study_recorder signal_watch)
 set(SCAFFOLD_UI_TEST_SOURCES ui/ui_test_main.cpp)
 foreach(t ${SCAFFOLD_UI_TESTS})
   list(APPEND SCAFFOLD_UI_TEST_SOURCES ui/${t}_test.cpp)

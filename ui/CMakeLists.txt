@@ -28,5 +28,5 @@ add_library(scaffold_ui STATIC main_window.cpp main_window_files.cpp main_window
   feedback_dock.cpp playback_dock.cpp datasets_dock.cpp history_dock.cpp analysis_dock.cpp
   background_task.cpp shortcuts.cpp teleop_loop.cpp recent_files.cpp video_export.cpp
   world_view.cpp speed_plot.cpp evaluate_view.cpp learning_curve_view.cpp selection_view.cpp camera_panel.cpp
-  demo_bar.cpp wording.cpp figure_writer.cpp save_dialog.cpp drive_keys.cpp user_guide.cpp)
+  demo_bar.cpp wording.cpp figure_writer.cpp save_dialog.cpp drive_keys.cpp user_guide.cpp signal_watch.cpp)
 target_link_libraries(scaffold_ui PUBLIC scaffold_render scaffold_headless scaffold_sim Qt6::Widgets Qt6::OpenGLWidgets Qt6::Concurrent Qt6::Charts Qt6::Svg)

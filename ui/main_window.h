@@ -51,6 +51,10 @@ class MainWindow : public QMainWindow {
   // undone back to what the file holds) the recovery file goes, so it never offers back a
   // state that is not the window's.
   void autosave();
+  // Ended from outside (a logout, a shutdown, kill: `signal` names it), where no question can
+  // be asked: unsaved work goes to the recovery file, which the next start offers back, and
+  // the study log gets its closing line. The caller then ends the event loop.
+  void endFromOutside(const char* signal);
   // Where the settings say whose work a recovery file holds and when it was written
   // ("recovery/recovery-1" + "/path", "/time"): each window's file has its own.
   static QString recoverySettingsKey(const QString& recovery_file) {

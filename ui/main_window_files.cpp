@@ -252,6 +252,18 @@ void MainWindow::closeEvent(QCloseEvent* e) {
   e->accept();
 }
 
+void MainWindow::endFromOutside(const char* signal) {
+  if (busy()) waitIdle();
+  autosave();  // or, with nothing unsaved, the recovery file goes
+  QSettings s;
+  s.setValue(layoutKey("geometry"), saveGeometry());
+  s.setValue(layoutKey("state"), saveState(kLayoutVersion));
+  study("window_ended", {{"signal", signal},
+                         {"unsaved_kept_for_recovery", unsaved() && wrote_recovery_},
+                         {"demonstration_dropped", commands_->demonstrating()}});
+  if (study_) study_->sync();
+}
+
 void MainWindow::noteSessionShown() {
   study("session_shown", {{"file", path_.toStdString()},
                           {"example", example_},

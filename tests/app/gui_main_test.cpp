@@ -73,6 +73,27 @@ TEST(GuiMain, AStudyLogIsOpenedWithTheSessionItWasStartedOn) {
   EXPECT_EQ(j.at("session"), session);
   EXPECT_EQ(j.at("scaffold").get<std::string>().empty(), false);
 }
+// Ended from outside (SIGTERM: a logout, a shutdown, `kill`), the workstation closes its study
+// log with a line that says so, once (`timeout` sends the signal twice), and ends as a shell
+// reports a signal's end, 128 + 15. It had died without a closing line.
+TEST(GuiMain, ATerminationSignalClosesTheStudyLogAndEnds143) {
+  const fs::path log = guiDir() / "ended.jsonl";
+  const testfiles::Result r = testfiles::run("env QT_QPA_PLATFORM=offscreen HOME=" + guiDir().string() +
+                                                 " timeout --preserve-status -s TERM 6 " + SCAFFOLD_BINARY,
+                                             guiDir(), "--study-log " + log.string() + " " + builtExampleSession());
+  EXPECT_EQ(r.code, 143) << r.err;
+  std::ifstream in(log);
+  std::vector<nlohmann::json> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(nlohmann::json::parse(line));
+  ASSERT_GE(lines.size(), 3u);
+  const nlohmann::json& ended = lines[lines.size() - 2];
+  EXPECT_EQ(ended.at("event"), "window_ended");
+  EXPECT_EQ(ended.at("signal"), "SIGTERM");
+  EXPECT_EQ(ended.at("unsaved_kept_for_recovery"), false);  // the example, as opened
+  EXPECT_EQ(lines.back().at("event"), "log_closed");
+  EXPECT_EQ(std::count_if(lines.begin(), lines.end(), [](const nlohmann::json& j) { return j.at("event") == "window_ended"; }), 1);
+}
+
 // A log that cannot be written stops the start before the question about a recovery file: the
 // question came first, and its answer (No set the file aside) was lost with the refusal.
 TEST(GuiMain, ARefusedStudyLogAsksNothingAndLeavesTheRecoveryFile) {

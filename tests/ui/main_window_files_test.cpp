@@ -202,6 +202,23 @@ class MainWindowFilesTest : public QObject {
     QFile::remove(path);
   }
 
+  // Ended from outside (SIGTERM, a logout), the window asks nothing: its unsaved work is in the
+  // recovery file at once, which the next start offers back; with none, no recovery file.
+  void endedFromOutsideTheUnsavedWorkIsKeptForRecovery() {
+    const QString rec = ui::MainWindow::recoveryPath();
+    QFile::remove(rec);
+    ui::MainWindow w(taught(), {});
+    w.endFromOutside("SIGTERM");
+    QVERIFY(!QFile::exists(rec));
+    w.setCourse(core::CourseId::region("straight"));
+    w.practice();
+    QTRY_VERIFY(!w.busy());
+    w.endFromOutside("SIGTERM");
+    QVERIFY(QFile::exists(rec));
+    QCOMPARE(core::loadSession(rec.toStdString()).history, w.teaching().history().runs);
+    QFile::remove(rec);
+  }
+
   // Evaluations are saved with the session: one taken is unsaved work (the title's "*", Quit
   // asks), undoing teaching leaves it, and the saved session reopens with the same rows. A
   // result that arrives after another session was opened is not that session's.

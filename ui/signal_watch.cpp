@@ -1,0 +1,61 @@
+#include "ui/signal_watch.h"
+
+#include <fcntl.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <QSocketNotifier>
+#include <cerrno>
+#include <csignal>
+#include <stdexcept>
+
+namespace scaffold::ui {
+
+namespace {
+// The handler may call only async-signal-safe functions: it writes the signal's number to one
+// end of a socket pair, and the notifier reads it from the other in the event loop.
+int g_fds[2] = {-1, -1};
+constexpr int kSignals[] = {SIGTERM, SIGHUP, SIGINT};
+
+void onSignal(int signo) {
+  const int saved = errno;
+  const unsigned char byte = static_cast<unsigned char>(signo);
+  [[maybe_unused]] const ssize_t n = ::write(g_fds[0], &byte, 1);  // full: one is pending already
+  errno = saved;
+}
+}  // namespace
+
+SignalWatch::SignalWatch(QObject* parent) : QObject(parent) {
+  if (g_fds[0] >= 0) throw std::logic_error("SignalWatch: one per process");
+  if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC | SOCK_NONBLOCK, 0, g_fds) != 0)
+    throw std::runtime_error("SignalWatch: socketpair failed");
+  notifier_ = new QSocketNotifier(g_fds[1], QSocketNotifier::Read, this);
+  connect(notifier_, &QSocketNotifier::activated, this, [this] {
+    unsigned char byte = 0;
+    while (::read(g_fds[1], &byte, 1) == 1) emit received(byte);
+  });
+  struct sigaction sa = {};
+  sa.sa_handler = onSignal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESTART;
+  for (const int s : kSignals) ::sigaction(s, &sa, nullptr);
+}
+
+SignalWatch::~SignalWatch() {
+  for (const int s : kSignals) std::signal(s, SIG_DFL);
+  delete notifier_;
+  ::close(g_fds[0]);
+  ::close(g_fds[1]);
+  g_fds[0] = g_fds[1] = -1;
+}
+
+const char* SignalWatch::name(int signo) {
+  switch (signo) {
+    case SIGTERM: return "SIGTERM";
+    case SIGHUP: return "SIGHUP";
+    case SIGINT: return "SIGINT";
+    default: return "signal";
+  }
+}
+
+}  // namespace scaffold::ui
