@@ -116,9 +116,10 @@ void StudyRecorder::watch(MainWindow& w) {
     Fields f = {{"key", keyName(k)}, {"step", teleop->episode() ? teleop->episode()->stepIndex() : 0}};
     if (const sim::LivePractice* live = teleop->livePractice()) {
       f["control"] = live->personDriving() ? "person" : "policy";
-      // While the policy drives an arrow does nothing, and Space never does in a live run.
-      const bool acts = k == Qt::Key_T || k == Qt::Key_Escape || (k != Qt::Key_Space && live->personDriving());
+      // While the policy drives an arrow does nothing.
+      const bool acts = k == Qt::Key_T || k == Qt::Key_Escape || k == Qt::Key_Space || live->personDriving();
       if (!acts) f["ignored"] = true;
+      f["state"] = teleop->state() == TeleopLoop::State::Paused ? "paused" : "driving";
     } else f["state"] = teleop->state() == TeleopLoop::State::Waiting ? "waiting"
                       : teleop->state() == TeleopLoop::State::Paused ? "paused" : "driving";
     note("key", f);

@@ -49,10 +49,17 @@ void TeachingCommands::liveProgress() {
   const QString where = courseText(p_.teleop->course());
   const QString speeds =
       tr("v %1 m/s, ω %2 rad/s · t %3 s").arg(fixedText(a[0], 2)).arg(fixedText(a[1], 2)).arg(e.time(), 0, 'f', 1) + halfSpeedText();
+  if (p_.teleop->state() == TeleopLoop::State::Paused)
+    return p_.demo_bar->showDriving(
+        (live.personDriving() ? tr("Paused (nothing is recorded): Space or an arrow key drives on, T hands back to the "
+                                   "robot, Esc ends.   %1")
+                              : tr("Paused (nothing is recorded): Space lets the policy drive on, T takes over, Esc "
+                                   "ends.   %1"))
+            .arg(speeds));
   if (live.personDriving()) {
     const core::Act& target = live.teleop().target();
     return p_.demo_bar->showDriving(tr("You are driving (take-over %1): ↑/↓ speed ±0.1 m/s, ←/→ turn ±0.25 rad/s, T hands "
-                                       "back to the robot, Esc ends.   target v %2 m/s, ω %3 rad/s · t %4 s")
+                                       "back to the robot, Space pauses, Esc ends.   target v %2 m/s, ω %3 rad/s · t %4 s")
                                         .arg(live.takeovers())
                                         .arg(fixedText(target[0], 2))
                                         .arg(fixedText(target[1], 2))
@@ -62,7 +69,7 @@ void TeachingCommands::liveProgress() {
   const core::PolicyId p = p_.teleop->policy();
   const QString who = p.isScaffold() ? tr("scaffolded") : QString::fromStdString(t_->learner().policyName(p));
   p_.demo_bar->showDriving(tr("Live practice on the %1: the %2 policy drives. T takes over (the arrow keys then steer "
-                              "from its speed), Esc ends.   %3")
+                              "from its speed), Space pauses, Esc ends.   %3")
                                .arg(where, who, speeds));
 }
 

@@ -73,8 +73,9 @@ bool TeleopLoop::practiceKey(int k) {
     return true;
   }
   if (const auto a = arrow(k)) {
-    if (!live_->press(*a)) emit keyIgnored();
-    else emit stateChanged();
+    if (!live_->press(*a)) return emit keyIgnored(), true;
+    if (state_ == State::Paused) setState(State::Driving);  // as in a demonstration: an arrow drives on
+    emit stateChanged();
     return true;
   }
   if (k == Qt::Key_Escape) {
@@ -83,7 +84,16 @@ bool TeleopLoop::practiceKey(int k) {
     emit finished();
     return true;
   }
-  return k == Qt::Key_Space;  // no pause in a live practice run: the key is taken, nothing happens
+  if (k == Qt::Key_Space) {
+    // A pause holds the run where it is, whoever drives: a person watching the policy stops
+    // to look before taking over (T while paused takes control; the run stays held until
+    // Space, or an arrow key once the person drives). Nothing is stepped or recorded.
+    if (state_ == State::Driving) setState(State::Paused);
+    else if (state_ == State::Paused) setState(State::Driving);
+    emit stateChanged();
+    return true;
+  }
+  return false;
 }
 
 bool TeleopLoop::key(int k) {

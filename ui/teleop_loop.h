@@ -9,7 +9,8 @@
 // Live practice: the same loop with a learned policy driving (sim::LivePractice) from the
 // first tick. T takes control — the arrow keys then steer the teleop target with the same
 // static steps, from the robot's last command — and T again hands back; arrow keys while the
-// policy drives are ignored (keyIgnored). No pause. Esc, or the episode's own end, ends it;
+// policy drives are ignored (keyIgnored). Space pauses it as a demonstration's, whoever drives
+// (an arrow key drives on only while the person drives). Esc, or the episode's own end, ends it;
 // recording it is the teaching's business (sim::Teaching::recordPractice).
 #pragma once
 #include <QObject>

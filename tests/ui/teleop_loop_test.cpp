@@ -214,7 +214,24 @@ class TeleopLoopTest : public QObject {
     QSignalSpy finished(&loop, &ui::TeleopLoop::finished);
     loop.startPractice(t.arena(), t.learner(), t.policyFor(kStraight), kStraight, 11);
     QTRY_VERIFY(loop.episode()->trace().size() >= 3);
-    QVERIFY(loop.key(Qt::Key_Space));  // taken, but no pause in a live run
+    // Space pauses a live run too: nothing is stepped while it is held, T takes over in the
+    // pause, an arrow key of the person's drives on, as does Space.
+    QVERIFY(loop.key(Qt::Key_Space));
+    QVERIFY(loop.state() == State::Paused);
+    const std::size_t held = loop.episode()->trace().size();
+    QTest::qWait(200);  // six steps at 30 Hz
+    QCOMPARE(loop.episode()->trace().size(), held);
+    QVERIFY(loop.key(Qt::Key_Right));  // the policy drives: ignored, still paused
+    QVERIFY(loop.state() == State::Paused);
+    QVERIFY(loop.key(Qt::Key_T));
+    QVERIFY(loop.livePractice()->personDriving());
+    QVERIFY(loop.state() == State::Paused);
+    QVERIFY(loop.key(Qt::Key_Up));
+    QVERIFY(loop.state() == State::Driving);
+    QTRY_VERIFY(loop.episode()->trace().size() > held);
+    QVERIFY(loop.key(Qt::Key_Space));
+    QVERIFY(loop.state() == State::Paused);
+    QVERIFY(loop.key(Qt::Key_Space));
     QVERIFY(loop.state() == State::Driving);
     QVERIFY(loop.key(Qt::Key_Escape));
     QCOMPARE(finished.count(), 1);
