@@ -222,6 +222,31 @@ class StudyRecorderTest : public QObject {
     EXPECT_MEMBER(lines[i + 5], "on", true);  // fresh settings: it was off
   }
 
+  // A live run's keys: Space pauses it (not ignored), an arrow while the policy drives is.
+  void aLiveRunsKeysSayWhetherTheyActed() {
+    QTemporaryDir dir;
+    const QString log = dir.filePath("study.jsonl");
+    {
+      ui::MainWindow w(uitest::taught(), {});
+      w.setStudyLog(ui::StudyRecorder::open(log.toStdString(), {}));
+      uitest::activate(w);
+      w.setCourse(core::CourseId::region("straight"));
+      w.action(ui::Command::PractiseLive)->trigger();
+      QTRY_VERIFY(w.teleop()->episode() && w.teleop()->episode()->trace().size() >= 3);
+      for (const int k : {Qt::Key_Left, Qt::Key_Space, Qt::Key_Space, Qt::Key_Escape}) uitest::key(w.worldView(), k);
+      QTRY_VERIFY(!w.commands()->demonstrating());
+    }
+    std::vector<nlohmann::json> keys;
+    for (const auto& l : logLines(log))
+      if (l.at("event") == "key") keys.push_back(l);
+    QCOMPARE(keys.size(), std::size_t(4));
+    EXPECT_MEMBER(keys[0], "ignored", true);  // an arrow while the policy drives
+    for (std::size_t i = 1; i < 4; ++i) QVERIFY2(!keys[i].contains("ignored"), qPrintable(QString::fromStdString(keys[i].dump())));
+    EXPECT_MEMBER(keys[1], "state", "driving");  // as it was when pressed
+    EXPECT_MEMBER(keys[2], "state", "paused");
+    EXPECT_MEMBER(keys[1], "control", "policy");
+  }
+
   // The log removed while a demonstration is driven: it goes on at its path, and the warning
   // waits until the demonstration is discarded (a dialog had taken the driving keys).
   void aWarningWaitsUntilNoRunIsDriven() {
