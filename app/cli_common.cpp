@@ -4,11 +4,13 @@
 #include <QFileInfo>
 #include <QRegularExpression>
 #include <algorithm>
+#include <cctype>
 #include <set>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
 
+#include "core/json_util.h"
 #include "sim/teacher_settings.h"
 
 namespace scaffold::app {
@@ -238,9 +240,17 @@ sim::Track loadTrackOrThrow(const std::string& path) {
 int datasetIndexOrThrow(const core::Learner& l, const std::string& name) {
   const int j = l.indexOf(name);
   if (j >= 0) return j;
-  std::string names;
-  for (int k = 0; k < l.datasetCount(); ++k) names += (k ? ", " : "") + l.dataset(k).name;
-  throw UsageError("unknown dataset \"" + name + "\" (known: " + names + ")");
+  std::string names, same;  // `same`: the one that differs only in case ("Left" for left)
+  const auto lower = [](std::string t) {
+    for (char& c : t) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return t;
+  };
+  for (int k = 0; k < l.datasetCount(); ++k) {
+    names += (k ? ", " : "") + l.dataset(k).name;
+    if (lower(l.dataset(k).name) == lower(name)) same = l.dataset(k).name;
+  }
+  throw UsageError("unknown dataset " + core::quoteForMessage(name) +
+                   (same.empty() ? "" : " (names are case-sensitive: did you mean " + same + "?)") + " (known: " + names + ")");
 }
 
 core::PolicyId policyOption(const QCommandLineParser& p, const core::Learner& l) {

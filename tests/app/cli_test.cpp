@@ -203,6 +203,8 @@ TEST(Cli, BadInputExitsTwoWithAMessage) {
   r = run("predict " + session().string() + " --policy nope", "");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("unknown dataset \"nope\""), std::string::npos);
+  r = run("predict " + session().string() + " --policy Left", "");
+  EXPECT_NE(r.err.find("unknown dataset \"Left\" (names are case-sensitive: did you mean left?)"), std::string::npos) << r.err;
   r = run("predict " + session().string(), "1,2,3\n");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("stdin:1: expected 6 columns, found 3"), std::string::npos) << r.err;
