@@ -72,6 +72,16 @@ std::string resolveSaveTarget(const std::string& path) {
     struct stat st {};
     if (::lstat(p.c_str(), &st) != 0) {
       if (errno == ENOENT) return p;  // a new file (or the missing target of a link)
+      if (errno == ENOTDIR) {
+        // Which folder of the path is a file: "out.json/x.csv" with out.json a session.
+        for (std::size_t cut = p.find('/', 1); cut != std::string::npos; cut = p.find('/', cut + 1)) {
+          struct stat up {};
+          if (::stat(p.substr(0, cut).c_str(), &up) == 0 && !S_ISDIR(up.st_mode))
+            throw WriteError(path + ": " + p.substr(0, cut) + " is " +
+                             (S_ISREG(up.st_mode) ? std::string("a file") : describeFileType(up.st_mode)) +
+                             ", not a folder, so nothing can be written inside it");
+        }
+      }
       throw WriteError(path + ": cannot check the file: " + std::strerror(errno));
     }
     if (S_ISREG(st.st_mode)) return p;

@@ -98,6 +98,18 @@ TEST(AtomicFile, NeverReplacesDevicesFifosOrFolders) {
   fs::remove_all(d);
 }
 
+// A path through a file ("session.json/x.csv") names the file that is no folder; it had said
+// only "cannot check the file: Not a directory".
+TEST(AtomicFile, APathThroughAFileNamesThatFile) {
+  const fs::path d = testDir("through");
+  const fs::path file = d / "session.json";
+  std::ofstream(file) << "kept";
+  const std::string target = (file / "sub" / "x.csv").string();
+  EXPECT_EQ(writeError(target), target + ": " + file.string() + " is a file, not a folder, so nothing can be written inside it");
+  EXPECT_EQ(testfiles::slurp(file), "kept");
+  fs::remove_all(d);
+}
+
 TEST(AtomicFile, WritesThroughASymlinkAndKeepsIt) {
   const fs::path d = testDir("link");
   fs::create_directories(d / "real");
