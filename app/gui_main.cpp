@@ -9,7 +9,6 @@
 #include <QSettings>
 #include <cstdlib>
 #include <iostream>
-#include <utility>
 
 #include "app/cli_common.h"
 #include "core/atomic_file.h"
@@ -96,6 +95,28 @@ int runWorkstation(int argc, char** argv) {
       return kExitBadInput;
     }
   }
+  // A logout, a shutdown or a closed terminal (SIGTERM, SIGHUP, SIGINT), from here on: the
+  // window keeps its work for recovery and closes the study log; before the window, the log is
+  // closed and nothing is decided. The process ends as a shell reports a signal's end, 128 + N.
+  // Once: `timeout` and a process group's kill deliver one signal twice.
+  ui::SignalWatch watch;
+  ui::MainWindow* window = nullptr;
+  int ended_by = 0;
+  bool closing = false;  // the window has closed: a signal in the last moments changes nothing
+  QObject::connect(&watch, &ui::SignalWatch::received, &app, [&](int signo) {
+    if (ended_by || closing) return;
+    ended_by = signo;
+    if (window) {
+      window->endFromOutside(ui::SignalWatch::name(signo));
+    } else if (log) {
+      log->record("window_ended", {{"signal", ui::SignalWatch::name(signo)},
+                                   {"unsaved_kept_for_recovery", false},
+                                   {"demonstration_dropped", false}});
+      log->record("log_closed", {{"events", log->events() + 1}});
+      log->sync();
+    }
+    QApplication::exit(128 + signo);
+  });
   // A recovery file left by a crash: offer it, saying whose work it is and from when. Declined
   // or unreadable, it is set aside (not asked about again, not lost).
   const QString rec = ui::MainWindow::recoveryPath();
@@ -107,15 +128,21 @@ int runWorkstation(int argc, char** argv) {
     const QDateTime when = settings.value(key + "/time").toDateTime();
     const QString what = of.isEmpty() ? QString("an untitled session") : QFileInfo(of).fileName();
     const QString at = when.isValid() ? QString(", autosaved %1").arg(QLocale().toString(when, QLocale::ShortFormat)) : QString();
+    // The window wrote it as it was ended from outside (a logout, kill): not a crash.
+    const QString ended = settings.value(key + "/ended").toString();
+    const QString how = ended.isEmpty() ? QString("Scaffold did not close cleanly last time.")
+                                        : QString("Scaffold was ended from outside (%1) last time, with unsaved work.").arg(ended);
     const auto aside = [&rec](const char* why) {
       const QString to = QFileInfo(rec).path() + "/" + QFileInfo(rec).completeBaseName() + "." + why + ".json";
       QFile::remove(to);
       QFile::rename(rec, to);
       return to;
     };
-    if (QMessageBox::question(nullptr, "Scaffold",
-                              QString("Scaffold did not close cleanly last time. Recover the unsaved changes to %1%2?")
-                                  .arg(what, at)) == QMessageBox::Yes) {
+    const auto answer = QMessageBox::question(nullptr, "Scaffold",
+                                              QString("%1 Recover the unsaved changes to %2%3?").arg(how, what, at));
+    // Ended while it was asked: nothing is decided, the file stays to be offered again.
+    if (ended_by) return 128 + ended_by;
+    if (answer == QMessageBox::Yes) {
       try {
         t = sim::Teaching::open(rec.toStdString());
         path = of;  // Save goes back to the file it was the work of
@@ -129,20 +156,15 @@ int runWorkstation(int argc, char** argv) {
       aside("declined");
     }
   }
+  if (ended_by) return 128 + ended_by;  // during a question above (the unreadable recovery file's)
   ui::MainWindow w(std::move(t), path);
   if (log) w.setStudyLog(std::move(log));
   if (recovered) w.markRecovered();
-  // A logout, a shutdown or a closed terminal: the work is kept for recovery and the study log
-  // closed before the process ends, with the status a shell gives a signal's end (128 + N).
-  ui::SignalWatch watch;
-  // Once: `timeout` and a process group's kill deliver one signal twice.
-  QObject::connect(&watch, &ui::SignalWatch::received, &w, [&w, ended = false](int signo) mutable {
-    if (std::exchange(ended, true)) return;
-    w.endFromOutside(ui::SignalWatch::name(signo));
-    QApplication::exit(128 + signo);
-  });
+  window = &w;
   w.show();
-  return app.exec();
+  const int rc = app.exec();
+  closing = true, window = nullptr;
+  return rc;
 }
 
 }  // namespace scaffold::app

@@ -50,11 +50,12 @@ class MainWindow : public QMainWindow {
   // What the 60 s timer does: unsaved work is written to recoveryPath(); with none (saved, or
   // undone back to what the file holds) the recovery file goes, so it never offers back a
   // state that is not the window's.
-  void autosave();
+  bool autosave();  // true when the recovery file holds the unsaved work (or none is needed)
   // Ended from outside (a logout, a shutdown, kill: `signal` names it), where no question can
   // be asked: unsaved work goes to the recovery file, which the next start offers back, and
   // the study log gets its closing line. The caller then ends the event loop.
   void endFromOutside(const char* signal);
+  bool endedFromOutside() const { return ended_; }
   // Where the settings say whose work a recovery file holds and when it was written
   // ("recovery/recovery-1" + "/path", "/time"): each window's file has its own.
   static QString recoverySettingsKey(const QString& recovery_file) {
@@ -152,6 +153,7 @@ class MainWindow : public QMainWindow {
   // The recovery file is this window's: removed when its work is saved, undone or discarded,
   // and only then (one the window could not read at its start, or a person declined, stays).
   bool wrote_recovery_ = false;
+  bool ended_ = false;  // endFromOutside ran: no question is asked and none decides anything
   void removeRecovery();
   bool unsaved() const { return !undo_.isClean() || evaluations_changed_; }
   std::map<Command, QAction*> actions_;

@@ -20,6 +20,9 @@
 #include "ui/evaluate_view.h"
 #include "ui/history_dock.h"
 #include "ui/main_window.h"
+
+#include <iostream>
+#include <utility>
 #include "ui/playback_dock.h"
 #include "ui/recent_files.h"
 #include "ui/run_presenter.h"
@@ -218,12 +221,14 @@ bool MainWindow::confirmDiscard(const QString& going) {
   if (!unsaved()) {
     const auto b = QMessageBox::question(this, tr("Unsaved work"), what, QMessageBox::Discard | QMessageBox::Cancel,
                                          QMessageBox::Cancel);
-    return b == QMessageBox::Discard;
+    return !ended_ && b == QMessageBox::Discard;
   }
   const QString text = tr("The session has unsaved changes. Save them first?");
   const auto b = QMessageBox::question(this, tr("Unsaved work"), driving ? what + "\n\n" + text : text,
                                        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
-  if (b == QMessageBox::Cancel) return false;
+  // Only an answer decides: no button (the window ended from outside while the question was up,
+  // which ends its event loop) is Cancel; it had been taken for Save.
+  if (ended_ || (b != QMessageBox::Save && b != QMessageBox::Discard)) return false;
   return b == QMessageBox::Discard || save();
 }
 
@@ -253,13 +258,20 @@ void MainWindow::closeEvent(QCloseEvent* e) {
 }
 
 void MainWindow::endFromOutside(const char* signal) {
+  if (std::exchange(ended_, true)) return;
   if (busy()) waitIdle();
-  autosave();  // or, with nothing unsaved, the recovery file goes
+  const bool unsaved_work = unsaved();
+  const bool kept = autosave();  // or, with nothing unsaved, the recovery file goes
   QSettings s;
   s.setValue(layoutKey("geometry"), saveGeometry());
   s.setValue(layoutKey("state"), saveState(kLayoutVersion));
+  // For the next start's question: not a crash, an end from outside.
+  if (unsaved_work && kept) s.setValue(recoverySettingsKey(recoveryPath()) + "/ended", QString(signal));
+  if (unsaved_work && !kept)  // no dialog can say it now: the terminal it was started from is told
+    std::cerr << "scaffold: ended by " << signal << "; the unsaved work could not be kept for recovery ("
+              << recoveryPath().toStdString() << ")\n";
   study("window_ended", {{"signal", signal},
-                         {"unsaved_kept_for_recovery", unsaved() && wrote_recovery_},
+                         {"unsaved_kept_for_recovery", unsaved_work && kept},
                          {"demonstration_dropped", commands_->demonstrating()}});
   if (study_) study_->sync();
 }
@@ -307,12 +319,15 @@ void MainWindow::setStudyLog(std::unique_ptr<core::StudyLog> log) {
 }
 
 void MainWindow::warnAboutStudyLog(const QString& text) {
+  if (ended_) return;  // ending from outside: no dialog would be answered (it held the process)
   if (commands_->demonstrating()) {
     study_warning_ += (study_warning_.isEmpty() ? "" : "\n\n") + text;
     return;
   }
   // After the event that failed has finished (a dialog inside a key press would hold it).
-  QTimer::singleShot(0, this, [this, text] { QMessageBox::warning(this, tr("Study log"), text); });
+  QTimer::singleShot(0, this, [this, text] {
+    if (!ended_) QMessageBox::warning(this, tr("Study log"), text);
+  });
 }
 
 void MainWindow::removeRecovery() {
@@ -320,19 +335,22 @@ void MainWindow::removeRecovery() {
   wrote_recovery_ = false;
 }
 
-void MainWindow::autosave() {
-  if (busy()) return;
-  if (!unsaved()) return removeRecovery();
+bool MainWindow::autosave() {
+  if (busy()) return false;
+  if (!unsaved()) return removeRecovery(), true;
   try {
     // Which file it is the work of, and when, for the question after a crash.
     QSettings settings;
     const QString key = recoverySettingsKey(recoveryPath());
+    core::saveSession(recoveryPath().toStdString(), t_->image());
     settings.setValue(key + "/path", path_);
     settings.setValue(key + "/time", QDateTime::currentDateTime());
-    core::saveSession(recoveryPath().toStdString(), t_->image());
+    settings.remove(key + "/ended");
     wrote_recovery_ = true;
+    return true;
   } catch (const std::exception& e) {
     statusBar()->showMessage(tr("Autosave failed: %1").arg(QString::fromStdString(e.what())), 5000);
+    return false;
   }
 }
 

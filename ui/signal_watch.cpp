@@ -42,7 +42,9 @@ SignalWatch::SignalWatch(QObject* parent) : QObject(parent) {
 }
 
 SignalWatch::~SignalWatch() {
-  for (const int s : kSignals) std::signal(s, SIG_DFL);
+  // Ignored from here on, not back to their default: the process is ending, and a second signal
+  // in its last milliseconds had killed it where it was (the wrong exit status, stale locks).
+  for (const int s : kSignals) std::signal(s, SIG_IGN);
   delete notifier_;
   ::close(g_fds[0]);
   ::close(g_fds[1]);

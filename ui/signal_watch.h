@@ -13,7 +13,7 @@ class SignalWatch : public QObject {
  public:
   // Installs the handlers (one watch per process; a second one throws std::logic_error).
   explicit SignalWatch(QObject* parent = nullptr);
-  ~SignalWatch() override;  // the default handlers back
+  ~SignalWatch() override;  // the signals ignored: the process is ending
   // "SIGTERM" for SIGTERM, and so on; "signal" for another.
   static const char* name(int signo);
 

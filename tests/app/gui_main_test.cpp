@@ -94,6 +94,29 @@ TEST(GuiMain, ATerminationSignalClosesTheStudyLogAndEnds143) {
   EXPECT_EQ(std::count_if(lines.begin(), lines.end(), [](const nlohmann::json& j) { return j.at("event") == "window_ended"; }), 1);
 }
 
+// Ended while the recovery question is up: nothing is decided (the file is not set aside as
+// declined, it is offered again), and the study log gets its closing lines. It had been killed
+// there, its log left without them.
+TEST(GuiMain, ATerminationSignalDuringTheRecoveryQuestionDecidesNothing) {
+  const fs::path home = guiDir() / "asked";
+  const fs::path data = home / ".local/share/Scaffold/scaffold";
+  fs::create_directories(data);
+  const fs::path rec = data / "recovery.json";
+  fs::copy_file(builtExampleSession(), rec, fs::copy_options::overwrite_existing);
+  const std::string bytes = testfiles::slurp(rec);
+  const fs::path log = guiDir() / "asked.jsonl";
+  const testfiles::Result r = testfiles::run("env QT_QPA_PLATFORM=offscreen HOME=" + home.string() +
+                                                 " timeout --preserve-status -s TERM 5 " + SCAFFOLD_BINARY,
+                                             guiDir(), "--study-log " + log.string());
+  EXPECT_EQ(r.code, 143) << r.err;
+  EXPECT_EQ(testfiles::slurp(rec), bytes);
+  EXPECT_FALSE(fs::exists(data / "recovery.declined.json"));
+  std::ifstream in(log);
+  std::vector<std::string> events;
+  for (std::string line; std::getline(in, line);) events.push_back(nlohmann::json::parse(line).at("event"));
+  EXPECT_EQ(events, (std::vector<std::string>{"log_opened", "window_ended", "log_closed"}));
+}
+
 // A log that cannot be written stops the start before the question about a recovery file: the
 // question came first, and its answer (No set the file aside) was lost with the refusal.
 TEST(GuiMain, ARefusedStudyLogAsksNothingAndLeavesTheRecoveryFile) {

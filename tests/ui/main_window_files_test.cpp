@@ -207,9 +207,10 @@ class MainWindowFilesTest : public QObject {
   void endedFromOutsideTheUnsavedWorkIsKeptForRecovery() {
     const QString rec = ui::MainWindow::recoveryPath();
     QFile::remove(rec);
-    ui::MainWindow w(taught(), {});
-    w.endFromOutside("SIGTERM");
+    ui::MainWindow clean(taught(), {});
+    clean.endFromOutside("SIGTERM");
     QVERIFY(!QFile::exists(rec));
+    ui::MainWindow w(taught(), {});
     w.setCourse(core::CourseId::region("straight"));
     w.practice();
     QTRY_VERIFY(!w.busy());
@@ -217,6 +218,38 @@ class MainWindowFilesTest : public QObject {
     QVERIFY(QFile::exists(rec));
     QCOMPARE(core::loadSession(rec.toStdString()).history, w.teaching().history().runs);
     QFile::remove(rec);
+  }
+
+  // Ended from outside while the quit question is up: the question's end (no button) decides
+  // nothing. It had been taken for Save, which wrote over the session's file.
+  void endedWhileAskedNothingIsSaved() {
+    const QString path = QDir::temp().filePath(QString("scaffold_ui_asked_%1.json").arg(::getpid()));
+    core::saveSession(path.toStdString(), taught()->image());
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QByteArray before = f.readAll();
+    f.close();
+    ui::MainWindow w(sim::Teaching::open(path.toStdString()), path);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.setCourse(core::CourseId::region("straight"));
+    w.practice();
+    QTRY_VERIFY(!w.busy());
+    uitest::answerDialog([&w](QWidget* d) {
+      auto* box = qobject_cast<QMessageBox*>(d);
+      if (!box) return false;
+      w.endFromOutside("SIGTERM");
+      box->done(QMessageBox::NoButton);  // as the event loop's end leaves it
+      return true;
+    });
+    w.close();
+    QVERIFY(w.endedFromOutside());
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    QCOMPARE(f.readAll(), before);
+    f.close();
+    QVERIFY(QFile::exists(ui::MainWindow::recoveryPath()));  // the work is there instead
+    QFile::remove(ui::MainWindow::recoveryPath());
+    QFile::remove(path);
   }
 
   // Evaluations are saved with the session: one taken is unsaved work (the title's "*", Quit

@@ -31,9 +31,11 @@ class SignalWatchTest : public QObject {
     QCOMPARE(scaffold::ui::SignalWatch::name(SIGUSR1), "signal");
   }
 
-  // Gone, it leaves the default handlers: a later watch can be made.
+  // Gone, it leaves the signals ignored (a second SIGTERM while the workstation tore down had
+  // killed it, with the wrong exit status and its lock files left), and a later watch can be made.
   void aWatchCanBeMadeAgainAfterTheLastWent() {
     { scaffold::ui::SignalWatch first; }
+    QVERIFY(std::raise(SIGTERM) == 0);  // ignored: this process goes on
     scaffold::ui::SignalWatch again;
     QSignalSpy spy(&again, &scaffold::ui::SignalWatch::received);
     QVERIFY(std::raise(SIGTERM) == 0);

@@ -2,6 +2,7 @@
 // driving keys, undo and redo; a drag's segment noted once; a log that stops is said and
 // teaching goes on.
 #include <QComboBox>
+#include <QDir>
 #include <QFile>
 #include <QLabel>
 #include <QMessageBox>
@@ -13,6 +14,7 @@
 #include <unistd.h>
 
 #include "core/history.h"
+#include "core/session.h"
 #include "ui/feedback_dock.h"
 #include "ui/run_presenter.h"
 #include "ui/study_recorder.h"
@@ -245,6 +247,33 @@ class StudyRecorderTest : public QObject {
     EXPECT_MEMBER(keys[1], "state", "driving");  // as it was when pressed
     EXPECT_MEMBER(keys[2], "state", "paused");
     EXPECT_MEMBER(keys[1], "control", "policy");
+  }
+
+  // Ended from outside: the closing line says whether the recovery file holds the unsaved work.
+  // Where it cannot be written (a folder in its place) it says no: it had said yes after an
+  // earlier autosave, of older work.
+  void anEndFromOutsideSaysWhetherTheWorkWasKept() {
+    for (const bool writable : {true, false}) {
+      QTemporaryDir dir;
+      const QString log = dir.filePath("study.jsonl"), rec = ui::MainWindow::recoveryPath();
+      QFile::remove(rec);
+      ui::MainWindow w(uitest::taught(), {});
+      w.setStudyLog(ui::StudyRecorder::open(log.toStdString(), {}));
+      QVERIFY(uitest::practiseOn(w, core::CourseId::region("straight")));
+      QVERIFY(w.autosave());  // an earlier autosave, then more work
+      QVERIFY(uitest::practiseOn(w, core::CourseId::region("straight")));
+      if (!writable) QVERIFY(QFile::remove(rec) && QDir().mkpath(rec));
+      w.endFromOutside("SIGHUP");
+      const auto lines = logLines(log);
+      QVERIFY(lines.size() >= 2);
+      const nlohmann::json& ended = lines.back();
+      EXPECT_MEMBER(ended, "event", "window_ended");
+      EXPECT_MEMBER(ended, "signal", "SIGHUP");
+      EXPECT_MEMBER(ended, "unsaved_kept_for_recovery", writable);
+      if (writable) QCOMPARE(core::loadSession(rec.toStdString()).history, w.teaching().history().runs);
+      else QVERIFY(QDir(rec).removeRecursively());
+      QFile::remove(rec);
+    }
   }
 
   // The log removed while a demonstration is driven: it goes on at its path, and the warning
