@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iostream>
 #include <set>
+#include <utility>
 
 #include "app/cli_common.h"
 #include "core/atomic_file.h"
@@ -33,6 +34,43 @@ void noteActionsBeyondLimits(const core::Dataset& d, const std::string& file, co
             << " m/s, target_omega " << lim.omega_min << " to " << lim.omega_max << " rad/s), the first its data row "
             << first + 1 << ": kept as given; the robot's actions are clamped to the limits when it drives\n";
 }
+// One --inv-bandwidth value, s0,...,s5, as a fixed bandwidth.
+core::BandwidthState fixedBandwidth(const QString& text) {
+  const QStringList parts = text.split(',');
+  if (parts.size() != core::kObsDim) throw UsageError("--inv-bandwidth needs 6 comma-separated numbers, got \"" + str(text) + "\"");
+  core::BandwidthState b;
+  for (int k = 0; k < core::kObsDim; ++k) {
+    bool ok = false;
+    b.s[k] = parts[k].toDouble(&ok);
+    if (!ok || !(b.s[k] >= core::kMinInvBandwidth && b.s[k] <= core::kMaxInvBandwidth))
+      throw UsageError("--inv-bandwidth: \"" + str(parts[k]) + "\" is not a number in [1e-100, 1e100]");
+  }
+  b.fixed = true;
+  return b;
+}
+
+// --inv-bandwidth values: S alone for every dataset and the selection metric, then NAME=S (a
+// dataset's name, or "selection") for one, each at most once.
+void fixBandwidths(const QStringList& values, core::Learner& l) {
+  std::set<std::string> named;
+  bool all = false;
+  for (const QString& v : values) {
+    if (v.contains('=')) continue;
+    if (std::exchange(all, true)) throw UsageError("--inv-bandwidth without a name is given twice");
+    const core::BandwidthState b = fixedBandwidth(v);
+    for (int j = 0; j < l.datasetCount(); ++j) l.setBandwidth(j, b);
+    l.setSelectionBandwidth(b);
+  }
+  for (const QString& v : values) {
+    const qsizetype eq = v.indexOf('=');
+    if (eq < 0) continue;
+    const std::string name = str(v.left(eq).trimmed());
+    if (!named.insert(name).second) throw UsageError("--inv-bandwidth " + name + "= is given twice");
+    const core::BandwidthState b = fixedBandwidth(v.mid(eq + 1));
+    if (name == "selection") l.setSelectionBandwidth(b);
+    else l.setBandwidth(datasetIndexOrThrow(l, name), b);
+  }
+}
 }  // namespace
 
 int cmdImport(const QStringList& args) {
@@ -41,11 +79,14 @@ int cmdImport(const QStringList& args) {
   p.addOption({"dataset", "Dataset to load, NAME=FILE.csv (repeatable; a NAME given again appends that file's rows). "
                           "Names: left, straight, right, and NAME.feedback.",
                "NAME=FILE"});
-  p.addOption({"inv-bandwidth", "Fix the inverse bandwidth diagonal s0,...,s5 for every dataset and for selection's metric "
-                                  "instead of tuning them.",
-               "S"});
+  p.addOption({"inv-bandwidth", "Fix an inverse bandwidth diagonal s0,...,s5 instead of tuning it: S alone for every "
+                                  "dataset and selection's metric; NAME=S for one dataset, or selection=S for the metric "
+                                  "(repeatable; a named one wins over S alone). With every dataset's and the metric's "
+                                  "from `inspect --json`, the session predicts as the one exported.",
+               "[NAME=]S"});
   p.addOption({"out", "Session file to write.", "SESSION"});
-  if (!parseOrHelp(p, args, "Build a session from CSV datasets (columns v,omega,a,b,c,d,target_v,target_omega).", {0, {"dataset"}}))
+  if (!parseOrHelp(p, args, "Build a session from CSV datasets (columns v,omega,a,b,c,d,target_v,target_omega).",
+                   {0, {"dataset", "inv-bandwidth"}}))
     return kExitOk;
   const std::string out = required(p, "out");
   const core::SessionLimits limits;
@@ -102,20 +143,7 @@ int cmdImport(const QStringList& args) {
       throw UsageError(empty.front() + ": no data rows in any file given (expected a header line, then "
                        "v,omega,a,b,c,d,target_v,target_omega per row)");
     for (const std::string& e : empty) std::cerr << "note: " << e << " has no data rows: its dataset stays empty\n";
-    if (p.isSet("inv-bandwidth")) {
-      const QStringList parts = p.value("inv-bandwidth").split(',');
-      if (parts.size() != core::kObsDim) throw UsageError("--inv-bandwidth needs 6 comma-separated numbers");
-      core::BandwidthState b;
-      for (int k = 0; k < core::kObsDim; ++k) {
-        bool ok = false;
-        b.s[k] = parts[k].toDouble(&ok);
-        if (!ok || !(b.s[k] >= core::kMinInvBandwidth && b.s[k] <= core::kMaxInvBandwidth))
-          throw UsageError("--inv-bandwidth: \"" + str(parts[k]) + "\" is not a number in [1e-100, 1e100]");
-      }
-      b.fixed = true;
-      for (int j = 0; j < l.datasetCount(); ++j) l.setBandwidth(j, b);
-      l.setSelectionBandwidth(b);
-    }
+    fixBandwidths(p.values("inv-bandwidth"), l);
     l.update();
     if (const std::string note = l.budgetNote(); !note.empty()) std::cerr << "note: " << note << "\n";
     core::History h;
