@@ -104,7 +104,9 @@ int runWorkstation(int argc, char** argv) {
   int ended_by = 0;
   bool closing = false;  // the window has closed: a signal in the last moments changes nothing
   QObject::connect(&watch, &ui::SignalWatch::received, &app, [&](int signo) {
-    if (ended_by || closing) return;
+    // A window closed by the person (Discard, Save) is done: a signal in its last moments
+    // changes nothing, not even the exit status (it had brought discarded work back).
+    if (ended_by || closing || (window && window->closedByPerson())) return;
     ended_by = signo;
     if (window) {
       window->endFromOutside(ui::SignalWatch::name(signo));
@@ -126,12 +128,17 @@ int runWorkstation(int argc, char** argv) {
     const QString key = ui::MainWindow::recoverySettingsKey(rec);
     const QString of = settings.value(key + "/path").toString();
     const QDateTime when = settings.value(key + "/time").toDateTime();
-    const QString what = of.isEmpty() ? QString("an untitled session") : QFileInfo(of).fileName();
+    // The file's name, and its folder: Save writes the recovered work there.
+    const QString what = of.isEmpty() ? QString("an untitled session")
+                                      : QString("%1 (in %2)").arg(QFileInfo(of).fileName(), QFileInfo(of).absolutePath());
     const QString at = when.isValid() ? QString(", autosaved %1").arg(QLocale().toString(when, QLocale::ShortFormat)) : QString();
     // The window wrote it as it was ended from outside (a logout, kill): not a crash.
     const QString ended = settings.value(key + "/ended").toString();
     const QString how = ended.isEmpty() ? QString("Scaffold did not close cleanly last time.")
-                                        : QString("Scaffold was ended from outside (%1) last time, with unsaved work.").arg(ended);
+                        : settings.value(key + "/stale").toBool()
+                            ? QString("Scaffold was ended from outside (%1) last time, and its latest changes could not "
+                                      "be kept; these are the ones autosaved before.").arg(ended)
+                            : QString("Scaffold was ended from outside (%1) last time, with unsaved work.").arg(ended);
     const auto aside = [&rec](const char* why) {
       const QString to = QFileInfo(rec).path() + "/" + QFileInfo(rec).completeBaseName() + "." + why + ".json";
       QFile::remove(to);

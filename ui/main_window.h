@@ -56,6 +56,7 @@ class MainWindow : public QMainWindow {
   // the study log gets its closing line. The caller then ends the event loop.
   void endFromOutside(const char* signal);
   bool endedFromOutside() const { return ended_; }
+  bool closedByPerson() const { return closed_; }  // closed after its question (or with none needed)
   // Where the settings say whose work a recovery file holds and when it was written
   // ("recovery/recovery-1" + "/path", "/time"): each window's file has its own.
   static QString recoverySettingsKey(const QString& recovery_file) {
@@ -154,6 +155,7 @@ class MainWindow : public QMainWindow {
   // and only then (one the window could not read at its start, or a person declined, stays).
   bool wrote_recovery_ = false;
   bool ended_ = false;  // endFromOutside ran: no question is asked and none decides anything
+  bool closed_ = false;  // closeEvent accepted
   void removeRecovery();
   bool unsaved() const { return !undo_.isClean() || evaluations_changed_; }
   std::map<Command, QAction*> actions_;

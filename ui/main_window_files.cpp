@@ -254,26 +254,35 @@ void MainWindow::closeEvent(QCloseEvent* e) {
   removeRecovery();
   // A demonstration or live run being driven, or waiting for Keep, goes with the window.
   study("window_closed", {{"unsaved_discarded", unsaved()}, {"demonstration_dropped", commands_->demonstrating()}});
+  closed_ = true;  // the person's choice is made: a signal before the process ends changes nothing
   e->accept();
 }
 
 void MainWindow::endFromOutside(const char* signal) {
-  if (std::exchange(ended_, true)) return;
+  if (closed_ || std::exchange(ended_, true)) return;
   if (busy()) waitIdle();
   const bool unsaved_work = unsaved();
   const bool kept = autosave();  // or, with nothing unsaved, the recovery file goes
   QSettings s;
   s.setValue(layoutKey("geometry"), saveGeometry());
   s.setValue(layoutKey("state"), saveState(kLayoutVersion));
-  // For the next start's question: not a crash, an end from outside.
-  if (unsaved_work && kept) s.setValue(recoverySettingsKey(recoveryPath()) + "/ended", QString(signal));
-  if (unsaved_work && !kept)  // no dialog can say it now: the terminal it was started from is told
+  // For the next start's question: not a crash, an end from outside; and, when this last
+  // autosave failed, that the file holds older work (an earlier autosave's), if any.
+  const QString key = recoverySettingsKey(recoveryPath());
+  if (unsaved_work) s.setValue(key + "/ended", QString(signal));
+  if (unsaved_work && !kept) {
+    s.setValue(key + "/stale", true);
+    // No dialog can say it now: the terminal it was started from is told.
     std::cerr << "scaffold: ended by " << signal << "; the unsaved work could not be kept for recovery ("
               << recoveryPath().toStdString() << ")\n";
+  }
   study("window_ended", {{"signal", signal},
                          {"unsaved_kept_for_recovery", unsaved_work && kept},
                          {"demonstration_dropped", commands_->demonstrating()}});
   if (study_) study_->sync();
+  if (study_ && study_->log().stopped())
+    std::cerr << "scaffold: the study log " << study_->log().path() << " could not be closed: " << study_->log().problem()
+              << "\n";
 }
 
 void MainWindow::noteSessionShown() {
@@ -343,9 +352,12 @@ bool MainWindow::autosave() {
     QSettings settings;
     const QString key = recoverySettingsKey(recoveryPath());
     core::saveSession(recoveryPath().toStdString(), t_->image());
-    settings.setValue(key + "/path", path_);
+    // Absolute: the next start may be in another folder (a relative name had saved the
+    // recovered work over another folder's file of that name).
+    settings.setValue(key + "/path", path_.isEmpty() ? QString() : QFileInfo(path_).absoluteFilePath());
     settings.setValue(key + "/time", QDateTime::currentDateTime());
     settings.remove(key + "/ended");
+    settings.remove(key + "/stale");
     wrote_recovery_ = true;
     return true;
   } catch (const std::exception& e) {

@@ -7,6 +7,7 @@
 #include <QLineEdit>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QStatusBar>
 #include <QTemporaryDir>
@@ -210,14 +211,34 @@ class MainWindowFilesTest : public QObject {
     ui::MainWindow clean(taught(), {});
     clean.endFromOutside("SIGTERM");
     QVERIFY(!QFile::exists(rec));
-    ui::MainWindow w(taught(), {});
+    ui::MainWindow w(taught(), "relative.json");  // as `scaffold relative.json` names it
     w.setCourse(core::CourseId::region("straight"));
     w.practice();
     QTRY_VERIFY(!w.busy());
     w.endFromOutside("SIGTERM");
     QVERIFY(QFile::exists(rec));
     QCOMPARE(core::loadSession(rec.toStdString()).history, w.teaching().history().runs);
+    // Whose work it is, absolute: the next start may be in another folder, where the name
+    // alone had named (and Save overwritten) another file.
+    const QString key = ui::MainWindow::recoverySettingsKey(rec);
+    QCOMPARE(QSettings().value(key + "/path").toString(), QDir::current().absoluteFilePath("relative.json"));
+    QCOMPARE(QSettings().value(key + "/ended").toString(), QString("SIGTERM"));
     QFile::remove(rec);
+    // Closed by the person (Discard), a signal before the process ends keeps nothing: the
+    // discarded work had come back as recovered.
+    ui::MainWindow gone(taught(), {});
+    gone.setCourse(core::CourseId::region("straight"));
+    gone.practice();
+    QTRY_VERIFY(!gone.busy());
+    uitest::answerDialog([](QWidget* d) {
+      auto* box = qobject_cast<QMessageBox*>(d);
+      return box && (box->button(QMessageBox::Discard)->click(), true);
+    });
+    gone.close();
+    QVERIFY(gone.closedByPerson());
+    gone.endFromOutside("SIGTERM");
+    QVERIFY(!gone.endedFromOutside());
+    QVERIFY(!QFile::exists(rec));
   }
 
   // Ended from outside while the quit question is up: the question's end (no button) decides
@@ -225,13 +246,12 @@ class MainWindowFilesTest : public QObject {
   void endedWhileAskedNothingIsSaved() {
     const QString path = QDir::temp().filePath(QString("scaffold_ui_asked_%1.json").arg(::getpid()));
     core::saveSession(path.toStdString(), taught()->image());
-    QFile f(path);
-    QVERIFY(f.open(QIODevice::ReadOnly));
-    const QByteArray before = f.readAll();
-    f.close();
+    const auto bytes = [&path] {
+      QFile f(path);
+      return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+    };
+    const QByteArray before = bytes();
     ui::MainWindow w(sim::Teaching::open(path.toStdString()), path);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
     w.setCourse(core::CourseId::region("straight"));
     w.practice();
     QTRY_VERIFY(!w.busy());
@@ -244,9 +264,7 @@ class MainWindowFilesTest : public QObject {
     });
     w.close();
     QVERIFY(w.endedFromOutside());
-    QVERIFY(f.open(QIODevice::ReadOnly));
-    QCOMPARE(f.readAll(), before);
-    f.close();
+    QCOMPARE(bytes(), before);
     QVERIFY(QFile::exists(ui::MainWindow::recoveryPath()));  // the work is there instead
     QFile::remove(ui::MainWindow::recoveryPath());
     QFile::remove(path);
