@@ -60,11 +60,12 @@ int runWorkstation(int argc, char** argv) {
       else return std::cerr << "scaffold: --study-log needs a file (LOG.jsonl)\n", kExitBadInput;
       // "--study-log --help" meant the help, not a log named --help (./--help names one).
       if (study_log.startsWith("--"))
-        return std::cerr << "scaffold: --study-log needs a file (LOG.jsonl), not the option " << core::quoteForMessage(str(study_log), 200)
-                         << "\n",
+        return std::cerr << "scaffold: --study-log needs a file (LOG.jsonl), not the option "
+                         << core::quoteForMessage(str(study_log), 200) << "\n",
                kExitBadInput;
     } else if (a.startsWith("-")) {
-      return std::cerr << "scaffold: unknown option " << core::quoteForMessage(str(a), 200) << " (see scaffold --help)\n", kExitBadInput;
+      return std::cerr << "scaffold: unknown option " << core::quoteForMessage(str(a), 200) << " (see scaffold --help)\n",
+             kExitBadInput;
     } else if (!session.isEmpty()) {
       return std::cerr << "scaffold: give one session file\n", kExitBadInput;
     } else {

@@ -12,6 +12,7 @@
 #include <QStatusBar>
 #include <QTimer>
 
+#include "core/json_util.h"
 #include "core/session.h"
 #include "sim/example.h"
 #include "sim/resources.h"
@@ -281,8 +282,7 @@ void MainWindow::endFromOutside(const char* signal) {
                          {"demonstration_dropped", commands_->demonstrating()}});
   if (study_) study_->sync();
   if (study_ && study_->log().stopped())
-    std::cerr << "scaffold: the study log " << study_->log().path() << " could not be closed: " << study_->log().problem()
-              << "\n";
+    std::cerr << "scaffold: the study log could not be closed: " << core::lineForTerminal(study_->log().problem()) << "\n";
 }
 
 void MainWindow::noteSessionShown() {
