@@ -21,7 +21,15 @@
 namespace scaffold::app {
 
 namespace {
-QtMessageHandler previous_handler = nullptr;
+// Qt warns on every start of a GUI application without XDG_RUNTIME_DIR (a batch job, a
+// container, a root session) and then uses a folder of its own, which is all Scaffold needs:
+// the line is only noise, in every log of a sweep and in the terminal the workstation was
+// started from. Everything else passes to Qt's handler.
+QtMessageHandler qt_handler = nullptr;
+void quietRuntimeDir(QtMsgType type, const QMessageLogContext& ctx, const QString& msg) {
+  if (type == QtWarningMsg && msg.startsWith("QStandardPaths: XDG_RUNTIME_DIR not set")) return;
+  if (qt_handler) qt_handler(type, ctx, msg);
+}
 
 // Qt ends the process with abort() (exit 134) when no platform plugin can start, e.g. when
 // the X display cannot be opened: say what happened and exit 2 instead.
@@ -31,7 +39,7 @@ void fatalExitsTwo(QtMsgType type, const QMessageLogContext& ctx, const QString&
               << "\n(headless commands need no display: see scaffold --help)\n";
     std::_Exit(kExitBadInput);
   }
-  if (previous_handler) previous_handler(type, ctx, msg);
+  quietRuntimeDir(type, ctx, msg);
 }
 }  // namespace
 
@@ -42,9 +50,9 @@ int runWorkstation(int argc, char** argv) {
                  "(headless commands need none: see scaffold --help)\n";
     return kExitBadInput;
   }
-  previous_handler = qInstallMessageHandler(fatalExitsTwo);
+  qt_handler = qInstallMessageHandler(fatalExitsTwo);
   QApplication app(argc, argv);
-  qInstallMessageHandler(previous_handler);
+  qInstallMessageHandler(quietRuntimeDir);
   QApplication::setApplicationName("scaffold");
   QApplication::setOrganizationName("Scaffold");
   // scaffold [--study-log LOG.jsonl] [SESSION.json] (Qt has taken its own options out of argv).
@@ -278,14 +286,6 @@ int screenshot(const QStringList& args) {
   return kExitOk;
 }
 
-// Qt warns on every start of a GUI application without XDG_RUNTIME_DIR (a batch job, a
-// container); the offscreen platform never uses that folder, so for the headless commands the
-// line is only noise in every log of a sweep. Everything else passes to Qt's handler.
-QtMessageHandler qt_handler = nullptr;
-void quietRuntimeDir(QtMsgType type, const QMessageLogContext& ctx, const QString& msg) {
-  if (type == QtWarningMsg && msg.startsWith("QStandardPaths: XDG_RUNTIME_DIR not set")) return;
-  if (qt_handler) qt_handler(type, ctx, msg);
-}
 }  // namespace
 
 std::unique_ptr<QCoreApplication> headlessApplication(int& argc, char** argv, bool figures) {

@@ -22,7 +22,7 @@ const fs::path& guiDir() {
 // The workstation on Qt's offscreen platform, ended after `seconds` if it has not ended itself
 // (exit 124): a refused command line ends at once.
 testfiles::Result workstation(const std::string& args, int seconds = 20) {
-  return testfiles::run("env QT_QPA_PLATFORM=offscreen HOME=" + guiDir().string() + " timeout " +
+  return testfiles::run("env -u XDG_RUNTIME_DIR QT_QPA_PLATFORM=offscreen HOME=" + guiDir().string() + " timeout " +
                             std::to_string(seconds) + " " + SCAFFOLD_BINARY,
                         guiDir(), args);
 }
@@ -64,6 +64,8 @@ TEST(GuiMain, AStudyLogIsOpenedWithTheSessionItWasStartedOn) {
   const std::string session = builtExampleSession();
   const testfiles::Result r = workstation("--study-log=" + log.string() + " " + session, 6);
   EXPECT_EQ(r.code, 124) << r.err;  // ran until ended from outside
+  // Qt's warning about XDG_RUNTIME_DIR (unset here), noise in the person's terminal, is not passed on.
+  EXPECT_EQ(r.err.find("XDG_RUNTIME_DIR"), std::string::npos) << r.err;
   std::ifstream in(log);
   std::string first;
   ASSERT_TRUE(std::getline(in, first));
