@@ -69,6 +69,10 @@ Session sessionFromJson(const json& j, const SessionLimits& lim = {});  // the s
 // Also refuses what is not a regular file (core/input_file.h). Throws std::runtime_error
 // "FILE: /pointer: problem" (InputError for the file itself).
 Session loadSession(const std::string& path, const SessionLimits& lim = {});
+// A file whose JSON this version cannot read, ending with a top-level "version" newer than
+// kSessionVersion (`tail`: its last bytes), is a newer Scaffold's: the message to give
+// instead of the syntax error alone; "" otherwise.
+std::string newerVersionNote(std::string_view tail);
 // Atomic; the text is read back first, and a session that would not open again is refused
 // (WriteError naming the problem) with nothing replaced.
 void saveSession(const std::string& path, const Session& s);

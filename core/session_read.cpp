@@ -7,6 +7,9 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <regex>
+#include <string_view>
+#include <vector>
 #include <set>
 
 #include "core/input_file.h"
@@ -188,6 +191,11 @@ class Root final : public JsonHandler {
   bool seen_datasets_ = false, seen_history_ = false, seen_evaluations_ = false, finished_ = false;
 };
 
+std::string newerVersionText(const std::string& version) {
+  return "written by a newer Scaffold (session format version " + version + "; this program reads version " +
+         std::to_string(kSessionVersion) + "): update Scaffold to open it";
+}
+
 void checkFormatAndVersion(const Node& n) {
   if (!n.raw().contains("format")) n.fail("not a Scaffold session (it has no \"format\": \"scaffold-session\")");
   if (n.at("format").string() != "scaffold-session")
@@ -197,14 +205,12 @@ void checkFormatAndVersion(const Node& n) {
   // A whole number beyond 64 bits arrives as a double: still a version, and a newer one.
   if (j.is_number_float() && std::isfinite(j.get<double>()) && j.get<double>() == std::floor(j.get<double>()) &&
       j.get<double>() > kSessionVersion)
-    v.fail("written by a newer Scaffold (session format version " + j.dump() + "; this program reads version " +
-           std::to_string(kSessionVersion) + "): update Scaffold to open it");
+    v.fail(newerVersionText(j.dump()));
   if (!j.is_number_integer()) v.fail(std::string("expected an integer, found ") + j.type_name());
   const bool positive = j.is_number_unsigned() ? j.get<unsigned long long>() >= 1 : j.get<long long>() >= 1;
   if (positive && (j.is_number_unsigned() ? j.get<unsigned long long>() : static_cast<unsigned long long>(j.get<long long>())) >
                       static_cast<unsigned long long>(kSessionVersion))
-    v.fail("written by a newer Scaffold (session format version " + j.dump() + "; this program reads version " +
-           std::to_string(kSessionVersion) + "): update Scaffold to open it");
+    v.fail(newerVersionText(j.dump()));
   if (!positive) v.fail("unknown session format version " + j.dump());
 }
 
@@ -304,14 +310,28 @@ class Peek final : public JsonHandler {
   JsonDomHandler dom_;
 };
 
+constexpr std::size_t kTailBytes = 256;  // the top level's "version" is the last member Scaffold writes
+constexpr std::string_view kFormatValue = "\"scaffold-session\"";
+// What newerVersionNote reads of a file: whether it names the session format anywhere, and
+// its last bytes.
+struct Ends {
+  bool names_format = false;
+  std::string tail;
+};
+
 template <class Input>
-Session read(Input&& in, std::size_t bytes, const SessionLimits& lim, const std::function<void(Peek&)>& peek) {
+Session read(Input&& in, std::size_t bytes, const SessionLimits& lim, const std::function<void(Peek&)>& peek,
+             const std::function<Ends()>& ends) {
   Root root(lim, bytes);
   JsonLimits jl;
   jl.max_values = lim.max_values;
   try {
     readJson(std::forward<Input>(in), root, jl);
-  } catch (const JsonSyntaxError&) {
+  } catch (const JsonSyntaxError& e) {
+    // JSON this version cannot read, from a newer Scaffold: the update is what to say.
+    const Ends x = ends();
+    if (const std::string note = x.names_format ? newerVersionNote(x.tail) : ""; !note.empty())
+      throw LoadError("/version", note + " (this version cannot read its JSON: " + e.what() + ")");
     throw;
   } catch (const LoadError&) {
     // Format and version were checked first when the root ended; a second pass over more
@@ -334,8 +354,19 @@ Session read(Input&& in, std::size_t bytes, const SessionLimits& lim, const std:
 
 }  // namespace
 
+std::string newerVersionNote(std::string_view tail) {
+  static const std::regex version(R"re("version"\s*:\s*([0-9]{1,18})\s*\}\s*$)re");
+  std::cmatch m;
+  if (!std::regex_search(tail.data(), tail.data() + tail.size(), m, version) || std::stoll(m[1].str()) <= kSessionVersion)
+    return "";
+  return newerVersionText(m[1].str());
+}
+
 Session sessionFromText(std::string_view text, const SessionLimits& lim) {
-  return read(text, text.size(), lim, [&](Peek& p) { readJson(text, p); });
+  return read(text, text.size(), lim, [&](Peek& p) { readJson(text, p); }, [&] {
+    return Ends{text.find(kFormatValue) != std::string_view::npos,
+                std::string(text.substr(text.size() - std::min(text.size(), kTailBytes)))};
+  });
 }
 
 Session sessionFromJson(const json& j, const SessionLimits& lim) { return sessionFromText(j.dump(), lim); }
@@ -343,10 +374,27 @@ Session sessionFromJson(const json& j, const SessionLimits& lim) { return sessio
 Session loadSession(const std::string& path, const SessionLimits& lim) {
   InputFile f(path, lim.max_bytes);
   try {
-    Session s = read(f.stream(), f.size(), lim, [&](Peek& p) {
-      InputFile again(path, lim.max_bytes);
-      readJson(again.stream(), p);
-    });
+    Session s = read(
+        f.stream(), f.size(), lim,
+        [&](Peek& p) {
+          InputFile again(path, lim.max_bytes);
+          readJson(again.stream(), p);
+        },
+        [&] {
+          // Read again in chunks (a syntax error is rare; the file is at most max_bytes), the
+          // chunks overlapping by the format value's length less one.
+          Ends x;
+          InputFile again(path, lim.max_bytes);
+          std::string window;
+          std::vector<char> chunk(std::size_t(1) << 20);
+          while (again.stream().read(chunk.data(), static_cast<std::streamsize>(chunk.size())) || again.stream().gcount() > 0) {
+            window.append(chunk.data(), static_cast<std::size_t>(again.stream().gcount()));
+            x.names_format = x.names_format || window.find(kFormatValue) != std::string::npos;
+            window.erase(0, window.size() - std::min(window.size(), std::max(kTailBytes, kFormatValue.size() - 1)));
+          }
+          x.tail = window.substr(window.size() - std::min(window.size(), kTailBytes));
+          return x;
+        });
     f.checkRead();
     return s;
   } catch (const LoadError& e) {

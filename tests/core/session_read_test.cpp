@@ -90,6 +90,36 @@ TEST(SessionRead, VersionsAndOtherFiles) {
   EXPECT_NE(error(j).find("/datasets"), std::string::npos) << error(j);
 }
 
+// A newer Scaffold's file may hold JSON this version cannot parse: when it ends with a newer
+// top-level version, the message says to update (and still gives the syntax error); it had
+// given the syntax error alone. A file of this version keeps its syntax error.
+TEST(SessionRead, JsonThisVersionCannotReadOfANewerVersionSaysToUpdate) {
+  std::string text = good().dump(1);
+  text.replace(text.find("\"next_id\""), 0, "\"new\": [1,,2],\n ");
+  EXPECT_EQ(errorText(text).rfind("line ", 0), 0u) << errorText(text);  // version 2: the syntax
+  const std::size_t v = text.rfind("\"version\": 2");
+  ASSERT_NE(v, std::string::npos);
+  text.replace(v, 12, "\"version\": 3");
+  const std::string said = errorText(text);
+  EXPECT_EQ(said.rfind("/version: written by a newer Scaffold (session format version 3; this program reads version 2): "
+                       "update Scaffold to open it (this version cannot read its JSON: line ", 0), 0u) << said;
+  // From a file, where the format's name straddles the 1 MiB chunks it is searched in.
+  const std::string tail = "\"format\": \"scaffold-session\", \"x\": [1,,2], \"version\": 3}";
+  const std::size_t pad = (std::size_t(1) << 20) - 8 - 1 - 10;  // "scaffold-session" from 8 bytes before 1 MiB
+  const fs::path file = fs::path(::testing::TempDir()) / "scaffold_newer_syntax.json";
+  std::ofstream(file) << "{" << std::string(pad, ' ') << tail;
+  try {
+    (void)loadSession(file.string());
+    ADD_FAILURE() << "loaded";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find(": /version: written by a newer Scaffold (session format version 3;"), std::string::npos)
+        << e.what();
+  }
+  fs::remove(file);
+  EXPECT_EQ(newerVersionNote("\"version\": 2\n}"), "");
+  EXPECT_EQ(newerVersionNote("\"version\": 3, \"more\": 1}"), "");  // not the last member
+}
+
 TEST(SessionRead, ValuesOutsideTheSharedRangesAreRefused) {
   json j = good();
   j["datasets"][0]["points"][0][2] = 1e160;  // an import could once write this; nothing can now
