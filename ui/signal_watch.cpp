@@ -15,12 +15,13 @@ namespace {
 // The handler may call only async-signal-safe functions: it writes the signal's number to one
 // end of a socket pair, and the notifier reads it from the other in the event loop.
 int g_fds[2] = {-1, -1};
+volatile std::sig_atomic_t g_write_fd = -1;  // what the handler reads: g_fds[0] while a watch lives
 constexpr int kSignals[] = {SIGTERM, SIGHUP, SIGINT};
 
 void onSignal(int signo) {
   const int saved = errno;
   const unsigned char byte = static_cast<unsigned char>(signo);
-  [[maybe_unused]] const ssize_t n = ::write(g_fds[0], &byte, 1);  // full: one is pending already
+  [[maybe_unused]] const ssize_t n = ::write(g_write_fd, &byte, 1);  // full: one is pending already
   errno = saved;
 }
 }  // namespace
@@ -29,6 +30,7 @@ SignalWatch::SignalWatch(QObject* parent) : QObject(parent) {
   if (g_fds[0] >= 0) throw std::logic_error("SignalWatch: one per process");
   if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC | SOCK_NONBLOCK, 0, g_fds) != 0)
     throw std::runtime_error("SignalWatch: socketpair failed");
+  g_write_fd = g_fds[0];
   notifier_ = new QSocketNotifier(g_fds[1], QSocketNotifier::Read, this);
   connect(notifier_, &QSocketNotifier::activated, this, [this] {
     unsigned char byte = 0;
@@ -45,6 +47,7 @@ SignalWatch::~SignalWatch() {
   // Ignored from here on, not back to their default: the process is ending, and a second signal
   // in its last milliseconds had killed it where it was (the wrong exit status, stale locks).
   for (const int s : kSignals) std::signal(s, SIG_IGN);
+  g_write_fd = -1;  // a write to -1 fails harmlessly; a closed descriptor's number may be reused
   delete notifier_;
   ::close(g_fds[0]);
   ::close(g_fds[1]);
