@@ -142,7 +142,7 @@ int cmdImport(const QStringList& args) {
     if (total_points == 0)
       throw UsageError(empty.front() + ": no data rows in any file given (expected a header line, then "
                        "v,omega,a,b,c,d,target_v,target_omega per row)");
-    for (const std::string& e : empty) std::cerr << "note: " << e << " has no data rows: its dataset stays empty\n";
+    for (const std::string& e : empty) std::cerr << "note: " << core::lineForTerminal(e) << " has no data rows: its dataset stays empty\n";
     fixBandwidths(p.values("inv-bandwidth"), l);
     l.update();
     if (const std::string note = l.budgetNote(); !note.empty()) std::cerr << "note: " << note << "\n";

@@ -72,7 +72,8 @@ std::string resolveSaveTarget(const std::string& path) {
     struct stat st {};
     if (::lstat(p.c_str(), &st) != 0) {
       if (errno == ENOENT) return p;  // a new file (or the missing target of a link)
-      if (errno == ENOTDIR) {
+      const int err = errno;  // the stat calls below overwrite errno
+      if (err == ENOTDIR) {
         // Which folder of the path is a file: "out.json/x.csv" with out.json a session.
         for (std::size_t cut = p.find('/', 1); cut != std::string::npos; cut = p.find('/', cut + 1)) {
           struct stat up {};
@@ -82,7 +83,7 @@ std::string resolveSaveTarget(const std::string& path) {
                              ", not a folder, so nothing can be written inside it");
         }
       }
-      throw WriteError(path + ": cannot check the file: " + std::strerror(errno));
+      throw WriteError(path + ": cannot check the file: " + std::strerror(err));
     }
     if (S_ISREG(st.st_mode)) return p;
     if (!S_ISLNK(st.st_mode)) {

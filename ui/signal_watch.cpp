@@ -16,6 +16,7 @@ namespace {
 // end of a socket pair, and the notifier reads it from the other in the event loop.
 int g_fds[2] = {-1, -1};
 volatile std::sig_atomic_t g_write_fd = -1;  // what the handler reads: g_fds[0] while a watch lives
+bool g_ignored_by_watch = false;  // a watch gone left the signals ignored, not the process's starter
 constexpr int kSignals[] = {SIGTERM, SIGHUP, SIGINT};
 
 void onSignal(int signo) {
@@ -40,13 +41,20 @@ SignalWatch::SignalWatch(QObject* parent) : QObject(parent) {
   sa.sa_handler = onSignal;
   sigemptyset(&sa.sa_mask);
   sa.sa_flags = SA_RESTART;
-  for (const int s : kSignals) ::sigaction(s, &sa, nullptr);
+  // A signal the process was started ignoring stays ignored: `nohup` ignores SIGHUP, a script's
+  // background job SIGINT, and the workstation must survive them as before.
+  for (const int s : kSignals) {
+    struct sigaction old = {};
+    if (!g_ignored_by_watch && ::sigaction(s, nullptr, &old) == 0 && old.sa_handler == SIG_IGN) continue;
+    ::sigaction(s, &sa, nullptr);
+  }
 }
 
 SignalWatch::~SignalWatch() {
   // Ignored from here on, not back to their default: the process is ending, and a second signal
   // in its last milliseconds had killed it where it was (the wrong exit status, stale locks).
   for (const int s : kSignals) std::signal(s, SIG_IGN);
+  g_ignored_by_watch = true;
   g_write_fd = -1;  // a write to -1 fails harmlessly; a closed descriptor's number may be reused
   delete notifier_;
   ::close(g_fds[0]);

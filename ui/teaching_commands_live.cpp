@@ -79,7 +79,12 @@ void TeachingCommands::controlChanged(bool person) {
   note(person ? "control_taken" : "control_handed_back", {{"step", step}});
   if (person) {
     const core::Act& a = live.teleop().target();
-    return emit message(tr("You have control (take-over %1, at step %2): driving on at v %3 m/s, ω %4 rad/s. T hands back.")
+    // Taken in a pause, the run waits for the person's first key.
+    return emit message((p_.teleop->state() == TeleopLoop::State::Paused
+                             ? tr("You have control (take-over %1, at step %2), paused: an arrow key or Space drives on "
+                                  "from v %3 m/s, ω %4 rad/s. T hands back.")
+                             : tr("You have control (take-over %1, at step %2): driving on at v %3 m/s, ω %4 rad/s. T "
+                                  "hands back."))
                             .arg(live.takeovers())
                             .arg(step)
                             .arg(fixedText(a[0], 2))

@@ -96,6 +96,15 @@ TEST(GuiMain, ATerminationSignalClosesTheStudyLogAndEnds143) {
   EXPECT_EQ(std::count_if(lines.begin(), lines.end(), [](const nlohmann::json& j) { return j.at("event") == "window_ended"; }), 1);
 }
 
+// A signal the workstation was started ignoring stays ignored: under `nohup` a SIGHUP (the
+// terminal closed) had ended it. It survives the HUP and is killed 2 s later (128 + 9).
+TEST(GuiMain, AnIgnoredSignalStaysIgnored) {
+  const testfiles::Result r = testfiles::run("timeout -k 2 -s HUP 4 nohup env QT_QPA_PLATFORM=offscreen HOME=" +
+                                                 guiDir().string() + " " + SCAFFOLD_BINARY,
+                                             guiDir(), "");
+  EXPECT_EQ(r.code, 137) << r.err;
+}
+
 // Ended while the recovery question is up: nothing is decided (the file is not set aside as
 // declined, it is offered again), and the study log gets its closing lines. It had been killed
 // there, its log left without them.

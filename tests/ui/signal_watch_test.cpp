@@ -11,6 +11,12 @@
 class SignalWatchTest : public QObject {
   Q_OBJECT
  private slots:
+  // From the default actions, whatever this process was started with (a script's background
+  // job starts with SIGINT ignored, which the watch leaves ignored: gui_main_test checks that).
+  void init() {
+    for (const int s : {SIGTERM, SIGHUP, SIGINT}) std::signal(s, SIG_DFL);
+  }
+
   void eachSignalArrivesInTheEventLoopOnce() {
     scaffold::ui::SignalWatch watch;
     QSignalSpy spy(&watch, &scaffold::ui::SignalWatch::received);
