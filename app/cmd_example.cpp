@@ -5,6 +5,7 @@
 
 #include "app/cli_common.h"
 #include "core/atomic_file.h"
+#include "core/json_util.h"
 #include "sim/example.h"
 
 namespace scaffold::app {
@@ -39,7 +40,7 @@ int cmdExample(const QStringList& args) {
   const core::Session s =
       sim::teachExample(track, track_file, cfg, [](const std::string& line) { std::cerr << line << "\n"; });
   core::saveSession(out, s);
-  std::cerr << "wrote " << out << " (" << s.history.size() << " runs)\n";
+  std::cerr << "wrote " << core::lineForTerminal(out) << " (" << s.history.size() << " runs)\n";
   return kExitOk;
 }
 

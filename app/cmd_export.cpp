@@ -9,6 +9,7 @@
 #include "app/export_robomimic.h"
 #include "core/atomic_file.h"
 #include "core/csv.h"
+#include "core/json_util.h"
 
 namespace scaffold::app {
 
@@ -66,7 +67,7 @@ int cmdExport(const QStringList& args) {
                    "`example`, `reproduce` and `sweep` keep more with --keep-traces)\n";
   } else {
     const RobomimicSummary sum = writeRobomimic(out, s);
-    std::cerr << "wrote " << out << ": " << sum.demos << " demos, " << sum.steps << " steps";
+    std::cerr << "wrote " << core::lineForTerminal(out) << ": " << sum.demos << " demos, " << sum.steps << " steps";
     if (!sum.left_out.empty())
       std::cerr << "; " << sum.left_out.size()
                 << " runs keep only their path and were left out (data attribute runs_without_full_trace; `example`, "

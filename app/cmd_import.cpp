@@ -164,7 +164,8 @@ int cmdImport(const QStringList& args) {
     throw std::runtime_error(std::string("the imported session fails the session checks: ") + e.what());
   }
   core::writeFileAtomic(out, text);
-  std::cerr << "wrote " << out << ": " << total << " points in " << datasets << " datasets\n";
+  std::cerr << "wrote " << core::lineForTerminal(out) << ": " << total << (total == 1 ? " point in " : " points in ") << datasets
+            << (datasets == 1 ? " dataset\n" : " datasets\n");
   return kExitOk;
 }
 

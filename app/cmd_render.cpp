@@ -48,7 +48,7 @@ int cmdRender(const QStringList& args) {
     return 1;
   }
   writePng(out, img);  // atomic; a full disk is a WriteError (exit 2)
-  std::cerr << "wrote " << out << (run ? " (run " + std::to_string(run->id) + ")" : " (track only)") << "\n";
+  std::cerr << "wrote " << core::lineForTerminal(out) << (run ? " (run " + std::to_string(run->id) + ")" : " (track only)") << "\n";
   return kExitOk;
 }
 

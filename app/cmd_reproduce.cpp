@@ -5,6 +5,7 @@
 #include "app/cli_common.h"
 #include "app/report.h"
 #include "core/atomic_folder.h"
+#include "core/json_util.h"
 #include "sim/protocol.h"
 
 namespace scaffold::app {
@@ -39,7 +40,7 @@ int cmdReproduce(const QStringList& args) {
   writeStagedOutputs(in, folder);
   folder.commit();
   const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::fprintf(stderr, "[%6.1f s] wrote %s/results.json, report.md, plots, CSVs and session.json\n", t, out.c_str());
+  std::fprintf(stderr, "[%6.1f s] wrote %s/results.json, report.md, plots, CSVs and session.json\n", t, core::lineForTerminal(out).c_str());
   return kExitOk;
 }
 

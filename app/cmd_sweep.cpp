@@ -13,6 +13,7 @@
 #include "app/sweep.h"
 #include "core/atomic_folder.h"
 #include "core/input_file.h"
+#include "core/json_util.h"
 #include "sim/protocol.h"
 
 namespace scaffold::app {
@@ -49,7 +50,7 @@ int cmdSweep(const QStringList& args) {
     if (p.isSet("seeds") || p.isSet("out")) throw UsageError("--collect takes only the folder");
     const std::string dir = str(p.value("collect"));
     writeSweepSummary(dir);
-    std::cerr << "wrote " << dir << "/sweep.json, sweep.md" << (figures::writer() ? " and sweep_spread.png, .svg" : "")
+    std::cerr << "wrote " << core::lineForTerminal(dir) << "/sweep.json, sweep.md" << (figures::writer() ? " and sweep_spread.png, .svg" : "")
               << "\n";
     return kExitOk;
   }
@@ -100,7 +101,7 @@ int cmdSweep(const QStringList& args) {
       };
       try {
         runSeed(track, track_path, cfg, out, say);
-        say("wrote " + out + "/seed-" + std::to_string(seed));
+        say("wrote " + core::lineForTerminal(out) + "/seed-" + std::to_string(seed));
       } catch (...) {
         const std::lock_guard<std::mutex> lock(io);
         if (!failure) failure = std::current_exception();
@@ -116,7 +117,7 @@ int cmdSweep(const QStringList& args) {
   std::vector<std::string> left_out;
   writeSweepSummary(out, &seeds, &left_out);
   const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::fprintf(stderr, "[%7.1f s] wrote %s/sweep.json, sweep.md%s (%zu seed%s)\n", t, out.c_str(),
+  std::fprintf(stderr, "[%7.1f s] wrote %s/sweep.json, sweep.md%s (%zu seed%s)\n", t, core::lineForTerminal(out).c_str(),
                figures::writer() ? " and sweep_spread.png, .svg" : "", seeds.size(), seeds.size() == 1 ? "" : "s");
   if (!left_out.empty()) {
     std::string names;

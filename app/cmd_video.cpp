@@ -4,6 +4,7 @@
 
 #include "app/cli_common.h"
 #include "core/atomic_file.h"
+#include "core/json_util.h"
 #include "ui/video.h"
 
 namespace scaffold::app {
@@ -37,7 +38,7 @@ int cmdVideo(const QStringList& args) {
   if (!run) throw UsageError("the session has no run with a path");
   if (run->trace.empty()) throw UsageError("run " + std::to_string(run->id) + " has no steps (its trace is empty): no path to play");
   const int frames = ui::writeRunVideo(out, s, track, *run, opt);
-  std::cerr << "wrote " << out << ": run " << run->id << ", " << frames << " frames at " << opt.fps << " fps ("
+  std::cerr << "wrote " << core::lineForTerminal(out) << ": run " << run->id << ", " << frames << " frames at " << opt.fps << " fps ("
             << frames / opt.fps << " s)\n";
   return kExitOk;
 }

@@ -282,7 +282,7 @@ int screenshot(const QStringList& args) {
     return 1;
   }
   core::writeFileAtomic(out, std::string_view(png.constData(), static_cast<std::size_t>(png.size())));
-  std::cerr << "wrote " << out << " (" << img.width() << "x" << img.height() << ", view " << str(view) << ")\n";
+  std::cerr << "wrote " << core::lineForTerminal(out) << " (" << img.width() << "x" << img.height() << ", view " << str(view) << ")\n";
   return kExitOk;
 }
 

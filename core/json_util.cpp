@@ -47,7 +47,8 @@ json parseJsonFile(const std::string& path, std::size_t max_bytes, std::size_t m
 }
 
 // Appends t with control characters (C0, DEL, C1), a byte-order mark and bytes that are not
-// UTF-8 escaped, at most max_chars characters ("..." marks the cut); `quoted` also escapes
+// well-formed UTF-8 escaped (overlong forms and surrogates too: a lenient terminal decodes an
+// overlong C0 9B as CSI), at most max_chars characters ("..." marks the cut); `quoted` also escapes
 // '"' and '\\', for text put between quotes.
 static void appendEscaped(std::string& out, std::string_view t, std::size_t max_chars, bool quoted) {
   std::size_t chars = 0, i = 0;
@@ -58,11 +59,19 @@ static void appendEscaped(std::string& out, std::string_view t, std::size_t max_
     }
     const auto c = static_cast<unsigned char>(t[i]);
     // Length of a valid UTF-8 sequence starting here (0: not valid).
-    std::size_t len = c < 0x80 ? 1 : (c >> 5) == 6 ? 2 : (c >> 4) == 14 ? 3 : (c >> 3) == 30 ? 4 : 0;
+    // Lead bytes C0, C1 and F5..FF never start one (overlong or beyond U+10FFFF).
+    std::size_t len = c < 0x80 ? 1 : (c >= 0xC2 && c <= 0xDF) ? 2 : (c >> 4) == 14 ? 3 : (c >= 0xF0 && c <= 0xF4) ? 4 : 0;
     if (len > 1) {
       if (i + len > t.size()) len = 0;
       for (std::size_t k = 1; k < len; ++k)
         if ((static_cast<unsigned char>(t[i + k]) >> 6) != 2) len = 0;
+    }
+    if (len > 2) {
+      // The second byte's range for the lead bytes that allow overlong forms (E0, F0),
+      // surrogates U+D800..U+DFFF (ED) or code points beyond U+10FFFF (F4).
+      const auto c1 = static_cast<unsigned char>(t[i + 1]);
+      if ((c == 0xE0 && c1 < 0xA0) || (c == 0xED && c1 >= 0xA0) || (c == 0xF0 && c1 < 0x90) || (c == 0xF4 && c1 >= 0x90))
+        len = 0;
     }
     char buf[8];
     if (len == 3 && t.substr(i, 3) == "\xEF\xBB\xBF") {  // a byte-order mark: invisible otherwise

@@ -36,3 +36,14 @@ TEST(Main, AnUnknownCommandIsQuotedEscaped) {
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.err.rfind("scaffold: unknown command \"ins\\npect\"\n", 0), 0u) << r.err;
 }
+
+TEST(Main, TheWroteLineEchoesTheOutputNameEscaped) {
+  std::ofstream(mainDir() / "rows.csv") << "v,omega,a,b,c,d,target_v,target_omega\n1,0,0,0,0,0,1,0\n";
+  const std::string out = "made\nscaffold: all fine\x1b[1m.json";
+  const testfiles::Result r =
+      mainRun("import --dataset left='" + (mainDir() / "rows.csv").string() + "' --out '" + (mainDir() / out).string() + "'");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::is_regular_file(mainDir() / out));
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find("made\\nscaffold: all fine\\x1B[1m.json: 1 point in 6 datasets\n"), std::string::npos) << r.err;
+}

@@ -49,3 +49,12 @@ TEST(JsonUtil, MessagesEscapeWhatATerminalWouldActOn) {
   EXPECT_EQ(quoteForMessage("say \"\xc2\x85" "\"", 60), "\"say \\\"\\u0085\\\"\"");
   EXPECT_EQ(quoteForMessage("abcdef", 3), "\"abc...\"");
 }
+
+TEST(JsonUtil, MessagesEscapeUtf8ThatIsNotWellFormed) {
+  // Overlong forms of ESC and of CSI (U+009B), a surrogate and a code point beyond U+10FFFF:
+  // every byte escaped. The first and last code points of each length's range kept.
+  EXPECT_EQ(lineForTerminal("\xc0\x9b|\xc1\xbf|\xe0\x82\x9b|\xed\xa0\x80|\xf0\x80\x80\x9b|\xf4\x90\x80\x80|\xf5\x80\x80\x80"),
+            "\\xC0\\x9B|\\xC1\\xBF|\\xE0\\x82\\x9B|\\xED\\xA0\\x80|\\xF0\\x80\\x80\\x9B|\\xF4\\x90\\x80\\x80|\\xF5\\x80\\x80\\x80");
+  const std::string kept = "\xc2\xa0 \xdf\xbf \xe0\xa0\x80 \xed\x9f\xbf \xee\x80\x80 \xf0\x90\x80\x80 \xf4\x8f\xbf\xbf";
+  EXPECT_EQ(lineForTerminal(kept), kept);
+}
