@@ -7,8 +7,10 @@
 #include <QLocale>
 #include <QDateTime>
 #include <QSettings>
+#include <csignal>
 #include <cstdlib>
 #include <iostream>
+#include <pthread.h>
 
 #include "app/cli_common.h"
 #include "core/atomic_file.h"
@@ -43,7 +45,8 @@ void fatalExitsTwo(QtMsgType type, const QMessageLogContext& ctx, const QString&
 }
 }  // namespace
 
-int runWorkstation(int argc, char** argv) {
+// The workstation, until its window closes or a signal ended it (ended_by: the signal, else 0).
+static int workstation(int argc, char** argv, int& ended_by) {
   if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") && qEnvironmentVariableIsEmpty("DISPLAY") &&
       qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY")) {
     std::cerr << "scaffold: the workstation needs a display, and neither DISPLAY nor WAYLAND_DISPLAY is set\n"
@@ -106,11 +109,10 @@ int runWorkstation(int argc, char** argv) {
   }
   // A logout, a shutdown or a closed terminal (SIGTERM, SIGHUP, SIGINT), from here on: the
   // window keeps its work for recovery and closes the study log; before the window, the log is
-  // closed and nothing is decided. The process ends as a shell reports a signal's end, 128 + N.
+  // closed and nothing is decided. The process then ends by that signal (runWorkstation).
   // Once: `timeout` and a process group's kill deliver one signal twice.
   ui::SignalWatch watch;
   ui::MainWindow* window = nullptr;
-  int ended_by = 0;
   bool closing = false;  // the window has closed: a signal in the last moments changes nothing
   QObject::connect(&watch, &ui::SignalWatch::received, &app, [&](int signo) {
     // A window closed by the person (Discard, Save) is done: a signal in its last moments
@@ -180,6 +182,24 @@ int runWorkstation(int argc, char** argv) {
   w.show();
   const int rc = app.exec();
   closing = true, window = nullptr;
+  return rc;
+}
+
+int runWorkstation(int argc, char** argv) {
+  int ended_by = 0;
+  const int rc = workstation(argc, argv, ended_by);
+  if (ended_by) {
+    // Work kept and the log closed: end by the signal itself, so that a caller sees it as
+    // such (a shell loop stops on a Ctrl+C only when its child died of SIGINT). The watch
+    // left it ignored; its default action ends the process. 128 + N if it does not.
+    std::cout.flush(), std::cerr.flush();
+    std::signal(ended_by, SIG_DFL);
+    sigset_t one;
+    sigemptyset(&one), sigaddset(&one, ended_by);
+    pthread_sigmask(SIG_UNBLOCK, &one, nullptr);
+    std::raise(ended_by);
+    return 128 + ended_by;
+  }
   return rc;
 }
 

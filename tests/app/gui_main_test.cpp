@@ -96,6 +96,21 @@ TEST(GuiMain, ATerminationSignalClosesTheStudyLogAndEnds143) {
   EXPECT_EQ(std::count_if(lines.begin(), lines.end(), [](const nlohmann::json& j) { return j.at("event") == "window_ended"; }), 1);
 }
 
+// Its work kept and its log closed, the workstation ends by the signal itself: a caller that
+// asks how it ended (a shell loop that stops on Ctrl+C only when its child died of SIGINT) sees
+// the signal, not an exit status of 130. Perl gives the wait status as it is; a shell or
+// `timeout` would report 128 + N either way.
+TEST(GuiMain, ASignalThatEndedTheWorkstationIsHowItEnds) {
+  for (const char* sig : {"INT", "TERM"}) {
+    const testfiles::Result r = testfiles::run(
+        std::string("perl -e 'my $p = fork(); if (!$p) { exec @ARGV; exit 99 } sleep 4; kill \"") + sig +
+            "\", $p; waitpid($p, 0); print(($? & 127) . \" \" . ($? >> 8))' env QT_QPA_PLATFORM=offscreen HOME=" +
+            guiDir().string() + " " + SCAFFOLD_BINARY,
+        guiDir(), builtExampleSession());
+    EXPECT_EQ(r.out, std::string(sig) == "INT" ? "2 0" : "15 0") << sig << ": " << r.err;
+  }
+}
+
 // A signal the workstation was started ignoring stays ignored: under `nohup` a SIGHUP (the
 // terminal closed) had ended it. It survives the HUP and is killed 2 s later (128 + 9).
 TEST(GuiMain, AnIgnoredSignalStaysIgnored) {
