@@ -1,6 +1,5 @@
 #include "ui/background_task.h"
 
-#include <QCoreApplication>
 #include <QHBoxLayout>
 #include <QProgressBar>
 #include <QPushButton>
@@ -52,10 +51,12 @@ void BackgroundTask::finished() {
   if (finish_) std::exchange(finish_, nullptr)(result_, error_);
 }
 
+// No event is processed while waiting: a click or key queued behind the job would act in the
+// middle of whatever waits (a save, an end from outside). The watcher's own signal, delivered
+// later, finds the job finished.
 void BackgroundTask::wait() {
   watcher_.waitForFinished();
-  QCoreApplication::processEvents();
-  finished();  // in case the watcher's signal has not been delivered yet
+  finished();
 }
 
 TaskIndicator::TaskIndicator(BackgroundTask* task, QWidget* parent) : QWidget(parent) {

@@ -1,7 +1,8 @@
 // The background task: how a job ended (done with its progress, cancelled, failed with its
-// message), one job at a time.
+// message), one job at a time, and waiting for it with other events left queued.
 #include "ui/background_task.h"
 
+#include <QThread>
 #include <stdexcept>
 
 #include "ui_test.h"
@@ -38,6 +39,24 @@ class BackgroundTaskTest : public QObject {
     task.wait();
     QVERIFY(result == R::Failed);
     QCOMPARE(error, QString("disk full"));
+  }
+  // Waiting processes no event: a click queued behind the job would act in the middle of what
+  // waits (ending the window for a signal, a save). It acts once the event loop runs again,
+  // and the watcher's late signal does not finish the job a second time.
+  void waitingLeavesQueuedEventsQueued() {
+    ui::BackgroundTask task;
+    int finishes = 0;
+    QVERIFY(task.start([](const ui::BackgroundTask::Control&) { QThread::msleep(200); },
+                       [&](ui::BackgroundTask::Result, const QString&) { ++finishes; }));
+    bool clicked = false;
+    QMetaObject::invokeMethod(&task, [&] { clicked = true; }, Qt::QueuedConnection);
+    task.wait();
+    QCOMPARE(finishes, 1);
+    QVERIFY(!task.running());
+    QVERIFY(!clicked);
+    QTRY_VERIFY(clicked);
+    QCoreApplication::processEvents();
+    QCOMPARE(finishes, 1);
   }
 };
 

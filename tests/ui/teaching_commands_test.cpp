@@ -120,7 +120,7 @@ class TeachingCommandsTest : public QObject {
     QTRY_VERIFY(!w.busy());
     QVERIFY(!w.commands()->demonstrating());
     QVERIFY(!w.demoBar()->isVisible());
-    QCOMPARE(w.worldView()->transform().scale, whole.scale);  // kept: back to the whole track
+    QTRY_COMPARE(w.worldView()->transform().scale, whole.scale);  // kept: back to the whole track, once laid out
     QVERIFY(w.teaching().learner().dataset(1).size() > before);
     QVERIFY(w.teaching().history().runs.back().kind == core::RunKind::Demo);
     QVERIFY2(!w.statusBar()->currentMessage().contains("target v"), qPrintable(w.statusBar()->currentMessage()));
