@@ -134,7 +134,7 @@ void addProtocolOptions(QCommandLineParser& p) {
   p.addOption({"generalise", "Also evaluate the final SF_F on this track (repeatable; default: resources/tracks/tight.json "
                              "and shuffle.json; \"none\" for none).", "FILE"});
   addKeepTracesOption(p);
-  p.addOption({"methods", "Teaching methods, comma-separated, among fps, demo, dagger, hgdagger (default fps,demo; "
+  p.addOption({"methods", "Teaching methods, comma-separated, among fps, demo, dagger, hgdagger, coach (default fps,demo; "
                           "fps and demo always: the paper's comparison). docs/methods.md.", "LIST"});
   p.addOption({"teacher", "A scripted-teacher setting other than its default, NAME=VALUE (repeatable), e.g. "
                           "take_back=false; docs/teacher.md lists them and results.json records them all.",
@@ -173,7 +173,7 @@ ProtocolSetup protocolSetup(const QCommandLineParser& p) {
   }
   const auto has = [&](sim::Method m) { return std::find(s.methods.begin(), s.methods.end(), m) != s.methods.end(); };
   if (!has(sim::Method::Fps) || !has(sim::Method::Demo))
-    throw UsageError("--methods: fps and demo always run (the paper's comparison); add dagger and/or hgdagger to them");
+    throw UsageError("--methods: fps and demo always run (the paper's comparison); add dagger, hgdagger or coach to them");
   QStringList gen = p.values("generalise");
   if (gen.isEmpty())
     gen = {QString::fromStdString(resourcePath("resources/tracks/tight.json")),

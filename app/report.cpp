@@ -237,7 +237,7 @@ const std::vector<std::string>& outputNames() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> n = {"results.json",       "report.md",    "evaluations.csv",  "learning_curve.csv",
                                   "methods_curve.csv", "session.json", "session_demo.json",
-                                  "session_dagger.json", "session_hgdagger.json"};
+                                  "session_dagger.json", "session_hgdagger.json", "session_coach.json"};
     for (const auto& f : reportFigureStems()) n.push_back(f + ".png"), n.push_back(f + ".svg");
     return n;
   }();

@@ -2,7 +2,7 @@
 add_library(scaffold_sim STATIC
   track.cpp world.cpp camera.cpp features.cpp teleop.cpp episode.cpp policy.cpp evaluation.cpp demonstrator.cpp
   teacher.cpp teacher_settings.cpp correction_check.cpp learner_tape.cpp teaching.cpp protocol.cpp replay.cpp support_map.cpp reference.cpp cloning.cpp
-  methods.cpp intervention.cpp live_practice.cpp)
+  methods.cpp intervention.cpp coach.cpp live_practice.cpp)
 # The workstation's teacher suggestions and its example session.
 target_sources(scaffold_sim PRIVATE suggestions.cpp example.cpp)
 # The shipped files (tracks, the example session), found from the binary or the source tree.

@@ -7,7 +7,7 @@
 namespace scaffold::sim {
 
 namespace {
-constexpr Method kAll[] = {Method::Fps, Method::Demo, Method::Dagger, Method::HgDagger};
+constexpr Method kAll[] = {Method::Fps, Method::Demo, Method::Dagger, Method::HgDagger, Method::Coach};
 }
 
 std::string methodName(Method m) {
@@ -16,6 +16,7 @@ std::string methodName(Method m) {
     case Method::Demo: return "demo";
     case Method::Dagger: return "dagger";
     case Method::HgDagger: return "hgdagger";
+    case Method::Coach: return "coach";
   }
   return "?";
 }
@@ -33,12 +34,12 @@ std::vector<Method> parseMethods(const std::string& list) {
   while (std::getline(in, item, ',')) {
     Method m;
     if (!parseMethod(item, m))
-      throw std::invalid_argument("unknown method \"" + item + "\" (expected fps, demo, dagger or hgdagger)");
+      throw std::invalid_argument("unknown method \"" + item + "\" (expected fps, demo, dagger, hgdagger or coach)");
     if (std::find(out.begin(), out.end(), m) != out.end())
       throw std::invalid_argument("method \"" + item + "\" is listed twice");
     out.push_back(m);
   }
-  if (out.empty()) throw std::invalid_argument("no method given (expected e.g. fps,demo,dagger,hgdagger)");
+  if (out.empty()) throw std::invalid_argument("no method given (expected e.g. fps,demo,dagger,hgdagger,coach)");
   if (!list.empty() && list.back() == ',') throw std::invalid_argument("a method list ends with a comma");
   std::stable_sort(out.begin(), out.end(), [](Method a, Method b) { return static_cast<int>(a) < static_cast<int>(b); });
   return out;
@@ -50,6 +51,7 @@ char methodLetter(Method m) {
     case Method::Demo: return 'D';
     case Method::Dagger: return 'A';
     case Method::HgDagger: return 'H';
+    case Method::Coach: return 'C';
   }
   return '?';
 }

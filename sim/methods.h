@@ -7,7 +7,10 @@
 //              wants there (Ross et al. 2011);
 //  - hgdagger: the teacher takes over a practice run when it judges the robot heading for
 //              trouble, drives until it is safe again, and hands back; the steps it drove are
-//              data (Kelly et al. 2019).
+//              data (Kelly et al. 2019);
+//  - coach:    the teacher watches a practice run and presses "more" or "less" of v or omega
+//              where the robot is clearly off what it wants; each key moves that step's action
+//              by a fixed amount (COACH, Celemin & Ruiz-del-Solar 2015; sim/coach.h).
 #pragma once
 #include <cstddef>
 #include <string>
@@ -15,14 +18,14 @@
 
 namespace scaffold::sim {
 
-enum class Method { Fps, Demo, Dagger, HgDagger };
-std::string methodName(Method m);                  // "fps", "demo", "dagger", "hgdagger"
+enum class Method { Fps, Demo, Dagger, HgDagger, Coach };
+std::string methodName(Method m);                  // "fps", "demo", "dagger", "hgdagger", "coach"
 bool parseMethod(const std::string& s, Method& m);  // false for anything else
-// A comma-separated list ("fps,demo,dagger,hgdagger"), each at most once, returned in that
+// A comma-separated list ("fps,demo,dagger,hgdagger,coach"), each at most once, returned in that
 // order; std::invalid_argument naming the bad entry.
 std::vector<Method> parseMethods(const std::string& list);
 // The letter the method's policies carry: PF_F / SF_F for fps, PD_F / SD_F for demo (the
-// paper's names), PA_F / SA_F for dagger, PH_F / SH_F for hgdagger.
+// paper's names), PA_F / SA_F for dagger, PH_F / SH_F for hgdagger, PC_F / SC_F for coach.
 char methodLetter(Method m);
 
 // The teacher's time per gesture, in seconds: the constants of the estimate in
@@ -37,7 +40,7 @@ struct EffortModel {
 
 // What teaching cost the teacher, summed over runs.
 struct TeacherEffort {
-  int key_presses = 0;          // teleoperation keys, in demonstrations and take-overs
+  int key_presses = 0;          // keys: teleoperation (demonstrations, take-overs) and coach's corrections
   int feedback_items = 0;       // advice-operators and credit given (fps)
   int stretches = 0;            // segments demonstrated again (demo)
   int demonstrations = 0;       // demonstrations driven (kept or discarded)

@@ -108,6 +108,15 @@ class Runner {
   std::vector<core::FeedbackItem> answer(Teaching& t, Method m, const core::RunRecord& run, const View& view, int j, int i,
                                          TeacherEffort& e) {
     if (m == Method::HgDagger) return {};
+    if (m == Method::Coach) {
+      // The keys were pressed as the run was watched; their points join after it, as every
+      // method's answer does (the policies are re-derived between runs).
+      const auto keys = coachKeys(arena_.track(), cfg_.demonstrator, t.learner().config().operators, run.trace, cfg_.coach);
+      e.key_presses += static_cast<int>(keys.size());
+      for (const auto& key : keys)
+        for (auto n : t.giveFeedback(key)) e.datapoints += n;
+      return {};
+    }
     if (m == Method::Dagger) {
       const auto labels = daggerLabels(arena_.track(), cfg_.demonstrator, run.trace, cfg_.label_every);
       e.labels += static_cast<int>(labels.size());
@@ -192,8 +201,9 @@ class Runner {
       }
       last.reset();
       // DAgger's labels are its definition (every state the learner visited), not a judgement
-      // of the run: they are given whenever practice goes on.
-      if (m == Method::Dagger ? !stop : judge.answersLastRun() && !back) {
+      // of the run: they are given whenever practice goes on; so are COACH's keys, pressed as
+      // the run was watched.
+      if (m == Method::Dagger || m == Method::Coach ? !stop : judge.answersLastRun() && !back) {
         // The learner before this answer, kept only when the next run will judge it (a copy per run).
         const bool judged = checked && check.judgesNext();
         std::optional<core::Learner> kept;

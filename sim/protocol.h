@@ -6,7 +6,7 @@
 // and of SF_F on other tracks. FPS and the baseline get the same teacher, rules, budgets and
 // seeds; the baseline's answer to a practice run is a demonstration of each stretch the
 // teacher would have corrected (docs/teacher.md). Beside them, on request, the interactive-
-// imitation methods DAgger and HG-DAgger with the same phases, budgets, stop rules and seeds
+// imitation methods DAgger, HG-DAgger and COACH with the same phases, budgets, stop rules and seeds
 // (sim/methods.h, docs/methods.md); every method's teacher effort is counted.
 #pragma once
 #include <functional>
@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/session.h"
+#include "sim/coach.h"
 #include "sim/demonstrator.h"
 #include "sim/evaluation.h"
 #include "sim/intervention.h"
@@ -36,6 +37,7 @@ struct ProtocolConfig {
   // The methods taught (fps and demo always: the paper's comparison), in methodName order.
   std::vector<Method> methods = {Method::Fps, Method::Demo};
   int label_every = 3;        // dagger: steps between labels (10 Hz)
+  CoachConfig coach;          // coach: the watching teacher's keys
   // Runs whose full trace (observations and actions) the sessions keep; older runs keep their
   // path (core::History::keep_full_traces). `reproduce --keep-traces all` keeps every run's.
   int keep_full_traces = 5;
@@ -95,7 +97,7 @@ struct ProtocolResult {
   std::vector<MethodResult> methods;       // in ProtocolConfig::methods order
   core::Session session;       // FPS: the final SF_F session, with the history of every run
   core::Session demo_session;  // the more-demonstration baseline's final session
-  // The other methods' final sessions (dagger, hgdagger), when they were taught.
+  // The other methods' final sessions (dagger, hgdagger, coach), when they were taught.
   std::vector<std::pair<Method, core::Session>> method_sessions;
   std::vector<std::vector<core::TraceStep>> selection_runs;  // five SF_F full-track runs (Fig. 3)
 };

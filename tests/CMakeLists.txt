@@ -37,7 +37,7 @@ scaffold_test(sim_tests unit
   sim/track_test.cpp sim/world_test.cpp sim/camera_test.cpp sim/features_test.cpp
   sim/teleop_test.cpp sim/episode_test.cpp sim/policy_test.cpp sim/evaluation_test.cpp
   sim/replay_test.cpp sim/support_map_test.cpp sim/teaching_test.cpp sim/teacher_test.cpp sim/correction_check_test.cpp sim/learner_tape_test.cpp sim/teacher_settings_test.cpp sim/demonstrator_test.cpp
-  sim/protocol_test.cpp sim/reference_test.cpp sim/intervention_test.cpp sim/methods_test.cpp
+  sim/protocol_test.cpp sim/reference_test.cpp sim/intervention_test.cpp sim/methods_test.cpp sim/coach_test.cpp
   sim/suggestions_test.cpp sim/example_test.cpp sim/live_practice_test.cpp sim/resources_test.cpp)
 # Closed-loop learning checks, minutes in a sanitizer build: Release only (make test excludes them there).
 scaffold_test(learning_tests integration sim/cloning_test.cpp)

@@ -141,4 +141,10 @@ TEST(CliCommon, ProtocolOptionsThatCannotWorkAreRefusedUpFront) {
   EXPECT_EQ(setupError({"--generalise", "none", "--generalise", track}),
             "--generalise: none and a track together; give none alone (no generalisation), or the tracks");
   EXPECT_EQ(setupError({"--generalise", track, "--generalise", QString(SCAFFOLD_SOURCE_DIR) + "/resources/tracks/tight.json"}), "");
+  // The methods: the paper's two always, the others named.
+  EXPECT_EQ(setupError({"--methods", "fps,demo,coach", "--generalise", "none"}), "");
+  EXPECT_EQ(setupError({"--methods", "fps,coach", "--generalise", "none"}),
+            "--methods: fps and demo always run (the paper's comparison); add dagger, hgdagger or coach to them");
+  EXPECT_EQ(setupError({"--methods", "fps,demo,bc", "--generalise", "none"}),
+            "--methods: unknown method \"bc\" (expected fps, demo, dagger, hgdagger or coach)");
 }

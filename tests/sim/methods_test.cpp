@@ -9,14 +9,15 @@ using sim::Method;
 TEST(Methods, ListsParseInTheirCanonicalOrder) {
   EXPECT_EQ(sim::parseMethods("hgdagger,fps,demo"), (std::vector<Method>{Method::Fps, Method::Demo, Method::HgDagger}));
   EXPECT_EQ(sim::parseMethods("dagger"), (std::vector<Method>{Method::Dagger}));
-  for (Method m : {Method::Fps, Method::Demo, Method::Dagger, Method::HgDagger}) {
+  EXPECT_EQ(sim::parseMethods("coach,demo,fps"), (std::vector<Method>{Method::Fps, Method::Demo, Method::Coach}));
+  for (Method m : {Method::Fps, Method::Demo, Method::Dagger, Method::HgDagger, Method::Coach}) {
     Method back;
     ASSERT_TRUE(sim::parseMethod(sim::methodName(m), back));
     EXPECT_EQ(back, m);
   }
   EXPECT_EQ(std::string(1, sim::methodLetter(Method::Fps)) + sim::methodLetter(Method::Demo) +
-                sim::methodLetter(Method::Dagger) + sim::methodLetter(Method::HgDagger),
-            "FDAH");
+                sim::methodLetter(Method::Dagger) + sim::methodLetter(Method::HgDagger) + sim::methodLetter(Method::Coach),
+            "FDAHC");
 }
 
 TEST(Methods, BadListsNameTheProblem) {

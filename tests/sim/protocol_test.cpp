@@ -146,7 +146,7 @@ namespace {
 const sim::ProtocolResult& allMethods() {
   static const sim::ProtocolResult r = [] {
     sim::ProtocolConfig c = tiny(2);
-    c.methods = {sim::Method::Fps, sim::Method::Demo, sim::Method::Dagger, sim::Method::HgDagger};
+    c.methods = {sim::Method::Fps, sim::Method::Demo, sim::Method::Dagger, sim::Method::HgDagger, sim::Method::Coach};
     return sim::runProtocol(test::paperTrack(), c);
   }();
   return r;
@@ -155,13 +155,13 @@ const sim::ProtocolResult& allMethods() {
 
 TEST(Protocol, EveryMethodIsTaughtAndEvaluatedWithItsOwnNames) {
   const auto& r = allMethods();
-  ASSERT_EQ(r.methods.size(), 4u);
-  const char* finals[] = {"SF_F", "SD_F", "SA_F", "SH_F"};
-  for (std::size_t m = 0; m < 4; ++m) {
+  ASSERT_EQ(r.methods.size(), 5u);
+  const char* finals[] = {"SF_F", "SD_F", "SA_F", "SH_F", "SC_F"};
+  for (std::size_t m = 0; m < 5; ++m) {
     EXPECT_EQ(r.methods[m].final_policy, finals[m]);
     EXPECT_EQ(r.development.at(finals[m]).practice_runs, r.methods[m].curve.back().practice_runs);
   }
-  for (const char* name : {"PA_F.left", "PA_F.straight", "PA_F.right", "SA_I", "SA_F", "PH_F.left", "SH_I", "SH_F"}) {
+  for (const char* name : {"PA_F.left", "PA_F.straight", "PA_F.right", "SA_I", "SA_F", "PH_F.left", "SH_I", "SH_F", "PC_F.right", "SC_I", "SC_F"}) {
     bool found = false;
     for (const auto& e : r.evaluations) found |= e.name == name;
     EXPECT_TRUE(found) << name;
@@ -210,6 +210,12 @@ TEST(Protocol, EachMethodCostsTheTeacherItsOwnKindOfEffort) {
       case sim::Method::HgDagger:
         EXPECT_EQ(e.feedback_items + e.labels + e.stretches, 0);
         break;
+      case sim::Method::Coach:
+        // Keys, not feedback items: each key one point (one step), beyond the demonstrations' keys.
+        EXPECT_GT(e.key_presses, pdi.key_presses);
+        EXPECT_EQ(e.feedback_items + e.labels + e.takeovers + e.stretches, 0);
+        EXPECT_EQ(e.datapoints - pdi.datapoints, static_cast<std::size_t>(e.key_presses - pdi.key_presses));
+        break;
     }
   }
 }
@@ -224,7 +230,7 @@ TEST(Protocol, HgDaggerTakeOversAreTheOnlyDataItAdds) {
               1e-9);
   EXPECT_EQ(hg.effort.takeovers > 0, added > 0);
   // Its session: every take-over step of every run is in the history, and one point each.
-  ASSERT_EQ(r.method_sessions.size(), 2u);
+  ASSERT_EQ(r.method_sessions.size(), 3u);
   EXPECT_EQ(r.method_sessions[0].first, sim::Method::Dagger);
   const core::Session& s = r.method_sessions[1].second;
   ASSERT_EQ(r.method_sessions[1].first, sim::Method::HgDagger);
@@ -240,9 +246,37 @@ TEST(Protocol, HgDaggerTakeOversAreTheOnlyDataItAdds) {
   EXPECT_EQ(labels, static_cast<std::size_t>(r.methods[2].effort.labels));
 }
 
+// COACH's session holds each key as a one-step operator 0 or 1 on the run it was pressed in,
+// with its one point of operator origin; the seconds charged are the runs watched (and the
+// demonstrations driven), nothing per key: the keys are pressed while watching.
+TEST(Protocol, CoachKeysAreOneStepOperatorsOnTheRunsTheyWerePressedIn) {
+  const auto& r = allMethods();
+  ASSERT_EQ(r.method_sessions[2].first, sim::Method::Coach);
+  const core::Session& s = r.method_sessions[2].second;
+  const sim::TeacherEffort& e = r.methods[4].effort;
+  const sim::TeacherEffort& pdi = r.development.at("PD_I").effort;
+  std::size_t keys = 0, operator_points = 0;
+  for (const auto& run : s.history)
+    for (const auto& f : run.feedback) {
+      ++keys;
+      EXPECT_EQ(f.item.first, f.item.last);
+      EXPECT_TRUE(f.item.op == 0 || f.item.op == 1) << f.item.op;
+      EXPECT_FALSE(f.item.credit);
+    }
+  for (const auto& d : s.datasets) {
+    const core::OriginBreakdown b = core::breakdown(d);
+    operator_points += b.op[0] + b.op[1];
+    for (int op = 2; op < 9; ++op) EXPECT_EQ(b.op[static_cast<std::size_t>(op)], 0u) << op;
+    EXPECT_EQ(b.credit + b.label + b.intervention, 0u);
+  }
+  EXPECT_EQ(keys, static_cast<std::size_t>(e.key_presses - pdi.key_presses));
+  EXPECT_EQ(operator_points, keys);
+  EXPECT_DOUBLE_EQ(e.seconds(), e.watched_seconds + e.driven_seconds + sim::EffortModel{}.per_demonstration * e.demonstrations);
+}
+
 TEST(Protocol, EveryMethodIsTheSameForAnyNumberOfThreads) {
   sim::ProtocolConfig c = tiny(1);
-  c.methods = {sim::Method::Fps, sim::Method::Demo, sim::Method::Dagger, sim::Method::HgDagger};
+  c.methods = {sim::Method::Fps, sim::Method::Demo, sim::Method::Dagger, sim::Method::HgDagger, sim::Method::Coach};
   const sim::ProtocolResult one = sim::runProtocol(test::paperTrack(), c);
   const auto& two = allMethods();  // jobs 2
   ASSERT_EQ(one.method_sessions.size(), two.method_sessions.size());

@@ -1,0 +1,37 @@
+#include "sim/coach.h"
+
+#include <cmath>
+
+namespace scaffold::sim {
+
+std::vector<core::FeedbackItem> coachKeys(const Track& track, const DemonstratorConfig& wish,
+                                          const core::OperatorAmounts& amounts,
+                                          const std::vector<core::TraceStep>& trace, const CoachConfig& cfg) {
+  std::vector<core::FeedbackItem> keys;
+  const int n = static_cast<int>(trace.size()), delay = std::max(0, cfg.reaction_frames);
+  std::vector<Track::Projection> proj(trace.size());
+  for (int i = 0; i < n; ++i) {
+    const core::TraceStep& st = trace[static_cast<std::size_t>(i)];
+    proj[static_cast<std::size_t>(i)] = track.project(st.x, st.y, i ? &proj[static_cast<std::size_t>(i - 1)] : nullptr);
+  }
+  const int v_inc = core::parameterIndex(1, "inc"), v_dec = core::parameterIndex(1, "dec");
+  const int ccw = core::parameterIndex(0, "ccw"), cw = core::parameterIndex(0, "cw");
+  int next_key = delay;  // the first frame a key may be pressed on
+  for (int frame = delay; frame < n; ++frame) {
+    if (frame < next_key) continue;
+    const int k = frame - delay;  // the step the teacher sees
+    const core::TraceStep& st = trace[static_cast<std::size_t>(k)];
+    const core::Act want = wish.teleop.limits.clamp(
+        wantedAction(track, wish, {st.x, st.y, st.theta}, proj[static_cast<std::size_t>(k)], wish.cruise, 0.0, st.z[0]));
+    // How far off, in correction amounts: the keys' own unit.
+    const double off_v = (want[0] - st.a[0]) / amounts.static_tr, off_w = (want[1] - st.a[1]) / amounts.static_rot;
+    const bool speed = std::abs(off_v) >= std::abs(off_w);
+    const double off = speed ? off_v : off_w;
+    if (std::abs(off) < cfg.threshold) continue;
+    keys.push_back({k, k, false, speed ? 1 : 0, speed ? (off > 0 ? v_inc : v_dec) : (off > 0 ? ccw : cw)});
+    next_key = frame + std::max(1, cfg.key_interval);
+  }
+  return keys;
+}
+
+}  // namespace scaffold::sim
