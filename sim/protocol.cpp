@@ -104,7 +104,8 @@ class Runner {
   // The answer to a practice run that did not end practice. fps: the teacher's feedback
   // items. demo: for each item, a demonstration of its stretch from where the robot was.
   // dagger: labels of the visited observations. hgdagger: none (its take-overs were the
-  // answer). Adds the cost to `e`. Returns the teacher's items (fps and demo), none otherwise.
+  // answer). coach: the keys pressed while the run was watched. Adds the cost to `e`.
+  // Returns the teacher's items (fps and demo), none otherwise.
   std::vector<core::FeedbackItem> answer(Teaching& t, Method m, const core::RunRecord& run, const View& view, int j, int i,
                                          TeacherEffort& e) {
     if (m == Method::HgDagger) return {};
