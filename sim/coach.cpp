@@ -4,6 +4,15 @@
 
 namespace scaffold::sim {
 
+core::FeedbackItem coachKey(int step, bool speed, bool more) {
+  return speed ? core::FeedbackItem{step, step, false, 1, core::parameterIndex(1, more ? "inc" : "dec")}
+               : core::FeedbackItem{step, step, false, 0, core::parameterIndex(0, more ? "ccw" : "cw")};
+}
+
+int coachReactionSteps(double steps_per_second) {
+  return static_cast<int>(std::lround(CoachConfig{}.reaction_frames / 30.0 * steps_per_second));
+}
+
 std::vector<core::FeedbackItem> coachKeys(const Track& track, const DemonstratorConfig& wish,
                                           const core::OperatorAmounts& amounts,
                                           const std::vector<core::TraceStep>& trace, const CoachConfig& cfg) {
@@ -14,8 +23,6 @@ std::vector<core::FeedbackItem> coachKeys(const Track& track, const Demonstrator
     const core::TraceStep& st = trace[static_cast<std::size_t>(i)];
     proj[static_cast<std::size_t>(i)] = track.project(st.x, st.y, i ? &proj[static_cast<std::size_t>(i - 1)] : nullptr);
   }
-  const int v_inc = core::parameterIndex(1, "inc"), v_dec = core::parameterIndex(1, "dec");
-  const int ccw = core::parameterIndex(0, "ccw"), cw = core::parameterIndex(0, "cw");
   int next_key = delay;  // the first frame a key may be pressed on
   for (int frame = delay; frame < n; ++frame) {
     if (frame < next_key) continue;
@@ -28,7 +35,7 @@ std::vector<core::FeedbackItem> coachKeys(const Track& track, const Demonstrator
     const bool speed = std::abs(off_v) >= std::abs(off_w);
     const double off = speed ? off_v : off_w;
     if (std::abs(off) < cfg.threshold) continue;
-    keys.push_back({k, k, false, speed ? 1 : 0, speed ? (off > 0 ? v_inc : v_dec) : (off > 0 ? ccw : cw)});
+    keys.push_back(coachKey(k, speed, off > 0));
     next_key = frame + std::max(1, cfg.key_interval);
   }
   return keys;

@@ -22,6 +22,15 @@ struct CoachConfig {
   double threshold = 1.0;
 };
 
+// The window's reaction delay, in steps, for a person pressing a key at `steps_per_second`
+// (30 at real time, 15 at half speed): the same 0.2 s as the scripted teacher's.
+int coachReactionSteps(double steps_per_second);
+
+// One key on `step`: of the speed (operator 1 inc if `more`, else dec) or of the turn rate
+// (operator 0 ccw if `more`, a turn further left; else cw). The window's arrow keys and the
+// scripted teacher's keys both become feedback through this.
+core::FeedbackItem coachKey(int step, bool speed, bool more);
+
 // The keys a teacher gives while watching one practice run, as one-step feedback items in
 // step order. The wish at a step is the action DAgger's labels give there (wantedAction with
 // the demonstrator's mean cruise, on the centre line, at the measured speed; teleop limits).

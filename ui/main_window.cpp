@@ -287,6 +287,12 @@ void MainWindow::connectCommands() {
   teleop_->setHalfSpeed(half->isChecked());
   connect(half, &QAction::toggled, this,
           [this](bool on) { teleop_->setHalfSpeed(on), QSettings().setValue("teach/half_speed", on), commands_->refreshBar(); });
+  QAction* coach = action(Command::CoachKeys);  // correcting keys in live practice, a preference too
+  coach->setCheckable(true);
+  coach->setChecked(QSettings().value("teach/coach_keys", false).toBool());
+  teleop_->setCoachKeys(coach->isChecked());
+  connect(coach, &QAction::toggled, this,
+          [this](bool on) { teleop_->setCoachKeys(on), QSettings().setValue("teach/coach_keys", on), commands_->refreshBar(); });
   on(Command::PlayPause, [this] { playback_->togglePlay(); });
   on(Command::PlaybackStart, [this] { playback_->seek(0); });
   on(Command::PlaybackEnd, [this] { playback_->seek(-1); });

@@ -36,6 +36,10 @@ const std::vector<Shortcut>& shortcutTable() {
        "live practice run of the course's policy, in real time: you may take over"},
       {C::HalfSpeed, "Teach", "&Half-speed driving", {}, nullptr,
        "demonstrations, take-overs and live practice runs at half speed: twice the time to react"},
+      {C::CoachKeys, "Teach", "&Correct with arrow keys", {}, nullptr,
+       "in a live practice run, while the policy drives, an arrow key corrects it (COACH): ↑/↓ faster/slower "
+       "(v ±0.2 m/s), ←/→ more left/right (ω ±0.25 rad/s), on the step shown 0.2 s before the key (in a pause, "
+       "the step shown); T still takes over"},
       {std::nullopt, nullptr, nullptr, {}, "T",
        "take over the live practice run (the arrow keys then drive on from the robot's speed); T again hands back"},
       {C::PlayPause, "Teach", "Play / &pause", {K(Qt::Key_K)}, nullptr, "play / pause the shown run"},

@@ -12,7 +12,7 @@ namespace scaffold::ui {
 enum class Command {
   New, Open, OpenExample, Save, SaveAs, ExportVideo, Quit,  // File
   Undo, Redo,                                               // Edit
-  Demonstrate, DemonstrateHere, KeepDemo, DiscardDemo, Practice, PractiseLive, HalfSpeed, PlayPause,  // Teach
+  Demonstrate, DemonstrateHere, KeepDemo, DiscardDemo, Practice, PractiseLive, HalfSpeed, CoachKeys, PlayPause,  // Teach
   PlaybackStart, PlaybackEnd,
   SuggestFeedback, ToggleColouring, FollowRobot, FitView, ZoomIn, ZoomOut, SupportMap,
   ApplyFeedback,                                            // the feedback palette's button

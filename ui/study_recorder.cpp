@@ -116,8 +116,9 @@ void StudyRecorder::watch(MainWindow& w) {
     Fields f = {{"key", keyName(k)}, {"step", teleop->episode() ? teleop->episode()->stepIndex() : 0}};
     if (const sim::LivePractice* live = teleop->livePractice()) {
       f["control"] = live->personDriving() ? "person" : "policy";
-      // While the policy drives an arrow does nothing.
-      const bool acts = k == Qt::Key_T || k == Qt::Key_Escape || k == Qt::Key_Space || live->personDriving();
+      // While the policy drives an arrow does nothing, unless it corrects (correction_key follows).
+      const bool acts =
+          k == Qt::Key_T || k == Qt::Key_Escape || k == Qt::Key_Space || live->personDriving() || teleop->coachKeys();
       if (!acts) f["ignored"] = true;
       f["state"] = teleop->state() == TeleopLoop::State::Paused ? "paused" : "driving";
     } else f["state"] = teleop->state() == TeleopLoop::State::Waiting ? "waiting"
@@ -160,6 +161,7 @@ void StudyRecorder::watch(MainWindow& w) {
                                {"status", w_->feedbackDock()->suggestionStatus().toStdString()}});
   });
   connect(w.action(Command::HalfSpeed), &QAction::toggled, this, [this](bool on) { note("half_speed", {{"on", on}}); });
+  connect(w.action(Command::CoachKeys), &QAction::toggled, this, [this](bool on) { note("coach_keys", {{"on", on}}); });
   connect(w.feedbackDock(), &FeedbackDock::suggestionChosen, this, [this](int i) {
     // The segment it selected is the suggestion's: noted with it, not on its own.
     settle_.stop();

@@ -65,11 +65,14 @@ TeachingCommands::TeachingCommands(Parts p, QObject* parent) : QObject(parent), 
   });
   connect(p_.teleop, &TeleopLoop::stateChanged, this, &TeachingCommands::demoProgress);
   connect(p_.teleop, &TeleopLoop::controlChanged, this, &TeachingCommands::controlChanged);
+  connect(p_.teleop, &TeleopLoop::corrected, this, &TeachingCommands::corrected);
   connect(p_.teleop, &TeleopLoop::keyIgnored, this,
           [this] {
             emit message(p_.teleop->state() == TeleopLoop::State::Paused
-                             ? tr("The robot drives this run (paused): press T to take over, then the arrow keys steer.")
-                             : tr("The robot is driving: press T to take over, then the arrow keys steer."),
+                             ? tr("The robot drives this run (paused): press T to take over, then the arrow keys steer "
+                                  "(or Teach > Correct with arrow keys).")
+                             : tr("The robot is driving: press T to take over, then the arrow keys steer (or Teach > "
+                                  "Correct with arrow keys)."),
                          4000);
           });
 }

@@ -92,6 +92,7 @@ class TeachingCommands : public QObject {
   QString exitSideText() const;  // " on its left" / " on its right" after an exit, else ""
   QString borderText() const;     // " · ⚠ near the left edge" while the driven robot is close to a border
   void controlChanged(bool person);
+  void corrected(int step, int qt_key);  // a correcting key (COACH) in a live practice run
   // On the full track with some primitives empty: asks whether to practise anyway, unless the
   // person said not to ask again about those primitives in this session.
   bool confirmCourse(const core::CourseId& c);
@@ -116,6 +117,8 @@ class TeachingCommands : public QObject {
   QString take_over_;  // for a stretch: where the hands take over (the bar says it); else empty
   sim::Stretch stretch_;  // the stretch being demonstrated (run -1: a whole course)
   bool had_suggestions_ = false;  // the stretch's run had its suggestions listed when taken over
+  // The live practice run's correcting keys (COACH), given as one-step feedback when it is recorded.
+  std::vector<core::FeedbackItem> corrections_;
 };
 
 }  // namespace scaffold::ui

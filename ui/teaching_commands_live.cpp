@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <numeric>
 
+#include "sim/coach.h"
 #include "sim/episode.h"
 #include "ui/demo_bar.h"
 #include "ui/run_presenter.h"
@@ -32,9 +33,13 @@ void TeachingCommands::practiseLive() {
   }
   take_over_.clear();
   stretch_ = {};
+  corrections_.clear();
   p_.teleop->startPractice(t_->arena(), t_->learner(), policy, c, t_->nextSeed(core::RunKind::Practice));
   note("live_practice_started",
-       {{"course", c.name()}, {"policy", t_->learner().policyName(policy)}, {"half_speed", p_.teleop->halfSpeed()}});
+       {{"course", c.name()},
+        {"policy", t_->learner().policyName(policy)},
+        {"half_speed", p_.teleop->halfSpeed()},
+        {"coach_keys", p_.teleop->coachKeys()}});
   p_.shown->beginDemo(c, true);
   p_.shown->demoStepped(*p_.teleop->episode());  // the robot at its start, before the first step
   demoProgress();
@@ -68,6 +73,12 @@ void TeachingCommands::liveProgress() {
   }
   const core::PolicyId p = p_.teleop->policy();
   const QString who = p.isScaffold() ? tr("scaffolded") : QString::fromStdString(t_->learner().policyName(p));
+  if (p_.teleop->coachKeys())
+    return p_.demo_bar->showDriving(tr("Live practice on the %1: the %2 policy drives. ↑/↓ faster/slower, ←/→ more "
+                                       "left/right correct it (%3 so far), T takes over, Space pauses, Esc ends.   %4")
+                                        .arg(where, who)
+                                        .arg(correctionsText(static_cast<int>(corrections_.size())))
+                                        .arg(speeds));
   p_.demo_bar->showDriving(tr("Live practice on the %1: the %2 policy drives. T takes over (the arrow keys then steer "
                               "from its speed), Space pauses, Esc ends.   %3")
                                .arg(where, who, speeds));
@@ -93,6 +104,25 @@ void TeachingCommands::controlChanged(bool person) {
   }
   emit message(tr("Handed back to the robot at step %1 (%2 driven by you so far).").arg(step).arg(stepsText(live.interventionSteps())),
                5000);
+}
+
+// An arrow key while the policy drives, with correcting keys on: a one-step correction of the
+// step the person saw (sim::coachKey), given when the run is recorded.
+void TeachingCommands::corrected(int step, int qt_key) {
+  const bool speed = qt_key == Qt::Key_Up || qt_key == Qt::Key_Down;
+  const bool more = qt_key == Qt::Key_Up || qt_key == Qt::Key_Left;
+  corrections_.push_back(sim::coachKey(step, speed, more));
+  const core::FeedbackItem& k = corrections_.back();
+  const std::string& param = core::operatorTable()[static_cast<std::size_t>(k.op)].params[static_cast<std::size_t>(k.param)];
+  note("correction_key", {{"step", step}, {"op", k.op}, {"param", param}});
+  const QString what = speed ? (more ? tr("faster") : tr("slower")) : (more ? tr("more left") : tr("more right"));
+  emit message(tr("Correction %1: %2 at step %3 (%4), given when the run ends.")
+                   .arg(corrections_.size())
+                   .arg(what)
+                   .arg(step)
+                   .arg(QString::fromStdString(core::effectText(k.op, k.param, t_->learner().config().operators))),
+               3000);
+  demoProgress();
 }
 
 void TeachingCommands::finishLive() {
@@ -149,8 +179,18 @@ void TeachingCommands::recordLive() {
   sim::TeachingState before = t_->state();
   core::RouteCounts added;
   const core::RunRecord* r = nullptr;
+  int corrections = 0;
   try {
     r = &t_->recordPractice(policy, c, seed, p_.teleop->take(), &added);
+    // The correcting keys, on the run just recorded: one undo step with it.
+    for (const core::FeedbackItem& k : corrections_) {
+      if (k.last >= static_cast<int>(r->trace.size())) continue;
+      const core::RouteCounts n = t_->giveFeedback(k);
+      if (added.size() < n.size()) added.resize(n.size());
+      for (std::size_t d = 0; d < n.size(); ++d) added[d] += n[d];
+      ++corrections;
+    }
+    r = t_->history().find(r->id);
   } catch (const std::exception& e) {
     t_->restoreKeepingIds(std::move(before));
     p_.shown->endDemo(nullptr);
@@ -167,6 +207,7 @@ void TeachingCommands::recordLive() {
                                   {"completion", r->completion},
                                   {"takeovers", n.takeovers},
                                   {"steps_driven", n.steps},
+                                  {"corrections", corrections},
                                   {"points", points},
                                   {"added", added}});
   QString text = tr("Live practice run #%1 %2 (%3% of the course at %4 m/s)")
@@ -174,8 +215,13 @@ void TeachingCommands::recordLive() {
                      .arg(outcomeText(r->outcome))
                      .arg(r->completion, 0, 'f', 0)
                      .arg(r->speed_mean, 0, 'f', 2);
-  if (n.takeovers > 0)
+  if (n.takeovers > 0 && corrections > 0)
+    text += tr(", %1, %2 driven by you, %3: %4 added.")
+                .arg(takeoversText(n.takeovers), stepsText(n.steps), correctionsText(corrections), pointsText(points));
+  else if (n.takeovers > 0)
     text += tr(", %1, %2 driven by you: %3 added.").arg(takeoversText(n.takeovers), stepsText(n.steps), pointsText(points));
+  else if (corrections > 0)
+    text += tr(", %1: %2 added.").arg(correctionsText(corrections), pointsText(points));
   else
     text += ".";
   text += tr(" Select a segment to give feedback, or ask for suggestions (Ctrl+T).");

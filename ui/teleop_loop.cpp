@@ -1,5 +1,8 @@
 #include "ui/teleop_loop.h"
 
+#include <algorithm>
+
+#include "sim/coach.h"
 #include "sim/policy.h"
 #include "ui/drive_keys.h"
 
@@ -73,6 +76,12 @@ bool TeleopLoop::practiceKey(int k) {
     return true;
   }
   if (const auto a = arrow(k)) {
+    if (coach_ && !live_->personDriving()) {
+      const int shown = static_cast<int>(episode_->trace().size()) - 1;
+      const int late = state_ == State::Paused ? 0 : sim::coachReactionSteps(1000.0 / timer_.interval());
+      if (shown >= 0) emit corrected(std::max(0, shown - late), k);
+      return true;
+    }
     if (!live_->press(*a)) return emit keyIgnored(), true;
     if (state_ == State::Paused) setState(State::Driving);  // as in a demonstration: an arrow drives on
     emit stateChanged();

@@ -61,6 +61,11 @@ class TeleopLoop : public QObject {
   // same; only the clock between steps is longer.
   void setHalfSpeed(bool on) { timer_.setInterval(on ? 2 * kStepMs : kStepMs); }
   bool halfSpeed() const { return timer_.interval() > kStepMs; }
+  // Correcting keys (COACH): in a live practice run the policy drives, an arrow key corrects
+  // the step the person saw 0.2 s before it (the step shown, in a pause) and is reported by
+  // corrected(); T still takes over, and once the person drives the arrows steer.
+  void setCoachKeys(bool on) { coach_ = on; }
+  bool coachKeys() const { return coach_; }
   // The ended episode, handed over; the loop is idle after take() or discard().
   sim::EpisodeResult take();
   void discard();
@@ -71,6 +76,8 @@ class TeleopLoop : public QObject {
   void finished();      // the episode ended: success, off track, stopped, or Esc
   void controlChanged(bool person);  // live practice: T took control (true) or handed it back
   void keyIgnored();                 // live practice: an arrow key while the policy drives
+  // Live practice with correcting keys: an arrow key on `step` (Qt::Key_Up ... Key_Right).
+  void corrected(int step, int qt_key);
   // A key the loop takes, before it acts on it (so it comes before what the key ends or
   // starts): the arrows, Space and Esc; in a live practice run T as well.
   void keyPressed(int qt_key);
@@ -90,6 +97,7 @@ class TeleopLoop : public QObject {
   std::uint64_t seed_ = 0;
   State state_ = State::Idle;
   bool held_ = false;
+  bool coach_ = false;
 };
 
 }  // namespace scaffold::ui

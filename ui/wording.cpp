@@ -95,6 +95,7 @@ QString fixedText(double x, int decimals) {
 }
 
 QString takeoversText(int n) { return n == 1 ? tr("1 take-over") : tr("%1 take-overs").arg(n); }
+QString correctionsText(int n) { return n == 1 ? tr("1 correction") : tr("%1 corrections").arg(n); }
 
 QString courseText(const core::CourseId& c) {
   if (c.isFull()) return tr("full track");

@@ -17,6 +17,7 @@ QString sentenceText(const char* what);
 QString stepsText(int n);              // "1 step", "31 steps"
 QString pointsText(std::size_t n);     // "1 point", "31 points"
 QString takeoversText(int n);          // "1 take-over", "2 take-overs"
+QString correctionsText(int n);        // "1 correction", "2 corrections"
 QString courseText(const core::CourseId& c);  // "left turn region", "full track"
 // Dataset j of the learner as the window names it: "left" for a primitive, "left feedback"
 // for its feedback set (the learner's own name, "left.feedback", stays in files and exports).

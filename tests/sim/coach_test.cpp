@@ -68,3 +68,14 @@ TEST(Coach, AKeyComesAsSoonAsTheTeacherSeesTheMistakeAndTheLastStepsGetNone) {
   // A higher threshold (3 amounts) lets 2.5 amounts pass.
   EXPECT_TRUE(keys(still(20, 0.5, kWishW), {3, 6, 3.0}).empty());
 }
+
+TEST(Coach, TheWindowsKeysAreTheSameOperatorsAndReactionDelay) {
+  EXPECT_EQ(sim::coachKey(5, true, true), key(5, 1, "inc"));
+  EXPECT_EQ(sim::coachKey(5, true, false), key(5, 1, "dec"));
+  EXPECT_EQ(sim::coachKey(7, false, true), key(7, 0, "ccw"));
+  EXPECT_EQ(sim::coachKey(7, false, false), key(7, 0, "cw"));
+  // 0.2 s: 6 steps at real time (30 steps/s, the clock's 33 ms: 30.3), 3 at half speed.
+  EXPECT_EQ(sim::coachReactionSteps(30.0), 6);
+  EXPECT_EQ(sim::coachReactionSteps(1000.0 / 33), 6);
+  EXPECT_EQ(sim::coachReactionSteps(1000.0 / 66), 3);
+}

@@ -249,6 +249,44 @@ class StudyRecorderTest : public QObject {
     EXPECT_MEMBER(keys[1], "control", "policy");
   }
 
+  // With correcting keys on, the same arrow acts: the key line says so and a correction_key
+  // line follows with the step and the operator; the recorded run counts its corrections.
+  void aCorrectingKeyIsNotedWithItsOperator() {
+    QTemporaryDir dir;
+    const QString log = dir.filePath("study.jsonl");
+    int step = -1;
+    {
+      ui::MainWindow w(uitest::taught(), {});
+      w.setStudyLog(ui::StudyRecorder::open(log.toStdString(), {}));
+      uitest::activate(w);
+      w.setCourse(core::CourseId::region("straight"));
+      w.action(ui::Command::CoachKeys)->setChecked(true);
+      w.action(ui::Command::PractiseLive)->trigger();
+      QTRY_VERIFY(w.teleop()->episode() && w.teleop()->episode()->trace().size() >= 10);
+      step = static_cast<int>(w.teleop()->episode()->trace().size()) - 1 - 6;
+      uitest::key(w.worldView(), Qt::Key_Down);
+      uitest::key(w.worldView(), Qt::Key_Escape);
+      QTRY_VERIFY(!w.commands()->demonstrating());
+      w.waitIdle();
+    }
+    const std::vector<nlohmann::json> lines = logLines(log);
+    std::size_t k = 0;
+    while (k < lines.size() && lines[k].at("event") != "key") ++k;
+    QVERIFY(k + 1 < lines.size());
+    QVERIFY2(!lines[k].contains("ignored"), qPrintable(QString::fromStdString(lines[k].dump())));
+    EXPECT_MEMBER(lines[k + 1], "event", "correction_key");
+    EXPECT_MEMBER(lines[k + 1], "step", step);
+    EXPECT_MEMBER(lines[k + 1], "op", 1);
+    EXPECT_MEMBER(lines[k + 1], "param", "dec");
+    bool recorded = false;
+    for (const auto& l : lines) {
+      if (l.at("event") != "live_practice_recorded") continue;
+      recorded = true;
+      EXPECT_MEMBER(l, "corrections", 1);
+    }
+    QVERIFY(recorded);
+  }
+
   // Ended from outside: the closing line says whether the recovery file holds the unsaved work.
   // Where it cannot be written (a folder in its place) it says no: it had said yes after an
   // earlier autosave, of older work.

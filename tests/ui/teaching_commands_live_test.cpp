@@ -167,6 +167,52 @@ class TeachingCommandsLiveTest : public QObject {
     expected.next_id = before.history.next_id + 1;  // the undone run's id is not handed out again
     QVERIFY(w.teaching().history() == expected);
   }
+
+  // With correcting keys on (COACH), an arrow key while the policy drives is a correction of
+  // the step shown 0.2 s (6 steps) before it, not a take-over; in a pause, of the step shown.
+  // The run is recorded at once, the corrections as one-step operators on it, one undo step.
+  void correctingKeysAreOneStepOperatorsOnTheLiveRun() {
+    ui::MainWindow w(uitest::taught(), {});
+    activate(w);
+    w.setCourse(core::CourseId::region("straight"));
+    const sim::TeachingState before = w.teaching().state();
+    QAction* coach = w.action(ui::Command::CoachKeys);
+    QVERIFY(coach->isCheckable() && !coach->isChecked());
+    coach->setChecked(true);
+    w.action(ui::Command::PractiseLive)->trigger();
+    QVERIFY2(w.demoBar()->text().contains("↑/↓ faster/slower, ←/→ more left/right correct it (0 corrections so far)"),
+             qPrintable(w.demoBar()->text()));
+    QTRY_VERIFY(w.teleop()->episode()->trace().size() >= 20);
+    const int left_at = static_cast<int>(w.teleop()->episode()->trace().size()) - 1 - 6;
+    uitest::key(w.worldView(), Qt::Key_Left);
+    QVERIFY(!w.teleop()->livePractice()->personDriving());
+    QVERIFY2(w.statusBar()->currentMessage().startsWith(QString("Correction 1: more left at step %1 (ω +0.25 rad/s)").arg(left_at)),
+             qPrintable(w.statusBar()->currentMessage()));
+    QTRY_VERIFY(w.teleop()->episode()->trace().size() >= 30);
+    uitest::key(w.worldView(), Qt::Key_Space);
+    const int up_at = static_cast<int>(w.teleop()->episode()->trace().size()) - 1;
+    uitest::key(w.worldView(), Qt::Key_Up);
+    QVERIFY(w.teleop()->state() == ui::TeleopLoop::State::Paused);  // a correction does not drive on
+    QVERIFY2(w.demoBar()->text().contains("Paused"), qPrintable(w.demoBar()->text()));
+    uitest::key(w.worldView(), Qt::Key_Escape);
+    QTRY_VERIFY(!w.commands()->demonstrating());
+    w.waitIdle();
+    QTRY_VERIFY(!w.busy());
+    const core::RunRecord* r = w.teaching().history().latestPractice();
+    QVERIFY(r && r->id == before.history.next_id);
+    QCOMPARE(r->feedback.size(), std::size_t(2));
+    QVERIFY(r->feedback[0].item == (core::FeedbackItem{left_at, left_at, false, 0, core::parameterIndex(0, "ccw")}));
+    QVERIFY(r->feedback[1].item == (core::FeedbackItem{up_at, up_at, false, 1, core::parameterIndex(1, "inc")}));
+    std::size_t grew = 0;
+    for (int j = 0; j < w.teaching().learner().datasetCount(); ++j)
+      grew += w.teaching().learner().dataset(j).size() - before.learner.dataset(j).size();
+    QCOMPARE(grew, std::size_t(2));
+    QVERIFY2(w.statusBar()->currentMessage().contains("2 corrections: 2 points added"), qPrintable(w.statusBar()->currentMessage()));
+    QCOMPARE(w.undoStack().count(), 1);
+    w.undoStack().undo();
+    for (int j = 0; j < w.teaching().learner().datasetCount(); ++j)
+      QVERIFY(w.teaching().learner().dataset(j) == before.learner.dataset(j));
+  }
 };
 
 static uitest::Register<TeachingCommandsLiveTest> registered_teaching_commands_live("teaching_commands_live");
