@@ -77,9 +77,14 @@ bool TeleopLoop::practiceKey(int k) {
   }
   if (const auto a = arrow(k)) {
     if (coach_ && !live_->personDriving()) {
-      const int shown = static_cast<int>(episode_->trace().size()) - 1;
+      const auto& trace = episode_->trace();
+      const int shown = static_cast<int>(trace.size()) - 1;
+      if (shown < 0) return true;  // before the first step: nothing shown to correct
       const int late = state_ == State::Paused ? 0 : sim::coachReactionSteps(1000.0 / timer_.interval());
-      if (shown >= 0) emit corrected(std::max(0, shown - late), k);
+      // Not a step the person drove (handed back less than 0.2 s ago): the policy's first after it.
+      int step = std::max(0, shown - late);
+      while (step < shown && trace[static_cast<std::size_t>(step)].mode == core::ActionMode::Intervention) ++step;
+      if (trace[static_cast<std::size_t>(step)].mode != core::ActionMode::Intervention) emit corrected(step, k);
       return true;
     }
     if (!live_->press(*a)) return emit keyIgnored(), true;

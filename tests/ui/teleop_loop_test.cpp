@@ -208,6 +208,41 @@ class TeleopLoopTest : public QObject {
     QVERIFY(!loop.episode()->done());
   }
 
+  // Correcting keys: an arrow while the policy drives is a correction of the step shown 0.2 s
+  // (6 steps) before, not ignored; once the person drives the arrows steer; a correction never
+  // lands on a step the person drove (just handed back: the policy's first step after them).
+  void correctingKeysSkipTheStepsThePersonDrove() {
+    const sim::Teaching& t = teaching();
+    ui::TeleopLoop loop;
+    loop.setCoachKeys(true);
+    QSignalSpy corrected(&loop, &ui::TeleopLoop::corrected);
+    QSignalSpy ignored(&loop, &ui::TeleopLoop::keyIgnored);
+    loop.startPractice(t.arena(), t.learner(), t.policyFor(kStraight), kStraight, 11);
+    QTRY_VERIFY(loop.episode()->trace().size() >= 10);
+    const int at = static_cast<int>(loop.episode()->trace().size()) - 1 - 6;
+    QVERIFY(loop.key(Qt::Key_Left));
+    QCOMPARE(corrected.count(), 1);
+    QCOMPARE(corrected.at(0).at(0).toInt(), at);
+    QCOMPARE(corrected.at(0).at(1).toInt(), int(Qt::Key_Left));
+    QCOMPARE(ignored.count(), 0);
+    QVERIFY(!loop.livePractice()->personDriving());
+    QVERIFY(loop.key(Qt::Key_T));
+    const std::size_t taken = loop.episode()->trace().size();
+    QVERIFY(loop.key(Qt::Key_Up));  // steers
+    QTRY_VERIFY(loop.episode()->trace().size() >= taken + 8);
+    QCOMPARE(corrected.count(), 1);
+    QVERIFY(loop.key(Qt::Key_T));
+    const int back = static_cast<int>(loop.episode()->trace().size());
+    QVERIFY(loop.key(Qt::Key_Right));  // the step shown is the person's: no correction
+    QCOMPARE(corrected.count(), 1);
+    QTRY_VERIFY(loop.episode()->trace().size() >= static_cast<std::size_t>(back) + 2);
+    QVERIFY(static_cast<int>(loop.episode()->trace().size()) < back + 6);
+    QVERIFY(loop.key(Qt::Key_Down));
+    QCOMPARE(corrected.count(), 2);
+    QCOMPARE(corrected.at(1).at(0).toInt(), back);
+    QVERIFY(loop.episode()->trace()[static_cast<std::size_t>(back)].mode == core::ActionMode::Robot);
+  }
+
   void escEndsALivePracticeRun() {
     const sim::Teaching& t = teaching();
     ui::TeleopLoop loop;
