@@ -123,7 +123,8 @@ int cmdSweep(const QStringList& args) {
     std::string names;
     for (const std::string& n : left_out) names += (names.empty() ? "" : ", ") + n;
     std::fprintf(stderr, "note: %s also holds %s from before, not in this summary (`scaffold sweep --collect %s` "
-                 "summarises every seed folder)\n", out.c_str(), names.c_str(), out.c_str());
+                 "summarises every seed folder)\n",
+                 core::lineForTerminal(out).c_str(), core::lineForTerminal(names).c_str(), core::lineForTerminal(out).c_str());
   }
   return kExitOk;
 }

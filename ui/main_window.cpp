@@ -292,7 +292,7 @@ void MainWindow::connectCommands() {
   coach->setChecked(QSettings().value("teach/coach_keys", false).toBool());
   teleop_->setCoachKeys(coach->isChecked());
   connect(coach, &QAction::toggled, this,
-          [this](bool on) { teleop_->setCoachKeys(on), QSettings().setValue("teach/coach_keys", on), commands_->refreshBar(); });
+          [this](bool on) { QSettings().setValue("teach/coach_keys", on), commands_->setCoachKeys(on); });
   on(Command::PlayPause, [this] { playback_->togglePlay(); });
   on(Command::PlaybackStart, [this] { playback_->seek(0); });
   on(Command::PlaybackEnd, [this] { playback_->seek(-1); });

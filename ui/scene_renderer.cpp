@@ -281,7 +281,23 @@ void SceneRenderer::draw(const Scene& s, const ViewTransform& v) {
     strip(disc, {0.15f, 0.15f, 0.2f, s.sel_first >= 0 ? 0.35f : 0.9f}, 1, kTriangleFan);
     nose = {{r.x, r.y}, {r.x + 2 * radius * std::cos(r.theta), r.y + 2 * radius * std::sin(r.theta)}};
   }
-  for (const auto& seg : s.given) strip(seg, givenHalo(), kGivenHaloPx, kLineStrip);
+  for (const auto& seg : s.given) {
+    double len = 0;
+    for (std::size_t i = 1; i < seg.size(); ++i) len += std::hypot(seg[i].x - seg[i - 1].x, seg[i].y - seg[i - 1].y);
+    if (len >= kGivenHaloPx * px) {
+      strip(seg, givenHalo(), kGivenHaloPx, kLineStrip);
+      continue;
+    }
+    // Shorter than the halo is wide (one step: a correcting key), a line draws next to
+    // nothing: a disc as wide as the halo about its middle step.
+    const sim::Vec2 m = seg[seg.size() / 2];
+    std::vector<sim::Vec2> disc{m};
+    for (int k = 0; k <= 24; ++k) {
+      const double a = 2 * std::numbers::pi * k / 24;
+      disc.push_back({m.x + kGivenHaloPx / 2 * px * std::cos(a), m.y + kGivenHaloPx / 2 * px * std::sin(a)});
+    }
+    strip(disc, givenHalo(), 1, kTriangleFan);
+  }
   // Selected segment: a wide dark band with a light core under the path (a single step: a
   // short stretch around it, so that it shows too).
   std::vector<sim::Pose> sel = s.sel_poses;

@@ -117,8 +117,8 @@ void StudyRecorder::watch(MainWindow& w) {
     if (const sim::LivePractice* live = teleop->livePractice()) {
       f["control"] = live->personDriving() ? "person" : "policy";
       // While the policy drives an arrow does nothing, unless it corrects (correction_key follows).
-      const bool acts =
-          k == Qt::Key_T || k == Qt::Key_Escape || k == Qt::Key_Space || live->personDriving() || teleop->coachKeys();
+      const bool acts = k == Qt::Key_T || k == Qt::Key_Escape || k == Qt::Key_Space || live->personDriving() ||
+                        teleop->correctionStep() >= 0;
       if (!acts) f["ignored"] = true;
       f["state"] = teleop->state() == TeleopLoop::State::Paused ? "paused" : "driving";
     } else f["state"] = teleop->state() == TeleopLoop::State::Waiting ? "waiting"

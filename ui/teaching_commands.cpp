@@ -66,6 +66,9 @@ TeachingCommands::TeachingCommands(Parts p, QObject* parent) : QObject(parent), 
   connect(p_.teleop, &TeleopLoop::stateChanged, this, &TeachingCommands::demoProgress);
   connect(p_.teleop, &TeleopLoop::controlChanged, this, &TeachingCommands::controlChanged);
   connect(p_.teleop, &TeleopLoop::corrected, this, &TeachingCommands::corrected);
+  connect(p_.teleop, &TeleopLoop::correctionRefused, this, [this] {
+    emit message(tr("No correction: the step shown is one you drove (corrections are of the policy's steps)."), 4000);
+  });
   connect(p_.teleop, &TeleopLoop::keyIgnored, this,
           [this] {
             emit message(p_.teleop->state() == TeleopLoop::State::Paused

@@ -68,6 +68,8 @@ class TeachingCommands : public QObject {
   // step with the re-derivation.
   void takeBackFeedback(int run);
   void refreshBar() { demoProgress(); }  // the driving bar's text again (a setting changed)
+  // Correcting keys (Teach > Correct with arrow keys) on or off, said in the status bar.
+  void setCoachKeys(bool on);
   // Where the commands note what the person did, for a study log (empty: nowhere).
   void setNote(core::StudyNote n) { note_ = std::move(n); }
 

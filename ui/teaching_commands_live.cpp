@@ -54,6 +54,11 @@ void TeachingCommands::liveProgress() {
   const QString where = courseText(p_.teleop->course());
   const QString speeds =
       tr("v %1 m/s, ω %2 rad/s · t %3 s").arg(fixedText(a[0], 2)).arg(fixedText(a[1], 2)).arg(e.time(), 0, 'f', 1) + halfSpeedText();
+  if (p_.teleop->state() == TeleopLoop::State::Paused && p_.teleop->coachKeys() && !live.personDriving())
+    return p_.demo_bar->showDriving(tr("Paused: ↑/↓ faster/slower, ←/→ more left/right correct the step shown (%1 so far), "
+                                       "Space lets the policy drive on, T takes over, Esc ends.   %2")
+                                        .arg(correctionsText(static_cast<int>(corrections_.size())))
+                                        .arg(speeds));
   if (p_.teleop->state() == TeleopLoop::State::Paused)
     return p_.demo_bar->showDriving(
         (live.personDriving() ? tr("Paused (nothing is recorded): Space or an arrow key drives on, T hands back to the "
@@ -116,13 +121,22 @@ void TeachingCommands::corrected(int step, int qt_key) {
   const std::string& param = core::operatorTable()[static_cast<std::size_t>(k.op)].params[static_cast<std::size_t>(k.param)];
   note("correction_key", {{"step", step}, {"op", k.op}, {"param", param}});
   const QString what = speed ? (more ? tr("faster") : tr("slower")) : (more ? tr("more left") : tr("more right"));
-  emit message(tr("Correction %1: %2 at step %3 (%4), given when the run ends.")
+  emit message(tr("Correction %1: %2 at step %3 (%4), given when the run ends (the robot drives on as it would).")
                    .arg(corrections_.size())
                    .arg(what)
                    .arg(step)
                    .arg(QString::fromStdString(core::effectText(k.op, k.param, t_->learner().config().operators))),
                3000);
   demoProgress();
+}
+
+void TeachingCommands::setCoachKeys(bool on) {
+  p_.teleop->setCoachKeys(on);
+  refreshBar();
+  emit message(on ? tr("Correcting keys on: in a live practice run (Ctrl+L) the arrow keys correct the policy as it "
+                       "drives; T still takes over.")
+                  : tr("Correcting keys off: in a live practice run the arrow keys steer once you take over (T)."),
+               6000);
 }
 
 void TeachingCommands::finishLive() {
@@ -148,24 +162,38 @@ void TeachingCommands::finishLive() {
   const auto driven = std::count_if(trace.begin(), trace.end(), [](const core::TraceStep& s) { return sim::isTakeoverData(s); });
   if (driven == 0) return recordLive();
   pending_ = true;
-  p_.demo_bar->showEnded(tr("The live practice run %1 (%2% of the course), %3 of it driven by you. Keep the run, with "
-                            "the steps you drove as data? Discard drops both.")
-                             .arg(outcomeText(p_.teleop->episode()->outcome()) + exitSideText())
-                             .arg(m.completion, 0, 'f', 0)
-                             .arg(stepsText(static_cast<int>(driven))),
-                         tr("run"));
+  // Corrections given in the run wait with it: kept with it, or dropped with it.
+  const int keys = static_cast<int>(corrections_.size());
+  p_.demo_bar->showEnded(
+      keys == 0 ? tr("The live practice run %1 (%2% of the course), %3 of it driven by you. Keep the run, with "
+                     "the steps you drove as data? Discard drops both.")
+                      .arg(outcomeText(p_.teleop->episode()->outcome()) + exitSideText())
+                      .arg(m.completion, 0, 'f', 0)
+                      .arg(stepsText(static_cast<int>(driven)))
+                : tr("The live practice run %1 (%2% of the course), %3 of it driven by you, %4. Keep the run, with "
+                     "the steps you drove and your corrections as data? Discard drops all of them.")
+                      .arg(outcomeText(p_.teleop->episode()->outcome()) + exitSideText())
+                      .arg(m.completion, 0, 'f', 0)
+                      .arg(stepsText(static_cast<int>(driven)), correctionsText(keys)),
+      tr("run"));
   emit demoChanged();
-  emit message(tr("Keep the run with the steps you drove (Ctrl+K), or discard both (Ctrl+Del)."), 0);
+  emit message(keys == 0 ? tr("Keep the run with the steps you drove (Ctrl+K), or discard both (Ctrl+Del).")
+                         : tr("Keep the run with the steps you drove and your corrections (Ctrl+K), or discard all "
+                              "(Ctrl+Del)."),
+               0);
 }
 
 void TeachingCommands::discardLive() {
   pending_ = false;
-  note("live_practice_discarded", {{"steps", p_.teleop->episode()->stepIndex()}});
+  const int keys = static_cast<int>(std::exchange(corrections_, {}).size());
+  note("live_practice_discarded", {{"steps", p_.teleop->episode()->stepIndex()}, {"corrections", keys}});
   p_.teleop->discard();
   p_.demo_bar->dismiss();
   p_.shown->endDemo(nullptr);
   emit demoChanged();
-  emit message(tr("Live practice run discarded, with the steps you drove."), 4000);
+  emit message(keys == 0 ? tr("Live practice run discarded, with the steps you drove.")
+                         : tr("Live practice run discarded, with the steps you drove and %1.").arg(correctionsText(keys)),
+               4000);
 }
 
 void TeachingCommands::recordLive() {

@@ -57,6 +57,18 @@ void TeleopLoop::startPractice(const sim::Arena& arena, const core::Learner& lea
   setState(State::Driving);  // the policy drives from the first tick
 }
 
+int TeleopLoop::correctionStep() const {
+  if (!coach_ || !live_ || live_->personDriving() || !active()) return -1;
+  const auto& trace = episode_->trace();
+  const int shown = static_cast<int>(trace.size()) - 1;
+  if (shown < 0) return -1;  // before the first step: nothing shown to correct
+  const int late = state_ == State::Paused ? 0 : sim::coachReactionSteps(1000.0 / timer_.interval());
+  // Not a step the person drove (handed back less than 0.2 s ago): the policy's first after it.
+  int step = std::max(0, shown - late);
+  while (step < shown && trace[static_cast<std::size_t>(step)].mode == core::ActionMode::Intervention) ++step;
+  return trace[static_cast<std::size_t>(step)].mode == core::ActionMode::Intervention ? -1 : step;
+}
+
 bool TeleopLoop::practiceKey(int k) {
   const auto arrow = [](int q) -> std::optional<sim::Key> {
     switch (q) {
@@ -77,14 +89,8 @@ bool TeleopLoop::practiceKey(int k) {
   }
   if (const auto a = arrow(k)) {
     if (coach_ && !live_->personDriving()) {
-      const auto& trace = episode_->trace();
-      const int shown = static_cast<int>(trace.size()) - 1;
-      if (shown < 0) return true;  // before the first step: nothing shown to correct
-      const int late = state_ == State::Paused ? 0 : sim::coachReactionSteps(1000.0 / timer_.interval());
-      // Not a step the person drove (handed back less than 0.2 s ago): the policy's first after it.
-      int step = std::max(0, shown - late);
-      while (step < shown && trace[static_cast<std::size_t>(step)].mode == core::ActionMode::Intervention) ++step;
-      if (trace[static_cast<std::size_t>(step)].mode != core::ActionMode::Intervention) emit corrected(step, k);
+      if (const int step = correctionStep(); step >= 0) emit corrected(step, k);
+      else emit correctionRefused();
       return true;
     }
     if (!live_->press(*a)) return emit keyIgnored(), true;

@@ -66,6 +66,9 @@ class TeleopLoop : public QObject {
   // corrected(); T still takes over, and once the person drives the arrows steer.
   void setCoachKeys(bool on) { coach_ = on; }
   bool coachKeys() const { return coach_; }
+  // The step an arrow key would correct now; -1 when it would not (correcting keys off, not a
+  // live run, the person drives, no step yet, or the step is one the person drove).
+  int correctionStep() const;
   // The ended episode, handed over; the loop is idle after take() or discard().
   sim::EpisodeResult take();
   void discard();
@@ -78,6 +81,7 @@ class TeleopLoop : public QObject {
   void keyIgnored();                 // live practice: an arrow key while the policy drives
   // Live practice with correcting keys: an arrow key on `step` (Qt::Key_Up ... Key_Right).
   void corrected(int step, int qt_key);
+  void correctionRefused();  // ... an arrow with no policy step to correct (correctionStep() -1)
   // A key the loop takes, before it acts on it (so it comes before what the key ends or
   // starts): the arrows, Space and Esc; in a live practice run T as well.
   void keyPressed(int qt_key);

@@ -263,6 +263,19 @@ TEST(SceneDrawing, FeedbackGivenLeavesAHaloOnItsSegment) {
   const auto [px, py] = toPixel(v, 2.2, 10.0 / v.scale);
   const Rgba c = pixel(sel, px, py);
   EXPECT_LT(std::abs(c.r - halo.r) + std::abs(c.g - halo.g) + std::abs(c.b - halo.b), 0.1) << c.r << "," << c.g << "," << c.b;
+  // One step (a correcting key): a disc as wide as the halo about it, 5 px beside the path
+  // there; 20 px along the path, nothing. A one-point line had drawn nothing at all.
+  run.feedback.assign(1, f);
+  run.feedback[0].item = core::FeedbackItem{40, 40, false, 0, 1};
+  ui::setRunPath(s, run, false, 3, 3);
+  s.sel_first = s.sel_last = -1;
+  const cv::Mat one = r.render(s, v);
+  const auto [qx, qy] = toPixel(v, 0.05 * 40, 5.0 / v.scale);
+  const Rgba d = pixel(one, qx, qy);
+  EXPECT_LT(std::abs(d.r - halo.r) + std::abs(d.g - halo.g) + std::abs(d.b - halo.b), 0.1) << d.r << "," << d.g << "," << d.b;
+  const auto [fx, fy] = toPixel(v, 0.05 * 40 + 20.0 / v.scale, 5.0 / v.scale);
+  const Rgba e = pixel(one, fx, fy);
+  EXPECT_GT(std::abs(e.r - halo.r) + std::abs(e.g - halo.g) + std::abs(e.b - halo.b), 0.5) << e.r << "," << e.g << "," << e.b;
 }
 
 namespace {

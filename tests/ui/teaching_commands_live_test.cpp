@@ -179,6 +179,7 @@ class TeachingCommandsLiveTest : public QObject {
     QAction* coach = w.action(ui::Command::CoachKeys);
     QVERIFY(coach->isCheckable() && !coach->isChecked());
     coach->setChecked(true);
+    QVERIFY2(w.statusBar()->currentMessage().startsWith("Correcting keys on"), qPrintable(w.statusBar()->currentMessage()));
     w.action(ui::Command::PractiseLive)->trigger();
     QVERIFY2(w.demoBar()->text().contains("↑/↓ faster/slower, ←/→ more left/right correct it (0 corrections so far)"),
              qPrintable(w.demoBar()->text()));
@@ -193,7 +194,9 @@ class TeachingCommandsLiveTest : public QObject {
     const int up_at = static_cast<int>(w.teleop()->episode()->trace().size()) - 1;
     uitest::key(w.worldView(), Qt::Key_Up);
     QVERIFY(w.teleop()->state() == ui::TeleopLoop::State::Paused);  // a correction does not drive on
-    QVERIFY2(w.demoBar()->text().contains("Paused"), qPrintable(w.demoBar()->text()));
+    QVERIFY2(w.demoBar()->text().startsWith("Paused: ↑/↓ faster/slower, ←/→ more left/right correct the step shown "
+                                            "(2 corrections so far)"),
+             qPrintable(w.demoBar()->text()));
     uitest::key(w.worldView(), Qt::Key_Escape);
     QTRY_VERIFY(!w.commands()->demonstrating());
     w.waitIdle();
@@ -210,6 +213,38 @@ class TeachingCommandsLiveTest : public QObject {
     QVERIFY2(w.statusBar()->currentMessage().contains("2 corrections: 2 points added"), qPrintable(w.statusBar()->currentMessage()));
     QCOMPARE(w.undoStack().count(), 1);
     w.undoStack().undo();
+    for (int j = 0; j < w.teaching().learner().datasetCount(); ++j)
+      QVERIFY(w.teaching().learner().dataset(j) == before.learner.dataset(j));
+  }
+
+  // A run the person also drove waits for Keep or Discard with its corrections, and the bar
+  // and the messages say so; Discard drops them with it. Just after handing back (the step
+  // shown is the person's) a key corrects nothing, and says so.
+  void correctionsWaitWithATakenOverRunAndAreDiscardedWithIt() {
+    ui::MainWindow w(uitest::taught(), {});
+    activate(w);
+    w.setCourse(core::CourseId::region("straight"));
+    const sim::TeachingState before = w.teaching().state();
+    w.action(ui::Command::CoachKeys)->setChecked(true);
+    w.action(ui::Command::PractiseLive)->trigger();
+    QTRY_VERIFY(w.teleop()->episode()->trace().size() >= 12);
+    uitest::key(w.worldView(), Qt::Key_Left);
+    uitest::key(w.worldView(), Qt::Key_T);
+    const std::size_t taken = w.teleop()->episode()->trace().size();
+    QTRY_VERIFY(w.teleop()->episode()->trace().size() >= taken + 8);
+    uitest::key(w.worldView(), Qt::Key_T);
+    uitest::key(w.worldView(), Qt::Key_Right);  // the step shown is the person's
+    QVERIFY2(w.statusBar()->currentMessage().startsWith("No correction: the step shown is one you drove"),
+             qPrintable(w.statusBar()->currentMessage()));
+    uitest::key(w.worldView(), Qt::Key_Escape);
+    QTRY_VERIFY(w.commands()->demoPending());
+    QVERIFY2(w.demoBar()->text().contains("driven by you, 1 correction. Keep the run, with the steps you drove and your "
+                                          "corrections as data? Discard drops all of them."),
+             qPrintable(w.demoBar()->text()));
+    w.action(ui::Command::DiscardDemo)->trigger();
+    QVERIFY2(w.statusBar()->currentMessage() == "Live practice run discarded, with the steps you drove and 1 correction.",
+             qPrintable(w.statusBar()->currentMessage()));
+    QVERIFY(w.teaching().history() == before.history);
     for (int j = 0; j < w.teaching().learner().datasetCount(); ++j)
       QVERIFY(w.teaching().learner().dataset(j) == before.learner.dataset(j));
   }
