@@ -15,7 +15,8 @@ int coachReactionSteps(double steps_per_second) {
 
 std::vector<core::FeedbackItem> coachKeys(const Track& track, const DemonstratorConfig& wish,
                                           const core::OperatorAmounts& amounts,
-                                          const std::vector<core::TraceStep>& trace, const CoachConfig& cfg) {
+                                          const std::vector<core::TraceStep>& trace, const CoachConfig& cfg,
+                                          const std::function<double(double)>& speed_at) {
   std::vector<core::FeedbackItem> keys;
   const int n = static_cast<int>(trace.size()), delay = std::max(0, cfg.reaction_frames);
   std::vector<Track::Projection> proj(trace.size());
@@ -28,8 +29,10 @@ std::vector<core::FeedbackItem> coachKeys(const Track& track, const Demonstrator
     if (frame < next_key) continue;
     const int k = frame - delay;  // the step the teacher sees
     const core::TraceStep& st = trace[static_cast<std::size_t>(k)];
-    const core::Act want = wish.teleop.limits.clamp(
-        wantedAction(track, wish, {st.x, st.y, st.theta}, proj[static_cast<std::size_t>(k)], wish.cruise, 0.0, st.z[0]));
+    const Track::Projection& pk = proj[static_cast<std::size_t>(k)];
+    core::Act want = wantedAction(track, wish, {st.x, st.y, st.theta}, pk, wish.cruise, 0.0, st.z[0]);
+    if (speed_at) want[0] = speed_at(pk.s);
+    want = wish.teleop.limits.clamp(want);
     // How far off, in correction amounts: the keys' own unit.
     const double off_v = (want[0] - st.a[0]) / amounts.static_tr, off_w = (want[1] - st.a[1]) / amounts.static_rot;
     const bool speed = std::abs(off_v) >= std::abs(off_w);

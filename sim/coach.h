@@ -5,6 +5,7 @@
 // advice-operator: operator 1 inc / dec (v +- the static amount, 0.2 m/s) or operator 0 ccw /
 // cw (omega +- 0.25 rad/s), on the step the teacher reacted to (docs/methods.md).
 #pragma once
+#include <functional>
 #include <vector>
 
 #include "core/operators.h"
@@ -20,6 +21,9 @@ struct CoachConfig {
   // A key when the commanded action is off the wish by at least this many correction amounts
   // in one dimension: a person corrects what is clearly wrong, not every wobble.
   double threshold = 1.0;
+  // The protocol's watching teacher wants the critic's good speed (true) or the
+  // demonstrator's cruise, as DAgger's labeller does (false). docs/methods.md has both.
+  bool critic_speed = true;
 };
 
 // The window's reaction delay, in steps, for a person pressing a key at `steps_per_second`
@@ -33,12 +37,16 @@ core::FeedbackItem coachKey(int step, bool speed, bool more);
 
 // The keys a teacher gives while watching one practice run, as one-step feedback items in
 // step order. The wish at a step is the action DAgger's labels give there (wantedAction with
-// the demonstrator's mean cruise, on the centre line, at the measured speed; teleop limits).
+// the demonstrator's mean cruise, on the centre line, at the measured speed; teleop limits),
+// but for its speed when `speed_at` is given: speed_at(s), m/s, at the step's arc length s on
+// the track (the protocol gives the critic's good speed, Teacher::goodSpeed: a person who
+// advises while watching judges speed as FPS's teacher does, not as fast as they can drive).
 // At step i the teacher sees step i - reaction_frames; it presses at most one key every
 // key_interval frames, for the dimension that is more correction amounts off, when that is at
 // least `threshold` amounts. The last reaction_frames steps get no key: the run was over.
 std::vector<core::FeedbackItem> coachKeys(const Track& track, const DemonstratorConfig& wish,
                                           const core::OperatorAmounts& amounts,
-                                          const std::vector<core::TraceStep>& trace, const CoachConfig& cfg = {});
+                                          const std::vector<core::TraceStep>& trace, const CoachConfig& cfg = {},
+                                          const std::function<double(double)>& speed_at = {});
 
 }  // namespace scaffold::sim

@@ -112,7 +112,11 @@ class Runner {
     if (m == Method::Coach) {
       // The keys were pressed as the run was watched; their points join after it, as every
       // method's answer does (the policies are re-derived between runs).
-      const auto keys = coachKeys(arena_.track(), cfg_.demonstrator, t.learner().config().operators, run.trace, cfg_.coach);
+      // Its teacher judges speed as FPS's does (the critic's good speed), steering as DAgger's.
+      std::function<double(double)> good;
+      if (cfg_.coach.critic_speed) good = [this](double s) { return teacher_.goodSpeed(s); };
+      const auto keys = coachKeys(arena_.track(), cfg_.demonstrator, t.learner().config().operators, run.trace, cfg_.coach,
+                                  good);
       e.key_presses += static_cast<int>(keys.size());
       for (const auto& key : keys)
         for (auto n : t.giveFeedback(key)) e.datapoints += n;

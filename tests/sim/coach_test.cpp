@@ -79,3 +79,17 @@ TEST(Coach, TheWindowsKeysAreTheSameOperatorsAndReactionDelay) {
   EXPECT_EQ(sim::coachReactionSteps(1000.0 / 33), 6);
   EXPECT_EQ(sim::coachReactionSteps(1000.0 / 66), 3);
 }
+
+TEST(Coach, ASpeedWishOfItsOwnReplacesTheCruise) {
+  // The critic's good speed there, 2.6 m/s, against the robot's 2.0 m/s (3 amounts under):
+  // faster, where the demonstrator's 1.0 m/s cruise would have said slower.
+  const auto trace = still(7, 2.0, kWishW);
+  EXPECT_EQ(keys(trace), (std::vector<core::FeedbackItem>{key(0, 1, "dec")}));
+  const auto k = sim::coachKeys(test::paperTrack(), sim::DemonstratorConfig{}, core::OperatorAmounts{}, trace, {},
+                                [](double s) { return s >= 0 ? 2.6 : 0.0; });
+  EXPECT_EQ(k, (std::vector<core::FeedbackItem>{key(0, 1, "inc")}));
+  // Within one amount of it (2.5 against 2.6 m/s), the turn is off by less than one amount too: none.
+  EXPECT_TRUE(sim::coachKeys(test::paperTrack(), sim::DemonstratorConfig{}, core::OperatorAmounts{}, still(7, 2.5, kWishW), {},
+                             [](double) { return 2.6; })
+                  .empty());
+}

@@ -274,6 +274,24 @@ TEST(Protocol, CoachKeysAreOneStepOperatorsOnTheRunsTheyWerePressedIn) {
   EXPECT_DOUBLE_EQ(e.seconds(), e.watched_seconds + e.driven_seconds + sim::EffortModel{}.per_demonstration * e.demonstrations);
 }
 
+// COACH's teacher wants the critic's good speed (up to 3 m/s): it says "faster" far more often
+// than one wanting the demonstrator's 1.0 m/s cruise (CoachConfig::critic_speed false), from
+// the same demonstrations and seeds.
+TEST(Protocol, CoachsTeacherWantsTheCriticsSpeed) {
+  const auto faster = [](const sim::ProtocolResult& r) {
+    std::size_t n = 0;
+    for (const auto& run : r.method_sessions.back().second.history)
+      for (const auto& f : run.feedback) n += f.item.op == 1 && f.item.param == core::parameterIndex(1, "inc");
+    return n;
+  };
+  sim::ProtocolConfig c = tiny(2);
+  c.methods = {sim::Method::Fps, sim::Method::Demo, sim::Method::Coach};
+  c.coach.critic_speed = false;
+  const std::size_t cruise = faster(sim::runProtocol(test::paperTrack(), c));
+  const std::size_t critic = faster(allMethods());
+  EXPECT_GT(critic, 2 * cruise + 10) << critic << " against " << cruise;
+}
+
 TEST(Protocol, EveryMethodIsTheSameForAnyNumberOfThreads) {
   sim::ProtocolConfig c = tiny(1);
   c.methods = {sim::Method::Fps, sim::Method::Demo, sim::Method::Dagger, sim::Method::HgDagger, sim::Method::Coach};
