@@ -136,6 +136,9 @@ void addProtocolOptions(QCommandLineParser& p) {
   addKeepTracesOption(p);
   p.addOption({"methods", "Teaching methods, comma-separated, among fps, demo, dagger, hgdagger, coach (default fps,demo; "
                           "fps and demo always: the paper's comparison). docs/methods.md.", "LIST"});
+  p.addOption({"coach-speed", "coach: the speed its watching teacher aims at, critic (the FPS critic's good speed, "
+                              "default) or cruise (the demonstrator's 1.0 m/s, DAgger's wish). docs/methods.md.",
+               "critic|cruise"});
   p.addOption({"teacher", "A scripted-teacher setting other than its default, NAME=VALUE (repeatable), e.g. "
                           "take_back=false; docs/teacher.md lists them and results.json records them all.",
                "NAME=VALUE"});
@@ -174,6 +177,12 @@ ProtocolSetup protocolSetup(const QCommandLineParser& p) {
   const auto has = [&](sim::Method m) { return std::find(s.methods.begin(), s.methods.end(), m) != s.methods.end(); };
   if (!has(sim::Method::Fps) || !has(sim::Method::Demo))
     throw UsageError("--methods: fps and demo always run (the paper's comparison); add dagger, hgdagger or coach to them");
+  if (p.isSet("coach-speed")) {
+    const QString v = p.value("coach-speed");
+    if (v != "critic" && v != "cruise") throw UsageError("--coach-speed must be critic or cruise, got " + core::quoteForMessage(str(v)));
+    if (!has(sim::Method::Coach)) throw UsageError("--coach-speed is for the coach method: add coach to --methods");
+    s.coach_critic_speed = v == "critic";
+  }
   QStringList gen = p.values("generalise");
   if (gen.isEmpty())
     gen = {QString::fromStdString(resourcePath("resources/tracks/tight.json")),
@@ -205,6 +214,7 @@ sim::ProtocolConfig ProtocolSetup::config(std::uint64_t seed, int jobs) const {
   cfg.methods = methods;
   cfg.keep_full_traces = keep_full_traces;
   cfg.teacher = teacher;
+  cfg.coach.critic_speed = coach_critic_speed;
   return cfg;
 }
 

@@ -68,6 +68,7 @@ struct ProtocolSetup {
   std::vector<sim::Method> methods;
   int keep_full_traces = 5;
   sim::TeacherConfig teacher;  // the defaults with --teacher NAME=VALUE applied
+  bool coach_critic_speed = true;  // --coach-speed critic (default) or cruise
   sim::ProtocolConfig config(std::uint64_t seed, int jobs) const;
 };
 // UsageError naming the track file when it lacks a region of the primitives (left, straight, right).

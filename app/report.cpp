@@ -75,7 +75,7 @@ nlohmann::json resultsJson(const ReportInput& in) {
     curve.push_back({{"practice_runs", c.practice_runs}, {"completion_mean", c.summary.completion_mean},
                      {"completion_std", c.summary.completion_std}, {"speed_mean", c.summary.speed_mean}});
   return {{"seed", in.cfg.seed}, {"track", in.track.name()}, {"quick", in.cfg.quick}, {"policies", pol},
-          {"development", dev}, {"learning_curve", curve}, {"methods", methodsJson(in.res, in.cfg.effort)},
+          {"development", dev}, {"learning_curve", curve}, {"methods", methodsJson(in.res, in.cfg.effort, in.cfg.coach)},
           {"effort_model", effortModelJson(in.cfg.effort)}, {"teacher_settings", teacherSettingsJson(in.cfg.teacher)}};
 }
 

@@ -53,7 +53,7 @@ const sim::CurvePoint* firstReaching(const std::vector<sim::CurvePoint>& curve, 
   return nullptr;
 }
 
-nlohmann::json methodsJson(const sim::ProtocolResult& r, const sim::EffortModel& m) {
+nlohmann::json methodsJson(const sim::ProtocolResult& r, const sim::EffortModel& m, const sim::CoachConfig& coach) {
   nlohmann::json out = nlohmann::json::array();
   for (const auto& mr : r.methods) {
     nlohmann::json curve = nlohmann::json::array();
@@ -66,6 +66,7 @@ nlohmann::json methodsJson(const sim::ProtocolResult& r, const sim::EffortModel&
     if (f) first90 = {{"practice_runs", f->practice_runs}, {"teacher_seconds", f->effort.seconds(m)}};
     out.push_back({{"method", sim::methodName(mr.method)}, {"final_policy", mr.final_policy},
                    {"teacher", effortJson(mr.effort, m)}, {"curve", curve}, {"first_90", first90}});
+    if (mr.method == sim::Method::Coach) out.back()["speed_wish"] = coach.critic_speed ? "critic" : "cruise";
   }
   return out;
 }

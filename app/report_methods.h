@@ -22,7 +22,8 @@ std::string teacherChangesText(const nlohmann::json& settings);
 const sim::CurvePoint* firstReaching(const std::vector<sim::CurvePoint>& curve, double completion);
 // results.json's "methods": per method its final policy, effort, curve and the effort at
 // which the curve first reached 90 %.
-nlohmann::json methodsJson(const sim::ProtocolResult& r, const sim::EffortModel& m);
+// coach: the watching teacher's settings, recorded in coach's entry (`speed_wish`).
+nlohmann::json methodsJson(const sim::ProtocolResult& r, const sim::EffortModel& m, const sim::CoachConfig& coach = {});
 // The report's section: one row per method.
 std::string methodsMarkdown(const sim::ProtocolResult& r, const sim::EffortModel& m);
 // One row per curve sample of every method.

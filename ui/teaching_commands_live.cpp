@@ -4,6 +4,7 @@
 #include <QMessageBox>
 #include <algorithm>
 #include <numeric>
+#include <utility>
 
 #include "sim/coach.h"
 #include "sim/episode.h"

@@ -147,4 +147,16 @@ TEST(CliCommon, ProtocolOptionsThatCannotWorkAreRefusedUpFront) {
             "--methods: fps and demo always run (the paper's comparison); add dagger, hgdagger or coach to them");
   EXPECT_EQ(setupError({"--methods", "fps,demo,bc", "--generalise", "none"}),
             "--methods: unknown method \"bc\" (expected fps, demo, dagger, hgdagger or coach)");
+  // COACH's teacher's speed: critic (the default) or cruise, and only with coach taught.
+  EXPECT_EQ(setupError({"--coach-speed", "cruise", "--generalise", "none"}),
+            "--coach-speed is for the coach method: add coach to --methods");
+  EXPECT_EQ(setupError({"--methods", "fps,demo,coach", "--coach-speed", "fast", "--generalise", "none"}),
+            "--coach-speed must be critic or cruise, got \"fast\"");
+  for (const auto& [value, critic] : std::vector<std::pair<QString, bool>>{{"cruise", false}, {"critic", true}}) {
+    QCommandLineParser p;
+    app::addProtocolOptions(p);
+    ASSERT_TRUE(app::parseOrHelp(p, {"scaffold test", "--methods", "fps,demo,coach", "--coach-speed", value, "--generalise", "none"},
+                                 "A test.", {0, {"generalise", "teacher"}}));
+    EXPECT_EQ(app::protocolSetup(p).config(1, 1).coach.critic_speed, critic);
+  }
 }

@@ -77,3 +77,16 @@ TEST(ReportMethods, TeacherSettingsAndWhatWasChanged) {
   c.take_back = false, c.patience = 60;
   EXPECT_EQ(app::teacherChangesText(app::teacherSettingsJson(c)), "patience = 60, take_back = false");
 }
+
+// COACH's entry says what its watching teacher aimed at; no other method's has the member.
+TEST(ReportMethods, CoachsEntryRecordsItsSpeedWish) {
+  sim::ProtocolResult r = result();
+  r.methods.push_back(r.methods[0]);
+  r.methods[1].method = sim::Method::Coach;
+  EXPECT_EQ(app::methodsJson(r, {})[1]["speed_wish"], "critic");
+  sim::CoachConfig cruise;
+  cruise.critic_speed = false;
+  const nlohmann::json j = app::methodsJson(r, {}, cruise);
+  EXPECT_EQ(j[1]["speed_wish"], "cruise");
+  EXPECT_FALSE(j[0].contains("speed_wish"));
+}
