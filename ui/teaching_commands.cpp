@@ -66,12 +66,7 @@ TeachingCommands::TeachingCommands(Parts p, QObject* parent) : QObject(parent), 
   connect(p_.teleop, &TeleopLoop::stateChanged, this, &TeachingCommands::demoProgress);
   connect(p_.teleop, &TeleopLoop::controlChanged, this, &TeachingCommands::controlChanged);
   connect(p_.teleop, &TeleopLoop::corrected, this, &TeachingCommands::corrected);
-  connect(p_.teleop, &TeleopLoop::correctionRefused, this, [this] {
-    emit message(p_.teleop->episode() && p_.teleop->episode()->trace().empty()
-                     ? tr("No correction: the run has not taken its first step yet.")
-                     : tr("No correction: the step shown is one you drove (corrections are of the policy's steps)."),
-                 4000);
-  });
+  connect(p_.teleop, &TeleopLoop::correctionRefused, this, &TeachingCommands::correctionRefused);
   connect(p_.teleop, &TeleopLoop::keyIgnored, this,
           [this] {
             emit message(p_.teleop->state() == TeleopLoop::State::Paused

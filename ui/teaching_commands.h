@@ -95,6 +95,7 @@ class TeachingCommands : public QObject {
   QString borderText() const;     // " · ⚠ near the left edge" while the driven robot is close to a border
   void controlChanged(bool person);
   void corrected(int step, int qt_key);  // a correcting key (COACH) in a live practice run
+  void correctionRefused();              // ... one with no policy step to correct
   // On the full track with some primitives empty: asks whether to practise anyway, unless the
   // person said not to ask again about those primitives in this session.
   bool confirmCourse(const core::CourseId& c);

@@ -131,6 +131,13 @@ void TeachingCommands::corrected(int step, int qt_key) {
   demoProgress();
 }
 
+void TeachingCommands::correctionRefused() {
+  emit message(p_.teleop->episode() && p_.teleop->episode()->trace().empty()
+                   ? tr("No correction: the run has not taken its first step yet.")
+                   : tr("No correction: the step shown is one you drove (corrections are of the policy's steps)."),
+               4000);
+}
+
 void TeachingCommands::setCoachKeys(bool on) {
   p_.teleop->setCoachKeys(on);
   refreshBar();
