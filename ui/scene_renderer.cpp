@@ -14,6 +14,17 @@ constexpr unsigned kLines = 0x0001, kLineStrip = 0x0003, kTriangleFan = 0x0006, 
 constexpr unsigned kColorBufferBit = 0x00004000, kProjection = 0x1701, kModelview = 0x1700;
 constexpr unsigned kVertexArray = 0x8074, kColorArray = 0x8076, kFloat = 0x1406, kBlend = 0x0BE2;
 constexpr unsigned kSrcAlpha = 0x0302, kOneMinusSrcAlpha = 0x0303, kLineSmooth = 0x0B20, kPointSmooth = 0x0B10;
+
+// A triangle fan about c (world frame, m): the centre, then 25 points of the arc of `radius`
+// from angle `from` to `to` (rad). A disc from 0 to 2 pi; the camera's sector otherwise.
+std::vector<sim::Vec2> fan(sim::Vec2 c, double radius, double from, double to) {
+  std::vector<sim::Vec2> f{c};
+  for (int k = 0; k <= 24; ++k) {
+    const double a = from + (to - from) * k / 24;
+    f.push_back({c.x + radius * std::cos(a), c.y + radius * std::sin(a)});
+  }
+  return f;
+}
 }  // namespace
 
 struct SceneRenderer::Fns {
@@ -262,23 +273,13 @@ void SceneRenderer::draw(const Scene& s, const ViewTransform& v) {
   std::vector<sim::Vec2> nose;
   if (s.robot) {
     const sim::Pose& r = *s.robot;
-    std::vector<sim::Vec2> fov{{r.x, r.y}};
     const double half = s.fov_deg / 2 * std::numbers::pi / 180;
-    for (int k = 0; k <= 24; ++k) {
-      const double a = r.theta - half + 2 * half * k / 24;
-      fov.push_back({r.x + s.range * std::cos(a), r.y + s.range * std::sin(a)});
-    }
-    strip(fov, {1.0f, 0.9f, 0.2f, 0.18f}, 1, kTriangleFan);
+    strip(fan({r.x, r.y}, s.range, r.theta - half, r.theta + half), {1.0f, 0.9f, 0.2f, 0.18f}, 1, kTriangleFan);
     // At least kMinRobotPx in radius, so the robot shows when the whole track is in view.
     const double radius = std::max(s.robot_radius, kMinRobotPx * px);
-    std::vector<sim::Vec2> disc{{r.x, r.y}};
-    for (int k = 0; k <= 24; ++k) {
-      const double a = 2 * std::numbers::pi * k / 24;
-      disc.push_back({r.x + radius * std::cos(a), r.y + radius * std::sin(a)});
-    }
     // Faint while a segment is selected: at a run's end the disc had hidden the segment's end
     // and its corrected path, the very stretch a person is judging.
-    strip(disc, {0.15f, 0.15f, 0.2f, s.sel_first >= 0 ? 0.35f : 0.9f}, 1, kTriangleFan);
+    strip(fan({r.x, r.y}, radius, 0, 2 * std::numbers::pi), {0.15f, 0.15f, 0.2f, s.sel_first >= 0 ? 0.35f : 0.9f}, 1, kTriangleFan);
     nose = {{r.x, r.y}, {r.x + 2 * radius * std::cos(r.theta), r.y + 2 * radius * std::sin(r.theta)}};
   }
   for (const auto& seg : s.given) {
@@ -290,13 +291,7 @@ void SceneRenderer::draw(const Scene& s, const ViewTransform& v) {
     }
     // Shorter than the halo is wide (one step: a correcting key), a line draws next to
     // nothing: a disc as wide as the halo about its middle step.
-    const sim::Vec2 m = seg[seg.size() / 2];
-    std::vector<sim::Vec2> disc{m};
-    for (int k = 0; k <= 24; ++k) {
-      const double a = 2 * std::numbers::pi * k / 24;
-      disc.push_back({m.x + kGivenHaloPx / 2 * px * std::cos(a), m.y + kGivenHaloPx / 2 * px * std::sin(a)});
-    }
-    strip(disc, givenHalo(), 1, kTriangleFan);
+    strip(fan(seg[seg.size() / 2], kGivenHaloPx / 2 * px, 0, 2 * std::numbers::pi), givenHalo(), 1, kTriangleFan);
   }
   // Selected segment: a wide dark band with a light core under the path (a single step: a
   // short stretch around it, so that it shows too).

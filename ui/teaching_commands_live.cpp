@@ -220,7 +220,6 @@ void TeachingCommands::recordLive() {
     r = &t_->recordPractice(policy, c, seed, p_.teleop->take(), &added);
     // The correcting keys, on the run just recorded: one undo step with it.
     for (const core::FeedbackItem& k : corrections_) {
-      if (k.last >= static_cast<int>(r->trace.size())) continue;
       const core::RouteCounts n = t_->giveFeedback(k);
       if (added.size() < n.size()) added.resize(n.size());
       for (std::size_t d = 0; d < n.size(); ++d) added[d] += n[d];
